@@ -237,8 +237,9 @@ ReferenceProgram readReference(const Reader& r, const QJsonObject& o)
         r.onlyKeys(o, path, {"kind", "initial", "startS"});
         ref.kind = ReferenceProgram::Kind::Knob;
     } else if (kind == QLatin1String("steps")) {
-        r.onlyKeys(o, path, {"kind", "initial", "startS", "intervalS", "levels"});
+        r.onlyKeys(o, path, {"kind", "initial", "startS", "intervalS", "levels", "repeat"});
         ref.kind = ReferenceProgram::Kind::Steps;
+        r.boolean(o, path, "repeat", ref.repeat);
         r.number(o, path, "intervalS", ref.intervalS, positive, QT_TRANSLATE_NOOP("posicast::engine", "must be positive"));
         ref.levels = r.numbers(o.value(QLatin1String("levels")), path + QStringLiteral(".levels"));
         if (ref.levels.empty())

@@ -43,7 +43,7 @@ struct RigConfig {
 struct ReferenceProgram {
     enum class Kind {
         Knob,        // constant `initial` until the operator moves it (Command::SetReference)
-        Steps,       // levels[k] from startS + k intervalS on, held after the last
+        Steps,       // levels[k] from startS + k intervalS on, held after the last (or repeated: `repeat`)
         SquareWave,  // offset + amplitude for the first half of each period from startS, offset for the second
         SetPoints,   // (time [s], value) pairs, ascending times; value held from its time on
     };
@@ -52,6 +52,7 @@ struct ReferenceProgram {
     double startS = 0.0;
     double intervalS = 4.0;               // Steps
     std::vector<double> levels;           // Steps
+    bool repeat = false;                  // Steps: after the last level start again from levels[0]
     double amplitude = 0.0;               // SquareWave
     double periodS = 0.0;                 // SquareWave
     double offset = 0.0;                  // SquareWave

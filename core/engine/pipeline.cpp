@@ -231,7 +231,7 @@ double Pipeline::programValue(double t) noexcept
         return p.initial;
     case ReferenceProgram::Kind::Steps: {
         const auto k = static_cast<std::size_t>(std::floor((t - p.startS) / p.intervalS));
-        return p.levels[std::min(k, p.levels.size() - 1)];
+        return p.levels[p.repeat ? k % p.levels.size() : std::min(k, p.levels.size() - 1)];
     }
     case ReferenceProgram::Kind::SquareWave:
         return std::fmod(t - p.startS, p.periodS) < 0.5 * p.periodS ? p.offset + p.amplitude : p.offset;

@@ -97,6 +97,7 @@ private slots:
             {R"({"adaptive": {"enabled": true, "maximumDamping": 1}})", "adaptive.maximumDamping", "(0, 1)"},
             {R"({"adaptive": {"enabled": true}})", "adaptive.enabled", "set shaper.method"},
             {R"({"adaptive": {"enabled": "yes"}})", "adaptive.enabled", "true or false"},
+            {R"({"reference": {"kind": "steps", "levels": [1], "repeat": 1}})", "reference.repeat", "true or false"},
         };
         for (const Case& c : cases) {
             const QString message = experimentError(c.json);

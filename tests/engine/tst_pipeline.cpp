@@ -283,6 +283,41 @@ private slots:
             QCOMPARE(f.values[kChanEstimateA], offA);   // RLS stopped
         }
     }
+    void repeatingStepsCycleTheirLevels()
+    {
+        // Arm at 500 Hz, steps from 1 s every 0.5 s through {0.2, 0, -0.2, 0}: by hand, r at time t >= 1 s is
+        // levels[floor((t - 1) / 0.5) mod 4], so t = 3.1 s (k = 4) is back at 0.2 and t = 3.6 s (k = 5) at 0.
+        ExperimentConfig e = experiment("builtin:arm-adaptive-zv", 4.0);
+        e.reference = {};
+        e.reference.kind = ReferenceProgram::Kind::Steps;
+        e.reference.startS = 1.0;
+        e.reference.intervalS = 0.5;
+        e.reference.levels = {0.2, 0.0, -0.2, 0.0};
+        e.reference.repeat = true;
+        Pipeline p(loadRigConfig(QStringLiteral("arm")), e);
+        const std::vector<std::pair<double, double>> expected = {
+            {0.5, 0.0}, {1.1, 0.2}, {1.6, 0.0}, {2.1, -0.2}, {2.6, 0.0}, {3.1, 0.2}, {3.6, 0.0}, {3.9, 0.0}};
+        Frame f;
+        std::size_t next = 0;
+        for (int k = 0; k < 2000 && next < expected.size(); ++k) {
+            p.step(f);
+            if (k == static_cast<int>(std::lround(expected[next].first * 500.0))) {
+                QCOMPARE(f.values[kChanReference], expected[next].second);
+                ++next;
+            }
+        }
+        QCOMPARE(next, expected.size());
+        // Without repeat the program holds its last level, -0.2 from t = 2 s on (k = 2), where the repeating
+        // program would be back at 0.2 by t = 3 s.
+        e.reference.repeat = false;
+        e.reference.levels = {0.2, 0.0, -0.2};
+        Pipeline held(loadRigConfig(QStringLiteral("arm")), e);
+        for (int k = 0; k < 2000; ++k) {
+            held.step(f);
+            if (k >= 1250)
+                QCOMPARE(f.values[kChanReference], -0.2);
+        }
+    }
     void layoutNamesEveryChannel()
     {
         Pipeline p(loadRigConfig(QStringLiteral("pendulum")), experiment("builtin:pendulum-square-zvd", 1.0));
