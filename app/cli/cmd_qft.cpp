@@ -3,7 +3,7 @@
 //   qft check  --design FILE|builtin:pendulum [--dense N] [--json]
 
 #include "app/cli/cli_support.hpp"
-#include "core/qft/analysis.hpp"
+#include "core/qft/evaluation.hpp"
 #include "ui/qft/design_json.hpp"
 
 #include <QJsonArray>
@@ -125,33 +125,7 @@ int runCheck(const QStringList& args)
     if (perDecade < 1 || perDecade > 10000)
         throw UsageError(tr("--dense must be from 1 to 10000 points per decade, got %1").arg(perDecade));
 
-    const auto rows = familyCheck(d, d.frequencies);
-    const auto margins = boundMargins(d);
-    const auto denseRows = denseFamilyCheck(d, perDecade);
-    const auto stability = closedLoopStability(d);
-    bool allPass = true;
-    for (const auto& r : rows)
-        allPass = allPass && r.pass();
-    for (const auto& r : denseRows)
-        allPass = allPass && r.pass();
-    std::size_t unstable = 0;
-    double maxReal = -INFINITY;
-    for (const auto& s : stability) {
-        unstable += s.stable ? 0 : 1;
-        maxReal = std::max(maxReal, s.maxRealPart);
-    }
-    allPass = allPass && unstable == 0;
-
-    // the worst dense-grid row of each (spec, quantity)
-    std::vector<CheckRow> denseWorst;
-    for (const CheckRow& r : denseRows) {
-        auto it = std::find_if(denseWorst.begin(), denseWorst.end(),
-                               [&](const CheckRow& w) { return w.spec == r.spec && w.quantity == r.quantity; });
-        if (it == denseWorst.end())
-            denseWorst.push_back(r);
-        else if (r.marginDb < it->marginDb)
-            *it = r;
-    }
+    const Evaluation e = evaluate(d, perDecade);
 
     if (parser.isSet(json)) {
         auto rowJson = [&](const CheckRow& r) {
@@ -168,29 +142,27 @@ int runCheck(const QStringList& args)
             return o;
         };
         QJsonArray checks, boundArr, denseArr, stab;
-        for (const auto& r : rows)
+        for (const auto& r : e.atDesignFrequencies)
             checks.append(rowJson(r));
-        for (const auto& r : denseWorst)
+        for (const auto& r : e.denseWorst)
             denseArr.append(rowJson(r));
-        for (const auto& m : margins)
+        for (const auto& m : e.boundMargins)
             boundArr.append(QJsonObject{{QStringLiteral("omega"), m.omegaRadPerSec}, {QStringLiteral("spec"), m.spec},
                                         {QStringLiteral("marginDb"), finiteOrNull(m.marginDb)}});
-        for (const auto& s : stability)
+        for (const auto& s : e.stability)
             stab.append(QJsonObject{{QStringLiteral("maxRealPart"), s.maxRealPart}, {QStringLiteral("stable"), s.stable}});
-        printJson({{QStringLiteral("design"), QString::fromStdString(d.name)}, {QStringLiteral("pass"), allPass},
+        printJson({{QStringLiteral("design"), QString::fromStdString(d.name)}, {QStringLiteral("pass"), e.pass()},
                    {QStringLiteral("checks"), checks}, {QStringLiteral("boundMargins"), boundArr},
                    {QStringLiteral("denseWorst"), denseArr}, {QStringLiteral("stability"), stab}});
-        return allPass ? 0 : 1;
+        return e.pass() ? 0 : 1;
     }
 
     const QString pass = tr("pass"), failText = tr("FAIL");
-    out() << tr("QFT check of '%1' over %2 plants").arg(QString::fromStdString(d.name)).arg(stability.size()) << '\n';
+    out() << tr("QFT check of '%1' over %2 plants").arg(QString::fromStdString(d.name)).arg(e.stability.size()) << '\n';
     out() << tr("omega [rad/s]  quantity           worst [dB]  limit [dB]  margin [dB]  L0 vs bound [dB]") << '\n';
-    for (const CheckRow& r : rows) {
-        QString bound;
-        for (const auto& m : margins)
-            if (m.spec == r.spec && m.omegaRadPerSec == r.omegaRadPerSec && r.quantity != CheckQuantity::PrefilterBand)
-                bound = dbText(m.marginDb);
+    for (const CheckRow& r : e.atDesignFrequencies) {
+        const BoundMargin* m = e.boundMarginOf(r);
+        const QString bound = m ? dbText(m->marginDb) : QString();
         out() << QStringLiteral("%1  %2 %3  %4  %5  %6  ")
                      .arg(r.omegaRadPerSec, 13, 'g', 4)
                      .arg(QLatin1String(checkQuantityName(r.quantity)), -18)
@@ -201,17 +173,17 @@ int runCheck(const QStringList& args)
               << (r.pass() ? pass : failText) << '\n';
     }
     out() << '\n' << tr("Dense re-check (%1 points per decade), the worst point of each:").arg(perDecade) << '\n';
-    for (const CheckRow& r : denseWorst)
+    for (const CheckRow& r : e.denseWorst)
         out() << "  " << tr("%1: margin %2 dB at %3 rad/s  %4")
                              .arg(QLatin1String(checkQuantityName(r.quantity)), dbText(r.marginDb))
                              .arg(r.omegaRadPerSec, 0, 'g', 4)
                              .arg(r.pass() ? pass : failText)
               << '\n';
     out() << '\n' << tr("Closed-loop stability by roots: %1 of %2 plants stable, largest real part %3 1/s")
-                         .arg(stability.size() - unstable).arg(stability.size()).arg(maxReal, 0, 'g', 6)
+                         .arg(e.stablePlants).arg(e.stability.size()).arg(e.maxRealPart, 0, 'g', 6)
           << '\n';
-    out() << (allPass ? tr("All checks pass.") : tr("Some checks FAIL (see above).")) << '\n';
-    return allPass ? 0 : 1;
+    out() << (e.pass() ? tr("All checks pass.") : tr("Some checks FAIL (see above).")) << '\n';
+    return e.pass() ? 0 : 1;
 }
 
 int runQft(const QStringList& args)

@@ -8,6 +8,7 @@ add_library(posicast_qft STATIC
     bounds.cpp
     controller.cpp
     design.cpp
+    evaluation.cpp
     frequency_grid.cpp
     plant_family.cpp
     rational.cpp

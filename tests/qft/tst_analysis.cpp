@@ -1,6 +1,7 @@
 // Loop analysis: step responses against closed forms, stability by roots, margins and family checks on
 // cases small enough to work by hand.
 #include "core/qft/analysis.hpp"
+#include "tests/qft/first_order_loop.hpp"
 
 #include <QTest>
 
@@ -8,19 +9,7 @@
 
 using namespace posicast::qft;
 
-namespace {
-Design firstOrderLoop(double k)
-{
-    // P = 1/(s - 1) (unstable), G = k: characteristic polynomial s - 1 + k, stable iff k > 1
-    Design d;
-    d.plant = PlantFamily::fromCases({Rational::fromDescending({1}, {1, -1})});
-    d.frequencies = {1.0};
-    Element g;
-    g.gain = k;
-    d.controller = Controller({g});
-    return d;
-}
-} // namespace
+using posicast::qft::test::firstOrderLoop;
 
 class TestAnalysis : public QObject {
     Q_OBJECT
