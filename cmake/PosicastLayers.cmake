@@ -19,4 +19,8 @@ function(posicast_check_link_rules)
     foreach(t posicast_control posicast_qft posicast_rig posicast_engine posicast_storage)
         _posicast_forbid(${t} "Widgets|Charts|posicast_ui" "nothing under core/ may use widgets.")
     endforeach()
+    if(TARGET posicast_workbench)
+        _posicast_forbid(posicast_workbench "Widgets|Charts|Gui|posicast_ui"
+                         "the workbench (ui/workbench) is widget-free: windows use it, not the other way round.")
+    endif()
 endfunction()

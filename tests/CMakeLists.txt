@@ -39,7 +39,7 @@ endforeach()
 # The layer check as a test too, and proof that it catches what it must (fixtures that break the rules).
 add_test(NAME layer_rules
     COMMAND "${CMAKE_COMMAND}" -DROOT=${PROJECT_SOURCE_DIR} -P "${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake")
-foreach(fixture qt_in_control widget_in_engine upward_include)
+foreach(fixture qt_in_control widget_in_engine upward_include widget_in_workbench dock_in_workbench)
     add_test(NAME layer_rules_catch_${fixture}
         COMMAND "${CMAKE_COMMAND}" -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/layering/fixtures/${fixture}
                 -P "${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake")

@@ -12,6 +12,16 @@ qt_add_resources(posicast_qftio qft_designs
     FILES "${PROJECT_SOURCE_DIR}/resources/qft/pendulum.json")
 posicast_set_warnings(posicast_qftio)
 
+# posicast_workbench: the live workbench without a screen (rig, engine, recorder and serial lifecycle).
+# Qt Core only: no window, dock or widget (checked by tests/layering/check_layers.cmake and below).
+add_library(posicast_workbench STATIC
+    workbench/workbench.cpp
+    workbench/workbench.hpp
+)
+target_include_directories(posicast_workbench PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(posicast_workbench PUBLIC posicast_storage posicast_engine posicast_rig posicast_control Qt6::Core)
+posicast_set_warnings(posicast_workbench)
+
 # posicast_ui: windows, docks, plots, the Nichols editor, the session browser.
 add_library(posicast_ui STATIC
     about_dialog.cpp
@@ -55,7 +65,7 @@ add_library(posicast_ui STATIC
 )
 target_include_directories(posicast_ui PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(posicast_ui
-    PUBLIC posicast_storage posicast_engine posicast_qft posicast_qftio posicast_rig posicast_control
+    PUBLIC posicast_workbench posicast_storage posicast_engine posicast_qft posicast_qftio posicast_rig posicast_control
            Qt6::Widgets Qt6::Charts Qt6::SerialPort
     PUBLIC posicast_version)
 posicast_set_warnings(posicast_ui)

@@ -1,12 +1,9 @@
 #include "ui/main_window.hpp"
 
 #include "core/control/impulse_shapers.hpp"
-#include "core/engine/modal.hpp"
 #include "core/engine/pipeline.hpp"
 #include "core/qft/controller.hpp"
 #include "core/rig/serial_rig.hpp"
-#include "core/storage/engine_recording.hpp"
-#include "core/storage/session_store.hpp"
 #include "ui/about_dialog.hpp"
 #include "ui/docks/reference_dock.hpp"
 #include "ui/docks/shaping_dock.hpp"
@@ -23,12 +20,10 @@
 #include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
-#include <QTimer>
 #include <QToolBar>
 #include <QVBoxLayout>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 
 namespace posicast::ui {
@@ -37,11 +32,6 @@ namespace {
 
 using engine::Command;
 using Kind = engine::Command::Kind;
-
-constexpr double kRunLengthS = 24.0 * 3600.0;   // a live run lasts until Stop
-constexpr int kStatisticsEvery = 10;            // refreshes between statistics updates (4 Hz)
-constexpr double kStepProgramS = 3600.0;        // the step program repeats for an hour, then holds
-constexpr std::size_t kMaxStepLevels = 20000;
 
 // The knob's span for each rig, in its position unit: the arm's shaft [rad], the pendulum's payload [m].
 constexpr double kArmKnobRangeRad = 1.5;
@@ -86,14 +76,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     layout->addWidget(m_plots, 1);
     setCentralWidget(central);
 
+    m_workbench = new Workbench(this);
     createDocks();
     createActions();
     createMenus();
-
-    m_refreshTimer = new QTimer(this);
-    m_refreshTimer->setInterval(kRefreshIntervalMs);
-    m_refreshTimer->setTimerType(Qt::PreciseTimer);
-    connect(m_refreshTimer, &QTimer::timeout, this, &MainWindow::refresh);
+    connectWorkbench();
 
     statusBar()->showMessage(tr("Ready"));
     // Until the user has sized it: the whole of a small screen (1366x768), a comfortable part of a large one.
@@ -107,8 +94,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
 
 MainWindow::~MainWindow()
 {
-    if (m_engine)
-        m_engine->stop();
+    // The workbench ends the run (tripping the rig) while this window can still take its signals' absence:
+    // it is a child, destroyed after the views it would otherwise report to.
+    m_workbench->disconnect(this);
+    m_workbench->shutDown();
 }
 
 void MainWindow::createDocks()
@@ -126,30 +115,18 @@ void MainWindow::createDocks()
     connect(m_rigDock, &RigDock::connectRequested, this, &MainWindow::connectRig);
     connect(m_rigDock, &RigDock::startRequested, this, &MainWindow::startRun);
     connect(m_rigDock, &RigDock::stopRequested, this, &MainWindow::stopRun);
+    connect(m_rigDock, &RigDock::cancelConnectRequested, m_workbench, &Workbench::cancelConnect);
 
     connect(m_shapingDock, &ShapingDock::shaperToggled, this, &MainWindow::toggleShaper);
     connect(m_shapingDock, &ShapingDock::shaperDesignRequested, this, &MainWindow::sendShaperDesign);
-    connect(m_shapingDock, &ShapingDock::adaptiveToggled, this, [this](bool on) {
-        m_resumeAdaptationAtTick.reset();
-        post(Command::of(on ? Kind::AdaptiveOn : Kind::AdaptiveOff));
-    });
+    connect(m_shapingDock, &ShapingDock::adaptiveToggled, m_workbench, &Workbench::setAdaptive);
     connect(m_shapingDock, &ShapingDock::freezeToggled, this,
             [this](bool frozen) { post(Command::of(frozen ? Kind::Freeze : Kind::Unfreeze)); });
     connect(m_shapingDock, &ShapingDock::resetRequested, this, [this] {
         if (post(Command::of(Kind::ResetEstimates)))
             statusBar()->showMessage(tr("Estimates reset to their initial values"), 4000);
     });
-    connect(m_shapingDock, &ShapingDock::postponeRequested, this, [this](double seconds) {
-        if (!m_engine || !m_engine->isRunning()) {
-            statusBar()->showMessage(tr("Adaptation will wait %1 s after the start of the next run").arg(seconds), 5000);
-            return;
-        }
-        if (post(Command::of(Kind::AdaptiveOff))) {
-            m_resumeAdaptationAtTick = m_lastFrame.tick + static_cast<std::uint64_t>(
-                                                              std::llround(seconds * m_engine->layout().sampleRateHz));
-            statusBar()->showMessage(tr("Adaptation postponed for %1 s").arg(seconds), 5000);
-        }
-    });
+    connect(m_shapingDock, &ShapingDock::postponeRequested, m_workbench, &Workbench::postponeAdaptation);
 
     connect(m_referenceDock, &ReferenceDock::referenceSet, this,
             [this](double value) { post(Command::of(Kind::SetReference, value)); });
@@ -222,7 +199,8 @@ void MainWindow::createActions()
         button->setStyleSheet(QStringLiteral("QToolButton { background: #c62828; color: white; font-weight: bold;"
                                              " padding: 4px 14px; border-radius: 3px; }"));
     }
-    setRunning(false);
+    connect(m_actRecord, &QAction::toggled, m_workbench, &Workbench::setRecordNextRun);
+    showWorkbenchState(m_workbench->state(), m_workbench->stateDetail());
 }
 
 void MainWindow::createMenus()
@@ -310,42 +288,6 @@ void MainWindow::resetLayout()
         dock->show();
 }
 
-void MainWindow::startRecording(const engine::ExperimentConfig& experiment)
-{
-    if (m_sessionLibrary.isEmpty())
-        m_sessionLibrary = QString::fromStdString(storage::defaultDatabasePath());
-    try {
-        // A write error arrives on the recorder's thread; the message is shown from the GUI thread.
-        QPointer<MainWindow> self(this);
-        m_recorder = storage::startEngineRecording(
-            m_sessionLibrary.toStdString(),
-            m_rigConfig->kind == engine::RigKind::Arm ? QStringLiteral("arm") : QStringLiteral("pendulum"), *m_rigConfig,
-            experiment, false, *m_engine, {"gui"}, [self](const std::string& message) {
-                QMetaObject::invokeMethod(qApp, [self, text = QString::fromStdString(message)] {
-                    if (self)
-                        self->showError(tr("Recording stopped: %1. What was written is kept.").arg(text));
-                }, Qt::QueuedConnection);
-            });
-        m_actRecord->setEnabled(false);
-    } catch (const std::exception& e) {
-        showError(tr("Cannot record: %1. The run goes on unrecorded.").arg(QString::fromUtf8(e.what())));
-    }
-}
-
-void MainWindow::finishRecording()
-{
-    if (!m_recorder)
-        return;
-    m_recorder->stop();
-    if (!m_recorder->failed())
-        statusBar()->showMessage(tr("Recorded session %1 (%2 frames) in %3")
-                                     .arg(m_recorder->sessionId())
-                                     .arg(m_recorder->framesCommitted())
-                                     .arg(m_sessionLibrary), 10000);
-    m_recorder.reset();
-    m_actRecord->setEnabled(true);
-}
-
 qft::QftDesignerWindow* MainWindow::qftDesigner() const
 {
     return m_qftDesigner.data();
@@ -365,33 +307,17 @@ void MainWindow::openQftDesigner()
 
 void MainWindow::applyLoopDesign(const posicast::qft::Controller& controller, const posicast::qft::Controller& prefilter)
 {
-    if (!m_engine || !m_engine->isRunning()) {
-        showError(tr("Start a rig first: the design goes to the running rig's outer loop."));
-        return;
-    }
-    if (m_engine->pipeline().rigInfo().closesInnerLoop) {
-        showError(tr("This rig closes its own loop: there is no outer loop to send G and F to."));
-        return;
-    }
     using posicast::qft::descending;
     const posicast::qft::Rational g = controller.rational();
     const posicast::qft::Rational f = prefilter.rational();
-    engine::RigConfig withNewLoop = *m_rigConfig;
-    withNewLoop.prefilter = {descending(f.num), descending(f.den)};
-    withNewLoop.controller = {descending(g.num), descending(g.den)};
-    try {
-        if (!post(engine::Command::setOuterLoop(withNewLoop.prefilter, withNewLoop.controller,
-                                                m_engine->layout().sampleRateHz)))
-            return;
-    } catch (const std::invalid_argument& e) {
-        showError(tr("Cannot use this design on the rig: %1").arg(QString::fromUtf8(e.what())));
-        return;
-    }
-    m_rigConfig = withNewLoop;   // later runs start with the new loop too
+    const auto modes = m_workbench->setOuterLoop({descending(f.num), descending(f.den)},
+                                                 {descending(g.num), descending(g.den)});
+    if (!modes)
+        return;   // the workbench said why
     // Offer the shaper redesign: the new closed loop's modes go into Shaping > Modes to shape, where
     // Apply modes designs the shaper for them.
     std::vector<ModeEntry> entries;
-    for (const control::Mode& m : engine::closedLoopModes(withNewLoop))
+    for (const control::Mode& m : *modes)
         if (entries.size() < 4)
             entries.push_back({m.naturalFrequency, m.damping});
     m_shapingDock->setModes(entries);
@@ -403,112 +329,90 @@ void MainWindow::applyLoopDesign(const posicast::qft::Controller& controller, co
 
 void MainWindow::openSessionBrowser()
 {
-    if (m_sessionLibrary.isEmpty())
-        m_sessionLibrary = QString::fromStdString(storage::defaultDatabasePath());
-    auto* browser = new SessionBrowser(m_sessionLibrary);   // opens replay and comparison windows itself
+    auto* browser = new SessionBrowser(m_workbench->sessionLibrary());   // opens replay and comparison windows itself
     browser->setAttribute(Qt::WA_DeleteOnClose);
     browser->show();
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)
 {
-    stopRun();
+    m_workbench->shutDown();   // the run ends and the rig is tripped, as on Stop
     saveSettings();
     event->accept();
 }
 
 // ---- running -----------------------------------------------------------------------------------------
 
-bool MainWindow::connectRig(RigDock::RigChoice choice)
+void MainWindow::connectWorkbench()
 {
-    if (m_engine && m_engine->isRunning()) {
-        statusBar()->showMessage(tr("Stop the run before connecting another rig"), 5000);
-        return false;
-    }
-    m_rigDock->setRigChoice(choice);
-    // A serial port is held by one rig at a time: let the last run's rig go first.
-    if (m_drivenSerialRig) {
-        m_engine.reset();
-        m_drivenSerialRig = nullptr;
-    }
-    m_serialRig.reset();
-    try {
-        std::unique_ptr<rig::Rig> probe;
-        if (choice == RigDock::RigChoice::SerialPort) {
-            rig::SerialRigOptions options;
-            options.portName = m_rigDock->serialPort();
-            options.baudRate = m_rigDock->serialBaudRate();
-            if (options.portName.isEmpty())
-                throw std::runtime_error(tr("choose or type a serial port").toStdString());
-            statusBar()->showMessage(tr("Connecting to %1 ...").arg(options.portName));
-            QApplication::setOverrideCursor(Qt::WaitCursor);
-            try {
-                m_serialRig = std::make_unique<rig::SerialRig>(options);   // waits up to connectTimeoutS for HELLO
-            } catch (...) {
-                QApplication::restoreOverrideCursor();
-                throw;
-            }
-            QApplication::restoreOverrideCursor();
-            // The model to design from is the one the rig names in its HELLO (as posicast-cli run does).
-            m_rigConfig = engine::loadRigConfig(QString::fromStdString(m_serialRig->info().name));
-        } else {
-            m_rigConfig = engine::loadRigConfig(choice == RigDock::RigChoice::SimulatedArm ? QStringLiteral("builtin:arm")
-                                                                                          : QStringLiteral("builtin:pendulum"));
-            probe = engine::makeRig(*m_rigConfig, 1);
-        }
-        const rig::RigInfo& info = m_serialRig ? m_serialRig->info() : probe->info();
-        const bool arm = m_rigConfig->kind == engine::RigKind::Arm;
-        // Start from the closed loop's own modes (the estimator takes over when adaptive is on).
-        std::vector<ModeEntry> modes;
-        for (const control::Mode& m : engine::closedLoopModes(*m_rigConfig))
-            modes.push_back({m.naturalFrequency, m.damping});
-        if (!modes.empty())
-            m_shapingDock->setModes(modes);
-        const QString unit = QString::fromStdString(
-            info.channels[static_cast<std::size_t>(info.outputChannel)].unit);
-        const double range = arm ? kArmKnobRangeRad : kPendulumKnobRangeM;
-        m_referenceDock->setRange(-range, range, unit);
-        m_rigDock->setState(RigDock::State::Connected,
-                            tr("%1: %2 Hz, %n mode(s) below 100 rad/s", "", static_cast<int>(
-                                std::count_if(modes.begin(), modes.end(),
-                                              [](const ModeEntry& m) { return m.naturalFrequencyRadS < 100.0; })))
-                                .arg(QString::fromStdString(info.description))
-                                .arg(info.sampleRateHz, 0, 'f', 0));
-    } catch (const std::exception& e) {
-        m_rigConfig.reset();
-        m_serialRig.reset();
-        m_rigDock->setState(RigDock::State::Disconnected, QString());
-        showError(tr("Cannot connect the rig: %1").arg(QString::fromUtf8(e.what())));
-        return false;
-    }
-    m_banner->hide();
-    statusBar()->showMessage(tr("Connected; press Start (F5) to run"), 5000);
-    setRunning(false);
-    return true;
+    Workbench* w = m_workbench;
+    connect(w, &Workbench::stateChanged, this, &MainWindow::showWorkbenchState);
+    connect(w, &Workbench::connected, this, &MainWindow::showConnectedRig);
+    connect(w, &Workbench::runStarted, this, &MainWindow::showRunStart);
+    connect(w, &Workbench::framesArrived, this, &MainWindow::showFrames);
+    connect(w, &Workbench::statisticsUpdated, this, &MainWindow::showStatistics);
+    connect(w, &Workbench::problem, this, &MainWindow::showError);
+    connect(w, &Workbench::notice, this, [this](const QString& text, int timeoutMs) {
+        statusBar()->showMessage(text, timeoutMs);
+    });
 }
 
-engine::ExperimentConfig MainWindow::experimentFromControls(QString& error) const
+rig::SerialRigOptions MainWindow::serialOptions() const
 {
-    engine::ExperimentConfig ex;
-    ex.source = QStringLiteral("gui");
-    ex.durationS = kRunLengthS;
-    ex.seed = 1;
+    rig::SerialRigOptions options;
+    options.portName = m_rigDock->serialPort();
+    options.baudRate = m_rigDock->serialBaudRate();
+    return options;
+}
 
+bool MainWindow::connectRig(RigDock::RigChoice choice)
+{
+    m_rigDock->setRigChoice(choice);
+    switch (choice) {
+    case RigDock::RigChoice::SimulatedArm: return m_workbench->connectSimulated(Workbench::RigSource::SimulatedArm);
+    case RigDock::RigChoice::SimulatedPendulum:
+        return m_workbench->connectSimulated(Workbench::RigSource::SimulatedPendulum);
+    case RigDock::RigChoice::SerialPort: return m_workbench->connectSerial(serialOptions());
+    }
+    return false;
+}
+
+void MainWindow::showConnectedRig()
+{
+    const engine::RigConfig& config = *m_workbench->rigConfig();
+    const rig::RigInfo& info = m_workbench->rigInfo();
+    // Start from the closed loop's own modes (the estimator takes over when adaptive is on).
+    std::vector<ModeEntry> modes;
+    for (const control::Mode& m : m_workbench->closedLoopModes())
+        modes.push_back({m.naturalFrequency, m.damping});
+    if (!modes.empty())
+        m_shapingDock->setModes(modes);
+    const QString unit = QString::fromStdString(info.channels[static_cast<std::size_t>(info.outputChannel)].unit);
+    const double range = config.kind == engine::RigKind::Arm ? kArmKnobRangeRad : kPendulumKnobRangeM;
+    m_referenceDock->setRange(-range, range, unit);
+    m_banner->hide();
+}
+
+std::optional<engine::ExperimentConfig> MainWindow::experimentFromControls()
+{
     ReferenceProgramChoice program;
-    if (!m_referenceDock->program(program, error))
-        return ex;
+    QString error;
+    if (!m_referenceDock->program(program, error)) {
+        showError(tr("Cannot start: %1").arg(error));
+        return std::nullopt;
+    }
     using P = engine::ReferenceProgram::Kind;
-    auto& r = ex.reference;
+    engine::ReferenceProgram r;
     r.initial = m_referenceDock->knobValue();
     switch (program.kind) {
     case ReferenceProgramChoice::Kind::Knob: r.kind = P::Knob; break;
     case ReferenceProgramChoice::Kind::Steps:
+        // 0, +s, 0, -s, and again, for as long as the run lasts.
         r.kind = P::Steps;
         r.startS = 1.0;
         r.intervalS = program.intervalS;
-        // 0, +s, 0, -s, ... for as long as the run lasts (the program holds its last level).
-        for (double t = 0.0; t < kStepProgramS && r.levels.size() < kMaxStepLevels; t += program.intervalS)
-            r.levels.push_back(std::array{program.stepSize, 0.0, -program.stepSize, 0.0}[r.levels.size() % 4]);
+        r.levels = {program.stepSize, 0.0, -program.stepSize, 0.0};
+        r.repeat = true;
         break;
     case ReferenceProgramChoice::Kind::SquareWave:
         r.kind = P::SquareWave;
@@ -522,131 +426,76 @@ engine::ExperimentConfig MainWindow::experimentFromControls(QString& error) cons
         break;
     }
 
-    ex.shaper.enabled = m_shapingDock->shaperOn();
-    ex.shaper.method = engineMethod(m_shapingDock->method());
-    ex.shaper.modes = engine::ModeSource::Custom;
+    engine::ShaperSettings shaper;
+    shaper.enabled = m_shapingDock->shaperOn();
+    shaper.method = engineMethod(m_shapingDock->method());
+    shaper.modes = engine::ModeSource::Custom;
     for (const ModeEntry& m : m_shapingDock->modes())
-        ex.shaper.customModes.push_back({m.naturalFrequencyRadS, m.damping});
-    ex.shaper.modeCount = static_cast<std::uint32_t>(ex.shaper.customModes.size());
-    ex.shaper.eiTolerance = m_shapingDock->eiTolerance();
+        shaper.customModes.push_back({m.naturalFrequencyRadS, m.damping});
+    shaper.modeCount = static_cast<std::uint32_t>(shaper.customModes.size());
+    shaper.eiTolerance = m_shapingDock->eiTolerance();
 
-    ex.adaptive.enabled = m_shapingDock->adaptiveOn();
-    ex.adaptive.startS = m_shapingDock->postponeS();
-    return ex;
+    engine::AdaptiveSettings adaptive;
+    adaptive.enabled = m_shapingDock->adaptiveOn();
+    adaptive.startS = m_shapingDock->postponeS();
+    return Workbench::liveExperiment(r, shaper, adaptive);
 }
 
 bool MainWindow::startRun()
 {
-    if (m_engine && m_engine->isRunning())
+    if (m_workbench->isRunning())
         return true;
-    // A serial rig is used up by a run (and a fault clears only by reconnecting): connect it afresh.
-    const bool serialUsed = m_rigDock->rigChoice() == RigDock::RigChoice::SerialPort && !m_serialRig;
-    if ((!m_rigConfig || serialUsed) && !connectRig(m_rigDock->rigChoice()))
+    const std::optional<engine::ExperimentConfig> experiment = experimentFromControls();
+    if (!experiment)
         return false;
-    QString error;
-    const engine::ExperimentConfig experiment = experimentFromControls(error);
-    if (!error.isEmpty()) {
-        showError(tr("Cannot start: %1").arg(error));
-        return false;
+    // Start before Connect connects the rig the dock names first.
+    if (!m_workbench->isConnected() && !m_workbench->isConnecting()) {
+        if (m_rigDock->rigChoice() == RigDock::RigChoice::SerialPort)
+            return m_workbench->connectSerial(serialOptions(), *experiment);
+        if (!connectRig(m_rigDock->rigChoice()))
+            return false;
     }
-    try {
-        rig::SerialRig* const serial = m_serialRig.get();
-        auto pipeline = std::make_unique<engine::Pipeline>(*m_rigConfig, experiment, std::move(m_serialRig));
-        engine::EngineOptions options;
-        options.pacing = engine::Pacing::RealTime;
-        options.stopAtDuration = false;
-        if (m_actRecord->isChecked())
-            options.recorderQueueCapacity = 1 << 16;   // 65 s at 1 kHz before the real-time worker drops
-        m_engine.reset();
-        m_engine = std::make_unique<engine::Engine>(std::move(pipeline), options);
-        m_drivenSerialRig = serial;
-    } catch (const std::exception& e) {
-        showError(tr("Cannot start: %1").arg(QString::fromLocal8Bit(e.what())));
-        return false;
-    }
-    const rig::RigInfo& info = m_engine->pipeline().rigInfo();
+    return m_workbench->start(*experiment);
+}
+
+void MainWindow::showRunStart()
+{
+    engine::Engine& engine = *m_workbench->engine();
+    const rig::RigInfo& info = engine.pipeline().rigInfo();
     // Eq. 19's desired acceleration belongs to the arm's reference model (seed 000); the pendulum's outer
     // loop follows F and G instead, so it is not drawn there.
-    m_plots->startRun(m_engine->layout(), {info.outputChannel != info.positionChannel, info.closesInnerLoop});
-    m_framesReceived = 0;
-    m_lastFrame = {};
-    m_refreshCount = 0;
-    m_emergencyStopped = false;
-    m_faultReported = false;
-    m_emergencyStopTick.reset();
-    m_resumeAdaptationAtTick.reset();
+    m_plots->startRun(engine.layout(), {info.outputChannel != info.positionChannel, info.closesInnerLoop});
+    m_batchesShown = 0;
     m_statsDock->clear();
     m_banner->hide();
     if (m_shapingDock->frozen())
-        m_engine->post(Command::of(Kind::Freeze));
-    showShaperDesign(m_engine->pipeline().initialShaper());
-    m_engine->start();
-    if (m_actRecord->isChecked())
-        startRecording(experiment);
-    m_refreshTimer->start();
-    setRunning(true);
-    statusBar()->showMessage(tr("Running"), 3000);
-    return true;
+        engine.post(Command::of(Kind::Freeze));
+    showShaperDesign(engine.pipeline().initialShaper());
 }
 
-void MainWindow::stopRun()
-{
-    if (!m_engine || !m_engine->isRunning())
-        return;
-    m_engine->stop();
-    finishRecording();
-    refresh();   // what the worker sent before it stopped
-    m_refreshTimer->stop();
-    updateStatistics();
-    setRunning(false);
-    statusBar()->showMessage(tr("Stopped"), 3000);
-}
+void MainWindow::stopRun() { m_workbench->stop(); }
 
-void MainWindow::setRunning(bool running)
+void MainWindow::emergencyStop() { m_workbench->emergencyStop(); }
+
+void MainWindow::refresh() { m_workbench->refresh(); }
+
+void MainWindow::showWorkbenchState(Workbench::State state, const QString& detail)
 {
-    const bool connected = m_rigConfig.has_value();
-    m_actConnect->setEnabled(!running);
+    using S = Workbench::State;
+    const bool running = state == S::Running || state == S::EmergencyStopped || state == S::Faulted;
+    const bool connecting = state == S::Connecting;
+    m_actConnect->setEnabled(!running && !connecting);
     m_actStart->setEnabled(!running);
     m_actStop->setEnabled(running);
-    if (running)
-        m_rigDock->setState(m_emergencyStopped ? RigDock::State::EmergencyStopped
-                            : m_faultReported  ? RigDock::State::Faulted
-                                               : RigDock::State::Running,
-                            QString::fromStdString(m_engine->pipeline().rigInfo().description));
-    else
-        m_rigDock->setState(connected ? RigDock::State::Connected : RigDock::State::Disconnected,
-                            connected ? tr("Press Start (F5) to run.") : tr("Choose a rig and connect."));
-}
-
-bool MainWindow::post(const Command& command)
-{
-    if (!m_engine || !m_engine->isRunning())
-        return false;   // nothing to tell; the controls' state is used at the next start
-    if (m_engine->post(command))
-        return true;
-    showError(tr("The engine did not take the command (its queue is full); try again."));
-    return false;
-}
-
-void MainWindow::emergencyStop()
-{
-    if (!m_engine || !m_engine->isRunning()) {
-        statusBar()->showMessage(tr("Emergency stop: no rig is running"), 4000);
-        return;
+    m_actRecord->setEnabled(!running);   // the choice is made before a run
+    m_rigDock->setState(state, detail);
+    if (state == S::EmergencyStopped) {
+        m_banner->showMessage(MessageBanner::Kind::Warning,
+                              tr("EMERGENCY STOP: the rig holds its safe state until this run ends. Stop (Shift+F5), "
+                                 "check the rig, then start a new run."));
+    } else if (state == S::LinkLost) {
+        showError(detail);
     }
-    if (!m_engine->post(Command::of(Kind::EmergencyStop))) {
-        // The command queue is full: stopping the worker is the next safest thing.
-        m_engine->stop();
-        showError(tr("EMERGENCY STOP: the command queue was full, so the worker was stopped."));
-        setRunning(false);
-        return;
-    }
-    m_emergencyStopped = true;
-    m_banner->showMessage(MessageBanner::Kind::Warning,
-                          tr("EMERGENCY STOP: the rig holds its safe state until this run ends. Stop (Shift+F5), check the rig, "
-                             "then start a new run."));
-    setRunning(true);
-    statusBar()->showMessage(tr("Emergency stop"));
 }
 
 void MainWindow::toggleShaper(bool on)
@@ -706,8 +555,9 @@ void MainWindow::showShaperDesign(const Command& setShaper)
         curve.emplace_back(p.frequencyRatio * design.naturalFrequency, p.residualVibration);
     m_displayedDesignFrequency = design.naturalFrequency;
     m_displayedDesignDamping = design.damping;
-    const double estimate = m_framesReceived > 0 && m_engine
-                                ? channelValue(m_lastFrame, m_engine->layout(), engine::channel::kNaturalFrequency)
+    const double estimate = m_workbench->framesReceived() > 0
+                                ? channelValue(m_workbench->lastFrame(), m_workbench->engine()->layout(),
+                                               engine::channel::kNaturalFrequency)
                                 : 0.0;
     m_shapingDock->showShaper(impulses, curve, design.naturalFrequency, estimate);
 }
@@ -715,12 +565,13 @@ void MainWindow::showShaperDesign(const Command& setShaper)
 void MainWindow::updateAdaptiveDisplay()
 {
     // The worker retunes the shaper from the estimate; redraw its sequence when the estimate has moved.
-    const engine::FrameLayout& layout = m_engine->layout();
+    const engine::FrameLayout& layout = m_workbench->engine()->layout();
+    const engine::Frame& last = m_workbench->lastFrame();
     if (m_shapingDock->method() == ShapingDock::Method::PoleZero)
         return;
-    const double wn = channelValue(m_lastFrame, layout, engine::channel::kNaturalFrequency);
-    const double zeta = channelValue(m_lastFrame, layout, engine::channel::kDamping);
-    if (!(m_lastFrame.flags & engine::kAdaptiveOn) || (m_lastFrame.flags & engine::kEstimatesFrozen)
+    const double wn = channelValue(last, layout, engine::channel::kNaturalFrequency);
+    const double zeta = channelValue(last, layout, engine::channel::kDamping);
+    if (!(last.flags & engine::kAdaptiveOn) || (last.flags & engine::kEstimatesFrozen)
         || m_displayedDesignFrequency <= 0.0 || !control::isDesignable({wn, zeta}))
         return;
     if (std::abs(wn - m_displayedDesignFrequency) < 0.01 * m_displayedDesignFrequency
@@ -740,68 +591,28 @@ void MainWindow::updateAdaptiveDisplay()
     }
 }
 
-void MainWindow::refresh()
+void MainWindow::showFrames(const std::vector<engine::Frame>& frames)
 {
-    if (!m_engine)
-        return;
-    engine::SpscQueue<engine::Frame>& queue = m_engine->uiFrames();
-    engine::Frame frame;
-    std::uint64_t arrived = 0;
-    while (queue.pop(frame)) {
+    for (const engine::Frame& frame : frames)
         m_plots->append(frame);
-        if ((frame.flags & engine::kEmergencyStop) && !m_emergencyStopTick)
-            m_emergencyStopTick = frame.tick;
-        m_lastFrame = frame;
-        ++arrived;
-    }
-    m_framesReceived += arrived;
-    ++m_refreshCount;
-    if (arrived > 0) {
-        m_plots->refresh();
-        const engine::FrameLayout& layout = m_engine->layout();
-        namespace ch = engine::channel;
-        ShapingDock::Estimates e;
-        e.a = channelValue(m_lastFrame, layout, ch::kEstimateA);
-        e.b = channelValue(m_lastFrame, layout, ch::kEstimateB);
-        e.naturalFrequencyRadS = channelValue(m_lastFrame, layout, ch::kNaturalFrequency);
-        e.damping = channelValue(m_lastFrame, layout, ch::kDamping);
-        e.delayS = channelValue(m_lastFrame, layout, ch::kDelay);
-        e.gainK1 = channelValue(m_lastFrame, layout, ch::kGainK1);
-        m_shapingDock->showEstimates(e);
-        if (m_refreshCount % 4 == 0)
-            updateAdaptiveDisplay();
-
-        if (m_resumeAdaptationAtTick && m_lastFrame.tick >= *m_resumeAdaptationAtTick) {
-            m_resumeAdaptationAtTick.reset();
-            if (m_shapingDock->adaptiveOn() && post(Command::of(Kind::AdaptiveOn)))
-                statusBar()->showMessage(tr("Adaptation resumed"), 3000);
-        }
-        if ((m_lastFrame.flags & engine::kRigFault) && !(m_lastFrame.flags & engine::kEmergencyStop)
-            && !m_faultReported) {
-            m_faultReported = true;
-            if (m_drivenSerialRig && m_drivenSerialRig->faulted())
-                showError(tr("Rig fault: %1. Stop the run and check the rig; Start connects to it again.")
-                              .arg(QString::fromStdString(m_drivenSerialRig->faultMessage())));
-            else
-                showError(tr("The rig reported a fault and holds its safe command. Stop the run and check the rig."));
-            setRunning(true);
-        }
-    }
-    if (m_refreshCount % kStatisticsEvery == 0)
-        updateStatistics();
-    if (!m_engine->isRunning() && m_refreshTimer->isActive()) {
-        // The worker ended by itself.
-        m_refreshTimer->stop();
-        setRunning(false);
-        updateStatistics();
-    }
+    m_plots->refresh();
+    const engine::Frame& last = frames.back();
+    const engine::FrameLayout& layout = m_workbench->engine()->layout();
+    namespace ch = engine::channel;
+    ShapingDock::Estimates e;
+    e.a = channelValue(last, layout, ch::kEstimateA);
+    e.b = channelValue(last, layout, ch::kEstimateB);
+    e.naturalFrequencyRadS = channelValue(last, layout, ch::kNaturalFrequency);
+    e.damping = channelValue(last, layout, ch::kDamping);
+    e.delayS = channelValue(last, layout, ch::kDelay);
+    e.gainK1 = channelValue(last, layout, ch::kGainK1);
+    m_shapingDock->showEstimates(e);
+    if (++m_batchesShown % 4 == 0)
+        updateAdaptiveDisplay();
 }
 
-void MainWindow::updateStatistics()
+void MainWindow::showStatistics(const engine::EngineStatistics& s)
 {
-    if (!m_engine)
-        return;
-    const engine::EngineStatistics s = m_engine->statistics();
     RunStatistics r;
     r.nominalRateHz = s.nominalPeriodS > 0.0 ? 1.0 / s.nominalPeriodS : 0.0;
     r.meanPeriodS = s.meanPeriodS;

@@ -1,23 +1,21 @@
 #pragma once
-// The live workbench: the engine's real-time worker runs the chosen rig; the window drains its frames on a
-// refresh timer (40 Hz, never per sample) into the live plots and the readouts, and turns the docks'
-// controls into engine commands that take effect at the next tick boundary.
+// The main window: wiring and views of the Workbench (ui/workbench), which owns the rig, the engine's
+// real-time worker, the recorder and the serial connection. The window turns the docks' controls into
+// Workbench calls and engine commands, and draws the frames the Workbench drains (40 Hz, never per sample)
+// into the live plots and the readouts.
 
-#include "core/engine/engine.hpp"
-#include "core/engine/experiment.hpp"
-#include "core/rig/serial_rig.hpp"
-#include "core/storage/recorder.hpp"
+#include "core/engine/commands.hpp"
 #include "ui/docks/rig_dock.hpp"
+#include "ui/workbench/workbench.hpp"
 
 #include <QMainWindow>
 #include <QPointer>
 
-#include <memory>
 #include <optional>
+#include <vector>
 
 class QAction;
 class QMenu;
-class QTimer;
 
 namespace posicast::qft {
 class Controller;
@@ -40,34 +38,36 @@ public:
     explicit MainWindow(QWidget* parent = nullptr);
     ~MainWindow() override;
 
-    static constexpr int kRefreshIntervalMs = 25;   // 40 Hz redraw
-
-    // For tests: the running engine (null when stopped), what was received, the recording (if any).
-    engine::Engine* engine() const { return m_engine.get(); }
-    std::uint64_t framesReceived() const { return m_framesReceived; }
-    const engine::Frame& lastFrame() const { return m_lastFrame; }
-    // The tick of the first frame that carried the emergency stop flag, once one has arrived.
-    std::optional<std::uint64_t> emergencyStopTick() const { return m_emergencyStopTick; }
+    // What the window is a view of: the rig, the run, the recording.
+    Workbench* workbench() const { return m_workbench; }
+    // For tests, the workbench's: the running (or last) engine, what was received, the recording (if any).
+    engine::Engine* engine() const { return m_workbench->engine(); }
+    std::uint64_t framesReceived() const { return m_workbench->framesReceived(); }
+    const engine::Frame& lastFrame() const { return m_workbench->lastFrame(); }
+    std::optional<std::uint64_t> emergencyStopTick() const { return m_workbench->emergencyStopTick(); }
+    const storage::Recorder* recorder() const { return m_workbench->recorder(); }
     LivePlots* livePlots() const { return m_plots; }
     RigDock* rigDock() const { return m_rigDock; }
     ShapingDock* shapingDock() const { return m_shapingDock; }
     ReferenceDock* referenceDock() const { return m_referenceDock; }
     StatsDock* statsDock() const { return m_statsDock; }
     MessageBanner* banner() const { return m_banner; }
-    const storage::Recorder* recorder() const { return m_recorder.get(); }
     qft::QftDesignerWindow* qftDesigner() const;
-    // The session library the Record action writes to and Sessions > Browse opens (the setting
-    // storage/databasePath, else the application-data folder); tests point it elsewhere.
-    void setSessionLibrary(const QString& path) { m_sessionLibrary = path; }
-    QString sessionLibrary() const { return m_sessionLibrary; }
+    // The session library the Record action writes to and Sessions > Browse opens (the application-data
+    // folder unless set); tests point it elsewhere.
+    void setSessionLibrary(const QString& path) { m_workbench->setSessionLibrary(path); }
+    QString sessionLibrary() const { return m_workbench->sessionLibrary(); }
 
 public slots:
+    // A simulation connects at once (true when it did); a serial rig connects off the GUI thread: true
+    // means the attempt is under way (the Rig dock shows it, with Cancel).
     bool connectRig(posicast::ui::RigDock::RigChoice choice);
+    // Starts a run from the docks' settings; true when it runs or will once a serial rig has answered.
     bool startRun();
     void stopRun();
     void emergencyStop();
     void toggleShaper(bool on);
-    void refresh();   // drain the frames, update plots and readouts (the refresh timer's slot)
+    void refresh();   // drain the frames now (the workbench's refresh timer does it 40 times a second)
     void showAbout();
     void openQftDesigner();
     void openSessionBrowser();
@@ -85,34 +85,23 @@ private:
     void saveSettings() const;
     void resetLayout();
 
-    engine::ExperimentConfig experimentFromControls(QString& error) const;
-    bool post(const engine::Command& command);
+    void connectWorkbench();
+    std::optional<engine::ExperimentConfig> experimentFromControls();
+    rig::SerialRigOptions serialOptions() const;
+    bool post(const engine::Command& command) { return m_workbench->post(command); }
     void sendShaperDesign();
     void showShaperDesign(const engine::Command& setShaper);
+    void showConnectedRig();
+    void showRunStart();
+    void showFrames(const std::vector<engine::Frame>& frames);
+    void showWorkbenchState(Workbench::State state, const QString& detail);
     void updateAdaptiveDisplay();
-    void updateStatistics();
+    void showStatistics(const engine::EngineStatistics& s);
     void showError(const QString& text);
-    void setRunning(bool running);
-    void startRecording(const engine::ExperimentConfig& experiment);
-    void finishRecording();
 
-    // Engine and rig
-    std::optional<engine::RigConfig> m_rigConfig;
-    // A serial rig, connected and waiting for Start (which hands it to the Pipeline), and the one the
-    // running (or last) engine drives, to name its fault. A run uses the rig up: the next Start reconnects.
-    std::unique_ptr<rig::SerialRig> m_serialRig;
-    rig::SerialRig* m_drivenSerialRig = nullptr;
-    std::unique_ptr<engine::Engine> m_engine;
-    std::unique_ptr<storage::Recorder> m_recorder;
-    QString m_sessionLibrary;
+    Workbench* m_workbench = nullptr;
     QPointer<qft::QftDesignerWindow> m_qftDesigner;
-    bool m_emergencyStopped = false;
-    bool m_faultReported = false;
-    std::optional<std::uint64_t> m_emergencyStopTick;
-    std::optional<std::uint64_t> m_resumeAdaptationAtTick;   // "Postpone" pressed: adaptation back on then
-    engine::Frame m_lastFrame;
-    std::uint64_t m_framesReceived = 0;
-    int m_refreshCount = 0;
+    int m_batchesShown = 0;
     double m_displayedDesignFrequency = 0.0;   // [rad/s] mode the shown impulse sequence was designed for
     double m_displayedDesignDamping = 0.0;
 
@@ -123,7 +112,6 @@ private:
     ShapingDock* m_shapingDock = nullptr;
     ReferenceDock* m_referenceDock = nullptr;
     StatsDock* m_statsDock = nullptr;
-    QTimer* m_refreshTimer = nullptr;
     QMenu* m_viewMenu = nullptr;
     QAction* m_actConnect = nullptr;
     QAction* m_actStart = nullptr;

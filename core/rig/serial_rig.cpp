@@ -371,13 +371,17 @@ SerialRig::SerialRig(const SerialRigOptions& options) : m_options(options), m_sh
     m_thread->start(QThread::HighPriority);
 
     const auto started = Clock::now();
-    while (!m_shared->helloSeen.load(std::memory_order_acquire) && secondsSince(started) < m_options.connectTimeoutS)
+    const auto cancelled = [this] { return m_options.cancel && m_options.cancel->load(std::memory_order_acquire); };
+    while (!m_shared->helloSeen.load(std::memory_order_acquire) && secondsSince(started) < m_options.connectTimeoutS
+           && !cancelled())
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
 
     QString problem;
     {
         std::lock_guard lock(m_shared->textMutex);
-        if (!m_shared->helloSeen.load(std::memory_order_acquire)) {
+        if (cancelled()) {
+            problem = tr("connecting to %1 was cancelled").arg(m_options.portName);
+        } else if (!m_shared->helloSeen.load(std::memory_order_acquire)) {
             if (!m_shared->helloError.isEmpty())
                 problem = tr("%1: %2").arg(m_options.portName, m_shared->helloError);
             else if (!m_shared->openError.isEmpty())

@@ -17,6 +17,7 @@
 
 #include <QString>
 
+#include <atomic>
 #include <memory>
 
 class QThread;
@@ -29,6 +30,9 @@ struct SerialRigOptions {
     double connectTimeoutS = 5.0;     // how long to wait for the HELLO [s]
     double silenceTimeoutS = 0.0;     // a line silent this long is a fault [s]; 0: the rig's timeout_ms
     double replyWaitS = -1.0;         // exchange()'s wait for this tick's telemetry [s]; < 0: one period
+    // Set from another thread, it ends the constructor's wait for the HELLO at once (the constructor
+    // throws, saying the connect was cancelled). Null: the wait runs to connectTimeoutS.
+    std::shared_ptr<const std::atomic<bool>> cancel;
 };
 
 // What went over the line (a snapshot, readable from any thread).
@@ -54,8 +58,8 @@ class SerialLink;         // the I/O thread's object (serial_rig.cpp)
 class SerialRig final : public Rig {
 public:
     // Opens the port and waits for the rig's HELLO. Throws std::runtime_error with a message for people
-    // when the port cannot be opened, no HELLO arrives in time, or the HELLO describes a rig Posicast
-    // cannot drive.
+    // when the port cannot be opened, no HELLO arrives in time, the wait is cancelled (options.cancel), or
+    // the HELLO describes a rig Posicast cannot drive. It blocks: a GUI calls it off its own thread.
     explicit SerialRig(const SerialRigOptions& options);
     ~SerialRig() override;
     SerialRig(const SerialRig&) = delete;

@@ -1,7 +1,8 @@
 # Include rules of docs/ARCHITECTURE.md, checked on the sources under ROOT/core:
 #  - core/control and core/qft include no Qt header;
 #  - nothing under core/ includes a widget or chart header;
-#  - no layer includes a layer above it.
+#  - no layer includes a layer above it;
+#  - ui/workbench (the widget-free workbench) includes no widget, chart or GUI header and nothing else of ui/.
 # Run: cmake -DROOT=<source dir> -P check_layers.cmake   (exits non-zero and lists every violation)
 
 if(NOT DEFINED ROOT)
@@ -42,8 +43,23 @@ foreach(layer IN LISTS order)
     scan(${layer})
 endforeach()
 
+# The workbench is below every window: Qt Core and core/ only.
+file(GLOB_RECURSE workbench_files "${ROOT}/ui/workbench/*.hpp" "${ROOT}/ui/workbench/*.cpp")
+foreach(f IN LISTS workbench_files)
+    file(STRINGS "${f}" includes REGEX "^[ \t]*#[ \t]*include")
+    file(RELATIVE_PATH rel "${ROOT}" "${f}")
+    foreach(line IN LISTS includes)
+        if(line MATCHES "[<\"](QtWidgets|QtCharts|QtGui|QWidget|QMainWindow|QDialog|QDockWidget|QChart|QApplication|QGuiApplication|QPushButton|QLabel|QAction|QPainter)[/>\"]")
+            list(APPEND violations "${rel}: a widget or GUI header in the workbench (${line})")
+        endif()
+        if(line MATCHES "[\"<]ui/" AND NOT line MATCHES "[\"<]ui/workbench/")
+            list(APPEND violations "${rel}: the workbench includes a window, dock or plot (${line})")
+        endif()
+    endforeach()
+endforeach()
+
 if(violations)
     list(JOIN violations "\n  " text)
     message(FATAL_ERROR "Layer rules broken:\n  ${text}")
 endif()
-message(STATUS "Layer rules hold under ${ROOT}/core")
+message(STATUS "Layer rules hold under ${ROOT}/core and ${ROOT}/ui/workbench")

@@ -166,6 +166,12 @@ private slots:
         QVERIFY(w.startRun());
         QVERIFY(w.engine()->isRunning());
         QCOMPARE(w.engine()->layout().sampleRateHz, 500.0);
+        // The Steps program runs as the pipeline's repeating program: 0, +s, 0, -s from the dock's step size.
+        const engine::ReferenceProgram& program = w.engine()->pipeline().experiment().reference;
+        QCOMPARE(program.kind, engine::ReferenceProgram::Kind::Steps);
+        QVERIFY(program.repeat);
+        QCOMPARE(program.levels.size(), std::size_t{4});
+        QCOMPARE(program.levels[0], -program.levels[2]);
 
         // Frames arrive in the history the plots draw, in real time (500 Hz).
         QTRY_VERIFY_WITH_TIMEOUT(w.framesReceived() > 250, 5000);

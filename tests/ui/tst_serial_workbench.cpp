@@ -1,10 +1,13 @@
 // The workbench on a rig over a serial line: posicast-rigd serves the simulated arm on a pseudo-terminal,
-// the Rig dock connects to its --link path, frames arrive; killing posicast-rigd mid-run is reported as a
-// fault naming the port (banner and dock) while the window stays responsive; a bad path is a banner.
+// the Rig dock connects to its --link path (off the GUI thread, with "Connecting" and a Cancel button),
+// frames arrive; Stop and closing the window trip the rig; killing posicast-rigd mid-run is reported as a
+// fault naming the port (banner and dock) while the window stays responsive, and after Stop the dock
+// says the link is lost; a bad path is a banner; a port that never answers can be cancelled.
 #include "ui/docks/rig_dock.hpp"
 #include "ui/main_window.hpp"
 #include "ui/message_banner.hpp"
 
+#include <QAction>
 #include <QComboBox>
 #include <QElapsedTimer>
 #include <QLabel>
@@ -14,8 +17,10 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 
 #include "tests/common/processes.hpp"
+#include "tests/common/silent_pty.hpp"
 
 #include <cmath>
 
@@ -75,10 +80,13 @@ private slots:
         QElapsedTimer clock;
         clock.start();
         connectSerial(w, bad);
-        QVERIFY(clock.elapsed() < 6000);             // at most the connect timeout (5 s)
-        QVERIFY2(w.banner()->text().contains(bad), qPrintable(w.banner()->text()));
+        QVERIFY(clock.elapsed() < 500);              // the click returns at once; the attempt runs elsewhere
+        QTRY_VERIFY_WITH_TIMEOUT(w.banner()->text().contains(bad), 6000);
         QCOMPARE(w.rigDock()->state(), RigDock::State::Disconnected);
-        QVERIFY(!w.startRun());                      // Start tries again, and says so again
+        w.banner()->hide();
+        QVERIFY(w.startRun());                       // Start tries again, and says so again
+        QTRY_VERIFY_WITH_TIMEOUT(w.banner()->isVisible() && w.banner()->text().contains(bad), 6000);
+        QCOMPARE(w.rigDock()->state(), RigDock::State::Disconnected);
         QVERIFY(w.engine() == nullptr || !w.engine()->isRunning());
     }
 
@@ -94,7 +102,7 @@ private slots:
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         connectSerial(w, link);
-        QVERIFY2(w.rigDock()->state() == RigDock::State::Connected, qPrintable(w.banner()->text()));
+        QTRY_VERIFY_WITH_TIMEOUT(w.rigDock()->state() == RigDock::State::Connected, 8000);
 
         // Start: frames arrive at the rig's rate, the position is a finite measurement from the far side.
         w.rigDock()->startButton()->click();
@@ -107,10 +115,12 @@ private slots:
         QVERIFY((w.lastFrame().flags & engine::kRigFault) == 0);
         w.rigDock()->stopButton()->click();
         QVERIFY(!w.engine()->isRunning());
+        QVERIFY(w.workbench()->drivenSerialRig()->faulted());   // tripped: STOP sent, the rig holds its safe value
+        QCOMPARE(w.rigDock()->state(), RigDock::State::Connected);
 
         // Start again (the rig is connected afresh), then posicast-rigd dies without a word.
         w.rigDock()->startButton()->click();
-        QVERIFY2(w.engine() && w.engine()->isRunning(), qPrintable(w.banner()->text()));
+        QTRY_VERIFY_WITH_TIMEOUT(w.engine() && w.engine()->isRunning(), 8000);
         const std::uint64_t before = w.framesReceived();
         QVERIFY(QTest::qWaitFor([&] { return w.framesReceived() > before + 200; }, 5000));
         rigd.kill();
@@ -126,8 +136,70 @@ private slots:
         QVERIFY((w.lastFrame().flags & engine::kRigFault) != 0);
         w.rigDock()->stopButton()->click();
         QVERIFY(!w.engine()->isRunning());
-        QCOMPARE(w.rigDock()->state(), RigDock::State::Connected);
+        // The dock tells the truth: the rig is gone, not "connected, stopped".
+        QCOMPARE(w.rigDock()->state(), RigDock::State::LinkLost);
+        QVERIFY2(w.banner()->text().contains(link), qPrintable(w.banner()->text()));
         stop(rigd);
+    }
+
+    void closingTheWindowTripsTheRig()
+    {
+        QTemporaryDir dir;
+        const QString link = dir.filePath(QStringLiteral("arm"));
+        QProcess rigd;
+        QVERIFY(startRigd(rigd, {QStringLiteral("--rig"), QStringLiteral("arm"), QStringLiteral("--link"), link}));
+        MainWindow w;
+        w.show();
+        connectSerial(w, link);
+        QTRY_VERIFY_WITH_TIMEOUT(w.rigDock()->state() == RigDock::State::Connected, 8000);
+        QVERIFY(w.startRun());
+        QTRY_VERIFY_WITH_TIMEOUT(w.framesReceived() > 200, 8000);
+        QVERIFY(!w.workbench()->drivenSerialRig()->faulted());
+        w.close();
+        QVERIFY(!w.engine()->isRunning());
+        QVERIFY(w.workbench()->drivenSerialRig()->faulted());
+        QCOMPARE(w.workbench()->lastTripReason(), QString::fromLatin1(Workbench::kTripShutDown));
+        stop(rigd);
+    }
+
+    void connectingShowsProgressKeepsTheWindowResponsiveAndCancels()
+    {
+        posicast::test::SilentPty pty;
+        QVERIFY(pty.open());
+        const QString silent = pty.slave;
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QElapsedTimer clock;
+        clock.start();
+        connectSerial(w, silent);
+        QVERIFY(clock.elapsed() < 500);
+        QCOMPARE(w.rigDock()->state(), RigDock::State::Connecting);
+        QVERIFY(w.rigDock()->cancelButton()->isVisible());
+        QVERIFY(!w.rigDock()->connectButton()->isEnabled());
+        const QList<QLabel*> detail = w.rigDock()->findChildren<QLabel*>();
+        bool saysConnecting = false;
+        for (QLabel* label : detail)
+            saysConnecting = saysConnecting || label->text().contains(QStringLiteral("Connecting to %1").arg(silent));
+        QVERIFY(saysConnecting);
+        // The window keeps working: its event loop runs and F2 toggles the shaper at once.
+        int ticks = 0;
+        QTimer timer;
+        connect(&timer, &QTimer::timeout, this, [&] { ++ticks; });
+        timer.start(20);
+        QTest::qWait(800);
+        QVERIFY2(ticks >= 20, qPrintable(QString::number(ticks)));
+        const bool shaperWasOn = w.findChild<QAction*>(QStringLiteral("actionShaper"))->isChecked();
+        QTest::keyClick(&w, Qt::Key_F2);
+        QCOMPARE(w.findChild<QAction*>(QStringLiteral("actionShaper"))->isChecked(), !shaperWasOn);
+        QCOMPARE(w.rigDock()->state(), RigDock::State::Connecting);
+        // Cancel ends the attempt: the dock is back to Disconnected at once, Connect is enabled again.
+        w.rigDock()->cancelButton()->click();
+        QCOMPARE(w.rigDock()->state(), RigDock::State::Disconnected);
+        QVERIFY(!w.rigDock()->cancelButton()->isVisible());
+        QVERIFY(w.rigDock()->connectButton()->isEnabled());
+        QVERIFY(!w.workbench()->isConnecting());
+        QTRY_VERIFY_WITH_TIMEOUT(pty.slaveClosed(), 2000);   // the attempt let go of the port
     }
 };
 

@@ -62,6 +62,9 @@ RigDock::RigDock(QWidget* parent) : QDockWidget(tr("Rig"), parent)
     m_start->setObjectName(QStringLiteral("rigStart"));
     m_stop = new QPushButton(tr("St&op"), body);
     m_stop->setObjectName(QStringLiteral("rigStop"));
+    m_cancel = new QPushButton(tr("Cancel"), body);
+    m_cancel->setObjectName(QStringLiteral("rigCancelConnect"));
+    m_cancel->setToolTip(tr("Stop waiting for the rig to answer"));
     m_status = new QLabel(body);
     m_status->setObjectName(QStringLiteral("rigStatus"));
     m_detail = new QLabel(body);
@@ -72,6 +75,7 @@ RigDock::RigDock(QWidget* parent) : QDockWidget(tr("Rig"), parent)
     connect(m_connect, &QPushButton::clicked, this, [this] { emit connectRequested(rigChoice()); });
     connect(m_start, &QPushButton::clicked, this, &RigDock::startRequested);
     connect(m_stop, &QPushButton::clicked, this, &RigDock::stopRequested);
+    connect(m_cancel, &QPushButton::clicked, this, &RigDock::cancelConnectRequested);
 
     auto* form = new QFormLayout;
     auto* rigLabel = new QLabel(tr("Ri&g:"), body);
@@ -81,6 +85,7 @@ RigDock::RigDock(QWidget* parent) : QDockWidget(tr("Rig"), parent)
     buttons->addWidget(m_connect);
     buttons->addWidget(m_start);
     buttons->addWidget(m_stop);
+    buttons->addWidget(m_cancel);
     auto* layout = new QVBoxLayout(body);
     layout->addLayout(form);
     layout->addWidget(m_serialBox);
@@ -146,7 +151,9 @@ void RigDock::setState(State state, const QString& detail)
     QString colour;
     switch (state) {
     case State::Disconnected: text = tr("Not connected"); break;
+    case State::Connecting: text = tr("Connecting ..."); colour = QStringLiteral("#8a6d00"); break;
     case State::Connected: text = tr("Connected, stopped"); break;
+    case State::LinkLost: text = tr("Link lost: the rig does not answer"); colour = QStringLiteral("#b00020"); break;
     case State::Running: text = tr("Running"); colour = QStringLiteral("#007a4d"); break;
     case State::EmergencyStopped: text = tr("EMERGENCY STOP: rig in its safe state"); colour = QStringLiteral("#b00020"); break;
     case State::Faulted: text = tr("Rig fault: rig in its safe state"); colour = QStringLiteral("#b00020"); break;
@@ -155,13 +162,15 @@ void RigDock::setState(State state, const QString& detail)
     m_status->setStyleSheet(colour.isEmpty() ? QString()
                                              : QStringLiteral("font-weight: bold; color: %1;").arg(colour));
     m_detail->setText(detail);
-    const bool connected = state != State::Disconnected;
+    const bool connecting = state == State::Connecting;
+    const bool connected = state == State::Connected || state == State::LinkLost;
     const bool running = state == State::Running || state == State::EmergencyStopped || state == State::Faulted;
-    m_rig->setEnabled(!running);
-    m_serialBox->setEnabled(!running);
-    m_connect->setEnabled(!running);
+    m_rig->setEnabled(!running && !connecting);
+    m_serialBox->setEnabled(!running && !connecting);
+    m_connect->setEnabled(!running && !connecting);
     m_start->setEnabled(connected && !running);
     m_stop->setEnabled(running);
+    m_cancel->setVisible(connecting);
 }
 
 } // namespace posicast::ui

@@ -1,5 +1,7 @@
 #pragma once
-// Rig dock: which rig, connect, start, stop, and what state it is in.
+// Rig dock: which rig, connect (and cancel a connect under way), start, stop, and the workbench's state.
+
+#include "ui/workbench/workbench.hpp"
 
 #include <QDockWidget>
 
@@ -14,7 +16,7 @@ class RigDock : public QDockWidget {
     Q_OBJECT
 public:
     enum class RigChoice { SimulatedArm, SimulatedPendulum, SerialPort };
-    enum class State { Disconnected, Connected, Running, EmergencyStopped, Faulted };
+    using State = Workbench::State;
 
     explicit RigDock(QWidget* parent = nullptr);
 
@@ -34,11 +36,13 @@ public:
     QPushButton* connectButton() const { return m_connect; }
     QPushButton* startButton() const { return m_start; }
     QPushButton* stopButton() const { return m_stop; }
+    QPushButton* cancelButton() const { return m_cancel; }   // shown while connecting
 
 signals:
     void connectRequested(posicast::ui::RigDock::RigChoice choice);
     void startRequested();
     void stopRequested();
+    void cancelConnectRequested();
 
 private:
     void showSerialControls();
@@ -50,6 +54,7 @@ private:
     QPushButton* m_connect;
     QPushButton* m_start;
     QPushButton* m_stop;
+    QPushButton* m_cancel;
     QLabel* m_status;
     QLabel* m_detail;
     State m_state = State::Disconnected;

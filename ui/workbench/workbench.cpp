@@ -1,0 +1,501 @@
+#include "ui/workbench/workbench.hpp"
+
+#include "core/engine/modal.hpp"
+#include "core/engine/pipeline.hpp"
+#include "core/storage/engine_recording.hpp"
+#include "core/storage/session_store.hpp"
+
+#include <QCoreApplication>
+#include <QPointer>
+#include <QTimer>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+namespace posicast::ui {
+
+namespace {
+
+using engine::Command;
+using Kind = engine::Command::Kind;
+
+constexpr double kRunLengthS = 24.0 * 3600.0;   // a live run lasts until Stop
+constexpr int kStatisticsEvery = 10;            // refreshes between statistics updates (4 Hz)
+constexpr std::size_t kBatchCapacity = 8192;    // frames per refresh, as the UI queue holds
+
+} // namespace
+
+// One serial connect, shared by the thread that waits for the rig's HELLO and the workbench.
+struct Workbench::ConnectAttempt {
+    rig::SerialRigOptions options;
+    std::shared_ptr<std::atomic<bool>> cancel = std::make_shared<std::atomic<bool>>(false);
+    std::optional<engine::ExperimentConfig> startAfter;
+    std::unique_ptr<rig::SerialRig> rig;   // set by the thread when the rig answered
+    QString error;                         // set by the thread when it did not
+};
+
+Workbench::Workbench(QObject* parent) : QObject(parent)
+{
+    m_batch.reserve(kBatchCapacity);
+    m_refreshTimer = new QTimer(this);
+    m_refreshTimer->setInterval(kRefreshIntervalMs);
+    m_refreshTimer->setTimerType(Qt::PreciseTimer);
+    connect(m_refreshTimer, &QTimer::timeout, this, &Workbench::refresh);
+    m_stateDetail = tr("Choose a rig and connect.");
+}
+
+Workbench::~Workbench() { shutDown(); }
+
+engine::ExperimentConfig Workbench::liveExperiment(const engine::ReferenceProgram& reference,
+                                                   const engine::ShaperSettings& shaper,
+                                                   const engine::AdaptiveSettings& adaptive)
+{
+    engine::ExperimentConfig ex;
+    ex.source = QStringLiteral("gui");
+    ex.durationS = kRunLengthS;
+    ex.seed = 1;
+    ex.reference = reference;
+    ex.shaper = shaper;
+    ex.adaptive = adaptive;
+    return ex;
+}
+
+QString Workbench::sessionLibrary() const
+{
+    return m_sessionLibrary.isEmpty() ? QString::fromStdString(storage::defaultDatabasePath()) : m_sessionLibrary;
+}
+
+std::vector<control::Mode> Workbench::closedLoopModes() const
+{
+    return m_rigConfig ? engine::closedLoopModes(*m_rigConfig) : std::vector<control::Mode>{};
+}
+
+void Workbench::setState(State state, const QString& detail)
+{
+    m_state = state;
+    m_stateDetail = detail;
+    emit stateChanged(state, detail);
+}
+
+// ---- connecting ----------------------------------------------------------------------------------------
+
+void Workbench::releaseLastRun()
+{
+    // A serial port is held by one rig at a time: the last run's rig (in its pipeline) goes first.
+    m_engine.reset();
+    m_drivenSerial = nullptr;
+    m_drivenRig = nullptr;
+    m_serialRig.reset();
+}
+
+bool Workbench::connectSimulated(RigSource source)
+{
+    if (isRunning()) {
+        emit notice(tr("Stop the run before connecting another rig"), 5000);
+        return false;
+    }
+    cancelConnect();
+    releaseLastRun();
+    m_source = source;
+    m_serialOptions.reset();
+    try {
+        const engine::RigConfig config = engine::loadRigConfig(
+            source == RigSource::SimulatedArm ? QStringLiteral("builtin:arm") : QStringLiteral("builtin:pendulum"));
+        const std::unique_ptr<rig::Rig> probe = engine::makeRig(config, 1);
+        adoptRig(config, probe->info());
+    } catch (const std::exception& e) {
+        m_rigConfig.reset();
+        failConnect(QString::fromUtf8(e.what()));
+        return false;
+    }
+    return true;
+}
+
+bool Workbench::connectSerial(const rig::SerialRigOptions& options, std::optional<engine::ExperimentConfig> startAfter)
+{
+    if (isRunning()) {
+        emit notice(tr("Stop the run before connecting another rig"), 5000);
+        return false;
+    }
+    if (m_connectThread.joinable()) {   // an attempt still under way (or cancelled and ending): end it first
+        m_attempt->cancel->store(true);
+        m_connectThread.join();
+    }
+    releaseLastRun();
+    m_rigConfig.reset();
+    m_source = RigSource::Serial;
+    m_serialOptions = options;
+    if (options.portName.isEmpty()) {
+        failConnect(tr("choose or type a serial port"));
+        return false;
+    }
+    auto attempt = std::make_shared<ConnectAttempt>();
+    attempt->options = options;
+    attempt->options.cancel = attempt->cancel;
+    attempt->startAfter = std::move(startAfter);
+    m_attempt = attempt;
+    setState(State::Connecting, tr("Connecting to %1 ...").arg(options.portName));
+    emit notice(tr("Connecting to %1 ...").arg(options.portName), 0);
+    // SerialRig's constructor waits up to connectTimeoutS for the HELLO: never on this (the GUI) thread.
+    m_connectThread = std::thread([this, attempt] {
+        try {
+            attempt->rig = std::make_unique<rig::SerialRig>(attempt->options);
+        } catch (const std::exception& e) {
+            attempt->error = QString::fromUtf8(e.what());
+        }
+        QMetaObject::invokeMethod(this, [this, attempt] { finishConnect(attempt); }, Qt::QueuedConnection);
+    });
+    return true;
+}
+
+void Workbench::cancelConnect()
+{
+    if (!isConnecting())
+        return;
+    m_attempt->cancel->store(true);
+    const QString port = m_attempt->options.portName;
+    setState(State::Disconnected, tr("Connecting to %1 was cancelled.").arg(port));
+    emit notice(tr("Connecting to %1 cancelled").arg(port), 5000);
+}
+
+bool Workbench::isConnecting() const { return m_attempt && !m_attempt->cancel->load(); }
+
+void Workbench::finishConnect(const std::shared_ptr<ConnectAttempt>& attempt)
+{
+    if (attempt != m_attempt)
+        return;   // superseded: its thread was joined when the newer attempt began
+    if (m_connectThread.joinable())
+        m_connectThread.join();   // the thread's last act was to post this
+    m_attempt.reset();
+    if (attempt->cancel->load())
+        return;   // cancelled: the state said so already; a rig that answered meanwhile is let go here
+    if (!attempt->rig) {
+        failConnect(attempt->error);
+        return;
+    }
+    try {
+        // The model to design from is the one the rig names in its HELLO (as posicast-cli run does).
+        const engine::RigConfig config = engine::loadRigConfig(QString::fromStdString(attempt->rig->info().name));
+        m_serialRig = std::move(attempt->rig);
+        adoptRig(config, m_serialRig->info());
+    } catch (const std::exception& e) {
+        m_serialRig.reset();
+        failConnect(QString::fromUtf8(e.what()));
+        return;
+    }
+    if (attempt->startAfter)
+        start(*attempt->startAfter);
+}
+
+void Workbench::failConnect(const QString& why)
+{
+    const QString text = tr("Cannot connect the rig: %1").arg(why);
+    setState(State::Disconnected, QString());
+    emit problem(text);
+    emit connectFailed(text);
+}
+
+void Workbench::adoptRig(const engine::RigConfig& config, const rig::RigInfo& info)
+{
+    m_rigConfig = config;
+    m_rigInfo = info;
+    const std::vector<control::Mode> modes = engine::closedLoopModes(config);
+    const auto low = std::count_if(modes.begin(), modes.end(),
+                                   [](const control::Mode& m) { return m.naturalFrequency < 100.0; });
+    setState(State::Connected, tr("%1: %2 Hz, %n mode(s) below 100 rad/s", "", static_cast<int>(low))
+                                   .arg(QString::fromStdString(info.description))
+                                   .arg(info.sampleRateHz, 0, 'f', 0));
+    emit connected();
+    emit notice(tr("Connected; press Start (F5) to run"), 5000);
+}
+
+// ---- running ---------------------------------------------------------------------------------------------
+
+bool Workbench::start(const engine::ExperimentConfig& experiment)
+{
+    if (isRunning())
+        return true;
+    if (isConnecting())
+        return true;   // the run starts when the rig answers (or the user cancels)
+    if (!m_rigConfig && m_source != RigSource::Serial) {
+        emit problem(tr("Cannot start: %1").arg(tr("connect a rig first")));
+        return false;
+    }
+    // A serial rig is used up by a run (its end tripped it): connect afresh, then start.
+    if (m_source == RigSource::Serial && !m_serialRig) {
+        if (!m_serialOptions) {
+            emit problem(tr("Cannot start: %1").arg(tr("connect a rig first")));
+            return false;
+        }
+        return connectSerial(*m_serialOptions, experiment);
+    }
+    try {
+        std::unique_ptr<rig::Rig> drive;
+        rig::SerialRig* serial = nullptr;
+        if (m_serialRig) {
+            serial = m_serialRig.get();
+            drive = std::move(m_serialRig);
+        } else {
+            drive = engine::makeRig(*m_rigConfig, experiment.seed);
+        }
+        rig::Rig* const driven = drive.get();
+        auto pipeline = std::make_unique<engine::Pipeline>(*m_rigConfig, experiment, std::move(drive));
+        engine::EngineOptions options;
+        options.pacing = engine::Pacing::RealTime;
+        options.stopAtDuration = false;
+        if (m_recordNextRun)
+            options.recorderQueueCapacity = 1 << 16;   // 65 s at 1 kHz before the real-time worker drops
+        m_engine.reset();
+        m_engine = std::make_unique<engine::Engine>(std::move(pipeline), options);
+        m_drivenSerial = serial;
+        m_drivenRig = driven;
+    } catch (const std::exception& e) {
+        emit problem(tr("Cannot start: %1").arg(QString::fromUtf8(e.what())));
+        return false;
+    }
+    m_framesReceived = 0;
+    m_lastFrame = {};
+    m_refreshCount = 0;
+    m_emergencyStopped = false;
+    m_faultReported = false;
+    m_rigTripped = false;
+    m_emergencyStopTick.reset();
+    m_resumeAdaptationAtTick.reset();
+    emit runStarted();   // views set up for the layout before the first frame
+    m_engine->start();
+    if (m_recordNextRun)
+        startRecording(experiment);
+    m_refreshTimer->start();
+    setState(State::Running, QString::fromStdString(m_engine->pipeline().rigInfo().description));
+    emit notice(tr("Running"), 3000);
+    return true;
+}
+
+void Workbench::stop()
+{
+    if (!isRunning())
+        return;
+    endRun(kTripStopped);
+    emit notice(tr("Stopped"), 3000);
+}
+
+void Workbench::shutDown()
+{
+    if (m_connectThread.joinable()) {
+        m_attempt->cancel->store(true);
+        m_connectThread.join();
+    }
+    m_attempt.reset();
+    if (isRunning())
+        endRun(kTripShutDown);
+    else
+        tripRig(kTripShutDown);   // a rig a run left behind (already tripped) or none
+    finishRecording();
+}
+
+void Workbench::tripRig(const char* reason)
+{
+    if (!m_drivenRig || m_rigTripped)
+        return;
+    // A simulation is not thread-safe: it is tripped only once its worker has stopped. A serial rig's trip
+    // is safe from any thread (its I/O thread sends STOP).
+    if (!m_drivenSerial && isRunning())
+        return;
+    m_drivenRig->trip(reason);
+    m_rigTripped = true;
+    m_lastTripReason = QString::fromLatin1(reason);
+    emit rigTripped(m_lastTripReason);
+}
+
+void Workbench::endRun(const char* tripReason)
+{
+    m_engine->stop();
+    tripRig(tripReason);
+    m_refreshTimer->stop();
+    finishRecording();
+    refresh();   // what the worker sent before it stopped
+    emit statisticsUpdated(m_engine->statistics());
+    enterIdleState();
+    emit runEnded();
+}
+
+void Workbench::enterIdleState()
+{
+    if (m_drivenSerial) {
+        const QString port = m_serialOptions ? m_serialOptions->portName : QString();
+        if (!m_drivenSerial->statistics().linkUp) {
+            const QString why = QString::fromStdString(m_drivenSerial->faultMessage());
+            setState(State::LinkLost, tr("The link to %1 is down (%2). Connect again when the rig is back.").arg(port, why));
+            return;
+        }
+        setState(State::Connected, tr("Stopped: %1 was told to stop and holds its safe state. Start connects to it again.")
+                                       .arg(port));
+        return;
+    }
+    setState(m_rigConfig ? State::Connected : State::Disconnected,
+             m_rigConfig ? tr("Press Start (F5) to run.") : tr("Choose a rig and connect."));
+}
+
+bool Workbench::post(const Command& command)
+{
+    if (!isRunning())
+        return false;   // nothing to tell; the controls' state is used at the next start
+    if (m_engine->post(command))
+        return true;
+    emit problem(tr("The engine did not take the command (its queue is full); try again."));
+    return false;
+}
+
+void Workbench::emergencyStop()
+{
+    if (!isRunning()) {
+        emit notice(tr("Emergency stop: no rig is running"), 4000);
+        return;
+    }
+    m_emergencyStopped = true;
+    tripRig(kTripEmergencyStop);   // a serial rig goes safe now, from this thread
+    if (!m_engine->post(Command::of(Kind::EmergencyStop))) {
+        // The command queue is full: stopping the worker is the next safest thing.
+        endRun(kTripEmergencyStop);
+        emit problem(tr("EMERGENCY STOP: the command queue was full, so the worker was stopped."));
+        return;
+    }
+    setState(State::EmergencyStopped, QString::fromStdString(m_engine->pipeline().rigInfo().description));
+    emit notice(tr("Emergency stop"), 0);
+}
+
+void Workbench::setAdaptive(bool on)
+{
+    m_resumeAdaptationAtTick.reset();
+    post(Command::of(on ? Kind::AdaptiveOn : Kind::AdaptiveOff));
+}
+
+void Workbench::postponeAdaptation(double seconds)
+{
+    if (!isRunning()) {
+        emit notice(tr("Adaptation will wait %1 s after the start of the next run").arg(seconds), 5000);
+        return;
+    }
+    if (post(Command::of(Kind::AdaptiveOff))) {
+        m_resumeAdaptationAtTick = m_lastFrame.tick + static_cast<std::uint64_t>(
+                                                          std::llround(seconds * m_engine->layout().sampleRateHz));
+        emit notice(tr("Adaptation postponed for %1 s").arg(seconds), 5000);
+    }
+}
+
+std::optional<std::vector<control::Mode>> Workbench::setOuterLoop(const engine::ContinuousTf& prefilter,
+                                                                  const engine::ContinuousTf& controller)
+{
+    if (!isRunning()) {
+        emit problem(tr("Start a rig first: the design goes to the running rig's outer loop."));
+        return std::nullopt;
+    }
+    if (m_engine->pipeline().rigInfo().closesInnerLoop) {
+        emit problem(tr("This rig closes its own loop: there is no outer loop to send G and F to."));
+        return std::nullopt;
+    }
+    engine::RigConfig withNewLoop = *m_rigConfig;
+    withNewLoop.prefilter = prefilter;
+    withNewLoop.controller = controller;
+    try {
+        if (!post(Command::setOuterLoop(prefilter, controller, m_engine->layout().sampleRateHz)))
+            return std::nullopt;
+    } catch (const std::invalid_argument& e) {
+        emit problem(tr("Cannot use this design on the rig: %1").arg(QString::fromUtf8(e.what())));
+        return std::nullopt;
+    }
+    m_rigConfig = withNewLoop;   // later runs start with the new loop too
+    return engine::closedLoopModes(withNewLoop);
+}
+
+// ---- frames ------------------------------------------------------------------------------------------------
+
+void Workbench::refresh()
+{
+    if (!m_engine)
+        return;
+    engine::SpscQueue<engine::Frame>& queue = m_engine->uiFrames();
+    m_batch.clear();
+    engine::Frame frame;
+    while (m_batch.size() < kBatchCapacity && queue.pop(frame)) {
+        if ((frame.flags & engine::kEmergencyStop) && !m_emergencyStopTick)
+            m_emergencyStopTick = frame.tick;
+        m_batch.push_back(frame);
+    }
+    ++m_refreshCount;
+    if (!m_batch.empty()) {
+        m_lastFrame = m_batch.back();
+        m_framesReceived += m_batch.size();
+        emit framesArrived(m_batch);
+
+        if (m_resumeAdaptationAtTick && m_lastFrame.tick >= *m_resumeAdaptationAtTick) {
+            m_resumeAdaptationAtTick.reset();
+            if (post(Command::of(Kind::AdaptiveOn)))
+                emit notice(tr("Adaptation resumed"), 3000);
+        }
+        // A fault the workbench did not cause itself (its own trip and the emergency stop are not faults).
+        if ((m_lastFrame.flags & engine::kRigFault) && !(m_lastFrame.flags & engine::kEmergencyStop)
+            && !m_emergencyStopped && !m_rigTripped && !m_faultReported) {
+            m_faultReported = true;
+            QString text;
+            if (m_drivenSerial && m_drivenSerial->faulted())
+                text = tr("Rig fault: %1. Stop the run and check the rig; Start connects to it again.")
+                           .arg(QString::fromStdString(m_drivenSerial->faultMessage()));
+            else
+                text = tr("The rig reported a fault and holds its safe command. Stop the run and check the rig.");
+            setState(State::Faulted, text);
+            emit problem(text);
+        }
+    }
+    if (m_refreshCount % kStatisticsEvery == 0)
+        emit statisticsUpdated(m_engine->statistics());
+    if (!m_engine->isRunning() && m_refreshTimer->isActive()) {
+        // The worker ended by itself.
+        m_refreshTimer->stop();
+        tripRig(kTripRunEnded);
+        finishRecording();
+        emit statisticsUpdated(m_engine->statistics());
+        enterIdleState();
+        emit runEnded();
+    }
+}
+
+// ---- recording ---------------------------------------------------------------------------------------------
+
+void Workbench::startRecording(const engine::ExperimentConfig& experiment)
+{
+    const QString rigName = m_drivenSerial ? QString::fromStdString(m_rigInfo.name)
+                            : m_rigConfig->kind == engine::RigKind::Arm ? QStringLiteral("arm")
+                                                                        : QStringLiteral("pendulum");
+    try {
+        // A write error arrives on the recorder's thread; the message is passed on from this one.
+        QPointer<Workbench> self(this);
+        m_recorder = storage::startEngineRecording(
+            sessionLibrary().toStdString(), rigName, *m_rigConfig, experiment, m_drivenSerial != nullptr, *m_engine,
+            {"gui"}, [self](const std::string& message) {
+                QMetaObject::invokeMethod(qApp, [self, text = QString::fromStdString(message)] {
+                    if (self)
+                        emit self->problem(tr("Recording stopped: %1. What was written is kept.").arg(text));
+                }, Qt::QueuedConnection);
+            });
+    } catch (const std::exception& e) {
+        emit problem(tr("Cannot record: %1. The run goes on unrecorded.").arg(QString::fromUtf8(e.what())));
+    }
+}
+
+void Workbench::finishRecording()
+{
+    if (!m_recorder)
+        return;
+    m_recorder->stop();
+    if (!m_recorder->failed())
+        emit notice(tr("Recorded session %1 (%2 frames) in %3")
+                        .arg(m_recorder->sessionId())
+                        .arg(m_recorder->framesCommitted())
+                        .arg(sessionLibrary()),
+                    10000);
+    m_recorder.reset();
+}
+
+} // namespace posicast::ui

@@ -1,0 +1,170 @@
+#pragma once
+// The live workbench without a screen: which rig is connected, the run on it (engine worker, pipeline,
+// recorder) and how every run ends. Windows are views of it: they turn their controls into calls here
+// and draw what its signals carry. It includes no window, dock or widget (the layer check holds it to
+// that), so tests drive a whole lab session headless.
+//
+// Lifecycle:  Disconnected -> (connect) -> Connected -> (start) -> Running -> (stop) -> Connected
+//                  a serial connect goes through Connecting, off the GUI thread, and can be cancelled;
+//                  Running -> EmergencyStopped / Faulted (the rig holds its safe state until Stop);
+//                  after a run whose serial link died the state is LinkLost, not Connected.
+// Whatever ends a run (Stop, the emergency stop's queue-full fallback, the worker ending, shutDown, the
+// destructor) trips the rig (rig.hpp) so that a serial rig is sent STOP and goes safe; the emergency stop
+// trips a serial rig at once from the calling thread, before the worker even sees the command.
+
+#include "core/engine/engine.hpp"
+#include "core/engine/experiment.hpp"
+#include "core/rig/serial_rig.hpp"
+#include "core/storage/recorder.hpp"
+
+#include <QObject>
+#include <QString>
+
+#include <memory>
+#include <optional>
+#include <thread>
+#include <vector>
+
+class QTimer;
+
+namespace posicast::ui {
+
+class Workbench : public QObject {
+    Q_OBJECT
+public:
+    enum class RigSource { SimulatedArm, SimulatedPendulum, Serial };
+    enum class State { Disconnected, Connecting, Connected, Running, EmergencyStopped, Faulted, LinkLost };
+    Q_ENUM(State)
+
+    static constexpr int kRefreshIntervalMs = 25;   // frames are drained at 40 Hz, never per sample
+    // Why the rig was tripped (rig.hpp: string literals), as rigTripped() reports it.
+    static constexpr const char* kTripStopped = "run stopped by the operator";
+    static constexpr const char* kTripEmergencyStop = "emergency stop";
+    static constexpr const char* kTripRunEnded = "run ended";
+    static constexpr const char* kTripShutDown = "workbench closed";
+
+    explicit Workbench(QObject* parent = nullptr);
+    ~Workbench() override;   // as shutDown()
+    Workbench(const Workbench&) = delete;
+    Workbench& operator=(const Workbench&) = delete;
+
+    // A live run lasts until Stop: the experiment a program from the Reference dock runs in.
+    static engine::ExperimentConfig liveExperiment(const engine::ReferenceProgram& reference,
+                                                   const engine::ShaperSettings& shaper,
+                                                   const engine::AdaptiveSettings& adaptive);
+
+    // ---- connecting
+    // A simulation: built at once. false (and problem()) if it cannot be built or a run is on.
+    bool connectSimulated(RigSource source);
+    // A serial rig: returns at once in Connecting; connected() or connectFailed() follow from the event loop.
+    // startAfter: the run to start once the rig answers (Start pressed before Connect).
+    bool connectSerial(const rig::SerialRigOptions& options,
+                       std::optional<engine::ExperimentConfig> startAfter = std::nullopt);
+    void cancelConnect();    // ends a connect in progress; the state goes back to Disconnected at once
+    bool isConnecting() const;
+
+    // ---- running
+    // Starts a run of experiment on the connected rig. A serial rig is used up by a run (a run's end trips
+    // it): Start connects to it afresh first and returns true while that is under way (state Connecting).
+    bool start(const engine::ExperimentConfig& experiment);
+    void stop();             // ends the run and trips the rig (kTripStopped)
+    void emergencyStop();    // the rig goes to its safe state within one tick and stays there until Stop
+    void shutDown();         // ends everything (kTripShutDown): a connect in progress, the run, the recording
+    // Posts a command to the running worker. false if nothing runs (the next start uses the controls'
+    // state) or its queue is full (then problem() says so).
+    bool post(const engine::Command& command);
+    void setAdaptive(bool on);
+    void postponeAdaptation(double seconds);   // adaptation off now, back on after seconds of run time
+    // New outer loop (prefilter F, controller G, continuous time) for the running rig and later runs.
+    // Returns the new closed loop's modes, or nothing (and problem()) when it cannot be used.
+    std::optional<std::vector<control::Mode>> setOuterLoop(const engine::ContinuousTf& prefilter,
+                                                           const engine::ContinuousTf& controller);
+
+    // ---- recording
+    void setRecordNextRun(bool on) { m_recordNextRun = on; }
+    bool recordNextRun() const { return m_recordNextRun; }
+    // The session library runs are recorded into (empty: the application-data default).
+    void setSessionLibrary(const QString& path) { m_sessionLibrary = path; }
+    QString sessionLibrary() const;
+    const storage::Recorder* recorder() const { return m_recorder.get(); }
+
+    // ---- what is going on
+    State state() const { return m_state; }
+    QString stateDetail() const { return m_stateDetail; }
+    bool isRunning() const { return m_engine && m_engine->isRunning(); }
+    bool isConnected() const { return m_rigConfig.has_value(); }
+    bool isSerial() const { return m_source == RigSource::Serial; }
+    const engine::RigConfig* rigConfig() const { return m_rigConfig ? &*m_rigConfig : nullptr; }
+    const rig::RigInfo& rigInfo() const { return m_rigInfo; }   // the connected rig's channels and rate
+    std::vector<control::Mode> closedLoopModes() const;        // of the connected rig's model
+    engine::Engine* engine() const { return m_engine.get(); } // the running (or last) run's worker
+    // The serial rig the running (or last) run drives, null for a simulation.
+    const rig::SerialRig* drivenSerialRig() const { return m_drivenSerial; }
+    std::uint64_t framesReceived() const { return m_framesReceived; }
+    const engine::Frame& lastFrame() const { return m_lastFrame; }
+    // The tick of the first frame that carried the emergency stop flag, once one has arrived.
+    std::optional<std::uint64_t> emergencyStopTick() const { return m_emergencyStopTick; }
+    QString lastTripReason() const { return m_lastTripReason; }
+
+public slots:
+    void refresh();   // drains the worker's frames (the refresh timer's slot; tests may call it)
+
+signals:
+    void stateChanged(posicast::ui::Workbench::State state, const QString& detail);
+    void connected();                 // rigConfig() and rigInfo() describe the new rig
+    void connectFailed(const QString& why);
+    void runStarted();                // engine() is the new run's worker
+    void runEnded();
+    // A batch of frames in tick order, drained on the refresh timer (at most one batch per refresh).
+    void framesArrived(const std::vector<posicast::engine::Frame>& frames);
+    void statisticsUpdated(const posicast::engine::EngineStatistics& statistics);
+    void rigTripped(const QString& reason);
+    void problem(const QString& text);                // something went wrong: for a banner
+    void notice(const QString& text, int timeoutMs);  // for a status bar
+
+private:
+    struct ConnectAttempt;
+
+    void setState(State state, const QString& detail);
+    void finishConnect(const std::shared_ptr<ConnectAttempt>& attempt);
+    void adoptRig(const engine::RigConfig& config, const rig::RigInfo& info);
+    void failConnect(const QString& why);
+    void endRun(const char* tripReason);
+    void tripRig(const char* reason);
+    void enterIdleState();
+    void startRecording(const engine::ExperimentConfig& experiment);
+    void finishRecording();
+    void releaseLastRun();
+
+    RigSource m_source = RigSource::SimulatedArm;
+    std::optional<engine::RigConfig> m_rigConfig;
+    rig::RigInfo m_rigInfo;
+    // A serial rig connected and waiting for Start (which hands it to the Pipeline), the options it was
+    // connected with (to connect again), and the one the running (or last) run drives.
+    std::unique_ptr<rig::SerialRig> m_serialRig;
+    std::optional<rig::SerialRigOptions> m_serialOptions;
+    rig::SerialRig* m_drivenSerial = nullptr;
+    rig::Rig* m_drivenRig = nullptr;           // owned by m_engine's pipeline
+    std::unique_ptr<engine::Engine> m_engine;
+    std::unique_ptr<storage::Recorder> m_recorder;
+    std::shared_ptr<ConnectAttempt> m_attempt;
+    std::thread m_connectThread;               // the latest attempt's
+    QTimer* m_refreshTimer = nullptr;
+
+    State m_state = State::Disconnected;
+    QString m_stateDetail;
+    QString m_sessionLibrary;
+    QString m_lastTripReason;
+    bool m_recordNextRun = false;
+    bool m_emergencyStopped = false;
+    bool m_faultReported = false;
+    bool m_rigTripped = false;                 // this run's rig has been tripped
+    std::optional<std::uint64_t> m_emergencyStopTick;
+    std::optional<std::uint64_t> m_resumeAdaptationAtTick;
+    engine::Frame m_lastFrame{};
+    std::uint64_t m_framesReceived = 0;
+    int m_refreshCount = 0;
+    std::vector<engine::Frame> m_batch;
+};
+
+} // namespace posicast::ui
