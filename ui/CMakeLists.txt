@@ -48,6 +48,10 @@ add_library(posicast_ui STATIC
     plots/sample_history.hpp
     plots/time_plot.cpp
     plots/time_plot.hpp
+    qft/design_document.cpp
+    qft/design_document.hpp
+    qft/design_tables.cpp
+    qft/design_tables.hpp
     qft/nichols_chart.cpp
     qft/nichols_chart.hpp
     qft/qft_designer_window.cpp

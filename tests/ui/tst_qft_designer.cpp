@@ -1,6 +1,6 @@
 // The QFT designer window, offscreen: it opens on the built-in pendulum, a gain edited in the element
-// table updates the live margins (checked against a hand evaluation of the seed's loop), undo restores,
-// and Apply hands G and F on.
+// table updates the live margins (checked against a hand evaluation of the seed's loop), undo restores
+// (one step per edit, one per drag, named in the Undo action), and Apply hands G and F on.
 #include "ui/qft/nichols_chart.hpp"
 #include "ui/qft/qft_designer_window.hpp"
 
@@ -9,8 +9,10 @@
 #include <QLabel>
 #include <QSignalSpy>
 #include <QTabWidget>
+#include <QTableView>
 #include <QTableWidget>
 #include <QTest>
+#include <QUndoStack>
 
 #include <cmath>
 #include <complex>
@@ -18,6 +20,18 @@
 using namespace posicast::ui::qft;
 
 namespace {
+
+// Types text into a cell of a table view, as the user's editor does when it commits.
+void type(QTableView* view, int row, int column, const QString& text)
+{
+    view->model()->setData(view->model()->index(row, column), text, Qt::EditRole);
+}
+
+QString cell(QTableView* view, int row, int column)
+{
+    return view->model()->data(view->model()->index(row, column), Qt::DisplayRole).toString();
+}
+
 // max over the 16 edge plants of |P/(1+PG)| [dB] at omega, G = scale * seed G (seed 001, by hand)
 double worstInputDisturbanceDb(double omega, double scale)
 {
@@ -45,7 +59,7 @@ private slots:
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         auto* margins = w.findChild<QTableWidget*>(QStringLiteral("marginsTable"));
-        auto* elements = w.findChild<QTableWidget*>(QStringLiteral("elementsTable"));
+        auto* elements = w.findChild<QTableView*>(QStringLiteral("elementsTable"));
         QVERIFY(margins && elements);
         // row 0: input disturbance at 0.1 rad/s, margin = -15 dB - worst |y/dI|
         QCOMPARE(margins->item(0, 0)->text(), QStringLiteral("0.1"));
@@ -54,8 +68,8 @@ private slots:
         const QString summaryBefore = w.findChild<QLabel*>(QStringLiteral("summaryLabel"))->text();
 
         // double the gain element (row 0, column k): +6.02 dB of loop gain
-        QCOMPARE(elements->item(0, 1)->text().toDouble(), 6.2056463);
-        elements->item(0, 1)->setText(QString::number(2.0 * 6.2056462786187225, 'g', 17));
+        QCOMPARE(cell(elements, 0, 1).toDouble(), 6.2056463);
+        type(elements, 0, 1, QString::number(2.0 * 6.2056462786187225, 'g', 17));
         QCOMPARE(w.design().controller.elements()[0].gain, 2.0 * 6.2056462786187225);
         QCOMPARE(margins->item(0, 4)->text(), QString::number(-15.0 - worstInputDisturbanceDb(0.1, 2.0), 'f', 2));
         QVERIFY(margins->item(0, 4)->text().toDouble() > 6.0);  // about 0.87 + 6.02 dB at low frequency
@@ -64,19 +78,27 @@ private slots:
 
         // a negative gain makes the constant coefficient of every characteristic polynomial negative while the
         // leading one stays positive: by the sign condition no plant of the family is closed-loop stable
-        elements->item(0, 1)->setText(QStringLiteral("-6.2"));
+        type(elements, 0, 1, QStringLiteral("-6.2"));
         QVERIFY2(w.findChild<QLabel*>(QStringLiteral("summaryLabel"))->text().startsWith(QLatin1String("0 of 16")),
                  qPrintable(w.findChild<QLabel*>(QStringLiteral("summaryLabel"))->text()));
-        elements->item(0, 1)->setText(QString::number(2.0 * 6.2056462786187225, 'g', 17));
+        type(elements, 0, 1, QString::number(2.0 * 6.2056462786187225, 'g', 17));
 
-        // a bad value is refused, named and leaves the design alone
-        elements->item(0, 1)->setText(QStringLiteral("abc"));
+        // a bad value is refused, named and leaves the design (and the undo history) alone
+        const int steps = w.document()->undoStack()->count();
+        type(elements, 0, 1, QStringLiteral("abc"));
         QCOMPARE(w.design().controller.elements()[0].gain, 2.0 * 6.2056462786187225);
+        QCOMPARE(w.document()->undoStack()->count(), steps);
+        QCOMPARE(cell(elements, 0, 1), QString::number(2.0 * 6.2056462786187225, 'g', 8));   // the table shows the design
 
         // dragging the chart up by 6 dB multiplies the gain by 10^(6/20)
-        emit w.chart()->dragged(6.0, 0.0);
+        // (in two moves of 3 dB: one drag, one undo step)
+        emit w.chart()->dragged(3.0, 0.0);
+        emit w.chart()->dragged(3.0, 0.0);
         QVERIFY(std::abs(w.design().controller.elements()[0].gain - 2.0 * 6.2056462786187225 * std::pow(10.0, 0.3)) < 1e-9);
         emit w.chart()->dragFinished();
+        QCOMPARE(w.document()->undoStack()->count(), steps + 1);
+        QVERIFY(w.findChild<QAction*>(QStringLiteral("actionUndo"))->text().contains(QStringLiteral("Drag")));
+        QCOMPARE(cell(elements, 0, 1), QString::number(2.0 * 6.2056462786187225 * std::pow(10.0, 0.3), 'g', 8));
 
         // four edits (double, negative, double again, drag); undo all four: back to the seed's gain and margins
         for (int i = 0; i < 4; ++i)
@@ -94,10 +116,10 @@ private slots:
     {
         QftDesignerWindow w;
         auto* margins = w.findChild<QTableWidget*>(QStringLiteral("marginsTable"));
-        auto* specs = w.findChild<QTableWidget*>(QStringLiteral("specsTable"));
+        auto* specs = w.findChild<QTableView*>(QStringLiteral("specsTable"));
         auto* parameters = w.findChild<QTableWidget*>(QStringLiteral("parametersTable"));
         // delta_dI from -15 to -14 dB: the worst |y/dI| at 0.1 rad/s stays, the margin grows by 1 dB
-        specs->item(0, 1)->setText(QStringLiteral("-14"));
+        type(specs, 0, 1, QStringLiteral("-14"));
         QCOMPARE(margins->item(0, 4)->text(), QString::number(-14.0 - worstInputDisturbanceDb(0.1, 1.0), 'f', 2));
         QCOMPARE(margins->item(0, 4)->text(), QStringLiteral("1.87"));
         // M up to 0.72 kg: the family grows, the bounds are recomputed from it
@@ -109,27 +131,34 @@ private slots:
         // a min above the nominal is refused and named
         parameters->item(0, 1)->setText(QStringLiteral("0.65"));
         QCOMPARE(w.design().plant.parameters()[0].min, 0.54);
+        // Undo the plant edit and the spec edit: the plant editor and the margins follow the document.
+        w.document()->undoStack()->undo();
+        QCOMPARE(parameters->item(0, 2)->text().toDouble(), w.design().plant.parameters()[0].max);
+        QVERIFY(w.design().plant.parameters()[0].max < 0.72);
+        w.document()->undoStack()->undo();
+        QCOMPARE(cell(specs, 0, 1), QStringLiteral("-15"));
+        QCOMPARE(margins->item(0, 4)->text(), QStringLiteral("0.87"));
     }
 
     void trackingBandIsEditedInTheSpecTable()
     {
         QftDesignerWindow w;
-        auto* specs = w.findChild<QTableWidget*>(QStringLiteral("specsTable"));
+        auto* specs = w.findChild<QTableView*>(QStringLiteral("specsTable"));
         int row = -1;
         for (int r = 0; r < static_cast<int>(w.design().specs.size()); ++r)
             if (w.design().specs[static_cast<std::size_t>(r)].kind == posicast::qft::SpecKind::Tracking)
                 row = r;
         QVERIFY(row >= 0);
         // The seed's band as typed (pendulum-model.md): alpha = 24.75/(s^2+10s+25), beta = 101/(s^2+14s+100).
-        QCOMPARE(specs->item(row, 1)->text(), QStringLiteral("24.75 / 1 10 25 ; 101 / 1 14 100"));
+        QCOMPARE(cell(specs, row, 1), QStringLiteral("24.75 / 1 10 25 ; 101 / 1 14 100"));
         // Widen beta to 121/(s^2+16s+121): at 1 rad/s |beta| = 121/|120 + 16j| = 121/121.062 = 0.99949 (by hand).
-        specs->item(row, 1)->setText(QStringLiteral("24.75 / 1 10 25 ; 121 / 1 16 121"));
+        type(specs, row, 1, QStringLiteral("24.75 / 1 10 25 ; 121 / 1 16 121"));
         const auto& beta = w.design().specs[static_cast<std::size_t>(row)].beta;
         QVERIFY(std::abs(std::abs(beta.atFrequency(1.0)) - 121.0 / std::hypot(120.0, 16.0)) < 1e-12);
         // A malformed entry is refused, named, and the design kept.
-        specs->item(row, 1)->setText(QStringLiteral("24.75 / 1 10 x ; 121 / 1 16 121"));
+        type(specs, row, 1, QStringLiteral("24.75 / 1 10 x ; 121 / 1 16 121"));
         QVERIFY(std::abs(std::abs(w.design().specs[static_cast<std::size_t>(row)].beta.atFrequency(1.0)) - 121.0 / std::hypot(120.0, 16.0)) < 1e-12);
-        QCOMPARE(specs->item(row, 1)->text(), QStringLiteral("24.75 / 1 10 25 ; 121 / 1 16 121"));
+        QCOMPARE(cell(specs, row, 1), QStringLiteral("24.75 / 1 10 25 ; 121 / 1 16 121"));
     }
 
     void chartAddsAndMovesElements()

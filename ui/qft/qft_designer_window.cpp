@@ -2,6 +2,7 @@
 
 #include "core/qft/frequency_grid.hpp"
 #include "ui/qft/design_json.hpp"
+#include "ui/qft/design_tables.hpp"
 #include "ui/qft/nichols_chart.hpp"
 
 #include <QChart>
@@ -24,7 +25,9 @@
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QTableView>
 #include <QTableWidget>
+#include <QUndoStack>
 
 #include <optional>
 #include <QToolBar>
@@ -41,35 +44,7 @@ using namespace posicast::qft;
 
 namespace {
 
-enum ElementColumn { ColKind, ColGain, ColOmega, ColOmega2, ColZeta, ColZeta2, ElementColumns };
-enum SpecColumn { SpecColKind, SpecColLimit, SpecColFrom, SpecColTo, SpecColumns };
-
-QString elementLabel(ElementKind kind)
-{
-    switch (kind) {
-    case ElementKind::Gain: return QftDesignerWindow::tr("gain");
-    case ElementKind::Integrator: return QftDesignerWindow::tr("integrator 1/s");
-    case ElementKind::RealPole: return QftDesignerWindow::tr("real pole");
-    case ElementKind::RealZero: return QftDesignerWindow::tr("real zero");
-    case ElementKind::ComplexPole: return QftDesignerWindow::tr("complex pole pair");
-    case ElementKind::ComplexZero: return QftDesignerWindow::tr("complex zero pair");
-    case ElementKind::LeadLag: return QftDesignerWindow::tr("lead/lag");
-    case ElementKind::Notch: return QftDesignerWindow::tr("notch");
-    }
-    return {};
-}
-
-QString specLabel(SpecKind kind)
-{
-    switch (kind) {
-    case SpecKind::RobustStability: return QftDesignerWindow::tr("robust stability |T|");
-    case SpecKind::OutputDisturbance: return QftDesignerWindow::tr("output disturbance |1/(1+L)|");
-    case SpecKind::InputDisturbance: return QftDesignerWindow::tr("input disturbance |P/(1+L)|");
-    case SpecKind::Tracking: return QftDesignerWindow::tr("tracking alpha..beta");
-    case SpecKind::ControlEffort: return QftDesignerWindow::tr("control effort |G/(1+L)|");
-    }
-    return {};
-}
+constexpr int kDensePointsPerDecade = 50;   // the re-check between design frequencies, as qft check's default
 
 QString quantityLabel(CheckQuantity q)
 {
@@ -84,31 +59,6 @@ QString quantityLabel(CheckQuantity q)
     return {};
 }
 
-// Which element fields a kind has, by column.
-bool hasField(ElementKind kind, int column)
-{
-    switch (column) {
-    case ColGain: return kind == ElementKind::Gain;
-    case ColOmega: return kind != ElementKind::Gain && kind != ElementKind::Integrator;
-    case ColOmega2: return kind == ElementKind::LeadLag;
-    case ColZeta:
-        return kind == ElementKind::ComplexPole || kind == ElementKind::ComplexZero || kind == ElementKind::Notch;
-    case ColZeta2: return kind == ElementKind::Notch;
-    }
-    return false;
-}
-
-double& field(Element& e, int column)
-{
-    switch (column) {
-    case ColGain: return e.gain;
-    case ColOmega2: return e.omega2;
-    case ColZeta: return e.zeta;
-    case ColZeta2: return e.zeta2;
-    default: return e.omega;
-    }
-}
-
 QString dbText(double v)
 {
     if (std::isinf(v))
@@ -116,51 +66,15 @@ QString dbText(double v)
     return QString::number(v, 'f', 2);
 }
 
-// A transfer function as typed in the spec table: descending coefficients, "numerator / denominator",
-// e.g. "24.75 / 1 10 25" for 24.75/(s^2 + 10 s + 25).
-QString rationalText(const Rational& r)
+QTableView* makeView(QAbstractTableModel* model)
 {
-    const auto join = [](const std::vector<double>& c) {
-        QStringList parts;
-        for (double x : c)
-            parts << QString::number(x, 'g', 8);
-        return parts.join(QLatin1Char(' '));
-    };
-    return join(descending(r.num)) + QStringLiteral(" / ") + join(descending(r.den));
-}
-
-// Parses rationalText's form; on failure returns nullopt and says why in error.
-std::optional<Rational> parseRational(const QString& text, QString& error)
-{
-    const QStringList halves = text.split(QLatin1Char('/'));
-    if (halves.size() != 2) {
-        error = QftDesignerWindow::tr("'%1' is not 'numerator / denominator'").arg(text.trimmed());
-        return std::nullopt;
-    }
-    std::vector<double> coefficients[2];
-    for (int i = 0; i < 2; ++i)
-        for (const QString& word : halves[i].split(QLatin1Char(' '), Qt::SkipEmptyParts)) {
-            bool ok = false;
-            const double c = word.toDouble(&ok);
-            if (!ok || !std::isfinite(c)) {
-                error = QftDesignerWindow::tr("'%1' is not a number").arg(word);
-                return std::nullopt;
-            }
-            coefficients[i].push_back(c);
-        }
-    try {
-        return Rational::fromDescending(coefficients[0], coefficients[1]);
-    } catch (const std::invalid_argument& e) {
-        error = QString::fromUtf8(e.what());
-        return std::nullopt;
-    }
-}
-
-QTableWidgetItem* readOnly(const QString& text)
-{
-    auto* item = new QTableWidgetItem(text);
-    item->setFlags(item->flags() & ~Qt::ItemIsEditable);
-    return item;
+    auto* view = new QTableView;
+    view->setModel(model);
+    view->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    view->horizontalHeader()->setStretchLastSection(true);
+    view->verticalHeader()->setVisible(false);
+    view->setSelectionBehavior(QAbstractItemView::SelectRows);
+    return view;
 }
 
 QTableWidget* makeTable(const QStringList& headers)
@@ -195,6 +109,11 @@ QftDesignerWindow::QftDesignerWindow(QWidget* parent) : QMainWindow(parent)
 {
     qRegisterMetaType<posicast::qft::Controller>();
     setWindowTitle(tr("QFT designer"));
+    m_document = new DesignDocument(this);
+    m_elementModel = new ElementTableModel(*m_document, this);
+    m_specModel = new SpecTableModel(*m_document, this);
+    connect(m_document, &DesignDocument::changed, this, &QftDesignerWindow::onDocumentChanged);
+    connect(m_document, &DesignDocument::rejected, this, &QftDesignerWindow::showError);
     buildUi();
     loadDesignFrom(QStringLiteral("builtin:pendulum"));
 }
@@ -207,10 +126,14 @@ void QftDesignerWindow::buildUi()
     bar->addAction(tr("Save..."), this, &QftDesignerWindow::saveFile);
     bar->addAction(tr("Pendulum (seed 001)"), this, [this] { loadDesignFrom(QStringLiteral("builtin:pendulum")); });
     bar->addSeparator();
-    QAction* undoAction = bar->addAction(tr("Undo"), this, &QftDesignerWindow::undo);
+    QAction* undoAction = m_document->undoStack()->createUndoAction(this, tr("Undo"));
+    undoAction->setObjectName(QStringLiteral("actionUndo"));
     undoAction->setShortcut(QKeySequence::Undo);
-    QAction* redoAction = bar->addAction(tr("Redo"), this, &QftDesignerWindow::redo);
+    bar->addAction(undoAction);
+    QAction* redoAction = m_document->undoStack()->createRedoAction(this, tr("Redo"));
+    redoAction->setObjectName(QStringLiteral("actionRedo"));
     redoAction->setShortcut(QKeySequence::Redo);
+    bar->addAction(redoAction);
     bar->addSeparator();
     auto* mCircles = new QCheckBox(tr("|T| contours"));
     mCircles->setObjectName(QStringLiteral("showContours"));
@@ -220,7 +143,7 @@ void QftDesignerWindow::buildUi()
     templates->setToolTip(tr("Show the loops P_i G of every sampled plant at each design frequency."));
     bar->addWidget(templates);
     bar->addSeparator();
-    QAction* apply = bar->addAction(tr("Apply to rig"), this, [this] { emit designApplied(m_design.controller, m_design.prefilter); });
+    QAction* apply = bar->addAction(tr("Apply to rig"), this, [this] { emit designApplied(design().controller, design().prefilter); });
     apply->setObjectName(QStringLiteral("actionApplyDesign"));
     apply->setToolTip(tr("Send G and F to the running rig (taking effect at a tick boundary)."));
 
@@ -228,14 +151,14 @@ void QftDesignerWindow::buildUi()
     connect(mCircles, &QCheckBox::toggled, m_chart, &NicholsChart::setShowMCircles);
     connect(templates, &QCheckBox::toggled, m_chart, &NicholsChart::setShowTemplates);
     connect(m_chart, &NicholsChart::dragged, this, &QftDesignerWindow::onChartDragged);
-    connect(m_chart, &NicholsChart::dragFinished, this, [this] { m_dragRemembered = false; });
+    connect(m_chart, &NicholsChart::dragFinished, m_document, &DesignDocument::endMerge);
     connect(m_chart, &NicholsChart::elementMenuRequested, this, [this](QPoint at, double omega) {
         QMenu menu;
         for (ElementKind k : {ElementKind::RealPole, ElementKind::RealZero, ElementKind::ComplexPole,
                               ElementKind::ComplexZero, ElementKind::LeadLag, ElementKind::Notch, ElementKind::Integrator})
-            menu.addAction(tr("Add %1 at %2 rad/s").arg(elementLabel(k)).arg(omega, 0, 'g', 3),
+            menu.addAction(tr("Add %1 at %2 rad/s").arg(elementKindLabel(k)).arg(omega, 0, 'g', 3),
                            this, [this, k, omega] { addElementAt(k, omega); });
-        const int row = m_elements->currentRow();
+        const int row = m_elements->currentIndex().row();
         if (m_target->currentIndex() == 0 && row >= 0) {
             menu.addSeparator();
             menu.addAction(tr("Delete the selected element"), this, &QftDesignerWindow::removeElement);
@@ -255,7 +178,7 @@ void QftDesignerWindow::buildUi()
     m_newElement = new QComboBox;
     for (ElementKind k : {ElementKind::Gain, ElementKind::Integrator, ElementKind::RealPole, ElementKind::RealZero,
                           ElementKind::ComplexPole, ElementKind::ComplexZero, ElementKind::LeadLag, ElementKind::Notch})
-        m_newElement->addItem(elementLabel(k), static_cast<int>(k));
+        m_newElement->addItem(elementKindLabel(k), static_cast<int>(k));
     auto* add = new QPushButton(tr("Add"));
     auto* remove = new QPushButton(tr("Remove"));
     targetRow->addWidget(m_target);
@@ -264,15 +187,15 @@ void QftDesignerWindow::buildUi()
     targetRow->addWidget(add);
     targetRow->addWidget(remove);
     cl->addLayout(targetRow);
-    m_elements = makeTable({tr("Element"), tr("k"), tr("omega [rad/s]"), tr("omega2 [rad/s]"), tr("zeta"), tr("zeta2")});
+    m_elements = makeView(m_elementModel);
     m_elements->setObjectName(QStringLiteral("elementsTable"));
-    m_elements->setSelectionBehavior(QAbstractItemView::SelectRows);
     m_elements->setSelectionMode(QAbstractItemView::SingleSelection);
     cl->addWidget(m_elements);
-    connect(m_target, &QComboBox::currentIndexChanged, this, &QftDesignerWindow::fillElementTable);
+    connect(m_target, &QComboBox::currentIndexChanged, this, [this](int index) {
+        m_elementModel->setTarget(index == 1 ? ElementTableModel::Target::Prefilter : ElementTableModel::Target::Controller);
+    });
     connect(add, &QPushButton::clicked, this, &QftDesignerWindow::addElement);
     connect(remove, &QPushButton::clicked, this, &QftDesignerWindow::removeElement);
-    connect(m_elements, &QTableWidget::itemChanged, this, &QftDesignerWindow::onElementEdited);
 
     // specs
     auto* specPage = new QWidget;
@@ -281,7 +204,7 @@ void QftDesignerWindow::buildUi()
     m_newSpec = new QComboBox;
     for (SpecKind k : {SpecKind::RobustStability, SpecKind::OutputDisturbance, SpecKind::InputDisturbance,
                        SpecKind::ControlEffort, SpecKind::Tracking})
-        m_newSpec->addItem(specLabel(k), static_cast<int>(k));
+        m_newSpec->addItem(specKindLabel(k), static_cast<int>(k));
     auto* addSpecButton = new QPushButton(tr("Add"));
     auto* removeSpecButton = new QPushButton(tr("Remove"));
     specRow->addStretch();
@@ -289,11 +212,9 @@ void QftDesignerWindow::buildUi()
     specRow->addWidget(addSpecButton);
     specRow->addWidget(removeSpecButton);
     sl->addLayout(specRow);
-    m_specs = makeTable({tr("Specification"), tr("Limit [dB]"), tr("From [rad/s]"), tr("To [rad/s]")});
+    m_specs = makeView(m_specModel);
     m_specs->setObjectName(QStringLiteral("specsTable"));
-    m_specs->setSelectionBehavior(QAbstractItemView::SelectRows);
     sl->addWidget(m_specs);
-    connect(m_specs, &QTableWidget::itemChanged, this, &QftDesignerWindow::onSpecEdited);
     connect(addSpecButton, &QPushButton::clicked, this, &QftDesignerWindow::addSpec);
     connect(removeSpecButton, &QPushButton::clicked, this, &QftDesignerWindow::removeSpec);
 
@@ -396,28 +317,16 @@ void QftDesignerWindow::buildUi()
 
 bool QftDesignerWindow::setDesign(const Design& design)
 {
-    try {
-        design.validate();
-    } catch (const std::invalid_argument& e) {
-        showError(QString::fromStdString(e.what()));
-        return false;
-    }
-    m_design = design;
-    m_error->clear();
-    fillElementTable();
-    fillSpecTable();
-    fillPlantEditor();
-    recomputeBounds();
-    return true;
+    return m_document->isEmpty() ? m_document->reset(design) : m_document->edit(design, tr("Replace the design"),
+                                                                                   DesignDocument::Change::Bounds);
 }
 
 bool QftDesignerWindow::loadDesignFrom(const QString& source)
 {
     try {
         const Design d = loadDesign(source);
-        if (!m_design.frequencies.empty())
-            remember();
-        return setDesign(d);
+        return m_document->isEmpty() ? m_document->reset(d)
+                                     : m_document->edit(d, tr("Open %1").arg(source), DesignDocument::Change::Bounds);
     } catch (const std::invalid_argument& e) {
         showError(QString::fromStdString(e.what()));
         return false;
@@ -427,7 +336,7 @@ bool QftDesignerWindow::loadDesignFrom(const QString& source)
 bool QftDesignerWindow::saveDesignTo(const QString& path)
 {
     try {
-        saveDesign(m_design, path);
+        saveDesign(design(), path);
         statusBar()->showMessage(tr("Saved %1").arg(path), 4000);
         return true;
     } catch (const std::exception& e) {
@@ -450,51 +359,16 @@ void QftDesignerWindow::saveFile()
         saveDesignTo(path);
 }
 
-void QftDesignerWindow::remember()
+void QftDesignerWindow::onDocumentChanged(DesignDocument::Change change)
 {
-    m_undo.push_back(m_design);
-    if (m_undo.size() > 200)
-        m_undo.erase(m_undo.begin());
-    m_redo.clear();
-}
-
-void QftDesignerWindow::undo()
-{
-    if (m_undo.empty())
-        return;
-    m_redo.push_back(m_design);
-    const Design previous = m_undo.back();
-    m_undo.pop_back();
-    setDesign(previous);
-}
-
-void QftDesignerWindow::redo()
-{
-    if (m_redo.empty())
-        return;
-    m_undo.push_back(m_design);
-    const Design next = m_redo.back();
-    m_redo.pop_back();
-    setDesign(next);
-}
-
-bool QftDesignerWindow::tryEdit(const Design& edited, bool boundsChange)
-{
-    try {
-        edited.validate();
-    } catch (const std::invalid_argument& e) {
-        showError(QString::fromStdString(e.what()));
-        return false;
-    }
-    if (!m_dragRemembered)
-        remember();
-    m_design = edited;
     m_error->clear();
-    if (boundsChange)
+    if (change == DesignDocument::Change::Bounds) {
+        if (!m_editingPlant)
+            fillPlantEditor();
         recomputeBounds();
-    else
+    } else {
         recomputeLoop();
-    return true;
+    }
 }
 
 void QftDesignerWindow::showError(const QString& message)
@@ -502,53 +376,10 @@ void QftDesignerWindow::showError(const QString& message)
     m_error->setText(message);
 }
 
-Controller& QftDesignerWindow::editedController(Design& d) const
-{
-    return m_target->currentIndex() == 1 ? d.prefilter : d.controller;
-}
-
-void QftDesignerWindow::fillElementTable()
-{
-    m_filling = true;
-    const auto& elements = m_target->currentIndex() == 1 ? m_design.prefilter.elements() : m_design.controller.elements();
-    m_elements->setRowCount(static_cast<int>(elements.size()));
-    for (int row = 0; row < static_cast<int>(elements.size()); ++row) {
-        Element e = elements[static_cast<std::size_t>(row)];
-        m_elements->setItem(row, ColKind, readOnly(elementLabel(e.kind)));
-        for (int col = ColGain; col < ElementColumns; ++col) {
-            if (hasField(e.kind, col))
-                m_elements->setItem(row, col, new QTableWidgetItem(QString::number(field(e, col), 'g', 8)));
-            else
-                m_elements->setItem(row, col, readOnly(QString()));
-        }
-    }
-    m_filling = false;
-}
-
-void QftDesignerWindow::onElementEdited(QTableWidgetItem* item)
-{
-    if (m_filling)
-        return;
-    Design d = m_design;
-    auto& elements = editedController(d).elements();
-    const auto row = static_cast<std::size_t>(item->row());
-    if (row >= elements.size() || !hasField(elements[row].kind, item->column()))
-        return;
-    bool ok = false;
-    const double value = item->text().trimmed().toDouble(&ok);
-    if (!ok || !std::isfinite(value)) {
-        showError(tr("'%1' is not a number").arg(item->text()));
-        fillElementTable();
-        return;
-    }
-    field(elements[row], item->column()) = value;
-    if (!tryEdit(d, false))
-        fillElementTable();
-}
-
 void QftDesignerWindow::addElement()
 {
-    const double omega = m_design.frequencies.empty() ? 1.0 : m_design.frequencies[m_design.frequencies.size() / 2];
+    const std::vector<double>& frequencies = design().frequencies;
+    const double omega = frequencies.empty() ? 1.0 : frequencies[frequencies.size() / 2];
     addElementTo(m_target->currentIndex(), static_cast<ElementKind>(m_newElement->currentData().toInt()), omega);
 }
 
@@ -560,35 +391,33 @@ void QftDesignerWindow::addElementAt(ElementKind kind, double omegaRadPerSec)
 
 void QftDesignerWindow::addElementTo(int target, ElementKind kind, double omegaRadPerSec)
 {
-    Design d = m_design;
+    Design d = design();
     Element e;
     e.kind = kind;
     e.omega = omegaRadPerSec;
     e.omega2 = 10.0 * omegaRadPerSec;  // a lead/lag starts as a decade of lead
     (target == 1 ? d.prefilter : d.controller).elements().push_back(e);
-    if (tryEdit(d, false)) {
-        fillElementTable();
-        m_elements->selectRow(m_elements->rowCount() - 1);
-    }
+    if (m_document->edit(d, tr("Add %1").arg(elementKindLabel(kind)), DesignDocument::Change::Loop))
+        m_elements->selectRow(m_elementModel->rowCount() - 1);
 }
 
 void QftDesignerWindow::removeElement()
 {
-    const int row = m_elements->currentRow();
-    Design d = m_design;
-    auto& elements = editedController(d).elements();
+    const int row = m_elements->currentIndex().row();
+    Design d = design();
+    auto& elements = (m_elementModel->target() == ElementTableModel::Target::Prefilter ? d.prefilter : d.controller).elements();
     if (row < 0 || row >= static_cast<int>(elements.size()))
         return;
+    const ElementKind kind = elements[static_cast<std::size_t>(row)].kind;
     elements.erase(elements.begin() + row);
-    if (tryEdit(d, false))
-        fillElementTable();
+    m_document->edit(d, tr("Remove %1").arg(elementKindLabel(kind)), DesignDocument::Change::Loop);
 }
 
 void QftDesignerWindow::onChartDragged(double deltaDb, double deltaPhaseDeg)
 {
-    Design d = m_design;
+    Design d = design();
     Controller& g = d.controller;  // the chart shapes L0 = P0 G
-    const int row = m_target->currentIndex() == 0 ? m_elements->currentRow() : -1;
+    const int row = m_target->currentIndex() == 0 ? m_elements->currentIndex().row() : -1;
     const bool moveElement = row >= 0 && row < static_cast<int>(g.elements().size())
                              && g.elements()[static_cast<std::size_t>(row)].kind != ElementKind::Gain
                              && g.elements()[static_cast<std::size_t>(row)].kind != ElementKind::Integrator
@@ -602,94 +431,13 @@ void QftDesignerWindow::onChartDragged(double deltaDb, double deltaPhaseDeg)
         e.omega2 *= factor;
     }
     g.scaleGain(fromDb(deltaDb));
-    if (tryEdit(d, false)) {
-        m_dragRemembered = true;
-        if (m_target->currentIndex() == 0)
-            fillElementTable();
-        if (row >= 0)
-            m_elements->selectRow(row);
-    }
-}
-
-void QftDesignerWindow::fillSpecTable()
-{
-    m_filling = true;
-    m_specs->setRowCount(static_cast<int>(m_design.specs.size()));
-    for (int row = 0; row < static_cast<int>(m_design.specs.size()); ++row) {
-        const Specification& s = m_design.specs[static_cast<std::size_t>(row)];
-        m_specs->setItem(row, SpecColKind, readOnly(specLabel(s.kind)));
-        if (s.kind == SpecKind::Tracking) {
-            auto* item = new QTableWidgetItem(rationalText(s.alpha) + QStringLiteral(" ; ") + rationalText(s.beta));
-            item->setToolTip(tr("alpha(s) ; beta(s), each as 'numerator / denominator' in descending powers of s"));
-            m_specs->setItem(row, SpecColLimit, item);
-        } else if (s.weight) {
-            auto* item = new QTableWidgetItem(rationalText(*s.weight));
-            item->setToolTip(tr("W(s) as 'numerator / denominator' in descending powers of s"));
-            m_specs->setItem(row, SpecColLimit, item);
-        } else
-            m_specs->setItem(row, SpecColLimit, new QTableWidgetItem(QString::number(toDb(s.limit), 'g', 6)));
-        m_specs->setItem(row, SpecColFrom, new QTableWidgetItem(QString::number(s.fromRadPerSec, 'g', 6)));
-        m_specs->setItem(row, SpecColTo, new QTableWidgetItem(QString::number(s.toRadPerSec, 'g', 6)));
-    }
-    m_filling = false;
-}
-
-void QftDesignerWindow::onSpecEdited(QTableWidgetItem* item)
-{
-    if (m_filling)
-        return;
-    Design d = m_design;
-    const auto row = static_cast<std::size_t>(item->row());
-    if (row >= d.specs.size())
-        return;
-    Specification& s = d.specs[row];
-    if (item->column() == SpecColLimit && (s.kind == SpecKind::Tracking || s.weight)) {
-        // Transfer functions: alpha ; beta for tracking, W for a weighted limit.
-        const QStringList parts = item->text().split(QLatin1Char(';'));
-        QString error;
-        std::optional<Rational> first = parseRational(parts.value(0), error);
-        std::optional<Rational> second;
-        if (first && s.kind == SpecKind::Tracking) {
-            if (parts.size() != 2)
-                error = tr("a tracking spec needs 'alpha ; beta'");
-            else
-                second = parseRational(parts[1], error);
-        }
-        if (!error.isEmpty()) {
-            showError(error);
-            fillSpecTable();
-            return;
-        }
-        if (s.kind == SpecKind::Tracking) {
-            s.alpha = *first;
-            s.beta = *second;
-        } else {
-            s.weight = *first;
-        }
-        if (!tryEdit(d, true))
-            fillSpecTable();
-        return;
-    }
-    bool ok = false;
-    const double value = item->text().trimmed().toDouble(&ok);
-    if (!ok || !std::isfinite(value)) {
-        showError(tr("'%1' is not a number").arg(item->text()));
-        fillSpecTable();
-        return;
-    }
-    if (item->column() == SpecColLimit)
-        s.limit = fromDb(value);
-    else if (item->column() == SpecColFrom)
-        s.fromRadPerSec = value;
-    else if (item->column() == SpecColTo)
-        s.toRadPerSec = value;
-    if (!tryEdit(d, true))
-        fillSpecTable();
+    // One undo step per drag: the document merges the drag's edits until the chart says it ended.
+    m_document->edit(d, tr("Drag the loop"), DesignDocument::Change::Loop, DesignDocument::kDragMergeId);
 }
 
 void QftDesignerWindow::addSpec()
 {
-    Design d = m_design;
+    Design d = design();
     Specification s;
     s.kind = static_cast<SpecKind>(m_newSpec->currentData().toInt());
     s.fromRadPerSec = d.frequencies.front();
@@ -700,25 +448,24 @@ void QftDesignerWindow::addSpec()
         s.beta = Rational::fromDescending({101.0}, {1.0, 14.0, 100.0});
     }
     d.specs.push_back(s);
-    if (tryEdit(d, true))
-        fillSpecTable();
+    m_document->edit(d, tr("Add %1").arg(specKindLabel(s.kind)), DesignDocument::Change::Bounds);
 }
 
 void QftDesignerWindow::removeSpec()
 {
-    const int row = m_specs->currentRow();
-    Design d = m_design;
+    const int row = m_specs->currentIndex().row();
+    Design d = design();
     if (row < 0 || row >= static_cast<int>(d.specs.size()))
         return;
+    const SpecKind kind = d.specs[static_cast<std::size_t>(row)].kind;
     d.specs.erase(d.specs.begin() + row);
-    if (tryEdit(d, true))
-        fillSpecTable();
+    m_document->edit(d, tr("Remove %1").arg(specKindLabel(kind)), DesignDocument::Change::Bounds);
 }
 
 void QftDesignerWindow::fillPlantEditor()
 {
     m_filling = true;
-    const PlantFamily& f = m_design.plant;
+    const PlantFamily& f = design().plant;
     m_parameters->setRowCount(static_cast<int>(f.parameters().size()));
     for (int row = 0; row < static_cast<int>(f.parameters().size()); ++row) {
         const UncertainParameter& p = f.parameters()[static_cast<std::size_t>(row)];
@@ -731,9 +478,9 @@ void QftDesignerWindow::fillPlantEditor()
     m_denominator->setText(joinExpressions(f.denominatorExpressions()));
     m_numerator->setEnabled(f.isParametric());
     m_denominator->setEnabled(f.isParametric());
-    m_frequencies->setText(joinNumbers(m_design.frequencies));
-    m_points->setValue(m_design.sampling.pointsPerParameter);
-    m_interior->setChecked(m_design.sampling.interior);
+    m_frequencies->setText(joinNumbers(design().frequencies));
+    m_points->setValue(design().sampling.pointsPerParameter);
+    m_interior->setChecked(design().sampling.interior);
     m_filling = false;
 }
 
@@ -741,7 +488,7 @@ void QftDesignerWindow::onPlantEdited()
 {
     if (m_filling)
         return;
-    Design d = m_design;
+    Design d = design();
     std::vector<UncertainParameter> parameters;
     for (int row = 0; row < m_parameters->rowCount(); ++row) {
         UncertainParameter p;
@@ -784,13 +531,15 @@ void QftDesignerWindow::onPlantEdited()
         showError(QString::fromStdString(e.what()));
         return;
     }
-    tryEdit(d, true);
+    m_editingPlant = true;   // the editor shows the edit already: it is not refilled from under its own signal
+    m_document->edit(d, tr("Edit the plant"), DesignDocument::Change::Bounds);
+    m_editingPlant = false;
 }
 
 void QftDesignerWindow::recomputeBounds()
 {
     try {
-        m_bounds = computeBounds(m_design);
+        m_bounds = computeBounds(design());
     } catch (const std::invalid_argument& e) {
         showError(QString::fromStdString(e.what()));
         m_bounds.clear();
@@ -804,60 +553,36 @@ void QftDesignerWindow::recomputeLoop()
     QElapsedTimer timer;
     timer.start();
     const std::clock_t cpuStart = std::clock();
-    const double from = m_design.frequencies.front() / 10.0, to = m_design.frequencies.back() * 10.0;
-    m_chart->setLoop(nominalLoop(m_design, logGridPerDecade(from, to, 100)), nominalLoop(m_design, m_design.frequencies));
+    const double from = design().frequencies.front() / 10.0, to = design().frequencies.back() * 10.0;
+    m_chart->setLoop(nominalLoop(design(), logGridPerDecade(from, to, 100)), nominalLoop(design(), design().frequencies));
     std::vector<std::vector<LoopPoint>> templateLoops;
-    for (const FrequencyTemplate& t : designTemplates(m_design)) {
-        const std::complex<double> g = m_design.controller.atFrequency(t.omegaRadPerSec);
+    for (const FrequencyTemplate& t : designTemplates(design())) {
+        const std::complex<double> g = design().controller.atFrequency(t.omegaRadPerSec);
         std::vector<LoopPoint> loops;
         for (const std::complex<double>& p : t.plants)
             loops.push_back({t.omegaRadPerSec, nicholsPhaseDeg(p * g), toDb(std::abs(p * g))});
         templateLoops.push_back(std::move(loops));
     }
     m_chart->setTemplates(templateLoops);
-    const auto rows = familyCheck(m_design, m_design.frequencies);
-    const auto margins = boundMargins(m_design);
-    const auto dense = denseFamilyCheck(m_design, 50);
-    fillMargins(rows, margins, dense);
-    updatePrefilterChart(dense);
-    updateSensitivityChart(dense);
-    const auto stability = closedLoopStability(m_design);
-    // long enough for the slowest closed-loop pole of the family to settle (about 8 time constants)
-    double slowest = std::numeric_limits<double>::infinity();
-    for (const auto& s : stability)
-        for (const auto& pole : s.poles)
-            if (std::abs(pole.real()) > 1e-9)
-                slowest = std::min(slowest, std::abs(pole.real()));
-    updateStepChart(std::isfinite(slowest) ? std::clamp(8.0 / slowest, 0.01, 1000.0) : 10.0);
-    std::size_t stable = 0;
-    for (const auto& s : stability)
-        stable += s.stable ? 1 : 0;
-    bool pass = stable == stability.size();
-    for (const auto& r : rows)
-        pass = pass && r.pass();
-    for (const auto& r : dense)
-        pass = pass && r.pass();
+    const Evaluation evaluation = evaluate(design(), kDensePointsPerDecade);
+    fillMargins(evaluation);
+    updatePrefilterChart(evaluation.dense);
+    updateSensitivityChart(evaluation.dense);
+    updateStepChart(evaluation.settlingHorizonS());
     m_lastUpdateMs = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
     m_lastUpdateCpuMs = 1000.0 * static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
     m_summary->setText(tr("%1 of %2 plants closed-loop stable (roots) | %3 | update %4 ms")
-                           .arg(stable)
-                           .arg(stability.size())
-                           .arg(pass ? tr("all specs met") : tr("some specs FAIL"))
+                           .arg(evaluation.stablePlants)
+                           .arg(evaluation.stability.size())
+                           .arg(evaluation.pass() ? tr("all specs met") : tr("some specs FAIL"))
                            .arg(m_lastUpdateMs, 0, 'f', 1));
 }
 
-void QftDesignerWindow::fillMargins(const std::vector<CheckRow>& rows, const std::vector<BoundMargin>& margins,
-                                    const std::vector<CheckRow>& dense)
+void QftDesignerWindow::fillMargins(const Evaluation& evaluation)
 {
     // the worst dense-grid point of each (spec, quantity) follows the design-frequency rows
-    std::vector<CheckRow> worst;
-    for (const CheckRow& r : dense) {
-        auto it = std::find_if(worst.begin(), worst.end(), [&](const CheckRow& w) { return w.spec == r.spec && w.quantity == r.quantity; });
-        if (it == worst.end())
-            worst.push_back(r);
-        else if (r.marginDb < it->marginDb)
-            *it = r;
-    }
+    const std::vector<CheckRow>& rows = evaluation.atDesignFrequencies;
+    const std::vector<CheckRow>& worst = evaluation.denseWorst;
     // Items are reused and the columns sized once per shape change: a visible table that resizes to its
     // contents on every new item takes hundreds of milliseconds here.
     const int rowCount = static_cast<int>(rows.size() + worst.size());
@@ -881,11 +606,8 @@ void QftDesignerWindow::fillMargins(const std::vector<CheckRow>& rows, const std
         ++row;
     };
     for (const CheckRow& r : rows) {
-        QString bound;
-        for (const BoundMargin& m : margins)
-            if (m.spec == r.spec && m.omegaRadPerSec == r.omegaRadPerSec && r.quantity != CheckQuantity::PrefilterBand)
-                bound = dbText(m.marginDb);
-        put(r, QString::number(r.omegaRadPerSec), bound);
+        const BoundMargin* m = evaluation.boundMarginOf(r);
+        put(r, QString::number(r.omegaRadPerSec), m ? dbText(m->marginDb) : QString());
     }
     for (const CheckRow& r : worst)
         put(r, tr("dense: %1").arg(r.omegaRadPerSec, 0, 'g', 4), QString());
@@ -941,11 +663,11 @@ void QftDesignerWindow::updatePrefilterChart(const std::vector<CheckRow>& dense)
 void QftDesignerWindow::updateSensitivityChart(const std::vector<CheckRow>& dense)
 {
     // max_i |1/(1 + P_i G)| over the design range: the family check of a probe |S| <= 0 dB spec
-    Design probe = m_design;
+    Design probe = design();
     Specification s;
     s.kind = SpecKind::OutputDisturbance;
-    s.fromRadPerSec = m_design.frequencies.front();
-    s.toRadPerSec = std::max(m_design.frequencies.back(), s.fromRadPerSec);
+    s.fromRadPerSec = design().frequencies.front();
+    s.toRadPerSec = std::max(design().frequencies.back(), s.fromRadPerSec);
     probe.specs = {s};
     if (m_sensitivitySeries.empty()) {
         auto* x = new QLogValueAxis;
@@ -970,7 +692,7 @@ void QftDesignerWindow::updateSensitivityChart(const std::vector<CheckRow>& dens
     }
     QList<QPointF> worst, limit;
     double low = 0.0, high = 0.0;
-    for (const CheckRow& r : denseFamilyCheck(probe, 50)) {
+    for (const CheckRow& r : denseFamilyCheck(probe, kDensePointsPerDecade)) {
         worst.append(QPointF(r.omegaRadPerSec, r.worstDb));
         low = std::min(low, r.worstDb);
         high = std::max(high, r.worstDb);
@@ -994,7 +716,7 @@ void QftDesignerWindow::updateStepChart(double durationS)
 {
     FamilyStepResponses steps;
     try {
-        steps = familyStepResponses(m_design, durationS, 600);
+        steps = familyStepResponses(design(), durationS, 600);
     } catch (const std::invalid_argument& e) {
         showError(QString::fromStdString(e.what()));
         return;

@@ -1,9 +1,11 @@
 #pragma once
-// The QFT designer: plant and uncertainty editor, spec table, the interactive Nichols chart, the
-// controller/prefilter element tables, live margins, prefilter fit, |S| and family step responses.
+// The QFT designer: views and wiring of a DesignDocument (the design and its undo stack): plant and
+// uncertainty editor, the spec and element tables (models over the document), the interactive Nichols
+// chart, live margins from qft::evaluate, prefilter fit, |S| and family step responses.
 // designApplied(G, F) hands a finished design to whoever runs the rig.
 
-#include "core/qft/analysis.hpp"
+#include "core/qft/evaluation.hpp"
+#include "ui/qft/design_document.hpp"
 
 #include <QMainWindow>
 
@@ -16,20 +18,26 @@ class QLabel;
 class QLineSeries;
 class QLineEdit;
 class QSpinBox;
+class QTableView;
 class QTableWidget;
-class QTableWidgetItem;
 
 namespace posicast::ui::qft {
 
+class ElementTableModel;
 class NicholsChart;
+class SpecTableModel;
 
 class QftDesignerWindow : public QMainWindow {
     Q_OBJECT
 public:
     explicit QftDesignerWindow(QWidget* parent = nullptr);
 
-    const posicast::qft::Design& design() const { return m_design; }
-    // Replaces the design (validated first); false and a message in the status line when it is bad.
+    const posicast::qft::Design& design() const { return m_document->design(); }
+    DesignDocument* document() const { return m_document; }
+    ElementTableModel* elementModel() const { return m_elementModel; }
+    SpecTableModel* specModel() const { return m_specModel; }
+    // Replaces the design (validated first, one undo step); false and a message in the status line when
+    // it is bad.
     bool setDesign(const posicast::qft::Design& design);
     // "builtin:NAME" or a JSON file; false and a message when it cannot be loaded.
     bool loadDesignFrom(const QString& source);
@@ -48,26 +56,16 @@ private:
     void buildUi();
     void openFile();
     void saveFile();
-    void undo();
-    void redo();
-    void remember();  // the current design onto the undo stack, before an edit
-    bool tryEdit(const posicast::qft::Design& edited, bool boundsChange);
+    void onDocumentChanged(DesignDocument::Change change);
 
     void recomputeBounds();
     void recomputeLoop();
-    void fillElementTable();
-    void fillSpecTable();
     void fillPlantEditor();
-    void fillMargins(const std::vector<posicast::qft::CheckRow>& rows,
-                     const std::vector<posicast::qft::BoundMargin>& margins,
-                     const std::vector<posicast::qft::CheckRow>& dense);
+    void fillMargins(const posicast::qft::Evaluation& evaluation);
     void updatePrefilterChart(const std::vector<posicast::qft::CheckRow>& dense);
     void updateSensitivityChart(const std::vector<posicast::qft::CheckRow>& dense);
     void updateStepChart(double durationS);
 
-    posicast::qft::Controller& editedController(posicast::qft::Design& d) const;
-    void onElementEdited(QTableWidgetItem* item);
-    void onSpecEdited(QTableWidgetItem* item);
     void onPlantEdited();
     void addElement();
     void addElementTo(int target, posicast::qft::ElementKind kind, double omegaRadPerSec);
@@ -77,20 +75,20 @@ private:
     void onChartDragged(double deltaDb, double deltaPhaseDeg);
     void showError(const QString& message);
 
-    posicast::qft::Design m_design;
+    DesignDocument* m_document = nullptr;
+    ElementTableModel* m_elementModel = nullptr;
+    SpecTableModel* m_specModel = nullptr;
     std::vector<posicast::qft::FrequencyBounds> m_bounds;
-    std::vector<posicast::qft::Design> m_undo;
-    std::vector<posicast::qft::Design> m_redo;
-    bool m_filling = false;        // tables are being filled: their change signals are not edits
-    bool m_dragRemembered = false; // one undo step per drag
+    bool m_filling = false;        // the plant editor is being filled: its change signals are not edits
+    bool m_editingPlant = false;   // the plant editor's own edit is being applied
     double m_lastUpdateMs = 0.0;
     double m_lastUpdateCpuMs = 0.0;
 
     NicholsChart* m_chart = nullptr;
     QComboBox* m_target = nullptr;       // G or F
     QComboBox* m_newElement = nullptr;
-    QTableWidget* m_elements = nullptr;
-    QTableWidget* m_specs = nullptr;
+    QTableView* m_elements = nullptr;
+    QTableView* m_specs = nullptr;
     QComboBox* m_newSpec = nullptr;
     QTableWidget* m_parameters = nullptr;
     QLineEdit* m_numerator = nullptr;
