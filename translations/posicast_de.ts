@@ -1571,6 +1571,14 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
             <numerusform>Neue G und F an den Prüfstand gesendet (ab dem nächsten Takt). Die %n Moden des neuen geschlossenen Kreises stehen unter Formung unter Formen &gt; Zu formende Moden: Moden anwendengt; Zu formende Moden: „Übernehmen“ legt den Eingangsformer dafür aus.</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Record &amp;every run</source>
+        <translation>&amp;Jeden Lauf aufzeichnen</translation>
+    </message>
+    <message>
+        <source>Record each run as a session until this is turned off</source>
+        <translation>Jeden Lauf als Sitzung aufzeichnen, bis dies ausgeschaltet wird</translation>
+    </message>
 </context>
 <context>
     <name>posicast::ui::MessageBanner</name>
@@ -2408,8 +2416,8 @@ Experiment %7</translation>
     <message numerus="yes">
         <source>%1: %2 Hz, %n mode(s) below 100 rad/s</source>
         <translation>
-            <numerusform />
-            <numerusform />
+            <numerusform></numerusform>
+            <numerusform></numerusform>
         </translation>
     </message>
     <message>
@@ -2584,7 +2592,7 @@ Experiment %7</translation>
     <name>posicast::ui::qft::ElementTableModel</name>
     <message>
         <source>&apos;%1&apos; is not a number</source>
-        <translation>'%1' ist keine Zahl</translation>
+        <translation>&apos;%1&apos; ist keine Zahl</translation>
     </message>
     <message>
         <source>gain</source>
@@ -2989,11 +2997,11 @@ Experiment %7</translation>
     <name>posicast::ui::qft::SpecTableModel</name>
     <message>
         <source>&apos;%1&apos; is not &apos;numerator / denominator&apos;</source>
-        <translation>'%1' hat nicht die Form 'Zähler / Nenner'</translation>
+        <translation>&apos;%1&apos; hat nicht die Form &apos;Zähler / Nenner&apos;</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is not a number</source>
-        <translation>'%1' ist keine Zahl</translation>
+        <translation>&apos;%1&apos; ist keine Zahl</translation>
     </message>
     <message>
         <source>robust stability |T|</source>
@@ -3017,11 +3025,11 @@ Experiment %7</translation>
     </message>
     <message>
         <source>alpha(s) ; beta(s), each as &apos;numerator / denominator&apos; in descending powers of s</source>
-        <translation>alpha(s) ; beta(s), jeweils als 'Zähler / Nenner' in fallenden Potenzen von s</translation>
+        <translation>alpha(s) ; beta(s), jeweils als &apos;Zähler / Nenner&apos; in fallenden Potenzen von s</translation>
     </message>
     <message>
         <source>W(s) as &apos;numerator / denominator&apos; in descending powers of s</source>
-        <translation>W(s) als 'Zähler / Nenner' in fallenden Potenzen von s</translation>
+        <translation>W(s) als &apos;Zähler / Nenner&apos; in fallenden Potenzen von s</translation>
     </message>
     <message>
         <source>Specification</source>
@@ -3045,7 +3053,7 @@ Experiment %7</translation>
     </message>
     <message>
         <source>a tracking spec needs &apos;alpha ; beta&apos;</source>
-        <translation>eine Führungsspezifikation braucht 'alpha ; beta'</translation>
+        <translation>eine Führungsspezifikation braucht &apos;alpha ; beta&apos;</translation>
     </message>
 </context>
 </TS>

@@ -94,8 +94,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
 
 MainWindow::~MainWindow()
 {
-    // The workbench ends the run (tripping the rig) while this window can still take its signals' absence:
-    // it is a child, destroyed after the views it would otherwise report to.
+    // The run ends (the rig tripped) here, before the views go: the workbench is a child of this window and
+    // would otherwise end it from QObject's destructor, reporting to views already destroyed.
     m_workbench->disconnect(this);
     m_workbench->shutDown();
 }
@@ -173,6 +173,10 @@ void MainWindow::createActions()
     m_actRecord->setCheckable(true);
     m_actRecord->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
     m_actRecord->setToolTip(tr("Record the next run as a session in the library (Ctrl+R)"));
+    m_actRecordEvery = new QAction(tr("Record &every run"), this);
+    m_actRecordEvery->setObjectName(QStringLiteral("actionRecordEveryRun"));
+    m_actRecordEvery->setCheckable(true);
+    m_actRecordEvery->setToolTip(tr("Record each run as a session until this is turned off"));
 
     m_actLive = new QAction(tr("&Live plots"), this);
     m_actLive->setObjectName(QStringLiteral("actionLive"));
@@ -200,6 +204,8 @@ void MainWindow::createActions()
                                              " padding: 4px 14px; border-radius: 3px; }"));
     }
     connect(m_actRecord, &QAction::toggled, m_workbench, &Workbench::setRecordNextRun);
+    connect(m_workbench, &Workbench::recordNextRunChanged, m_actRecord, &QAction::setChecked);
+    connect(m_actRecordEvery, &QAction::toggled, m_workbench, &Workbench::setRecordEveryRun);
     showWorkbenchState(m_workbench->state(), m_workbench->stateDetail());
 }
 
@@ -235,6 +241,7 @@ void MainWindow::createMenus()
 
     QMenu* sessions = menuBar()->addMenu(tr("Sess&ions"));
     sessions->addAction(m_actRecord);
+    sessions->addAction(m_actRecordEvery);
     QAction* browse = sessions->addAction(tr("&Browse sessions..."), this, &MainWindow::openSessionBrowser);
     browse->setObjectName(QStringLiteral("actionBrowseSessions"));
     browse->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_B));
@@ -488,6 +495,7 @@ void MainWindow::showWorkbenchState(Workbench::State state, const QString& detai
     m_actStart->setEnabled(!running);
     m_actStop->setEnabled(running);
     m_actRecord->setEnabled(!running);   // the choice is made before a run
+    m_actRecordEvery->setEnabled(!running);
     m_rigDock->setState(state, detail);
     if (state == S::EmergencyStopped) {
         m_banner->showMessage(MessageBanner::Kind::Warning,

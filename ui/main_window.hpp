@@ -119,6 +119,7 @@ private:
     QAction* m_actShaper = nullptr;
     QAction* m_actEmergency = nullptr;
     QAction* m_actRecord = nullptr;
+    QAction* m_actRecordEvery = nullptr;
     QAction* m_actLive = nullptr;
     QByteArray m_defaultState;   // the layout as built, for View > Reset layout
 };

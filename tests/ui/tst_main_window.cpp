@@ -128,6 +128,7 @@ private slots:
         QVERIFY(w.connectRig(RigDock::RigChoice::SimulatedArm));
         QVERIFY(w.startRun());
         QVERIFY(w.recorder() != nullptr);
+        QVERIFY(!w.findChild<QAction*>(QStringLiteral("actionRecord"))->isChecked());   // that was the next run
         QTRY_VERIFY_WITH_TIMEOUT(w.framesReceived() > 500, 20000);   // about a second at 500 Hz
         w.stopRun();
         const std::uint64_t received = w.framesReceived();

@@ -1,5 +1,5 @@
 // The Workbench headless (no window, no widget: a QCoreApplication): connect, start, stop, emergency stop,
-// record and faults on the simulated rigs and on posicast-rigd over a pseudo-terminal. Every end of a run
+// record (the next run, or every run) and faults on the simulated rigs and on posicast-rigd over a pseudo-terminal. Every end of a run
 // trips the rig; a serial connect runs off this thread, keeps the event loop going and can be cancelled.
 #include "ui/workbench/workbench.hpp"
 
@@ -167,6 +167,21 @@ private slots:
         QVERIFY2(QString::fromStdString(sessions.front().rigParamsJson).contains(QStringLiteral("\"drive\":\"simulation\"")),
                  sessions.front().rigParamsJson.c_str());
         QVERIFY(sessions.front().frameCount >= static_cast<std::int64_t>(w.framesReceived()));
+        // "Record the next run" meant that run: the next one is not recorded ...
+        QVERIFY(!w.recordNextRun());
+        QVERIFY(w.start(repeatingSteps()));
+        QVERIFY(w.recorder() == nullptr);
+        w.stop();
+        QCOMPARE(store.list().size(), std::size_t{1});
+        // ... unless every run is to be recorded.
+        w.setRecordEveryRun(true);
+        for (int run = 0; run < 2; ++run) {
+            QVERIFY(w.start(repeatingSteps()));
+            QVERIFY(w.recorder() != nullptr);
+            QVERIFY(QTest::qWaitFor([&] { return w.framesReceived() > 50; }, 10000));
+            w.stop();
+        }
+        QCOMPARE(store.list().size(), std::size_t{3});
     }
 
     void stopOnRigdTripsTheSerialRigAndRecordsAsSerial()
@@ -225,12 +240,17 @@ private slots:
         QCOMPARE(w.state(), State::Connected);
     }
 
-    void destroyingTheWorkbenchTripsTheSerialRig()
+    void startWhileConnectingRunsAndDestroyingTheWorkbenchTripsTheSerialRig()
     {
         Rigd rigd;
         QVERIFY(rigd.start());
         auto* w = new Workbench;
-        QVERIFY2(runOnRigd(*w, rigd), qPrintable(w->stateDetail()));
+        // Start pressed while the rig is still being connected: the run begins once it answers.
+        QVERIFY(w->connectSerial(serialPort(rigd.link)));
+        QVERIFY(w->start(repeatingSteps()));
+        QCOMPARE(w->state(), State::Connecting);
+        QVERIFY(QTest::qWaitFor([&] { return w->isRunning(); }, 8000));
+        QVERIFY(QTest::qWaitFor([&] { return w->framesReceived() > 300; }, 8000));
         QStringList reasons;
         bool faultedWhenTripped = false;
         connect(w, &Workbench::rigTripped, this, [&](const QString& reason) {

@@ -61,6 +61,14 @@ engine::ExperimentConfig Workbench::liveExperiment(const engine::ReferenceProgra
     return ex;
 }
 
+void Workbench::setRecordNextRun(bool on)
+{
+    if (on == m_recordNextRun)
+        return;
+    m_recordNextRun = on;
+    emit recordNextRunChanged(on);
+}
+
 QString Workbench::sessionLibrary() const
 {
     return m_sessionLibrary.isEmpty() ? QString::fromStdString(storage::defaultDatabasePath()) : m_sessionLibrary;
@@ -216,8 +224,10 @@ bool Workbench::start(const engine::ExperimentConfig& experiment)
 {
     if (isRunning())
         return true;
-    if (isConnecting())
-        return true;   // the run starts when the rig answers (or the user cancels)
+    if (isConnecting()) {
+        m_attempt->startAfter = experiment;   // the run starts when the rig answers (unless cancelled)
+        return true;
+    }
     if (!m_rigConfig && m_source != RigSource::Serial) {
         emit problem(tr("Cannot start: %1").arg(tr("connect a rig first")));
         return false;
@@ -244,7 +254,7 @@ bool Workbench::start(const engine::ExperimentConfig& experiment)
         engine::EngineOptions options;
         options.pacing = engine::Pacing::RealTime;
         options.stopAtDuration = false;
-        if (m_recordNextRun)
+        if (m_recordNextRun || m_recordEveryRun)
             options.recorderQueueCapacity = 1 << 16;   // 65 s at 1 kHz before the real-time worker drops
         m_engine.reset();
         m_engine = std::make_unique<engine::Engine>(std::move(pipeline), options);
@@ -264,8 +274,10 @@ bool Workbench::start(const engine::ExperimentConfig& experiment)
     m_resumeAdaptationAtTick.reset();
     emit runStarted();   // views set up for the layout before the first frame
     m_engine->start();
-    if (m_recordNextRun)
+    if (m_recordNextRun || m_recordEveryRun) {
         startRecording(experiment);
+        setRecordNextRun(false);   // that was the next run
+    }
     m_refreshTimer->start();
     setState(State::Running, QString::fromStdString(m_engine->pipeline().rigInfo().description));
     emit notice(tr("Running"), 3000);
@@ -274,6 +286,8 @@ bool Workbench::start(const engine::ExperimentConfig& experiment)
 
 void Workbench::stop()
 {
+    if (isConnecting())
+        m_attempt->startAfter.reset();   // a Start waiting for the rig is called off; the connect goes on
     if (!isRunning())
         return;
     endRun(kTripStopped);

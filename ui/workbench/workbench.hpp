@@ -67,7 +67,7 @@ public:
     // Starts a run of experiment on the connected rig. A serial rig is used up by a run (a run's end trips
     // it): Start connects to it afresh first and returns true while that is under way (state Connecting).
     bool start(const engine::ExperimentConfig& experiment);
-    void stop();             // ends the run and trips the rig (kTripStopped)
+    void stop();             // ends the run and trips the rig (kTripStopped); calls off a start waiting for a connect
     void emergencyStop();    // the rig goes to its safe state within one tick and stays there until Stop
     void shutDown();         // ends everything (kTripShutDown): a connect in progress, the run, the recording
     // Posts a command to the running worker. false if nothing runs (the next start uses the controls'
@@ -81,8 +81,12 @@ public:
                                                            const engine::ContinuousTf& controller);
 
     // ---- recording
-    void setRecordNextRun(bool on) { m_recordNextRun = on; }
+    // Record the next run only: the choice goes off once that run starts recording (recordNextRunChanged).
+    void setRecordNextRun(bool on);
     bool recordNextRun() const { return m_recordNextRun; }
+    // Record every run until this is turned off.
+    void setRecordEveryRun(bool on) { m_recordEveryRun = on; }
+    bool recordEveryRun() const { return m_recordEveryRun; }
     // The session library runs are recorded into (empty: the application-data default).
     void setSessionLibrary(const QString& path) { m_sessionLibrary = path; }
     QString sessionLibrary() const;
@@ -119,6 +123,7 @@ signals:
     void framesArrived(const std::vector<posicast::engine::Frame>& frames);
     void statisticsUpdated(const posicast::engine::EngineStatistics& statistics);
     void rigTripped(const QString& reason);
+    void recordNextRunChanged(bool on);
     void problem(const QString& text);                // something went wrong: for a banner
     void notice(const QString& text, int timeoutMs);  // for a status bar
 
@@ -156,6 +161,7 @@ private:
     QString m_sessionLibrary;
     QString m_lastTripReason;
     bool m_recordNextRun = false;
+    bool m_recordEveryRun = false;
     bool m_emergencyStopped = false;
     bool m_faultReported = false;
     bool m_rigTripped = false;                 // this run's rig has been tripped
