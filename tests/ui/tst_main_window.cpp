@@ -128,6 +128,7 @@ private slots:
         QVERIFY(w.connectRig(RigDock::RigChoice::SimulatedArm));
         QVERIFY(w.startRun());
         QVERIFY(w.recorder() != nullptr);
+        QVERIFY(!w.findChild<QAction*>(QStringLiteral("actionRecord"))->isChecked());   // that was the next run
         QTRY_VERIFY_WITH_TIMEOUT(w.framesReceived() > 500, 20000);   // about a second at 500 Hz
         w.stopRun();
         const std::uint64_t received = w.framesReceived();
@@ -166,6 +167,12 @@ private slots:
         QVERIFY(w.startRun());
         QVERIFY(w.engine()->isRunning());
         QCOMPARE(w.engine()->layout().sampleRateHz, 500.0);
+        // The Steps program runs as the pipeline's repeating program: 0, +s, 0, -s from the dock's step size.
+        const engine::ReferenceProgram& program = w.engine()->pipeline().experiment().reference;
+        QCOMPARE(program.kind, engine::ReferenceProgram::Kind::Steps);
+        QVERIFY(program.repeat);
+        QCOMPARE(program.levels.size(), std::size_t{4});
+        QCOMPARE(program.levels[0], -program.levels[2]);
 
         // Frames arrive in the history the plots draw, in real time (500 Hz).
         QTRY_VERIFY_WITH_TIMEOUT(w.framesReceived() > 250, 5000);
