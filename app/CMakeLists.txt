@@ -13,6 +13,8 @@ file(GLOB_RECURSE POSICAST_TRANSLATABLE_SOURCES CONFIGURE_DEPENDS
     "${PROJECT_SOURCE_DIR}/ui/*.cpp" "${PROJECT_SOURCE_DIR}/ui/*.hpp"
     "${PROJECT_SOURCE_DIR}/core/rig/*.cpp" "${PROJECT_SOURCE_DIR}/core/engine/*.cpp"
     "${PROJECT_SOURCE_DIR}/core/storage/*.cpp")
+# The shaper registry's method labels (plain C++, marked with POSICAST_TRANSLATE_NOOP).
+list(APPEND POSICAST_TRANSLATABLE_SOURCES "${PROJECT_SOURCE_DIR}/core/control/shaper_registry.cpp")
 set(POSICAST_TS_FILES "${PROJECT_SOURCE_DIR}/translations/posicast_de.ts")
 set(POSICAST_TS_FILES ${POSICAST_TS_FILES} PARENT_SCOPE)
 set(POSICAST_TRANSLATABLE_SOURCES ${POSICAST_TRANSLATABLE_SOURCES} PARENT_SCOPE)
@@ -20,7 +22,7 @@ qt_add_translations(posicast_appcommon
     TS_FILES ${POSICAST_TS_FILES}
     SOURCES ${POSICAST_TRANSLATABLE_SOURCES}
     RESOURCE_PREFIX "/i18n"
-    LUPDATE_OPTIONS -no-obsolete -locations none)
+    LUPDATE_OPTIONS -no-obsolete -locations none -tr-function-alias QT_TRANSLATE_NOOP+=POSICAST_TRANSLATE_NOOP)
 
 qt_add_executable(posicast gui/main.cpp)
 target_link_libraries(posicast PRIVATE posicast_ui posicast_appcommon)

@@ -11,8 +11,8 @@
 <context>
     <name>control</name>
     <message>
-        <source>--model: '%1' is not WM,ZM (e.g. 12,1)</source>
-        <translation>--model: '%1' ist nicht WM,ZM (z. B. 12,1)</translation>
+        <source>--model: &apos;%1&apos; is not WM,ZM (e.g. 12,1)</source>
+        <translation>--model: &apos;%1&apos; ist nicht WM,ZM (z. B. 12,1)</translation>
     </message>
 </context>
 <context>
@@ -22,16 +22,16 @@
         <translation>Diese Hilfe anzeigen.</translation>
     </message>
     <message>
-        <source>unexpected argument '%1'</source>
-        <translation>unerwartetes Argument '%1'</translation>
+        <source>unexpected argument &apos;%1&apos;</source>
+        <translation>unerwartetes Argument &apos;%1&apos;</translation>
     </message>
     <message>
-        <source>%1: '%2' is not a finite number</source>
-        <translation>%1: '%2' ist keine endliche Zahl</translation>
+        <source>%1: &apos;%2&apos; is not a finite number</source>
+        <translation>%1: &apos;%2&apos; ist keine endliche Zahl</translation>
     </message>
     <message>
-        <source>%1: '%2' is not a whole number</source>
-        <translation>%1: '%2' ist keine ganze Zahl</translation>
+        <source>%1: &apos;%2&apos; is not a whole number</source>
+        <translation>%1: &apos;%2&apos; ist keine ganze Zahl</translation>
     </message>
     <message>
         <source>Print the result as JSON.</source>
@@ -50,20 +50,20 @@ Befehle:
 </translation>
     </message>
     <message>
-        <source>Run 'posicast-cli COMMAND --help' for the options of one command.</source>
-        <translation>'posicast-cli BEFEHL --help' zeigt die Optionen eines Befehls.</translation>
+        <source>Run &apos;posicast-cli COMMAND --help&apos; for the options of one command.</source>
+        <translation>&apos;posicast-cli BEFEHL --help&apos; zeigt die Optionen eines Befehls.</translation>
     </message>
     <message>
-        <source>Show what Posicast does, headless (the README's run command).</source>
+        <source>Show what Posicast does, headless (the README&apos;s run command).</source>
         <translation>Zeigt ohne Bildschirm, was Posicast tut (der Startbefehl des README).</translation>
     </message>
     <message>
-        <source>posicast-cli: unknown option '%1' (see posicast-cli --help)</source>
-        <translation>posicast-cli: unbekannte Option '%1' (siehe posicast-cli --help)</translation>
+        <source>posicast-cli: unknown option &apos;%1&apos; (see posicast-cli --help)</source>
+        <translation>posicast-cli: unbekannte Option &apos;%1&apos; (siehe posicast-cli --help)</translation>
     </message>
     <message>
-        <source>posicast-cli: unknown command '%1' (see posicast-cli --help)</source>
-        <translation>posicast-cli: unbekannter Befehl '%1' (siehe posicast-cli --help)</translation>
+        <source>posicast-cli: unknown command &apos;%1&apos; (see posicast-cli --help)</source>
+        <translation>posicast-cli: unbekannter Befehl &apos;%1&apos; (siehe posicast-cli --help)</translation>
     </message>
     <message>
         <source>First frequency ratio ω/ωn (default 0.5).</source>
@@ -142,10 +142,6 @@ Befehle:
         <translation>Verstärkung</translation>
     </message>
     <message>
-        <source>Design a ZV, ZVD, ZVDD or EI impulse shaper for one or more modes.</source>
-        <translation>Einen ZV-, ZVD-, ZVDD- oder EI-Impuls-Shaper für eine oder mehrere Moden entwerfen.</translation>
-    </message>
-    <message>
         <source>Estimate of A = wm^2/wn^2 (seed 000 Eq. 13).</source>
         <translation>Schätzwert von A = wm^2/wn^2 (Seed 000, Gl. 13).</translation>
     </message>
@@ -222,16 +218,12 @@ Befehle:
         <translation>PRÜFSTAND</translation>
     </message>
     <message>
-        <source>Also design this shaper from the computed modes: zv, zvd, zvdd, ei.</source>
-        <translation>Aus den berechneten Moden zusätzlich diesen Shaper entwerfen: zv, zvd, zvdd, ei.</translation>
-    </message>
-    <message>
         <source>METHOD</source>
         <translation>METHODE</translation>
     </message>
     <message>
-        <source>Design from the 'model' (default) or the 'paper' modes.</source>
-        <translation>Aus den Moden des Modells ('model', Standard) oder der Veröffentlichung ('paper') entwerfen.</translation>
+        <source>Design from the &apos;model&apos; (default) or the &apos;paper&apos; modes.</source>
+        <translation>Aus den Moden des Modells (&apos;model&apos;, Standard) oder der Veröffentlichung (&apos;paper&apos;) entwerfen.</translation>
     </message>
     <message>
         <source>SOURCE</source>
@@ -242,12 +234,8 @@ Befehle:
         <translation>Die Moden des geschlossenen Regelkreises eines Prüfstands, aus seinem Modell berechnet und wie die Vorlage sie angibt.</translation>
     </message>
     <message>
-        <source>--method: '%1' is not one of zv, zvd, zvdd, ei</source>
-        <translation>--method: '%1' ist keines von zv, zvd, zvdd, ei</translation>
-    </message>
-    <message>
-        <source>--modes: '%1' is not model or paper</source>
-        <translation>--modes: '%1' ist weder model noch paper</translation>
+        <source>--modes: &apos;%1&apos; is not model or paper</source>
+        <translation>--modes: &apos;%1&apos; ist weder model noch paper</translation>
     </message>
     <message>
         <source>--modes: this rig has no %1 modes</source>
@@ -278,11 +266,11 @@ Befehle:
         <translation>Moden des geschlossenen Kreises eines Prüfstands, berechnet und laut Vorlage.</translation>
     </message>
     <message>
-        <source>arm, pendulum or a rig file (default: the experiment's rig).</source>
+        <source>arm, pendulum or a rig file (default: the experiment&apos;s rig).</source>
         <translation>arm, pendulum oder eine Prüfstandsdatei (Standard: der Prüfstand des Experiments).</translation>
     </message>
     <message>
-        <source>An experiment file or builtin:NAME (default: the rig's demonstration).</source>
+        <source>An experiment file or builtin:NAME (default: the rig&apos;s demonstration).</source>
         <translation>Eine Experimentdatei oder builtin:NAME (Standard: die Vorführung des Prüfstands).</translation>
     </message>
     <message>
@@ -298,10 +286,6 @@ Befehle:
         <translation>S</translation>
     </message>
     <message>
-        <source>Shaper method: off, zv, zvd, zvdd, ei, pz.</source>
-        <translation>Shaper-Methode: off, zv, zvd, zvdd, ei, pz.</translation>
-    </message>
-    <message>
         <source>Design the shaper for this mode (repeatable).</source>
         <translation>Den Shaper für diese Mode entwerfen (wiederholbar).</translation>
     </message>
@@ -310,8 +294,8 @@ Befehle:
         <translation>WN,ZETA</translation>
     </message>
     <message>
-        <source>Design from the rig's 'model' modes or the 'paper' ones.</source>
-        <translation>Aus den Modellmoden des Prüfstands ('model') oder denen der Veröffentlichung ('paper') entwerfen.</translation>
+        <source>Design from the rig&apos;s &apos;model&apos; modes or the &apos;paper&apos; ones.</source>
+        <translation>Aus den Modellmoden des Prüfstands (&apos;model&apos;) oder denen der Veröffentlichung (&apos;paper&apos;) entwerfen.</translation>
     </message>
     <message>
         <source>Tune the shaper online (RLS).</source>
@@ -322,7 +306,7 @@ Befehle:
         <translation>Den Shaper nicht im Betrieb nachstellen.</translation>
     </message>
     <message>
-        <source>Random seed of the rig's noise.</source>
+        <source>Random seed of the rig&apos;s noise.</source>
         <translation>Startwert des Zufallsrauschens des Prüfstands.</translation>
     </message>
     <message>
@@ -346,16 +330,8 @@ Befehle:
         <translation>--seed: muss null oder positiv sein</translation>
     </message>
     <message>
-        <source>--shaper: '%1' is not one of off, zv, zvd, zvdd, ei, pz</source>
-        <translation>--shaper: '%1' ist keines von off, zv, zvd, zvdd, ei, pz</translation>
-    </message>
-    <message>
         <source>--adaptive and --no-adaptive exclude each other</source>
         <translation>--adaptive und --no-adaptive schließen einander aus</translation>
-    </message>
-    <message>
-        <source>--adaptive needs a shaper (--shaper zv|zvd|zvdd|ei|pz)</source>
-        <translation>--adaptive braucht einen Shaper (--shaper zv|zvd|zvdd|ei|pz)</translation>
     </message>
     <message>
         <source>Rig %1, experiment %2, shaper %3%4, %5 s at %6 Hz, seed %7</source>
@@ -390,8 +366,8 @@ Befehle:
         <translation>Ein Experiment auf einem simulierten Prüfstand ohne Oberfläche ausführen und seine Kennwerte ausgeben.</translation>
     </message>
     <message>
-        <source>--mode: '%1' is not WN,ZETA (rad/s, damping)</source>
-        <translation>--mode: '%1' ist nicht WN,ZETA (rad/s, Dämpfung)</translation>
+        <source>--mode: &apos;%1&apos; is not WN,ZETA (rad/s, damping)</source>
+        <translation>--mode: &apos;%1&apos; ist nicht WN,ZETA (rad/s, Dämpfung)</translation>
     </message>
     <message>
         <source>none (no LTI controller meets this here)</source>
@@ -426,12 +402,12 @@ Befehle:
         <translation>QFT-Schranken eines Entwurfs: das zulässige |L0| [dB] je Entwurfsfrequenz und Phase.</translation>
     </message>
     <message>
-        <source>--every must be at least the design's phase step (%1 deg)</source>
+        <source>--every must be at least the design&apos;s phase step (%1 deg)</source>
         <translation>--every muss mindestens die Phasenschrittweite des Entwurfs sein (%1 Grad)</translation>
     </message>
     <message>
-        <source>QFT bounds of '%1': allowed |L0| [dB] per phase [deg]</source>
-        <translation>QFT-Schranken von '%1': zulässiges |L0| [dB] je Phase [Grad]</translation>
+        <source>QFT bounds of &apos;%1&apos;: allowed |L0| [dB] per phase [deg]</source>
+        <translation>QFT-Schranken von &apos;%1&apos;: zulässiges |L0| [dB] je Phase [Grad]</translation>
     </message>
     <message>
         <source>omega = %1 rad/s</source>
@@ -466,8 +442,8 @@ Befehle:
         <translation>VERLETZT</translation>
     </message>
     <message>
-        <source>QFT check of '%1' over %2 plants</source>
-        <translation>QFT-Prüfung von '%1' über %2 Strecken</translation>
+        <source>QFT check of &apos;%1&apos; over %2 plants</source>
+        <translation>QFT-Prüfung von &apos;%1&apos; über %2 Strecken</translation>
     </message>
     <message>
         <source>omega [rad/s]  quantity           worst [dB]  limit [dB]  margin [dB]  L0 vs bound [dB]</source>
@@ -498,16 +474,16 @@ Befehle:
         <translation>Aufruf: qft bounds|check --design DATEI|builtin:pendulum [--json]</translation>
     </message>
     <message>
-        <source>unknown qft command '%1' (bounds or check)</source>
-        <translation>unbekannter qft-Befehl '%1' (bounds oder check)</translation>
+        <source>unknown qft command &apos;%1&apos; (bounds or check)</source>
+        <translation>unbekannter qft-Befehl &apos;%1&apos; (bounds oder check)</translation>
     </message>
     <message>
         <source>QFT design: bounds per frequency and phase, check over the plant family.</source>
         <translation>QFT-Entwurf: Schranken je Frequenz und Phase, Prüfung über die Streckenfamilie.</translation>
     </message>
     <message>
-        <source>Record the run as a session (see 'posicast-cli sessions').</source>
-        <translation>Den Lauf als Sitzung aufzeichnen (siehe 'posicast-cli sessions').</translation>
+        <source>Record the run as a session (see &apos;posicast-cli sessions&apos;).</source>
+        <translation>Den Lauf als Sitzung aufzeichnen (siehe &apos;posicast-cli sessions&apos;).</translation>
     </message>
     <message>
         <source>Session library for --record (default: the setting, else the application-data folder).</source>
@@ -530,12 +506,12 @@ Befehle:
         <translation>vollständig</translation>
     </message>
     <message>
-        <source>a session id is needed (see 'posicast-cli sessions list')</source>
-        <translation>eine Sitzungsnummer fehlt (siehe 'posicast-cli sessions list')</translation>
+        <source>a session id is needed (see &apos;posicast-cli sessions list&apos;)</source>
+        <translation>eine Sitzungsnummer fehlt (siehe &apos;posicast-cli sessions list&apos;)</translation>
     </message>
     <message>
-        <source>'%1' is not a session id</source>
-        <translation>'%1' ist keine Sitzungsnummer</translation>
+        <source>&apos;%1&apos; is not a session id</source>
+        <translation>&apos;%1&apos; ist keine Sitzungsnummer</translation>
     </message>
     <message>
         <source>Session library (default: the setting, else the application-data folder).</source>
@@ -590,16 +566,16 @@ Befehle:
         <translation>export braucht --out DATEI</translation>
     </message>
     <message>
-        <source>--format: '%1' is neither csv nor mat</source>
-        <translation>--format: '%1' ist weder csv noch mat</translation>
+        <source>--format: &apos;%1&apos; is neither csv nor mat</source>
+        <translation>--format: &apos;%1&apos; ist weder csv noch mat</translation>
     </message>
     <message>
-        <source>cannot write '%1'</source>
-        <translation>'%1' kann nicht geschrieben werden</translation>
+        <source>cannot write &apos;%1&apos;</source>
+        <translation>&apos;%1&apos; kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <source>writing '%1' failed (disk full?)</source>
-        <translation>Schreiben von '%1' fehlgeschlagen (Datenträger voll?)</translation>
+        <source>writing &apos;%1&apos; failed (disk full?)</source>
+        <translation>Schreiben von &apos;%1&apos; fehlgeschlagen (Datenträger voll?)</translation>
     </message>
     <message>
         <source>Wrote session %1 (%2 frames) to %3</source>
@@ -614,7 +590,7 @@ Befehle:
         <translation>Baudrate eines seriellen Prüfstands (Standard 921600).</translation>
     </message>
     <message>
-        <source>A serial line silent this long is a fault [s] (default: the rig's).</source>
+        <source>A serial line silent this long is a fault [s] (default: the rig&apos;s).</source>
         <translation>Eine so lange stumme serielle Leitung ist ein Fehler [s] (Standard: der Wert des Prüfstands).</translation>
     </message>
     <message>
@@ -670,7 +646,7 @@ Befehle:
         <translation>Flexibler Arm, Verzögerungsformer, im Betrieb per RLS eingestellt ab A = 1, B = 0 (Quelle 000 Gl. 17-18)</translation>
     </message>
     <message>
-        <source>Two-staged pendulum (seed 001) under the seed's G and F, square wave, no shaper</source>
+        <source>Two-staged pendulum (seed 001) under the seed&apos;s G and F, square wave, no shaper</source>
         <translation>Zweistufiges Pendel (Quelle 001) mit G und F der Quelle, Rechteckfolge, ohne Eingangsformer</translation>
     </message>
     <message>
@@ -686,10 +662,6 @@ Befehle:
 More: posicast-cli --help; with a display, bash scripts/run.sh opens the workbench.</source>
         <translation>Vergleichen Sie Überschwingen, Einschwingzeit und Effektivwert der Beschleunigung jedes Paares oben.
 Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkbank.</translation>
-    </message>
-    <message>
-        <source>whatif needs --shaper METHOD (off, zv, zvd, zvdd, ei, pz)</source>
-        <translation>whatif braucht --shaper METHODE (off, zv, zvd, zvdd, ei, pz)</translation>
     </message>
     <message>
         <source>Session %1 (%2) re-run with shaper %3%4: %5 set points, %6 frames</source>
@@ -708,10 +680,6 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>Effektivwert der Beschleunigung über den Lauf: %1 -&gt; %2 (Verhältnis %3)</translation>
     </message>
     <message>
-        <source>whatif: the shaper to re-run with (off, zv, zvd, zvdd, ei, pz).</source>
-        <translation>whatif: der Shaper für den neuen Lauf (off, zv, zvd, zvdd, ei, pz).</translation>
-    </message>
-    <message>
         <source>whatif: tune the shaper online (RLS).</source>
         <translation>whatif: den Shaper online nachstellen (RLS).</translation>
     </message>
@@ -720,16 +688,16 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>whatif: den Shaper nicht online nachstellen.</translation>
     </message>
     <message>
-        <source>whatif: design from the rig's 'model' modes or the 'paper' ones.</source>
-        <translation>whatif: aus den Moden des Modells ('model') oder der Veröffentlichung ('paper') auslegen.</translation>
+        <source>whatif: design from the rig&apos;s &apos;model&apos; modes or the &apos;paper&apos; ones.</source>
+        <translation>whatif: aus den Moden des Modells (&apos;model&apos;) oder der Veröffentlichung (&apos;paper&apos;) auslegen.</translation>
     </message>
     <message>
         <source>whatif: simulate this rig (arm, pendulum or a rig file); needed for sessions of a serial rig.</source>
         <translation>whatif: diesen Prüfstand simulieren (arm, pendulum oder eine Prüfstandsdatei); nötig für Sitzungen eines seriellen Prüfstands.</translation>
     </message>
     <message>
-        <source>whatif: record the re-run as a session tagged 'what-if'.</source>
-        <translation>whatif: den neuen Lauf als Sitzung mit dem Schlagwort 'what-if' aufzeichnen.</translation>
+        <source>whatif: record the re-run as a session tagged &apos;what-if&apos;.</source>
+        <translation>whatif: den neuen Lauf als Sitzung mit dem Schlagwort &apos;what-if&apos; aufzeichnen.</translation>
     </message>
     <message>
         <source>Lists, shows, exports, deletes and re-runs (what if) recorded sessions.
@@ -750,47 +718,110 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>sagen Sie, was zu tun ist: list, show, export, delete oder whatif</translation>
     </message>
     <message>
-        <source>unknown action '%1' (list, show, export, delete or whatif)</source>
-        <translation>unbekannte Aktion '%1' (list, show, export, delete oder whatif)</translation>
+        <source>unknown action &apos;%1&apos; (list, show, export, delete or whatif)</source>
+        <translation>unbekannte Aktion &apos;%1&apos; (list, show, export, delete oder whatif)</translation>
     </message>
     <message>
         <source>List, show, export (CSV, MAT), delete or re-run (what if) recorded sessions.</source>
         <translation>Aufgezeichnete Sitzungen auflisten, zeigen, exportieren (CSV, MAT), löschen oder neu rechnen (was wäre wenn).</translation>
     </message>
+    <message>
+        <source>Also design this impulse shaper from the computed modes: %1.</source>
+        <translation>Zusätzlich diesen Impulsformer aus den berechneten Moden entwerfen: %1.</translation>
+    </message>
+    <message>
+        <source>--method: &apos;%1&apos; is not an impulse shaper (%2)</source>
+        <translation>--method: &apos;%1&apos; ist kein Impulsformer (%2)</translation>
+    </message>
+    <message>
+        <source>Shaper method: %1 (any case).</source>
+        <translation>Formermethode: %1 (Groß-/Kleinschreibung beliebig).</translation>
+    </message>
+    <message>
+        <source>--adaptive needs a shaper (--shaper METHOD other than off)</source>
+        <translation>--adaptive braucht einen Former (--shaper METHODE, nicht off)</translation>
+    </message>
+    <message>
+        <source>Adaptation kept the last good shaper on %1 ticks (estimate at a guard limit) and refused a redesign on %2</source>
+        <translation>Die Adaption behielt den letzten guten Former in %1 Takten (Schätzung an einer Schutzgrenze) und verweigerte einen Neuentwurf in %2</translation>
+    </message>
+    <message>
+        <source>whatif needs --shaper METHOD (%1)</source>
+        <translation>whatif braucht --shaper METHODE (%1)</translation>
+    </message>
+    <message>
+        <source>whatif: the shaper to re-run with (%1).</source>
+        <translation>whatif: der Former für die Wiederholung (%1).</translation>
+    </message>
+    <message>
+        <source>Design an impulse shaper (any of the registry&apos;s) for one or more modes.</source>
+        <translation>Einen Impulsformer (beliebig aus dem Register) für eine oder mehrere Moden entwerfen.</translation>
+    </message>
+    <message>
+        <source>%1: &apos;%2&apos; is not one of %3</source>
+        <translation>%1: &apos;%2&apos; ist keine der Methoden %3</translation>
+    </message>
 </context>
 <context>
     <name>posicast::cli::ShaperOptions</name>
     <message>
-        <source>Shaper method: zv, zvd, zvdd or ei.</source>
-        <translation>Shaper-Verfahren: zv, zvd, zvdd oder ei.</translation>
-    </message>
-    <message>
-        <source>Tolerable vibration V of the EI shaper, 0 to 0.15 (default 0.05).</source>
-        <translation>Tolerierbare Schwingung V des EI-Shapers, 0 bis 0,15 (Vorgabe 0,05).</translation>
-    </message>
-    <message>
         <source>A mode to shape for: natural frequency [rad/s] and damping ratio, e.g. 12.5,0.05 (repeatable).</source>
         <translation>Eine zu formende Mode: Eigenfrequenz [rad/s] und Dämpfungsgrad, z. B. 12.5,0.05 (wiederholbar).</translation>
-    </message>
-    <message>
-        <source>--method is required (zv, zvd, zvdd or ei)</source>
-        <translation>--method ist erforderlich (zv, zvd, zvdd oder ei)</translation>
-    </message>
-    <message>
-        <source>--method: '%1' is not a method (zv, zvd, zvdd or ei)</source>
-        <translation>--method: '%1' ist kein Verfahren (zv, zvd, zvdd oder ei)</translation>
-    </message>
-    <message>
-        <source>--vtol applies to --method ei only</source>
-        <translation>--vtol gilt nur für --method ei</translation>
     </message>
     <message>
         <source>--mode WN,ZETA is required (natural frequency in rad/s, damping ratio)</source>
         <translation>--mode WN,ZETA ist erforderlich (Eigenfrequenz in rad/s, Dämpfungsgrad)</translation>
     </message>
     <message>
-        <source>--mode: '%1' is not WN,ZETA (e.g. 12.5,0.05)</source>
-        <translation>--mode: '%1' ist nicht WN,ZETA (z. B. 12.5,0.05)</translation>
+        <source>--mode: &apos;%1&apos; is not WN,ZETA (e.g. 12.5,0.05)</source>
+        <translation>--mode: &apos;%1&apos; ist nicht WN,ZETA (z. B. 12.5,0.05)</translation>
+    </message>
+    <message>
+        <source>Shaper method: %1 (any case).</source>
+        <translation>Formermethode: %1 (Groß-/Kleinschreibung beliebig).</translation>
+    </message>
+    <message>
+        <source>Tolerable vibration V of the EI shapers, %1 to %2 (default %3).</source>
+        <translation>Tolerierbare Schwingung V der EI-Former, %1 bis %2 (Vorgabe %3).</translation>
+    </message>
+    <message>
+        <source>--method is required (%1)</source>
+        <translation>--method ist erforderlich (%1)</translation>
+    </message>
+    <message>
+        <source>--method: &apos;%1&apos; is not an impulse shaper (%2)</source>
+        <translation>--method: &apos;%1&apos; ist kein Impulsformer (%2)</translation>
+    </message>
+    <message>
+        <source>--vtol applies to the EI shapers only, not to %1</source>
+        <translation>--vtol gilt nur für die EI-Former, nicht für %1</translation>
+    </message>
+</context>
+<context>
+    <name>posicast::control</name>
+    <message>
+        <source>Off</source>
+        <translation>Aus</translation>
+    </message>
+    <message>
+        <source>ZV / delayed input</source>
+        <translation>ZV / verzögerter Eingang</translation>
+    </message>
+    <message>
+        <source>ZVD</source>
+        <translation>ZVD</translation>
+    </message>
+    <message>
+        <source>ZVDD</source>
+        <translation>ZVDD</translation>
+    </message>
+    <message>
+        <source>EI (extra insensitive)</source>
+        <translation>EI (besonders unempfindlich)</translation>
+    </message>
+    <message>
+        <source>Pole/zero cancellation</source>
+        <translation>Pol-/Nullstellenkompensation</translation>
     </message>
 </context>
 <context>
@@ -844,20 +875,16 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>Zeiten müssen null oder positiv und streng steigend sein</translation>
     </message>
     <message>
-        <source>'%1' is not one of knob, steps, square, setpoints</source>
-        <translation>'%1' ist keines von knob, steps, square, setpoints</translation>
-    </message>
-    <message>
-        <source>'%1' is not one of off, zv, zvd, zvdd, ei, pz</source>
-        <translation>'%1' ist keines von off, zv, zvd, zvdd, ei, pz</translation>
+        <source>&apos;%1&apos; is not one of knob, steps, square, setpoints</source>
+        <translation>&apos;%1&apos; ist keines von knob, steps, square, setpoints</translation>
     </message>
     <message>
         <source>needs 1 to %1 modes</source>
         <translation>braucht 1 bis %1 Moden</translation>
     </message>
     <message>
-        <source>must be an object {"wn": rad/s, "zeta": damping}</source>
-        <translation>muss ein Objekt {"wn": rad/s, "zeta": Dämpfung} sein</translation>
+        <source>must be an object {&quot;wn&quot;: rad/s, &quot;zeta&quot;: damping}</source>
+        <translation>muss ein Objekt {&quot;wn&quot;: rad/s, &quot;zeta&quot;: Dämpfung} sein</translation>
     </message>
     <message>
         <source>must be positive [rad/s]</source>
@@ -868,12 +895,8 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>braucht sowohl wn als auch zeta</translation>
     </message>
     <message>
-        <source>must be "model", "paper" or a list of {"wn", "zeta"}</source>
-        <translation>muss "model", "paper" oder eine Liste von {"wn", "zeta"} sein</translation>
-    </message>
-    <message>
-        <source>must be in (0, 0.15] (Singhose's fit)</source>
-        <translation>muss in (0, 0,15] liegen (Singhoses Näherung)</translation>
+        <source>must be &quot;model&quot;, &quot;paper&quot; or a list of {&quot;wn&quot;, &quot;zeta&quot;}</source>
+        <translation>muss &quot;model&quot;, &quot;paper&quot; oder eine Liste von {&quot;wn&quot;, &quot;zeta&quot;} sein</translation>
     </message>
     <message>
         <source>must be in (0, 1)</source>
@@ -888,8 +911,8 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>der Arm schließt seinen eigenen Kreis (PD): er nimmt kein Vorfilter und keinen Regler</translation>
     </message>
     <message>
-        <source>'%1' is not one of arm, pendulum</source>
-        <translation>'%1' ist keines von arm, pendulum</translation>
+        <source>&apos;%1&apos; is not one of arm, pendulum</source>
+        <translation>&apos;%1&apos; ist keines von arm, pendulum</translation>
     </message>
     <message>
         <source>must be positive and at most 1e6 s</source>
@@ -900,8 +923,8 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>die Adaption stellt einen Shaper nach: auch shaper.method setzen</translation>
     </message>
     <message>
-        <source>%1: shaper.modes: the seed gives no modes for this rig; use "model" or a list</source>
-        <translation>%1: shaper.modes: die Vorlage gibt für diesen Prüfstand keine Moden an; "model" oder eine Liste verwenden</translation>
+        <source>%1: shaper.modes: the seed gives no modes for this rig; use &quot;model&quot; or a list</source>
+        <translation>%1: shaper.modes: die Vorlage gibt für diesen Prüfstand keine Moden an; &quot;model&quot; oder eine Liste verwenden</translation>
     </message>
     <message>
         <source>reference</source>
@@ -938,6 +961,14 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
     <message>
         <source>gain K1</source>
         <translation>Verstärkung K1</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not one of %2</source>
+        <translation>&apos;%1&apos; ist keiner von %2</translation>
+    </message>
+    <message>
+        <source>must be in [%1, %2], the EI shapers&apos; tolerable vibration (got %3)</source>
+        <translation>muss in [%1, %2] liegen, der tolerierbaren Schwingung der EI-Former (erhalten: %3)</translation>
     </message>
 </context>
 <context>
@@ -1060,7 +1091,7 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
 <context>
     <name>posicast::rig::SerialRig</name>
     <message>
-        <source>cannot create the serial rig's command pipe</source>
+        <source>cannot create the serial rig&apos;s command pipe</source>
         <translation>die Befehlsleitung (Pipe) des seriellen Prüfstands kann nicht angelegt werden</translation>
     </message>
     <message>
@@ -1103,12 +1134,12 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
 <context>
     <name>posicast::rigd</name>
     <message>
-        <source>%1: '%2' is not a probability between 0 and 1</source>
-        <translation>%1: '%2' ist keine Wahrscheinlichkeit zwischen 0 und 1</translation>
+        <source>%1: &apos;%2&apos; is not a probability between 0 and 1</source>
+        <translation>%1: &apos;%2&apos; ist keine Wahrscheinlichkeit zwischen 0 und 1</translation>
     </message>
     <message>
-        <source>%1: '%2' is not a time in seconds &gt;= 0</source>
-        <translation>%1: '%2' ist keine Zeit in Sekunden &gt;= 0</translation>
+        <source>%1: &apos;%2&apos; is not a time in seconds &gt;= 0</source>
+        <translation>%1: &apos;%2&apos; ist keine Zeit in Sekunden &gt;= 0</translation>
     </message>
     <message>
         <source>Serves a simulated rig over a pseudo-terminal (docs/protocol.md).</source>
@@ -1131,7 +1162,7 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>PFAD</translation>
     </message>
     <message>
-        <source>Random seed of the rig's noise and of the fault injection.</source>
+        <source>Random seed of the rig&apos;s noise and of the fault injection.</source>
         <translation>Startwert des Rauschens des Prüfstands und der Fehlereinspeisung.</translation>
     </message>
     <message>
@@ -1167,8 +1198,8 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>Stille-Zeitgrenze, die der Prüfstand meldet und selbst anwendet [s] (Standard 0,3).</translation>
     </message>
     <message>
-        <source>unexpected argument '%1'</source>
-        <translation>unerwartetes Argument '%1'</translation>
+        <source>unexpected argument &apos;%1&apos;</source>
+        <translation>unerwartetes Argument &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--rig is required (arm, pendulum or a rig file)</source>
@@ -1183,8 +1214,8 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>--timeout: %1 s liegt außerhalb von 0,3 bis 60 s</translation>
     </message>
     <message>
-        <source>--seed: '%1' is not a whole number &gt;= 0</source>
-        <translation>--seed: '%1' ist keine ganze Zahl &gt;= 0</translation>
+        <source>--seed: &apos;%1&apos; is not a whole number &gt;= 0</source>
+        <translation>--seed: &apos;%1&apos; ist keine ganze Zahl &gt;= 0</translation>
     </message>
     <message>
         <source>posicast-rigd: cannot create a pseudo-terminal: %1</source>
@@ -1321,8 +1352,8 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <source>%n s</source>
         <comment>plot window length</comment>
         <translation>
-            <numerusform />
-            <numerusform />
+            <numerusform></numerusform>
+            <numerusform></numerusform>
         </translation>
     </message>
     <message>
@@ -1527,8 +1558,8 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
     <message numerus="yes">
         <source>%1: %2 Hz, %n mode(s) below 100 rad/s</source>
         <translation>
-            <numerusform />
-            <numerusform />
+            <numerusform></numerusform>
+            <numerusform></numerusform>
         </translation>
     </message>
     <message>
@@ -1640,7 +1671,7 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>Sitzung %1 aufgezeichnet (%2 Frames) in %3</translation>
     </message>
     <message>
-        <source>Start a rig first: the design goes to the running rig's outer loop.</source>
+        <source>Start a rig first: the design goes to the running rig&apos;s outer loop.</source>
         <translation>Zuerst einen Prüfstand starten: Der Entwurf geht an den äußeren Regelkreis des laufenden Prüfstands.</translation>
     </message>
     <message>
@@ -1652,7 +1683,7 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>Dieser Entwurf ist am Prüfstand nicht verwendbar: %1</translation>
     </message>
     <message numerus="yes">
-        <source>New G and F sent to the rig (from the next tick). The new closed loop's %n mode(s) are in Shaping &gt; Modes to shape: Apply modes redesigns the shaper for them.</source>
+        <source>New G and F sent to the rig (from the next tick). The new closed loop&apos;s %n mode(s) are in Shaping &gt; Modes to shape: Apply modes redesigns the shaper for them.</source>
         <translation>
             <numerusform>Neue G und F an den Prüfstand gesendet (ab dem nächsten Takt). Die %n Mode des neuen geschlossenen Kreises steht unter Formung unter Formen &gt; Zu formende Moden: Moden anwendengt; Zu formende Moden: „Übernehmen“ legt den Eingangsformer dafür aus.</numerusform>
             <numerusform>Neue G und F an den Prüfstand gesendet (ab dem nächsten Takt). Die %n Moden des neuen geschlossenen Kreises stehen unter Formung unter Formen &gt; Zu formende Moden: Moden anwendengt; Zu formende Moden: „Übernehmen“ legt den Eingangsformer dafür aus.</numerusform>
@@ -1693,7 +1724,7 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>Sollwert-Drehknopf</translation>
     </message>
     <message>
-        <source>The operator's potentiometer: turning it sets the reference at once (arrow keys and Page Up/Down when it has focus).</source>
+        <source>The operator&apos;s potentiometer: turning it sets the reference at once (arrow keys and Page Up/Down when it has focus).</source>
         <translation>Das Potentiometer des Bedieners: Drehen setzt den Sollwert sofort (Pfeiltasten und Bild auf/ab, wenn er den Fokus hat).</translation>
     </message>
     <message>
@@ -1785,11 +1816,11 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>r = %1 %2</translation>
     </message>
     <message>
-        <source>Set point "%1" is not time:value.</source>
+        <source>Set point &quot;%1&quot; is not time:value.</source>
         <translation>Sollpunkt „%1“ hat nicht die Form Zeit:Wert.</translation>
     </message>
     <message>
-        <source>Set point "%1": times must be &gt;= 0 and ascending.</source>
+        <source>Set point &quot;%1&quot;: times must be &gt;= 0 and ascending.</source>
         <translation>Sollpunkt „%1“: Zeiten müssen &gt;= 0 und aufsteigend sein.</translation>
     </message>
     <message>
@@ -2122,7 +2153,7 @@ Experiment %7</translation>
         <translation>Speichern fehlgeschlagen</translation>
     </message>
     <message>
-        <source>%1 "%2"</source>
+        <source>%1 &quot;%2&quot;</source>
         <translation>%1 „%2“</translation>
     </message>
     <message>
@@ -2153,34 +2184,6 @@ Experiment %7</translation>
         <translation>Geformter oder roher Sollwert in den Regelkreis (F2). Der Shaper läuft auch ausgeschaltet weiter, daher ist das Zurückschalten stoßfrei.</translation>
     </message>
     <message>
-        <source>Off</source>
-        <translation>Aus</translation>
-    </message>
-    <message>
-        <source>ZV / delayed input</source>
-        <translation>ZV / verzögerter Eingang</translation>
-    </message>
-    <message>
-        <source>ZVD</source>
-        <translation>ZVD</translation>
-    </message>
-    <message>
-        <source>ZVDD</source>
-        <translation>ZVDD</translation>
-    </message>
-    <message>
-        <source>EI (extra insensitive)</source>
-        <translation>EI (extra unempfindlich)</translation>
-    </message>
-    <message>
-        <source>Multi-mode (ZVD per mode)</source>
-        <translation>Mehrmodal (ZVD je Mode)</translation>
-    </message>
-    <message>
-        <source>Pole/zero cancellation</source>
-        <translation>Pol-/Nullstellenkompensation</translation>
-    </message>
-    <message>
         <source> %</source>
         <translation> %</translation>
     </message>
@@ -2201,7 +2204,7 @@ Experiment %7</translation>
         <translation>&amp;Einfrieren</translation>
     </message>
     <message>
-        <source>Keep estimating but hold the shaper's tuning</source>
+        <source>Keep estimating but hold the shaper&apos;s tuning</source>
         <translation>Weiter schätzen, aber die Einstellung des Shapers halten</translation>
     </message>
     <message>
@@ -2355,8 +2358,8 @@ Experiment %7</translation>
     <message numerus="yes">
         <source>Impulse sequence (%n impulses)</source>
         <translation>
-            <numerusform />
-            <numerusform />
+            <numerusform></numerusform>
+            <numerusform></numerusform>
         </translation>
     </message>
     <message>
@@ -2375,7 +2378,7 @@ Experiment %7</translation>
         <translation>Taktrate:</translation>
     </message>
     <message>
-        <source>Measured ticks per second against the rig's nominal rate</source>
+        <source>Measured ticks per second against the rig&apos;s nominal rate</source>
         <translation>Gemessene Takte pro Sekunde gegenüber der Nennrate des Prüfstands</translation>
     </message>
     <message>
@@ -2399,7 +2402,7 @@ Experiment %7</translation>
         <translation>Verworfene Frames:</translation>
     </message>
     <message>
-        <source>Frames the plots' queue could not take (the recording is not affected)</source>
+        <source>Frames the plots&apos; queue could not take (the recording is not affected)</source>
         <translation>Frames, die die Warteschlange der Diagramme nicht aufnehmen konnte (die Aufzeichnung ist nicht betroffen)</translation>
     </message>
     <message>
@@ -2489,16 +2492,16 @@ Experiment %7</translation>
         <translation>Name erwartet</translation>
     </message>
     <message>
-        <source>unknown spec kind '%1' (robustStability, outputDisturbance, inputDisturbance, tracking, controlEffort)</source>
-        <translation>unbekannte Spezifikationsart '%1' (robustStability, outputDisturbance, inputDisturbance, tracking, controlEffort)</translation>
+        <source>unknown spec kind &apos;%1&apos; (robustStability, outputDisturbance, inputDisturbance, tracking, controlEffort)</source>
+        <translation>unbekannte Spezifikationsart &apos;%1&apos; (robustStability, outputDisturbance, inputDisturbance, tracking, controlEffort)</translation>
     </message>
     <message>
-        <source>unknown unit '%1' (dB or linear)</source>
-        <translation>unbekannte Einheit '%1' (dB oder linear)</translation>
+        <source>unknown unit &apos;%1&apos; (dB or linear)</source>
+        <translation>unbekannte Einheit &apos;%1&apos; (dB oder linear)</translation>
     </message>
     <message>
-        <source>unknown element '%1' (gain, integrator, realPole, realZero, complexPole, complexZero, leadLag, notch)</source>
-        <translation>unbekanntes Element '%1' (gain, integrator, realPole, realZero, complexPole, complexZero, leadLag, notch)</translation>
+        <source>unknown element &apos;%1&apos; (gain, integrator, realPole, realZero, complexPole, complexZero, leadLag, notch)</source>
+        <translation>unbekanntes Element &apos;%1&apos; (gain, integrator, realPole, realZero, complexPole, complexZero, leadLag, notch)</translation>
     </message>
     <message>
         <source>not valid JSON: %1 at offset %2</source>
@@ -2509,8 +2512,8 @@ Experiment %7</translation>
         <translation>ein Entwurf muss ein JSON-Objekt sein</translation>
     </message>
     <message>
-        <source>expected "posicast-qft-design", got "%1"</source>
-        <translation>"posicast-qft-design" erwartet, erhalten: "%1"</translation>
+        <source>expected &quot;posicast-qft-design&quot;, got &quot;%1&quot;</source>
+        <translation>&quot;posicast-qft-design&quot; erwartet, erhalten: &quot;%1&quot;</translation>
     </message>
     <message>
         <source>only version 1 is known</source>
@@ -2521,16 +2524,16 @@ Experiment %7</translation>
         <translation>ganze Zahl von 2 bis 1000 erwartet</translation>
     </message>
     <message>
-        <source>unknown built-in design '%1' (known: %2)</source>
-        <translation>unbekannter eingebauter Entwurf '%1' (bekannt: %2)</translation>
+        <source>unknown built-in design &apos;%1&apos; (known: %2)</source>
+        <translation>unbekannter eingebauter Entwurf &apos;%1&apos; (bekannt: %2)</translation>
     </message>
     <message>
-        <source>cannot open '%1': %2</source>
-        <translation>'%1' kann nicht geöffnet werden: %2</translation>
+        <source>cannot open &apos;%1&apos;: %2</source>
+        <translation>&apos;%1&apos; kann nicht geöffnet werden: %2</translation>
     </message>
     <message>
-        <source>cannot write '%1': %2</source>
-        <translation>'%1' kann nicht geschrieben werden: %2</translation>
+        <source>cannot write &apos;%1&apos;: %2</source>
+        <translation>&apos;%1&apos; kann nicht geschrieben werden: %2</translation>
     </message>
 </context>
 <context>
@@ -2855,12 +2858,12 @@ Experiment %7</translation>
         <translation>QFT-Entwurf speichern</translation>
     </message>
     <message>
-        <source>'%1' is not a number</source>
-        <translation>'%1' ist keine Zahl</translation>
+        <source>&apos;%1&apos; is not a number</source>
+        <translation>&apos;%1&apos; ist keine Zahl</translation>
     </message>
     <message>
-        <source>design frequency '%1' is not a number</source>
-        <translation>Entwurfsfrequenz '%1' ist keine Zahl</translation>
+        <source>design frequency &apos;%1&apos; is not a number</source>
+        <translation>Entwurfsfrequenz &apos;%1&apos; ist keine Zahl</translation>
     </message>
     <message>
         <source>%1 of %2 plants closed-loop stable (roots) | %3 | update %4 ms</source>
@@ -2931,20 +2934,20 @@ Experiment %7</translation>
         <translation>Familie</translation>
     </message>
     <message>
-        <source>'%1' is not 'numerator / denominator'</source>
-        <translation>'%1' hat nicht die Form 'Zähler / Nenner'</translation>
+        <source>&apos;%1&apos; is not &apos;numerator / denominator&apos;</source>
+        <translation>&apos;%1&apos; hat nicht die Form &apos;Zähler / Nenner&apos;</translation>
     </message>
     <message>
-        <source>alpha(s) ; beta(s), each as 'numerator / denominator' in descending powers of s</source>
-        <translation>alpha(s) ; beta(s), jeweils als 'Zähler / Nenner' in fallenden Potenzen von s</translation>
+        <source>alpha(s) ; beta(s), each as &apos;numerator / denominator&apos; in descending powers of s</source>
+        <translation>alpha(s) ; beta(s), jeweils als &apos;Zähler / Nenner&apos; in fallenden Potenzen von s</translation>
     </message>
     <message>
-        <source>W(s) as 'numerator / denominator' in descending powers of s</source>
-        <translation>W(s) als 'Zähler / Nenner' in fallenden Potenzen von s</translation>
+        <source>W(s) as &apos;numerator / denominator&apos; in descending powers of s</source>
+        <translation>W(s) als &apos;Zähler / Nenner&apos; in fallenden Potenzen von s</translation>
     </message>
     <message>
-        <source>a tracking spec needs 'alpha ; beta'</source>
-        <translation>eine Folgespezifikation braucht 'alpha ; beta'</translation>
+        <source>a tracking spec needs &apos;alpha ; beta&apos;</source>
+        <translation>eine Folgespezifikation braucht &apos;alpha ; beta&apos;</translation>
     </message>
 </context>
 </TS>

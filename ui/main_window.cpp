@@ -47,20 +47,6 @@ constexpr std::size_t kMaxStepLevels = 20000;
 constexpr double kArmKnobRangeRad = 1.5;
 constexpr double kPendulumKnobRangeM = 0.5;
 
-engine::ShaperMethod engineMethod(ShapingDock::Method m)
-{
-    switch (m) {
-    case ShapingDock::Method::Off: return engine::ShaperMethod::Off;
-    case ShapingDock::Method::ZV: return engine::ShaperMethod::ZV;
-    case ShapingDock::Method::ZVD: return engine::ShaperMethod::ZVD;
-    case ShapingDock::Method::ZVDD: return engine::ShaperMethod::ZVDD;
-    case ShapingDock::Method::EI: return engine::ShaperMethod::EI;
-    case ShapingDock::Method::MultiMode: return engine::ShaperMethod::ZVD;   // seed 001: ZVD per mode, convolved
-    case ShapingDock::Method::PoleZero: return engine::ShaperMethod::PoleZero;
-    }
-    return engine::ShaperMethod::Off;
-}
-
 double channelValue(const engine::Frame& f, const engine::FrameLayout& layout, const char* name)
 {
     const int i = layout.indexOf(name);
@@ -278,8 +264,9 @@ void MainWindow::restoreSettings()
         s.value(QStringLiteral("run/rig"), static_cast<int>(RigDock::RigChoice::SimulatedArm)).toInt()));
     m_rigDock->setSerialPort(s.value(QStringLiteral("run/serialPort")).toString());
     m_rigDock->setSerialBaudRate(s.value(QStringLiteral("run/serialBaud"), m_rigDock->serialBaudRate()).toInt());
-    m_shapingDock->setMethod(static_cast<ShapingDock::Method>(
-        s.value(QStringLiteral("run/method"), static_cast<int>(ShapingDock::Method::ZV)).toInt()));
+    // The method by its registry name, so that a new entry in the table never shifts a stored choice.
+    m_shapingDock->setMethod(control::parseShaperMethod(s.value(QStringLiteral("run/method")).toString().toStdString())
+                                 .value_or(control::ShaperMethod::Zv));
     m_shapingDock->setAdaptiveOn(s.value(QStringLiteral("run/adaptive"), true).toBool());
     m_shapingDock->setShaperOn(s.value(QStringLiteral("run/shaperOn"), true).toBool());
     m_actShaper->setChecked(m_shapingDock->shaperOn());
@@ -296,7 +283,8 @@ void MainWindow::saveSettings() const
     s.setValue(QStringLiteral("run/rig"), static_cast<int>(m_rigDock->rigChoice()));
     s.setValue(QStringLiteral("run/serialPort"), m_rigDock->serialPort());
     s.setValue(QStringLiteral("run/serialBaud"), m_rigDock->serialBaudRate());
-    s.setValue(QStringLiteral("run/method"), static_cast<int>(m_shapingDock->method()));
+    const std::string_view method = control::shaperMethodName(m_shapingDock->method());
+    s.setValue(QStringLiteral("run/method"), QString::fromLatin1(method.data(), qsizetype(method.size())));
     s.setValue(QStringLiteral("run/adaptive"), m_shapingDock->adaptiveOn());
     s.setValue(QStringLiteral("run/shaperOn"), m_shapingDock->shaperOn());
     s.setValue(QStringLiteral("plots/windowS"), m_plots->timeline()->windowSeconds());
@@ -523,7 +511,7 @@ engine::ExperimentConfig MainWindow::experimentFromControls(QString& error) cons
     }
 
     ex.shaper.enabled = m_shapingDock->shaperOn();
-    ex.shaper.method = engineMethod(m_shapingDock->method());
+    ex.shaper.method = m_shapingDock->method();
     ex.shaper.modes = engine::ModeSource::Custom;
     for (const ModeEntry& m : m_shapingDock->modes())
         ex.shaper.customModes.push_back({m.naturalFrequencyRadS, m.damping});
@@ -654,7 +642,7 @@ void MainWindow::toggleShaper(bool on)
     m_shapingDock->setShaperOn(on);
     m_actShaper->setChecked(on);
     post(Command::of(on ? Kind::ShaperOn : Kind::ShaperOff));
-    if (on && m_shapingDock->method() == ShapingDock::Method::Off)
+    if (on && m_shapingDock->method() == control::ShaperMethod::Off)
         statusBar()->showMessage(tr("Shaper on, but the method is Off: choose a method to shape r"), 5000);
     else
         statusBar()->showMessage(on ? tr("Shaper on") : tr("Shaper off"), 2000);
@@ -663,7 +651,7 @@ void MainWindow::toggleShaper(bool on)
 void MainWindow::sendShaperDesign()
 {
     engine::ShaperSpec spec;
-    spec.method = engineMethod(m_shapingDock->method());
+    spec.method = m_shapingDock->method();
     const std::vector<ModeEntry> modes = m_shapingDock->modes();
     spec.modeCount = static_cast<std::uint32_t>(std::min<std::size_t>(modes.size(), engine::kMaxShaperModes));
     for (std::size_t i = 0; i < spec.modeCount; ++i)
@@ -683,12 +671,12 @@ void MainWindow::sendShaperDesign()
 void MainWindow::showShaperDesign(const Command& setShaper)
 {
     const engine::ShaperSpec& spec = setShaper.shaper;
-    if (spec.method == engine::ShaperMethod::Off) {
+    if (spec.method == control::ShaperMethod::Off) {
         m_shapingDock->showNoSequence(tr("Shaping off: r passes unchanged"));
         m_displayedDesignFrequency = 0.0;
         return;
     }
-    if (spec.method == engine::ShaperMethod::PoleZero || spec.modeCount == 0) {
+    if (spec.method == control::ShaperMethod::PoleZero || spec.modeCount == 0) {
         m_shapingDock->showNoSequence(tr("Pole/zero cancellation: a filter, not an impulse sequence"));
         m_displayedDesignFrequency = 0.0;
         return;
@@ -716,22 +704,26 @@ void MainWindow::updateAdaptiveDisplay()
 {
     // The worker retunes the shaper from the estimate; redraw its sequence when the estimate has moved.
     const engine::FrameLayout& layout = m_engine->layout();
-    if (m_shapingDock->method() == ShapingDock::Method::PoleZero)
+    if (m_shapingDock->method() == control::ShaperMethod::PoleZero)
         return;
     const double wn = channelValue(m_lastFrame, layout, engine::channel::kNaturalFrequency);
     const double zeta = channelValue(m_lastFrame, layout, engine::channel::kDamping);
+    // While the worker holds or refuses a redesign, the sequence shown is still the one in use.
     if (!(m_lastFrame.flags & engine::kAdaptiveOn) || (m_lastFrame.flags & engine::kEstimatesFrozen)
+        || (m_lastFrame.flags & (engine::kShaperHeld | engine::kShaperRefused))
         || m_displayedDesignFrequency <= 0.0 || !control::isDesignable({wn, zeta}))
         return;
     if (std::abs(wn - m_displayedDesignFrequency) < 0.01 * m_displayedDesignFrequency
         && std::abs(zeta - m_displayedDesignDamping) < 0.005)
         return;
     engine::ShaperSpec spec;
-    spec.method = engineMethod(m_shapingDock->method());
+    spec.method = m_shapingDock->method();
     const std::vector<ModeEntry> modes = m_shapingDock->modes();
-    // The worker retunes one mode, the estimated one (a multi-mode design becomes its per-mode method).
-    spec.modeCount = 1;
+    // The worker retunes the first mode to the estimate and keeps the others (control/adaptive_tuner.hpp).
+    spec.modeCount = static_cast<std::uint32_t>(std::clamp<std::size_t>(modes.size(), 1, engine::kMaxShaperModes));
     spec.modes[0] = {wn, zeta};
+    for (std::size_t i = 1; i < spec.modeCount; ++i)
+        spec.modes[i] = {modes[i].naturalFrequencyRadS, modes[i].damping};
     spec.eiTolerance = m_shapingDock->eiTolerance();
     try {
         showShaperDesign(Command::setShaper(spec));

@@ -3,6 +3,7 @@
 
 #include "app/cli/cli_support.hpp"
 #include "app/cli/run_support.hpp"
+#include "app/cli/shaper_options.hpp"
 #include "core/control/impulse_shapers.hpp"
 #include "core/engine/commands.hpp"
 #include "core/engine/modal.hpp"
@@ -45,7 +46,7 @@ int runModes(const QStringList& args)
     const QCommandLineOption rigOption(QStringLiteral("rig"), tr("arm, pendulum or a rig file."), tr("RIG"),
                                        QStringLiteral("arm"));
     const QCommandLineOption method({QStringLiteral("method"), QStringLiteral("shaper")},
-                                    tr("Also design this shaper from the computed modes: zv, zvd, zvdd, ei."), tr("METHOD"));
+                                    tr("Also design this impulse shaper from the computed modes: %1.").arg(methodNames(true)), tr("METHOD"));
     const QCommandLineOption source(QStringLiteral("modes"), tr("Design from the 'model' (default) or the 'paper' modes."),
                                     tr("SOURCE"), QStringLiteral("model"));
     parser.addOptions({json, rigOption, method, source});
@@ -62,9 +63,9 @@ int runModes(const QStringList& args)
     engine::Command shaper;
     const bool design = parser.isSet(method);
     if (design) {
-        const auto m = engine::parseShaperMethod(parser.value(method));
-        if (!m || *m == engine::ShaperMethod::Off || *m == engine::ShaperMethod::PoleZero)
-            throw UsageError(tr("--method: '%1' is not one of zv, zvd, zvdd, ei").arg(parser.value(method)));
+        const auto m = control::parseShaperMethod(parser.value(method).toStdString());
+        if (!m || !control::isImpulseMethod(*m))
+            throw UsageError(tr("--method: '%1' is not an impulse shaper (%2)").arg(parser.value(method), methodNames(true)));
         if (parser.value(source) != QLatin1String("model") && parser.value(source) != QLatin1String("paper"))
             throw UsageError(tr("--modes: '%1' is not model or paper").arg(parser.value(source)));
         const std::vector<control::Mode>& from = parser.value(source) == QLatin1String("paper") ? paper : computed;
@@ -78,7 +79,7 @@ int runModes(const QStringList& args)
         QJsonArray impulses;
         for (const control::Impulse& i : shaper.impulses.impulses())
             impulses.append(QJsonArray{i.time, i.amplitude});
-        result.insert(QStringLiteral("shaper"), QJsonObject{{QStringLiteral("method"), parser.value(method)},
+        result.insert(QStringLiteral("shaper"), QJsonObject{{QStringLiteral("method"), methodName(*m)},
                                                             {QStringLiteral("impulses"), impulses}});
     }
     if (parser.isSet(json)) {

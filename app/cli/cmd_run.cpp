@@ -4,6 +4,7 @@
 
 #include "app/cli/cli_support.hpp"
 #include "app/cli/run_support.hpp"
+#include "app/cli/shaper_options.hpp"
 #include "core/control/response_metrics.hpp"
 #include "core/engine/engine.hpp"
 #include "core/storage/engine_recording.hpp"
@@ -101,7 +102,7 @@ int runRun(const QStringList& args)
                                               tr("An experiment file or builtin:NAME (default: the rig's demonstration)."), tr("FILE"));
     const QCommandLineOption duration(QStringLiteral("duration"), tr("Run this long instead [s]."), tr("S"));
     const QCommandLineOption method({QStringLiteral("shaper"), QStringLiteral("method")},
-                                    tr("Shaper method: off, zv, zvd, zvdd, ei, pz."), tr("METHOD"));
+                                    tr("Shaper method: %1 (any case).").arg(methodNames()), tr("METHOD"));
     const QCommandLineOption mode(QStringLiteral("mode"), tr("Design the shaper for this mode (repeatable)."), tr("WN,ZETA"));
     const QCommandLineOption modes(QStringLiteral("modes"), tr("Design from the rig's 'model' modes or the 'paper' ones."), tr("SOURCE"));
     const QCommandLineOption adaptive(QStringLiteral("adaptive"), tr("Tune the shaper online (RLS)."));
@@ -174,12 +175,10 @@ int runRun(const QStringList& args)
         experiment.seed = std::uint64_t(n);
     }
     if (parser.isSet(method)) {
-        const auto m = engine::parseShaperMethod(parser.value(method));
-        if (!m)
-            throw UsageError(tr("--shaper: '%1' is not one of off, zv, zvd, zvdd, ei, pz").arg(parser.value(method)));
-        experiment.shaper.method = *m;
-        experiment.shaper.enabled = *m != engine::ShaperMethod::Off;
-        if (*m == engine::ShaperMethod::Off)
+        const control::ShaperMethod m = parseShaperOption(QStringLiteral("--shaper"), parser.value(method));
+        experiment.shaper.method = m;
+        experiment.shaper.enabled = m != control::ShaperMethod::Off;
+        if (m == control::ShaperMethod::Off)
             experiment.adaptive.enabled = false;
     }
     if (parser.isSet(mode)) {
@@ -195,8 +194,8 @@ int runRun(const QStringList& args)
     if (parser.isSet(adaptive) && parser.isSet(fixed))
         throw UsageError(tr("--adaptive and --no-adaptive exclude each other"));
     if (parser.isSet(adaptive)) {
-        if (experiment.shaper.method == engine::ShaperMethod::Off)
-            throw UsageError(tr("--adaptive needs a shaper (--shaper zv|zvd|zvdd|ei|pz)"));
+        if (experiment.shaper.method == control::ShaperMethod::Off)
+            throw UsageError(tr("--adaptive needs a shaper (--shaper METHOD other than off)"));
         experiment.adaptive.enabled = true;
     }
     if (parser.isSet(fixed))
@@ -230,6 +229,7 @@ int runRun(const QStringList& args)
     }
 
     Recorded rec;
+    std::uint64_t heldTicks = 0, refusedTicks = 0; // adaptation kept the last good design (frame.hpp)
     const std::size_t expected = static_cast<std::size_t>(worker.pipeline().durationTicks());
     for (auto* v : {&rec.reference, &rec.output, &rec.acceleration, &rec.delay, &rec.a, &rec.b, &rec.wn, &rec.zeta, &rec.k1})
         v->reserve(expected);
@@ -248,6 +248,8 @@ int runRun(const QStringList& args)
             rec.wn.push_back(frame.values[engine::kChanNaturalFrequency]);
             rec.zeta.push_back(frame.values[engine::kChanDamping]);
             rec.k1.push_back(frame.values[engine::kChanGainK1]);
+            heldTicks += (frame.flags & engine::kShaperHeld) != 0;
+            refusedTicks += (frame.flags & engine::kShaperRefused) != 0;
             if (framesOut.device()) {
                 framesOut << frame.tick << ',' << frame.flags;
                 for (std::uint32_t i = 0; i < frame.channelCount; ++i)
@@ -295,7 +297,7 @@ int runRun(const QStringList& args)
         const auto last = [](const std::vector<double>& v) { return v.empty() ? std::nan("") : v.back(); };
         printJson({{QStringLiteral("rig"), rig.source},
                    {QStringLiteral("experiment"), experiment.source},
-                   {QStringLiteral("shaper"), QLatin1String(engine::shaperMethodName(experiment.shaper.method))},
+                   {QStringLiteral("shaper"), methodName(experiment.shaper.method)},
                    {QStringLiteral("adaptive"), adaptiveRun},
                    {QStringLiteral("seed"), double(experiment.seed)},
                    {QStringLiteral("steps"), stepArray},
@@ -306,7 +308,9 @@ int runRun(const QStringList& args)
                                                              {QStringLiteral("zeta"), jsonNumber(last(rec.zeta))},
                                                              {QStringLiteral("T"), jsonNumber(last(rec.delay))},
                                                              {QStringLiteral("K1"), jsonNumber(last(rec.k1))},
-                                                             {QStringLiteral("convergenceTimeS"), jsonNumber(convergence)}}},
+                                                             {QStringLiteral("convergenceTimeS"), jsonNumber(convergence)},
+                                                             {QStringLiteral("shaperHeldTicks"), double(heldTicks)},
+                                                             {QStringLiteral("shaperRefusedTicks"), double(refusedTicks)}}},
                    {QStringLiteral("timing"), QJsonObject{{QStringLiteral("ticks"), double(stats.ticks)},
                                                           {QStringLiteral("wallTimeS"), stats.wallTimeS},
                                                           {QStringLiteral("realTimeMultiple"), speed},
@@ -322,7 +326,7 @@ int runRun(const QStringList& args)
     }
 
     out() << tr("Rig %1, experiment %2, shaper %3%4, %5 s at %6 Hz, seed %7")
-                 .arg(rig.source, experiment.source, QLatin1String(engine::shaperMethodName(experiment.shaper.method)),
+                 .arg(rig.source, experiment.source, methodName(experiment.shaper.method),
                       adaptiveRun ? tr(" (adaptive)") : QString())
                  .arg(experiment.durationS)
                  .arg(rateHz)
@@ -340,12 +344,17 @@ int runRun(const QStringList& args)
                      .arg(unit)
                      .arg(number(rms(rec.acceleration, s.begin, s.end), 4), 10);
     out() << tr("RMS acceleration over the run: %1 g").arg(rms(rec.acceleration, 0, rec.acceleration.size()), 0, 'f', 4) << '\n';
-    if (adaptiveRun && !rec.delay.empty())
+    if (adaptiveRun && !rec.delay.empty()) {
         out() << tr("Final estimates: A %1, B %2 s, wn %3 rad/s, zeta %4, T %5 s, K1 %6; T within 2 % of its final value from %7 s")
                      .arg(rec.a.back(), 0, 'f', 4).arg(rec.b.back(), 0, 'f', 5).arg(rec.wn.back(), 0, 'f', 3)
                      .arg(rec.zeta.back(), 0, 'f', 4).arg(rec.delay.back(), 0, 'f', 4).arg(rec.k1.back(), 0, 'f', 4)
                      .arg(number(convergence, 2))
               << '\n';
+        out() << tr("Adaptation kept the last good shaper on %1 ticks (estimate at a guard limit) and refused a redesign on %2")
+                     .arg(heldTicks)
+                     .arg(refusedTicks)
+              << '\n';
+    }
     out() << tr("Timing: %1 ticks in %2 s wall (%3 x real time); step mean %4 us, max %5 us; period mean %6 ms, jitter %7 us, overruns %8; frames dropped %9")
                  .arg(stats.ticks).arg(stats.wallTimeS, 0, 'f', 3).arg(speed, 0, 'f', 1)
                  .arg(stats.meanStepS * 1e6, 0, 'f', 2).arg(stats.maxStepS * 1e6, 0, 'f', 1)

@@ -48,7 +48,7 @@ int runSensitivity(const QStringList& args)
                                      {QStringLiteral("damping"), choice.modes[i].damping},
                                      {QStringLiteral("residualVibration"), v}});
         }
-        printJson({{QStringLiteral("method"), QString::fromLatin1(control::shaperMethodName(choice.spec.method).data())},
+        printJson({{QStringLiteral("method"), methodName(choice.spec.method)},
                    {QStringLiteral("ratios"), ratios},
                    {QStringLiteral("modes"), modes}});
         return 0;

@@ -2,6 +2,7 @@
 
 #include "app/cli/cli_support.hpp"
 #include "app/cli/run_support.hpp"
+#include "app/cli/shaper_options.hpp"
 #include "core/storage/export.hpp"
 #include "core/storage/session_metrics.hpp"
 #include "core/storage/session_reader.hpp"
@@ -85,16 +86,14 @@ int whatIf(const std::string& path, qint64 id, const QCommandLineParser& parser)
     const auto option = [&](const char* name) { return parser.value(QString::fromLatin1(name)); };
     const auto isSet = [&](const char* name) { return parser.isSet(QString::fromLatin1(name)); };
     if (!isSet("shaper"))
-        throw UsageError(tr("whatif needs --shaper METHOD (off, zv, zvd, zvdd, ei, pz)"));
+        throw UsageError(tr("whatif needs --shaper METHOD (%1)").arg(methodNames()));
     storage::WhatIfOptions options;
-    const auto method = engine::parseShaperMethod(option("shaper"));
-    if (!method)
-        throw UsageError(tr("--shaper: '%1' is not one of off, zv, zvd, zvdd, ei, pz").arg(option("shaper")));
-    options.shaper.method = *method;
+    const control::ShaperMethod method = parseShaperOption(QStringLiteral("--shaper"), option("shaper"));
+    options.shaper.method = method;
     if (isSet("adaptive") && isSet("no-adaptive"))
         throw UsageError(tr("--adaptive and --no-adaptive exclude each other"));
-    if (isSet("adaptive") && *method == engine::ShaperMethod::Off)
-        throw UsageError(tr("--adaptive needs a shaper (--shaper zv|zvd|zvdd|ei|pz)"));
+    if (isSet("adaptive") && method == control::ShaperMethod::Off)
+        throw UsageError(tr("--adaptive needs a shaper (--shaper METHOD other than off)"));
     if (isSet("adaptive") || isSet("no-adaptive"))
         options.shaper.adaptive = isSet("adaptive");
     if (isSet("modes")) {
@@ -130,7 +129,7 @@ int whatIf(const std::string& path, qint64 id, const QCommandLineParser& parser)
                                               storage::channelValues(run, ch::kPosition), rerunAcc, rateHz);
     const storage::ResponseMetrics wholeOriginal = storage::responseMetrics({}, {}, {}, originalAcc, rateHz);
     const storage::ResponseMetrics wholeRerun = storage::responseMetrics({}, {}, {}, rerunAcc, rateHz);
-    const QString shaper = QString::fromLatin1(engine::shaperMethodName(run.experiment.shaper.method));
+    const QString shaper = methodName(run.experiment.shaper.method);
     const std::size_t steps = std::min(original.size(), rerun.size());
 
     if (parser.isSet(QStringLiteral("json"))) {
@@ -194,7 +193,7 @@ int runSessions(const QStringList& args)
     const QCommandLineOption search(QStringLiteral("search"), tr("list: only sessions whose name, rig, notes or a tag contain TEXT."), tr("TEXT"));
     const QCommandLineOption format(QStringLiteral("format"), tr("export: csv or mat (MATLAB level 5)."), tr("FORMAT"), QStringLiteral("csv"));
     const QCommandLineOption outFile(QStringLiteral("out"), tr("export: the file to write."), tr("FILE"));
-    const QCommandLineOption shaper(QStringLiteral("shaper"), tr("whatif: the shaper to re-run with (off, zv, zvd, zvdd, ei, pz)."), tr("METHOD"));
+    const QCommandLineOption shaper(QStringLiteral("shaper"), tr("whatif: the shaper to re-run with (%1).").arg(methodNames()), tr("METHOD"));
     const QCommandLineOption adaptive(QStringLiteral("adaptive"), tr("whatif: tune the shaper online (RLS)."));
     const QCommandLineOption fixed(QStringLiteral("no-adaptive"), tr("whatif: do not tune the shaper online."));
     const QCommandLineOption modes(QStringLiteral("modes"), tr("whatif: design from the rig's 'model' modes or the 'paper' ones."), tr("SOURCE"));

@@ -39,10 +39,10 @@ int runShaper(const QStringList& args)
         taps = control::ShaperTaps::sample(s, parseNumber(QStringLiteral("--rate"), parser.value(rate)));
 
     if (parser.isSet(json)) {
-        QJsonObject result{{QStringLiteral("method"), QString::fromLatin1(control::shaperMethodName(choice.spec.method).data())},
+        QJsonObject result{{QStringLiteral("method"), methodName(choice.spec.method)},
                            {QStringLiteral("modes"), modesJson(choice.modes)},
                            {QStringLiteral("duration"), s.duration()}};
-        if (choice.spec.method == control::ShaperMethod::Ei)
+        if (control::shaperMethodInfo(choice.spec.method).usesTolerableVibration)
             result.insert(QStringLiteral("tolerableVibration"), choice.spec.tolerableVibration);
         QJsonArray impulses;
         for (const control::Impulse& p : s.impulses())
@@ -69,7 +69,7 @@ int runShaper(const QStringList& args)
                  .arg(s.size())
                  .arg(s.duration(), 0, 'f', 6)
           << '\n';
-    if (choice.spec.method == control::ShaperMethod::Ei)
+    if (control::shaperMethodInfo(choice.spec.method).usesTolerableVibration)
         out() << tr("  tolerable vibration V = %1 %").arg(100.0 * choice.spec.tolerableVibration) << '\n';
     for (std::size_t i = 0; i < choice.modes.size(); ++i) {
         const control::Mode& m = choice.modes[i];
@@ -109,7 +109,7 @@ int runShaper(const QStringList& args)
 }
 
 const CliRegistration registration{
-    {"shaper", QT_TRANSLATE_NOOP("posicast::cli", "Design a ZV, ZVD, ZVDD or EI impulse shaper for one or more modes."),
+    {"shaper", QT_TRANSLATE_NOOP("posicast::cli", "Design an impulse shaper (any of the registry's) for one or more modes."),
      &runShaper}};
 
 } // namespace

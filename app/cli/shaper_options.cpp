@@ -5,8 +5,12 @@
 namespace posicast::cli {
 
 ShaperOptions::ShaperOptions(QCommandLineParser& parser)
-    : m_method(QStringLiteral("method"), tr("Shaper method: zv, zvd, zvdd or ei."), QStringLiteral("METHOD")),
-      m_vtol(QStringLiteral("vtol"), tr("Tolerable vibration V of the EI shaper, 0 to 0.15 (default 0.05)."),
+    : m_method(QStringLiteral("method"), tr("Shaper method: %1 (any case).").arg(methodNames(true)), QStringLiteral("METHOD")),
+      m_vtol(QString::fromLatin1(control::kTolerableVibration.key.data(), qsizetype(control::kTolerableVibration.key.size())),
+             tr("Tolerable vibration V of the EI shapers, %1 to %2 (default %3).")
+                 .arg(control::kTolerableVibration.min)
+                 .arg(control::kTolerableVibration.max)
+                 .arg(control::kTolerableVibration.defaultValue),
              QStringLiteral("V")),
       m_mode(QStringLiteral("mode"),
              tr("A mode to shape for: natural frequency [rad/s] and damping ratio, e.g. 12.5,0.05 (repeatable)."),
@@ -21,15 +25,15 @@ ShaperChoice ShaperOptions::read(const QCommandLineParser& parser) const
 {
     ShaperChoice choice;
     if (!parser.isSet(m_method))
-        throw UsageError(tr("--method is required (zv, zvd, zvdd or ei)"));
+        throw UsageError(tr("--method is required (%1)").arg(methodNames(true)));
     const QString methodText = parser.value(m_method);
     const auto method = control::parseShaperMethod(methodText.toStdString());
-    if (!method)
-        throw UsageError(tr("--method: '%1' is not a method (zv, zvd, zvdd or ei)").arg(methodText));
+    if (!method || !control::isImpulseMethod(*method))
+        throw UsageError(tr("--method: '%1' is not an impulse shaper (%2)").arg(methodText, methodNames(true)));
     choice.spec.method = *method;
     if (parser.isSet(m_vtol)) {
-        if (*method != control::ShaperMethod::Ei)
-            throw UsageError(tr("--vtol applies to --method ei only"));
+        if (!control::shaperMethodInfo(*method).usesTolerableVibration)
+            throw UsageError(tr("--vtol applies to the EI shapers only, not to %1").arg(methodName(*method)));
         choice.spec.tolerableVibration = parseNumber(QStringLiteral("--vtol"), parser.value(m_vtol));
     }
     const QStringList modes = parser.values(m_mode);
@@ -48,7 +52,29 @@ ShaperChoice ShaperOptions::read(const QCommandLineParser& parser) const
 
 QString methodTitle(control::ShaperMethod method)
 {
-    return QString::fromLatin1(control::shaperMethodName(method).data()).toUpper();
+    const std::string_view title = control::shaperMethodInfo(method).title;
+    return QString::fromLatin1(title.data(), qsizetype(title.size()));
+}
+
+QString methodName(control::ShaperMethod method)
+{
+    const std::string_view name = control::shaperMethodName(method);
+    return QString::fromLatin1(name.data(), qsizetype(name.size()));
+}
+
+QString methodNames(bool impulseOnly)
+{
+    return QString::fromStdString(control::shaperMethodNames(impulseOnly));
+}
+
+using control::ShaperMethod; // unqualified below, so that lupdate keeps this file's tr() context
+
+ShaperMethod parseShaperOption(const QString& option, const QString& text)
+{
+    const auto method = control::parseShaperMethod(text.toStdString());
+    if (!method)
+        throw UsageError(tr("%1: '%2' is not one of %3").arg(option, text, methodNames()));
+    return *method;
 }
 
 } // namespace posicast::cli

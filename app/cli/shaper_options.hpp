@@ -1,8 +1,10 @@
 #pragma once
 // The options that name an impulse shaper, shared by `shaper` and `sensitivity`:
-// --method zv|zvd|zvdd|ei, --vtol V (EI only), --mode WN,ZETA (repeatable; WN in rad/s).
+// --method (an impulse shaper of the registry, any case), --vtol V (the EI family), --mode WN,ZETA
+// (repeatable; WN in rad/s).
 
 #include "core/control/impulse_shapers.hpp"
+#include "core/control/shaper_registry.hpp"
 
 #include <QCommandLineOption>
 #include <QCommandLineParser>
@@ -30,7 +32,12 @@ private:
     QCommandLineOption m_mode;
 };
 
-// "ZVD" etc., for headings.
+// "ZVD" etc., for headings; "zvd" etc., as files and --json spell it.
 QString methodTitle(control::ShaperMethod method);
+QString methodName(control::ShaperMethod method);
+// The registry's method names for help and messages: "off, zv, ..." (impulseOnly: the impulse shapers).
+QString methodNames(bool impulseOnly = false);
+// --shaper of run and sessions whatif: any method of the registry (UsageError naming the text otherwise).
+control::ShaperMethod parseShaperOption(const QString& option, const QString& text);
 
 } // namespace posicast::cli

@@ -4,6 +4,7 @@ add_library(posicast_control STATIC
     mode.cpp
     impulse_sequence.cpp
     impulse_shapers.cpp
+    shaper_registry.cpp
     streaming_shaper.cpp
     response_metrics.cpp
     adaptive_tuner.cpp

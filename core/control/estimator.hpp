@@ -77,9 +77,10 @@ public:
     explicit Estimator(const EstimatorOptions& options = {});
 
     // One sample (see the timing convention above). The regressor filters always run, so that they
-    // are settled when adaptation starts or resumes; the RLS update only when adapting. A NaN or
-    // infinite u or y is skipped (nothing changes).
-    Estimate step(double u, double y) noexcept
+    // are settled when adaptation starts or resumes; the RLS update only when adapting and the sample
+    // is usable (usable = false: a rig fault, an emergency stop, a saturated command; such a sample
+    // neither updates nor makes the RLS forget). A NaN or infinite u or y is skipped (nothing changes).
+    Estimate step(double u, double y, bool usable = true) noexcept
     {
         if (!std::isfinite(u) || !std::isfinite(y)) // a faulty sample must not poison the filter states
             return {a(), b(), false, false};
@@ -90,7 +91,7 @@ public:
             --m_samplesUntilStart;
         const bool adapting = started && !m_frozen;
         const double excitation = std::max(std::abs(s.x1), std::abs(s.x2) / m_options.model.naturalFrequency);
-        const bool update = adapting && excitation >= m_options.excitationThreshold;
+        const bool update = adapting && usable && excitation >= m_options.excitationThreshold;
         if (update)
             m_rls.update({s.x1, s.x2}, s.x3 - s.ym); // Eq. 16
         return {m_rls.estimate()(0), m_rls.estimate()(1), adapting, update};

@@ -6,38 +6,20 @@
 
 #include "core/control/impulse_sequence.hpp"
 #include "core/control/mode.hpp"
+#include "core/control/shaper_registry.hpp"
 
 #include <complex>
 #include <optional>
 #include <span>
-#include <string_view>
 #include <vector>
 
 namespace posicast::control {
 
-enum class ShaperMethod {
-    Zv,   // 2 impulses, zero vibration at the mode (seed 001 Eq. 1; seed 000 Eq. 7)
-    Zvd,  // 3 impulses, also zero derivative w.r.t. omega (seed 001 Eq. 2)
-    Zvdd, // 4 impulses, also zero second derivative
-    Ei,   // 3 impulses, extra insensitive: V = tolerable vibration at the mode, zero at two frequencies either side
-};
-
-// "zv", "zvd", "zvdd", "ei"; parseShaperMethod returns std::nullopt for any other text.
-std::string_view shaperMethodName(ShaperMethod method) noexcept;
-std::optional<ShaperMethod> parseShaperMethod(std::string_view name) noexcept;
-
-// The EI designer uses Singhose's curve fit (A1 and t2; A3 then meets V(omega_n) = V exactly), valid for
-// these ranges (both inclusive) and rejected outside them. Against the exact EI solution over the range
+// The methods, their names and ranges are in the shaper registry (shaper_registry.hpp). The EI designer
+// uses Singhose's curve fit (A1 and t2; A3 then meets V(omega_n) = V exactly), valid for zeta in [0, 0.3]
+// and V in [0, 0.15] (the registry's limits). Against the exact EI solution over the range
 // (tests/control/data/make_ei_reference.py) amplitudes agree within 0.01, t2 within 0.0015 T_d, and the
 // residual vibration at the exact zero frequencies stays below 0.008 (below 0.001 for V <= 0.05).
-inline constexpr double kEiMaxDamping = 0.3;             // zeta in [0, 0.3]
-inline constexpr double kEiMaxTolerableVibration = 0.15; // V in [0, 0.15] (V = 0.05 is the usual choice)
-inline constexpr double kDefaultTolerableVibration = 0.05;
-
-struct ShaperSpec {
-    ShaperMethod method = ShaperMethod::Zv;
-    double tolerableVibration = kDefaultTolerableVibration; // V [-], EI only
-};
 
 // ZV-D^n: the binomial coefficients of (1 + K z)^(n+1) at multiples of T = pi/omega_d, unit sum.
 // derivatives = 0 is ZV, 1 ZVD, 2 ZVDD; at most kMaxDerivatives.
@@ -47,9 +29,10 @@ ImpulseSequence designZv(const Mode& mode);
 ImpulseSequence designZvd(const Mode& mode);
 ImpulseSequence designZvdd(const Mode& mode);
 // EI with tolerable vibration V at the mode (Singhose's fit; zeta and V in the ranges above), unit sum.
-ImpulseSequence designEi(const Mode& mode, double tolerableVibration = kDefaultTolerableVibration);
+ImpulseSequence designEi(const Mode& mode, double tolerableVibration = kTolerableVibration.defaultValue);
 
-// One sequence for all modes: the convolution of each mode's sequence, coincident impulses merged.
+// One sequence for all modes: the convolution of each mode's sequence (the registry's design function),
+// coincident impulses merged. spec.method must be an impulse shaper.
 ImpulseSequence designShaper(const ShaperSpec& spec, std::span<const Mode> modes);
 ImpulseSequence designShaper(const ShaperSpec& spec, const Mode& mode);
 // The same, allocation-free and noexcept: std::nullopt where designShaper would throw.

@@ -87,11 +87,17 @@ ShaperDesigner::ShaperDesigner(const ShaperSpec& spec, double sampleRate, double
     if (!(std::isfinite(maxDuration) && maxDuration > 0.0 && maxDuration * sampleRate + 2.0 < kMaxSamples))
         throw std::invalid_argument("maximum duration = " + numberText(maxDuration)
                                     + " s: must be > 0 and fewer than 2^31 samples");
-    if (spec.method == ShaperMethod::Ei && !(spec.tolerableVibration >= 0.0 && spec.tolerableVibration <= kEiMaxTolerableVibration))
-        throw std::invalid_argument("V = " + numberText(spec.tolerableVibration)
-                                    + ": the tolerable vibration must be in [0, 0.15] (the EI curve fit's range)");
+    validateShaperSpec(spec);
     // The last impulse may split onto the sample after ceil(maxDuration * rate).
     m_maxDelay = static_cast<std::uint32_t>(std::ceil(maxDuration * sampleRate)) + 1;
+}
+
+bool ShaperDesigner::setSpec(const ShaperSpec& spec) noexcept
+{
+    if (!isValidShaperSpec(spec))
+        return false;
+    m_spec = spec;
+    return true;
 }
 
 bool ShaperDesigner::design(std::span<const Mode> modes, ShaperTaps& out) const noexcept

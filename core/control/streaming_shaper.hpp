@@ -58,10 +58,12 @@ private:
 // produces fits the StreamingShaper built with the same bound.
 class ShaperDesigner {
 public:
-    // sampleRate [Hz] > 0, maxDuration [s] > 0, spec.tolerableVibration in the EI range; throws
+    // sampleRate [Hz] > 0, maxDuration [s] > 0, spec's parameters in the registry's range; throws
     // std::invalid_argument naming the bad value.
     ShaperDesigner(const ShaperSpec& spec, double sampleRate, double maxDuration);
 
+    // Another method or V at the same rate and bound (real-time safe); false (spec kept) for a V out of range.
+    bool setSpec(const ShaperSpec& spec) noexcept;
     // Real-time safe: taps for the modes, or false (out untouched) when a mode cannot be designed for
     // (omega_n <= 0, zeta outside [0, 1) or outside the EI fit) or the taps exceed maxDelay().
     bool design(std::span<const Mode> modes, ShaperTaps& out) const noexcept;

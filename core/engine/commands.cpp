@@ -53,7 +53,7 @@ Command Command::setShaper(const ShaperSpec& spec)
 {
     Command c = of(Kind::SetShaper);
     c.shaper = spec;
-    if (spec.method == ShaperMethod::Off)
+    if (spec.method == control::ShaperMethod::Off)
         return c;
     if (spec.modeCount == 0 || spec.modeCount > kMaxShaperModes)
         throw std::invalid_argument("shaper: needs 1 to " + std::to_string(kMaxShaperModes) + " modes, got "
@@ -61,7 +61,9 @@ Command Command::setShaper(const ShaperSpec& spec)
     const std::span<const control::Mode> modes(spec.modes.data(), spec.modeCount);
     for (const control::Mode& m : modes)
         control::validateMode(m);
-    if (spec.method == ShaperMethod::PoleZero) {
+    const control::ShaperSpec design{spec.method, spec.eiTolerance};
+    control::validateShaperSpec(design);
+    if (spec.method == control::ShaperMethod::PoleZero) {
         // Eq. 11 cancels one second-order mode: the first (lowest) one.
         const control::ReferenceModel model{spec.modelFrequencyRadS, spec.modelDamping};
         model.validate();
@@ -70,12 +72,6 @@ Command Command::setShaper(const ShaperSpec& spec)
         c.poleZeroB = ab.b;
         return c;
     }
-    control::ShaperSpec design;
-    design.method = spec.method == ShaperMethod::ZV     ? control::ShaperMethod::Zv
-                    : spec.method == ShaperMethod::ZVD  ? control::ShaperMethod::Zvd
-                    : spec.method == ShaperMethod::ZVDD ? control::ShaperMethod::Zvdd
-                                                        : control::ShaperMethod::Ei;
-    design.tolerableVibration = spec.eiTolerance;
     c.impulses = control::designShaper(design, modes);
     return c;
 }

@@ -7,6 +7,7 @@
 #include "core/control/impulse_sequence.hpp"
 #include "core/control/lti.hpp"
 #include "core/control/mode.hpp"
+#include "core/control/shaper_registry.hpp"
 
 #include <array>
 #include <cstddef>
@@ -18,21 +19,13 @@ namespace posicast::engine {
 inline constexpr std::size_t kMaxShaperModes = 4;
 inline constexpr std::size_t kMaxOuterLoopOrder = 8;
 
-enum class ShaperMethod : std::uint8_t {
-    Off,        // r passes unchanged
-    ZV,         // delayed input, C(s) = K1 + K2 e^{-sT} (seed 000 Eq. 3, 7)
-    ZVD,        // seed 001 Eq. 1-2
-    ZVDD,       // binomial (1 + K z)^3
-    EI,         // extra-insensitive, tolerable vibration ShaperSpec::eiTolerance
-    PoleZero,   // C(s) = M(s) + A(1 - M(s)) + B s M(s) (seed 000 Eq. 12)
-};
-
-// What shaper to run. Impulse methods with modeCount > 1 convolve one sequence per mode (multi-mode).
+// What shaper to run (a method of control's shaper registry). Impulse methods with modeCount > 1
+// convolve one sequence per mode (multi-mode); adaptation re-tunes modes[0] and keeps the others.
 struct ShaperSpec {
-    ShaperMethod method = ShaperMethod::Off;
+    control::ShaperMethod method = control::ShaperMethod::Off;
     std::uint32_t modeCount = 0;
     std::array<control::Mode, kMaxShaperModes> modes{};
-    double eiTolerance = 0.05;             // EI: tolerable residual vibration V
+    double eiTolerance = control::kTolerableVibration.defaultValue; // EI family: tolerable vibration V
     double modelFrequencyRadS = 12.0;      // PoleZero: reference model M(s) omega_m [rad/s] (seed 000: 12)
     double modelDamping = 1.0;             // PoleZero: zeta_m (seed 000: M = 144/(s+12)^2)
 };

@@ -282,9 +282,10 @@ ShaperSettings readShaper(const Reader& r, const QJsonObject& o)
     r.boolean(o, path, "enabled", s.enabled);
     if (o.contains(QLatin1String("method"))) {
         const QString name = r.string(o, path, "method");
-        const auto method = parseShaperMethod(name);
+        const auto method = control::parseShaperMethod(name.toStdString());
         if (!method)
-            r.fail(path + QStringLiteral(".method"), tr("'%1' is not one of off, zv, zvd, zvdd, ei, pz").arg(name));
+            r.fail(path + QStringLiteral(".method"),
+                   tr("'%1' is not one of %2").arg(name, QString::fromStdString(control::shaperMethodNames())));
         s.method = *method;
     }
     const QJsonValue modes = o.value(QLatin1String("modes"));
@@ -317,8 +318,13 @@ ShaperSettings readShaper(const Reader& r, const QJsonObject& o)
     int count = 0;
     r.integer(o, path, "modeCount", count, 0, int(kMaxShaperModes));
     s.modeCount = std::uint32_t(count);
-    r.number(o, path, "eiTolerance", s.eiTolerance, [](double v) { return v > 0.0 && v <= 0.15; },
-             QT_TRANSLATE_NOOP("posicast::engine", "must be in (0, 0.15] (Singhose's fit)"));
+    // The range is the registry's (one check for files, the command line and the designers).
+    r.number(o, path, "eiTolerance", s.eiTolerance, nullptr, nullptr);
+    if (!control::isValidShaperSpec({control::ShaperMethod::Ei, s.eiTolerance}))
+        r.fail(path + QStringLiteral(".eiTolerance"), tr("must be in [%1, %2], the EI shapers' tolerable vibration (got %3)")
+                                                          .arg(control::kTolerableVibration.min)
+                                                          .arg(control::kTolerableVibration.max)
+                                                          .arg(s.eiTolerance));
     return s;
 }
 
@@ -373,30 +379,6 @@ QStringList listBuiltins(const QString& folder)
 }
 
 } // namespace
-
-std::optional<ShaperMethod> parseShaperMethod(const QString& name)
-{
-    static const std::pair<const char*, ShaperMethod> names[] = {
-        {"off", ShaperMethod::Off}, {"zv", ShaperMethod::ZV},   {"zvd", ShaperMethod::ZVD},
-        {"zvdd", ShaperMethod::ZVDD}, {"ei", ShaperMethod::EI}, {"pz", ShaperMethod::PoleZero}};
-    for (const auto& [text, method] : names)
-        if (name.compare(QLatin1String(text), Qt::CaseInsensitive) == 0)
-            return method;
-    return std::nullopt;
-}
-
-const char* shaperMethodName(ShaperMethod method)
-{
-    switch (method) {
-    case ShaperMethod::Off: return "off";
-    case ShaperMethod::ZV: return "zv";
-    case ShaperMethod::ZVD: return "zvd";
-    case ShaperMethod::ZVDD: return "zvdd";
-    case ShaperMethod::EI: return "ei";
-    case ShaperMethod::PoleZero: return "pz";
-    }
-    return "off";
-}
 
 RigConfig parseRigConfig(const QByteArray& json, const QString& name)
 {
@@ -455,7 +437,7 @@ ExperimentConfig parseExperimentConfig(const QByteArray& json, const QString& na
         config.shaper = readShaper(r, r.object(root, QString(), "shaper"));
     if (root.contains(QLatin1String("adaptive")))
         config.adaptive = readAdaptive(r, r.object(root, QString(), "adaptive"));
-    if (config.adaptive.enabled && config.shaper.method == ShaperMethod::Off)
+    if (config.adaptive.enabled && config.shaper.method == control::ShaperMethod::Off)
         r.fail(QStringLiteral("adaptive.enabled"), tr("adaptation tunes a shaper: set shaper.method too"));
     return config;
 }

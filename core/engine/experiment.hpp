@@ -26,10 +26,6 @@ public:
 
 enum class RigKind { Arm, Pendulum };
 
-// "off", "zv", "zvd", "zvdd", "ei", "pz" (case-insensitive); std::nullopt for anything else.
-std::optional<ShaperMethod> parseShaperMethod(const QString& name);
-const char* shaperMethodName(ShaperMethod method);
-
 struct RigConfig {
     QString source;                       // file name (or "builtin:NAME") it came from
     RigKind kind = RigKind::Arm;
@@ -62,11 +58,11 @@ enum class ModeSource { Model, Paper, Custom };
 
 struct ShaperSettings {
     bool enabled = false;                 // shaped (true) or raw (false) reference drives the loop at start
-    ShaperMethod method = ShaperMethod::Off;
+    control::ShaperMethod method = control::ShaperMethod::Off; // shaper.method: a name of control's registry
     ModeSource modes = ModeSource::Model; // which closed-loop modes design the shaper
     std::vector<control::Mode> customModes;        // ModeSource::Custom
     std::uint32_t modeCount = 0;          // Model/Paper: use the first (lowest) N modes; 0 = all
-    double eiTolerance = 0.05;
+    double eiTolerance = control::kTolerableVibration.defaultValue; // shaper.eiTolerance: V of the EI family
 };
 
 // Seed 000 §4: RLS on A x1 + B x2 = x3 - ym, mapped to (omega_n, zeta) by Eq. 17 with the guards.

@@ -21,6 +21,9 @@ enum FrameFlag : std::uint32_t {
     kSaturated = 1u << 4,       // the command hit the rig's limit
     kEmergencyStop = 1u << 5,   // the emergency stop is latched: the rig gets its safe command
     kKnob = 1u << 6,            // the operator's knob, not the reference program, sets r
+    // Adaptation did not redesign the shaper from the current estimate; the last good design is in use:
+    kShaperHeld = 1u << 8,      // the estimate sits at a guard limit (A at A_min, |zeta| at zeta_max)
+    kShaperRefused = 1u << 9,   // the estimate is not finite, or the method cannot design for it
 };
 
 struct Frame {
@@ -54,7 +57,7 @@ struct FrameLayout {
 namespace channel {
 inline constexpr const char* kReference = "r";            // operator's reference
 inline constexpr const char* kShapedReference = "r_shaped";
-inline constexpr const char* kCommand = "u";              // what went to the rig (or the outer loop's input)
+inline constexpr const char* kCommand = "u";              // what the rig applied (its safe command while faulted)
 inline constexpr const char* kPosition = "y";             // measured position
 inline constexpr const char* kAcceleration = "acc";       // measured tip / payload acceleration [g]
 inline constexpr const char* kDesiredAcceleration = "acc_desired"; // seed 000 Eq. 19 [g]

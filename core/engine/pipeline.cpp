@@ -1,10 +1,8 @@
 #include "core/engine/pipeline.hpp"
 
-#include "core/control/delayed_input_tuning.hpp"
+#include "core/control/adaptive_tuner.hpp"
 #include "core/control/estimator.hpp"
-#include "core/control/pole_zero_shaper.hpp"
 #include "core/control/reference_model.hpp"
-#include "core/control/streaming_shaper.hpp"
 #include "core/engine/modal.hpp"
 
 #include <QCoreApplication>
@@ -46,21 +44,6 @@ private:
     std::array<double, kMaxOuterLoopOrder> m_state{};
 };
 
-control::ShaperMethod designMethod(ShaperMethod m)
-{
-    switch (m) {
-    case ShaperMethod::ZVD: return control::ShaperMethod::Zvd;
-    case ShaperMethod::ZVDD: return control::ShaperMethod::Zvdd;
-    case ShaperMethod::EI: return control::ShaperMethod::Ei;
-    default: return control::ShaperMethod::Zv;
-    }
-}
-
-bool isImpulseMethod(ShaperMethod m)
-{
-    return m == ShaperMethod::ZV || m == ShaperMethod::ZVD || m == ShaperMethod::ZVDD || m == ShaperMethod::EI;
-}
-
 control::EstimatorOptions estimatorOptions(const AdaptiveSettings& a, double rateHz)
 {
     control::EstimatorOptions o;
@@ -77,25 +60,27 @@ control::EstimatorOptions estimatorOptions(const AdaptiveSettings& a, double rat
     return o;
 }
 
+control::AdaptiveTunerOptions tunerOptions(const ExperimentConfig& e, double rateHz)
+{
+    control::AdaptiveTunerOptions o;
+    o.spec = {control::ShaperMethod::Off, e.shaper.eiTolerance};
+    o.sampleRate = rateHz;
+    o.maxDuration = kMaxShaperDurationS;
+    o.model = {e.adaptive.modelFrequencyRadS, e.adaptive.modelDamping};
+    o.guards = {e.adaptive.minimumA, e.adaptive.maximumDamping};
+    return o;
+}
+
 } // namespace
 
 struct Pipeline::State {
     State(const RigConfig& rigConfig, const ExperimentConfig& e, double rateHz, std::unique_ptr<rig::Rig> drive)
         : rig(drive ? std::move(drive) : makeRig(rigConfig, e.seed)),
-          impulse(static_cast<std::uint32_t>(std::ceil(kMaxShaperDurationS * rateHz)) + 2),
-          poleZero(control::ReferenceModel{e.adaptive.modelFrequencyRadS, e.adaptive.modelDamping}, 1.0 / rateHz),
+          shaper(tunerOptions(e, rateHz)),
           estimator(estimatorOptions(e.adaptive, rateHz)),
-          tuningMap(control::ReferenceModel{e.adaptive.modelFrequencyRadS, e.adaptive.modelDamping},
-                    control::TuningGuards{e.adaptive.minimumA, e.adaptive.maximumDamping}),
           desiredAcceleration(control::ReferenceModel{e.adaptive.modelFrequencyRadS, e.adaptive.modelDamping},
                               1.0 / rateHz, control::Discretisation::zoh)
     {
-        for (ShaperMethod m : {ShaperMethod::ZV, ShaperMethod::ZVD, ShaperMethod::ZVDD, ShaperMethod::EI}) {
-            control::ShaperSpec spec;
-            spec.method = designMethod(m);
-            spec.tolerableVibration = e.shaper.eiTolerance;
-            designers[static_cast<std::size_t>(m) - 1].emplace(spec, rateHz, kMaxShaperDurationS);
-        }
     }
 
     std::unique_ptr<rig::Rig> rig;
@@ -105,22 +90,19 @@ struct Pipeline::State {
     double knobValue = 0.0;
     double reference = 0.0;
     std::size_t setPointCursor = 0;
-    // Shaper
+    // Shaper: the method in use, its design and its adaptation (control/adaptive_tuner.hpp)
     Command design;                             // the last SetShaper (what AdaptiveOff returns to)
-    ShaperMethod method = ShaperMethod::Off;
     bool shaperOn = false;
-    control::StreamingShaper impulse;
-    control::ShaperTaps taps;                   // scratch for (re)designs, preallocated
-    control::PoleZeroShaper poleZero;
-    std::array<std::optional<control::ShaperDesigner>, 4> designers;   // ZV, ZVD, ZVDD, EI
+    control::AdaptiveShaperTuner shaper;
     // Outer loop
     OuterLoopFilter prefilter, controller;
     // Estimator (seed 000 §4)
     control::Estimator estimator;
-    control::DelayedInputMap tuningMap;
     bool adaptiveOn = false;
     bool frozen = false;
-    control::DelayedInputTuning tuning{};
+    control::DelayedInputTuning tuning{};       // the estimate's map, shown in the frame
+    control::RetuneOutcome retune = control::RetuneOutcome::Unchanged; // of the last adaptive update
+    bool lastSampleValid = true;                // the previous exchange was healthy and not saturated
     // Desired tip acceleration (Eq. 19)
     control::ModelFilter desiredAcceleration;
     double desiredGain = 0.0;                   // L / g [s^2 ... ]
@@ -173,7 +155,7 @@ Pipeline::Pipeline(const RigConfig& rig, const ExperimentConfig& experiment, std
     spec.eiTolerance = experiment.shaper.eiTolerance;
     spec.modelFrequencyRadS = experiment.adaptive.modelFrequencyRadS;
     spec.modelDamping = experiment.adaptive.modelDamping;
-    if (spec.method != ShaperMethod::Off) {
+    if (spec.method != control::ShaperMethod::Off) {
         const std::vector<control::Mode> modes = designModes(rig, experiment.shaper);
         spec.modeCount = static_cast<std::uint32_t>(modes.size());
         std::copy(modes.begin(), modes.end(), spec.modes.begin());
@@ -191,6 +173,11 @@ const rig::RigInfo& Pipeline::rigInfo() const
     return m_s->rig->info();
 }
 
+const control::AdaptiveShaperTuner& Pipeline::shaper() const
+{
+    return m_s->shaper;
+}
+
 void Pipeline::reset()
 {
     State& s = *m_s;
@@ -199,15 +186,16 @@ void Pipeline::reset()
     s.knob = false;
     s.knobValue = s.reference = m_experiment.reference.initial;
     s.setPointCursor = 0;
-    s.impulse.reset(s.reference);
-    s.poleZero.reset(s.reference);
+    s.shaper.reset(s.reference);
     s.prefilter.reset();
     s.controller.reset();
     s.estimator.restart(s.reference, 0.0);
     s.estimator.freeze(!m_experiment.adaptive.enabled);
     s.adaptiveOn = m_experiment.adaptive.enabled;
     s.frozen = false;
-    s.tuning = s.tuningMap(m_experiment.adaptive.initialA, m_experiment.adaptive.initialB);
+    s.tuning = s.shaper.map()(m_experiment.adaptive.initialA, m_experiment.adaptive.initialB);
+    s.retune = control::RetuneOutcome::Unchanged;
+    s.lastSampleValid = true;
     s.desiredAcceleration.reset(s.reference);
     s.loopInput = s.reference;
     s.position = 0.0;
@@ -216,7 +204,7 @@ void Pipeline::reset()
     apply(m_initialShaper);
     if (!s.rig->info().closesInnerLoop)
         apply(m_outerLoop);
-    s.shaperOn = m_experiment.shaper.enabled && m_experiment.shaper.method != ShaperMethod::Off;
+    s.shaperOn = m_experiment.shaper.enabled && m_experiment.shaper.method != control::ShaperMethod::Off;
     if (s.adaptiveOn)
         retune();
 }
@@ -247,43 +235,18 @@ double Pipeline::programValue(double t) noexcept
 
 void Pipeline::applyDesign(const Command& c) noexcept
 {
-    State& s = *m_s;
-    s.method = c.shaper.method;
-    if (isImpulseMethod(c.shaper.method)) {
-        if (control::ShaperTaps::trySample(c.impulses, m_rateHz, s.taps))
-            s.impulse.retune(s.taps);
-    } else if (c.shaper.method == ShaperMethod::PoleZero) {
-        s.poleZero.setParameters(c.poleZeroA, c.poleZeroB);
-    }
+    const ShaperSpec& spec = c.shaper;
+    m_s->shaper.adopt({spec.method, spec.eiTolerance}, {spec.modes.data(), spec.modeCount}, c.impulses,
+                      {c.poleZeroA, c.poleZeroB});
 }
 
-// Bumpless retune from the current estimate: the streaming shaper keeps its input history and the
-// pole/zero shaper its filter state; only coefficients change.
+// Bumpless retune from the current estimate (the tuner keeps the shaper's input history and the
+// pole/zero filter's state; only coefficients change), keeping the fixed modes of the design in use.
 void Pipeline::retune() noexcept
 {
     State& s = *m_s;
-    s.tuning = s.tuningMap(s.estimator.a(), s.estimator.b());   // Eq. 17-18 with the guards
-    switch (s.method) {
-    case ShaperMethod::ZV: {
-        // The delayed-input shaper C = K1 + K2 e^{-sT} (Eq. 3) with T, K1, K2 of Eq. 18.
-        const control::Impulse pair[2] = {{0.0, s.tuning.shaper.k1}, {s.tuning.shaper.delay, s.tuning.shaper.k2}};
-        control::ImpulseSequence sequence;
-        if (control::ImpulseSequence::tryMake(pair, sequence) && control::ShaperTaps::trySample(sequence, m_rateHz, s.taps))
-            s.impulse.retune(s.taps);
-        break;
-    }
-    case ShaperMethod::ZVD:
-    case ShaperMethod::ZVDD:
-    case ShaperMethod::EI:
-        if (s.designers[static_cast<std::size_t>(s.method) - 1]->design(s.tuning.mode, s.taps))
-            s.impulse.retune(s.taps);
-        break;
-    case ShaperMethod::PoleZero:
-        s.poleZero.setParameters(s.estimator.a(), s.estimator.b());   // Eq. 12 with the estimates
-        break;
-    case ShaperMethod::Off:
-        break;
-    }
+    s.retune = s.shaper.update(s.estimator.a(), s.estimator.b());
+    s.tuning = s.shaper.tuning();
 }
 
 void Pipeline::apply(const Command& c) noexcept
@@ -291,7 +254,7 @@ void Pipeline::apply(const Command& c) noexcept
     State& s = *m_s;
     switch (c.kind) {
     case Command::Kind::ShaperOn:
-        s.shaperOn = s.method != ShaperMethod::Off;
+        s.shaperOn = s.shaper.spec().method != control::ShaperMethod::Off;
         break;
     case Command::Kind::ShaperOff:
         s.shaperOn = false;
@@ -299,7 +262,7 @@ void Pipeline::apply(const Command& c) noexcept
     case Command::Kind::SetShaper:
         s.design = c;
         applyDesign(c);
-        if (c.shaper.method == ShaperMethod::Off)
+        if (c.shaper.method == control::ShaperMethod::Off)
             s.shaperOn = false;
         if (s.adaptiveOn && !s.frozen)
             retune();
@@ -360,11 +323,7 @@ void Pipeline::step(Frame& f) noexcept
     const double r = s.reference;
 
     // 2. Shaper: always runs, so that switching it on later is bumpless.
-    double shaped = r;
-    if (isImpulseMethod(s.method))
-        shaped = s.impulse.step(r);
-    else if (s.method == ShaperMethod::PoleZero)
-        shaped = s.poleZero.step(r);
+    const double shaped = s.shaper.step(r);
     s.loopInput = s.shaperOn ? shaped : r;
 
     // 3. Outer loop (seed 001 Fig. 6): u = G (F r_s - y) on the position measured at the start of the tick.
@@ -372,16 +331,27 @@ void Pipeline::step(Frame& f) noexcept
     if (!info.closesInnerLoop)
         command = s.controller.step(s.prefilter.step(s.loopInput) - s.position);
 
-    // 4. The rig: command over [t_k, t_k+1), measurement at t_k+1.
+    // 4. The rig: command over [t_k, t_k+1), measurement at t_k+1. What it applied: its safe command
+    // while faulted (the emergency stop trips it), else the command within its limits.
     const bool ok = s.rig->exchange(command, s.measurement);
+    const double applied = !ok ? s.rig->safeCommand()
+                           : info.commandMax > info.commandMin ? std::clamp(command, info.commandMin, info.commandMax)
+                                                              : command;
 
     // 5. Estimator on (u_k, y_k) (control/estimator.hpp's timing convention), then the bumpless retune.
-    const control::Estimator::Estimate estimate = s.estimator.step(s.loopInput, s.position);
+    // y_k comes from the previous exchange and u_k goes into this one: RLS learns from the sample only
+    // if both were healthy, unsaturated and without an emergency stop; the regressor filters always run
+    // (on what the rig followed, for a rig that closes its own loop).
+    const bool exchangeValid = ok && !s.measurement.saturated && !m_emergencyStop;
+    const bool sampleValid = exchangeValid && s.lastSampleValid;
+    s.lastSampleValid = exchangeValid;
+    const double estimatorInput = info.closesInnerLoop ? applied : s.loopInput;
+    const control::Estimator::Estimate estimate = s.estimator.step(estimatorInput, s.position, sampleValid);
     const bool adapting = s.adaptiveOn && estimate.updated;
     if (adapting)
         retune();
     else if (s.adaptiveOn)
-        s.tuning = s.tuningMap(estimate.a, estimate.b);
+        s.tuning = s.shaper.map()(estimate.a, estimate.b);
 
     // 6. Eq. 19: s^2 M = wm^2 (1 - M) - 2 zeta_m wm s M.
     const control::ModelFilter::Outputs m = s.desiredAcceleration.step(r);
@@ -393,10 +363,12 @@ void Pipeline::step(Frame& f) noexcept
     f.tick = m_tick;
     f.flags = (s.shaperOn ? kShaperOn : 0u) | (adapting ? kAdaptiveOn : 0u) | (s.frozen ? kEstimatesFrozen : 0u)
               | (ok ? 0u : kRigFault) | (s.measurement.saturated ? kSaturated : 0u)
-              | (m_emergencyStop ? kEmergencyStop : 0u) | (s.knob ? kKnob : 0u);
+              | (m_emergencyStop ? kEmergencyStop : 0u) | (s.knob ? kKnob : 0u)
+              | (s.adaptiveOn && s.retune == control::RetuneOutcome::Held ? kShaperHeld : 0u)
+              | (s.adaptiveOn && s.retune == control::RetuneOutcome::Refused ? kShaperRefused : 0u);
     f.values[kChanReference] = r;
     f.values[kChanShapedReference] = shaped;
-    f.values[kChanCommand] = command;
+    f.values[kChanCommand] = applied;
     f.values[kChanPosition] = v[static_cast<std::size_t>(info.positionChannel)];
     f.values[kChanAcceleration] = v[static_cast<std::size_t>(info.accelerationChannel)];
     f.values[kChanDesiredAcceleration] = desired;

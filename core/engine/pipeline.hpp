@@ -3,6 +3,7 @@
 // estimator -> bumpless retune -> one Frame. Built (and designed) at construction; step() and apply()
 // are plain arithmetic on preallocated state: they never allocate, lock or throw.
 
+#include "core/control/adaptive_tuner.hpp"
 #include "core/engine/commands.hpp"
 #include "core/engine/experiment.hpp"
 #include "core/engine/frame.hpp"
@@ -40,6 +41,8 @@ public:
     const ExperimentConfig& experiment() const { return m_experiment; }
     // The shaper designed at construction, and the modes it was designed for.
     const Command& initialShaper() const { return m_initialShaper; }
+    // The shaper stage: the design in use, its modes and the outcome of the last adaptive retune.
+    const control::AdaptiveShaperTuner& shaper() const;
 
     // Back to tick 0 with the experiment's seed: the same run again, bit for bit. Design time.
     void reset();

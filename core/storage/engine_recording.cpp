@@ -38,13 +38,13 @@ std::unique_ptr<Recorder> startEngineRecording(const std::string& databasePath, 
     const std::string path = databasePath.empty() ? defaultDatabasePath() : databasePath;
     SessionInfo info = describeRun(rigName, rig, experiment, serialDrive);
     info.tags = tags;
-    const char* method = engine::shaperMethodName(experiment.shaper.method);
+    const std::string_view method = control::shaperMethodName(experiment.shaper.method);
     auto recorder = std::make_unique<Recorder>(path, info, worker.layout(), *worker.recorderFrames());
     namespace ek = event_kind;
     recorder->addEvent({0, ek::kReferenceProgram,
                         compactJson({{QStringLiteral("program"), QString::fromLatin1(referenceKind(experiment.reference.kind))}})});
     recorder->addEvent({0, ek::kShaperToggled, compactJson({{QStringLiteral("on"), experiment.shaper.enabled}})});
-    recorder->addEvent({0, ek::kMethodChanged, compactJson({{QStringLiteral("method"), QString::fromLatin1(method)}})});
+    recorder->addEvent({0, ek::kMethodChanged, compactJson({{QStringLiteral("method"), QString::fromLatin1(method.data(), qsizetype(method.size()))}})});
     if (experiment.adaptive.enabled)
         recorder->addEvent({0, ek::kParameterChanged,
                             compactJson({{QStringLiteral("name"), QStringLiteral("adaptive_start_s")},

@@ -32,8 +32,8 @@ std::string sessionName(const SessionSummary& s)
 
 std::string shaperText(const engine::ExperimentConfig& e)
 {
-    std::string text = engine::shaperMethodName(e.shaper.method);
-    if (e.shaper.method != engine::ShaperMethod::Off)
+    std::string text(control::shaperMethodName(e.shaper.method));
+    if (e.shaper.method != control::ShaperMethod::Off)
         text += std::string(e.adaptive.enabled ? ", adaptive" : ", fixed") + ", " + modeSourceName(e.shaper.modes) + " modes";
     return text;
 }
@@ -62,7 +62,7 @@ SessionInfo describeRun(const QString& rigName, const engine::RigConfig& rig,
     info.experimentJson = compactJson({{QStringLiteral("source"), experiment.source},
                                        {QStringLiteral("durationS"), experiment.durationS},
                                        {QStringLiteral("seed"), static_cast<qint64>(experiment.seed)},
-                                       {QStringLiteral("shaper"), QString::fromLatin1(engine::shaperMethodName(experiment.shaper.method))},
+                                       {QStringLiteral("shaper"), QString::fromStdString(std::string(control::shaperMethodName(experiment.shaper.method)))},
                                        {QStringLiteral("shaperOn"), experiment.shaper.enabled},
                                        {QStringLiteral("modes"), QString::fromLatin1(modeSourceName(experiment.shaper.modes))},
                                        {QStringLiteral("adaptive"), experiment.adaptive.enabled}});
@@ -95,9 +95,9 @@ engine::ExperimentConfig recordedExperiment(const SessionSummary& session)
     engine::ExperimentConfig e = engine::loadExperimentConfig(source);
     e.durationS = recorded.value(QLatin1String("durationS")).toDouble(e.durationS);
     e.seed = static_cast<std::uint64_t>(recorded.value(QLatin1String("seed")).toInteger(static_cast<qint64>(e.seed)));
-    if (const auto method = engine::parseShaperMethod(recorded.value(QLatin1String("shaper")).toString()))
+    if (const auto method = control::parseShaperMethod(recorded.value(QLatin1String("shaper")).toString().toStdString()))
         e.shaper.method = *method;
-    e.shaper.enabled = recorded.value(QLatin1String("shaperOn")).toBool(e.shaper.method != engine::ShaperMethod::Off);
+    e.shaper.enabled = recorded.value(QLatin1String("shaperOn")).toBool(e.shaper.method != control::ShaperMethod::Off);
     e.adaptive.enabled = recorded.value(QLatin1String("adaptive")).toBool(e.adaptive.enabled);
     const QString modes = recorded.value(QLatin1String("modes")).toString();
     if (modes == QLatin1String("model"))
@@ -135,7 +135,7 @@ WhatIfResult whatIf(const SessionReader& session, const WhatIfOptions& options)
     e.reference = setPointsFromRecording(session.samples(r, session.firstTick(), session.endTick()), s.sampleRateHz);
     e.durationS = static_cast<double>(session.endTick()) / s.sampleRateHz;   // as many ticks as recorded
     e.shaper.method = options.shaper.method;
-    e.shaper.enabled = options.shaper.method != engine::ShaperMethod::Off;
+    e.shaper.enabled = options.shaper.method != control::ShaperMethod::Off;
     if (options.shaper.modes) {
         if (*options.shaper.modes == engine::ModeSource::Custom)
             throw WhatIfError("a what-if run designs its shaper from the model's or the paper's modes");
@@ -167,7 +167,7 @@ WhatIfResult whatIf(const SessionReader& session, const WhatIfOptions& options)
                                          {QStringLiteral("fromSession"), static_cast<qint64>(s.id)}})});
         recorder->addEvent({0, event_kind::kShaperToggled, compactJson({{QStringLiteral("on"), e.shaper.enabled}})});
         recorder->addEvent({0, event_kind::kMethodChanged,
-                            compactJson({{QStringLiteral("method"), QString::fromLatin1(engine::shaperMethodName(e.shaper.method))}})});
+                            compactJson({{QStringLiteral("method"), QString::fromStdString(std::string(control::shaperMethodName(e.shaper.method)))}})});
         recorder->start();
     }
 

@@ -40,7 +40,7 @@ SessionInfo describeRun(const QString& rigName, const engine::RigConfig& rig,
 engine::ReferenceProgram setPointsFromRecording(const Series& reference, double rateHz);
 
 struct WhatIfShaper {
-    engine::ShaperMethod method = engine::ShaperMethod::Off;   // Off: the raw reference drives the loop
+    control::ShaperMethod method = control::ShaperMethod::Off;   // Off: the raw reference drives the loop
     std::optional<bool> adaptive;                // unset: as recorded (always off without a shaper)
     std::optional<engine::ModeSource> modes;     // Model or Paper; unset: as recorded
 };

@@ -1,5 +1,6 @@
-// posicast-cli run and modes as a user types them: the adaptive arm demo in JSON, the pendulum's modes
-// beside the paper's, a bad experiment file and a bad option (exit 2, one line naming them).
+// posicast-cli run and modes as a user types them: the adaptive arm demo in JSON, the adaptive pendulum
+// keeping its shaper, method names in any case, the pendulum's modes beside the paper's, a bad experiment
+// file and a bad option (exit 2, one line naming them).
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -30,6 +31,46 @@ private slots:
         const double t = o[QStringLiteral("estimates")].toObject()[QStringLiteral("T")].toDouble();
         QVERIFY2(std::abs(t - 0.248) < 0.02, qPrintable(r.out));   // the arm's half period (docs/rigs.md)
         QVERIFY(o[QStringLiteral("timing")].toObject()[QStringLiteral("realTimeMultiple")].toDouble() > 1.0);
+    }
+    void adaptivePendulumKeepsItsShaper()
+    {
+        // Adaptive ZVD on the pendulum: the estimate sits at zeta_max, the 27-impulse ZVD is held and the
+        // payload steps as with the fixed shaper (0 % overshoot, 2.48 s settling; docs/adaptive.md),
+        // where unshaped it overshoots by about 65 %.
+        const Result r = run({QStringLiteral("run"), QStringLiteral("--rig"), QStringLiteral("pendulum"),
+                              QStringLiteral("--adaptive"), QStringLiteral("--json")});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+        const QJsonArray steps = o[QStringLiteral("steps")].toArray();
+        QCOMPARE(steps.size(), 4);
+        for (const QJsonValue& step : steps) {
+            QVERIFY2(step[QStringLiteral("overshoot")].toDouble() < 0.01, qPrintable(r.out));
+            QVERIFY2(std::abs(step[QStringLiteral("settlingTimeS")].toDouble() - 2.48) < 0.05, qPrintable(r.out));
+        }
+        const QJsonObject estimates = o[QStringLiteral("estimates")].toObject();
+        QVERIFY(estimates[QStringLiteral("shaperHeldTicks")].toDouble() > 0.0);
+        QCOMPARE(estimates[QStringLiteral("shaperRefusedTicks")].toDouble(), 0.0);
+    }
+    void methodNamesInAnyCase()
+    {
+        // The registry's names, case-insensitive in every command; --json writes them in lower case.
+        const Result shaped = run({QStringLiteral("run"), QStringLiteral("--rig"), QStringLiteral("arm"),
+                                   QStringLiteral("--shaper"), QStringLiteral("ZVD"), QStringLiteral("--duration"),
+                                   QStringLiteral("2"), QStringLiteral("--json")});
+        QCOMPARE(shaped.exitCode, 0);
+        QCOMPARE(QJsonDocument::fromJson(shaped.out.toUtf8()).object()[QStringLiteral("shaper")].toString(),
+                 QStringLiteral("zvd"));
+        const Result designed = run({QStringLiteral("shaper"), QStringLiteral("--method"), QStringLiteral("ZVD"),
+                                     QStringLiteral("--mode"), QStringLiteral("12,0.05"), QStringLiteral("--json")});
+        QCOMPARE(designed.exitCode, 0);
+        QCOMPARE(QJsonDocument::fromJson(designed.out.toUtf8()).object()[QStringLiteral("impulses")].toArray().size(), 3);
+        const Result ei = run({QStringLiteral("sensitivity"), QStringLiteral("--method"), QStringLiteral("Ei"),
+                               QStringLiteral("--mode"), QStringLiteral("12,0.05"), QStringLiteral("--json")});
+        QCOMPARE(ei.exitCode, 0);
+        const Result poleZero = run({QStringLiteral("shaper"), QStringLiteral("--method"), QStringLiteral("PZ"),
+                                     QStringLiteral("--mode"), QStringLiteral("12,0.05")});
+        QCOMPARE(poleZero.exitCode, 2);
+        QVERIFY2(poleZero.err.contains(QStringLiteral("not an impulse shaper")), qPrintable(poleZero.err));
     }
     void humanOutputListsSteps()
     {

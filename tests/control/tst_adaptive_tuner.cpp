@@ -7,6 +7,8 @@
 #include <QTest>
 
 #include <cmath>
+#include <utility>
+#include <vector>
 #include <numbers>
 
 using namespace posicast::control;
@@ -61,7 +63,8 @@ private slots:
         // samples 300 and 301 (seed 000: "300 memory locations for a 0.6 secs delay at 500 Hz").
         AdaptiveTunerOptions o;
         AdaptiveShaperTuner tuner(o);
-        QVERIFY(tuner.update(1.0, 0.0));
+        // Without a design yet the guarded estimate is designed for (seed 000's start).
+        QCOMPARE(tuner.update(1.0, 0.0), RetuneOutcome::Retuned);
         QVERIFY(tuner.tuning().zetaMaxActed);
         const auto taps = tuner.taps().taps();
         QCOMPARE(taps.size(), std::size_t{3});
@@ -71,8 +74,9 @@ private slots:
         QVERIFY(std::abs(taps[0].gain - (1.0 - k2)) < 1e-6);
         QVERIFY(std::abs(taps[1].gain - (1.0 - f) * k2) < 1e-6);
         QVERIFY(std::abs(taps[2].gain - f * k2) < 1e-6);
-        // The same estimate again does not retune.
-        QVERIFY(!tuner.update(1.0, 0.0));
+        // The same estimate again does not retune: it sits at the guard, the design is held.
+        QCOMPARE(tuner.update(1.0, 0.0), RetuneOutcome::Held);
+        QCOMPARE(tuner.taps().taps()[1].delay, 300u);
     }
 
     void everyMethodConvergesInTheLoop_data()
@@ -103,11 +107,11 @@ private slots:
         AdaptiveTunerOptions o;
         o.spec.method = ShaperMethod::Zvd;
         AdaptiveShaperTuner tuner(o);
-        QVERIFY(tuner.update(0.9, -0.14));
+        QCOMPARE(tuner.update(0.9, -0.14), RetuneOutcome::Retuned);
         for (int k = 0; k < 2000; ++k) // 4 s at rest, longer than the ZVD (about 0.5 s)
             tuner.step(1.0);
         QVERIFY(std::abs(tuner.step(1.0) - 1.0) < 1e-12);
-        QVERIFY(tuner.update(0.5, -0.05)); // a very different mode
+        QCOMPARE(tuner.update(0.5, -0.05), RetuneOutcome::Retuned); // a very different mode
         QVERIFY(std::abs(tuner.step(1.0) - 1.0) < 1e-12);
         // History kept: a step after the retune is shaped by the new taps over the old, resting input.
         const double first = tuner.step(2.0);
@@ -123,7 +127,7 @@ private slots:
         o.fixedModes = {{30.0, 0.02}};
         AdaptiveShaperTuner tuner(o);
         const double a = 144.0 / (kWn * kWn), b = 2.0 * (kZeta * kWn - 12.0) / (kWn * kWn);
-        QVERIFY(tuner.update(a, b));
+        QCOMPARE(tuner.update(a, b), RetuneOutcome::Retuned);
         QVERIFY(tuner.taps().size() >= 9 && tuner.taps().size() <= 18);
         QVERIFY(std::abs(tuner.taps().gainSum() - 1.0) < 1e-12);
         // Simulate both modes on the shaped step: neither rings after the shaper is done.
@@ -148,14 +152,114 @@ private slots:
         AdaptiveTunerOptions o;
         o.spec.method = ShaperMethod::Ei;
         AdaptiveShaperTuner tuner(o);
-        QVERIFY(!tuner.update(1.0, 0.0));
-        QVERIFY(tuner.designFailed());
+        QCOMPARE(tuner.update(1.0, 0.0), RetuneOutcome::Refused);
+        QCOMPARE(tuner.lastOutcome(), RetuneOutcome::Refused);
         QCOMPARE(tuner.taps().size(), std::size_t{1});
         // Negative zeta from the guard (A = 1, B = -1: zeta = -5 -> -0.9) cannot be shaped either.
         o.spec.method = ShaperMethod::Zv;
         AdaptiveShaperTuner zv(o);
-        QVERIFY(!zv.update(1.0, -1.0));
-        QVERIFY(zv.designFailed());
+        QCOMPARE(zv.update(1.0, -1.0), RetuneOutcome::Refused);
+        QCOMPARE(zv.taps().size(), std::size_t{1});
+    }
+
+    void aGuardLimitHoldsTheLastGoodDesign()
+    {
+        // A good estimate, then one below A_min (0.01): the map would clamp it to A_min (wn = 10 wm),
+        // the tuner keeps the design it has. Then one at zeta_max (A = 1, B = 0: zeta_m = 1 -> 0.9).
+        AdaptiveTunerOptions o;
+        o.spec.method = ShaperMethod::Zvd;
+        AdaptiveShaperTuner tuner(o);
+        const double a = 144.0 / (kWn * kWn), b = 2.0 * (kZeta * kWn - 12.0) / (kWn * kWn);
+        QCOMPARE(tuner.update(a, b), RetuneOutcome::Retuned);
+        const ShaperTaps good = tuner.taps();
+        QCOMPARE(tuner.update(0.001, b), RetuneOutcome::Held);
+        QVERIFY(tuner.tuning().aMinActed);
+        QCOMPARE(tuner.update(1.0, 0.0), RetuneOutcome::Held);
+        QVERIFY(tuner.tuning().zetaMaxActed);
+        QCOMPARE(tuner.update(std::nan(""), b), RetuneOutcome::Refused);
+        QCOMPARE(tuner.taps().size(), good.size());
+        for (std::size_t i = 0; i < good.size(); ++i) {
+            QCOMPARE(tuner.taps().taps()[i].delay, good.taps()[i].delay);
+            QCOMPARE(tuner.taps().taps()[i].gain, good.taps()[i].gain);
+        }
+        QCOMPARE(tuner.modes()[0].naturalFrequency, tuner.map()(a, b).mode.naturalFrequency);
+        // Within the retune tolerance (1e-3 of wn, 1e-3 of zeta): nothing to do. wn = wm / sqrt(A), so
+        // A (1 - 5e-4) moves wn by 2.5e-4 of itself (3.1e-3 rad/s), and zeta = B wn / 2 + zeta_m wm / wn
+        // by (B/2 - zeta_m wm / wn^2) dwn = (-0.072 - 0.076) 3.1e-3 = -4.6e-4.
+        QCOMPARE(tuner.update(a * (1.0 - 5e-4), b), RetuneOutcome::Unchanged);
+        const double wn = 1.05 * kWn; // Eq. 13 for a mode 5 % higher
+        QCOMPARE(tuner.update(144.0 / (wn * wn), 2.0 * (kZeta * wn - 12.0) / (wn * wn)), RetuneOutcome::Retuned);
+    }
+
+    void theCurrentTolerableVibrationStays()
+    {
+        // EI designed with V = 0.05, then a design with V = 0.10 is adopted at run time: the next retunes
+        // keep V = 0.10. EI's defining property (Singhose): the residual vibration at the design mode is
+        // V exactly (the fit's A3 solves for it), so V shows in the continuous sequence of the taps' mode.
+        AdaptiveTunerOptions o;
+        o.spec = {ShaperMethod::Ei, 0.05};
+        o.sampleRate = 20000.0; // fine grid: the sampled taps' V is close to the continuous one
+        AdaptiveShaperTuner tuner(o);
+        const Mode designed{kWn, kZeta};
+        const ShaperSpec wider{ShaperMethod::Ei, 0.10};
+        QVERIFY(tuner.adopt(wider, std::span<const Mode>(&designed, 1), designShaper(wider, designed), {1.0, 0.0}));
+        const double wn = 1.2 * kWn;
+        const double a = 144.0 / (wn * wn), b = 2.0 * (kZeta * wn - 12.0) / (wn * wn);
+        QCOMPARE(tuner.update(a, b), RetuneOutcome::Retuned);
+        QCOMPARE(tuner.spec().tolerableVibration, 0.10);
+        const double v = residualVibration(tuner.taps().sequence(), tuner.tuning().mode);
+        QVERIFY2(std::abs(v - 0.10) < 0.005, qPrintable(QString::number(v)));
+        // An adopted V out of the registry's range is refused, the current one stays.
+        QVERIFY(!tuner.adopt({ShaperMethod::Ei, 0.5}, std::span<const Mode>(&designed, 1), designShaper(wider, designed),
+                             {1.0, 0.0}));
+        QCOMPARE(tuner.spec().tolerableVibration, 0.10);
+    }
+
+    void adoptedFixedModesStayWhileTheFirstIsRetuned()
+    {
+        // A three-mode ZVD (3^3 = 27 impulses) adopted, then the first mode re-tuned: still 27 impulses,
+        // modes 2 and 3 unchanged and still unshaken by the sampled taps.
+        AdaptiveTunerOptions o;
+        o.spec.method = ShaperMethod::Zvd;
+        o.sampleRate = 1000.0;
+        o.maxDuration = 10.0;
+        AdaptiveShaperTuner tuner(o);
+        const std::vector<Mode> modes{{3.22, 0.05}, {11.68, 0.02}, {19.87, 0.01}};
+        QVERIFY(tuner.adopt(o.spec, modes, designShaper(o.spec, modes), {1.0, 0.0}));
+        const double wn = 3.5, zeta = 0.08;
+        const double a = 144.0 / (wn * wn), b = 2.0 * (zeta * wn - 12.0) / (wn * wn);
+        QCOMPARE(tuner.update(a, b), RetuneOutcome::Retuned);
+        QCOMPARE(tuner.modes().size(), std::size_t{3});
+        QVERIFY(std::abs(tuner.modes()[0].naturalFrequency - wn) < 1e-9);
+        QCOMPARE(tuner.modes()[1].naturalFrequency, 11.68);
+        QCOMPARE(tuner.modes()[2].naturalFrequency, 19.87);
+        QCOMPARE(designShaper(o.spec, tuner.modes()).size(), std::size_t{27});
+        for (const Mode& m : {Mode{wn, zeta}, modes[1], modes[2]})
+            QVERIFY(residualVibration(tuner.taps().sequence(), m) < 0.01);
+    }
+
+    void poleZeroTakesOnlyGuardedEstimates()
+    {
+        // Seed 000 Eq. 12 with the estimates, but A < A_min (0.01 here) or a non-finite A or B is refused:
+        // the compensator keeps the last good pair.
+        AdaptiveTunerOptions o;
+        o.spec.method = ShaperMethod::PoleZero;
+        AdaptiveShaperTuner tuner(o);
+        QCOMPARE(tuner.update(0.5, 0.01), RetuneOutcome::Retuned);
+        QCOMPARE(tuner.poleZero().a(), 0.5);
+        QCOMPARE(tuner.poleZero().b(), 0.01);
+        for (const auto& [a, b] : {std::pair{0.005, 0.01}, std::pair{-1.0, 0.0}, std::pair{std::nan(""), 0.0},
+                                   std::pair{0.4, HUGE_VAL}, std::pair{0.4, std::nan("")}}) {
+            QCOMPARE(tuner.update(a, b), RetuneOutcome::Refused);
+            QCOMPARE(tuner.poleZero().a(), 0.5);
+            QCOMPARE(tuner.poleZero().b(), 0.01);
+        }
+        // At zeta_max the pole/zero shaper still takes the estimate (Eq. 12 is defined for any zeta).
+        QCOMPARE(tuner.update(1.0, 0.0), RetuneOutcome::Retuned);
+        QCOMPARE(tuner.poleZero().a(), 1.0);
+        // The output is the pole/zero filter's: at rest under 1 it is 1 whatever A and B.
+        tuner.reset(1.0);
+        QVERIFY(std::abs(tuner.step(1.0) - 1.0) < 1e-12);
     }
 };
 

@@ -42,7 +42,7 @@ private slots:
             loadExperimentConfig(QStringLiteral("builtin:") + name);
         const ExperimentConfig e = loadExperimentConfig(QStringLiteral("builtin:arm-adaptive-zv"));
         QCOMPARE(e.reference.kind, ReferenceProgram::Kind::Steps);
-        QCOMPARE(e.shaper.method, ShaperMethod::ZV);
+        QCOMPARE(e.shaper.method, posicast::control::ShaperMethod::Zv);
         QVERIFY(e.adaptive.enabled);
         QCOMPARE(e.adaptive.maximumDamping, 0.9);
         const RigConfig p = loadRigConfig(QStringLiteral("pendulum"));
@@ -93,7 +93,7 @@ private slots:
             {R"({"shaper": {"method": "zvdx"}})", "shaper.method", "not one of off, zv, zvd, zvdd, ei, pz"},
             {R"({"shaper": {"method": "zv", "modes": [{"wn": 3, "zeta": 1.2}]}})", "shaper.modes[0].zeta", "[0, 1)"},
             {R"({"shaper": {"method": "zv", "modes": "measured"}})", "shaper.modes", "\"model\", \"paper\""},
-            {R"({"shaper": {"method": "ei", "eiTolerance": 0.5}})", "shaper.eiTolerance", "Singhose"},
+            {R"({"shaper": {"method": "ei", "eiTolerance": 0.5}})", "shaper.eiTolerance", "tolerable vibration"},
             {R"({"adaptive": {"enabled": true, "maximumDamping": 1}})", "adaptive.maximumDamping", "(0, 1)"},
             {R"({"adaptive": {"enabled": true}})", "adaptive.enabled", "set shaper.method"},
             {R"({"adaptive": {"enabled": "yes"}})", "adaptive.enabled", "true or false"},

@@ -33,11 +33,11 @@ struct Run {
     }
 };
 
-Run run(const char* rigName, const char* experimentName, ShaperMethod method, bool adaptive)
+Run run(const char* rigName, const char* experimentName, posicast::control::ShaperMethod method, bool adaptive)
 {
     ExperimentConfig e = loadExperimentConfig(QLatin1String(experimentName));
     e.shaper.method = method;
-    e.shaper.enabled = method != ShaperMethod::Off;
+    e.shaper.enabled = method != posicast::control::ShaperMethod::Off;
     e.adaptive.enabled = adaptive;
     Pipeline p(loadRigConfig(QLatin1String(rigName)), e);
     Run out;
@@ -71,8 +71,8 @@ class TestExperiments : public QObject {
 private slots:
     void armAdaptiveDelayedInputConvergesToTheHalfPeriod()
     {
-        const Run unshaped = run("arm", "builtin:arm-adaptive-zv", ShaperMethod::Off, false);
-        const Run tuned = run("arm", "builtin:arm-adaptive-zv", ShaperMethod::ZV, true);
+        const Run unshaped = run("arm", "builtin:arm-adaptive-zv", posicast::control::ShaperMethod::Off, false);
+        const Run tuned = run("arm", "builtin:arm-adaptive-zv", posicast::control::ShaperMethod::Zv, true);
         QCOMPARE(tuned.steps.size(), std::size_t(8));
         // Start: A = 1, B = 0 -> wn = 12 rad/s, zeta = zeta_max = 0.9 (Eq. 17 + guard): T = pi / (12 sqrt(1 - 0.81)).
         const double startT = std::numbers::pi / (12.0 * std::sqrt(1.0 - 0.81));
@@ -101,8 +101,8 @@ private slots:
     }
     void armAdaptivePoleZeroRemovesTheOvershoot()
     {
-        const Run unshaped = run("arm", "builtin:arm-adaptive-pz", ShaperMethod::Off, false);
-        const Run tuned = run("arm", "builtin:arm-adaptive-pz", ShaperMethod::PoleZero, true);
+        const Run unshaped = run("arm", "builtin:arm-adaptive-pz", posicast::control::ShaperMethod::Off, false);
+        const Run tuned = run("arm", "builtin:arm-adaptive-pz", posicast::control::ShaperMethod::PoleZero, true);
         QCOMPARE(tuned.a.front(), 1.0);   // seed 000 §5: A = 1, B = 0 at the start
         QCOMPARE(tuned.b.front(), 0.0);
         for (std::size_t k = 0; k < tuned.steps.size(); ++k)
@@ -115,8 +115,8 @@ private slots:
     }
     void pendulumTwentySevenImpulseShaperSettlesThreeTimesFaster()
     {
-        const Run unshaped = run("pendulum", "builtin:pendulum-square-zvd", ShaperMethod::Off, false);
-        const Run shaped = run("pendulum", "builtin:pendulum-square-zvd", ShaperMethod::ZVD, false);
+        const Run unshaped = run("pendulum", "builtin:pendulum-square-zvd", posicast::control::ShaperMethod::Off, false);
+        const Run shaped = run("pendulum", "builtin:pendulum-square-zvd", posicast::control::ShaperMethod::Zvd, false);
         QCOMPARE(shaped.steps.size(), std::size_t(4));
         for (std::size_t k = 0; k < shaped.steps.size(); ++k) {
             const control::StepMetrics& u = unshaped.steps[k];

@@ -64,10 +64,10 @@ private slots:
     {
         const RigConfig rig = loadRigConfig(QStringLiteral("pendulum"));
         ShaperSettings settings;
-        settings.method = ShaperMethod::ZVD;
+        settings.method = posicast::control::ShaperMethod::Zvd;
         const std::vector<control::Mode> modes = designModes(rig, settings);
         ShaperSpec spec;
-        spec.method = ShaperMethod::ZVD;
+        spec.method = posicast::control::ShaperMethod::Zvd;
         spec.modeCount = 3;
         std::copy(modes.begin(), modes.end(), spec.modes.begin());
         const Command c = Command::setShaper(spec);

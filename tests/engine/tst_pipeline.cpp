@@ -86,7 +86,7 @@ private slots:
         const RigConfig r = loadRigConfig(rig);
         Pipeline p(r, e);
         ShaperSpec spec;
-        spec.method = ShaperMethod::ZVD;
+        spec.method = posicast::control::ShaperMethod::Zvd;
         spec.modeCount = 1;
         spec.modes[0] = {5.0, 0.1};
         const std::vector<Command> commands = {

@@ -28,7 +28,7 @@ std::int64_t recordUnshapedArmRun(const std::string& path)
     engine::ExperimentConfig e = engine::loadExperimentConfig(QStringLiteral("builtin:arm-adaptive-zv"));
     e.durationS = 16.0;
     e.seed = 7;
-    e.shaper.method = engine::ShaperMethod::Off;
+    e.shaper.method = control::ShaperMethod::Off;
     e.shaper.enabled = false;
     e.adaptive.enabled = false;
     engine::EngineOptions options;
@@ -87,7 +87,7 @@ private slots:
 
         // Without a shaper and with the recorded seed: the recorded run again, bit for bit.
         WhatIfOptions off;
-        off.shaper.method = engine::ShaperMethod::Off;
+        off.shaper.method = control::ShaperMethod::Off;
         const WhatIfResult same = whatIf(session, off);
         QCOMPARE(same.experiment.seed, std::uint64_t(7));
         QCOMPARE(same.experiment.reference.setPoints.size(), std::size_t(4));   // the steps at 0.5, 4.5, 8.5, 12.5 s
@@ -96,7 +96,7 @@ private slots:
 
         // The adaptive ZV shaper: the same reference sample for sample, recorded as a new session.
         WhatIfOptions zv;
-        zv.shaper.method = engine::ShaperMethod::ZV;
+        zv.shaper.method = control::ShaperMethod::Zv;
         zv.shaper.adaptive = true;
         zv.recordTo = path;
         const WhatIfResult shaped = whatIf(session, zv);
@@ -146,7 +146,7 @@ private slots:
         recorder.stop();
         const SessionReader session(path, recorder.sessionId());
         WhatIfOptions o;
-        o.shaper.method = engine::ShaperMethod::ZVD;
+        o.shaper.method = control::ShaperMethod::Zvd;
         try {
             whatIf(session, o);
             QFAIL("a serial session was re-run without a model");

@@ -107,7 +107,7 @@ private slots:
                  qPrintable(w.statusBar()->currentMessage()));
         // The shaper redesign is offered: the seed's G gives the pendulum's three closed-loop modes
         // (docs/rigs.md: 3.22, 11.68, 19.87 rad/s by the model), now in the Shaping dock's mode entries.
-        w.shapingDock()->setMethod(ShapingDock::Method::MultiMode);   // shows every entered mode
+        w.shapingDock()->setMethod(posicast::control::ShaperMethod::Zvd);   // an impulse method shapes every entered mode
         const auto offered = w.shapingDock()->modes();
         QCOMPARE(offered.size(), std::size_t{3});
         QVERIFY(std::abs(offered[0].naturalFrequencyRadS - 3.22) < 0.01);
@@ -159,7 +159,7 @@ private slots:
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         QVERIFY(w.connectRig(RigDock::RigChoice::SimulatedArm));
-        w.shapingDock()->setMethod(ShapingDock::Method::ZV);
+        w.shapingDock()->setMethod(posicast::control::ShaperMethod::Zv);
         w.shapingDock()->setAdaptiveOn(true);
         w.shapingDock()->setShaperOn(true);
         w.referenceDock()->setProgramKind(ReferenceProgramChoice::Kind::Steps);
@@ -183,7 +183,8 @@ private slots:
         const QString before = w.shapingDock()->readoutText();
         QVERIFY(!before.contains(QStringLiteral("–")));
         QTRY_VERIFY_WITH_TIMEOUT(w.shapingDock()->readoutText() != before, 10000);
-        QVERIFY(w.shapingDock()->impulsesShown() == 2);   // ZV
+        // ZV (2 impulses per mode) on the arm's three closed-loop modes, entered on connecting: 2^3.
+        QCOMPARE(w.shapingDock()->impulsesShown(), std::size_t{8});
 
         // Toggle the shaper off with the big button, on again with F2: the worker's frames follow.
         QVERIFY(waitForShaperFlag(w, true, 0));
@@ -194,12 +195,15 @@ private slots:
         QVERIFY(w.shapingDock()->shaperOn());
         QVERIFY2(waitForShaperFlag(w, true, w.lastFrame().tick), "F2 never reached the worker");
 
-        // Switch method: ZVD has three impulses; two-mode multi-mode ZVD has nine; frames keep coming.
+        // Switch method: ZVD on the arm's three modes has 3^3 impulses; on two modes ZV has four, ZVD nine;
+        // frames keep coming.
         auto* method = w.findChild<QComboBox*>(QStringLiteral("shaperMethod"));
-        method->setCurrentIndex(method->findData(static_cast<int>(ShapingDock::Method::ZVD)));
-        QCOMPARE(w.shapingDock()->impulsesShown(), std::size_t{3});
+        method->setCurrentIndex(method->findData(static_cast<int>(posicast::control::ShaperMethod::Zvd)));
+        QCOMPARE(w.shapingDock()->impulsesShown(), std::size_t{27});
         w.shapingDock()->setModes({{12.0, 0.05}, {60.0, 0.02}});
-        method->setCurrentIndex(method->findData(static_cast<int>(ShapingDock::Method::MultiMode)));
+        method->setCurrentIndex(method->findData(static_cast<int>(posicast::control::ShaperMethod::Zv)));
+        QCOMPARE(w.shapingDock()->impulsesShown(), std::size_t{4});
+        method->setCurrentIndex(method->findData(static_cast<int>(posicast::control::ShaperMethod::Zvd)));
         QCOMPARE(w.shapingDock()->impulsesShown(), std::size_t{9});
         const std::uint64_t received = w.framesReceived();
         QTRY_VERIFY(w.framesReceived() > received + 50);
@@ -312,13 +316,13 @@ private slots:
             w.show();
             w.livePlots()->setWindowSeconds(30.0);
             w.rigDock()->setRigChoice(RigDock::RigChoice::SimulatedPendulum);
-            w.shapingDock()->setMethod(ShapingDock::Method::EI);
+            w.shapingDock()->setMethod(posicast::control::ShaperMethod::Ei);
             w.close();
         }
         MainWindow again;
         QCOMPARE(again.livePlots()->timeline()->windowSeconds(), 30.0);
         QCOMPARE(again.rigDock()->rigChoice(), RigDock::RigChoice::SimulatedPendulum);
-        QCOMPARE(again.shapingDock()->method(), ShapingDock::Method::EI);
+        QCOMPARE(again.shapingDock()->method(), posicast::control::ShaperMethod::Ei);
         QSettings().clear();
     }
 };

@@ -4,6 +4,7 @@
 #include <QChartView>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QDoubleSpinBox>
 #include <QFontDatabase>
 #include <QFormLayout>
@@ -79,14 +80,9 @@ ShapingDock::ShapingDock(QWidget* parent) : QDockWidget(tr("Shaping"), parent)
 
     m_method = new QComboBox(body);
     m_method->setObjectName(QStringLiteral("shaperMethod"));
-    m_method->addItem(tr("Off"), static_cast<int>(Method::Off));
-    m_method->addItem(tr("ZV / delayed input"), static_cast<int>(Method::ZV));
-    m_method->addItem(tr("ZVD"), static_cast<int>(Method::ZVD));
-    m_method->addItem(tr("ZVDD"), static_cast<int>(Method::ZVDD));
-    m_method->addItem(tr("EI (extra insensitive)"), static_cast<int>(Method::EI));
-    m_method->addItem(tr("Multi-mode (ZVD per mode)"), static_cast<int>(Method::MultiMode));
-    m_method->addItem(tr("Pole/zero cancellation"), static_cast<int>(Method::PoleZero));
-    m_method->setCurrentIndex(1);
+    for (const control::ShaperMethodInfo& info : control::shaperMethods())
+        m_method->addItem(QCoreApplication::translate("posicast::control", info.label.data()), static_cast<int>(info.method));
+    setMethod(control::ShaperMethod::Zv);
     connect(m_method, &QComboBox::currentIndexChanged, this, [this] {
         updateModeRows();
         emit shaperDesignRequested();
@@ -266,9 +262,12 @@ ShapingDock::ShapingDock(QWidget* parent) : QDockWidget(tr("Shaping"), parent)
     updateModeRows();
 }
 
-ShapingDock::Method ShapingDock::method() const { return static_cast<Method>(m_method->currentData().toInt()); }
+control::ShaperMethod ShapingDock::method() const
+{
+    return static_cast<control::ShaperMethod>(m_method->currentData().toInt());
+}
 
-void ShapingDock::setMethod(Method method)
+void ShapingDock::setMethod(control::ShaperMethod method)
 {
     const int i = m_method->findData(static_cast<int>(method));
     if (i >= 0)
@@ -280,7 +279,7 @@ double ShapingDock::eiTolerance() const { return m_eiTolerance->value() / 100.0;
 std::vector<ModeEntry> ShapingDock::modes() const
 {
     std::vector<ModeEntry> out;
-    const int n = method() == Method::MultiMode ? m_modeCount->value() : 1;
+    const int n = control::isImpulseMethod(method()) ? m_modeCount->value() : 1;
     for (int i = 0; i < n; ++i)
         out.push_back({m_modeFrequency[static_cast<std::size_t>(i)]->value(),
                        m_modeDamping[static_cast<std::size_t>(i)]->value()});
@@ -326,15 +325,15 @@ void ShapingDock::updateToggleText()
 
 void ShapingDock::updateModeRows()
 {
-    const bool multi = method() == Method::MultiMode;
-    const bool impulse = method() != Method::Off && method() != Method::PoleZero;
-    m_modeCount->setEnabled(multi);
-    const int rows = multi ? m_modeCount->value() : 1;
+    const control::ShaperMethodInfo& info = control::shaperMethodInfo(method());
+    const bool impulse = info.kind == control::ShaperKind::Impulse;
+    m_modeCount->setEnabled(impulse);
+    const int rows = impulse ? m_modeCount->value() : 1;
     for (int i = 0; i < kMaxModes; ++i) {
         m_modeFrequency[static_cast<std::size_t>(i)]->setEnabled(impulse && i < rows);
         m_modeDamping[static_cast<std::size_t>(i)]->setEnabled(impulse && i < rows);
     }
-    m_eiTolerance->setEnabled(method() == Method::EI);
+    m_eiTolerance->setEnabled(info.usesTolerableVibration);
 }
 
 void ShapingDock::showEstimates(const Estimates& e)

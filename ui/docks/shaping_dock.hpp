@@ -3,6 +3,8 @@
 // postpone), live readouts of the estimates (A, B, omega_n, zeta, T, K1), manual mode entry, and the
 // shaper's impulse sequence and sensitivity curve with the estimated mode marked.
 
+#include "core/control/shaper_registry.hpp"
+
 #include <QDockWidget>
 #include <QPointF>
 
@@ -31,7 +33,6 @@ struct ModeEntry {
 class ShapingDock : public QDockWidget {
     Q_OBJECT
 public:
-    enum class Method { Off, ZV, ZVD, ZVDD, EI, MultiMode, PoleZero };
     static constexpr int kMaxModes = 4;
 
     struct Estimates {
@@ -42,10 +43,13 @@ public:
 
     explicit ShapingDock(QWidget* parent = nullptr);
 
-    Method method() const;
-    void setMethod(Method method);
+    // The methods of control's shaper registry, listed in its order.
+    control::ShaperMethod method() const;
+    void setMethod(control::ShaperMethod method);
     double eiTolerance() const;           // tolerable residual vibration V (fraction)
-    std::vector<ModeEntry> modes() const; // the modes entered (enabled rows)
+    // The modes entered (enabled rows): an impulse method shapes all of them (multi-mode), the first is
+    // the one adaptation re-tunes; pole/zero cancellation uses the first.
+    std::vector<ModeEntry> modes() const;
     void setModes(const std::vector<ModeEntry>& modes);
 
     bool shaperOn() const;
