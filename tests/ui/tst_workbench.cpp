@@ -38,7 +38,7 @@ engine::ExperimentConfig repeatingSteps()
     r.repeat = true;
     engine::ShaperSettings shaper;
     shaper.enabled = true;
-    shaper.method = engine::ShaperMethod::ZV;
+    shaper.method = control::ShaperMethod::ZV;
     shaper.modes = engine::ModeSource::Model;
     shaper.modeCount = 1;
     return Workbench::liveExperiment(r, shaper, {});
