@@ -49,6 +49,21 @@ int parseInteger(const QString& option, const QString& text)
     return value;
 }
 
+SplitArguments splitArguments(const QStringList& args, qsizetype first, const QStringList& valueOptions)
+{
+    SplitArguments split;
+    for (qsizetype i = first; i < args.size(); ++i) {
+        if (args[i].startsWith(QLatin1Char('-'))) {
+            split.options << args[i];
+            if (valueOptions.contains(args[i]) && i + 1 < args.size())
+                split.options << args[++i];
+        } else {
+            split.positional << args[i];
+        }
+    }
+    return split;
+}
+
 QTextStream& out()
 {
     static QTextStream stream(stdout);

@@ -22,6 +22,14 @@ bool parseArguments(QCommandLineParser& parser, const QStringList& args, const Q
 double parseNumber(const QString& option, const QString& text);
 int parseInteger(const QString& option, const QString& text);
 
+// Arguments of a subcommand with positional ones among the options: from index first on, what starts
+// with '-' is an option (followed by its value if it is one of valueOptions), the rest is positional.
+struct SplitArguments {
+    QStringList options;
+    QStringList positional;
+};
+SplitArguments splitArguments(const QStringList& args, qsizetype first, const QStringList& valueOptions);
+
 QTextStream& out();
 QTextStream& err();
 

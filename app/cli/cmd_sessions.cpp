@@ -1,6 +1,8 @@
-// posicast-cli sessions list|show|export|delete|whatif: the session library without a screen.
+// posicast-cli sessions list|show|export|delete|whatif: the session library without a screen (the lab
+// server's, --server URL, and publishing to it: app/cli/cmd_lab.cpp).
 
 #include "app/cli/cli_support.hpp"
+#include "app/cli/lab_sessions.hpp"
 #include "app/cli/run_support.hpp"
 #include "core/storage/export.hpp"
 #include "core/storage/session_metrics.hpp"
@@ -183,8 +185,11 @@ int whatIf(const std::string& path, qint64 id, const QCommandLineParser& parser)
     return 0;
 }
 
-int runSessions(const QStringList& args)
+int runSessions(const QStringList& given)
 {
+    QStringList args = given;
+    if (const auto handled = runLabSessions(args))
+        return *handled;
     const QString action = args.value(1);
     const QStringList actions{QStringLiteral("list"), QStringLiteral("show"), QStringLiteral("export"),
                               QStringLiteral("delete"), QStringLiteral("whatif")};
@@ -207,22 +212,15 @@ int runSessions(const QStringList& args)
     const QStringList valueOptions{QStringLiteral("--db"), QStringLiteral("--search"), QStringLiteral("--format"),
                                    QStringLiteral("--out"), QStringLiteral("--shaper"), QStringLiteral("--modes"),
                                    QStringLiteral("--model")};
-    QStringList optionArgs{args.value(0) + QLatin1Char(' ') + action};
-    QStringList positional;
-    for (qsizetype i = actions.contains(action) ? 2 : 1; i < args.size(); ++i) {
-        if (args[i].startsWith(QLatin1Char('-'))) {
-            optionArgs << args[i];
-            if (valueOptions.contains(args[i]) && i + 1 < args.size())
-                optionArgs << args[++i];
-        } else {
-            positional << args[i];
-        }
-    }
+    const SplitArguments split = splitArguments(args, actions.contains(action) ? 2 : 1, valueOptions);
+    const QStringList optionArgs = QStringList{args.value(0) + QLatin1Char(' ') + action} + split.options;
+    const QStringList& positional = split.positional;
     if (!parseArguments(parser, optionArgs,
                         tr("Lists, shows, exports, deletes and re-runs (what if) recorded sessions.\n"
                            "  sessions list [--search TEXT]\n  sessions show ID\n"
                            "  sessions export ID --format csv|mat --out FILE\n  sessions delete ID\n"
-                           "  sessions whatif ID --shaper METHOD [--adaptive|--no-adaptive] [--modes model|paper] [--record]")))
+                           "  sessions whatif ID --shaper METHOD [--adaptive|--no-adaptive] [--modes model|paper] [--record]\n"
+                           "  sessions publish ID|--all --server URL; list, show, export, whatif --server URL: the lab library")))
         return 0;
     if (!actions.contains(action))
         throw UsageError(action.isEmpty() ? tr("say what to do: list, show, export, delete or whatif")

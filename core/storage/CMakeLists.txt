@@ -1,8 +1,13 @@
-# posicast_storage: the session store in SQLite, the recorder thread, replay readers, export.
+# posicast_storage: the session store in SQLite, the lab library on PostgreSQL (libpq), the recorder thread, replay readers, export.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LibPQ REQUIRED IMPORTED_TARGET libpq)
+
 add_library(posicast_storage STATIC
     database.cpp
     engine_recording.cpp
     export.cpp
+    lab_library.cpp
+    lab_publisher.cpp
     recorder.cpp
     session_metrics.cpp
     session_reader.cpp
@@ -11,5 +16,5 @@ add_library(posicast_storage STATIC
     zero_phase_filter.cpp
 )
 target_include_directories(posicast_storage PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(posicast_storage PUBLIC posicast_engine SQLite::SQLite3 PRIVATE posicast_version)
+target_link_libraries(posicast_storage PUBLIC posicast_engine SQLite::SQLite3 PRIVATE posicast_version PkgConfig::LibPQ)
 posicast_set_warnings(posicast_storage)

@@ -1,0 +1,400 @@
+// posicast-cli lab init|status|config, and the lab library in `posicast-cli sessions` (--server URL):
+// publish, list, show, export, whatif.
+
+#include "app/cli/cli_support.hpp"
+#include "app/cli/lab_sessions.hpp"
+#include "core/storage/lab_library.hpp"
+#include "core/storage/lab_publisher.hpp"
+
+#include <QJsonArray>
+
+#include <cmath>
+#include <memory>
+
+namespace posicast::cli {
+namespace {
+
+// The server of --server, else the lab settings (`lab config`); a UsageError when neither names one.
+std::string serverUrl(const QCommandLineParser& parser)
+{
+    if (parser.isSet(QStringLiteral("server")))
+        return parser.value(QStringLiteral("server")).toStdString();
+    const storage::LabServerSettings settings = storage::labServerSettings();
+    if (!settings.isSet())
+        throw UsageError(tr("say which lab server: --server URL (e.g. postgresql://bench1@labserver/posicast), "
+                            "or store one with 'posicast-cli lab config --host HOST'"));
+    return settings.url();
+}
+
+std::unique_ptr<storage::LabLibrary> connect(const std::string& url)
+{
+    try {
+        return std::make_unique<storage::LabLibrary>(url);
+    } catch (const storage::LabUnreachable& e) {
+        throw RunError(tr("%1. Nothing was changed; run the command again when the server is reachable.")
+                           .arg(QString::fromUtf8(e.what())));
+    }
+}
+
+QJsonValue jsonNumber(double v)
+{
+    return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
+}
+
+QJsonObject toJson(const storage::LabSession& l)
+{
+    const storage::SessionSummary& s = l.summary;
+    QJsonArray tags;
+    for (const std::string& t : s.tags)
+        tags.append(QString::fromStdString(t));
+    QJsonObject metrics;
+    for (const auto& [name, value] : l.metrics)
+        metrics.insert(QString::fromStdString(name), jsonNumber(value));
+    QJsonObject o{{QStringLiteral("id"), static_cast<qint64>(s.id)},
+                  {QStringLiteral("uid"), QString::fromStdString(l.uid)},
+                  {QStringLiteral("bench"), QString::fromStdString(l.bench)},
+                  {QStringLiteral("user"), QString::fromStdString(l.user)},
+                  {QStringLiteral("ownBench"), l.ownBench},
+                  {QStringLiteral("name"), QString::fromStdString(s.name)},
+                  {QStringLiteral("started"), QString::fromStdString(s.startedUtc)},
+                  {QStringLiteral("ended"), s.endedUtc ? QJsonValue(QString::fromStdString(*s.endedUtc)) : QJsonValue()},
+                  {QStringLiteral("interrupted"), s.interrupted()},
+                  {QStringLiteral("published"), QString::fromStdString(l.publishedUtc)},
+                  {QStringLiteral("rig"), QString::fromStdString(s.rig)},
+                  {QStringLiteral("method"), QString::fromStdString(l.method)},
+                  {QStringLiteral("sampleRateHz"), s.sampleRateHz},
+                  {QStringLiteral("frames"), static_cast<qint64>(s.frameCount)},
+                  {QStringLiteral("durationS"), s.durationS()},
+                  {QStringLiteral("notes"), QString::fromStdString(s.notes)},
+                  {QStringLiteral("tags"), tags},
+                  {QStringLiteral("metrics"), metrics}};
+    if (s.endReason)
+        o.insert(QStringLiteral("endReason"), QString::fromStdString(*s.endReason));
+    return o;
+}
+
+qint64 idArgument(const QString& text)
+{
+    bool ok = false;
+    const qint64 id = text.toLongLong(&ok);
+    if (!ok || id <= 0)
+        throw UsageError(tr("'%1' is not a session id").arg(text));
+    return id;
+}
+
+int publish(const QCommandLineParser& parser, const QStringList& positional)
+{
+    const bool all = parser.isSet(QStringLiteral("all"));
+    if (all == !positional.isEmpty())
+        throw UsageError(tr("publish needs a session id or --all (not both)"));
+    const std::string local = parser.isSet(QStringLiteral("db")) ? parser.value(QStringLiteral("db")).toStdString()
+                                                                  : storage::defaultDatabasePath();
+    storage::Publisher publisher;
+    publisher.user = parser.isSet(QStringLiteral("user")) ? parser.value(QStringLiteral("user")).toStdString()
+                                                           : storage::currentUserName();
+    const auto lab = connect(serverUrl(parser));
+    std::vector<std::int64_t> ids;
+    if (all)
+        ids = storage::unpublishedSessions(local, *lab);
+    else
+        ids.push_back(idArgument(positional.first()));
+    const QString server = QString::fromStdString(lab->serverDescription());
+    int lastTenth = -1;
+    std::int64_t lastSession = 0;
+    std::vector<storage::PublishResult> results;
+    try {
+        results = storage::publishSessions(local, *lab, ids, publisher,
+                                           [&](std::int64_t id, std::int64_t done, std::int64_t total) {
+            const int tenth = total > 0 ? static_cast<int>(10 * done / total) : 10;
+            if (id != lastSession || tenth != lastTenth) {
+                err() << tr("session %1: %2 of %3 frames").arg(id).arg(done).arg(total) << '\n';
+                err().flush();
+                lastSession = id;
+                lastTenth = tenth;
+            }
+            return true;
+        });
+    } catch (const storage::LabUnreachable& e) {
+        throw RunError(tr("%1. The sessions published before stay published; the rest is published by the "
+                          "same command later.").arg(QString::fromUtf8(e.what())));
+    }
+    if (parser.isSet(QStringLiteral("json"))) {
+        QJsonArray published;
+        for (const auto& r : results)
+            published.append(QJsonObject{{QStringLiteral("local"), static_cast<qint64>(r.localId)},
+                                         {QStringLiteral("server"), static_cast<qint64>(r.outcome.serverId)},
+                                         {QStringLiteral("alreadyThere"), r.outcome.alreadyThere},
+                                         {QStringLiteral("frames"), static_cast<qint64>(r.outcome.frames)}});
+        printJson({{QStringLiteral("server"), server}, {QStringLiteral("bench"), QString::fromStdString(lab->role())},
+                   {QStringLiteral("published"), published}});
+        return 0;
+    }
+    if (results.empty())
+        out() << tr("Every session is already published to %1").arg(server) << '\n';
+    for (const auto& r : results)
+        out() << (r.outcome.alreadyThere ? tr("Session %1 was already on %3 as %2").arg(r.localId).arg(r.outcome.serverId).arg(server)
+                                         : tr("Published session %1 as %2 on %3 (%4 frames)").arg(r.localId)
+                                               .arg(r.outcome.serverId).arg(server).arg(r.outcome.frames))
+              << '\n';
+    return 0;
+}
+
+int list(const QCommandLineParser& parser)
+{
+    const auto lab = connect(serverUrl(parser));
+    storage::LabQuery query;
+    const auto value = [&](const char* name) { return parser.value(QString::fromLatin1(name)).toStdString(); };
+    query.text = value("search");
+    query.rig = value("rig");
+    query.bench = value("bench");
+    query.user = value("user");
+    query.tag = value("tag");
+    query.method = value("method");
+    query.fromUtc = value("since");
+    query.toUtc = value("until");
+    const auto sessions = lab->list(query);
+    if (parser.isSet(QStringLiteral("json"))) {
+        QJsonArray all;
+        for (const auto& s : sessions)
+            all.append(toJson(s));
+        printJson({{QStringLiteral("server"), QString::fromStdString(lab->serverDescription())},
+                   {QStringLiteral("sessions"), all}});
+        return 0;
+    }
+    if (sessions.empty())
+        out() << tr("No sessions on %1").arg(QString::fromStdString(lab->serverDescription())) << '\n';
+    for (const auto& l : sessions)
+        out() << QStringLiteral("%1  %2  %3  %4  %5  %6  %7 s  %8")
+                     .arg(l.summary.id, 4).arg(QString::fromStdString(l.summary.startedUtc), QString::fromStdString(l.bench),
+                                              QString::fromStdString(l.user), QString::fromStdString(l.summary.rig),
+                                              QString::fromStdString(l.method.empty() ? "-" : l.method))
+                     .arg(l.summary.durationS(), 0, 'f', 1).arg(QString::fromStdString(l.summary.name))
+              << '\n';
+    return 0;
+}
+
+int show(const QCommandLineParser& parser, qint64 id)
+{
+    const auto lab = connect(serverUrl(parser));
+    storage::LabSession l;
+    try {
+        l = lab->get(id);
+    } catch (const storage::NoSuchSession& e) {
+        throw UsageError(QString::fromUtf8(e.what()));
+    }
+    if (parser.isSet(QStringLiteral("json"))) {
+        printJson(toJson(l));
+        return 0;
+    }
+    const storage::SessionSummary& s = l.summary;
+    out() << tr("Session %1: %2").arg(s.id).arg(QString::fromStdString(s.name)) << '\n'
+          << tr("  bench %1, user %2%3").arg(QString::fromStdString(l.bench), QString::fromStdString(l.user),
+                                             l.ownBench ? tr(" (this bench)") : QString()) << '\n'
+          << tr("  started %1, published %2").arg(QString::fromStdString(s.startedUtc), QString::fromStdString(l.publishedUtc)) << '\n'
+          << tr("  rig %1, shaper %2, %3 Hz, %4 frames, %5 s")
+                 .arg(QString::fromStdString(s.rig), QString::fromStdString(l.method.empty() ? "-" : l.method))
+                 .arg(s.sampleRateHz).arg(s.frameCount).arg(s.durationS(), 0, 'f', 3) << '\n';
+    if (!s.tags.empty()) {
+        QStringList tags;
+        for (const auto& t : s.tags)
+            tags << QString::fromStdString(t);
+        out() << tr("  tags: %1").arg(tags.join(QStringLiteral(", "))) << '\n';
+    }
+    for (const auto& [name, value] : l.metrics)
+        if (std::isfinite(value))
+            out() << "  " << QString::fromStdString(name) << " = " << value << '\n';
+    return 0;
+}
+
+// Removes option (and its value) from args; returns the value, or nothing if it was not there.
+std::optional<QString> takeOption(QStringList& args, const QString& option)
+{
+    const qsizetype i = args.indexOf(option);
+    if (i < 0)
+        return std::nullopt;
+    const QString value = args.value(i + 1);
+    args.remove(i, std::min<qsizetype>(2, args.size() - i));
+    return value;
+}
+
+// sessions export|whatif ID --server URL: the session copied into the cache, then the local command on it.
+void redirectToCache(QStringList& args)
+{
+    if (args.contains(QStringLiteral("--db")))
+        throw UsageError(tr("--db and --server exclude each other: the session is read from the server"));
+    if (args.contains(QStringLiteral("--record")))
+        throw UsageError(tr("--record with --server: record what-if runs into the local library (drop --server "
+                            "after fetching) or leave out --record"));
+    const std::string url = takeOption(args, QStringLiteral("--server")).value_or(QString()).toStdString();
+    const std::string cache = takeOption(args, QStringLiteral("--cache")).value_or(QString::fromStdString(storage::defaultLabCachePath())).toStdString();
+    // The first positional argument after the action is the server's id (the local options that take a
+    // value are those of cmd_sessions.cpp).
+    const QStringList valueOptions{QStringLiteral("--format"), QStringLiteral("--out"), QStringLiteral("--shaper"),
+                                   QStringLiteral("--modes"), QStringLiteral("--model")};
+    qsizetype idIndex = -1;
+    for (qsizetype i = 2; i < args.size() && idIndex < 0; ++i) {
+        if (valueOptions.contains(args[i]))
+            ++i;
+        else if (!args[i].startsWith(QLatin1Char('-')))
+            idIndex = i;
+    }
+    if (idIndex < 0)
+        throw UsageError(tr("a session id is needed (see 'posicast-cli sessions list --server URL')"));
+    const qint64 serverId = idArgument(args[idIndex]);
+    const auto lab = connect(url);
+    std::int64_t cachedId = 0;
+    try {
+        cachedId = lab->fetch(serverId, cache);
+    } catch (const storage::NoSuchSession& e) {
+        throw UsageError(QString::fromUtf8(e.what()));
+    }
+    args[idIndex] = QString::number(cachedId);
+    args << QStringLiteral("--db") << QString::fromStdString(cache);
+}
+
+int runLab(const QStringList& args)
+{
+    const QString action = args.value(1);
+    QCommandLineParser parser;
+    const QCommandLineOption server(QStringLiteral("server"), tr("The lab server: a PostgreSQL URL or connection string."), tr("URL"));
+    const QCommandLineOption host(QStringLiteral("host"), tr("config: the server's host name or socket folder."), tr("HOST"));
+    const QCommandLineOption port(QStringLiteral("port"), tr("config: the server's port."), tr("PORT"));
+    const QCommandLineOption database(QStringLiteral("database"), tr("config: the database."), tr("NAME"));
+    const QCommandLineOption user(QStringLiteral("user"), tr("config: this bench's database role."), tr("ROLE"));
+    const QCommandLineOption json(QStringLiteral("json"), tr("Print the result as JSON."));
+    for (const auto& o : {server, host, port, database, user, json})
+        parser.addOption(o);
+    QStringList optionArgs = args;
+    if (!action.startsWith(QLatin1Char('-')) && !action.isEmpty())
+        optionArgs.removeAt(1);
+    if (!parseArguments(parser, optionArgs,
+                        tr("The lab library on a PostgreSQL server.\n"
+                           "  lab init --server URL     create or migrate the schema (as the server's administrator)\n"
+                           "  lab status [--server URL] the server, this bench's role, TLS, the sessions per bench\n"
+                           "  lab config [--host HOST --port PORT --database NAME --user ROLE]  the stored connection\n"
+                           "Passwords come from ~/.pgpass or PGPASSWORD; Posicast never stores them.")))
+        return 0;
+    if (action == QLatin1String("config")) {
+        storage::LabServerSettings s = storage::labServerSettings();
+        if (parser.isSet(host))
+            s.host = parser.value(host).toStdString();
+        if (parser.isSet(port))
+            s.port = parseInteger(QStringLiteral("--port"), parser.value(port));
+        if (parser.isSet(database))
+            s.database = parser.value(database).toStdString();
+        if (parser.isSet(user))
+            s.user = parser.value(user).toStdString();
+        if (s.port < 1 || s.port > 65535)
+            throw UsageError(tr("--port: %1 is not in 1..65535").arg(s.port));
+        if (parser.isSet(host) || parser.isSet(port) || parser.isSet(database) || parser.isSet(user))
+            storage::setLabServerSettings(s);
+        if (parser.isSet(json))
+            printJson({{QStringLiteral("host"), QString::fromStdString(s.host)}, {QStringLiteral("port"), s.port},
+                       {QStringLiteral("database"), QString::fromStdString(s.database)},
+                       {QStringLiteral("user"), QString::fromStdString(s.user)}});
+        else
+            out() << (s.isSet() ? QString::fromStdString(s.url()) : tr("No lab server is set")) << '\n';
+        return 0;
+    }
+    if (action != QLatin1String("init") && action != QLatin1String("status"))
+        throw UsageError(action.isEmpty() ? tr("say what to do: init, status or config")
+                                          : tr("unknown action '%1' (init, status or config)").arg(action));
+    const auto lab = connect(serverUrl(parser));
+    const QString description = QString::fromStdString(lab->serverDescription());
+    if (action == QLatin1String("init")) {
+        const int before = lab->initialise();
+        if (parser.isSet(json))
+            printJson({{QStringLiteral("server"), description}, {QStringLiteral("schemaBefore"), before},
+                       {QStringLiteral("schema"), storage::LabLibrary::kSchemaVersion}});
+        else if (before == storage::LabLibrary::kSchemaVersion)
+            out() << tr("The lab library on %1 is up to date (schema %2)").arg(description).arg(before) << '\n';
+        else
+            out() << tr("The lab library on %1 is at schema %2 (was %3). Add a role per bench: see docs/lab-library.md")
+                         .arg(description).arg(storage::LabLibrary::kSchemaVersion).arg(before)
+                  << '\n';
+        return 0;
+    }
+    lab->requireSchema();
+    const auto sessions = lab->list();
+    std::map<std::string, int> perBench;
+    for (const auto& s : sessions)
+        ++perBench[s.bench];
+    if (parser.isSet(json)) {
+        QJsonObject benches;
+        for (const auto& [bench, count] : perBench)
+            benches.insert(QString::fromStdString(bench), count);
+        printJson({{QStringLiteral("server"), description}, {QStringLiteral("schema"), lab->schemaVersion()},
+                   {QStringLiteral("bench"), QString::fromStdString(lab->role())},
+                   {QStringLiteral("tls"), lab->encrypted()}, {QStringLiteral("benches"), benches}});
+        return 0;
+    }
+    out() << tr("%1: schema %2, this bench publishes as '%3', %4").arg(description).arg(lab->schemaVersion())
+                 .arg(QString::fromStdString(lab->role()), lab->encrypted() ? tr("TLS") : tr("not encrypted"))
+          << '\n';
+    for (const auto& [bench, count] : perBench)
+        out() << tr("  %1: %2 sessions").arg(QString::fromStdString(bench)).arg(count) << '\n';
+    return 0;
+}
+
+const CliRegistration registration{
+    {"lab", QT_TRANSLATE_NOOP("posicast::cli", "Create or migrate the lab library on a PostgreSQL server; its status and connection."), &runLab}};
+
+} // namespace
+
+std::optional<int> runLabSessions(QStringList& args)
+{
+    const QString action = args.value(1);
+    const bool toServer = args.contains(QStringLiteral("--server"));
+    if (action != QLatin1String("publish") && !toServer)
+        return std::nullopt;
+    if (action == QLatin1String("export") || action == QLatin1String("whatif")) {
+        redirectToCache(args);
+        return std::nullopt;
+    }
+    if (action == QLatin1String("delete"))
+        throw UsageError(tr("sessions on the lab server are not deleted from Posicast; delete the local one without --server"));
+
+    QCommandLineParser parser;
+    const QCommandLineOption server(QStringLiteral("server"), tr("The lab server: a PostgreSQL URL or connection string."), tr("URL"));
+    const QCommandLineOption db(QStringLiteral("db"), tr("publish: the local library (default: the setting, else the application-data folder)."), tr("FILE"));
+    const QCommandLineOption all(QStringLiteral("all"), tr("publish: every session not yet on the server."));
+    const QCommandLineOption user(QStringLiteral("user"), tr("publish: who recorded (default: the login name); list: only this user's."), tr("NAME"));
+    const QCommandLineOption json(QStringLiteral("json"), tr("Print the result as JSON."));
+    const QCommandLineOption search(QStringLiteral("search"), tr("list: name, notes or a tag contain TEXT."), tr("TEXT"));
+    const QCommandLineOption rig(QStringLiteral("rig"), tr("list: only this rig's sessions."), tr("RIG"));
+    const QCommandLineOption bench(QStringLiteral("bench"), tr("list: only this bench's sessions."), tr("BENCH"));
+    const QCommandLineOption tag(QStringLiteral("tag"), tr("list: only sessions with this tag."), tr("TAG"));
+    const QCommandLineOption method(QStringLiteral("method"), tr("list: only sessions recorded with this shaper."), tr("METHOD"));
+    const QCommandLineOption since(QStringLiteral("since"), tr("list: started at or after (ISO 8601 date or time, UTC)."), tr("DATE"));
+    const QCommandLineOption until(QStringLiteral("until"), tr("list: started before (ISO 8601 date or time, UTC)."), tr("DATE"));
+    for (const auto& o : {server, db, all, user, json, search, rig, bench, tag, method, since, until})
+        parser.addOption(o);
+    const QStringList valueOptions{QStringLiteral("--server"), QStringLiteral("--db"), QStringLiteral("--user"),
+                                   QStringLiteral("--search"), QStringLiteral("--rig"), QStringLiteral("--bench"),
+                                   QStringLiteral("--tag"), QStringLiteral("--method"), QStringLiteral("--since"),
+                                   QStringLiteral("--until")};
+    const SplitArguments split = splitArguments(args, 2, valueOptions);
+    const QStringList optionArgs = QStringList{args.value(0) + QLatin1Char(' ') + action} + split.options;
+    const QStringList& positional = split.positional;
+    if (!parseArguments(parser, optionArgs,
+                        tr("Sessions on the lab server.\n"
+                           "  sessions publish ID|--all [--server URL] [--db FILE] [--user NAME]\n"
+                           "  sessions list --server URL [--bench B] [--user U] [--rig R] [--tag T] [--method M] [--since DATE] [--until DATE]\n"
+                           "  sessions show ID --server URL\n"
+                           "  sessions export|whatif ID --server URL ... (as for local sessions)")))
+        return 0;
+    if (positional.size() > 1 || (action == QLatin1String("list") && !positional.isEmpty()))
+        throw UsageError(tr("unexpected argument '%1'").arg(positional.last()));
+    if (action == QLatin1String("publish"))
+        return publish(parser, positional);
+    if (action == QLatin1String("list"))
+        return list(parser);
+    if (action == QLatin1String("show")) {
+        if (positional.isEmpty())
+            throw UsageError(tr("a session id is needed (see 'posicast-cli sessions list --server URL')"));
+        return show(parser, idArgument(positional.first()));
+    }
+    throw UsageError(tr("unknown action '%1' (publish, list, show, export or whatif with --server)").arg(action));
+}
+
+} // namespace posicast::cli
