@@ -16,5 +16,5 @@ add_library(posicast_storage STATIC
     zero_phase_filter.cpp
 )
 target_include_directories(posicast_storage PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(posicast_storage PUBLIC posicast_engine SQLite::SQLite3 PRIVATE posicast_version PkgConfig::LibPQ)
+target_link_libraries(posicast_storage PUBLIC posicast_engine SQLite::SQLite3 PkgConfig::LibPQ PRIVATE posicast_version)
 posicast_set_warnings(posicast_storage)

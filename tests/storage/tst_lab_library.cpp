@@ -1,0 +1,484 @@
+// The lab library on a PostgreSQL cluster of the test's own (tests/common/postgres_cluster.hpp): publish,
+// re-publish without duplicates, a publishing CLI killed with SIGKILL and resumed, two benches publishing
+// at once, a bench unable to change another bench's session, searches, an unreachable server, and every
+// session read back from the server equal, frame for frame, to the local one and to the fixture's values.
+#include "core/storage/lab_library.hpp"
+#include "core/storage/lab_publisher.hpp"
+#include "core/storage/recorder.hpp"
+#include "core/storage/session_reader.hpp"
+#include "tests/common/postgres_cluster.hpp"
+#include "tests/common/processes.hpp"
+#include "tests/storage/recording_fixture.hpp"
+
+#include <QSignalSpy>
+#include <QTest>
+
+#include <libpq-fe.h>
+
+#include <cstring>
+#include <thread>
+
+using namespace posicast;
+using namespace posicast::storage;
+namespace fx = posicast::storage::testing;
+
+namespace {
+
+struct Recording {
+    QString name;
+    std::string rig = "flexible-arm";
+    std::string shaper = "ZVD";
+    std::vector<std::string> tags;
+    std::uint64_t frames = 3000;
+    std::uint64_t gapFrom = 0, gapTo = 0;   // ticks [gapFrom, gapTo) dropped
+    bool interrupted = false;
+};
+
+// Records a session of fixture frames (values known per tick) with two events; returns its id.
+std::int64_t record(const QString& library, const Recording& r)
+{
+    engine::SpscQueue<engine::Frame> queue(8192);
+    SessionInfo info;
+    info.name = r.name.toStdString();
+    info.rig = r.rig;
+    info.rigParamsJson = R"({"source":"builtin:arm"})";
+    info.experimentJson = R"({"shaper":")" + r.shaper + R"(","seed":7})";
+    info.appVersion = "test";
+    info.tags = r.tags;
+    info.notes = "notes of " + info.name;
+    Recorder recorder(library.toStdString(), info, fx::layout(1000.0), queue, {std::chrono::milliseconds(50), 500, 0});
+    recorder.start();
+    recorder.addEvent({10, event_kind::kShaperToggled, R"({"on":true})"});
+    recorder.addEvent({1200, event_kind::kNote, R"({"text":"à la fin"})"});
+    for (std::uint64_t t = 0; t < r.frames; ++t) {
+        if (t >= r.gapFrom && t < r.gapTo)
+            continue;
+        while (!queue.push(fx::frame(t)))
+            std::this_thread::yield();
+    }
+    recorder.stop();
+    if (r.interrupted) {
+        Database db(library.toStdString());
+        Statement(db, "UPDATE session SET ended_utc = NULL WHERE id = ?1").bind(1, recorder.sessionId()).run();
+    }
+    return recorder.sessionId();
+}
+
+// A search with these fields set.
+LabQuery where(std::initializer_list<std::pair<std::string LabQuery::*, std::string>> fields)
+{
+    LabQuery q;
+    for (const auto& [field, value] : fields)
+        q.*field = value;
+    return q;
+}
+
+bool sameBits(const std::vector<double>& a, const std::vector<double>& b)
+{
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+// Everything a session holds, compared between two libraries; the samples also against the fixture.
+void expectSameSession(const QString& localPath, std::int64_t localId, const std::string& copyPath, std::int64_t copyId)
+{
+    const SessionReader a(localPath.toStdString(), localId);
+    const SessionReader b(copyPath, copyId);
+    const SessionSummary& s = a.summary();
+    const SessionSummary& t = b.summary();
+    QCOMPARE(t.name, s.name);
+    QCOMPARE(t.startedUtc, s.startedUtc);
+    QCOMPARE(t.endedUtc, s.endedUtc);
+    QCOMPARE(t.endReason, s.endReason);
+    QCOMPARE(t.rig, s.rig);
+    QCOMPARE(t.rigParamsJson, s.rigParamsJson);
+    QCOMPARE(t.experimentJson, s.experimentJson);
+    QCOMPARE(t.appVersion, s.appVersion);
+    QCOMPARE(t.sampleRateHz, s.sampleRateHz);
+    QCOMPARE(t.notes, s.notes);
+    QCOMPARE(t.tags, s.tags);
+    QCOMPARE(t.firstTick, s.firstTick);
+    QCOMPARE(t.lastTick, s.lastTick);
+    QCOMPARE(t.frameCount, s.frameCount);
+    QCOMPARE(b.signalList().size(), a.signalList().size());
+    for (std::size_t k = 0; k < a.signalList().size(); ++k) {
+        const SignalInfo& x = a.signalList()[k];
+        const SignalInfo& y = b.signalList()[k];
+        QCOMPARE(y.name, x.name);
+        QCOMPARE(y.unit, x.unit);
+        QCOMPARE(y.label, x.label);
+        QCOMPARE(y.rateHz, x.rateHz);
+        QCOMPARE(y.position, x.position);
+        const Series p = a.samples(static_cast<int>(k), a.firstTick(), a.endTick());
+        const Series q = b.samples(static_cast<int>(k), b.firstTick(), b.endTick());
+        QCOMPARE(q.ticks, p.ticks);
+        QVERIFY2(sameBits(q.values, p.values), x.name.c_str());
+        QCOMPARE(static_cast<std::int64_t>(p.ticks.size()), s.frameCount);
+        // The fixture says what every sample is.
+        for (std::size_t i = 0; i < q.ticks.size(); i += 97) {
+            const auto tick = static_cast<std::uint64_t>(q.ticks[i]);
+            const double expected = k < fx::kChannels ? fx::value(tick, k) : static_cast<double>(fx::flags(tick));
+            QCOMPARE(q.values[i], expected);
+        }
+    }
+    const std::vector<Event> e = a.events(), f = b.events();
+    QCOMPARE(f.size(), e.size());
+    for (std::size_t i = 0; i < e.size(); ++i) {
+        QCOMPARE(f[i].tick, e[i].tick);
+        QCOMPARE(f[i].kind, e[i].kind);
+        QCOMPARE(f[i].payloadJson, e[i].payloadJson);
+    }
+}
+
+std::int64_t countOf(LabLibrary& lab, const std::string& sql)
+{
+    PGresult* r = PQexec(lab.handle(), sql.c_str());
+    const std::int64_t n = PQresultStatus(r) == PGRES_TUPLES_OK ? std::stoll(PQgetvalue(r, 0, 0)) : -1;
+    PQclear(r);
+    return n;
+}
+
+// Rows of every table of the lab library, as one string to compare before and after.
+std::string census(LabLibrary& admin)
+{
+    std::string all;
+    for (const char* table : {"session", "tag", "signal", "chunk", "event", "metric"})
+        all += std::string(table) + "=" + std::to_string(countOf(admin, std::string("SELECT count(*) FROM posicast.") + table)) + " ";
+    return all;
+}
+
+// Runs sql as the connection's role; returns the rows it changed, or -1 with the server's error.
+int changedRows(LabLibrary& lab, const std::string& sql, std::string* error = nullptr)
+{
+    PGresult* r = PQexec(lab.handle(), sql.c_str());
+    int n = -1;
+    if (PQresultStatus(r) == PGRES_COMMAND_OK)
+        n = std::atoi(PQcmdTuples(r));
+    else if (error)
+        *error = PQresultErrorMessage(r);
+    PQclear(r);
+    return n;
+}
+
+} // namespace
+
+class TestLabLibrary : public QObject {
+    Q_OBJECT
+private:
+    test::PostgresCluster m_cluster;
+    QTemporaryDir m_dir;
+    QString m_benchA, m_benchB, m_benchC;   // the local libraries of three benches
+    std::string m_cache;
+    std::unique_ptr<LabLibrary> m_admin;
+    std::int64_t m_pendulum2 = 0;           // its id in bench B's library
+
+    QString local(const char* name) const { return m_dir.filePath(QString::fromLatin1(name)); }
+
+private slots:
+    void initTestCase()
+    {
+        if (!test::PostgresCluster::available())
+            QSKIP(qPrintable(test::PostgresCluster::missingMessage()));
+        QString error;
+        QVERIFY2(m_cluster.start(&error), qPrintable(error));
+        LabLibrary(m_cluster.url(QStringLiteral("admin"), QStringLiteral("postgres"))).exec("CREATE DATABASE posicast");
+        const test::CliResult init = test::runCli({QStringLiteral("lab"), QStringLiteral("init"), QStringLiteral("--server"),
+                                                   QString::fromStdString(m_cluster.url(QStringLiteral("admin")))});
+        QVERIFY2(init.exitCode == 0, qPrintable(init.err));
+        QVERIFY2(init.out.contains(QLatin1String("schema 1 (was 0)")), qPrintable(init.out));
+        m_admin = std::make_unique<LabLibrary>(m_cluster.url(QStringLiteral("admin")));
+        for (const char* bench : {"bench_a", "bench_b", "bench_c"}) {
+            m_admin->exec(std::string("CREATE ROLE ") + bench + " LOGIN PASSWORD '" + bench + "-pw' IN ROLE posicast_bench");
+            m_cluster.addLogin(QString::fromLatin1(bench), QString::fromLatin1(bench) + QStringLiteral("-pw"));
+        }
+        m_benchA = local("bench-a.posicast");
+        m_benchB = local("bench-b.posicast");
+        m_benchC = local("bench-c.posicast");
+        m_cache = local("cache.posicast").toStdString();
+    }
+
+    void initAgainChangesNothing()
+    {
+        const std::string before = census(*m_admin);
+        const test::CliResult init = test::runCli({QStringLiteral("lab"), QStringLiteral("init"), QStringLiteral("--server"),
+                                                   QString::fromStdString(m_cluster.url(QStringLiteral("admin")))});
+        QVERIFY2(init.exitCode == 0, qPrintable(init.err));
+        QVERIFY2(init.out.contains(QLatin1String("up to date (schema 1)")), qPrintable(init.out));
+        QCOMPARE(m_admin->schemaVersion(), LabLibrary::kSchemaVersion);
+        QCOMPARE(census(*m_admin), before);
+    }
+
+    void publishedSessionReadsBackFrameForFrame()
+    {
+        const std::int64_t id = record(m_benchA, {QStringLiteral("arm steps"), "flexible-arm", "ZVD", {"lab1", "steps"},
+                                                  5000, 2100, 2350, false});
+        const int localVersion = Database(m_benchA.toStdString()).schemaVersion();
+        LabLibrary lab(m_cluster.url(QStringLiteral("bench_a")));
+        QCOMPARE(lab.role(), std::string("bench_a"));
+        const auto results = publishSessions(m_benchA.toStdString(), lab, {id}, {"alice"});
+        QCOMPARE(results.size(), std::size_t(1));
+        QVERIFY(!results[0].outcome.alreadyThere);
+        QCOMPARE(results[0].outcome.frames, std::int64_t(5000 - 250));
+
+        const LabSession s = lab.get(results[0].outcome.serverId);
+        QCOMPARE(s.bench, std::string("bench_a"));
+        QCOMPARE(s.user, std::string("alice"));
+        QCOMPARE(s.method, std::string("zvd"));
+        QVERIFY(s.ownBench);
+        QCOMPARE(s.metrics.size(), std::size_t(5));
+        expectSameSession(m_benchA, id, m_cache, lab.fetch(s.summary.id, m_cache));
+
+        // The marks are tables of their own: the library's schema version is what it was, so a Posicast
+        // that knows nothing of publishing still opens it, and the file is sound.
+        Database db(m_benchA.toStdString());
+        QCOMPARE(db.schemaVersion(), localVersion);
+        QCOMPARE(Statement(db, "PRAGMA integrity_check").step(), true);
+        PublicationLog log(db);
+        QCOMPARE(log.publishedAs(id, lab.labId()), std::optional<std::int64_t>(s.summary.id));
+    }
+
+    void interruptedSessionKeepsItsMissingEnd()
+    {
+        const std::int64_t id = record(m_benchA, {QStringLiteral("cut off"), "flexible-arm", "EI", {}, 1700, 0, 0, true});
+        LabLibrary lab(m_cluster.url(QStringLiteral("bench_a")));
+        const auto results = publishSessions(m_benchA.toStdString(), lab, {id}, {"alice"});
+        const LabSession s = lab.get(results.at(0).outcome.serverId);
+        QVERIFY(s.summary.interrupted());
+        expectSameSession(m_benchA, id, m_cache, lab.fetch(s.summary.id, m_cache));
+    }
+
+    void republishingChangesNothing()
+    {
+        LabLibrary lab(m_cluster.url(QStringLiteral("bench_a")));
+        const std::string before = census(*m_admin);
+        const auto all = SessionStore(m_benchA.toStdString()).list();
+        std::vector<std::int64_t> ids;
+        for (const auto& s : all)
+            ids.push_back(s.id);
+        QCOMPARE(ids.size(), std::size_t(2));
+        QVERIFY(unpublishedSessions(m_benchA.toStdString(), lab).empty());
+        for (const auto& r : publishSessions(m_benchA.toStdString(), lab, ids, {"alice"}))
+            QVERIFY(r.outcome.alreadyThere);
+        QCOMPARE(census(*m_admin), before);
+
+        // Even with the local marks lost the session's uid is the same: still no duplicate.
+        {
+            Database db(m_benchA.toStdString());
+            db.exec("DELETE FROM lab_publication");
+        }
+        QCOMPARE(unpublishedSessions(m_benchA.toStdString(), lab).size(), std::size_t(2));
+        const test::CliResult cli = test::runCli({QStringLiteral("sessions"), QStringLiteral("publish"), QStringLiteral("--all"),
+                                                  QStringLiteral("--server"), QString::fromStdString(m_cluster.url(QStringLiteral("bench_a"))),
+                                                  QStringLiteral("--db"), m_benchA, QStringLiteral("--json")});
+        QVERIFY2(cli.exitCode == 0, qPrintable(cli.err));
+        QVERIFY2(cli.out.count(QLatin1String("\"alreadyThere\":true")) == 2, qPrintable(cli.out));
+        QCOMPARE(census(*m_admin), before);
+        QVERIFY(unpublishedSessions(m_benchA.toStdString(), lab).empty());
+    }
+
+    void twoBenchesPublishAtOnce()
+    {
+        const std::int64_t a = record(m_benchA, {QStringLiteral("arm again"), "flexible-arm", "ZV", {"lab2"}, 20000, 0, 0, false});
+        const std::int64_t b1 = record(m_benchB, {QStringLiteral("pendulum 1"), "pendulum", "EI", {"lab2"}, 20000, 0, 0, false});
+        const std::int64_t b2 = m_pendulum2 = record(m_benchB, {QStringLiteral("pendulum 2"), "pendulum", "ZVD", {}, 15000, 700, 900, false});
+        std::vector<PublishResult> fromA, fromB;
+        std::string errorA, errorB;
+        const auto publishAll = [this](const QString& library, const char* role, const char* user,
+                                       std::vector<PublishResult>& results, std::string& error) {
+            try {
+                LabLibrary lab(m_cluster.url(QString::fromLatin1(role)));
+                results = publishSessions(library.toStdString(), lab, unpublishedSessions(library.toStdString(), lab), {user});
+            } catch (const std::exception& e) {
+                error = e.what();
+            }
+        };
+        std::thread benchA(publishAll, m_benchA, "bench_a", "alice", std::ref(fromA), std::ref(errorA));
+        std::thread benchB(publishAll, m_benchB, "bench_b", "bob", std::ref(fromB), std::ref(errorB));
+        benchA.join();
+        benchB.join();
+        QVERIFY2(errorA.empty(), errorA.c_str());
+        QVERIFY2(errorB.empty(), errorB.c_str());
+        QCOMPARE(fromA.size(), std::size_t(1));
+        QCOMPARE(fromB.size(), std::size_t(2));
+
+        LabLibrary lab(m_cluster.url(QStringLiteral("bench_b")));
+        QCOMPARE(lab.list(where({{&LabQuery::bench, "bench_a"}})).size(), std::size_t(3));
+        QCOMPARE(lab.list(where({{&LabQuery::bench, "BENCH_B"}})).size(), std::size_t(2));
+        expectSameSession(m_benchA, a, m_cache, lab.fetch(fromA[0].outcome.serverId, m_cache));
+        expectSameSession(m_benchB, b1, m_cache, lab.fetch(fromB[0].outcome.serverId, m_cache));
+        expectSameSession(m_benchB, b2, m_cache, lab.fetch(fromB[1].outcome.serverId, m_cache));
+        QVERIFY(!lab.get(fromA[0].outcome.serverId).ownBench);
+        QVERIFY(lab.get(fromB[0].outcome.serverId).ownBench);
+    }
+
+    void benchCannotChangeAnotherBenchsSession()
+    {
+        LabLibrary b(m_cluster.url(QStringLiteral("bench_b")));
+        const auto ofA = b.list(where({{&LabQuery::bench, "bench_a"}}));
+        QVERIFY(!ofA.empty());
+        const std::string id = std::to_string(ofA.front().summary.id);
+        const std::string before = census(*m_admin);
+        const LabSession original = b.get(ofA.front().summary.id);
+
+        // Updates and deletes see no row of another bench.
+        QCOMPARE(changedRows(b, "UPDATE posicast.session SET name = 'mine now' WHERE id = " + id), 0);
+        QCOMPARE(changedRows(b, "UPDATE posicast.session SET bench = 'bench_b' WHERE id = " + id), 0);
+        QCOMPARE(changedRows(b, "DELETE FROM posicast.session WHERE id = " + id), 0);
+        QCOMPARE(changedRows(b, "DELETE FROM posicast.chunk WHERE signal IN (SELECT id FROM posicast.signal WHERE session = " + id + ")"), 0);
+        QCOMPARE(changedRows(b, "UPDATE posicast.event SET payload = '{}' WHERE session = " + id), 0);
+        // Rows added to its session are refused: as the other bench (policy) or as one's own (foreign key).
+        std::string error;
+        QCOMPARE(changedRows(b, "INSERT INTO posicast.tag(session, bench, name) VALUES (" + id + ", 'bench_a', 'x')", &error), -1);
+        QVERIFY2(error.find("row-level security") != std::string::npos, error.c_str());
+        QCOMPARE(changedRows(b, "INSERT INTO posicast.tag(session, name) VALUES (" + id + ", 'x')", &error), -1);
+        QVERIFY2(error.find("foreign key") != std::string::npos, error.c_str());
+        QCOMPARE(changedRows(b, "INSERT INTO posicast.chunk(signal, t0, n, samples) SELECT id, 999999, 1, "
+                                "'\\x0000000000000000'::bytea FROM posicast.signal WHERE session = " + id + " LIMIT 1", &error), -1);
+        QCOMPARE(changedRows(b, "INSERT INTO posicast.session(uid, bench, user_name, local_id, started_utc, started, rig, "
+                                "app_version, sample_rate_hz) VALUES (gen_random_uuid(), 'bench_a', 'mallory', 1, 'x', now(), "
+                                "'arm', 'x', 1)", &error), -1);
+        // The publisher refuses too: it connects as its own role.
+        QCOMPARE(census(*m_admin), before);
+        const LabSession after = b.get(ofA.front().summary.id);
+        QCOMPARE(after.summary.name, original.summary.name);
+        QCOMPARE(after.bench, std::string("bench_a"));
+    }
+
+    void searchesByRigBenchUserTagDateAndMethod()
+    {
+        LabLibrary lab(m_cluster.url(QStringLiteral("bench_c")));
+        // Published so far: bench_a (alice) arm steps ZVD [lab1, steps], cut off EI, arm again ZV [lab2];
+        // bench_b (bob) pendulum 1 EI [lab2], pendulum 2 ZVD.
+        QCOMPARE(lab.list().size(), std::size_t(5));
+        QCOMPARE(lab.list(where({{&LabQuery::rig, "pendulum"}})).size(), std::size_t(2));
+        QCOMPARE(lab.list(where({{&LabQuery::rig, "flexible-arm"}, {&LabQuery::bench, "bench_a"}})).size(), std::size_t(3));
+        QCOMPARE(lab.list(where({{&LabQuery::user, "Alice"}})).size(), std::size_t(3));
+        QCOMPARE(lab.list(where({{&LabQuery::user, "bob"}, {&LabQuery::method, "zvd"}})).size(), std::size_t(1));
+        QCOMPARE(lab.list(where({{&LabQuery::tag, "lab2"}})).size(), std::size_t(2));
+        QCOMPARE(lab.list(where({{&LabQuery::tag, "lab"}})).size(), std::size_t(0));      // a tag matches whole
+        QCOMPARE(lab.list(where({{&LabQuery::text, "lab"}})).size(), std::size_t(3));     // the text search inside tags too
+        QCOMPARE(lab.list(where({{&LabQuery::method, "EI"}})).size(), std::size_t(2));
+        const QDate today = QDate::currentDate();
+        const auto date = [](QDate d) { return d.toString(Qt::ISODate).toStdString(); };
+        QCOMPARE(lab.list(where({{&LabQuery::fromUtc, date(today.addDays(-1))}})).size(), std::size_t(5));
+        QCOMPARE(lab.list(where({{&LabQuery::fromUtc, date(today.addDays(1))}})).size(), std::size_t(0));
+        QCOMPARE(lab.list(where({{&LabQuery::toUtc, date(today.addDays(-1))}})).size(), std::size_t(0));
+        const auto sessions = lab.list();
+        for (std::size_t i = 1; i < sessions.size(); ++i)
+            QVERIFY(sessions[i - 1].summary.startedUtc >= sessions[i].summary.startedUtc);
+
+        const test::CliResult cli = test::runCli({QStringLiteral("sessions"), QStringLiteral("list"), QStringLiteral("--server"),
+                                                  QString::fromStdString(m_cluster.url(QStringLiteral("bench_c"))),
+                                                  QStringLiteral("--bench"), QStringLiteral("bench_b"), QStringLiteral("--json")});
+        QVERIFY2(cli.exitCode == 0, qPrintable(cli.err));
+        QCOMPARE(cli.out.count(QLatin1String("\"bench\":\"bench_b\"")), 2);
+        QCOMPARE(cli.out.count(QLatin1String("\"user\":\"bob\"")), 2);
+    }
+
+    void exportFromTheServerEqualsTheLocalExport()
+    {
+        LabLibrary lab(m_cluster.url(QStringLiteral("bench_b")));
+        const LabSession s = lab.list(where({{&LabQuery::text, "pendulum 2"}})).at(0);
+        const QString server = QString::fromStdString(m_cluster.url(QStringLiteral("bench_b")));
+        const QString fromServer = m_dir.filePath(QStringLiteral("server.csv")), fromLocal = m_dir.filePath(QStringLiteral("local.csv"));
+        const test::CliResult a = test::runCli({QStringLiteral("sessions"), QStringLiteral("export"), QString::number(s.summary.id),
+                                                QStringLiteral("--server"), server, QStringLiteral("--cache"), QString::fromStdString(m_cache),
+                                                QStringLiteral("--out"), fromServer});
+        QVERIFY2(a.exitCode == 0, qPrintable(a.err));
+        const test::CliResult b = test::runCli({QStringLiteral("sessions"), QStringLiteral("export"), QString::number(m_pendulum2),
+                                                QStringLiteral("--db"), m_benchB, QStringLiteral("--out"), fromLocal});
+        QVERIFY2(b.exitCode == 0, qPrintable(b.err));
+        QFile x(fromServer), y(fromLocal);
+        QVERIFY(x.open(QIODevice::ReadOnly) && y.open(QIODevice::ReadOnly));
+        const QByteArray serverCsv = x.readAll();
+        QVERIFY(serverCsv.size() > 100000);
+        QVERIFY(serverCsv == y.readAll());
+    }
+
+    // The CLI killed with SIGKILL while it uploads: the local library passes integrity_check, the server
+    // holds nothing of the session; publishing again puts all of it there.
+    void killedPublisherLeavesBothConsistentAndResumes()
+    {
+        const std::int64_t id = record(m_benchC, {QStringLiteral("long run"), "flexible-arm", "ZVD", {}, 300000, 0, 0, false});
+        const QString server = QString::fromStdString(m_cluster.url(QStringLiteral("bench_c")));
+        const std::string before = census(*m_admin);
+        QProcess cli;
+        cli.start(QStringLiteral(POSICAST_CLI_PATH), {QStringLiteral("sessions"), QStringLiteral("publish"), QStringLiteral("--all"),
+                                                      QStringLiteral("--server"), server, QStringLiteral("--db"), m_benchC});
+        QVERIFY(cli.waitForStarted());
+        cli.setReadChannel(QProcess::StandardError);
+        QByteArray progress;
+        // Killed once a fifth of the session is on its way (at least one batch of chunks is in the open
+        // transaction), long before the end.
+        long long done = 0;
+        while (done < 60000) {
+            QVERIFY2(cli.waitForReadyRead(30000), "the publisher reported no progress");
+            progress += cli.readAllStandardError();
+            const QList<QByteArray> lines = progress.split('\n');
+            for (const QByteArray& line : lines)
+                if (line.contains(" of "))
+                    done = std::max(done, line.mid(line.indexOf(':') + 2).split(' ').value(0).toLongLong());
+        }
+        cli.kill();
+        QVERIFY(cli.waitForFinished());
+        QVERIFY2(done < 150000, progress.constData());
+
+        {
+            Database db(m_benchC.toStdString(), Database::Mode::ReadOnly);
+            Statement check(db, "PRAGMA integrity_check");
+            QVERIFY(check.step());
+            QCOMPARE(check.text(0), std::string("ok"));
+        }
+        // The server rolls the dead connection's transaction back.
+        QTRY_COMPARE_WITH_TIMEOUT(countOf(*m_admin, "SELECT count(*) FROM pg_stat_activity WHERE usename = 'bench_c'"),
+                                  std::int64_t(0), 20000);
+        QCOMPARE(census(*m_admin), before);
+        QCOMPARE(countOf(*m_admin, "SELECT count(*) FROM posicast.session WHERE bench = 'bench_c'"), std::int64_t(0));
+
+        const test::CliResult again = test::runCli({QStringLiteral("sessions"), QStringLiteral("publish"), QStringLiteral("--all"),
+                                                    QStringLiteral("--server"), server, QStringLiteral("--db"), m_benchC,
+                                                    QStringLiteral("--user"), QStringLiteral("carol"), QStringLiteral("--json")}, 300000);
+        QVERIFY2(again.exitCode == 0, qPrintable(again.err));
+        LabLibrary lab(m_cluster.url(QStringLiteral("bench_c")));
+        const auto ofC = lab.list(where({{&LabQuery::bench, "bench_c"}}));
+        QCOMPARE(ofC.size(), std::size_t(1));
+        QCOMPARE(ofC[0].user, std::string("carol"));
+        expectSameSession(m_benchC, id, m_cache, lab.fetch(ofC[0].summary.id, m_cache));
+    }
+
+    // The server gone: the background publisher shows it as a state and publishes when it is back; the
+    // session being recorded is left alone.
+    void unreachableServerIsAStateAndPublishingResumes()
+    {
+        const std::int64_t done = record(m_benchA, {QStringLiteral("offline 1"), "flexible-arm", "ZV", {}, 2000, 0, 0, false});
+        const std::int64_t recording = record(m_benchA, {QStringLiteral("offline 2"), "flexible-arm", "ZV", {}, 2000, 0, 0, true});
+        QVERIFY_THROWS_EXCEPTION(LabUnreachable, LabLibrary("host=" + m_dir.filePath(QStringLiteral("nowhere")).toStdString() + " dbname=x"));
+
+        m_admin.reset();
+        m_cluster.stop();
+        LabPublisher publisher(m_benchA.toStdString(), m_cluster.url(QStringLiteral("bench_a")), {"alice"});
+        publisher.setRetryIntervalMs(300);
+        publisher.setRecordingSession(recording);
+        QSignalSpy published(&publisher, &LabPublisher::published);
+        publisher.start();
+        QTRY_VERIFY_WITH_TIMEOUT(publisher.state() == LabPublisher::State::Unreachable, 10000);
+        QString error;
+        QVERIFY2(m_cluster.resume(&error), qPrintable(error));
+        QTRY_VERIFY_WITH_TIMEOUT(publisher.state() == LabPublisher::State::Idle, 20000);
+        QCOMPARE(published.size(), 1);   // emitted before the state went back to idle
+        QCOMPARE(published.at(0).at(0).toLongLong(), done);
+
+        LabLibrary lab(m_cluster.url(QStringLiteral("bench_a")));
+        const auto left = unpublishedSessions(m_benchA.toStdString(), lab);
+        QCOMPARE(left, std::vector<std::int64_t>{recording});
+        expectSameSession(m_benchA, done, m_cache, lab.fetch(published.at(0).at(1).toLongLong(), m_cache));
+    }
+
+    void cleanupTestCase()
+    {
+        m_admin.reset();
+        m_cluster.stop();
+    }
+};
+
+QTEST_GUILESS_MAIN(TestLabLibrary)
+#include "tst_lab_library.moc"
