@@ -48,6 +48,8 @@ add_library(posicast_ui STATIC
     sessions/compare_window.hpp
     sessions/filter_controls.cpp
     sessions/filter_controls.hpp
+    sessions/lab_browser.cpp
+    sessions/lab_browser.hpp
     sessions/replay_window.cpp
     sessions/replay_window.hpp
     sessions/session_browser.cpp

@@ -15,6 +15,7 @@
 #include "ui/plots/live_plots.hpp"
 #include "ui/plots/plot_timeline.hpp"
 #include "ui/qft/qft_designer_window.hpp"
+#include "ui/sessions/lab_browser.hpp"
 #include "ui/sessions/session_browser.hpp"
 
 #include <QApplication>
@@ -260,6 +261,8 @@ void MainWindow::createMenus()
     QAction* browse = sessions->addAction(tr("&Browse sessions..."), this, &MainWindow::openSessionBrowser);
     browse->setObjectName(QStringLiteral("actionBrowseSessions"));
     browse->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_B));
+    QAction* lab = sessions->addAction(tr("&Lab library..."), this, &MainWindow::openLabBrowser);
+    lab->setObjectName(QStringLiteral("actionLabLibrary"));
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     QAction* about = help->addAction(tr("&About Posicast"), this, &MainWindow::showAbout);
@@ -407,6 +410,17 @@ void MainWindow::openSessionBrowser()
         m_sessionLibrary = QString::fromStdString(storage::defaultDatabasePath());
     auto* browser = new SessionBrowser(m_sessionLibrary);   // opens replay and comparison windows itself
     browser->setAttribute(Qt::WA_DeleteOnClose);
+    browser->show();
+}
+
+void MainWindow::openLabBrowser()
+{
+    if (m_sessionLibrary.isEmpty())
+        m_sessionLibrary = QString::fromStdString(storage::defaultDatabasePath());
+    auto* browser = new LabBrowser(QString(), m_sessionLibrary);   // the server of the lab settings
+    browser->setAttribute(Qt::WA_DeleteOnClose);
+    if (m_recorder)
+        browser->setRecordingSession(m_recorder->sessionId());
     browser->show();
 }
 

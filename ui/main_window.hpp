@@ -71,6 +71,7 @@ public slots:
     void showAbout();
     void openQftDesigner();
     void openSessionBrowser();
+    void openLabBrowser();
     // Sends the designer's G and F to the running rig's outer loop (Tustin at the rig's rate).
     void applyLoopDesign(const posicast::qft::Controller& controller, const posicast::qft::Controller& prefilter);
 

@@ -142,16 +142,8 @@ int publish(const QCommandLineParser& parser, const QStringList& positional)
 int list(const QCommandLineParser& parser)
 {
     const auto lab = connect(serverUrl(parser));
-    storage::LabQuery query;
-    const auto value = [&](const char* name) { return parser.value(QString::fromLatin1(name)).toStdString(); };
-    query.text = value("search");
-    query.rig = value("rig");
-    query.bench = value("bench");
-    query.user = value("user");
-    query.tag = value("tag");
-    query.method = value("method");
-    query.fromUtc = value("since");
-    query.toUtc = value("until");
+    const storage::LabQuery query = storage::labQuery(
+        [&](const char* field) { return parser.value(QString::fromLatin1(field)).toStdString(); });
     const auto sessions = lab->list(query);
     if (parser.isSet(QStringLiteral("json"))) {
         QJsonArray all;

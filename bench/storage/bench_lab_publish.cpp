@@ -117,14 +117,11 @@ int main(int argc, char** argv)
         std::fprintf(stderr, "%s\n", qPrintable(error));
         return 1;
     }
-    {
-        LabLibrary admin(f.cluster.url(QStringLiteral("admin"), QStringLiteral("postgres")));
-        admin.exec("CREATE DATABASE posicast");
+    LabLibrary(f.cluster.url(QStringLiteral("admin"))).initialise();
+    if (!f.cluster.addBench(QStringLiteral("bench"), &error)) {
+        std::fprintf(stderr, "%s\n", qPrintable(error));
+        return 1;
     }
-    LabLibrary admin(f.cluster.url(QStringLiteral("admin")));
-    admin.initialise();
-    admin.exec("CREATE ROLE bench LOGIN PASSWORD 'bench-pw' IN ROLE posicast_bench");
-    f.cluster.addLogin(QStringLiteral("bench"), QStringLiteral("bench-pw"));
     f.server = f.cluster.url(QStringLiteral("bench"));
 
     benchmark::Initialize(&argc, argv);

@@ -410,6 +410,20 @@ void setLabServerSettings(const LabServerSettings& s)
     settings.setValue(QStringLiteral("lab/user"), QString::fromStdString(s.user));
 }
 
+LabQuery labQuery(const std::function<std::string(const char* field)>& value)
+{
+    LabQuery q;
+    q.text = value("search");
+    q.rig = value("rig");
+    q.bench = value("bench");
+    q.user = value("user");
+    q.tag = value("tag");
+    q.method = value("method");
+    q.fromUtc = value("since");
+    q.toUtc = value("until");
+    return q;
+}
+
 std::string defaultLabCachePath()
 {
     const QString folder = QStandardPaths::writableLocation(QStandardPaths::CacheLocation);

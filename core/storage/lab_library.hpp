@@ -66,6 +66,10 @@ struct LabQuery {
     int limit = 1000;
 };
 
+// A search from named fields ("search", "rig", "bench", "user", "tag", "method", "since", "until"), as the
+// CLI's options and the browser's filters name them.
+LabQuery labQuery(const std::function<std::string(const char* field)>& value);
+
 // Who publishes: the bench is the connection's role, the user is stored with every session.
 struct Publisher {
     std::string user;

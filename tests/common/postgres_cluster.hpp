@@ -1,7 +1,8 @@
 #pragma once
 // A throwaway PostgreSQL cluster for tests and benchmarks: initdb and pg_ctl of Debian's postgresql
 // package in a temporary folder, listening only on a Unix socket in that folder (listen_addresses=''),
-// password logins (scram-sha-256) read from a .pgpass file the process points PGPASSFILE at. PostgreSQL
+// password logins (scram-sha-256) read from a .pgpass file the process points PGPASSFILE at, and an empty
+// database "posicast". PostgreSQL
 // refuses to run as root, so as root the server runs as the package's 'postgres' account.
 
 #include <QDir>
@@ -12,6 +13,7 @@
 #include <QStringList>
 #include <QTemporaryDir>
 
+#include <libpq-fe.h>
 #include <pwd.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -74,7 +76,31 @@ public:
             return fail(error, QStringLiteral("initdb failed: ") + output);
         QFile::remove(pwFile);
         addLogin(QStringLiteral("admin"), QStringLiteral("admin-secret"));
-        return resume(error);
+        if (!resume(error))
+            return false;
+        return exec("CREATE DATABASE posicast", error, QStringLiteral("postgres"));
+    }
+
+    // Runs sql as the superuser 'admin'; false with the server's message in error.
+    bool exec(const std::string& sql, QString* error = nullptr, const QString& database = QStringLiteral("posicast")) const
+    {
+        PGconn* conn = PQconnectdb(url(QStringLiteral("admin"), database).c_str());
+        PGresult* r = PQstatus(conn) == CONNECTION_OK ? PQexec(conn, sql.c_str()) : nullptr;
+        const bool ok = r && PQresultStatus(r) == PGRES_COMMAND_OK;
+        if (!ok && error)
+            *error = QString::fromUtf8(PQerrorMessage(conn));
+        PQclear(r);
+        PQfinish(conn);
+        return ok;
+    }
+
+    // A login role for a bench, in the group posicast_bench (made by 'posicast-cli lab init'), with its password
+    // in the .pgpass file.
+    bool addBench(const QString& role, QString* error = nullptr)
+    {
+        const QString password = role + QStringLiteral("-pw");
+        addLogin(role, password);
+        return exec(QStringLiteral("CREATE ROLE %1 LOGIN PASSWORD '%2' IN ROLE posicast_bench").arg(role, password).toStdString(), error);
     }
 
     // Starts the server again after stop().

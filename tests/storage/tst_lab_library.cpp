@@ -180,16 +180,13 @@ private slots:
             QSKIP(qPrintable(test::PostgresCluster::missingMessage()));
         QString error;
         QVERIFY2(m_cluster.start(&error), qPrintable(error));
-        LabLibrary(m_cluster.url(QStringLiteral("admin"), QStringLiteral("postgres"))).exec("CREATE DATABASE posicast");
         const test::CliResult init = test::runCli({QStringLiteral("lab"), QStringLiteral("init"), QStringLiteral("--server"),
                                                    QString::fromStdString(m_cluster.url(QStringLiteral("admin")))});
         QVERIFY2(init.exitCode == 0, qPrintable(init.err));
         QVERIFY2(init.out.contains(QLatin1String("schema 1 (was 0)")), qPrintable(init.out));
         m_admin = std::make_unique<LabLibrary>(m_cluster.url(QStringLiteral("admin")));
-        for (const char* bench : {"bench_a", "bench_b", "bench_c"}) {
-            m_admin->exec(std::string("CREATE ROLE ") + bench + " LOGIN PASSWORD '" + bench + "-pw' IN ROLE posicast_bench");
-            m_cluster.addLogin(QString::fromLatin1(bench), QString::fromLatin1(bench) + QStringLiteral("-pw"));
-        }
+        for (const char* bench : {"bench_a", "bench_b", "bench_c"})
+            QVERIFY2(m_cluster.addBench(QString::fromLatin1(bench), &error), qPrintable(error));
         m_benchA = local("bench-a.posicast");
         m_benchB = local("bench-b.posicast");
         m_benchC = local("bench-c.posicast");
