@@ -732,20 +732,6 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>whatif: den neuen Lauf als Sitzung mit dem Schlagwort 'what-if' aufzeichnen.</translation>
     </message>
     <message>
-        <source>Lists, shows, exports, deletes and re-runs (what if) recorded sessions.
-  sessions list [--search TEXT]
-  sessions show ID
-  sessions export ID --format csv|mat --out FILE
-  sessions delete ID
-  sessions whatif ID --shaper METHOD [--adaptive|--no-adaptive] [--modes model|paper] [--record]</source>
-        <translation>Listet, zeigt, exportiert, löscht und rechnet aufgezeichnete Sitzungen neu (was wäre wenn).
-  sessions list [--search TEXT]
-  sessions show ID
-  sessions export ID --format csv|mat --out DATEI
-  sessions delete ID
-  sessions whatif ID --shaper METHODE [--adaptive|--no-adaptive] [--modes model|paper] [--record]</translation>
-    </message>
-    <message>
         <source>say what to do: list, show, export, delete or whatif</source>
         <translation>sagen Sie, was zu tun ist: list, show, export, delete oder whatif</translation>
     </message>
@@ -756,6 +742,258 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
     <message>
         <source>List, show, export (CSV, MAT), delete or re-run (what if) recorded sessions.</source>
         <translation>Aufgezeichnete Sitzungen auflisten, zeigen, exportieren (CSV, MAT), löschen oder neu rechnen (was wäre wenn).</translation>
+    </message>
+    <message>
+        <source>say which lab server: --server URL (e.g. postgresql://bench1@labserver/posicast), or store one with 'posicast-cli lab config --host HOST'</source>
+        <translation>welcher Laborserver? --server URL (z. B. postgresql://bench1@labserver/posicast), oder einen mit 'posicast-cli lab config --host HOST' speichern</translation>
+    </message>
+    <message>
+        <source>%1. Nothing was changed; run the command again when the server is reachable.</source>
+        <translation>%1. Nichts wurde geändert; den Befehl wiederholen, sobald der Server erreichbar ist.</translation>
+    </message>
+    <message>
+        <source>publish needs a session id or --all (not both)</source>
+        <translation>publish braucht eine Sitzungsnummer oder --all (nicht beides)</translation>
+    </message>
+    <message>
+        <source>session %1: %2 of %3 frames</source>
+        <translation>Sitzung %1: %2 von %3 Frames</translation>
+    </message>
+    <message>
+        <source>%1. The sessions published before stay published; the rest is published by the same command later.</source>
+        <translation>%1. Die zuvor veröffentlichten Sitzungen bleiben veröffentlicht; den Rest veröffentlicht derselbe Befehl später.</translation>
+    </message>
+    <message>
+        <source>Every session is already published to %1</source>
+        <translation>Jede Sitzung ist bereits auf %1 veröffentlicht</translation>
+    </message>
+    <message>
+        <source>Session %1 was already on %3 as %2</source>
+        <translation>Sitzung %1 war bereits auf %3 als %2</translation>
+    </message>
+    <message>
+        <source>Published session %1 as %2 on %3 (%4 frames)</source>
+        <translation>Sitzung %1 als %2 auf %3 veröffentlicht (%4 Frames)</translation>
+    </message>
+    <message>
+        <source>No sessions on %1</source>
+        <translation>Keine Sitzungen auf %1</translation>
+    </message>
+    <message>
+        <source>  bench %1, user %2%3</source>
+        <translation>  Messplatz %1, Benutzer %2%3</translation>
+    </message>
+    <message>
+        <source> (this bench)</source>
+        <translation> (dieser Messplatz)</translation>
+    </message>
+    <message>
+        <source>  started %1, published %2</source>
+        <translation>  begonnen %1, veröffentlicht %2</translation>
+    </message>
+    <message>
+        <source>  rig %1, shaper %2, %3 Hz, %4 frames, %5 s</source>
+        <translation>  Prüfstand %1, Shaper %2, %3 Hz, %4 Frames, %5 s</translation>
+    </message>
+    <message>
+        <source>  tags: %1</source>
+        <translation>  Schlagwörter: %1</translation>
+    </message>
+    <message>
+        <source>--db and --server exclude each other: the session is read from the server</source>
+        <translation>--db und --server schließen einander aus: die Sitzung wird vom Server gelesen</translation>
+    </message>
+    <message>
+        <source>--record with --server: record what-if runs into the local library (drop --server after fetching) or leave out --record</source>
+        <translation>--record mit --server: Was-wäre-wenn-Läufe in die lokale Bibliothek aufzeichnen (nach dem Abholen ohne --server) oder --record weglassen</translation>
+    </message>
+    <message>
+        <source>a session id is needed (see 'posicast-cli sessions list --server URL')</source>
+        <translation>eine Sitzungsnummer wird gebraucht (siehe 'posicast-cli sessions list --server URL')</translation>
+    </message>
+    <message>
+        <source>The lab server: a PostgreSQL URL or connection string.</source>
+        <translation>Der Laborserver: eine PostgreSQL-URL oder Verbindungszeichenkette.</translation>
+    </message>
+    <message>
+        <source>URL</source>
+        <translation>URL</translation>
+    </message>
+    <message>
+        <source>config: the server's host name or socket folder.</source>
+        <translation>config: Rechnername des Servers oder Socket-Ordner.</translation>
+    </message>
+    <message>
+        <source>HOST</source>
+        <translation>RECHNER</translation>
+    </message>
+    <message>
+        <source>config: the server's port.</source>
+        <translation>config: Port des Servers.</translation>
+    </message>
+    <message>
+        <source>PORT</source>
+        <translation>PORT</translation>
+    </message>
+    <message>
+        <source>config: the database.</source>
+        <translation>config: die Datenbank.</translation>
+    </message>
+    <message>
+        <source>NAME</source>
+        <translation>NAME</translation>
+    </message>
+    <message>
+        <source>config: this bench's database role.</source>
+        <translation>config: die Datenbankrolle dieses Messplatzes.</translation>
+    </message>
+    <message>
+        <source>ROLE</source>
+        <translation>ROLLE</translation>
+    </message>
+    <message>
+        <source>The lab library on a PostgreSQL server.
+  lab init --server URL     create or migrate the schema (as the server's administrator)
+  lab status [--server URL] the server, this bench's role, TLS, the sessions per bench
+  lab config [--host HOST --port PORT --database NAME --user ROLE]  the stored connection
+Passwords come from ~/.pgpass or PGPASSWORD; Posicast never stores them.</source>
+        <translation>Die Laborbibliothek auf einem PostgreSQL-Server.
+  lab init --server URL     Schema anlegen oder migrieren (als Administrator des Servers)
+  lab status [--server URL] der Server, die Rolle dieses Messplatzes, TLS, die Sitzungen je Messplatz
+  lab config [--host HOST --port PORT --database NAME --user ROLE]  die gespeicherte Verbindung
+Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</translation>
+    </message>
+    <message>
+        <source>--port: %1 is not in 1..65535</source>
+        <translation>--port: %1 liegt nicht in 1..65535</translation>
+    </message>
+    <message>
+        <source>No lab server is set</source>
+        <translation>Kein Laborserver eingestellt</translation>
+    </message>
+    <message>
+        <source>say what to do: init, status or config</source>
+        <translation>was tun? init, status oder config</translation>
+    </message>
+    <message>
+        <source>unknown action '%1' (init, status or config)</source>
+        <translation>unbekannte Aktion '%1' (init, status oder config)</translation>
+    </message>
+    <message>
+        <source>The lab library on %1 is up to date (schema %2)</source>
+        <translation>Die Laborbibliothek auf %1 ist aktuell (Schema %2)</translation>
+    </message>
+    <message>
+        <source>The lab library on %1 is at schema %2 (was %3). Add a role per bench: see docs/lab-library.md</source>
+        <translation>Die Laborbibliothek auf %1 hat Schema %2 (vorher %3). Eine Rolle je Messplatz anlegen: siehe docs/lab-library.md</translation>
+    </message>
+    <message>
+        <source>%1: schema %2, this bench publishes as '%3', %4</source>
+        <translation>%1: Schema %2, dieser Messplatz veröffentlicht als '%3', %4</translation>
+    </message>
+    <message>
+        <source>TLS</source>
+        <translation>TLS</translation>
+    </message>
+    <message>
+        <source>not encrypted</source>
+        <translation>unverschlüsselt</translation>
+    </message>
+    <message>
+        <source>  %1: %2 sessions</source>
+        <translation>  %1: %2 Sitzungen</translation>
+    </message>
+    <message>
+        <source>Create or migrate the lab library on a PostgreSQL server; its status and connection.</source>
+        <translation>Die Laborbibliothek auf einem PostgreSQL-Server anlegen oder migrieren; ihr Zustand und die Verbindung.</translation>
+    </message>
+    <message>
+        <source>sessions on the lab server are not deleted from Posicast; delete the local one without --server</source>
+        <translation>Sitzungen auf dem Laborserver werden nicht aus Posicast gelöscht; die lokale ohne --server löschen</translation>
+    </message>
+    <message>
+        <source>publish: the local library (default: the setting, else the application-data folder).</source>
+        <translation>publish: die lokale Bibliothek (Standard: die Einstellung, sonst der Anwendungsdatenordner).</translation>
+    </message>
+    <message>
+        <source>publish: every session not yet on the server.</source>
+        <translation>publish: jede Sitzung, die noch nicht auf dem Server ist.</translation>
+    </message>
+    <message>
+        <source>publish: who recorded (default: the login name); list: only this user's.</source>
+        <translation>publish: wer aufgezeichnet hat (Standard: der Anmeldename); list: nur die dieses Benutzers.</translation>
+    </message>
+    <message>
+        <source>list: name, notes or a tag contain TEXT.</source>
+        <translation>list: Name, Notizen oder ein Schlagwort enthalten TEXT.</translation>
+    </message>
+    <message>
+        <source>list: only this rig's sessions.</source>
+        <translation>list: nur die Sitzungen dieses Prüfstands.</translation>
+    </message>
+    <message>
+        <source>list: only this bench's sessions.</source>
+        <translation>list: nur die Sitzungen dieses Messplatzes.</translation>
+    </message>
+    <message>
+        <source>BENCH</source>
+        <translation>MESSPLATZ</translation>
+    </message>
+    <message>
+        <source>list: only sessions with this tag.</source>
+        <translation>list: nur Sitzungen mit diesem Schlagwort.</translation>
+    </message>
+    <message>
+        <source>TAG</source>
+        <translation>SCHLAGWORT</translation>
+    </message>
+    <message>
+        <source>list: only sessions recorded with this shaper.</source>
+        <translation>list: nur mit diesem Shaper aufgezeichnete Sitzungen.</translation>
+    </message>
+    <message>
+        <source>list: started at or after (ISO 8601 date or time, UTC).</source>
+        <translation>list: begonnen am oder nach (ISO-8601-Datum oder -Zeit, UTC).</translation>
+    </message>
+    <message>
+        <source>DATE</source>
+        <translation>DATUM</translation>
+    </message>
+    <message>
+        <source>list: started before (ISO 8601 date or time, UTC).</source>
+        <translation>list: begonnen vor (ISO-8601-Datum oder -Zeit, UTC).</translation>
+    </message>
+    <message>
+        <source>Sessions on the lab server.
+  sessions publish ID|--all [--server URL] [--db FILE] [--user NAME]
+  sessions list --server URL [--bench B] [--user U] [--rig R] [--tag T] [--method M] [--since DATE] [--until DATE]
+  sessions show ID --server URL
+  sessions export|whatif ID --server URL ... (as for local sessions)</source>
+        <translation>Sitzungen auf dem Laborserver.
+  sessions publish ID|--all [--server URL] [--db DATEI] [--user NAME]
+  sessions list --server URL [--bench B] [--user U] [--rig R] [--tag T] [--method M] [--since DATUM] [--until DATUM]
+  sessions show ID --server URL
+  sessions export|whatif ID --server URL ... (wie für lokale Sitzungen)</translation>
+    </message>
+    <message>
+        <source>unknown action '%1' (publish, list, show, export or whatif with --server)</source>
+        <translation>unbekannte Aktion '%1' (publish, list, show, export oder whatif mit --server)</translation>
+    </message>
+    <message>
+        <source>Lists, shows, exports, deletes and re-runs (what if) recorded sessions.
+  sessions list [--search TEXT]
+  sessions show ID
+  sessions export ID --format csv|mat --out FILE
+  sessions delete ID
+  sessions whatif ID --shaper METHOD [--adaptive|--no-adaptive] [--modes model|paper] [--record]
+  sessions publish ID|--all --server URL; list, show, export, whatif --server URL: the lab library</source>
+        <translation>Listet, zeigt, exportiert, löscht und rechnet aufgezeichnete Sitzungen neu (was wäre wenn).
+  sessions list [--search TEXT]
+  sessions show ID
+  sessions export ID --format csv|mat --out DATEI
+  sessions delete ID
+  sessions whatif ID --shaper METHODE [--adaptive|--no-adaptive] [--modes model|paper] [--record]
+  sessions publish ID|--all --server URL; list, show, export, whatif --server URL: die Laborbibliothek</translation>
     </message>
 </context>
 <context>
@@ -1211,6 +1449,25 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
     </message>
 </context>
 <context>
+    <name>posicast::storage::LabPublisher</name>
+    <message>
+        <source>Publishing %1 sessions to %2</source>
+        <translation>%1 Sitzungen werden auf %2 veröffentlicht</translation>
+    </message>
+    <message>
+        <source>Every session is published to %1</source>
+        <translation>Jede Sitzung ist auf %1 veröffentlicht</translation>
+    </message>
+    <message>
+        <source>Lab server unreachable, publishing again in %1 s: %2</source>
+        <translation>Laborserver nicht erreichbar, neuer Versuch in %1 s: %2</translation>
+    </message>
+    <message>
+        <source>Publishing stopped: %1</source>
+        <translation>Veröffentlichen angehalten: %1</translation>
+    </message>
+</context>
+<context>
     <name>posicast::ui::AboutDialog</name>
     <message>
         <source>About Posicast</source>
@@ -1309,6 +1566,201 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
     <message>
         <source>cut-off</source>
         <translation>Grenzfrequenz</translation>
+    </message>
+</context>
+<context>
+    <name>posicast::ui::LabBrowser</name>
+    <message>
+        <source>Lab library</source>
+        <translation>Laborbibliothek</translation>
+    </message>
+    <message>
+        <source>postgresql://bench1@labserver/posicast</source>
+        <translation>postgresql://bench1@labserver/posicast</translation>
+    </message>
+    <message>
+        <source>A PostgreSQL URL or connection string. The password comes from ~/.pgpass or PGPASSWORD; Posicast never stores it.</source>
+        <translation>Eine PostgreSQL-URL oder Verbindungszeichenkette. Das Passwort kommt aus ~/.pgpass oder PGPASSWORD; Posicast speichert es nie.</translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation>Verbinden</translation>
+    </message>
+    <message>
+        <source>Server</source>
+        <translation>Server</translation>
+    </message>
+    <message>
+        <source>Search</source>
+        <translation>Suche</translation>
+    </message>
+    <message>
+        <source>Rig</source>
+        <translation>Prüfstand</translation>
+    </message>
+    <message>
+        <source>Bench</source>
+        <translation>Messplatz</translation>
+    </message>
+    <message>
+        <source>User</source>
+        <translation>Benutzer</translation>
+    </message>
+    <message>
+        <source>Tag</source>
+        <translation>Schlagwort</translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation>Methode</translation>
+    </message>
+    <message>
+        <source>From (UTC)</source>
+        <translation>Ab (UTC)</translation>
+    </message>
+    <message>
+        <source>Before (UTC)</source>
+        <translation>Vor (UTC)</translation>
+    </message>
+    <message>
+        <source>YYYY-MM-DD</source>
+        <translation>JJJJ-MM-TT</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>Started (UTC)</source>
+        <translation>Begonnen (UTC)</translation>
+    </message>
+    <message>
+        <source>Duration [s]</source>
+        <translation>Dauer [s]</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Status</translation>
+    </message>
+    <message>
+        <source>Tags</source>
+        <translation>Schlagwörter</translation>
+    </message>
+    <message>
+        <source>RMS acc</source>
+        <translation>RMS Beschl.</translation>
+    </message>
+    <message>
+        <source>Replay</source>
+        <translation>Wiedergeben</translation>
+    </message>
+    <message>
+        <source>Compare two</source>
+        <translation>Zwei vergleichen</translation>
+    </message>
+    <message>
+        <source>Select two sessions to compare them</source>
+        <translation>Zwei Sitzungen auswählen, um sie zu vergleichen</translation>
+    </message>
+    <message>
+        <source>Export…</source>
+        <translation>Exportieren…</translation>
+    </message>
+    <message>
+        <source>Publish this bench's sessions</source>
+        <translation>Sitzungen dieses Messplatzes veröffentlichen</translation>
+    </message>
+    <message>
+        <source>Uploads every local session not yet on the server, in the background</source>
+        <translation>Lädt jede lokale Sitzung, die noch nicht auf dem Server ist, im Hintergrund hoch</translation>
+    </message>
+    <message>
+        <source>No lab server set: enter its URL and connect.</source>
+        <translation>Kein Laborserver eingestellt: seine URL eingeben und verbinden.</translation>
+    </message>
+    <message>
+        <source>Connected to %1 as bench '%2'%3</source>
+        <translation>Verbunden mit %1 als Messplatz '%2'%3</translation>
+    </message>
+    <message>
+        <source> (not encrypted: the server offers no TLS)</source>
+        <translation> (unverschlüsselt: der Server bietet kein TLS an)</translation>
+    </message>
+    <message>
+        <source>Lab server unreachable: %1</source>
+        <translation>Laborserver nicht erreichbar: %1</translation>
+    </message>
+    <message>
+        <source>stopped on error</source>
+        <translation>wegen Fehler angehalten</translation>
+    </message>
+    <message>
+        <source>interrupted</source>
+        <translation>unterbrochen</translation>
+    </message>
+    <message>
+        <source>complete</source>
+        <translation>vollständig</translation>
+    </message>
+    <message>
+        <source>Published by bench '%1': read-only here</source>
+        <translation>Von Messplatz '%1' veröffentlicht: hier nur lesbar</translation>
+    </message>
+    <message>
+        <source>Select a session.</source>
+        <translation>Eine Sitzung auswählen.</translation>
+    </message>
+    <message>
+        <source>%1 sessions selected.</source>
+        <translation>%1 Sitzungen ausgewählt.</translation>
+    </message>
+    <message>
+        <source>Session %1 of bench '%2', recorded by %3
+started %4, published %5
+%6 at %7 Hz, %8 frames, shaper %9</source>
+        <translation>Sitzung %1 von Messplatz '%2', aufgezeichnet von %3
+begonnen %4, veröffentlicht %5
+%6 mit %7 Hz, %8 Frames, Shaper %9</translation>
+    </message>
+    <message>
+        <source>Published by this bench.</source>
+        <translation>Von diesem Messplatz veröffentlicht.</translation>
+    </message>
+    <message>
+        <source>Read-only: published by another bench.</source>
+        <translation>Nur lesbar: von einem anderen Messplatz veröffentlicht.</translation>
+    </message>
+    <message>
+        <source>Fetching session %1…</source>
+        <translation>Sitzung %1 wird abgeholt…</translation>
+    </message>
+    <message>
+        <source>Connected to %1 as bench '%2'</source>
+        <translation>Verbunden mit %1 als Messplatz '%2'</translation>
+    </message>
+    <message>
+        <source>Fetching session %1 failed: %2</source>
+        <translation>Abholen der Sitzung %1 fehlgeschlagen: %2</translation>
+    </message>
+    <message>
+        <source>Export session</source>
+        <translation>Sitzung exportieren</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv);;MATLAB (*.mat)</source>
+        <translation>CSV (*.csv);;MATLAB (*.mat)</translation>
+    </message>
+    <message>
+        <source>writing '%1' failed</source>
+        <translation>Schreiben von '%1' fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>Export fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>Publishing local session %1: %2 of %3 frames</source>
+        <translation>Lokale Sitzung %1 wird veröffentlicht: %2 von %3 Frames</translation>
     </message>
 </context>
 <context>
@@ -1669,6 +2121,10 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
     <message>
         <source>Rig fault: %1. Stop the run and check the rig; Start connects to it again.</source>
         <translation>Prüfstandsfehler: %1. Beenden Sie den Lauf und prüfen Sie den Prüfstand; Starten verbindet ihn neu.</translation>
+    </message>
+    <message>
+        <source>&amp;Lab library...</source>
+        <translation>&amp;Laborbibliothek...</translation>
     </message>
 </context>
 <context>

@@ -15,21 +15,21 @@ namespace posicast::cli {
 namespace {
 
 // The server of --server, else the lab settings (`lab config`); a UsageError when neither names one.
-std::string serverUrl(const QCommandLineParser& parser)
+QString serverUrl(const QCommandLineParser& parser)
 {
     if (parser.isSet(QStringLiteral("server")))
-        return parser.value(QStringLiteral("server")).toStdString();
+        return parser.value(QStringLiteral("server"));
     const storage::LabServerSettings settings = storage::labServerSettings();
     if (!settings.isSet())
         throw UsageError(tr("say which lab server: --server URL (e.g. postgresql://bench1@labserver/posicast), "
                             "or store one with 'posicast-cli lab config --host HOST'"));
-    return settings.url();
+    return QString::fromStdString(settings.url());
 }
 
-std::unique_ptr<storage::LabLibrary> connect(const std::string& url)
+std::unique_ptr<storage::LabLibrary> connect(const QString& url)
 {
     try {
-        return std::make_unique<storage::LabLibrary>(url);
+        return std::make_unique<storage::LabLibrary>(url.toStdString());
     } catch (const storage::LabUnreachable& e) {
         throw RunError(tr("%1. Nothing was changed; run the command again when the server is reachable.")
                            .arg(QString::fromUtf8(e.what())));
@@ -217,7 +217,7 @@ void redirectToCache(QStringList& args)
     if (args.contains(QStringLiteral("--record")))
         throw UsageError(tr("--record with --server: record what-if runs into the local library (drop --server "
                             "after fetching) or leave out --record"));
-    const std::string url = takeOption(args, QStringLiteral("--server")).value_or(QString()).toStdString();
+    const QString url = takeOption(args, QStringLiteral("--server")).value_or(QString());
     const std::string cache = takeOption(args, QStringLiteral("--cache")).value_or(QString::fromStdString(storage::defaultLabCachePath())).toStdString();
     // The first positional argument after the action is the server's id (the local options that take a
     // value are those of cmd_sessions.cpp).
