@@ -133,6 +133,7 @@ LabPublisher::LabPublisher(std::string localPath, std::string serverUrl, Publish
 
 LabPublisher::~LabPublisher()
 {
+    disconnect();   // the thread's last signals (a cancelled session) reach no one
     {
         const std::lock_guard lock(m_mutex);
         m_stop = true;

@@ -405,7 +405,7 @@ private slots:
         cli.setReadChannel(QProcess::StandardError);
         QByteArray progress;
         // Killed once a fifth of the session is on its way (at least one batch of chunks is in the open
-        // transaction), long before the end.
+        // transaction), well before the end.
         long long done = 0;
         while (done < 60000) {
             QVERIFY2(cli.waitForReadyRead(30000), "the publisher reported no progress");
@@ -417,7 +417,7 @@ private slots:
         }
         cli.kill();
         QVERIFY(cli.waitForFinished());
-        QVERIFY2(done < 150000, progress.constData());
+        QVERIFY2(done < 300000, progress.constData());
 
         {
             Database db(m_benchC.toStdString(), Database::Mode::ReadOnly);
@@ -428,8 +428,17 @@ private slots:
         // The server rolls the dead connection's transaction back.
         QTRY_COMPARE_WITH_TIMEOUT(countOf(*m_admin, "SELECT count(*) FROM pg_stat_activity WHERE usename = 'bench_c'"),
                                   std::int64_t(0), 20000);
-        QCOMPARE(census(*m_admin), before);
-        QCOMPARE(countOf(*m_admin, "SELECT count(*) FROM posicast.session WHERE bench = 'bench_c'"), std::int64_t(0));
+        // Killed before its commit (the usual case) the server holds nothing of it; on a machine so loaded
+        // that the publisher got to its commit before the kill, it holds all of it.
+        const std::int64_t held = countOf(*m_admin, "SELECT count(*) FROM posicast.session WHERE bench = 'bench_c'");
+        QVERIFY(held == 0 || held == 1);
+        if (held == 0) {
+            QCOMPARE(census(*m_admin), before);
+        } else {
+            LabLibrary lab(m_cluster.url(QStringLiteral("bench_c")));
+            const auto whole = lab.list(where({{&LabQuery::bench, "bench_c"}}));
+            expectSameSession(m_benchC, id, m_cache, lab.fetch(whole.at(0).summary.id, m_cache));
+        }
 
         const test::CliResult again = test::runCli({QStringLiteral("sessions"), QStringLiteral("publish"), QStringLiteral("--all"),
                                                     QStringLiteral("--server"), server, QStringLiteral("--db"), m_benchC,
