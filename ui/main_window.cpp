@@ -334,12 +334,10 @@ void MainWindow::openSessionBrowser()
 
 void MainWindow::openLabBrowser()
 {
-    if (m_sessionLibrary.isEmpty())
-        m_sessionLibrary = QString::fromStdString(storage::defaultDatabasePath());
-    auto* browser = new LabBrowser(QString(), m_sessionLibrary);   // the server of the lab settings
+    auto* browser = new LabBrowser(QString(), m_workbench->sessionLibrary());   // the server of the lab settings
     browser->setAttribute(Qt::WA_DeleteOnClose);
-    if (m_recorder)
-        browser->setRecordingSession(m_recorder->sessionId());
+    if (const storage::Recorder* recorder = m_workbench->recorder())
+        browser->setRecordingSession(recorder->sessionId());
     browser->show();
 }
 
