@@ -494,18 +494,6 @@ Befehle:
         <translation>Einige Prüfungen VERLETZT (siehe oben).</translation>
     </message>
     <message>
-        <source>usage: qft bounds|check --design FILE|builtin:pendulum [--json]</source>
-        <translation>Aufruf: qft bounds|check --design DATEI|builtin:pendulum [--json]</translation>
-    </message>
-    <message>
-        <source>unknown qft command '%1' (bounds or check)</source>
-        <translation>unbekannter qft-Befehl '%1' (bounds oder check)</translation>
-    </message>
-    <message>
-        <source>QFT design: bounds per frequency and phase, check over the plant family.</source>
-        <translation>QFT-Entwurf: Schranken je Frequenz und Phase, Prüfung über die Streckenfamilie.</translation>
-    </message>
-    <message>
         <source>Record the run as a session (see 'posicast-cli sessions').</source>
         <translation>Den Lauf als Sitzung aufzeichnen (siehe 'posicast-cli sessions').</translation>
     </message>
@@ -756,6 +744,90 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
     <message>
         <source>List, show, export (CSV, MAT), delete or re-run (what if) recorded sessions.</source>
         <translation>Aufgezeichnete Sitzungen auflisten, zeigen, exportieren (CSV, MAT), löschen oder neu rechnen (was wäre wenn).</translation>
+    </message>
+    <message>
+        <source>gain %1</source>
+        <translation>Verstärkung %1</translation>
+    </message>
+    <message>
+        <source>integrator</source>
+        <translation>Integrator</translation>
+    </message>
+    <message>
+        <source>real pole %1 rad/s</source>
+        <translation>reeller Pol %1 rad/s</translation>
+    </message>
+    <message>
+        <source>real zero %1 rad/s</source>
+        <translation>reelle Nullstelle %1 rad/s</translation>
+    </message>
+    <message>
+        <source>complex pole pair %1 rad/s, zeta %2</source>
+        <translation>konjugiert komplexes Polpaar %1 rad/s, zeta %2</translation>
+    </message>
+    <message>
+        <source>complex zero pair %1 rad/s, zeta %2</source>
+        <translation>konjugiert komplexes Nullstellenpaar %1 rad/s, zeta %2</translation>
+    </message>
+    <message>
+        <source>lead/lag zero %1, pole %2 rad/s</source>
+        <translation>Lead/Lag Nullstelle %1, Pol %2 rad/s</translation>
+    </message>
+    <message>
+        <source>notch %1 rad/s, zeta %2 / %3</source>
+        <translation>Kerbfilter %1 rad/s, zeta %2 / %3</translation>
+    </message>
+    <message>
+        <source>F's order (pole count, 0 to 8); default: the lowest of 0 to 4 that keeps the band.</source>
+        <translation>Ordnung von F (Zahl der Pole, 0 bis 8); Standard: die niedrigste von 0 bis 4, die das Band einhält.</translation>
+    </message>
+    <message>
+        <source>Write the design with the new F to FILE.</source>
+        <translation>Den Entwurf mit dem neuen F in DATEI schreiben.</translation>
+    </message>
+    <message>
+        <source>Shape the prefilter F automatically so that alpha &lt;= |F T_i| &lt;= beta for every plant of the family over each tracking spec's range, with G as it is. Exit status 1 when no F of the order keeps the band.</source>
+        <translation>Das Vorfilter F automatisch so formen, dass alpha &lt;= |F T_i| &lt;= beta für jede Strecke der Familie im Bereich jeder Führungsvorgabe gilt, bei unverändertem G. Rückgabewert 1, wenn kein F dieser Ordnung das Band einhält.</translation>
+    </message>
+    <message>
+        <source>--order must be from 0 to 8, got %1</source>
+        <translation>--order muss von 0 bis 8 sein, war %1</translation>
+    </message>
+    <message>
+        <source>Prefilter for '%1': order %2 (%3)</source>
+        <translation>Vorfilter für '%1': Ordnung %2 (%3)</translation>
+    </message>
+    <message>
+        <source>band margin %1 dB (the least distance of |F T_i| inside [alpha, beta] over the grid)</source>
+        <translation>Bandreserve %1 dB (der kleinste Abstand von |F T_i| innerhalb von [alpha, beta] auf dem Gitter)</translation>
+    </message>
+    <message>
+        <source>Structures tried (best band margin [dB]):</source>
+        <translation>Versuchte Strukturen (beste Bandreserve [dB]):</translation>
+    </message>
+    <message>
+        <source>Written to %1</source>
+        <translation>Nach %1 geschrieben</translation>
+    </message>
+    <message>
+        <source>F keeps every plant inside [alpha, beta].</source>
+        <translation>F hält jede Strecke innerhalb von [alpha, beta].</translation>
+    </message>
+    <message>
+        <source>No F of this order keeps every plant inside [alpha, beta]; this is the least violation.</source>
+        <translation>Kein F dieser Ordnung hält jede Strecke innerhalb von [alpha, beta]; dies ist die kleinste Verletzung.</translation>
+    </message>
+    <message>
+        <source>usage: qft bounds|check|prefilter --design FILE|builtin:pendulum [--json]</source>
+        <translation>Aufruf: qft bounds|check|prefilter --design DATEI|builtin:pendulum [--json]</translation>
+    </message>
+    <message>
+        <source>unknown qft command '%1' (bounds, check or prefilter)</source>
+        <translation>unbekannter qft-Befehl '%1' (bounds, check oder prefilter)</translation>
+    </message>
+    <message>
+        <source>QFT design: bounds per frequency and phase, check over the plant family, automatic prefilter.</source>
+        <translation>QFT-Entwurf: Schranken je Frequenz und Phase, Prüfung über die Streckenfamilie, automatisches Vorfilter.</translation>
     </message>
 </context>
 <context>

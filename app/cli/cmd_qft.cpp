@@ -1,9 +1,11 @@
 // posicast-cli qft: QFT bounds and the family check of a design, headless (docs/qft.md).
 //   qft bounds --design FILE|builtin:pendulum [--every DEG] [--json]
 //   qft check  --design FILE|builtin:pendulum [--dense N] [--json]
+//   qft prefilter --design FILE|builtin:pendulum [--order N] [--out FILE] [--json]
 
 #include "app/cli/cli_support.hpp"
 #include "core/qft/analysis.hpp"
+#include "core/qft/prefilter_shaping.hpp"
 #include "ui/qft/design_json.hpp"
 
 #include <QJsonArray>
@@ -214,9 +216,105 @@ int runCheck(const QStringList& args)
     return allPass ? 0 : 1;
 }
 
+// One line per element, as the designer's element table names them.
+QString controllerText(const Controller& c)
+{
+    QStringList parts;
+    for (const Element& e : c.elements()) {
+        switch (e.kind) {
+        case ElementKind::Gain: parts << tr("gain %1").arg(e.gain, 0, 'g', 6); break;
+        case ElementKind::Integrator: parts << tr("integrator"); break;
+        case ElementKind::RealPole: parts << tr("real pole %1 rad/s").arg(e.omega, 0, 'g', 5); break;
+        case ElementKind::RealZero: parts << tr("real zero %1 rad/s").arg(e.omega, 0, 'g', 5); break;
+        case ElementKind::ComplexPole:
+            parts << tr("complex pole pair %1 rad/s, zeta %2").arg(e.omega, 0, 'g', 5).arg(e.zeta, 0, 'g', 3);
+            break;
+        case ElementKind::ComplexZero:
+            parts << tr("complex zero pair %1 rad/s, zeta %2").arg(e.omega, 0, 'g', 5).arg(e.zeta, 0, 'g', 3);
+            break;
+        case ElementKind::LeadLag:
+            parts << tr("lead/lag zero %1, pole %2 rad/s").arg(e.omega, 0, 'g', 5).arg(e.omega2, 0, 'g', 5);
+            break;
+        case ElementKind::Notch:
+            parts << tr("notch %1 rad/s, zeta %2 / %3").arg(e.omega, 0, 'g', 5).arg(e.zeta, 0, 'g', 3).arg(e.zeta2, 0, 'g', 3);
+            break;
+        }
+    }
+    return parts.join(QStringLiteral(", "));
+}
+
+QString polynomialText(const control::Polynomial& p)
+{
+    QStringList c;
+    for (double v : descending(p))
+        c << QString::number(v, 'g', 6);
+    return c.join(QLatin1Char(' '));
+}
+
+void writeOut(QCommandLineParser& parser, const QCommandLineOption& outOption, const Design& d)
+{
+    if (parser.isSet(outOption))
+        ui::qft::saveDesign(d, parser.value(outOption));
+}
+
+int runPrefilter(const QStringList& args)
+{
+    QCommandLineParser parser;
+    const QCommandLineOption json(QStringLiteral("json"), tr("Print the result as JSON."));
+    const QCommandLineOption design(QStringLiteral("design"), tr("The design: a JSON file or builtin:pendulum."), tr("FILE"));
+    const QCommandLineOption order(QStringLiteral("order"), tr("F's order (pole count, 0 to 8); default: the lowest of 0 to 4 that keeps the band."), tr("N"));
+    const QCommandLineOption outFile(QStringLiteral("out"), tr("Write the design with the new F to FILE."), tr("FILE"));
+    parser.addOptions({json, design, order, outFile});
+    if (!parseArguments(parser, args, tr("Shape the prefilter F automatically so that alpha <= |F T_i| <= beta for every "
+                                         "plant of the family over each tracking spec's range, with G as it is. "
+                                         "Exit status 1 when no F of the order keeps the band.")))
+        return 0;
+    Design d = designOption(parser, design);
+    PrefilterShapingOptions options;
+    if (parser.isSet(order)) {
+        options.order = parseInteger(QStringLiteral("--order"), parser.value(order));
+        if (options.order < 0 || options.order > 8)
+            throw UsageError(tr("--order must be from 0 to 8, got %1").arg(options.order));
+    }
+    const PrefilterShapingResult r = shapePrefilter(d, options);
+    d.prefilter = r.prefilter;
+    writeOut(parser, outFile, d);
+    const Rational f = r.prefilter.rational();
+
+    if (parser.isSet(json)) {
+        QJsonArray tried;
+        for (const PrefilterStructureResult& t : r.tried)
+            tried.append(QJsonObject{{QStringLiteral("structure"), QString::fromStdString(t.structure.text())},
+                                     {QStringLiteral("marginDb"), finiteOrNull(t.marginDb)}});
+        printJson({{QStringLiteral("design"), QString::fromStdString(d.name)},
+                   {QStringLiteral("feasible"), r.feasible},
+                   {QStringLiteral("order"), r.structure.poleCount()},
+                   {QStringLiteral("structure"), QString::fromStdString(r.structure.text())},
+                   {QStringLiteral("marginDb"), finiteOrNull(r.marginDb)},
+                   {QStringLiteral("prefilter"), ui::qft::controllerToJson(r.prefilter)},
+                   {QStringLiteral("tried"), tried}});
+        return r.feasible ? 0 : 1;
+    }
+    out() << tr("Prefilter for '%1': order %2 (%3)").arg(QString::fromStdString(d.name)).arg(r.structure.poleCount())
+                 .arg(QString::fromStdString(r.structure.text())) << '\n';
+    out() << "  F = " << controllerText(r.prefilter) << '\n';
+    out() << "  F(s) = (" << polynomialText(f.num) << ") / (" << polynomialText(f.den) << ")\n";
+    out() << "  " << tr("band margin %1 dB (the least distance of |F T_i| inside [alpha, beta] over the grid)")
+                         .arg(dbText(r.marginDb)) << '\n';
+    out() << tr("Structures tried (best band margin [dB]):") << '\n';
+    for (const PrefilterStructureResult& t : r.tried)
+        out() << QStringLiteral("  %1  %2\n").arg(QString::fromStdString(t.structure.text()), -8).arg(dbText(t.marginDb), 8);
+    if (parser.isSet(outFile))
+        out() << tr("Written to %1").arg(parser.value(outFile)) << '\n';
+    out() << (r.feasible ? tr("F keeps every plant inside [alpha, beta].")
+                         : tr("No F of this order keeps every plant inside [alpha, beta]; this is the least violation."))
+          << '\n';
+    return r.feasible ? 0 : 1;
+}
+
 int runQft(const QStringList& args)
 {
-    const QString usage = tr("usage: qft bounds|check --design FILE|builtin:pendulum [--json]");
+    const QString usage = tr("usage: qft bounds|check|prefilter --design FILE|builtin:pendulum [--json]");
     if (args.size() < 2)
         throw UsageError(usage);
     const QString sub = args[1];
@@ -228,11 +326,13 @@ int runQft(const QStringList& args)
         return runBounds(args.mid(1));
     if (sub == QLatin1String("check"))
         return runCheck(args.mid(1));
-    throw UsageError(tr("unknown qft command '%1' (bounds or check)").arg(sub));
+    if (sub == QLatin1String("prefilter"))
+        return runPrefilter(args.mid(1));
+    throw UsageError(tr("unknown qft command '%1' (bounds, check or prefilter)").arg(sub));
 }
 
 const CliRegistration registration{
-    {"qft", QT_TRANSLATE_NOOP("posicast::cli", "QFT design: bounds per frequency and phase, check over the plant family."), &runQft}};
+    {"qft", QT_TRANSLATE_NOOP("posicast::cli", "QFT design: bounds per frequency and phase, check over the plant family, automatic prefilter."), &runQft}};
 
 } // namespace
 } // namespace posicast::cli

@@ -4,6 +4,7 @@
 // a redraw that recomputes the bounds too. Prints both ratios (of CPU time) after the table.
 #include "core/qft/analysis.hpp"
 #include "core/qft/frequency_grid.hpp"
+#include "tests/common/qft_pendulum.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -17,32 +18,7 @@ using namespace posicast::qft;
 
 namespace {
 
-Design pendulum()
-{
-    // the same problem as resources/qft/pendulum.json (that file is read through Qt, which this layer has not)
-    Design d;
-    d.plant = PlantFamily({{"M", 0.54, 0.66, 0.6}, {"c", 0.9, 1.1, 1.0}}, {"1"}, {"M", "c", "0"});
-    d.frequencies = {0.1, 0.2, 0.5, 1, 2, 3, 5, 8, 10, 20, 50, 100};
-    auto spec = [](SpecKind kind, double limitDb) {
-        Specification s;
-        s.kind = kind;
-        s.fromRadPerSec = 0.1;
-        s.toRadPerSec = 100;
-        s.limit = fromDb(limitDb);
-        return s;
-    };
-    Specification tracking = spec(SpecKind::Tracking, 0);
-    tracking.alpha = Rational::fromDescending({24.75}, {1, 10, 25});
-    tracking.beta = Rational::fromDescending({101}, {1, 14, 100});
-    d.specs = {spec(SpecKind::InputDisturbance, -15), spec(SpecKind::OutputDisturbance, 4), tracking};
-    Element k, z, p1, p2;
-    k.gain = 6.2056462786187225;
-    z.kind = ElementKind::RealZero, z.omega = 1.616;
-    p1.kind = ElementKind::RealPole, p1.omega = 17.46;
-    p2.kind = ElementKind::RealPole, p2.omega = 29.17;
-    d.controller = Controller({k, z, p1, p2});
-    return d;
-}
+Design pendulum() { return posicast::test::seedPendulum(); }
 
 // The spec evaluated directly at L0 = g e^{j phi}: true when every plant (every pair for tracking) meets it.
 bool meets(const Specification& s, const FrequencyTemplate& t, double phaseRad, double gDb)

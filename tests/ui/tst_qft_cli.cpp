@@ -83,6 +83,25 @@ private slots:
         QVERIFY(text.out.contains("intersection: empty bound"));
         QVERIFY(text.out.contains("none (no LTI controller meets this here)"));
     }
+
+    void pendulumPrefilterPassesTheCheck()
+    {
+        // the seed's F leaves [alpha, beta] above 10 rad/s; the shaped F keeps the whole family inside
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("F.json"));
+        auto run = [](const QStringList& args) {
+            QProcess p;
+            p.start(QStringLiteral(POSICAST_CLI_PATH), args);
+            p.waitForFinished(120000);
+            return p.exitCode();
+        };
+        QCOMPARE(run({QStringLiteral("qft"), QStringLiteral("check"), QStringLiteral("--design"), QStringLiteral("builtin:pendulum")}), 1);
+        QCOMPARE(run({QStringLiteral("qft"), QStringLiteral("prefilter"), QStringLiteral("--design"),
+                      QStringLiteral("builtin:pendulum"), QStringLiteral("--out"), path}), 0);
+        QCOMPARE(run({QStringLiteral("qft"), QStringLiteral("check"), QStringLiteral("--design"), path}), 0);
+        QCOMPARE(run({QStringLiteral("qft"), QStringLiteral("check"), QStringLiteral("--design"), path,
+                      QStringLiteral("--dense"), QStringLiteral("500")}), 0);
+    }
 };
 
 QTEST_GUILESS_MAIN(TestQftCli)

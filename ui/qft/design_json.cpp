@@ -302,6 +302,8 @@ QJsonArray toJson(const Controller& c)
 
 } // namespace
 
+QJsonArray controllerToJson(const Controller& controller) { return toJson(controller); }
+
 Design designFromJson(const QByteArray& json)
 {
     QJsonParseError error{};

@@ -5,6 +5,7 @@
 #include "core/qft/design.hpp"
 
 #include <QByteArray>
+#include <QJsonArray>
 #include <QString>
 #include <QStringList>
 
@@ -14,6 +15,8 @@ namespace posicast::ui::qft {
 // member ("specs[1].limit: ...") or the JSON syntax error and its offset.
 posicast::qft::Design designFromJson(const QByteArray& json);
 QByteArray designToJson(const posicast::qft::Design& design);
+// G or F as the file's element array (as in "controller" and "prefilter").
+QJsonArray controllerToJson(const posicast::qft::Controller& controller);
 
 // "builtin:NAME" or a file path; throws std::invalid_argument for a missing file or unknown built-in.
 posicast::qft::Design loadDesign(const QString& source);
