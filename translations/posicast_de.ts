@@ -818,16 +818,80 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>Kein F dieser Ordnung hält jede Strecke innerhalb von [alpha, beta]; dies ist die kleinste Verletzung.</translation>
     </message>
     <message>
-        <source>usage: qft bounds|check|prefilter --design FILE|builtin:pendulum [--json]</source>
-        <translation>Aufruf: qft bounds|check|prefilter --design DATEI|builtin:pendulum [--json]</translation>
+        <source>G's structure: i, z, p, cz, cp with counts (integrators, real zeros and poles, complex zero and pole pairs), e.g. z1p2; default: that of the design's G.</source>
+        <translation>Struktur von G: i, z, p, cz, cp mit Anzahlen (Integratoren, reelle Null- und Polstellen, komplexe Nullstellen- und Polpaare), z. B. z1p2; Standard: die des G im Entwurf.</translation>
     </message>
     <message>
-        <source>unknown qft command '%1' (bounds, check or prefilter)</source>
-        <translation>unbekannter qft-Befehl '%1' (bounds, check oder prefilter)</translation>
+        <source>SPEC</source>
+        <translation>STRUKTUR</translation>
     </message>
     <message>
-        <source>QFT design: bounds per frequency and phase, check over the plant family, automatic prefilter.</source>
-        <translation>QFT-Entwurf: Schranken je Frequenz und Phase, Prüfung über die Streckenfamilie, automatisches Vorfilter.</translation>
+        <source>Start from the design's G (local refinement only) instead of from scratch.</source>
+        <translation>Vom G des Entwurfs ausgehen (nur lokale Verfeinerung) statt von vorn.</translation>
+    </message>
+    <message>
+        <source>Keep the design's F instead of shaping a new one for the new G.</source>
+        <translation>Das F des Entwurfs behalten, statt für das neue G ein neues zu formen.</translation>
+    </message>
+    <message>
+        <source>Seed of the global stage (default 1).</source>
+        <translation>Startwert der globalen Stufe (Standard 1).</translation>
+    </message>
+    <message>
+        <source>Write the design with the new G (and F) to FILE.</source>
+        <translation>Den Entwurf mit dem neuen G (und F) in DATEI schreiben.</translation>
+    </message>
+    <message>
+        <source>Shape G automatically: the structure's G that meets every bound at every design frequency, keeps every plant stable and has the lowest high-frequency gain; then F for it. Exit status 1 when no feasible G was found.</source>
+        <translation>G automatisch formen: das G der Struktur, das jede Schranke bei jeder Entwurfsfrequenz einhält, jede Strecke stabil hält und die kleinste Hochfrequenzverstärkung hat; danach F dazu. Rückgabewert 1, wenn kein zulässiges G gefunden wurde.</translation>
+    </message>
+    <message>
+        <source>Loop shaping of '%1', structure %2, %3</source>
+        <translation>Loop-Shaping von '%1', Struktur %2, %3</translation>
+    </message>
+    <message>
+        <source>from the current G</source>
+        <translation>vom aktuellen G aus</translation>
+    </message>
+    <message>
+        <source>from scratch</source>
+        <translation>von vorn</translation>
+    </message>
+    <message>
+        <source>high-frequency gain lim |s^%1 G(s)|: %2 (%3 dB); the design's G before: %4 (%5 dB)</source>
+        <translation>Hochfrequenzverstärkung lim |s^%1 G(s)|: %2 (%3 dB); das G des Entwurfs vorher: %4 (%5 dB)</translation>
+    </message>
+    <message>
+        <source>worst margin against the bounds %1 dB over %2 constraint frequencies; slowest closed-loop pole %3 1/s</source>
+        <translation>kleinste Reserve gegen die Schranken %1 dB über %2 Nebenbedingungsfrequenzen; langsamster Pol des geschlossenen Kreises %3 1/s</translation>
+    </message>
+    <message>
+        <source>%1 evaluations in %2 s; first feasible G after %3 evaluations (%4 s)</source>
+        <translation>%1 Auswertungen in %2 s; erstes zulässiges G nach %3 Auswertungen (%4 s)</translation>
+    </message>
+    <message>
+        <source>(band margin %1 dB)</source>
+        <translation>(Bandreserve %1 dB)</translation>
+    </message>
+    <message>
+        <source>G meets every bound and keeps every plant stable.</source>
+        <translation>G hält jede Schranke ein und jede Strecke stabil.</translation>
+    </message>
+    <message>
+        <source>No feasible G found for this structure; this is the last point tried.</source>
+        <translation>Kein zulässiges G für diese Struktur gefunden; dies ist der zuletzt versuchte Punkt.</translation>
+    </message>
+    <message>
+        <source>usage: qft bounds|check|prefilter|shape --design FILE|builtin:pendulum [--json]</source>
+        <translation>Aufruf: qft bounds|check|prefilter|shape --design DATEI|builtin:pendulum [--json]</translation>
+    </message>
+    <message>
+        <source>unknown qft command '%1' (bounds, check, prefilter or shape)</source>
+        <translation>unbekannter qft-Befehl '%1' (bounds, check, prefilter oder shape)</translation>
+    </message>
+    <message>
+        <source>QFT design: bounds per frequency and phase, check over the plant family, automatic loop and prefilter shaping.</source>
+        <translation>QFT-Entwurf: Schranken je Frequenz und Phase, Prüfung über die Streckenfamilie, automatisches Formen von Regler und Vorfilter.</translation>
     </message>
 </context>
 <context>

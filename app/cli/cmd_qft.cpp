@@ -2,9 +2,11 @@
 //   qft bounds --design FILE|builtin:pendulum [--every DEG] [--json]
 //   qft check  --design FILE|builtin:pendulum [--dense N] [--json]
 //   qft prefilter --design FILE|builtin:pendulum [--order N] [--out FILE] [--json]
+//   qft shape --design FILE|builtin:pendulum [--structure SPEC] [--from-current] [--out FILE] [--json]
 
 #include "app/cli/cli_support.hpp"
 #include "core/qft/analysis.hpp"
+#include "core/qft/loop_shaping.hpp"
 #include "core/qft/prefilter_shaping.hpp"
 #include "ui/qft/design_json.hpp"
 
@@ -312,9 +314,92 @@ int runPrefilter(const QStringList& args)
     return r.feasible ? 0 : 1;
 }
 
+int runShape(const QStringList& args)
+{
+    QCommandLineParser parser;
+    const QCommandLineOption json(QStringLiteral("json"), tr("Print the result as JSON."));
+    const QCommandLineOption design(QStringLiteral("design"), tr("The design: a JSON file or builtin:pendulum."), tr("FILE"));
+    const QCommandLineOption structure(QStringLiteral("structure"), tr("G's structure: i, z, p, cz, cp with counts (integrators, real zeros and poles, complex zero and pole pairs), e.g. z1p2; default: that of the design's G."), tr("SPEC"));
+    const QCommandLineOption fromCurrent(QStringLiteral("from-current"), tr("Start from the design's G (local refinement only) instead of from scratch."));
+    const QCommandLineOption keepPrefilter(QStringLiteral("keep-prefilter"), tr("Keep the design's F instead of shaping a new one for the new G."));
+    const QCommandLineOption seed(QStringLiteral("seed"), tr("Seed of the global stage (default 1)."), tr("N"));
+    const QCommandLineOption outFile(QStringLiteral("out"), tr("Write the design with the new G (and F) to FILE."), tr("FILE"));
+    parser.addOptions({json, design, structure, fromCurrent, keepPrefilter, seed, outFile});
+    if (!parseArguments(parser, args, tr("Shape G automatically: the structure's G that meets every bound at every design "
+                                         "frequency, keeps every plant stable and has the lowest high-frequency gain; "
+                                         "then F for it. Exit status 1 when no feasible G was found.")))
+        return 0;
+    Design d = designOption(parser, design);
+    LoopShapingOptions options;
+    try {
+        options.structure = parser.isSet(structure) ? ControllerStructure::parse(parser.value(structure).toStdString())
+                                                    : ControllerStructure::of(d.controller);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(QStringLiteral("--structure: %1").arg(QString::fromStdString(e.what())));
+    }
+    options.fromCurrent = parser.isSet(fromCurrent);
+    if (parser.isSet(seed))
+        options.seed = static_cast<unsigned>(std::max(0, parseInteger(QStringLiteral("--seed"), parser.value(seed))));
+    const Controller before = d.controller;
+    const LoopShapingResult r = shapeLoop(d, options);
+    d.controller = r.controller;
+    PrefilterShapingResult f;
+    if (!parser.isSet(keepPrefilter) && r.feasible) {
+        bool tracking = false;
+        for (const Specification& s : d.specs)
+            tracking = tracking || s.kind == SpecKind::Tracking;
+        if (tracking) {
+            f = shapePrefilter(d);
+            d.prefilter = f.prefilter;
+        }
+    }
+    writeOut(parser, outFile, d);
+    const double hfBefore = highFrequencyGain(before), hfAfter = r.highFrequencyGain;
+
+    if (parser.isSet(json)) {
+        printJson({{QStringLiteral("design"), QString::fromStdString(d.name)},
+                   {QStringLiteral("feasible"), r.feasible},
+                   {QStringLiteral("cancelled"), r.cancelled},
+                   {QStringLiteral("structure"), QString::fromStdString(options.structure.text())},
+                   {QStringLiteral("controller"), ui::qft::controllerToJson(r.controller)},
+                   {QStringLiteral("prefilter"), ui::qft::controllerToJson(d.prefilter)},
+                   {QStringLiteral("highFrequencyGain"), hfAfter},
+                   {QStringLiteral("previousHighFrequencyGain"), hfBefore},
+                   {QStringLiteral("relativeDegree"), relativeDegree(r.controller)},
+                   {QStringLiteral("worstBoundMarginDb"), finiteOrNull(r.worstBoundMarginDb)},
+                   {QStringLiteral("maxRealPart"), r.maxRealPart},
+                   {QStringLiteral("evaluations"), r.evaluations},
+                   {QStringLiteral("evaluationsToFirstFeasible"), r.evaluationsToFirstFeasible},
+                   {QStringLiteral("secondsToFirstFeasible"), r.secondsToFirstFeasible},
+                   {QStringLiteral("seconds"), r.seconds},
+                   {QStringLiteral("constraintFrequencies"), static_cast<int>(r.constraintFrequencies.size())}});
+        return r.feasible ? 0 : 1;
+    }
+    const Rational g = r.controller.rational();
+    out() << tr("Loop shaping of '%1', structure %2, %3").arg(QString::fromStdString(d.name), QString::fromStdString(options.structure.text()),
+                                                            options.fromCurrent ? tr("from the current G") : tr("from scratch")) << '\n';
+    out() << "  G = " << controllerText(r.controller) << '\n';
+    out() << "  G(s) = (" << polynomialText(g.num) << ") / (" << polynomialText(g.den) << ")\n";
+    out() << "  " << tr("high-frequency gain lim |s^%1 G(s)|: %2 (%3 dB); the design's G before: %4 (%5 dB)")
+                         .arg(relativeDegree(r.controller)).arg(hfAfter, 0, 'g', 6).arg(dbText(toDb(hfAfter)))
+                         .arg(hfBefore, 0, 'g', 6).arg(dbText(toDb(hfBefore))) << '\n';
+    out() << "  " << tr("worst margin against the bounds %1 dB over %2 constraint frequencies; slowest closed-loop pole %3 1/s")
+                         .arg(dbText(r.worstBoundMarginDb)).arg(r.constraintFrequencies.size()).arg(r.maxRealPart, 0, 'g', 4) << '\n';
+    out() << "  " << tr("%1 evaluations in %2 s; first feasible G after %3 evaluations (%4 s)")
+                         .arg(r.evaluations).arg(r.seconds, 0, 'f', 2).arg(r.evaluationsToFirstFeasible)
+                         .arg(r.secondsToFirstFeasible, 0, 'f', 2) << '\n';
+    if (!f.prefilter.elements().empty())
+        out() << "  F = " << controllerText(f.prefilter) << "  " << tr("(band margin %1 dB)").arg(dbText(f.marginDb)) << '\n';
+    if (parser.isSet(outFile))
+        out() << tr("Written to %1").arg(parser.value(outFile)) << '\n';
+    out() << (r.feasible ? tr("G meets every bound and keeps every plant stable.")
+                         : tr("No feasible G found for this structure; this is the last point tried.")) << '\n';
+    return r.feasible ? 0 : 1;
+}
+
 int runQft(const QStringList& args)
 {
-    const QString usage = tr("usage: qft bounds|check|prefilter --design FILE|builtin:pendulum [--json]");
+    const QString usage = tr("usage: qft bounds|check|prefilter|shape --design FILE|builtin:pendulum [--json]");
     if (args.size() < 2)
         throw UsageError(usage);
     const QString sub = args[1];
@@ -328,11 +413,13 @@ int runQft(const QStringList& args)
         return runCheck(args.mid(1));
     if (sub == QLatin1String("prefilter"))
         return runPrefilter(args.mid(1));
-    throw UsageError(tr("unknown qft command '%1' (bounds, check or prefilter)").arg(sub));
+    if (sub == QLatin1String("shape"))
+        return runShape(args.mid(1));
+    throw UsageError(tr("unknown qft command '%1' (bounds, check, prefilter or shape)").arg(sub));
 }
 
 const CliRegistration registration{
-    {"qft", QT_TRANSLATE_NOOP("posicast::cli", "QFT design: bounds per frequency and phase, check over the plant family, automatic prefilter."), &runQft}};
+    {"qft", QT_TRANSLATE_NOOP("posicast::cli", "QFT design: bounds per frequency and phase, check over the plant family, automatic loop and prefilter shaping."), &runQft}};
 
 } // namespace
 } // namespace posicast::cli

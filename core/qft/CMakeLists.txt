@@ -12,6 +12,7 @@ add_library(posicast_qft STATIC
     controller_structure.cpp
     design.cpp
     frequency_grid.cpp
+    loop_shaping.cpp
     plant_family.cpp
     prefilter_shaping.cpp
     rational.cpp

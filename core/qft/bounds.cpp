@@ -182,10 +182,28 @@ const char* boundShapeName(BoundShape shape)
 
 GainSet allowedGains(const Specification& spec, const FrequencyTemplate& tmpl, double phaseDeg)
 {
-    const SpecSolver solver(spec, tmpl);
+    return BoundSolver(spec, tmpl).allowedAt(phaseDeg);
+}
+
+struct BoundSolver::Impl {
+    Impl(const Specification& s, const FrequencyTemplate& t) : spec(s), solver(spec, t) {}
+    Specification spec;  // the solver refers to this copy
+    SpecSolver solver;
     std::vector<Span> acc, scratch;
-    solver.solve(phaseDeg * kDegToRad, acc, scratch);
-    return toDbSet(acc);
+};
+
+BoundSolver::BoundSolver(const Specification& spec, const FrequencyTemplate& tmpl)
+    : m_impl(std::make_unique<Impl>(spec, tmpl))
+{
+}
+BoundSolver::BoundSolver(BoundSolver&&) noexcept = default;
+BoundSolver& BoundSolver::operator=(BoundSolver&&) noexcept = default;
+BoundSolver::~BoundSolver() = default;
+
+GainSet BoundSolver::allowedAt(double phaseDeg) const
+{
+    m_impl->solver.solve(phaseDeg * kDegToRad, m_impl->acc, m_impl->scratch);
+    return toDbSet(m_impl->acc);
 }
 
 std::vector<double> phaseGridDeg(double phaseStepDeg)

@@ -7,6 +7,7 @@
 #include "core/qft/specification.hpp"
 
 #include <complex>
+#include <memory>
 #include <vector>
 
 namespace posicast::qft {
@@ -45,6 +46,21 @@ struct Bound {
 
 // Allowed |L0| at one phase [deg], solved exactly (no phase grid): the margin of a loop is measured here.
 GainSet allowedGains(const Specification& spec, const FrequencyTemplate& tmpl, double phaseDeg);
+
+// The same for many phases of one spec and template: the phase-independent part is prepared once (for
+// an optimiser that asks at every step). Keeps copies of spec and template; not for concurrent use.
+class BoundSolver {
+public:
+    BoundSolver(const Specification& spec, const FrequencyTemplate& tmpl);
+    BoundSolver(BoundSolver&&) noexcept;
+    BoundSolver& operator=(BoundSolver&&) noexcept;
+    ~BoundSolver();
+    GainSet allowedAt(double phaseDeg) const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
 
 // The phase grid -360, -360 + step, ..., 0 [deg]; throws unless 0 < step <= 90.
 std::vector<double> phaseGridDeg(double phaseStepDeg);

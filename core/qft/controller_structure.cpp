@@ -17,6 +17,11 @@ ControllerStructure ControllerStructure::parse(const std::string& text)
             ++i;
             continue;
         }
+        if (c == 'k') {  // the gain, always there
+            ++i;
+            any = true;
+            continue;
+        }
         const std::size_t start = i;
         int* count = nullptr;
         if (c == 'c' && i + 1 < text.size()) {
@@ -33,7 +38,7 @@ ControllerStructure ControllerStructure::parse(const std::string& text)
         if (count == nullptr || digitsEnd - i > 2)
             throw std::invalid_argument("controller structure '" + text + "': bad token '"
                                         + text.substr(start, std::max<std::size_t>(digitsEnd - start, 1))
-                                        + "' (use i, z, p, cz, cp with a count, e.g. z1p2)");
+                                        + "' (use k, i, z, p, cz, cp with a count, e.g. z1p2)");
         *count += digitsEnd == i ? 1 : std::stoi(text.substr(i, digitsEnd - i));
         i = digitsEnd;
         any = true;

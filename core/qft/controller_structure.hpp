@@ -18,7 +18,7 @@ struct ControllerStructure {
     int complexZeros = 0;  // pairs
     int complexPoles = 0;  // pairs
 
-    // "z1p2", "i1 z2 p3 cp1", "cz1,cp1": i integrators, z/p real zeros/poles, cz/cp complex zero/pole
+    // "z1p2", "i1 z2 p3 cp1", "cz1,cp1", "k" (the gain alone; it is always there): i integrators, z/p real zeros/poles, cz/cp complex zero/pole
     // pairs, each with its count (a letter without a count is 1). Throws std::invalid_argument naming the
     // bad token.
     static ControllerStructure parse(const std::string& text);

@@ -102,6 +102,28 @@ private slots:
         QCOMPARE(run({QStringLiteral("qft"), QStringLiteral("check"), QStringLiteral("--design"), path,
                       QStringLiteral("--dense"), QStringLiteral("500")}), 0);
     }
+
+    void pendulumShapeFromScratchPassesTheCheck()
+    {
+        // G from scratch with the seed's structure, then its own F: qft check passes, and G costs less
+        // high-frequency gain than the seed's 1955.8 (6.2056 * 17.46 * 29.17 / 1.616)
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("G.json"));
+        QProcess shape;
+        shape.start(QStringLiteral(POSICAST_CLI_PATH), {QStringLiteral("qft"), QStringLiteral("shape"), QStringLiteral("--design"),
+                                                        QStringLiteral("builtin:pendulum"), QStringLiteral("--out"), path,
+                                                        QStringLiteral("--json")});
+        shape.waitForFinished(300000);
+        QCOMPARE(shape.exitCode(), 0);
+        const QJsonObject r = QJsonDocument::fromJson(shape.readAllStandardOutput()).object();
+        QCOMPARE(r.value(QLatin1String("structure")).toString(), QStringLiteral("z1p2"));
+        QVERIFY(std::abs(r.value(QLatin1String("previousHighFrequencyGain")).toDouble() - 1955.8085) < 1e-3);
+        QVERIFY(r.value(QLatin1String("highFrequencyGain")).toDouble() < 1955.8085);
+        QProcess check;
+        check.start(QStringLiteral(POSICAST_CLI_PATH), {QStringLiteral("qft"), QStringLiteral("check"), QStringLiteral("--design"), path});
+        check.waitForFinished(60000);
+        QVERIFY2(check.exitCode() == 0, check.readAllStandardOutput().constData());
+    }
 };
 
 QTEST_GUILESS_MAIN(TestQftCli)
