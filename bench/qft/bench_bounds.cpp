@@ -77,6 +77,15 @@ void boundsQuadratic(benchmark::State& state)
 }
 BENCHMARK(boundsQuadratic)->Unit(benchmark::kMillisecond);
 
+// the same problem sampled as a 10 x 10 parameter grid, interior included: a 100-plant template
+void boundsQuadratic100Plants(benchmark::State& state)
+{
+    const Design d = posicast::test::seedPendulum(10, true);
+    for (auto _ : state)
+        benchmark::DoNotOptimize(computeBounds(d));
+}
+BENCHMARK(boundsQuadratic100Plants)->Unit(benchmark::kMillisecond);
+
 void boundsBisectionBaseline(benchmark::State& state)
 {
     const Design d = pendulum();
@@ -144,6 +153,7 @@ int main(int argc, char** argv)
     RatioReporter reporter;
     benchmark::RunSpecifiedBenchmarks(&reporter);
     reporter.ratio("boundsQuadratic", "boundsBisectionBaseline/iterations:3");
+    reporter.ratio("boundsQuadratic", "boundsQuadratic100Plants");
     reporter.ratio("redrawL0", "redrawWithBoundsBaseline");
     benchmark::Shutdown();
     return 0;

@@ -70,6 +70,39 @@ void intersectInPlace(std::vector<Span>& acc, const Span* s, int n, std::vector<
     acc.swap(scratch);
 }
 
+// Indices of the vertices of the convex hull of points (Andrew's monotone chain); every index when there
+// are fewer than three distinct points.
+std::vector<std::size_t> hullVertices(const std::vector<std::complex<double>>& points)
+{
+    std::vector<std::size_t> order(points.size());
+    for (std::size_t i = 0; i < order.size(); ++i)
+        order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return points[a].real() < points[b].real() || (points[a].real() == points[b].real() && points[a].imag() < points[b].imag());
+    });
+    auto cross = [&](std::size_t o, std::size_t a, std::size_t b) {
+        const std::complex<double> u = points[a] - points[o], v = points[b] - points[o];
+        return u.real() * v.imag() - u.imag() * v.real();
+    };
+    std::vector<std::size_t> hull(2 * order.size());
+    std::size_t k = 0;
+    for (std::size_t i : order) {  // lower chain
+        while (k >= 2 && cross(hull[k - 2], hull[k - 1], i) <= 0.0)
+            --k;
+        hull[k++] = i;
+    }
+    for (std::size_t j = order.size() - 1, lower = k + 1; j-- > 0;) {  // upper chain
+        const std::size_t i = order[j];
+        while (k >= lower && cross(hull[k - 2], hull[k - 1], i) <= 0.0)
+            --k;
+        hull[k++] = i;
+    }
+    hull.resize(k > 1 ? k - 1 : k);  // the last point repeats the first
+    if (hull.size() < 3)
+        return order;
+    return hull;
+}
+
 // The phase-independent part of each template point, and the per-phase solve.
 class SpecSolver {
 public:
@@ -84,9 +117,15 @@ public:
             throw std::invalid_argument("the template is empty");
         m_w = spec.limitAt(tmpl.omegaRadPerSec);
         m_invP0Squared = 1.0 / (p0 * p0);
+        std::vector<std::complex<double>> inverses;  // 1/q_i
         for (const auto& p : tmpl.plants) {
             const std::complex<double> q = p / tmpl.nominal;
-            m_points.push_back({std::abs(q), std::arg(q), std::abs(p)});
+            m_points.push_back({std::abs(q), std::cos(std::arg(q)), std::sin(std::arg(q)), std::abs(p)});
+            inverses.push_back(1.0 / q);
+        }
+        if (spec.kind == SpecKind::Tracking) {
+            m_smallestT = hullVertices(inverses);
+            m_inverses = std::move(inverses);
         }
     }
 
@@ -95,15 +134,22 @@ public:
         acc.assign(1, {0.0, kInf});
         Span s[2];
         const double w2 = m_w * m_w;
+        const double cosPhi = std::cos(phaseRad), sinPhi = std::sin(phaseRad);
         if (m_spec.kind == SpecKind::Tracking) {
-            // |T_i| <= Delta |T_k| for every ordered pair; Delta = |beta|/|alpha| (seed Eq. 5)
+            // |T_i| <= Delta |T_k| for every ordered pair; Delta = |beta|/|alpha| (seed Eq. 5). Only the
+            // k that can hold min |T| are needed: 1/|T_k| = |1 + 1/(L0 q_k)| is the distance of the point
+            // 1/q_k, scaled and turned by 1/L0, from -1; a distance is convex, so its maximum over the
+            // points lies on a vertex of their convex hull, whatever L0 is (a similarity keeps the hull).
+            // Likewise only the i that can hold max |T_i|: those nearest to -L0 = g u, u = -e^{j phi},
+            // for some g >= 0, found on the ray (nearestAlongRay).
             m_cos.resize(m_points.size());
             for (std::size_t i = 0; i < m_points.size(); ++i)
-                m_cos[i] = std::cos(phaseRad + m_points[i].theta);
-            for (std::size_t i = 0; i < m_points.size(); ++i) {
+                m_cos[i] = cosPsi(m_points[i], cosPhi, sinPhi);
+            nearestAlongRay(-std::complex<double>(cosPhi, sinPhi), m_largestT);
+            for (std::size_t i : m_largestT) {
                 const Point& pi = m_points[i];
                 const double ci = m_cos[i];
-                for (std::size_t k = 0; k < m_points.size(); ++k) {
+                for (std::size_t k : m_smallestT) {
                     if (i == k)
                         continue;
                     const Point& pk = m_points[k];
@@ -119,7 +165,7 @@ public:
             return;
         }
         for (const Point& p : m_points) {
-            const double cosPsi = std::cos(phaseRad + p.theta);
+            const double cosPsi = SpecSolver::cosPsi(p, cosPhi, sinPhi);
             double a = 0, b = 0, c = 0;
             switch (m_spec.kind) {
             case SpecKind::RobustStability:  // |L/(1+L)| <= W
@@ -144,15 +190,59 @@ public:
     }
 
 private:
+    // Indices of the points 1/q_i that are nearest to t u for some t >= 0 (|u| = 1). |1/q_i - t u|^2 =
+    // c_i - 2 a_i t + t^2 with c_i = |1/q_i|^2, a_i = Re(conj(u)/q_i): the lower envelope of the lines
+    // c_i - 2 a_i t, walked from t = 0 to the line of the largest a_i, one crossing at a time.
+    void nearestAlongRay(std::complex<double> u, std::vector<std::size_t>& out) const
+    {
+        out.clear();
+        const std::size_t n = m_inverses.size();
+        m_a.resize(n);
+        std::size_t current = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            m_a[i] = (std::conj(u) * m_inverses[i]).real();
+            const double ci = std::norm(m_inverses[i]), cc = std::norm(m_inverses[current]);
+            if (ci < cc || (ci == cc && m_a[i] > m_a[current]))
+                current = i;
+        }
+        double t = 0.0;
+        for (;;) {
+            out.push_back(current);
+            const double cc = std::norm(m_inverses[current]);
+            std::size_t next = n;
+            double tNext = kInf;
+            for (std::size_t i = 0; i < n; ++i) {
+                if (!(m_a[i] > m_a[current]))
+                    continue;
+                // where line i crosses the current one (it is below after that)
+                const double crossing = std::max(t, (std::norm(m_inverses[i]) - cc) / (2.0 * (m_a[i] - m_a[current])));
+                if (crossing < tNext || (crossing == tNext && m_a[i] > m_a[next]))
+                    tNext = crossing, next = i;
+            }
+            if (next == n)
+                return;
+            t = tNext;
+            current = next;
+        }
+    }
+
     struct Point {
         double r;          // |P_i/P0|
-        double theta;      // arg(P_i/P0) [rad]
+        double cosTheta;   // theta = arg(P_i/P0)
+        double sinTheta;
         double magnitude;  // |P_i|
     };
     const Specification& m_spec;
     double m_w = 1.0;
     double m_invP0Squared = 1.0;
     std::vector<Point> m_points;
+    // cos(phi + theta) without a cos per point and phase
+    static double cosPsi(const Point& p, double cosPhi, double sinPhi) { return cosPhi * p.cosTheta - sinPhi * p.sinTheta; }
+
+    std::vector<std::size_t> m_smallestT;  // tracking: the points that can hold min_k |T_k| (hull of 1/q)
+    std::vector<std::complex<double>> m_inverses;  // tracking: 1/q_i
+    mutable std::vector<std::size_t> m_largestT;   // tracking, per phase: the points that can hold max_i |T_i|
+    mutable std::vector<double> m_a;
     mutable std::vector<double> m_cos;  // cos(phi + theta_i) of the phase being solved (tracking pairs)
 };
 

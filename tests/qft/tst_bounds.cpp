@@ -2,6 +2,7 @@
 // plane of L) and against a brute-force evaluation of the specs on a fine (phase, gain) grid.
 #include "core/qft/bounds.hpp"
 #include "core/qft/design.hpp"
+#include "tests/common/qft_pendulum.hpp"
 
 #include <QTest>
 
@@ -209,6 +210,46 @@ private slots:
             }
         }
         QVERIFY(checked > 100000);
+    }
+
+    void trackingOfLargeTemplatesEqualsEveryPair()
+    {
+        // The tracking bound solves only the pairs that can hold max |T| and min |T|; the full computation
+        // intersects the bound of every two-point template {P_i, P_k} (both ordered pairs, nothing left
+        // out). Seed 001's family as a 10 x 10 grid (100 plants) and a random 40-point template.
+        const Design d = posicast::test::seedPendulum(10, true);
+        const Specification& tracking = d.specs[2];
+        std::vector<FrequencyTemplate> templates;
+        for (const FrequencyTemplate& t : designTemplates(d))
+            if (t.omegaRadPerSec == 0.2 || t.omegaRadPerSec == 1.0 || t.omegaRadPerSec == 5.0)
+                templates.push_back(t);
+        QCOMPARE(templates.size(), std::size_t(3));
+        QCOMPARE(templates[0].plants.size(), std::size_t(100));
+        std::mt19937 rng(17);
+        std::uniform_real_distribution<double> mag(0.4, 2.5), ang(-1.2, 1.2);
+        FrequencyTemplate random{5.0, std::polar(0.8, -2.5), {}};
+        for (int i = 0; i < 40; ++i)
+            random.plants.push_back(random.nominal * std::polar(mag(rng), ang(rng)));
+        templates.push_back(random);
+        int edges = 0;
+        for (const FrequencyTemplate& t : templates) {
+            for (double phase = -360.0; phase <= 0.0; phase += 6.0) {
+                GainSet full{{-kInf, kInf}};
+                for (std::size_t i = 0; i < t.plants.size(); ++i)
+                    for (std::size_t k = i + 1; k < t.plants.size(); ++k)
+                        full = intersect(full, allowedGains(tracking, {t.omegaRadPerSec, t.nominal, {t.plants[i], t.plants[k]}}, phase));
+                const GainSet fast = allowedGains(tracking, t, phase);
+                QCOMPARE(fast.size(), full.size());
+                for (std::size_t j = 0; j < fast.size(); ++j) {
+                    for (auto [a, b] : {std::pair{fast[j].loDb, full[j].loDb}, std::pair{fast[j].hiDb, full[j].hiDb}}) {
+                        QVERIFY2(a == b || std::abs(a - b) < 0.01,
+                                 qPrintable(QStringLiteral("%1 rad/s, %2 deg: %3 vs %4 dB").arg(t.omegaRadPerSec).arg(phase).arg(a).arg(b)));
+                        edges += std::isfinite(a) ? 1 : 0;
+                    }
+                }
+            }
+        }
+        QVERIFY2(edges > 150, qPrintable(QString::number(edges)));
     }
 
     void intersectionOfSets()
