@@ -2625,10 +2625,6 @@ Experiment %7</translation>
         <translation>Name erwartet</translation>
     </message>
     <message>
-        <source>unknown spec kind '%1' (robustStability, outputDisturbance, inputDisturbance, tracking, controlEffort)</source>
-        <translation>unbekannte Spezifikationsart '%1' (robustStability, outputDisturbance, inputDisturbance, tracking, controlEffort)</translation>
-    </message>
-    <message>
         <source>unknown unit '%1' (dB or linear)</source>
         <translation>unbekannte Einheit '%1' (dB oder linear)</translation>
     </message>
@@ -2667,6 +2663,10 @@ Experiment %7</translation>
     <message>
         <source>cannot write '%1': %2</source>
         <translation>'%1' kann nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <source>unknown spec kind '%1' (robustStability, outputDisturbance, inputDisturbance, tracking, controlEffort, inputDisturbanceEffort, sensorNoise, weightedSensitivity)</source>
+        <translation>unbekannte Spezifikationsart '%1' (robustStability, outputDisturbance, inputDisturbance, tracking, controlEffort, inputDisturbanceEffort, sensorNoise, weightedSensitivity)</translation>
     </message>
 </context>
 <context>
@@ -3081,6 +3081,30 @@ Experiment %7</translation>
     <message>
         <source>a tracking spec needs 'alpha ; beta'</source>
         <translation>eine Folgespezifikation braucht 'alpha ; beta'</translation>
+    </message>
+    <message>
+        <source>effort from input disturbance |GP/(1+L)|</source>
+        <translation>Stellaufwand durch Eingangsstörung |GP/(1+L)|</translation>
+    </message>
+    <message>
+        <source>sensor noise at u |G/(1+L)|</source>
+        <translation>Messrauschen am Stelleingang |G/(1+L)|</translation>
+    </message>
+    <message>
+        <source>weighted sensitivity |W/(1+L)| &lt;= 1</source>
+        <translation>gewichtete Empfindlichkeit |W/(1+L)| &lt;= 1</translation>
+    </message>
+    <message>
+        <source>|u/dI| max</source>
+        <translation>|u/dI| max</translation>
+    </message>
+    <message>
+        <source>|u/n| max</source>
+        <translation>|u/n| max</translation>
+    </message>
+    <message>
+        <source>|W S| max</source>
+        <translation>|W S| max</translation>
     </message>
 </context>
 </TS>

@@ -63,6 +63,9 @@ const char* checkQuantityName(CheckQuantity q)
     case CheckQuantity::TrackingSpread: return "trackingSpread";
     case CheckQuantity::PrefilterBand: return "prefilterBand";
     case CheckQuantity::ControlEffort: return "controlEffort";
+    case CheckQuantity::InputDisturbanceEffort: return "inputDisturbanceEffort";
+    case CheckQuantity::SensorNoise: return "sensorNoise";
+    case CheckQuantity::WeightedSensitivity: return "weightedSensitivity";
     }
     return "?";
 }
@@ -98,6 +101,14 @@ std::vector<CheckRow> familyCheck(const Design& design, const std::vector<double
             case SpecKind::OutputDisturbance: row(CheckQuantity::OutputDisturbance, toDb(maxS)); break;
             case SpecKind::InputDisturbance: row(CheckQuantity::InputDisturbance, toDb(maxPS)); break;
             case SpecKind::ControlEffort: row(CheckQuantity::ControlEffort, toDb(maxGS)); break;
+            case SpecKind::InputDisturbanceEffort: row(CheckQuantity::InputDisturbanceEffort, toDb(maxT)); break;
+            case SpecKind::SensorNoise: row(CheckQuantity::SensorNoise, toDb(maxGS)); break;
+            case SpecKind::WeightedSensitivity: {  // |W S| against 1 (0 dB)
+                const double weightDb = -limitDb;  // limitAt is 1/|W|
+                rows.push_back({w, idx, CheckQuantity::WeightedSensitivity, toDb(maxS) + weightDb, 0.0,
+                                -(toDb(maxS) + weightDb)});
+                break;
+            }
             case SpecKind::Tracking: {
                 row(CheckQuantity::TrackingSpread, *maxIt - *minIt);
                 const double fDb = toDb(std::abs(design.prefilter.atFrequency(w)));

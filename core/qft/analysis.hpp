@@ -34,6 +34,9 @@ enum class CheckQuantity {
     TrackingSpread,     // max_i |T_i| / min_i |T_i| against |beta|/|alpha|
     PrefilterBand,      // alpha <= |F T_i| <= beta
     ControlEffort,      // max_i |G/(1+L_i)|
+    InputDisturbanceEffort,  // max_i |G P_i/(1+L_i)|: u from d_I
+    SensorNoise,        // max_i |G/(1+L_i)|: u from n
+    WeightedSensitivity,  // max_i |W/(1+L_i)| against 0 dB
 };
 const char* checkQuantityName(CheckQuantity q);
 

@@ -169,15 +169,18 @@ public:
             double a = 0, b = 0, c = 0;
             switch (m_spec.kind) {
             case SpecKind::RobustStability:  // |L/(1+L)| <= W
+            case SpecKind::InputDisturbanceEffort:  // |G P/(1+L)| = |L/(1+L)| <= W
                 a = (w2 - 1.0) * p.r * p.r, b = 2.0 * w2 * p.r * cosPsi, c = w2;
                 break;
             case SpecKind::OutputDisturbance:  // |1/(1+L)| <= W (seed Eq. 4)
+            case SpecKind::WeightedSensitivity:  // |W_s/(1+L)| <= 1: W = 1/|W_s| (limitAt)
                 a = p.r * p.r, b = 2.0 * p.r * cosPsi, c = 1.0 - 1.0 / w2;
                 break;
             case SpecKind::InputDisturbance:  // |P/(1+L)| <= W (seed Eq. 3)
                 a = p.r * p.r, b = 2.0 * p.r * cosPsi, c = 1.0 - p.magnitude * p.magnitude / w2;
                 break;
             case SpecKind::ControlEffort:  // |G/(1+L)| <= W, |G| = g/|P0|
+            case SpecKind::SensorNoise:
                 a = w2 * p.r * p.r - m_invP0Squared, b = 2.0 * w2 * p.r * cosPsi, c = w2;
                 break;
             case SpecKind::Tracking:

@@ -15,7 +15,10 @@ constexpr struct {
               {SpecKind::OutputDisturbance, "outputDisturbance"},
               {SpecKind::InputDisturbance, "inputDisturbance"},
               {SpecKind::Tracking, "tracking"},
-              {SpecKind::ControlEffort, "controlEffort"}};
+              {SpecKind::ControlEffort, "controlEffort"},
+              {SpecKind::InputDisturbanceEffort, "inputDisturbanceEffort"},
+              {SpecKind::SensorNoise, "sensorNoise"},
+              {SpecKind::WeightedSensitivity, "weightedSensitivity"}};
 } // namespace
 
 const char* specKindName(SpecKind kind)
@@ -38,7 +41,8 @@ double Specification::limitAt(double omegaRadPerSec) const
 {
     if (kind == SpecKind::Tracking)
         return std::abs(beta.atFrequency(omegaRadPerSec)) / std::abs(alpha.atFrequency(omegaRadPerSec));
-    return weight ? std::abs(weight->atFrequency(omegaRadPerSec)) : limit;
+    const double w = weight ? std::abs(weight->atFrequency(omegaRadPerSec)) : limit;
+    return kind == SpecKind::WeightedSensitivity ? 1.0 / w : w;
 }
 
 void Specification::validate() const

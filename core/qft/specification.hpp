@@ -14,7 +14,10 @@ enum class SpecKind {
     OutputDisturbance,  // |1/(1+L)| <= W            (seed Eq. 4, delta_dO)
     InputDisturbance,   // |P/(1+L)| <= W            (seed Eq. 3, delta_dI)
     Tracking,           // alpha <= |F L/(1+L)| <= beta (seed Eq. 5): G keeps the spread within |beta|/|alpha|
-    ControlEffort,      // |G/(1+L)| <= W
+    ControlEffort,      // |G/(1+L)| <= W            (u from the reference without F)
+    InputDisturbanceEffort,  // |G P/(1+L)| <= W     (u from an input disturbance d_I)
+    SensorNoise,        // |G/(1+L)| <= W            (u from sensor noise n: the control input's noise)
+    WeightedSensitivity,  // |W S| = |W/(1+L)| <= 1 (performance weight W(s), large where S must be small)
 };
 
 const char* specKindName(SpecKind kind);                 // "robustStability", ... (JSON and CLI)
@@ -25,6 +28,7 @@ struct Specification {
     double fromRadPerSec = 0.0;
     double toRadPerSec = 0.0;
     double limit = 1.0;              // W as a linear magnitude (when weight is not set)
+                                     // weighted sensitivity: the weight's magnitude; the limit of |S| is 1/|W|
     std::optional<Rational> weight;  // W(s): the limit is |W(j omega)| instead
     Rational alpha;                  // tracking only: lower and upper closed-loop bounds
     Rational beta;
@@ -33,7 +37,8 @@ struct Specification {
     {
         return omegaRadPerSec >= fromRadPerSec * (1 - 1e-12) && omegaRadPerSec <= toRadPerSec * (1 + 1e-12);
     }
-    // W at omega, linear; for tracking the allowed spread |beta|/|alpha|.
+    // W at omega, linear; for tracking the allowed spread |beta|/|alpha|; for weighted sensitivity the
+    // limit of |S|, 1/|W|.
     double limitAt(double omegaRadPerSec) const;
     // Throws std::invalid_argument naming what is wrong (range, non-positive limit, alpha above beta ...).
     void validate() const;

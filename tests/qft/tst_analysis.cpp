@@ -76,6 +76,39 @@ private slots:
         QCOMPARE(m.size(), std::size_t{1});
         QVERIFY(std::abs(m[0].marginDb - 20.0 * std::log10(1.5)) < 1e-9);
     }
+    void checkOfTheEffortNoiseAndWeightedSensitivitySpecs()
+    {
+        // P = 1/(s - 1), G = 3 at 1 rad/s: L = 3/(j - 1), 1 + L = (j + 2)/(j - 1), |1 + L| = sqrt(5/2).
+        //   u/d_I = G P/(1 + L) = 3/(j + 2): |.| = 3/sqrt 5
+        //   u/n  = G/(1 + L) = 3 (j - 1)/(j + 2): |.| = 3 sqrt(2/5)
+        //   W S with W(s) = 2 (s + 1)/(s + 4): |W(j)| = 2 sqrt(2/17), |S| = sqrt(2/5), |W S| = 4/sqrt 85
+        Design d = firstOrderLoop(3.0);
+        auto spec = [](SpecKind kind, double limit) {
+            Specification s;
+            s.kind = kind;
+            s.fromRadPerSec = 0.5;
+            s.toRadPerSec = 2.0;
+            s.limit = limit;
+            return s;
+        };
+        Specification weighted = spec(SpecKind::WeightedSensitivity, 1.0);
+        weighted.weight = Rational::fromDescending({2, 2}, {1, 4});
+        d.specs = {spec(SpecKind::InputDisturbanceEffort, 2.0), spec(SpecKind::SensorNoise, 1.5), weighted};
+        const auto rows = familyCheck(d, {1.0});
+        QCOMPARE(rows.size(), std::size_t{3});
+        QCOMPARE(rows[0].quantity, CheckQuantity::InputDisturbanceEffort);
+        QVERIFY(std::abs(rows[0].worstDb - 20 * std::log10(3 / std::sqrt(5.0))) < 1e-12);
+        QVERIFY(std::abs(rows[0].marginDb - (20 * std::log10(2.0) - 20 * std::log10(3 / std::sqrt(5.0)))) < 1e-12);
+        QCOMPARE(rows[1].quantity, CheckQuantity::SensorNoise);
+        QVERIFY(std::abs(rows[1].worstDb - 20 * std::log10(3 * std::sqrt(0.4))) < 1e-12);
+        QVERIFY(std::abs(rows[1].marginDb - (20 * std::log10(1.5) - 20 * std::log10(3 * std::sqrt(0.4)))) < 1e-12);
+        QVERIFY(!rows[1].pass());  // 1.897 > 1.5
+        QCOMPARE(rows[2].quantity, CheckQuantity::WeightedSensitivity);
+        QVERIFY(std::abs(rows[2].worstDb - 20 * std::log10(4 / std::sqrt(85.0))) < 1e-12);
+        QCOMPARE(rows[2].limitDb, 0.0);
+        QVERIFY(rows[2].pass());
+    }
+
     void nominalLoopPhaseIsUnwrapped()
     {
         // 1/s^3 has phase -270 deg at every frequency; the grid keeps it there, not at +90

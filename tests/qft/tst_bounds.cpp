@@ -49,11 +49,14 @@ double distanceToEdge(const GainSet& set, double gDb)
 }
 
 // The spec evaluated directly on L_i = g e^{j phi} P_i/P0 (no quadratic): true when every plant meets it.
+// Limits are read from the spec as written (limit or |W(j omega)|), not through limitAt.
 bool meetsDirectly(const Specification& s, const FrequencyTemplate& t, double phaseDeg, double gDb)
 {
     const std::complex<double> l0 = std::polar(std::pow(10.0, gDb / 20.0), phaseDeg * kPi / 180.0);
     const std::complex<double> g = l0 / t.nominal;  // the controller that gives this L0
-    const double w = s.limitAt(t.omegaRadPerSec);
+    const double w = s.kind == SpecKind::Tracking ? s.limitAt(t.omegaRadPerSec)
+                     : s.weight                   ? std::abs(s.weight->atFrequency(t.omegaRadPerSec))
+                                                  : s.limit;
     double tMin = kInf, tMax = 0.0;
     for (const auto& p : t.plants) {
         const std::complex<double> l = p * g;
@@ -66,6 +69,9 @@ bool meetsDirectly(const Specification& s, const FrequencyTemplate& t, double ph
         case SpecKind::OutputDisturbance: if (sens > w) return false; break;
         case SpecKind::InputDisturbance: if (std::abs(p) * sens > w) return false; break;
         case SpecKind::ControlEffort: if (std::abs(g) * sens > w) return false; break;
+        case SpecKind::InputDisturbanceEffort: if (std::abs(g * p / (1.0 + l)) > w) return false; break;  // u/d_I
+        case SpecKind::SensorNoise: if (std::abs(-g / (1.0 + l)) > w) return false; break;             // u/n
+        case SpecKind::WeightedSensitivity: if (w * sens > 1.0) return false; break;                   // |W S| <= 1
         case SpecKind::Tracking: break;
         }
     }
@@ -191,8 +197,11 @@ private slots:
             for (int i = 0; i < 5; ++i)
                 t.plants.push_back(t.nominal * std::polar(mag(rng), ang(rng)));
             for (SpecKind kind : {SpecKind::RobustStability, SpecKind::OutputDisturbance, SpecKind::InputDisturbance,
-                                  SpecKind::ControlEffort, SpecKind::Tracking}) {
+                                  SpecKind::ControlEffort, SpecKind::Tracking, SpecKind::InputDisturbanceEffort,
+                                  SpecKind::SensorNoise, SpecKind::WeightedSensitivity}) {
                 Specification s = spec(kind, lim(rng));
+                if (kind == SpecKind::WeightedSensitivity && trial % 2 == 1)  // W(s) = 2 (s + 1)/(s + 4) at 2 rad/s
+                    s.weight = Rational::fromDescending({2.0, 2.0}, {1.0, 4.0});
                 if (kind == SpecKind::InputDisturbance)
                     s.limit *= 0.5;
                 s.alpha = Rational::fromDescending({1.0}, {1.0, 1.0});

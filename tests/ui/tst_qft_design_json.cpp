@@ -46,6 +46,13 @@ private slots:
         effort.kind = SpecKind::ControlEffort, effort.fromRadPerSec = 1, effort.toRadPerSec = 10;
         effort.weight = Rational::fromDescending({10, 0}, {1, 100});
         d.specs.push_back(effort);
+        for (SpecKind kind : {SpecKind::InputDisturbanceEffort, SpecKind::SensorNoise, SpecKind::WeightedSensitivity}) {
+            Specification s;
+            s.kind = kind, s.fromRadPerSec = 0.1, s.toRadPerSec = 10, s.limit = 0.7;
+            if (kind == SpecKind::WeightedSensitivity)
+                s.weight = Rational::fromDescending({0.5, 2}, {1, 0.02});
+            d.specs.push_back(s);
+        }
 
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("d.json"));

@@ -184,7 +184,8 @@ Specification specification(const QJsonValue& v, const QString& path)
     const auto kind = specKindFromName(kindValue.toString().toStdString());
     if (!kind)
         fail(dot(path, "kind"), tr("unknown spec kind '%1' (robustStability, outputDisturbance, "
-                                   "inputDisturbance, tracking, controlEffort)").arg(kindValue.toString()));
+                                   "inputDisturbance, tracking, controlEffort, inputDisturbanceEffort, sensorNoise, "
+                                   "weightedSensitivity)").arg(kindValue.toString()));
     const double from = numberMember(o, path, "from"), to = numberMember(o, path, "to");
     Specification s;
     if (*kind == SpecKind::RobustStability

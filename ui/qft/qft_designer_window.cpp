@@ -67,6 +67,9 @@ QString specLabel(SpecKind kind)
     case SpecKind::InputDisturbance: return QftDesignerWindow::tr("input disturbance |P/(1+L)|");
     case SpecKind::Tracking: return QftDesignerWindow::tr("tracking alpha..beta");
     case SpecKind::ControlEffort: return QftDesignerWindow::tr("control effort |G/(1+L)|");
+    case SpecKind::InputDisturbanceEffort: return QftDesignerWindow::tr("effort from input disturbance |GP/(1+L)|");
+    case SpecKind::SensorNoise: return QftDesignerWindow::tr("sensor noise at u |G/(1+L)|");
+    case SpecKind::WeightedSensitivity: return QftDesignerWindow::tr("weighted sensitivity |W/(1+L)| <= 1");
     }
     return {};
 }
@@ -80,6 +83,9 @@ QString quantityLabel(CheckQuantity q)
     case CheckQuantity::TrackingSpread: return QftDesignerWindow::tr("tracking spread");
     case CheckQuantity::PrefilterBand: return QftDesignerWindow::tr("F T in [alpha, beta]");
     case CheckQuantity::ControlEffort: return QftDesignerWindow::tr("|G/(1+L)| max");
+    case CheckQuantity::InputDisturbanceEffort: return QftDesignerWindow::tr("|u/dI| max");
+    case CheckQuantity::SensorNoise: return QftDesignerWindow::tr("|u/n| max");
+    case CheckQuantity::WeightedSensitivity: return QftDesignerWindow::tr("|W S| max");
     }
     return {};
 }
@@ -280,7 +286,8 @@ void QftDesignerWindow::buildUi()
     auto* specRow = new QHBoxLayout;
     m_newSpec = new QComboBox;
     for (SpecKind k : {SpecKind::RobustStability, SpecKind::OutputDisturbance, SpecKind::InputDisturbance,
-                       SpecKind::ControlEffort, SpecKind::Tracking})
+                       SpecKind::ControlEffort, SpecKind::Tracking, SpecKind::InputDisturbanceEffort,
+                       SpecKind::SensorNoise, SpecKind::WeightedSensitivity})
         m_newSpec->addItem(specLabel(k), static_cast<int>(k));
     auto* addSpecButton = new QPushButton(tr("Add"));
     auto* removeSpecButton = new QPushButton(tr("Remove"));
