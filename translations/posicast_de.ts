@@ -2668,6 +2668,10 @@ Experiment %7</translation>
         <source>unknown spec kind '%1' (robustStability, outputDisturbance, inputDisturbance, tracking, controlEffort, inputDisturbanceEffort, sensorNoise, weightedSensitivity)</source>
         <translation>unbekannte Spezifikationsart '%1' (robustStability, outputDisturbance, inputDisturbance, tracking, controlEffort, inputDisturbanceEffort, sensorNoise, weightedSensitivity)</translation>
     </message>
+    <message>
+        <source>step figures are for tracking, outputDisturbance and inputDisturbance specs</source>
+        <translation>Sprungantwort-Kennwerte gibt es nur für die Vorgaben tracking, outputDisturbance und inputDisturbance</translation>
+    </message>
 </context>
 <context>
     <name>posicast::ui::qft::NicholsChart</name>

@@ -17,6 +17,7 @@ add_library(posicast_qft STATIC
     prefilter_shaping.cpp
     rational.cpp
     specification.cpp
+    step_specs.cpp
 )
 target_include_directories(posicast_qft PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(posicast_qft PUBLIC posicast_control PRIVATE PkgConfig::MUPARSER PkgConfig::NLOPT)

@@ -1,5 +1,6 @@
 // QFT designs as JSON: every element and spec kind survives a save and a load; bad members are named.
 #include "ui/qft/design_json.hpp"
+#include "core/qft/step_specs.hpp"
 
 #include <QTemporaryDir>
 #include <QTest>
@@ -73,6 +74,29 @@ private slots:
         QCOMPARE(back.plant.sample(back.sampling).size(), std::size_t{16});
         QCOMPARE(back.plant.nominal(), d.plant.nominal());
     }
+    void stepFiguresBecomeModels()
+    {
+        // the file's step figures load as the models of core/qft/step_specs (checked there against
+        // their step responses); here: the same models, and a step on the wrong kind is named
+        QByteArray json = kMinimal;
+        json.replace("\"specs\": []", R"("specs": [
+            {"kind": "tracking", "from": 0.1, "to": 10, "step": {"overshoot": 0.1, "settlingTime": 1.5, "riseTime": 0.8}},
+            {"kind": "outputDisturbance", "from": 0.1, "to": 10, "step": {"peak": 0.1, "settlingTime": 2}},
+            {"kind": "inputDisturbance", "from": 0.1, "to": 10, "step": {"peak": 0.05, "settlingTime": 3}}])");
+        const Design d = designFromJson(json);
+        QCOMPARE(d.specs.size(), std::size_t{3});
+        QCOMPARE(d.specs[0].beta, upperTrackingModel(0.1, 1.5));
+        QCOMPARE(d.specs[0].alpha, lowerTrackingModel(0.8));
+        QCOMPARE(*d.specs[1].weight, outputDisturbanceWeight(0.1, 2.0));
+        QCOMPARE(*d.specs[2].weight, inputDisturbanceWeight(0.05, 3.0));
+        QByteArray bad = kMinimal;
+        bad.replace("\"specs\": []", R"("specs": [{"kind": "controlEffort", "from": 1, "to": 2, "step": {"peak": 1, "settlingTime": 1}}])");
+        QVERIFY(errorOf(bad).contains(QLatin1String("design.specs[0].step")));
+        bad = kMinimal;
+        bad.replace("\"specs\": []", R"("specs": [{"kind": "tracking", "from": 1, "to": 2, "step": {"overshoot": 2, "settlingTime": 1, "riseTime": 1}}])");
+        QVERIFY(errorOf(bad).contains(QLatin1String("overshoot must be in (0, 1)")));
+    }
+
     void minimalDesignLoads()
     {
         const Design d = designFromJson(kMinimal);

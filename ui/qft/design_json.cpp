@@ -1,5 +1,7 @@
 #include "ui/qft/design_json.hpp"
 
+#include "core/qft/step_specs.hpp"
+
 #include <QCoreApplication>
 #include <QFile>
 #include <QJsonArray>
@@ -192,6 +194,21 @@ Specification specification(const QJsonValue& v, const QString& path)
         && (o.contains(QLatin1String("gainMarginDb")) || o.contains(QLatin1String("phaseMarginDeg")))) {
         const double gm = numberOr(o, path, "gainMarginDb", 0.0), pm = numberOr(o, path, "phaseMarginDeg", 0.0);
         return withPath(path, [&] { return robustStabilityFromMargins(gm, pm, from, to); });
+    }
+    if (o.contains(QLatin1String("step"))) {  // step-response figures, turned into alpha/beta or W(s)
+        const QString p = dot(path, "step");
+        const QJsonObject step = object(o.value(QLatin1String("step")), p);
+        const double ts = numberMember(step, p, "settlingTime");
+        if (*kind == SpecKind::Tracking) {
+            const double overshoot = numberMember(step, p, "overshoot"), rise = numberMember(step, p, "riseTime");
+            return withPath(p, [&] { return trackingFromStep(overshoot, ts, rise, from, to); });
+        }
+        const double peak = numberMember(step, p, "peak");
+        if (*kind == SpecKind::OutputDisturbance)
+            return withPath(p, [&] { return outputDisturbanceFromStep(peak, ts, from, to); });
+        if (*kind == SpecKind::InputDisturbance)
+            return withPath(p, [&] { return inputDisturbanceFromStep(peak, ts, from, to); });
+        fail(p, tr("step figures are for tracking, outputDisturbance and inputDisturbance specs"));
     }
     s.kind = *kind;
     s.fromRadPerSec = from;
