@@ -2672,6 +2672,10 @@ Experiment %7</translation>
         <source>step figures are for tracking, outputDisturbance and inputDisturbance specs</source>
         <translation>Sprungantwort-Kennwerte gibt es nur für die Vorgaben tracking, outputDisturbance und inputDisturbance</translation>
     </message>
+    <message>
+        <source>frequency, magnitudeDb and phaseDeg need the same length</source>
+        <translation>frequency, magnitudeDb und phaseDeg müssen gleich lang sein</translation>
+    </message>
 </context>
 <context>
     <name>posicast::ui::qft::NicholsChart</name>
@@ -3109,6 +3113,14 @@ Experiment %7</translation>
     <message>
         <source>|W S| max</source>
         <translation>|W S| max</translation>
+    </message>
+    <message>
+        <source>The phase grid of the bounds on -360..0 deg: finer is smoother and slower</source>
+        <translation>Das Phasengitter der Schranken auf -360..0 Grad: feiner ist glatter und langsamer</translation>
+    </message>
+    <message>
+        <source>Phase step of the bounds [deg]</source>
+        <translation>Phasenschritt der Schranken [Grad]</translation>
     </message>
 </context>
 </TS>

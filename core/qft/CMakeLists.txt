@@ -13,6 +13,7 @@ add_library(posicast_qft STATIC
     design.cpp
     frequency_grid.cpp
     loop_shaping.cpp
+    measured_template.cpp
     plant_family.cpp
     prefilter_shaping.cpp
     rational.cpp

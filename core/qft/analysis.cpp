@@ -75,12 +75,14 @@ std::vector<CheckRow> familyCheck(const Design& design, const std::vector<double
     design.validate();
     const std::vector<Rational> plants = design.plant.sample(design.sampling);
     std::vector<CheckRow> rows;
-    std::vector<double> tDb(plants.size());
+    std::vector<double> tDb;
     for (double w : omegasRadPerSec) {
         const std::complex<double> g = design.controller.atFrequency(w);
+        const std::vector<std::complex<double>> responses = familyResponses(design, plants, w);
+        tDb.resize(responses.size());
         double maxT = 0, maxS = 0, maxPS = 0, maxGS = 0;
-        for (std::size_t i = 0; i < plants.size(); ++i) {
-            const std::complex<double> p = plants[i].atFrequency(w);
+        for (std::size_t i = 0; i < responses.size(); ++i) {
+            const std::complex<double> p = responses[i];
             const std::complex<double> s = 1.0 / (1.0 + p * g);
             maxT = std::max(maxT, std::abs(p * g * s));
             maxS = std::max(maxS, std::abs(s));

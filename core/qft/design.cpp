@@ -25,6 +25,23 @@ void Design::validate() const
     controller.validate();
     prefilter.validate();
     plant.sample(sampling);  // validates the sampling and every sampled plant
+    for (const MeasuredPlant& m : measured) {
+        m.validate();
+        for (double w : frequencies)
+            if (!m.covers(w))
+                throw std::invalid_argument("measured plant '" + m.name + "' has no data at the design frequency "
+                                            + std::to_string(w) + " rad/s");
+    }
+}
+
+std::vector<std::complex<double>> familyResponses(const Design& design, const std::vector<Rational>& sampled,
+                                                  double omegaRadPerSec)
+{
+    std::vector<std::complex<double>> r = templateAt(sampled, omegaRadPerSec);
+    for (const MeasuredPlant& m : design.measured)
+        if (m.covers(omegaRadPerSec))
+            r.push_back(m.at(omegaRadPerSec));
+    return r;
 }
 
 FrequencyTemplate templateFor(const std::vector<Rational>& plants, const Rational& nominal, double omegaRadPerSec)
@@ -38,7 +55,7 @@ std::vector<FrequencyTemplate> designTemplates(const Design& design)
     const Rational nominal = design.plant.nominal();
     std::vector<FrequencyTemplate> out;
     for (double w : design.frequencies)
-        out.push_back(templateFor(plants, nominal, w));
+        out.push_back({w, nominal.atFrequency(w), familyResponses(design, plants, w)});
     return out;
 }
 

@@ -4,6 +4,7 @@
 
 #include "core/qft/bounds.hpp"
 #include "core/qft/controller.hpp"
+#include "core/qft/measured_template.hpp"
 #include "core/qft/plant_family.hpp"
 #include "core/qft/specification.hpp"
 
@@ -17,6 +18,7 @@ struct Design {
     std::string note;  // free text: where the problem comes from, what was tried
     PlantFamily plant;
     TemplateSampling sampling;
+    std::vector<MeasuredPlant> measured;  // plants as frequency-response data, beside the sampled ones
     std::vector<double> frequencies;  // design frequencies [rad/s], ascending
     double phaseStepDeg = 1.0;        // the bounds' phase grid on -360..0 deg
     std::vector<Specification> specs;
@@ -27,9 +29,12 @@ struct Design {
     void validate() const;
 };
 
-// The template at each design frequency (nominal and the sampled family).
+// The template at each design frequency (nominal, the sampled family, then the measured plants).
 std::vector<FrequencyTemplate> designTemplates(const Design& design);
 FrequencyTemplate templateFor(const std::vector<Rational>& plants, const Rational& nominal, double omegaRadPerSec);
+// P_i(j omega) of every plant: the sampled ones, then the measured ones that cover omega.
+std::vector<std::complex<double>> familyResponses(const Design& design, const std::vector<Rational>& sampled,
+                                                  double omegaRadPerSec);
 
 struct FrequencyBounds {
     double omegaRadPerSec = 0.0;

@@ -50,7 +50,7 @@ public:
     void addFrequency(const Design& design, const Rational& nominal, double w)
     {
         ConstraintFrequency c{w, nominal.atFrequency(w), {}};
-        const FrequencyTemplate t = templateFor(m_plants, nominal, w);
+        const FrequencyTemplate t{w, nominal.atFrequency(w), familyResponses(design, m_plants, w)};
         for (const Specification& s : design.specs)
             if (s.appliesAt(w))
                 c.solvers.emplace_back(s, t);

@@ -129,8 +129,8 @@ std::vector<PrefilterBandPoint> prefilterBand(const Design& design, int pointsPe
     for (double w : omegas) {
         const std::complex<double> g = design.controller.atFrequency(w);
         double minT = kInf, maxT = 0.0;
-        for (const Rational& p : plants) {
-            const std::complex<double> l = p.atFrequency(w) * g;
+        for (const std::complex<double>& p : familyResponses(design, plants, w)) {
+            const std::complex<double> l = p * g;
             const double t = std::abs(l / (1.0 + l));
             minT = std::min(minT, t);
             maxT = std::max(maxT, t);

@@ -97,6 +97,36 @@ private slots:
         QVERIFY(errorOf(bad).contains(QLatin1String("overshoot must be in (0, 1)")));
     }
 
+    void measuredPlantsFromCsvAndInline()
+    {
+        // a CSV beside the design file (read relative to it), saved inline, loaded back the same
+        QTemporaryDir dir;
+        QFile csv(dir.filePath(QStringLiteral("sweep.csv")));
+        QVERIFY(csv.open(QIODevice::WriteOnly));
+        csv.write("frequency [rad/s], magnitude [dB], phase [deg]\n0.5, 6, -100\n1, 0, -120\n2, -8, -150\n");
+        csv.close();
+        QByteArray json = kMinimal;
+        json.replace("\"denominator\": [1, 1, 0]}]}", R"("denominator": [1, 1, 0]}],
+            "measured": [{"name": "sweep", "csv": "sweep.csv"}]})");
+        QFile file(dir.filePath(QStringLiteral("d.json")));
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(json);
+        file.close();
+        const Design d = loadDesign(file.fileName());
+        QCOMPARE(d.measured.size(), std::size_t{1});
+        QCOMPARE(d.measured[0].name, std::string("sweep"));
+        QVERIFY(std::abs(d.measured[0].at(1.0) - std::polar(1.0, -120.0 * 3.141592653589793 / 180.0)) < 1e-12);
+        QCOMPARE(designTemplates(d)[0].plants.size(), std::size_t{2});  // the case and the sweep
+        const QString saved = dir.filePath(QStringLiteral("saved.json"));
+        saveDesign(d, saved);
+        const Design back = loadDesign(saved);
+        QCOMPARE(back.measured.size(), std::size_t{1});
+        for (std::size_t i = 0; i < 3; ++i)
+            QVERIFY(std::abs(back.measured[0].response[i] - d.measured[0].response[i]) < 1e-12);
+        json.replace("sweep.csv", "missing.csv");
+        QVERIFY(errorOf(json).contains(QLatin1String("design.plant.measured[0].csv")));
+    }
+
     void minimalDesignLoads()
     {
         const Design d = designFromJson(kMinimal);

@@ -6,6 +6,7 @@
 
 #include <QAction>
 #include <QCheckBox>
+#include <QDoubleSpinBox>
 #include <QLabel>
 #include <QSignalSpy>
 #include <QTabWidget>
@@ -109,6 +110,18 @@ private slots:
         // a min above the nominal is refused and named
         parameters->item(0, 1)->setText(QStringLiteral("0.65"));
         QCOMPARE(w.design().plant.parameters()[0].min, 0.54);
+    }
+
+    void phaseStepOfTheBoundsIsSettable()
+    {
+        QftDesignerWindow w;
+        auto* step = w.findChild<QDoubleSpinBox*>(QStringLiteral("phaseStep"));
+        QVERIFY(step);
+        QCOMPARE(step->value(), 1.0);
+        step->setValue(2.5);
+        QCOMPARE(w.design().phaseStepDeg, 2.5);
+        step->setValue(0.5);
+        QCOMPARE(w.design().phaseStepDeg, 0.5);
     }
 
     void trackingBandIsEditedInTheSpecTable()

@@ -3,6 +3,8 @@
 #include "core/qft/step_specs.hpp"
 
 #include <QCoreApplication>
+#include <QDir>
+#include <QFileInfo>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -10,6 +12,7 @@
 #include <QSaveFile>
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace posicast::ui::qft {
@@ -179,6 +182,43 @@ QJsonObject toJson(const PlantFamily& f)
     return o;
 }
 
+// {"name", "frequency" [rad/s], "magnitudeDb", "phaseDeg"} or {"name", "csv": FILE} (relative to baseDir)
+MeasuredPlant measuredPlant(const QJsonValue& v, const QString& path, const QString& baseDir)
+{
+    const QJsonObject o = object(v, path);
+    const std::string name = o.value(QLatin1String("name")).toString(path).toStdString();
+    if (o.contains(QLatin1String("csv"))) {
+        const QString file = o.value(QLatin1String("csv")).toString();
+        const QString full = QDir(baseDir.isEmpty() ? QDir::currentPath() : baseDir).filePath(file);
+        QFile f(full);
+        if (!f.open(QIODevice::ReadOnly))
+            fail(dot(path, "csv"), tr("cannot open '%1': %2").arg(full, f.errorString()));
+        return withPath(path, [&] { return MeasuredPlant::fromCsv(f.readAll().toStdString(), name); });
+    }
+    const std::vector<double> w = numbers(member(o, path, "frequency"), dot(path, "frequency"));
+    const std::vector<double> mag = numbers(member(o, path, "magnitudeDb"), dot(path, "magnitudeDb"));
+    const std::vector<double> phase = numbers(member(o, path, "phaseDeg"), dot(path, "phaseDeg"));
+    if (mag.size() != w.size() || phase.size() != w.size())
+        fail(path, tr("frequency, magnitudeDb and phaseDeg need the same length"));
+    MeasuredPlant m{name, w, {}};
+    for (std::size_t i = 0; i < w.size(); ++i)
+        m.response.push_back(std::polar(fromDb(mag[i]), phase[i] * std::numbers::pi / 180.0));
+    withPath(path, [&] { m.validate(); });
+    return m;
+}
+
+QJsonObject toJson(const MeasuredPlant& m)
+{
+    QJsonArray w, mag, phase;
+    for (std::size_t i = 0; i < m.omegaRadPerSec.size(); ++i) {
+        w.append(m.omegaRadPerSec[i]);
+        mag.append(toDb(std::abs(m.response[i])));
+        phase.append(std::arg(m.response[i]) * 180.0 / std::numbers::pi);
+    }
+    return {{QStringLiteral("name"), QString::fromStdString(m.name)}, {QStringLiteral("frequency"), w},
+            {QStringLiteral("magnitudeDb"), mag}, {QStringLiteral("phaseDeg"), phase}};
+}
+
 Specification specification(const QJsonValue& v, const QString& path)
 {
     const QJsonObject o = object(v, path);
@@ -322,7 +362,7 @@ QJsonArray toJson(const Controller& c)
 
 QJsonArray controllerToJson(const Controller& controller) { return toJson(controller); }
 
-Design designFromJson(const QByteArray& json)
+Design designFromJson(const QByteArray& json, const QString& baseDir)
 {
     QJsonParseError error{};
     const QJsonDocument doc = QJsonDocument::fromJson(json, &error);
@@ -343,6 +383,13 @@ Design designFromJson(const QByteArray& json)
     d.name = o.value(QLatin1String("name")).toString().toStdString();
     d.note = o.value(QLatin1String("note")).toString().toStdString();
     d.plant = plantFamily(object(member(o, root, "plant"), dot(root, "plant")), dot(root, "plant"));
+    const QJsonObject plantObject = o.value(QLatin1String("plant")).toObject();
+    if (plantObject.contains(QLatin1String("measured"))) {
+        const QString p = dot(dot(root, "plant"), "measured");
+        const QJsonArray a = array(plantObject.value(QLatin1String("measured")), p);
+        for (qsizetype i = 0; i < a.size(); ++i)
+            d.measured.push_back(measuredPlant(a[i], at(p, i), baseDir));
+    }
     if (o.contains(QLatin1String("sampling"))) {
         const QString p = dot(root, "sampling");
         const QJsonObject s = object(o.value(QLatin1String("sampling")), p);
@@ -369,6 +416,13 @@ QByteArray designToJson(const Design& design)
     QJsonArray specs, frequencies;
     for (const Specification& s : design.specs)
         specs.append(toJson(s));
+    QJsonObject plant = toJson(design.plant);
+    if (!design.measured.empty()) {
+        QJsonArray measured;
+        for (const MeasuredPlant& m : design.measured)
+            measured.append(toJson(m));
+        plant[QStringLiteral("measured")] = measured;
+    }
     for (double w : design.frequencies)
         frequencies.append(w);
     const QJsonObject o{
@@ -376,7 +430,7 @@ QByteArray designToJson(const Design& design)
         {QStringLiteral("version"), 1},
         {QStringLiteral("name"), QString::fromStdString(design.name)},
         {QStringLiteral("note"), QString::fromStdString(design.note)},
-        {QStringLiteral("plant"), toJson(design.plant)},
+        {QStringLiteral("plant"), plant},
         {QStringLiteral("sampling"), QJsonObject{{QStringLiteral("pointsPerParameter"), design.sampling.pointsPerParameter},
                                                  {QStringLiteral("interior"), design.sampling.interior}}},
         {QStringLiteral("frequencies"), frequencies},
@@ -402,11 +456,12 @@ Design loadDesign(const QString& source)
                                             .toStdString());
         path = QStringLiteral(":/qft/%1.json").arg(name);
     }
+    const QString baseDir = QFileInfo(path).absolutePath();
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly))
         throw std::invalid_argument(tr("cannot open '%1': %2").arg(source, file.errorString()).toStdString());
     try {
-        return designFromJson(file.readAll());
+        return designFromJson(file.readAll(), baseDir);
     } catch (const std::invalid_argument& e) {
         throw std::invalid_argument(QStringLiteral("%1: %2").arg(source, QString::fromStdString(e.what())).toStdString());
     }

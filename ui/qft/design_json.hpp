@@ -12,8 +12,9 @@
 namespace posicast::ui::qft {
 
 // Parses a design; throws std::invalid_argument with a translated one-line message naming the bad
-// member ("specs[1].limit: ...") or the JSON syntax error and its offset.
-posicast::qft::Design designFromJson(const QByteArray& json);
+// member ("specs[1].limit: ...") or the JSON syntax error and its offset. Measured plants given as CSV
+// files are read relative to baseDir (the current directory when empty).
+posicast::qft::Design designFromJson(const QByteArray& json, const QString& baseDir = {});
 QByteArray designToJson(const posicast::qft::Design& design);
 // G or F as the file's element array (as in "controller" and "prefilter").
 QJsonArray controllerToJson(const posicast::qft::Controller& controller);

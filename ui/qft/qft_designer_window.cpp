@@ -20,6 +20,7 @@
 #include <QLogValueAxis>
 #include <QMenu>
 #include <QPushButton>
+#include <QDoubleSpinBox>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QStatusBar>
@@ -341,17 +342,26 @@ void QftDesignerWindow::buildUi()
     m_points = new QSpinBox;
     m_points->setRange(2, 50);
     m_interior = new QCheckBox(tr("include the interior of the box"));
+    m_phaseStep = new QDoubleSpinBox;
+    m_phaseStep->setObjectName(QStringLiteral("phaseStep"));
+    m_phaseStep->setRange(0.1, 10.0);
+    m_phaseStep->setDecimals(2);
+    m_phaseStep->setSingleStep(0.5);
+    m_phaseStep->setKeyboardTracking(false);  // recompute the bounds when the value is complete
+    m_phaseStep->setToolTip(tr("The phase grid of the bounds on -360..0 deg: finer is smoother and slower"));
     form->addRow(tr("Numerator (descending powers of s)"), m_numerator);
     form->addRow(tr("Denominator (descending powers of s)"), m_denominator);
     form->addRow(tr("Design frequencies [rad/s]"), m_frequencies);
     form->addRow(tr("Samples per parameter"), m_points);
     form->addRow(QString(), m_interior);
+    form->addRow(tr("Phase step of the bounds [deg]"), m_phaseStep);
     pl->addLayout(form);
     connect(m_parameters, &QTableWidget::itemChanged, this, &QftDesignerWindow::onPlantEdited);
     for (QLineEdit* e : {m_numerator, m_denominator, m_frequencies})
         connect(e, &QLineEdit::editingFinished, this, &QftDesignerWindow::onPlantEdited);
     connect(m_points, &QSpinBox::valueChanged, this, &QftDesignerWindow::onPlantEdited);
     connect(m_interior, &QCheckBox::toggled, this, &QftDesignerWindow::onPlantEdited);
+    connect(m_phaseStep, &QDoubleSpinBox::valueChanged, this, &QftDesignerWindow::onPlantEdited);
 
     // analysis
     m_margins = makeTable({tr("omega [rad/s]"), tr("Quantity"), tr("Worst [dB]"), tr("Limit [dB]"), tr("Margin [dB]"),
@@ -741,6 +751,7 @@ void QftDesignerWindow::fillPlantEditor()
     m_frequencies->setText(joinNumbers(m_design.frequencies));
     m_points->setValue(m_design.sampling.pointsPerParameter);
     m_interior->setChecked(m_design.sampling.interior);
+    m_phaseStep->setValue(m_design.phaseStepDeg);
     m_filling = false;
 }
 
@@ -777,6 +788,7 @@ void QftDesignerWindow::onPlantEdited()
     d.frequencies = frequencies;
     d.sampling.pointsPerParameter = m_points->value();
     d.sampling.interior = m_interior->isChecked();
+    d.phaseStepDeg = m_phaseStep->value();
     try {
         if (d.plant.isParametric()) {
             auto split = [](const QString& text) {

@@ -12,6 +12,7 @@
 class QCheckBox;
 class QChart;
 class QComboBox;
+class QDoubleSpinBox;
 class QLabel;
 class QLineSeries;
 class QLineEdit;
@@ -98,6 +99,7 @@ private:
     QLineEdit* m_frequencies = nullptr;
     QSpinBox* m_points = nullptr;
     QCheckBox* m_interior = nullptr;
+    QDoubleSpinBox* m_phaseStep = nullptr;
     QTableWidget* m_margins = nullptr;
     QChart* m_prefilterChart = nullptr;
     QChart* m_stepChart = nullptr;
