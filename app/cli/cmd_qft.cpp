@@ -1,9 +1,13 @@
 // posicast-cli qft: QFT bounds and the family check of a design, headless (docs/qft.md).
 //   qft bounds --design FILE|builtin:pendulum [--every DEG] [--json]
 //   qft check  --design FILE|builtin:pendulum [--dense N] [--json]
+//   qft prefilter --design FILE|builtin:pendulum [--order N] [--out FILE] [--json]
+//   qft shape --design FILE|builtin:pendulum [--structure SPEC] [--from-current] [--out FILE] [--json]
 
 #include "app/cli/cli_support.hpp"
 #include "core/qft/evaluation.hpp"
+#include "core/qft/loop_shaping.hpp"
+#include "core/qft/prefilter_shaping.hpp"
 #include "ui/qft/design_json.hpp"
 
 #include <QJsonArray>
@@ -186,9 +190,188 @@ int runCheck(const QStringList& args)
     return e.pass() ? 0 : 1;
 }
 
+// One line per element, as the designer's element table names them.
+QString controllerText(const Controller& c)
+{
+    QStringList parts;
+    for (const Element& e : c.elements()) {
+        switch (e.kind) {
+        case ElementKind::Gain: parts << tr("gain %1").arg(e.gain, 0, 'g', 6); break;
+        case ElementKind::Integrator: parts << tr("integrator"); break;
+        case ElementKind::RealPole: parts << tr("real pole %1 rad/s").arg(e.omega, 0, 'g', 5); break;
+        case ElementKind::RealZero: parts << tr("real zero %1 rad/s").arg(e.omega, 0, 'g', 5); break;
+        case ElementKind::ComplexPole:
+            parts << tr("complex pole pair %1 rad/s, zeta %2").arg(e.omega, 0, 'g', 5).arg(e.zeta, 0, 'g', 3);
+            break;
+        case ElementKind::ComplexZero:
+            parts << tr("complex zero pair %1 rad/s, zeta %2").arg(e.omega, 0, 'g', 5).arg(e.zeta, 0, 'g', 3);
+            break;
+        case ElementKind::LeadLag:
+            parts << tr("lead/lag zero %1, pole %2 rad/s").arg(e.omega, 0, 'g', 5).arg(e.omega2, 0, 'g', 5);
+            break;
+        case ElementKind::Notch:
+            parts << tr("notch %1 rad/s, zeta %2 / %3").arg(e.omega, 0, 'g', 5).arg(e.zeta, 0, 'g', 3).arg(e.zeta2, 0, 'g', 3);
+            break;
+        }
+    }
+    return parts.join(QStringLiteral(", "));
+}
+
+QString polynomialText(const control::Polynomial& p)
+{
+    QStringList c;
+    for (double v : descending(p))
+        c << QString::number(v, 'g', 6);
+    return c.join(QLatin1Char(' '));
+}
+
+void writeOut(QCommandLineParser& parser, const QCommandLineOption& outOption, const Design& d)
+{
+    if (parser.isSet(outOption))
+        ui::qft::saveDesign(d, parser.value(outOption));
+}
+
+int runPrefilter(const QStringList& args)
+{
+    QCommandLineParser parser;
+    const QCommandLineOption json(QStringLiteral("json"), tr("Print the result as JSON."));
+    const QCommandLineOption design(QStringLiteral("design"), tr("The design: a JSON file or builtin:pendulum."), tr("FILE"));
+    const QCommandLineOption order(QStringLiteral("order"), tr("F's order (pole count, 0 to 8); default: the lowest of 0 to 4 that keeps the band."), tr("N"));
+    const QCommandLineOption outFile(QStringLiteral("out"), tr("Write the design with the new F to FILE."), tr("FILE"));
+    parser.addOptions({json, design, order, outFile});
+    if (!parseArguments(parser, args, tr("Shape the prefilter F automatically so that alpha <= |F T_i| <= beta for every "
+                                         "plant of the family over each tracking spec's range, with G as it is. "
+                                         "Exit status 1 when no F of the order keeps the band.")))
+        return 0;
+    Design d = designOption(parser, design);
+    PrefilterShapingOptions options;
+    if (parser.isSet(order)) {
+        options.order = parseInteger(QStringLiteral("--order"), parser.value(order));
+        if (options.order < 0 || options.order > 8)
+            throw UsageError(tr("--order must be from 0 to 8, got %1").arg(options.order));
+    }
+    const PrefilterShapingResult r = shapePrefilter(d, options);
+    d.prefilter = r.prefilter;
+    writeOut(parser, outFile, d);
+    const Rational f = r.prefilter.rational();
+
+    if (parser.isSet(json)) {
+        QJsonArray tried;
+        for (const PrefilterStructureResult& t : r.tried)
+            tried.append(QJsonObject{{QStringLiteral("structure"), QString::fromStdString(t.structure.text())},
+                                     {QStringLiteral("marginDb"), finiteOrNull(t.marginDb)}});
+        printJson({{QStringLiteral("design"), QString::fromStdString(d.name)},
+                   {QStringLiteral("feasible"), r.feasible},
+                   {QStringLiteral("order"), r.structure.poleCount()},
+                   {QStringLiteral("structure"), QString::fromStdString(r.structure.text())},
+                   {QStringLiteral("marginDb"), finiteOrNull(r.marginDb)},
+                   {QStringLiteral("prefilter"), ui::qft::controllerToJson(r.prefilter)},
+                   {QStringLiteral("tried"), tried}});
+        return r.feasible ? 0 : 1;
+    }
+    out() << tr("Prefilter for '%1': order %2 (%3)").arg(QString::fromStdString(d.name)).arg(r.structure.poleCount())
+                 .arg(QString::fromStdString(r.structure.text())) << '\n';
+    out() << "  F = " << controllerText(r.prefilter) << '\n';
+    out() << "  F(s) = (" << polynomialText(f.num) << ") / (" << polynomialText(f.den) << ")\n";
+    out() << "  " << tr("band margin %1 dB (the least distance of |F T_i| inside [alpha, beta] over the grid)")
+                         .arg(dbText(r.marginDb)) << '\n';
+    out() << tr("Structures tried (best band margin [dB]):") << '\n';
+    for (const PrefilterStructureResult& t : r.tried)
+        out() << QStringLiteral("  %1  %2\n").arg(QString::fromStdString(t.structure.text()), -8).arg(dbText(t.marginDb), 8);
+    if (parser.isSet(outFile))
+        out() << tr("Written to %1").arg(parser.value(outFile)) << '\n';
+    out() << (r.feasible ? tr("F keeps every plant inside [alpha, beta].")
+                         : tr("No F of this order keeps every plant inside [alpha, beta]; this is the least violation."))
+          << '\n';
+    return r.feasible ? 0 : 1;
+}
+
+int runShape(const QStringList& args)
+{
+    QCommandLineParser parser;
+    const QCommandLineOption json(QStringLiteral("json"), tr("Print the result as JSON."));
+    const QCommandLineOption design(QStringLiteral("design"), tr("The design: a JSON file or builtin:pendulum."), tr("FILE"));
+    const QCommandLineOption structure(QStringLiteral("structure"), tr("G's structure: i, z, p, cz, cp with counts (integrators, real zeros and poles, complex zero and pole pairs), e.g. z1p2; default: that of the design's G."), tr("SPEC"));
+    const QCommandLineOption fromCurrent(QStringLiteral("from-current"), tr("Start from the design's G (local refinement only) instead of from scratch."));
+    const QCommandLineOption keepPrefilter(QStringLiteral("keep-prefilter"), tr("Keep the design's F instead of shaping a new one for the new G."));
+    const QCommandLineOption seed(QStringLiteral("seed"), tr("Seed of the global stage (default 1)."), tr("N"));
+    const QCommandLineOption outFile(QStringLiteral("out"), tr("Write the design with the new G (and F) to FILE."), tr("FILE"));
+    parser.addOptions({json, design, structure, fromCurrent, keepPrefilter, seed, outFile});
+    if (!parseArguments(parser, args, tr("Shape G automatically: the structure's G that meets every bound at every design "
+                                         "frequency, keeps every plant stable and has the lowest high-frequency gain; "
+                                         "then F for it. Exit status 1 when no feasible G was found.")))
+        return 0;
+    Design d = designOption(parser, design);
+    LoopShapingOptions options;
+    try {
+        options.structure = parser.isSet(structure) ? ControllerStructure::parse(parser.value(structure).toStdString())
+                                                    : ControllerStructure::of(d.controller);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(QStringLiteral("--structure: %1").arg(QString::fromStdString(e.what())));
+    }
+    options.fromCurrent = parser.isSet(fromCurrent);
+    if (parser.isSet(seed))
+        options.seed = static_cast<unsigned>(std::max(0, parseInteger(QStringLiteral("--seed"), parser.value(seed))));
+    const Controller before = d.controller;
+    const LoopShapingResult r = shapeLoop(d, options);
+    d.controller = r.controller;
+    PrefilterShapingResult f;
+    if (!parser.isSet(keepPrefilter) && r.feasible) {
+        bool tracking = false;
+        for (const Specification& s : d.specs)
+            tracking = tracking || s.kind == SpecKind::Tracking;
+        if (tracking) {
+            f = shapePrefilter(d);
+            d.prefilter = f.prefilter;
+        }
+    }
+    writeOut(parser, outFile, d);
+    const double hfBefore = highFrequencyGain(before), hfAfter = r.highFrequencyGain;
+
+    if (parser.isSet(json)) {
+        printJson({{QStringLiteral("design"), QString::fromStdString(d.name)},
+                   {QStringLiteral("feasible"), r.feasible},
+                   {QStringLiteral("cancelled"), r.cancelled},
+                   {QStringLiteral("structure"), QString::fromStdString(options.structure.text())},
+                   {QStringLiteral("controller"), ui::qft::controllerToJson(r.controller)},
+                   {QStringLiteral("prefilter"), ui::qft::controllerToJson(d.prefilter)},
+                   {QStringLiteral("highFrequencyGain"), hfAfter},
+                   {QStringLiteral("previousHighFrequencyGain"), hfBefore},
+                   {QStringLiteral("relativeDegree"), relativeDegree(r.controller)},
+                   {QStringLiteral("worstBoundMarginDb"), finiteOrNull(r.worstBoundMarginDb)},
+                   {QStringLiteral("maxRealPart"), r.maxRealPart},
+                   {QStringLiteral("evaluations"), r.evaluations},
+                   {QStringLiteral("evaluationsToFirstFeasible"), r.evaluationsToFirstFeasible},
+                   {QStringLiteral("secondsToFirstFeasible"), r.secondsToFirstFeasible},
+                   {QStringLiteral("seconds"), r.seconds},
+                   {QStringLiteral("constraintFrequencies"), static_cast<int>(r.constraintFrequencies.size())}});
+        return r.feasible ? 0 : 1;
+    }
+    const Rational g = r.controller.rational();
+    out() << tr("Loop shaping of '%1', structure %2, %3").arg(QString::fromStdString(d.name), QString::fromStdString(options.structure.text()),
+                                                            options.fromCurrent ? tr("from the current G") : tr("from scratch")) << '\n';
+    out() << "  G = " << controllerText(r.controller) << '\n';
+    out() << "  G(s) = (" << polynomialText(g.num) << ") / (" << polynomialText(g.den) << ")\n";
+    out() << "  " << tr("high-frequency gain lim |s^%1 G(s)|: %2 (%3 dB); the design's G before: %4 (%5 dB)")
+                         .arg(relativeDegree(r.controller)).arg(hfAfter, 0, 'g', 6).arg(dbText(toDb(hfAfter)))
+                         .arg(hfBefore, 0, 'g', 6).arg(dbText(toDb(hfBefore))) << '\n';
+    out() << "  " << tr("worst margin against the bounds %1 dB over %2 constraint frequencies; slowest closed-loop pole %3 1/s")
+                         .arg(dbText(r.worstBoundMarginDb)).arg(r.constraintFrequencies.size()).arg(r.maxRealPart, 0, 'g', 4) << '\n';
+    out() << "  " << tr("%1 evaluations in %2 s; first feasible G after %3 evaluations (%4 s)")
+                         .arg(r.evaluations).arg(r.seconds, 0, 'f', 2).arg(r.evaluationsToFirstFeasible)
+                         .arg(r.secondsToFirstFeasible, 0, 'f', 2) << '\n';
+    if (!f.prefilter.elements().empty())
+        out() << "  F = " << controllerText(f.prefilter) << "  " << tr("(band margin %1 dB)").arg(dbText(f.marginDb)) << '\n';
+    if (parser.isSet(outFile))
+        out() << tr("Written to %1").arg(parser.value(outFile)) << '\n';
+    out() << (r.feasible ? tr("G meets every bound and keeps every plant stable.")
+                         : tr("No feasible G found for this structure; this is the last point tried.")) << '\n';
+    return r.feasible ? 0 : 1;
+}
+
 int runQft(const QStringList& args)
 {
-    const QString usage = tr("usage: qft bounds|check --design FILE|builtin:pendulum [--json]");
+    const QString usage = tr("usage: qft bounds|check|prefilter|shape --design FILE|builtin:pendulum [--json]");
     if (args.size() < 2)
         throw UsageError(usage);
     const QString sub = args[1];
@@ -200,11 +383,15 @@ int runQft(const QStringList& args)
         return runBounds(args.mid(1));
     if (sub == QLatin1String("check"))
         return runCheck(args.mid(1));
-    throw UsageError(tr("unknown qft command '%1' (bounds or check)").arg(sub));
+    if (sub == QLatin1String("prefilter"))
+        return runPrefilter(args.mid(1));
+    if (sub == QLatin1String("shape"))
+        return runShape(args.mid(1));
+    throw UsageError(tr("unknown qft command '%1' (bounds, check, prefilter or shape)").arg(sub));
 }
 
 const CliRegistration registration{
-    {"qft", QT_TRANSLATE_NOOP("posicast::cli", "QFT design: bounds per frequency and phase, check over the plant family."), &runQft}};
+    {"qft", QT_TRANSLATE_NOOP("posicast::cli", "QFT design: bounds per frequency and phase, check over the plant family, automatic loop and prefilter shaping."), &runQft}};
 
 } // namespace
 } // namespace posicast::cli

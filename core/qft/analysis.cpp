@@ -63,6 +63,9 @@ const char* checkQuantityName(CheckQuantity q)
     case CheckQuantity::TrackingSpread: return "trackingSpread";
     case CheckQuantity::PrefilterBand: return "prefilterBand";
     case CheckQuantity::ControlEffort: return "controlEffort";
+    case CheckQuantity::InputDisturbanceEffort: return "inputDisturbanceEffort";
+    case CheckQuantity::SensorNoise: return "sensorNoise";
+    case CheckQuantity::WeightedSensitivity: return "weightedSensitivity";
     }
     return "?";
 }
@@ -72,12 +75,14 @@ std::vector<CheckRow> familyCheck(const Design& design, const std::vector<double
     design.validate();
     const std::vector<Rational> plants = design.plant.sample(design.sampling);
     std::vector<CheckRow> rows;
-    std::vector<double> tDb(plants.size());
+    std::vector<double> tDb;
     for (double w : omegasRadPerSec) {
         const std::complex<double> g = design.controller.atFrequency(w);
+        const std::vector<std::complex<double>> responses = familyResponses(design, plants, w);
+        tDb.resize(responses.size());
         double maxT = 0, maxS = 0, maxPS = 0, maxGS = 0;
-        for (std::size_t i = 0; i < plants.size(); ++i) {
-            const std::complex<double> p = plants[i].atFrequency(w);
+        for (std::size_t i = 0; i < responses.size(); ++i) {
+            const std::complex<double> p = responses[i];
             const std::complex<double> s = 1.0 / (1.0 + p * g);
             maxT = std::max(maxT, std::abs(p * g * s));
             maxS = std::max(maxS, std::abs(s));
@@ -98,6 +103,14 @@ std::vector<CheckRow> familyCheck(const Design& design, const std::vector<double
             case SpecKind::OutputDisturbance: row(CheckQuantity::OutputDisturbance, toDb(maxS)); break;
             case SpecKind::InputDisturbance: row(CheckQuantity::InputDisturbance, toDb(maxPS)); break;
             case SpecKind::ControlEffort: row(CheckQuantity::ControlEffort, toDb(maxGS)); break;
+            case SpecKind::InputDisturbanceEffort: row(CheckQuantity::InputDisturbanceEffort, toDb(maxT)); break;
+            case SpecKind::SensorNoise: row(CheckQuantity::SensorNoise, toDb(maxGS)); break;
+            case SpecKind::WeightedSensitivity: {  // |W S| against 1 (0 dB)
+                const double weightDb = -limitDb;  // limitAt is 1/|W|
+                rows.push_back({w, idx, CheckQuantity::WeightedSensitivity, toDb(maxS) + weightDb, 0.0,
+                                -(toDb(maxS) + weightDb)});
+                break;
+            }
             case SpecKind::Tracking: {
                 row(CheckQuantity::TrackingSpread, *maxIt - *minIt);
                 const double fDb = toDb(std::abs(design.prefilter.atFrequency(w)));

@@ -2,6 +2,7 @@
 // plane of L) and against a brute-force evaluation of the specs on a fine (phase, gain) grid.
 #include "core/qft/bounds.hpp"
 #include "core/qft/design.hpp"
+#include "tests/common/qft_pendulum.hpp"
 
 #include <QTest>
 
@@ -48,11 +49,14 @@ double distanceToEdge(const GainSet& set, double gDb)
 }
 
 // The spec evaluated directly on L_i = g e^{j phi} P_i/P0 (no quadratic): true when every plant meets it.
+// Limits are read from the spec as written (limit or |W(j omega)|), not through limitAt.
 bool meetsDirectly(const Specification& s, const FrequencyTemplate& t, double phaseDeg, double gDb)
 {
     const std::complex<double> l0 = std::polar(std::pow(10.0, gDb / 20.0), phaseDeg * kPi / 180.0);
     const std::complex<double> g = l0 / t.nominal;  // the controller that gives this L0
-    const double w = s.limitAt(t.omegaRadPerSec);
+    const double w = s.kind == SpecKind::Tracking ? s.limitAt(t.omegaRadPerSec)
+                     : s.weight                   ? std::abs(s.weight->atFrequency(t.omegaRadPerSec))
+                                                  : s.limit;
     double tMin = kInf, tMax = 0.0;
     for (const auto& p : t.plants) {
         const std::complex<double> l = p * g;
@@ -65,6 +69,9 @@ bool meetsDirectly(const Specification& s, const FrequencyTemplate& t, double ph
         case SpecKind::OutputDisturbance: if (sens > w) return false; break;
         case SpecKind::InputDisturbance: if (std::abs(p) * sens > w) return false; break;
         case SpecKind::ControlEffort: if (std::abs(g) * sens > w) return false; break;
+        case SpecKind::InputDisturbanceEffort: if (std::abs(g * p / (1.0 + l)) > w) return false; break;  // u/d_I
+        case SpecKind::SensorNoise: if (std::abs(-g / (1.0 + l)) > w) return false; break;             // u/n
+        case SpecKind::WeightedSensitivity: if (w * sens > 1.0) return false; break;                   // |W S| <= 1
         case SpecKind::Tracking: break;
         }
     }
@@ -190,8 +197,11 @@ private slots:
             for (int i = 0; i < 5; ++i)
                 t.plants.push_back(t.nominal * std::polar(mag(rng), ang(rng)));
             for (SpecKind kind : {SpecKind::RobustStability, SpecKind::OutputDisturbance, SpecKind::InputDisturbance,
-                                  SpecKind::ControlEffort, SpecKind::Tracking}) {
+                                  SpecKind::ControlEffort, SpecKind::Tracking, SpecKind::InputDisturbanceEffort,
+                                  SpecKind::SensorNoise, SpecKind::WeightedSensitivity}) {
                 Specification s = spec(kind, lim(rng));
+                if (kind == SpecKind::WeightedSensitivity && trial % 2 == 1)  // W(s) = 2 (s + 1)/(s + 4) at 2 rad/s
+                    s.weight = Rational::fromDescending({2.0, 2.0}, {1.0, 4.0});
                 if (kind == SpecKind::InputDisturbance)
                     s.limit *= 0.5;
                 s.alpha = Rational::fromDescending({1.0}, {1.0, 1.0});
@@ -209,6 +219,46 @@ private slots:
             }
         }
         QVERIFY(checked > 100000);
+    }
+
+    void trackingOfLargeTemplatesEqualsEveryPair()
+    {
+        // The tracking bound solves only the pairs that can hold max |T| and min |T|; the full computation
+        // intersects the bound of every two-point template {P_i, P_k} (both ordered pairs, nothing left
+        // out). Seed 001's family as a 10 x 10 grid (100 plants) and a random 40-point template.
+        const Design d = posicast::test::seedPendulum(10, true);
+        const Specification& tracking = d.specs[2];
+        std::vector<FrequencyTemplate> templates;
+        for (const FrequencyTemplate& t : designTemplates(d))
+            if (t.omegaRadPerSec == 0.2 || t.omegaRadPerSec == 1.0 || t.omegaRadPerSec == 5.0)
+                templates.push_back(t);
+        QCOMPARE(templates.size(), std::size_t(3));
+        QCOMPARE(templates[0].plants.size(), std::size_t(100));
+        std::mt19937 rng(17);
+        std::uniform_real_distribution<double> mag(0.4, 2.5), ang(-1.2, 1.2);
+        FrequencyTemplate random{5.0, std::polar(0.8, -2.5), {}};
+        for (int i = 0; i < 40; ++i)
+            random.plants.push_back(random.nominal * std::polar(mag(rng), ang(rng)));
+        templates.push_back(random);
+        int edges = 0;
+        for (const FrequencyTemplate& t : templates) {
+            for (double phase = -360.0; phase <= 0.0; phase += 6.0) {
+                GainSet full{{-kInf, kInf}};
+                for (std::size_t i = 0; i < t.plants.size(); ++i)
+                    for (std::size_t k = i + 1; k < t.plants.size(); ++k)
+                        full = intersect(full, allowedGains(tracking, {t.omegaRadPerSec, t.nominal, {t.plants[i], t.plants[k]}}, phase));
+                const GainSet fast = allowedGains(tracking, t, phase);
+                QCOMPARE(fast.size(), full.size());
+                for (std::size_t j = 0; j < fast.size(); ++j) {
+                    for (auto [a, b] : {std::pair{fast[j].loDb, full[j].loDb}, std::pair{fast[j].hiDb, full[j].hiDb}}) {
+                        QVERIFY2(a == b || std::abs(a - b) < 0.01,
+                                 qPrintable(QStringLiteral("%1 rad/s, %2 deg: %3 vs %4 dB").arg(t.omegaRadPerSec).arg(phase).arg(a).arg(b)));
+                        edges += std::isfinite(a) ? 1 : 0;
+                    }
+                }
+            }
+        }
+        QVERIFY2(edges > 150, qPrintable(QString::number(edges)));
     }
 
     void intersectionOfSets()

@@ -1,5 +1,6 @@
 // QFT designs as JSON: every element and spec kind survives a save and a load; bad members are named.
 #include "ui/qft/design_json.hpp"
+#include "core/qft/step_specs.hpp"
 
 #include <QTemporaryDir>
 #include <QTest>
@@ -46,6 +47,13 @@ private slots:
         effort.kind = SpecKind::ControlEffort, effort.fromRadPerSec = 1, effort.toRadPerSec = 10;
         effort.weight = Rational::fromDescending({10, 0}, {1, 100});
         d.specs.push_back(effort);
+        for (SpecKind kind : {SpecKind::InputDisturbanceEffort, SpecKind::SensorNoise, SpecKind::WeightedSensitivity}) {
+            Specification s;
+            s.kind = kind, s.fromRadPerSec = 0.1, s.toRadPerSec = 10, s.limit = 0.7;
+            if (kind == SpecKind::WeightedSensitivity)
+                s.weight = Rational::fromDescending({0.5, 2}, {1, 0.02});
+            d.specs.push_back(s);
+        }
 
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("d.json"));
@@ -66,6 +74,59 @@ private slots:
         QCOMPARE(back.plant.sample(back.sampling).size(), std::size_t{16});
         QCOMPARE(back.plant.nominal(), d.plant.nominal());
     }
+    void stepFiguresBecomeModels()
+    {
+        // the file's step figures load as the models of core/qft/step_specs (checked there against
+        // their step responses); here: the same models, and a step on the wrong kind is named
+        QByteArray json = kMinimal;
+        json.replace("\"specs\": []", R"("specs": [
+            {"kind": "tracking", "from": 0.1, "to": 10, "step": {"overshoot": 0.1, "settlingTime": 1.5, "riseTime": 0.8}},
+            {"kind": "outputDisturbance", "from": 0.1, "to": 10, "step": {"peak": 0.1, "settlingTime": 2}},
+            {"kind": "inputDisturbance", "from": 0.1, "to": 10, "step": {"peak": 0.05, "settlingTime": 3}}])");
+        const Design d = designFromJson(json);
+        QCOMPARE(d.specs.size(), std::size_t{3});
+        QCOMPARE(d.specs[0].beta, upperTrackingModel(0.1, 1.5));
+        QCOMPARE(d.specs[0].alpha, lowerTrackingModel(0.8));
+        QCOMPARE(*d.specs[1].weight, outputDisturbanceWeight(0.1, 2.0));
+        QCOMPARE(*d.specs[2].weight, inputDisturbanceWeight(0.05, 3.0));
+        QByteArray bad = kMinimal;
+        bad.replace("\"specs\": []", R"("specs": [{"kind": "controlEffort", "from": 1, "to": 2, "step": {"peak": 1, "settlingTime": 1}}])");
+        QVERIFY(errorOf(bad).contains(QLatin1String("design.specs[0].step")));
+        bad = kMinimal;
+        bad.replace("\"specs\": []", R"("specs": [{"kind": "tracking", "from": 1, "to": 2, "step": {"overshoot": 2, "settlingTime": 1, "riseTime": 1}}])");
+        QVERIFY(errorOf(bad).contains(QLatin1String("overshoot must be in (0, 1)")));
+    }
+
+    void measuredPlantsFromCsvAndInline()
+    {
+        // a CSV beside the design file (read relative to it), saved inline, loaded back the same
+        QTemporaryDir dir;
+        QFile csv(dir.filePath(QStringLiteral("sweep.csv")));
+        QVERIFY(csv.open(QIODevice::WriteOnly));
+        csv.write("frequency [rad/s], magnitude [dB], phase [deg]\n0.5, 6, -100\n1, 0, -120\n2, -8, -150\n");
+        csv.close();
+        QByteArray json = kMinimal;
+        json.replace("\"denominator\": [1, 1, 0]}]}", R"("denominator": [1, 1, 0]}],
+            "measured": [{"name": "sweep", "csv": "sweep.csv"}]})");
+        QFile file(dir.filePath(QStringLiteral("d.json")));
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(json);
+        file.close();
+        const Design d = loadDesign(file.fileName());
+        QCOMPARE(d.measured.size(), std::size_t{1});
+        QCOMPARE(d.measured[0].name, std::string("sweep"));
+        QVERIFY(std::abs(d.measured[0].at(1.0) - std::polar(1.0, -120.0 * 3.141592653589793 / 180.0)) < 1e-12);
+        QCOMPARE(designTemplates(d)[0].plants.size(), std::size_t{2});  // the case and the sweep
+        const QString saved = dir.filePath(QStringLiteral("saved.json"));
+        saveDesign(d, saved);
+        const Design back = loadDesign(saved);
+        QCOMPARE(back.measured.size(), std::size_t{1});
+        for (std::size_t i = 0; i < 3; ++i)
+            QVERIFY(std::abs(back.measured[0].response[i] - d.measured[0].response[i]) < 1e-12);
+        json.replace("sweep.csv", "missing.csv");
+        QVERIFY(errorOf(json).contains(QLatin1String("design.plant.measured[0].csv")));
+    }
+
     void minimalDesignLoads()
     {
         const Design d = designFromJson(kMinimal);

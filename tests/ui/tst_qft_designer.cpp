@@ -6,6 +6,7 @@
 
 #include <QAction>
 #include <QCheckBox>
+#include <QDoubleSpinBox>
 #include <QLabel>
 #include <QSignalSpy>
 #include <QTabWidget>
@@ -138,6 +139,18 @@ private slots:
         w.document()->undoStack()->undo();
         QCOMPARE(cell(specs, 0, 1), QStringLiteral("-15"));
         QCOMPARE(margins->item(0, 4)->text(), QStringLiteral("0.87"));
+    }
+
+    void phaseStepOfTheBoundsIsSettable()
+    {
+        QftDesignerWindow w;
+        auto* step = w.findChild<QDoubleSpinBox*>(QStringLiteral("phaseStep"));
+        QVERIFY(step);
+        QCOMPARE(step->value(), 1.0);
+        step->setValue(2.5);
+        QCOMPARE(w.design().phaseStepDeg, 2.5);
+        step->setValue(0.5);
+        QCOMPARE(w.design().phaseStepDeg, 0.5);
     }
 
     void trackingBandIsEditedInTheSpecTable()

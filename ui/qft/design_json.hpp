@@ -5,15 +5,19 @@
 #include "core/qft/design.hpp"
 
 #include <QByteArray>
+#include <QJsonArray>
 #include <QString>
 #include <QStringList>
 
 namespace posicast::ui::qft {
 
 // Parses a design; throws std::invalid_argument with a translated one-line message naming the bad
-// member ("specs[1].limit: ...") or the JSON syntax error and its offset.
-posicast::qft::Design designFromJson(const QByteArray& json);
+// member ("specs[1].limit: ...") or the JSON syntax error and its offset. Measured plants given as CSV
+// files are read relative to baseDir (the current directory when empty).
+posicast::qft::Design designFromJson(const QByteArray& json, const QString& baseDir = {});
 QByteArray designToJson(const posicast::qft::Design& design);
+// G or F as the file's element array (as in "controller" and "prefilter").
+QJsonArray controllerToJson(const posicast::qft::Controller& controller);
 
 // "builtin:NAME" or a file path; throws std::invalid_argument for a missing file or unknown built-in.
 posicast::qft::Design loadDesign(const QString& source);

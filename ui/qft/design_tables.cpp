@@ -116,6 +116,9 @@ QString specKindLabel(SpecKind kind)
     case SpecKind::InputDisturbance: return SpecTableModel::tr("input disturbance |P/(1+L)|");
     case SpecKind::Tracking: return SpecTableModel::tr("tracking alpha..beta");
     case SpecKind::ControlEffort: return SpecTableModel::tr("control effort |G/(1+L)|");
+    case SpecKind::InputDisturbanceEffort: return SpecTableModel::tr("effort from input disturbance |GP/(1+L)|");
+    case SpecKind::SensorNoise: return SpecTableModel::tr("sensor noise at u |G/(1+L)|");
+    case SpecKind::WeightedSensitivity: return SpecTableModel::tr("weighted sensitivity |W/(1+L)| <= 1");
     }
     return {};
 }
