@@ -366,10 +366,6 @@ Befehle:
         <translation> (adaptiv)</translation>
     </message>
     <message>
-        <source>   time    from -&gt;     to   overshoot  settling(3%)  residual RMS  RMS acc [g]</source>
-        <translation>   Zeit     von -&gt;    nach Überschwingen Ausregel(3%)  Rest-RMS      RMS Beschl. [g]</translation>
-    </message>
-    <message>
         <source>RMS acceleration over the run: %1 g</source>
         <translation>RMS-Beschleunigung über den Lauf: %1 g</translation>
     </message>
@@ -696,10 +692,6 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>Sitzung %1 (%2) neu gerechnet mit Shaper %3%4: %5 Sollwerte, %6 Frames</translation>
     </message>
     <message>
-        <source>Each column: original, what if. Settling 2 %, residual = half the peak-to-peak acceleration after the move.</source>
-        <translation>Je Spalte: Original, Was-wäre-wenn. Einschwingen 2 %, Rest = halbe Spitze-Spitze-Beschleunigung nach der Bewegung.</translation>
-    </message>
-    <message>
         <source>    time  from -&gt;    to    overshoot [%]     settling [s]     residual acc          RMS acc  ratio</source>
         <translation>    Zeit   von -&gt; nach  Überschwingen [%] Einschwingen [s]    Rest-Beschl.    Effektiv-Beschl. Verh.</translation>
     </message>
@@ -756,6 +748,26 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
     <message>
         <source>List, show, export (CSV, MAT), delete or re-run (what if) recorded sessions.</source>
         <translation>Aufgezeichnete Sitzungen auflisten, zeigen, exportieren (CSV, MAT), löschen oder neu rechnen (was wäre wenn).</translation>
+    </message>
+    <message>
+        <source>   time    from -&gt;     to   overshoot  settling(%1 %)  residual RMS  RMS acc [g]</source>
+        <translation>   Zeit     von -&gt;    nach Überschwingen Ausregel(%1 %)  Rest-RMS      RMS Beschl. [g]</translation>
+    </message>
+    <message>
+        <source>Each column: original, what if. Settling in a %1 % band, residual = half the peak-to-peak acceleration after the move.</source>
+        <translation>Je Spalte: Original, Was-wäre-wenn. Einschwingen in ein %1-%-Band, Rest = halbe Spitze-Spitze-Beschleunigung nach der Bewegung.</translation>
+    </message>
+    <message>
+        <source>  metrics of %1 per step (settling in a %2 % band, residual RMS from %3 s):</source>
+        <translation>  Kennwerte von %1 je Sprung (Einschwingen in ein %2-%-Band, Rest-Effektivwert ab %3 s):</translation>
+    </message>
+    <message>
+        <source>    %1 s  %2 -&gt; %3: overshoot %4 %, settling %5 s, residual RMS %6</source>
+        <translation>    %1 s  %2 -&gt; %3: Überschwingen %4 %, Einschwingzeit %5 s, Rest-Effektivwert %6</translation>
+    </message>
+    <message>
+        <source>not settled</source>
+        <translation>nicht eingeschwungen</translation>
     </message>
 </context>
 <context>
@@ -1268,14 +1280,6 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>Überschwingen [%]</translation>
     </message>
     <message>
-        <source>Settling time (2 %) [s]</source>
-        <translation>Einschwingzeit (2 %) [s]</translation>
-    </message>
-    <message>
-        <source>Residual RMS after 1 s [%1]</source>
-        <translation>Rest-Effektivwert nach 1 s [%1]</translation>
-    </message>
-    <message>
         <source>Residual acceleration, peak [%1]</source>
         <translation>Restbeschleunigung, Spitze [%1]</translation>
     </message>
@@ -1286,6 +1290,14 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
     <message>
         <source>not settled</source>
         <translation>nicht eingeschwungen</translation>
+    </message>
+    <message>
+        <source>Settling time (%1 % band) [s]</source>
+        <translation>Einschwingzeit (%1-%-Band) [s]</translation>
+    </message>
+    <message>
+        <source>Residual RMS after %1 s [%2]</source>
+        <translation>Rest-Effektivwert nach %1 s [%2]</translation>
     </message>
 </context>
 <context>

@@ -373,12 +373,9 @@ void MainWindow::applyLoopDesign(const posicast::qft::Controller& controller, co
         showError(tr("This rig closes its own loop: there is no outer loop to send G and F to."));
         return;
     }
-    using posicast::qft::descending;
-    const posicast::qft::Rational g = controller.rational();
-    const posicast::qft::Rational f = prefilter.rational();
     engine::RigConfig withNewLoop = *m_rigConfig;
-    withNewLoop.prefilter = {descending(f.num), descending(f.den)};
-    withNewLoop.controller = {descending(g.num), descending(g.den)};
+    withNewLoop.prefilter = prefilter.rational();
+    withNewLoop.controller = controller.rational();
     try {
         if (!post(engine::Command::setOuterLoop(withNewLoop.prefilter, withNewLoop.controller,
                                                 m_engine->layout().sampleRateHz)))

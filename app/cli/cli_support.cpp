@@ -67,4 +67,22 @@ void printJson(const QJsonObject& object)
     out().flush();
 }
 
+QJsonValue jsonNumber(double v)
+{
+    return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
+}
+
+QJsonObject stepMetricsJson(const control::StepMetrics& m, double rateHz)
+{
+    return {{QStringLiteral("timeS"), double(m.begin) / rateHz},
+            {QStringLiteral("from"), m.from},
+            {QStringLiteral("to"), m.to},
+            {QStringLiteral("overshootPercent"), jsonNumber(100.0 * m.overshoot)},
+            {QStringLiteral("settlingBandPercent"), 100.0 * m.settlingBand},
+            {QStringLiteral("settlingTimeS"), jsonNumber(m.settlingTime)},
+            {QStringLiteral("residualRms"), jsonNumber(m.residualRms)},
+            {QStringLiteral("rmsAcceleration"), jsonNumber(m.rmsAcceleration)},
+            {QStringLiteral("residualAcceleration"), jsonNumber(m.residualAcceleration)}};
+}
+
 } // namespace posicast::cli

@@ -3,6 +3,7 @@
 // that names the bad value, and output in human form or as JSON.
 
 #include "app/cli/cli_command.hpp"
+#include "core/control/response_metrics.hpp"
 
 #include <QCommandLineParser>
 #include <QJsonDocument>
@@ -27,5 +28,13 @@ QTextStream& err();
 
 // Prints a JSON object on one line (for scripts) followed by a newline.
 void printJson(const QJsonObject& object);
+
+// A number, or null where it is not finite (JSON has no NaN).
+QJsonValue jsonNumber(double v);
+
+// One step's metrics as every subcommand writes them (run, sessions show, sessions whatif): timeS (of the
+// step, from the record's start), from, to, overshootPercent, settlingBandPercent, settlingTimeS,
+// residualRms, rmsAcceleration, residualAcceleration.
+QJsonObject stepMetricsJson(const control::StepMetrics& m, double rateHz);
 
 } // namespace posicast::cli

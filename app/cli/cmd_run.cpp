@@ -21,18 +21,10 @@
 namespace posicast::cli {
 namespace {
 
+// The estimates' history (T for its convergence time, the rest for their final values).
 struct Recorded {
-    std::vector<double> reference, output, acceleration, delay, a, b, wn, zeta, k1;
+    std::vector<double> delay, a, b, wn, zeta, k1;
 };
-
-// RMS of x over [begin, end).
-double rms(const std::vector<double>& x, std::size_t begin, std::size_t end)
-{
-    double sum = 0.0;
-    for (std::size_t i = begin; i < end; ++i)
-        sum += x[i] * x[i];
-    return end > begin ? std::sqrt(sum / double(end - begin)) : 0.0;
-}
 
 // The first time after which x stays within `band` (relative) of its final value [s]; NaN if empty.
 double convergenceTimeS(const std::vector<double>& x, double rateHz, double band)
@@ -69,11 +61,6 @@ QJsonObject serialJson(const rig::SerialRig& r)
 QString number(double v, int decimals)
 {
     return std::isfinite(v) ? QString::number(v, 'f', decimals) : QStringLiteral("-");
-}
-
-QJsonValue jsonNumber(double v)
-{
-    return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
 }
 
 // --record: the recorder on the run's recorder queue; a library that cannot be opened is a run error.
@@ -230,8 +217,13 @@ int runRun(const QStringList& args)
     }
 
     Recorded rec;
+    // Per-step metrics on the rig's output channel, measured online as the frames arrive (the one metrics
+    // API, as `sessions show` and the Compare window measure a recorded run).
+    const control::MetricOptions metricOptions;
+    control::StepMeter meter(rateHz, metricOptions);
+    std::vector<control::StepMetrics> steps;
     const std::size_t expected = static_cast<std::size_t>(worker.pipeline().durationTicks());
-    for (auto* v : {&rec.reference, &rec.output, &rec.acceleration, &rec.delay, &rec.a, &rec.b, &rec.wn, &rec.zeta, &rec.k1})
+    for (auto* v : {&rec.delay, &rec.a, &rec.b, &rec.wn, &rec.zeta, &rec.k1})
         v->reserve(expected);
     worker.start();
     engine::Frame frame;
@@ -239,9 +231,9 @@ int runRun(const QStringList& args)
         bool any = false;
         while (worker.uiFrames().pop(frame)) {
             any = true;
-            rec.reference.push_back(frame.values[engine::kChanReference]);
-            rec.output.push_back(frame.values[engine::kChanOutput]);
-            rec.acceleration.push_back(frame.values[engine::kChanAcceleration]);
+            if (meter.add({frame.values[engine::kChanReference], frame.values[engine::kChanOutput],
+                           frame.values[engine::kChanShapedReference], frame.values[engine::kChanAcceleration]}))
+                steps.push_back(meter.completed());
             rec.delay.push_back(frame.values[engine::kChanDelay]);
             rec.a.push_back(frame.values[engine::kChanEstimateA]);
             rec.b.push_back(frame.values[engine::kChanEstimateB]);
@@ -272,11 +264,8 @@ int runRun(const QStringList& args)
     const engine::EngineStatistics stats = worker.statistics();
     const QString faultText = serialRig && serialRig->faulted() ? QString::fromStdString(serialRig->faultMessage()) : QString();
 
-    // Per-step metrics on the rig's output channel (3 % band as seed 001; residual after 2 s).
-    control::MetricOptions metricOptions;
-    metricOptions.settlingBand = 0.03;
-    metricOptions.residualWindow = 2.0;
-    const std::vector<control::StepMetrics> steps = control::stepMetrics(rec.reference, rec.output, rateHz, metricOptions);
+    if (meter.finish())
+        steps.push_back(meter.completed());
     const bool adaptiveRun = experiment.adaptive.enabled;
     const double convergence = adaptiveRun ? convergenceTimeS(rec.delay, rateHz, 0.02) : std::nan("");
     const double speed = stats.wallTimeS > 0.0 ? double(stats.ticks) / rateHz / stats.wallTimeS : 0.0;
@@ -285,21 +274,19 @@ int runRun(const QStringList& args)
     if (parser.isSet(json)) {
         QJsonArray stepArray;
         for (const control::StepMetrics& s : steps)
-            stepArray.append(QJsonObject{{QStringLiteral("timeS"), double(s.begin) / rateHz},
-                                         {QStringLiteral("from"), s.from},
-                                         {QStringLiteral("to"), s.to},
-                                         {QStringLiteral("overshoot"), jsonNumber(s.overshoot)},
-                                         {QStringLiteral("settlingTimeS"), jsonNumber(s.settlingTime)},
-                                         {QStringLiteral("residualRms"), jsonNumber(s.residualRms)},
-                                         {QStringLiteral("rmsAccelerationG"), rms(rec.acceleration, s.begin, s.end)}});
+            stepArray.append(stepMetricsJson(s, rateHz));
         const auto last = [](const std::vector<double>& v) { return v.empty() ? std::nan("") : v.back(); };
         printJson({{QStringLiteral("rig"), rig.source},
                    {QStringLiteral("experiment"), experiment.source},
                    {QStringLiteral("shaper"), QLatin1String(engine::shaperMethodName(experiment.shaper.method))},
                    {QStringLiteral("adaptive"), adaptiveRun},
                    {QStringLiteral("seed"), double(experiment.seed)},
+                   {QStringLiteral("measuredChannel"), QLatin1String(engine::channel::kOutput)},
+                   {QStringLiteral("settlingBandPercent"), 100.0 * metricOptions.settlingBand},
+                   {QStringLiteral("residualWindowS"), metricOptions.residualWindow},
                    {QStringLiteral("steps"), stepArray},
-                   {QStringLiteral("rmsAccelerationG"), rms(rec.acceleration, 0, rec.acceleration.size())},
+                   {QStringLiteral("rmsAcceleration"), jsonNumber(meter.rmsAcceleration())},
+                   {QStringLiteral("residualAcceleration"), jsonNumber(meter.residualAcceleration())},
                    {QStringLiteral("estimates"), QJsonObject{{QStringLiteral("A"), jsonNumber(last(rec.a))},
                                                              {QStringLiteral("B"), jsonNumber(last(rec.b))},
                                                              {QStringLiteral("wn"), jsonNumber(last(rec.wn))},
@@ -328,7 +315,7 @@ int runRun(const QStringList& args)
                  .arg(rateHz)
                  .arg(experiment.seed)
           << '\n';
-    out() << tr("   time    from ->     to   overshoot  settling(3%)  residual RMS  RMS acc [g]") << '\n';
+    out() << tr("   time    from ->     to   overshoot  settling(%1 %)  residual RMS  RMS acc [g]").arg(100.0 * metricOptions.settlingBand) << '\n';
     for (const control::StepMetrics& s : steps)
         out() << QStringLiteral("%1 s %2 -> %3 %4 %  %5 s  %6 %7  %8\n")
                      .arg(double(s.begin) / rateHz, 6, 'f', 2)
@@ -338,8 +325,8 @@ int runRun(const QStringList& args)
                      .arg(number(s.settlingTime, 3), 9)
                      .arg(number(s.residualRms, 5), 12)
                      .arg(unit)
-                     .arg(number(rms(rec.acceleration, s.begin, s.end), 4), 10);
-    out() << tr("RMS acceleration over the run: %1 g").arg(rms(rec.acceleration, 0, rec.acceleration.size()), 0, 'f', 4) << '\n';
+                     .arg(number(s.rmsAcceleration, 4), 10);
+    out() << tr("RMS acceleration over the run: %1 g").arg(number(meter.rmsAcceleration(), 4)) << '\n';
     if (adaptiveRun && !rec.delay.empty())
         out() << tr("Final estimates: A %1, B %2 s, wn %3 rad/s, zeta %4, T %5 s, K1 %6; T within 2 % of its final value from %7 s")
                      .arg(rec.a.back(), 0, 'f', 4).arg(rec.b.back(), 0, 'f', 5).arg(rec.wn.back(), 0, 'f', 3)

@@ -11,6 +11,7 @@
 #include <QJsonArray>
 #include <QJsonParseError>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -65,18 +66,26 @@ qint64 sessionId(const QStringList& positional)
     return id;
 }
 
-QJsonValue jsonNumber(double v)
+// A record's metrics as JSON: the band and window it was measured with, every step, the acceleration figures.
+QJsonObject toJson(const control::ResponseMetrics& m, const control::MetricOptions& options, double rateHz)
 {
-    return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
+    QJsonArray steps;
+    for (const control::StepMetrics& step : m.steps)
+        steps.append(stepMetricsJson(step, rateHz));
+    return {{QStringLiteral("settlingBandPercent"), 100.0 * m.settlingBand},
+            {QStringLiteral("residualWindowS"), options.residualWindow},
+            {QStringLiteral("steps"), steps},
+            {QStringLiteral("rmsAcceleration"), jsonNumber(m.rmsAcceleration)},
+            {QStringLiteral("residualAcceleration"), jsonNumber(m.residualAcceleration)}};
 }
 
-QJsonObject toJson(const storage::ResponseMetrics& m)
+// The metrics of r, r_shaped, the measured output and acc (channels of one record, of equal length).
+control::ResponseMetrics recordMetrics(const std::vector<double>& reference, const std::vector<double>& shaped,
+                                       const std::vector<double>& output, const std::vector<double>& acceleration,
+                                       double rateHz)
 {
-    return {{QStringLiteral("overshootPercent"), jsonNumber(m.overshootPercent)},
-            {QStringLiteral("settlingTimeS"), jsonNumber(m.settlingTimeS)},
-            {QStringLiteral("residualRms"), jsonNumber(m.residualRms)},
-            {QStringLiteral("residualAcceleration"), jsonNumber(m.residualAcceleration)},
-            {QStringLiteral("rmsAcceleration"), jsonNumber(m.rmsAcceleration)}};
+    const std::size_t n = std::min(reference.size(), output.size());
+    return control::responseMetrics({std::span(reference).first(n), std::span(output).first(n), shaped, acceleration}, rateHz);
 }
 
 // sessions whatif: the recorded reference re-run with another shaper; per-step metrics side by side.
@@ -122,14 +131,14 @@ int whatIf(const std::string& path, qint64 id, const QCommandLineParser& parser)
         return index < 0 ? std::vector<double>{} : reader->samples(index, reader->firstTick(), reader->endTick()).values;
     };
     const double rateHz = reader->summary().sampleRateHz;
-    const std::vector<double> originalAcc = recorded(ch::kAcceleration), rerunAcc = storage::channelValues(run, ch::kAcceleration);
-    const auto original = storage::stepResponses(recorded(ch::kReference), recorded(ch::kShapedReference),
-                                                 recorded(ch::kPosition), originalAcc, rateHz);
-    const auto rerun = storage::stepResponses(storage::channelValues(run, ch::kReference),
-                                              storage::channelValues(run, ch::kShapedReference),
-                                              storage::channelValues(run, ch::kPosition), rerunAcc, rateHz);
-    const storage::ResponseMetrics wholeOriginal = storage::responseMetrics({}, {}, {}, originalAcc, rateHz);
-    const storage::ResponseMetrics wholeRerun = storage::responseMetrics({}, {}, {}, rerunAcc, rateHz);
+    const char* measured = storage::measuredChannel(*reader);
+    const control::ResponseMetrics originalMetrics = recordMetrics(recorded(ch::kReference), recorded(ch::kShapedReference),
+                                                                   recorded(measured), recorded(ch::kAcceleration), rateHz);
+    const control::ResponseMetrics rerunMetrics =
+        recordMetrics(storage::channelValues(run, ch::kReference), storage::channelValues(run, ch::kShapedReference),
+                      storage::channelValues(run, measured), storage::channelValues(run, ch::kAcceleration), rateHz);
+    const std::vector<control::StepMetrics>& original = originalMetrics.steps;
+    const std::vector<control::StepMetrics>& rerun = rerunMetrics.steps;
     const QString shaper = QString::fromLatin1(engine::shaperMethodName(run.experiment.shaper.method));
     const std::size_t steps = std::min(original.size(), rerun.size());
 
@@ -139,9 +148,9 @@ int whatIf(const std::string& path, qint64 id, const QCommandLineParser& parser)
             stepArray.append(QJsonObject{{QStringLiteral("timeS"), double(original[k].begin) / rateHz},
                                          {QStringLiteral("from"), original[k].from},
                                          {QStringLiteral("to"), original[k].to},
-                                         {QStringLiteral("original"), toJson(original[k].metrics)},
-                                         {QStringLiteral("whatIf"), toJson(rerun[k].metrics)},
-                                         {QStringLiteral("rmsRatio"), jsonNumber(storage::rmsRatio(original[k].metrics, rerun[k].metrics))}});
+                                         {QStringLiteral("original"), stepMetricsJson(original[k], rateHz)},
+                                         {QStringLiteral("whatIf"), stepMetricsJson(rerun[k], rateHz)},
+                                         {QStringLiteral("rmsRatio"), jsonNumber(control::rmsRatio(original[k].rmsAcceleration, rerun[k].rmsAcceleration))}});
         printJson({{QStringLiteral("session"), static_cast<qint64>(id)},
                    {QStringLiteral("shaper"), shaper},
                    {QStringLiteral("adaptive"), run.experiment.adaptive.enabled},
@@ -149,10 +158,12 @@ int whatIf(const std::string& path, qint64 id, const QCommandLineParser& parser)
                    {QStringLiteral("setPoints"), static_cast<qint64>(run.experiment.reference.setPoints.size())},
                    {QStringLiteral("frames"), static_cast<qint64>(run.frames.size())},
                    {QStringLiteral("recordedSession"), run.sessionId > 0 ? QJsonValue(static_cast<qint64>(run.sessionId)) : QJsonValue()},
+                   {QStringLiteral("measuredChannel"), QLatin1String(measured)},
+                   {QStringLiteral("settlingBandPercent"), 100.0 * originalMetrics.settlingBand},
                    {QStringLiteral("steps"), stepArray},
-                   {QStringLiteral("rmsAcceleration"), QJsonObject{{QStringLiteral("original"), jsonNumber(wholeOriginal.rmsAcceleration)},
-                                                                   {QStringLiteral("whatIf"), jsonNumber(wholeRerun.rmsAcceleration)},
-                                                                   {QStringLiteral("ratio"), jsonNumber(storage::rmsRatio(wholeOriginal, wholeRerun))}}}});
+                   {QStringLiteral("rmsAcceleration"), QJsonObject{{QStringLiteral("original"), jsonNumber(originalMetrics.rmsAcceleration)},
+                                                                   {QStringLiteral("whatIf"), jsonNumber(rerunMetrics.rmsAcceleration)},
+                                                                   {QStringLiteral("ratio"), jsonNumber(control::rmsRatio(originalMetrics.rmsAcceleration, rerunMetrics.rmsAcceleration))}}}});
         return 0;
     }
     const auto num = [](double v, int decimals) { return std::isfinite(v) ? QString::number(v, 'f', decimals) : QStringLiteral("-"); };
@@ -162,21 +173,22 @@ int whatIf(const std::string& path, qint64 id, const QCommandLineParser& parser)
                               run.experiment.adaptive.enabled ? tr(" (adaptive)") : QString())
                  .arg(run.experiment.reference.setPoints.size()).arg(run.frames.size())
           << '\n';
-    out() << tr("Each column: original, what if. Settling 2 %, residual = half the peak-to-peak acceleration after the move.") << '\n';
+    out() << tr("Each column: original, what if. Settling in a %1 % band, residual = half the peak-to-peak acceleration after the move.")
+                 .arg(100.0 * originalMetrics.settlingBand) << '\n';
     out() << tr("    time  from ->    to    overshoot [%]     settling [s]     residual acc          RMS acc  ratio") << '\n';
     for (std::size_t k = 0; k < steps; ++k) {
-        const storage::ResponseMetrics& a = original[k].metrics;
-        const storage::ResponseMetrics& b = rerun[k].metrics;
+        const control::StepMetrics& a = original[k];
+        const control::StepMetrics& b = rerun[k];
         out() << QStringLiteral("%1 s %2 -> %3  %4  %5  %6  %7  %8\n")
                      .arg(double(original[k].begin) / rateHz, 6, 'f', 2)
                      .arg(original[k].from, 5, 'f', 2).arg(original[k].to, 5, 'f', 2)
-                     .arg(pair(a.overshootPercent, b.overshootPercent, 1), pair(a.settlingTimeS, b.settlingTimeS, 3),
+                     .arg(pair(100.0 * a.overshoot, 100.0 * b.overshoot, 1), pair(a.settlingTime, b.settlingTime, 3),
                           pair(a.residualAcceleration, b.residualAcceleration, 4), pair(a.rmsAcceleration, b.rmsAcceleration, 4),
-                          num(storage::rmsRatio(a, b), 3));
+                          num(control::rmsRatio(a.rmsAcceleration, b.rmsAcceleration), 3));
     }
     out() << tr("RMS acceleration over the run: %1 -> %2 (ratio %3)")
-                 .arg(num(wholeOriginal.rmsAcceleration, 4), num(wholeRerun.rmsAcceleration, 4),
-                      num(storage::rmsRatio(wholeOriginal, wholeRerun), 3))
+                 .arg(num(originalMetrics.rmsAcceleration, 4), num(rerunMetrics.rmsAcceleration, 4),
+                      num(control::rmsRatio(originalMetrics.rmsAcceleration, rerunMetrics.rmsAcceleration), 3))
           << '\n';
     if (run.sessionId > 0)
         err() << tr("Recorded session %1 (%2 frames)").arg(run.sessionId).arg(run.frames.size()) << '\n';
@@ -268,10 +280,15 @@ int runSessions(const QStringList& args)
             events.append(QJsonObject{{QStringLiteral("tick"), static_cast<qint64>(e.tick)},
                                       {QStringLiteral("kind"), QString::fromStdString(e.kind)},
                                       {QStringLiteral("payload"), parseJson(e.payloadJson)}});
+        const storage::MetricsWindow window;
+        const control::ResponseMetrics metrics = storage::sessionMetrics(reader, window);
         if (parser.isSet(json)) {
             QJsonObject o = toJson(s);
             o.insert(QStringLiteral("signals"), signalArray);
             o.insert(QStringLiteral("events"), events);
+            QJsonObject m = toJson(metrics, window.options, s.sampleRateHz);
+            m.insert(QStringLiteral("measuredChannel"), QLatin1String(storage::measuredChannel(reader)));
+            o.insert(QStringLiteral("metrics"), m);
             printJson(o);
             return 0;
         }
@@ -289,6 +306,19 @@ int runSessions(const QStringList& args)
         for (const auto& e : reader.events())
             out() << "    " << e.tick << ' ' << QString::fromStdString(e.kind) << ' '
                   << QString::fromStdString(e.payloadJson) << '\n';
+        out() << tr("  metrics of %1 per step (settling in a %2 % band, residual RMS from %3 s):")
+                     .arg(QLatin1String(storage::measuredChannel(reader)))
+                     .arg(100.0 * metrics.settlingBand)
+                     .arg(window.options.residualWindow)
+              << '\n';
+        for (const control::StepMetrics& m : metrics.steps)
+            out() << tr("    %1 s  %2 -> %3: overshoot %4 %, settling %5 s, residual RMS %6")
+                         .arg(double(m.begin) / s.sampleRateHz, 0, 'f', 3)
+                         .arg(m.from).arg(m.to)
+                         .arg(std::isfinite(m.overshoot) ? QString::number(100.0 * m.overshoot, 'f', 1) : QStringLiteral("-"))
+                         .arg(std::isfinite(m.settlingTime) ? QString::number(m.settlingTime, 'f', 3) : tr("not settled"))
+                         .arg(std::isfinite(m.residualRms) ? QString::number(m.residualRms, 'g', 4) : QStringLiteral("-"))
+                  << '\n';
         return 0;
     }
     if (action == QLatin1String("export")) {

@@ -8,12 +8,13 @@ add_library(posicast_control STATIC
     response_metrics.cpp
     adaptive_tuner.cpp
     delayed_input_tuning.cpp
-    discrete_filter.cpp
     estimator.cpp
+    iir.cpp
     lti.cpp
     pole_zero_shaper.cpp
     reference_model.cpp
     rls.cpp
+    zero_phase_filter.cpp
 )
 target_include_directories(posicast_control PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(posicast_control PUBLIC Eigen3::Eigen)

@@ -60,9 +60,20 @@ TransferFunction::TransferFunction(Polynomial numerator, Polynomial denominator)
 {
     if (m_den.isZero())
         throw std::invalid_argument("transfer function: the denominator is zero");
-    if (m_num.degree() > m_den.degree())
-        throw std::invalid_argument("transfer function: improper (numerator degree " + std::to_string(m_num.degree()) +
-                                    " > denominator degree " + std::to_string(m_den.degree()) + ")");
+}
+
+TransferFunction TransferFunction::fromDescending(const std::vector<double>& numerator, const std::vector<double>& denominator)
+{
+    const auto ascending = [](const std::vector<double>& d, const char* what) {
+        for (double c : d)
+            if (!std::isfinite(c))
+                throw std::invalid_argument(std::string(what) + " has a coefficient that is not finite");
+        return Polynomial(std::vector<double>(d.rbegin(), d.rend()));
+    };
+    const Polynomial den = ascending(denominator, "denominator");
+    if (den.isZero())
+        throw std::invalid_argument("denominator is zero (or empty)");
+    return {ascending(numerator, "numerator"), den};
 }
 
 std::vector<std::complex<double>> TransferFunction::zeros() const
@@ -102,6 +113,10 @@ TransferFunction toTransferFunction(const ZeroPoleGain& zpk)
 
 StateSpace toStateSpace(const TransferFunction& g)
 {
+    if (!g.isProper())
+        throw std::invalid_argument("transfer function: improper (numerator degree " + std::to_string(g.numerator().degree()) +
+                                    " > denominator degree " + std::to_string(g.denominator().degree()) +
+                                    "): it has no state-space realisation");
     const int n = g.denominator().degree();
     const double lead = g.denominator().leading();
     const double d = g.numerator().coefficient(n) / lead;

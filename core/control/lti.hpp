@@ -33,19 +33,29 @@
 
 namespace posicast::control {
 
-// num(s) / den(s). Proper (deg num <= deg den) and den not zero; the constructor throws otherwise.
+// num(s) / den(s), den not zero (the constructor throws otherwise). It may be improper: a QFT controller's
+// lone zero s/w + 1 is one; what realises it (toStateSpace, tustin, zoh) refuses an improper one. The one
+// continuous transfer function of Posicast: rigs' loops, experiments' F and G, QFT plants, controllers,
+// weights and tracking bounds (qft::Rational names it there).
 class TransferFunction {
 public:
+    TransferFunction() : m_num{1.0}, m_den{1.0} {} // 1
     TransferFunction(Polynomial numerator, Polynomial denominator);
+    // Coefficients in descending powers of s, as written on paper: {1, 10, 25} is s^2 + 10 s + 25. Throws
+    // std::invalid_argument for a non-finite coefficient or an empty or zero denominator.
+    static TransferFunction fromDescending(const std::vector<double>& numerator, const std::vector<double>& denominator);
     static TransferFunction gain(double k) { return {Polynomial{k}, Polynomial{1.0}}; }
 
     const Polynomial& numerator() const { return m_num; }
     const Polynomial& denominator() const { return m_den; }
+    bool isProper() const { return m_num.degree() <= m_den.degree(); }
     std::vector<std::complex<double>> poles() const { return m_den.roots(); }
     std::vector<std::complex<double>> zeros() const;
 
     std::complex<double> operator()(std::complex<double> s) const { return m_num(s) / m_den(s); }
     std::complex<double> frequencyResponse(double omega) const { return (*this)({0.0, omega}); } // omega [rad/s]
+
+    friend bool operator==(const TransferFunction& a, const TransferFunction& b) = default; // same coefficients
 
 private:
     Polynomial m_num;
@@ -58,6 +68,7 @@ TransferFunction parallel(const TransferFunction& a, const TransferFunction& b);
 // g / (1 - g h) (positive, sign = +1).
 TransferFunction feedback(const TransferFunction& g, const TransferFunction& h, int sign = -1);
 TransferFunction operator*(double k, const TransferFunction& g);
+inline TransferFunction operator*(const TransferFunction& a, const TransferFunction& b) { return series(a, b); }
 
 // k * prod(s - z_i) / prod(s - p_i). Complex zeros and poles come in conjugate pairs.
 struct ZeroPoleGain {
@@ -72,7 +83,7 @@ TransferFunction toTransferFunction(const ZeroPoleGain& zpk);
 struct StateSpace {
     Eigen::MatrixXd A, B, C, D;
 };
-// Controllable canonical form of a proper transfer function.
+// Controllable canonical form of a proper transfer function (throws std::invalid_argument for an improper one).
 StateSpace toStateSpace(const TransferFunction& g);
 // G(s) = C (sI - A)^{-1} B + D via det(sI - A + B C) - det(sI - A) + D det(sI - A) (single input/output).
 TransferFunction toTransferFunction(const StateSpace& sys);

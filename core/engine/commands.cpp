@@ -1,5 +1,6 @@
 #include "core/engine/commands.hpp"
 
+#include "core/control/iir.hpp"
 #include "core/control/impulse_shapers.hpp"
 #include "core/control/lti.hpp"
 #include "core/control/pole_zero_shaper.hpp"
@@ -11,35 +12,20 @@
 namespace posicast::engine {
 namespace {
 
-DiscreteTf discretise(const ContinuousTf& tf, double sampleRateHz, const char* what)
+OuterLoopSections discretise(const control::TransferFunction& tf, double sampleRateHz, const char* what)
 {
-    if (tf.denominator.empty() || tf.numerator.empty())
-        throw std::invalid_argument(std::string(what) + ": empty transfer function");
-    const std::size_t order = tf.denominator.size() - 1;
-    if (order > kMaxOuterLoopOrder)
+    const int order = tf.denominator().degree();
+    if (order > static_cast<int>(kMaxOuterLoopOrder))
         throw std::invalid_argument(std::string(what) + ": order " + std::to_string(order) + " above "
                                     + std::to_string(kMaxOuterLoopOrder));
-    const control::DiscreteTransferFunction h = control::toDiscreteTransferFunction(
-        control::discretiseTustin(control::toStateSpace(transferFunction(tf)), 1.0 / sampleRateHz));
-    DiscreteTf out;
-    out.order = static_cast<std::uint32_t>(std::max(h.a.size(), h.b.size()) - 1);
-    if (out.order > kMaxOuterLoopOrder)
-        throw std::invalid_argument(std::string(what) + ": discretised order too high");
-    for (std::size_t i = 0; i < h.b.size(); ++i)
-        out.b[i] = h.b[i] / h.a[0];
-    for (std::size_t i = 0; i < h.a.size(); ++i)
-        out.a[i] = h.a[i] / h.a[0];
-    return out;
+    try {
+        return OuterLoopSections::from(control::tustin(tf, 1.0 / sampleRateHz), what);
+    } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(std::string(what) + ": " + e.what());
+    }
 }
 
 } // namespace
-
-control::TransferFunction transferFunction(const ContinuousTf& tf)
-{
-    // ContinuousTf is in descending powers of s, Polynomial in ascending ones.
-    return {control::Polynomial(std::vector<double>(tf.numerator.rbegin(), tf.numerator.rend())),
-            control::Polynomial(std::vector<double>(tf.denominator.rbegin(), tf.denominator.rend()))};
-}
 
 Command Command::of(Kind kind, double value)
 {
@@ -80,7 +66,8 @@ Command Command::setShaper(const ShaperSpec& spec)
     return c;
 }
 
-Command Command::setOuterLoop(const ContinuousTf& prefilter, const ContinuousTf& controller, double sampleRateHz)
+Command Command::setOuterLoop(const control::TransferFunction& prefilter, const control::TransferFunction& controller,
+                              double sampleRateHz)
 {
     if (!(sampleRateHz > 0.0))
         throw std::invalid_argument("outer loop: sample rate must be positive, got " + std::to_string(sampleRateHz));

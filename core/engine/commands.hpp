@@ -4,6 +4,7 @@
 // discretised controller) is computed by the builder on the sending thread, and the worker only copies.
 // The worker applies commands at a tick boundary, before the tick's reference is read.
 
+#include "core/control/iir.hpp"
 #include "core/control/impulse_sequence.hpp"
 #include "core/control/lti.hpp"
 #include "core/control/mode.hpp"
@@ -17,6 +18,10 @@ namespace posicast::engine {
 
 inline constexpr std::size_t kMaxShaperModes = 4;
 inline constexpr std::size_t kMaxOuterLoopOrder = 8;
+inline constexpr std::size_t kMaxOuterLoopSections = (kMaxOuterLoopOrder + 1) / 2;
+
+// F(z) or G(z) of the outer loop as second-order sections, in fixed arrays.
+using OuterLoopSections = control::FixedSos<kMaxOuterLoopSections>;
 
 enum class ShaperMethod : std::uint8_t {
     Off,        // r passes unchanged
@@ -36,22 +41,6 @@ struct ShaperSpec {
     double modelFrequencyRadS = 12.0;      // PoleZero: reference model M(s) omega_m [rad/s] (seed 000: 12)
     double modelDamping = 1.0;             // PoleZero: zeta_m (seed 000: M = 144/(s+12)^2)
 };
-
-// A discrete SISO transfer function b(z^-1)/a(z^-1), a[0] = 1 (coefficients of z^0, z^-1, ...).
-struct DiscreteTf {
-    std::uint32_t order = 0;
-    std::array<double, kMaxOuterLoopOrder + 1> b{};
-    std::array<double, kMaxOuterLoopOrder + 1> a{};
-};
-
-// A continuous transfer function, coefficients in descending powers of s.
-struct ContinuousTf {
-    std::vector<double> numerator;
-    std::vector<double> denominator;
-};
-
-// As control's TransferFunction (throws std::invalid_argument for an improper or empty one).
-control::TransferFunction transferFunction(const ContinuousTf& tf);
 
 struct Command {
     enum class Kind : std::uint8_t {
@@ -75,14 +64,15 @@ struct Command {
     control::ImpulseSequence impulses{};   // SetShaper (impulse methods; on continuous time, unit sum)
     double poleZeroA = 1.0;      // SetShaper, PoleZero: A, B of seed 000 Eq. 13 for the first mode
     double poleZeroB = 0.0;      // [s]
-    DiscreteTf prefilter{};      // SetOuterLoop: F(z)
-    DiscreteTf controller{};     // SetOuterLoop: G(z)
+    OuterLoopSections prefilter{};   // SetOuterLoop: F(z)
+    OuterLoopSections controller{};  // SetOuterLoop: G(z)
 
     static Command of(Kind kind, double value = 0.0);
     // Designs the impulse sequence of spec at design time; throws std::invalid_argument for a bad spec.
     static Command setShaper(const ShaperSpec& spec);
-    // Discretises F and G (Tustin) at sampleRateHz; throws std::invalid_argument if improper or too long.
-    static Command setOuterLoop(const ContinuousTf& prefilter, const ContinuousTf& controller, double sampleRateHz);
+    // Discretises F and G (Tustin, control::tustin) at sampleRateHz; throws std::invalid_argument if improper or too long.
+    static Command setOuterLoop(const control::TransferFunction& prefilter, const control::TransferFunction& controller,
+                                double sampleRateHz);
 };
 
 } // namespace posicast::engine

@@ -141,21 +141,23 @@ bool positive(double v) { return v > 0.0; }
 bool nonNegative(double v) { return v >= 0.0; }
 bool unitOpen(double v) { return v > 0.0 && v < 1.0; }
 
-ContinuousTf readTf(const Reader& r, const QJsonObject& o, const QString& path, const char* key)
+// (unqualified, so that lupdate keeps the messages in this file's context)
+using control::TransferFunction;
+
+TransferFunction readTf(const Reader& r, const QJsonObject& o, const QString& path, const char* key)
 {
     const QJsonObject tf = r.object(o, path, key);
     const QString full = Reader::join(path, QLatin1String(key));
     r.onlyKeys(tf, full, {"numerator", "denominator"});
-    ContinuousTf out;
-    out.numerator = r.numbers(tf.value(QLatin1String("numerator")), full + QStringLiteral(".numerator"));
-    out.denominator = r.numbers(tf.value(QLatin1String("denominator")), full + QStringLiteral(".denominator"));
-    if (out.denominator.empty() || out.denominator.front() == 0.0)
+    const std::vector<double> numerator = r.numbers(tf.value(QLatin1String("numerator")), full + QStringLiteral(".numerator"));
+    const std::vector<double> denominator = r.numbers(tf.value(QLatin1String("denominator")), full + QStringLiteral(".denominator"));
+    if (denominator.empty() || denominator.front() == 0.0)
         r.fail(full + QStringLiteral(".denominator"), tr("needs a nonzero leading coefficient (descending powers of s)"));
-    if (out.numerator.empty() || out.numerator.size() > out.denominator.size())
+    if (numerator.empty() || numerator.size() > denominator.size())
         r.fail(full + QStringLiteral(".numerator"), tr("must not be longer than the denominator (a proper transfer function)"));
-    if (out.denominator.size() - 1 > kMaxOuterLoopOrder)
+    if (denominator.size() - 1 > kMaxOuterLoopOrder)
         r.fail(full + QStringLiteral(".denominator"), tr("order above %1").arg(kMaxOuterLoopOrder));
-    return out;
+    return TransferFunction::fromDescending(numerator, denominator);
 }
 
 void readArm(const Reader& r, const QJsonObject& o, rig::FlexibleArmParameters& p)

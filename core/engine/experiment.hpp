@@ -36,8 +36,9 @@ struct RigConfig {
     rig::FlexibleArmParameters arm;
     rig::PendulumParameters pendulum;
     // Outer loop (rigs that do not close their own loop): u = G (F r_shaped - y). Seed 001's by default.
-    ContinuousTf prefilter{{6.0688}, {1.0, 6.069}};
-    ContinuousTf controller{{1955.8085, 1955.8085 * 1.616}, {1.0, 17.46 + 29.17, 17.46 * 29.17}};
+    control::TransferFunction prefilter = control::TransferFunction::fromDescending({6.0688}, {1.0, 6.069});
+    control::TransferFunction controller =
+        control::TransferFunction::fromDescending({1955.8085, 1955.8085 * 1.616}, {1.0, 17.46 + 29.17, 17.46 * 29.17});
 };
 
 struct ReferenceProgram {

@@ -25,7 +25,7 @@ Eigen::MatrixXd closedLoopStateMatrix(const RigConfig& rig)
     Eigen::RowVectorXd cp = Eigen::RowVectorXd::Zero(6);
     cp(0) = 1.0;
 
-    const control::StateSpace g = control::toStateSpace(transferFunction(rig.controller));
+    const control::StateSpace g = control::toStateSpace(rig.controller);
     const Eigen::Index n = g.A.rows();
     Eigen::MatrixXd a(6 + n, 6 + n);
     a.topLeftCorner(6, 6) = ap - bp * g.D(0, 0) * cp;

@@ -20,31 +20,10 @@ namespace {
 // impulses many times over).
 constexpr double kMaxShaperDurationS = 10.0;
 
-// The outer loop's F and G: direct form II transposed on fixed arrays, so that Command::SetOuterLoop swaps
-// coefficients in the worker without allocation. Coefficients apart from state: a new design of the same
-// order keeps the state (no jump at rest); another order starts from rest.
-class OuterLoopFilter {
-public:
-    void set(const DiscreteTf& tf) noexcept
-    {
-        if (tf.order != m_tf.order)
-            m_state.fill(0.0);
-        m_tf = tf;
-    }
-    double step(double u) noexcept
-    {
-        const std::size_t n = m_tf.order;
-        const double y = m_tf.b[0] * u + (n > 0 ? m_state[0] : 0.0);
-        for (std::size_t i = 0; i < n; ++i)
-            m_state[i] = m_tf.b[i + 1] * u - m_tf.a[i + 1] * y + (i + 1 < n ? m_state[i + 1] : 0.0);
-        return y;
-    }
-    void reset() noexcept { m_state.fill(0.0); }
-
-private:
-    DiscreteTf m_tf{};
-    std::array<double, kMaxOuterLoopOrder> m_state{};
-};
+// The outer loop's F and G: second-order sections on fixed arrays (control::SosFilter), so that
+// Command::SetOuterLoop swaps coefficients in the worker without allocation. A new design with as many
+// sections keeps the state (no jump at rest); another one starts from rest.
+using OuterLoopFilter = control::SosFilter<kMaxOuterLoopSections>;
 
 control::ShaperMethod designMethod(ShaperMethod m)
 {
@@ -337,8 +316,8 @@ void Pipeline::apply(const Command& c) noexcept
         break;
     case Command::Kind::SetOuterLoop:
         if (!s.rig->info().closesInnerLoop) {
-            s.prefilter.set(c.prefilter);
-            s.controller.set(c.controller);
+            s.prefilter.setCoefficients(c.prefilter);
+            s.controller.setCoefficients(c.controller);
         }
         break;
     case Command::Kind::EmergencyStop:

@@ -22,7 +22,7 @@ std::vector<LoopPoint> nominalLoop(const Design& design, const std::vector<doubl
     double previous = 0.0;
     for (std::size_t i = 0; i < omegasRadPerSec.size(); ++i) {
         const double w = omegasRadPerSec[i];
-        const std::complex<double> l = p0.atFrequency(w) * design.controller.atFrequency(w);
+        const std::complex<double> l = p0.frequencyResponse(w) * design.controller.atFrequency(w);
         double phase = nicholsPhaseDeg(l);
         if (i > 0)  // unwrap: the step between neighbours stays within +-180 deg
             phase += 360.0 * std::round((previous - phase) / 360.0);
@@ -77,7 +77,7 @@ std::vector<CheckRow> familyCheck(const Design& design, const std::vector<double
         const std::complex<double> g = design.controller.atFrequency(w);
         double maxT = 0, maxS = 0, maxPS = 0, maxGS = 0;
         for (std::size_t i = 0; i < plants.size(); ++i) {
-            const std::complex<double> p = plants[i].atFrequency(w);
+            const std::complex<double> p = plants[i].frequencyResponse(w);
             const std::complex<double> s = 1.0 / (1.0 + p * g);
             maxT = std::max(maxT, std::abs(p * g * s));
             maxS = std::max(maxS, std::abs(s));
@@ -101,8 +101,8 @@ std::vector<CheckRow> familyCheck(const Design& design, const std::vector<double
             case SpecKind::Tracking: {
                 row(CheckQuantity::TrackingSpread, *maxIt - *minIt);
                 const double fDb = toDb(std::abs(design.prefilter.atFrequency(w)));
-                const double aDb = toDb(std::abs(spec.alpha.atFrequency(w)));
-                const double bDb = toDb(std::abs(spec.beta.atFrequency(w)));
+                const double aDb = toDb(std::abs(spec.alpha.frequencyResponse(w)));
+                const double bDb = toDb(std::abs(spec.beta.frequencyResponse(w)));
                 const double lo = *minIt + fDb, hi = *maxIt + fDb;
                 const bool lowerNearer = lo - aDb < bDb - hi;
                 CheckRow band{w, idx, CheckQuantity::PrefilterBand, lowerNearer ? lo : hi, lowerNearer ? aDb : bDb,
@@ -140,7 +140,7 @@ std::vector<StabilityResult> closedLoopStability(const Design& design)
     const Rational g = design.controller.rational();
     std::vector<StabilityResult> out;
     for (const Rational& p : design.plant.sample(design.sampling)) {
-        const control::Polynomial characteristic = p.den * g.den + p.num * g.num;
+        const control::Polynomial characteristic = p.denominator() * g.denominator() + p.numerator() * g.numerator();
         StabilityResult r{characteristic.roots(), -std::numeric_limits<double>::infinity(), true};
         for (const auto& z : r.poles)
             r.maxRealPart = std::max(r.maxRealPart, z.real());
@@ -153,21 +153,21 @@ std::vector<StabilityResult> closedLoopStability(const Design& design)
 Rational closedLoop(const Rational& plant, const Rational& controller, const Rational& prefilter)
 {
     // F P G / (1 + P G) = (nF nP nG) / (dF (dP dG + nP nG))
-    return {prefilter.num * plant.num * controller.num,
-            prefilter.den * (plant.den * controller.den + plant.num * controller.num)};
+    return {prefilter.numerator() * plant.numerator() * controller.numerator(),
+            prefilter.denominator() * (plant.denominator() * controller.denominator() + plant.numerator() * controller.numerator())};
 }
 
 std::vector<double> stepResponse(const Rational& system, double dtS, int samples)
 {
     if (!(dtS > 0.0) || samples < 1)
         throw std::invalid_argument("step response needs dt > 0 s and at least one sample");
-    if (system.num.degree() > system.den.degree())
+    if (system.numerator().degree() > system.denominator().degree())
         throw std::invalid_argument("step response of an improper transfer function (numerator degree "
-                                    + std::to_string(system.num.degree()) + " > denominator degree "
-                                    + std::to_string(system.den.degree()) + ")");
+                                    + std::to_string(system.numerator().degree()) + " > denominator degree "
+                                    + std::to_string(system.denominator().degree()) + ")");
     // controllable canonical form and its exact ZOH equivalent (core/control's LTI)
     const control::DiscreteStateSpace d =
-        control::discretiseZoh(control::toStateSpace(control::TransferFunction(system.num, system.den)), dtS);
+        control::discretiseZoh(control::toStateSpace(system), dtS);
     Eigen::VectorXd x = Eigen::VectorXd::Zero(d.A.rows());
     std::vector<double> y(static_cast<std::size_t>(samples));
     for (int k = 0; k < samples; ++k) {

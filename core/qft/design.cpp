@@ -29,7 +29,7 @@ void Design::validate() const
 
 FrequencyTemplate templateFor(const std::vector<Rational>& plants, const Rational& nominal, double omegaRadPerSec)
 {
-    return {omegaRadPerSec, nominal.atFrequency(omegaRadPerSec), templateAt(plants, omegaRadPerSec)};
+    return {omegaRadPerSec, nominal.frequencyResponse(omegaRadPerSec), templateAt(plants, omegaRadPerSec)};
 }
 
 std::vector<FrequencyTemplate> designTemplates(const Design& design)

@@ -50,7 +50,7 @@ PlantFamily::PlantFamily(std::vector<UncertainParameter> parameters, std::vector
         throw std::invalid_argument("plant numerator and denominator need at least one coefficient each");
     nominal(); // validates every expression at the nominal values
     for (const Rational& r : m_extraCases)
-        if (r.den.isZero())
+        if (r.denominator().isZero())
             throw std::invalid_argument("a plant case has a zero denominator");
 }
 
@@ -129,7 +129,7 @@ std::vector<std::complex<double>> templateAt(const std::vector<Rational>& plants
     std::vector<std::complex<double>> t;
     t.reserve(plants.size());
     for (const Rational& p : plants)
-        t.push_back(p.atFrequency(omegaRadPerSec));
+        t.push_back(p.frequencyResponse(omegaRadPerSec));
     return t;
 }
 

@@ -1,30 +1,17 @@
 #pragma once
-// A rational transfer function num(s)/den(s) over core/control's Polynomial: what QFT needs of an LTI
-// model (frequency response, products, the closed loop's polynomials).
+// QFT's rationals (plants, controller elements, weights W(s), tracking bounds alpha and beta) are control's
+// transfer function: one continuous type in the whole product. QFT's may be improper (a lone zero).
 
+#include "core/control/lti.hpp"
 #include "core/control/polynomial.hpp"
 
-#include <complex>
 #include <vector>
 
 namespace posicast::qft {
 
-struct Rational {
-    control::Polynomial num{1.0};
-    control::Polynomial den{1.0};
+using Rational = control::TransferFunction;
 
-    // Coefficients in descending powers of s, as written on paper: {1, 10, 25} is s^2 + 10 s + 25.
-    // Throws std::invalid_argument for an empty or zero denominator.
-    static Rational fromDescending(const std::vector<double>& numerator, const std::vector<double>& denominator);
-
-    std::complex<double> operator()(std::complex<double> s) const { return num(s) / den(s); }
-    std::complex<double> atFrequency(double omegaRadPerSec) const { return (*this)({0.0, omegaRadPerSec}); }
-
-    friend Rational operator*(const Rational& a, const Rational& b) { return {a.num * b.num, a.den * b.den}; }
-    friend bool operator==(const Rational& a, const Rational& b) = default;  // same coefficients
-};
-
-// Descending coefficients of p (the inverse of fromDescending's convention), for display and JSON.
+// Descending coefficients of p (the convention of TransferFunction::fromDescending), for display and JSON.
 std::vector<double> descending(const control::Polynomial& p);
 
 double toDb(double magnitude);     // 20 log10 |x|

@@ -37,8 +37,8 @@ std::optional<SpecKind> specKindFromName(const std::string& name)
 double Specification::limitAt(double omegaRadPerSec) const
 {
     if (kind == SpecKind::Tracking)
-        return std::abs(beta.atFrequency(omegaRadPerSec)) / std::abs(alpha.atFrequency(omegaRadPerSec));
-    return weight ? std::abs(weight->atFrequency(omegaRadPerSec)) : limit;
+        return std::abs(beta.frequencyResponse(omegaRadPerSec)) / std::abs(alpha.frequencyResponse(omegaRadPerSec));
+    return weight ? std::abs(weight->frequencyResponse(omegaRadPerSec)) : limit;
 }
 
 void Specification::validate() const
@@ -49,12 +49,12 @@ void Specification::validate() const
         throw std::invalid_argument(name + ": frequency range needs 0 < from <= to [rad/s], got "
                                     + std::to_string(fromRadPerSec) + " .. " + std::to_string(toRadPerSec));
     if (kind == SpecKind::Tracking) {
-        if (alpha.den.isZero() || beta.den.isZero() || alpha.num.isZero() || beta.num.isZero())
+        if (alpha.denominator().isZero() || beta.denominator().isZero() || alpha.numerator().isZero() || beta.numerator().isZero())
             throw std::invalid_argument("tracking: alpha and beta must be non-zero transfer functions");
         return;
     }
     if (weight) {
-        if (weight->den.isZero() || weight->num.isZero())
+        if (weight->denominator().isZero() || weight->numerator().isZero())
             throw std::invalid_argument(name + ": the weight W(s) must be a non-zero transfer function");
     } else if (!(std::isfinite(limit) && limit > 0)) {
         throw std::invalid_argument(name + ": the limit must be a positive finite magnitude, got "

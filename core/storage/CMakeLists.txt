@@ -8,7 +8,6 @@ add_library(posicast_storage STATIC
     session_reader.cpp
     session_store.cpp
     what_if.cpp
-    zero_phase_filter.cpp
 )
 target_include_directories(posicast_storage PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(posicast_storage PUBLIC posicast_engine SQLite::SQLite3 PRIVATE posicast_version)

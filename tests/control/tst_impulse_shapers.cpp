@@ -4,8 +4,8 @@
 #include "core/control/impulse_shapers.hpp"
 #include "core/control/polynomial.hpp"
 #include "core/control/streaming_shaper.hpp"
+#include "tests/common/test_data.hpp"
 
-#include <QFile>
 #include <QTest>
 
 #include <cmath>
@@ -17,22 +17,7 @@ using namespace posicast::control;
 namespace {
 constexpr double pi = std::numbers::pi;
 
-std::vector<std::vector<double>> readCsv(const char* name)
-{
-    QFile file(QStringLiteral(POSICAST_TEST_DATA_DIR "/") + QLatin1String(name));
-    if (!file.open(QIODevice::ReadOnly))
-        qFatal("cannot open %s", name);
-    std::vector<std::vector<double>> rows;
-    file.readLine(); // header
-    while (!file.atEnd()) {
-        const QList<QByteArray> cells = file.readLine().trimmed().split(',');
-        std::vector<double> row;
-        for (const QByteArray& c : cells)
-            row.push_back(c.toDouble());
-        rows.push_back(row);
-    }
-    return rows;
-}
+std::vector<std::vector<double>> readCsv(const char* name) { return posicast::test::csvNumbers(name); }
 
 bool near(double a, double b, double tolerance) { return std::abs(a - b) <= tolerance; }
 

@@ -2,7 +2,6 @@
 // scipy.signal.cont2discrete (data/make_discretisation.py -> data/discretisation.json) and closed forms,
 // modal analysis of a matrix with known modes, and the discrete filter (step response in closed form,
 // coefficient swap keeping the state).
-#include "core/control/discrete_filter.hpp"
 #include "core/control/lti.hpp"
 
 #include <QFile>
@@ -79,7 +78,10 @@ private slots:
             feedback(TransferFunction{Polynomial{2}, Polynomial{3, 1}}, TransferFunction::gain(1.0), +1);
         QCOMPARE(positive.denominator(), (Polynomial{1, 1}));
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, feedback(a, b, 0));
-        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, (TransferFunction{Polynomial{0, 0, 1}, Polynomial{1, 1}}));
+        // An improper transfer function exists (a QFT zero) but has no realisation.
+        const TransferFunction improper{Polynomial{0, 0, 1}, Polynomial{1, 1}};
+        QVERIFY(!improper.isProper());
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, toStateSpace(improper));
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, (TransferFunction{Polynomial{1}, Polynomial{}}));
     }
 
@@ -204,43 +206,6 @@ private slots:
         QVERIFY(std::abs(modes[1].naturalFrequency - 10.0) < 1e-12);
         QVERIFY(std::abs(modes[1].damping - 0.5) < 1e-12);
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, underdampedModes(Eigen::MatrixXd::Zero(2, 3)));
-    }
-
-    void filterStepResponseInClosedForm()
-    {
-        // ZOH of M = 144/(s+12)^2 is exact for a step: y(kh) = 1 - e^{-12 kh} (1 + 12 kh).
-        const TransferFunction m{Polynomial{144}, Polynomial{144, 24, 1}};
-        const double h = 0.002;
-        DiscreteFilter f(toDiscreteTransferFunction(discretiseZoh(toStateSpace(m), h)));
-        QCOMPARE(f.order(), 2);
-        for (int k = 0; k <= 500; ++k) {
-            const double t = k * h;
-            QVERIFY(std::abs(f.step(1.0) - (1.0 - std::exp(-12.0 * t) * (1.0 + 12.0 * t))) < 1e-12);
-        }
-        f.reset();
-        QCOMPARE(f.step(1.0), 0.0);
-    }
-
-    void coefficientSwapKeepsState()
-    {
-        // Two first-order filters: y = 0.5 u + 0.5 u[-1] + 0.2 y[-1] and y = 0.1 u + 0.3 u[-1] - 0.4 y[-1].
-        DiscreteFilter f({{0.5, 0.5}, {1.0, -0.2}, 0.01});
-        const DiscreteFilter g({{0.1, 0.3}, {1.0, 0.4}, 0.01});
-        // By hand with u = 1: y0 = 0.5, s = 0.5 + 0.2*0.5 = 0.6; y1 = 0.5 + 0.6 = 1.1, s = 0.5 + 0.22 = 0.72.
-        QCOMPARE(f.step(1.0), 0.5);
-        QVERIFY(std::abs(f.step(1.0) - 1.1) < 1e-15);
-        QVERIFY(std::abs(f.state()[0] - 0.72) < 1e-15);
-        QVERIFY(f.swapCoefficients(g));
-        QVERIFY(std::abs(f.state()[0] - 0.72) < 1e-15); // state kept
-        // Next output with g's coefficients and the kept state: 0.1 + 0.72 = 0.82; s = 0.3 - 0.4*0.82.
-        QVERIFY(std::abs(f.step(1.0) - 0.82) < 1e-15);
-        QVERIFY(std::abs(f.state()[0] - (0.3 - 0.4 * 0.82)) < 1e-15);
-        // A different order is refused and changes nothing.
-        const DiscreteFilter second({{1.0, 0.0, 0.0}, {1.0, -0.5, 0.1}, 0.01});
-        QVERIFY(!f.swapCoefficients(second));
-        QCOMPARE(f.b()[0], 0.1);
-        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, DiscreteFilter({{1.0}, {0.0, 1.0}, 0.01}));
-        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, DiscreteFilter({{std::nan("")}, {1.0}, 0.01}));
     }
 };
 

@@ -47,8 +47,8 @@ private slots:
         QCOMPARE(e.adaptive.maximumDamping, 0.9);
         const RigConfig p = loadRigConfig(QStringLiteral("pendulum"));
         QCOMPARE(p.kind, RigKind::Pendulum);
-        QCOMPARE(p.controller.denominator.size(), std::size_t(3));
-        QCOMPARE(p.controller.denominator[2], 17.46 * 29.17);   // (s + 17.46)(s + 29.17)
+        QCOMPARE(p.controller.denominator().degree(), 2);
+        QCOMPARE(p.controller.denominator().coefficient(0), 17.46 * 29.17);   // (s + 17.46)(s + 29.17)
     }
     void readsEveryReferenceKind()
     {

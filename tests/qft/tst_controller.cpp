@@ -47,7 +47,7 @@ private slots:
                             make(ElementKind::Notch, 4, 1, 0.1, 0.6), make(ElementKind::ComplexPole, 9, 1, 0.2)});
         const Rational r = c.rational();
         for (double w : {0.1, 1.0, 4.0, 30.0})
-            QVERIFY(near(r.atFrequency(w), c.atFrequency(w)));
+            QVERIFY(near(r.frequencyResponse(w), c.atFrequency(w)));
     }
     void seedControllerAsElements()
     {
@@ -59,11 +59,11 @@ private slots:
                             make(ElementKind::RealPole, 29.17)});
         const Rational r = g.rational();
         // normalise to a monic denominator and compare with the seed's polynomials
-        const double lead = r.den.leading();
-        QVERIFY(std::abs(r.num.coefficient(1) / lead - 1955.8085) < 1e-9);
-        QVERIFY(std::abs(r.num.coefficient(0) / lead - 1955.8085 * 1.616) < 1e-8);
-        QVERIFY(std::abs(r.den.coefficient(1) / lead - (17.46 + 29.17)) < 1e-12);
-        QVERIFY(std::abs(r.den.coefficient(0) / lead - 17.46 * 29.17) < 1e-10);
+        const double lead = r.denominator().leading();
+        QVERIFY(std::abs(r.numerator().coefficient(1) / lead - 1955.8085) < 1e-9);
+        QVERIFY(std::abs(r.numerator().coefficient(0) / lead - 1955.8085 * 1.616) < 1e-8);
+        QVERIFY(std::abs(r.denominator().coefficient(1) / lead - (17.46 + 29.17)) < 1e-12);
+        QVERIFY(std::abs(r.denominator().coefficient(0) / lead - 17.46 * 29.17) < 1e-10);
     }
     void scaleGainAddsOrScales()
     {

@@ -21,12 +21,12 @@ private slots:
     void expressionsGiveTheNominalPlant()
     {
         const Rational p = pendulumLike().nominal();
-        QCOMPARE(p.den.degree(), 2);
-        QCOMPARE(p.den.coefficient(2), 0.6);
-        QCOMPARE(p.den.coefficient(1), 1.0);
-        QCOMPARE(p.den.coefficient(0), 0.0);
+        QCOMPARE(p.denominator().degree(), 2);
+        QCOMPARE(p.denominator().coefficient(2), 0.6);
+        QCOMPARE(p.denominator().coefficient(1), 1.0);
+        QCOMPARE(p.denominator().coefficient(0), 0.0);
         // at 1 rad/s: 1/(-0.6 + 1 j)
-        const auto v = p.atFrequency(1.0);
+        const auto v = p.frequencyResponse(1.0);
         const auto expected = 1.0 / std::complex<double>(-0.6, 1.0);
         QVERIFY(std::abs(v - expected) < 1e-15);
     }
@@ -34,9 +34,9 @@ private slots:
     {
         const PlantFamily f({{"k", 1, 3, 2}, {"w", 2, 4, 3}}, {"k*w^2"}, {"1", "2*0.1*w", "w^2"});
         const Rational p = f.evaluate({3.0, 4.0});
-        QCOMPARE(p.num.coefficient(0), 48.0);
-        QVERIFY(std::abs(p.den.coefficient(1) - 0.8) < 1e-15);
-        QCOMPARE(p.den.coefficient(0), 16.0);
+        QCOMPARE(p.numerator().coefficient(0), 48.0);
+        QVERIFY(std::abs(p.denominator().coefficient(1) - 0.8) < 1e-15);
+        QCOMPARE(p.denominator().coefficient(0), 16.0);
     }
     void samplingEdgesAndGrid()
     {
@@ -46,10 +46,10 @@ private slots:
         QCOMPARE(f.sample({5, true}).size(), std::size_t{25});
         const auto corners = f.sample({2, false});
         QCOMPARE(corners.size(), std::size_t{4});
-        QCOMPARE(corners[0].den.coefficient(2), 0.54);
-        QCOMPARE(corners[0].den.coefficient(1), 0.9);
-        QCOMPARE(corners[3].den.coefficient(2), 0.66);
-        QCOMPARE(corners[3].den.coefficient(1), 1.1);
+        QCOMPARE(corners[0].denominator().coefficient(2), 0.54);
+        QCOMPARE(corners[0].denominator().coefficient(1), 0.9);
+        QCOMPARE(corners[3].denominator().coefficient(2), 0.66);
+        QCOMPARE(corners[3].denominator().coefficient(1), 1.1);
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, f.sample({1, false}));
     }
     void explicitCasesAreAppended()

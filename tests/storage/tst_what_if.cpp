@@ -108,17 +108,20 @@ private slots:
 
         // Later steps (the estimator has converged after the first): far less overshoot than the recorded
         // unshaped run, both from the same metrics code.
-        const auto before = stepResponses(r, recorded(session, ch::kShapedReference), y, acc, rate);
-        const auto after = stepResponses(shapedR, channelValues(shaped, ch::kShapedReference),
-                                         channelValues(shaped, ch::kPosition), channelValues(shaped, ch::kAcceleration), rate);
+        const std::vector<double> shapedShaped = channelValues(shaped, ch::kShapedReference);
+        const std::vector<double> shapedY = channelValues(shaped, ch::kPosition);
+        const std::vector<double> shapedAcc = channelValues(shaped, ch::kAcceleration);
+        const std::vector<double> recordedShaped = recorded(session, ch::kShapedReference);
+        const auto before = control::responseMetrics({r, y, recordedShaped, acc}, rate).steps;
+        const auto after = control::responseMetrics({shapedR, shapedY, shapedShaped, shapedAcc}, rate).steps;
         QCOMPARE(before.size(), std::size_t(4));
         QCOMPARE(after.size(), before.size());
         for (std::size_t k = 1; k < before.size(); ++k) {
             QCOMPARE(after[k].begin, before[k].begin);
-            QVERIFY2(after[k].metrics.overshootPercent < 0.5 * before[k].metrics.overshootPercent,
-                     qPrintable(QStringLiteral("step %1: %2 % shaped vs %3 % unshaped").arg(k)
-                                    .arg(after[k].metrics.overshootPercent).arg(before[k].metrics.overshootPercent)));
-            QVERIFY(rmsRatio(before[k].metrics, after[k].metrics) < 1.0);
+            QVERIFY2(after[k].overshoot < 0.5 * before[k].overshoot,
+                     qPrintable(QStringLiteral("step %1: %2 shaped vs %3 unshaped").arg(k)
+                                    .arg(after[k].overshoot).arg(before[k].overshoot)));
+            QVERIFY(control::rmsRatio(before[k].rmsAcceleration, after[k].rmsAcceleration) < 1.0);
         }
 
         // The recorded re-run: tagged, named after its source, every frame, and itself re-runnable.

@@ -105,7 +105,7 @@ private slots:
         parameters->item(0, 2)->setText(QStringLiteral("0.72"));
         QCOMPARE(w.design().plant.parameters()[0].max, 0.72);
         // samples run over M first: the second plant has M = 0.54 + (0.72 - 0.54)/4 = 0.585
-        QVERIFY(std::abs(w.design().plant.sample(w.design().sampling)[1].den.coefficient(2) - 0.585) < 1e-12);
+        QVERIFY(std::abs(w.design().plant.sample(w.design().sampling)[1].denominator().coefficient(2) - 0.585) < 1e-12);
         // a min above the nominal is refused and named
         parameters->item(0, 1)->setText(QStringLiteral("0.65"));
         QCOMPARE(w.design().plant.parameters()[0].min, 0.54);
@@ -125,10 +125,10 @@ private slots:
         // Widen beta to 121/(s^2+16s+121): at 1 rad/s |beta| = 121/|120 + 16j| = 121/121.062 = 0.99949 (by hand).
         specs->item(row, 1)->setText(QStringLiteral("24.75 / 1 10 25 ; 121 / 1 16 121"));
         const auto& beta = w.design().specs[static_cast<std::size_t>(row)].beta;
-        QVERIFY(std::abs(std::abs(beta.atFrequency(1.0)) - 121.0 / std::hypot(120.0, 16.0)) < 1e-12);
+        QVERIFY(std::abs(std::abs(beta.frequencyResponse(1.0)) - 121.0 / std::hypot(120.0, 16.0)) < 1e-12);
         // A malformed entry is refused, named, and the design kept.
         specs->item(row, 1)->setText(QStringLiteral("24.75 / 1 10 x ; 121 / 1 16 121"));
-        QVERIFY(std::abs(std::abs(w.design().specs[static_cast<std::size_t>(row)].beta.atFrequency(1.0)) - 121.0 / std::hypot(120.0, 16.0)) < 1e-12);
+        QVERIFY(std::abs(std::abs(w.design().specs[static_cast<std::size_t>(row)].beta.frequencyResponse(1.0)) - 121.0 / std::hypot(120.0, 16.0)) < 1e-12);
         QCOMPARE(specs->item(row, 1)->text(), QStringLiteral("24.75 / 1 10 25 ; 121 / 1 16 121"));
     }
 

@@ -63,19 +63,19 @@ private slots:
     {
         const Design d = posicast::ui::qft::loadDesign(QStringLiteral("builtin:pendulum"));
         const Rational p = d.plant.nominal();  // 1/(0.6 s^2 + s)
-        QCOMPARE(p.den.coefficient(2), 0.6);
-        QCOMPARE(p.den.coefficient(1), 1.0);
+        QCOMPARE(p.denominator().coefficient(2), 0.6);
+        QCOMPARE(p.denominator().coefficient(1), 1.0);
         QCOMPARE(d.plant.sample(d.sampling).size(), std::size_t{16});
         // G = 1955.8085 (s + 1.616)/((s + 17.46)(s + 29.17)), F = 6.0688/(s + 6.069)
         const Rational g = d.controller.rational();
-        const double lg = g.den.leading();
-        QVERIFY(std::abs(g.num.coefficient(1) / lg - 1955.8085) < 1e-9);
-        QVERIFY(std::abs(g.num.coefficient(0) / lg - 1955.8085 * 1.616) < 1e-8);
-        QVERIFY(std::abs(g.den.coefficient(1) / lg - 46.63) < 1e-12);
-        QVERIFY(std::abs(g.den.coefficient(0) / lg - 17.46 * 29.17) < 1e-10);
+        const double lg = g.denominator().leading();
+        QVERIFY(std::abs(g.numerator().coefficient(1) / lg - 1955.8085) < 1e-9);
+        QVERIFY(std::abs(g.numerator().coefficient(0) / lg - 1955.8085 * 1.616) < 1e-8);
+        QVERIFY(std::abs(g.denominator().coefficient(1) / lg - 46.63) < 1e-12);
+        QVERIFY(std::abs(g.denominator().coefficient(0) / lg - 17.46 * 29.17) < 1e-10);
         const Rational f = d.prefilter.rational();
-        QVERIFY(std::abs(f.num.coefficient(0) / f.den.leading() - 6.0688) < 1e-12);
-        QVERIFY(std::abs(f.den.coefficient(0) / f.den.leading() - 6.069) < 1e-12);
+        QVERIFY(std::abs(f.numerator().coefficient(0) / f.denominator().leading() - 6.0688) < 1e-12);
+        QVERIFY(std::abs(f.denominator().coefficient(0) / f.denominator().leading() - 6.069) < 1e-12);
         QCOMPARE(d.specs.size(), std::size_t{3});
         QVERIFY(std::abs(toDb(d.specs[0].limit) + 15.0) < 1e-12);
         QVERIFY(std::abs(toDb(d.specs[1].limit) - 4.0) < 1e-12);

@@ -112,16 +112,20 @@ private slots:
         QVERIFY2(w.isValid(), qPrintable(w.errorText()));
         // Unshaped: the overshoot of a second-order step, 100 exp(-zeta pi / sqrt(1 - zeta^2)) = 85.4 %.
         const double overshoot = 100.0 * std::exp(-fx::kZeta * std::numbers::pi / std::sqrt(1 - fx::kZeta * fx::kZeta));
-        QVERIFY2(std::abs(w.metricsA().overshootPercent - overshoot) < 0.05, qPrintable(QString::number(w.metricsA().overshootPercent)));
+        QVERIFY(w.metricsA().firstStep() && w.metricsB().firstStep());
+        const auto& a = *w.metricsA().firstStep();
+        const auto& b = *w.metricsB().firstStep();
+        QVERIFY2(std::abs(100.0 * a.overshoot - overshoot) < 0.05, qPrintable(QString::number(100.0 * a.overshoot)));
         // ZV on the exact mode: y reaches 1 at t = T and stays there; no overshoot, only the noise remains.
-        QVERIFY2(w.metricsB().overshootPercent < 0.01, qPrintable(QString::number(w.metricsB().overshootPercent)));
+        QVERIFY2(100.0 * b.overshoot < 0.01, qPrintable(QString::number(100.0 * b.overshoot)));
         QVERIFY(w.metricsB().residualAcceleration <= fx::kNoiseG + 1e-12);
         QVERIFY(w.metricsA().residualAcceleration > 50 * fx::kNoiseG);
-        QVERIFY(w.metricsB().residualRms < 1e-9);   // y is exactly 1 after the ZV's second impulse
-        QVERIFY(w.metricsA().residualRms > 0.05);
+        QVERIFY(b.residualRms < 1e-9);   // y is exactly 1 after the ZV's second impulse
+        QVERIFY(a.residualRms > 0.05);
         QTableWidget* table = w.metricsTable();
         QCOMPARE(table->rowCount(), 5);
-        QCOMPARE(table->item(0, 0)->text(), QString::number(w.metricsA().overshootPercent, 'f', 1));
+        QCOMPARE(table->item(0, 0)->text(), QString::number(100.0 * a.overshoot, 'f', 1));
+        QCOMPARE(table->verticalHeaderItem(1)->text(), QStringLiteral("Settling time (3 % band) [s]"));
         QCOMPARE(table->item(1, 0)->text(), QStringLiteral("not settled")); // 4 / (zeta wn) = 6.4 s > the record
         QVERIFY(table->item(4, 2)->text().toDouble() < 0.5); // RMS ratio B / A
     }

@@ -101,7 +101,7 @@ QJsonObject toJson(const Rational& r)
             a.append(c);
         return a;
     };
-    return {{QStringLiteral("numerator"), arr(r.num)}, {QStringLiteral("denominator"), arr(r.den)}};
+    return {{QStringLiteral("numerator"), arr(r.numerator())}, {QStringLiteral("denominator"), arr(r.denominator())}};
 }
 
 std::vector<std::string> expressions(const QJsonValue& v, const QString& path)

@@ -82,15 +82,6 @@ CompareWindow::CompareWindow(const QString& databasePath, qint64 sessionA, qint6
 
     m_table = new QTableWidget(5, 3);
     m_table->setHorizontalHeaderLabels({tr("A: %1").arg(nameA), tr("B: %1").arg(nameB), tr("B / A")});
-    const auto unitOf = [this](const char* channel) {
-        const int index = m_a->signalIndex(channel);
-        return index < 0 ? QString() : QString::fromStdString(m_a->signalList()[static_cast<std::size_t>(index)].unit);
-    };
-    const QString acc = unitOf(ch::kAcceleration);
-    m_table->setVerticalHeaderLabels({tr("Overshoot [%]"), tr("Settling time (2 %) [s]"),
-                                      tr("Residual RMS after 1 s [%1]").arg(unitOf(ch::kPosition)),
-                                      tr("Residual acceleration, peak [%1]").arg(acc),
-                                      tr("RMS acceleration [%1]").arg(acc)});
     m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_table->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
@@ -108,7 +99,7 @@ void CompareWindow::refresh()
 {
     if (!isValid())
         return;
-    std::optional<storage::DigitalFilter> filter;
+    std::optional<control::Sos> filter;
     try {
         filter = m_filter->filter();
         m_status->clear();
@@ -134,12 +125,12 @@ void CompareWindow::refresh()
             return QList<QPointF>{};
         storage::Series s = r.samples(index, r.firstTick(), r.endTick());
         if (filtered && filter)
-            s.values = storage::filtfilt(*filter, s.values);
+            s.values = control::zeroPhaseFilter(*filter, s.values);
         return decimatedPoints(s, align, r.summary().sampleRateHz, x0, x1, kColumns);
     };
     m_reference->replace(curve(*m_a, alignA, ch::kReference, false));
-    m_positionA->replace(curve(*m_a, alignA, ch::kPosition, false));
-    m_positionB->replace(curve(*m_b, alignB, ch::kPosition, false));
+    m_positionA->replace(curve(*m_a, alignA, storage::measuredChannel(*m_a), false));
+    m_positionB->replace(curve(*m_b, alignB, storage::measuredChannel(*m_b), false));
     m_accelerationA->replace(curve(*m_a, alignA, ch::kAcceleration, true));
     m_accelerationB->replace(curve(*m_b, alignB, ch::kAcceleration, true));
     for (const TimeChart& c : m_charts) {
@@ -147,19 +138,34 @@ void CompareWindow::refresh()
         fitValueAxis(c);
     }
 
-    const auto ratio = [](double a, double b) { return a != 0.0 ? b / a : std::nan(""); };
-    const auto& a = m_metricsA;
-    const auto& b = m_metricsB;
+    // The first step of each session, measured as `posicast-cli run` and `sessions show` measure it.
+    const auto unitOf = [this](const char* channel) {
+        const int index = m_a->signalIndex(channel);
+        return index < 0 ? QString() : QString::fromStdString(m_a->signalList()[static_cast<std::size_t>(index)].unit);
+    };
+    const QString acc = unitOf(ch::kAcceleration);
+    m_table->setVerticalHeaderLabels({tr("Overshoot [%]"),
+                                      tr("Settling time (%1 % band) [s]").arg(100.0 * window.options.settlingBand),
+                                      tr("Residual RMS after %1 s [%2]").arg(window.options.residualWindow).arg(unitOf(storage::measuredChannel(*m_a))),
+                                      tr("Residual acceleration, peak [%1]").arg(acc),
+                                      tr("RMS acceleration [%1]").arg(acc)});
+    const control::StepMetrics none{.overshoot = control::StepMetrics::kNone, .settlingTime = control::StepMetrics::kNone,
+                                    .residualRms = control::StepMetrics::kNone};
+    const control::StepMetrics& a = m_metricsA.firstStep() ? *m_metricsA.firstStep() : none;
+    const control::StepMetrics& b = m_metricsB.firstStep() ? *m_metricsB.firstStep() : none;
+    const auto ratio = [](double x, double y) { return x != 0.0 ? y / x : std::nan(""); };
     const double rows[5][3] = {
-        {a.overshootPercent, b.overshootPercent, ratio(a.overshootPercent, b.overshootPercent)},
-        {a.settlingTimeS, b.settlingTimeS, ratio(a.settlingTimeS, b.settlingTimeS)},
+        {100.0 * a.overshoot, 100.0 * b.overshoot, ratio(a.overshoot, b.overshoot)},
+        {a.settlingTime, b.settlingTime, ratio(a.settlingTime, b.settlingTime)},
         {a.residualRms, b.residualRms, ratio(a.residualRms, b.residualRms)},
-        {a.residualAcceleration, b.residualAcceleration, ratio(a.residualAcceleration, b.residualAcceleration)},
-        {a.rmsAcceleration, b.rmsAcceleration, storage::rmsRatio(a, b)}};
+        {m_metricsA.residualAcceleration, m_metricsB.residualAcceleration,
+         ratio(m_metricsA.residualAcceleration, m_metricsB.residualAcceleration)},
+        {m_metricsA.rmsAcceleration, m_metricsB.rmsAcceleration,
+         control::rmsRatio(m_metricsA.rmsAcceleration, m_metricsB.rmsAcceleration)}};
     const int decimals[5] = {1, 3, 5, 4, 4};
     for (int r = 0; r < 5; ++r)
         for (int c = 0; c < 3; ++c) {
-            // A settling time of NaN means y was still outside the band when the record ended.
+            // A settling time of NaN means the output was still outside the band when the record ended.
             const bool unsettled = r == 1 && c < 2 && std::isnan(rows[r][c]);
             auto* item = new QTableWidgetItem(unsettled ? tr("not settled") : number(rows[r][c], c == 2 ? 3 : decimals[r]));
             item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);

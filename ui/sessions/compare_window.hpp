@@ -30,8 +30,8 @@ public:
     QString errorText() const { return m_error; }
     QTableWidget* metricsTable() const { return m_table; }
     FilterControls* filterControls() const { return m_filter; }
-    const storage::ResponseMetrics& metricsA() const { return m_metricsA; }
-    const storage::ResponseMetrics& metricsB() const { return m_metricsB; }
+    const control::ResponseMetrics& metricsA() const { return m_metricsA; }
+    const control::ResponseMetrics& metricsB() const { return m_metricsB; }
 
 private:
     void refresh();
@@ -39,8 +39,8 @@ private:
     std::unique_ptr<storage::SessionReader> m_a;
     std::unique_ptr<storage::SessionReader> m_b;
     QString m_error;
-    storage::ResponseMetrics m_metricsA;
-    storage::ResponseMetrics m_metricsB;
+    control::ResponseMetrics m_metricsA;
+    control::ResponseMetrics m_metricsB;
     std::vector<TimeChart> m_charts;
     QLineSeries* m_positionA = nullptr;
     QLineSeries* m_positionB = nullptr;

@@ -60,11 +60,11 @@ double FilterControls::cutoffHz() const
     return m_cutoff->value();
 }
 
-std::optional<storage::DigitalFilter> FilterControls::filter() const
+std::optional<control::Sos> FilterControls::filter() const
 {
     if (!isOn())
         return std::nullopt;
-    return storage::butterworthLowPass(order(), cutoffHz(), m_rateHz);
+    return control::butterworthLowPass(order(), cutoffHz(), m_rateHz);
 }
 
 } // namespace posicast::ui

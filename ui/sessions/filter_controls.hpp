@@ -2,7 +2,7 @@
 // The zero-phase filter's controls for replayed acceleration: on/off, Butterworth order and cut-off
 // (defaults from the seed: order 5, 50 Hz, forward-backward).
 
-#include "core/storage/zero_phase_filter.hpp"
+#include "core/control/zero_phase_filter.hpp"
 
 #include <QWidget>
 
@@ -25,7 +25,7 @@ public:
     int order() const;
     double cutoffHz() const;
     // The designed filter when on, else empty.
-    std::optional<storage::DigitalFilter> filter() const;
+    std::optional<control::Sos> filter() const;
 
 signals:
     void changed();

@@ -296,7 +296,7 @@ void ReplayWindow::refresh()
     const std::int64_t from = tickAt(x0);
     const std::int64_t to = std::min(m_reader->endTick(), tickAt(x1) + 1);
     const bool fromSamples = to - from <= kSampleReadLimit;
-    std::optional<storage::DigitalFilter> filter;
+    std::optional<control::Sos> filter;
     QString status;
     try {
         filter = m_filter->filter();
@@ -315,7 +315,7 @@ void ReplayWindow::refresh()
         } else if (filter && name == QLatin1String(ch::kAcceleration)) {
             const auto margin = static_cast<std::int64_t>(kFilterMarginS * rate);
             storage::Series padded = m_reader->samples(index, from - margin, to + margin);
-            padded.values = storage::filtfilt(*filter, padded.values);
+            padded.values = control::zeroPhaseFilter(*filter, padded.values);
             storage::Series shown;
             for (std::size_t i = 0; i < padded.ticks.size(); ++i)
                 if (padded.ticks[i] >= from && padded.ticks[i] < to) {

@@ -1,15 +1,16 @@
-// Butterworth design and zero-phase filtering against scipy.signal.butter + filtfilt
-// (tests/storage/data/make_filtfilt.py wrote filtfilt_reference.csv), plus closed-form checks.
-#include "core/storage/zero_phase_filter.hpp"
+// Butterworth design (as sections) and zero-phase filtering against scipy.signal.butter + filtfilt
+// (tests/control/data/make_filtfilt.py wrote filtfilt_reference.csv: the transfer function's b and a, which
+// the sections must multiply out to), plus closed-form checks.
+#include "core/control/zero_phase_filter.hpp"
+#include "tests/common/test_data.hpp"
 
-#include <QFile>
 #include <QTest>
 
 #include <cmath>
 #include <complex>
 #include <numbers>
 
-using namespace posicast::storage;
+using namespace posicast::control;
 
 namespace {
 struct Case {
@@ -28,12 +29,8 @@ std::vector<double> numbers(const QList<QByteArray>& fields, qsizetype from)
 
 std::vector<Case> readCases()
 {
-    QFile f(QStringLiteral(POSICAST_TEST_DATA_DIR "/filtfilt_reference.csv"));
-    if (!f.open(QIODevice::ReadOnly))
-        qFatal("cannot read filtfilt_reference.csv");
     std::vector<Case> cases;
-    while (!f.atEnd()) {
-        const QList<QByteArray> fields = f.readLine().trimmed().split(',');
+    for (const QList<QByteArray>& fields : posicast::test::csvRows("filtfilt_reference.csv")) {
         if (fields[0] == "case") {
             cases.push_back({fields[1].toInt(), fields[2].toDouble(), fields[3].toDouble(), {}, {}, {}, {}});
         } else if (fields[0] == "b") {
@@ -48,17 +45,9 @@ std::vector<Case> readCases()
     return cases;
 }
 
-std::complex<double> response(const DigitalFilter& f, double frequencyHz, double rateHz)
+std::complex<double> response(const Sos& f, double frequencyHz)
 {
-    const std::complex<double> zInv = std::polar(1.0, -2.0 * std::numbers::pi * frequencyHz / rateHz);
-    std::complex<double> num = 0, den = 0, p = 1;
-    for (std::size_t i = 0; i < std::max(f.b.size(), f.a.size()); ++i, p *= zInv) {
-        if (i < f.b.size())
-            num += f.b[i] * p;
-        if (i < f.a.size())
-            den += f.a[i] * p;
-    }
-    return num / den;
+    return frequencyResponse(f, 2.0 * std::numbers::pi * frequencyHz);
 }
 } // namespace
 
@@ -68,7 +57,11 @@ private slots:
     void coefficientsMatchScipy()
     {
         for (const Case& c : readCases()) {
-            const DigitalFilter f = butterworthLowPass(c.order, c.cutoffHz, c.rateHz);
+            const Sos sos = butterworthLowPass(c.order, c.cutoffHz, c.rateHz);
+            // ceil(N / 2) sections, one of them first order when N is odd.
+            QCOMPARE(sos.sections.size(), static_cast<std::size_t>((c.order + 1) / 2));
+            QCOMPARE(sos.samplePeriod, 1.0 / c.rateHz);
+            const DiscreteTransferFunction f = toDiscreteTransferFunction(sos);
             QCOMPARE(f.b.size(), c.b.size());
             QCOMPARE(f.a.size(), c.a.size());
             for (std::size_t i = 0; i < c.b.size(); ++i) {
@@ -80,7 +73,7 @@ private slots:
     void filtfiltMatchesScipy()
     {
         for (const Case& c : readCases()) {
-            const std::vector<double> y = filtfilt(butterworthLowPass(c.order, c.cutoffHz, c.rateHz), c.x);
+            const std::vector<double> y = zeroPhaseFilter(butterworthLowPass(c.order, c.cutoffHz, c.rateHz), c.x);
             QCOMPARE(y.size(), c.y.size());
             double worst = 0;
             for (std::size_t i = 0; i < y.size(); ++i)
@@ -92,18 +85,18 @@ private slots:
     {
         // |H(e^{j 2 pi fc / fs})| = 1/sqrt(2) for every order (the pre-warped cut-off), |H(1)| = 1, H(-1) = 0.
         for (int order = 1; order <= 10; ++order) {
-            const DigitalFilter f = butterworthLowPass(order, 50.0, 1000.0);
-            const double atCutoff = std::abs(response(f, 50.0, 1000.0));
-            // Transfer-function form loses digits as the order grows.
-            QVERIFY2(std::abs(atCutoff - std::sqrt(0.5)) < (order <= 6 ? 1e-10 : 1e-7), qPrintable(QStringLiteral("order %1: %2").arg(order).arg(atCutoff, 0, 'g', 17)));
-            QVERIFY(std::abs(std::abs(response(f, 0.0, 1000.0)) - 1.0) < 1e-12);
-            QVERIFY(std::abs(response(f, 500.0, 1000.0)) < 1e-9);
+            const Sos f = butterworthLowPass(order, 50.0, 1000.0);
+            const double atCutoff = std::abs(response(f, 50.0));
+            // As sections every order keeps its digits (one transfer function of order 10 kept only 1e-7).
+            QVERIFY2(std::abs(atCutoff - std::sqrt(0.5)) < 1e-13, qPrintable(QStringLiteral("order %1: %2").arg(order).arg(atCutoff, 0, 'g', 17)));
+            QVERIFY(std::abs(std::abs(response(f, 0.0)) - 1.0) < 1e-13);
+            QVERIFY(std::abs(response(f, 500.0)) < 1e-9);
         }
     }
     void constantPassesAndToneIsScaledWithoutShift()
     {
         // The steady state start makes a constant pass without a transient.
-        const auto flat = filtfilt(butterworthLowPass(5, 50.0, 1000.0), std::vector<double>(300, 0.25));
+        const auto flat = zeroPhaseFilter(butterworthLowPass(5, 50.0, 1000.0), std::vector<double>(300, 0.25));
         for (const double v : flat)
             QVERIFY(std::abs(v - 0.25) < 1e-12);
         // A tone at f comes out in phase, scaled by |H|^2 = 1 / (1 + (tan(pi f/fs) / tan(pi fc/fs))^(2N))
@@ -113,7 +106,7 @@ private slots:
         std::vector<double> tone(3000);
         for (std::size_t k = 0; k < tone.size(); ++k)
             tone[k] = std::sin(2.0 * std::numbers::pi * f * static_cast<double>(k) / fs);
-        const auto y = filtfilt(butterworthLowPass(order, fc, fs), tone);
+        const auto y = zeroPhaseFilter(butterworthLowPass(order, fc, fs), tone);
         const double ratio = std::tan(std::numbers::pi * f / fs) / std::tan(std::numbers::pi * fc / fs);
         const double gain = 1.0 / (1.0 + std::pow(ratio, 2 * order));
         for (std::size_t k = 1000; k < 2000; ++k)
