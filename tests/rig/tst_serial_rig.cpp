@@ -177,7 +177,10 @@ private slots:
         qInfo("1500 ticks: the rig stepped %d times; %d telemetry frames, %d missing, %d bad frames, %d late", stepped,
               received, missing, bad, serial.value(QStringLiteral("late")).toInt());
         QCOMPARE(run.json.value(QStringLiteral("timing")).toObject().value(QStringLiteral("ticks")).toInt(), 1500);
-        QCOMPARE(serial.value(QStringLiteral("commandsSent")).toInt(), 1500);
+        // As in runOverAPtyMatchesTheSimulationInProcess: the last few commands may still be in the I/O
+        // thread's pipe when the run's statistics are read.
+        const int sent = serial.value(QStringLiteral("commandsSent")).toInt();
+        QVERIFY2(sent <= 1500 && sent >= 1450, qPrintable(QString::number(sent)));
         // The rig steps once per command it got; on a loaded machine the last commands may still be queued
         // when the run ends, so it may have stepped fewer than 1500 times, never more.
         QVERIFY(stepped >= 300 && stepped <= 1500);
