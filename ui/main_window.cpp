@@ -305,11 +305,7 @@ void MainWindow::openQftDesigner()
 
 void MainWindow::applyLoopDesign(const posicast::qft::Controller& controller, const posicast::qft::Controller& prefilter)
 {
-    using posicast::qft::descending;
-    const posicast::qft::Rational g = controller.rational();
-    const posicast::qft::Rational f = prefilter.rational();
-    const auto modes = m_workbench->setOuterLoop({descending(f.num), descending(f.den)},
-                                                 {descending(g.num), descending(g.den)});
+    const auto modes = m_workbench->setOuterLoop(prefilter.rational(), controller.rational());
     if (!modes)
         return;   // the workbench said why
     // Offer the shaper redesign: the new closed loop's modes go into Shaping > Modes to shape, where

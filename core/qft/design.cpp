@@ -46,7 +46,7 @@ std::vector<std::complex<double>> familyResponses(const Design& design, const st
 
 FrequencyTemplate templateFor(const std::vector<Rational>& plants, const Rational& nominal, double omegaRadPerSec)
 {
-    return {omegaRadPerSec, nominal.atFrequency(omegaRadPerSec), templateAt(plants, omegaRadPerSec)};
+    return {omegaRadPerSec, nominal.frequencyResponse(omegaRadPerSec), templateAt(plants, omegaRadPerSec)};
 }
 
 std::vector<FrequencyTemplate> designTemplates(const Design& design)

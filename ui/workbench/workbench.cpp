@@ -398,8 +398,8 @@ void Workbench::postponeAdaptation(double seconds)
     }
 }
 
-std::optional<std::vector<control::Mode>> Workbench::setOuterLoop(const engine::ContinuousTf& prefilter,
-                                                                  const engine::ContinuousTf& controller)
+std::optional<std::vector<control::Mode>> Workbench::setOuterLoop(const control::TransferFunction& prefilter,
+                                                                  const control::TransferFunction& controller)
 {
     if (!isRunning()) {
         emit problem(tr("Start a rig first: the design goes to the running rig's outer loop."));

@@ -77,8 +77,8 @@ public:
     void postponeAdaptation(double seconds);   // adaptation off now, back on after seconds of run time
     // New outer loop (prefilter F, controller G, continuous time) for the running rig and later runs.
     // Returns the new closed loop's modes, or nothing (and problem()) when it cannot be used.
-    std::optional<std::vector<control::Mode>> setOuterLoop(const engine::ContinuousTf& prefilter,
-                                                           const engine::ContinuousTf& controller);
+    std::optional<std::vector<control::Mode>> setOuterLoop(const control::TransferFunction& prefilter,
+                                                           const control::TransferFunction& controller);
 
     // ---- recording
     // Record the next run only: the choice goes off once that run starts recording (recordNextRunChanged).
