@@ -272,7 +272,7 @@ int runPrefilter(const QStringList& args)
     out() << tr("Prefilter for '%1': order %2 (%3)").arg(QString::fromStdString(d.name)).arg(r.structure.poleCount())
                  .arg(QString::fromStdString(r.structure.text())) << '\n';
     out() << "  F = " << controllerText(r.prefilter) << '\n';
-    out() << "  F(s) = (" << polynomialText(f.num) << ") / (" << polynomialText(f.den) << ")\n";
+    out() << "  F(s) = (" << polynomialText(f.numerator()) << ") / (" << polynomialText(f.denominator()) << ")\n";
     out() << "  " << tr("band margin %1 dB (the least distance of |F T_i| inside [alpha, beta] over the grid)")
                          .arg(dbText(r.marginDb)) << '\n';
     out() << tr("Structures tried (best band margin [dB]):") << '\n';
@@ -351,7 +351,7 @@ int runShape(const QStringList& args)
     out() << tr("Loop shaping of '%1', structure %2, %3").arg(QString::fromStdString(d.name), QString::fromStdString(options.structure.text()),
                                                             options.fromCurrent ? tr("from the current G") : tr("from scratch")) << '\n';
     out() << "  G = " << controllerText(r.controller) << '\n';
-    out() << "  G(s) = (" << polynomialText(g.num) << ") / (" << polynomialText(g.den) << ")\n";
+    out() << "  G(s) = (" << polynomialText(g.numerator()) << ") / (" << polynomialText(g.denominator()) << ")\n";
     out() << "  " << tr("high-frequency gain lim |s^%1 G(s)|: %2 (%3 dB); the design's G before: %4 (%5 dB)")
                          .arg(relativeDegree(r.controller)).arg(hfAfter, 0, 'g', 6).arg(dbText(toDb(hfAfter)))
                          .arg(hfBefore, 0, 'g', 6).arg(dbText(toDb(hfBefore))) << '\n';

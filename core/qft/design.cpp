@@ -55,7 +55,7 @@ std::vector<FrequencyTemplate> designTemplates(const Design& design)
     const Rational nominal = design.plant.nominal();
     std::vector<FrequencyTemplate> out;
     for (double w : design.frequencies)
-        out.push_back({w, nominal.atFrequency(w), familyResponses(design, plants, w)});
+        out.push_back({w, nominal.frequencyResponse(w), familyResponses(design, plants, w)});
     return out;
 }
 

@@ -49,8 +49,8 @@ public:
 
     void addFrequency(const Design& design, const Rational& nominal, double w)
     {
-        ConstraintFrequency c{w, nominal.atFrequency(w), {}};
-        const FrequencyTemplate t{w, nominal.atFrequency(w), familyResponses(design, m_plants, w)};
+        ConstraintFrequency c{w, nominal.frequencyResponse(w), {}};
+        const FrequencyTemplate t{w, nominal.frequencyResponse(w), familyResponses(design, m_plants, w)};
         for (const Specification& s : design.specs)
             if (s.appliesAt(w))
                 c.solvers.emplace_back(s, t);
@@ -101,7 +101,7 @@ public:
         const Rational r = g.rational();
         double worst = -kInf;
         for (const Rational& p : m_plants) {
-            const control::Polynomial characteristic = p.den * r.den + p.num * r.num;
+            const control::Polynomial characteristic = p.denominator() * r.denominator() + p.numerator() * r.numerator();
             for (const auto& z : characteristic.roots())
                 worst = std::max(worst, z.real());
         }
@@ -214,7 +214,7 @@ LoopShapingResult shapeLoop(const Design& design, const LoopShapingOptions& opti
     const double lgLo = std::log10(design.frequencies.front()) - 2.0;
     const double lgHi = std::log10(design.frequencies.back()) + 2.0;
     const double middle = std::sqrt(design.frequencies.front() * design.frequencies.back());
-    const double lgGain = -std::log10(std::abs(design.plant.nominal().atFrequency(middle)));
+    const double lgGain = -std::log10(std::abs(design.plant.nominal().frequencyResponse(middle)));
     std::vector<double> lower(n), upper(n);
     for (int p = 0; p < n; ++p) {
         const bool damping = structure.isComplexDamping(p);

@@ -138,8 +138,8 @@ std::vector<PrefilterBandPoint> prefilterBand(const Design& design, int pointsPe
         PrefilterBandPoint point{w, -kInf, kInf};
         for (const Specification& s : design.specs)
             if (s.kind == SpecKind::Tracking && s.appliesAt(w)) {
-                point.loDb = std::max(point.loDb, toDb(std::abs(s.alpha.atFrequency(w))) - toDb(minT));
-                point.hiDb = std::min(point.hiDb, toDb(std::abs(s.beta.atFrequency(w))) - toDb(maxT));
+                point.loDb = std::max(point.loDb, toDb(std::abs(s.alpha.frequencyResponse(w))) - toDb(minT));
+                point.hiDb = std::min(point.hiDb, toDb(std::abs(s.beta.frequencyResponse(w))) - toDb(maxT));
             }
         if (std::isfinite(point.loDb))
             band.push_back(point);

@@ -41,7 +41,7 @@ double Specification::limitAt(double omegaRadPerSec) const
 {
     if (kind == SpecKind::Tracking)
         return std::abs(beta.frequencyResponse(omegaRadPerSec)) / std::abs(alpha.frequencyResponse(omegaRadPerSec));
-    const double w = weight ? std::abs(weight->atFrequency(omegaRadPerSec)) : limit;
+    const double w = weight ? std::abs(weight->frequencyResponse(omegaRadPerSec)) : limit;
     return kind == SpecKind::WeightedSensitivity ? 1.0 / w : w;
 }
 

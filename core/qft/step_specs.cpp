@@ -89,7 +89,7 @@ Rational outputDisturbanceWeight(double peak, double settlingTimeS, double band)
     // 1 - wn^2/(s^2 + 2 zeta wn s + wn^2): the response to a unit step at the output is 1 - (the
     // second-order step), its undershoot the second order's overshoot
     const Rational m = upperTrackingModel(peak, settlingTimeS, band);
-    const std::vector<double> den = descending(m.den);
+    const std::vector<double> den = descending(m.denominator());
     return Rational::fromDescending({1.0, den[1], 0.0}, den);
 }
 

@@ -679,16 +679,19 @@ PublishOutcome LabLibrary::publish(const SessionReader& local, const std::string
         run(m_conn, "INSERT INTO posicast.event(session, tick, kind, payload) VALUES ($1, $2, $3, $4)",
             {id, std::to_string(e.tick), e.kind, e.payloadJson});
 
-    // The metrics the browser lists and sorts by (NaN where a metric does not apply).
-    ResponseMetrics metrics;
+    // The metrics the browser lists and sorts by: the first step's, in control's metrics API (NaN where a
+    // metric does not apply).
+    control::ResponseMetrics metrics;
     try {
         metrics = sessionMetrics(local);
     } catch (const std::exception&) {
         // A session without the channels the metrics need keeps them NaN.
     }
-    const std::pair<const char*, double> named[] = {{"overshoot_percent", metrics.overshootPercent},
-                                                    {"settling_time_s", metrics.settlingTimeS},
-                                                    {"residual_rms", metrics.residualRms},
+    const control::StepMetrics* first = metrics.firstStep();
+    const double nan = control::StepMetrics::kNone;
+    const std::pair<const char*, double> named[] = {{"overshoot_percent", first ? 100.0 * first->overshoot : nan},
+                                                    {"settling_time_s", first ? first->settlingTime : nan},
+                                                    {"residual_rms", first ? first->residualRms : nan},
                                                     {"residual_acceleration", metrics.residualAcceleration},
                                                     {"rms_acceleration", metrics.rmsAcceleration}};
     for (const auto& [name, value] : named)

@@ -55,7 +55,7 @@ bool meetsDirectly(const Specification& s, const FrequencyTemplate& t, double ph
     const std::complex<double> l0 = std::polar(std::pow(10.0, gDb / 20.0), phaseDeg * kPi / 180.0);
     const std::complex<double> g = l0 / t.nominal;  // the controller that gives this L0
     const double w = s.kind == SpecKind::Tracking ? s.limitAt(t.omegaRadPerSec)
-                     : s.weight                   ? std::abs(s.weight->atFrequency(t.omegaRadPerSec))
+                     : s.weight                   ? std::abs(s.weight->frequencyResponse(t.omegaRadPerSec))
                                                   : s.limit;
     double tMin = kInf, tMax = 0.0;
     for (const auto& p : t.plants) {

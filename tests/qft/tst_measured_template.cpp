@@ -18,7 +18,7 @@ MeasuredPlant measure(const Rational& p, const std::vector<double>& omegas, cons
 {
     MeasuredPlant m{name, omegas, {}};
     for (double w : omegas)
-        m.response.push_back(p.atFrequency(w));
+        m.response.push_back(p.frequencyResponse(w));
     return m;
 }
 

@@ -42,10 +42,10 @@ double directBandMargin(const Design& d, int perDecade)
     for (int i = 0; i <= 3 * perDecade; ++i) {
         const double w = 0.1 * std::pow(10.0, static_cast<double>(i) / perDecade);
         const std::complex<double> g = d.controller.atFrequency(w), f = d.prefilter.atFrequency(w);
-        const double a = 20 * std::log10(std::abs(t.alpha.atFrequency(w)));
-        const double b = 20 * std::log10(std::abs(t.beta.atFrequency(w)));
+        const double a = 20 * std::log10(std::abs(t.alpha.frequencyResponse(w)));
+        const double b = 20 * std::log10(std::abs(t.beta.frequencyResponse(w)));
         for (const Rational& p : plants) {
-            const std::complex<double> l = p.atFrequency(w) * g;
+            const std::complex<double> l = p.frequencyResponse(w) * g;
             const double ft = 20 * std::log10(std::abs(f * l / (1.0 + l)));
             margin = std::min({margin, ft - a, b - ft});
         }

@@ -43,7 +43,7 @@ private slots:
         for (auto [mp, ts] : {std::pair{0.1, 1.5}, std::pair{0.02, 0.8}, std::pair{0.3, 4.0}}) {
             const Rational beta = upperTrackingModel(mp, ts);
             // closed form: the coefficients are wn^2 and 2 zeta wn; the response leaves 1 +- 2 % last at ts
-            const std::vector<double> den = descending(beta.den);
+            const std::vector<double> den = descending(beta.denominator());
             const double wn = std::sqrt(den[2]), zeta = den[1] / (2 * wn);
             QVERIFY(std::abs(zeta - dampingFromOvershoot(mp)) < 1e-12);
             QVERIFY2(std::abs(std::abs(secondOrderStep(zeta, wn, ts) - 1) - 0.02) < 1e-9, qPrintable(QString::number(ts)));
@@ -62,7 +62,7 @@ private slots:
         // s3^3/(s + s3)^3 has no overshoot; its 10-90 % rise time is the stated one. By hand:
         // 1 - e^{-x}(1 + x + x^2/2) = 0.1 at x = 1.1021, = 0.9 at x = 5.3223 (Delta x = 4.2202).
         const Rational alpha = lowerTrackingModel(0.5);
-        const double s3 = std::cbrt(descending(alpha.den)[3]);
+        const double s3 = std::cbrt(descending(alpha.denominator())[3]);
         QVERIFY(std::abs(s3 - 4.2202 / 0.5) < 1e-3);
         const std::vector<double> y = step(alpha, 5.0);
         const StepFigures f = stepFigures(y, kDt, 1.0, 1.0);
@@ -85,8 +85,8 @@ private slots:
     {
         // K s/(s + wn)^2: y = K t e^{-wn t}, peak K/(e wn) at 1/wn, within 2 % of the peak from ts on
         const Rational w = inputDisturbanceWeight(0.05, 3.0);
-        const std::vector<double> den = descending(w.den);
-        const double wn = den[1] / 2, k = descending(w.num)[0];
+        const std::vector<double> den = descending(w.denominator());
+        const double wn = den[1] / 2, k = descending(w.numerator())[0];
         QVERIFY(std::abs(k / (std::numbers::e * wn) - 0.05) < 1e-12);
         QVERIFY(std::abs(k * 3.0 * std::exp(-wn * 3.0) - 0.02 * 0.05) < 1e-12);
         const std::vector<double> y = step(w, 10.0);

@@ -3,6 +3,7 @@
 // trips the rig; a serial connect runs off this thread, keeps the event loop going and can be cancelled.
 #include "ui/workbench/workbench.hpp"
 
+#include "core/control/shaper_registry.hpp"
 #include "core/engine/pipeline.hpp"
 #include "core/storage/session_store.hpp"
 

@@ -49,7 +49,7 @@ QString rationalText(const Rational& r)
             parts << QString::number(x, 'g', 8);
         return parts.join(QLatin1Char(' '));
     };
-    return join(descending(r.num)) + QStringLiteral(" / ") + join(descending(r.den));
+    return join(descending(r.numerator())) + QStringLiteral(" / ") + join(descending(r.denominator()));
 }
 
 // Parses rationalText's form; on failure returns nullopt and says why in error.
