@@ -8,6 +8,7 @@
 #include "core/engine/engine.hpp"
 #include "core/storage/engine_recording.hpp"
 #include "core/engine/modal.hpp"
+#include "core/engine/timing_json.hpp"
 #include "core/rig/serial_rig.hpp"
 
 #include <QFile>
@@ -46,10 +47,11 @@ double convergenceTimeS(const std::vector<double>& x, double rateHz, double band
     return double(k) / rateHz;
 }
 
-QJsonObject serialJson(const rig::SerialRig& r)
+QJsonObject serialJson(const rig::SerialRig& r, bool stopAcknowledged)
 {
     const rig::SerialLinkStatistics l = r.statistics();
-    return {{QStringLiteral("telemetryReceived"), double(l.telemetryReceived)},
+    return {{QStringLiteral("stopAcknowledged"), stopAcknowledged},
+            {QStringLiteral("telemetryReceived"), double(l.telemetryReceived)},
             {QStringLiteral("telemetryMissing"), double(l.telemetryMissing)},
             {QStringLiteral("telemetryOutOfOrder"), double(l.telemetryOutOfOrder)},
             {QStringLiteral("telemetryDuplicates"), double(l.telemetryDuplicates)},
@@ -61,6 +63,9 @@ QJsonObject serialJson(const rig::SerialRig& r)
             {QStringLiteral("rigBadFrames"), double(l.rigBadFrames)},
             {QStringLiteral("reconnects"), double(l.reconnects)},
             {QStringLiteral("silenceAtFaultS"), l.silenceAtFaultS},
+            {QStringLiteral("stopsSent"), double(l.stopsSent)},
+            {QStringLiteral("stopsAcknowledged"), double(l.stopsAcknowledged)},
+            {QStringLiteral("ioThreadPolicy"), QString::fromStdString(l.ioThreadPolicy)},
             {QStringLiteral("linkUp"), l.linkUp},
             {QStringLiteral("rateHz"), r.info().sampleRateHz},
             {QStringLiteral("rigName"), QString::fromStdString(r.info().name)}};
@@ -114,8 +119,10 @@ int runRun(const QStringList& args)
     const QCommandLineOption timeout(QStringLiteral("timeout"), tr("A serial line silent this long is a fault [s] (default: the rig's)."), tr("S"));
     const QCommandLineOption model(QStringLiteral("model"), tr("The model a serial rig is designed from: arm, pendulum or a rig file (default: the name the rig announces)."), tr("RIG"));
     const QCommandLineOption frames(QStringLiteral("frames"), tr("Write every frame to FILE as CSV."), tr("FILE"));
+    const RealTimeOptions rt;
     parser.addOptions({json, rigOption, experimentOption, duration, method, mode, modes, adaptive, fixed, seed, realtime,
                        record, db, baud, timeout, model, frames});
+    parser.addOptions(rt.all());
     if (!parseArguments(parser, args, tr("Run an experiment on a simulated rig, headless.")))
         return 0;
 
@@ -138,6 +145,7 @@ int runRun(const QStringList& args)
             if (!(so.silenceTimeoutS > 0.0))
                 throw UsageError(tr("--timeout: must be positive"));
         }
+        so.ioThread = rig::servingSettings(rt.apply(parser, rig::RealTimeSettings{}));
         try {
             serial = std::make_unique<rig::SerialRig>(so);
         } catch (const std::runtime_error& e) {
@@ -207,6 +215,7 @@ int runRun(const QStringList& args)
     engine::EngineOptions options;
     options.pacing = parser.isSet(realtime) || serialRig ? engine::Pacing::RealTime : engine::Pacing::AsFastAsPossible;
     options.uiQueueCapacity = 1 << 14;
+    options.realTime = rt.apply(parser, experiment.realTime);
     if (parser.isSet(record))
         options.recorderQueueCapacity = 1 << 14;
     engine::Engine worker(std::make_unique<engine::Pipeline>(rig, experiment, std::move(serial)), options);
@@ -263,14 +272,23 @@ int runRun(const QStringList& args)
     worker.waitUntilFinished();
     drain();
     framesOut.flush();
+    const engine::EngineStatistics stats = worker.statistics();
+    // The worker tripped the rig when it ended: a serial rig got STOP; wait for its acknowledgement.
+    const bool stopAcknowledged = serialRig && serialRig->waitForStopAcknowledged(0.5);
     if (recorder) {
+        storage::recordTiming(*recorder, stats);
         recorder->stop();
         if (recorder->failed())
             throw RunError(QString::fromStdString(recorder->errorMessage()));
         err() << tr("Recorded session %1 (%2 frames)").arg(recorder->sessionId()).arg(recorder->framesCommitted()) << '\n';
     }
-    const engine::EngineStatistics stats = worker.statistics();
-    const QString faultText = serialRig && serialRig->faulted() ? QString::fromStdString(serialRig->faultMessage()) : QString();
+    // A latched fault: the metrics cover the healthy part before it only.
+    const QString faultText = !stats.rigFaulted ? QString()
+                              : serialRig       ? QString::fromStdString(serialRig->faultMessage())
+                                                : QString::fromStdString(worker.pipeline().rigInfo().name + ": fault");
+    const std::size_t healthy = stats.rigFaulted ? std::min<std::size_t>(rec.output.size(), stats.firstFaultTick) : rec.output.size();
+    for (auto* v : {&rec.reference, &rec.output, &rec.acceleration, &rec.delay, &rec.a, &rec.b, &rec.wn, &rec.zeta, &rec.k1})
+        v->resize(std::min(v->size(), healthy));
 
     // Per-step metrics on the rig's output channel (3 % band as seed 001; residual after 2 s).
     control::MetricOptions metricOptions;
@@ -293,6 +311,14 @@ int runRun(const QStringList& args)
                                          {QStringLiteral("residualRms"), jsonNumber(s.residualRms)},
                                          {QStringLiteral("rmsAccelerationG"), rms(rec.acceleration, s.begin, s.end)}});
         const auto last = [](const std::vector<double>& v) { return v.empty() ? std::nan("") : v.back(); };
+        QJsonObject timing = engine::timingJson(stats);
+        timing.insert(QStringLiteral("wallTimeS"), stats.wallTimeS);
+        timing.insert(QStringLiteral("realTimeMultiple"), speed);
+        timing.insert(QStringLiteral("meanStepS"), stats.meanStepS);
+        timing.insert(QStringLiteral("maxStepS"), stats.maxStepS);
+        timing.insert(QStringLiteral("meanPeriodS"), stats.meanPeriodS);
+        timing.insert(QStringLiteral("jitterS"), stats.jitterS);
+        timing.insert(QStringLiteral("overruns"), double(stats.overruns));
         printJson({{QStringLiteral("rig"), rig.source},
                    {QStringLiteral("experiment"), experiment.source},
                    {QStringLiteral("shaper"), QLatin1String(engine::shaperMethodName(experiment.shaper.method))},
@@ -307,16 +333,11 @@ int runRun(const QStringList& args)
                                                              {QStringLiteral("T"), jsonNumber(last(rec.delay))},
                                                              {QStringLiteral("K1"), jsonNumber(last(rec.k1))},
                                                              {QStringLiteral("convergenceTimeS"), jsonNumber(convergence)}}},
-                   {QStringLiteral("timing"), QJsonObject{{QStringLiteral("ticks"), double(stats.ticks)},
-                                                          {QStringLiteral("wallTimeS"), stats.wallTimeS},
-                                                          {QStringLiteral("realTimeMultiple"), speed},
-                                                          {QStringLiteral("meanStepS"), stats.meanStepS},
-                                                          {QStringLiteral("maxStepS"), stats.maxStepS},
-                                                          {QStringLiteral("meanPeriodS"), stats.meanPeriodS},
-                                                          {QStringLiteral("jitterS"), stats.jitterS},
-                                                          {QStringLiteral("overruns"), double(stats.overruns)},
-                                                          {QStringLiteral("framesDropped"), double(stats.uiDropped)}}},
-                   {QStringLiteral("serial"), serialRig ? serialJson(*serialRig) : QJsonValue()},
+                   {QStringLiteral("metricsCover"), QJsonObject{{QStringLiteral("fromS"), 0.0},
+                                                                {QStringLiteral("toS"), double(healthy) / rateHz},
+                                                                {QStringLiteral("healthyOnly"), stats.rigFaulted}}},
+                   {QStringLiteral("timing"), timing},
+                   {QStringLiteral("serial"), serialRig ? serialJson(*serialRig, stopAcknowledged) : QJsonValue()},
                    {QStringLiteral("fault"), faultText.isEmpty() ? QJsonValue() : QJsonValue(faultText)}});
         return stats.rigFaulted ? 1 : 0;
     }
@@ -346,17 +367,34 @@ int runRun(const QStringList& args)
                      .arg(rec.zeta.back(), 0, 'f', 4).arg(rec.delay.back(), 0, 'f', 4).arg(rec.k1.back(), 0, 'f', 4)
                      .arg(number(convergence, 2))
               << '\n';
-    out() << tr("Timing: %1 ticks in %2 s wall (%3 x real time); step mean %4 us, max %5 us; period mean %6 ms, jitter %7 us, overruns %8; frames dropped %9")
+    out() << tr("Timing: %1 ticks in %2 s wall (%3 x real time); step mean %4 us, max %5 us; frames dropped %6")
                  .arg(stats.ticks).arg(stats.wallTimeS, 0, 'f', 3).arg(speed, 0, 'f', 1)
                  .arg(stats.meanStepS * 1e6, 0, 'f', 2).arg(stats.maxStepS * 1e6, 0, 'f', 1)
-                 .arg(stats.meanPeriodS * 1e3, 0, 'f', 4).arg(stats.jitterS * 1e6, 0, 'f', 1)
-                 .arg(stats.overruns).arg(stats.uiDropped)
+                 .arg(stats.uiDropped)
           << '\n';
+    if (options.pacing == engine::Pacing::RealTime) {
+        const engine::TimingStatistics& t = stats.timing;
+        const auto us = [](double s) { return QString::number(s * 1e6, 'f', 0); };
+        out() << tr("Pacing: %1%2").arg(QString::fromStdString(t.policy),
+                                       t.policyProblems.empty() ? QString() : QStringLiteral(" (%1)").arg(QString::fromStdString(t.policyProblems)))
+              << '\n';
+        for (const auto& [name, h] : {std::pair{tr("lateness"), t.lateness}, std::pair{tr("compute"), t.compute},
+                                      std::pair{tr("exchange wait"), t.exchangeWait}})
+            out() << tr("  %1: p50 %2 us, p99 %3 us, p99.9 %4 us, max %5 us").arg(name, us(h.p50S), us(h.p99S), us(h.p999S), us(h.maxS)) << '\n';
+        out() << tr("  missed deadlines %1, skipped ticks %2 (missed deadlines are skipped, the phase is kept)")
+                     .arg(t.missedDeadlines).arg(t.skippedTicks)
+              << '\n';
+    }
+    if (stats.rigFaulted)
+        out() << tr("The metrics cover the healthy part before the fault only: 0 to %1 s.").arg(double(healthy) / rateHz, 0, 'f', 3) << '\n';
     if (serialRig) {
         const rig::SerialLinkStatistics l = serialRig->statistics();
         out() << tr("Serial line: %1 telemetry frames, %2 missing, %3 out of order, %4 late; %5 bad frames, %6 malformed; %7 commands sent; the rig dropped %8; %9 reconnects")
                      .arg(l.telemetryReceived).arg(l.telemetryMissing).arg(l.telemetryOutOfOrder).arg(l.late)
                      .arg(l.badFrames).arg(l.malformed).arg(l.commandsSent).arg(l.rigBadFrames).arg(l.reconnects)
+              << '\n';
+        out() << (stopAcknowledged ? tr("The rig acknowledged STOP and holds its safe value.")
+                                   : tr("The rig did not acknowledge STOP within 0.5 s."))
               << '\n';
     }
     if (stats.rigFaulted)

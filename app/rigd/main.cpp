@@ -4,17 +4,22 @@
 // (garbage bytes, dropped telemetry, a silent pause) is for tests and demonstrations.
 //
 // The simulated rig is stepped (§6.2): one tick per COMMAND, so its results do not depend on the line's
-// latency and match the same simulation run in-process to the float32 rounding of §7.
+// latency and match the same simulation run in-process to the float32 rounding of §7. Each host session
+// (a HELLO request) starts the simulation afresh unless --keep-state; every state change is printed with
+// a UTC timestamp: host connected, new session, running, STOP received, safe value applied, fault, host gone.
 
 #include "app/common/i18n.hpp"
 #include "core/engine/experiment.hpp"
 #include "core/rig/protocol/decoder.hpp"
 #include "core/rig/protocol/messages.hpp"
+#include "core/rig/realtime.hpp"
 #include "posicast/version.hpp"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <QDateTime>
 #include <QFile>
+#include <QFileInfo>
 #include <QTextStream>
 
 #include <fcntl.h>
@@ -103,10 +108,19 @@ Hello helloFor(const rig::Rig& r, std::uint16_t timeoutMs)
     return h;
 }
 
+// What rigd does with its own thread (--policy, --priority) and whether a new host session keeps the
+// simulation's state (--keep-state).
+struct ServerOptions {
+    std::uint16_t timeoutMs = 300;
+    bool keepState = false;
+    std::uint64_t seed = 1;
+};
+
 class Server {
 public:
-    Server(int master, std::unique_ptr<rig::Rig> rig, std::uint16_t timeoutMs, const Faults& faults, std::uint64_t seed)
-        : m_fd(master), m_rig(std::move(rig)), m_hello(helloFor(*m_rig, timeoutMs)), m_faults(faults), m_random(seed)
+    Server(int master, std::unique_ptr<rig::Rig> rig, const ServerOptions& options, const Faults& faults)
+        : m_fd(master), m_rig(std::move(rig)), m_options(options), m_hello(helloFor(*m_rig, options.timeoutMs)),
+          m_faults(faults), m_random(options.seed)
     {
     }
 
@@ -115,8 +129,18 @@ public:
         send(m_encoder.hello(m_hello));     // once after "boot" (§5.1)
         std::array<std::uint8_t, 4096> buffer;
         while (!g_stop) {
+            // Sleep until a byte arrives or the next heartbeat / watchdog is due (absolute deadlines).
+            const auto now0 = Clock::now();
+            auto due = m_lastTx + heartbeat();
+            if (m_running)
+                due = std::min(due, m_lastCommandRx + timeout());
+            if (m_hostPresent)
+                due = std::min(due, m_lastRx + timeout());
+            const auto waitNs = std::clamp<std::int64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(due - now0).count(),
+                                                         0, 10'000'000);
             pollfd p{m_fd, POLLIN, 0};
-            ::poll(&p, 1, 10);
+            const timespec wait{0, static_cast<long>(waitNs)};
+            ::ppoll(&p, 1, &wait, nullptr);
             const auto now = Clock::now();
             if (now < m_pausedUntil) {       // silent: whatever arrives is lost, nothing is sent
                 while (::read(m_fd, buffer.data(), buffer.size()) > 0) {
@@ -130,11 +154,18 @@ public:
                 m_decoder.feed(std::span<const std::uint8_t>(buffer.data(), static_cast<std::size_t>(n)),
                                [this](const FrameView& f) { handle(f); });
             }
-            if (m_running && seconds(now - m_lastRx) > 1e-3 * m_hello.timeoutMs) {
+            const auto after = Clock::now();
+            // §6.3: while RUNNING only COMMANDs feed the watchdog; heartbeats never keep a stalled host alive.
+            if (m_running && after - m_lastCommandRx > timeout()) {
+                log(tr("fault HOST_SILENT: no COMMAND for %1 s").arg(seconds(after - m_lastCommandRx), 0, 'f', 3));
                 send(m_encoder.fault(FaultCode::HostSilent, "host silent"));
-                m_running = false;
+                goIdle();
             }
-            if (seconds(now - m_lastTx) > 1e-3 * m_hello.heartbeatMs)
+            if (m_hostPresent && after - m_lastRx > timeout()) {
+                m_hostPresent = false;
+                log(tr("host gone (no valid frame for %1 s)").arg(seconds(after - m_lastRx), 0, 'f', 3));
+            }
+            if (after - m_lastTx > heartbeat())
                 send(m_encoder.heartbeat(static_cast<std::uint32_t>(m_decoder.counts().bad() + m_malformed)));
         }
         return 0;
@@ -142,39 +173,117 @@ public:
 
 private:
     static double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+    Clock::duration timeout() const { return std::chrono::milliseconds(m_hello.timeoutMs); }
+    Clock::duration heartbeat() const { return std::chrono::milliseconds(m_hello.heartbeatMs); }
+
+    // Every state change, with a timestamp, on stdout (flushed: tests and people follow it live).
+    static void log(const QString& what)
+    {
+        QTextStream(stdout) << "posicast-rigd: " << QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs) << ' ' << what
+                            << Qt::endl;
+    }
+
+    // Counted (reported in the heartbeats), never acted on (§3).
+    void malformed() { ++m_malformed; }
 
     void handle(const FrameView& f)
     {
-        m_lastRx = Clock::now();
         switch (static_cast<MessageType>(f.type)) {
         case MessageType::Hello: {
             std::uint8_t version = 0;
-            if (decodeHelloRequest(f.payload, version))
-                send(m_encoder.hello(m_hello));
-            else
-                ++m_malformed;
+            if (!decodeHelloRequest(f.payload, version))
+                return malformed();
+            seen();
+            newSession();
+            send(m_encoder.hello(m_hello));
             return;
         }
         case MessageType::Command: {
             Command c;
-            if (!decodeCommand(f.payload, c) || c.count != 1) {
-                ++m_malformed;
+            if (!decodeCommand(f.payload, c) || c.count != m_hello.commands.size()) {
+                // §5.2: malformed and never applied; a host that commands expects a reply, so it gets a FAULT.
+                malformed();
+                seen();
+                log(tr("fault BAD_COMMAND"));
                 send(m_encoder.fault(FaultCode::BadCommand, "a COMMAND carries one finite value"));
-                m_running = false;
+                goIdle();
                 return;
             }
+            seen();
+            // §6.3: a COMMAND not newer than the last one applied in this session is dropped.
+            if (m_commandSeqKnown) {
+                const int d = seqDistance(m_lastCommandSeq, f.seq);
+                if (d < 1 || d >= 32768) {
+                    ++m_commandsDropped;
+                    return;
+                }
+            }
+            m_commandSeqKnown = true;
+            m_lastCommandSeq = f.seq;
+            m_lastCommandRx = Clock::now();
             step(f.seq, c.values[0]);
             return;
         }
         case MessageType::Stop:
-            m_running = false;
+            if (!f.payload.empty())
+                return malformed();
+            seen();
+            log(m_commandsDropped ? tr("STOP received (%1 stale COMMANDs dropped in this session)").arg(m_commandsDropped)
+                                  : tr("STOP received"));
+            goIdle();
+            send(m_encoder.stop());          // the acknowledgement (§5.6), after the safe value is applied
             return;
-        case MessageType::Heartbeat:
-            return;
-        default:
-            ++m_malformed;
+        case MessageType::Heartbeat: {
+            std::uint32_t bad = 0;
+            if (!decodeHeartbeat(f.payload, bad))
+                return malformed();
+            seen();
             return;
         }
+        default:                             // TELEMETRY and FAULT go rig -> host; unknown types
+            return malformed();
+        }
+    }
+
+    // A valid frame from the host.
+    void seen()
+    {
+        m_lastRx = Clock::now();
+        if (!m_hostPresent) {
+            m_hostPresent = true;
+            log(tr("host connected"));
+        }
+    }
+
+    // A HELLO request starts a host session (§6.4): IDLE, the seq of COMMANDs forgotten, the simulation
+    // back to its initial state (unless --keep-state), so that every session is the same run.
+    void newSession()
+    {
+        if (m_running)
+            goIdle();
+        m_commandSeqKnown = false;
+        m_commandsDropped = 0;
+        if (!m_options.keepState) {
+            m_rig->reset(m_options.seed);
+            m_random.seed(m_options.seed);
+            m_paused = false;
+            log(tr("new host session: simulation reset (seed %1)").arg(m_options.seed));
+        } else {
+            log(tr("new host session: simulation state kept (--keep-state)"));
+        }
+    }
+
+    // IDLE: the safe value applies. A stepped simulation's time stands still until the next COMMAND, so
+    // its state is what the safe value holds from here on.
+    void goIdle()
+    {
+        if (!m_running)
+            return;
+        m_running = false;
+        log(tr("safe value applied (%1 = %2 %3)")
+                .arg(QString::fromStdString(m_hello.commands.front().name))
+                .arg(m_rig->safeCommand())
+                .arg(QString::fromStdString(m_hello.commands.front().unit)));
     }
 
     // One stepped tick (§6.2): the command over one period, then the measurement.
@@ -183,6 +292,7 @@ private:
         if (!m_running) {
             m_running = true;
             m_tick = 0;
+            log(tr("running"));
         }
         const CommandDescription& d = m_hello.commands.front();
         const float applied = std::clamp(value, d.min, d.max);
@@ -221,6 +331,7 @@ private:
 
     int m_fd;
     std::unique_ptr<rig::Rig> m_rig;
+    ServerOptions m_options;
     Hello m_hello;
     Faults m_faults;
     std::mt19937_64 m_random;
@@ -228,11 +339,15 @@ private:
     Decoder m_decoder;
     Encoder m_encoder;
     std::uint64_t m_malformed = 0;
+    std::uint64_t m_commandsDropped = 0;     // duplicate or older COMMAND seq
     std::uint32_t m_tick = 0;
+    std::uint16_t m_lastCommandSeq = 0;
+    bool m_commandSeqKnown = false;
     bool m_running = false;
+    bool m_hostPresent = false;
     bool m_paused = false;
     Clock::time_point m_pausedUntil{};
-    Clock::time_point m_lastRx = Clock::now(), m_lastTx = Clock::now();
+    Clock::time_point m_lastRx = Clock::now(), m_lastTx = Clock::now(), m_lastCommandRx = Clock::now();
 };
 
 } // namespace
@@ -250,7 +365,10 @@ int serve(const QStringList& args)
     const QCommandLineOption pauseAt(QStringLiteral("pause-at"), tr("Go silent at this rig time [s]."), tr("S"));
     const QCommandLineOption pauseFor(QStringLiteral("pause-for"), tr("Stay silent this long [s]."), tr("S"));
     const QCommandLineOption timeout(QStringLiteral("timeout"), tr("Silence timeout the rig declares and applies itself [s] (default 0.3)."), tr("S"), QStringLiteral("0.3"));
-    parser.addOptions({rigOption, link, seed, timeout, garbage, drop, pauseAt, pauseFor});
+    const QCommandLineOption keepState(QStringLiteral("keep-state"), tr("Keep the simulation's state when a new host session starts (default: reset it)."));
+    const QCommandLineOption policy(QStringLiteral("policy"), tr("Scheduling of rigd's loop: fifo (SCHED_FIFO when permitted) or other (default fifo)."), tr("POLICY"), QStringLiteral("fifo"));
+    const QCommandLineOption priority(QStringLiteral("priority"), tr("SCHED_FIFO priority of rigd's loop, 1 to 99 (default 80)."), tr("N"), QStringLiteral("80"));
+    parser.addOptions({rigOption, link, seed, timeout, garbage, drop, pauseAt, pauseFor, keepState, policy, priority});
     if (!parser.parse(args))
         throw Usage{parser.errorText()};
     if (parser.isSet(QStringLiteral("help"))) {
@@ -277,6 +395,25 @@ int serve(const QStringList& args)
     const std::uint64_t seedValue = parser.value(seed).toULongLong(&ok);
     if (!ok)
         throw Usage{tr("--seed: '%1' is not a whole number >= 0").arg(parser.value(seed))};
+
+    rig::RealTimeSettings realTime;
+    if (parser.value(policy) != QLatin1String("fifo") && parser.value(policy) != QLatin1String("other"))
+        throw Usage{tr("--policy: '%1' is not fifo or other").arg(parser.value(policy))};
+    realTime.fifo = parser.value(policy) == QLatin1String("fifo");
+    realTime.priority = parser.value(priority).toInt(&ok);
+    if (!ok || realTime.priority < 1 || realTime.priority > 99)
+        throw Usage{tr("--priority: '%1' is not a whole number from 1 to 99").arg(parser.value(priority))};
+
+    // --link replaces only a link an earlier rigd left (a symbolic link to a pseudo-terminal), never a file.
+    const QString linkPath = parser.value(link);
+    if (!linkPath.isEmpty()) {
+        const QFileInfo existing(linkPath);
+        if (existing.exists() || existing.isSymLink()) {
+            if (!existing.isSymLink() || !existing.symLinkTarget().startsWith(QLatin1String("/dev/pts/")))
+                throw Usage{tr("--link: %1 exists and is not a posicast-rigd link (a symbolic link to /dev/pts/N); "
+                               "choose another path or remove it yourself").arg(linkPath)};
+        }
+    }
 
     std::unique_ptr<rig::Rig> rig;
     try {
@@ -305,9 +442,8 @@ int serve(const QStringList& args)
         ::tcsetattr(slave, TCSANOW, &raw);
     }
 
-    const QString linkPath = parser.value(link);
     if (!linkPath.isEmpty()) {
-        QFile::remove(linkPath);
+        QFile::remove(linkPath);            // a stale rigd link, checked above
         if (!QFile::link(device, linkPath)) {
             QTextStream(stderr) << tr("posicast-rigd: cannot make the link %1").arg(linkPath) << '\n';
             return 1;
@@ -319,10 +455,19 @@ int serve(const QStringList& args)
                                .arg(rig->info().sampleRateHz).arg(device)
                         << (linkPath.isEmpty() ? QString() : tr(" (link %1)").arg(linkPath)) << Qt::endl;
 
-    Server server(master, std::move(rig), static_cast<std::uint16_t>(std::lround(timeoutS * 1000.0)), faults, seedValue);
+    const rig::ThreadReport report = rig::makeCurrentThreadRealTime(realTime);
+    QTextStream(stdout) << tr("posicast-rigd: loop scheduling %1").arg(QString::fromStdString(report.describe()))
+                        << (report.problems.empty() ? QString() : QStringLiteral(" (%1)").arg(QString::fromStdString(report.problems)))
+                        << Qt::endl;
+
+    ServerOptions options;
+    options.timeoutMs = static_cast<std::uint16_t>(std::lround(timeoutS * 1000.0));
+    options.keepState = parser.isSet(keepState);
+    options.seed = seedValue;
+    Server server(master, std::move(rig), options, faults);
     const int status = server.run();
-    if (!linkPath.isEmpty())
-        QFile::remove(linkPath);
+    if (!linkPath.isEmpty() && QFileInfo(linkPath).symLinkTarget() == device)
+        QFile::remove(linkPath);            // ours; another rigd may have taken the path since
     if (slave >= 0)
         ::close(slave);
     ::close(master);

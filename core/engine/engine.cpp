@@ -1,10 +1,7 @@
 #include "core/engine/engine.hpp"
 
 #include <chrono>
-
-#ifdef __linux__
-#include <sys/prctl.h>
-#endif
+#include <cmath>
 
 namespace posicast::engine {
 namespace {
@@ -23,6 +20,7 @@ Engine::Engine(std::unique_ptr<Pipeline> pipeline, const EngineOptions& options)
                                                    : nullptr),
       m_commands(std::make_unique<SpscQueue<Command>>(options.commandQueueCapacity))
 {
+    rig::validate(options.realTime);
 }
 
 Engine::~Engine()
@@ -38,6 +36,7 @@ void Engine::start()
         m_thread.join();   // a worker that ended by itself
     m_stopRequested.store(false, std::memory_order_release);
     m_finished.store(false, std::memory_order_release);
+    m_threadReported.store(false, std::memory_order_release);
     m_running.store(true, std::memory_order_release);
     m_thread = std::thread([this] { run(); });
 }
@@ -92,19 +91,41 @@ EngineStatistics Engine::statistics() const
     s.wallTimeS = m_wallTime.load(std::memory_order_relaxed);
     s.running = m_running.load(std::memory_order_acquire);
     s.finished = m_finished.load(std::memory_order_acquire);
-    s.rigFaulted = m_rigFaulted.load(std::memory_order_relaxed);
+    s.rigFaulted = m_rigFaulted.load(std::memory_order_acquire);
+    s.firstFaultTick = m_firstFaultTick.load(std::memory_order_relaxed);
+    TimingStatistics& t = s.timing;
+    t.lateness = m_lateness.summary();
+    t.compute = m_compute.summary();
+    t.exchangeWait = m_exchangeWait.summary();
+    t.missedDeadlines = m_missed.load(std::memory_order_relaxed);
+    t.skippedTicks = m_skipped.load(std::memory_order_relaxed);
+    t.latenessCounts = m_lateness.counts(TimingStatistics::kLatenessEdgesNs);
+    if (m_threadReported.load(std::memory_order_acquire)) {
+        t.pacedByRig = m_pacedByRig;
+        t.policy = m_threadReport.describe() + (m_pacedByRig ? ", paced by the rig's telemetry" : "");
+        t.policyProblems = m_threadReport.problems;
+    } else {
+        t.policy = m_options.pacing == Pacing::RealTime ? "not started" : "as fast as possible (not paced)";
+    }
     return s;
 }
 
 void Engine::run() noexcept
 {
     const double periodS = 1.0 / m_pipeline->sampleRateHz();
-    const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(periodS));
+    const auto periodNs = static_cast<std::int64_t>(std::llround(periodS * 1e9));
     const bool realTime = m_options.pacing == Pacing::RealTime;
-#ifdef __linux__
-    if (realTime)
-        prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);   // wake at the deadline, not up to 50 us after it
-#endif
+    rig::Rig& drive = m_pipeline->rig();
+    const bool pacedByRig = realTime && drive.pacesTheLoop();
+    if (realTime) {
+        m_threadReport = rig::makeCurrentThreadRealTime(m_options.realTime);
+        m_pacedByRig = pacedByRig;
+        m_threadReported.store(true, std::memory_order_release);
+    }
+    m_lateness.reset();
+    m_compute.reset();
+    m_exchangeWait.reset();
+    rig::DeadlinePacer pacer(periodNs, static_cast<std::int64_t>(std::llround(m_options.realTime.spinTailS * 1e9)));
     PeriodStats stats(periodS);
     Frame frame;
     Command command;
@@ -112,10 +133,11 @@ void Engine::run() noexcept
     double stepMax = 0.0;
     std::uint64_t steps = 0;
     std::uint64_t applied = 0;
+    bool faultSeen = false;
 
     const Clock::time_point begin = Clock::now();
-    Clock::time_point deadline = begin;
     Clock::time_point previousStart = begin;
+    pacer.start();
     // Blocking hand-over, only when nothing waits on the clock (AsFastAsPossible).
     const auto deliver = [&](SpscQueue<Frame>& q) {
         if (q.push(frame) || realTime)
@@ -123,19 +145,30 @@ void Engine::run() noexcept
         while (!m_stopRequested.load(std::memory_order_relaxed) && !q.push(frame))
             std::this_thread::yield();
     };
+    const auto publish = [&] {
+        m_ticks.store(steps, std::memory_order_relaxed);
+        m_commandsApplied.store(applied, std::memory_order_relaxed);
+        m_meanPeriod.store(stats.meanPeriodS(), std::memory_order_relaxed);
+        m_jitter.store(stats.jitterS(), std::memory_order_relaxed);
+        m_maxDeviation.store(stats.maxDeviationS(), std::memory_order_relaxed);
+        m_overruns.store(pacer.missed(), std::memory_order_relaxed);
+        m_missed.store(pacer.missed(), std::memory_order_relaxed);
+        m_skipped.store(pacer.skipped(), std::memory_order_relaxed);
+        m_meanStep.store(steps ? stepSum / double(steps) : 0.0, std::memory_order_relaxed);
+        m_maxStep.store(stepMax, std::memory_order_relaxed);
+        m_wallTime.store(seconds(Clock::now() - begin), std::memory_order_relaxed);
+    };
 
     while (!m_stopRequested.load(std::memory_order_relaxed)) {
         if (m_options.stopAtDuration && m_pipeline->finished()) {
             m_finished.store(true, std::memory_order_release);
             break;
         }
-        if (realTime) {
-            // Absolute deadlines: tick k starts at begin + k period, so sleep errors do not accumulate.
-            // More than two periods late: start again from now (the stats count the overrun).
-            std::this_thread::sleep_until(deadline);
-            const Clock::time_point now = Clock::now();
-            if (now - deadline > 2 * period)
-                deadline = now;
+        bool late = false;
+        if (realTime && !pacedByRig) {
+            const rig::DeadlinePacer::Wake wake = pacer.wait();
+            m_lateness.add(wake.latenessNs);
+            late = wake.missed;
         }
         const Clock::time_point start = Clock::now();
         if (steps > 0)
@@ -147,39 +180,33 @@ void Engine::run() noexcept
             ++applied;
         }
         m_pipeline->step(frame);
-        const double stepS = seconds(Clock::now() - start);
+        const auto stepNs = std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - start).count();
+        const std::int64_t waitNs = drive.lastWaitNs();
+        if (realTime) {
+            m_compute.add(stepNs - waitNs);
+            m_exchangeWait.add(waitNs);
+        }
+        const double stepS = 1e-9 * static_cast<double>(stepNs);
         stepSum += stepS;
         stepMax = stepS > stepMax ? stepS : stepMax;
         ++steps;
+        if (late)
+            frame.flags |= kLateTick;
 
         deliver(*m_ui);
         if (m_recorder)
             deliver(*m_recorder);
-        if ((frame.flags & kRigFault) != 0)
-            m_rigFaulted.store(true, std::memory_order_relaxed);
-
-        deadline += period;
-        if ((steps & 63u) == 0) {
-            m_ticks.store(steps, std::memory_order_relaxed);
-            m_commandsApplied.store(applied, std::memory_order_relaxed);
-            m_meanPeriod.store(stats.meanPeriodS(), std::memory_order_relaxed);
-            m_jitter.store(stats.jitterS(), std::memory_order_relaxed);
-            m_maxDeviation.store(stats.maxDeviationS(), std::memory_order_relaxed);
-            m_overruns.store(stats.overruns(), std::memory_order_relaxed);
-            m_meanStep.store(stepSum / double(steps), std::memory_order_relaxed);
-            m_maxStep.store(stepMax, std::memory_order_relaxed);
-            m_wallTime.store(seconds(Clock::now() - begin), std::memory_order_relaxed);
+        if ((frame.flags & kRigFault) != 0 && !faultSeen) {
+            faultSeen = true;
+            m_firstFaultTick.store(frame.tick, std::memory_order_relaxed);
+            m_rigFaulted.store(true, std::memory_order_release);
         }
+        if ((steps & 63u) == 0)
+            publish();
     }
-    m_ticks.store(steps, std::memory_order_relaxed);
-    m_commandsApplied.store(applied, std::memory_order_relaxed);
-    m_meanPeriod.store(stats.meanPeriodS(), std::memory_order_relaxed);
-    m_jitter.store(stats.jitterS(), std::memory_order_relaxed);
-    m_maxDeviation.store(stats.maxDeviationS(), std::memory_order_relaxed);
-    m_overruns.store(stats.overruns(), std::memory_order_relaxed);
-    m_meanStep.store(steps ? stepSum / double(steps) : 0.0, std::memory_order_relaxed);
-    m_maxStep.store(stepMax, std::memory_order_relaxed);
-    m_wallTime.store(seconds(Clock::now() - begin), std::memory_order_relaxed);
+    // However the worker ends - duration, stop(), a fault - the rig is left safe: a serial rig gets STOP.
+    drive.trip("the run ended");
+    publish();
     m_running.store(false, std::memory_order_release);
 }
 

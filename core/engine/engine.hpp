@@ -8,6 +8,13 @@
 // AsFastAsPossible: there is no deadline to protect, so the worker waits for its consumers instead of
 // dropping (a headless run keeps every frame, and the same seed gives the same frames).
 //
+// Real time (docs/engine.md "Pacing"): the worker makes itself a real-time thread (rig/realtime.hpp:
+// SCHED_FIFO when permitted, else the best nice value; memory locked; optional CPU and spin tail) and
+// sleeps to absolute deadlines; a tick that wakes more than one period late skips the deadlines it missed
+// and keeps the phase, counts them and sets kLateTick in its frame. A rig that paces the loop itself
+// (rig-clocked serial) is waited for instead. At the end the worker trips the rig: a serial rig gets
+// STOP and holds its safe value.
+//
 // Lifecycle (as Qt's Mandelbrot example's worker): start() spawns the thread, stop() asks it to finish
 // the current tick and joins; the destructor stops. One thread (the owner's, e.g. the GUI thread) posts.
 
@@ -16,10 +23,14 @@
 #include "core/engine/period_stats.hpp"
 #include "core/engine/pipeline.hpp"
 #include "core/engine/spsc_queue.hpp"
+#include "core/rig/realtime.hpp"
+#include "core/rig/timing_histogram.hpp"
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <thread>
 
 namespace posicast::engine {
@@ -32,6 +43,23 @@ struct EngineOptions {
     std::size_t recorderQueueCapacity = 0;      // 0: no recorder queue (recorderFrames() is null)
     std::size_t commandQueueCapacity = 64;
     bool stopAtDuration = true;                 // finish after the experiment's duration (false: until stop())
+    rig::RealTimeSettings realTime;             // the worker thread's policy under Pacing::RealTime
+};
+
+// The worker's timing, per tick (RealTime pacing; empty as fast as possible).
+struct TimingStatistics {
+    rig::TimingSummary lateness;       // wake-up lateness: tick start - its deadline
+    rig::TimingSummary compute;        // the pipeline step without the wait for the rig
+    rig::TimingSummary exchangeWait;   // the wait for the rig inside exchange()
+    std::uint64_t missedDeadlines = 0; // ticks that woke more than one period after their deadline
+    std::uint64_t skippedTicks = 0;    // deadlines skipped by those (the phase is kept)
+    std::string policy;                // what the worker got, e.g. "SCHED_FIFO 80, memory locked"
+    std::string policyProblems;        // what it asked for and was refused; empty if nothing
+    bool pacedByRig = false;           // the rig's clock paced the loop (no deadlines of its own)
+    // The lateness histogram on kLatenessEdgesNs (the last bin open-ended), for a small plot.
+    static constexpr std::array<std::int64_t, 10> kLatenessEdgesNs{0, 10'000, 20'000, 50'000, 100'000, 200'000,
+                                                                   500'000, 1'000'000, 2'000'000, 5'000'000};
+    std::array<std::uint64_t, 10> latenessCounts{};
 };
 
 // A snapshot of the worker's own measurements, readable from any thread.
@@ -41,7 +69,7 @@ struct EngineStatistics {
     double meanPeriodS = 0.0;          // measured between tick starts [s]
     double jitterS = 0.0;              // standard deviation of the period [s]
     double maxDeviationS = 0.0;        // largest |period - nominal| [s]
-    std::uint64_t overruns = 0;        // ticks that started more than one period late
+    std::uint64_t overruns = 0;        // ticks that started more than one period late (timing.missedDeadlines)
     double meanStepS = 0.0;            // compute time of one pipeline step [s]
     double maxStepS = 0.0;
     std::uint64_t uiDropped = 0;       // frames the UI queue refused
@@ -52,6 +80,8 @@ struct EngineStatistics {
     bool running = false;
     bool finished = false;             // reached the experiment's duration
     bool rigFaulted = false;
+    std::uint64_t firstFaultTick = 0;  // the first tick with kRigFault (valid when rigFaulted)
+    TimingStatistics timing;
 };
 
 class Engine {
@@ -101,6 +131,12 @@ private:
     std::atomic<std::uint64_t> m_overruns{0}, m_commandsApplied{0};
     std::atomic<double> m_meanStep{0.0}, m_maxStep{0.0}, m_wallTime{0.0};
     std::atomic<bool> m_rigFaulted{false};
+    std::atomic<std::uint64_t> m_firstFaultTick{0};
+    rig::TimingHistogram m_lateness, m_compute, m_exchangeWait;
+    std::atomic<std::uint64_t> m_missed{0}, m_skipped{0};
+    rig::ThreadReport m_threadReport;               // written by the worker before m_threadReported
+    std::atomic<bool> m_threadReported{false};
+    bool m_pacedByRig = false;
 };
 
 } // namespace posicast::engine

@@ -435,11 +435,31 @@ RigConfig parseRigConfig(const QByteArray& json, const QString& name)
     return config;
 }
 
+// How the worker runs in real time (rig/realtime.hpp), when it does.
+rig::RealTimeSettings readRealTime(const Reader& r, const QJsonObject& o)
+{
+    const QString path = QStringLiteral("realtime");
+    r.onlyKeys(o, path, {"policy", "priority", "cpu", "spinTailS", "lockMemory"});
+    rig::RealTimeSettings s;
+    if (o.contains(QLatin1String("policy"))) {
+        const QString policy = r.string(o, path, "policy");
+        if (policy != QLatin1String("fifo") && policy != QLatin1String("other"))
+            r.fail(QStringLiteral("realtime.policy"), tr("must be \"fifo\" or \"other\" (got \"%1\")").arg(policy));
+        s.fifo = policy == QLatin1String("fifo");
+    }
+    r.integer(o, path, "priority", s.priority, 1, 99);
+    r.integer(o, path, "cpu", s.cpu, -1, 1023);
+    r.number(o, path, "spinTailS", s.spinTailS, [](double v) { return v >= 0.0 && v <= 0.1; },
+             QT_TRANSLATE_NOOP("posicast::engine", "must be from 0 to 0.1 s"));
+    r.boolean(o, path, "lockMemory", s.lockMemory);
+    return s;
+}
+
 ExperimentConfig parseExperimentConfig(const QByteArray& json, const QString& name)
 {
     const Reader r(name);
     const QJsonObject root = r.document(json);
-    r.onlyKeys(root, QString(), {"description", "rig", "durationS", "seed", "reference", "shaper", "adaptive"});
+    r.onlyKeys(root, QString(), {"description", "rig", "durationS", "seed", "reference", "shaper", "adaptive", "realtime"});
     ExperimentConfig config;
     config.source = name;
     if (root.contains(QLatin1String("rig")))
@@ -455,6 +475,8 @@ ExperimentConfig parseExperimentConfig(const QByteArray& json, const QString& na
         config.shaper = readShaper(r, r.object(root, QString(), "shaper"));
     if (root.contains(QLatin1String("adaptive")))
         config.adaptive = readAdaptive(r, r.object(root, QString(), "adaptive"));
+    if (root.contains(QLatin1String("realtime")))
+        config.realTime = readRealTime(r, r.object(root, QString(), "realtime"));
     if (config.adaptive.enabled && config.shaper.method == ShaperMethod::Off)
         r.fail(QStringLiteral("adaptive.enabled"), tr("adaptation tunes a shaper: set shaper.method too"));
     return config;

@@ -6,6 +6,7 @@
 #include "core/engine/commands.hpp"
 #include "core/rig/flexible_arm.hpp"
 #include "core/rig/pendulum.hpp"
+#include "core/rig/realtime.hpp"
 
 #include <QString>
 #include <QStringList>
@@ -95,6 +96,7 @@ struct ExperimentConfig {
     ReferenceProgram reference;
     ShaperSettings shaper;
     AdaptiveSettings adaptive;
+    rig::RealTimeSettings realTime;       // the worker's scheduling when paced in real time ("realtime")
 };
 
 // Parse from JSON bytes; name is what error messages call the file.

@@ -21,6 +21,7 @@ enum FrameFlag : std::uint32_t {
     kSaturated = 1u << 4,       // the command hit the rig's limit
     kEmergencyStop = 1u << 5,   // the emergency stop is latched: the rig gets its safe command
     kKnob = 1u << 6,            // the operator's knob, not the reference program, sets r
+    kLateTick = 1u << 7,        // the tick woke more than one period after its deadline (ticks were skipped)
 };
 
 struct Frame {

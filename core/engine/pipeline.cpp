@@ -191,6 +191,11 @@ const rig::RigInfo& Pipeline::rigInfo() const
     return m_s->rig->info();
 }
 
+rig::Rig& Pipeline::rig() noexcept
+{
+    return *m_s->rig;
+}
+
 void Pipeline::reset()
 {
     State& s = *m_s;

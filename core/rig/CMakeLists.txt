@@ -7,6 +7,7 @@ add_library(posicast_rig STATIC
     protocol/crc16.cpp
     protocol/frame.cpp
     protocol/messages.cpp
+    realtime.cpp
     serial_rig.cpp
 )
 target_include_directories(posicast_rig PUBLIC "${PROJECT_SOURCE_DIR}")

@@ -120,7 +120,8 @@ void FlexibleArm::reset(std::uint64_t seed)
     m_noise.reseed(seed);
     m_x.setZero();
     m_holdAngle = 0.0;
-    m_fault = nullptr;
+    m_holdLatched = false;
+    m_fault.store(nullptr, std::memory_order_release);
 }
 
 FlexibleArm::State FlexibleArm::derivative(const State& x, double setPoint, double& torque) const noexcept
@@ -139,9 +140,14 @@ FlexibleArm::State FlexibleArm::derivative(const State& x, double setPoint, doub
 
 bool FlexibleArm::exchange(double command, Measurement& out) noexcept
 {
-    if (!m_fault && !std::isfinite(command))
+    if (!std::isfinite(command))
         trip("the shaft set-point is not a finite number");
-    const double setPoint = m_fault ? m_holdAngle : command;
+    const bool faultedNow = faulted();
+    if (faultedNow && !m_holdLatched) {          // a trip (maybe from another thread) since the last tick
+        m_holdAngle = m_x(0);
+        m_holdLatched = true;
+    }
+    const double setPoint = faultedNow ? m_holdAngle : command;
 
     const double h = 1.0 / (m_p.sampleRateHz * m_p.substeps);
     double torque = 0.0;
@@ -157,8 +163,9 @@ bool FlexibleArm::exchange(double command, Measurement& out) noexcept
     }
     if (!m_x.allFinite()) {
         m_x.setZero();
-        m_fault = nullptr;
-        trip("the arm simulation diverged (non-finite state)");
+        m_fault.store("the arm simulation diverged (non-finite state)", std::memory_order_release);
+        m_holdAngle = 0.0;
+        m_holdLatched = true;
     }
     const State dx = derivative(m_x, setPoint, torque);
 
@@ -175,20 +182,19 @@ bool FlexibleArm::exchange(double command, Measurement& out) noexcept
     out.values[3] = tip;
     out.values[4] = m_x(0);
     out.saturated = saturated;
-    return m_fault == nullptr;
+    return !faulted();
 }
 
 double FlexibleArm::safeCommand() const noexcept
 {
-    return m_fault ? m_holdAngle : m_x(0);   // hold the shaft where it was when the fault came
+    return m_holdLatched ? m_holdAngle : m_x(0);   // hold the shaft where it was when the fault came
 }
 
 void FlexibleArm::trip(const char* reason) noexcept
 {
-    if (m_fault)
-        return;
-    m_fault = reason;
-    m_holdAngle = m_x(0);
+    // Only the latch here (any thread); the worker's next exchange() holds the shaft where it is then.
+    const char* none = nullptr;
+    m_fault.compare_exchange_strong(none, reason, std::memory_order_acq_rel);
 }
 
 ArmLinearModel FlexibleArm::linearModel() const

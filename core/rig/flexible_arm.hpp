@@ -14,6 +14,8 @@
 
 #include <Eigen/Dense>
 
+#include <atomic>
+
 #include <array>
 #include <vector>
 
@@ -59,8 +61,8 @@ public:
     const RigInfo& info() const noexcept override { return m_info; }
     void reset(std::uint64_t seed) override;
     bool exchange(double command, Measurement& out) noexcept override;
-    bool faulted() const noexcept override { return m_fault != nullptr; }
-    std::string faultMessage() const override { return m_fault ? m_fault : ""; }
+    bool faulted() const noexcept override { return m_fault.load(std::memory_order_acquire) != nullptr; }
+    std::string faultMessage() const override { const char* f = m_fault.load(std::memory_order_acquire); return f ? f : ""; }
     double safeCommand() const noexcept override;
     void trip(const char* reason) noexcept override;
 
@@ -84,7 +86,8 @@ private:
     std::array<double, 3> m_modeAtTip{};         // phi_i(L_b)
     State m_x = State::Zero();
     double m_holdAngle = 0.0;                     // the safe set-point, latched at the fault
-    const char* m_fault = nullptr;
+    bool m_holdLatched = false;                   // m_holdAngle belongs to the present fault
+    std::atomic<const char*> m_fault{nullptr};    // latched by the first trip, from any thread
 };
 
 } // namespace posicast::rig

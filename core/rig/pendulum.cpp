@@ -98,7 +98,7 @@ void Pendulum::reset(std::uint64_t seed)
         m_payloadMass = m_p.payloadMassMinKg + (m_p.payloadMassMaxKg - m_p.payloadMassMinKg) * m_noise.uniformOpenZero();
     m_coinForce = 0.0;
     m_x.setZero();
-    m_fault = nullptr;
+    m_fault.store(nullptr, std::memory_order_release);
 }
 
 Pendulum::State Pendulum::derivative(const State& x, double forceN, double payloadForceN) const noexcept
@@ -133,9 +133,9 @@ void Pendulum::integrate(double forceN, double payloadForceN, double hS) noexcep
 
 bool Pendulum::exchange(double command, Measurement& out) noexcept
 {
-    if (!m_fault && !std::isfinite(command))
-        m_fault = "the force command is not a finite number";
-    const double demanded = m_fault ? safeCommand() : command;
+    if (!std::isfinite(command))
+        trip("the force command is not a finite number");
+    const double demanded = faulted() ? safeCommand() : command;
     const double force = std::clamp(demanded, -m_p.forceLimitN, m_p.forceLimitN);
     out.saturated = force != demanded;
 
@@ -150,7 +150,7 @@ bool Pendulum::exchange(double command, Measurement& out) noexcept
         integrate(force, m_coinForce, h);
     if (!m_x.allFinite()) {
         m_x.setZero();
-        m_fault = "the pendulum simulation diverged (non-finite state)";
+        m_fault.store("the pendulum simulation diverged (non-finite state)", std::memory_order_release);
     }
     const State dx = derivative(m_x, force, m_coinForce);
     const double l1 = m_p.link1LengthM, l2 = m_p.link2LengthM;
@@ -161,13 +161,13 @@ bool Pendulum::exchange(double command, Measurement& out) noexcept
     const double ap = dx(3) - l1 * dx(4) - l2 * dx(5);                // ap = p''
     out.values[4] = ap / m_p.gravity + m_p.accelerometerNoiseG * m_noise.next();
     out.values[5] = force;
-    return m_fault == nullptr;
+    return !faulted();
 }
 
 void Pendulum::trip(const char* reason) noexcept
 {
-    if (!m_fault)
-        m_fault = reason;
+    const char* none = nullptr;
+    m_fault.compare_exchange_strong(none, reason, std::memory_order_acq_rel);
 }
 
 PendulumLinearModel Pendulum::linearModel() const

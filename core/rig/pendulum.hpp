@@ -12,6 +12,8 @@
 
 #include <Eigen/Dense>
 
+#include <atomic>
+
 namespace posicast::rig {
 
 struct PendulumParameters {
@@ -59,8 +61,8 @@ public:
     const RigInfo& info() const noexcept override { return m_info; }
     void reset(std::uint64_t seed) override;
     bool exchange(double command, Measurement& out) noexcept override;
-    bool faulted() const noexcept override { return m_fault != nullptr; }
-    std::string faultMessage() const override { return m_fault ? m_fault : ""; }
+    bool faulted() const noexcept override { return m_fault.load(std::memory_order_acquire) != nullptr; }
+    std::string faultMessage() const override { const char* f = m_fault.load(std::memory_order_acquire); return f ? f : ""; }
     double safeCommand() const noexcept override { return 0.0; }
     void trip(const char* reason) noexcept override;
 
@@ -83,7 +85,7 @@ private:
     double m_payloadMass = 0.2;
     double m_coinForce = 0.0;
     State m_x = State::Zero();
-    const char* m_fault = nullptr;
+    std::atomic<const char*> m_fault{nullptr};    // latched by the first trip, from any thread
 };
 
 } // namespace posicast::rig

@@ -63,8 +63,15 @@ public:
     virtual std::string faultMessage() const = 0;     // empty when not faulted; not for the real-time path
     // What the rig applies while faulted (arm: hold the current shaft angle; pendulum: zero force).
     virtual double safeCommand() const noexcept = 0;
-    // Latch a fault from outside (emergency stop, a lost serial line). reason must be a string literal.
+    // Latch a fault from outside (emergency stop, a lost serial line, the end of a run). reason must be a
+    // string literal. Safe to call from any thread, also while another thread is in exchange().
     virtual void trip(const char* reason) noexcept = 0;
+
+    // true: the rig's own clock paces the loop (a rig-clocked serial rig): exchange() waits for the rig's
+    // next tick, so the worker must not sleep on its own clock as well.
+    virtual bool pacesTheLoop() const noexcept { return false; }
+    // How long the last exchange() waited for the rig [ns] (0 for a simulation).
+    virtual std::int64_t lastWaitNs() const noexcept { return 0; }
 };
 
 } // namespace posicast::rig

@@ -3,6 +3,7 @@
 #include "core/rig/protocol/decoder.hpp"
 #include "core/rig/protocol/latest.hpp"
 #include "core/rig/protocol/telemetry_sequence.hpp"
+#include "core/rig/realtime.hpp"
 
 #include <QCoreApplication>
 #include <QSerialPort>
@@ -11,6 +12,8 @@
 #include <QTimer>
 
 #include <fcntl.h>
+#include <linux/futex.h>
+#include <sys/syscall.h>
 #include <unistd.h>
 
 #include <array>
@@ -45,7 +48,27 @@ struct IncomingTelemetry {
     std::array<float, protocol::kMaxTelemetryChannels> values{};
 };
 
-enum class FaultKind : int { None, Tripped, Silent, Closed, RigFault };
+enum class FaultKind : int { None, Tripped, Silent, NoTelemetry, Closed, RigFault };
+
+// One record through the command pipe with this id asks the I/O thread for a new host session (HELLO).
+constexpr std::uint64_t kNewSession = ~std::uint64_t{0};
+
+// Futex on a 32-bit counter: the worker sleeps until the I/O thread bumps it or an absolute
+// CLOCK_MONOTONIC deadline passes (FUTEX_WAIT_BITSET takes an absolute time).
+void futexWaitUntil(std::atomic<std::uint32_t>& word, std::uint32_t seen, std::int64_t deadlineNs) noexcept
+{
+    timespec t{};
+    t.tv_sec = static_cast<time_t>(deadlineNs / 1'000'000'000);
+    t.tv_nsec = static_cast<long>(deadlineNs % 1'000'000'000);
+    ::syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(&word), FUTEX_WAIT_BITSET | FUTEX_PRIVATE_FLAG, seen, &t,
+              nullptr, FUTEX_BITSET_MATCH_ANY);
+}
+
+void futexWakeAll(std::atomic<std::uint32_t>& word) noexcept
+{
+    ::syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(&word), FUTEX_WAKE | FUTEX_PRIVATE_FLAG, INT32_MAX, nullptr,
+              nullptr, 0);
+}
 
 // Whether two HELLOs describe the same rig layout (a rig that comes back must not have changed).
 bool sameLayout(const protocol::Hello& a, const protocol::Hello& b)
@@ -72,7 +95,11 @@ struct SerialShared {
     std::atomic<bool> linkUp{false};
     std::atomic<bool> helloSeen{false};
     std::atomic<std::uint64_t> received{0}, missing{0}, outOfOrder{0}, duplicates{0}, late{0}, badFrames{0},
-        malformed{0}, commandsSent{0}, commandsLost{0}, rigBadFrames{0}, reconnects{0};
+        malformed{0}, commandsSent{0}, commandsLost{0}, rigBadFrames{0}, reconnects{0}, stopsSent{0},
+        stopsAcknowledged{0};
+    std::atomic<std::uint64_t> sessions{0};              // HELLOs received in answer to a new-session request
+    // Bumped (and futex-woken) on every fresh telemetry and every fault, so that exchange() can sleep.
+    std::atomic<std::uint32_t> wakeups{0};
     std::atomic<double> silenceAtFault{0.0};
     double timeoutS = 0.3;                            // [s], fixed once the first HELLO is in
     double heartbeatS = 0.1;                          // [s]
@@ -82,11 +109,19 @@ struct SerialShared {
     QString openError;
     QString helloError;
     QString rigFaultText;
+    QString ioPolicy;                                 // what the I/O thread's scheduling got
 
     bool latch(FaultKind kind) noexcept
     {
         int none = 0;
-        return fault.compare_exchange_strong(none, static_cast<int>(kind), std::memory_order_acq_rel);
+        const bool first = fault.compare_exchange_strong(none, static_cast<int>(kind), std::memory_order_acq_rel);
+        wake();
+        return first;
+    }
+    void wake() noexcept
+    {
+        wakeups.fetch_add(1, std::memory_order_release);
+        futexWakeAll(wakeups);
     }
     void post(const OutgoingCommand& c) noexcept
     {
@@ -104,6 +139,11 @@ public:
 public slots:
     void begin()
     {
+        const ThreadReport report = makeCurrentThreadRealTime(m_options.ioThread);
+        {
+            std::lock_guard lock(m_s.textMutex);
+            m_s.ioPolicy = QString::fromStdString(report.describe());
+        }
         m_port = new QSerialPort(this);
         connect(m_port, &QSerialPort::readyRead, this, &SerialLink::onReadyRead);
         connect(m_port, &QSerialPort::errorOccurred, this, [this](QSerialPort::SerialPortError e) {
@@ -122,7 +162,10 @@ public slots:
     void end()
     {
         if (m_port->isOpen()) {
-            send(m_encoder.stop());
+            if (!m_stopSent || m_running) {
+                send(m_encoder.stop());
+                m_s.stopsSent.fetch_add(1, std::memory_order_relaxed);
+            }
             m_port->flush();
             m_port->waitForBytesWritten(100);
             m_port->close();
@@ -145,6 +188,7 @@ private:
         m_port->setParity(QSerialPort::NoParity);
         m_port->setStopBits(QSerialPort::OneStop);
         m_port->setFlowControl(QSerialPort::NoFlowControl);
+        m_port->clear();                    // what the device queued before we opened it is stale (§6.4)
         m_decoder.reset();
         m_lastRx = Clock::now();
         requestHello();
@@ -170,6 +214,13 @@ private:
     {
         OutgoingCommand c;
         while (::read(m_s.commandPipe[0], &c, sizeof c) == static_cast<ssize_t>(sizeof c)) {
+            if (c.id == kNewSession) {          // reset(): a new host session, the rig starts afresh (§6.4)
+                m_running = false;
+                m_stopSent = false;
+                m_sessionRequested = true;
+                requestHello();
+                continue;
+            }
             if (m_s.fault.load(std::memory_order_acquire) != 0) {
                 sendStopOnce();
                 continue;
@@ -179,6 +230,7 @@ private:
             if (!m_running) {
                 m_sequence.restart();       // the rig restarts its ticks at 0 when it enters RUNNING (§6.1)
                 m_running = true;
+                m_lastTelemetry = Clock::now();   // telemetry is due from now on (§6.3)
             }
             protocol::Command command;
             command.count = 1;
@@ -197,6 +249,7 @@ private:
         m_stopSent = true;
         m_running = false;
         send(m_encoder.stop());
+        m_s.stopsSent.fetch_add(1, std::memory_order_relaxed);
     }
 
     void onReadyRead()
@@ -210,8 +263,8 @@ private:
 
     void handle(const protocol::FrameView& f)
     {
+        // Only a valid frame keeps the line alive (§6.3): malformed ones and unknown types do not.
         using protocol::MessageType;
-        m_lastRx = Clock::now();
         switch (static_cast<MessageType>(f.type)) {
         case MessageType::Hello:
             onHello(f.payload);
@@ -221,18 +274,29 @@ private:
             return;
         case MessageType::Heartbeat: {
             std::uint32_t bad = 0;
-            if (protocol::decodeHeartbeat(f.payload, bad))
+            if (protocol::decodeHeartbeat(f.payload, bad)) {
                 m_s.rigBadFrames.store(bad, std::memory_order_relaxed);
-            else
+                m_lastRx = Clock::now();
+            } else {
                 m_s.malformed.fetch_add(1, std::memory_order_relaxed);
+            }
             return;
         }
+        case MessageType::Stop:             // the rig's acknowledgement: it applies its safe value (§5.6)
+            if (f.payload.empty()) {
+                m_lastRx = Clock::now();
+                m_s.stopsAcknowledged.fetch_add(1, std::memory_order_relaxed);
+            } else {
+                m_s.malformed.fetch_add(1, std::memory_order_relaxed);
+            }
+            return;
         case MessageType::Fault: {
             protocol::Fault fault;
             if (!protocol::decodeFault(f.payload, fault)) {
                 m_s.malformed.fetch_add(1, std::memory_order_relaxed);
                 return;
             }
+            m_lastRx = Clock::now();
             {
                 std::lock_guard lock(m_s.textMutex);
                 m_s.rigFaultText = tr("the rig reported fault %1: %2")
@@ -243,7 +307,7 @@ private:
             m_running = false;              // the rig is IDLE now (§5.5)
             return;
         }
-        default:                            // COMMAND/STOP come from a host, never from a rig; unknown types
+        default:                            // COMMAND comes from a host, never from a rig; unknown types
             m_s.malformed.fetch_add(1, std::memory_order_relaxed);
             return;
         }
@@ -251,10 +315,26 @@ private:
 
     void onHello(std::span<const std::uint8_t> payload)
     {
-        if (payload.size() == 1)            // another host's HELLO request echoed? not from a rig
+        if (payload.size() == 1) {          // a HELLO request, which a rig never sends
+            m_s.malformed.fetch_add(1, std::memory_order_relaxed);
             return;
+        }
         try {
             protocol::Hello hello = protocol::decodeHello(payload);
+            m_lastRx = Clock::now();
+            if (m_running) {
+                // The rig restarted (or another host asked it to) during the run: it is IDLE now (§6.4).
+                {
+                    std::lock_guard lock(m_s.textMutex);
+                    m_s.rigFaultText = tr("the rig on %1 restarted during the run (HELLO while running)").arg(m_options.portName);
+                }
+                m_s.latch(FaultKind::RigFault);
+                m_running = false;
+            }
+            if (m_sessionRequested) {
+                m_sessionRequested = false;
+                m_s.sessions.fetch_add(1, std::memory_order_release);
+            }
             std::lock_guard lock(m_s.textMutex);
             if (!m_s.helloSeen.load(std::memory_order_relaxed)) {
                 m_s.hello = std::move(hello);
@@ -284,6 +364,7 @@ private:
             m_s.malformed.fetch_add(1, std::memory_order_relaxed);
             return;
         }
+        m_lastRx = m_lastTelemetry = Clock::now();
         const auto verdict = m_sequence.accept(t.tick);
         m_s.missing.store(m_sequence.missing(), std::memory_order_relaxed);
         m_s.outOfOrder.store(m_sequence.outOfOrder(), std::memory_order_relaxed);
@@ -299,6 +380,7 @@ private:
         in.values = t.values;
         m_s.telemetry.publish(in);
         m_s.received.store(m_fresh, std::memory_order_relaxed);
+        m_s.wake();
     }
 
     void onTimer()
@@ -315,12 +397,21 @@ private:
             m_stopSent = false;
         const bool up = m_s.linkUp.load(std::memory_order_acquire);
         const double heartbeatS = m_s.helloSeen.load(std::memory_order_acquire) ? m_s.heartbeatS : 0.25;
-        if (!up && secondsSince(m_lastHelloRequest) > std::max(0.25, heartbeatS)) {
+        // HELLO requests every 250 ms until a HELLO arrives, at start-up and after a fault alike (§6.4).
+        if ((!up || m_sessionRequested) && secondsSince(m_lastHelloRequest) > 0.25) {
             requestHello();
             return;
         }
         if (up && secondsSince(m_lastRx) > m_s.timeoutS) {
             lineLost(FaultKind::Silent);
+            return;
+        }
+        // While commands go out, only TELEMETRY proves the rig runs: heartbeats alone are a fault (§6.3).
+        if (up && m_running && secondsSince(m_lastTelemetry) > m_s.timeoutS) {
+            if (m_s.fault.load(std::memory_order_acquire) == 0)
+                m_s.silenceAtFault.store(secondsSince(m_lastTelemetry), std::memory_order_relaxed);
+            m_s.latch(FaultKind::NoTelemetry);
+            sendStopOnce();
             return;
         }
         if (up && secondsSince(m_lastTx) > heartbeatS)
@@ -353,9 +444,11 @@ private:
     protocol::TelemetrySequence m_sequence;
     std::array<std::pair<std::uint16_t, std::uint64_t>, 1024> m_sentIds{};   // seq -> command id, recent ones
     Clock::time_point m_lastRx = Clock::now(), m_lastTx = Clock::now(), m_lastHelloRequest{}, m_lastOpenAttempt{};
+    Clock::time_point m_lastTelemetry = Clock::now();
     std::uint64_t m_fresh = 0;
-    bool m_running = false;
+    bool m_running = false;                 // commands have gone out since the last STOP: telemetry is due
     bool m_stopSent = false;
+    bool m_sessionRequested = false;        // a HELLO request of reset() awaits its HELLO
 };
 
 SerialRig::SerialRig(const SerialRigOptions& options) : m_options(options), m_shared(std::make_unique<SerialShared>())
@@ -413,7 +506,11 @@ SerialRig::SerialRig(const SerialRigOptions& options) : m_options(options), m_sh
     m_info.accelerationChannel = m_hello.channelWithRole(protocol::kRoleAcceleration);
     const int output = m_hello.channelWithRole(protocol::kRoleOutput);
     m_info.outputChannel = output >= 0 ? output : m_info.positionChannel;
-    m_replyWaitS = m_options.replyWaitS >= 0.0 ? m_options.replyWaitS : 1.0 / m_info.sampleRateHz;
+    // Stepped: the reply is due within the tick. Rig-clocked: the rig's next tick paces the loop, so allow
+    // half a period of the rig's and the line's jitter before the tick counts as late.
+    const double periodS = 1.0 / m_info.sampleRateHz;
+    const double replyWaitS = m_options.replyWaitS >= 0.0 ? m_options.replyWaitS : (pacesTheLoop() ? 1.5 * periodS : periodS);
+    m_replyWaitNs = static_cast<std::int64_t>(std::llround(replyWaitS * 1e9));
     m_lastCommand = c.safe;
 }
 
@@ -428,10 +525,16 @@ SerialRig::~SerialRig()
 
 void SerialRig::reset(std::uint64_t)
 {
+    // A new host session: HELLO request and its HELLO (§6.4); posicast-rigd starts its simulation afresh.
+    const std::uint64_t sessions = m_shared->sessions.load(std::memory_order_acquire);
+    m_shared->post({kNewSession, 0.0f});
+    const auto answered = [&] {
+        return m_shared->linkUp.load(std::memory_order_acquire) && m_shared->sessions.load(std::memory_order_acquire) != sessions;
+    };
     const auto started = Clock::now();
-    while (!m_shared->linkUp.load(std::memory_order_acquire) && secondsSince(started) < m_options.connectTimeoutS)
+    while (!answered() && secondsSince(started) < m_options.connectTimeoutS)
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    if (!m_shared->linkUp.load(std::memory_order_acquire))
+    if (!answered())
         throw std::runtime_error(tr("the rig on %1 does not answer").arg(m_options.portName).toStdString());
     m_shared->tripReason.store(nullptr, std::memory_order_relaxed);
     m_shared->fault.store(0, std::memory_order_release);
@@ -441,18 +544,26 @@ void SerialRig::reset(std::uint64_t)
     m_shared->telemetry.take(stale);
 }
 
+bool SerialRig::pacesTheLoop() const noexcept
+{
+    return (m_hello.flags & protocol::kStepped) == 0;
+}
+
 bool SerialRig::exchange(double command, Measurement& out) noexcept
 {
     IncomingTelemetry newest;
     bool have = false;
+    const std::int64_t beginNs = monotonicNowNs();
     if (!faulted()) {
         m_lastCommand = command;
         const OutgoingCommand c{++m_commandId, static_cast<float>(command)};
         m_shared->post(c);
         const bool stepped = (m_hello.flags & protocol::kStepped) != 0;
-        const auto deadline = Clock::now() + std::chrono::duration<double>(m_replyWaitS);
-        // Stepped: wait for the reply to this command. Rig-clocked: for the next tick's telemetry.
+        const std::int64_t deadlineNs = beginNs + m_replyWaitNs;
+        // Stepped: wait for the reply to this command. Rig-clocked: for the next tick's telemetry. The
+        // wait sleeps on a futex the I/O thread wakes, so it leaves the CPU to that thread.
         for (;;) {
+            const std::uint32_t seen = m_shared->wakeups.load(std::memory_order_acquire);
             IncomingTelemetry t;
             if (m_shared->telemetry.take(t)) {
                 newest = t;
@@ -460,13 +571,14 @@ bool SerialRig::exchange(double command, Measurement& out) noexcept
                 if (stepped ? t.commandId >= c.id : t.sequence > m_usedSequence)
                     break;
             }
-            if (faulted() || Clock::now() >= deadline) {
+            if (faulted() || monotonicNowNs() >= deadlineNs) {
                 m_shared->late.fetch_add(1, std::memory_order_relaxed);
                 break;
             }
-            std::this_thread::yield();
+            futexWaitUntil(m_shared->wakeups, seen, deadlineNs);
         }
     }
+    m_lastWaitNs = monotonicNowNs() - beginNs;
     if (have) {
         m_usedSequence = newest.sequence;
         for (std::size_t i = 0; i < m_info.channels.size(); ++i)
@@ -493,6 +605,12 @@ std::string SerialRig::faultMessage() const
             .arg(m_shared->silenceAtFault.load(), 0, 'f', 3)
             .arg(m_shared->timeoutS, 0, 'f', 3)
             .toStdString();
+    case FaultKind::NoTelemetry:
+        return tr("no telemetry from the rig on %1 for %2 s (timeout %3 s) although commands were sent; the rig holds its safe value")
+            .arg(m_options.portName)
+            .arg(m_shared->silenceAtFault.load(), 0, 'f', 3)
+            .arg(m_shared->timeoutS, 0, 'f', 3)
+            .toStdString();
     case FaultKind::Closed:
         return tr("the serial line %1 closed; the rig holds its safe value").arg(m_options.portName).toStdString();
     case FaultKind::RigFault: {
@@ -511,10 +629,24 @@ double SerialRig::safeCommand() const noexcept
 
 void SerialRig::trip(const char* reason) noexcept
 {
-    if (m_shared->latch(FaultKind::Tripped)) {
-        m_shared->tripReason.store(reason, std::memory_order_release);
-        m_shared->post({});
+    // Any thread. The pipe record wakes the I/O thread, which sends STOP (the rig acknowledges it and
+    // applies its safe value, §5.6) - also when an earlier fault is latched already.
+    const char* none = nullptr;
+    m_shared->tripReason.compare_exchange_strong(none, reason, std::memory_order_acq_rel);
+    m_shared->latch(FaultKind::Tripped);
+    m_shared->post({});
+}
+
+bool SerialRig::waitForStopAcknowledged(double timeoutS) const
+{
+    const auto started = Clock::now();
+    while (m_shared->stopsAcknowledged.load(std::memory_order_acquire) < m_shared->stopsSent.load(std::memory_order_acquire)
+           || m_shared->stopsSent.load(std::memory_order_acquire) == 0) {
+        if (secondsSince(started) >= timeoutS)
+            return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
+    return true;
 }
 
 SerialLinkStatistics SerialRig::statistics() const
@@ -534,6 +666,12 @@ SerialLinkStatistics SerialRig::statistics() const
     r.reconnects = s.reconnects.load();
     r.silenceAtFaultS = s.silenceAtFault.load();
     r.linkUp = s.linkUp.load();
+    r.stopsSent = s.stopsSent.load();
+    r.stopsAcknowledged = s.stopsAcknowledged.load();
+    {
+        std::lock_guard lock(s.textMutex);
+        r.ioThreadPolicy = s.ioPolicy.toStdString();
+    }
     return r;
 }
 

@@ -3,16 +3,18 @@
 //
 // The serial I/O runs on its own thread (a QThread owning the QSerialPort); the worker's exchange() never
 // touches the port: it writes the command into a non-blocking pipe that wakes the I/O thread, and takes
-// the newest telemetry from a lock-free mailbox. It waits for this tick's reply at most replyWaitS (one
-// period by default: a tick that waited longer would overrun anyway), then uses the newest telemetry
-// it has and counts the tick as late.
+// the newest telemetry from a lock-free mailbox. It sleeps on a futex (woken by the I/O thread) for this
+// tick's reply at most replyWaitS, then uses the newest telemetry it has and counts the tick as late. A
+// rig-clocked rig paces the loop (pacesTheLoop()): exchange() waits for the rig's next tick.
 //
-// Faults latch (rig.hpp): a line silent for longer than the timeout, a closed port, a FAULT from the rig,
-// or trip(). The host then sends STOP (the rig applies its own safe value) and no further commands;
+// Faults latch (rig.hpp): a line silent for longer than the timeout, no TELEMETRY for the timeout while
+// commands go out (heartbeats alone do not count), a closed port, a FAULT from the rig, or trip() (from
+// any thread). The host then sends STOP (the rig acknowledges it and applies its own safe value) and no further commands;
 // exchange() returns false with the last measurement. The I/O thread keeps trying to reach the rig
 // (reopening the port, HELLO requests) and reports when it is back; reset() clears the fault once it is.
 
 #include "core/rig/protocol/messages.hpp"
+#include "core/rig/realtime.hpp"
 #include "core/rig/rig.hpp"
 
 #include <QString>
@@ -29,6 +31,9 @@ struct SerialRigOptions {
     double connectTimeoutS = 5.0;     // how long to wait for the HELLO [s]
     double silenceTimeoutS = 0.0;     // a line silent this long is a fault [s]; 0: the rig's timeout_ms
     double replyWaitS = -1.0;         // exchange()'s wait for this tick's telemetry [s]; < 0: one period
+                                      // (stepped), 1.5 periods (rig-clocked)
+    // The I/O thread's scheduling: at or above the worker's (realtime.hpp servingSettings).
+    RealTimeSettings ioThread = servingSettings(RealTimeSettings{});
 };
 
 // What went over the line (a snapshot, readable from any thread).
@@ -44,8 +49,11 @@ struct SerialLinkStatistics {
     std::uint64_t commandsLost = 0;         // could not be handed to the I/O thread (it was stuck)
     std::uint64_t rigBadFrames = 0;         // frames the rig dropped, from its heartbeats
     std::uint64_t reconnects = 0;           // times the rig came back after the line was lost
-    double silenceAtFaultS = 0.0;           // how long the line had been silent when the fault was declared [s]
+    double silenceAtFaultS = 0.0;           // how long the line (or the telemetry) had been silent at the fault [s]
+    std::uint64_t stopsSent = 0;
+    std::uint64_t stopsAcknowledged = 0;    // STOPs the rig answered: it applied its safe value (§5.6)
     bool linkUp = false;
+    std::string ioThreadPolicy;             // e.g. "SCHED_FIFO 81"
 };
 
 struct SerialShared;      // the state both threads see (serial_rig.cpp)
@@ -69,10 +77,14 @@ public:
     bool faulted() const noexcept override;
     std::string faultMessage() const override;
     double safeCommand() const noexcept override;
-    void trip(const char* reason) noexcept override;
+    void trip(const char* reason) noexcept override;   // any thread: latches, sends STOP
+    bool pacesTheLoop() const noexcept override;        // rig-clocked (HELLO flag STEPPED = 0)
+    std::int64_t lastWaitNs() const noexcept override { return m_lastWaitNs; }
 
     const protocol::Hello& hello() const { return m_hello; }
     SerialLinkStatistics statistics() const;
+    // Waits until the rig has acknowledged every STOP sent (and at least one was sent); false on timeout.
+    bool waitForStopAcknowledged(double timeoutS) const;
 
 private:
     SerialRigOptions m_options;
@@ -81,11 +93,12 @@ private:
     SerialLink* m_link = nullptr;              // lives in m_thread, deleted there
     protocol::Hello m_hello;
     RigInfo m_info;
-    double m_replyWaitS = 0.0;
+    std::int64_t m_replyWaitNs = 0;
     // The worker's own state (only exchange() touches it).
     std::uint64_t m_commandId = 0;
     std::uint64_t m_usedSequence = 0;
     double m_lastCommand = 0.0;
+    std::int64_t m_lastWaitNs = 0;
 };
 
 } // namespace posicast::rig

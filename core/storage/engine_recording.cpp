@@ -1,5 +1,6 @@
 #include "core/storage/engine_recording.hpp"
 
+#include "core/engine/timing_json.hpp"
 #include "core/storage/what_if.hpp"
 
 #include <QJsonDocument>
@@ -52,6 +53,16 @@ std::unique_ptr<Recorder> startEngineRecording(const std::string& databasePath, 
     recorder->setErrorCallback(std::move(onError));
     recorder->start();
     return recorder;
+}
+
+std::string timingEventPayload(const engine::EngineStatistics& stats)
+{
+    return compactJson(engine::timingJson(stats));
+}
+
+void recordTiming(Recorder& recorder, const engine::EngineStatistics& stats)
+{
+    recorder.addEvent({static_cast<std::int64_t>(stats.ticks), event_kind::kTiming, timingEventPayload(stats)});
 }
 
 } // namespace posicast::storage

@@ -24,4 +24,11 @@ std::unique_ptr<Recorder> startEngineRecording(const std::string& databasePath, 
                                                bool serialDrive, engine::Engine& worker,
                                                const std::vector<std::string>& tags, Recorder::ErrorCallback onError);
 
+// The worker's timing at the end of a run (docs/engine.md "Timing statistics") as the payload of a
+// "timing" event: ticks, policy, lateness / compute / exchangeWait percentiles [s], missed deadlines,
+// skipped ticks, frames dropped.
+std::string timingEventPayload(const engine::EngineStatistics& stats);
+// Adds that event at the last tick; call after the worker stopped and before recorder.stop().
+void recordTiming(Recorder& recorder, const engine::EngineStatistics& stats);
+
 } // namespace posicast::storage

@@ -20,6 +20,7 @@ inline constexpr const char* kEstimatesFrozen = "estimates_frozen";   // {"froze
 inline constexpr const char* kReferenceProgram = "reference_program"; // {"program": "steps", ...}
 inline constexpr const char* kNote = "note";                          // {"text": "..."}
 inline constexpr const char* kFault = "fault";                        // {"message": "..."}
+inline constexpr const char* kTiming = "timing";                      // the worker's timing at the end (engine_recording.hpp)
 } // namespace event_kind
 
 struct Event {

@@ -1,0 +1,211 @@
+#include "core/rig/realtime.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#ifdef __linux__
+#include <pthread.h>
+#include <sched.h>
+#include <sys/mman.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <time.h>
+#include <unistd.h>
+#endif
+
+namespace posicast::rig {
+
+std::string ThreadReport::describe() const
+{
+    std::string s = fifo ? "SCHED_FIFO " + std::to_string(priority) : "SCHED_OTHER nice " + std::to_string(nice);
+    if (memoryLocked)
+        s += ", memory locked";
+    if (cpu >= 0)
+        s += ", CPU " + std::to_string(cpu);
+    if (spinTailS > 0.0)
+        s += ", spin " + std::to_string(static_cast<long>(std::lround(spinTailS * 1e6))) + " us";
+    return s;
+}
+
+void validate(const RealTimeSettings& s)
+{
+    if (s.priority < 1 || s.priority > 99)
+        throw std::invalid_argument("real-time priority must be 1 ... 99, got " + std::to_string(s.priority));
+#ifdef __linux__
+    const long cpus = ::sysconf(_SC_NPROCESSORS_CONF);
+    if (s.cpu < -1 || s.cpu >= cpus)
+        throw std::invalid_argument("CPU " + std::to_string(s.cpu) + " does not exist (this machine has 0 ... "
+                                    + std::to_string(cpus - 1) + ", or -1 for any)");
+#endif
+    if (!(s.spinTailS >= 0.0) || !std::isfinite(s.spinTailS) || s.spinTailS > 0.1)
+        throw std::invalid_argument("spin tail must be 0 ... 0.1 s, got " + std::to_string(s.spinTailS));
+}
+
+namespace {
+
+void append(std::string& to, const std::string& what)
+{
+    if (!to.empty())
+        to += "; ";
+    to += what;
+}
+
+#ifdef __linux__
+// Touches a stack region so that its pages are resident (and locked, under mlockall) before the loop.
+[[gnu::noinline]] void prefaultStack()
+{
+    constexpr std::size_t kBytes = 256 * 1024;
+    volatile unsigned char stack[kBytes];
+    for (std::size_t i = 0; i < kBytes; i += 4096)
+        stack[i] = 0;
+    [[maybe_unused]] const unsigned char last = stack[kBytes - 1];
+}
+
+bool lockMemory(std::string& problems)
+{
+    // With a finite RLIMIT_MEMLOCK, MCL_FUTURE would make later allocations fail once the limit is reached.
+    rlimit limit{};
+    if (::geteuid() != 0 && ::getrlimit(RLIMIT_MEMLOCK, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) {
+        append(problems, "memory not locked: RLIMIT_MEMLOCK is " + std::to_string(limit.rlim_cur / 1024) + " KiB, not unlimited");
+        return false;
+    }
+    // MCL_ONFAULT (Linux 4.4): lock pages as they are touched rather than every mapped byte at once.
+    if (::mlockall(MCL_CURRENT | MCL_FUTURE | MCL_ONFAULT) == 0)
+        return true;
+    if (::mlockall(MCL_CURRENT | MCL_FUTURE) == 0)
+        return true;
+    append(problems, std::string("memory not locked: ") + std::strerror(errno));
+    return false;
+}
+
+// The lowest nice value this thread may set: RLIMIT_NICE allows 20 - rlim_cur, CAP_SYS_NICE allows -20.
+int bestNice()
+{
+    const pid_t tid = static_cast<pid_t>(::syscall(SYS_gettid));
+    for (int n = -20; n < 0; ++n)
+        if (::setpriority(PRIO_PROCESS, static_cast<id_t>(tid), n) == 0)
+            return n;
+    errno = 0;
+    const int current = ::getpriority(PRIO_PROCESS, static_cast<id_t>(tid));
+    return errno == 0 ? current : 0;
+}
+#endif
+
+} // namespace
+
+ThreadReport makeCurrentThreadRealTime(const RealTimeSettings& s)
+{
+    ThreadReport r;
+    r.spinTailS = s.spinTailS;
+#ifdef __linux__
+    ::prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);   // wake at the deadline, not up to 50 us after it
+    if (s.lockMemory) {
+        r.memoryLocked = lockMemory(r.problems);
+        prefaultStack();
+    }
+    if (s.cpu >= 0) {
+        cpu_set_t set;
+        CPU_ZERO(&set);
+        CPU_SET(static_cast<unsigned>(s.cpu), &set);
+        const int e = ::pthread_setaffinity_np(::pthread_self(), sizeof set, &set);
+        if (e == 0)
+            r.cpu = s.cpu;
+        else
+            append(r.problems, "not pinned to CPU " + std::to_string(s.cpu) + ": " + std::strerror(e));
+    }
+    if (s.fifo) {
+        sched_param p{};
+        p.sched_priority = s.priority;
+        const int e = ::pthread_setschedparam(::pthread_self(), SCHED_FIFO, &p);
+        if (e == 0) {
+            r.fifo = true;
+            r.priority = s.priority;
+            return r;
+        }
+        append(r.problems, std::string("SCHED_FIFO refused (") + std::strerror(e)
+                               + "; allow it with RLIMIT_RTPRIO, e.g. @realtime - rtprio 99 in limits.conf, or CAP_SYS_NICE)");
+    } else {
+        sched_param p{};
+        ::pthread_setschedparam(::pthread_self(), SCHED_OTHER, &p);
+    }
+    r.nice = bestNice();
+#else
+    append(r.problems, "real-time scheduling is only implemented on Linux");
+#endif
+    return r;
+}
+
+RealTimeSettings servingSettings(const RealTimeSettings& worker)
+{
+    RealTimeSettings s = worker;
+    s.priority = worker.priority < 99 ? worker.priority + 1 : 99;
+    s.cpu = -1;
+    s.spinTailS = 0.0;
+    return s;
+}
+
+std::int64_t monotonicNowNs() noexcept
+{
+#ifdef __linux__
+    timespec t{};
+    ::clock_gettime(CLOCK_MONOTONIC, &t);
+    return static_cast<std::int64_t>(t.tv_sec) * 1'000'000'000 + t.tv_nsec;
+#else
+    return 0;
+#endif
+}
+
+void sleepUntilNs(std::int64_t deadlineNs, std::int64_t spinTailNs) noexcept
+{
+#ifdef __linux__
+    const std::int64_t sleepTo = deadlineNs - spinTailNs;
+    timespec t{};
+    t.tv_sec = static_cast<time_t>(sleepTo / 1'000'000'000);
+    t.tv_nsec = static_cast<long>(sleepTo % 1'000'000'000);
+    while (::clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &t, nullptr) == EINTR) {
+    }
+    if (spinTailNs > 0)
+        while (monotonicNowNs() < deadlineNs) {
+        }
+#else
+    (void)deadlineNs;
+    (void)spinTailNs;
+#endif
+}
+
+DeadlinePacer::DeadlinePacer(std::int64_t periodNs, std::int64_t spinTailNs) noexcept
+    : m_period(periodNs > 0 ? periodNs : 1), m_spinTail(spinTailNs < 0 ? 0 : (spinTailNs > m_period ? m_period : spinTailNs))
+{
+}
+
+void DeadlinePacer::start() noexcept
+{
+    m_next = monotonicNowNs();
+    m_missed = m_skipped = 0;
+}
+
+DeadlinePacer::Wake DeadlinePacer::wait() noexcept
+{
+    Wake w;
+    w.deadlineNs = m_next;
+    if (monotonicNowNs() < m_next)
+        sleepUntilNs(m_next, m_spinTail);
+    w.startNs = monotonicNowNs();
+    w.latenessNs = w.startNs > m_next ? w.startNs - m_next : 0;
+    // Skip and keep the phase: the deadlines that passed while this tick was due are not made up for.
+    const auto passed = static_cast<std::uint64_t>(w.latenessNs / m_period);
+    if (passed > 0) {
+        w.missed = true;
+        w.skipped = passed;
+        ++m_missed;
+        m_skipped += passed;
+    }
+    m_next += static_cast<std::int64_t>(passed + 1) * m_period;
+    return w;
+}
+
+} // namespace posicast::rig

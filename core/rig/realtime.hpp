@@ -1,0 +1,89 @@
+#pragma once
+// Real-time threads and deadline pacing, shared by the engine's worker, the serial rig's I/O thread,
+// posicast-rigd's loop and `posicast-cli latency` (docs/engine.md "Pacing").
+//
+// makeCurrentThreadRealTime(): SCHED_FIFO at the requested priority when RLIMIT_RTPRIO or CAP_SYS_NICE
+// allows it, otherwise SCHED_OTHER at the best nice value allowed; memory locked (mlockall) and the
+// stack prefaulted when permitted; optionally pinned to one CPU. It says what it got (ThreadReport).
+//
+// DeadlinePacer: absolute deadlines t0 + k h on CLOCK_MONOTONIC, slept with clock_nanosleep(TIMER_ABSTIME)
+// in an EINTR loop, optionally the last part spun. The missed-deadline policy is "skip and keep the
+// phase": a wake-up more than one period after its deadline is a missed deadline; the deadlines that
+// passed meanwhile are skipped (counted), the tick runs at once, and the next one is back on the grid.
+
+#include <cstdint>
+#include <string>
+
+namespace posicast::rig {
+
+struct RealTimeSettings {
+    bool fifo = true;              // ask for SCHED_FIFO (false: SCHED_OTHER, the best nice value)
+    int priority = 80;             // SCHED_FIFO priority, 1 ... 99
+    int cpu = -1;                  // pin the thread to this CPU; -1: any
+    double spinTailS = 0.0;        // busy-wait this long before each deadline instead of sleeping [s]; 0: off
+    bool lockMemory = true;        // mlockall and prefault the stack, when permitted
+};
+
+// What a thread actually got.
+struct ThreadReport {
+    bool fifo = false;             // SCHED_FIFO is active
+    int priority = 0;              // its SCHED_FIFO priority
+    int nice = 0;                  // the nice value under SCHED_OTHER
+    bool memoryLocked = false;
+    int cpu = -1;                  // pinned to this CPU, -1: not pinned
+    double spinTailS = 0.0;
+    std::string problems;          // what was asked for and refused, for people; empty if nothing
+
+    // "SCHED_FIFO 80" or "SCHED_OTHER nice -20", then ", memory locked", ", CPU 1", ", spin 50 us".
+    std::string describe() const;
+};
+
+// Validates settings (std::invalid_argument naming the bad value: priority outside 1 ... 99, a CPU the
+// machine does not have, a negative or non-finite spin tail).
+void validate(const RealTimeSettings& settings);
+
+// Applies settings to the calling thread. Design time (may allocate); never throws for a refused policy,
+// it falls back and says so.
+ThreadReport makeCurrentThreadRealTime(const RealTimeSettings& settings);
+
+// The settings of a thread that serves a real-time thread (the serial I/O thread for the worker): the same
+// policy one priority above (at most 99), not pinned, no spin tail.
+RealTimeSettings servingSettings(const RealTimeSettings& worker);
+
+std::int64_t monotonicNowNs() noexcept;
+
+// Sleeps until the absolute CLOCK_MONOTONIC time deadlineNs (clock_nanosleep, TIMER_ABSTIME, EINTR loop),
+// spinning the last spinTailNs of it.
+void sleepUntilNs(std::int64_t deadlineNs, std::int64_t spinTailNs = 0) noexcept;
+
+class DeadlinePacer {
+public:
+    // periodNs > 0; spinTailNs >= 0 (clamped to the period).
+    DeadlinePacer(std::int64_t periodNs, std::int64_t spinTailNs = 0) noexcept;
+
+    // The grid starts now: the first wait() returns at once with the deadline now.
+    void start() noexcept;
+
+    struct Wake {
+        std::int64_t deadlineNs = 0;   // the deadline this tick was due at
+        std::int64_t startNs = 0;      // when wait() returned
+        std::int64_t latenessNs = 0;   // startNs - deadlineNs, >= 0
+        std::uint64_t skipped = 0;     // deadlines skipped before this tick (0 unless missed)
+        bool missed = false;           // woke more than one period after the deadline
+    };
+    // Sleeps until the next deadline on the grid. Never allocates, locks or throws.
+    Wake wait() noexcept;
+
+    std::int64_t periodNs() const noexcept { return m_period; }
+    std::uint64_t missed() const noexcept { return m_missed; }
+    std::uint64_t skipped() const noexcept { return m_skipped; }
+
+private:
+    std::int64_t m_period;
+    std::int64_t m_spinTail;
+    std::int64_t m_next = 0;           // the next deadline [ns]
+    std::uint64_t m_missed = 0;
+    std::uint64_t m_skipped = 0;
+};
+
+} // namespace posicast::rig
