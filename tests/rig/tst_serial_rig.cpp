@@ -3,7 +3,9 @@
 // are checked against the same simulation run here, in-process, on the commands the CLI sent: every rig
 // channel within the float32 rounding of docs/protocol.md §7, |x^ - x| <= 2^-24 |x|. Then faults: garbage
 // and dropped frames (the run completes, the counts are reported), a rig killed mid-run (a fault within
-// the timeout, every frame up to it recorded), and a rig that pauses and comes back (reconnect).
+// the timeout, every frame up to it recorded), a rig that pauses and comes back (reconnect), a rig that
+// answers with heartbeats but no telemetry (a fault within the timeout), two runs in a row (the same
+// frames: rigd starts each host session afresh), and STOP acknowledged however a run ends.
 #include "core/rig/flexible_arm.hpp"
 
 #include <QFile>
@@ -254,6 +256,96 @@ private slots:
         QVERIFY2(silence >= 0.3 && silence <= 0.3 + 0.4, qPrintable(QStringLiteral("fault after %1 s of silence").arg(silence)));
         QVERIFY(serial.value(QStringLiteral("reconnects")).toInt() >= 1);   // the HELLO came back after the pause
         QVERIFY(serial.value(QStringLiteral("linkUp")).toBool());
+    }
+
+    // docs/protocol.md §6.3: while commanding, only TELEMETRY proves the rig runs. rigd --drop 1 keeps
+    // sending heartbeats but no telemetry: a fault within the timeout, exit status 1, metrics marked.
+    void telemetryDroppedEntirelyIsAFaultWithinTheTimeout()
+    {
+        QTemporaryDir dir;
+        const QString link = dir.filePath(QStringLiteral("arm"));
+        QProcess rigd;
+        QVERIFY(startRigd(rigd, {QStringLiteral("--rig"), QStringLiteral("arm"), QStringLiteral("--link"), link,
+                                 QStringLiteral("--drop"), QStringLiteral("1")}));
+        const CliRun run = runCli({QStringLiteral("run"), QStringLiteral("--rig"), QStringLiteral("serial:") + link,
+                                   QStringLiteral("--duration"), QStringLiteral("5"), QStringLiteral("--timeout"),
+                                   QStringLiteral("0.3"), QStringLiteral("--json")});
+        rigd.waitForReadyRead(500);
+        const QByteArray rigdLog = rigd.readAllStandardOutput();
+        stop(rigd);
+        QCOMPARE(run.exitCode, 1);
+        QVERIFY2(run.json.value(QStringLiteral("fault")).toString().contains(QStringLiteral("no telemetry")),
+                 run.stderrText.constData());
+        const QJsonObject serial = run.json.value(QStringLiteral("serial")).toObject();
+        QCOMPARE(serial.value(QStringLiteral("telemetryReceived")).toInt(), 0);
+        const double silence = serial.value(QStringLiteral("silenceAtFaultS")).toDouble();
+        // The I/O thread checks every 10 ms; on a loaded machine it may run late by a few hundred ms.
+        QVERIFY2(silence >= 0.3 && silence <= 0.3 + 0.4, qPrintable(QStringLiteral("fault after %1 s without telemetry").arg(silence)));
+        const QJsonObject cover = run.json.value(QStringLiteral("metricsCover")).toObject();
+        QVERIFY(cover.value(QStringLiteral("healthyOnly")).toBool());
+        QVERIFY(cover.value(QStringLiteral("toS")).toDouble() <= 0.3 + 0.4);
+        QVERIFY(serial.value(QStringLiteral("stopAcknowledged")).toBool());
+        QVERIFY(rigdLog.contains("STOP received"));
+    }
+
+    // rigd starts its simulation afresh at each host session: two runs in a row give the same frames. A
+    // tick whose reply came too late reuses the previous measurement (the run counts it as late), so
+    // at most that many rows of each run may differ.
+    void twoSerialRunsInARowGiveTheSameFrames()
+    {
+        QTemporaryDir dir;
+        const QString link = dir.filePath(QStringLiteral("arm"));
+        QProcess rigd;
+        QVERIFY(startRigd(rigd, {QStringLiteral("--rig"), QStringLiteral("arm"), QStringLiteral("--link"), link,
+                                 QStringLiteral("--timeout"), QStringLiteral("3")}));
+        std::vector<Csv> csv;
+        int late = 0;
+        for (int k = 0; k < 2; ++k) {
+            const QString frames = dir.filePath(QStringLiteral("frames%1.csv").arg(k));
+            // Fixed shaper, no adaptation: the commands do not depend on the measurements.
+            const CliRun run = runCli({QStringLiteral("run"), QStringLiteral("--rig"), QStringLiteral("serial:") + link,
+                                       QStringLiteral("--duration"), QStringLiteral("2"), QStringLiteral("--shaper"),
+                                       QStringLiteral("zv"), QStringLiteral("--no-adaptive"), QStringLiteral("--frames"),
+                                       frames, QStringLiteral("--json")});
+            QVERIFY2(run.exitCode == 0, run.stderrText.constData());
+            late += run.json.value(QStringLiteral("serial")).toObject().value(QStringLiteral("late")).toInt();
+            csv.push_back(readCsv(frames));
+        }
+        stop(rigd);
+        QCOMPARE(csv[0].rows.size(), std::size_t{1000});
+        QCOMPARE(csv[1].rows.size(), csv[0].rows.size());
+        const int y = csv[0].column("y");
+        const int acc = csv[0].column("acc");
+        QVERIFY(y >= 0 && acc >= 0);
+        int differing = 0;
+        for (std::size_t k = 0; k < csv[0].rows.size(); ++k)
+            if (csv[0].rows[k][std::size_t(y)] != csv[1].rows[k][std::size_t(y)] ||
+                csv[0].rows[k][std::size_t(acc)] != csv[1].rows[k][std::size_t(acc)])
+                ++differing;
+        QVERIFY2(differing <= late, qPrintable(QStringLiteral("%1 rows differ, %2 late ticks").arg(differing).arg(late)));
+    }
+
+    // However a run ends, the rig gets STOP, acknowledges it and applies its safe value (rigd says so).
+    void aRunThatEndsLeavesTheRigStoppedAndSafe()
+    {
+        QTemporaryDir dir;
+        const QString link = dir.filePath(QStringLiteral("arm"));
+        QProcess rigd;
+        QVERIFY(startRigd(rigd, {QStringLiteral("--rig"), QStringLiteral("arm"), QStringLiteral("--link"), link,
+                                 QStringLiteral("--timeout"), QStringLiteral("3")}));
+        const CliRun run = runCli({QStringLiteral("run"), QStringLiteral("--rig"), QStringLiteral("serial:") + link,
+                                   QStringLiteral("--duration"), QStringLiteral("1"), QStringLiteral("--json")});
+        QByteArray log;
+        for (int i = 0; i < 20 && !log.contains("safe value applied"); ++i) {
+            rigd.waitForReadyRead(50);
+            log += rigd.readAllStandardOutput();
+        }
+        stop(rigd);
+        QVERIFY2(run.exitCode == 0, run.stderrText.constData());
+        QVERIFY(run.json.value(QStringLiteral("serial")).toObject().value(QStringLiteral("stopAcknowledged")).toBool());
+        QVERIFY(log.contains("running"));
+        QVERIFY(log.indexOf("STOP received") > log.indexOf("running"));
+        QVERIFY(log.indexOf("safe value applied") > log.indexOf("running"));
     }
 };
 

@@ -1,11 +1,22 @@
 #pragma once
-// Run statistics dock: how well the real-time loop keeps its period, and what the UI could not keep up with.
+// Run statistics dock: how well the real-time loop keeps its deadlines (wake-up lateness percentiles and
+// a small histogram, compute time, the wait for the rig, missed deadlines and skipped ticks, the
+// scheduling the worker got), what the UI could not keep up with, and the worker's real-time settings
+// for the next run (policy, priority, CPU, spin tail).
+
+#include "core/engine/engine.hpp"
+#include "core/rig/realtime.hpp"
 
 #include <QDockWidget>
+#include <QWidget>
 
+#include <array>
 #include <cstdint>
 
+class QComboBox;
+class QFormLayout;
 class QLabel;
+class QSpinBox;
 
 namespace posicast::ui {
 
@@ -14,11 +25,29 @@ struct RunStatistics {
     double meanPeriodS = 0.0;     // [s]
     double jitterS = 0.0;         // [s] standard deviation of the period
     double maxDeviationS = 0.0;   // [s]
-    std::uint64_t overruns = 0;
+    std::uint64_t overruns = 0;   // missed deadlines: ticks that woke more than one period late
     std::uint64_t ticks = 0;
     std::uint64_t droppedFrames = 0;   // the UI queue was full
     double meanStepS = 0.0;       // [s] compute time of one tick
     double maxStepS = 0.0;
+    engine::TimingStatistics timing;   // percentiles, misses, skipped ticks, policy
+};
+
+// The wake-up lateness histogram on engine::TimingStatistics::kLatenessEdgesNs, bars on a log scale.
+class LatenessHistogram : public QWidget {
+    Q_OBJECT
+public:
+    using Counts = std::array<std::uint64_t, engine::TimingStatistics::kLatenessEdgesNs.size()>;
+    explicit LatenessHistogram(QWidget* parent = nullptr);
+    void setCounts(const Counts& counts);
+    const Counts& counts() const { return m_counts; }
+    QSize sizeHint() const override { return {240, 80}; }
+
+protected:
+    void paintEvent(QPaintEvent* event) override;
+
+private:
+    Counts m_counts{};
 };
 
 class StatsDock : public QDockWidget {
@@ -29,13 +58,27 @@ public:
     void clear();
     QString text() const;   // everything shown, one "name: value" a line (tests, copying)
 
+    // The worker's real-time settings the user chose here, for the next run.
+    rig::RealTimeSettings realTimeSettings() const;
+    void setRealTimeSettings(const rig::RealTimeSettings& settings);
+
 private:
+    QFormLayout* m_form;
     QLabel* m_rate;
     QLabel* m_jitter;
     QLabel* m_overruns;
     QLabel* m_dropped;
     QLabel* m_step;
     QLabel* m_ticks;
+    QLabel* m_policy;
+    QLabel* m_lateness;
+    QLabel* m_compute;
+    QLabel* m_wait;
+    LatenessHistogram* m_histogram;
+    QComboBox* m_policyChoice;
+    QSpinBox* m_priority;
+    QSpinBox* m_cpu;
+    QSpinBox* m_spinTailUs;
 };
 
 } // namespace posicast::ui
