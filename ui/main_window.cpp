@@ -336,6 +336,8 @@ void MainWindow::finishRecording()
 {
     if (!m_recorder)
         return;
+    if (m_engine)
+        storage::recordTiming(*m_recorder, m_engine->statistics());   // the run's timing, kept with the session
     m_recorder->stop();
     if (!m_recorder->failed())
         statusBar()->showMessage(tr("Recorded session %1 (%2 frames) in %3")
@@ -555,6 +557,7 @@ bool MainWindow::startRun()
         engine::EngineOptions options;
         options.pacing = engine::Pacing::RealTime;
         options.stopAtDuration = false;
+        options.realTime = m_statsDock->realTimeSettings();
         if (m_actRecord->isChecked())
             options.recorderQueueCapacity = 1 << 16;   // 65 s at 1 kHz before the real-time worker drops
         m_engine.reset();
@@ -812,6 +815,7 @@ void MainWindow::updateStatistics()
     r.droppedFrames = s.uiDropped;
     r.meanStepS = s.meanStepS;
     r.maxStepS = s.maxStepS;
+    r.timing = s.timing;
     m_statsDock->showStatistics(r);
 }
 
