@@ -51,3 +51,12 @@ add_test(NAME translations_complete
     COMMAND "${CMAKE_COMMAND}" -DLUPDATE=$<TARGET_FILE:Qt6::lupdate> -DROOT=${PROJECT_SOURCE_DIR}
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/translations_check
             -P "${CMAKE_CURRENT_SOURCE_DIR}/translations/check_translations.cmake")
+
+# The reference firmware (docs/firmware) run on the host against a stub Arduino core, its frames decoded
+# with Posicast's codec: HELLO, TELEMETRY, FAULT on a bad command, STOP acknowledged, HOST_SILENT when
+# only heartbeats arrive while RUNNING.
+add_executable(firmware_host_check "${PROJECT_SOURCE_DIR}/docs/firmware/host_check/check_firmware.cpp")
+target_include_directories(firmware_host_check PRIVATE "${PROJECT_SOURCE_DIR}/docs/firmware/host_check")
+target_link_libraries(firmware_host_check PRIVATE posicast_rig)
+add_test(NAME firmware_host_check COMMAND firmware_host_check)
+set_tests_properties(firmware_host_check PROPERTIES LABELS rig)

@@ -1,5 +1,6 @@
 // posicast-cli run and modes as a user types them: the adaptive arm demo in JSON, the pendulum's modes
-// beside the paper's, a bad experiment file and a bad option (exit 2, one line naming them).
+// beside the paper's, a bad experiment file and a bad option (exit 2, one line naming them); a real-time
+// run's timing (lateness percentiles, missed deadlines, the policy) and `latency`, the pacing loop alone.
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -31,6 +32,49 @@ private slots:
         QVERIFY2(std::abs(t - 0.248) < 0.02, qPrintable(r.out));   // the arm's half period (docs/rigs.md)
         QVERIFY(o[QStringLiteral("timing")].toObject()[QStringLiteral("realTimeMultiple")].toDouble() > 1.0);
     }
+    // --realtime: every tick's lateness is measured; the ticks and the skipped deadlines fill the wall
+    // time on the 1 ms grid; the policy says what the worker got.
+    void realTimeRunReportsItsTiming()
+    {
+        const Result r = run({QStringLiteral("run"), QStringLiteral("--rig"), QStringLiteral("pendulum"), QStringLiteral("--realtime"),
+                              QStringLiteral("--duration"), QStringLiteral("2"), QStringLiteral("--json")});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject t = QJsonDocument::fromJson(r.out.toUtf8()).object()[QStringLiteral("timing")].toObject();
+        QCOMPARE(t[QStringLiteral("ticks")].toInt(), 2000);
+        const QJsonObject lateness = t[QStringLiteral("lateness")].toObject();
+        QCOMPARE(lateness[QStringLiteral("count")].toInt(), 2000);
+        const double p50 = lateness[QStringLiteral("p50S")].toDouble(), p99 = lateness[QStringLiteral("p99S")].toDouble();
+        const double p999 = lateness[QStringLiteral("p999S")].toDouble(), max = lateness[QStringLiteral("maxS")].toDouble();
+        QVERIFY(0.0 <= p50 && p50 <= p99 && p99 <= p999 && p999 <= max);
+        QVERIFY(t[QStringLiteral("policy")].toString().startsWith(QLatin1String("SCHED_")));
+        const int missed = t[QStringLiteral("missedDeadlines")].toInt(), skipped = t[QStringLiteral("skippedTicks")].toInt();
+        QVERIFY(missed <= skipped);
+        // A miss means a wake-up at least one period late, so the maximum lateness says whether there were any.
+        QCOMPARE(missed > 0, max >= 1e-3);
+        const double grid = (2000 + skipped) * 1e-3;
+        const double wall = t[QStringLiteral("wallTimeS")].toDouble();
+        QVERIFY2(wall >= grid - 1e-3 && wall <= grid + 0.05, qPrintable(r.out));
+    }
+
+    void latencyMeasuresThePacingLoopAlone()
+    {
+        const Result r = run({QStringLiteral("latency"), QStringLiteral("--rate"), QStringLiteral("500"), QStringLiteral("--duration"),
+                              QStringLiteral("1"), QStringLiteral("--policy"), QStringLiteral("other"), QStringLiteral("--json")});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+        QVERIFY(o[QStringLiteral("policy")].toString().startsWith(QLatin1String("SCHED_OTHER")));
+        // 500 deadlines in 1 s: each either woke a tick or was skipped by a late one.
+        QCOMPARE(o[QStringLiteral("wakeups")].toInt() + o[QStringLiteral("skippedTicks")].toInt(), 500);
+        QCOMPARE(o[QStringLiteral("lateness")].toObject()[QStringLiteral("count")].toInt(), o[QStringLiteral("wakeups")].toInt());
+        int histogram = 0;
+        for (const QJsonValue& bin : o[QStringLiteral("histogram")].toArray())
+            histogram += bin.toObject()[QStringLiteral("count")].toInt();
+        QCOMPARE(histogram, o[QStringLiteral("wakeups")].toInt());
+        const Result bad = run({QStringLiteral("latency"), QStringLiteral("--priority"), QStringLiteral("120")});
+        QCOMPARE(bad.exitCode, 2);
+        QVERIFY(bad.err.contains(QStringLiteral("120")));
+    }
+
     void humanOutputListsSteps()
     {
         const Result r = run({QStringLiteral("run"), QStringLiteral("--rig"), QStringLiteral("pendulum"),

@@ -8,7 +8,10 @@
 //     TELEMETRY, then applies the newest COMMAND for the next interval (§6.2);
 //   - INNER_LOOP = 1: it closes a PD position loop on the motor itself; the COMMAND is the shaft set-point
 //     [rad], held between commands and kept when the host goes silent (§9);
-//   - HELLO on boot and on request, HEARTBEAT while IDLE, FAULT on a bad command or a silent host, STOP.
+//   - HELLO on boot and on request (a request starts a host session: IDLE, the COMMAND seq check
+//     restarts), HEARTBEAT while IDLE, FAULT on a bad command or a silent host (only COMMANDs feed the
+//     watchdog while RUNNING), STOP applied and acknowledged, duplicate and older COMMANDs dropped,
+//     every malformed frame (wrong length, wrong direction, unknown type) counted and never acted on.
 // Adapt the block "Hardware" to your board; nothing else depends on it.
 
 #include <Arduino.h>
@@ -190,7 +193,9 @@ static void onEncoder()                                // x2 decoding on channel
 
 static bool running = false;                           // §6.1: IDLE / RUNNING
 static uint32_t tick = 0;
-static uint32_t lastRxMs = 0;
+static uint32_t lastCommandMs = 0;                     // §6.3: the watchdog counts COMMANDs only
+static bool commandSeqKnown = false;                   // a COMMAND was applied in this host session
+static uint16_t lastCommandSeq = 0;
 static float setPoint = kSafe;                         // applied over the current tick
 static uint16_t appliedSeq = 0;
 static uint8_t status = STATUS_SAFE;
@@ -209,34 +214,50 @@ static void goIdle(float holdAt)
 
 static void onFrame(const uint8_t* f, size_t n)
 {
-    lastRxMs = millis();
     const uint8_t type = f[0];
     const uint16_t seq = (uint16_t)(f[1] | (f[2] << 8));
     const uint8_t* p = f + 3;
     const size_t len = n - 3;
     switch (type) {
-    case HELLO:
-        if (len == 1) sendHello();
-        else ++badFrames;
+    case HELLO:                                        // §5.1, §6.4: a request starts a host session
+        if (len != 1) { ++badFrames; break; }
+        goIdle(lastTheta);
+        commandSeqKnown = false;
+        sendHello();
         break;
     case COMMAND: {
         float v;
-        if (len != 5 || p[0] != 1) { sendFault(FAULT_BAD_COMMAND, "one value expected"); goIdle(lastTheta); break; }
-        memcpy(&v, p + 1, 4);                          // little-endian host, little-endian MCU
-        if (!isfinite(v)) { sendFault(FAULT_BAD_COMMAND, "not finite"); goIdle(lastTheta); break; }
+        bool ok = len == 5 && p[0] == 1;
+        if (ok) { memcpy(&v, p + 1, 4); ok = isfinite(v); }   // little-endian host, little-endian MCU
+        if (!ok) {                                     // §5.2: malformed, never applied, answered
+            ++badFrames;
+            sendFault(FAULT_BAD_COMMAND, "one finite value expected");
+            goIdle(lastTheta);
+            break;
+        }
+        if (commandSeqKnown) {                         // §6.3: drop a duplicate or older COMMAND
+            const uint16_t d = (uint16_t)(seq - lastCommandSeq);
+            if (d == 0 || d >= 32768) break;
+        }
+        commandSeqKnown = true;
+        lastCommandSeq = seq;
+        lastCommandMs = millis();
         pendingValue = v;
         pendingSeq = seq;
         commandPending = true;
         if (!running) { running = true; tick = 0; }
         break;
     }
-    case STOP:
+    case STOP:                                         // §5.6: apply the safe value, then acknowledge
+        if (len != 0) { ++badFrames; break; }
         goIdle(lastTheta);
+        finish(begin(STOP));
         break;
     case HEARTBEAT:
+        if (len != 4) ++badFrames;
         break;
     default:
-        ++badFrames;                                   // unknown or not for a rig: malformed
+        ++badFrames;                                   // TELEMETRY/FAULT go rig -> host; unknown types
         break;
     }
 }
@@ -274,7 +295,7 @@ void loop()
         rxByte((uint8_t)Serial.read());
 
     const uint32_t nowMs = millis();
-    if (running && nowMs - lastRxMs > kTimeoutMs) {    // §6.3: the host went silent
+    if (running && nowMs - lastCommandMs > kTimeoutMs) {   // §6.3: no COMMAND: the host is silent
         sendFault(FAULT_HOST_SILENT, "host silent");
         goIdle(lastTheta);
     }
