@@ -11,8 +11,8 @@
 <context>
     <name>control</name>
     <message>
-        <source>--model: '%1' is not WM,ZM (e.g. 12,1)</source>
-        <translation>--model: '%1' ist nicht WM,ZM (z. B. 12,1)</translation>
+        <source>--model: &apos;%1&apos; is not WM,ZM (e.g. 12,1)</source>
+        <translation>--model: &apos;%1&apos; ist nicht WM,ZM (z. B. 12,1)</translation>
     </message>
 </context>
 <context>
@@ -22,16 +22,16 @@
         <translation>Diese Hilfe anzeigen.</translation>
     </message>
     <message>
-        <source>unexpected argument '%1'</source>
-        <translation>unerwartetes Argument '%1'</translation>
+        <source>unexpected argument &apos;%1&apos;</source>
+        <translation>unerwartetes Argument &apos;%1&apos;</translation>
     </message>
     <message>
-        <source>%1: '%2' is not a finite number</source>
-        <translation>%1: '%2' ist keine endliche Zahl</translation>
+        <source>%1: &apos;%2&apos; is not a finite number</source>
+        <translation>%1: &apos;%2&apos; ist keine endliche Zahl</translation>
     </message>
     <message>
-        <source>%1: '%2' is not a whole number</source>
-        <translation>%1: '%2' ist keine ganze Zahl</translation>
+        <source>%1: &apos;%2&apos; is not a whole number</source>
+        <translation>%1: &apos;%2&apos; ist keine ganze Zahl</translation>
     </message>
     <message>
         <source>Print the result as JSON.</source>
@@ -50,20 +50,20 @@ Befehle:
 </translation>
     </message>
     <message>
-        <source>Run 'posicast-cli COMMAND --help' for the options of one command.</source>
-        <translation>'posicast-cli BEFEHL --help' zeigt die Optionen eines Befehls.</translation>
+        <source>Run &apos;posicast-cli COMMAND --help&apos; for the options of one command.</source>
+        <translation>&apos;posicast-cli BEFEHL --help&apos; zeigt die Optionen eines Befehls.</translation>
     </message>
     <message>
-        <source>Show what Posicast does, headless (the README's run command).</source>
+        <source>Show what Posicast does, headless (the README&apos;s run command).</source>
         <translation>Zeigt ohne Bildschirm, was Posicast tut (der Startbefehl des README).</translation>
     </message>
     <message>
-        <source>posicast-cli: unknown option '%1' (see posicast-cli --help)</source>
-        <translation>posicast-cli: unbekannte Option '%1' (siehe posicast-cli --help)</translation>
+        <source>posicast-cli: unknown option &apos;%1&apos; (see posicast-cli --help)</source>
+        <translation>posicast-cli: unbekannte Option &apos;%1&apos; (siehe posicast-cli --help)</translation>
     </message>
     <message>
-        <source>posicast-cli: unknown command '%1' (see posicast-cli --help)</source>
-        <translation>posicast-cli: unbekannter Befehl '%1' (siehe posicast-cli --help)</translation>
+        <source>posicast-cli: unknown command &apos;%1&apos; (see posicast-cli --help)</source>
+        <translation>posicast-cli: unbekannter Befehl &apos;%1&apos; (siehe posicast-cli --help)</translation>
     </message>
     <message>
         <source>First frequency ratio ω/ωn (default 0.5).</source>
@@ -230,8 +230,8 @@ Befehle:
         <translation>METHODE</translation>
     </message>
     <message>
-        <source>Design from the 'model' (default) or the 'paper' modes.</source>
-        <translation>Aus den Moden des Modells ('model', Standard) oder der Veröffentlichung ('paper') entwerfen.</translation>
+        <source>Design from the &apos;model&apos; (default) or the &apos;paper&apos; modes.</source>
+        <translation>Aus den Moden des Modells (&apos;model&apos;, Standard) oder der Veröffentlichung (&apos;paper&apos;) entwerfen.</translation>
     </message>
     <message>
         <source>SOURCE</source>
@@ -242,12 +242,12 @@ Befehle:
         <translation>Die Moden des geschlossenen Regelkreises eines Prüfstands, aus seinem Modell berechnet und wie die Vorlage sie angibt.</translation>
     </message>
     <message>
-        <source>--method: '%1' is not one of zv, zvd, zvdd, ei</source>
-        <translation>--method: '%1' ist keines von zv, zvd, zvdd, ei</translation>
+        <source>--method: &apos;%1&apos; is not one of zv, zvd, zvdd, ei</source>
+        <translation>--method: &apos;%1&apos; ist keines von zv, zvd, zvdd, ei</translation>
     </message>
     <message>
-        <source>--modes: '%1' is not model or paper</source>
-        <translation>--modes: '%1' ist weder model noch paper</translation>
+        <source>--modes: &apos;%1&apos; is not model or paper</source>
+        <translation>--modes: &apos;%1&apos; ist weder model noch paper</translation>
     </message>
     <message>
         <source>--modes: this rig has no %1 modes</source>
@@ -278,11 +278,11 @@ Befehle:
         <translation>Moden des geschlossenen Kreises eines Prüfstands, berechnet und laut Vorlage.</translation>
     </message>
     <message>
-        <source>arm, pendulum or a rig file (default: the experiment's rig).</source>
+        <source>arm, pendulum or a rig file (default: the experiment&apos;s rig).</source>
         <translation>arm, pendulum oder eine Prüfstandsdatei (Standard: der Prüfstand des Experiments).</translation>
     </message>
     <message>
-        <source>An experiment file or builtin:NAME (default: the rig's demonstration).</source>
+        <source>An experiment file or builtin:NAME (default: the rig&apos;s demonstration).</source>
         <translation>Eine Experimentdatei oder builtin:NAME (Standard: die Vorführung des Prüfstands).</translation>
     </message>
     <message>
@@ -310,8 +310,8 @@ Befehle:
         <translation>WN,ZETA</translation>
     </message>
     <message>
-        <source>Design from the rig's 'model' modes or the 'paper' ones.</source>
-        <translation>Aus den Modellmoden des Prüfstands ('model') oder denen der Veröffentlichung ('paper') entwerfen.</translation>
+        <source>Design from the rig&apos;s &apos;model&apos; modes or the &apos;paper&apos; ones.</source>
+        <translation>Aus den Modellmoden des Prüfstands (&apos;model&apos;) oder denen der Veröffentlichung (&apos;paper&apos;) entwerfen.</translation>
     </message>
     <message>
         <source>Tune the shaper online (RLS).</source>
@@ -322,7 +322,7 @@ Befehle:
         <translation>Den Shaper nicht im Betrieb nachstellen.</translation>
     </message>
     <message>
-        <source>Random seed of the rig's noise.</source>
+        <source>Random seed of the rig&apos;s noise.</source>
         <translation>Startwert des Zufallsrauschens des Prüfstands.</translation>
     </message>
     <message>
@@ -346,8 +346,8 @@ Befehle:
         <translation>--seed: muss null oder positiv sein</translation>
     </message>
     <message>
-        <source>--shaper: '%1' is not one of off, zv, zvd, zvdd, ei, pz</source>
-        <translation>--shaper: '%1' ist keines von off, zv, zvd, zvdd, ei, pz</translation>
+        <source>--shaper: &apos;%1&apos; is not one of off, zv, zvd, zvdd, ei, pz</source>
+        <translation>--shaper: &apos;%1&apos; ist keines von off, zv, zvd, zvdd, ei, pz</translation>
     </message>
     <message>
         <source>--adaptive and --no-adaptive exclude each other</source>
@@ -378,10 +378,6 @@ Befehle:
         <translation>Endschätzwerte: A %1, B %2 s, wn %3 rad/s, zeta %4, T %5 s, K1 %6; T innerhalb 2 % seines Endwerts ab %7 s</translation>
     </message>
     <message>
-        <source>Timing: %1 ticks in %2 s wall (%3 x real time); step mean %4 us, max %5 us; period mean %6 ms, jitter %7 us, overruns %8; frames dropped %9</source>
-        <translation>Zeitverhalten: %1 Takte in %2 s Wanduhrzeit (%3-fache Echtzeit); Schritt im Mittel %4 us, max. %5 us; Periode im Mittel %6 ms, Jitter %7 us, Überläufe %8; verworfene Frames %9</translation>
-    </message>
-    <message>
         <source>the rig reported a fault during the run</source>
         <translation>der Prüfstand hat während des Laufs einen Fehler gemeldet</translation>
     </message>
@@ -390,8 +386,8 @@ Befehle:
         <translation>Ein Experiment auf einem simulierten Prüfstand ohne Oberfläche ausführen und seine Kennwerte ausgeben.</translation>
     </message>
     <message>
-        <source>--mode: '%1' is not WN,ZETA (rad/s, damping)</source>
-        <translation>--mode: '%1' ist nicht WN,ZETA (rad/s, Dämpfung)</translation>
+        <source>--mode: &apos;%1&apos; is not WN,ZETA (rad/s, damping)</source>
+        <translation>--mode: &apos;%1&apos; ist nicht WN,ZETA (rad/s, Dämpfung)</translation>
     </message>
     <message>
         <source>none (no LTI controller meets this here)</source>
@@ -426,12 +422,12 @@ Befehle:
         <translation>QFT-Schranken eines Entwurfs: das zulässige |L0| [dB] je Entwurfsfrequenz und Phase.</translation>
     </message>
     <message>
-        <source>--every must be at least the design's phase step (%1 deg)</source>
+        <source>--every must be at least the design&apos;s phase step (%1 deg)</source>
         <translation>--every muss mindestens die Phasenschrittweite des Entwurfs sein (%1 Grad)</translation>
     </message>
     <message>
-        <source>QFT bounds of '%1': allowed |L0| [dB] per phase [deg]</source>
-        <translation>QFT-Schranken von '%1': zulässiges |L0| [dB] je Phase [Grad]</translation>
+        <source>QFT bounds of &apos;%1&apos;: allowed |L0| [dB] per phase [deg]</source>
+        <translation>QFT-Schranken von &apos;%1&apos;: zulässiges |L0| [dB] je Phase [Grad]</translation>
     </message>
     <message>
         <source>omega = %1 rad/s</source>
@@ -466,8 +462,8 @@ Befehle:
         <translation>VERLETZT</translation>
     </message>
     <message>
-        <source>QFT check of '%1' over %2 plants</source>
-        <translation>QFT-Prüfung von '%1' über %2 Strecken</translation>
+        <source>QFT check of &apos;%1&apos; over %2 plants</source>
+        <translation>QFT-Prüfung von &apos;%1&apos; über %2 Strecken</translation>
     </message>
     <message>
         <source>omega [rad/s]  quantity           worst [dB]  limit [dB]  margin [dB]  L0 vs bound [dB]</source>
@@ -498,16 +494,16 @@ Befehle:
         <translation>Aufruf: qft bounds|check --design DATEI|builtin:pendulum [--json]</translation>
     </message>
     <message>
-        <source>unknown qft command '%1' (bounds or check)</source>
-        <translation>unbekannter qft-Befehl '%1' (bounds oder check)</translation>
+        <source>unknown qft command &apos;%1&apos; (bounds or check)</source>
+        <translation>unbekannter qft-Befehl &apos;%1&apos; (bounds oder check)</translation>
     </message>
     <message>
         <source>QFT design: bounds per frequency and phase, check over the plant family.</source>
         <translation>QFT-Entwurf: Schranken je Frequenz und Phase, Prüfung über die Streckenfamilie.</translation>
     </message>
     <message>
-        <source>Record the run as a session (see 'posicast-cli sessions').</source>
-        <translation>Den Lauf als Sitzung aufzeichnen (siehe 'posicast-cli sessions').</translation>
+        <source>Record the run as a session (see &apos;posicast-cli sessions&apos;).</source>
+        <translation>Den Lauf als Sitzung aufzeichnen (siehe &apos;posicast-cli sessions&apos;).</translation>
     </message>
     <message>
         <source>Session library for --record (default: the setting, else the application-data folder).</source>
@@ -530,12 +526,12 @@ Befehle:
         <translation>vollständig</translation>
     </message>
     <message>
-        <source>a session id is needed (see 'posicast-cli sessions list')</source>
-        <translation>eine Sitzungsnummer fehlt (siehe 'posicast-cli sessions list')</translation>
+        <source>a session id is needed (see &apos;posicast-cli sessions list&apos;)</source>
+        <translation>eine Sitzungsnummer fehlt (siehe &apos;posicast-cli sessions list&apos;)</translation>
     </message>
     <message>
-        <source>'%1' is not a session id</source>
-        <translation>'%1' ist keine Sitzungsnummer</translation>
+        <source>&apos;%1&apos; is not a session id</source>
+        <translation>&apos;%1&apos; ist keine Sitzungsnummer</translation>
     </message>
     <message>
         <source>Session library (default: the setting, else the application-data folder).</source>
@@ -590,16 +586,16 @@ Befehle:
         <translation>export braucht --out DATEI</translation>
     </message>
     <message>
-        <source>--format: '%1' is neither csv nor mat</source>
-        <translation>--format: '%1' ist weder csv noch mat</translation>
+        <source>--format: &apos;%1&apos; is neither csv nor mat</source>
+        <translation>--format: &apos;%1&apos; ist weder csv noch mat</translation>
     </message>
     <message>
-        <source>cannot write '%1'</source>
-        <translation>'%1' kann nicht geschrieben werden</translation>
+        <source>cannot write &apos;%1&apos;</source>
+        <translation>&apos;%1&apos; kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <source>writing '%1' failed (disk full?)</source>
-        <translation>Schreiben von '%1' fehlgeschlagen (Datenträger voll?)</translation>
+        <source>writing &apos;%1&apos; failed (disk full?)</source>
+        <translation>Schreiben von &apos;%1&apos; fehlgeschlagen (Datenträger voll?)</translation>
     </message>
     <message>
         <source>Wrote session %1 (%2 frames) to %3</source>
@@ -614,7 +610,7 @@ Befehle:
         <translation>Baudrate eines seriellen Prüfstands (Standard 921600).</translation>
     </message>
     <message>
-        <source>A serial line silent this long is a fault [s] (default: the rig's).</source>
+        <source>A serial line silent this long is a fault [s] (default: the rig&apos;s).</source>
         <translation>Eine so lange stumme serielle Leitung ist ein Fehler [s] (Standard: der Wert des Prüfstands).</translation>
     </message>
     <message>
@@ -670,7 +666,7 @@ Befehle:
         <translation>Flexibler Arm, Verzögerungsformer, im Betrieb per RLS eingestellt ab A = 1, B = 0 (Quelle 000 Gl. 17-18)</translation>
     </message>
     <message>
-        <source>Two-staged pendulum (seed 001) under the seed's G and F, square wave, no shaper</source>
+        <source>Two-staged pendulum (seed 001) under the seed&apos;s G and F, square wave, no shaper</source>
         <translation>Zweistufiges Pendel (Quelle 001) mit G und F der Quelle, Rechteckfolge, ohne Eingangsformer</translation>
     </message>
     <message>
@@ -720,16 +716,16 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>whatif: den Shaper nicht online nachstellen.</translation>
     </message>
     <message>
-        <source>whatif: design from the rig's 'model' modes or the 'paper' ones.</source>
-        <translation>whatif: aus den Moden des Modells ('model') oder der Veröffentlichung ('paper') auslegen.</translation>
+        <source>whatif: design from the rig&apos;s &apos;model&apos; modes or the &apos;paper&apos; ones.</source>
+        <translation>whatif: aus den Moden des Modells (&apos;model&apos;) oder der Veröffentlichung (&apos;paper&apos;) auslegen.</translation>
     </message>
     <message>
         <source>whatif: simulate this rig (arm, pendulum or a rig file); needed for sessions of a serial rig.</source>
         <translation>whatif: diesen Prüfstand simulieren (arm, pendulum oder eine Prüfstandsdatei); nötig für Sitzungen eines seriellen Prüfstands.</translation>
     </message>
     <message>
-        <source>whatif: record the re-run as a session tagged 'what-if'.</source>
-        <translation>whatif: den neuen Lauf als Sitzung mit dem Schlagwort 'what-if' aufzeichnen.</translation>
+        <source>whatif: record the re-run as a session tagged &apos;what-if&apos;.</source>
+        <translation>whatif: den neuen Lauf als Sitzung mit dem Schlagwort &apos;what-if&apos; aufzeichnen.</translation>
     </message>
     <message>
         <source>Lists, shows, exports, deletes and re-runs (what if) recorded sessions.
@@ -750,12 +746,131 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>sagen Sie, was zu tun ist: list, show, export, delete oder whatif</translation>
     </message>
     <message>
-        <source>unknown action '%1' (list, show, export, delete or whatif)</source>
-        <translation>unbekannte Aktion '%1' (list, show, export, delete oder whatif)</translation>
+        <source>unknown action &apos;%1&apos; (list, show, export, delete or whatif)</source>
+        <translation>unbekannte Aktion &apos;%1&apos; (list, show, export, delete oder whatif)</translation>
     </message>
     <message>
         <source>List, show, export (CSV, MAT), delete or re-run (what if) recorded sessions.</source>
         <translation>Aufgezeichnete Sitzungen auflisten, zeigen, exportieren (CSV, MAT), löschen oder neu rechnen (was wäre wenn).</translation>
+    </message>
+    <message>
+        <source>Loop rate [Hz] (default 1000).</source>
+        <translation>Schleifenrate [Hz] (Vorgabe 1000).</translation>
+    </message>
+    <message>
+        <source>HZ</source>
+        <translation>HZ</translation>
+    </message>
+    <message>
+        <source>Measure this long [s] (default 10).</source>
+        <translation>So lange messen [s] (Vorgabe 10).</translation>
+    </message>
+    <message>
+        <source>Measure the real-time worker&apos;s wake-up lateness on this machine (as cyclictest does).</source>
+        <translation>Die Aufwachverspätung des Echtzeit-Workers auf diesem Rechner messen (wie cyclictest).</translation>
+    </message>
+    <message>
+        <source>--rate: %1 Hz is outside 1 to 100000 Hz</source>
+        <translation>--rate: %1 Hz liegt außerhalb von 1 bis 100000 Hz</translation>
+    </message>
+    <message>
+        <source>--duration: %1 s is outside (0, 86400] s</source>
+        <translation>--duration: %1 s liegt außerhalb von (0, 86400] s</translation>
+    </message>
+    <message>
+        <source>Pacing loop at %1 Hz for %2 s: %3%4</source>
+        <translation>Taktschleife mit %1 Hz für %2 s: %3%4</translation>
+    </message>
+    <message>
+        <source>Wake-up lateness over %1 wake-ups: p50 %2 us, p99 %3 us, p99.9 %4 us, max %5 us</source>
+        <translation>Aufwachverspätung über %1 Aufwachvorgänge: p50 %2 us, p99 %3 us, p99,9 %4 us, max %5 us</translation>
+    </message>
+    <message>
+        <source>Missed deadlines (woke more than one period late) %1, ticks skipped %2</source>
+        <translation>Verpasste Termine (mehr als eine Periode zu spät aufgewacht) %1, übersprungene Takte %2</translation>
+    </message>
+    <message>
+        <source>Measure the real-time loop&apos;s wake-up lateness on this machine (as cyclictest).</source>
+        <translation>Die Aufwachverspätung der Echtzeitschleife auf diesem Rechner messen (wie cyclictest).</translation>
+    </message>
+    <message>
+        <source>Timing: %1 ticks in %2 s wall (%3 x real time); step mean %4 us, max %5 us; frames dropped %6</source>
+        <translation>Zeitverhalten: %1 Takte in %2 s Wanduhrzeit (%3-fache Echtzeit); Schritt Mittel %4 us, max %5 us; verworfene Frames %6</translation>
+    </message>
+    <message>
+        <source>Pacing: %1%2</source>
+        <translation>Taktung: %1%2</translation>
+    </message>
+    <message>
+        <source>lateness</source>
+        <translation>Verspätung</translation>
+    </message>
+    <message>
+        <source>compute</source>
+        <translation>Rechnen</translation>
+    </message>
+    <message>
+        <source>exchange wait</source>
+        <translation>Warten auf den Prüfstand</translation>
+    </message>
+    <message>
+        <source>  %1: p50 %2 us, p99 %3 us, p99.9 %4 us, max %5 us</source>
+        <translation>  %1: p50 %2 us, p99 %3 us, p99,9 %4 us, max %5 us</translation>
+    </message>
+    <message>
+        <source>  missed deadlines %1, skipped ticks %2 (missed deadlines are skipped, the phase is kept)</source>
+        <translation>  verpasste Termine %1, übersprungene Takte %2 (verpasste Termine werden übersprungen, die Phase bleibt)</translation>
+    </message>
+    <message>
+        <source>The metrics cover the healthy part before the fault only: 0 to %1 s.</source>
+        <translation>Die Kennwerte decken nur den fehlerfreien Teil vor dem Fehler ab: 0 bis %1 s.</translation>
+    </message>
+    <message>
+        <source>The rig acknowledged STOP and holds its safe value.</source>
+        <translation>Der Prüfstand hat STOP bestätigt und hält seinen sicheren Wert.</translation>
+    </message>
+    <message>
+        <source>The rig did not acknowledge STOP within 0.5 s.</source>
+        <translation>Der Prüfstand hat STOP nicht innerhalb von 0,5 s bestätigt.</translation>
+    </message>
+</context>
+<context>
+    <name>posicast::cli::RealTimeOptions</name>
+    <message>
+        <source>Real-time scheduling: fifo (SCHED_FIFO when permitted, else the best nice value) or other (default fifo).</source>
+        <translation>Echtzeit-Scheduling: fifo (SCHED_FIFO, wenn erlaubt, sonst der beste nice-Wert) oder other (Vorgabe fifo).</translation>
+    </message>
+    <message>
+        <source>POLICY</source>
+        <translation>STRATEGIE</translation>
+    </message>
+    <message>
+        <source>SCHED_FIFO priority of the worker, 1 to 99 (default 80; the serial I/O thread runs one above).</source>
+        <translation>SCHED_FIFO-Priorität des Workers, 1 bis 99 (Vorgabe 80; der serielle E/A-Thread läuft eine darüber).</translation>
+    </message>
+    <message>
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <source>Pin the worker to this CPU (default: any).</source>
+        <translation>Den Worker an diese CPU binden (Vorgabe: beliebig).</translation>
+    </message>
+    <message>
+        <source>Busy-wait this long before each deadline instead of sleeping [us] (default 0: off).</source>
+        <translation>So lange vor jedem Termin aktiv warten statt zu schlafen [us] (Vorgabe 0: aus).</translation>
+    </message>
+    <message>
+        <source>US</source>
+        <translation>US</translation>
+    </message>
+    <message>
+        <source>Do not lock the process&apos;s memory (mlockall).</source>
+        <translation>Den Speicher des Prozesses nicht sperren (mlockall).</translation>
+    </message>
+    <message>
+        <source>--policy: &apos;%1&apos; is not fifo or other</source>
+        <translation>--policy: &apos;%1&apos; ist weder fifo noch other</translation>
     </message>
 </context>
 <context>
@@ -777,8 +892,8 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>--method ist erforderlich (zv, zvd, zvdd oder ei)</translation>
     </message>
     <message>
-        <source>--method: '%1' is not a method (zv, zvd, zvdd or ei)</source>
-        <translation>--method: '%1' ist kein Verfahren (zv, zvd, zvdd oder ei)</translation>
+        <source>--method: &apos;%1&apos; is not a method (zv, zvd, zvdd or ei)</source>
+        <translation>--method: &apos;%1&apos; ist kein Verfahren (zv, zvd, zvdd oder ei)</translation>
     </message>
     <message>
         <source>--vtol applies to --method ei only</source>
@@ -789,8 +904,8 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>--mode WN,ZETA ist erforderlich (Eigenfrequenz in rad/s, Dämpfungsgrad)</translation>
     </message>
     <message>
-        <source>--mode: '%1' is not WN,ZETA (e.g. 12.5,0.05)</source>
-        <translation>--mode: '%1' ist nicht WN,ZETA (z. B. 12.5,0.05)</translation>
+        <source>--mode: &apos;%1&apos; is not WN,ZETA (e.g. 12.5,0.05)</source>
+        <translation>--mode: &apos;%1&apos; ist nicht WN,ZETA (z. B. 12.5,0.05)</translation>
     </message>
 </context>
 <context>
@@ -844,20 +959,20 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>Zeiten müssen null oder positiv und streng steigend sein</translation>
     </message>
     <message>
-        <source>'%1' is not one of knob, steps, square, setpoints</source>
-        <translation>'%1' ist keines von knob, steps, square, setpoints</translation>
+        <source>&apos;%1&apos; is not one of knob, steps, square, setpoints</source>
+        <translation>&apos;%1&apos; ist keines von knob, steps, square, setpoints</translation>
     </message>
     <message>
-        <source>'%1' is not one of off, zv, zvd, zvdd, ei, pz</source>
-        <translation>'%1' ist keines von off, zv, zvd, zvdd, ei, pz</translation>
+        <source>&apos;%1&apos; is not one of off, zv, zvd, zvdd, ei, pz</source>
+        <translation>&apos;%1&apos; ist keines von off, zv, zvd, zvdd, ei, pz</translation>
     </message>
     <message>
         <source>needs 1 to %1 modes</source>
         <translation>braucht 1 bis %1 Moden</translation>
     </message>
     <message>
-        <source>must be an object {"wn": rad/s, "zeta": damping}</source>
-        <translation>muss ein Objekt {"wn": rad/s, "zeta": Dämpfung} sein</translation>
+        <source>must be an object {&quot;wn&quot;: rad/s, &quot;zeta&quot;: damping}</source>
+        <translation>muss ein Objekt {&quot;wn&quot;: rad/s, &quot;zeta&quot;: Dämpfung} sein</translation>
     </message>
     <message>
         <source>must be positive [rad/s]</source>
@@ -868,11 +983,11 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>braucht sowohl wn als auch zeta</translation>
     </message>
     <message>
-        <source>must be "model", "paper" or a list of {"wn", "zeta"}</source>
-        <translation>muss "model", "paper" oder eine Liste von {"wn", "zeta"} sein</translation>
+        <source>must be &quot;model&quot;, &quot;paper&quot; or a list of {&quot;wn&quot;, &quot;zeta&quot;}</source>
+        <translation>muss &quot;model&quot;, &quot;paper&quot; oder eine Liste von {&quot;wn&quot;, &quot;zeta&quot;} sein</translation>
     </message>
     <message>
-        <source>must be in (0, 0.15] (Singhose's fit)</source>
+        <source>must be in (0, 0.15] (Singhose&apos;s fit)</source>
         <translation>muss in (0, 0,15] liegen (Singhoses Näherung)</translation>
     </message>
     <message>
@@ -888,8 +1003,8 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>der Arm schließt seinen eigenen Kreis (PD): er nimmt kein Vorfilter und keinen Regler</translation>
     </message>
     <message>
-        <source>'%1' is not one of arm, pendulum</source>
-        <translation>'%1' ist keines von arm, pendulum</translation>
+        <source>&apos;%1&apos; is not one of arm, pendulum</source>
+        <translation>&apos;%1&apos; ist keines von arm, pendulum</translation>
     </message>
     <message>
         <source>must be positive and at most 1e6 s</source>
@@ -900,8 +1015,8 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>die Adaption stellt einen Shaper nach: auch shaper.method setzen</translation>
     </message>
     <message>
-        <source>%1: shaper.modes: the seed gives no modes for this rig; use "model" or a list</source>
-        <translation>%1: shaper.modes: die Vorlage gibt für diesen Prüfstand keine Moden an; "model" oder eine Liste verwenden</translation>
+        <source>%1: shaper.modes: the seed gives no modes for this rig; use &quot;model&quot; or a list</source>
+        <translation>%1: shaper.modes: die Vorlage gibt für diesen Prüfstand keine Moden an; &quot;model&quot; oder eine Liste verwenden</translation>
     </message>
     <message>
         <source>reference</source>
@@ -938,6 +1053,10 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
     <message>
         <source>gain K1</source>
         <translation>Verstärkung K1</translation>
+    </message>
+    <message>
+        <source>must be from 0 to 0.1 s</source>
+        <translation>muss zwischen 0 und 0,1 s liegen</translation>
     </message>
 </context>
 <context>
@@ -1056,11 +1175,15 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <source>the rig on %1 came back as a different rig (%2)</source>
         <translation>der Prüfstand an %1 kam als ein anderer Prüfstand zurück (%2)</translation>
     </message>
+    <message>
+        <source>the rig on %1 restarted during the run (HELLO while running)</source>
+        <translation>der Prüfstand an %1 hat während des Laufs neu gestartet (HELLO im Lauf)</translation>
+    </message>
 </context>
 <context>
     <name>posicast::rig::SerialRig</name>
     <message>
-        <source>cannot create the serial rig's command pipe</source>
+        <source>cannot create the serial rig&apos;s command pipe</source>
         <translation>die Befehlsleitung (Pipe) des seriellen Prüfstands kann nicht angelegt werden</translation>
     </message>
     <message>
@@ -1099,16 +1222,20 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <source>the serial line %1 closed; the rig holds its safe value</source>
         <translation>die serielle Leitung %1 wurde geschlossen; der Prüfstand hält seinen sicheren Wert</translation>
     </message>
+    <message>
+        <source>no telemetry from the rig on %1 for %2 s (timeout %3 s) although commands were sent; the rig holds its safe value</source>
+        <translation>keine Telemetrie vom Prüfstand an %1 seit %2 s (Zeitgrenze %3 s), obwohl Befehle gesendet wurden; der Prüfstand hält seinen sicheren Wert</translation>
+    </message>
 </context>
 <context>
     <name>posicast::rigd</name>
     <message>
-        <source>%1: '%2' is not a probability between 0 and 1</source>
-        <translation>%1: '%2' ist keine Wahrscheinlichkeit zwischen 0 und 1</translation>
+        <source>%1: &apos;%2&apos; is not a probability between 0 and 1</source>
+        <translation>%1: &apos;%2&apos; ist keine Wahrscheinlichkeit zwischen 0 und 1</translation>
     </message>
     <message>
-        <source>%1: '%2' is not a time in seconds &gt;= 0</source>
-        <translation>%1: '%2' ist keine Zeit in Sekunden &gt;= 0</translation>
+        <source>%1: &apos;%2&apos; is not a time in seconds &gt;= 0</source>
+        <translation>%1: &apos;%2&apos; ist keine Zeit in Sekunden &gt;= 0</translation>
     </message>
     <message>
         <source>Serves a simulated rig over a pseudo-terminal (docs/protocol.md).</source>
@@ -1131,7 +1258,7 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>PFAD</translation>
     </message>
     <message>
-        <source>Random seed of the rig's noise and of the fault injection.</source>
+        <source>Random seed of the rig&apos;s noise and of the fault injection.</source>
         <translation>Startwert des Rauschens des Prüfstands und der Fehlereinspeisung.</translation>
     </message>
     <message>
@@ -1167,8 +1294,8 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>Stille-Zeitgrenze, die der Prüfstand meldet und selbst anwendet [s] (Standard 0,3).</translation>
     </message>
     <message>
-        <source>unexpected argument '%1'</source>
-        <translation>unerwartetes Argument '%1'</translation>
+        <source>unexpected argument &apos;%1&apos;</source>
+        <translation>unerwartetes Argument &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--rig is required (arm, pendulum or a rig file)</source>
@@ -1183,8 +1310,8 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>--timeout: %1 s liegt außerhalb von 0,3 bis 60 s</translation>
     </message>
     <message>
-        <source>--seed: '%1' is not a whole number &gt;= 0</source>
-        <translation>--seed: '%1' ist keine ganze Zahl &gt;= 0</translation>
+        <source>--seed: &apos;%1&apos; is not a whole number &gt;= 0</source>
+        <translation>--seed: &apos;%1&apos; ist keine ganze Zahl &gt;= 0</translation>
     </message>
     <message>
         <source>posicast-rigd: cannot create a pseudo-terminal: %1</source>
@@ -1201,6 +1328,81 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
     <message>
         <source> (link %1)</source>
         <translation> (Link %1)</translation>
+    </message>
+    <message>
+        <source>Keep the simulation&apos;s state when a new host session starts (default: reset it).</source>
+        <translation>Den Zustand der Simulation behalten, wenn eine neue Host-Sitzung beginnt (Vorgabe: zurücksetzen).</translation>
+    </message>
+    <message>
+        <source>Scheduling of rigd&apos;s loop: fifo (SCHED_FIFO when permitted) or other (default fifo).</source>
+        <translation>Scheduling der Schleife von rigd: fifo (SCHED_FIFO, wenn erlaubt) oder other (Vorgabe fifo).</translation>
+    </message>
+    <message>
+        <source>POLICY</source>
+        <translation>STRATEGIE</translation>
+    </message>
+    <message>
+        <source>SCHED_FIFO priority of rigd&apos;s loop, 1 to 99 (default 80).</source>
+        <translation>SCHED_FIFO-Priorität der Schleife von rigd, 1 bis 99 (Vorgabe 80).</translation>
+    </message>
+    <message>
+        <source>--policy: &apos;%1&apos; is not fifo or other</source>
+        <translation>--policy: &apos;%1&apos; ist weder fifo noch other</translation>
+    </message>
+    <message>
+        <source>--priority: &apos;%1&apos; is not a whole number from 1 to 99</source>
+        <translation>--priority: &apos;%1&apos; ist keine ganze Zahl von 1 bis 99</translation>
+    </message>
+    <message>
+        <source>--link: %1 exists and is not a posicast-rigd link (a symbolic link to /dev/pts/N); choose another path or remove it yourself</source>
+        <translation>--link: %1 existiert und ist kein posicast-rigd-Link (ein symbolischer Link auf /dev/pts/N); einen anderen Pfad wählen oder die Datei selbst entfernen</translation>
+    </message>
+    <message>
+        <source>posicast-rigd: loop scheduling %1</source>
+        <translation>posicast-rigd: Scheduling der Schleife %1</translation>
+    </message>
+</context>
+<context>
+    <name>posicast::rigd::Server</name>
+    <message>
+        <source>fault HOST_SILENT: no COMMAND for %1 s</source>
+        <translation>Fehler HOST_SILENT: seit %1 s kein COMMAND</translation>
+    </message>
+    <message>
+        <source>host gone (no valid frame for %1 s)</source>
+        <translation>Host weg (seit %1 s kein gültiger Frame)</translation>
+    </message>
+    <message>
+        <source>fault BAD_COMMAND</source>
+        <translation>Fehler BAD_COMMAND</translation>
+    </message>
+    <message>
+        <source>STOP received (%1 stale COMMANDs dropped in this session)</source>
+        <translation>STOP empfangen (%1 veraltete COMMANDs in dieser Sitzung verworfen)</translation>
+    </message>
+    <message>
+        <source>STOP received</source>
+        <translation>STOP empfangen</translation>
+    </message>
+    <message>
+        <source>host connected</source>
+        <translation>Host verbunden</translation>
+    </message>
+    <message>
+        <source>new host session: simulation reset (seed %1)</source>
+        <translation>neue Host-Sitzung: Simulation zurückgesetzt (Seed %1)</translation>
+    </message>
+    <message>
+        <source>new host session: simulation state kept (--keep-state)</source>
+        <translation>neue Host-Sitzung: Zustand der Simulation behalten (--keep-state)</translation>
+    </message>
+    <message>
+        <source>safe value applied (%1 = %2 %3)</source>
+        <translation>sicherer Wert angelegt (%1 = %2 %3)</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>läuft</translation>
     </message>
 </context>
 <context>
@@ -1312,6 +1514,17 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
     </message>
 </context>
 <context>
+    <name>posicast::ui::LatenessHistogram</name>
+    <message>
+        <source>Wake-up lateness of the ticks (start minus deadline): how many fell into each bin, on a log scale</source>
+        <translation>Aufwachverspätung der Takte (Start minus Termin): wie viele in jedes Intervall fielen, logarithmisch</translation>
+    </message>
+    <message>
+        <source>%1m</source>
+        <translation>%1m</translation>
+    </message>
+</context>
+<context>
     <name>posicast::ui::LivePlots</name>
     <message>
         <source>&amp;Window:</source>
@@ -1321,8 +1534,8 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <source>%n s</source>
         <comment>plot window length</comment>
         <translation>
-            <numerusform />
-            <numerusform />
+            <numerusform></numerusform>
+            <numerusform></numerusform>
         </translation>
     </message>
     <message>
@@ -1527,8 +1740,8 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
     <message numerus="yes">
         <source>%1: %2 Hz, %n mode(s) below 100 rad/s</source>
         <translation>
-            <numerusform />
-            <numerusform />
+            <numerusform></numerusform>
+            <numerusform></numerusform>
         </translation>
     </message>
     <message>
@@ -1640,7 +1853,7 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>Sitzung %1 aufgezeichnet (%2 Frames) in %3</translation>
     </message>
     <message>
-        <source>Start a rig first: the design goes to the running rig's outer loop.</source>
+        <source>Start a rig first: the design goes to the running rig&apos;s outer loop.</source>
         <translation>Zuerst einen Prüfstand starten: Der Entwurf geht an den äußeren Regelkreis des laufenden Prüfstands.</translation>
     </message>
     <message>
@@ -1652,7 +1865,7 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>Dieser Entwurf ist am Prüfstand nicht verwendbar: %1</translation>
     </message>
     <message numerus="yes">
-        <source>New G and F sent to the rig (from the next tick). The new closed loop's %n mode(s) are in Shaping &gt; Modes to shape: Apply modes redesigns the shaper for them.</source>
+        <source>New G and F sent to the rig (from the next tick). The new closed loop&apos;s %n mode(s) are in Shaping &gt; Modes to shape: Apply modes redesigns the shaper for them.</source>
         <translation>
             <numerusform>Neue G und F an den Prüfstand gesendet (ab dem nächsten Takt). Die %n Mode des neuen geschlossenen Kreises steht unter Formung unter Formen &gt; Zu formende Moden: Moden anwendengt; Zu formende Moden: „Übernehmen“ legt den Eingangsformer dafür aus.</numerusform>
             <numerusform>Neue G und F an den Prüfstand gesendet (ab dem nächsten Takt). Die %n Moden des neuen geschlossenen Kreises stehen unter Formung unter Formen &gt; Zu formende Moden: Moden anwendengt; Zu formende Moden: „Übernehmen“ legt den Eingangsformer dafür aus.</numerusform>
@@ -1693,7 +1906,7 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>Sollwert-Drehknopf</translation>
     </message>
     <message>
-        <source>The operator's potentiometer: turning it sets the reference at once (arrow keys and Page Up/Down when it has focus).</source>
+        <source>The operator&apos;s potentiometer: turning it sets the reference at once (arrow keys and Page Up/Down when it has focus).</source>
         <translation>Das Potentiometer des Bedieners: Drehen setzt den Sollwert sofort (Pfeiltasten und Bild auf/ab, wenn er den Fokus hat).</translation>
     </message>
     <message>
@@ -1785,11 +1998,11 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>r = %1 %2</translation>
     </message>
     <message>
-        <source>Set point "%1" is not time:value.</source>
+        <source>Set point &quot;%1&quot; is not time:value.</source>
         <translation>Sollpunkt „%1“ hat nicht die Form Zeit:Wert.</translation>
     </message>
     <message>
-        <source>Set point "%1": times must be &gt;= 0 and ascending.</source>
+        <source>Set point &quot;%1&quot;: times must be &gt;= 0 and ascending.</source>
         <translation>Sollpunkt „%1“: Zeiten müssen &gt;= 0 und aufsteigend sein.</translation>
     </message>
     <message>
@@ -2122,7 +2335,7 @@ Experiment %7</translation>
         <translation>Speichern fehlgeschlagen</translation>
     </message>
     <message>
-        <source>%1 "%2"</source>
+        <source>%1 &quot;%2&quot;</source>
         <translation>%1 „%2“</translation>
     </message>
     <message>
@@ -2201,7 +2414,7 @@ Experiment %7</translation>
         <translation>&amp;Einfrieren</translation>
     </message>
     <message>
-        <source>Keep estimating but hold the shaper's tuning</source>
+        <source>Keep estimating but hold the shaper&apos;s tuning</source>
         <translation>Weiter schätzen, aber die Einstellung des Shapers halten</translation>
     </message>
     <message>
@@ -2355,8 +2568,8 @@ Experiment %7</translation>
     <message numerus="yes">
         <source>Impulse sequence (%n impulses)</source>
         <translation>
-            <numerusform />
-            <numerusform />
+            <numerusform></numerusform>
+            <numerusform></numerusform>
         </translation>
     </message>
     <message>
@@ -2375,7 +2588,7 @@ Experiment %7</translation>
         <translation>Taktrate:</translation>
     </message>
     <message>
-        <source>Measured ticks per second against the rig's nominal rate</source>
+        <source>Measured ticks per second against the rig&apos;s nominal rate</source>
         <translation>Gemessene Takte pro Sekunde gegenüber der Nennrate des Prüfstands</translation>
     </message>
     <message>
@@ -2387,19 +2600,11 @@ Experiment %7</translation>
         <translation>Standardabweichung der Taktperiode und ihre größte Abweichung</translation>
     </message>
     <message>
-        <source>Overruns:</source>
-        <translation>Überläufe:</translation>
-    </message>
-    <message>
-        <source>Ticks that started more than one period late</source>
-        <translation>Takte, die mehr als eine Periode zu spät begannen</translation>
-    </message>
-    <message>
         <source>Dropped frames:</source>
         <translation>Verworfene Frames:</translation>
     </message>
     <message>
-        <source>Frames the plots' queue could not take (the recording is not affected)</source>
+        <source>Frames the plots&apos; queue could not take (the recording is not affected)</source>
         <translation>Frames, die die Warteschlange der Diagramme nicht aufnehmen konnte (die Aufzeichnung ist nicht betroffen)</translation>
     </message>
     <message>
@@ -2429,6 +2634,118 @@ Experiment %7</translation>
     <message>
         <source>%1 µs (max %2 µs)</source>
         <translation>%1 µs (max. %2 µs)</translation>
+    </message>
+    <message>
+        <source>Pacing:</source>
+        <translation>Taktung:</translation>
+    </message>
+    <message>
+        <source>The scheduling the worker thread got, and what it asked for and was refused</source>
+        <translation>Das Scheduling, das der Worker-Thread bekam, und was er anforderte und nicht bekam</translation>
+    </message>
+    <message>
+        <source>Lateness:</source>
+        <translation>Verspätung:</translation>
+    </message>
+    <message>
+        <source>Wake-up lateness of the ticks (start minus deadline): median, 99th and 99.9th percentile, largest</source>
+        <translation>Aufwachverspätung der Takte (Start minus Termin): Median, 99. und 99,9. Perzentil, größte</translation>
+    </message>
+    <message>
+        <source>Missed deadlines:</source>
+        <translation>Verpasste Termine:</translation>
+    </message>
+    <message>
+        <source>Ticks that woke more than one period after their deadline; the deadlines they missed are skipped and the phase is kept</source>
+        <translation>Takte, die mehr als eine Periode nach ihrem Termin aufwachten; die verpassten Termine werden übersprungen, die Phase bleibt</translation>
+    </message>
+    <message>
+        <source>Compute:</source>
+        <translation>Rechnen:</translation>
+    </message>
+    <message>
+        <source>One pass of the pipeline without the wait for the rig: median, 99th percentile, largest</source>
+        <translation>Ein Durchlauf der Pipeline ohne das Warten auf den Prüfstand: Median, 99. Perzentil, größter</translation>
+    </message>
+    <message>
+        <source>Rig wait:</source>
+        <translation>Warten auf den Prüfstand:</translation>
+    </message>
+    <message>
+        <source>How long each tick waited for the rig&apos;s reply: median, 99th percentile, largest</source>
+        <translation>Wie lange jeder Takt auf die Antwort des Prüfstands wartete: Median, 99. Perzentil, längste</translation>
+    </message>
+    <message>
+        <source>Real time (next run)</source>
+        <translation>Echtzeit (nächster Lauf)</translation>
+    </message>
+    <message>
+        <source>SCHED_FIFO (when permitted)</source>
+        <translation>SCHED_FIFO (wenn erlaubt)</translation>
+    </message>
+    <message>
+        <source>SCHED_OTHER, best nice value</source>
+        <translation>SCHED_OTHER, bester nice-Wert</translation>
+    </message>
+    <message>
+        <source>SCHED_FIFO needs RLIMIT_RTPRIO or CAP_SYS_NICE; without them the worker falls back to the best nice value and says so above</source>
+        <translation>SCHED_FIFO braucht RLIMIT_RTPRIO oder CAP_SYS_NICE; ohne sie nimmt der Worker den besten nice-Wert und zeigt das oben an</translation>
+    </message>
+    <message>
+        <source>SCHED_FIFO priority of the worker; the serial I/O thread runs one above</source>
+        <translation>SCHED_FIFO-Priorität des Workers; der serielle E/A-Thread läuft eine darüber</translation>
+    </message>
+    <message>
+        <source>any</source>
+        <translation>beliebig</translation>
+    </message>
+    <message>
+        <source>Pin the worker to this CPU</source>
+        <translation>Den Worker an diese CPU binden</translation>
+    </message>
+    <message>
+        <source> µs</source>
+        <translation> µs</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>aus</translation>
+    </message>
+    <message>
+        <source>Busy-wait this long before each deadline instead of sleeping: less lateness, one CPU kept busy</source>
+        <translation>So lange vor jedem Termin aktiv warten statt zu schlafen: weniger Verspätung, eine CPU bleibt beschäftigt</translation>
+    </message>
+    <message>
+        <source>Policy:</source>
+        <translation>Strategie:</translation>
+    </message>
+    <message>
+        <source>Priority:</source>
+        <translation>Priorität:</translation>
+    </message>
+    <message>
+        <source>CPU:</source>
+        <translation>CPU:</translation>
+    </message>
+    <message>
+        <source>Spin tail:</source>
+        <translation>Aktives Warten:</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>p50 %1 µs, p99 %2 µs, p99.9 %3 µs, max %4 µs</source>
+        <translation>p50 %1 µs, p99 %2 µs, p99,9 %3 µs, max %4 µs</translation>
+    </message>
+    <message>
+        <source>%1 (%2 ticks skipped)</source>
+        <translation>%1 (%2 Takte übersprungen)</translation>
+    </message>
+    <message>
+        <source>p50 %1 µs, p99 %2 µs, max %3 µs</source>
+        <translation>p50 %1 µs, p99 %2 µs, max %3 µs</translation>
     </message>
 </context>
 <context>
@@ -2489,16 +2806,16 @@ Experiment %7</translation>
         <translation>Name erwartet</translation>
     </message>
     <message>
-        <source>unknown spec kind '%1' (robustStability, outputDisturbance, inputDisturbance, tracking, controlEffort)</source>
-        <translation>unbekannte Spezifikationsart '%1' (robustStability, outputDisturbance, inputDisturbance, tracking, controlEffort)</translation>
+        <source>unknown spec kind &apos;%1&apos; (robustStability, outputDisturbance, inputDisturbance, tracking, controlEffort)</source>
+        <translation>unbekannte Spezifikationsart &apos;%1&apos; (robustStability, outputDisturbance, inputDisturbance, tracking, controlEffort)</translation>
     </message>
     <message>
-        <source>unknown unit '%1' (dB or linear)</source>
-        <translation>unbekannte Einheit '%1' (dB oder linear)</translation>
+        <source>unknown unit &apos;%1&apos; (dB or linear)</source>
+        <translation>unbekannte Einheit &apos;%1&apos; (dB oder linear)</translation>
     </message>
     <message>
-        <source>unknown element '%1' (gain, integrator, realPole, realZero, complexPole, complexZero, leadLag, notch)</source>
-        <translation>unbekanntes Element '%1' (gain, integrator, realPole, realZero, complexPole, complexZero, leadLag, notch)</translation>
+        <source>unknown element &apos;%1&apos; (gain, integrator, realPole, realZero, complexPole, complexZero, leadLag, notch)</source>
+        <translation>unbekanntes Element &apos;%1&apos; (gain, integrator, realPole, realZero, complexPole, complexZero, leadLag, notch)</translation>
     </message>
     <message>
         <source>not valid JSON: %1 at offset %2</source>
@@ -2509,8 +2826,8 @@ Experiment %7</translation>
         <translation>ein Entwurf muss ein JSON-Objekt sein</translation>
     </message>
     <message>
-        <source>expected "posicast-qft-design", got "%1"</source>
-        <translation>"posicast-qft-design" erwartet, erhalten: "%1"</translation>
+        <source>expected &quot;posicast-qft-design&quot;, got &quot;%1&quot;</source>
+        <translation>&quot;posicast-qft-design&quot; erwartet, erhalten: &quot;%1&quot;</translation>
     </message>
     <message>
         <source>only version 1 is known</source>
@@ -2521,16 +2838,16 @@ Experiment %7</translation>
         <translation>ganze Zahl von 2 bis 1000 erwartet</translation>
     </message>
     <message>
-        <source>unknown built-in design '%1' (known: %2)</source>
-        <translation>unbekannter eingebauter Entwurf '%1' (bekannt: %2)</translation>
+        <source>unknown built-in design &apos;%1&apos; (known: %2)</source>
+        <translation>unbekannter eingebauter Entwurf &apos;%1&apos; (bekannt: %2)</translation>
     </message>
     <message>
-        <source>cannot open '%1': %2</source>
-        <translation>'%1' kann nicht geöffnet werden: %2</translation>
+        <source>cannot open &apos;%1&apos;: %2</source>
+        <translation>&apos;%1&apos; kann nicht geöffnet werden: %2</translation>
     </message>
     <message>
-        <source>cannot write '%1': %2</source>
-        <translation>'%1' kann nicht geschrieben werden: %2</translation>
+        <source>cannot write &apos;%1&apos;: %2</source>
+        <translation>&apos;%1&apos; kann nicht geschrieben werden: %2</translation>
     </message>
 </context>
 <context>
@@ -2855,12 +3172,12 @@ Experiment %7</translation>
         <translation>QFT-Entwurf speichern</translation>
     </message>
     <message>
-        <source>'%1' is not a number</source>
-        <translation>'%1' ist keine Zahl</translation>
+        <source>&apos;%1&apos; is not a number</source>
+        <translation>&apos;%1&apos; ist keine Zahl</translation>
     </message>
     <message>
-        <source>design frequency '%1' is not a number</source>
-        <translation>Entwurfsfrequenz '%1' ist keine Zahl</translation>
+        <source>design frequency &apos;%1&apos; is not a number</source>
+        <translation>Entwurfsfrequenz &apos;%1&apos; ist keine Zahl</translation>
     </message>
     <message>
         <source>%1 of %2 plants closed-loop stable (roots) | %3 | update %4 ms</source>
@@ -2931,20 +3248,27 @@ Experiment %7</translation>
         <translation>Familie</translation>
     </message>
     <message>
-        <source>'%1' is not 'numerator / denominator'</source>
-        <translation>'%1' hat nicht die Form 'Zähler / Nenner'</translation>
+        <source>&apos;%1&apos; is not &apos;numerator / denominator&apos;</source>
+        <translation>&apos;%1&apos; hat nicht die Form &apos;Zähler / Nenner&apos;</translation>
     </message>
     <message>
-        <source>alpha(s) ; beta(s), each as 'numerator / denominator' in descending powers of s</source>
-        <translation>alpha(s) ; beta(s), jeweils als 'Zähler / Nenner' in fallenden Potenzen von s</translation>
+        <source>alpha(s) ; beta(s), each as &apos;numerator / denominator&apos; in descending powers of s</source>
+        <translation>alpha(s) ; beta(s), jeweils als &apos;Zähler / Nenner&apos; in fallenden Potenzen von s</translation>
     </message>
     <message>
-        <source>W(s) as 'numerator / denominator' in descending powers of s</source>
-        <translation>W(s) als 'Zähler / Nenner' in fallenden Potenzen von s</translation>
+        <source>W(s) as &apos;numerator / denominator&apos; in descending powers of s</source>
+        <translation>W(s) als &apos;Zähler / Nenner&apos; in fallenden Potenzen von s</translation>
     </message>
     <message>
-        <source>a tracking spec needs 'alpha ; beta'</source>
-        <translation>eine Folgespezifikation braucht 'alpha ; beta'</translation>
+        <source>a tracking spec needs &apos;alpha ; beta&apos;</source>
+        <translation>eine Folgespezifikation braucht &apos;alpha ; beta&apos;</translation>
+    </message>
+</context>
+<context>
+    <name>rig</name>
+    <message>
+        <source>must be &quot;fifo&quot; or &quot;other&quot; (got &quot;%1&quot;)</source>
+        <translation>muss &quot;fifo&quot; oder &quot;other&quot; sein (erhalten: &quot;%1&quot;)</translation>
     </message>
 </context>
 </TS>

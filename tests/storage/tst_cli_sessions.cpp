@@ -122,6 +122,31 @@ private slots:
         QVERIFY(hasAcc);
     }
 
+    // A real-time recorded run keeps the worker's timing: a "timing" event at its last tick with the
+    // same figures `run --json` prints under "timing".
+    void recordedSessionKeepsTheTiming()
+    {
+        QTemporaryDir dir;
+        const QString db = dir.filePath(QStringLiteral("lib.posicast"));
+        Result r = cli({"run", "--rig", "pendulum", "--duration", "1", "--realtime", "--record", "--db", db, "--json"});
+        QVERIFY2(r.status == 0, r.err.constData());
+        const QJsonObject runTiming = QJsonDocument::fromJson(r.out).object().value("timing").toObject();
+        r = cli({"sessions", "show", "1", "--db", db, "--json"});
+        QCOMPARE(r.status, 0);
+        QJsonObject timing;
+        qint64 tick = -1;
+        for (const QJsonValue& v : QJsonDocument::fromJson(r.out).object().value("events").toArray())
+            if (v.toObject().value("kind").toString() == QLatin1String("timing")) {
+                timing = v.toObject().value("payload").toObject();
+                tick = v.toObject().value("tick").toInteger();
+            }
+        QCOMPARE(tick, qint64{1000});
+        QCOMPARE(timing.value("ticks").toInt(), 1000);
+        for (const char* key : {"policy", "missedDeadlines", "skippedTicks", "lateness", "compute", "exchangeWait"})
+            QCOMPARE(timing.value(QLatin1String(key)), runTiming.value(QLatin1String(key)));
+        QCOMPARE(timing.value("lateness").toObject().value("count").toInt(), 1000);
+    }
+
     void whatIf()
     {
         QTemporaryDir dir;
