@@ -232,7 +232,9 @@ private slots:
             QVERIFY((static_cast<unsigned>(csv.rows[k][static_cast<std::size_t>(flags)]) & 8u) != 0);
         const int received = serial.value(QStringLiteral("telemetryReceived")).toInt();
         qInfo("%d telemetry frames received, first faulted tick %zu", received, firstFault);
-        QVERIFY(firstFault >= 500 && firstFault < 1500);   // killed at 1.5 s wall, tick 750 or a little less
+        // Killed at 1.5 s wall: tick 750 at most, less by the CLI's start-up and connect and by the deadlines
+        // a loaded machine made the worker skip (docs/engine.md "Missed deadlines").
+        QVERIFY2(firstFault >= 100 && firstFault < 1500, qPrintable(QString::number(firstFault)));
         QVERIFY(std::size_t(received) <= firstFault + 1);
         QVERIFY(std::size_t(received) + 50 >= firstFault);  // what arrived before the fault was used and kept
     }
