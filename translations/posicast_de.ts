@@ -830,8 +830,8 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>Der Prüfstand hat STOP bestätigt und hält seinen sicheren Wert.</translation>
     </message>
     <message>
-        <source>The rig did not acknowledge STOP within 0.5 s.</source>
-        <translation>Der Prüfstand hat STOP nicht innerhalb von 0,5 s bestätigt.</translation>
+        <source>The rig did not acknowledge STOP within %1 s.</source>
+        <translation>Der Prüfstand hat STOP nicht innerhalb von %1 s bestätigt.</translation>
     </message>
 </context>
 <context>

@@ -274,7 +274,9 @@ int runRun(const QStringList& args)
     framesOut.flush();
     const engine::EngineStatistics stats = worker.statistics();
     // The worker tripped the rig when it ended: a serial rig got STOP; wait for its acknowledgement.
-    const bool stopAcknowledged = serialRig && serialRig->waitForStopAcknowledged(0.5);
+    // (docs/protocol.md §5.6: up to the rig's timeout).
+    const double stopWaitS = serialRig ? 1e-3 * serialRig->hello().timeoutMs : 0.0;
+    const bool stopAcknowledged = serialRig && serialRig->waitForStopAcknowledged(stopWaitS);
     if (recorder) {
         storage::recordTiming(*recorder, stats);
         recorder->stop();
@@ -394,7 +396,7 @@ int runRun(const QStringList& args)
                      .arg(l.badFrames).arg(l.malformed).arg(l.commandsSent).arg(l.rigBadFrames).arg(l.reconnects)
               << '\n';
         out() << (stopAcknowledged ? tr("The rig acknowledged STOP and holds its safe value.")
-                                   : tr("The rig did not acknowledge STOP within 0.5 s."))
+                                   : tr("The rig did not acknowledge STOP within %1 s.").arg(stopWaitS))
               << '\n';
     }
     if (stats.rigFaulted)

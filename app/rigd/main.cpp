@@ -155,6 +155,14 @@ public:
                                [this](const FrameView& f) { handle(f); });
             }
             const auto after = Clock::now();
+            // rigd itself stalled (a loaded or paused machine; the loop wakes every 10 ms at least): the time
+            // it could not look at the line is not the host's silence.
+            const auto stall = after - m_lastLoop;
+            if (stall > std::chrono::milliseconds(50)) {
+                m_lastCommandRx = std::min(after, m_lastCommandRx + stall);
+                m_lastRx = std::min(after, m_lastRx + stall);
+            }
+            m_lastLoop = after;
             // §6.3: while RUNNING only COMMANDs feed the watchdog; heartbeats never keep a stalled host alive.
             if (m_running && after - m_lastCommandRx > timeout()) {
                 log(tr("fault HOST_SILENT: no COMMAND for %1 s").arg(seconds(after - m_lastCommandRx), 0, 'f', 3));
@@ -348,6 +356,7 @@ private:
     bool m_paused = false;
     Clock::time_point m_pausedUntil{};
     Clock::time_point m_lastRx = Clock::now(), m_lastTx = Clock::now(), m_lastCommandRx = Clock::now();
+    Clock::time_point m_lastLoop = Clock::now();
 };
 
 } // namespace

@@ -385,6 +385,15 @@ private:
 
     void onTimer()
     {
+        // This thread itself stalled (the timer fires every 10 ms): the time it could not read the line
+        // is not the rig's silence; judge the silence on the time it was looking.
+        const auto now = Clock::now();
+        const auto stall = now - m_lastTimer;
+        if (stall > std::chrono::milliseconds(50)) {
+            m_lastRx = std::min(now, m_lastRx + stall);
+            m_lastTelemetry = std::min(now, m_lastTelemetry + stall);
+        }
+        m_lastTimer = now;
         const bool open = m_port->isOpen();
         if (!open) {
             if (secondsSince(m_lastOpenAttempt) > 0.5)
@@ -445,6 +454,7 @@ private:
     std::array<std::pair<std::uint16_t, std::uint64_t>, 1024> m_sentIds{};   // seq -> command id, recent ones
     Clock::time_point m_lastRx = Clock::now(), m_lastTx = Clock::now(), m_lastHelloRequest{}, m_lastOpenAttempt{};
     Clock::time_point m_lastTelemetry = Clock::now();
+    Clock::time_point m_lastTimer = Clock::now();
     std::uint64_t m_fresh = 0;
     bool m_running = false;                 // commands have gone out since the last STOP: telemetry is due
     bool m_stopSent = false;

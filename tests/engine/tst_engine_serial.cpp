@@ -94,7 +94,7 @@ private slots:
         waitForTicks(*worker, 128);
         QVERIFY(rigdSays(s.rigd, s.log, {"running"}));
         worker->stop();
-        QVERIFY(rig->waitForStopAcknowledged(1.0));
+        QVERIFY(rig->waitForStopAcknowledged(3.0));
         QVERIFY(rigdSays(s.rigd, s.log, {"running", "STOP received", "safe value applied"}));
     }
 
@@ -109,7 +109,11 @@ private slots:
         waitForTicks(*worker, 128);
         QVERIFY(worker->post(engine::Command::of(engine::Command::Kind::EmergencyStop)));
         // STOP goes out at once, while the worker still runs (it keeps ticking on the safe value).
-        QVERIFY(rig->waitForStopAcknowledged(1.0));
+        const bool acked = rig->waitForStopAcknowledged(3.0);
+        rigdSays(s.rigd, s.log, {"safe value applied"});
+        QVERIFY2(acked, qPrintable(QStringLiteral("%1 STOPs sent, %2 acknowledged; rigd: %3")
+                                       .arg(rig->statistics().stopsSent).arg(rig->statistics().stopsAcknowledged)
+                                       .arg(QString::fromUtf8(s.log))));
         QVERIFY(worker->isRunning());
         QVERIFY(rigdSays(s.rigd, s.log, {"running", "STOP received", "safe value applied"}));
         worker->stop();
@@ -127,7 +131,7 @@ private slots:
         waitForTicks(*worker, 128);
         std::thread gui([rig] { rig->trip("emergency stop"); });
         gui.join();
-        QVERIFY(rig->waitForStopAcknowledged(1.0));
+        QVERIFY(rig->waitForStopAcknowledged(3.0));
         QVERIFY(rig->faulted());
         QVERIFY(QString::fromStdString(rig->faultMessage()).contains(QStringLiteral("emergency stop")));
         QVERIFY(rigdSays(s.rigd, s.log, {"running", "STOP received", "safe value applied"}));
@@ -146,7 +150,7 @@ private slots:
         auto worker = makeEngine(std::move(serial), false);
         worker->start();
         worker->waitUntilFinished();
-        const bool acked = rig->waitForStopAcknowledged(1.0);
+        const bool acked = rig->waitForStopAcknowledged(3.0);
         QVERIFY2(acked, qPrintable(QStringLiteral("%1 STOPs sent, %2 acknowledged")
                                        .arg(rig->statistics().stopsSent).arg(rig->statistics().stopsAcknowledged)));
         QVERIFY(rigdSays(s.rigd, s.log, {"running", "STOP received", "safe value applied"}));
