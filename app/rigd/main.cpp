@@ -238,7 +238,7 @@ private:
             seen();
             log(m_commandsDropped ? tr("STOP received (%1 stale COMMANDs dropped in this session)").arg(m_commandsDropped)
                                   : tr("STOP received"));
-            goIdle();
+            goIdle(true);
             send(m_encoder.stop());          // the acknowledgement (§5.6), after the safe value is applied
             return;
         case MessageType::Heartbeat: {
@@ -283,9 +283,10 @@ private:
 
     // IDLE: the safe value applies. A stepped simulation's time stands still until the next COMMAND, so
     // its state is what the safe value holds from here on.
-    void goIdle()
+    // always: say so also when IDLE already (the answer to every STOP, §5.6).
+    void goIdle(bool always = false)
     {
-        if (!m_running)
+        if (!m_running && !always)
             return;
         m_running = false;
         log(tr("safe value applied (%1 = %2 %3)")

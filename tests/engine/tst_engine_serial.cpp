@@ -115,7 +115,7 @@ private slots:
                                        .arg(rig->statistics().stopsSent).arg(rig->statistics().stopsAcknowledged)
                                        .arg(QString::fromUtf8(s.log))));
         QVERIFY(worker->isRunning());
-        QVERIFY(rigdSays(s.rigd, s.log, {"running", "STOP received", "safe value applied"}));
+        QVERIFY2(rigdSays(s.rigd, s.log, {"running", "STOP received", "safe value applied"}), s.log.constData());
         worker->stop();
     }
 
