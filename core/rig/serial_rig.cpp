@@ -190,6 +190,7 @@ private:
         m_port->setFlowControl(QSerialPort::NoFlowControl);
         m_port->clear();                    // what the device queued before we opened it is stale (§6.4)
         m_decoder.reset();
+        m_helloOutstanding = 0;
         m_lastRx = Clock::now();
         requestHello();
     }
@@ -197,6 +198,7 @@ private:
     void requestHello()
     {
         m_lastHelloRequest = Clock::now();
+        ++m_helloOutstanding;
         static constexpr std::uint8_t flush[] = {0x00};   // ends whatever half frame the rig holds (§2)
         send(flush);
         send(m_encoder.helloRequest());
@@ -322,7 +324,11 @@ private:
         try {
             protocol::Hello hello = protocol::decodeHello(payload);
             m_lastRx = Clock::now();
-            if (m_running) {
+            // The rig answers requests in order: a HELLO while requests are outstanding answers one of ours.
+            const bool solicited = m_helloOutstanding > 0;
+            if (solicited)
+                --m_helloOutstanding;
+            if (m_running && !solicited) {
                 // The rig restarted (or another host asked it to) during the run: it is IDLE now (§6.4).
                 {
                     std::lock_guard lock(m_s.textMutex);
@@ -331,7 +337,7 @@ private:
                 m_s.latch(FaultKind::RigFault);
                 m_running = false;
             }
-            if (m_sessionRequested) {
+            if (m_sessionRequested && m_helloOutstanding == 0) {
                 m_sessionRequested = false;
                 m_s.sessions.fetch_add(1, std::memory_order_release);
             }
@@ -459,6 +465,7 @@ private:
     bool m_running = false;                 // commands have gone out since the last STOP: telemetry is due
     bool m_stopSent = false;
     bool m_sessionRequested = false;        // a HELLO request of reset() awaits its HELLO
+    int m_helloOutstanding = 0;             // HELLO requests sent and not yet answered
 };
 
 SerialRig::SerialRig(const SerialRigOptions& options) : m_options(options), m_shared(std::make_unique<SerialShared>())
