@@ -458,6 +458,7 @@ bool MainWindow::startRun()
         if (!connectRig(m_rigDock->rigChoice()))
             return false;
     }
+    m_workbench->setRealTimeSettings(m_statsDock->realTimeSettings());
     return m_workbench->start(*experiment);
 }
 
@@ -631,6 +632,7 @@ void MainWindow::showStatistics(const engine::EngineStatistics& s)
     r.droppedFrames = s.uiDropped;
     r.meanStepS = s.meanStepS;
     r.maxStepS = s.maxStepS;
+    r.timing = s.timing;
     m_statsDock->showStatistics(r);
 }
 

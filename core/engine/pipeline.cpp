@@ -157,6 +157,11 @@ const control::AdaptiveShaperTuner& Pipeline::shaper() const
     return m_s->shaper;
 }
 
+rig::Rig& Pipeline::rig() noexcept
+{
+    return *m_s->rig;
+}
+
 void Pipeline::reset()
 {
     State& s = *m_s;

@@ -254,6 +254,7 @@ bool Workbench::start(const engine::ExperimentConfig& experiment)
         engine::EngineOptions options;
         options.pacing = engine::Pacing::RealTime;
         options.stopAtDuration = false;
+        options.realTime = m_realTime;
         if (m_recordNextRun || m_recordEveryRun)
             options.recorderQueueCapacity = 1 << 16;   // 65 s at 1 kHz before the real-time worker drops
         m_engine.reset();
@@ -502,6 +503,8 @@ void Workbench::finishRecording()
 {
     if (!m_recorder)
         return;
+    if (m_engine)
+        storage::recordTiming(*m_recorder, m_engine->statistics());   // the run's timing, kept with the session
     m_recorder->stop();
     if (!m_recorder->failed())
         emit notice(tr("Recorded session %1 (%2 frames) in %3")

@@ -80,6 +80,9 @@ public:
     std::optional<std::vector<control::Mode>> setOuterLoop(const control::TransferFunction& prefilter,
                                                            const control::TransferFunction& controller);
 
+    // The worker's scheduling for the next run (policy, priority, affinity, spin tail; rig/realtime.hpp).
+    void setRealTimeSettings(const rig::RealTimeSettings& settings) { m_realTime = settings; }
+
     // ---- recording
     // Record the next run only: the choice goes off once that run starts recording (recordNextRunChanged).
     void setRecordNextRun(bool on);
@@ -144,6 +147,7 @@ private:
     RigSource m_source = RigSource::SimulatedArm;
     std::optional<engine::RigConfig> m_rigConfig;
     rig::RigInfo m_rigInfo;
+    rig::RealTimeSettings m_realTime;
     // A serial rig connected and waiting for Start (which hands it to the Pipeline), the options it was
     // connected with (to connect again), and the one the running (or last) run drives.
     std::unique_ptr<rig::SerialRig> m_serialRig;
