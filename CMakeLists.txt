@@ -11,6 +11,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(POSICAST_BUILD_TESTS "Build the QtTest suite" ON)
 option(POSICAST_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(POSICAST_WERROR "Treat compiler warnings as errors" OFF)
+option(POSICAST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(POSICAST_FUZZ "Build only the core layers and the libFuzzer harnesses in fuzz/ (clang)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -19,9 +21,23 @@ endif()
 
 include(cmake/PosicastWarnings.cmake)
 
+# Sanitizers for every target (the "sanitize" and "fuzz" presets; docs/reliability.md). UBSan findings
+# are errors, not warnings, so a test that triggers one fails.
+if(POSICAST_SANITIZE OR POSICAST_FUZZ)
+    add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+if(POSICAST_FUZZ)
+    add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SQLite3 REQUIRED)
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts SerialPort Test LinguistTools)
+if(POSICAST_FUZZ)
+    find_package(Qt6 6.4 REQUIRED COMPONENTS Core SerialPort)
+else()
+    find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts SerialPort Test LinguistTools)
+endif()
 qt_standard_project_setup()
 
 # The version, generated once, for every layer that wants to report it.
@@ -35,6 +51,10 @@ add_subdirectory(core/qft)
 add_subdirectory(core/rig)
 add_subdirectory(core/engine)
 add_subdirectory(core/storage)
+if(POSICAST_FUZZ)
+    add_subdirectory(fuzz)
+    return()
+endif()
 add_subdirectory(ui)
 add_subdirectory(app)
 

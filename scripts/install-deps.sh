@@ -9,6 +9,7 @@ packages=(
     qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools libqt6sql6-sqlite
     libeigen3-dev libsqlite3-dev libmuparser-dev libbenchmark-dev
     xvfb xauth
+    clang libclang-rt-14-dev
 )
 
 missing=()

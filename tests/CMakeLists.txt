@@ -15,7 +15,9 @@ add_custom_target(posicast_layer_check ALL
     COMMENT "Checking the include rules of the layers"
     VERBATIM)
 
-foreach(layer control qft rig engine storage ui app)
+# The layers whose tests are built (the sanitize preset builds only the core ones).
+set(POSICAST_TEST_LAYERS "control;qft;rig;engine;storage;ui;app" CACHE STRING "Layers whose tests are built")
+foreach(layer IN LISTS POSICAST_TEST_LAYERS)
     file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}/tst_*.cpp")
     foreach(source IN LISTS sources)
         get_filename_component(unit "${source}" NAME_WE)
@@ -51,3 +53,15 @@ add_test(NAME translations_complete
     COMMAND "${CMAKE_COMMAND}" -DLUPDATE=$<TARGET_FILE:Qt6::lupdate> -DROOT=${PROJECT_SOURCE_DIR}
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/translations_check
             -P "${CMAKE_CURRENT_SOURCE_DIR}/translations/check_translations.cmake")
+
+# The libFuzzer harnesses (fuzz/, docs/reliability.md), a few seconds each on their seed corpora, where
+# clang and its libFuzzer runtime are installed (scripts/install-deps.sh installs them).
+find_program(POSICAST_CLANGXX clang++)
+if(POSICAST_CLANGXX AND NOT POSICAST_SANITIZE)
+    execute_process(COMMAND "${POSICAST_CLANGXX}" -print-file-name=libclang_rt.fuzzer-x86_64.a
+                    OUTPUT_VARIABLE POSICAST_LIBFUZZER OUTPUT_STRIP_TRAILING_WHITESPACE)
+    if(EXISTS "${POSICAST_LIBFUZZER}")
+        add_test(NAME fuzz_harnesses COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/fuzz.sh" 5)
+        set_tests_properties(fuzz_harnesses PROPERTIES TIMEOUT 3600 LABELS fuzz)
+    endif()
+endif()

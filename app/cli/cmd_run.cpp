@@ -6,11 +6,10 @@
 #include "app/cli/run_support.hpp"
 #include "core/control/response_metrics.hpp"
 #include "core/engine/engine.hpp"
+#include "core/storage/atomic_file.hpp"
 #include "core/storage/engine_recording.hpp"
 #include "core/engine/modal.hpp"
 #include "core/rig/serial_rig.hpp"
-
-#include <QFile>
 
 #include <QJsonArray>
 
@@ -76,7 +75,8 @@ QJsonValue jsonNumber(double v)
     return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
 }
 
-// --record: the recorder on the run's recorder queue; a library that cannot be opened is a run error.
+// --record: the recorder on the run's recorder queue; a library that cannot be opened is a run error. A
+// write error is reported once, when the run ends, with what it cost.
 std::unique_ptr<storage::Recorder> startRecording(const QString& databasePath, const QString& rigName,
                                                   const engine::RigConfig& rig,
                                                   const engine::ExperimentConfig& experiment, engine::Engine& worker,
@@ -84,9 +84,7 @@ std::unique_ptr<storage::Recorder> startRecording(const QString& databasePath, c
 {
     try {
         return storage::startEngineRecording(databasePath.toStdString(), rigName, rig, experiment, serialDrive, worker,
-                                             {"cli"}, [](const std::string& message) {
-                                                 err() << QString::fromStdString(message) << '\n';
-                                             });
+                                             {"cli"}, nullptr);
     } catch (const storage::DatabaseError& e) {
         throw RunError(QString::fromUtf8(e.what()));
     }
@@ -161,6 +159,9 @@ int runRun(const QStringList& args)
         rigName = experiment.rig.isEmpty() ? QStringLiteral("arm") : experiment.rig;
     const engine::RigConfig rig = loadRig(rigName);
 
+    if (parser.isSet(db) && !parser.isSet(record))
+        throw UsageError(tr("--db names the library for --record; give --record too (or use 'posicast-cli sessions --db')"));
+
     // Overrides.
     if (parser.isSet(duration)) {
         experiment.durationS = parseNumber(QStringLiteral("--duration"), parser.value(duration));
@@ -215,24 +216,27 @@ int runRun(const QStringList& args)
     const engine::FrameLayout& layout = worker.layout();
     const double rateHz = layout.sampleRateHz;
 
-    // --frames: every frame as it is drained, so that a run cut short by a fault keeps all it received.
-    QFile framesFile(parser.value(frames));
-    QTextStream framesOut;
+    // --frames: every frame as it is drained, into a temporary file renamed over FILE when the run ends
+    // (also when it was cut short by a fault), so FILE is never half-written.
+    std::unique_ptr<storage::AtomicFile> framesFile;
+    std::ostream* framesOut = nullptr;
     if (parser.isSet(frames)) {
-        if (!framesFile.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text))
-            throw RunError(tr("cannot write %1: %2").arg(framesFile.fileName(), framesFile.errorString()));
-        framesOut.setDevice(&framesFile);
-        framesOut << "tick,flags";
+        try {
+            framesFile = std::make_unique<storage::AtomicFile>(parser.value(frames).toStdString());
+        } catch (const std::runtime_error& e) {
+            throw RunError(QString::fromUtf8(e.what()));
+        }
+        framesOut = &framesFile->stream();
+        framesOut->precision(17);
+        *framesOut << "tick,flags";
         for (const engine::ChannelInfo& c : layout.channels)
-            framesOut << ',' << QString::fromStdString(c.name);
-        framesOut << '\n';
-        framesOut.setRealNumberPrecision(17);
+            *framesOut << ',' << c.name;
+        *framesOut << '\n';
     }
 
+    // The channels the metrics need grow with the run; nothing is reserved up front, so a long run takes
+    // memory as it goes instead of failing on one huge allocation.
     Recorded rec;
-    const std::size_t expected = static_cast<std::size_t>(worker.pipeline().durationTicks());
-    for (auto* v : {&rec.reference, &rec.output, &rec.acceleration, &rec.delay, &rec.a, &rec.b, &rec.wn, &rec.zeta, &rec.k1})
-        v->reserve(expected);
     worker.start();
     engine::Frame frame;
     const auto drain = [&] {
@@ -248,11 +252,11 @@ int runRun(const QStringList& args)
             rec.wn.push_back(frame.values[engine::kChanNaturalFrequency]);
             rec.zeta.push_back(frame.values[engine::kChanDamping]);
             rec.k1.push_back(frame.values[engine::kChanGainK1]);
-            if (framesOut.device()) {
-                framesOut << frame.tick << ',' << frame.flags;
+            if (framesOut) {
+                *framesOut << frame.tick << ',' << frame.flags;
                 for (std::uint32_t i = 0; i < frame.channelCount; ++i)
-                    framesOut << ',' << frame.values[i];
-                framesOut << '\n';
+                    *framesOut << ',' << frame.values[i];
+                *framesOut << '\n';
             }
         }
         return any;
@@ -262,11 +266,18 @@ int runRun(const QStringList& args)
             std::this_thread::sleep_for(std::chrono::milliseconds(1));
     worker.waitUntilFinished();
     drain();
-    framesOut.flush();
+    if (framesFile) {
+        try {
+            framesFile->commit();
+        } catch (const std::runtime_error& e) {
+            throw RunError(QString::fromUtf8(e.what()));
+        }
+    }
     if (recorder) {
         recorder->stop();
         if (recorder->failed())
-            throw RunError(QString::fromStdString(recorder->errorMessage()));
+            throw RunError(QString::fromStdString(recorder->errorMessage()) + QLatin1Char(' ')
+                           + tr("%1 frames after them were not recorded.").arg(recorder->framesLost()));
         err() << tr("Recorded session %1 (%2 frames)").arg(recorder->sessionId()).arg(recorder->framesCommitted()) << '\n';
     }
     const engine::EngineStatistics stats = worker.statistics();

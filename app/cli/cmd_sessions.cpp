@@ -11,8 +11,9 @@
 #include <QJsonArray>
 #include <QJsonParseError>
 
+#include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <memory>
 
 namespace posicast::cli {
 namespace {
@@ -183,11 +184,79 @@ int whatIf(const std::string& path, qint64 id, const QCommandLineParser& parser)
     return 0;
 }
 
+// sessions verify [ID]: every chunk of one session (or of all) read and checked; exit 1 on damage.
+int verify(const std::string& path, qint64 onlyId, bool asJson)
+{
+    std::vector<qint64> ids;
+    if (onlyId > 0) {
+        ids.push_back(onlyId);
+    } else {
+        const storage::SessionStore store(path, storage::Database::Mode::ReadOnly);
+        for (const auto& s : store.list())
+            ids.push_back(s.id);
+        std::sort(ids.begin(), ids.end());
+    }
+    QJsonArray reports;
+    bool allOk = true;
+    for (const qint64 id : ids) {
+        QJsonObject report{{QStringLiteral("id"), id}};
+        QJsonArray damage;
+        QStringList lines;
+        try {
+            const storage::SessionReader reader(path, id);
+            const storage::VerifyReport r = reader.verify();
+            report.insert(QStringLiteral("chunks"), static_cast<qint64>(r.chunks));
+            report.insert(QStringLiteral("unchecked"), static_cast<qint64>(r.unchecked));
+            for (const storage::ChunkDamage& d : r.damage) {
+                damage.append(QJsonObject{{QStringLiteral("signal"), QString::fromStdString(d.signal)},
+                                          {QStringLiteral("firstTick"), static_cast<qint64>(d.firstTick)},
+                                          {QStringLiteral("lastTick"), static_cast<qint64>(d.lastTick)},
+                                          {QStringLiteral("fromS"), d.fromS},
+                                          {QStringLiteral("toS"), d.toS},
+                                          {QStringLiteral("what"), QString::fromStdString(d.what)}});
+                lines << QString::fromStdString(storage::describe(d));
+            }
+            for (const std::string& p : r.problems) {
+                damage.append(QJsonObject{{QStringLiteral("what"), QString::fromStdString(p)}});
+                lines << QString::fromStdString(p);
+            }
+            if (lines.isEmpty())
+                lines << (r.unchecked > 0 ? tr("%1 chunks ok (%2 recorded without checksums: lengths and min/max checked)")
+                                                .arg(r.chunks).arg(r.unchecked)
+                                          : tr("%1 chunks ok").arg(r.chunks));
+        } catch (const storage::NoSuchSession& e) {
+            throw UsageError(QString::fromUtf8(e.what()));
+        } catch (const storage::DatabaseError& e) {
+            damage.append(QJsonObject{{QStringLiteral("what"), QString::fromUtf8(e.what())}});
+            lines << QString::fromUtf8(e.what());
+        }
+        report.insert(QStringLiteral("ok"), damage.isEmpty());
+        report.insert(QStringLiteral("damage"), damage);
+        reports.append(report);
+        allOk = allOk && damage.isEmpty();
+        if (!asJson) {
+            out() << (damage.isEmpty() ? tr("Session %1: %2").arg(id).arg(lines.first())
+                                       : tr("Session %1: DAMAGED").arg(id))
+                  << '\n';
+            if (!damage.isEmpty())
+                for (const QString& line : lines)
+                    out() << "  " << line << '\n';
+        }
+    }
+    if (asJson)
+        printJson({{QStringLiteral("database"), QString::fromStdString(path)}, {QStringLiteral("ok"), allOk},
+                   {QStringLiteral("sessions"), reports}});
+    else if (ids.empty())
+        out() << tr("No sessions in %1").arg(QString::fromStdString(path)) << '\n';
+    out().flush();
+    return allOk ? 0 : 1;
+}
+
 int runSessions(const QStringList& args)
 {
     const QString action = args.value(1);
     const QStringList actions{QStringLiteral("list"), QStringLiteral("show"), QStringLiteral("export"),
-                              QStringLiteral("delete"), QStringLiteral("whatif")};
+                              QStringLiteral("delete"), QStringLiteral("whatif"), QStringLiteral("verify")};
     QCommandLineParser parser;
     const QCommandLineOption db(QStringLiteral("db"), tr("Session library (default: the setting, else the application-data folder)."), tr("FILE"));
     const QCommandLineOption json(QStringLiteral("json"), tr("Print the result as JSON."));
@@ -210,7 +279,9 @@ int runSessions(const QStringList& args)
     QStringList optionArgs{args.value(0) + QLatin1Char(' ') + action};
     QStringList positional;
     for (qsizetype i = actions.contains(action) ? 2 : 1; i < args.size(); ++i) {
-        if (args[i].startsWith(QLatin1Char('-'))) {
+        bool number = false;
+        args[i].toDouble(&number); // "-1" is a (bad) session id, not an option
+        if (args[i].startsWith(QLatin1Char('-')) && !number) {
             optionArgs << args[i];
             if (valueOptions.contains(args[i]) && i + 1 < args.size())
                 optionArgs << args[++i];
@@ -219,21 +290,28 @@ int runSessions(const QStringList& args)
         }
     }
     if (!parseArguments(parser, optionArgs,
-                        tr("Lists, shows, exports, deletes and re-runs (what if) recorded sessions.\n"
+                        tr("Lists, shows, exports, deletes, verifies and re-runs (what if) recorded sessions.\n"
                            "  sessions list [--search TEXT]\n  sessions show ID\n"
                            "  sessions export ID --format csv|mat --out FILE\n  sessions delete ID\n"
+                           "  sessions verify [ID]\n"
                            "  sessions whatif ID --shaper METHOD [--adaptive|--no-adaptive] [--modes model|paper] [--record]")))
         return 0;
     if (!actions.contains(action))
-        throw UsageError(action.isEmpty() ? tr("say what to do: list, show, export, delete or whatif")
-                                          : tr("unknown action '%1' (list, show, export, delete or whatif)").arg(action));
+        throw UsageError(action.isEmpty() ? tr("say what to do: list, show, export, delete, verify or whatif")
+                                          : tr("unknown action '%1' (list, show, export, delete, verify or whatif)").arg(action));
     if (positional.size() > 1 || (action == QLatin1String("list") && !positional.isEmpty()))
         throw UsageError(tr("unexpected argument '%1'").arg(positional.last()));
 
     const std::string path = parser.isSet(db) ? parser.value(db).toStdString() : storage::defaultDatabasePath();
     if (action == QLatin1String("list")) {
-        const storage::SessionStore store(path);
-        const auto sessions = store.list(parser.value(search).toStdString());
+        std::unique_ptr<storage::SessionStore> store;
+        try {
+            store = std::make_unique<storage::SessionStore>(path, storage::Database::Mode::ReadOnly);
+        } catch (const storage::NoSuchLibrary&) {
+            if (parser.isSet(db))
+                throw; // a mistyped --db is an error; the default library simply does not exist yet
+        }
+        const auto sessions = store ? store->list(parser.value(search).toStdString()) : std::vector<storage::SessionSummary>{};
         if (parser.isSet(json)) {
             QJsonArray all;
             for (const auto& s : sessions)
@@ -251,6 +329,8 @@ int runSessions(const QStringList& args)
         return 0;
     }
 
+    if (action == QLatin1String("verify"))
+        return verify(path, positional.isEmpty() ? 0 : sessionId(positional), parser.isSet(json));
     const qint64 id = sessionId(positional);
     if (action == QLatin1String("whatif"))
         return whatIf(path, id, parser);
@@ -299,17 +379,10 @@ int runSessions(const QStringList& args)
             throw UsageError(tr("--format: '%1' is neither csv nor mat").arg(fmt));
         const storage::SessionReader reader(path, id);
         const std::string target = parser.value(outFile).toStdString();
-        if (fmt == QLatin1String("mat")) {
+        if (fmt == QLatin1String("mat"))
             storage::exportMat(reader, target);
-        } else {
-            std::ofstream file(target, std::ios::trunc);
-            if (!file)
-                throw RunError(tr("cannot write '%1'").arg(parser.value(outFile)));
-            storage::exportCsv(reader, file);
-            file.close();
-            if (!file)
-                throw RunError(tr("writing '%1' failed (disk full?)").arg(parser.value(outFile)));
-        }
+        else
+            storage::exportCsv(reader, target);
         if (parser.isSet(json))
             printJson({{QStringLiteral("id"), static_cast<qint64>(id)}, {QStringLiteral("format"), fmt},
                        {QStringLiteral("out"), parser.value(outFile)},
@@ -318,6 +391,8 @@ int runSessions(const QStringList& args)
             out() << tr("Wrote session %1 (%2 frames) to %3").arg(id).arg(reader.summary().frameCount).arg(parser.value(outFile)) << '\n';
         return 0;
     }
+    // Opened to write, but never created: deleting from a mistyped path is an error, not a new library.
+    { const storage::SessionStore existing(path, storage::Database::Mode::ReadOnly); }
     storage::SessionStore store(path);
     store.remove(id);
     if (parser.isSet(json))
@@ -328,7 +403,7 @@ int runSessions(const QStringList& args)
 }
 
 const CliRegistration registration{
-    {"sessions", QT_TRANSLATE_NOOP("posicast::cli", "List, show, export (CSV, MAT), delete or re-run (what if) recorded sessions."), &runSessions}};
+    {"sessions", QT_TRANSLATE_NOOP("posicast::cli", "List, show, export (CSV, MAT), delete, verify or re-run (what if) recorded sessions."), &runSessions}};
 
 } // namespace
 } // namespace posicast::cli

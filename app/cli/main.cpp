@@ -89,7 +89,12 @@ int main(int argc, char** argv)
     QCoreApplication::setApplicationVersion(QString::fromLatin1(posicast::kVersion));
 
     QStringList args = QCoreApplication::arguments();
-    posicast::app::installTranslations(app, posicast::app::takeLanguageFlag(args));
+    bool languageMissing = false;
+    posicast::app::installTranslations(app, posicast::app::takeLanguageFlag(args, &languageMissing));
+    if (languageMissing) {
+        posicast::cli::err() << posicast::app::missingLanguageMessage(QStringLiteral("posicast-cli")) << '\n';
+        return 2;
+    }
     args.removeFirst();
     return posicast::cli::dispatch(args);
 }

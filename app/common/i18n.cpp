@@ -7,22 +7,38 @@
 
 namespace posicast::app {
 
-QString takeLanguageFlag(QStringList& args)
+QString takeLanguageFlag(QStringList& args, bool* missingValue)
 {
     QString lang;
+    const auto missing = [&] {
+        if (missingValue)
+            *missingValue = true;
+    };
     for (qsizetype i = 1; i < args.size();) {
         const QString& a = args.at(i);
-        if (a == QLatin1String("--lang") && i + 1 < args.size()) {
-            lang = args.at(i + 1);
-            args.remove(i, 2);
+        if (a == QLatin1String("--lang")) {
+            if (i + 1 < args.size() && !args.at(i + 1).startsWith(QLatin1Char('-'))) {
+                lang = args.at(i + 1);
+                args.remove(i, 2);
+            } else {
+                missing();
+                args.remove(i);
+            }
         } else if (a.startsWith(QLatin1String("--lang="))) {
             lang = a.mid(7);
+            if (lang.isEmpty())
+                missing();
             args.remove(i);
         } else {
             ++i;
         }
     }
     return lang;
+}
+
+QString missingLanguageMessage(const QString& program)
+{
+    return QCoreApplication::translate("posicast::app", "%1: --lang needs a language code, e.g. --lang de").arg(program);
 }
 
 QString installTranslations(QCoreApplication& app, const QString& lang)

@@ -8,8 +8,12 @@ class QCoreApplication;
 
 namespace posicast::app {
 
-// Removes --lang CODE / --lang=CODE from args and returns CODE (empty if absent).
-QString takeLanguageFlag(QStringList& args);
+// Removes --lang CODE / --lang=CODE from args and returns CODE (empty if absent). A --lang without a
+// code (last, followed by another option, or "--lang=") is removed too and sets *missingValue.
+QString takeLanguageFlag(QStringList& args, bool* missingValue = nullptr);
+
+// The one line a program prints (then exits 2) for a --lang without a code.
+QString missingLanguageMessage(const QString& program);
 
 // Loads the translation for lang ("de", "de_DE", "en"; empty means the system locale) into app.
 // Returns the language actually installed, or an empty string when the built-in English is used.

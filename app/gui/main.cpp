@@ -9,6 +9,37 @@
 #include <QTextStream>
 #include <QTimer>
 
+namespace {
+// The first argument posicast does not know (its own options, and the Qt options QApplication takes),
+// or an empty string. Checked before any window system is touched, so a typo exits 2 at once.
+QString unknownArgument(const QStringList& args)
+{
+    const QStringList withValue{QStringLiteral("--rig"), QStringLiteral("--lang"),
+                                // Qt's (QGuiApplication, QApplication):
+                                QStringLiteral("-platform"), QStringLiteral("-platformpluginpath"),
+                                QStringLiteral("-platformtheme"), QStringLiteral("-plugin"),
+                                QStringLiteral("-qwindowgeometry"), QStringLiteral("-qwindowicon"),
+                                QStringLiteral("-qwindowtitle"), QStringLiteral("-session"),
+                                QStringLiteral("-display"), QStringLiteral("-geometry"), QStringLiteral("-style"),
+                                QStringLiteral("-stylesheet")};
+    const QStringList flags{QStringLiteral("--no-start"), QStringLiteral("-reverse"), QStringLiteral("-widgetcount"),
+                            QStringLiteral("-nograb"), QStringLiteral("-dograb"), QStringLiteral("-sync")};
+    for (qsizetype i = 1; i < args.size(); ++i) {
+        const QString& a = args[i];
+        if (withValue.contains(a)) {
+            ++i;
+            continue;
+        }
+        const bool known = flags.contains(a) || a.startsWith(QLatin1String("--lang="))
+                           || a.startsWith(QLatin1String("-style="))
+                           || a.startsWith(QLatin1String("-qmljsdebugger="));
+        if (!known)
+            return a;
+    }
+    return {};
+}
+} // namespace
+
 int main(int argc, char** argv)
 {
     // --version and --help answer without a display, before any window system is touched.
@@ -21,6 +52,19 @@ int main(int argc, char** argv)
         QTextStream(stdout) << "Usage: posicast [--lang CODE] [--rig arm|pendulum] [--no-start] [--version]\n"
                                "Opens the Posicast workbench on a simulated rig and starts it.\n";
         return 0;
+    }
+    QStringList checked = early;
+    bool languageMissing = false;
+    posicast::app::takeLanguageFlag(checked, &languageMissing);
+    if (languageMissing) {
+        QTextStream(stderr) << posicast::app::missingLanguageMessage(QStringLiteral("posicast")) << '\n';
+        return 2;
+    }
+    if (const QString unknown = unknownArgument(checked); !unknown.isEmpty()) {
+        QTextStream(stderr) << QCoreApplication::translate("posicast::app", "posicast: unknown option '%1' (see posicast --help)")
+                                   .arg(unknown)
+                            << '\n';
+        return 2;
     }
 
     QApplication app(argc, argv);

@@ -335,7 +335,12 @@ int main(int argc, char** argv)
 {
     QCoreApplication app(argc, argv);
     QStringList args = QCoreApplication::arguments();
-    posicast::app::installTranslations(app, posicast::app::takeLanguageFlag(args));
+    bool languageMissing = false;
+    posicast::app::installTranslations(app, posicast::app::takeLanguageFlag(args, &languageMissing));
+    if (languageMissing) {
+        QTextStream(stderr) << posicast::app::missingLanguageMessage(QStringLiteral("posicast-rigd")) << '\n';
+        return 2;
+    }
     if (args.contains(QLatin1String("--version"))) {
         QTextStream(stdout) << "posicast-rigd " << posicast::kVersion << '\n';
         return 0;

@@ -1,5 +1,7 @@
 # posicast_storage: the session store in SQLite, the recorder thread, replay readers, export.
 add_library(posicast_storage STATIC
+    atomic_file.cpp
+    checksum.cpp
     database.cpp
     engine_recording.cpp
     export.cpp

@@ -1,13 +1,20 @@
 #include "core/storage/database.hpp"
 
 #include <sqlite3.h>
+#include <unistd.h>
+
+#include <array>
+#include <cctype>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 
 namespace posicast::storage {
 
 namespace {
 // Schema 2: sessions with their signals, samples in chunks, events and tags (docs/storage.md).
 constexpr const char* kSchema2 = R"sql(
-CREATE TABLE session(
+CREATE TABLE IF NOT EXISTS session(
     id INTEGER PRIMARY KEY,
     name TEXT NOT NULL DEFAULT '',
     started_utc TEXT NOT NULL,          -- ISO 8601
@@ -23,12 +30,12 @@ CREATE TABLE session(
     last_tick INTEGER,
     frame_count INTEGER NOT NULL DEFAULT 0
 );
-CREATE TABLE tag(
+CREATE TABLE IF NOT EXISTS tag(
     session INTEGER NOT NULL REFERENCES session(id) ON DELETE CASCADE,
     name TEXT NOT NULL,
     PRIMARY KEY(session, name)
 ) WITHOUT ROWID;
-CREATE TABLE signal(
+CREATE TABLE IF NOT EXISTS signal(
     id INTEGER PRIMARY KEY,
     session INTEGER NOT NULL REFERENCES session(id) ON DELETE CASCADE,
     position INTEGER NOT NULL,          -- index in the frame; the flags signal comes last
@@ -38,7 +45,7 @@ CREATE TABLE signal(
     rate_hz REAL NOT NULL,
     UNIQUE(session, position)
 );
-CREATE TABLE chunk(                      -- the summary of a chunk: what an overview reads
+CREATE TABLE IF NOT EXISTS chunk(                      -- the summary of a chunk: what an overview reads
     signal INTEGER NOT NULL REFERENCES signal(id) ON DELETE CASCADE,
     t0 INTEGER NOT NULL,                -- tick of the first sample; samples are on consecutive ticks
     n INTEGER NOT NULL,
@@ -46,49 +53,164 @@ CREATE TABLE chunk(                      -- the summary of a chunk: what an over
     max REAL,
     PRIMARY KEY(signal, t0)
 ) WITHOUT ROWID;
-CREATE TABLE chunk_samples(              -- apart from chunk, so that a zoomed-out overview never reads them
+CREATE TABLE IF NOT EXISTS chunk_samples(              -- apart from chunk, so that a zoomed-out overview never reads them
     signal INTEGER NOT NULL,
     t0 INTEGER NOT NULL,
     samples BLOB NOT NULL,              -- n little-endian IEEE-754 doubles
     PRIMARY KEY(signal, t0),
     FOREIGN KEY(signal, t0) REFERENCES chunk(signal, t0) ON DELETE CASCADE
 );
-CREATE TABLE event(
+CREATE TABLE IF NOT EXISTS event(
     id INTEGER PRIMARY KEY,
     session INTEGER NOT NULL REFERENCES session(id) ON DELETE CASCADE,
     tick INTEGER NOT NULL,
     kind TEXT NOT NULL,
     payload TEXT NOT NULL DEFAULT '{}'  -- JSON
 );
-CREATE INDEX event_by_session ON event(session, tick);
+CREATE INDEX IF NOT EXISTS event_by_session ON event(session, tick);
 )sql";
+
+// Schema 3: a checksum per stored chunk (chunkChecksum; NULL for chunks recorded before schema 3).
+constexpr const char* kSchema3 = "ALTER TABLE chunk_samples ADD COLUMN crc INTEGER";
 
 bool isDamage(int code)
 {
     const int primary = code & 0xff;
     return primary == SQLITE_CORRUPT || primary == SQLITE_NOTADB;
 }
+
+// The tables every schema version must hold (checked at open, so a library missing one is refused
+// before it is read or written).
+struct RequiredTable {
+    int sinceVersion;
+    const char* name;
+};
+constexpr RequiredTable kRequiredTables[] = {{1, "meta"},   {2, "session"}, {2, "tag"},  {2, "signal"},
+                                             {2, "chunk"}, {2, "chunk_samples"}, {2, "event"}};
+
+// What the first 100 bytes of an SQLite file say (https://sqlite.org/fileformat2.html §1.3), read before
+// SQLite opens it, so that a file to be refused is never touched by SQLite (which would leave side files).
+struct FileHeader {
+    bool sqlite = false;
+    bool wal = false;                 // read/write versions 2: WAL mode
+    std::uint32_t applicationId = 0;  // offset 68, big-endian
+    std::int64_t userVersion = 0;     // offset 60, big-endian, signed
+};
+
+std::uint32_t bigEndian32(const unsigned char* p)
+{
+    return (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) | (std::uint32_t(p[2]) << 8) | std::uint32_t(p[3]);
+}
+
+FileHeader readHeader(const std::string& path)
+{
+    FileHeader header;
+    std::ifstream in(path, std::ios::binary);
+    std::array<unsigned char, 100> bytes{};
+    in.read(reinterpret_cast<char*>(bytes.data()), bytes.size());
+    if (in.gcount() != static_cast<std::streamsize>(bytes.size()))
+        return header;
+    static constexpr char kMagic[] = "SQLite format 3";
+    header.sqlite = std::memcmp(bytes.data(), kMagic, sizeof kMagic) == 0;
+    header.wal = bytes[18] == 2 || bytes[19] == 2;
+    header.userVersion = static_cast<std::int32_t>(bigEndian32(bytes.data() + 60));
+    header.applicationId = bigEndian32(bytes.data() + 68);
+    return header;
+}
+
+// An SQLite URI for a read-only connection; immutable: no locks, no side files (a snapshot).
+std::string readOnlyUri(const std::string& path, bool immutable)
+{
+    std::string uri = "file:";
+    static constexpr char kHex[] = "0123456789ABCDEF";
+    for (const char c : path) {
+        const auto u = static_cast<unsigned char>(c);
+        if (std::isalnum(u) != 0 || c == '/' || c == '.' || c == '_' || c == '-' || c == '~') {
+            uri += c;
+        } else {
+            uri += '%';
+            uri += kHex[u >> 4];
+            uri += kHex[u & 0xfu];
+        }
+    }
+    uri += immutable ? "?mode=ro&immutable=1" : "?mode=ro";
+    return uri;
+}
+
+bool folderWritable(const std::filesystem::path& file)
+{
+    const std::filesystem::path folder = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+    return ::access(folder.c_str(), W_OK) == 0;
+}
 } // namespace
 
 Database::Database(const std::string& path, Mode mode) : m_path(path)
 {
-    const int flags = mode == Mode::ReadOnly ? SQLITE_OPEN_READONLY : (SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
-    if (sqlite3_open_v2(path.c_str(), &m_db, flags, nullptr) != SQLITE_OK) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path file(path);
+    if (fs::is_directory(file, ec))
+        throw DatabaseError("'" + path + "' is a folder, not a session library; give the library's file, e.g. '"
+                            + (file / "sessions.posicast").string() + "'");
+    const bool exists = fs::exists(file, ec);
+    if (!exists) {
+        if (mode != Mode::ReadWrite)
+            throw NoSuchLibrary("there is no session library at '" + path + "'");
+        const fs::path folder = file.has_parent_path() ? file.parent_path() : fs::path(".");
+        if (!fs::is_directory(folder, ec))
+            throw DatabaseError("cannot create the session library '" + path + "': the folder '" + folder.string()
+                                + "' does not exist");
+        open(Mode::ReadWrite);
+        return;
+    }
+    const bool empty = fs::file_size(file, ec) == 0 && !ec;
+    if (empty) {
+        if (mode != Mode::ReadWrite)
+            throw DatabaseError("'" + path + "' is an empty file and holds no sessions");
+        open(Mode::ReadWrite);
+        return;
+    }
+    const FileHeader header = readHeader(path);
+    if (!header.sqlite)
+        throw DatabaseError("'" + path + "' is not a Posicast session library (not an SQLite file); it was not changed");
+    if (header.applicationId != 0 && header.applicationId != static_cast<std::uint32_t>(kApplicationId))
+        throw DatabaseError("'" + path + "' is an SQLite database but not a Posicast session database");
+    if (header.applicationId == static_cast<std::uint32_t>(kApplicationId) && header.userVersion > kSchemaVersion)
+        throw DatabaseError("'" + path + "' was written by a newer Posicast (schema " + std::to_string(header.userVersion)
+                            + ", this version reads up to " + std::to_string(kSchemaVersion) + ")");
+    // Every check runs on a read-only connection first; only a file that passes them is reopened to write.
+    open(Mode::ReadOnly);
+    if (mode == Mode::ReadWrite)
+        checkIntegrity(); // before anything is written: never add to a file whose b-trees are broken
+    if (mode == Mode::ReadWrite || (mode == Mode::ReadOnlyLive && !fs::exists(path + "-wal", ec) && folderWritable(file))) {
+        close();
+        open(mode);
+    }
+}
+
+void Database::open(Mode mode)
+{
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    int flags = SQLITE_OPEN_READONLY | SQLITE_OPEN_URI;
+    std::string name = readOnlyUri(m_path, false);
+    if (mode == Mode::ReadWrite) {
+        flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+        name = m_path;
+    } else if (mode == Mode::ReadOnly && (!fs::exists(m_path + "-wal", ec) || !folderWritable(fs::path(m_path)))) {
+        // No writer has it open (a writer always has the -wal file), or none can: read a snapshot.
+        name = readOnlyUri(m_path, true);
+    }
+    if (sqlite3_open_v2(name.c_str(), &m_db, flags, nullptr) != SQLITE_OK) {
         const std::string reason = m_db ? sqlite3_errmsg(m_db) : "out of memory";
-        sqlite3_close(m_db);
-        m_db = nullptr;
-        throw DatabaseError("cannot open session database '" + path + "': " + reason);
+        close();
+        throw DatabaseError("cannot open session database '" + m_path + "': " + reason);
     }
     sqlite3_extended_result_codes(m_db, 1);
     sqlite3_busy_timeout(m_db, 2000);
     try {
-        // Reading the schema is the first real read: a file that is not SQLite fails here.
-        const bool isNew = queryInt("SELECT count(*) FROM sqlite_schema") == 0
-                           && queryInt("PRAGMA application_id") == 0;
-        checkIdentity(isNew);
+        checkIdentity();
         if (mode == Mode::ReadWrite) {
-            if (!isNew)
-                checkIntegrity();
             exec("PRAGMA journal_mode=WAL");
             // In WAL mode NORMAL loses nothing committed when the process dies; only a power cut may
             // lose the last transactions, and it never corrupts the file.
@@ -96,22 +218,29 @@ Database::Database(const std::string& path, Mode mode) : m_path(path)
             exec("PRAGMA foreign_keys=ON");
             migrate();
         }
+        checkTables();
     } catch (...) {
-        sqlite3_close(m_db);
-        m_db = nullptr;
+        close();
         throw;
     }
 }
 
-Database::~Database()
+void Database::close()
 {
     sqlite3_close(m_db);
+    m_db = nullptr;
 }
 
-void Database::checkIdentity(bool isNew)
+Database::~Database()
 {
-    if (isNew)
-        return;
+    close();
+}
+
+void Database::checkIdentity()
+{
+    // Reading the schema is the first real read: a file that is not SQLite fails here.
+    if (queryInt("SELECT count(*) FROM sqlite_schema") == 0 && queryInt("PRAGMA application_id") == 0)
+        return; // new and empty
     const int appId = queryInt("PRAGMA application_id");
     if (appId != kApplicationId)
         throw DatabaseError("'" + m_path + "' is an SQLite database but not a Posicast session database");
@@ -119,11 +248,38 @@ void Database::checkIdentity(bool isNew)
     if (version > kSchemaVersion)
         throw DatabaseError("'" + m_path + "' was written by a newer Posicast (schema " + std::to_string(version)
                             + ", this version reads up to " + std::to_string(kSchemaVersion) + ")");
+    if (version < 0)
+        throw DatabaseError("'" + m_path + "' has an impossible schema version " + std::to_string(version));
+}
+
+void Database::checkTables()
+{
+    const int version = schemaVersion();
+    Statement table(*this, "SELECT 1 FROM sqlite_schema WHERE type = 'table' AND name = ?1");
+    for (const RequiredTable& t : kRequiredTables) {
+        if (version < t.sinceVersion)
+            continue;
+        table.bind(1, std::string_view(t.name));
+        const bool present = table.step();
+        table.reset();
+        if (!present)
+            throw DatabaseError("session library '" + m_path + "' (schema " + std::to_string(version)
+                                + ") has no table '" + t.name
+                                + "': it is damaged or was changed by another program; it was not changed");
+    }
+    m_hasChunkChecksums = false;
+    if (version >= 3) {
+        Statement column(*this, "SELECT 1 FROM pragma_table_info('chunk_samples') WHERE name = 'crc'");
+        if (!column.step())
+            throw DatabaseError("session library '" + m_path + "' (schema " + std::to_string(version)
+                                + ") has no column 'crc' in table 'chunk_samples': it is damaged or was changed "
+                                  "by another program; it was not changed");
+        m_hasChunkChecksums = true;
+    }
 }
 
 void Database::checkIntegrity()
 {
-    // Before anything is written: never add to a file whose b-trees are broken.
     Statement check(*this, "PRAGMA quick_check(1)");
     const std::string verdict = check.step() ? check.text(0) : std::string("no answer");
     if (verdict != "ok")
@@ -143,12 +299,16 @@ void Database::migrate()
     if (version >= kSchemaVersion)
         return;
     Transaction transaction(*this);
+    // The steps tolerate tables that already exist: a file whose version was reset (user_version 0 over
+    // a full schema) migrates instead of failing on "table already exists".
     if (version < 1) {
         exec("PRAGMA application_id=" + std::to_string(kApplicationId));
-        exec("CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL)");
+        exec("CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL)");
     }
     if (version < 2)
         exec(kSchema2);
+    if (version < 3 && queryInt("SELECT count(*) FROM pragma_table_info('chunk_samples') WHERE name = 'crc'") == 0)
+        exec(kSchema3);
     exec("PRAGMA user_version=" + std::to_string(kSchemaVersion));
     transaction.commit();
 }

@@ -1,7 +1,8 @@
 #pragma once
 // One Posicast session database: an SQLite file marked with Posicast's application id and a schema
-// version. Opening refuses, with a clear message and without writing, a file that is not Posicast's,
-// that comes from a newer schema, or that is damaged.
+// version. Opening refuses, with a clear message and without writing (no side files either), a file that
+// is not Posicast's, that comes from a newer schema, that lacks a table, or that is damaged. Only a
+// read-write open creates a library; a read never does.
 
 #include <cstdint>
 #include <stdexcept>
@@ -18,6 +19,12 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// There is no library at the path a read was given (a read never creates one).
+class NoSuchLibrary : public DatabaseError {
+public:
+    using DatabaseError::DatabaseError;
+};
+
 // The library is fine but holds no session with the id asked for.
 class NoSuchSession : public DatabaseError {
 public:
@@ -27,10 +34,16 @@ public:
 class Database {
 public:
     static constexpr int kApplicationId = 0x50534354; // "PSCT", stored in the SQLite header
-    static constexpr int kSchemaVersion = 2;
+    static constexpr int kSchemaVersion = 3;
 
-    // ReadWrite creates, checks (PRAGMA quick_check) and migrates; ReadOnly only reads and never migrates.
-    enum class Mode { ReadWrite, ReadOnly };
+    // ReadWrite creates, checks (PRAGMA quick_check) and migrates; the checks run on a read-only
+    // connection first, so a refused file is never opened for writing.
+    // ReadOnly never creates or changes a file, side files included: a missing file is refused
+    // (NoSuchLibrary); while no writer has the library open (no -wal file beside it), or when its folder
+    // cannot be written (a read-only filesystem), the file is read as an immutable snapshot.
+    // ReadOnlyLive follows a recorder that writes while it reads (windows that stay open); it shares the
+    // -wal/-shm side files with writers, as SQLite needs, and may leave them behind.
+    enum class Mode { ReadWrite, ReadOnly, ReadOnlyLive };
 
     // Opens the database at path. Throws DatabaseError naming the file and the reason.
     explicit Database(const std::string& path, Mode mode = Mode::ReadWrite);
@@ -41,6 +54,8 @@ public:
     const std::string& path() const { return m_path; }
     int schemaVersion() const;
     sqlite3* handle() const { return m_db; }
+    // Whether this library stores a checksum per chunk (schema 3 on); older libraries read without.
+    bool hasChunkChecksums() const { return m_hasChunkChecksums; }
 
     void exec(const std::string& sql);          // throws DatabaseError with SQLite's message
     int queryInt(const std::string& sql) const; // first column of the first row
@@ -50,12 +65,16 @@ public:
     [[noreturn]] void fail(const std::string& what, int sqliteCode = 0) const;
 
 private:
-    void checkIdentity(bool isNew);
+    void open(Mode mode);
+    void checkIdentity();
+    void checkTables();
     void checkIntegrity();
     void migrate();
+    void close();
 
     std::string m_path;
     sqlite3* m_db = nullptr;
+    bool m_hasChunkChecksums = false;
 };
 
 // A prepared statement bound to one Database; every failure throws DatabaseError through it.

@@ -1,5 +1,7 @@
 #include "core/storage/export.hpp"
 
+#include "core/storage/atomic_file.hpp"
+
 #include <QDateTime>
 #include <QString>
 
@@ -7,7 +9,6 @@
 #include <array>
 #include <charconv>
 #include <cstring>
-#include <fstream>
 #include <limits>
 #include <set>
 #include <stdexcept>
@@ -51,10 +52,8 @@ std::uint32_t padded(std::uint64_t bytes)
 
 class MatWriter {
 public:
-    explicit MatWriter(const std::string& path) : m_path(path), m_out(path, std::ios::binary | std::ios::trunc)
+    MatWriter(const std::string& path, std::ostream& out) : m_path(path), m_out(out)
     {
-        if (!m_out)
-            throw std::runtime_error("cannot write '" + path + "'");
         std::string text = "MATLAB 5.0 MAT-file, Platform: posicast, Created on: "
                            + QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
         text.resize(116, ' ');
@@ -109,13 +108,6 @@ public:
             u16(static_cast<std::uint16_t>(c));
         end();
     }
-    void close()
-    {
-        m_out.close();
-        if (!m_out)
-            throw std::runtime_error("writing '" + m_path + "' failed (disk full?)");
-    }
-
 private:
     void u16(std::uint16_t v)
     {
@@ -134,7 +126,7 @@ private:
     }
 
     std::string m_path;
-    std::ofstream m_out;
+    std::ostream& m_out;
     std::uint64_t m_pending = 0;
 };
 } // namespace
@@ -180,7 +172,8 @@ void exportMat(const SessionReader& session, const std::string& path)
     if (rows > std::numeric_limits<std::uint32_t>::max() / 8)
         throw std::runtime_error("session " + std::to_string(session.summary().id)
                                  + " is too long for a level-5 MAT-file");
-    MatWriter mat(path);
+    AtomicFile file(path);
+    MatWriter mat(path, file.stream());
     std::set<std::string> used{"tick", "t", "sample_rate_hz", "units", "event_tick", "event_text"};
 
     // Column c: -2 the ticks, -1 the time, else signal c; streamed window by window.
@@ -228,7 +221,14 @@ void exportMat(const SessionReader& session, const std::string& path)
     }
     mat.column("event_tick", eventTicks);
     mat.chars("event_text", eventText);
-    mat.close();
+    file.commit();
+}
+
+void exportCsv(const SessionReader& session, const std::string& path)
+{
+    AtomicFile file(path);
+    exportCsv(session, file.stream());
+    file.commit();
 }
 
 } // namespace posicast::storage

@@ -19,7 +19,9 @@
 namespace posicast::storage {
 
 void exportCsv(const SessionReader& session, std::ostream& out);
-// Throws std::runtime_error naming the file when it cannot be written.
+// To a file, all or nothing (AtomicFile): a failure or a kill leaves the previous file as it was.
+// Throw std::runtime_error naming the file when it cannot be written, DamagedChunk on a damaged chunk.
+void exportCsv(const SessionReader& session, const std::string& path);
 void exportMat(const SessionReader& session, const std::string& path);
 
 // A valid MATLAB variable name for a signal name: letters, digits and '_', starting with a letter, at

@@ -1,6 +1,8 @@
 #include "core/storage/recorder.hpp"
 
+#include "core/storage/checksum.hpp"
 #include "core/storage/sample_codec.hpp"
+#include "core/storage/session_reader.hpp"
 
 #include <QCoreApplication>
 #include <QDateTime>
@@ -30,8 +32,12 @@ Recorder::Recorder(const std::string& databasePath, const SessionInfo& info, con
     if (options.commitInterval.count() <= 0 || options.commitInterval > std::chrono::milliseconds(250))
         throw std::invalid_argument("recorder: the commit interval must be in (0, 250] ms, got "
                                     + std::to_string(options.commitInterval.count()) + " ms");
-    if (options.chunkSamples == 0)
-        throw std::invalid_argument("recorder: a chunk needs at least one sample");
+    if (options.chunkSamples == 0 || options.chunkSamples > static_cast<std::size_t>(kMaxChunkSamples))
+        throw std::invalid_argument("recorder: a chunk holds 1 to " + std::to_string(kMaxChunkSamples)
+                                    + " samples, got " + std::to_string(options.chunkSamples));
+    if (options.commitBytes < 4096 || options.commitBytes > (std::size_t(64) << 20))
+        throw std::invalid_argument("recorder: the commit size must be in [4096, 67108864] bytes, got "
+                                    + std::to_string(options.commitBytes));
     if (options.maxFileBytes > 0) {
         const int pageSize = m_db->queryInt("PRAGMA page_size");
         m_db->exec("PRAGMA max_page_count=" + std::to_string(std::max<std::int64_t>(1, options.maxFileBytes / pageSize)));
@@ -115,10 +121,10 @@ void Recorder::run()
         while (m_frames.pop(frame)) {
             take(frame);
             took = true;
-            if (Clock::now() >= nextCommit)
+            if (m_bytesInBatch >= m_options.commitBytes || Clock::now() >= nextCommit)
                 break;
         }
-        if (Clock::now() >= nextCommit) {
+        if (m_bytesInBatch >= m_options.commitBytes || Clock::now() >= nextCommit) {
             commitBatch();
             if (m_failed.load()) {
                 discardUntilStopped();
@@ -146,13 +152,13 @@ void Recorder::discardUntilStopped()
         bool took = false;
         while (m_frames.pop(frame)) {
             took = true;
-            ++m_framesDiscarded;
+            ++m_framesLost;
         }
         if (!took)
             std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
     while (m_frames.pop(frame))
-        ++m_framesDiscarded;
+        ++m_framesLost;
 }
 
 void Recorder::take(const engine::Frame& frame)
@@ -172,6 +178,7 @@ void Recorder::take(const engine::Frame& frame)
         m_firstTick = tick;
     m_lastTick = tick;
     ++m_framesInBatch;
+    m_bytesInBatch += (m_channelCount + 1) * sizeof(double);
 }
 
 void Recorder::closeChunks()
@@ -198,7 +205,7 @@ void Recorder::commitBatch()
     try {
         Transaction transaction(*m_db);
         Statement chunk(*m_db, "INSERT INTO chunk(signal, t0, n, min, max) VALUES (?1, ?2, ?3, ?4, ?5)");
-        Statement samples(*m_db, "INSERT INTO chunk_samples(signal, t0, samples) VALUES (?1, ?2, ?3)");
+        Statement samples(*m_db, "INSERT INTO chunk_samples(signal, t0, samples, crc) VALUES (?1, ?2, ?3, ?4)");
         for (const Chunk& c : m_ready) {
             double lo = std::numeric_limits<double>::infinity();
             double hi = -lo;
@@ -216,7 +223,8 @@ void Recorder::commitBatch()
                 chunk.bindNull(4).bindNull(5);
             chunk.run();
             encodeSamples(c.values.data(), c.values.size(), m_blob);
-            samples.bind(1, id).bind(2, c.t0).bindBlob(3, m_blob.data(), m_blob.size()).run();
+            const auto crc = static_cast<std::int64_t>(chunkChecksum(c.t0, m_blob.data(), m_blob.size()));
+            samples.bind(1, id).bind(2, c.t0).bindBlob(3, m_blob.data(), m_blob.size()).bind(4, crc).run();
         }
         Statement event(*m_db, "INSERT INTO event(session, tick, kind, payload) VALUES (?1, ?2, ?3, ?4)");
         for (const Event& e : events)
@@ -235,6 +243,7 @@ void Recorder::commitBatch()
     m_framesCommitted.fetch_add(m_framesInBatch);
     m_batches.fetch_add(1);
     m_framesInBatch = 0;
+    m_bytesInBatch = 0;
     m_ready.clear();
 }
 
@@ -267,6 +276,9 @@ void Recorder::failWith(const std::string& reason)
     }
     m_failed.store(true);
     m_ready.clear();
+    m_framesLost += m_framesInBatch;
+    m_framesInBatch = 0;
+    m_bytesInBatch = 0;
     // Best effort: the end and its reason (a full disk may refuse even this; then it reads as interrupted).
     writeEnd(&message);
     if (m_onError)

@@ -24,7 +24,11 @@ namespace posicast::storage {
 
 struct RecorderOptions {
     std::chrono::milliseconds commitInterval{200}; // batch length; the most a crash loses (<= 250 ms)
-    std::size_t chunkSamples = 1024;               // the longest chunk [samples per signal]
+    // A batch is also committed once it holds this many bytes of samples, so that a run faster than
+    // real time (one 200 ms batch would hold minutes of it) commits in small steps and a full disk keeps
+    // all but the last step. In [4 KiB, 64 MiB].
+    std::size_t commitBytes = 256 * 1024;
+    std::size_t chunkSamples = 1024;               // the longest chunk [samples per signal], <= kMaxChunkSamples
     std::int64_t maxFileBytes = 0;                 // a quota on the database file; 0 = none
 };
 
@@ -55,8 +59,9 @@ public:
     std::string errorMessage() const;
     std::uint64_t framesCommitted() const { return m_framesCommitted.load(); }
     std::uint64_t batchesCommitted() const { return m_batches.load(); }
-    // Frames taken from the queue and thrown away after a write error (valid after stop()).
-    std::uint64_t framesDiscarded() const { return m_framesDiscarded; }
+    // Frames lost to a write error: those of the batch that failed and those taken from the queue and
+    // thrown away after it (valid after stop()).
+    std::uint64_t framesLost() const { return m_framesLost; }
 
 private:
     struct Chunk {
@@ -86,10 +91,11 @@ private:
     std::int64_t m_nextTick = -1;
     std::vector<Chunk> m_ready;
     std::uint64_t m_framesInBatch = 0;
+    std::size_t m_bytesInBatch = 0;
     std::int64_t m_firstTick = -1;
     std::int64_t m_lastTick = -1;
     std::string m_blob;
-    std::uint64_t m_framesDiscarded = 0;
+    std::uint64_t m_framesLost = 0;
 
     std::mutex m_eventMutex;
     std::vector<Event> m_events;

@@ -1,15 +1,40 @@
 #include "core/storage/session_reader.hpp"
 
+#include "core/storage/checksum.hpp"
 #include "core/storage/sample_codec.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace posicast::storage {
 
-SessionReader::SessionReader(const std::string& databasePath, std::int64_t sessionId)
-    : m_db(databasePath, Database::Mode::ReadOnly)
+namespace {
+std::string seconds(double s)
+{
+    std::ostringstream text;
+    text.precision(6);
+    text << s;
+    return text.str();
+}
+} // namespace
+
+std::string describe(const ChunkDamage& d)
+{
+    return "signal '" + d.signal + "', ticks " + std::to_string(d.firstTick) + "-" + std::to_string(d.lastTick) + " ("
+           + seconds(d.fromS) + "-" + seconds(d.toS) + " s): " + d.what;
+}
+
+DamagedChunk::DamagedChunk(const std::string& databasePath, std::int64_t sessionId, ChunkDamage damage)
+    : DatabaseError("session database '" + databasePath + "' is damaged: session " + std::to_string(sessionId) + ", "
+                    + describe(damage)),
+      m_damage(std::move(damage))
+{
+}
+
+SessionReader::SessionReader(const std::string& databasePath, std::int64_t sessionId, Database::Mode mode)
+    : m_db(databasePath, mode == Database::Mode::ReadWrite ? Database::Mode::ReadOnly : mode)
 {
     if (m_db.schemaVersion() < 2)
         throw DatabaseError("'" + databasePath + "' holds no sessions yet (schema "
@@ -18,9 +43,14 @@ SessionReader::SessionReader(const std::string& databasePath, std::int64_t sessi
     Statement rows(m_db, "SELECT id, position, name, unit, label, rate_hz FROM signal WHERE session = ?1 "
                          "ORDER BY position");
     rows.bind(1, sessionId);
-    while (rows.step())
-        m_signals.push_back({rows.integer(0), static_cast<int>(rows.integer(1)), rows.text(2), rows.text(3),
-                             rows.text(4), rows.real(5)});
+    while (rows.step()) {
+        const std::int64_t position = rows.integer(1);
+        if (position != static_cast<std::int64_t>(m_signals.size()))
+            m_db.fail("session " + std::to_string(sessionId) + ": signal '" + rows.text(2) + "' is at position "
+                      + std::to_string(position) + ", expected " + std::to_string(m_signals.size()) + " (damaged)");
+        m_signals.push_back({rows.integer(0), static_cast<int>(position), rows.text(2), rows.text(3), rows.text(4),
+                             rows.real(5)});
+    }
 }
 
 int SessionReader::signalIndex(const std::string& name) const
@@ -38,6 +68,7 @@ std::int64_t SessionReader::firstTick() const
 
 std::int64_t SessionReader::endTick() const
 {
+    // readSummary keeps the ticks in [0, kMaxTick], so the + 1 cannot overflow.
     return m_summary.lastTick ? *m_summary.lastTick + 1 : firstTick();
 }
 
@@ -49,29 +80,58 @@ const SignalInfo& SessionReader::signalAt(int index) const
     return m_signals[static_cast<std::size_t>(index)];
 }
 
+ChunkDamage SessionReader::damageAt(const SignalInfo& signal, std::int64_t t0, std::int64_t n, std::string what) const
+{
+    ChunkDamage d;
+    d.signal = signal.name;
+    d.firstTick = t0;
+    d.lastTick = n > 0 && t0 <= kMaxTick && n <= kMaxChunkSamples ? t0 + n - 1 : t0;
+    const double rate = m_summary.sampleRateHz;
+    d.fromS = static_cast<double>(d.firstTick - firstTick()) / rate;
+    d.toS = static_cast<double>(d.lastTick + 1 - firstTick()) / rate;
+    d.what = std::move(what);
+    return d;
+}
+
+std::string SessionReader::checkChunk(std::int64_t t0, std::int64_t n, const void* blob, std::size_t bytes,
+                                      bool hasCrc, std::int64_t crc) const
+{
+    if (n < 1 || n > kMaxChunkSamples)
+        return "a chunk of " + std::to_string(n) + " samples (outside [1, " + std::to_string(kMaxChunkSamples) + "])";
+    if (t0 < firstTick() || t0 > endTick() - n)
+        return "a chunk outside the session's ticks [" + std::to_string(firstTick()) + ", "
+               + std::to_string(endTick() - 1) + "]";
+    if (bytes != static_cast<std::size_t>(n) * sizeof(double))
+        return std::to_string(bytes) + " bytes for " + std::to_string(n) + " samples";
+    if (hasCrc && static_cast<std::int64_t>(chunkChecksum(t0, blob, bytes)) != crc)
+        return "checksum mismatch";
+    return {};
+}
+
 Series SessionReader::samples(int index, std::int64_t fromTick, std::int64_t toTick) const
 {
     const SignalInfo& s = signalAt(index);
     Series series;
     // A chunk overlaps [from, to) when t0 < to and t0 + n > from; chunks never overlap each other, so the
     // one that starts before `from` is the last one with t0 <= from.
-    Statement rows(m_db, "SELECT c.t0, c.n, d.samples FROM chunk c JOIN chunk_samples d "
-                         "ON d.signal = c.signal AND d.t0 = c.t0 "
-                         "WHERE c.signal = ?1 AND c.t0 < ?3 AND c.t0 >= "
-                         "coalesce((SELECT max(t0) FROM chunk WHERE signal = ?1 AND t0 <= ?2), ?2) "
-                         "ORDER BY c.t0");
+    const std::string crcColumn = m_db.hasChunkChecksums() ? "d.crc" : "NULL";
+    Statement rows(m_db, ("SELECT c.t0, c.n, d.samples, " + crcColumn + " FROM chunk c JOIN chunk_samples d "
+                          "ON d.signal = c.signal AND d.t0 = c.t0 "
+                          "WHERE c.signal = ?1 AND c.t0 < ?3 AND c.t0 >= "
+                          "coalesce((SELECT max(t0) FROM chunk WHERE signal = ?1 AND t0 <= ?2), ?2) "
+                          "ORDER BY c.t0").c_str());
     rows.bind(1, s.id).bind(2, fromTick).bind(3, toTick);
     std::vector<double> chunk;
     while (rows.step()) {
         const std::int64_t t0 = rows.integer(0);
-        const auto n = static_cast<std::size_t>(rows.integer(1));
-        if (rows.bytes(2) != n * sizeof(double))
-            m_db.fail("chunk at tick " + std::to_string(t0) + " of signal '" + s.name + "' has "
-                      + std::to_string(rows.bytes(2)) + " bytes for " + std::to_string(n) + " samples (damaged)");
+        const std::int64_t n = rows.integer(1);
+        const std::string wrong = checkChunk(t0, n, rows.blob(2), rows.bytes(2), !rows.isNull(3), rows.integer(3));
+        if (!wrong.empty())
+            throw DamagedChunk(m_db.path(), m_summary.id, damageAt(s, t0, n, wrong));
         chunk.clear();
-        decodeSamples(rows.blob(2), n, chunk);
+        decodeSamples(rows.blob(2), static_cast<std::size_t>(n), chunk);
         const std::int64_t lo = std::max(fromTick, t0);
-        const std::int64_t hi = std::min(toTick, t0 + static_cast<std::int64_t>(n));
+        const std::int64_t hi = std::min(toTick, t0 + n);
         for (std::int64_t t = lo; t < hi; ++t) {
             series.ticks.push_back(t);
             series.values.push_back(chunk[static_cast<std::size_t>(t - t0)]);
@@ -89,13 +149,13 @@ Envelope SessionReader::overview(int index, std::int64_t fromTick, std::int64_t 
                                     + std::to_string(fromTick) + ", " + std::to_string(toTick) + ")");
     Envelope e;
     e.fromTick = fromTick;
-    e.ticksPerPixel = static_cast<double>(toTick - fromTick) / pixels;
+    e.ticksPerPixel = (static_cast<double>(toTick) - static_cast<double>(fromTick)) / pixels;
     const double nan = std::numeric_limits<double>::quiet_NaN();
     e.min.assign(static_cast<std::size_t>(pixels), nan);
     e.max.assign(static_cast<std::size_t>(pixels), nan);
     const auto pixelOf = [&](std::int64_t tick) {
-        return std::clamp(static_cast<int>(std::floor(static_cast<double>(tick - fromTick) / e.ticksPerPixel)), 0,
-                          pixels - 1);
+        const double px = std::floor((static_cast<double>(tick) - static_cast<double>(fromTick)) / e.ticksPerPixel);
+        return static_cast<int>(std::clamp(px, 0.0, static_cast<double>(pixels - 1)));
     };
     const auto merge = [&](int px, double lo, double hi) {
         auto& mn = e.min[static_cast<std::size_t>(px)];
@@ -109,11 +169,15 @@ Envelope SessionReader::overview(int index, std::int64_t fromTick, std::int64_t 
     Statement rows(m_db, "SELECT t0, n, min, max FROM chunk WHERE signal = ?1 AND t0 < ?3 AND t0 >= "
                          "coalesce((SELECT max(t0) FROM chunk WHERE signal = ?1 AND t0 <= ?2), ?2) ORDER BY t0");
     rows.bind(1, s.id).bind(2, fromTick).bind(3, toTick);
-    Statement data(m_db, "SELECT samples FROM chunk_samples WHERE signal = ?1 AND t0 = ?2");
+    const std::string crcColumn = m_db.hasChunkChecksums() ? "crc" : "NULL";
+    Statement data(m_db, ("SELECT samples, " + crcColumn + " FROM chunk_samples WHERE signal = ?1 AND t0 = ?2").c_str());
     std::vector<double> chunk;
     while (rows.step()) {
         const std::int64_t t0 = rows.integer(0);
         const std::int64_t n = rows.integer(1);
+        if (n < 1 || n > kMaxChunkSamples || t0 < firstTick() || t0 > endTick() - n)
+            throw DamagedChunk(m_db.path(), m_summary.id,
+                               damageAt(s, t0, n, checkChunk(t0, n, nullptr, 0, false, 0)));
         if (rows.isNull(2))
             continue; // every sample NaN: nothing to draw
         const std::int64_t last = t0 + n - 1;
@@ -122,9 +186,10 @@ Envelope SessionReader::overview(int index, std::int64_t fromTick, std::int64_t 
             continue;
         }
         data.bind(1, s.id).bind(2, t0);
-        if (!data.step() || data.bytes(0) != static_cast<std::size_t>(n) * sizeof(double))
-            m_db.fail("the samples of the chunk at tick " + std::to_string(t0) + " of signal '" + s.name
-                      + "' are missing or damaged");
+        const std::string wrong = data.step() ? checkChunk(t0, n, data.blob(0), data.bytes(0), !data.isNull(1), data.integer(1))
+                                              : std::string("its samples are missing");
+        if (!wrong.empty())
+            throw DamagedChunk(m_db.path(), m_summary.id, damageAt(s, t0, n, wrong));
         chunk.clear();
         decodeSamples(data.blob(0), static_cast<std::size_t>(n), chunk);
         data.reset();
@@ -135,6 +200,63 @@ Envelope SessionReader::overview(int index, std::int64_t fromTick, std::int64_t 
         }
     }
     return e;
+}
+
+VerifyReport SessionReader::verify() const
+{
+    VerifyReport report;
+    report.sessionId = m_summary.id;
+    const std::string crcColumn = m_db.hasChunkChecksums() ? "d.crc" : "NULL";
+    Statement rows(m_db, ("SELECT c.t0, c.n, c.min, c.max, d.samples, " + crcColumn + ", d.t0 IS NULL FROM chunk c "
+                          "LEFT JOIN chunk_samples d ON d.signal = c.signal AND d.t0 = c.t0 "
+                          "WHERE c.signal = ?1 ORDER BY c.t0").c_str());
+    std::vector<double> values;
+    for (const SignalInfo& s : m_signals) {
+        rows.bind(1, s.id);
+        const std::size_t damagedBefore = report.damage.size();
+        std::int64_t samplesHeld = 0;
+        std::int64_t nextT0 = std::numeric_limits<std::int64_t>::min();
+        while (rows.step()) {
+            ++report.chunks;
+            const std::int64_t t0 = rows.integer(0);
+            const std::int64_t n = rows.integer(1);
+            const bool hasCrc = !rows.isNull(5);
+            if (!hasCrc)
+                ++report.unchecked;
+            std::string wrong = rows.integer(6) != 0 ? std::string("its samples are missing")
+                                                     : checkChunk(t0, n, rows.blob(4), rows.bytes(4), hasCrc, rows.integer(5));
+            if (wrong.empty() && t0 < nextT0)
+                wrong = "it overlaps the chunk before it";
+            if (wrong.empty()) {
+                values.clear();
+                decodeSamples(rows.blob(4), static_cast<std::size_t>(n), values);
+                double lo = std::numeric_limits<double>::infinity();
+                double hi = -lo;
+                for (const double v : values) {
+                    if (std::isnan(v))
+                        continue;
+                    lo = std::min(lo, v);
+                    hi = std::max(hi, v);
+                }
+                const bool allNan = !(lo <= hi);
+                const bool summaryRight = allNan ? rows.isNull(2) && rows.isNull(3)
+                                                 : !rows.isNull(2) && rows.real(2) == lo && rows.real(3) == hi;
+                if (!summaryRight)
+                    wrong = "its stored min/max do not match its samples";
+            }
+            if (!wrong.empty()) {
+                report.damage.push_back(damageAt(s, t0, n, wrong));
+                continue;
+            }
+            samplesHeld += n;
+            nextT0 = t0 + n;
+        }
+        rows.reset();
+        if (report.damage.size() == damagedBefore && samplesHeld != m_summary.frameCount)
+            report.problems.push_back("signal '" + s.name + "' holds " + std::to_string(samplesHeld)
+                                      + " samples, the session " + std::to_string(m_summary.frameCount) + " frames");
+    }
+    return report;
 }
 
 std::vector<Event> SessionReader::events(std::int64_t fromTick, std::int64_t toTick) const

@@ -25,10 +25,52 @@ struct Envelope {
     std::vector<double> max;
 };
 
+// A stored chunk whose samples fail their checks (length, checksum, min/max, tick range).
+struct ChunkDamage {
+    std::string signal;
+    std::int64_t firstTick = 0;  // the chunk's tick range, both ends included
+    std::int64_t lastTick = 0;
+    double fromS = 0.0;          // the same range in seconds from the session's first tick
+    double toS = 0.0;
+    std::string what;            // e.g. "checksum mismatch"
+};
+
+// What SessionReader::verify found.
+struct VerifyReport {
+    std::int64_t sessionId = 0;
+    std::uint64_t chunks = 0;      // chunks read
+    std::uint64_t unchecked = 0;   // chunks without a checksum (recorded before schema 3)
+    std::vector<ChunkDamage> damage;
+    std::vector<std::string> problems; // damage that is not one chunk's (e.g. a signal with missing samples)
+    bool ok() const { return damage.empty() && problems.empty(); }
+};
+
+// "signal 'acc', ticks 2048-3071 (4.096-6.142 s): checksum mismatch"
+std::string describe(const ChunkDamage& damage);
+
+// Thrown when a read meets a damaged chunk; the message names the signal and the time range.
+class DamagedChunk : public DatabaseError {
+public:
+    DamagedChunk(const std::string& databasePath, std::int64_t sessionId, ChunkDamage damage);
+    const ChunkDamage& damage() const { return m_damage; }
+
+private:
+    ChunkDamage m_damage;
+};
+
+// The most ticks a session may span and samples a chunk may hold: integers read from a file outside
+// these are damage, refused before any arithmetic on them.
+inline constexpr std::int64_t kMaxTick = std::int64_t(1) << 53;          // exact in a double
+inline constexpr std::int64_t kMaxChunkSamples = std::int64_t(1) << 20;
+inline constexpr double kMaxSampleRateHz = 1e6;
+
 class SessionReader {
 public:
-    // Throws DatabaseError (not a Posicast file, newer schema, damaged, no such session).
-    SessionReader(const std::string& databasePath, std::int64_t sessionId);
+    // Throws DatabaseError (not a Posicast file, newer schema, damaged, no such session, a summary whose
+    // numbers are out of range). mode: ReadOnly (a snapshot when no recorder writes) or ReadOnlyLive
+    // (follows a recorder; for windows that stay open).
+    SessionReader(const std::string& databasePath, std::int64_t sessionId,
+                  Database::Mode mode = Database::Mode::ReadOnly);
 
     const SessionSummary& summary() const { return m_summary; }
     const std::vector<SignalInfo>& signalList() const { return m_signals; }
@@ -39,7 +81,7 @@ public:
     std::int64_t firstTick() const;
     std::int64_t endTick() const;
 
-    // Samples of signalList()[signal] with fromTick <= tick < toTick.
+    // Samples of signalList()[signal] with fromTick <= tick < toTick. Throws DamagedChunk.
     Series samples(int signal, std::int64_t fromTick, std::int64_t toTick) const;
 
     // Min/max per pixel over [fromTick, toTick). A chunk that falls inside one pixel contributes its
@@ -51,10 +93,18 @@ public:
     std::vector<Event> events(std::int64_t fromTick, std::int64_t toTick) const;
     std::vector<Event> events() const;
 
+    // Reads every chunk of the session and checks it: length, checksum, stored min/max, tick range, and
+    // that every signal holds as many samples as the session has frames.
+    VerifyReport verify() const;
+
     const Database& database() const { return m_db; }
 
 private:
     const SignalInfo& signalAt(int index) const;
+    ChunkDamage damageAt(const SignalInfo& signal, std::int64_t t0, std::int64_t n, std::string what) const;
+    // Checks one chunk row (n, t0, blob length and checksum); returns what is wrong, or empty.
+    std::string checkChunk(std::int64_t t0, std::int64_t n, const void* blob, std::size_t bytes, bool hasCrc,
+                           std::int64_t crc) const;
 
     Database m_db;
     SessionSummary m_summary;

@@ -1,5 +1,7 @@
 #include "core/storage/session_store.hpp"
 
+#include "core/storage/session_reader.hpp"
+
 #include <QDir>
 #include <QSettings>
 #include <QStandardPaths>
@@ -10,6 +12,16 @@ namespace {
 constexpr const char* kSummaryColumns =
     "SELECT id, name, started_utc, ended_utc, end_reason, rig, rig_params, experiment, app_version, "
     "sample_rate_hz, notes, first_tick, last_tick, frame_count FROM session ";
+
+// An integer column of the session table, refused (as damage) outside [lo, hi] before any arithmetic.
+std::int64_t checkedInteger(const Database& db, std::int64_t session, const char* column, std::int64_t value,
+                            std::int64_t lo, std::int64_t hi)
+{
+    if (value < lo || value > hi)
+        db.fail("session " + std::to_string(session) + " has " + column + " = " + std::to_string(value)
+                + ", outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "] (damaged)");
+    return value;
+}
 
 SessionSummary summaryFromRow(const Database& db, const Statement& row)
 {
@@ -26,12 +38,18 @@ SessionSummary summaryFromRow(const Database& db, const Statement& row)
     s.experimentJson = row.text(7);
     s.appVersion = row.text(8);
     s.sampleRateHz = row.real(9);
+    if (!(s.sampleRateHz > 0.0 && s.sampleRateHz <= kMaxSampleRateHz))
+        db.fail("session " + std::to_string(s.id) + " has sample_rate_hz = " + std::to_string(s.sampleRateHz)
+                + ", outside (0, " + std::to_string(kMaxSampleRateHz) + "] (damaged)");
     s.notes = row.text(10);
-    if (!row.isNull(11))
-        s.firstTick = row.integer(11);
-    if (!row.isNull(12))
-        s.lastTick = row.integer(12);
-    s.frameCount = row.integer(13);
+    if (row.isNull(11) != row.isNull(12))
+        db.fail("session " + std::to_string(s.id) + " has only one of first_tick and last_tick (damaged)");
+    if (!row.isNull(11)) {
+        s.firstTick = checkedInteger(db, s.id, "first_tick", row.integer(11), 0, kMaxTick);
+        s.lastTick = checkedInteger(db, s.id, "last_tick", row.integer(12), *s.firstTick, kMaxTick);
+    }
+    const std::int64_t span = s.firstTick ? *s.lastTick - *s.firstTick + 1 : 0;
+    s.frameCount = checkedInteger(db, s.id, "frame_count", row.integer(13), 0, span);
     Statement tags(db, "SELECT name FROM tag WHERE session = ?1 ORDER BY name");
     tags.bind(1, s.id);
     while (tags.step())
@@ -46,7 +64,7 @@ double SessionSummary::durationS() const
 {
     if (!firstTick || !lastTick || sampleRateHz <= 0.0)
         return 0.0;
-    return static_cast<double>(*lastTick - *firstTick) / sampleRateHz;
+    return (static_cast<double>(*lastTick) - static_cast<double>(*firstTick)) / sampleRateHz;
 }
 
 SessionSummary readSummary(const Database& db, std::int64_t id)
@@ -58,10 +76,12 @@ SessionSummary readSummary(const Database& db, std::int64_t id)
     return summaryFromRow(db, row);
 }
 
-SessionStore::SessionStore(const std::string& path) : m_db(path, Database::Mode::ReadWrite) {}
+SessionStore::SessionStore(const std::string& path, Database::Mode mode) : m_db(path, mode) {}
 
 std::vector<SessionSummary> SessionStore::list(const std::string& search) const
 {
+    if (m_db.schemaVersion() < 2)
+        return {}; // a new library, read-only: no session table yet
     Statement rows(m_db, (std::string(kSummaryColumns)
                           + "WHERE ?1 = '' OR instr(lower(name || ' ' || rig || ' ' || notes), lower(?1)) > 0 "
                             "OR EXISTS (SELECT 1 FROM tag WHERE tag.session = session.id "

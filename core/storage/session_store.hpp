@@ -74,8 +74,9 @@ struct SessionSummary {
 
 class SessionStore {
 public:
-    // Opens (and creates) the library read-write; throws DatabaseError as Database does.
-    explicit SessionStore(const std::string& path);
+    // Opens the library; ReadWrite creates it if missing, ReadOnly (for listing) never writes and refuses a
+    // missing file with NoSuchLibrary. Throws DatabaseError as Database does.
+    explicit SessionStore(const std::string& path, Database::Mode mode = Database::Mode::ReadWrite);
 
     // All sessions, newest first; search (if not empty) matches name, rig, notes or a tag, ignoring case.
     std::vector<SessionSummary> list(const std::string& search = {}) const;

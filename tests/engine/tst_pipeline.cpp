@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstddef>
 #include <cstdlib>
 #include <new>
 #include <thread>
@@ -21,16 +22,52 @@ thread_local bool t_counting = false;
 std::vector<int>* volatile g_sink = nullptr;
 } // namespace
 
-void* operator new(std::size_t size)
+// Every replaceable allocation function goes through the counter and malloc/free, so that no memory is
+// ever allocated by one family and freed by another (AddressSanitizer reports that as a mismatch; Qt uses
+// the nothrow forms).
+namespace {
+void* countedAllocation(std::size_t size, std::size_t alignment = 0) noexcept
 {
     if (t_counting)
         g_allocations.fetch_add(1, std::memory_order_relaxed);
-    if (void* p = std::malloc(size ? size : 1))
-        return p;
-    throw std::bad_alloc();
+    if (alignment <= alignof(std::max_align_t))
+        return std::malloc(size ? size : 1);
+    return std::aligned_alloc(alignment, (size + alignment - 1) / alignment * alignment);
+}
+void* orThrow(void* p)
+{
+    if (!p)
+        throw std::bad_alloc();
+    return p;
+}
+} // namespace
+
+void* operator new(std::size_t size) { return orThrow(countedAllocation(size)); }
+void* operator new[](std::size_t size) { return orThrow(countedAllocation(size)); }
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return countedAllocation(size); }
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return countedAllocation(size); }
+void* operator new(std::size_t size, std::align_val_t a) { return orThrow(countedAllocation(size, std::size_t(a))); }
+void* operator new[](std::size_t size, std::align_val_t a) { return orThrow(countedAllocation(size, std::size_t(a))); }
+void* operator new(std::size_t size, std::align_val_t a, const std::nothrow_t&) noexcept
+{
+    return countedAllocation(size, std::size_t(a));
+}
+void* operator new[](std::size_t size, std::align_val_t a, const std::nothrow_t&) noexcept
+{
+    return countedAllocation(size, std::size_t(a));
 }
 void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
 
 namespace {
 ExperimentConfig experiment(const char* name, double durationS)

@@ -137,7 +137,7 @@ private slots:
         QVERIFY_THROWS_EXCEPTION(DatabaseError, Database(path.toStdString()));
         QCOMPARE(contents(path), cut);
     }
-    void migratesSchemaOneToTwo()
+    void migratesSchemaOneToTheLatest()
     {
         // A library written by schema 1: the identity and a meta table, no sessions yet.
         QTemporaryDir dir;
@@ -146,8 +146,9 @@ private slots:
                      "INSERT INTO meta VALUES ('owner', 'lab 2'); PRAGMA user_version=1;");
         {
             Database db(path.toStdString());
-            QCOMPARE(db.schemaVersion(), 2);
+            QCOMPARE(db.schemaVersion(), 3); // 1 -> 2 (sessions) -> 3 (a checksum per chunk)
             QCOMPARE(db.queryInt("SELECT count(*) FROM meta"), 1);
+            QVERIFY(db.hasChunkChecksums());
         }
         posicast::storage::SessionStore store(path.toStdString());
         QCOMPARE(store.list().size(), 0u);

@@ -179,7 +179,7 @@ private slots:
                 std::this_thread::yield();
         ++tick;
         recorder.stop();
-        QVERIFY(recorder.framesDiscarded() >= 5000);
+        QVERIFY(recorder.framesLost() >= 5000);
         QCOMPARE(calls.load(), 1);
         QVERIFY(recorder.failed());
         QVERIFY2(QString::fromStdString(message).contains(QStringLiteral("full")), message.c_str());

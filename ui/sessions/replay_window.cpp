@@ -74,7 +74,8 @@ ReplayWindow::ReplayWindow(const QString& databasePath, qint64 sessionId, QWidge
 {
     setWindowTitle(tr("Replay session %1").arg(sessionId));
     try {
-        m_reader = std::make_unique<storage::SessionReader>(databasePath.toStdString(), sessionId);
+        m_reader = std::make_unique<storage::SessionReader>(databasePath.toStdString(), sessionId,
+                                                            storage::Database::Mode::ReadOnlyLive);
     } catch (const std::exception& e) {
         m_error = tr("Cannot replay session %1: %2").arg(sessionId).arg(QString::fromUtf8(e.what()));
         auto* layout = new QVBoxLayout(this);

@@ -1,0 +1,21 @@
+# libFuzzer harnesses (docs/reliability.md). Built by the "fuzz" preset only (clang, POSICAST_FUZZ=ON),
+# where every core target is compiled with -fsanitize=fuzzer-no-link,address,undefined. Each harness is a
+# thin call to one reader's entry point; its seed corpus is in fuzz/corpus/<name>/.
+foreach(harness serial_decoder experiment_reader rig_reader qft_design_reader session_reader)
+    add_executable(fuzz_${harness} fuzz_${harness}.cpp)
+    target_link_options(fuzz_${harness} PRIVATE -fsanitize=fuzzer)
+endforeach()
+target_link_libraries(fuzz_serial_decoder PRIVATE posicast_rig)
+target_link_libraries(fuzz_experiment_reader PRIVATE posicast_engine)
+target_link_libraries(fuzz_rig_reader PRIVATE posicast_engine)
+target_link_libraries(fuzz_session_reader PRIVATE posicast_storage)
+
+# The QFT design reader as the designer and posicast-cli use it, without the widgets around it.
+add_library(posicast_qftio_fuzz STATIC "${PROJECT_SOURCE_DIR}/ui/qft/design_json.cpp")
+target_include_directories(posicast_qftio_fuzz PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(posicast_qftio_fuzz PUBLIC posicast_qft Qt6::Core)
+qt_add_resources(posicast_qftio_fuzz qft_designs_fuzz
+    PREFIX "/qft"
+    BASE "${PROJECT_SOURCE_DIR}/resources/qft"
+    FILES "${PROJECT_SOURCE_DIR}/resources/qft/pendulum.json")
+target_link_libraries(fuzz_qft_design_reader PRIVATE posicast_qftio_fuzz)

@@ -1,0 +1,257 @@
+// What posicast-cli (and posicast) refuse, and that a refusal leaves every file as it was: each case of a
+// bad argument or a bad library exits with one clear line, and the files beside it are compared by hash
+// and by listing before and after. An export killed with SIGKILL mid-write leaves the previous file intact.
+#include "core/storage/recorder.hpp"
+#include "tests/common/processes.hpp"
+#include "tests/storage/library_tools.hpp"
+#include "tests/storage/recording_fixture.hpp"
+
+#include <signal.h>
+
+#include <QCryptographicHash>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <thread>
+
+using namespace posicast;
+using namespace posicast::storage;
+using posicast::test::runCli;
+namespace fx = posicast::storage::testing;
+using fx::sha256;
+
+namespace {
+std::int64_t record(const std::string& path, std::uint64_t n)
+{
+    engine::SpscQueue<engine::Frame> queue(1 << 12);
+    SessionInfo info;
+    info.name = "refusals";
+    info.rig = "flexible-arm";
+    Recorder recorder(path, info, fx::layout(), queue);
+    recorder.start();
+    for (std::uint64_t t = 0; t < n; ++t)
+        while (!queue.push(fx::frame(t)))
+            std::this_thread::yield();
+    recorder.stop();
+    return recorder.sessionId();
+}
+
+
+// Every file in the folder with the hash of its content.
+QMap<QString, QByteArray> snapshot(const QString& folder)
+{
+    QMap<QString, QByteArray> files;
+    for (const QString& name : QDir(folder).entryList(QDir::Files | QDir::Hidden)) {
+        QFile f(QDir(folder).filePath(name));
+        if (f.open(QIODevice::ReadOnly))
+            files.insert(name, QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256));
+    }
+    return files;
+}
+
+
+// One line on stderr (the message), nothing else.
+bool oneLine(const QString& err)
+{
+    return err.trimmed().count(QLatin1Char('\n')) == 0 && !err.trimmed().isEmpty();
+}
+} // namespace
+
+class TestCliRefusals : public QObject {
+    Q_OBJECT
+private slots:
+    void badArgumentsExitWithOneLine_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<int>("status");
+        QTest::addColumn<QString>("expected");
+        QTest::newRow("sessions show -1") << QStringList{"sessions", "show", "-1", "--db", "LIB"} << 2
+                                          << "'-1' is not a session id";
+        QTest::newRow("--lang without a value") << QStringList{"--lang"} << 2 << "--lang needs a language code";
+        QTest::newRow("--lang before the command, no value")
+            << QStringList{"sessions", "list", "--db", "LIB", "--lang"} << 2 << "--lang needs a language code";
+        QTest::newRow("--db a folder") << QStringList{"sessions", "list", "--db", "DIR"} << 1 << "is a folder";
+        QTest::newRow("run --record --db a folder")
+            << QStringList{"run", "--rig", "arm", "--duration", "0.1", "--record", "--db", "DIR"} << 1 << "is a folder";
+        QTest::newRow("--db without --record") << QStringList{"run", "--rig", "arm", "--duration", "0.1", "--db", "DIR/new.posicast"}
+                                               << 2 << "give --record too";
+        QTest::newRow("list a mistyped library") << QStringList{"sessions", "list", "--db", "DIR/typo.sqlite"} << 1
+                                                 << "there is no session library at";
+        QTest::newRow("delete from a mistyped library") << QStringList{"sessions", "delete", "1", "--db", "DIR/typo.sqlite"}
+                                                        << 1 << "there is no session library at";
+        QTest::newRow("show from a mistyped library") << QStringList{"sessions", "show", "1", "--db", "DIR/typo.sqlite"}
+                                                      << 1 << "there is no session library at";
+        QTest::newRow("verify a mistyped library") << QStringList{"sessions", "verify", "--db", "DIR/typo.sqlite"}
+                                                   << 1 << "there is no session library at";
+        QTest::newRow("whatif from a mistyped library")
+            << QStringList{"sessions", "whatif", "1", "--shaper", "zv", "--db", "DIR/typo.sqlite"} << 1
+            << "there is no session library at";
+    }
+    void badArgumentsExitWithOneLine()
+    {
+        QFETCH(QStringList, args);
+        QFETCH(int, status);
+        QFETCH(QString, expected);
+        QTemporaryDir dir;
+        const QString lib = dir.filePath(QStringLiteral("lib.posicast"));
+        record(lib.toStdString(), 100);
+        const auto before = snapshot(dir.path());
+        for (QString& a : args)
+            a.replace(QLatin1String("LIB"), lib).replace(QLatin1String("DIR"), dir.path());
+        const auto r = runCli(args);
+        QCOMPARE(r.exitCode, status);
+        QVERIFY2(r.err.contains(expected), qPrintable(r.err));
+        QVERIFY2(oneLine(r.err), qPrintable(r.err));
+        QCOMPARE(snapshot(dir.path()), before); // nothing created, changed or truncated
+    }
+
+    void theWorkbenchRefusesAnUnknownOption()
+    {
+        QProcess gui;
+        QElapsedTimer clock;
+        clock.start();
+        gui.start(QStringLiteral(POSICAST_GUI_PATH), {QStringLiteral("--bogus")});
+        QVERIFY(gui.waitForFinished(15000));
+        QCOMPARE(gui.exitCode(), 2);
+        const QString err = QString::fromUtf8(gui.readAllStandardError());
+        QVERIFY2(err.contains(QStringLiteral("unknown option '--bogus'")), qPrintable(err));
+        QVERIFY2(oneLine(err), qPrintable(err));
+        gui.start(QStringLiteral(POSICAST_GUI_PATH), {QStringLiteral("--lang")});
+        QVERIFY(gui.waitForFinished(15000));
+        QCOMPARE(gui.exitCode(), 2);
+    }
+
+    void badLibrariesAreRefusedUntouched_data()
+    {
+        QTest::addColumn<QString>("damage");
+        QTest::addColumn<QString>("expected");
+        QTest::addColumn<bool>("wholeLibrary"); // else one session's row: deleting it or recording more is fine
+        QTest::newRow("another program's database, WAL") << "PRAGMA application_id=1234; PRAGMA journal_mode=WAL"
+                                                         << "not a Posicast session database" << true;
+        QTest::newRow("newer schema, WAL") << "PRAGMA journal_mode=WAL; PRAGMA user_version=7"
+                                           << "newer Posicast (schema 7" << true;
+        QTest::newRow("no event table") << "DROP TABLE event" << "no table 'event'" << true;
+        QTest::newRow("frame_count -1") << "UPDATE session SET frame_count = -1" << "frame_count = -1" << false;
+        QTest::newRow("last_tick INT64_MAX") << "UPDATE session SET last_tick = 9223372036854775807"
+                                             << "last_tick = 9223372036854775807" << false;
+    }
+    void badLibrariesAreRefusedUntouched()
+    {
+        QFETCH(QString, damage);
+        QFETCH(QString, expected);
+        QFETCH(bool, wholeLibrary);
+        QTemporaryDir dir;
+        const QString lib = dir.filePath(QStringLiteral("lib.posicast"));
+        record(lib.toStdString(), 500);
+        fx::sqlOnFile(lib, damage.toUtf8().constData());
+        QFile(lib + QStringLiteral("-wal")).remove(); // as a cleanly closed file
+        QFile(lib + QStringLiteral("-shm")).remove();
+        const auto before = snapshot(dir.path());
+        const QString out = dir.filePath(QStringLiteral("out.csv"));
+        QList<QStringList> commands{
+            {"sessions", "show", "1", "--db", lib},
+            {"sessions", "list", "--db", lib},
+            {"sessions", "verify", "--db", lib},
+            {"sessions", "export", "1", "--format", "csv", "--out", out, "--db", lib},
+            {"sessions", "export", "1", "--format", "mat", "--out", out, "--db", lib},
+            {"sessions", "whatif", "1", "--shaper", "zv", "--db", lib}};
+        if (wholeLibrary)
+            commands += QList<QStringList>{{"sessions", "delete", "1", "--db", lib},
+                                           {"run", "--rig", "arm", "--duration", "0.2", "--record", "--db", lib}};
+        for (const QStringList& args : commands) {
+            const auto r = runCli(args);
+            QVERIFY2(r.exitCode == 1, qPrintable(args.join(QLatin1Char(' ')) + QStringLiteral(": ") + r.err));
+            QVERIFY2((r.err + r.out).contains(expected), qPrintable(args.join(QLatin1Char(' ')) + QStringLiteral(": ") + r.err));
+            QCOMPARE(snapshot(dir.path()), before);
+        }
+    }
+
+    void aDamagedChunkIsReportedAndNotExported()
+    {
+        QTemporaryDir dir;
+        const QString lib = dir.filePath(QStringLiteral("lib.posicast"));
+        record(lib.toStdString(), 3000);
+        // A flipped bit in the samples of the chunk of "y" that starts at tick 1024 (1 kHz: 1.024 s).
+        fx::sqlOnFile(lib, "UPDATE chunk_samples SET samples = "
+                 "substr(samples, 1, 99) || (CASE WHEN substr(samples, 100, 1) = x'00' THEN x'01' ELSE x'00' END) "
+                 "|| substr(samples, 101) WHERE t0 = 1024 AND signal = (SELECT id FROM signal WHERE name = 'y')");
+        auto r = runCli({"sessions", "verify", "--db", lib});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.out.contains(QStringLiteral("signal 'y', ticks 1024-2047 (1.024-2.048 s): checksum mismatch")), qPrintable(r.out));
+        r = runCli({"sessions", "verify", "1", "--db", lib, "--json"});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.out.contains(QStringLiteral("\"firstTick\":1024")), qPrintable(r.out));
+
+        const QString out = dir.filePath(QStringLiteral("arm.csv"));
+        QFile previous(out);
+        QVERIFY(previous.open(QIODevice::WriteOnly));
+        previous.write("the previous export\n");
+        previous.close();
+        const auto before = snapshot(dir.path());
+        for (const char* format : {"csv", "mat"}) {
+            r = runCli({"sessions", "export", "1", "--format", QString::fromLatin1(format), "--out", out, "--db", lib});
+            QCOMPARE(r.exitCode, 1);
+            QVERIFY2(r.err.contains(QStringLiteral("ticks 1024-2047 (1.024-2.048 s)")), qPrintable(r.err));
+            QCOMPARE(snapshot(dir.path()), before);
+        }
+    }
+
+    void aKilledExportLeavesThePreviousFile()
+    {
+        QTemporaryDir dir;
+        const QString lib = dir.filePath(QStringLiteral("long.posicast"));
+        record(lib.toStdString(), 200000); // 200 s at 1 kHz: a CSV of about 60 MB, some seconds to write
+        int kept = 0;
+        for (int k = 0; k < 5; ++k) {
+            const QString format = k % 2 == 0 ? QStringLiteral("csv") : QStringLiteral("mat");
+            const QString out = dir.filePath(QStringLiteral("export.") + format);
+            if (!QFile::exists(out))
+                QCOMPARE(runCli({"sessions", "export", "1", "--format", format, "--out", out, "--db", lib}, 300000).exitCode, 0);
+            const QByteArray before = sha256(out);
+            QProcess p;
+            p.start(QStringLiteral(POSICAST_CLI_PATH), {"sessions", "export", "1", "--format", format, "--out", out, "--db", lib});
+            QVERIFY(p.waitForStarted());
+            // Kill it once the temporary file beside the target holds some megabytes.
+            bool writing = false;
+            for (int i = 0; i < 3000 && !writing && p.state() == QProcess::Running; ++i) {
+                for (const QFileInfo& f : QDir(dir.path()).entryInfoList(QDir::Files | QDir::Hidden))
+                    writing = writing || (f.fileName().startsWith(QStringLiteral(".export.")) && f.size() > (2 << 20));
+                if (!writing)
+                    QThread::msleep(2);
+            }
+            QVERIFY2(writing, "the export finished before it could be killed");
+            ::kill(static_cast<pid_t>(p.processId()), SIGKILL);
+            QVERIFY(p.waitForFinished());
+            QCOMPARE(p.exitStatus(), QProcess::CrashExit);
+            kept += sha256(out) == before ? 1 : 0;
+            // The killed process could not remove its temporary file; nothing else is touched.
+            for (const QFileInfo& f : QDir(dir.path()).entryInfoList(QDir::Files | QDir::Hidden))
+                if (f.fileName().startsWith(QStringLiteral(".export.")))
+                    QFile::remove(f.filePath());
+        }
+        QCOMPARE(kept, 5);
+    }
+
+    void aLongRunDoesNotReserveItsWholeLength()
+    {
+        // 1e7 s at 500 Hz: once a 40 GB reserve and std::bad_alloc at once; now it runs (and is stopped).
+        QProcess p;
+        p.start(QStringLiteral(POSICAST_CLI_PATH), {"run", "--rig", "arm", "--duration", "1e7"});
+        QVERIFY(p.waitForStarted());
+        QVERIFY(!p.waitForFinished(3000));
+        QFile status(QStringLiteral("/proc/%1/status").arg(p.processId()));
+        QVERIFY(status.open(QIODevice::ReadOnly));
+        const QString text = QString::fromUtf8(status.readAll());
+        const qsizetype at = text.indexOf(QStringLiteral("VmRSS:"));
+        const double rssKb = text.mid(at + 6).trimmed().section(QLatin1Char(' '), 0, 0).toDouble();
+        p.kill();
+        p.waitForFinished();
+        QVERIFY2(rssKb > 0 && rssKb < 2e6, qPrintable(QString::number(rssKb)));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCliRefusals)
+#include "tst_cli_refusals.moc"

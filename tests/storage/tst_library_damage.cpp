@@ -1,0 +1,308 @@
+// A session library that detects damage: the checksum per chunk (CRC-32 against its check value), a
+// flipped byte inside a stored sample blob (which SQLite's integrity_check does not see) reported by
+// verify() and by replay with the chunk's time range, the schema check at open (a missing table, a newer
+// version, a version reset to 0 over a full schema), integers out of range refused before arithmetic,
+// reads that never create or change a file (checked by hash and by listing the folder), old libraries
+// (schema 2, no checksums) still read and migrate, and a fast recording into a nearly full disk keeping
+// what fits.
+#include "core/storage/checksum.hpp"
+#include "core/storage/recorder.hpp"
+#include "core/storage/sample_codec.hpp"
+#include "core/storage/session_reader.hpp"
+#include "tests/storage/library_tools.hpp"
+#include "tests/storage/recording_fixture.hpp"
+
+
+#include <QCryptographicHash>
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <atomic>
+#include <limits>
+
+using namespace posicast;
+using namespace posicast::storage;
+namespace fx = posicast::storage::testing;
+using fx::sha256;
+
+namespace {
+constexpr std::size_t kAcc = 4; // fx::layout(): the acceleration channel, signal "acc"
+
+// Records frames 0 .. n-1 of the fixture in chunks of 1024; the recorder is gone (WAL checkpointed) after.
+std::int64_t record(const std::string& path, std::uint64_t n)
+{
+    engine::SpscQueue<engine::Frame> queue(1 << 14);
+    SessionInfo info;
+    info.name = "damage";
+    info.rig = "flexible-arm";
+    Recorder recorder(path, info, fx::layout(), queue);
+    for (std::uint64_t t = 0; t < n; ++t)
+        queue.push(fx::frame(t));
+    recorder.stop();
+    return recorder.sessionId();
+}
+
+
+
+QStringList filesIn(const QTemporaryDir& dir)
+{
+    return QDir(dir.path()).entryList(QDir::Files | QDir::Hidden, QDir::Name);
+}
+
+// The bytes of the chunk of signal `channel` starting at t0 as the recorder stores them.
+QByteArray chunkBytes(std::size_t channel, std::uint64_t t0, std::size_t n)
+{
+    std::vector<double> values;
+    for (std::uint64_t t = t0; t < t0 + n; ++t)
+        values.push_back(fx::value(t, channel));
+    std::string bytes;
+    encodeSamples(values.data(), values.size(), bytes);
+    return QByteArray::fromStdString(bytes);
+}
+
+template <typename F>
+QString errorOf(F&& f)
+{
+    try {
+        f();
+    } catch (const std::exception& e) {
+        return QString::fromUtf8(e.what());
+    }
+    return {};
+}
+} // namespace
+
+class TestLibraryDamage : public QObject {
+    Q_OBJECT
+private slots:
+    void crc32HasItsCheckValue()
+    {
+        // The CRC-32 (IEEE) check value of "123456789" (Koopman's catalogue; zlib's crc32 gives the same).
+        QCOMPARE(crc32("123456789", 9), 0xCBF43926u);
+        QCOMPARE(crc32("", 0), 0u);
+        // The chunk checksum covers the tick too: the same samples at another tick differ.
+        const QByteArray b = chunkBytes(kAcc, 0, 16);
+        QVERIFY(chunkChecksum(0, b.data(), std::size_t(b.size())) != chunkChecksum(1024, b.data(), std::size_t(b.size())));
+    }
+
+    void aFlippedByteInAChunkIsReportedWithItsTimeRange()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("lib.posicast"));
+        const std::int64_t id = record(path.toStdString(), 5000);
+
+        // Flip one byte of the stored samples of signal "acc", ticks 2048..3071, in the file itself.
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::ReadWrite));
+        QByteArray raw = file.readAll();
+        const qsizetype at = raw.indexOf(chunkBytes(kAcc, 2048, 1024).left(48));
+        QVERIFY(at > 0);
+        QCOMPARE(raw.indexOf(chunkBytes(kAcc, 2048, 1024).left(48), at + 1), qsizetype(-1));
+        raw[at + 21] = static_cast<char>(raw[at + 21] ^ 0x10);
+        QVERIFY(file.seek(0));
+        QCOMPARE(file.write(raw), raw.size());
+        file.close();
+
+        SessionReader reader(path.toStdString(), id);
+        {
+            // SQLite's own check sees nothing wrong: only the checksum does.
+            Statement check(reader.database(), "PRAGMA integrity_check");
+            QVERIFY(check.step());
+            QCOMPARE(check.text(0), std::string("ok"));
+        }
+        const VerifyReport report = reader.verify();
+        QCOMPARE(report.damage.size(), std::size_t(1));
+        const ChunkDamage& d = report.damage.front();
+        QCOMPARE(d.signal, std::string("acc"));
+        QCOMPARE(d.firstTick, std::int64_t(2048));
+        QCOMPARE(d.lastTick, std::int64_t(3071));
+        QCOMPARE(d.fromS, 2.048); // tick / 1000 Hz
+        QCOMPARE(d.toS, 3.072);
+        QCOMPARE(d.what, std::string("checksum mismatch"));
+        QCOMPARE(report.unchecked, std::uint64_t(0));
+        QCOMPARE(report.chunks, std::uint64_t(5 * (fx::kChannels + 1))); // 5 chunks (1024 x 4 + 904) per signal
+
+        // Replay: the damaged range is refused with its time range, the rest reads.
+        const QString message = errorOf([&] { (void)reader.samples(int(kAcc), 0, reader.endTick()); });
+        QVERIFY2(message.contains(QStringLiteral("ticks 2048-3071 (2.048-3.072 s)")), qPrintable(message));
+        QVERIFY2(message.contains(QStringLiteral("checksum mismatch")), qPrintable(message));
+        QCOMPARE(reader.samples(int(kAcc), 0, 2048).values.size(), std::size_t(2048));
+        QCOMPARE(reader.samples(int(kAcc) + 1, 0, reader.endTick()).values.size(), std::size_t(5000));
+        const QString zoomed = errorOf([&] { (void)reader.overview(int(kAcc), 2000, 2100, 50); });
+        QVERIFY2(zoomed.contains(QStringLiteral("2.048-3.072 s")), qPrintable(zoomed));
+    }
+
+    void aLibraryWithoutATableIsRefusedUnchanged()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("lib.posicast"));
+        const std::int64_t id = record(path.toStdString(), 100);
+        fx::sqlOnFile(path, "DROP TABLE event");
+        const QByteArray before = sha256(path);
+        const QStringList files = filesIn(dir);
+        const QString read = errorOf([&] { SessionReader(path.toStdString(), id); });
+        QVERIFY2(read.contains(QStringLiteral("no table 'event'")), qPrintable(read));
+        engine::SpscQueue<engine::Frame> queue(16);
+        const QString write = errorOf([&] { Recorder(path.toStdString(), SessionInfo{}, fx::layout(), queue); });
+        QVERIFY2(write.contains(QStringLiteral("no table 'event'")), qPrintable(write));
+        QCOMPARE(sha256(path), before);
+        QCOMPARE(filesIn(dir), files); // no -wal or -shm left beside it
+    }
+
+    void aNewerSchemaIsRefusedUnchanged()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("lib.posicast"));
+        const std::int64_t id = record(path.toStdString(), 100);
+        fx::sqlOnFile(path, "PRAGMA journal_mode=WAL; PRAGMA user_version=99");
+        const QByteArray before = sha256(path);
+        const QStringList files = filesIn(dir);
+        const QString read = errorOf([&] { SessionReader(path.toStdString(), id); });
+        QVERIFY2(read.contains(QStringLiteral("newer Posicast (schema 99")), qPrintable(read));
+        const QString write = errorOf([&] { SessionStore store(path.toStdString()); });
+        QVERIFY2(write.contains(QStringLiteral("schema 99")), qPrintable(write));
+        QCOMPARE(sha256(path), before);
+        QCOMPARE(filesIn(dir), files);
+    }
+
+    void aVersionResetOverAFullSchemaMigrates()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("lib.posicast"));
+        const std::int64_t id = record(path.toStdString(), 100);
+        fx::sqlOnFile(path, "PRAGMA user_version=0");
+        const QString write = errorOf([&] { SessionStore store(path.toStdString()); });
+        QVERIFY2(write.isEmpty(), qPrintable(write)); // not "table meta already exists"
+        SessionReader reader(path.toStdString(), id);
+        QCOMPARE(reader.database().schemaVersion(), Database::kSchemaVersion);
+        QVERIFY(reader.verify().ok());
+    }
+
+    void integersOutOfRangeAreRefusedBeforeArithmetic_data()
+    {
+        QTest::addColumn<QString>("change");
+        QTest::addColumn<QString>("expected");
+        QTest::newRow("last_tick INT64_MAX") << "UPDATE session SET last_tick = 9223372036854775807"
+                                             << "last_tick = 9223372036854775807";
+        QTest::newRow("first_tick negative") << "UPDATE session SET first_tick = -9223372036854775808"
+                                             << "first_tick = -9223372036854775808";
+        QTest::newRow("last before first") << "UPDATE session SET first_tick = 50, last_tick = 10"
+                                           << "last_tick = 10, outside [50";
+        QTest::newRow("frame_count -1") << "UPDATE session SET frame_count = -1" << "frame_count = -1";
+        QTest::newRow("frame_count beyond the ticks") << "UPDATE session SET frame_count = 101" << "frame_count = 101";
+        QTest::newRow("sample rate 0") << "UPDATE session SET sample_rate_hz = 0" << "sample_rate_hz";
+    }
+    void integersOutOfRangeAreRefusedBeforeArithmetic()
+    {
+        QFETCH(QString, change);
+        QFETCH(QString, expected);
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("lib.posicast"));
+        const std::int64_t id = record(path.toStdString(), 100);
+        fx::sqlOnFile(path, change.toUtf8().constData());
+        const QString read = errorOf([&] { SessionReader(path.toStdString(), id); });
+        QVERIFY2(read.contains(expected), qPrintable(read));
+        QVERIFY2(read.contains(QStringLiteral("damaged")), qPrintable(read));
+    }
+
+    void aChunkOutOfRangeIsDamageNotArithmetic()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("lib.posicast"));
+        const std::int64_t id = record(path.toStdString(), 2000);
+        fx::sqlOnFile(path, "UPDATE chunk SET n = 9223372036854775807 WHERE t0 = 1024 AND signal = "
+                  "(SELECT id FROM signal WHERE name = 'y')");
+        SessionReader reader(path.toStdString(), id);
+        const VerifyReport report = reader.verify();
+        QCOMPARE(report.damage.size(), std::size_t(1));
+        QCOMPARE(report.damage.front().signal, std::string("y"));
+        QCOMPARE(report.damage.front().firstTick, std::int64_t(1024));
+        QVERIFY(QString::fromStdString(report.damage.front().what).contains(QStringLiteral("9223372036854775807 samples")));
+        QVERIFY(!errorOf([&] { (void)reader.samples(reader.signalIndex("y"), 0, 2000); }).isEmpty());
+    }
+
+    void readsNeverCreateALibrary()
+    {
+        QTemporaryDir dir;
+        const std::string path = dir.filePath(QStringLiteral("typo.posicast")).toStdString();
+        const QString read = errorOf([&] { SessionReader(path, 1); });
+        QVERIFY2(read.contains(QStringLiteral("there is no session library at")), qPrintable(read));
+        const QString list = errorOf([&] { SessionStore(path, Database::Mode::ReadOnly); });
+        QVERIFY(!list.isEmpty());
+        QVERIFY(filesIn(dir).isEmpty());
+        const QString folder = errorOf([&] { SessionReader(dir.path().toStdString(), 1); });
+        QVERIFY2(folder.contains(QStringLiteral("is a folder")), qPrintable(folder));
+    }
+
+    void aValidLibraryIsReadWithoutSideFiles()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("lib.posicast"));
+        const std::int64_t id = record(path.toStdString(), 3000);
+        const QByteArray before = sha256(path);
+        const QStringList files = filesIn(dir);
+        {
+            SessionReader reader(path.toStdString(), id);
+            QCOMPARE(reader.samples(0, 0, 3000).values.size(), std::size_t(3000));
+            QVERIFY(reader.verify().ok());
+            QCOMPARE(filesIn(dir), files);
+        }
+        QCOMPARE(sha256(path), before);
+        QCOMPARE(filesIn(dir), files);
+    }
+
+    void aSchema2LibraryReadsAndMigrates()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("old.posicast"));
+        const std::int64_t id = record(path.toStdString(), 1500);
+        // What a library of schema 2 looks like: no checksum column.
+        fx::sqlOnFile(path, "ALTER TABLE chunk_samples DROP COLUMN crc; PRAGMA user_version=2");
+        {
+            SessionReader reader(path.toStdString(), id);
+            QVERIFY(!reader.database().hasChunkChecksums());
+            QCOMPARE(reader.samples(3, 0, 1500).values[1499], fx::value(1499, 3));
+            const VerifyReport report = reader.verify();
+            QVERIFY(report.ok());
+            QCOMPARE(report.unchecked, report.chunks);
+        }
+        const std::int64_t next = record(path.toStdString(), 100); // migrates to 3
+        SessionReader reader(path.toStdString(), next);
+        QCOMPARE(reader.database().schemaVersion(), 3);
+        QVERIFY(reader.database().hasChunkChecksums());
+        QCOMPARE(reader.verify().unchecked, std::uint64_t(0));
+        QCOMPARE(SessionReader(path.toStdString(), id).verify().unchecked, std::uint64_t(2 * (fx::kChannels + 1)));
+    }
+
+    void aFastRecordingIntoANearlyFullDiskKeepsWhatFits()
+    {
+        // As a headless run: the producer never drops (it waits for room), faster than real time.
+        QTemporaryDir dir;
+        const std::string path = dir.filePath(QStringLiteral("small.posicast")).toStdString();
+        engine::SpscQueue<engine::Frame> queue(1 << 14);
+        RecorderOptions options;
+        options.maxFileBytes = 3 << 20; // a disk with 3 MB left
+        Recorder recorder(path, SessionInfo{}, fx::layout(), queue, options);
+        std::atomic<int> calls{0};
+        recorder.setErrorCallback([&](const std::string&) { calls.fetch_add(1); });
+        recorder.start();
+        const std::uint64_t pushed = 400000; // 44.8 MB of samples: far more than fits
+        for (std::uint64_t t = 0; t < pushed; ++t)
+            while (!queue.push(fx::frame(t)))
+                std::this_thread::yield();
+        recorder.stop();
+        QCOMPARE(calls.load(), 1);
+        // 3 MB hold about 3e6 / (14 signals x 8 B) = 26 800 frames; with commits of 256 KiB all but the
+        // last one or two of them are kept (a 200 ms batch alone held more than the disk).
+        QVERIFY2(recorder.framesCommitted() >= 15000, qPrintable(QString::number(recorder.framesCommitted())));
+        QCOMPARE(recorder.framesCommitted() + recorder.framesLost(), pushed);
+        SessionReader reader(path, recorder.sessionId());
+        QCOMPARE(static_cast<std::uint64_t>(reader.summary().frameCount), recorder.framesCommitted());
+        QVERIFY(reader.verify().ok());
+    }
+};
+
+QTEST_GUILESS_MAIN(TestLibraryDamage)
+#include "tst_library_damage.moc"
