@@ -22,9 +22,12 @@ qt_add_translations(posicast_appcommon
     RESOURCE_PREFIX "/i18n"
     LUPDATE_OPTIONS -no-obsolete -locations none)
 
-qt_add_executable(posicast gui/main.cpp)
-target_link_libraries(posicast PRIVATE posicast_ui posicast_appcommon)
-posicast_set_warnings(posicast)
+if(POSICAST_BUILD_GUI)
+    qt_add_executable(posicast gui/main.cpp)
+    target_link_libraries(posicast PRIVATE posicast_ui posicast_appcommon)
+    posicast_set_warnings(posicast)
+    set_target_properties(posicast PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
+endif()
 
 file(GLOB POSICAST_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp"
                                                  "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.hpp")
@@ -37,5 +40,5 @@ qt_add_executable(posicast-rigd rigd/main.cpp)
 target_link_libraries(posicast-rigd PRIVATE posicast_engine posicast_rig posicast_appcommon)
 posicast_set_warnings(posicast-rigd)
 
-set_target_properties(posicast posicast-cli posicast-rigd PROPERTIES
+set_target_properties(posicast-cli posicast-rigd PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")

@@ -15,6 +15,12 @@ add_custom_target(posicast_layer_check ALL
     COMMENT "Checking the include rules of the layers"
     VERBATIM)
 
+# The workbench's path for the tests that start it (empty when it is not built).
+set(POSICAST_GUI_FILE "")
+if(TARGET posicast)
+    set(POSICAST_GUI_FILE "$<TARGET_FILE:posicast>")
+endif()
+
 # The layers whose tests are built (the sanitize preset builds only the core ones).
 set(POSICAST_TEST_LAYERS "control;qft;rig;engine;storage;ui;app" CACHE STRING "Layers whose tests are built")
 foreach(layer IN LISTS POSICAST_TEST_LAYERS)
@@ -28,9 +34,12 @@ foreach(layer IN LISTS POSICAST_TEST_LAYERS)
             POSICAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
             POSICAST_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/${layer}/data"
             POSICAST_CLI_PATH="$<TARGET_FILE:posicast-cli>"
-            POSICAST_GUI_PATH="$<TARGET_FILE:posicast>"
+            POSICAST_GUI_PATH="${POSICAST_GUI_FILE}"
             POSICAST_RIGD_PATH="$<TARGET_FILE:posicast-rigd>")
-        add_dependencies(${name} posicast_layer_check posicast-cli posicast posicast-rigd)
+        add_dependencies(${name} posicast_layer_check posicast-cli posicast-rigd)
+        if(TARGET posicast)
+            add_dependencies(${name} posicast)
+        endif()
         posicast_set_warnings(${name})
         add_test(NAME ${name} COMMAND ${name})
         set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600

@@ -16,6 +16,17 @@
     </message>
 </context>
 <context>
+    <name>posicast::app</name>
+    <message>
+        <source>%1: --lang needs a language code, e.g. --lang de</source>
+        <translation>%1: --lang braucht einen Sprachcode, z. B. --lang de</translation>
+    </message>
+    <message>
+        <source>posicast: unknown option '%1' (see posicast --help)</source>
+        <translation>posicast: unbekannte Option '%1' (siehe posicast --help)</translation>
+    </message>
+</context>
+<context>
     <name>posicast::cli</name>
     <message>
         <source>Show this help.</source>
@@ -594,14 +605,6 @@ Befehle:
         <translation>--format: '%1' ist weder csv noch mat</translation>
     </message>
     <message>
-        <source>cannot write '%1'</source>
-        <translation>'%1' kann nicht geschrieben werden</translation>
-    </message>
-    <message>
-        <source>writing '%1' failed (disk full?)</source>
-        <translation>Schreiben von '%1' fehlgeschlagen (Datenträger voll?)</translation>
-    </message>
-    <message>
         <source>Wrote session %1 (%2 frames) to %3</source>
         <translation>Sitzung %1 (%2 Frames) nach %3 geschrieben</translation>
     </message>
@@ -640,10 +643,6 @@ Befehle:
     <message>
         <source>--model, --baud and --timeout are for --rig serial:PATH</source>
         <translation>--model, --baud und --timeout gelten nur für --rig serial:PFAD</translation>
-    </message>
-    <message>
-        <source>cannot write %1: %2</source>
-        <translation>%1 kann nicht geschrieben werden: %2</translation>
     </message>
     <message>
         <source>Serial line: %1 telemetry frames, %2 missing, %3 out of order, %4 late; %5 bad frames, %6 malformed; %7 commands sent; the rig dropped %8; %9 reconnects</source>
@@ -732,30 +731,52 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>whatif: den neuen Lauf als Sitzung mit dem Schlagwort 'what-if' aufzeichnen.</translation>
     </message>
     <message>
-        <source>Lists, shows, exports, deletes and re-runs (what if) recorded sessions.
+        <source>Lists, shows, exports, deletes, verifies and re-runs (what if) recorded sessions.
   sessions list [--search TEXT]
   sessions show ID
   sessions export ID --format csv|mat --out FILE
   sessions delete ID
+  sessions verify [ID]
   sessions whatif ID --shaper METHOD [--adaptive|--no-adaptive] [--modes model|paper] [--record]</source>
-        <translation>Listet, zeigt, exportiert, löscht und rechnet aufgezeichnete Sitzungen neu (was wäre wenn).
+        <translation>Listet, zeigt, exportiert, löscht, prüft und rechnet aufgezeichnete Sitzungen neu (was wäre wenn).
   sessions list [--search TEXT]
   sessions show ID
   sessions export ID --format csv|mat --out DATEI
   sessions delete ID
+  sessions verify [ID]
   sessions whatif ID --shaper METHODE [--adaptive|--no-adaptive] [--modes model|paper] [--record]</translation>
     </message>
     <message>
-        <source>say what to do: list, show, export, delete or whatif</source>
-        <translation>sagen Sie, was zu tun ist: list, show, export, delete oder whatif</translation>
+        <source>say what to do: list, show, export, delete, verify or whatif</source>
+        <translation>sagen Sie, was zu tun ist: list, show, export, delete, verify oder whatif</translation>
     </message>
     <message>
-        <source>unknown action '%1' (list, show, export, delete or whatif)</source>
-        <translation>unbekannte Aktion '%1' (list, show, export, delete oder whatif)</translation>
+        <source>unknown action '%1' (list, show, export, delete, verify or whatif)</source>
+        <translation>unbekannte Aktion '%1' (list, show, export, delete, verify oder whatif)</translation>
     </message>
     <message>
-        <source>List, show, export (CSV, MAT), delete or re-run (what if) recorded sessions.</source>
-        <translation>Aufgezeichnete Sitzungen auflisten, zeigen, exportieren (CSV, MAT), löschen oder neu rechnen (was wäre wenn).</translation>
+        <source>List, show, export (CSV, MAT), delete, verify or re-run (what if) recorded sessions.</source>
+        <translation>Aufgezeichnete Sitzungen auflisten, zeigen, exportieren (CSV, MAT), löschen, prüfen oder neu rechnen (was wäre wenn).</translation>
+    </message>
+    <message>
+        <source>--db names the library for --record; give --record too (or use 'posicast-cli sessions --db')</source>
+        <translation>--db nennt die Bibliothek für --record; geben Sie auch --record an (oder verwenden Sie 'posicast-cli sessions --db')</translation>
+    </message>
+    <message>
+        <source>%1 frames after them were not recorded.</source>
+        <translation>Die %1 Frames danach wurden nicht aufgezeichnet.</translation>
+    </message>
+    <message>
+        <source>%1 chunks ok (%2 recorded without checksums: lengths and min/max checked)</source>
+        <translation>%1 Blöcke in Ordnung (%2 ohne Prüfsumme aufgezeichnet: Längen und Min/Max geprüft)</translation>
+    </message>
+    <message>
+        <source>%1 chunks ok</source>
+        <translation>%1 Blöcke in Ordnung</translation>
+    </message>
+    <message>
+        <source>Session %1: DAMAGED</source>
+        <translation>Sitzung %1: BESCHÄDIGT</translation>
     </message>
 </context>
 <context>

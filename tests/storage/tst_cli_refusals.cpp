@@ -110,6 +110,8 @@ private slots:
 
     void theWorkbenchRefusesAnUnknownOption()
     {
+        if (QString::fromUtf8(POSICAST_GUI_PATH).isEmpty())
+            QSKIP("the workbench is not built in this configuration (POSICAST_BUILD_GUI=OFF)");
         QProcess gui;
         QElapsedTimer clock;
         clock.start();
