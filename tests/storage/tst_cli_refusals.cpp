@@ -11,6 +11,7 @@
 #include <QCryptographicHash>
 #include <QDir>
 #include <QElapsedTimer>
+#include <QRegularExpression>
 #include <QFile>
 #include <QTemporaryDir>
 #include <QTest>
@@ -235,6 +236,66 @@ private slots:
                     QFile::remove(f.filePath());
         }
         QCOMPARE(kept, 5);
+    }
+
+    void aLibraryOnAReadOnlyFilesystemCanBeListed()
+    {
+        // The folder bind-mounted read-only in a mount namespace of its own (needs CAP_SYS_ADMIN).
+        QTemporaryDir dir;
+        const QString lib = dir.filePath(QStringLiteral("lib.posicast"));
+        record(lib.toStdString(), 1500); // WAL mode in its header, no -wal file: SQLite alone cannot open it here
+        const QString cli = QStringLiteral(POSICAST_CLI_PATH);
+        const QString script = QStringLiteral("mount --bind '%1' '%1' && mount -o remount,ro,bind '%1' || exit 77; "
+                                              "touch '%1/probe' 2>/dev/null && exit 78; "
+                                              "'%2' sessions list --db '%3' && '%2' sessions verify --db '%3'")
+                                   .arg(dir.path(), cli, lib);
+        QProcess p;
+        p.start(QStringLiteral("unshare"), {QStringLiteral("-m"), QStringLiteral("sh"), QStringLiteral("-c"), script});
+        if (!p.waitForFinished(60000) || p.exitCode() == 77 || p.error() == QProcess::FailedToStart)
+            QSKIP("cannot mount a read-only folder here (unshare -m needs CAP_SYS_ADMIN)");
+        QVERIFY2(p.exitCode() != 78, "the bind mount is not read-only");
+        const QString out = QString::fromUtf8(p.readAllStandardOutput());
+        QVERIFY2(p.exitCode() == 0, qPrintable(out + QString::fromUtf8(p.readAllStandardError())));
+        QVERIFY2(out.contains(QStringLiteral("   1  ")) && out.contains(QStringLiteral(" chunks ok")),
+                 qPrintable(out));
+    }
+
+    void aFullDiskKeepsWhatFitsAndThePreviousExport()
+    {
+        // A real full disk: a 3 MB tmpfs in a mount namespace of its own (needs CAP_SYS_ADMIN).
+        QTemporaryDir dir;
+        const QString disk = dir.filePath(QStringLiteral("disk"));
+        QVERIFY(QDir().mkpath(disk));
+        const QString lib = dir.filePath(QStringLiteral("lib.posicast"));
+        record(lib.toStdString(), 20000); // a CSV of about 6 MB
+        const QString cli = QStringLiteral(POSICAST_CLI_PATH);
+        const QString script =
+            QStringLiteral("mount -t tmpfs -o size=3m none '%1' || exit 77; "
+                           "printf 'the previous export\n' > '%1/old.csv'; "
+                           "'%2' run --rig arm --duration 600 --record --db '%1/run.posicast' >/dev/null 2>'%4'; "
+                           "echo \"run=$?\"; cat '%4'; echo; '%2' sessions list --db '%1/run.posicast'; "
+                           "rm -f '%1/run.posicast'*; dd if=/dev/zero of='%1/filler' bs=1k count=1500 2>/dev/null; "
+                           "'%2' sessions export 1 --format csv --out '%1/old.csv' --db '%3' 2>&1; echo \"export=$?\"; "
+                           "cat '%1/old.csv'; ls -a '%1'")
+                .arg(disk, cli, lib, dir.filePath(QStringLiteral("run.err"))); // not on the full disk
+        QProcess p;
+        p.start(QStringLiteral("unshare"), {QStringLiteral("-m"), QStringLiteral("sh"), QStringLiteral("-c"), script});
+        if (!p.waitForFinished(300000) || p.exitCode() == 77 || p.error() == QProcess::FailedToStart)
+            QSKIP("cannot mount a small tmpfs here (unshare -m needs CAP_SYS_ADMIN)");
+        const QString out = QString::fromUtf8(p.readAllStandardOutput());
+        // The headless run (300 000 ticks, 33 MB of samples) stops on the full disk, says so once, and the
+        // session keeps the frames that fit (about 3 MB / 112 B, less the library's own pages).
+        QVERIFY2(out.contains(QStringLiteral("run=1")), qPrintable(out));
+        QCOMPARE(out.count(QStringLiteral("Recording stopped")), 1);
+        QVERIFY2(out.contains(QStringLiteral("frames after them were not recorded")), qPrintable(out));
+        const QRegularExpressionMatch kept =
+            QRegularExpression(QStringLiteral("keeps the (\\d+) frames")).match(out);
+        QVERIFY2(kept.hasMatch() && kept.captured(1).toLongLong() > 5000, qPrintable(out));
+        QVERIFY2(out.contains(QStringLiteral("stopped on error")), qPrintable(out));
+        // The export that does not fit fails and leaves the previous file and no temporary behind.
+        QVERIFY2(out.contains(QStringLiteral("export=1")), qPrintable(out));
+        QVERIFY2(out.contains(QStringLiteral("the previous export")), qPrintable(out));
+        QVERIFY2(!out.contains(QStringLiteral(".old.csv.")), qPrintable(out));
     }
 
     void aLongRunDoesNotReserveItsWholeLength()
