@@ -5,10 +5,19 @@ foreach(harness serial_decoder experiment_reader rig_reader qft_design_reader se
     add_executable(fuzz_${harness} fuzz_${harness}.cpp)
     target_link_options(fuzz_${harness} PRIVATE -fsanitize=fuzzer)
 endforeach()
-target_link_libraries(fuzz_serial_decoder PRIVATE posicast_rig)
+# The serial codec has no dependencies (docs/protocol.md): its sources directly, not all of posicast_rig.
+target_sources(fuzz_serial_decoder PRIVATE
+    "${PROJECT_SOURCE_DIR}/core/rig/protocol/cobs.cpp" "${PROJECT_SOURCE_DIR}/core/rig/protocol/crc16.cpp"
+    "${PROJECT_SOURCE_DIR}/core/rig/protocol/frame.cpp" "${PROJECT_SOURCE_DIR}/core/rig/protocol/messages.cpp")
+target_include_directories(fuzz_serial_decoder PRIVATE "${PROJECT_SOURCE_DIR}")
 target_link_libraries(fuzz_experiment_reader PRIVATE posicast_engine)
 target_link_libraries(fuzz_rig_reader PRIVATE posicast_engine)
-target_link_libraries(fuzz_session_reader PRIVATE posicast_storage)
+# The reading side of the session library needs neither the engine nor Eigen: its sources directly.
+target_sources(fuzz_session_reader PRIVATE
+    "${PROJECT_SOURCE_DIR}/core/storage/checksum.cpp" "${PROJECT_SOURCE_DIR}/core/storage/database.cpp"
+    "${PROJECT_SOURCE_DIR}/core/storage/session_reader.cpp" "${PROJECT_SOURCE_DIR}/core/storage/session_store.cpp")
+target_include_directories(fuzz_session_reader PRIVATE "${PROJECT_SOURCE_DIR}")
+target_link_libraries(fuzz_session_reader PRIVATE SQLite::SQLite3 Qt6::Core)
 
 # The QFT design reader as the designer and posicast-cli use it, without the widgets around it.
 add_library(posicast_qftio_fuzz STATIC "${PROJECT_SOURCE_DIR}/ui/qft/design_json.cpp")

@@ -8,6 +8,8 @@
 #include <unistd.h>
 
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -16,7 +18,13 @@ using namespace posicast::storage;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
-    static const std::string path = "/tmp/posicast-fuzz-session-" + std::to_string(::getpid()) + ".posicast";
+    // One scratch file per process, removed when the fuzzer exits.
+    static const std::string path = [] {
+        std::string p = "/tmp/posicast-fuzz-session-" + std::to_string(::getpid()) + ".posicast";
+        static std::string removeAtExit = p;
+        std::atexit([] { std::remove(removeAtExit.c_str()); });
+        return p;
+    }();
     {
         std::ofstream file(path, std::ios::binary | std::ios::trunc);
         file.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));

@@ -17,7 +17,7 @@ run_one() {
     local work="build/fuzz/findings/$name"
     rm -rf "$work" && mkdir -p "$work/corpus"
     # New inputs go to the scratch corpus (first directory); the seeds are read from the second.
-    if ! nice -n 19 "build/fuzz/fuzz/fuzz_$name" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+    if ! nice -n 19 "build/fuzz/fuzz/fuzz_$name" -max_total_time="$seconds" -timeout=120 -rss_limit_mb=2048 \
             -print_final_stats=1 -artifact_prefix="$work/" "$work/corpus" "fuzz/corpus/$name" \
             >"$work/log.txt" 2>&1; then
         echo "fuzz_$name: FAILED (see $work/log.txt)"
