@@ -2,6 +2,7 @@
 // the recorded samples of the window ending at the playhead, events are marked, playing advances and
 // stops at the end, the zero-phase filter removes the noise without delaying the signal, and the
 // comparison's metrics match the closed forms of the simulated mode.
+#include "tests/storage/library_tools.hpp"
 #include "tests/ui/sessions_fixture.hpp"
 #include "ui/sessions/compare_window.hpp"
 #include "ui/sessions/filter_controls.hpp"
@@ -10,6 +11,8 @@
 
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QFile>
+#include <QLabel>
 #include <QLineSeries>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -135,6 +138,30 @@ private slots:
         QVERIFY(missing.errorText().contains(QStringLiteral("999")));
         CompareWindow none(path, 1, 2);
         QVERIFY(!none.isValid());
+    }
+
+    void aDamagedChunkIsShownWithItsTimeRange()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("damaged.posicast"));
+        QVERIFY(QFile::copy(m_db, path));
+        // One flipped bit in the last chunk of "y" of the unshaped session.
+        posicast::storage::testing::sqlOnFile(
+            path, qPrintable(QStringLiteral(
+                      "UPDATE chunk_samples SET samples = (CASE WHEN substr(samples, 1, 1) = x'00' THEN x'01' ELSE x'00' END) "
+                      "|| substr(samples, 2) WHERE rowid = (SELECT d.rowid FROM chunk_samples d JOIN signal s ON s.id = d.signal "
+                      "WHERE s.session = %1 AND s.name = 'y' ORDER BY d.t0 DESC LIMIT 1)").arg(m_unshaped)));
+        ReplayWindow w(path, m_unshaped);
+        QVERIFY2(w.isValid(), qPrintable(w.errorText()));
+        w.setWindowS(2.0);
+        w.seek(6.0); // the window reads the samples of the last chunk
+        QString status;
+        for (const QLabel* label : w.findChildren<QLabel*>())
+            if (label->text().contains(QStringLiteral("damaged")))
+                status = label->text();
+        QVERIFY2(status.contains(QStringLiteral("signal 'y', ticks ")), qPrintable(status));
+        QVERIFY2(status.contains(QStringLiteral(" s): checksum mismatch")), qPrintable(status));
+        QVERIFY(!w.series(QStringLiteral("acc"))->points().isEmpty()); // the other signals are drawn
     }
 
     // Not a check: with POSICAST_SCREENSHOT_SECONDS=N (under a real display), shows each window for N s

@@ -115,36 +115,42 @@ void CompareWindow::refresh()
     } catch (const std::invalid_argument& e) {
         m_status->setText(QString::fromUtf8(e.what()));
     }
-    storage::MetricsWindow window;
-    window.accelerationFilter = filter;
-    m_metricsA = storage::sessionMetrics(*m_a, window);
-    m_metricsB = storage::sessionMetrics(*m_b, window);
+    try {
+        storage::MetricsWindow window;
+        window.accelerationFilter = filter;
+        m_metricsA = storage::sessionMetrics(*m_a, window);
+        m_metricsB = storage::sessionMetrics(*m_b, window);
 
-    const std::int64_t alignA = alignmentTick(*m_a);
-    const std::int64_t alignB = alignmentTick(*m_b);
-    const double rateA = m_a->summary().sampleRateHz;
-    const double rateB = m_b->summary().sampleRateHz;
-    const double x0 = -std::min(static_cast<double>(alignA - m_a->firstTick()) / rateA,
-                                static_cast<double>(alignB - m_b->firstTick()) / rateB);
-    const double x1 = std::max(static_cast<double>(m_a->endTick() - alignA) / rateA,
-                               static_cast<double>(m_b->endTick() - alignB) / rateB);
-    const auto curve = [&](const storage::SessionReader& r, std::int64_t align, const char* channel, bool filtered) {
-        const int index = r.signalIndex(channel);
-        if (index < 0)
-            return QList<QPointF>{};
-        storage::Series s = r.samples(index, r.firstTick(), r.endTick());
-        if (filtered && filter)
-            s.values = storage::filtfilt(*filter, s.values);
-        return decimatedPoints(s, align, r.summary().sampleRateHz, x0, x1, kColumns);
-    };
-    m_reference->replace(curve(*m_a, alignA, ch::kReference, false));
-    m_positionA->replace(curve(*m_a, alignA, ch::kPosition, false));
-    m_positionB->replace(curve(*m_b, alignB, ch::kPosition, false));
-    m_accelerationA->replace(curve(*m_a, alignA, ch::kAcceleration, true));
-    m_accelerationB->replace(curve(*m_b, alignB, ch::kAcceleration, true));
-    for (const TimeChart& c : m_charts) {
-        setTimeRange(c, x0, x1);
-        fitValueAxis(c);
+        const std::int64_t alignA = alignmentTick(*m_a);
+        const std::int64_t alignB = alignmentTick(*m_b);
+        const double rateA = m_a->summary().sampleRateHz;
+        const double rateB = m_b->summary().sampleRateHz;
+        const double x0 = -std::min(static_cast<double>(alignA - m_a->firstTick()) / rateA,
+                                    static_cast<double>(alignB - m_b->firstTick()) / rateB);
+        const double x1 = std::max(static_cast<double>(m_a->endTick() - alignA) / rateA,
+                                   static_cast<double>(m_b->endTick() - alignB) / rateB);
+        const auto curve = [&](const storage::SessionReader& r, std::int64_t align, const char* channel, bool filtered) {
+            const int index = r.signalIndex(channel);
+            if (index < 0)
+                return QList<QPointF>{};
+            storage::Series s = r.samples(index, r.firstTick(), r.endTick());
+            if (filtered && filter)
+                s.values = storage::filtfilt(*filter, s.values);
+            return decimatedPoints(s, align, r.summary().sampleRateHz, x0, x1, kColumns);
+        };
+        m_reference->replace(curve(*m_a, alignA, ch::kReference, false));
+        m_positionA->replace(curve(*m_a, alignA, ch::kPosition, false));
+        m_positionB->replace(curve(*m_b, alignB, ch::kPosition, false));
+        m_accelerationA->replace(curve(*m_a, alignA, ch::kAcceleration, true));
+        m_accelerationB->replace(curve(*m_b, alignB, ch::kAcceleration, true));
+        for (const TimeChart& c : m_charts) {
+            setTimeRange(c, x0, x1);
+            fitValueAxis(c);
+        }
+    } catch (const storage::DatabaseError& e) {
+        // A damaged chunk: nothing is drawn or compared, and the status names its time range.
+        m_status->setText(QString::fromUtf8(e.what()));
+        return;
     }
 
     const auto ratio = [](double a, double b) { return a != 0.0 ? b / a : std::nan(""); };

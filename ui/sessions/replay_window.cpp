@@ -311,21 +311,26 @@ void ReplayWindow::refresh()
     for (const auto& [name, line] : m_series) {
         const int index = m_reader->signalIndex(name.toStdString());
         QList<QPointF> points;
-        if (!fromSamples) {
-            points = envelopePoints(m_reader->overview(index, from, to, kColumns), origin, rate);
-        } else if (filter && name == QLatin1String(ch::kAcceleration)) {
-            const auto margin = static_cast<std::int64_t>(kFilterMarginS * rate);
-            storage::Series padded = m_reader->samples(index, from - margin, to + margin);
-            padded.values = storage::filtfilt(*filter, padded.values);
-            storage::Series shown;
-            for (std::size_t i = 0; i < padded.ticks.size(); ++i)
-                if (padded.ticks[i] >= from && padded.ticks[i] < to) {
-                    shown.ticks.push_back(padded.ticks[i]);
-                    shown.values.push_back(padded.values[i]);
-                }
-            points = decimatedPoints(shown, origin, rate, x0, x1, kColumns);
-        } else {
-            points = decimatedPoints(m_reader->samples(index, from, to), origin, rate, x0, x1, kColumns);
+        try {
+            if (!fromSamples) {
+                points = envelopePoints(m_reader->overview(index, from, to, kColumns), origin, rate);
+            } else if (filter && name == QLatin1String(ch::kAcceleration)) {
+                const auto margin = static_cast<std::int64_t>(kFilterMarginS * rate);
+                storage::Series padded = m_reader->samples(index, from - margin, to + margin);
+                padded.values = storage::filtfilt(*filter, padded.values);
+                storage::Series shown;
+                for (std::size_t i = 0; i < padded.ticks.size(); ++i)
+                    if (padded.ticks[i] >= from && padded.ticks[i] < to) {
+                        shown.ticks.push_back(padded.ticks[i]);
+                        shown.values.push_back(padded.values[i]);
+                    }
+                points = decimatedPoints(shown, origin, rate, x0, x1, kColumns);
+            } else {
+                points = decimatedPoints(m_reader->samples(index, from, to), origin, rate, x0, x1, kColumns);
+            }
+        } catch (const storage::DatabaseError& e) {
+            // A damaged chunk: the signal is not drawn in this window, and the status names the range.
+            status = QString::fromUtf8(e.what());
         }
         line->replace(points);
     }
