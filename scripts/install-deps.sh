@@ -10,6 +10,7 @@ packages=(
     libeigen3-dev libsqlite3-dev libmuparser-dev libnlopt-dev libbenchmark-dev
     libpq-dev postgresql
     xvfb xauth
+    clang libclang-rt-14-dev
 )
 
 missing=()

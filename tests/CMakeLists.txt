@@ -15,7 +15,15 @@ add_custom_target(posicast_layer_check ALL
     COMMENT "Checking the include rules of the layers"
     VERBATIM)
 
-foreach(layer control qft rig engine storage ui app)
+# The workbench's path for the tests that start it (empty when it is not built).
+set(POSICAST_GUI_FILE "")
+if(TARGET posicast)
+    set(POSICAST_GUI_FILE "$<TARGET_FILE:posicast>")
+endif()
+
+# The layers whose tests are built (the sanitize preset builds only the core ones).
+set(POSICAST_TEST_LAYERS "control;qft;rig;engine;storage;ui;app" CACHE STRING "Layers whose tests are built")
+foreach(layer IN LISTS POSICAST_TEST_LAYERS)
     file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}/tst_*.cpp")
     foreach(source IN LISTS sources)
         get_filename_component(unit "${source}" NAME_WE)
@@ -26,9 +34,12 @@ foreach(layer control qft rig engine storage ui app)
             POSICAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
             POSICAST_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/${layer}/data"
             POSICAST_CLI_PATH="$<TARGET_FILE:posicast-cli>"
-            POSICAST_GUI_PATH="$<TARGET_FILE:posicast>"
+            POSICAST_GUI_PATH="${POSICAST_GUI_FILE}"
             POSICAST_RIGD_PATH="$<TARGET_FILE:posicast-rigd>")
-        add_dependencies(${name} posicast_layer_check posicast-cli posicast posicast-rigd)
+        add_dependencies(${name} posicast_layer_check posicast-cli posicast-rigd)
+        if(TARGET posicast)
+            add_dependencies(${name} posicast)
+        endif()
         posicast_set_warnings(${name})
         add_test(NAME ${name} COMMAND ${name})
         set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600
@@ -60,3 +71,15 @@ target_include_directories(firmware_host_check PRIVATE "${PROJECT_SOURCE_DIR}/do
 target_link_libraries(firmware_host_check PRIVATE posicast_rig)
 add_test(NAME firmware_host_check COMMAND firmware_host_check)
 set_tests_properties(firmware_host_check PROPERTIES LABELS rig)
+
+# The libFuzzer harnesses (fuzz/, docs/reliability.md), a few seconds each on their seed corpora, where
+# clang and its libFuzzer runtime are installed (scripts/install-deps.sh installs them).
+find_program(POSICAST_CLANGXX clang++)
+if(POSICAST_CLANGXX AND NOT POSICAST_SANITIZE)
+    execute_process(COMMAND "${POSICAST_CLANGXX}" -print-file-name=libclang_rt.fuzzer-x86_64.a
+                    OUTPUT_VARIABLE POSICAST_LIBFUZZER OUTPUT_STRIP_TRAILING_WHITESPACE)
+    if(EXISTS "${POSICAST_LIBFUZZER}")
+        add_test(NAME fuzz_harnesses COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/fuzz.sh" 5)
+        set_tests_properties(fuzz_harnesses PROPERTIES TIMEOUT 3600 LABELS fuzz)
+    endif()
+endif()

@@ -53,7 +53,9 @@ SplitArguments splitArguments(const QStringList& args, qsizetype first, const QS
 {
     SplitArguments split;
     for (qsizetype i = first; i < args.size(); ++i) {
-        if (args[i].startsWith(QLatin1Char('-'))) {
+        bool number = false;
+        args[i].toDouble(&number); // "-1" is a (bad) session id, not an option
+        if (args[i].startsWith(QLatin1Char('-')) && !number) {
             split.options << args[i];
             if (valueOptions.contains(args[i]) && i + 1 < args.size())
                 split.options << args[++i];

@@ -3,6 +3,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LibPQ REQUIRED IMPORTED_TARGET libpq)
 
 add_library(posicast_storage STATIC
+    atomic_file.cpp
+    checksum.cpp
     database.cpp
     engine_recording.cpp
     export.cpp
