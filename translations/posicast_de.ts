@@ -16,6 +16,17 @@
     </message>
 </context>
 <context>
+    <name>posicast::app</name>
+    <message>
+        <source>%1: --lang needs a language code, e.g. --lang de</source>
+        <translation>%1: --lang braucht einen Sprachcode, z. B. --lang de</translation>
+    </message>
+    <message>
+        <source>posicast: unknown option &apos;%1&apos; (see posicast --help)</source>
+        <translation>posicast: unbekannte Option &apos;%1&apos; (siehe posicast --help)</translation>
+    </message>
+</context>
+<context>
     <name>posicast::cli</name>
     <message>
         <source>Show this help.</source>
@@ -142,10 +153,6 @@ Befehle:
         <translation>Verstärkung</translation>
     </message>
     <message>
-        <source>Design a ZV, ZVD, ZVDD or EI impulse shaper for one or more modes.</source>
-        <translation>Einen ZV-, ZVD-, ZVDD- oder EI-Impuls-Shaper für eine oder mehrere Moden entwerfen.</translation>
-    </message>
-    <message>
         <source>Estimate of A = wm^2/wn^2 (seed 000 Eq. 13).</source>
         <translation>Schätzwert von A = wm^2/wn^2 (Seed 000, Gl. 13).</translation>
     </message>
@@ -222,10 +229,6 @@ Befehle:
         <translation>PRÜFSTAND</translation>
     </message>
     <message>
-        <source>Also design this shaper from the computed modes: zv, zvd, zvdd, ei.</source>
-        <translation>Aus den berechneten Moden zusätzlich diesen Shaper entwerfen: zv, zvd, zvdd, ei.</translation>
-    </message>
-    <message>
         <source>METHOD</source>
         <translation>METHODE</translation>
     </message>
@@ -240,10 +243,6 @@ Befehle:
     <message>
         <source>The closed-loop modes of a rig, computed from its model and as the seed gives them.</source>
         <translation>Die Moden des geschlossenen Regelkreises eines Prüfstands, aus seinem Modell berechnet und wie die Vorlage sie angibt.</translation>
-    </message>
-    <message>
-        <source>--method: &apos;%1&apos; is not one of zv, zvd, zvdd, ei</source>
-        <translation>--method: &apos;%1&apos; ist keines von zv, zvd, zvdd, ei</translation>
     </message>
     <message>
         <source>--modes: &apos;%1&apos; is not model or paper</source>
@@ -298,10 +297,6 @@ Befehle:
         <translation>S</translation>
     </message>
     <message>
-        <source>Shaper method: off, zv, zvd, zvdd, ei, pz.</source>
-        <translation>Shaper-Methode: off, zv, zvd, zvdd, ei, pz.</translation>
-    </message>
-    <message>
         <source>Design the shaper for this mode (repeatable).</source>
         <translation>Den Shaper für diese Mode entwerfen (wiederholbar).</translation>
     </message>
@@ -346,16 +341,8 @@ Befehle:
         <translation>--seed: muss null oder positiv sein</translation>
     </message>
     <message>
-        <source>--shaper: &apos;%1&apos; is not one of off, zv, zvd, zvdd, ei, pz</source>
-        <translation>--shaper: &apos;%1&apos; ist keines von off, zv, zvd, zvdd, ei, pz</translation>
-    </message>
-    <message>
         <source>--adaptive and --no-adaptive exclude each other</source>
         <translation>--adaptive und --no-adaptive schließen einander aus</translation>
-    </message>
-    <message>
-        <source>--adaptive needs a shaper (--shaper zv|zvd|zvdd|ei|pz)</source>
-        <translation>--adaptive braucht einen Shaper (--shaper zv|zvd|zvdd|ei|pz)</translation>
     </message>
     <message>
         <source>Rig %1, experiment %2, shaper %3%4, %5 s at %6 Hz, seed %7</source>
@@ -372,10 +359,6 @@ Befehle:
     <message>
         <source>Final estimates: A %1, B %2 s, wn %3 rad/s, zeta %4, T %5 s, K1 %6; T within 2 % of its final value from %7 s</source>
         <translation>Endschätzwerte: A %1, B %2 s, wn %3 rad/s, zeta %4, T %5 s, K1 %6; T innerhalb 2 % seines Endwerts ab %7 s</translation>
-    </message>
-    <message>
-        <source>Timing: %1 ticks in %2 s wall (%3 x real time); step mean %4 us, max %5 us; period mean %6 ms, jitter %7 us, overruns %8; frames dropped %9</source>
-        <translation>Zeitverhalten: %1 Takte in %2 s Wanduhrzeit (%3-fache Echtzeit); Schritt im Mittel %4 us, max. %5 us; Periode im Mittel %6 ms, Jitter %7 us, Überläufe %8; verworfene Frames %9</translation>
     </message>
     <message>
         <source>the rig reported a fault during the run</source>
@@ -490,18 +473,6 @@ Befehle:
         <translation>Einige Prüfungen VERLETZT (siehe oben).</translation>
     </message>
     <message>
-        <source>usage: qft bounds|check --design FILE|builtin:pendulum [--json]</source>
-        <translation>Aufruf: qft bounds|check --design DATEI|builtin:pendulum [--json]</translation>
-    </message>
-    <message>
-        <source>unknown qft command &apos;%1&apos; (bounds or check)</source>
-        <translation>unbekannter qft-Befehl &apos;%1&apos; (bounds oder check)</translation>
-    </message>
-    <message>
-        <source>QFT design: bounds per frequency and phase, check over the plant family.</source>
-        <translation>QFT-Entwurf: Schranken je Frequenz und Phase, Prüfung über die Streckenfamilie.</translation>
-    </message>
-    <message>
         <source>Record the run as a session (see &apos;posicast-cli sessions&apos;).</source>
         <translation>Den Lauf als Sitzung aufzeichnen (siehe &apos;posicast-cli sessions&apos;).</translation>
     </message>
@@ -590,14 +561,6 @@ Befehle:
         <translation>--format: &apos;%1&apos; ist weder csv noch mat</translation>
     </message>
     <message>
-        <source>cannot write &apos;%1&apos;</source>
-        <translation>&apos;%1&apos; kann nicht geschrieben werden</translation>
-    </message>
-    <message>
-        <source>writing &apos;%1&apos; failed (disk full?)</source>
-        <translation>Schreiben von &apos;%1&apos; fehlgeschlagen (Datenträger voll?)</translation>
-    </message>
-    <message>
         <source>Wrote session %1 (%2 frames) to %3</source>
         <translation>Sitzung %1 (%2 Frames) nach %3 geschrieben</translation>
     </message>
@@ -636,10 +599,6 @@ Befehle:
     <message>
         <source>--model, --baud and --timeout are for --rig serial:PATH</source>
         <translation>--model, --baud und --timeout gelten nur für --rig serial:PFAD</translation>
-    </message>
-    <message>
-        <source>cannot write %1: %2</source>
-        <translation>%1 kann nicht geschrieben werden: %2</translation>
     </message>
     <message>
         <source>Serial line: %1 telemetry frames, %2 missing, %3 out of order, %4 late; %5 bad frames, %6 malformed; %7 commands sent; the rig dropped %8; %9 reconnects</source>
@@ -684,10 +643,6 @@ More: posicast-cli --help; with a display, bash scripts/run.sh opens the workben
 Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkbank.</translation>
     </message>
     <message>
-        <source>whatif needs --shaper METHOD (off, zv, zvd, zvdd, ei, pz)</source>
-        <translation>whatif braucht --shaper METHODE (off, zv, zvd, zvdd, ei, pz)</translation>
-    </message>
-    <message>
         <source>Session %1 (%2) re-run with shaper %3%4: %5 set points, %6 frames</source>
         <translation>Sitzung %1 (%2) neu gerechnet mit Shaper %3%4: %5 Sollwerte, %6 Frames</translation>
     </message>
@@ -698,10 +653,6 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
     <message>
         <source>RMS acceleration over the run: %1 -&gt; %2 (ratio %3)</source>
         <translation>Effektivwert der Beschleunigung über den Lauf: %1 -&gt; %2 (Verhältnis %3)</translation>
-    </message>
-    <message>
-        <source>whatif: the shaper to re-run with (off, zv, zvd, zvdd, ei, pz).</source>
-        <translation>whatif: der Shaper für den neuen Lauf (off, zv, zvd, zvdd, ei, pz).</translation>
     </message>
     <message>
         <source>whatif: tune the shaper online (RLS).</source>
@@ -724,20 +675,8 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>whatif: den neuen Lauf als Sitzung mit dem Schlagwort &apos;what-if&apos; aufzeichnen.</translation>
     </message>
     <message>
-        <source>say what to do: list, show, export, delete or whatif</source>
-        <translation>sagen Sie, was zu tun ist: list, show, export, delete oder whatif</translation>
-    </message>
-    <message>
-        <source>unknown action &apos;%1&apos; (list, show, export, delete or whatif)</source>
-        <translation>unbekannte Aktion &apos;%1&apos; (list, show, export, delete oder whatif)</translation>
-    </message>
-    <message>
-        <source>List, show, export (CSV, MAT), delete or re-run (what if) recorded sessions.</source>
-        <translation>Aufgezeichnete Sitzungen auflisten, zeigen, exportieren (CSV, MAT), löschen oder neu rechnen (was wäre wenn).</translation>
-    </message>
-    <message>
-        <source>say which lab server: --server URL (e.g. postgresql://bench1@labserver/posicast), or store one with 'posicast-cli lab config --host HOST'</source>
-        <translation>welcher Laborserver? --server URL (z. B. postgresql://bench1@labserver/posicast), oder einen mit 'posicast-cli lab config --host HOST' speichern</translation>
+        <source>say which lab server: --server URL (e.g. postgresql://bench1@labserver/posicast), or store one with &apos;posicast-cli lab config --host HOST&apos;</source>
+        <translation>welcher Laborserver? --server URL (z. B. postgresql://bench1@labserver/posicast), oder einen mit &apos;posicast-cli lab config --host HOST&apos; speichern</translation>
     </message>
     <message>
         <source>%1. Nothing was changed; run the command again when the server is reachable.</source>
@@ -800,8 +739,8 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>--record mit --server: Was-wäre-wenn-Läufe in die lokale Bibliothek aufzeichnen (nach dem Abholen ohne --server) oder --record weglassen</translation>
     </message>
     <message>
-        <source>a session id is needed (see 'posicast-cli sessions list --server URL')</source>
-        <translation>eine Sitzungsnummer wird gebraucht (siehe 'posicast-cli sessions list --server URL')</translation>
+        <source>a session id is needed (see &apos;posicast-cli sessions list --server URL&apos;)</source>
+        <translation>eine Sitzungsnummer wird gebraucht (siehe &apos;posicast-cli sessions list --server URL&apos;)</translation>
     </message>
     <message>
         <source>The lab server: a PostgreSQL URL or connection string.</source>
@@ -812,7 +751,7 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>URL</translation>
     </message>
     <message>
-        <source>config: the server's host name or socket folder.</source>
+        <source>config: the server&apos;s host name or socket folder.</source>
         <translation>config: Rechnername des Servers oder Socket-Ordner.</translation>
     </message>
     <message>
@@ -820,7 +759,7 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>RECHNER</translation>
     </message>
     <message>
-        <source>config: the server's port.</source>
+        <source>config: the server&apos;s port.</source>
         <translation>config: Port des Servers.</translation>
     </message>
     <message>
@@ -836,7 +775,7 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>NAME</translation>
     </message>
     <message>
-        <source>config: this bench's database role.</source>
+        <source>config: this bench&apos;s database role.</source>
         <translation>config: die Datenbankrolle dieses Messplatzes.</translation>
     </message>
     <message>
@@ -845,8 +784,8 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
     </message>
     <message>
         <source>The lab library on a PostgreSQL server.
-  lab init --server URL     create or migrate the schema (as the server's administrator)
-  lab status [--server URL] the server, this bench's role, TLS, the sessions per bench
+  lab init --server URL     create or migrate the schema (as the server&apos;s administrator)
+  lab status [--server URL] the server, this bench&apos;s role, TLS, the sessions per bench
   lab config [--host HOST --port PORT --database NAME --user ROLE]  the stored connection
 Passwords come from ~/.pgpass or PGPASSWORD; Posicast never stores them.</source>
         <translation>Die Laborbibliothek auf einem PostgreSQL-Server.
@@ -868,8 +807,8 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>was tun? init, status oder config</translation>
     </message>
     <message>
-        <source>unknown action '%1' (init, status or config)</source>
-        <translation>unbekannte Aktion '%1' (init, status oder config)</translation>
+        <source>unknown action &apos;%1&apos; (init, status or config)</source>
+        <translation>unbekannte Aktion &apos;%1&apos; (init, status oder config)</translation>
     </message>
     <message>
         <source>The lab library on %1 is up to date (schema %2)</source>
@@ -880,8 +819,8 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>Die Laborbibliothek auf %1 hat Schema %2 (vorher %3). Eine Rolle je Messplatz anlegen: siehe docs/lab-library.md</translation>
     </message>
     <message>
-        <source>%1: schema %2, this bench publishes as '%3', %4</source>
-        <translation>%1: Schema %2, dieser Messplatz veröffentlicht als '%3', %4</translation>
+        <source>%1: schema %2, this bench publishes as &apos;%3&apos;, %4</source>
+        <translation>%1: Schema %2, dieser Messplatz veröffentlicht als &apos;%3&apos;, %4</translation>
     </message>
     <message>
         <source>TLS</source>
@@ -912,7 +851,7 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>publish: jede Sitzung, die noch nicht auf dem Server ist.</translation>
     </message>
     <message>
-        <source>publish: who recorded (default: the login name); list: only this user's.</source>
+        <source>publish: who recorded (default: the login name); list: only this user&apos;s.</source>
         <translation>publish: wer aufgezeichnet hat (Standard: der Anmeldename); list: nur die dieses Benutzers.</translation>
     </message>
     <message>
@@ -920,11 +859,11 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>list: Name, Notizen oder ein Schlagwort enthalten TEXT.</translation>
     </message>
     <message>
-        <source>list: only this rig's sessions.</source>
+        <source>list: only this rig&apos;s sessions.</source>
         <translation>list: nur die Sitzungen dieses Prüfstands.</translation>
     </message>
     <message>
-        <source>list: only this bench's sessions.</source>
+        <source>list: only this bench&apos;s sessions.</source>
         <translation>list: nur die Sitzungen dieses Messplatzes.</translation>
     </message>
     <message>
@@ -968,24 +907,8 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
   sessions export|whatif ID --server URL ... (wie für lokale Sitzungen)</translation>
     </message>
     <message>
-        <source>unknown action '%1' (publish, list, show, export or whatif with --server)</source>
-        <translation>unbekannte Aktion '%1' (publish, list, show, export oder whatif mit --server)</translation>
-    </message>
-    <message>
-        <source>Lists, shows, exports, deletes and re-runs (what if) recorded sessions.
-  sessions list [--search TEXT]
-  sessions show ID
-  sessions export ID --format csv|mat --out FILE
-  sessions delete ID
-  sessions whatif ID --shaper METHOD [--adaptive|--no-adaptive] [--modes model|paper] [--record]
-  sessions publish ID|--all --server URL; list, show, export, whatif --server URL: the lab library</source>
-        <translation>Listet, zeigt, exportiert, löscht und rechnet aufgezeichnete Sitzungen neu (was wäre wenn).
-  sessions list [--search TEXT]
-  sessions show ID
-  sessions export ID --format csv|mat --out DATEI
-  sessions delete ID
-  sessions whatif ID --shaper METHODE [--adaptive|--no-adaptive] [--modes model|paper] [--record]
-  sessions publish ID|--all --server URL; list, show, export, whatif --server URL: die Laborbibliothek</translation>
+        <source>unknown action &apos;%1&apos; (publish, list, show, export or whatif with --server)</source>
+        <translation>unbekannte Aktion &apos;%1&apos; (publish, list, show, export oder whatif mit --server)</translation>
     </message>
     <message>
         <source>   time    from -&gt;     to   overshoot  settling(%1 %)  residual RMS  RMS acc [g]</source>
@@ -1007,32 +930,365 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <source>not settled</source>
         <translation>nicht eingeschwungen</translation>
     </message>
+    <message>
+        <source>Loop rate [Hz] (default 1000).</source>
+        <translation>Schleifenrate [Hz] (Vorgabe 1000).</translation>
+    </message>
+    <message>
+        <source>HZ</source>
+        <translation>HZ</translation>
+    </message>
+    <message>
+        <source>Measure this long [s] (default 10).</source>
+        <translation>So lange messen [s] (Vorgabe 10).</translation>
+    </message>
+    <message>
+        <source>Measure the real-time worker&apos;s wake-up lateness on this machine (as cyclictest does).</source>
+        <translation>Die Aufwachverspätung des Echtzeit-Workers auf diesem Rechner messen (wie cyclictest).</translation>
+    </message>
+    <message>
+        <source>--rate: %1 Hz is outside 1 to 100000 Hz</source>
+        <translation>--rate: %1 Hz liegt außerhalb von 1 bis 100000 Hz</translation>
+    </message>
+    <message>
+        <source>--duration: %1 s is outside (0, 86400] s</source>
+        <translation>--duration: %1 s liegt außerhalb von (0, 86400] s</translation>
+    </message>
+    <message>
+        <source>Pacing loop at %1 Hz for %2 s: %3%4</source>
+        <translation>Taktschleife mit %1 Hz für %2 s: %3%4</translation>
+    </message>
+    <message>
+        <source>Wake-up lateness over %1 wake-ups: p50 %2 us, p99 %3 us, p99.9 %4 us, max %5 us</source>
+        <translation>Aufwachverspätung über %1 Aufwachvorgänge: p50 %2 us, p99 %3 us, p99,9 %4 us, max %5 us</translation>
+    </message>
+    <message>
+        <source>Missed deadlines (woke more than one period late) %1, ticks skipped %2</source>
+        <translation>Verpasste Termine (mehr als eine Periode zu spät aufgewacht) %1, übersprungene Takte %2</translation>
+    </message>
+    <message>
+        <source>Measure the real-time loop&apos;s wake-up lateness on this machine (as cyclictest).</source>
+        <translation>Die Aufwachverspätung der Echtzeitschleife auf diesem Rechner messen (wie cyclictest).</translation>
+    </message>
+    <message>
+        <source>Also design this impulse shaper from the computed modes: %1.</source>
+        <translation>Zusätzlich diesen Impulsformer aus den berechneten Moden entwerfen: %1.</translation>
+    </message>
+    <message>
+        <source>--method: &apos;%1&apos; is not an impulse shaper (%2)</source>
+        <translation>--method: &apos;%1&apos; ist kein Impulsformer (%2)</translation>
+    </message>
+    <message>
+        <source>gain %1</source>
+        <translation>Verstärkung %1</translation>
+    </message>
+    <message>
+        <source>integrator</source>
+        <translation>Integrator</translation>
+    </message>
+    <message>
+        <source>real pole %1 rad/s</source>
+        <translation>reeller Pol %1 rad/s</translation>
+    </message>
+    <message>
+        <source>real zero %1 rad/s</source>
+        <translation>reelle Nullstelle %1 rad/s</translation>
+    </message>
+    <message>
+        <source>complex pole pair %1 rad/s, zeta %2</source>
+        <translation>konjugiert komplexes Polpaar %1 rad/s, zeta %2</translation>
+    </message>
+    <message>
+        <source>complex zero pair %1 rad/s, zeta %2</source>
+        <translation>konjugiert komplexes Nullstellenpaar %1 rad/s, zeta %2</translation>
+    </message>
+    <message>
+        <source>lead/lag zero %1, pole %2 rad/s</source>
+        <translation>Lead/Lag Nullstelle %1, Pol %2 rad/s</translation>
+    </message>
+    <message>
+        <source>notch %1 rad/s, zeta %2 / %3</source>
+        <translation>Kerbfilter %1 rad/s, zeta %2 / %3</translation>
+    </message>
+    <message>
+        <source>F&apos;s order (pole count, 0 to 8); default: the lowest of 0 to 4 that keeps the band.</source>
+        <translation>Ordnung von F (Zahl der Pole, 0 bis 8); Standard: die niedrigste von 0 bis 4, die das Band einhält.</translation>
+    </message>
+    <message>
+        <source>Write the design with the new F to FILE.</source>
+        <translation>Den Entwurf mit dem neuen F in DATEI schreiben.</translation>
+    </message>
+    <message>
+        <source>Shape the prefilter F automatically so that alpha &lt;= |F T_i| &lt;= beta for every plant of the family over each tracking spec&apos;s range, with G as it is. Exit status 1 when no F of the order keeps the band.</source>
+        <translation>Das Vorfilter F automatisch so formen, dass alpha &lt;= |F T_i| &lt;= beta für jede Strecke der Familie im Bereich jeder Führungsvorgabe gilt, bei unverändertem G. Rückgabewert 1, wenn kein F dieser Ordnung das Band einhält.</translation>
+    </message>
+    <message>
+        <source>--order must be from 0 to 8, got %1</source>
+        <translation>--order muss von 0 bis 8 sein, war %1</translation>
+    </message>
+    <message>
+        <source>Prefilter for &apos;%1&apos;: order %2 (%3)</source>
+        <translation>Vorfilter für &apos;%1&apos;: Ordnung %2 (%3)</translation>
+    </message>
+    <message>
+        <source>band margin %1 dB (the least distance of |F T_i| inside [alpha, beta] over the grid)</source>
+        <translation>Bandreserve %1 dB (der kleinste Abstand von |F T_i| innerhalb von [alpha, beta] auf dem Gitter)</translation>
+    </message>
+    <message>
+        <source>Structures tried (best band margin [dB]):</source>
+        <translation>Versuchte Strukturen (beste Bandreserve [dB]):</translation>
+    </message>
+    <message>
+        <source>Written to %1</source>
+        <translation>Nach %1 geschrieben</translation>
+    </message>
+    <message>
+        <source>F keeps every plant inside [alpha, beta].</source>
+        <translation>F hält jede Strecke innerhalb von [alpha, beta].</translation>
+    </message>
+    <message>
+        <source>No F of this order keeps every plant inside [alpha, beta]; this is the least violation.</source>
+        <translation>Kein F dieser Ordnung hält jede Strecke innerhalb von [alpha, beta]; dies ist die kleinste Verletzung.</translation>
+    </message>
+    <message>
+        <source>G&apos;s structure: i, z, p, cz, cp with counts (integrators, real zeros and poles, complex zero and pole pairs), e.g. z1p2; default: that of the design&apos;s G.</source>
+        <translation>Struktur von G: i, z, p, cz, cp mit Anzahlen (Integratoren, reelle Null- und Polstellen, komplexe Nullstellen- und Polpaare), z. B. z1p2; Standard: die des G im Entwurf.</translation>
+    </message>
+    <message>
+        <source>SPEC</source>
+        <translation>STRUKTUR</translation>
+    </message>
+    <message>
+        <source>Start from the design&apos;s G (local refinement only) instead of from scratch.</source>
+        <translation>Vom G des Entwurfs ausgehen (nur lokale Verfeinerung) statt von vorn.</translation>
+    </message>
+    <message>
+        <source>Keep the design&apos;s F instead of shaping a new one for the new G.</source>
+        <translation>Das F des Entwurfs behalten, statt für das neue G ein neues zu formen.</translation>
+    </message>
+    <message>
+        <source>Seed of the global stage (default 1).</source>
+        <translation>Startwert der globalen Stufe (Standard 1).</translation>
+    </message>
+    <message>
+        <source>Write the design with the new G (and F) to FILE.</source>
+        <translation>Den Entwurf mit dem neuen G (und F) in DATEI schreiben.</translation>
+    </message>
+    <message>
+        <source>Shape G automatically: the structure&apos;s G that meets every bound at every design frequency, keeps every plant stable and has the lowest high-frequency gain; then F for it. Exit status 1 when no feasible G was found.</source>
+        <translation>G automatisch formen: das G der Struktur, das jede Schranke bei jeder Entwurfsfrequenz einhält, jede Strecke stabil hält und die kleinste Hochfrequenzverstärkung hat; danach F dazu. Rückgabewert 1, wenn kein zulässiges G gefunden wurde.</translation>
+    </message>
+    <message>
+        <source>Loop shaping of &apos;%1&apos;, structure %2, %3</source>
+        <translation>Loop-Shaping von &apos;%1&apos;, Struktur %2, %3</translation>
+    </message>
+    <message>
+        <source>from the current G</source>
+        <translation>vom aktuellen G aus</translation>
+    </message>
+    <message>
+        <source>from scratch</source>
+        <translation>von vorn</translation>
+    </message>
+    <message>
+        <source>high-frequency gain lim |s^%1 G(s)|: %2 (%3 dB); the design&apos;s G before: %4 (%5 dB)</source>
+        <translation>Hochfrequenzverstärkung lim |s^%1 G(s)|: %2 (%3 dB); das G des Entwurfs vorher: %4 (%5 dB)</translation>
+    </message>
+    <message>
+        <source>worst margin against the bounds %1 dB over %2 constraint frequencies; slowest closed-loop pole %3 1/s</source>
+        <translation>kleinste Reserve gegen die Schranken %1 dB über %2 Nebenbedingungsfrequenzen; langsamster Pol des geschlossenen Kreises %3 1/s</translation>
+    </message>
+    <message>
+        <source>%1 evaluations in %2 s; first feasible G after %3 evaluations (%4 s)</source>
+        <translation>%1 Auswertungen in %2 s; erstes zulässiges G nach %3 Auswertungen (%4 s)</translation>
+    </message>
+    <message>
+        <source>(band margin %1 dB)</source>
+        <translation>(Bandreserve %1 dB)</translation>
+    </message>
+    <message>
+        <source>G meets every bound and keeps every plant stable.</source>
+        <translation>G hält jede Schranke ein und jede Strecke stabil.</translation>
+    </message>
+    <message>
+        <source>No feasible G found for this structure; this is the last point tried.</source>
+        <translation>Kein zulässiges G für diese Struktur gefunden; dies ist der zuletzt versuchte Punkt.</translation>
+    </message>
+    <message>
+        <source>usage: qft bounds|check|prefilter|shape --design FILE|builtin:pendulum [--json]</source>
+        <translation>Aufruf: qft bounds|check|prefilter|shape --design DATEI|builtin:pendulum [--json]</translation>
+    </message>
+    <message>
+        <source>unknown qft command &apos;%1&apos; (bounds, check, prefilter or shape)</source>
+        <translation>unbekannter qft-Befehl &apos;%1&apos; (bounds, check, prefilter oder shape)</translation>
+    </message>
+    <message>
+        <source>QFT design: bounds per frequency and phase, check over the plant family, automatic loop and prefilter shaping.</source>
+        <translation>QFT-Entwurf: Schranken je Frequenz und Phase, Prüfung über die Streckenfamilie, automatisches Formen von Regler und Vorfilter.</translation>
+    </message>
+    <message>
+        <source>Shaper method: %1 (any case).</source>
+        <translation>Formermethode: %1 (Groß-/Kleinschreibung beliebig).</translation>
+    </message>
+    <message>
+        <source>--db names the library for --record; give --record too (or use &apos;posicast-cli sessions --db&apos;)</source>
+        <translation>--db nennt die Bibliothek für --record; geben Sie auch --record an (oder verwenden Sie &apos;posicast-cli sessions --db&apos;)</translation>
+    </message>
+    <message>
+        <source>--adaptive needs a shaper (--shaper METHOD other than off)</source>
+        <translation>--adaptive braucht einen Former (--shaper METHODE, nicht off)</translation>
+    </message>
+    <message>
+        <source>%1 frames after them were not recorded.</source>
+        <translation>Die %1 Frames danach wurden nicht aufgezeichnet.</translation>
+    </message>
+    <message>
+        <source>Adaptation kept the last good shaper on %1 ticks (estimate at a guard limit) and refused a redesign on %2</source>
+        <translation>Die Adaption behielt den letzten guten Former in %1 Takten (Schätzung an einer Schutzgrenze) und verweigerte einen Neuentwurf in %2</translation>
+    </message>
+    <message>
+        <source>Timing: %1 ticks in %2 s wall (%3 x real time); step mean %4 us, max %5 us; frames dropped %6</source>
+        <translation>Zeitverhalten: %1 Takte in %2 s Wanduhrzeit (%3-fache Echtzeit); Schritt Mittel %4 us, max %5 us; verworfene Frames %6</translation>
+    </message>
+    <message>
+        <source>Pacing: %1%2</source>
+        <translation>Taktung: %1%2</translation>
+    </message>
+    <message>
+        <source>lateness</source>
+        <translation>Verspätung</translation>
+    </message>
+    <message>
+        <source>compute</source>
+        <translation>Rechnen</translation>
+    </message>
+    <message>
+        <source>exchange wait</source>
+        <translation>Warten auf den Prüfstand</translation>
+    </message>
+    <message>
+        <source>  %1: p50 %2 us, p99 %3 us, p99.9 %4 us, max %5 us</source>
+        <translation>  %1: p50 %2 us, p99 %3 us, p99,9 %4 us, max %5 us</translation>
+    </message>
+    <message>
+        <source>  missed deadlines %1, skipped ticks %2 (missed deadlines are skipped, the phase is kept)</source>
+        <translation>  verpasste Termine %1, übersprungene Takte %2 (verpasste Termine werden übersprungen, die Phase bleibt)</translation>
+    </message>
+    <message>
+        <source>The metrics cover the healthy part before the fault only: 0 to %1 s.</source>
+        <translation>Die Kennwerte decken nur den fehlerfreien Teil vor dem Fehler ab: 0 bis %1 s.</translation>
+    </message>
+    <message>
+        <source>The rig acknowledged STOP and holds its safe value.</source>
+        <translation>Der Prüfstand hat STOP bestätigt und hält seinen sicheren Wert.</translation>
+    </message>
+    <message>
+        <source>The rig did not acknowledge STOP within %1 s.</source>
+        <translation>Der Prüfstand hat STOP nicht innerhalb von %1 s bestätigt.</translation>
+    </message>
+    <message>
+        <source>whatif needs --shaper METHOD (%1)</source>
+        <translation>whatif braucht --shaper METHODE (%1)</translation>
+    </message>
+    <message>
+        <source>%1 chunks ok (%2 recorded without checksums: lengths and min/max checked)</source>
+        <translation>%1 Blöcke in Ordnung (%2 ohne Prüfsumme aufgezeichnet: Längen und Min/Max geprüft)</translation>
+    </message>
+    <message>
+        <source>%1 chunks ok</source>
+        <translation>%1 Blöcke in Ordnung</translation>
+    </message>
+    <message>
+        <source>Session %1: DAMAGED</source>
+        <translation>Sitzung %1: BESCHÄDIGT</translation>
+    </message>
+    <message>
+        <source>whatif: the shaper to re-run with (%1).</source>
+        <translation>whatif: der Former für die Wiederholung (%1).</translation>
+    </message>
+    <message>
+        <source>Lists, shows, exports, deletes, verifies and re-runs (what if) recorded sessions.
+  sessions list [--search TEXT]
+  sessions show ID
+  sessions export ID --format csv|mat --out FILE
+  sessions delete ID
+  sessions verify [ID]
+  sessions whatif ID --shaper METHOD [--adaptive|--no-adaptive] [--modes model|paper] [--record]
+  sessions publish ID|--all --server URL; list, show, export, whatif --server URL: the lab library</source>
+        <translation>Listet, zeigt, exportiert, löscht, prüft und rechnet aufgezeichnete Sitzungen neu (was wäre wenn).
+  sessions list [--search TEXT]
+  sessions show ID
+  sessions export ID --format csv|mat --out DATEI
+  sessions delete ID
+  sessions verify [ID]
+  sessions whatif ID --shaper METHODE [--adaptive|--no-adaptive] [--modes model|paper] [--record]
+  sessions publish ID|--all --server URL; list, show, export, whatif --server URL: die Laborbibliothek</translation>
+    </message>
+    <message>
+        <source>say what to do: list, show, export, delete, verify or whatif</source>
+        <translation>sagen Sie, was zu tun ist: list, show, export, delete, verify oder whatif</translation>
+    </message>
+    <message>
+        <source>unknown action &apos;%1&apos; (list, show, export, delete, verify or whatif)</source>
+        <translation>unbekannte Aktion &apos;%1&apos; (list, show, export, delete, verify oder whatif)</translation>
+    </message>
+    <message>
+        <source>List, show, export (CSV, MAT), delete, verify or re-run (what if) recorded sessions.</source>
+        <translation>Aufgezeichnete Sitzungen auflisten, zeigen, exportieren (CSV, MAT), löschen, prüfen oder neu rechnen (was wäre wenn).</translation>
+    </message>
+    <message>
+        <source>Design an impulse shaper (any of the registry&apos;s) for one or more modes.</source>
+        <translation>Einen Impulsformer (beliebig aus dem Register) für eine oder mehrere Moden entwerfen.</translation>
+    </message>
+    <message>
+        <source>%1: &apos;%2&apos; is not one of %3</source>
+        <translation>%1: &apos;%2&apos; ist keine der Methoden %3</translation>
+    </message>
+</context>
+<context>
+    <name>posicast::cli::RealTimeOptions</name>
+    <message>
+        <source>Real-time scheduling: fifo (SCHED_FIFO when permitted, else the best nice value) or other (default fifo).</source>
+        <translation>Echtzeit-Scheduling: fifo (SCHED_FIFO, wenn erlaubt, sonst der beste nice-Wert) oder other (Vorgabe fifo).</translation>
+    </message>
+    <message>
+        <source>POLICY</source>
+        <translation>STRATEGIE</translation>
+    </message>
+    <message>
+        <source>SCHED_FIFO priority of the worker, 1 to 99 (default 80; the serial I/O thread runs one above).</source>
+        <translation>SCHED_FIFO-Priorität des Workers, 1 bis 99 (Vorgabe 80; der serielle E/A-Thread läuft eine darüber).</translation>
+    </message>
+    <message>
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <source>Pin the worker to this CPU (default: any).</source>
+        <translation>Den Worker an diese CPU binden (Vorgabe: beliebig).</translation>
+    </message>
+    <message>
+        <source>Busy-wait this long before each deadline instead of sleeping [us] (default 0: off).</source>
+        <translation>So lange vor jedem Termin aktiv warten statt zu schlafen [us] (Vorgabe 0: aus).</translation>
+    </message>
+    <message>
+        <source>US</source>
+        <translation>US</translation>
+    </message>
+    <message>
+        <source>Do not lock the process&apos;s memory (mlockall).</source>
+        <translation>Den Speicher des Prozesses nicht sperren (mlockall).</translation>
+    </message>
+    <message>
+        <source>--policy: &apos;%1&apos; is not fifo or other</source>
+        <translation>--policy: &apos;%1&apos; ist weder fifo noch other</translation>
+    </message>
 </context>
 <context>
     <name>posicast::cli::ShaperOptions</name>
     <message>
-        <source>Shaper method: zv, zvd, zvdd or ei.</source>
-        <translation>Shaper-Verfahren: zv, zvd, zvdd oder ei.</translation>
-    </message>
-    <message>
-        <source>Tolerable vibration V of the EI shaper, 0 to 0.15 (default 0.05).</source>
-        <translation>Tolerierbare Schwingung V des EI-Shapers, 0 bis 0,15 (Vorgabe 0,05).</translation>
-    </message>
-    <message>
         <source>A mode to shape for: natural frequency [rad/s] and damping ratio, e.g. 12.5,0.05 (repeatable).</source>
         <translation>Eine zu formende Mode: Eigenfrequenz [rad/s] und Dämpfungsgrad, z. B. 12.5,0.05 (wiederholbar).</translation>
-    </message>
-    <message>
-        <source>--method is required (zv, zvd, zvdd or ei)</source>
-        <translation>--method ist erforderlich (zv, zvd, zvdd oder ei)</translation>
-    </message>
-    <message>
-        <source>--method: &apos;%1&apos; is not a method (zv, zvd, zvdd or ei)</source>
-        <translation>--method: &apos;%1&apos; ist kein Verfahren (zv, zvd, zvdd oder ei)</translation>
-    </message>
-    <message>
-        <source>--vtol applies to --method ei only</source>
-        <translation>--vtol gilt nur für --method ei</translation>
     </message>
     <message>
         <source>--mode WN,ZETA is required (natural frequency in rad/s, damping ratio)</source>
@@ -1041,6 +1297,53 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>--mode: &apos;%1&apos; is not WN,ZETA (e.g. 12.5,0.05)</source>
         <translation>--mode: &apos;%1&apos; ist nicht WN,ZETA (z. B. 12.5,0.05)</translation>
+    </message>
+    <message>
+        <source>Shaper method: %1 (any case).</source>
+        <translation>Formermethode: %1 (Groß-/Kleinschreibung beliebig).</translation>
+    </message>
+    <message>
+        <source>Tolerable vibration V of the EI shapers, %1 to %2 (default %3).</source>
+        <translation>Tolerierbare Schwingung V der EI-Former, %1 bis %2 (Vorgabe %3).</translation>
+    </message>
+    <message>
+        <source>--method is required (%1)</source>
+        <translation>--method ist erforderlich (%1)</translation>
+    </message>
+    <message>
+        <source>--method: &apos;%1&apos; is not an impulse shaper (%2)</source>
+        <translation>--method: &apos;%1&apos; ist kein Impulsformer (%2)</translation>
+    </message>
+    <message>
+        <source>--vtol applies to the EI shapers only, not to %1</source>
+        <translation>--vtol gilt nur für die EI-Former, nicht für %1</translation>
+    </message>
+</context>
+<context>
+    <name>posicast::control</name>
+    <message>
+        <source>Off</source>
+        <translation>Aus</translation>
+    </message>
+    <message>
+        <source>ZV / delayed input</source>
+        <translation>ZV / verzögerter Eingang</translation>
+    </message>
+    <message>
+        <source>ZVD</source>
+        <translation>ZVD</translation>
+    </message>
+    <message>
+        <source>ZVDD</source>
+        <translation>ZVDD</translation>
+    </message>
+    <message>
+        <source>EI (extra insensitive)</source>
+        <translation>EI (besonders unempfindlich)</translation>
+    </message>
+    <message>
+        <source>Pole/zero cancellation</source>
+        <translation>Pol-/Nullstellenkompensation</translation>
     </message>
 </context>
 <context>
@@ -1098,10 +1401,6 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>&apos;%1&apos; ist keines von knob, steps, square, setpoints</translation>
     </message>
     <message>
-        <source>&apos;%1&apos; is not one of off, zv, zvd, zvdd, ei, pz</source>
-        <translation>&apos;%1&apos; ist keines von off, zv, zvd, zvdd, ei, pz</translation>
-    </message>
-    <message>
         <source>needs 1 to %1 modes</source>
         <translation>braucht 1 bis %1 Moden</translation>
     </message>
@@ -1120,10 +1419,6 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>must be &quot;model&quot;, &quot;paper&quot; or a list of {&quot;wn&quot;, &quot;zeta&quot;}</source>
         <translation>muss &quot;model&quot;, &quot;paper&quot; oder eine Liste von {&quot;wn&quot;, &quot;zeta&quot;} sein</translation>
-    </message>
-    <message>
-        <source>must be in (0, 0.15] (Singhose&apos;s fit)</source>
-        <translation>muss in (0, 0,15] liegen (Singhoses Näherung)</translation>
     </message>
     <message>
         <source>must be in (0, 1)</source>
@@ -1188,6 +1483,18 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>gain K1</source>
         <translation>Verstärkung K1</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not one of %2</source>
+        <translation>&apos;%1&apos; ist keiner von %2</translation>
+    </message>
+    <message>
+        <source>must be in [%1, %2], the EI shapers&apos; tolerable vibration (got %3)</source>
+        <translation>muss in [%1, %2] liegen, der tolerierbaren Schwingung der EI-Former (erhalten: %3)</translation>
+    </message>
+    <message>
+        <source>must be from 0 to 0.1 s</source>
+        <translation>muss zwischen 0 und 0,1 s liegen</translation>
     </message>
 </context>
 <context>
@@ -1306,6 +1613,10 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <source>the rig on %1 came back as a different rig (%2)</source>
         <translation>der Prüfstand an %1 kam als ein anderer Prüfstand zurück (%2)</translation>
     </message>
+    <message>
+        <source>the rig on %1 restarted during the run (HELLO while running)</source>
+        <translation>der Prüfstand an %1 hat während des Laufs neu gestartet (HELLO im Lauf)</translation>
+    </message>
 </context>
 <context>
     <name>posicast::rig::SerialRig</name>
@@ -1352,6 +1663,10 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>connecting to %1 was cancelled</source>
         <translation>das Verbinden mit %1 wurde abgebrochen</translation>
+    </message>
+    <message>
+        <source>no telemetry from the rig on %1 for %2 s (timeout %3 s) although commands were sent; the rig holds its safe value</source>
+        <translation>keine Telemetrie vom Prüfstand an %1 seit %2 s (Zeitgrenze %3 s), obwohl Befehle gesendet wurden; der Prüfstand hält seinen sicheren Wert</translation>
     </message>
 </context>
 <context>
@@ -1455,6 +1770,81 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source> (link %1)</source>
         <translation> (Link %1)</translation>
+    </message>
+    <message>
+        <source>Keep the simulation&apos;s state when a new host session starts (default: reset it).</source>
+        <translation>Den Zustand der Simulation behalten, wenn eine neue Host-Sitzung beginnt (Vorgabe: zurücksetzen).</translation>
+    </message>
+    <message>
+        <source>Scheduling of rigd&apos;s loop: fifo (SCHED_FIFO when permitted) or other (default fifo).</source>
+        <translation>Scheduling der Schleife von rigd: fifo (SCHED_FIFO, wenn erlaubt) oder other (Vorgabe fifo).</translation>
+    </message>
+    <message>
+        <source>POLICY</source>
+        <translation>STRATEGIE</translation>
+    </message>
+    <message>
+        <source>SCHED_FIFO priority of rigd&apos;s loop, 1 to 99 (default 80).</source>
+        <translation>SCHED_FIFO-Priorität der Schleife von rigd, 1 bis 99 (Vorgabe 80).</translation>
+    </message>
+    <message>
+        <source>--policy: &apos;%1&apos; is not fifo or other</source>
+        <translation>--policy: &apos;%1&apos; ist weder fifo noch other</translation>
+    </message>
+    <message>
+        <source>--priority: &apos;%1&apos; is not a whole number from 1 to 99</source>
+        <translation>--priority: &apos;%1&apos; ist keine ganze Zahl von 1 bis 99</translation>
+    </message>
+    <message>
+        <source>--link: %1 exists and is not a posicast-rigd link (a symbolic link to /dev/pts/N); choose another path or remove it yourself</source>
+        <translation>--link: %1 existiert und ist kein posicast-rigd-Link (ein symbolischer Link auf /dev/pts/N); einen anderen Pfad wählen oder die Datei selbst entfernen</translation>
+    </message>
+    <message>
+        <source>posicast-rigd: loop scheduling %1</source>
+        <translation>posicast-rigd: Scheduling der Schleife %1</translation>
+    </message>
+</context>
+<context>
+    <name>posicast::rigd::Server</name>
+    <message>
+        <source>fault HOST_SILENT: no COMMAND for %1 s</source>
+        <translation>Fehler HOST_SILENT: seit %1 s kein COMMAND</translation>
+    </message>
+    <message>
+        <source>host gone (no valid frame for %1 s)</source>
+        <translation>Host weg (seit %1 s kein gültiger Frame)</translation>
+    </message>
+    <message>
+        <source>fault BAD_COMMAND</source>
+        <translation>Fehler BAD_COMMAND</translation>
+    </message>
+    <message>
+        <source>STOP received (%1 stale COMMANDs dropped in this session)</source>
+        <translation>STOP empfangen (%1 veraltete COMMANDs in dieser Sitzung verworfen)</translation>
+    </message>
+    <message>
+        <source>STOP received</source>
+        <translation>STOP empfangen</translation>
+    </message>
+    <message>
+        <source>host connected</source>
+        <translation>Host verbunden</translation>
+    </message>
+    <message>
+        <source>new host session: simulation reset (seed %1)</source>
+        <translation>neue Host-Sitzung: Simulation zurückgesetzt (Seed %1)</translation>
+    </message>
+    <message>
+        <source>new host session: simulation state kept (--keep-state)</source>
+        <translation>neue Host-Sitzung: Zustand der Simulation behalten (--keep-state)</translation>
+    </message>
+    <message>
+        <source>safe value applied (%1 = %2 %3)</source>
+        <translation>sicherer Wert angelegt (%1 = %2 %3)</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>läuft</translation>
     </message>
 </context>
 <context>
@@ -1683,7 +2073,7 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>Exportieren…</translation>
     </message>
     <message>
-        <source>Publish this bench's sessions</source>
+        <source>Publish this bench&apos;s sessions</source>
         <translation>Sitzungen dieses Messplatzes veröffentlichen</translation>
     </message>
     <message>
@@ -1695,8 +2085,8 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>Kein Laborserver eingestellt: seine URL eingeben und verbinden.</translation>
     </message>
     <message>
-        <source>Connected to %1 as bench '%2'%3</source>
-        <translation>Verbunden mit %1 als Messplatz '%2'%3</translation>
+        <source>Connected to %1 as bench &apos;%2&apos;%3</source>
+        <translation>Verbunden mit %1 als Messplatz &apos;%2&apos;%3</translation>
     </message>
     <message>
         <source> (not encrypted: the server offers no TLS)</source>
@@ -1719,8 +2109,8 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>vollständig</translation>
     </message>
     <message>
-        <source>Published by bench '%1': read-only here</source>
-        <translation>Von Messplatz '%1' veröffentlicht: hier nur lesbar</translation>
+        <source>Published by bench &apos;%1&apos;: read-only here</source>
+        <translation>Von Messplatz &apos;%1&apos; veröffentlicht: hier nur lesbar</translation>
     </message>
     <message>
         <source>Select a session.</source>
@@ -1731,10 +2121,10 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>%1 Sitzungen ausgewählt.</translation>
     </message>
     <message>
-        <source>Session %1 of bench '%2', recorded by %3
+        <source>Session %1 of bench &apos;%2&apos;, recorded by %3
 started %4, published %5
 %6 at %7 Hz, %8 frames, shaper %9</source>
-        <translation>Sitzung %1 von Messplatz '%2', aufgezeichnet von %3
+        <translation>Sitzung %1 von Messplatz &apos;%2&apos;, aufgezeichnet von %3
 begonnen %4, veröffentlicht %5
 %6 mit %7 Hz, %8 Frames, Shaper %9</translation>
     </message>
@@ -1751,8 +2141,8 @@ begonnen %4, veröffentlicht %5
         <translation>Sitzung %1 wird abgeholt…</translation>
     </message>
     <message>
-        <source>Connected to %1 as bench '%2'</source>
-        <translation>Verbunden mit %1 als Messplatz '%2'</translation>
+        <source>Connected to %1 as bench &apos;%2&apos;</source>
+        <translation>Verbunden mit %1 als Messplatz &apos;%2&apos;</translation>
     </message>
     <message>
         <source>Fetching session %1 failed: %2</source>
@@ -1767,8 +2157,8 @@ begonnen %4, veröffentlicht %5
         <translation>CSV (*.csv);;MATLAB (*.mat)</translation>
     </message>
     <message>
-        <source>writing '%1' failed</source>
-        <translation>Schreiben von '%1' fehlgeschlagen</translation>
+        <source>writing &apos;%1&apos; failed</source>
+        <translation>Schreiben von &apos;%1&apos; fehlgeschlagen</translation>
     </message>
     <message>
         <source>Export failed</source>
@@ -1777,6 +2167,17 @@ begonnen %4, veröffentlicht %5
     <message>
         <source>Publishing local session %1: %2 of %3 frames</source>
         <translation>Lokale Sitzung %1 wird veröffentlicht: %2 von %3 Frames</translation>
+    </message>
+</context>
+<context>
+    <name>posicast::ui::LatenessHistogram</name>
+    <message>
+        <source>Wake-up lateness of the ticks (start minus deadline): how many fell into each bin, on a log scale</source>
+        <translation>Aufwachverspätung der Takte (Start minus Termin): wie viele in jedes Intervall fielen, logarithmisch</translation>
+    </message>
+    <message>
+        <source>%1m</source>
+        <translation>%1m</translation>
     </message>
 </context>
 <context>
@@ -2546,34 +2947,6 @@ Experiment %7</translation>
         <translation>Geformter oder roher Sollwert in den Regelkreis (F2). Der Shaper läuft auch ausgeschaltet weiter, daher ist das Zurückschalten stoßfrei.</translation>
     </message>
     <message>
-        <source>Off</source>
-        <translation>Aus</translation>
-    </message>
-    <message>
-        <source>ZV / delayed input</source>
-        <translation>ZV / verzögerter Eingang</translation>
-    </message>
-    <message>
-        <source>ZVD</source>
-        <translation>ZVD</translation>
-    </message>
-    <message>
-        <source>ZVDD</source>
-        <translation>ZVDD</translation>
-    </message>
-    <message>
-        <source>EI (extra insensitive)</source>
-        <translation>EI (extra unempfindlich)</translation>
-    </message>
-    <message>
-        <source>Multi-mode (ZVD per mode)</source>
-        <translation>Mehrmodal (ZVD je Mode)</translation>
-    </message>
-    <message>
-        <source>Pole/zero cancellation</source>
-        <translation>Pol-/Nullstellenkompensation</translation>
-    </message>
-    <message>
         <source> %</source>
         <translation> %</translation>
     </message>
@@ -2780,14 +3153,6 @@ Experiment %7</translation>
         <translation>Standardabweichung der Taktperiode und ihre größte Abweichung</translation>
     </message>
     <message>
-        <source>Overruns:</source>
-        <translation>Überläufe:</translation>
-    </message>
-    <message>
-        <source>Ticks that started more than one period late</source>
-        <translation>Takte, die mehr als eine Periode zu spät begannen</translation>
-    </message>
-    <message>
         <source>Dropped frames:</source>
         <translation>Verworfene Frames:</translation>
     </message>
@@ -2822,6 +3187,118 @@ Experiment %7</translation>
     <message>
         <source>%1 µs (max %2 µs)</source>
         <translation>%1 µs (max. %2 µs)</translation>
+    </message>
+    <message>
+        <source>Pacing:</source>
+        <translation>Taktung:</translation>
+    </message>
+    <message>
+        <source>The scheduling the worker thread got, and what it asked for and was refused</source>
+        <translation>Das Scheduling, das der Worker-Thread bekam, und was er anforderte und nicht bekam</translation>
+    </message>
+    <message>
+        <source>Lateness:</source>
+        <translation>Verspätung:</translation>
+    </message>
+    <message>
+        <source>Wake-up lateness of the ticks (start minus deadline): median, 99th and 99.9th percentile, largest</source>
+        <translation>Aufwachverspätung der Takte (Start minus Termin): Median, 99. und 99,9. Perzentil, größte</translation>
+    </message>
+    <message>
+        <source>Missed deadlines:</source>
+        <translation>Verpasste Termine:</translation>
+    </message>
+    <message>
+        <source>Ticks that woke more than one period after their deadline; the deadlines they missed are skipped and the phase is kept</source>
+        <translation>Takte, die mehr als eine Periode nach ihrem Termin aufwachten; die verpassten Termine werden übersprungen, die Phase bleibt</translation>
+    </message>
+    <message>
+        <source>Compute:</source>
+        <translation>Rechnen:</translation>
+    </message>
+    <message>
+        <source>One pass of the pipeline without the wait for the rig: median, 99th percentile, largest</source>
+        <translation>Ein Durchlauf der Pipeline ohne das Warten auf den Prüfstand: Median, 99. Perzentil, größter</translation>
+    </message>
+    <message>
+        <source>Rig wait:</source>
+        <translation>Warten auf den Prüfstand:</translation>
+    </message>
+    <message>
+        <source>How long each tick waited for the rig&apos;s reply: median, 99th percentile, largest</source>
+        <translation>Wie lange jeder Takt auf die Antwort des Prüfstands wartete: Median, 99. Perzentil, längste</translation>
+    </message>
+    <message>
+        <source>Real time (next run)</source>
+        <translation>Echtzeit (nächster Lauf)</translation>
+    </message>
+    <message>
+        <source>SCHED_FIFO (when permitted)</source>
+        <translation>SCHED_FIFO (wenn erlaubt)</translation>
+    </message>
+    <message>
+        <source>SCHED_OTHER, best nice value</source>
+        <translation>SCHED_OTHER, bester nice-Wert</translation>
+    </message>
+    <message>
+        <source>SCHED_FIFO needs RLIMIT_RTPRIO or CAP_SYS_NICE; without them the worker falls back to the best nice value and says so above</source>
+        <translation>SCHED_FIFO braucht RLIMIT_RTPRIO oder CAP_SYS_NICE; ohne sie nimmt der Worker den besten nice-Wert und zeigt das oben an</translation>
+    </message>
+    <message>
+        <source>SCHED_FIFO priority of the worker; the serial I/O thread runs one above</source>
+        <translation>SCHED_FIFO-Priorität des Workers; der serielle E/A-Thread läuft eine darüber</translation>
+    </message>
+    <message>
+        <source>any</source>
+        <translation>beliebig</translation>
+    </message>
+    <message>
+        <source>Pin the worker to this CPU</source>
+        <translation>Den Worker an diese CPU binden</translation>
+    </message>
+    <message>
+        <source> µs</source>
+        <translation> µs</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>aus</translation>
+    </message>
+    <message>
+        <source>Busy-wait this long before each deadline instead of sleeping: less lateness, one CPU kept busy</source>
+        <translation>So lange vor jedem Termin aktiv warten statt zu schlafen: weniger Verspätung, eine CPU bleibt beschäftigt</translation>
+    </message>
+    <message>
+        <source>Policy:</source>
+        <translation>Strategie:</translation>
+    </message>
+    <message>
+        <source>Priority:</source>
+        <translation>Priorität:</translation>
+    </message>
+    <message>
+        <source>CPU:</source>
+        <translation>CPU:</translation>
+    </message>
+    <message>
+        <source>Spin tail:</source>
+        <translation>Aktives Warten:</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>p50 %1 µs, p99 %2 µs, p99.9 %3 µs, max %4 µs</source>
+        <translation>p50 %1 µs, p99 %2 µs, p99,9 %3 µs, max %4 µs</translation>
+    </message>
+    <message>
+        <source>%1 (%2 ticks skipped)</source>
+        <translation>%1 (%2 Takte übersprungen)</translation>
+    </message>
+    <message>
+        <source>p50 %1 µs, p99 %2 µs, max %3 µs</source>
+        <translation>p50 %1 µs, p99 %2 µs, max %3 µs</translation>
     </message>
 </context>
 <context>
@@ -3012,10 +3489,6 @@ Experiment %7</translation>
         <translation>Name erwartet</translation>
     </message>
     <message>
-        <source>unknown spec kind &apos;%1&apos; (robustStability, outputDisturbance, inputDisturbance, tracking, controlEffort)</source>
-        <translation>unbekannte Spezifikationsart &apos;%1&apos; (robustStability, outputDisturbance, inputDisturbance, tracking, controlEffort)</translation>
-    </message>
-    <message>
         <source>unknown unit &apos;%1&apos; (dB or linear)</source>
         <translation>unbekannte Einheit &apos;%1&apos; (dB oder linear)</translation>
     </message>
@@ -3054,6 +3527,18 @@ Experiment %7</translation>
     <message>
         <source>cannot write &apos;%1&apos;: %2</source>
         <translation>&apos;%1&apos; kann nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <source>frequency, magnitudeDb and phaseDeg need the same length</source>
+        <translation>frequency, magnitudeDb und phaseDeg müssen gleich lang sein</translation>
+    </message>
+    <message>
+        <source>unknown spec kind &apos;%1&apos; (robustStability, outputDisturbance, inputDisturbance, tracking, controlEffort, inputDisturbanceEffort, sensorNoise, weightedSensitivity)</source>
+        <translation>unbekannte Spezifikationsart &apos;%1&apos; (robustStability, outputDisturbance, inputDisturbance, tracking, controlEffort, inputDisturbanceEffort, sensorNoise, weightedSensitivity)</translation>
+    </message>
+    <message>
+        <source>step figures are for tracking, outputDisturbance and inputDisturbance specs</source>
+        <translation>Sprungantwort-Kennwerte gibt es nur für die Vorgaben tracking, outputDisturbance und inputDisturbance</translation>
     </message>
 </context>
 <context>
@@ -3460,6 +3945,26 @@ Experiment %7</translation>
         <source>Edit the plant</source>
         <translation>Strecke bearbeiten</translation>
     </message>
+    <message>
+        <source>|u/dI| max</source>
+        <translation>|u/dI| max</translation>
+    </message>
+    <message>
+        <source>|u/n| max</source>
+        <translation>|u/n| max</translation>
+    </message>
+    <message>
+        <source>|W S| max</source>
+        <translation>|W S| max</translation>
+    </message>
+    <message>
+        <source>The phase grid of the bounds on -360..0 deg: finer is smoother and slower</source>
+        <translation>Das Phasengitter der Schranken auf -360..0 Grad: feiner ist glatter und langsamer</translation>
+    </message>
+    <message>
+        <source>Phase step of the bounds [deg]</source>
+        <translation>Phasenschritt der Schranken [Grad]</translation>
+    </message>
 </context>
 <context>
     <name>posicast::ui::qft::SpecTableModel</name>
@@ -3522,6 +4027,25 @@ Experiment %7</translation>
     <message>
         <source>a tracking spec needs &apos;alpha ; beta&apos;</source>
         <translation>eine Führungsspezifikation braucht &apos;alpha ; beta&apos;</translation>
+    </message>
+    <message>
+        <source>effort from input disturbance |GP/(1+L)|</source>
+        <translation>Stellaufwand durch Eingangsstörung |GP/(1+L)|</translation>
+    </message>
+    <message>
+        <source>sensor noise at u |G/(1+L)|</source>
+        <translation>Messrauschen am Stelleingang |G/(1+L)|</translation>
+    </message>
+    <message>
+        <source>weighted sensitivity |W/(1+L)| &lt;= 1</source>
+        <translation>gewichtete Empfindlichkeit |W/(1+L)| &lt;= 1</translation>
+    </message>
+</context>
+<context>
+    <name>rig</name>
+    <message>
+        <source>must be &quot;fifo&quot; or &quot;other&quot; (got &quot;%1&quot;)</source>
+        <translation>muss &quot;fifo&quot; oder &quot;other&quot; sein (erhalten: &quot;%1&quot;)</translation>
     </message>
 </context>
 </TS>

@@ -238,21 +238,28 @@ int runRun(const QStringList& args)
     const control::MetricOptions metricOptions;
     control::StepMeter meter(rateHz, metricOptions);
     std::vector<control::StepMetrics> steps;
+    // A latched fault: the metrics cover the healthy part before it only.
+    std::size_t healthy = 0;
+    bool faultSeen = false;
     worker.start();
     engine::Frame frame;
     const auto drain = [&] {
         bool any = false;
         while (worker.uiFrames().pop(frame)) {
             any = true;
-            if (meter.add({frame.values[engine::kChanReference], frame.values[engine::kChanOutput],
-                           frame.values[engine::kChanShapedReference], frame.values[engine::kChanAcceleration]}))
-                steps.push_back(meter.completed());
-            rec.delay.push_back(frame.values[engine::kChanDelay]);
-            rec.a.push_back(frame.values[engine::kChanEstimateA]);
-            rec.b.push_back(frame.values[engine::kChanEstimateB]);
-            rec.wn.push_back(frame.values[engine::kChanNaturalFrequency]);
-            rec.zeta.push_back(frame.values[engine::kChanDamping]);
-            rec.k1.push_back(frame.values[engine::kChanGainK1]);
+            faultSeen = faultSeen || (frame.flags & engine::kRigFault) != 0;
+            if (!faultSeen) {
+                ++healthy;
+                if (meter.add({frame.values[engine::kChanReference], frame.values[engine::kChanOutput],
+                               frame.values[engine::kChanShapedReference], frame.values[engine::kChanAcceleration]}))
+                    steps.push_back(meter.completed());
+                rec.delay.push_back(frame.values[engine::kChanDelay]);
+                rec.a.push_back(frame.values[engine::kChanEstimateA]);
+                rec.b.push_back(frame.values[engine::kChanEstimateB]);
+                rec.wn.push_back(frame.values[engine::kChanNaturalFrequency]);
+                rec.zeta.push_back(frame.values[engine::kChanDamping]);
+                rec.k1.push_back(frame.values[engine::kChanGainK1]);
+            }
             heldTicks += (frame.flags & engine::kShaperHeld) != 0;
             refusedTicks += (frame.flags & engine::kShaperRefused) != 0;
             if (framesOut) {
@@ -289,13 +296,9 @@ int runRun(const QStringList& args)
                            + tr("%1 frames after them were not recorded.").arg(recorder->framesLost()));
         err() << tr("Recorded session %1 (%2 frames)").arg(recorder->sessionId()).arg(recorder->framesCommitted()) << '\n';
     }
-    // A latched fault: the metrics cover the healthy part before it only.
     const QString faultText = !stats.rigFaulted ? QString()
                               : serialRig       ? QString::fromStdString(serialRig->faultMessage())
                                                 : QString::fromStdString(worker.pipeline().rigInfo().name + ": fault");
-    const std::size_t healthy = stats.rigFaulted ? std::min<std::size_t>(rec.output.size(), stats.firstFaultTick) : rec.output.size();
-    for (auto* v : {&rec.reference, &rec.output, &rec.acceleration, &rec.delay, &rec.a, &rec.b, &rec.wn, &rec.zeta, &rec.k1})
-        v->resize(std::min(v->size(), healthy));
 
     if (meter.finish())
         steps.push_back(meter.completed());

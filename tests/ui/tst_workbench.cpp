@@ -39,7 +39,7 @@ engine::ExperimentConfig repeatingSteps()
     r.repeat = true;
     engine::ShaperSettings shaper;
     shaper.enabled = true;
-    shaper.method = control::ShaperMethod::ZV;
+    shaper.method = posicast::control::ShaperMethod::Zv;
     shaper.modes = engine::ModeSource::Model;
     shaper.modeCount = 1;
     return Workbench::liveExperiment(r, shaper, {});

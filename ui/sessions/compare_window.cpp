@@ -106,9 +106,9 @@ void CompareWindow::refresh()
     } catch (const std::invalid_argument& e) {
         m_status->setText(QString::fromUtf8(e.what()));
     }
+    storage::MetricsWindow window;
+    window.accelerationFilter = filter;
     try {
-        storage::MetricsWindow window;
-        window.accelerationFilter = filter;
         m_metricsA = storage::sessionMetrics(*m_a, window);
         m_metricsB = storage::sessionMetrics(*m_b, window);
 
