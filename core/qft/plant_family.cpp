@@ -15,8 +15,14 @@ std::vector<double> evaluateAll(const std::vector<UncertainParameter>& parameter
                                 const char* what)
 {
     mu::Parser parser;
-    for (std::size_t i = 0; i < parameters.size(); ++i)
-        parser.DefineVar(parameters[i].name, &values[i]);
+    for (std::size_t i = 0; i < parameters.size(); ++i) {
+        try {
+            parser.DefineVar(parameters[i].name, &values[i]);
+        } catch (const mu::Parser::exception_type& ex) {
+            // muparser's own name rules (letters, digits, '_'; not a built-in function's name).
+            throw std::invalid_argument("parameter name '" + parameters[i].name + "': " + ex.GetMsg());
+        }
+    }
     std::vector<double> out;
     out.reserve(expressions.size());
     for (const std::string& e : expressions) {

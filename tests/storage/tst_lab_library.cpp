@@ -46,7 +46,8 @@ std::int64_t record(const QString& library, const Recording& r)
     info.appVersion = "test";
     info.tags = r.tags;
     info.notes = "notes of " + info.name;
-    Recorder recorder(library.toStdString(), info, fx::layout(1000.0), queue, {std::chrono::milliseconds(50), 500, 0});
+    Recorder recorder(library.toStdString(), info, fx::layout(1000.0), queue,
+                      {.commitInterval = std::chrono::milliseconds(50), .chunkSamples = 500, .maxFileBytes = 0});
     recorder.start();
     recorder.addEvent({10, event_kind::kShaperToggled, R"({"on":true})"});
     recorder.addEvent({1200, event_kind::kNote, R"({"text":"à la fin"})"});

@@ -325,6 +325,9 @@ void Workbench::tripRig(const char* reason)
 
 void Workbench::endRun(const char* tripReason)
 {
+    // A serial rig goes safe at once with the reason given here, before the worker's own end-of-run trip;
+    // a simulation is tripped once its worker has stopped (tripRig says which).
+    tripRig(tripReason);
     m_engine->stop();
     tripRig(tripReason);
     m_refreshTimer->stop();
