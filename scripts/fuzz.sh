@@ -3,10 +3,15 @@
 # on a scratch copy of its seed corpus in fuzz/corpus/NAME (the checked-in seeds are never changed).
 # Long runs: bash scripts/fuzz.sh 1800 (docs/reliability.md). JOBS harnesses run at the same time.
 # Exits non-zero if a harness finds a crash; its reproducer is left in build/fuzz/findings/NAME/.
+# FUZZ_SEED fixes libFuzzer's random seed (the suite uses 1, so that its short run is repeatable).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-5}"
 parallel="${JOBS:-1}"
+seed_option=()
+if [ -n "${FUZZ_SEED:-}" ]; then
+    seed_option=(-seed="$FUZZ_SEED")
+fi
 
 cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz
@@ -17,7 +22,7 @@ run_one() {
     local work="build/fuzz/findings/$name"
     rm -rf "$work" && mkdir -p "$work/corpus"
     # New inputs go to the scratch corpus (first directory); the seeds are read from the second.
-    if ! nice -n 19 "build/fuzz/fuzz/fuzz_$name" -max_total_time="$seconds" -timeout=120 -rss_limit_mb=2048 \
+    if ! nice -n 19 "build/fuzz/fuzz/fuzz_$name" -max_total_time="$seconds" "${seed_option[@]}" -timeout=120 -rss_limit_mb=2048 \
             -print_final_stats=1 -artifact_prefix="$work/" "$work/corpus" "fuzz/corpus/$name" \
             >"$work/log.txt" 2>&1; then
         echo "fuzz_$name: FAILED (see $work/log.txt)"
