@@ -50,6 +50,7 @@ target_include_directories(posicast_version INTERFACE "${PROJECT_BINARY_DIR}/gen
 add_subdirectory(core/control)
 add_subdirectory(core/qft)
 add_subdirectory(core/rig)
+add_subdirectory(core/io)
 add_subdirectory(core/engine)
 add_subdirectory(core/storage)
 if(POSICAST_FUZZ)

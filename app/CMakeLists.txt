@@ -11,7 +11,7 @@ posicast_set_warnings(posicast_appcommon)
 file(GLOB_RECURSE POSICAST_TRANSLATABLE_SOURCES CONFIGURE_DEPENDS
     "${PROJECT_SOURCE_DIR}/app/*.cpp" "${PROJECT_SOURCE_DIR}/app/*.hpp"
     "${PROJECT_SOURCE_DIR}/ui/*.cpp" "${PROJECT_SOURCE_DIR}/ui/*.hpp"
-    "${PROJECT_SOURCE_DIR}/core/rig/*.cpp" "${PROJECT_SOURCE_DIR}/core/engine/*.cpp"
+    "${PROJECT_SOURCE_DIR}/core/rig/*.cpp" "${PROJECT_SOURCE_DIR}/core/io/*.cpp" "${PROJECT_SOURCE_DIR}/core/engine/*.cpp"
     "${PROJECT_SOURCE_DIR}/core/storage/*.cpp")
 # The shaper registry's method labels (plain C++, marked with POSICAST_TRANSLATE_NOOP).
 list(APPEND POSICAST_TRANSLATABLE_SOURCES "${PROJECT_SOURCE_DIR}/core/control/shaper_registry.cpp")
@@ -34,7 +34,7 @@ endif()
 file(GLOB POSICAST_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp"
                                                  "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.hpp")
 qt_add_executable(posicast-cli ${POSICAST_CLI_SOURCES})
-target_link_libraries(posicast-cli PRIVATE posicast_storage posicast_engine posicast_qft posicast_qftio posicast_rig
+target_link_libraries(posicast-cli PRIVATE posicast_storage posicast_engine posicast_io posicast_qft posicast_rig
                                            posicast_control posicast_appcommon)
 posicast_set_warnings(posicast-cli)
 

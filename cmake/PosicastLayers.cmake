@@ -1,5 +1,9 @@
-# Link rules of docs/ARCHITECTURE.md, checked when CMake configures the project:
-# the math layers link no Qt at all, and nothing in core/ links Qt::Widgets or Qt::Charts.
+# Link rules of docs/ARCHITECTURE.md, checked when CMake configures the project on the real targets:
+# the math layers link no Qt at all, nothing in core/ links Qt::Widgets or Qt::Charts, and no target
+# links a layer above it (order in PosicastLayerOrder.cmake). Unused links are found by the layer check
+# (tests/layering/check_layers.cmake), which reads the sources too.
+include("${CMAKE_CURRENT_LIST_DIR}/PosicastLayerOrder.cmake")
+
 function(_posicast_forbid target pattern why)
     get_target_property(libs ${target} LINK_LIBRARIES)
     if(NOT libs)
@@ -16,11 +20,23 @@ function(posicast_check_link_rules)
     foreach(t posicast_control posicast_qft)
         _posicast_forbid(${t} "^Qt" "core/control and core/qft are plain C++ and Eigen.")
     endforeach()
-    foreach(t posicast_control posicast_qft posicast_rig posicast_engine posicast_storage)
+    foreach(t posicast_control posicast_qft posicast_rig posicast_io posicast_engine posicast_storage)
         _posicast_forbid(${t} "Widgets|Charts|posicast_ui" "nothing under core/ may use widgets.")
     endforeach()
     if(TARGET posicast_workbench)
         _posicast_forbid(posicast_workbench "Widgets|Charts|Gui|posicast_ui"
                          "the workbench (ui/workbench) is widget-free: windows use it, not the other way round.")
     endif()
+    foreach(t IN LISTS POSICAST_TARGETS)
+        list(FIND POSICAST_LAYER_ORDER ${POSICAST_TARGET_LAYER_${t}} rank)
+        get_target_property(libs ${t} LINK_LIBRARIES)
+        foreach(lib IN LISTS libs)
+            if(DEFINED POSICAST_TARGET_LAYER_${lib})
+                list(FIND POSICAST_LAYER_ORDER ${POSICAST_TARGET_LAYER_${lib}} linkedRank)
+                if(linkedRank GREATER rank)
+                    message(FATAL_ERROR "Layer rule broken: ${t} links ${lib}, a layer above it.")
+                endif()
+            endif()
+        endforeach()
+    endforeach()
 endfunction()

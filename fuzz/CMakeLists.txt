@@ -19,12 +19,5 @@ target_sources(fuzz_session_reader PRIVATE
 target_include_directories(fuzz_session_reader PRIVATE "${PROJECT_SOURCE_DIR}")
 target_link_libraries(fuzz_session_reader PRIVATE SQLite::SQLite3 Qt6::Core)
 
-# The QFT design reader as the designer and posicast-cli use it, without the widgets around it.
-add_library(posicast_qftio_fuzz STATIC "${PROJECT_SOURCE_DIR}/ui/qft/design_json.cpp")
-target_include_directories(posicast_qftio_fuzz PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(posicast_qftio_fuzz PUBLIC posicast_qft Qt6::Core)
-qt_add_resources(posicast_qftio_fuzz qft_designs_fuzz
-    PREFIX "/qft"
-    BASE "${PROJECT_SOURCE_DIR}/resources/qft"
-    FILES "${PROJECT_SOURCE_DIR}/resources/qft/pendulum.json")
-target_link_libraries(fuzz_qft_design_reader PRIVATE posicast_qftio_fuzz)
+# The QFT design reader as the designer and posicast-cli use it (core/io), without the widgets around it.
+target_link_libraries(fuzz_qft_design_reader PRIVATE posicast_io)

@@ -4,6 +4,7 @@
 set(POSICAST_LAYER_TARGET_control posicast_control)
 set(POSICAST_LAYER_TARGET_qft posicast_qft)
 set(POSICAST_LAYER_TARGET_rig posicast_rig)
+set(POSICAST_LAYER_TARGET_io posicast_io)
 set(POSICAST_LAYER_TARGET_engine posicast_engine)
 set(POSICAST_LAYER_TARGET_storage posicast_storage)
 set(POSICAST_LAYER_TARGET_ui posicast_ui)
@@ -22,7 +23,7 @@ if(TARGET posicast)
 endif()
 
 # The layers whose tests are built (the sanitize preset builds only the core ones).
-set(POSICAST_TEST_LAYERS "control;qft;rig;engine;storage;ui;app" CACHE STRING "Layers whose tests are built")
+set(POSICAST_TEST_LAYERS "control;qft;rig;io;engine;storage;ui;app" CACHE STRING "Layers whose tests are built")
 foreach(layer IN LISTS POSICAST_TEST_LAYERS)
     file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}/tst_*.cpp")
     foreach(source IN LISTS sources)
@@ -47,14 +48,25 @@ foreach(layer IN LISTS POSICAST_TEST_LAYERS)
     endforeach()
 endforeach()
 
-# The layer check as a test too, and proof that it catches what it must (fixtures that break the rules).
+# The layer check as a test too, and proof that it catches what it must: each fixture breaks one rule and
+# the check must name that violation.
 add_test(NAME layer_rules
     COMMAND "${CMAKE_COMMAND}" -DROOT=${PROJECT_SOURCE_DIR} -P "${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake")
-foreach(fixture qt_in_control widget_in_engine upward_include widget_in_workbench dock_in_workbench)
+set(POSICAST_FIXTURE_qt_in_control "core/control/bad.hpp: a Qt header in core/control")
+set(POSICAST_FIXTURE_widget_in_engine "core/engine/bad.cpp: a widget header in core/")
+set(POSICAST_FIXTURE_upward_include "core/rig/bad.cpp: core/rig includes the higher layer core/engine")
+set(POSICAST_FIXTURE_ui_includes_app "ui/bad.cpp: ui includes the higher layer app")
+set(POSICAST_FIXTURE_upward_link "posicast_rig links the higher layer posicast_storage")
+set(POSICAST_FIXTURE_unused_link "posicast_engine links posicast_qft but none of its sources includes core/qft/")
+set(POSICAST_FIXTURE_widget_in_workbench "ui/workbench/bad.cpp: a widget or GUI header in the workbench")
+set(POSICAST_FIXTURE_dock_in_workbench "ui/workbench/bad.hpp: the workbench includes a window, dock or plot")
+foreach(fixture qt_in_control widget_in_engine upward_include ui_includes_app upward_link unused_link widget_in_workbench
+                dock_in_workbench)
     add_test(NAME layer_rules_catch_${fixture}
         COMMAND "${CMAKE_COMMAND}" -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/layering/fixtures/${fixture}
                 -P "${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake")
-    set_tests_properties(layer_rules_catch_${fixture} PROPERTIES WILL_FAIL TRUE)
+    set_tests_properties(layer_rules_catch_${fixture} PROPERTIES
+        PASS_REGULAR_EXPRESSION "${POSICAST_FIXTURE_${fixture}}")
 endforeach()
 
 # Every string of the Qt layers is in translations/*.ts and translated.

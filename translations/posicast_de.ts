@@ -333,10 +333,6 @@ Befehle:
         <translation>Ein Experiment auf einem simulierten Prüfstand ohne Oberfläche ausführen.</translation>
     </message>
     <message>
-        <source>--duration: must be positive</source>
-        <translation>--duration: muss positiv sein</translation>
-    </message>
-    <message>
         <source>--seed: must be zero or positive</source>
         <translation>--seed: muss null oder positiv sein</translation>
     </message>
@@ -1244,6 +1240,10 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <source>%1: &apos;%2&apos; is not one of %3</source>
         <translation>%1: &apos;%2&apos; ist keine der Methoden %3</translation>
     </message>
+    <message>
+        <source>%1 with these options: %2</source>
+        <translation>%1 mit diesen Optionen: %2</translation>
+    </message>
 </context>
 <context>
     <name>posicast::cli::RealTimeOptions</name>
@@ -1293,10 +1293,6 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>--mode WN,ZETA is required (natural frequency in rad/s, damping ratio)</source>
         <translation>--mode WN,ZETA ist erforderlich (Eigenfrequenz in rad/s, Dämpfungsgrad)</translation>
-    </message>
-    <message>
-        <source>--mode: &apos;%1&apos; is not WN,ZETA (e.g. 12.5,0.05)</source>
-        <translation>--mode: &apos;%1&apos; ist nicht WN,ZETA (z. B. 12.5,0.05)</translation>
     </message>
     <message>
         <source>Shaper method: %1 (any case).</source>
@@ -1361,72 +1357,20 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>Ordnung über %1</translation>
     </message>
     <message>
-        <source>must be positive</source>
-        <translation>muss positiv sein</translation>
-    </message>
-    <message>
-        <source>must be zero or positive</source>
-        <translation>muss null oder positiv sein</translation>
-    </message>
-    <message>
-        <source>must be in [0, 1)</source>
-        <translation>muss in [0, 1) liegen</translation>
-    </message>
-    <message>
-        <source>must not be below payloadMassMinKg</source>
-        <translation>darf nicht unter payloadMassMinKg liegen</translation>
-    </message>
-    <message>
-        <source>needs at least one level</source>
-        <translation>braucht mindestens eine Stufe</translation>
-    </message>
-    <message>
         <source>a square wave needs amplitude and periodS</source>
         <translation>ein Rechtecksignal braucht amplitude und periodS</translation>
-    </message>
-    <message>
-        <source>must be a non-empty array of [time_s, value] pairs</source>
-        <translation>muss ein nicht leeres Feld von Paaren [Zeit_s, Wert] sein</translation>
     </message>
     <message>
         <source>must be a pair [time_s, value]</source>
         <translation>muss ein Paar [Zeit_s, Wert] sein</translation>
     </message>
     <message>
-        <source>times must be zero or positive and strictly increasing</source>
-        <translation>Zeiten müssen null oder positiv und streng steigend sein</translation>
-    </message>
-    <message>
         <source>&apos;%1&apos; is not one of knob, steps, square, setpoints</source>
         <translation>&apos;%1&apos; ist keines von knob, steps, square, setpoints</translation>
     </message>
     <message>
-        <source>needs 1 to %1 modes</source>
-        <translation>braucht 1 bis %1 Moden</translation>
-    </message>
-    <message>
-        <source>must be an object {&quot;wn&quot;: rad/s, &quot;zeta&quot;: damping}</source>
-        <translation>muss ein Objekt {&quot;wn&quot;: rad/s, &quot;zeta&quot;: Dämpfung} sein</translation>
-    </message>
-    <message>
-        <source>must be positive [rad/s]</source>
-        <translation>muss positiv sein [rad/s]</translation>
-    </message>
-    <message>
-        <source>needs both wn and zeta</source>
-        <translation>braucht sowohl wn als auch zeta</translation>
-    </message>
-    <message>
         <source>must be &quot;model&quot;, &quot;paper&quot; or a list of {&quot;wn&quot;, &quot;zeta&quot;}</source>
         <translation>muss &quot;model&quot;, &quot;paper&quot; oder eine Liste von {&quot;wn&quot;, &quot;zeta&quot;} sein</translation>
-    </message>
-    <message>
-        <source>must be in (0, 1)</source>
-        <translation>muss in (0, 1) liegen</translation>
-    </message>
-    <message>
-        <source>%1: cannot be read: %2</source>
-        <translation>%1: kann nicht gelesen werden: %2</translation>
     </message>
     <message>
         <source>the arm closes its own loop (PD): it takes no prefilter or controller</source>
@@ -1437,170 +1381,147 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>&apos;%1&apos; ist keines von arm, pendulum</translation>
     </message>
     <message>
-        <source>must be positive and at most 1e6 s</source>
-        <translation>muss positiv und höchstens 1e6 s sein</translation>
-    </message>
-    <message>
-        <source>adaptation tunes a shaper: set shaper.method too</source>
-        <translation>die Adaption stellt einen Shaper nach: auch shaper.method setzen</translation>
-    </message>
-    <message>
         <source>%1: shaper.modes: the seed gives no modes for this rig; use &quot;model&quot; or a list</source>
         <translation>%1: shaper.modes: die Vorlage gibt für diesen Prüfstand keine Moden an; &quot;model&quot; oder eine Liste verwenden</translation>
-    </message>
-    <message>
-        <source>reference</source>
-        <translation>Sollwert</translation>
-    </message>
-    <message>
-        <source>shaped reference</source>
-        <translation>geformter Sollwert</translation>
-    </message>
-    <message>
-        <source>desired acceleration</source>
-        <translation>Sollbeschleunigung</translation>
-    </message>
-    <message>
-        <source>estimate A</source>
-        <translation>Schätzwert A</translation>
-    </message>
-    <message>
-        <source>estimate B</source>
-        <translation>Schätzwert B</translation>
-    </message>
-    <message>
-        <source>estimated natural frequency</source>
-        <translation>geschätzte Eigenkreisfrequenz</translation>
-    </message>
-    <message>
-        <source>estimated damping</source>
-        <translation>geschätzte Dämpfung</translation>
-    </message>
-    <message>
-        <source>delay T</source>
-        <translation>Verzögerung T</translation>
-    </message>
-    <message>
-        <source>gain K1</source>
-        <translation>Verstärkung K1</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is not one of %2</source>
         <translation>&apos;%1&apos; ist keiner von %2</translation>
     </message>
     <message>
-        <source>must be in [%1, %2], the EI shapers&apos; tolerable vibration (got %3)</source>
-        <translation>muss in [%1, %2] liegen, der tolerierbaren Schwingung der EI-Former (erhalten: %3)</translation>
+        <source>must not be negative (got %1)</source>
+        <translation>darf nicht negativ sein (erhalten: %1)</translation>
     </message>
     <message>
-        <source>must be from 0 to 0.1 s</source>
-        <translation>muss zwischen 0 und 0,1 s liegen</translation>
+        <source>missing: an experiment needs a reference program (knob, steps, square or setpoints)</source>
+        <translation>fehlt: ein Experiment braucht ein Sollwertprogramm (knob, steps, square oder setpoints)</translation>
     </message>
 </context>
 <context>
-    <name>posicast::engine::Reader</name>
+    <name>posicast::io</name>
     <message>
-        <source>%1: not valid JSON at byte %2: %3</source>
-        <translation>%1: kein gültiges JSON bei Byte %2: %3</translation>
+        <source>expected an expression (text) or a number</source>
+        <translation>Ausdruck (Text) oder Zahl erwartet</translation>
     </message>
     <message>
-        <source>%1: the file must hold one JSON object</source>
-        <translation>%1: die Datei muss ein JSON-Objekt enthalten</translation>
+        <source>needs numerator and denominator expressions or a list of cases</source>
+        <translation>braucht Zähler- und Nennerausdrücke oder eine Liste von Fällen</translation>
+    </message>
+    <message>
+        <source>uncertain parameters need numerator and denominator expressions</source>
+        <translation>unsichere Parameter brauchen Zähler- und Nennerausdrücke</translation>
+    </message>
+    <message>
+        <source>cannot open &apos;%1&apos;: %2</source>
+        <translation>&apos;%1&apos; kann nicht geöffnet werden: %2</translation>
+    </message>
+    <message>
+        <source>frequency, magnitudeDb and phaseDeg need the same length</source>
+        <translation>frequency, magnitudeDb und phaseDeg müssen gleich lang sein</translation>
+    </message>
+    <message>
+        <source>unknown spec kind &apos;%1&apos; (robustStability, outputDisturbance, inputDisturbance, tracking, controlEffort, inputDisturbanceEffort, sensorNoise, weightedSensitivity)</source>
+        <translation>unbekannte Spezifikationsart &apos;%1&apos; (robustStability, outputDisturbance, inputDisturbance, tracking, controlEffort, inputDisturbanceEffort, sensorNoise, weightedSensitivity)</translation>
+    </message>
+    <message>
+        <source>unknown unit &apos;%1&apos; (dB or linear)</source>
+        <translation>unbekannte Einheit &apos;%1&apos; (dB oder linear)</translation>
+    </message>
+    <message>
+        <source>unknown element &apos;%1&apos; (gain, integrator, realPole, realZero, complexPole, complexZero, leadLag, notch)</source>
+        <translation>unbekanntes Element &apos;%1&apos; (gain, integrator, realPole, realZero, complexPole, complexZero, leadLag, notch)</translation>
+    </message>
+    <message>
+        <source>expected &quot;posicast-qft-design&quot;, got &quot;%1&quot;</source>
+        <translation>&quot;posicast-qft-design&quot; erwartet, erhalten: &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <source>only version 1 is known</source>
+        <translation>nur Version 1 ist bekannt</translation>
+    </message>
+    <message>
+        <source>unknown built-in design &apos;%1&apos; (known: %2)</source>
+        <translation>unbekannter eingebauter Entwurf &apos;%1&apos; (bekannt: %2)</translation>
+    </message>
+    <message>
+        <source>cannot write &apos;%1&apos;: %2</source>
+        <translation>&apos;%1&apos; kann nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <source>null</source>
+        <translation>null</translation>
+    </message>
+    <message>
+        <source>true or false</source>
+        <translation>true oder false</translation>
+    </message>
+    <message>
+        <source>a number</source>
+        <translation>eine Zahl</translation>
+    </message>
+    <message>
+        <source>text</source>
+        <translation>Text</translation>
+    </message>
+    <message>
+        <source>an array</source>
+        <translation>ein Array</translation>
+    </message>
+    <message>
+        <source>an object</source>
+        <translation>ein Objekt</translation>
+    </message>
+    <message>
+        <source>nothing</source>
+        <translation>nichts</translation>
+    </message>
+    <message>
+        <source>not valid JSON at byte %1: %2</source>
+        <translation>kein gültiges JSON bei Byte %1: %2</translation>
+    </message>
+    <message>
+        <source>the file must hold one JSON object</source>
+        <translation>die Datei muss genau ein JSON-Objekt enthalten</translation>
     </message>
     <message>
         <source>unknown key (known here: %1)</source>
         <translation>unbekannter Schlüssel (hier bekannt: %1)</translation>
     </message>
     <message>
+        <source>missing</source>
+        <translation>fehlt</translation>
+    </message>
+    <message>
+        <source>must be a number, not %1</source>
+        <translation>muss eine Zahl sein, nicht %1</translation>
+    </message>
+    <message>
         <source>must be a finite number</source>
         <translation>muss eine endliche Zahl sein</translation>
     </message>
     <message>
-        <source> (got %1)</source>
-        <translation> (erhalten: %1)</translation>
+        <source>must be a whole number (got %1)</source>
+        <translation>muss eine ganze Zahl sein (erhalten: %1)</translation>
     </message>
     <message>
-        <source>must be a whole number from %1 to %2 (got %3)</source>
-        <translation>muss eine ganze Zahl von %1 bis %2 sein (erhalten: %3)</translation>
+        <source>must be true or false, not %1</source>
+        <translation>muss true oder false sein, nicht %1</translation>
     </message>
     <message>
-        <source>must be true or false</source>
-        <translation>muss true oder false sein</translation>
+        <source>must be text, not %1</source>
+        <translation>muss Text sein, nicht %1</translation>
     </message>
     <message>
-        <source>must be an object { ... }</source>
-        <translation>muss ein Objekt { ... } sein</translation>
+        <source>must be an object { ... }, not %1</source>
+        <translation>muss ein Objekt { ... } sein, nicht %1</translation>
     </message>
     <message>
-        <source>must be a string</source>
-        <translation>muss eine Zeichenkette sein</translation>
+        <source>must be an array [ ... ], not %1</source>
+        <translation>muss ein Array [ ... ] sein, nicht %1</translation>
     </message>
     <message>
-        <source>must be an array of numbers</source>
-        <translation>muss ein Feld von Zahlen sein</translation>
-    </message>
-</context>
-<context>
-    <name>posicast::rig</name>
-    <message>
-        <source>Flexible arm: DC motor under a PD loop with a thin beam (seed 000)</source>
-        <translation>Flexibler Arm: Gleichstrommotor im PD-Regelkreis mit dünnem Balken (Vorlage 000)</translation>
-    </message>
-    <message>
-        <source>shaft set-point</source>
-        <translation>Wellen-Sollwert</translation>
-    </message>
-    <message>
-        <source>shaft angle (encoder)</source>
-        <translation>Wellenwinkel (Drehgeber)</translation>
-    </message>
-    <message>
-        <source>tip acceleration (accelerometer)</source>
-        <translation>Spitzenbeschleunigung (Beschleunigungsaufnehmer)</translation>
-    </message>
-    <message>
-        <source>motor torque</source>
-        <translation>Motormoment</translation>
-    </message>
-    <message>
-        <source>tip deflection</source>
-        <translation>Spitzenauslenkung</translation>
-    </message>
-    <message>
-        <source>shaft angle (true)</source>
-        <translation>Wellenwinkel (wahr)</translation>
-    </message>
-    <message>
-        <source>Two-staged pendulum on a slider with an uncertain payload (seed 001)</source>
-        <translation>Zweistufiges Pendel auf einem Schlitten mit unsicherer Nutzlast (Vorlage 001)</translation>
-    </message>
-    <message>
-        <source>push force</source>
-        <translation>Schubkraft</translation>
-    </message>
-    <message>
-        <source>slider position</source>
-        <translation>Schlittenposition</translation>
-    </message>
-    <message>
-        <source>link 1 angle</source>
-        <translation>Winkel Glied 1</translation>
-    </message>
-    <message>
-        <source>link 2 angle</source>
-        <translation>Winkel Glied 2</translation>
-    </message>
-    <message>
-        <source>payload position</source>
-        <translation>Nutzlastposition</translation>
-    </message>
-    <message>
-        <source>payload acceleration</source>
-        <translation>Nutzlastbeschleunigung</translation>
-    </message>
-    <message>
-        <source>applied force</source>
-        <translation>aufgebrachte Kraft</translation>
+        <source>%1: cannot be read: %2</source>
+        <translation>%1: kann nicht gelesen werden: %2</translation>
     </message>
 </context>
 <context>
@@ -3459,86 +3380,102 @@ Experiment %7</translation>
     </message>
 </context>
 <context>
-    <name>posicast::ui::qft</name>
+    <name>posicast::ui::channels</name>
     <message>
-        <source>missing</source>
-        <translation>fehlt</translation>
+        <source>reference</source>
+        <translation>Sollwert</translation>
     </message>
     <message>
-        <source>expected a finite number</source>
-        <translation>endliche Zahl erwartet</translation>
+        <source>shaped reference</source>
+        <translation>geformter Sollwert</translation>
     </message>
     <message>
-        <source>expected an array</source>
-        <translation>Array erwartet</translation>
+        <source>desired acceleration</source>
+        <translation>Sollbeschleunigung</translation>
     </message>
     <message>
-        <source>expected an object</source>
-        <translation>Objekt erwartet</translation>
+        <source>estimate A</source>
+        <translation>Schätzwert A</translation>
     </message>
     <message>
-        <source>expected an expression (text) or a number</source>
-        <translation>Ausdruck (Text) oder Zahl erwartet</translation>
+        <source>estimate B</source>
+        <translation>Schätzwert B</translation>
     </message>
     <message>
-        <source>needs numerator and denominator expressions or a list of cases</source>
-        <translation>braucht Zähler- und Nennerausdrücke oder eine Liste von Fällen</translation>
+        <source>estimated natural frequency</source>
+        <translation>geschätzte Eigenkreisfrequenz</translation>
     </message>
     <message>
-        <source>expected a name</source>
-        <translation>Name erwartet</translation>
+        <source>estimated damping</source>
+        <translation>geschätzte Dämpfung</translation>
     </message>
     <message>
-        <source>unknown unit &apos;%1&apos; (dB or linear)</source>
-        <translation>unbekannte Einheit &apos;%1&apos; (dB oder linear)</translation>
+        <source>delay T</source>
+        <translation>Verzögerung T</translation>
     </message>
     <message>
-        <source>unknown element &apos;%1&apos; (gain, integrator, realPole, realZero, complexPole, complexZero, leadLag, notch)</source>
-        <translation>unbekanntes Element &apos;%1&apos; (gain, integrator, realPole, realZero, complexPole, complexZero, leadLag, notch)</translation>
+        <source>gain K1</source>
+        <translation>Verstärkung K1</translation>
     </message>
     <message>
-        <source>not valid JSON: %1 at offset %2</source>
-        <translation>kein gültiges JSON: %1 an Position %2</translation>
+        <source>shaft set-point</source>
+        <translation>Wellen-Sollwert</translation>
     </message>
     <message>
-        <source>a design must be a JSON object</source>
-        <translation>ein Entwurf muss ein JSON-Objekt sein</translation>
+        <source>shaft angle (encoder)</source>
+        <translation>Wellenwinkel (Drehgeber)</translation>
     </message>
     <message>
-        <source>expected &quot;posicast-qft-design&quot;, got &quot;%1&quot;</source>
-        <translation>&quot;posicast-qft-design&quot; erwartet, erhalten: &quot;%1&quot;</translation>
+        <source>tip acceleration (accelerometer)</source>
+        <translation>Spitzenbeschleunigung (Beschleunigungsaufnehmer)</translation>
     </message>
     <message>
-        <source>only version 1 is known</source>
-        <translation>nur Version 1 ist bekannt</translation>
+        <source>motor torque</source>
+        <translation>Motormoment</translation>
     </message>
     <message>
-        <source>expected a whole number from 2 to 1000</source>
-        <translation>ganze Zahl von 2 bis 1000 erwartet</translation>
+        <source>tip deflection</source>
+        <translation>Spitzenauslenkung</translation>
     </message>
     <message>
-        <source>unknown built-in design &apos;%1&apos; (known: %2)</source>
-        <translation>unbekannter eingebauter Entwurf &apos;%1&apos; (bekannt: %2)</translation>
+        <source>shaft angle (true)</source>
+        <translation>Wellenwinkel (wahr)</translation>
     </message>
     <message>
-        <source>cannot open &apos;%1&apos;: %2</source>
-        <translation>&apos;%1&apos; kann nicht geöffnet werden: %2</translation>
+        <source>push force</source>
+        <translation>Schubkraft</translation>
     </message>
     <message>
-        <source>cannot write &apos;%1&apos;: %2</source>
-        <translation>&apos;%1&apos; kann nicht geschrieben werden: %2</translation>
+        <source>slider position</source>
+        <translation>Schlittenposition</translation>
     </message>
     <message>
-        <source>frequency, magnitudeDb and phaseDeg need the same length</source>
-        <translation>frequency, magnitudeDb und phaseDeg müssen gleich lang sein</translation>
+        <source>link 1 angle</source>
+        <translation>Winkel Glied 1</translation>
     </message>
     <message>
-        <source>unknown spec kind &apos;%1&apos; (robustStability, outputDisturbance, inputDisturbance, tracking, controlEffort, inputDisturbanceEffort, sensorNoise, weightedSensitivity)</source>
-        <translation>unbekannte Spezifikationsart &apos;%1&apos; (robustStability, outputDisturbance, inputDisturbance, tracking, controlEffort, inputDisturbanceEffort, sensorNoise, weightedSensitivity)</translation>
+        <source>link 2 angle</source>
+        <translation>Winkel Glied 2</translation>
     </message>
     <message>
-        <source>step figures are for tracking, outputDisturbance and inputDisturbance specs</source>
-        <translation>Sprungantwort-Kennwerte gibt es nur für die Vorgaben tracking, outputDisturbance und inputDisturbance</translation>
+        <source>payload position</source>
+        <translation>Nutzlastposition</translation>
+    </message>
+    <message>
+        <source>payload acceleration</source>
+        <translation>Nutzlastbeschleunigung</translation>
+    </message>
+    <message>
+        <source>applied force</source>
+        <translation>aufgebrachte Kraft</translation>
+    </message>
+    <message>
+        <source>Flexible arm: DC motor under a PD loop with a thin beam (seed 000)</source>
+        <translation>Flexibler Arm: Gleichstrommotor im PD-Regelkreis mit dünnem Balken (Vorlage 000)</translation>
+    </message>
+    <message>
+        <source>Two-staged pendulum on a slider with an uncertain payload (seed 001)</source>
+        <translation>Zweistufiges Pendel auf einem Schlitten mit unsicherer Nutzlast (Vorlage 001)</translation>
     </message>
 </context>
 <context>

@@ -1,25 +1,14 @@
-# posicast_qftio: QFT designs as JSON and the built-in designs (Qt Core only), shared by the designer
-# window and posicast-cli, which must not link widgets.
-add_library(posicast_qftio STATIC
-    qft/design_json.cpp
-    qft/design_json.hpp
-)
-target_include_directories(posicast_qftio PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(posicast_qftio PUBLIC posicast_qft Qt6::Core)
-qt_add_resources(posicast_qftio qft_designs
-    PREFIX "/qft"
-    BASE "${PROJECT_SOURCE_DIR}/resources/qft"
-    FILES "${PROJECT_SOURCE_DIR}/resources/qft/pendulum.json")
-posicast_set_warnings(posicast_qftio)
-
 # posicast_workbench: the live workbench without a screen (rig, engine, recorder and serial lifecycle).
-# Qt Core only: no window, dock or widget (checked by tests/layering/check_layers.cmake and below).
+# With the channel labels and rig descriptions in the interface's language (channel_labels), which the
+# windows use too. Qt Core only: no window, dock or widget (checked by tests/layering/check_layers.cmake and below).
 add_library(posicast_workbench STATIC
+    channel_labels.cpp
+    channel_labels.hpp
     workbench/workbench.cpp
     workbench/workbench.hpp
 )
 target_include_directories(posicast_workbench PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(posicast_workbench PUBLIC posicast_storage posicast_engine posicast_rig posicast_control Qt6::Core)
+target_link_libraries(posicast_workbench PUBLIC posicast_storage posicast_engine posicast_rig Qt6::Core)
 posicast_set_warnings(posicast_workbench)
 
 # posicast_ui: windows, docks, plots, the Nichols editor, the session browser.
@@ -71,7 +60,7 @@ add_library(posicast_ui STATIC
 )
 target_include_directories(posicast_ui PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(posicast_ui
-    PUBLIC posicast_workbench posicast_storage posicast_engine posicast_qft posicast_qftio posicast_rig posicast_control
+    PUBLIC posicast_workbench posicast_storage posicast_engine posicast_io posicast_qft posicast_rig posicast_control
            Qt6::Widgets Qt6::Charts Qt6::SerialPort
     PUBLIC posicast_version)
 posicast_set_warnings(posicast_ui)

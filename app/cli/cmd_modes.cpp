@@ -53,6 +53,8 @@ int runModes(const QStringList& args)
     if (!parseArguments(parser, args, tr("The closed-loop modes of a rig, computed from its model and as the seed gives them.")))
         return 0;
 
+    if (parser.value(source) != QLatin1String("model") && parser.value(source) != QLatin1String("paper"))
+        throw UsageError(tr("--modes: '%1' is not model or paper").arg(parser.value(source)));
     const engine::RigConfig rig = loadRig(parser.value(rigOption));
     const std::vector<control::Mode> computed = engine::closedLoopModes(rig);
     const std::vector<control::Mode> paper = engine::paperModes(rig.kind);
@@ -66,8 +68,6 @@ int runModes(const QStringList& args)
         const auto m = control::parseShaperMethod(parser.value(method).toStdString());
         if (!m || !control::isImpulseMethod(*m))
             throw UsageError(tr("--method: '%1' is not an impulse shaper (%2)").arg(parser.value(method), methodNames(true)));
-        if (parser.value(source) != QLatin1String("model") && parser.value(source) != QLatin1String("paper"))
-            throw UsageError(tr("--modes: '%1' is not model or paper").arg(parser.value(source)));
         const std::vector<control::Mode>& from = parser.value(source) == QLatin1String("paper") ? paper : computed;
         if (from.empty())
             throw UsageError(tr("--modes: this rig has no %1 modes").arg(parser.value(source)));

@@ -5,10 +5,10 @@
 //   qft shape --design FILE|builtin:pendulum [--structure SPEC] [--from-current] [--out FILE] [--json]
 
 #include "app/cli/cli_support.hpp"
+#include "core/io/qft_design_json.hpp"
 #include "core/qft/evaluation.hpp"
 #include "core/qft/loop_shaping.hpp"
 #include "core/qft/prefilter_shaping.hpp"
-#include "ui/qft/design_json.hpp"
 
 #include <QJsonArray>
 
@@ -55,7 +55,7 @@ Design designOption(QCommandLineParser& parser, const QCommandLineOption& option
 {
     if (!parser.isSet(option))
         throw UsageError(tr("--design FILE|builtin:pendulum is required"));
-    return ui::qft::loadDesign(parser.value(option));
+    return io::loadDesign(parser.value(option));
 }
 
 int runBounds(const QStringList& args)
@@ -228,7 +228,7 @@ QString polynomialText(const control::Polynomial& p)
 void writeOut(QCommandLineParser& parser, const QCommandLineOption& outOption, const Design& d)
 {
     if (parser.isSet(outOption))
-        ui::qft::saveDesign(d, parser.value(outOption));
+        io::saveDesign(d, parser.value(outOption));
 }
 
 int runPrefilter(const QStringList& args)
@@ -265,7 +265,7 @@ int runPrefilter(const QStringList& args)
                    {QStringLiteral("order"), r.structure.poleCount()},
                    {QStringLiteral("structure"), QString::fromStdString(r.structure.text())},
                    {QStringLiteral("marginDb"), finiteOrNull(r.marginDb)},
-                   {QStringLiteral("prefilter"), ui::qft::controllerToJson(r.prefilter)},
+                   {QStringLiteral("prefilter"), io::controllerToJson(r.prefilter)},
                    {QStringLiteral("tried"), tried}});
         return r.feasible ? 0 : 1;
     }
@@ -333,8 +333,8 @@ int runShape(const QStringList& args)
                    {QStringLiteral("feasible"), r.feasible},
                    {QStringLiteral("cancelled"), r.cancelled},
                    {QStringLiteral("structure"), QString::fromStdString(options.structure.text())},
-                   {QStringLiteral("controller"), ui::qft::controllerToJson(r.controller)},
-                   {QStringLiteral("prefilter"), ui::qft::controllerToJson(d.prefilter)},
+                   {QStringLiteral("controller"), io::controllerToJson(r.controller)},
+                   {QStringLiteral("prefilter"), io::controllerToJson(d.prefilter)},
                    {QStringLiteral("highFrequencyGain"), hfAfter},
                    {QStringLiteral("previousHighFrequencyGain"), hfBefore},
                    {QStringLiteral("relativeDegree"), relativeDegree(r.controller)},

@@ -161,8 +161,8 @@ int runRun(const QStringList& args)
     // Overrides.
     if (parser.isSet(duration)) {
         experiment.durationS = parseNumber(QStringLiteral("--duration"), parser.value(duration));
-        if (!(experiment.durationS > 0.0))
-            throw UsageError(tr("--duration: must be positive"));
+        if (const control::Status s = control::checkRange("--duration", experiment.durationS, engine::ExperimentConfig::kDurationS); !s)
+            throw UsageError(QString::fromStdString(s.error().text()));
     }
     if (parser.isSet(seed)) {
         const int n = parseInteger(QStringLiteral("--seed"), parser.value(seed));
@@ -196,6 +196,8 @@ int runRun(const QStringList& args)
     }
     if (parser.isSet(fixed))
         experiment.adaptive.enabled = false;
+    if (const control::Status s = experiment.validate(); !s)
+        throw UsageError(tr("%1 with these options: %2").arg(experimentName, QString::fromStdString(s.error().text())));
 
     // The engine. (A recorder attaches here: set options.recorderQueueCapacity and drain
     // engine.recorderFrames() with engine.layout() in its own thread.)

@@ -23,11 +23,8 @@ std::vector<control::Mode> parseModes(const QStringList& texts)
         if (parts.size() != 2)
             throw UsageError(tr("--mode: '%1' is not WN,ZETA (rad/s, damping)").arg(text));
         const control::Mode m{parseNumber(QStringLiteral("--mode"), parts[0]), parseNumber(QStringLiteral("--mode"), parts[1])};
-        try {
-            control::validateMode(m);
-        } catch (const std::invalid_argument& e) {
-            throw UsageError(QStringLiteral("--mode: '%1': %2").arg(text, QString::fromUtf8(e.what())));
-        }
+        if (const control::Status s = control::checkMode(m); !s)
+            throw UsageError(QStringLiteral("--mode: '%1': %2").arg(text, QString::fromStdString(s.error().text())));
         modes.push_back(m);
     }
     return modes;

@@ -1,6 +1,7 @@
 #include "app/cli/shaper_options.hpp"
 
 #include "app/cli/cli_support.hpp"
+#include "app/cli/run_support.hpp"
 
 namespace posicast::cli {
 
@@ -39,13 +40,7 @@ ShaperChoice ShaperOptions::read(const QCommandLineParser& parser) const
     const QStringList modes = parser.values(m_mode);
     if (modes.isEmpty())
         throw UsageError(tr("--mode WN,ZETA is required (natural frequency in rad/s, damping ratio)"));
-    for (const QString& text : modes) {
-        const QStringList parts = text.split(QLatin1Char(','));
-        if (parts.size() != 2)
-            throw UsageError(tr("--mode: '%1' is not WN,ZETA (e.g. 12.5,0.05)").arg(text));
-        choice.modes.push_back({parseNumber(QStringLiteral("--mode"), parts[0]),
-                                parseNumber(QStringLiteral("--mode"), parts[1])});
-    }
+    choice.modes = parseModes(modes);
     choice.sequence = control::designShaper(choice.spec, choice.modes);
     return choice;
 }

@@ -13,8 +13,8 @@ namespace {
 const AdaptiveTunerOptions& validated(const AdaptiveTunerOptions& o)
 {
     if (o.fixedModes.size() > AdaptiveShaperTuner::kMaxFixedModes)
-        throw std::invalid_argument(numberText(double(o.fixedModes.size())) + " fixed modes: at most "
-                                    + numberText(double(AdaptiveShaperTuner::kMaxFixedModes)));
+        throw std::invalid_argument(control::numberText(o.fixedModes.size()) + " fixed modes: at most " +
+                                    control::numberText(AdaptiveShaperTuner::kMaxFixedModes));
     for (const Mode& m : o.fixedModes)
         validateMode(m);
     if (!(o.retuneTolerance >= 0.0) || !std::isfinite(o.retuneTolerance))

@@ -145,8 +145,8 @@ Sos sections(const DiscreteZeroPoleGain& zpk)
     if (!std::isfinite(zpk.gain))
         throw std::invalid_argument("filter sections: the gain " + numberText(zpk.gain) + " is not finite");
     if (zpk.zeros.size() > zpk.poles.size())
-        throw std::invalid_argument("filter sections: " + std::to_string(zpk.zeros.size()) + " zeros but only " +
-                                    std::to_string(zpk.poles.size()) + " poles (not causal)");
+        throw std::invalid_argument("filter sections: " + control::numberText(zpk.zeros.size()) + " zeros but only " +
+                                    control::numberText(zpk.poles.size()) + " poles (not causal)");
     Sos sos{{}, zpk.samplePeriod};
     std::vector<RootGroup> polePairs;
     std::vector<double> realPoles;
@@ -234,7 +234,7 @@ Sos sections(const DiscreteTransferFunction& h)
 Sos butterworthLowPass(int order, double cutoffHz, double sampleRateHz)
 {
     if (order < 1 || order > 10)
-        throw std::invalid_argument("Butterworth order must be 1 to 10, got " + std::to_string(order));
+        throw std::invalid_argument("Butterworth order must be 1 to 10, got " + control::numberText(order));
     if (!(sampleRateHz > 0.0) || !std::isfinite(sampleRateHz))
         throw std::invalid_argument("sample rate must be positive, got " + numberText(sampleRateHz) + " Hz");
     if (!(cutoffHz > 0.0) || !(cutoffHz < sampleRateHz / 2.0))
@@ -262,8 +262,8 @@ Sos tustin(const TransferFunction& g, double samplePeriod, std::optional<double>
     checkSamplePeriod(samplePeriod, "Tustin");
     if (g.numerator().degree() > g.denominator().degree())
         throw std::invalid_argument("Tustin: the transfer function is improper (numerator degree " +
-                                    std::to_string(g.numerator().degree()) + " > denominator degree " +
-                                    std::to_string(g.denominator().degree()) + ")");
+                                    control::numberText(g.numerator().degree()) + " > denominator degree " +
+                                    control::numberText(g.denominator().degree()) + ")");
     double c = 2.0 / samplePeriod;
     if (prewarpFrequency) {
         const double w0 = *prewarpFrequency;

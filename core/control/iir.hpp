@@ -19,6 +19,7 @@
 // the same state convention as scipy.signal.sosfilt, so tests and start-up states (sosfilt_zi) compare.
 
 #include "core/control/lti.hpp"
+#include "core/control/number_text.hpp"
 
 #include <array>
 #include <complex>
@@ -114,8 +115,8 @@ struct FixedSos {
     static FixedSos from(const Sos& sos, const std::string& what)
     {
         if (sos.sections.size() > MaxSections)
-            throw std::invalid_argument(what + ": " + std::to_string(sos.sections.size()) +
-                                        " second-order sections, at most " + std::to_string(MaxSections));
+            throw std::invalid_argument(what + ": " + control::numberText(sos.sections.size()) +
+                                        " second-order sections, at most " + control::numberText(MaxSections));
         FixedSos f;
         for (std::size_t i = 0; i < sos.sections.size(); ++i)
             f.sections[i] = sos.sections[i];

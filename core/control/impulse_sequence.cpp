@@ -19,7 +19,7 @@ ImpulseSequence::ImpulseSequence(std::span<const Impulse> impulses)
     if (const char* what = problem(impulses, index)) {
         std::string message = "impulse sequence: ";
         if (index < impulses.size())
-            message += "impulse " + std::to_string(index + 1) + " (t = " + numberText(impulses[index].time)
+            message += "impulse " + control::numberText(index + 1) + " (t = " + numberText(impulses[index].time)
                        + " s, A = " + numberText(impulses[index].amplitude) + "): ";
         throw std::invalid_argument(message + what);
     }
@@ -107,9 +107,9 @@ ImpulseSequence convolve(const ImpulseSequence& a, const ImpulseSequence& b)
 {
     ImpulseSequence result;
     if (!ImpulseSequence::tryConvolve(a, b, result))
-        throw std::invalid_argument("convolved sequence: " + std::to_string(a.size()) + " x "
-                                    + std::to_string(b.size()) + " impulses exceed the capacity of "
-                                    + std::to_string(ImpulseSequence::kCapacity));
+        throw std::invalid_argument("convolved sequence: " + control::numberText(a.size()) + " x "
+                                    + control::numberText(b.size()) + " impulses exceed the capacity of "
+                                    + control::numberText(ImpulseSequence::kCapacity));
     return result;
 }
 

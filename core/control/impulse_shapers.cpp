@@ -23,8 +23,8 @@ ImpulseSequence designZvDn(const Mode& mode, int derivatives)
 {
     validateMode(mode);
     if (derivatives < 0 || derivatives > kMaxDerivatives)
-        throw std::invalid_argument("derivatives = " + std::to_string(derivatives) + ": must be in [0, "
-                                    + std::to_string(kMaxDerivatives) + "]");
+        throw std::invalid_argument("derivatives = " + control::numberText(derivatives) + ": must be in [0, "
+                                    + control::numberText(kMaxDerivatives) + "]");
     return zvDnImpulses(mode, derivatives);
 }
 
@@ -117,7 +117,7 @@ std::vector<SensitivityPoint> sensitivityCurve(const ImpulseSequence& sequence, 
     if (!(std::isfinite(to) && to >= from))
         throw std::invalid_argument("to = " + numberText(to) + ": the last frequency ratio must be >= from");
     if (points < 1 || (points == 1 && to != from) || points > 1000000)
-        throw std::invalid_argument("points = " + std::to_string(points)
+        throw std::invalid_argument("points = " + control::numberText(points)
                                     + ": need 2 to 1000000 points (1 only when from = to)");
     std::vector<SensitivityPoint> curve;
     curve.reserve(static_cast<std::size_t>(points));

@@ -32,8 +32,8 @@ std::pair<Polynomial, Polynomial> siso(const Eigen::MatrixXd& a, const Eigen::Ma
 {
     if (b.cols() != 1 || c.rows() != 1 || d.rows() != 1 || d.cols() != 1)
         throw std::invalid_argument("state space: only single-input single-output systems convert to a transfer "
-                                    "function (B has " + std::to_string(b.cols()) + " columns, C " +
-                                    std::to_string(c.rows()) + " rows)");
+                                    "function (B has " + control::numberText(b.cols()) + " columns, C " +
+                                    control::numberText(c.rows()) + " rows)");
     const Polynomial den = characteristicPolynomial(a);
     const Polynomial num = characteristicPolynomial(a - b * c) - den + d(0, 0) * den;
     return {num, den};
@@ -94,7 +94,7 @@ TransferFunction parallel(const TransferFunction& a, const TransferFunction& b)
 TransferFunction feedback(const TransferFunction& g, const TransferFunction& h, int sign)
 {
     if (sign != 1 && sign != -1)
-        throw std::invalid_argument("feedback: sign " + std::to_string(sign) + " must be -1 or +1");
+        throw std::invalid_argument("feedback: sign " + control::numberText(sign) + " must be -1 or +1");
     const Polynomial den = g.denominator() * h.denominator() - static_cast<double>(sign) * (g.numerator() * h.numerator());
     return {g.numerator() * h.denominator(), den};
 }
@@ -114,8 +114,8 @@ TransferFunction toTransferFunction(const ZeroPoleGain& zpk)
 StateSpace toStateSpace(const TransferFunction& g)
 {
     if (!g.isProper())
-        throw std::invalid_argument("transfer function: improper (numerator degree " + std::to_string(g.numerator().degree()) +
-                                    " > denominator degree " + std::to_string(g.denominator().degree()) +
+        throw std::invalid_argument("transfer function: improper (numerator degree " + control::numberText(g.numerator().degree()) +
+                                    " > denominator degree " + control::numberText(g.denominator().degree()) +
                                     "): it has no state-space realisation");
     const int n = g.denominator().degree();
     const double lead = g.denominator().leading();
@@ -217,8 +217,8 @@ std::complex<double> frequencyResponse(const DiscreteTransferFunction& h, double
 std::vector<Mode> underdampedModes(const Eigen::MatrixXd& stateMatrix)
 {
     if (stateMatrix.rows() != stateMatrix.cols())
-        throw std::invalid_argument("modal analysis: the state matrix is " + std::to_string(stateMatrix.rows()) + "x" +
-                                    std::to_string(stateMatrix.cols()) + ", not square");
+        throw std::invalid_argument("modal analysis: the state matrix is " + control::numberText(stateMatrix.rows()) + "x" +
+                                    control::numberText(stateMatrix.cols()) + ", not square");
     std::vector<Mode> modes;
     const Eigen::VectorXcd ev = stateMatrix.eigenvalues();
     for (const auto& lambda : ev) {

@@ -163,8 +163,8 @@ double StepMeter::residualAcceleration() const { return m_recordSwing.half(); }
 ResponseMetrics responseMetrics(const ResponseRecord& record, double sampleRate, const MetricOptions& options)
 {
     if (record.reference.size() != record.output.size())
-        throw std::invalid_argument("output has " + std::to_string(record.output.size()) + " samples, the reference "
-                                    + std::to_string(record.reference.size()) + ": they must match");
+        throw std::invalid_argument("output has " + control::numberText(record.output.size()) + " samples, the reference "
+                                    + control::numberText(record.reference.size()) + ": they must match");
     StepMeter meter(sampleRate, options);
     ResponseMetrics m;
     m.settlingBand = options.settlingBand;

@@ -142,9 +142,10 @@ ShaperProblem checkShaper(const ShaperSpec& spec, const Mode& mode) noexcept
     const ShaperMethodInfo& info = shaperMethodInfo(spec.method);
     if (info.kind != ShaperKind::Impulse)
         return ShaperProblem::NotImpulse;
-    if (!(std::isfinite(mode.naturalFrequency) && mode.naturalFrequency > 0.0))
+    // Mode's ranges (mode.hpp), the one check of a mode.
+    if (!Mode::kNaturalFrequencyRadS.contains(mode.naturalFrequency))
         return ShaperProblem::NaturalFrequency;
-    if (!(mode.damping >= 0.0 && mode.damping < 1.0))
+    if (!Mode::kDampingRatio.contains(mode.damping))
         return ShaperProblem::Damping;
     if (!isValidShaperSpec(spec))
         return ShaperProblem::Parameter;

@@ -124,8 +124,8 @@ StreamingShaper::StreamingShaper(std::uint32_t maxDelay, const ShaperTaps& taps)
       m_mask(m_history.size() - 1)
 {
     if (taps.maxDelay() > maxDelay)
-        throw std::invalid_argument("shaper taps reach " + std::to_string(taps.maxDelay())
-                                    + " samples, beyond the maximum delay of " + std::to_string(maxDelay));
+        throw std::invalid_argument("shaper taps reach " + control::numberText(taps.maxDelay())
+                                    + " samples, beyond the maximum delay of " + control::numberText(maxDelay));
 }
 
 StreamingShaper::StreamingShaper(const ShaperDesigner& designer, const ShaperTaps& taps)

@@ -1,6 +1,7 @@
 #include "core/engine/commands.hpp"
 
 #include "core/control/iir.hpp"
+#include "core/control/number_text.hpp"
 #include "core/control/impulse_shapers.hpp"
 #include "core/control/lti.hpp"
 #include "core/control/pole_zero_shaper.hpp"
@@ -16,8 +17,8 @@ OuterLoopSections discretise(const control::TransferFunction& tf, double sampleR
 {
     const int order = tf.denominator().degree();
     if (order > static_cast<int>(kMaxOuterLoopOrder))
-        throw std::invalid_argument(std::string(what) + ": order " + std::to_string(order) + " above "
-                                    + std::to_string(kMaxOuterLoopOrder));
+        throw std::invalid_argument(std::string(what) + ": order " + control::numberText(order) + " above "
+                                    + control::numberText(kMaxOuterLoopOrder));
     try {
         return OuterLoopSections::from(control::tustin(tf, 1.0 / sampleRateHz), what);
     } catch (const std::invalid_argument& e) {
@@ -42,8 +43,8 @@ Command Command::setShaper(const ShaperSpec& spec)
     if (spec.method == control::ShaperMethod::Off)
         return c;
     if (spec.modeCount == 0 || spec.modeCount > kMaxShaperModes)
-        throw std::invalid_argument("shaper: needs 1 to " + std::to_string(kMaxShaperModes) + " modes, got "
-                                    + std::to_string(spec.modeCount));
+        throw std::invalid_argument("shaper: needs 1 to " + control::numberText(kMaxShaperModes) + " modes, got "
+                                    + control::numberText(spec.modeCount));
     const std::span<const control::Mode> modes(spec.modes.data(), spec.modeCount);
     for (const control::Mode& m : modes)
         control::validateMode(m);
@@ -66,7 +67,7 @@ Command Command::setOuterLoop(const control::TransferFunction& prefilter, const 
                               double sampleRateHz)
 {
     if (!(sampleRateHz > 0.0))
-        throw std::invalid_argument("outer loop: sample rate must be positive, got " + std::to_string(sampleRateHz));
+        throw std::invalid_argument("outer loop: sample rate must be positive, got " + control::numberText(sampleRateHz));
     Command c = of(Kind::SetOuterLoop);
     c.prefilter = discretise(prefilter, sampleRateHz, "prefilter F");
     c.controller = discretise(controller, sampleRateHz, "controller G");

@@ -1,5 +1,7 @@
 #include "core/engine/experiment.hpp"
 
+#include "core/engine/modal.hpp"
+
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
@@ -20,137 +22,17 @@ QString tr(const char* text)
     return QCoreApplication::translate("posicast::engine", text);
 }
 
-// Reads one file strictly: every key must be known, every value of the right type and range. Errors say
-// "FILE: KEY: why" with KEY as a dotted path ("shaper.method", "reference.levels[2]").
-class Reader {
-public:
-    explicit Reader(QString file) : m_file(std::move(file)) {}
-
-    [[noreturn]] void fail(const QString& key, const QString& why) const
-    {
-        throw ConfigError(QStringLiteral("%1: %2: %3").arg(m_file, key, why).toStdString());
-    }
-
-    QJsonObject document(const QByteArray& json) const
-    {
-        QJsonParseError error{};
-        const QJsonDocument doc = QJsonDocument::fromJson(json, &error);
-        if (error.error != QJsonParseError::NoError)
-            throw ConfigError(tr("%1: not valid JSON at byte %2: %3")
-                                  .arg(m_file).arg(error.offset).arg(error.errorString()).toStdString());
-        if (!doc.isObject())
-            throw ConfigError(tr("%1: the file must hold one JSON object").arg(m_file).toStdString());
-        return doc.object();
-    }
-
-    void onlyKeys(const QJsonObject& o, const QString& path, std::initializer_list<const char*> allowed) const
-    {
-        for (auto it = o.begin(); it != o.end(); ++it) {
-            bool known = false;
-            for (const char* a : allowed)
-                known = known || it.key() == QLatin1String(a);
-            if (!known) {
-                QStringList names;
-                for (const char* a : allowed)
-                    names << QLatin1String(a);
-                fail(join(path, it.key()), tr("unknown key (known here: %1)").arg(names.join(QStringLiteral(", "))));
-            }
-        }
-    }
-
-    static QString join(const QString& path, const QString& key)
-    {
-        return path.isEmpty() ? key : path + QLatin1Char('.') + key;
-    }
-
-    double number(const QJsonValue& v, const QString& key) const
-    {
-        if (!v.isDouble() || !std::isfinite(v.toDouble()))
-            fail(key, tr("must be a finite number"));
-        return v.toDouble();
-    }
-
-    // Optional number at o[key]; `check` says whether a value is allowed and `why` what is expected.
-    void number(const QJsonObject& o, const QString& path, const char* key, double& target,
-                bool (*check)(double), const char* why) const
-    {
-        if (!o.contains(QLatin1String(key)))
-            return;
-        const QString full = join(path, QLatin1String(key));
-        const double v = number(o.value(QLatin1String(key)), full);
-        if (check && !check(v))
-            fail(full, tr(why) + tr(" (got %1)").arg(v));
-        target = v;
-    }
-
-    void integer(const QJsonObject& o, const QString& path, const char* key, int& target, int min, int max) const
-    {
-        if (!o.contains(QLatin1String(key)))
-            return;
-        const QString full = join(path, QLatin1String(key));
-        const double v = number(o.value(QLatin1String(key)), full);
-        if (v != std::floor(v) || v < min || v > max)
-            fail(full, tr("must be a whole number from %1 to %2 (got %3)").arg(min).arg(max).arg(v));
-        target = static_cast<int>(v);
-    }
-
-    void boolean(const QJsonObject& o, const QString& path, const char* key, bool& target) const
-    {
-        if (!o.contains(QLatin1String(key)))
-            return;
-        const QJsonValue v = o.value(QLatin1String(key));
-        if (!v.isBool())
-            fail(join(path, QLatin1String(key)), tr("must be true or false"));
-        target = v.toBool();
-    }
-
-    QJsonObject object(const QJsonObject& o, const QString& path, const char* key) const
-    {
-        const QJsonValue v = o.value(QLatin1String(key));
-        if (!v.isObject())
-            fail(join(path, QLatin1String(key)), tr("must be an object { ... }"));
-        return v.toObject();
-    }
-
-    QString string(const QJsonObject& o, const QString& path, const char* key) const
-    {
-        const QJsonValue v = o.value(QLatin1String(key));
-        if (!v.isString())
-            fail(join(path, QLatin1String(key)), tr("must be a string"));
-        return v.toString();
-    }
-
-    std::vector<double> numbers(const QJsonValue& v, const QString& key) const
-    {
-        if (!v.isArray())
-            fail(key, tr("must be an array of numbers"));
-        std::vector<double> out;
-        const QJsonArray a = v.toArray();
-        for (int i = 0; i < a.size(); ++i)
-            out.push_back(number(a[i], QStringLiteral("%1[%2]").arg(key).arg(i)));
-        return out;
-    }
-
-    const QString& file() const { return m_file; }
-
-private:
-    QString m_file;
-};
-
-bool positive(double v) { return v > 0.0; }
-bool nonNegative(double v) { return v >= 0.0; }
-bool unitOpen(double v) { return v > 0.0 && v < 1.0; }
-
+using io::JsonReader;
 // (unqualified, so that lupdate keeps the messages in this file's context)
 using control::TransferFunction;
 
-TransferFunction readTf(const Reader& r, const QJsonObject& o, const QString& path, const char* key)
+TransferFunction readTf(const JsonReader& r, const QJsonObject& o, const char* key)
 {
-    const QJsonObject tf = r.object(o, path, key);
-    const QString full = Reader::join(path, QLatin1String(key));
+    const QString full = QLatin1String(key);
+    const QJsonObject tf = r.object(o, QString(), key);
     r.onlyKeys(tf, full, {"numerator", "denominator"});
-    const std::vector<double> numerator = r.numbers(tf.value(QLatin1String("numerator")), full + QStringLiteral(".numerator"));
-    const std::vector<double> denominator = r.numbers(tf.value(QLatin1String("denominator")), full + QStringLiteral(".denominator"));
+    const std::vector<double> numerator = r.numbers(r.required(tf, full, "numerator"), full + QStringLiteral(".numerator"));
+    const std::vector<double> denominator = r.numbers(r.required(tf, full, "denominator"), full + QStringLiteral(".denominator"));
     if (denominator.empty() || denominator.front() == 0.0)
         r.fail(full + QStringLiteral(".denominator"), tr("needs a nonzero leading coefficient (descending powers of s)"));
     if (numerator.empty() || numerator.size() > denominator.size())
@@ -160,37 +42,34 @@ TransferFunction readTf(const Reader& r, const QJsonObject& o, const QString& pa
     return TransferFunction::fromDescending(numerator, denominator);
 }
 
-void readArm(const Reader& r, const QJsonObject& o, rig::FlexibleArmParameters& p)
+void readArm(const JsonReader& r, const QJsonObject& o, rig::FlexibleArmParameters& p)
 {
     const QString path = QStringLiteral("parameters");
     r.onlyKeys(o, path, {"sampleRateHz", "substeps", "hubInertiaKgM2", "hubFrictionNmS", "torqueLimitNm", "kpNmPerRad",
                          "kdNmSPerRad", "beamLengthM", "beamWidthM", "beamThicknessM", "youngsModulusPa",
                          "densityKgM3", "beamModalDamping", "beamModes", "encoderCountsPerRev",
                          "accelerometerPositionM", "accelerometerNoiseG", "gravity"});
-    const char* mustBePositive = QT_TRANSLATE_NOOP("posicast::engine", "must be positive");
-    const char* mustBeNonNegative = QT_TRANSLATE_NOOP("posicast::engine", "must be zero or positive");
-    r.number(o, path, "sampleRateHz", p.sampleRateHz, positive, mustBePositive);
-    r.integer(o, path, "substeps", p.substeps, 1, 100);
-    r.number(o, path, "hubInertiaKgM2", p.hubInertiaKgM2, positive, mustBePositive);
-    r.number(o, path, "hubFrictionNmS", p.hubFrictionNmS, nonNegative, mustBeNonNegative);
-    r.number(o, path, "torqueLimitNm", p.torqueLimitNm, positive, mustBePositive);
-    r.number(o, path, "kpNmPerRad", p.kpNmPerRad, positive, mustBePositive);
-    r.number(o, path, "kdNmSPerRad", p.kdNmSPerRad, nonNegative, mustBeNonNegative);
-    r.number(o, path, "beamLengthM", p.beamLengthM, positive, mustBePositive);
-    r.number(o, path, "beamWidthM", p.beamWidthM, positive, mustBePositive);
-    r.number(o, path, "beamThicknessM", p.beamThicknessM, positive, mustBePositive);
-    r.number(o, path, "youngsModulusPa", p.youngsModulusPa, positive, mustBePositive);
-    r.number(o, path, "densityKgM3", p.densityKgM3, positive, mustBePositive);
-    r.number(o, path, "beamModalDamping", p.beamModalDamping, [](double v) { return v >= 0.0 && v < 1.0; },
-             QT_TRANSLATE_NOOP("posicast::engine", "must be in [0, 1)"));
-    r.integer(o, path, "beamModes", p.beamModes, 1, 3);
-    r.integer(o, path, "encoderCountsPerRev", p.encoderCountsPerRev, 1, 1 << 30);
-    r.number(o, path, "accelerometerPositionM", p.accelerometerPositionM, nonNegative, mustBeNonNegative);
-    r.number(o, path, "accelerometerNoiseG", p.accelerometerNoiseG, nonNegative, mustBeNonNegative);
-    r.number(o, path, "gravity", p.gravity, positive, mustBePositive);
+    r.number(o, path, "sampleRateHz", p.sampleRateHz);
+    r.integer(o, path, "substeps", p.substeps);
+    r.number(o, path, "hubInertiaKgM2", p.hubInertiaKgM2);
+    r.number(o, path, "hubFrictionNmS", p.hubFrictionNmS);
+    r.number(o, path, "torqueLimitNm", p.torqueLimitNm);
+    r.number(o, path, "kpNmPerRad", p.kpNmPerRad);
+    r.number(o, path, "kdNmSPerRad", p.kdNmSPerRad);
+    r.number(o, path, "beamLengthM", p.beamLengthM);
+    r.number(o, path, "beamWidthM", p.beamWidthM);
+    r.number(o, path, "beamThicknessM", p.beamThicknessM);
+    r.number(o, path, "youngsModulusPa", p.youngsModulusPa);
+    r.number(o, path, "densityKgM3", p.densityKgM3);
+    r.number(o, path, "beamModalDamping", p.beamModalDamping);
+    r.integer(o, path, "beamModes", p.beamModes);
+    r.integer(o, path, "encoderCountsPerRev", p.encoderCountsPerRev);
+    r.number(o, path, "accelerometerPositionM", p.accelerometerPositionM);
+    r.number(o, path, "accelerometerNoiseG", p.accelerometerNoiseG);
+    r.number(o, path, "gravity", p.gravity);
 }
 
-void readPendulum(const Reader& r, const QJsonObject& o, rig::PendulumParameters& p)
+void readPendulum(const JsonReader& r, const QJsonObject& o, rig::PendulumParameters& p)
 {
     const QString path = QStringLiteral("parameters");
     r.onlyKeys(o, path, {"sampleRateHz", "substeps", "sliderMassKg", "link1MassKg", "link2MassKg", "payloadMassKg",
@@ -198,92 +77,85 @@ void readPendulum(const Reader& r, const QJsonObject& o, rig::PendulumParameters
                          "link2LengthM", "sliderFrictionKgS", "link1FrictionKgS", "link2FrictionKgS", "gravity",
                          "forceLimitN", "payloadMassMinKg", "payloadMassMaxKg", "coinForceN", "coinCorrelationS",
                          "accelerometerNoiseG"});
-    const char* mustBePositive = QT_TRANSLATE_NOOP("posicast::engine", "must be positive");
-    const char* mustBeNonNegative = QT_TRANSLATE_NOOP("posicast::engine", "must be zero or positive");
-    const bool payloadGiven = o.contains(QLatin1String("payloadMassKg"));
-    r.number(o, path, "sampleRateHz", p.sampleRateHz, positive, mustBePositive);
-    r.integer(o, path, "substeps", p.substeps, 1, 1000);
-    r.number(o, path, "sliderMassKg", p.sliderMassKg, positive, mustBePositive);
-    r.number(o, path, "link1MassKg", p.link1MassKg, positive, mustBePositive);
-    r.number(o, path, "link2MassKg", p.link2MassKg, positive, mustBePositive);
-    r.number(o, path, "payloadMassKg", p.payloadMassKg, positive, mustBePositive);
-    r.number(o, path, "link1InertiaKgM2", p.link1InertiaKgM2, nonNegative, mustBeNonNegative);
-    r.number(o, path, "link2InertiaKgM2", p.link2InertiaKgM2, nonNegative, mustBeNonNegative);
-    r.number(o, path, "payloadInertiaKgM2", p.payloadInertiaKgM2, nonNegative, mustBeNonNegative);
-    r.number(o, path, "link1LengthM", p.link1LengthM, positive, mustBePositive);
-    r.number(o, path, "link2LengthM", p.link2LengthM, positive, mustBePositive);
-    r.number(o, path, "sliderFrictionKgS", p.sliderFrictionKgS, nonNegative, mustBeNonNegative);
-    r.number(o, path, "link1FrictionKgS", p.link1FrictionKgS, nonNegative, mustBeNonNegative);
-    r.number(o, path, "link2FrictionKgS", p.link2FrictionKgS, nonNegative, mustBeNonNegative);
-    r.number(o, path, "gravity", p.gravity, positive, mustBePositive);
-    r.number(o, path, "forceLimitN", p.forceLimitN, positive, mustBePositive);
-    if (payloadGiven)   // a fixed payload unless a range is given too
+    r.number(o, path, "sampleRateHz", p.sampleRateHz);
+    r.integer(o, path, "substeps", p.substeps);
+    r.number(o, path, "sliderMassKg", p.sliderMassKg);
+    r.number(o, path, "link1MassKg", p.link1MassKg);
+    r.number(o, path, "link2MassKg", p.link2MassKg);
+    r.number(o, path, "payloadMassKg", p.payloadMassKg);
+    r.number(o, path, "link1InertiaKgM2", p.link1InertiaKgM2);
+    r.number(o, path, "link2InertiaKgM2", p.link2InertiaKgM2);
+    r.number(o, path, "payloadInertiaKgM2", p.payloadInertiaKgM2);
+    r.number(o, path, "link1LengthM", p.link1LengthM);
+    r.number(o, path, "link2LengthM", p.link2LengthM);
+    r.number(o, path, "sliderFrictionKgS", p.sliderFrictionKgS);
+    r.number(o, path, "link1FrictionKgS", p.link1FrictionKgS);
+    r.number(o, path, "link2FrictionKgS", p.link2FrictionKgS);
+    r.number(o, path, "gravity", p.gravity);
+    r.number(o, path, "forceLimitN", p.forceLimitN);
+    if (JsonReader::has(o, "payloadMassKg"))   // a fixed payload unless a range is given too
         p.payloadMassMinKg = p.payloadMassMaxKg = p.payloadMassKg;
-    r.number(o, path, "payloadMassMinKg", p.payloadMassMinKg, positive, mustBePositive);
-    r.number(o, path, "payloadMassMaxKg", p.payloadMassMaxKg, positive, mustBePositive);
-    if (p.payloadMassMaxKg < p.payloadMassMinKg)
-        r.fail(path + QStringLiteral(".payloadMassMaxKg"), tr("must not be below payloadMassMinKg"));
-    r.number(o, path, "coinForceN", p.coinForceN, nonNegative, mustBeNonNegative);
-    r.number(o, path, "coinCorrelationS", p.coinCorrelationS, positive, mustBePositive);
-    r.number(o, path, "accelerometerNoiseG", p.accelerometerNoiseG, nonNegative, mustBeNonNegative);
+    r.number(o, path, "payloadMassMinKg", p.payloadMassMinKg);
+    r.number(o, path, "payloadMassMaxKg", p.payloadMassMaxKg);
+    r.number(o, path, "coinForceN", p.coinForceN);
+    r.number(o, path, "coinCorrelationS", p.coinCorrelationS);
+    r.number(o, path, "accelerometerNoiseG", p.accelerometerNoiseG);
 }
 
-ReferenceProgram readReference(const Reader& r, const QJsonObject& o)
+ReferenceProgram readReference(const JsonReader& r, const QJsonObject& o)
 {
     const QString path = QStringLiteral("reference");
     ReferenceProgram ref;
-    const QString kind = r.string(o, path, "kind");
-    r.number(o, path, "initial", ref.initial, nullptr, nullptr);
-    r.number(o, path, "startS", ref.startS, nonNegative, QT_TRANSLATE_NOOP("posicast::engine", "must be zero or positive"));
-    if (kind == QLatin1String("knob")) {
+    const QString kindName = r.string(o, path, "kind");
+    r.number(o, path, "initial", ref.initial);
+    r.number(o, path, "startS", ref.startS);
+    // Only the file spelling here: the older event spellings are for recorded sessions.
+    const auto kind = parseReferenceKind(kindName);
+    if (!kind || kindName != QLatin1String(referenceKindName(*kind)))
+        r.fail(path + QStringLiteral(".kind"), tr("'%1' is not one of knob, steps, square, setpoints").arg(kindName));
+    ref.kind = *kind;
+    switch (ref.kind) {
+    case ReferenceProgram::Kind::Knob:
         r.onlyKeys(o, path, {"kind", "initial", "startS"});
-        ref.kind = ReferenceProgram::Kind::Knob;
-    } else if (kind == QLatin1String("steps")) {
+        break;
+    case ReferenceProgram::Kind::Steps:
         r.onlyKeys(o, path, {"kind", "initial", "startS", "intervalS", "levels", "repeat"});
-        ref.kind = ReferenceProgram::Kind::Steps;
         r.boolean(o, path, "repeat", ref.repeat);
-        r.number(o, path, "intervalS", ref.intervalS, positive, QT_TRANSLATE_NOOP("posicast::engine", "must be positive"));
-        ref.levels = r.numbers(o.value(QLatin1String("levels")), path + QStringLiteral(".levels"));
-        if (ref.levels.empty())
-            r.fail(path + QStringLiteral(".levels"), tr("needs at least one level"));
-    } else if (kind == QLatin1String("square")) {
+        r.number(o, path, "intervalS", ref.intervalS);
+        ref.levels = r.numbers(r.required(o, path, "levels"), path + QStringLiteral(".levels"));
+        break;
+    case ReferenceProgram::Kind::SquareWave:
         r.onlyKeys(o, path, {"kind", "initial", "startS", "amplitude", "periodS", "offset"});
-        ref.kind = ReferenceProgram::Kind::SquareWave;
-        if (!o.contains(QLatin1String("amplitude")) || !o.contains(QLatin1String("periodS")))
+        if (!JsonReader::has(o, "amplitude") || !JsonReader::has(o, "periodS"))
             r.fail(path, tr("a square wave needs amplitude and periodS"));
-        r.number(o, path, "amplitude", ref.amplitude, nullptr, nullptr);
-        r.number(o, path, "periodS", ref.periodS, positive, QT_TRANSLATE_NOOP("posicast::engine", "must be positive"));
-        r.number(o, path, "offset", ref.offset, nullptr, nullptr);
-    } else if (kind == QLatin1String("setpoints")) {
+        r.number(o, path, "amplitude", ref.amplitude);
+        r.number(o, path, "periodS", ref.periodS);
+        r.number(o, path, "offset", ref.offset);
+        break;
+    case ReferenceProgram::Kind::SetPoints: {
         r.onlyKeys(o, path, {"kind", "initial", "startS", "points"});
-        ref.kind = ReferenceProgram::Kind::SetPoints;
-        const QJsonValue points = o.value(QLatin1String("points"));
-        if (!points.isArray() || points.toArray().isEmpty())
-            r.fail(path + QStringLiteral(".points"), tr("must be a non-empty array of [time_s, value] pairs"));
-        const QJsonArray a = points.toArray();
-        for (int i = 0; i < a.size(); ++i) {
-            const QString key = QStringLiteral("%1.points[%2]").arg(path).arg(i);
-            const std::vector<double> pair = r.numbers(a[i], key);
+        const QString key = path + QStringLiteral(".points");
+        const QJsonArray a = r.array(r.required(o, path, "points"), key);
+        for (qsizetype i = 0; i < a.size(); ++i) {
+            const std::vector<double> pair = r.numbers(a[i], JsonReader::at(key, i));
             if (pair.size() != 2)
-                r.fail(key, tr("must be a pair [time_s, value]"));
-            if (pair[0] < 0.0 || (!ref.setPoints.empty() && pair[0] <= ref.setPoints.back().first))
-                r.fail(key, tr("times must be zero or positive and strictly increasing"));
+                r.fail(JsonReader::at(key, i), tr("must be a pair [time_s, value]"));
             ref.setPoints.emplace_back(pair[0], pair[1]);
         }
-    } else {
-        r.fail(path + QStringLiteral(".kind"), tr("'%1' is not one of knob, steps, square, setpoints").arg(kind));
+        break;
+    }
     }
     return ref;
 }
 
-ShaperSettings readShaper(const Reader& r, const QJsonObject& o)
+ShaperSettings readShaper(const JsonReader& r, const QJsonObject& o)
 {
     const QString path = QStringLiteral("shaper");
     r.onlyKeys(o, path, {"enabled", "method", "modes", "modeCount", "eiTolerance"});
     ShaperSettings s;
     s.enabled = true;
     r.boolean(o, path, "enabled", s.enabled);
-    if (o.contains(QLatin1String("method"))) {
+    if (JsonReader::has(o, "method")) {
         const QString name = r.string(o, path, "method");
         const auto method = control::parseShaperMethod(name.toStdString());
         if (!method)
@@ -299,59 +171,46 @@ ShaperSettings readShaper(const Reader& r, const QJsonObject& o)
     } else if (modes.isArray()) {
         s.modes = ModeSource::Custom;
         const QJsonArray a = modes.toArray();
-        if (a.isEmpty() || std::size_t(a.size()) > kMaxShaperModes)
-            r.fail(path + QStringLiteral(".modes"), tr("needs 1 to %1 modes").arg(kMaxShaperModes));
-        for (int i = 0; i < a.size(); ++i) {
-            const QString key = QStringLiteral("%1.modes[%2]").arg(path).arg(i);
-            if (!a[i].isObject())
-                r.fail(key, tr("must be an object {\"wn\": rad/s, \"zeta\": damping}"));
-            const QJsonObject m = a[i].toObject();
+        for (qsizetype i = 0; i < a.size(); ++i) {
+            const QString key = JsonReader::at(path + QStringLiteral(".modes"), i);
+            const QJsonObject m = r.object(a[i], key);
             r.onlyKeys(m, key, {"wn", "zeta"});
-            control::Mode mode{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
-            r.number(m, key, "wn", mode.naturalFrequency, positive, QT_TRANSLATE_NOOP("posicast::engine", "must be positive [rad/s]"));
-            r.number(m, key, "zeta", mode.damping, [](double v) { return v >= 0.0 && v < 1.0; },
-                     QT_TRANSLATE_NOOP("posicast::engine", "must be in [0, 1)"));
-            if (!std::isfinite(mode.naturalFrequency) || !std::isfinite(mode.damping))
-                r.fail(key, tr("needs both wn and zeta"));
+            control::Mode mode{};
+            mode.naturalFrequency = r.number(r.required(m, key, "wn"), JsonReader::join(key, "wn"));
+            mode.damping = r.number(r.required(m, key, "zeta"), JsonReader::join(key, "zeta"));
             s.customModes.push_back(mode);
         }
     } else if (!modes.isUndefined()) {
         r.fail(path + QStringLiteral(".modes"), tr("must be \"model\", \"paper\" or a list of {\"wn\", \"zeta\"}"));
     }
     int count = 0;
-    r.integer(o, path, "modeCount", count, 0, int(kMaxShaperModes));
+    r.integer(o, path, "modeCount", count);
+    if (count < 0)
+        r.fail(path + QStringLiteral(".modeCount"), tr("must not be negative (got %1)").arg(count));
     s.modeCount = std::uint32_t(count);
-    // The range is the registry's (one check for files, the command line and the designers).
-    r.number(o, path, "eiTolerance", s.eiTolerance, nullptr, nullptr);
-    if (!control::isValidShaperSpec({control::ShaperMethod::Ei, s.eiTolerance}))
-        r.fail(path + QStringLiteral(".eiTolerance"), tr("must be in [%1, %2], the EI shapers' tolerable vibration (got %3)")
-                                                          .arg(control::kTolerableVibration.min)
-                                                          .arg(control::kTolerableVibration.max)
-                                                          .arg(s.eiTolerance));
+    r.number(o, path, "eiTolerance", s.eiTolerance);
     return s;
 }
 
-AdaptiveSettings readAdaptive(const Reader& r, const QJsonObject& o)
+AdaptiveSettings readAdaptive(const JsonReader& r, const QJsonObject& o)
 {
     const QString path = QStringLiteral("adaptive");
     r.onlyKeys(o, path, {"enabled", "startS", "modelFrequencyRadS", "modelDamping", "initialA", "initialB", "memoryS",
                          "initialCovariance", "maximumTrace", "excitationThreshold", "minimumA", "maximumDamping"});
     AdaptiveSettings a;
     a.enabled = true;
-    const char* mustBePositive = QT_TRANSLATE_NOOP("posicast::engine", "must be positive");
     r.boolean(o, path, "enabled", a.enabled);
-    r.number(o, path, "startS", a.startS, nonNegative, QT_TRANSLATE_NOOP("posicast::engine", "must be zero or positive"));
-    r.number(o, path, "modelFrequencyRadS", a.modelFrequencyRadS, positive, mustBePositive);
-    r.number(o, path, "modelDamping", a.modelDamping, positive, mustBePositive);
-    r.number(o, path, "initialA", a.initialA, nullptr, nullptr);
-    r.number(o, path, "initialB", a.initialB, nullptr, nullptr);
-    r.number(o, path, "memoryS", a.memoryS, positive, mustBePositive);
-    r.number(o, path, "initialCovariance", a.initialCovariance, positive, mustBePositive);
-    r.number(o, path, "maximumTrace", a.maximumTrace, nullptr, nullptr);
-    r.number(o, path, "excitationThreshold", a.excitationThreshold, nonNegative,
-             QT_TRANSLATE_NOOP("posicast::engine", "must be zero or positive"));
-    r.number(o, path, "minimumA", a.minimumA, positive, mustBePositive);
-    r.number(o, path, "maximumDamping", a.maximumDamping, unitOpen, QT_TRANSLATE_NOOP("posicast::engine", "must be in (0, 1)"));
+    r.number(o, path, "startS", a.startS);
+    r.number(o, path, "modelFrequencyRadS", a.modelFrequencyRadS);
+    r.number(o, path, "modelDamping", a.modelDamping);
+    r.number(o, path, "initialA", a.initialA);
+    r.number(o, path, "initialB", a.initialB);
+    r.number(o, path, "memoryS", a.memoryS);
+    r.number(o, path, "initialCovariance", a.initialCovariance);
+    r.number(o, path, "maximumTrace", a.maximumTrace);
+    r.number(o, path, "excitationThreshold", a.excitationThreshold);
+    r.number(o, path, "minimumA", a.minimumA);
+    r.number(o, path, "maximumDamping", a.maximumDamping);
     return a;
 }
 
@@ -365,14 +224,6 @@ QString builtinPath(const QString& folder, const QString& nameOrPath)
     return QStringLiteral(":/%1/%2.json").arg(folder, name);
 }
 
-QByteArray readFile(const QString& path, const QString& shownAs)
-{
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        throw ConfigError(tr("%1: cannot be read: %2").arg(shownAs, f.errorString()).toStdString());
-    return f.readAll();
-}
-
 QStringList listBuiltins(const QString& folder)
 {
     QStringList names;
@@ -383,100 +234,247 @@ QStringList listBuiltins(const QString& folder)
 
 } // namespace
 
+const char* referenceKindName(ReferenceProgram::Kind kind)
+{
+    switch (kind) {
+    case ReferenceProgram::Kind::Knob: return "knob";
+    case ReferenceProgram::Kind::Steps: return "steps";
+    case ReferenceProgram::Kind::SquareWave: return "square";
+    case ReferenceProgram::Kind::SetPoints: return "setpoints";
+    }
+    return "knob";
+}
+
+std::optional<ReferenceProgram::Kind> parseReferenceKind(const QString& name)
+{
+    using K = ReferenceProgram::Kind;
+    for (K kind : {K::Knob, K::Steps, K::SquareWave, K::SetPoints})
+        if (name == QLatin1String(referenceKindName(kind)))
+            return kind;
+    if (name == QLatin1String("square_wave"))   // sessions recorded before the spellings were one
+        return K::SquareWave;
+    if (name == QLatin1String("set_points"))
+        return K::SetPoints;
+    return std::nullopt;
+}
+
+control::Status ReferenceProgram::validate() const
+{
+    using control::checkRange;
+    using control::Status;
+    if (Status s = control::firstFailure({checkRange("initial", initial, kReferenceValue),
+                                          checkRange("startS", startS, kProgramTimeS)});
+        !s)
+        return s;
+    switch (kind) {
+    case Kind::Knob: return {};
+    case Kind::Steps:
+        if (levels.empty() || levels.size() > kMaxProgramPoints)
+            return Status::failure("levels", control::message("needs 1 to ", kMaxProgramPoints, " levels, got ", levels.size()));
+        for (std::size_t i = 0; i < levels.size(); ++i)
+            if (Status s = checkRange(control::message("levels[", i, "]").c_str(), levels[i], kReferenceValue); !s)
+                return s;
+        return checkRange("intervalS", intervalS, kIntervalS);
+    case Kind::SquareWave:
+        return control::firstFailure({checkRange("amplitude", amplitude, kReferenceValue),
+                                      checkRange("periodS", periodS, kPeriodS),
+                                      checkRange("offset", offset, kReferenceValue)});
+    case Kind::SetPoints:
+        if (setPoints.empty() || setPoints.size() > kMaxProgramPoints)
+            return Status::failure("points", control::message("needs 1 to ", kMaxProgramPoints, " [time_s, value] pairs, got ",
+                                                              setPoints.size()));
+        for (std::size_t i = 0; i < setPoints.size(); ++i) {
+            const std::string key = control::message("points[", i, "]");
+            if (Status s = control::firstFailure({checkRange(key.c_str(), setPoints[i].first, kProgramTimeS),
+                                                  checkRange(key.c_str(), setPoints[i].second, kReferenceValue)});
+                !s)
+                return s;
+            if (i > 0 && setPoints[i].first <= setPoints[i - 1].first)
+                return Status::failure(key, control::message("times must be strictly increasing (", setPoints[i].first,
+                                                             " s follows ", setPoints[i - 1].first, " s)"));
+        }
+        return {};
+    }
+    return {};
+}
+
+control::Status ShaperSettings::validate() const
+{
+    using control::checkRange;
+    using control::Status;
+    if (modes == ModeSource::Custom) {
+        if (customModes.empty() || customModes.size() > kMaxShaperModes)
+            return Status::failure("modes", control::message("needs 1 to ", kMaxShaperModes, " modes, got ", customModes.size()));
+        for (std::size_t i = 0; i < customModes.size(); ++i) {
+            const std::string key = control::message("modes[", i, "]");
+            if (Status s = control::firstFailure({checkRange("wn", customModes[i].naturalFrequency, control::Mode::kNaturalFrequencyRadS),
+                                                  checkRange("zeta", customModes[i].damping, control::Mode::kDampingRatio)});
+                !s)
+                return s.within(key);
+        }
+    }
+    if (modeCount > kMaxShaperModes)
+        return Status::failure("modeCount", control::message(modeCount, " is outside [0, ", kMaxShaperModes, "] modes"));
+    const control::Range tolerableVibration{control::kTolerableVibration.min, control::kTolerableVibration.max, ""};
+    return checkRange("eiTolerance", eiTolerance, tolerableVibration);
+}
+
+control::Status AdaptiveSettings::validate() const
+{
+    using control::checkRange;
+    return control::firstFailure({
+        checkRange("startS", startS, kProgramTimeS),
+        checkRange("modelFrequencyRadS", modelFrequencyRadS, kModelFrequencyRadS),
+        checkRange("modelDamping", modelDamping, kModelDamping),
+        checkRange("initialA", initialA, kInitialA),
+        checkRange("initialB", initialB, kInitialB),
+        checkRange("memoryS", memoryS, kMemoryS),
+        checkRange("initialCovariance", initialCovariance, kInitialCovariance),
+        checkRange("maximumTrace", maximumTrace, kMaximumTrace),
+        checkRange("excitationThreshold", excitationThreshold, kExcitationThreshold),
+        checkRange("minimumA", minimumA, kMinimumA),
+        checkRange("maximumDamping", maximumDamping, kMaximumDamping),
+    });
+}
+
+control::Status ExperimentConfig::validate() const
+{
+    using control::Status;
+    if (Status s = control::firstFailure({control::checkRange("durationS", durationS, kDurationS),
+                                          reference.validate().within("reference"), shaper.validate().within("shaper"),
+                                          adaptive.validate().within("adaptive")});
+        !s)
+        return s;
+    if (Status s = realTime.validate().within("realtime"); !s)
+        return s;
+    if (adaptive.enabled && shaper.method == control::ShaperMethod::Off)
+        return Status::failure("adaptive.enabled", "adaptation tunes a shaper: set shaper.method too");
+    return {};
+}
+
+namespace {
+// Descending powers of s, as the file writes them.
+std::string coefficientsText(const control::Polynomial& p)
+{
+    const std::vector<double>& c = p.ascending();
+    std::string out = "[";
+    for (std::size_t i = c.size(); i-- > 0;)
+        out += control::message(i + 1 < c.size() ? ", " : "", c[i]);
+    return out + "]";
+}
+} // namespace
+
+control::Status RigConfig::validate() const
+{
+    using control::Status;
+    if (Status s = (kind == RigKind::Arm ? arm.validate() : pendulum.validate()).within("parameters"); !s)
+        return s;
+    // Derived: the closed loop the pipeline runs must be stable, or no shaper or estimate means anything.
+    // Marginal modes (no damping anywhere) are allowed; the tolerance is the eigen solver's.
+    const Eigen::VectorXcd poles = closedLoopStateMatrix(*this).eigenvalues();
+    for (const std::complex<double>& p : poles) {
+        if (p.real() <= 1e-9 * std::max(1.0, std::abs(p)))
+            continue;
+        const std::string pole = control::message(p.real(), p.imag() < 0 ? " - " : " + ", std::abs(p.imag()), "i rad/s");
+        if (kind == RigKind::Arm)
+            return Status::failure("parameters", control::message("the arm's PD loop is unstable (closed-loop pole at ", pole,
+                                                                  ") with kpNmPerRad ", arm.kpNmPerRad, ", kdNmSPerRad ",
+                                                                  arm.kdNmSPerRad, ", hubFrictionNmS ", arm.hubFrictionNmS,
+                                                                  ", hubInertiaKgM2 ", arm.hubInertiaKgM2));
+        return Status::failure("controller", control::message("the closed loop with this controller is unstable (pole at ", pole,
+                                                              "): numerator ", coefficientsText(controller.numerator()),
+                                                              ", denominator ", coefficientsText(controller.denominator())));
+    }
+    return {};
+}
+
 RigConfig parseRigConfig(const QByteArray& json, const QString& name)
 {
-    const Reader r(name);
+    const JsonReader r(name);
     const QJsonObject root = r.document(json);
     r.onlyKeys(root, QString(), {"rig", "description", "parameters", "prefilter", "controller"});
     RigConfig config;
     config.source = name;
     const QString kind = r.string(root, QString(), "rig");
-    const QJsonObject parameters = root.contains(QLatin1String("parameters")) ? r.object(root, QString(), "parameters") : QJsonObject();
+    const QJsonObject parameters = JsonReader::has(root, "parameters") ? r.object(root, QString(), "parameters") : QJsonObject();
     if (kind == QLatin1String("arm")) {
         config.kind = RigKind::Arm;
         readArm(r, parameters, config.arm);
-        if (root.contains(QLatin1String("prefilter")) || root.contains(QLatin1String("controller")))
+        if (JsonReader::has(root, "prefilter") || JsonReader::has(root, "controller"))
             r.fail(QStringLiteral("controller"), tr("the arm closes its own loop (PD): it takes no prefilter or controller"));
-        try {
-            config.arm.validate();
-        } catch (const std::invalid_argument& e) {
-            r.fail(QStringLiteral("parameters"), QString::fromUtf8(e.what()));
-        }
     } else if (kind == QLatin1String("pendulum")) {
         config.kind = RigKind::Pendulum;
         readPendulum(r, parameters, config.pendulum);
-        if (root.contains(QLatin1String("prefilter")))
-            config.prefilter = readTf(r, root, QString(), "prefilter");
-        if (root.contains(QLatin1String("controller")))
-            config.controller = readTf(r, root, QString(), "controller");
-        try {
-            config.pendulum.validate();
-        } catch (const std::invalid_argument& e) {
-            r.fail(QStringLiteral("parameters"), QString::fromUtf8(e.what()));
-        }
+        if (JsonReader::has(root, "prefilter"))
+            config.prefilter = readTf(r, root, "prefilter");
+        if (JsonReader::has(root, "controller"))
+            config.controller = readTf(r, root, "controller");
     } else {
         r.fail(QStringLiteral("rig"), tr("'%1' is not one of arm, pendulum").arg(kind));
     }
+    r.check(config.validate());
     return config;
 }
 
 // How the worker runs in real time (rig/realtime.hpp), when it does.
-rig::RealTimeSettings readRealTime(const Reader& r, const QJsonObject& o)
+rig::RealTimeSettings readRealTime(const JsonReader& r, const QJsonObject& o)
 {
     const QString path = QStringLiteral("realtime");
     r.onlyKeys(o, path, {"policy", "priority", "cpu", "spinTailS", "lockMemory"});
     rig::RealTimeSettings s;
-    if (o.contains(QLatin1String("policy"))) {
+    if (JsonReader::has(o, "policy")) {
         const QString policy = r.string(o, path, "policy");
         if (policy != QLatin1String("fifo") && policy != QLatin1String("other"))
             r.fail(QStringLiteral("realtime.policy"), tr("must be \"fifo\" or \"other\" (got \"%1\")").arg(policy));
         s.fifo = policy == QLatin1String("fifo");
     }
-    r.integer(o, path, "priority", s.priority, 1, 99);
-    r.integer(o, path, "cpu", s.cpu, -1, 1023);
-    r.number(o, path, "spinTailS", s.spinTailS, [](double v) { return v >= 0.0 && v <= 0.1; },
-             QT_TRANSLATE_NOOP("posicast::engine", "must be from 0 to 0.1 s"));
+    r.integer(o, path, "priority", s.priority);
+    r.integer(o, path, "cpu", s.cpu);
+    r.number(o, path, "spinTailS", s.spinTailS);
     r.boolean(o, path, "lockMemory", s.lockMemory);
     return s;
 }
 
 ExperimentConfig parseExperimentConfig(const QByteArray& json, const QString& name)
 {
-    const Reader r(name);
+    const JsonReader r(name);
     const QJsonObject root = r.document(json);
     r.onlyKeys(root, QString(), {"description", "rig", "durationS", "seed", "reference", "shaper", "adaptive", "realtime"});
     ExperimentConfig config;
     config.source = name;
-    if (root.contains(QLatin1String("rig")))
+    if (JsonReader::has(root, "rig"))
         config.rig = r.string(root, QString(), "rig");
-    r.number(root, QString(), "durationS", config.durationS, [](double v) { return v > 0.0 && v <= 1e6; },
-             QT_TRANSLATE_NOOP("posicast::engine", "must be positive and at most 1e6 s"));
+    r.number(root, QString(), "durationS", config.durationS);
     int seed = int(config.seed);
-    r.integer(root, QString(), "seed", seed, 0, std::numeric_limits<int>::max());
+    r.integer(root, QString(), "seed", seed);
+    if (seed < 0)
+        r.fail(QStringLiteral("seed"), tr("must not be negative (got %1)").arg(seed));
     config.seed = std::uint64_t(seed);
-    if (root.contains(QLatin1String("reference")))
+    if (JsonReader::has(root, "reference"))
         config.reference = readReference(r, r.object(root, QString(), "reference"));
-    if (root.contains(QLatin1String("shaper")))
+    if (JsonReader::has(root, "shaper"))
         config.shaper = readShaper(r, r.object(root, QString(), "shaper"));
-    if (root.contains(QLatin1String("adaptive")))
+    if (JsonReader::has(root, "adaptive"))
         config.adaptive = readAdaptive(r, r.object(root, QString(), "adaptive"));
-    if (root.contains(QLatin1String("realtime")))
+    if (JsonReader::has(root, "realtime"))
         config.realTime = readRealTime(r, r.object(root, QString(), "realtime"));
-    if (config.adaptive.enabled && config.shaper.method == control::ShaperMethod::Off)
-        r.fail(QStringLiteral("adaptive.enabled"), tr("adaptation tunes a shaper: set shaper.method too"));
+    r.check(config.validate());
+    // An experiment says what drives it: "{}" is not a run.
+    if (!JsonReader::has(root, "reference"))
+        r.fail(QStringLiteral("reference"), tr("missing: an experiment needs a reference program (knob, steps, square or setpoints)"));
     return config;
 }
 
 RigConfig loadRigConfig(const QString& pathOrBuiltin)
 {
     const QString path = builtinPath(QStringLiteral("rigs"), pathOrBuiltin);
-    return parseRigConfig(readFile(path, pathOrBuiltin), pathOrBuiltin);
+    return parseRigConfig(io::readFile(path, pathOrBuiltin), pathOrBuiltin);
 }
 
 ExperimentConfig loadExperimentConfig(const QString& pathOrBuiltin)
 {
     const QString path = builtinPath(QStringLiteral("experiments"), pathOrBuiltin);
-    return parseExperimentConfig(readFile(path, pathOrBuiltin), pathOrBuiltin);
+    return parseExperimentConfig(io::readFile(path, pathOrBuiltin), pathOrBuiltin);
 }
 
 QStringList builtinRigs() { return listBuiltins(QStringLiteral("rigs")); }

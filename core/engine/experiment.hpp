@@ -1,9 +1,13 @@
 #pragma once
-// Rig and experiment files: JSON, read with QJsonDocument. Built-in files live in resources/rigs and
-// resources/experiments, embedded as Qt resources (":/rigs/arm.json", "builtin:arm" on the command line).
-// Unknown keys and bad values are rejected with ConfigError naming the file, the key and why.
+// Rig and experiment files: JSON, read strictly by core/io's JsonReader. Built-in files live in
+// resources/rigs and resources/experiments, embedded as Qt resources (":/rigs/arm.json", "builtin:arm" on
+// the command line). Unknown keys, wrong types and values outside a parameter's range are rejected with
+// ConfigError "FILE: KEY: why". Every range is stated once, beside its parameter, and checked by the
+// struct's validate() (the rig's parameters in core/rig, the experiment's here).
 
+#include "core/control/parameter_range.hpp"
 #include "core/engine/commands.hpp"
+#include "core/io/json_reader.hpp"
 #include "core/rig/flexible_arm.hpp"
 #include "core/rig/pendulum.hpp"
 #include "core/rig/realtime.hpp"
@@ -20,10 +24,15 @@
 
 namespace posicast::engine {
 
-class ConfigError : public std::invalid_argument {
-public:
-    using std::invalid_argument::invalid_argument;   // message: "FILE: KEY: why"
-};
+using ConfigError = io::FileError;   // message: "FILE: KEY: why"
+using control::Range;
+
+// Time in a program or a run [s]: up to a day.
+inline constexpr Range kProgramTimeS{0.0, 86400.0, "s"};
+// A reference value in the rig's position unit [m or rad].
+inline constexpr Range kReferenceValue{-1e3, 1e3, "m or rad"};
+// Steps and set points in one program.
+inline constexpr std::size_t kMaxProgramPoints = 10000;
 
 enum class RigKind { Arm, Pendulum };
 
@@ -36,6 +45,10 @@ struct RigConfig {
     control::TransferFunction prefilter = control::TransferFunction::fromDescending({6.0688}, {1.0, 6.069});
     control::TransferFunction controller =
         control::TransferFunction::fromDescending({1955.8085, 1955.8085 * 1.616}, {1.0, 17.46 + 29.17, 17.46 * 29.17});
+
+    // The rig's parameters (keys "parameters.NAME"), then what is derived from them: the closed loop must
+    // be stable, and a failure names the inputs that make it unstable.
+    control::Status validate() const;
 };
 
 struct ReferenceProgram {
@@ -55,7 +68,17 @@ struct ReferenceProgram {
     double periodS = 0.0;                 // SquareWave
     double offset = 0.0;                  // SquareWave
     std::vector<std::pair<double, double>> setPoints;   // SetPoints
+    static constexpr Range kIntervalS{1e-3, 86400.0, "s"};
+    static constexpr Range kPeriodS{1e-3, 86400.0, "s"};
+    // initial, levels, amplitude, offset and set-point values: kReferenceValue; times: kProgramTimeS;
+    // at most kMaxProgramPoints levels or set points. Keys as the experiment file spells them.
+    control::Status validate() const;
 };
+
+// One spelling per kind, in files and in recorded events: "knob", "steps", "square", "setpoints".
+const char* referenceKindName(ReferenceProgram::Kind kind);
+// Also reads the spellings older sessions recorded ("square_wave", "set_points").
+std::optional<ReferenceProgram::Kind> parseReferenceKind(const QString& name);
 
 enum class ModeSource { Model, Paper, Custom };
 
@@ -64,8 +87,12 @@ struct ShaperSettings {
     control::ShaperMethod method = control::ShaperMethod::Off; // shaper.method: a name of control's registry
     ModeSource modes = ModeSource::Model; // which closed-loop modes design the shaper
     std::vector<control::Mode> customModes;        // ModeSource::Custom
-    std::uint32_t modeCount = 0;          // Model/Paper: use the first (lowest) N modes; 0 = all
+    std::uint32_t modeCount = 0;          // Model/Paper: use the first (lowest) N modes; 0 = all (at most kMaxShaperModes)
     double eiTolerance = control::kTolerableVibration.defaultValue; // shaper.eiTolerance: V of the EI family
+    // eiTolerance: the registry's kTolerableVibration (one range for files, the command line and the
+    // designers); customModes: control::Mode's ranges.
+
+    control::Status validate() const;
 };
 
 // Seed 000 §4: RLS on A x1 + B x2 = x3 - ym, mapped to (omega_n, zeta) by Eq. 17 with the guards.
@@ -84,17 +111,36 @@ struct AdaptiveSettings {
     double excitationThreshold = 0.0;     // RLS updates only when max(|x1|, |x2|/wm) reaches it [position unit]
     double minimumA = 0.01;               // A_min
     double maximumDamping = 0.9;          // zeta_max (with A = 1, B = 0 it gives seed 000's T = 0.6 s)
+
+    // startS: kProgramTimeS.
+    static constexpr Range kModelFrequencyRadS{0.1, 1e4, "rad/s"};
+    static constexpr Range kModelDamping{0.1, 10.0, ""};
+    static constexpr Range kInitialA{-1e3, 1e3, ""};
+    static constexpr Range kInitialB{-1e3, 1e3, "s"};
+    static constexpr Range kMemoryS{0.01, 3600.0, "s"};           // 0.01 s: a hundredth of a second of data
+    static constexpr Range kInitialCovariance{1e-6, 1e6, ""};
+    static constexpr Range kMaximumTrace{0.0, 1e9, ""};            // 0: the initial covariance's trace
+    static constexpr Range kExcitationThreshold{0.0, 1e3, "m or rad"};
+    static constexpr Range kMinimumA{1e-4, 1.0, ""};
+    static constexpr Range kMaximumDamping{0.0, 1.0, "", true, true};
+
+    control::Status validate() const;
 };
 
 struct ExperimentConfig {
     QString source;
     QString rig;                          // rig file or builtin name the experiment was written for ("" = any)
     double durationS = 10.0;
+    static constexpr Range kDurationS{1e-3, 86400.0, "s"};
     std::uint64_t seed = 1;
     ReferenceProgram reference;
     ShaperSettings shaper;
     AdaptiveSettings adaptive;
     rig::RealTimeSettings realTime;       // the worker's scheduling when paced in real time ("realtime")
+
+    // Every part (keys "reference.levels[2]", "shaper.eiTolerance", "adaptive.memoryS"), then adaptation
+    // needing a shaper to tune.
+    control::Status validate() const;
 };
 
 // Parse from JSON bytes; name is what error messages call the file.

@@ -37,7 +37,12 @@ Eigen::MatrixXd closedLoopStateMatrix(const RigConfig& rig)
 
 std::vector<control::Mode> closedLoopModes(const RigConfig& rig)
 {
-    return control::underdampedModes(closedLoopStateMatrix(rig));
+    std::vector<control::Mode> modes = control::underdampedModes(closedLoopStateMatrix(rig));
+    // A mode without damping comes out of the eigen solver with zeta = +-1e-10 or so; RigConfig::validate()
+    // refuses anything really unstable, so what is left below zero is that rounding.
+    for (control::Mode& m : modes)
+        m.damping = std::max(m.damping, 0.0);
+    return modes;
 }
 
 std::vector<control::Mode> paperModes(RigKind kind)

@@ -1,5 +1,7 @@
 #include "core/engine/period_stats.hpp"
 
+#include "core/control/number_text.hpp"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -10,7 +12,7 @@ PeriodStats::PeriodStats(double nominalPeriodS) : m_nominal(nominalPeriodS)
 {
     if (!(nominalPeriodS > 0.0) || !std::isfinite(nominalPeriodS))
         throw std::invalid_argument("nominal loop period must be a positive number of seconds, got "
-                                    + std::to_string(nominalPeriodS));
+                                    + control::numberText(nominalPeriodS));
 }
 
 void PeriodStats::add(double measuredPeriodS)

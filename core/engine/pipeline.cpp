@@ -5,8 +5,6 @@
 #include "core/control/reference_model.hpp"
 #include "core/engine/modal.hpp"
 
-#include <QCoreApplication>
-
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -99,24 +97,23 @@ Pipeline::Pipeline(const RigConfig& rig, const ExperimentConfig& experiment, std
     const rig::RigInfo& info = m_s->rig->info();
 
     // The layout: the pipeline's channels (frame.hpp), then the rig's other channels.
-    // The literals are marked for lupdate with QT_TRANSLATE_NOOP and translated here.
-    const auto translated = [](const char* s) { return QCoreApplication::translate("posicast::engine", s).toStdString(); };
+    // Labels are stable keys, the same in every language (sessions store them; the interface translates).
     const rig::RigChannel& pos = info.channels[static_cast<std::size_t>(info.positionChannel)];
     const rig::RigChannel& out = info.channels[static_cast<std::size_t>(info.outputChannel)];
     m_layout.sampleRateHz = m_rateHz;
     m_layout.channels = {
-        {channel::kReference, out.unit, translated(QT_TRANSLATE_NOOP("posicast::engine", "reference"))},
-        {channel::kShapedReference, out.unit, translated(QT_TRANSLATE_NOOP("posicast::engine", "shaped reference"))},
+        {channel::kReference, out.unit, "reference"},
+        {channel::kShapedReference, out.unit, "shaped_reference"},
         {channel::kCommand, info.command.unit, info.command.label},
         {channel::kPosition, pos.unit, pos.label},
         {channel::kAcceleration, "g", info.channels[static_cast<std::size_t>(info.accelerationChannel)].label},
-        {channel::kDesiredAcceleration, "g", translated(QT_TRANSLATE_NOOP("posicast::engine", "desired acceleration"))},
-        {channel::kEstimateA, "", translated(QT_TRANSLATE_NOOP("posicast::engine", "estimate A"))},
-        {channel::kEstimateB, "s", translated(QT_TRANSLATE_NOOP("posicast::engine", "estimate B"))},
-        {channel::kNaturalFrequency, "rad/s", translated(QT_TRANSLATE_NOOP("posicast::engine", "estimated natural frequency"))},
-        {channel::kDamping, "", translated(QT_TRANSLATE_NOOP("posicast::engine", "estimated damping"))},
-        {channel::kDelay, "s", translated(QT_TRANSLATE_NOOP("posicast::engine", "delay T"))},
-        {channel::kGainK1, "", translated(QT_TRANSLATE_NOOP("posicast::engine", "gain K1"))},
+        {channel::kDesiredAcceleration, "g", "desired_acceleration"},
+        {channel::kEstimateA, "", "estimate_a"},
+        {channel::kEstimateB, "s", "estimate_b"},
+        {channel::kNaturalFrequency, "rad/s", "estimated_natural_frequency"},
+        {channel::kDamping, "", "estimated_damping"},
+        {channel::kDelay, "s", "delay_t"},
+        {channel::kGainK1, "", "gain_k1"},
         {channel::kOutput, out.unit, out.label},
     };
     for (std::size_t i = 0; i < info.channels.size(); ++i)

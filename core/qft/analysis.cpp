@@ -1,5 +1,7 @@
 #include "core/qft/analysis.hpp"
 
+#include "core/control/number_text.hpp"
+
 #include "core/qft/frequency_grid.hpp"
 
 #include "core/control/lti.hpp"
@@ -40,7 +42,7 @@ std::vector<LoopPoint> nominalLoop(const Design& design, const std::vector<doubl
 
 std::vector<BoundMargin> boundMargins(const Design& design)
 {
-    design.validate();
+    design.validate().orThrow();
     std::vector<BoundMargin> out;
     for (const FrequencyTemplate& t : designTemplates(design)) {
         const std::complex<double> l0 = t.nominal * design.controller.atFrequency(t.omegaRadPerSec);
@@ -72,7 +74,7 @@ const char* checkQuantityName(CheckQuantity q)
 
 std::vector<CheckRow> familyCheck(const Design& design, const std::vector<double>& omegasRadPerSec)
 {
-    design.validate();
+    design.validate().orThrow();
     const std::vector<Rational> plants = design.plant.sample(design.sampling);
     std::vector<CheckRow> rows;
     std::vector<double> tDb;
@@ -149,7 +151,7 @@ std::vector<CheckRow> denseFamilyCheck(const Design& design, int pointsPerDecade
 
 std::vector<StabilityResult> closedLoopStability(const Design& design)
 {
-    design.validate();
+    design.validate().orThrow();
     const Rational g = design.controller.rational();
     std::vector<StabilityResult> out;
     for (const Rational& p : design.plant.sample(design.sampling)) {
@@ -176,8 +178,8 @@ std::vector<double> stepResponse(const Rational& system, double dtS, int samples
         throw std::invalid_argument("step response needs dt > 0 s and at least one sample");
     if (system.numerator().degree() > system.denominator().degree())
         throw std::invalid_argument("step response of an improper transfer function (numerator degree "
-                                    + std::to_string(system.numerator().degree()) + " > denominator degree "
-                                    + std::to_string(system.denominator().degree()) + ")");
+                                    + control::numberText(system.numerator().degree()) + " > denominator degree "
+                                    + control::numberText(system.denominator().degree()) + ")");
     // controllable canonical form and its exact ZOH equivalent (core/control's LTI)
     const control::DiscreteStateSpace d =
         control::discretiseZoh(control::toStateSpace(system), dtS);
@@ -192,7 +194,7 @@ std::vector<double> stepResponse(const Rational& system, double dtS, int samples
 
 FamilyStepResponses familyStepResponses(const Design& design, double durationS, int samples)
 {
-    design.validate();
+    design.validate().orThrow();
     if (!(durationS > 0.0) || samples < 2)
         throw std::invalid_argument("step responses need a positive duration and at least 2 samples");
     const double dt = durationS / (samples - 1);

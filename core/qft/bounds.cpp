@@ -1,5 +1,7 @@
 #include "core/qft/bounds.hpp"
 
+#include "core/control/number_text.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -112,7 +114,7 @@ public:
         const double p0 = std::abs(tmpl.nominal);
         if (!(p0 > 0.0) || !std::isfinite(p0))
             throw std::invalid_argument("the nominal plant is zero or infinite at omega = "
-                                        + std::to_string(tmpl.omegaRadPerSec) + " rad/s");
+                                        + control::numberText(tmpl.omegaRadPerSec) + " rad/s");
         if (tmpl.plants.empty())
             throw std::invalid_argument("the template is empty");
         m_w = spec.limitAt(tmpl.omegaRadPerSec);
@@ -301,8 +303,7 @@ GainSet BoundSolver::allowedAt(double phaseDeg) const
 
 std::vector<double> phaseGridDeg(double phaseStepDeg)
 {
-    if (!(phaseStepDeg > 0.0 && phaseStepDeg <= 90.0))
-        throw std::invalid_argument("phase step must be in (0, 90] deg, got " + std::to_string(phaseStepDeg));
+    control::checkRange("phaseStepDeg", phaseStepDeg, kPhaseStepDeg).orThrow();
     const int n = static_cast<int>(std::round(360.0 / phaseStepDeg));
     std::vector<double> phases(static_cast<std::size_t>(n) + 1);
     for (int i = 0; i <= n; ++i)

@@ -4,6 +4,7 @@
 // Each spec is a quadratic inequality a g^2 + b g + c >= 0 in g = |L0| per template point and phase
 // (DESIGN.md "QFT", the table of a, b, c); solved exactly, intersected over points, pairs and specs.
 
+#include "core/control/parameter_range.hpp"
 #include "core/qft/specification.hpp"
 
 #include <complex>
@@ -62,7 +63,10 @@ private:
     std::unique_ptr<Impl> m_impl;
 };
 
-// The phase grid -360, -360 + step, ..., 0 [deg]; throws unless 0 < step <= 90.
+// The bounds' phase step [deg]: finer than 0.1 deg only multiplies the work (3600 phases per bound).
+inline constexpr control::Range kPhaseStepDeg{0.1, 10.0, "deg"};
+
+// The phase grid -360, -360 + step, ..., 0 [deg]; throws unless the step is in kPhaseStepDeg.
 std::vector<double> phaseGridDeg(double phaseStepDeg);
 
 // The bound on the phase grid -360, -360 + step, ..., 0 [deg].

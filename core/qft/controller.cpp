@@ -1,5 +1,7 @@
 #include "core/qft/controller.hpp"
 
+#include "core/control/number_text.hpp"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -21,13 +23,13 @@ void requirePositive(double v, const char* what, ElementKind kind)
 {
     if (!(std::isfinite(v) && v > 0.0))
         throw std::invalid_argument(std::string(elementKindName(kind)) + ": " + what
-                                    + " must be a positive finite number, got " + std::to_string(v));
+                                    + " must be a positive finite number, got " + control::numberText(v));
 }
 void requireDamping(double v, const char* what, ElementKind kind)
 {
     if (!(std::isfinite(v) && v >= 0.0))
         throw std::invalid_argument(std::string(elementKindName(kind)) + ": " + what
-                                    + " must be finite and >= 0, got " + std::to_string(v));
+                                    + " must be finite and >= 0, got " + control::numberText(v));
 }
 } // namespace
 
@@ -52,7 +54,7 @@ void Element::validate() const
     switch (kind) {
     case ElementKind::Gain:
         if (!(std::isfinite(gain) && gain != 0.0))
-            throw std::invalid_argument("gain: k must be finite and non-zero, got " + std::to_string(gain));
+            throw std::invalid_argument("gain: k must be finite and non-zero, got " + control::numberText(gain));
         break;
     case ElementKind::Integrator:
         break;

@@ -1,4 +1,5 @@
 #include "core/qft/controller_structure.hpp"
+#include "core/control/number_text.hpp"
 
 #include <cctype>
 #include <cmath>
@@ -71,7 +72,7 @@ std::string ControllerStructure::text() const
     std::string out;
     auto add = [&](const char* letter, int n) {
         if (n > 0)
-            out += letter + std::to_string(n);
+            out += letter + control::numberText(n);
     };
     add("i", integrators);
     add("z", realZeros);
@@ -148,7 +149,7 @@ std::vector<double> ControllerStructure::parameters(const Controller& controller
         }
     }
     if (!(k > 0.0))
-        throw std::invalid_argument("automatic shaping needs a positive gain, got " + std::to_string(k));
+        throw std::invalid_argument("automatic shaping needs a positive gain, got " + control::numberText(k));
     std::vector<double> x{std::log10(k)};
     for (const auto* part : {&zeros, &poles, &czeros, &cpoles})
         x.insert(x.end(), part->begin(), part->end());

@@ -1,37 +1,60 @@
 #include "core/qft/design.hpp"
 
+#include "core/control/parameter_range.hpp"
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
 namespace posicast::qft {
 
-void Design::validate() const
+control::Status Design::validate() const
 {
-    if (frequencies.empty())
-        throw std::invalid_argument("the design needs at least one design frequency");
+    using control::Status;
+    if (frequencies.empty() || frequencies.size() > kMaxFrequencies)
+        return Status::failure("frequencies", control::message("needs 1 to ", kMaxFrequencies, " design frequencies, got ",
+                                                                frequencies.size()));
     for (std::size_t i = 0; i < frequencies.size(); ++i) {
-        if (!(std::isfinite(frequencies[i]) && frequencies[i] > 0.0))
-            throw std::invalid_argument("design frequency " + std::to_string(frequencies[i])
-                                        + " rad/s is not positive and finite");
+        const std::string key = control::message("frequencies[", i, "]");
+        if (Status s = control::checkRange(key.c_str(), frequencies[i], kFrequencyRadS); !s)
+            return s;
         if (i > 0 && frequencies[i] <= frequencies[i - 1])
-            throw std::invalid_argument("design frequencies must ascend; " + std::to_string(frequencies[i])
-                                        + " rad/s follows " + std::to_string(frequencies[i - 1]) + " rad/s");
+            return Status::failure(key, control::message("design frequencies must ascend; ", frequencies[i],
+                                                         " rad/s follows ", frequencies[i - 1], " rad/s"));
     }
-    if (!(phaseStepDeg > 0.0 && phaseStepDeg <= 90.0))
-        throw std::invalid_argument("phase step must be in (0, 90] deg, got " + std::to_string(phaseStepDeg));
-    for (const Specification& s : specs)
-        s.validate();
-    controller.validate();
-    prefilter.validate();
-    plant.sample(sampling);  // validates the sampling and every sampled plant
-    for (const MeasuredPlant& m : measured) {
-        m.validate();
+    if (Status s = control::checkRange("phaseStepDeg", phaseStepDeg, kPhaseStepDeg); !s)
+        return s;
+    if (Status s = control::checkRange("pointsPerParameter", sampling.pointsPerParameter, TemplateSampling::kPointsPerParameter); !s)
+        return s.within("sampling");
+    // Each part validates itself by exception (they are also built one by one in the designer).
+    const auto part = [](const std::string& key, const auto& check) -> Status {
+        try {
+            check();
+            return {};
+        } catch (const std::invalid_argument& e) {
+            return Status::failure(key, e.what());
+        }
+    };
+    for (std::size_t i = 0; i < specs.size(); ++i)
+        if (Status s = part(control::message("specs[", i, "]"), [&] { specs[i].validate(); }); !s)
+            return s;
+    if (Status s = part("controller", [&] { controller.validate(); }); !s)
+        return s;
+    if (Status s = part("prefilter", [&] { prefilter.validate(); }); !s)
+        return s;
+    // The sampling's plant count is derived from its points, the interior flag and the plant's parameters.
+    if (Status s = part("sampling", [&] { plant.sample(sampling); }); !s)   // also validates every sampled plant
+        return s;
+    for (std::size_t i = 0; i < measured.size(); ++i) {
+        const std::string key = control::message("plant.measured[", i, "]");
+        if (Status s = part(key, [&] { measured[i].validate(); }); !s)
+            return s;
         for (double w : frequencies)
-            if (!m.covers(w))
-                throw std::invalid_argument("measured plant '" + m.name + "' has no data at the design frequency "
-                                            + std::to_string(w) + " rad/s");
+            if (!measured[i].covers(w))
+                return Status::failure(key, control::message("measured plant '", measured[i].name,
+                                                             "' has no data at the design frequency ", w, " rad/s"));
     }
+    return {};
 }
 
 std::vector<std::complex<double>> familyResponses(const Design& design, const std::vector<Rational>& sampled,
@@ -61,7 +84,7 @@ std::vector<FrequencyTemplate> designTemplates(const Design& design)
 
 std::vector<FrequencyBounds> computeBounds(const Design& design)
 {
-    design.validate();
+    design.validate().orThrow();
     std::vector<FrequencyBounds> out;
     for (const FrequencyTemplate& t : designTemplates(design)) {
         FrequencyBounds fb;

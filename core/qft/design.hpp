@@ -1,6 +1,6 @@
 #pragma once
 // A QFT design as one plain value: the plant family and its sampling, the design frequencies, the specs,
-// the controller G and the prefilter F. JSON (de)serialisation lives in ui/qft/design_json (Qt Core).
+// the controller G and the prefilter F. JSON (de)serialisation lives in core/io/qft_design_json (Qt Core).
 
 #include "core/qft/bounds.hpp"
 #include "core/qft/controller.hpp"
@@ -20,13 +20,16 @@ struct Design {
     TemplateSampling sampling;
     std::vector<MeasuredPlant> measured;  // plants as frequency-response data, beside the sampled ones
     std::vector<double> frequencies;  // design frequencies [rad/s], ascending
-    double phaseStepDeg = 1.0;        // the bounds' phase grid on -360..0 deg
+    static constexpr control::Range kFrequencyRadS{1e-3, 1e5, "rad/s"};
+    static constexpr std::size_t kMaxFrequencies = 200;
+    double phaseStepDeg = 1.0;        // the bounds' phase grid on -360..0 deg, within kPhaseStepDeg
     std::vector<Specification> specs;
     Controller controller;            // G
     Controller prefilter;             // F
 
-    // Throws std::invalid_argument naming the first bad value (frequency, spec, element, plant).
-    void validate() const;
+    // The first bad value, its key as the design file spells it ("frequencies[2]", "phaseStepDeg",
+    // "sampling.pointsPerParameter", "specs[1]", "controller[0]", "plant").
+    control::Status validate() const;
 };
 
 // The template at each design frequency (nominal, the sampled family, then the measured plants).

@@ -1,5 +1,7 @@
 #include "core/qft/frequency_grid.hpp"
 
+#include "core/control/number_text.hpp"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -10,8 +12,8 @@ namespace {
 void checkRange(double from, double to)
 {
     if (!std::isfinite(from) || !std::isfinite(to) || from <= 0.0 || to <= from)
-        throw std::invalid_argument("frequency range must satisfy 0 < from < to, got from = " + std::to_string(from)
-                                    + " rad/s, to = " + std::to_string(to) + " rad/s");
+        throw std::invalid_argument("frequency range must satisfy 0 < from < to, got from = " + control::numberText(from)
+                                    + " rad/s, to = " + control::numberText(to) + " rad/s");
 }
 } // namespace
 
@@ -19,7 +21,7 @@ std::vector<double> logGrid(double fromRadPerSec, double toRadPerSec, int n)
 {
     checkRange(fromRadPerSec, toRadPerSec);
     if (n < 2)
-        throw std::invalid_argument("a frequency grid needs at least 2 points, got " + std::to_string(n));
+        throw std::invalid_argument("a frequency grid needs at least 2 points, got " + control::numberText(n));
     const double a = std::log10(fromRadPerSec);
     const double step = (std::log10(toRadPerSec) - a) / (n - 1);
     std::vector<double> w(static_cast<std::size_t>(n));
@@ -34,7 +36,7 @@ std::vector<double> logGridPerDecade(double fromRadPerSec, double toRadPerSec, i
 {
     checkRange(fromRadPerSec, toRadPerSec);
     if (pointsPerDecade < 1)
-        throw std::invalid_argument("points per decade must be at least 1, got " + std::to_string(pointsPerDecade));
+        throw std::invalid_argument("points per decade must be at least 1, got " + control::numberText(pointsPerDecade));
     const double decades = std::log10(toRadPerSec / fromRadPerSec);
     const int n = std::max(2, static_cast<int>(std::ceil(decades * pointsPerDecade)) + 1);
     return logGrid(fromRadPerSec, toRadPerSec, n);

@@ -186,7 +186,7 @@ void runStage(Problem& problem, nlopt_algorithm algorithm, int maxEvaluations, c
 
 LoopShapingResult shapeLoop(const Design& design, const LoopShapingOptions& options)
 {
-    design.validate();
+    design.validate().orThrow();
     const ControllerStructure& structure = options.structure;
     const int n = structure.parameterCount();
     if (structure.poleCount() < structure.zeroCount())

@@ -1,4 +1,5 @@
 #include "core/qft/measured_template.hpp"
+#include "core/control/number_text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -19,10 +20,10 @@ void MeasuredPlant::validate() const
     for (std::size_t i = 0; i < omegaRadPerSec.size(); ++i) {
         if (!(std::isfinite(omegaRadPerSec[i]) && omegaRadPerSec[i] > 0.0)
             || (i > 0 && !(omegaRadPerSec[i] > omegaRadPerSec[i - 1])))
-            throw std::invalid_argument("measured plant '" + name + "', row " + std::to_string(i + 1) + ": frequency "
-                                        + std::to_string(omegaRadPerSec[i]) + " rad/s is not positive and ascending");
+            throw std::invalid_argument("measured plant '" + name + "', row " + control::numberText(i + 1) + ": frequency "
+                                        + control::numberText(omegaRadPerSec[i]) + " rad/s is not positive and ascending");
         if (!(std::isfinite(std::abs(response[i])) && std::abs(response[i]) > 0.0))
-            throw std::invalid_argument("measured plant '" + name + "', row " + std::to_string(i + 1)
+            throw std::invalid_argument("measured plant '" + name + "', row " + control::numberText(i + 1)
                                         + ": the response is zero or not finite");
     }
 }
@@ -36,9 +37,9 @@ bool MeasuredPlant::covers(double omega) const
 std::complex<double> MeasuredPlant::at(double omega) const
 {
     if (!covers(omega))
-        throw std::invalid_argument("measured plant '" + name + "' has no data at " + std::to_string(omega)
-                                    + " rad/s (measured from " + std::to_string(omegaRadPerSec.front()) + " to "
-                                    + std::to_string(omegaRadPerSec.back()) + " rad/s)");
+        throw std::invalid_argument("measured plant '" + name + "' has no data at " + control::numberText(omega)
+                                    + " rad/s (measured from " + control::numberText(omegaRadPerSec.front()) + " to "
+                                    + control::numberText(omegaRadPerSec.back()) + " rad/s)");
     const auto it = std::lower_bound(omegaRadPerSec.begin(), omegaRadPerSec.end(), omega);
     const std::size_t hi = std::clamp<std::size_t>(static_cast<std::size_t>(it - omegaRadPerSec.begin()), 1, omegaRadPerSec.size() - 1);
     const std::size_t lo = hi - 1;
@@ -85,7 +86,7 @@ MeasuredPlant MeasuredPlant::fromCsv(const std::string& text, const std::string&
         }
         first = false;
         if (!numeric || v.size() != 3)
-            throw std::invalid_argument("measured plant '" + name + "', line " + std::to_string(row)
+            throw std::invalid_argument("measured plant '" + name + "', line " + control::numberText(row)
                                         + ": expected frequency [rad/s], magnitude [dB], phase [deg]");
         m.omegaRadPerSec.push_back(v[0]);
         m.response.push_back(std::polar(std::pow(10.0, v[1] / 20.0), v[2] / kDegPerRad));

@@ -1,7 +1,10 @@
 #include "core/qft/plant_family.hpp"
 
+#include "core/control/number_text.hpp"
+
 #include <muParser.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <stdexcept>
@@ -72,7 +75,7 @@ PlantFamily PlantFamily::fromCases(std::vector<Rational> cases)
 Rational PlantFamily::evaluate(const std::vector<double>& values) const
 {
     if (values.size() != m_parameters.size())
-        throw std::invalid_argument("expected " + std::to_string(m_parameters.size()) + " parameter values");
+        throw std::invalid_argument("expected " + control::numberText(m_parameters.size()) + " parameter values");
     return Rational::fromDescending(evaluateAll(m_parameters, m_numerator, values, "numerator"),
                                     evaluateAll(m_parameters, m_denominator, values, "denominator"));
 }
@@ -87,18 +90,29 @@ Rational PlantFamily::nominal() const
     return evaluate(values);
 }
 
+double PlantFamily::sampledPlantCount(const TemplateSampling& sampling) const
+{
+    double box = 0.0;
+    if (isParametric()) {
+        const double free = static_cast<double>(std::count_if(m_parameters.begin(), m_parameters.end(),
+                                                             [](const UncertainParameter& p) { return p.min < p.max; }));
+        const double k = sampling.pointsPerParameter;
+        box = free == 0.0 ? 1.0 : sampling.interior ? std::pow(k, free) : std::pow(k, free) - std::pow(k - 2.0, free);
+    }
+    return box + static_cast<double>(m_extraCases.size());
+}
+
 std::vector<Rational> PlantFamily::sample(const TemplateSampling& sampling) const
 {
-    if (sampling.pointsPerParameter < 2)
-        throw std::invalid_argument("template sampling needs at least 2 points per parameter, got "
-                                    + std::to_string(sampling.pointsPerParameter));
+    control::checkRange("pointsPerParameter", sampling.pointsPerParameter, TemplateSampling::kPointsPerParameter).orThrow();
+    if (sampledPlantCount(sampling) > static_cast<double>(kMaxTemplatePlants))
+        throw std::invalid_argument(control::message(sampling.pointsPerParameter, " points on each of ", m_parameters.size(),
+                                                     " parameters", sampling.interior ? " with the interior" : "", " give ",
+                                                     sampledPlantCount(sampling), " plants, more than ", kMaxTemplatePlants));
     std::vector<Rational> plants;
     if (isParametric()) {
         const std::size_t n = m_parameters.size();
         const int k = sampling.pointsPerParameter;
-        if (std::pow(static_cast<double>(k), static_cast<double>(n)) > 1e5)
-            throw std::invalid_argument("template sampling of " + std::to_string(k) + " points on "
-                                        + std::to_string(n) + " parameters is more than 100000 plants");
         std::vector<int> index(n, 0);
         std::vector<double> values(n);
         for (bool more = true; more;) {

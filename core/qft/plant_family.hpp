@@ -3,6 +3,7 @@
 // named uncertain parameters, each with a range and a nominal value, plus explicit plant cases.
 // Seed 001 Eq. 8: P(s) = 1/(M s^2 + c s) with M and c each +-10 %.
 
+#include "core/control/parameter_range.hpp"
 #include "core/qft/rational.hpp"
 
 #include <complex>
@@ -23,8 +24,13 @@ struct UncertainParameter {
 // case lies) unless interior is set.
 struct TemplateSampling {
     int pointsPerParameter = 5;
+    static constexpr control::Range kPointsPerParameter{2, 100, "points"};
     bool interior = false;
 };
+
+// At most this many plants per template (box samples and cases): bounds and family checks take time in
+// proportion to it, and more plants than this only repeat what the boundary already shows.
+inline constexpr std::size_t kMaxTemplatePlants = 2000;
 
 class PlantFamily {
 public:
@@ -46,6 +52,8 @@ public:
     // The plant at the given parameter values (one per parameter, in order).
     Rational evaluate(const std::vector<double>& values) const;
     Rational nominal() const;
+    // How many plants sample(sampling) gives, without evaluating them.
+    double sampledPlantCount(const TemplateSampling& sampling) const;
     // Every sampled plant (box samples, then the explicit cases).
     std::vector<Rational> sample(const TemplateSampling& sampling) const;
 

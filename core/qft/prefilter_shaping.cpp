@@ -1,6 +1,7 @@
 #include "core/qft/prefilter_shaping.hpp"
 
 #include "core/qft/frequency_grid.hpp"
+#include "core/control/number_text.hpp"
 
 #include <nlopt.h>
 
@@ -103,7 +104,7 @@ std::vector<ControllerStructure> structuresOfOrder(int order)
 
 std::vector<PrefilterBandPoint> prefilterBand(const Design& design, int pointsPerDecade)
 {
-    design.validate();
+    design.validate().orThrow();
     double from = kInf, to = 0.0;
     for (const Specification& s : design.specs) {  // the dense check's range
         from = std::min(from, s.fromRadPerSec);
@@ -150,7 +151,7 @@ std::vector<PrefilterBandPoint> prefilterBand(const Design& design, int pointsPe
 PrefilterShapingResult shapePrefilter(const Design& design, const PrefilterShapingOptions& options)
 {
     if (options.order < -1 || options.order > 8 || options.maxOrder < 0 || options.maxOrder > 8)
-        throw std::invalid_argument("prefilter order must be 0..8, got " + std::to_string(options.order));
+        throw std::invalid_argument("prefilter order must be 0..8, got " + control::numberText(options.order));
     const std::vector<PrefilterBandPoint> band = prefilterBand(design, options.pointsPerDecade);
     const double lgFrom = std::log10(band.front().omegaRadPerSec), lgTo = std::log10(band.back().omegaRadPerSec);
 

@@ -1,5 +1,7 @@
 #include "core/qft/specification.hpp"
 
+#include "core/control/number_text.hpp"
+
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -51,7 +53,7 @@ void Specification::validate() const
     if (!(std::isfinite(fromRadPerSec) && std::isfinite(toRadPerSec) && fromRadPerSec > 0
           && toRadPerSec >= fromRadPerSec))
         throw std::invalid_argument(name + ": frequency range needs 0 < from <= to [rad/s], got "
-                                    + std::to_string(fromRadPerSec) + " .. " + std::to_string(toRadPerSec));
+                                    + control::numberText(fromRadPerSec) + " .. " + control::numberText(toRadPerSec));
     if (kind == SpecKind::Tracking) {
         if (alpha.denominator().isZero() || beta.denominator().isZero() || alpha.numerator().isZero() || beta.numerator().isZero())
             throw std::invalid_argument("tracking: alpha and beta must be non-zero transfer functions");
@@ -62,7 +64,7 @@ void Specification::validate() const
             throw std::invalid_argument(name + ": the weight W(s) must be a non-zero transfer function");
     } else if (!(std::isfinite(limit) && limit > 0)) {
         throw std::invalid_argument(name + ": the limit must be a positive finite magnitude, got "
-                                    + std::to_string(limit));
+                                    + control::numberText(limit));
     }
 }
 
@@ -74,7 +76,7 @@ Specification robustStabilityFromMargins(double gainMarginDb, double phaseMargin
         w = std::min(w, 1.0 / (fromDb(gainMarginDb) - 1.0));
     if (phaseMarginDeg > 0) {
         if (phaseMarginDeg >= 180)
-            throw std::invalid_argument("phase margin must be below 180 deg, got " + std::to_string(phaseMarginDeg));
+            throw std::invalid_argument("phase margin must be below 180 deg, got " + control::numberText(phaseMarginDeg));
         w = std::min(w, 1.0 / (2.0 * std::sin(phaseMarginDeg * std::numbers::pi / 360.0)));
     }
     if (!std::isfinite(w))

@@ -1,4 +1,5 @@
 #include "core/qft/step_specs.hpp"
+#include "core/control/number_text.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -41,15 +42,15 @@ double fallingCrossing(double level) { return bisect([&](double x) { return x * 
 double dampingFromOvershoot(double overshoot)
 {
     require(overshoot > 0 && overshoot < 1, "overshoot must be in (0, 1) (a fraction: 0.1 is 10 %), got "
-                                                + std::to_string(overshoot));
+                                                + control::numberText(overshoot));
     const double l = std::log(overshoot);
     return -l / std::sqrt(kPi * kPi + l * l);
 }
 
 double normalisedSettlingTime(double zeta, double band)
 {
-    require(zeta > 0 && zeta < 1, "damping must be in (0, 1), got " + std::to_string(zeta));
-    require(band > 0 && band < 0.5, "settling band must be in (0, 0.5), got " + std::to_string(band));
+    require(zeta > 0 && zeta < 1, "damping must be in (0, 1), got " + control::numberText(zeta));
+    require(band > 0 && band < 0.5, "settling band must be in (0, 0.5), got " + control::numberText(band));
     // y(x) - 1 = -e^{-zeta x} sin(wd x + acos zeta)/sqrt(1 - zeta^2), x = wn t, wd = sqrt(1 - zeta^2).
     // Its extremes are at wd x = k pi with |y - 1| = e^{-zeta k pi / wd}; the last one above the band
     // is followed by the last crossing of the band, found between it and the next extreme.
@@ -67,7 +68,7 @@ double normalisedSettlingTime(double zeta, double band)
 Rational upperTrackingModel(double overshoot, double settlingTimeS, double band)
 {
     require(settlingTimeS > 0 && std::isfinite(settlingTimeS),
-            "settling time must be positive, got " + std::to_string(settlingTimeS) + " s");
+            "settling time must be positive, got " + control::numberText(settlingTimeS) + " s");
     const double zeta = dampingFromOvershoot(overshoot);
     const double wn = normalisedSettlingTime(zeta, band) / settlingTimeS;
     return Rational::fromDescending({wn * wn}, {1.0, 2.0 * zeta * wn, wn * wn});
@@ -75,7 +76,7 @@ Rational upperTrackingModel(double overshoot, double settlingTimeS, double band)
 
 Rational lowerTrackingModel(double riseTimeS)
 {
-    require(riseTimeS > 0 && std::isfinite(riseTimeS), "rise time must be positive, got " + std::to_string(riseTimeS) + " s");
+    require(riseTimeS > 0 && std::isfinite(riseTimeS), "rise time must be positive, got " + control::numberText(riseTimeS) + " s");
     // s3^3/(s + s3)^3: y(x) = 1 - e^{-x}(1 + x + x^2/2), x = s3 t
     auto y = [](double x) { return 1.0 - std::exp(-x) * (1.0 + x + 0.5 * x * x); };
     const double x10 = bisect([&](double x) { return y(x) - 0.1; }, 0.0, 20.0);
@@ -95,10 +96,10 @@ Rational outputDisturbanceWeight(double peak, double settlingTimeS, double band)
 
 Rational inputDisturbanceWeight(double peak, double settlingTimeS, double band)
 {
-    require(peak > 0 && std::isfinite(peak), "disturbance peak must be positive, got " + std::to_string(peak));
+    require(peak > 0 && std::isfinite(peak), "disturbance peak must be positive, got " + control::numberText(peak));
     require(settlingTimeS > 0 && std::isfinite(settlingTimeS),
-            "settling time must be positive, got " + std::to_string(settlingTimeS) + " s");
-    require(band > 0 && band < 0.5, "settling band must be in (0, 0.5), got " + std::to_string(band));
+            "settling time must be positive, got " + control::numberText(settlingTimeS) + " s");
+    require(band > 0 && band < 0.5, "settling band must be in (0, 0.5), got " + control::numberText(band));
     // y(t) = K t e^{-wn t}: peak K/(e wn) at t = 1/wn; |y| <= band * peak for wn t >= x_s
     const double xs = fallingCrossing(band / std::numbers::e);
     const double wn = xs / settlingTimeS;

@@ -1,5 +1,7 @@
 #include "core/rig/encoder.hpp"
 
+#include "core/control/number_text.hpp"
+
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -12,7 +14,7 @@ Encoder::Encoder(int countsPerRev)
 {
     if (countsPerRev <= 0)
         throw std::invalid_argument("encoder counts per revolution must be positive, got "
-                                    + std::to_string(countsPerRev));
+                                    + control::numberText(countsPerRev));
 }
 
 long long Encoder::counts(double angleRad) const

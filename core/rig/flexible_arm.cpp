@@ -1,7 +1,5 @@
 #include "core/rig/flexible_arm.hpp"
 
-#include <QCoreApplication>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -36,57 +34,56 @@ double firstMoment(int i, double lengthM)
     return sum * h / 3.0;
 }
 
-void require(bool ok, const char* field, double value, const char* why)
-{
-    if (!ok)
-        throw std::invalid_argument(std::string("flexible arm: ") + field + " = " + std::to_string(value) + ": " + why);
-}
-
 } // namespace
 
-void FlexibleArmParameters::validate() const
+control::Status FlexibleArmParameters::validate() const
 {
-    const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
-    const auto nonNegative = [](double v) { return std::isfinite(v) && v >= 0.0; };
-    require(positive(sampleRateHz), "sampleRateHz", sampleRateHz, "must be positive");
-    require(substeps >= 1 && substeps <= 100, "substeps", substeps, "must be 1..100");
-    require(positive(hubInertiaKgM2), "hubInertiaKgM2", hubInertiaKgM2, "must be positive");
-    require(nonNegative(hubFrictionNmS), "hubFrictionNmS", hubFrictionNmS, "must be >= 0");
-    require(positive(torqueLimitNm), "torqueLimitNm", torqueLimitNm, "must be positive");
-    require(positive(kpNmPerRad), "kpNmPerRad", kpNmPerRad, "must be positive (the PD loop holds the shaft)");
-    require(nonNegative(kdNmSPerRad), "kdNmSPerRad", kdNmSPerRad, "must be >= 0");
-    require(positive(beamLengthM), "beamLengthM", beamLengthM, "must be positive");
-    require(positive(beamWidthM), "beamWidthM", beamWidthM, "must be positive");
-    require(positive(beamThicknessM), "beamThicknessM", beamThicknessM, "must be positive");
-    require(positive(youngsModulusPa), "youngsModulusPa", youngsModulusPa, "must be positive");
-    require(positive(densityKgM3), "densityKgM3", densityKgM3, "must be positive");
-    require(nonNegative(beamModalDamping) && beamModalDamping < 1.0, "beamModalDamping", beamModalDamping,
-            "must be in [0, 1)");
-    require(beamModes >= 1 && beamModes <= 3, "beamModes", beamModes, "must be 1, 2 or 3");
-    require(encoderCountsPerRev > 0, "encoderCountsPerRev", encoderCountsPerRev, "must be positive");
-    require(nonNegative(accelerometerPositionM) && accelerometerPositionM <= beamLengthM, "accelerometerPositionM",
-            accelerometerPositionM, "must lie on the beam (0 .. beamLengthM)");
-    require(nonNegative(accelerometerNoiseG), "accelerometerNoiseG", accelerometerNoiseG, "must be >= 0");
-    require(positive(gravity), "gravity", gravity, "must be positive");
+    using control::checkRange;
+    using control::Status;
+    if (Status s = control::firstFailure({
+            checkRange("sampleRateHz", sampleRateHz, kSampleRateHz),
+            checkRange("substeps", substeps, kSubsteps),
+            checkRange("hubInertiaKgM2", hubInertiaKgM2, kHubInertiaKgM2),
+            checkRange("hubFrictionNmS", hubFrictionNmS, kHubFrictionNmS),
+            checkRange("torqueLimitNm", torqueLimitNm, kTorqueLimitNm),
+            checkRange("kpNmPerRad", kpNmPerRad, kKpNmPerRad),
+            checkRange("kdNmSPerRad", kdNmSPerRad, kKdNmSPerRad),
+            checkRange("beamLengthM", beamLengthM, kBeamLengthM),
+            checkRange("beamWidthM", beamWidthM, kBeamWidthM),
+            checkRange("beamThicknessM", beamThicknessM, kBeamThicknessM),
+            checkRange("youngsModulusPa", youngsModulusPa, kYoungsModulusPa),
+            checkRange("densityKgM3", densityKgM3, kDensityKgM3),
+            checkRange("beamModalDamping", beamModalDamping, kBeamModalDamping),
+            checkRange("beamModes", beamModes, kBeamModes),
+            checkRange("encoderCountsPerRev", encoderCountsPerRev, kEncoderCountsPerRev),
+            checkRange("accelerometerPositionM", accelerometerPositionM, kAccelerometerPositionM),
+            checkRange("accelerometerNoiseG", accelerometerNoiseG, kAccelerometerNoiseG),
+            checkRange("gravity", gravity, kGravity)});
+        !s)
+        return s;
+    if (accelerometerPositionM > beamLengthM)
+        return Status::failure("accelerometerPositionM",
+                               control::message(accelerometerPositionM, " m is beyond the beam's end (beamLengthM = ",
+                                                beamLengthM, " m)"));
+    return {};
 }
 
 FlexibleArm::FlexibleArm(const FlexibleArmParameters& parameters, std::uint64_t seed)
-    : m_p(parameters), m_encoder((parameters.validate(), parameters.encoderCountsPerRev)), m_noise(seed)
+    : m_p(parameters), m_encoder((parameters.validate().orThrow(), parameters.encoderCountsPerRev)), m_noise(seed)
 {
-    // The literals are marked for lupdate with QT_TRANSLATE_NOOP and translated here.
-    const auto translated = [](const char* s) { return QCoreApplication::translate("posicast::rig", s).toStdString(); };
+    // Labels are stable keys (sessions store them); the interface translates them for people.
     m_info.name = "arm";
-    m_info.description = translated(QT_TRANSLATE_NOOP("posicast::rig", "Flexible arm: DC motor under a PD loop with a thin beam (seed 000)"));
+    m_info.description = "Flexible arm: DC motor under a PD loop with a thin beam (seed 000)";
     m_info.sampleRateHz = m_p.sampleRateHz;
     m_info.closesInnerLoop = true;
-    m_info.command = {"setpoint", "rad", translated(QT_TRANSLATE_NOOP("posicast::rig", "shaft set-point"))};
+    m_info.command = {"setpoint", "rad", "shaft_setpoint"};
     m_info.commandMin = -1e3;
     m_info.commandMax = 1e3;
-    m_info.channels = {{"theta", "rad", translated(QT_TRANSLATE_NOOP("posicast::rig", "shaft angle (encoder)"))},
-                       {"acc", "g", translated(QT_TRANSLATE_NOOP("posicast::rig", "tip acceleration (accelerometer)"))},
-                       {"torque", "N*m", translated(QT_TRANSLATE_NOOP("posicast::rig", "motor torque"))},
-                       {"tip", "m", translated(QT_TRANSLATE_NOOP("posicast::rig", "tip deflection"))},
-                       {"theta_true", "rad", translated(QT_TRANSLATE_NOOP("posicast::rig", "shaft angle (true)"))}};
+    m_info.channels = {{"theta", "rad", "shaft_angle_encoder"},
+                       {"acc", "g", "tip_acceleration"},
+                       {"torque", "N*m", "motor_torque"},
+                       {"tip", "m", "tip_deflection"},
+                       {"theta_true", "rad", "shaft_angle_true"}};
     m_info.positionChannel = 0;
     m_info.accelerationChannel = 1;
     m_info.outputChannel = 0;

@@ -1,7 +1,5 @@
 #include "core/rig/pendulum.hpp"
 
-#include <QCoreApplication>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -9,12 +7,6 @@
 
 namespace posicast::rig {
 namespace {
-
-void require(bool ok, const char* field, double value, const char* why)
-{
-    if (!ok)
-        throw std::invalid_argument(std::string("pendulum: ") + field + " = " + std::to_string(value) + ": " + why);
-}
 
 // The mass matrix of seed 001 Eq. 6 (reference/pendulum-model.md): the coefficients of (x'', th1'', th2'')
 // once a1 = x'' - (l1/2) th1'', a2 = x'' - l1 th1'' - (l2/2) th2'', ap = x'' - l1 th1'' - l2 th2'' are
@@ -38,52 +30,57 @@ Eigen::Matrix3d massMatrix(const PendulumParameters& p, double payloadMass)
 
 } // namespace
 
-void PendulumParameters::validate() const
+control::Status PendulumParameters::validate() const
 {
-    const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
-    const auto nonNegative = [](double v) { return std::isfinite(v) && v >= 0.0; };
-    require(positive(sampleRateHz), "sampleRateHz", sampleRateHz, "must be positive");
-    require(substeps >= 1 && substeps <= 1000, "substeps", substeps, "must be 1..1000");
-    require(positive(sliderMassKg), "sliderMassKg", sliderMassKg, "must be positive");
-    require(positive(link1MassKg), "link1MassKg", link1MassKg, "must be positive");
-    require(positive(link2MassKg), "link2MassKg", link2MassKg, "must be positive");
-    require(positive(payloadMassKg), "payloadMassKg", payloadMassKg, "must be positive");
-    require(nonNegative(link1InertiaKgM2), "link1InertiaKgM2", link1InertiaKgM2, "must be >= 0");
-    require(nonNegative(link2InertiaKgM2), "link2InertiaKgM2", link2InertiaKgM2, "must be >= 0");
-    require(nonNegative(payloadInertiaKgM2), "payloadInertiaKgM2", payloadInertiaKgM2, "must be >= 0");
-    require(positive(link1LengthM), "link1LengthM", link1LengthM, "must be positive");
-    require(positive(link2LengthM), "link2LengthM", link2LengthM, "must be positive");
-    require(nonNegative(sliderFrictionKgS), "sliderFrictionKgS", sliderFrictionKgS, "must be >= 0");
-    require(nonNegative(link1FrictionKgS), "link1FrictionKgS", link1FrictionKgS, "must be >= 0");
-    require(nonNegative(link2FrictionKgS), "link2FrictionKgS", link2FrictionKgS, "must be >= 0");
-    require(positive(gravity), "gravity", gravity, "must be positive");
-    require(positive(forceLimitN), "forceLimitN", forceLimitN, "must be positive");
-    require(positive(payloadMassMinKg), "payloadMassMinKg", payloadMassMinKg, "must be positive");
-    require(std::isfinite(payloadMassMaxKg) && payloadMassMaxKg >= payloadMassMinKg, "payloadMassMaxKg",
-            payloadMassMaxKg, "must be >= payloadMassMinKg");
-    require(nonNegative(coinForceN), "coinForceN", coinForceN, "must be >= 0");
-    require(positive(coinCorrelationS), "coinCorrelationS", coinCorrelationS, "must be positive");
-    require(nonNegative(accelerometerNoiseG), "accelerometerNoiseG", accelerometerNoiseG, "must be >= 0");
+    using control::checkRange;
+    using control::Status;
+    if (Status s = control::firstFailure({
+            checkRange("sampleRateHz", sampleRateHz, kSampleRateHz),
+            checkRange("substeps", substeps, kSubsteps),
+            checkRange("sliderMassKg", sliderMassKg, kMassKg),
+            checkRange("link1MassKg", link1MassKg, kMassKg),
+            checkRange("link2MassKg", link2MassKg, kMassKg),
+            checkRange("payloadMassKg", payloadMassKg, kMassKg),
+            checkRange("link1InertiaKgM2", link1InertiaKgM2, kInertiaKgM2),
+            checkRange("link2InertiaKgM2", link2InertiaKgM2, kInertiaKgM2),
+            checkRange("payloadInertiaKgM2", payloadInertiaKgM2, kInertiaKgM2),
+            checkRange("link1LengthM", link1LengthM, kLengthM),
+            checkRange("link2LengthM", link2LengthM, kLengthM),
+            checkRange("sliderFrictionKgS", sliderFrictionKgS, kFrictionKgS),
+            checkRange("link1FrictionKgS", link1FrictionKgS, kFrictionKgS),
+            checkRange("link2FrictionKgS", link2FrictionKgS, kFrictionKgS),
+            checkRange("gravity", gravity, kGravity),
+            checkRange("forceLimitN", forceLimitN, kForceLimitN),
+            checkRange("payloadMassMinKg", payloadMassMinKg, kMassKg),
+            checkRange("payloadMassMaxKg", payloadMassMaxKg, kMassKg),
+            checkRange("coinForceN", coinForceN, kCoinForceN),
+            checkRange("coinCorrelationS", coinCorrelationS, kCoinCorrelationS),
+            checkRange("accelerometerNoiseG", accelerometerNoiseG, kAccelerometerNoiseG)});
+        !s)
+        return s;
+    if (payloadMassMaxKg < payloadMassMinKg)
+        return Status::failure("payloadMassMaxKg", control::message(payloadMassMaxKg, " kg is below payloadMassMinKg (",
+                                                                    payloadMassMinKg, " kg)"));
+    return {};
 }
 
 Pendulum::Pendulum(const PendulumParameters& parameters, std::uint64_t seed)
-    : m_p((parameters.validate(), parameters)), m_noise(seed)
+    : m_p((parameters.validate().orThrow(), parameters)), m_noise(seed)
 {
-    // The literals are marked for lupdate with QT_TRANSLATE_NOOP and translated here.
-    const auto translated = [](const char* s) { return QCoreApplication::translate("posicast::rig", s).toStdString(); };
+    // Labels are stable keys (sessions store them); the interface translates them for people.
     m_info.name = "pendulum";
-    m_info.description = translated(QT_TRANSLATE_NOOP("posicast::rig", "Two-staged pendulum on a slider with an uncertain payload (seed 001)"));
+    m_info.description = "Two-staged pendulum on a slider with an uncertain payload (seed 001)";
     m_info.sampleRateHz = m_p.sampleRateHz;
     m_info.closesInnerLoop = false;
-    m_info.command = {"force", "N", translated(QT_TRANSLATE_NOOP("posicast::rig", "push force"))};
+    m_info.command = {"force", "N", "push_force"};
     m_info.commandMin = -m_p.forceLimitN;
     m_info.commandMax = m_p.forceLimitN;
-    m_info.channels = {{"x", "m", translated(QT_TRANSLATE_NOOP("posicast::rig", "slider position"))},
-                       {"theta1", "rad", translated(QT_TRANSLATE_NOOP("posicast::rig", "link 1 angle"))},
-                       {"theta2", "rad", translated(QT_TRANSLATE_NOOP("posicast::rig", "link 2 angle"))},
-                       {"p", "m", translated(QT_TRANSLATE_NOOP("posicast::rig", "payload position"))},
-                       {"acc", "g", translated(QT_TRANSLATE_NOOP("posicast::rig", "payload acceleration"))},
-                       {"force", "N", translated(QT_TRANSLATE_NOOP("posicast::rig", "applied force"))}};
+    m_info.channels = {{"x", "m", "slider_position"},
+                       {"theta1", "rad", "link1_angle"},
+                       {"theta2", "rad", "link2_angle"},
+                       {"p", "m", "payload_position"},
+                       {"acc", "g", "payload_acceleration"},
+                       {"force", "N", "applied_force"}};
     m_info.positionChannel = 0;
     m_info.accelerationChannel = 4;
     m_info.outputChannel = 3;

@@ -1,4 +1,5 @@
 #include "core/rig/realtime.hpp"
+#include "core/control/number_text.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -21,28 +22,32 @@ namespace posicast::rig {
 
 std::string ThreadReport::describe() const
 {
-    std::string s = fifo ? "SCHED_FIFO " + std::to_string(priority) : "SCHED_OTHER nice " + std::to_string(nice);
+    std::string s = fifo ? "SCHED_FIFO " + control::numberText(priority) : "SCHED_OTHER nice " + control::numberText(nice);
     if (memoryLocked)
         s += ", memory locked";
     if (cpu >= 0)
-        s += ", CPU " + std::to_string(cpu);
+        s += ", CPU " + control::numberText(cpu);
     if (spinTailS > 0.0)
-        s += ", spin " + std::to_string(static_cast<long>(std::lround(spinTailS * 1e6))) + " us";
+        s += ", spin " + control::numberText(static_cast<long>(std::lround(spinTailS * 1e6))) + " us";
     return s;
+}
+
+control::Status RealTimeSettings::validate() const
+{
+    using control::checkRange;
+    return control::firstFailure({checkRange("priority", priority, kPriority), checkRange("cpu", cpu, kCpu),
+                                  checkRange("spinTailS", spinTailS, kSpinTailS)});
 }
 
 void validate(const RealTimeSettings& s)
 {
-    if (s.priority < 1 || s.priority > 99)
-        throw std::invalid_argument("real-time priority must be 1 ... 99, got " + std::to_string(s.priority));
+    s.validate().orThrow();
 #ifdef __linux__
     const long cpus = ::sysconf(_SC_NPROCESSORS_CONF);
-    if (s.cpu < -1 || s.cpu >= cpus)
-        throw std::invalid_argument("CPU " + std::to_string(s.cpu) + " does not exist (this machine has 0 ... "
-                                    + std::to_string(cpus - 1) + ", or -1 for any)");
+    if (s.cpu >= cpus)
+        throw std::invalid_argument(control::message("cpu: CPU ", s.cpu, " does not exist (this machine has 0 ... ", cpus - 1,
+                                                     ", or -1 for any)"));
 #endif
-    if (!(s.spinTailS >= 0.0) || !std::isfinite(s.spinTailS) || s.spinTailS > 0.1)
-        throw std::invalid_argument("spin tail must be 0 ... 0.1 s, got " + std::to_string(s.spinTailS));
 }
 
 namespace {
@@ -70,7 +75,7 @@ bool lockMemory(std::string& problems)
     // With a finite RLIMIT_MEMLOCK, MCL_FUTURE would make later allocations fail once the limit is reached.
     rlimit limit{};
     if (::geteuid() != 0 && ::getrlimit(RLIMIT_MEMLOCK, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) {
-        append(problems, "memory not locked: RLIMIT_MEMLOCK is " + std::to_string(limit.rlim_cur / 1024) + " KiB, not unlimited");
+        append(problems, "memory not locked: RLIMIT_MEMLOCK is " + control::numberText(limit.rlim_cur / 1024) + " KiB, not unlimited");
         return false;
     }
     // MCL_ONFAULT (Linux 4.4): lock pages as they are touched rather than every mapped byte at once.
@@ -115,7 +120,7 @@ ThreadReport makeCurrentThreadRealTime(const RealTimeSettings& s)
         if (e == 0)
             r.cpu = s.cpu;
         else
-            append(r.problems, "not pinned to CPU " + std::to_string(s.cpu) + ": " + std::strerror(e));
+            append(r.problems, "not pinned to CPU " + control::numberText(s.cpu) + ": " + std::strerror(e));
     }
     if (s.fifo) {
         sched_param p{};

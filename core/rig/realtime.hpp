@@ -11,6 +11,8 @@
 // phase": a wake-up more than one period after its deadline is a missed deadline; the deadlines that
 // passed meanwhile are skipped (counted), the tick runs at once, and the next one is back on the grid.
 
+#include "core/control/parameter_range.hpp"
+
 #include <cstdint>
 #include <string>
 
@@ -22,6 +24,12 @@ struct RealTimeSettings {
     int cpu = -1;                  // pin the thread to this CPU; -1: any
     double spinTailS = 0.0;        // busy-wait this long before each deadline instead of sleeping [s]; 0: off
     bool lockMemory = true;        // mlockall and prefault the stack, when permitted
+
+    static constexpr control::Range kPriority{1.0, 99.0, ""};
+    static constexpr control::Range kCpu{-1.0, 1023.0, ""};         // -1: any; whether it exists: validate() below
+    static constexpr control::Range kSpinTailS{0.0, 0.1, "s"};
+    // The ranges above (keys as experiment files spell them: "priority", "cpu", "spinTailS").
+    control::Status validate() const;
 };
 
 // What a thread actually got.
@@ -38,8 +46,8 @@ struct ThreadReport {
     std::string describe() const;
 };
 
-// Validates settings (std::invalid_argument naming the bad value: priority outside 1 ... 99, a CPU the
-// machine does not have, a negative or non-finite spin tail).
+// Validates settings for this machine (std::invalid_argument naming the bad value: settings.validate()'s
+// ranges, then a CPU the machine does not have).
 void validate(const RealTimeSettings& settings);
 
 // Applies settings to the calling thread. Design time (may allocate); never throws for a refused policy,

@@ -19,12 +19,13 @@ inline constexpr std::size_t kMaxRigChannels = 16;
 struct RigChannel {
     std::string name;   // stable identifier, e.g. "theta", "x", "p"
     std::string unit;   // "rad", "m", "g", "N", "N*m", "" for dimensionless
-    std::string label;  // for people, e.g. "shaft angle"
+    std::string label;  // what it measures, as a stable key ("shaft_angle_encoder"): the same in every language,
+                        // stored in sessions; the interface translates known keys and shows others as they are
 };
 
 struct RigInfo {
     std::string name;                  // "arm", "pendulum", or what a serial rig announces
-    std::string description;           // one line for people
+    std::string description;           // one line in English; the interface translates the built-in rigs' by name
     double sampleRateHz = 0.0;         // one exchange() per sample
     // true: the command is a set-point for the rig's own feedback loop (the arm's PD loop), so the engine
     // feeds the shaped reference straight in. false: the command is the actuator input (the pendulum's

@@ -17,5 +17,5 @@ add_library(posicast_storage STATIC
     what_if.cpp
 )
 target_include_directories(posicast_storage PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(posicast_storage PUBLIC posicast_engine SQLite::SQLite3 PkgConfig::LibPQ PRIVATE posicast_version)
+target_link_libraries(posicast_storage PUBLIC posicast_engine posicast_io SQLite::SQLite3 PkgConfig::LibPQ PRIVATE posicast_version)
 posicast_set_warnings(posicast_storage)

@@ -1,5 +1,8 @@
 #include "core/storage/database.hpp"
 
+#include "core/control/status.hpp"
+#include "core/control/number_text.hpp"
+
 #include <sqlite3.h>
 #include <unistd.h>
 
@@ -8,6 +11,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+
+#include <limits>
 
 namespace posicast::storage {
 
@@ -176,8 +181,8 @@ Database::Database(const std::string& path, Mode mode) : m_path(path)
     if (header.applicationId != 0 && header.applicationId != static_cast<std::uint32_t>(kApplicationId))
         throw DatabaseError("'" + path + "' is an SQLite database but not a Posicast session database");
     if (header.applicationId == static_cast<std::uint32_t>(kApplicationId) && header.userVersion > kSchemaVersion)
-        throw DatabaseError("'" + path + "' was written by a newer Posicast (schema " + std::to_string(header.userVersion)
-                            + ", this version reads up to " + std::to_string(kSchemaVersion) + ")");
+        throw DatabaseError("'" + path + "' was written by a newer Posicast (schema " + control::numberText(header.userVersion)
+                            + ", this version reads up to " + control::numberText(kSchemaVersion) + ")");
     // Every check runs on a read-only connection first; only a file that passes them is reopened to write.
     open(Mode::ReadOnly);
     if (mode == Mode::ReadWrite)
@@ -246,10 +251,10 @@ void Database::checkIdentity()
         throw DatabaseError("'" + m_path + "' is an SQLite database but not a Posicast session database");
     const int version = schemaVersion();
     if (version > kSchemaVersion)
-        throw DatabaseError("'" + m_path + "' was written by a newer Posicast (schema " + std::to_string(version)
-                            + ", this version reads up to " + std::to_string(kSchemaVersion) + ")");
+        throw DatabaseError("'" + m_path + "' was written by a newer Posicast (schema " + control::numberText(version)
+                            + ", this version reads up to " + control::numberText(kSchemaVersion) + ")");
     if (version < 0)
-        throw DatabaseError("'" + m_path + "' has an impossible schema version " + std::to_string(version));
+        throw DatabaseError("'" + m_path + "' has an impossible schema version " + control::numberText(version));
 }
 
 void Database::checkTables()
@@ -263,7 +268,7 @@ void Database::checkTables()
         const bool present = table.step();
         table.reset();
         if (!present)
-            throw DatabaseError("session library '" + m_path + "' (schema " + std::to_string(version)
+            throw DatabaseError("session library '" + m_path + "' (schema " + control::numberText(version)
                                 + ") has no table '" + t.name
                                 + "': it is damaged or was changed by another program; it was not changed");
     }
@@ -271,7 +276,7 @@ void Database::checkTables()
     if (version >= 3) {
         Statement column(*this, "SELECT 1 FROM pragma_table_info('chunk_samples') WHERE name = 'crc'");
         if (!column.step())
-            throw DatabaseError("session library '" + m_path + "' (schema " + std::to_string(version)
+            throw DatabaseError("session library '" + m_path + "' (schema " + control::numberText(version)
                                 + ") has no column 'crc' in table 'chunk_samples': it is damaged or was changed "
                                   "by another program; it was not changed");
         m_hasChunkChecksums = true;
@@ -302,14 +307,14 @@ void Database::migrate()
     // The steps tolerate tables that already exist: a file whose version was reset (user_version 0 over
     // a full schema) migrates instead of failing on "table already exists".
     if (version < 1) {
-        exec("PRAGMA application_id=" + std::to_string(kApplicationId));
+        exec("PRAGMA application_id=" + control::numberText(kApplicationId));
         exec("CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL)");
     }
     if (version < 2)
         exec(kSchema2);
     if (version < 3 && queryInt("SELECT count(*) FROM pragma_table_info('chunk_samples') WHERE name = 'crc'") == 0)
         exec(kSchema3);
-    exec("PRAGMA user_version=" + std::to_string(kSchemaVersion));
+    exec("PRAGMA user_version=" + control::numberText(kSchemaVersion));
     transaction.commit();
 }
 
@@ -354,34 +359,42 @@ Statement::~Statement()
     sqlite3_finalize(m_stmt);
 }
 
+Statement& Statement::checked(int sqliteCode, int index)
+{
+    if (sqliteCode != SQLITE_OK)
+        m_db.fail(control::message("binding parameter ", index, " of \"", sqlite3_sql(m_stmt), "\": ",
+                                   sqlite3_errstr(sqliteCode)),
+                  sqliteCode);
+    return *this;
+}
+
 Statement& Statement::bind(int index, std::int64_t value)
 {
-    sqlite3_bind_int64(m_stmt, index, value);
-    return *this;
+    return checked(sqlite3_bind_int64(m_stmt, index, value), index);
 }
 
 Statement& Statement::bind(int index, double value)
 {
-    sqlite3_bind_double(m_stmt, index, value);
-    return *this;
+    return checked(sqlite3_bind_double(m_stmt, index, value), index);
 }
 
 Statement& Statement::bind(int index, std::string_view text)
 {
-    sqlite3_bind_text(m_stmt, index, text.data(), static_cast<int>(text.size()), SQLITE_TRANSIENT);
-    return *this;
+    if (text.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+        return checked(SQLITE_TOOBIG, index);
+    return checked(sqlite3_bind_text(m_stmt, index, text.data(), static_cast<int>(text.size()), SQLITE_TRANSIENT), index);
 }
 
 Statement& Statement::bindNull(int index)
 {
-    sqlite3_bind_null(m_stmt, index);
-    return *this;
+    return checked(sqlite3_bind_null(m_stmt, index), index);
 }
 
 Statement& Statement::bindBlob(int index, const void* data, std::size_t bytes)
 {
-    sqlite3_bind_blob(m_stmt, index, data, static_cast<int>(bytes), SQLITE_STATIC);
-    return *this;
+    if (bytes > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+        return checked(SQLITE_TOOBIG, index);
+    return checked(sqlite3_bind_blob(m_stmt, index, data, static_cast<int>(bytes), SQLITE_STATIC), index);
 }
 
 bool Statement::step()

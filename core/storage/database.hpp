@@ -85,7 +85,8 @@ public:
     Statement(const Statement&) = delete;
     Statement& operator=(const Statement&) = delete;
 
-    // Binding: index from 1, as in SQLite. Chainable.
+    // Binding: index from 1, as in SQLite. Chainable. A bad index, a value too big or a busy statement
+    // throws DatabaseError naming the parameter and the statement.
     Statement& bind(int index, std::int64_t value);
     Statement& bind(int index, double value);
     Statement& bind(int index, std::string_view text);
@@ -104,6 +105,8 @@ public:
     std::size_t bytes(int column) const;
 
 private:
+    Statement& checked(int sqliteCode, int index);   // throws DatabaseError unless SQLITE_OK
+
     const Database& m_db;
     sqlite3_stmt* m_stmt = nullptr;
 };

@@ -1,33 +1,14 @@
 #include "core/storage/engine_recording.hpp"
 
 #include "core/engine/timing_json.hpp"
+#include "core/io/json_reader.hpp"
 #include "core/storage/what_if.hpp"
 
-#include <QJsonDocument>
 #include <QJsonObject>
 
 #include <stdexcept>
 
 namespace posicast::storage {
-
-namespace {
-std::string compactJson(const QJsonObject& o)
-{
-    return QJsonDocument(o).toJson(QJsonDocument::Compact).toStdString();
-}
-
-const char* referenceKind(engine::ReferenceProgram::Kind kind)
-{
-    using K = engine::ReferenceProgram::Kind;
-    switch (kind) {
-    case K::Knob: return "knob";
-    case K::Steps: return "steps";
-    case K::SquareWave: return "square_wave";
-    case K::SetPoints: return "set_points";
-    }
-    return "unknown";
-}
-} // namespace
 
 std::unique_ptr<Recorder> startEngineRecording(const std::string& databasePath, const QString& rigName,
                                                const engine::RigConfig& rig, const engine::ExperimentConfig& experiment,
@@ -43,12 +24,12 @@ std::unique_ptr<Recorder> startEngineRecording(const std::string& databasePath, 
     auto recorder = std::make_unique<Recorder>(path, info, worker.layout(), *worker.recorderFrames());
     namespace ek = event_kind;
     recorder->addEvent({0, ek::kReferenceProgram,
-                        compactJson({{QStringLiteral("program"), QString::fromLatin1(referenceKind(experiment.reference.kind))}})});
-    recorder->addEvent({0, ek::kShaperToggled, compactJson({{QStringLiteral("on"), experiment.shaper.enabled}})});
-    recorder->addEvent({0, ek::kMethodChanged, compactJson({{QStringLiteral("method"), QString::fromLatin1(method.data(), qsizetype(method.size()))}})});
+                        io::compactJson({{QStringLiteral("program"), QString::fromLatin1(engine::referenceKindName(experiment.reference.kind))}})});
+    recorder->addEvent({0, ek::kShaperToggled, io::compactJson({{QStringLiteral("on"), experiment.shaper.enabled}})});
+    recorder->addEvent({0, ek::kMethodChanged, io::compactJson({{QStringLiteral("method"), QString::fromLatin1(method.data(), qsizetype(method.size()))}})});
     if (experiment.adaptive.enabled)
         recorder->addEvent({0, ek::kParameterChanged,
-                            compactJson({{QStringLiteral("name"), QStringLiteral("adaptive_start_s")},
+                            io::compactJson({{QStringLiteral("name"), QStringLiteral("adaptive_start_s")},
                                          {QStringLiteral("value"), experiment.adaptive.startS}})});
     recorder->setErrorCallback(std::move(onError));
     recorder->start();
@@ -57,7 +38,7 @@ std::unique_ptr<Recorder> startEngineRecording(const std::string& databasePath, 
 
 std::string timingEventPayload(const engine::EngineStatistics& stats)
 {
-    return compactJson(engine::timingJson(stats));
+    return io::compactJson(engine::timingJson(stats));
 }
 
 void recordTiming(Recorder& recorder, const engine::EngineStatistics& stats)

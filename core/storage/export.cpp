@@ -1,6 +1,7 @@
 #include "core/storage/export.hpp"
 
 #include "core/storage/atomic_file.hpp"
+#include "core/control/number_text.hpp"
 
 #include <QDateTime>
 #include <QString>
@@ -33,10 +34,10 @@ std::vector<Series> window(const SessionReader& session, std::int64_t from, std:
     for (std::size_t s = 0; s < session.signalList().size(); ++s) {
         all.push_back(session.samples(static_cast<int>(s), from, to));
         if (all.back().ticks != all.front().ticks)
-            throw std::runtime_error("session " + std::to_string(session.summary().id) + ": signal '"
+            throw std::runtime_error("session " + control::numberText(session.summary().id) + ": signal '"
                                      + session.signalList()[s].name + "' is not on the same ticks as '"
-                                     + session.signalList()[0].name + "' between ticks " + std::to_string(from)
-                                     + " and " + std::to_string(to));
+                                     + session.signalList()[0].name + "' between ticks " + control::numberText(from)
+                                     + " and " + control::numberText(to));
     }
     return all;
 }
@@ -153,7 +154,7 @@ void exportCsv(const SessionReader& session, std::ostream& out)
     for (std::int64_t from = session.firstTick(); from < session.endTick(); from += kWindowTicks) {
         const std::vector<Series> all = window(session, from, std::min(from + kWindowTicks, session.endTick()));
         for (std::size_t row = 0; row < all.front().ticks.size(); ++row) {
-            line = std::to_string(all.front().ticks[row]);
+            line = control::numberText(all.front().ticks[row]);
             line += ',';
             appendNumber(line, static_cast<double>(all.front().ticks[row]) / rate);
             for (const Series& s : all) {
@@ -170,7 +171,7 @@ void exportMat(const SessionReader& session, const std::string& path)
     const double rate = session.summary().sampleRateHz;
     const auto rows = static_cast<std::uint64_t>(session.summary().frameCount);
     if (rows > std::numeric_limits<std::uint32_t>::max() / 8)
-        throw std::runtime_error("session " + std::to_string(session.summary().id)
+        throw std::runtime_error("session " + control::numberText(session.summary().id)
                                  + " is too long for a level-5 MAT-file");
     AtomicFile file(path);
     MatWriter mat(path, file.stream());
@@ -191,8 +192,8 @@ void exportMat(const SessionReader& session, const std::string& path)
             written += s.values.size();
         }
         if (written != rows)
-            throw std::runtime_error("session " + std::to_string(session.summary().id) + ": " + name + " has "
-                                     + std::to_string(written) + " samples, the session " + std::to_string(rows));
+            throw std::runtime_error("session " + control::numberText(session.summary().id) + ": " + name + " has "
+                                     + control::numberText(written) + " samples, the session " + control::numberText(rows));
         mat.end();
     };
     writeColumn("tick", -2);
@@ -202,7 +203,7 @@ void exportMat(const SessionReader& session, const std::string& path)
         const SignalInfo& s = session.signalList()[c];
         std::string name = matlabName(s.name);
         for (int k = 2; used.count(name) != 0; ++k)
-            name = matlabName(s.name).substr(0, 60) + "_" + std::to_string(k);
+            name = matlabName(s.name).substr(0, 60) + "_" + control::numberText(k);
         used.insert(name);
         writeColumn(name, static_cast<int>(c));
         if (!units.empty())
@@ -217,7 +218,7 @@ void exportMat(const SessionReader& session, const std::string& path)
         eventTicks.push_back(static_cast<double>(e.tick));
         if (!eventText.empty())
             eventText += '\n';
-        eventText += std::to_string(e.tick) + ' ' + e.kind + ' ' + e.payloadJson;
+        eventText += control::numberText(e.tick) + ' ' + e.kind + ' ' + e.payloadJson;
     }
     mat.column("event_tick", eventTicks);
     mat.chars("event_text", eventText);

@@ -3,6 +3,7 @@
 #include "core/storage/recorder.hpp"
 #include "core/storage/sample_codec.hpp"
 #include "core/storage/session_metrics.hpp"
+#include "core/control/number_text.hpp"
 
 #include <QDir>
 #include <QJsonDocument>
@@ -384,7 +385,7 @@ std::string LabServerSettings::url() const
         }
         return q + "'";
     };
-    std::string url = "host=" + quoted(host) + " port=" + std::to_string(port) + " dbname=" + quoted(database);
+    std::string url = "host=" + quoted(host) + " port=" + control::numberText(port) + " dbname=" + quoted(database);
     if (!user.empty())
         url += " user=" + quoted(user);
     return url;
@@ -473,8 +474,8 @@ void LabLibrary::requireSchema() const
         throw LabError("the lab server '" + serverDescription()
                        + "' holds no Posicast library yet: run 'posicast-cli lab init --server URL' as its administrator");
     if (version > kSchemaVersion)
-        throw LabError("the lab library on '" + serverDescription() + "' has schema " + std::to_string(version)
-                       + "; this Posicast reads up to " + std::to_string(kSchemaVersion) + ": update Posicast");
+        throw LabError("the lab library on '" + serverDescription() + "' has schema " + control::numberText(version)
+                       + "; this Posicast reads up to " + control::numberText(kSchemaVersion) + ": update Posicast");
 }
 
 int LabLibrary::initialise()
@@ -495,7 +496,7 @@ int LabLibrary::initialise()
     }
     run(m_conn, "INSERT INTO posicast.meta(key, value) VALUES ('schema_version', $1) "
                 "ON CONFLICT (key) DO UPDATE SET value = excluded.value",
-        {std::to_string(kSchemaVersion)});
+        {control::numberText(kSchemaVersion)});
     transaction.commit();
     return before;
 }
@@ -543,7 +544,7 @@ std::vector<LabSession> LabLibrary::list(const LabQuery& q) const
               "ORDER BY s.started DESC, s.id DESC LIMIT $9",
         {orNull(q.text), orNull(q.rig), orNull(q.bench), orNull(q.user), orNull(q.tag), orNull(q.method),
          q.fromUtc.empty() ? Param{} : Param{asTimestamp(q.fromUtc)},
-         q.toUtc.empty() ? Param{} : Param{asTimestamp(q.toUtc)}, std::to_string(std::max(1, q.limit))});
+         q.toUtc.empty() ? Param{} : Param{asTimestamp(q.toUtc)}, control::numberText(std::max(1, q.limit))});
     std::vector<LabSession> sessions;
     for (int row = 0; row < PQntuples(r.get()); ++row)
         sessions.push_back(sessionFromRow(r.get(), row));
@@ -553,9 +554,9 @@ std::vector<LabSession> LabLibrary::list(const LabQuery& q) const
 LabSession LabLibrary::get(std::int64_t serverId) const
 {
     requireSchema();
-    const Result r = run(m_conn, std::string(kSummaryColumns) + "WHERE s.id = $1", {std::to_string(serverId)});
+    const Result r = run(m_conn, std::string(kSummaryColumns) + "WHERE s.id = $1", {control::numberText(serverId)});
     if (PQntuples(r.get()) == 0)
-        throw NoSuchSession("there is no session " + std::to_string(serverId) + " on the lab server '"
+        throw NoSuchSession("there is no session " + control::numberText(serverId) + " on the lab server '"
                             + serverDescription() + "'");
     return sessionFromRow(r.get(), 0);
 }
@@ -582,15 +583,15 @@ PublishOutcome LabLibrary::publish(const SessionReader& local, const std::string
     }
 
     PgTransaction transaction(m_conn);
-    const auto optionalTick = [](const std::optional<std::int64_t>& t) { return t ? Param{std::to_string(*t)} : Param{}; };
+    const auto optionalTick = [](const std::optional<std::int64_t>& t) { return t ? Param{control::numberText(*t)} : Param{}; };
     const Result inserted = run(m_conn,
         "INSERT INTO posicast.session(uid, user_name, local_id, name, started_utc, started, ended_utc, end_reason, "
         "rig, rig_params, experiment, method, app_version, sample_rate_hz, notes, first_tick, last_tick, frame_count) "
         "VALUES ($1, $2, $3, $4, $5::text, $5::text::timestamptz, $6, $7, $8, $9, $10, $11, $12, $13, $14, $15, $16, $17) "
         "ON CONFLICT (uid) DO NOTHING RETURNING id",
-        {uid, publisher.user, std::to_string(s.id), s.name, s.startedUtc, s.endedUtc, s.endReason, s.rig,
+        {uid, publisher.user, control::numberText(s.id), s.name, s.startedUtc, s.endedUtc, s.endReason, s.rig,
          s.rigParamsJson, s.experimentJson, methodOf(s.experimentJson), s.appVersion, number(s.sampleRateHz), s.notes,
-         optionalTick(s.firstTick), optionalTick(s.lastTick), std::to_string(s.frameCount)});
+         optionalTick(s.firstTick), optionalTick(s.lastTick), control::numberText(s.frameCount)});
     if (PQntuples(inserted.get()) == 0) {
         // Another publisher of the same session committed while this one started: that copy stands.
         outcome.serverId = findByUid(uid).value_or(0);
@@ -598,7 +599,7 @@ PublishOutcome LabLibrary::publish(const SessionReader& local, const std::string
         return outcome;
     }
     outcome.serverId = integer(inserted.get(), 0, 0);
-    const std::string id = std::to_string(outcome.serverId);
+    const std::string id = control::numberText(outcome.serverId);
 
     for (const std::string& tag : s.tags)
         run(m_conn, "INSERT INTO posicast.tag(session, name) VALUES ($1, $2) ON CONFLICT DO NOTHING", {id, tag});
@@ -606,7 +607,7 @@ PublishOutcome LabLibrary::publish(const SessionReader& local, const std::string
     for (const SignalInfo& sig : local.signalList()) {
         const Result r = run(m_conn, "INSERT INTO posicast.signal(session, position, name, unit, label, rate_hz) "
                                      "VALUES ($1, $2, $3, $4, $5, $6) RETURNING id",
-                             {id, std::to_string(sig.position), sig.name, sig.unit, sig.label, number(sig.rateHz)});
+                             {id, control::numberText(sig.position), sig.name, sig.unit, sig.label, number(sig.rateHz)});
         signalIds.push_back(integer(r.get(), 0, 0));
     }
 
@@ -638,9 +639,9 @@ PublishOutcome LabLibrary::publish(const SessionReader& local, const std::string
         for (std::size_t k = 0; k < signalIds.size(); ++k) {
             window[k] = local.samples(static_cast<int>(k), from, to);
             if (window[k].ticks != window[0].ticks)
-                throw LabError("session " + std::to_string(s.id) + ": signal '" + local.signalList()[k].name
-                               + "' has other ticks than '" + local.signalList()[0].name + "' in [" + std::to_string(from)
-                               + ", " + std::to_string(to) + "); it cannot be published as frames");
+                throw LabError("session " + control::numberText(s.id) + ": signal '" + local.signalList()[k].name
+                               + "' has other ticks than '" + local.signalList()[0].name + "' in [" + control::numberText(from)
+                               + ", " + control::numberText(to) + "); it cannot be published as frames");
         }
         const std::vector<std::int64_t>& ticks = window[0].ticks;
         for (std::size_t begin = 0; begin < ticks.size();) {
@@ -671,13 +672,13 @@ PublishOutcome LabLibrary::publish(const SessionReader& local, const std::string
         if (copy.data().size() >= kCopyBatchBytes)
             sendBatch();
         if (progress && !progress(framesDone, s.frameCount))
-            throw LabError("publishing session " + std::to_string(s.id) + " was cancelled; the server keeps none of it");
+            throw LabError("publishing session " + control::numberText(s.id) + " was cancelled; the server keeps none of it");
     }
     sendBatch();
 
     for (const Event& e : local.events())
         run(m_conn, "INSERT INTO posicast.event(session, tick, kind, payload) VALUES ($1, $2, $3, $4)",
-            {id, std::to_string(e.tick), e.kind, e.payloadJson});
+            {id, control::numberText(e.tick), e.kind, e.payloadJson});
 
     // The metrics the browser lists and sorts by: the first step's, in control's metrics API (NaN where a
     // metric does not apply).
@@ -717,10 +718,10 @@ std::int64_t LabLibrary::fetch(std::int64_t serverId, const std::string& cachePa
     }
 
     const Result signalRows = run(m_conn, "SELECT id, name, unit, label, rate_hz FROM posicast.signal "
-                                          "WHERE session = $1 ORDER BY position", {std::to_string(serverId)});
+                                          "WHERE session = $1 ORDER BY position", {control::numberText(serverId)});
     const int signalCount = PQntuples(signalRows.get());
     if (signalCount < 1 || text(signalRows.get(), signalCount - 1, 1) != kFlagsSignal)
-        throw LabError("session " + std::to_string(serverId) + " on the lab server has no flags signal (damaged)");
+        throw LabError("session " + control::numberText(serverId) + " on the lab server has no flags signal (damaged)");
     engine::FrameLayout layout;
     layout.sampleRateHz = lab.summary.sampleRateHz;
     for (int k = 0; k + 1 < signalCount; ++k)
@@ -747,7 +748,7 @@ std::int64_t LabLibrary::fetch(std::int64_t serverId, const std::string& cachePa
     // session never sits in memory whole.
     const std::string sql = "SELECT s.position, c.t0, c.n, c.samples FROM posicast.chunk c "
                             "JOIN posicast.signal s ON s.id = c.signal WHERE s.session = "
-                            + std::to_string(serverId) + " ORDER BY c.t0, s.position";
+                            + control::numberText(serverId) + " ORDER BY c.t0, s.position";
     if (!PQsendQueryParams(m_conn, sql.c_str(), 0, nullptr, nullptr, nullptr, nullptr, 1) || !PQsetSingleRowMode(m_conn))
         throw LabUnreachable("lab server: " + connectionError(m_conn));
     std::vector<std::vector<double>> group(static_cast<std::size_t>(signalCount));
@@ -759,8 +760,8 @@ std::int64_t LabLibrary::fetch(std::int64_t serverId, const std::string& cachePa
         if (groupT0 < 0)
             return;
         if (groupSize != static_cast<std::size_t>(signalCount))
-            throw LabError("session " + std::to_string(serverId) + " on the lab server: the chunk at tick "
-                           + std::to_string(groupT0) + " is missing for some signals (damaged)");
+            throw LabError("session " + control::numberText(serverId) + " on the lab server: the chunk at tick "
+                           + control::numberText(groupT0) + " is missing for some signals (damaged)");
         const std::size_t n = group[0].size();
         for (std::size_t i = 0; i < n; ++i) {
             engine::Frame f;
@@ -806,8 +807,8 @@ std::int64_t LabLibrary::fetch(std::int64_t serverId, const std::string& cachePa
             }
             if (position >= group.size() || static_cast<std::size_t>(PQgetlength(r.get(), 0, 3)) != n * sizeof(double)
                 || (position > 0 && n != group[0].size()))
-                throw LabError("session " + std::to_string(serverId) + " on the lab server: a bad chunk at tick "
-                               + std::to_string(t0) + " (damaged)");
+                throw LabError("session " + control::numberText(serverId) + " on the lab server: a bad chunk at tick "
+                               + control::numberText(t0) + " (damaged)");
             decodeSamples(PQgetvalue(r.get(), 0, 3), n, group[position]);
             ++groupSize;
         } catch (const std::exception& e) {
@@ -825,7 +826,7 @@ std::int64_t LabLibrary::fetch(std::int64_t serverId, const std::string& cachePa
         for (const Event& e : [&] {
                  std::vector<Event> events;
                  const Result rows = run(m_conn, "SELECT tick, kind, payload FROM posicast.event WHERE session = $1 "
-                                                 "ORDER BY tick, id", {std::to_string(serverId)});
+                                                 "ORDER BY tick, id", {control::numberText(serverId)});
                  for (int row = 0; row < PQntuples(rows.get()); ++row)
                      events.push_back({integer(rows.get(), row, 0), text(rows.get(), row, 1), text(rows.get(), row, 2)});
                  return events;
@@ -838,7 +839,7 @@ std::int64_t LabLibrary::fetch(std::int64_t serverId, const std::string& cachePa
     if (!failure.empty() || cancelled || recorder.failed()) {
         cache.remove(cachedId);
         throw LabError(!failure.empty() ? failure
-                       : cancelled      ? "fetching session " + std::to_string(serverId) + " was cancelled"
+                       : cancelled      ? "fetching session " + control::numberText(serverId) + " was cancelled"
                                         : recorder.errorMessage());
     }
     // The recorder wrote its own times and an end: give the copy the recorded ones.

@@ -1,6 +1,7 @@
 #include "core/storage/lab_publisher.hpp"
 
 #include "core/storage/recorder.hpp"
+#include "core/control/number_text.hpp"
 
 #include <QUuid>
 
@@ -38,14 +39,14 @@ PublicationLog::PublicationLog(Database& db) : m_db(db)
     read.reset();
     if (version > kVersion)
         throw DatabaseError("session database '" + m_db.path() + "' has publication marks of version "
-                            + std::to_string(version) + "; this Posicast knows up to " + std::to_string(kVersion));
+                            + control::numberText(version) + "; this Posicast knows up to " + control::numberText(kVersion));
     if (version == kVersion)
         return;
     Transaction transaction(m_db);
     if (version < 1)
         m_db.exec(kMarks1);
     Statement(m_db, "INSERT OR REPLACE INTO meta(key, value) VALUES (?1, ?2)")
-        .bind(1, std::string_view(kVersionKey)).bind(2, std::to_string(kVersion)).run();
+        .bind(1, std::string_view(kVersionKey)).bind(2, control::numberText(kVersion)).run();
     transaction.commit();
 }
 

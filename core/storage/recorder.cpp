@@ -1,6 +1,7 @@
 #include "core/storage/recorder.hpp"
 
 #include "core/storage/checksum.hpp"
+#include "core/control/number_text.hpp"
 #include "core/storage/sample_codec.hpp"
 #include "core/storage/session_reader.hpp"
 
@@ -25,22 +26,22 @@ Recorder::Recorder(const std::string& databasePath, const SessionInfo& info, con
 {
     if (layout.sampleRateHz <= 0.0 || !std::isfinite(layout.sampleRateHz))
         throw std::invalid_argument("recorder: the sample rate must be positive, got "
-                                    + std::to_string(layout.sampleRateHz) + " Hz");
+                                    + control::numberText(layout.sampleRateHz) + " Hz");
     if (m_channelCount > engine::kMaxFrameChannels)
         throw std::invalid_argument("recorder: a frame has at most 32 channels, the layout has "
-                                    + std::to_string(m_channelCount));
+                                    + control::numberText(m_channelCount));
     if (options.commitInterval.count() <= 0 || options.commitInterval > std::chrono::milliseconds(250))
         throw std::invalid_argument("recorder: the commit interval must be in (0, 250] ms, got "
-                                    + std::to_string(options.commitInterval.count()) + " ms");
+                                    + control::numberText(options.commitInterval.count()) + " ms");
     if (options.chunkSamples == 0 || options.chunkSamples > static_cast<std::size_t>(kMaxChunkSamples))
-        throw std::invalid_argument("recorder: a chunk holds 1 to " + std::to_string(kMaxChunkSamples)
-                                    + " samples, got " + std::to_string(options.chunkSamples));
+        throw std::invalid_argument("recorder: a chunk holds 1 to " + control::numberText(kMaxChunkSamples)
+                                    + " samples, got " + control::numberText(options.chunkSamples));
     if (options.commitBytes < 4096 || options.commitBytes > (std::size_t(64) << 20))
         throw std::invalid_argument("recorder: the commit size must be in [4096, 67108864] bytes, got "
-                                    + std::to_string(options.commitBytes));
+                                    + control::numberText(options.commitBytes));
     if (options.maxFileBytes > 0) {
         const int pageSize = m_db->queryInt("PRAGMA page_size");
-        m_db->exec("PRAGMA max_page_count=" + std::to_string(std::max<std::int64_t>(1, options.maxFileBytes / pageSize)));
+        m_db->exec("PRAGMA max_page_count=" + control::numberText(std::max<std::int64_t>(1, options.maxFileBytes / pageSize)));
     }
 
     Transaction transaction(*m_db);

@@ -1,5 +1,8 @@
 #include "core/storage/session_metrics.hpp"
 
+#include "core/control/number_text.hpp"
+
+#include "core/control/response_metrics.hpp"
 #include "core/engine/frame.hpp"
 
 #include <algorithm>

@@ -1,6 +1,7 @@
 #include "core/storage/session_reader.hpp"
 
 #include "core/storage/checksum.hpp"
+#include "core/control/number_text.hpp"
 #include "core/storage/sample_codec.hpp"
 
 #include <algorithm>
@@ -22,12 +23,12 @@ std::string seconds(double s)
 
 std::string describe(const ChunkDamage& d)
 {
-    return "signal '" + d.signal + "', ticks " + std::to_string(d.firstTick) + "-" + std::to_string(d.lastTick) + " ("
+    return "signal '" + d.signal + "', ticks " + control::numberText(d.firstTick) + "-" + control::numberText(d.lastTick) + " ("
            + seconds(d.fromS) + "-" + seconds(d.toS) + " s): " + d.what;
 }
 
 DamagedChunk::DamagedChunk(const std::string& databasePath, std::int64_t sessionId, ChunkDamage damage)
-    : DatabaseError("session database '" + databasePath + "' is damaged: session " + std::to_string(sessionId) + ", "
+    : DatabaseError("session database '" + databasePath + "' is damaged: session " + control::numberText(sessionId) + ", "
                     + describe(damage)),
       m_damage(std::move(damage))
 {
@@ -38,7 +39,7 @@ SessionReader::SessionReader(const std::string& databasePath, std::int64_t sessi
 {
     if (m_db.schemaVersion() < 2)
         throw DatabaseError("'" + databasePath + "' holds no sessions yet (schema "
-                            + std::to_string(m_db.schemaVersion()) + ")");
+                            + control::numberText(m_db.schemaVersion()) + ")");
     m_summary = readSummary(m_db, sessionId);
     Statement rows(m_db, "SELECT id, position, name, unit, label, rate_hz FROM signal WHERE session = ?1 "
                          "ORDER BY position");
@@ -46,8 +47,8 @@ SessionReader::SessionReader(const std::string& databasePath, std::int64_t sessi
     while (rows.step()) {
         const std::int64_t position = rows.integer(1);
         if (position != static_cast<std::int64_t>(m_signals.size()))
-            m_db.fail("session " + std::to_string(sessionId) + ": signal '" + rows.text(2) + "' is at position "
-                      + std::to_string(position) + ", expected " + std::to_string(m_signals.size()) + " (damaged)");
+            m_db.fail("session " + control::numberText(sessionId) + ": signal '" + rows.text(2) + "' is at position "
+                      + control::numberText(position) + ", expected " + control::numberText(m_signals.size()) + " (damaged)");
         m_signals.push_back({rows.integer(0), static_cast<int>(position), rows.text(2), rows.text(3), rows.text(4),
                              rows.real(5)});
     }
@@ -75,8 +76,8 @@ std::int64_t SessionReader::endTick() const
 const SignalInfo& SessionReader::signalAt(int index) const
 {
     if (index < 0 || static_cast<std::size_t>(index) >= m_signals.size())
-        throw std::invalid_argument("session " + std::to_string(m_summary.id) + " has no signal number "
-                                    + std::to_string(index));
+        throw std::invalid_argument("session " + control::numberText(m_summary.id) + " has no signal number "
+                                    + control::numberText(index));
     return m_signals[static_cast<std::size_t>(index)];
 }
 
@@ -97,12 +98,12 @@ std::string SessionReader::checkChunk(std::int64_t t0, std::int64_t n, const voi
                                       bool hasCrc, std::int64_t crc) const
 {
     if (n < 1 || n > kMaxChunkSamples)
-        return "a chunk of " + std::to_string(n) + " samples (outside [1, " + std::to_string(kMaxChunkSamples) + "])";
+        return "a chunk of " + control::numberText(n) + " samples (outside [1, " + control::numberText(kMaxChunkSamples) + "])";
     if (t0 < firstTick() || t0 > endTick() - n)
-        return "a chunk outside the session's ticks [" + std::to_string(firstTick()) + ", "
-               + std::to_string(endTick() - 1) + "]";
+        return "a chunk outside the session's ticks [" + control::numberText(firstTick()) + ", "
+               + control::numberText(endTick() - 1) + "]";
     if (bytes != static_cast<std::size_t>(n) * sizeof(double))
-        return std::to_string(bytes) + " bytes for " + std::to_string(n) + " samples";
+        return control::numberText(bytes) + " bytes for " + control::numberText(n) + " samples";
     if (hasCrc && static_cast<std::int64_t>(chunkChecksum(t0, blob, bytes)) != crc)
         return "checksum mismatch";
     return {};
@@ -145,8 +146,8 @@ Envelope SessionReader::overview(int index, std::int64_t fromTick, std::int64_t 
     const SignalInfo& s = signalAt(index);
     if (pixels <= 0 || toTick <= fromTick)
         throw std::invalid_argument("overview needs a positive width and a non-empty tick range, got "
-                                    + std::to_string(pixels) + " pixels over ["
-                                    + std::to_string(fromTick) + ", " + std::to_string(toTick) + ")");
+                                    + control::numberText(pixels) + " pixels over ["
+                                    + control::numberText(fromTick) + ", " + control::numberText(toTick) + ")");
     Envelope e;
     e.fromTick = fromTick;
     e.ticksPerPixel = (static_cast<double>(toTick) - static_cast<double>(fromTick)) / pixels;
@@ -253,8 +254,8 @@ VerifyReport SessionReader::verify() const
         }
         rows.reset();
         if (report.damage.size() == damagedBefore && samplesHeld != m_summary.frameCount)
-            report.problems.push_back("signal '" + s.name + "' holds " + std::to_string(samplesHeld)
-                                      + " samples, the session " + std::to_string(m_summary.frameCount) + " frames");
+            report.problems.push_back("signal '" + s.name + "' holds " + control::numberText(samplesHeld)
+                                      + " samples, the session " + control::numberText(m_summary.frameCount) + " frames");
     }
     return report;
 }

@@ -1,6 +1,7 @@
 #include "core/storage/session_store.hpp"
 
 #include "core/storage/session_reader.hpp"
+#include "core/control/number_text.hpp"
 
 #include <QDir>
 #include <QSettings>
@@ -18,8 +19,8 @@ std::int64_t checkedInteger(const Database& db, std::int64_t session, const char
                             std::int64_t lo, std::int64_t hi)
 {
     if (value < lo || value > hi)
-        db.fail("session " + std::to_string(session) + " has " + column + " = " + std::to_string(value)
-                + ", outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "] (damaged)");
+        db.fail("session " + control::numberText(session) + " has " + column + " = " + control::numberText(value)
+                + ", outside [" + control::numberText(lo) + ", " + control::numberText(hi) + "] (damaged)");
     return value;
 }
 
@@ -39,11 +40,11 @@ SessionSummary summaryFromRow(const Database& db, const Statement& row)
     s.appVersion = row.text(8);
     s.sampleRateHz = row.real(9);
     if (!(s.sampleRateHz > 0.0 && s.sampleRateHz <= kMaxSampleRateHz))
-        db.fail("session " + std::to_string(s.id) + " has sample_rate_hz = " + std::to_string(s.sampleRateHz)
-                + ", outside (0, " + std::to_string(kMaxSampleRateHz) + "] (damaged)");
+        db.fail("session " + control::numberText(s.id) + " has sample_rate_hz = " + control::numberText(s.sampleRateHz)
+                + ", outside (0, " + control::numberText(kMaxSampleRateHz) + "] (damaged)");
     s.notes = row.text(10);
     if (row.isNull(11) != row.isNull(12))
-        db.fail("session " + std::to_string(s.id) + " has only one of first_tick and last_tick (damaged)");
+        db.fail("session " + control::numberText(s.id) + " has only one of first_tick and last_tick (damaged)");
     if (!row.isNull(11)) {
         s.firstTick = checkedInteger(db, s.id, "first_tick", row.integer(11), 0, kMaxTick);
         s.lastTick = checkedInteger(db, s.id, "last_tick", row.integer(12), *s.firstTick, kMaxTick);
@@ -72,7 +73,7 @@ SessionSummary readSummary(const Database& db, std::int64_t id)
     Statement row(db, (std::string(kSummaryColumns) + "WHERE id = ?1").c_str());
     row.bind(1, id);
     if (!row.step())
-        throw NoSuchSession("there is no session " + std::to_string(id) + " in '" + db.path() + "'");
+        throw NoSuchSession("there is no session " + control::numberText(id) + " in '" + db.path() + "'");
     return summaryFromRow(db, row);
 }
 
@@ -104,7 +105,7 @@ void SessionStore::requireSession(std::int64_t id) const
     Statement exists(m_db, "SELECT 1 FROM session WHERE id = ?1");
     exists.bind(1, id);
     if (!exists.step())
-        throw NoSuchSession("there is no session " + std::to_string(id) + " in '" + m_db.path() + "'");
+        throw NoSuchSession("there is no session " + control::numberText(id) + " in '" + m_db.path() + "'");
 }
 
 void SessionStore::rename(std::int64_t id, const std::string& name)

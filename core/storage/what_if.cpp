@@ -1,7 +1,10 @@
 #include "core/storage/what_if.hpp"
 
+#include "core/control/number_text.hpp"
+
 #include "core/engine/engine.hpp"
 #include "core/engine/pipeline.hpp"
+#include "core/io/json_reader.hpp"
 #include "core/storage/recorder.hpp"
 #include "posicast/version.hpp"
 
@@ -15,11 +18,6 @@
 namespace posicast::storage {
 
 namespace {
-std::string compactJson(const QJsonObject& o)
-{
-    return QJsonDocument(o).toJson(QJsonDocument::Compact).toStdString();
-}
-
 QJsonObject parseObject(const std::string& json)
 {
     return QJsonDocument::fromJson(QByteArray::fromStdString(json)).object();
@@ -27,7 +25,7 @@ QJsonObject parseObject(const std::string& json)
 
 std::string sessionName(const SessionSummary& s)
 {
-    return "session " + std::to_string(s.id);
+    return "session " + control::numberText(s.id);
 }
 
 std::string shaperText(const engine::ExperimentConfig& e)
@@ -55,11 +53,11 @@ SessionInfo describeRun(const QString& rigName, const engine::RigConfig& rig,
     SessionInfo info;
     info.name = (rigName + QLatin1Char(' ') + experiment.source).toStdString();
     info.rig = rigName.toStdString();
-    info.rigParamsJson = compactJson({{QStringLiteral("source"), rig.source},
+    info.rigParamsJson = io::compactJson({{QStringLiteral("source"), rig.source},
                                       {QStringLiteral("kind"), rig.kind == engine::RigKind::Arm ? QStringLiteral("arm")
                                                                                                 : QStringLiteral("pendulum")},
                                       {QStringLiteral("drive"), serialDrive ? QStringLiteral("serial") : QStringLiteral("simulation")}});
-    info.experimentJson = compactJson({{QStringLiteral("source"), experiment.source},
+    info.experimentJson = io::compactJson({{QStringLiteral("source"), experiment.source},
                                        {QStringLiteral("durationS"), experiment.durationS},
                                        {QStringLiteral("seed"), static_cast<qint64>(experiment.seed)},
                                        {QStringLiteral("shaper"), QString::fromStdString(std::string(control::shaperMethodName(experiment.shaper.method)))},
@@ -73,7 +71,7 @@ SessionInfo describeRun(const QString& rigName, const engine::RigConfig& rig,
 engine::ReferenceProgram setPointsFromRecording(const Series& reference, double rateHz)
 {
     if (!(rateHz > 0.0))
-        throw std::invalid_argument("set points need a positive sample rate, got " + std::to_string(rateHz) + " Hz");
+        throw std::invalid_argument("set points need a positive sample rate, got " + control::numberText(rateHz) + " Hz");
     engine::ReferenceProgram program;
     program.kind = engine::ReferenceProgram::Kind::SetPoints;
     if (reference.values.empty())
@@ -151,8 +149,8 @@ WhatIfResult whatIf(const SessionReader& session, const WhatIfOptions& options)
     engine::Engine worker(std::make_unique<engine::Pipeline>(rig, e), engineOptions);
     result.layout = worker.layout();
     if (result.layout.sampleRateHz != s.sampleRateHz)
-        throw WhatIfError(sessionName(s) + " was recorded at " + std::to_string(s.sampleRateHz) + " Hz, the rig "
-                          + rig.source.toStdString() + " runs at " + std::to_string(result.layout.sampleRateHz) + " Hz");
+        throw WhatIfError(sessionName(s) + " was recorded at " + control::numberText(s.sampleRateHz) + " Hz, the rig "
+                          + rig.source.toStdString() + " runs at " + control::numberText(result.layout.sampleRateHz) + " Hz");
 
     std::unique_ptr<Recorder> recorder;
     if (!options.recordTo.empty()) {
@@ -163,11 +161,11 @@ WhatIfResult whatIf(const SessionReader& session, const WhatIfOptions& options)
                      + rig.source.toStdString() + " with shaper " + shaperText(e) + ".";
         recorder = std::make_unique<Recorder>(options.recordTo, info, worker.layout(), *worker.recorderFrames());
         recorder->addEvent({0, event_kind::kReferenceProgram,
-                            compactJson({{QStringLiteral("program"), QStringLiteral("set_points")},
+                            io::compactJson({{QStringLiteral("program"), QString::fromLatin1(engine::referenceKindName(engine::ReferenceProgram::Kind::SetPoints))},
                                          {QStringLiteral("fromSession"), static_cast<qint64>(s.id)}})});
-        recorder->addEvent({0, event_kind::kShaperToggled, compactJson({{QStringLiteral("on"), e.shaper.enabled}})});
+        recorder->addEvent({0, event_kind::kShaperToggled, io::compactJson({{QStringLiteral("on"), e.shaper.enabled}})});
         recorder->addEvent({0, event_kind::kMethodChanged,
-                            compactJson({{QStringLiteral("method"), QString::fromStdString(std::string(control::shaperMethodName(e.shaper.method)))}})});
+                            io::compactJson({{QStringLiteral("method"), QString::fromStdString(std::string(control::shaperMethodName(e.shaper.method)))}})});
         recorder->start();
     }
 

@@ -1,7 +1,10 @@
 // posicast-cli run and modes as a user types them: the adaptive arm demo in JSON, the adaptive pendulum
 // keeping its shaper, method names in any case, the pendulum's modes beside the paper's, a bad experiment
-// file and a bad option (exit 2, one line naming them); a real-time run's timing (lateness percentiles,
-// missed deadlines, the policy) and `latency`, the pacing loop alone.
+// file, values outside their ranges and a bad option (exit 2, one line naming them); a real-time run's
+// timing (lateness percentiles, missed deadlines, the policy) and `latency`, the pacing loop alone.
+#include <QCryptographicHash>
+#include <QDir>
+#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -144,8 +147,45 @@ private slots:
         f.close();
         const Result r = run({QStringLiteral("run"), QStringLiteral("--experiment"), path});
         QCOMPARE(r.exitCode, 2);
-        QVERIFY2(r.err.contains(path + QStringLiteral(": shaper.modes[0].zeta: must be in [0, 1)")), qPrintable(r.err));
+        QVERIFY2(r.err.contains(path + QStringLiteral(": shaper.modes[0].zeta: 1.5 is outside [0, 1)")), qPrintable(r.err));
         QCOMPARE(r.err.count(QLatin1Char('\n')), 1);
+    }
+    // Files that would have run with nonsense: an empty experiment, a 1 GHz rig, a reference of 1e308.
+    void filesOutsideTheirRangesExitTwo_data()
+    {
+        QTest::addColumn<QString>("option");
+        QTest::addColumn<QByteArray>("json");
+        QTest::addColumn<QString>("named");
+        QTest::newRow("empty experiment") << QStringLiteral("--experiment") << QByteArray("{}") << QStringLiteral(": reference: missing");
+        QTest::newRow("1 GHz rig") << QStringLiteral("--rig") << QByteArray(R"({"rig": "arm", "parameters": {"sampleRateHz": 1e9}})")
+                                   << QStringLiteral(": parameters.sampleRateHz: 1e+09 is outside [10, 10000] Hz");
+        QTest::newRow("reference 1e308") << QStringLiteral("--experiment")
+                                         << QByteArray(R"({"reference": {"kind": "knob", "initial": 1e308}})")
+                                         << QStringLiteral(": reference.initial: 1e+308 is outside [-1000, 1000] m or rad");
+        QTest::newRow("gravity 1e308") << QStringLiteral("--rig") << QByteArray(R"({"rig": "pendulum", "parameters": {"gravity": 1e308}})")
+                                       << QStringLiteral(": parameters.gravity: 1e+308 is outside [0.1, 30] m/s²");
+    }
+    void filesOutsideTheirRangesExitTwo()
+    {
+        QFETCH(QString, option);
+        QFETCH(QByteArray, json);
+        QFETCH(QString, named);
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("file.json"));
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(json);
+        f.close();
+        // A refusal creates and changes nothing: no library for --record, the file as it was.
+        const QString db = dir.filePath(QStringLiteral("lib.posicast"));
+        const Result r = run({QStringLiteral("run"), option, path, QStringLiteral("--duration"), QStringLiteral("1"),
+                              QStringLiteral("--record"), QStringLiteral("--db"), db});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.startsWith(QStringLiteral("posicast-cli run: ") + path + named), qPrintable(r.err));
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden), QStringList{QStringLiteral("file.json")});
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QCOMPARE(QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256),
+                 QCryptographicHash::hash(json, QCryptographicHash::Sha256));
     }
     void badOptionValueExitsTwo()
     {
@@ -155,6 +195,13 @@ private slots:
         const Result m = run({QStringLiteral("run"), QStringLiteral("--mode"), QStringLiteral("3")});
         QCOMPARE(m.exitCode, 2);
         QVERIFY(m.err.contains(QStringLiteral("WN,ZETA")));
+        const Result d = run({QStringLiteral("run"), QStringLiteral("--duration"), QStringLiteral("1e7")});
+        QCOMPARE(d.exitCode, 2);
+        QVERIFY2(d.err.contains(QStringLiteral("--duration: 1e+07 is outside [0.001, 86400] s")), qPrintable(d.err));
+        // --modes is checked whether or not a shaper is designed from it
+        const Result s = run({QStringLiteral("modes"), QStringLiteral("--modes"), QStringLiteral("foo")});
+        QCOMPARE(s.exitCode, 2);
+        QVERIFY2(s.err.contains(QStringLiteral("--modes: 'foo' is not model or paper")), qPrintable(s.err));
     }
 };
 

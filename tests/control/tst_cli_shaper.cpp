@@ -94,9 +94,12 @@ private slots:
         QTest::addColumn<QStringList>("args");
         QTest::addColumn<QString>("named");
         const QString s = QStringLiteral("shaper");
-        QTest::newRow("zeta 1") << QStringList{s, "--method", "zv", "--mode", "10,1"} << QStringLiteral("zeta = 1");
-        QTest::newRow("negative zeta") << QStringList{s, "--method", "zvd", "--mode", "10,-0.2"} << QStringLiteral("zeta = -0.2");
-        QTest::newRow("wn 0") << QStringList{s, "--method", "zv", "--mode", "0,0.1"} << QStringLiteral("omega_n = 0");
+        QTest::newRow("zeta 1") << QStringList{s, "--method", "zv", "--mode", "10,1"} << QStringLiteral("--mode: '10,1': zeta: 1 is outside [0, 1)");
+        QTest::newRow("negative zeta") << QStringList{s, "--method", "zvd", "--mode", "10,-0.2"} << QStringLiteral("zeta: -0.2 is outside [0, 1)");
+        QTest::newRow("wn 0") << QStringList{s, "--method", "zv", "--mode", "0,0.1"} << QStringLiteral("omega_n: 0 is outside [0.01, 100000] rad/s");
+        // 1e-308 rad/s would space the impulses 3e308 s apart: one impulse inside any horizon, no shaping
+        QTest::newRow("wn 1e-308") << QStringList{s, "--mode", "1e-308,0.1", "--method", "zv"}
+                                   << QStringLiteral("--mode: '1e-308,0.1': omega_n: 1e-308 is outside [0.01, 100000] rad/s");
         QTest::newRow("nan") << QStringList{s, "--method", "zv", "--mode", "nan,0.1"} << QStringLiteral("'nan'");
         QTest::newRow("vtol") << QStringList{s, "--method", "ei", "--vtol", "0.4", "--mode", "10,0.1"} << QStringLiteral("V = 0.4");
         QTest::newRow("ei zeta") << QStringList{s, "--method", "ei", "--mode", "10,0.5"} << QStringLiteral("zeta = 0.5");

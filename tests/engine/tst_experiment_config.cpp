@@ -1,6 +1,11 @@
-// Rig and experiment files: the built-ins parse; unknown keys and bad values are rejected with a message
-// naming the file, the key (as a dotted path) and why.
+// Rig and experiment files: the built-ins parse; unknown keys, wrong types and values outside their
+// physical range are rejected with a message naming the file, the key (as a dotted path) and why.
 #include "core/engine/experiment.hpp"
+#include "core/engine/modal.hpp"
+
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
 
 #include <QTest>
 
@@ -82,19 +87,19 @@ private slots:
             const char* why;
         };
         const Case cases[] = {
-            {R"({"durationS": -1})", "durationS", "must be positive"},
-            {R"({"durationS": "ten"})", "durationS", "must be a finite number"},
+            {R"({"durationS": -1})", "durationS", "-1 is outside [0.001, 86400] s"},
+            {R"({"durationS": "ten"})", "durationS", "must be a number, not text"},
             {R"({"seed": 1.5})", "seed", "whole number"},
             {R"({"reference": {"kind": "ramp"}})", "reference.kind", "not one of knob, steps, square, setpoints"},
-            {R"({"reference": {"kind": "steps", "levels": []}})", "reference.levels", "at least one level"},
-            {R"({"reference": {"kind": "steps", "levels": [1, "x"]}})", "reference.levels[1]", "finite number"},
-            {R"({"reference": {"kind": "square", "amplitude": 1, "periodS": 0}})", "reference.periodS", "must be positive"},
+            {R"({"reference": {"kind": "steps", "levels": []}})", "reference.levels", "needs 1 to 10000 levels, got 0"},
+            {R"({"reference": {"kind": "steps", "levels": [1, "x"]}})", "reference.levels[1]", "must be a number, not text"},
+            {R"({"reference": {"kind": "square", "amplitude": 1, "periodS": 0}})", "reference.periodS", "0 is outside [0.001, 86400] s"},
             {R"({"reference": {"kind": "setpoints", "points": [[1, 0], [0.5, 1]]}})", "reference.points[1]", "strictly increasing"},
             {R"({"shaper": {"method": "zvdx"}})", "shaper.method", "not one of off, zv, zvd, zvdd, ei, pz"},
-            {R"({"shaper": {"method": "zv", "modes": [{"wn": 3, "zeta": 1.2}]}})", "shaper.modes[0].zeta", "[0, 1)"},
+            {R"({"shaper": {"method": "zv", "modes": [{"wn": 3, "zeta": 1.2}]}})", "shaper.modes[0].zeta", "1.2 is outside [0, 1)"},
             {R"({"shaper": {"method": "zv", "modes": "measured"}})", "shaper.modes", "\"model\", \"paper\""},
-            {R"({"shaper": {"method": "ei", "eiTolerance": 0.5}})", "shaper.eiTolerance", "tolerable vibration"},
-            {R"({"adaptive": {"enabled": true, "maximumDamping": 1}})", "adaptive.maximumDamping", "(0, 1)"},
+            {R"({"shaper": {"method": "ei", "eiTolerance": 0.5}})", "shaper.eiTolerance", "0.5 is outside [0, 0.15]"},
+            {R"({"adaptive": {"enabled": true, "maximumDamping": 1}})", "adaptive.maximumDamping", "1 is outside (0, 1)"},
             {R"({"adaptive": {"enabled": true}})", "adaptive.enabled", "set shaper.method"},
             {R"({"adaptive": {"enabled": "yes"}})", "adaptive.enabled", "true or false"},
             {R"({"reference": {"kind": "steps", "levels": [1], "repeat": 1}})", "reference.repeat", "true or false"},
@@ -110,7 +115,7 @@ private slots:
     {
         QVERIFY(rigError(R"({"rig": "crane"})").startsWith(QStringLiteral("rig.json: rig: 'crane' is not one of arm, pendulum")));
         QVERIFY(rigError(R"({"rig": "arm", "parameters": {"beamModes": 4}})")
-                    .startsWith(QStringLiteral("rig.json: parameters.beamModes: must be a whole number from 1 to 3")));
+                    .startsWith(QStringLiteral("rig.json: parameters.beamModes: 4 is outside [1, 3] modes")));
         QVERIFY(rigError(R"({"rig": "arm", "parameters": {"accelerometerPositionM": 0.5}})")
                     .contains(QStringLiteral("accelerometerPositionM")));   // beyond the 0.4 m beam
         QVERIFY(rigError(R"({"rig": "pendulum", "controller": {"numerator": [1, 2, 3], "denominator": [1, 2]}})")
@@ -121,6 +126,77 @@ private slots:
                     .startsWith(QStringLiteral("rig.json: controller: the arm closes its own loop")));
         QVERIFY(rigError("{not json").startsWith(QStringLiteral("rig.json: not valid JSON at byte")));
         QVERIFY(rigError("[1, 2]").startsWith(QStringLiteral("rig.json: the file must hold one JSON object")));
+    }
+    // Every parameter of every rig and experiment file has a physical range: a value of 1e9 or 1e308 (or
+    // 0 where zero means nothing) is refused naming the file, the key and the range, before any work.
+    void outOfRangeValuesNameFileKeyAndRange()
+    {
+        struct Case {
+            const char* json;
+            const char* message;   // the whole message
+        };
+        const Case rigCases[] = {
+            {R"({"rig": "arm", "parameters": {"sampleRateHz": 1e9}})", "rig.json: parameters.sampleRateHz: 1e+09 is outside [10, 10000] Hz"},
+            {R"({"rig": "arm", "parameters": {"hubFrictionNmS": 1e308}})", "rig.json: parameters.hubFrictionNmS: 1e+308 is outside [0, 10] N·m·s"},
+            {R"({"rig": "arm", "parameters": {"gravity": 1e308}})", "rig.json: parameters.gravity: 1e+308 is outside [0.1, 30] m/s²"},
+            {R"({"rig": "pendulum", "parameters": {"gravity": 1e308}})", "rig.json: parameters.gravity: 1e+308 is outside [0.1, 30] m/s²"},
+            {R"({"rig": "pendulum", "parameters": {"substeps": 1000}})", "rig.json: parameters.substeps: 1000 is outside [1, 100] steps"},
+            {R"({"rig": "pendulum", "parameters": {"link2MassKg": 1e-7}})", "rig.json: parameters.link2MassKg: 1e-07 is outside [0.001, 100] kg"},
+        };
+        for (const Case& c : rigCases)
+            QCOMPARE(rigError(c.json), QString::fromUtf8(c.message));
+        const Case experimentCases[] = {
+            {R"({"reference": {"kind": "knob", "initial": 1e308}})", "bad.json: reference.initial: 1e+308 is outside [-1000, 1000] m or rad"},
+            {R"({"reference": {"kind": "steps", "levels": [0, 1e9]}})", "bad.json: reference.levels[1]: 1e+09 is outside [-1000, 1000] m or rad"},
+            {R"({"durationS": 1e9, "reference": {"kind": "knob"}})", "bad.json: durationS: 1e+09 is outside [0.001, 86400] s"},
+            // a forgetting time, in seconds, as the file spells it (not the factor it becomes)
+            {R"({"reference": {"kind": "knob"}, "shaper": {"method": "zv"}, "adaptive": {"memoryS": 0}})",
+             "bad.json: adaptive.memoryS: 0 is outside [0.01, 3600] s"},
+            {R"({"reference": {"kind": "knob"}, "shaper": {"method": "zv", "modes": [{"wn": 1e-308, "zeta": 0.1}]}})",
+             "bad.json: shaper.modes[0].wn: 1e-308 is outside [0.01, 100000] rad/s"},
+            {R"({})", "bad.json: reference: missing: an experiment needs a reference program (knob, steps, square or setpoints)"},
+        };
+        for (const Case& c : experimentCases)
+            QCOMPARE(experimentError(c.json), QString::fromUtf8(c.message));
+    }
+    // Each key of the built-in rig files at 1e308: refused, and the message names that key.
+    void everyRigParameterIsBounded()
+    {
+        for (const QString& rig : {QStringLiteral("arm"), QStringLiteral("pendulum")}) {
+            QFile file(QStringLiteral(":/rigs/%1.json").arg(rig));
+            QVERIFY(file.open(QIODevice::ReadOnly));
+            const QJsonObject root = QJsonDocument::fromJson(file.readAll()).object();
+            const QJsonObject parameters = root.value(QStringLiteral("parameters")).toObject();
+            QVERIFY(parameters.size() >= 15);
+            for (const QString& key : parameters.keys()) {
+                QJsonObject bad = root;
+                QJsonObject p = parameters;
+                p.insert(key, 1e308);
+                bad.insert(QStringLiteral("parameters"), p);
+                const QString message = rigError(QJsonDocument(bad).toJson().constData());
+                QVERIFY2(message.startsWith(QStringLiteral("rig.json: parameters.%1: ").arg(key)), qPrintable(key + QStringLiteral(" -> ") + message));
+            }
+        }
+    }
+    // A derived check names its inputs: the pendulum under G = 1/(s - 5) has the closed-loop polynomial's
+    // s^1 coefficient -5 c < 0 at low frequency, so it is unstable whatever the plant's mass.
+    void anUnstableLoopIsRefusedNamingTheController()
+    {
+        const QString message = rigError(R"({"rig": "pendulum", "controller": {"numerator": [1], "denominator": [1, -5]}})");
+        QVERIFY2(message.startsWith(QStringLiteral("rig.json: controller: the closed loop with this controller is unstable (pole at "))
+                     && message.endsWith(QStringLiteral("numerator [1], denominator [1, -5]")),
+                 qPrintable(message));
+    }
+    // No damping anywhere is a marginal loop, not an unstable one: it loads, and its modes have zeta >= 0
+    // (the eigen solver leaves about 1e-10 either side of zero).
+    void anUndampedArmLoadsWithZeroDamping()
+    {
+        const RigConfig rig = parseRigConfig(
+            R"({"rig": "arm", "parameters": {"hubFrictionNmS": 0, "kdNmSPerRad": 0, "beamModalDamping": 0}})", QStringLiteral("x"));
+        const auto modes = closedLoopModes(rig);
+        QVERIFY(modes.size() >= 2);
+        for (const auto& m : modes)
+            QVERIFY2(m.damping >= 0.0 && m.damping < 1e-6, qPrintable(QString::number(m.damping)));
     }
     void missingFileNamesTheFile()
     {

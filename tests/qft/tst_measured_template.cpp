@@ -109,7 +109,7 @@ private slots:
         Design d = posicast::test::seedPendulum();
         d.measured.push_back(measure(d.plant.nominal(), {1.0, 10.0}, "short sweep"));
         try {
-            d.validate();
+            d.validate().orThrow();
             QFAIL("a design frequency outside the measured range was accepted");
         } catch (const std::invalid_argument& e) {
             QVERIFY(QString::fromStdString(e.what()).contains(QLatin1String("'short sweep' has no data at the design frequency 0.1")));

@@ -300,9 +300,10 @@ private slots:
 
     void aLongRunDoesNotReserveItsWholeLength()
     {
-        // 1e7 s at 500 Hz: once a 40 GB reserve and std::bad_alloc at once; now it runs (and is stopped).
+        // A day at 500 Hz (the longest run --duration allows; 1e7 s is refused by its range): once a
+        // reserve of 43 million frames up front; now it runs in bounded memory (and is stopped).
         QProcess p;
-        p.start(QStringLiteral(POSICAST_CLI_PATH), {"run", "--rig", "arm", "--duration", "1e7"});
+        p.start(QStringLiteral(POSICAST_CLI_PATH), {"run", "--rig", "arm", "--duration", "86400"});
         QVERIFY(p.waitForStarted());
         QVERIFY(!p.waitForFinished(3000));
         QFile status(QStringLiteral("/proc/%1/status").arg(p.processId()));

@@ -147,6 +147,30 @@ private slots:
         QCOMPARE(timing.value("lateness").toObject().value("count").toInt(), 1000);
     }
 
+    // Core stores channel keys, never translated labels: a session recorded with --lang de has the same
+    // signal names and labels as one recorded in English, and the labels are the keys ("tip_acceleration").
+    void recordingStoresTheSameChannelKeysInEveryLanguage()
+    {
+        QTemporaryDir dir;
+        const auto signalsOf = [&](const QStringList& lang, const QString& name) {
+            const QString db = dir.filePath(name);
+            const Result r = cli(lang + QStringList{"run", "--rig", "arm", "--duration", "0.5", "--record", "--db", db});
+            if (r.status != 0)
+                qWarning("%s", r.err.constData());
+            return QJsonDocument::fromJson(cli({"sessions", "show", "1", "--db", db, "--json"}).out).object().value("signals").toArray();
+        };
+        const QJsonArray english = signalsOf({}, QStringLiteral("en.posicast"));
+        const QJsonArray german = signalsOf({"--lang", "de"}, QStringLiteral("de.posicast"));
+        QVERIFY(english.size() >= 10);
+        QCOMPARE(german, english);
+        QStringList labels;
+        for (const QJsonValue& v : english)
+            labels << v.toObject().value("label").toString();
+        QVERIFY2(labels.contains(QStringLiteral("tip_acceleration")) && labels.contains(QStringLiteral("shaped_reference"))
+                     && labels.contains(QStringLiteral("shaft_angle_encoder")),
+                 qPrintable(labels.join(QLatin1Char(','))));
+    }
+
     void whatIf()
     {
         QTemporaryDir dir;

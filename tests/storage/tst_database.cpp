@@ -49,6 +49,27 @@ private slots:
         Database again(path, Database::Mode::ReadOnly);
         QCOMPARE(again.schemaVersion(), Database::kSchemaVersion);
     }
+    // Every bind checks SQLite's return code: a parameter the statement does not have is an error, not a
+    // silently unbound NULL.
+    void bindingAMissingParameterThrows()
+    {
+        QTemporaryDir dir;
+        Database db(dir.filePath("sessions.posicast").toStdString());
+        posicast::storage::Statement stmt(db, "SELECT ?1");
+        stmt.bind(1, std::int64_t{7});
+        for (int bad : {0, 2}) {
+            try {
+                stmt.bind(bad, 1.5);
+                QFAIL("bound a parameter the statement does not have");
+            } catch (const DatabaseError& e) {
+                const QString message = QString::fromUtf8(e.what());
+                QVERIFY2(message.contains(QStringLiteral("binding parameter %1 of \"SELECT ?1\": column index out of range").arg(bad)),
+                         qPrintable(message));
+            }
+        }
+        QVERIFY(stmt.step());
+        QCOMPARE(stmt.integer(0), std::int64_t{7});
+    }
     void refusesTextFileUntouched()
     {
         QTemporaryDir dir;

@@ -2,6 +2,8 @@
 // the adaptive ZV shaper and with no shaper. The independent check that the re-run is the same experiment:
 // without a shaper and with the same seed it reproduces the recorded position bit for bit.
 #include "core/engine/engine.hpp"
+
+#include "core/control/number_text.hpp"
 #include "core/engine/pipeline.hpp"
 #include "core/storage/recorder.hpp"
 #include "core/storage/session_metrics.hpp"
@@ -128,7 +130,7 @@ private slots:
         QVERIFY(shaped.sessionId > id);
         const SessionReader copy(path, shaped.sessionId);
         QCOMPARE(copy.summary().tags, std::vector<std::string>{"what-if"});
-        QVERIFY(copy.summary().notes.find("session " + std::to_string(id)) != std::string::npos);
+        QVERIFY(copy.summary().notes.find("session " + posicast::control::numberText(id)) != std::string::npos);
         QVERIFY(copy.summary().notes.find("shaper zv, adaptive") != std::string::npos);
         QCOMPARE(recorded(copy, ch::kPosition), channelValues(shaped, ch::kPosition));
         const WhatIfResult again = whatIf(copy, WhatIfOptions{zv.shaper, {}, {}});

@@ -2,7 +2,7 @@
 // undo step (a drag's moves merge into one), undo and redo restore the design exactly, and the element
 // and spec models parse, refuse and apply cell edits through the document.
 #include "ui/qft/design_document.hpp"
-#include "ui/qft/design_json.hpp"
+#include "core/io/qft_design_json.hpp"
 #include "ui/qft/design_tables.hpp"
 
 #include <QSignalSpy>
@@ -17,7 +17,7 @@ using Change = DesignDocument::Change;
 
 namespace {
 
-Design pendulum() { return loadDesign(QStringLiteral("builtin:pendulum")); }
+Design pendulum() { return posicast::io::loadDesign(QStringLiteral("builtin:pendulum")); }
 
 Design withGain(Design d, double gain)
 {

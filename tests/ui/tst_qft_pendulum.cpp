@@ -2,7 +2,7 @@
 // tests/qft/data/make_pendulum_check.py (numpy, independent of the code under test), in-process and
 // through posicast-cli qft check.
 #include "core/qft/analysis.hpp"
-#include "ui/qft/design_json.hpp"
+#include "core/io/qft_design_json.hpp"
 
 #include <QDir>
 #include <QFile>
@@ -61,7 +61,7 @@ class TestQftPendulum : public QObject {
 private slots:
     void builtinIsTheSeedsProblem()
     {
-        const Design d = posicast::ui::qft::loadDesign(QStringLiteral("builtin:pendulum"));
+        const Design d = posicast::io::loadDesign(QStringLiteral("builtin:pendulum"));
         const Rational p = d.plant.nominal();  // 1/(0.6 s^2 + s)
         QCOMPARE(p.denominator().coefficient(2), 0.6);
         QCOMPARE(p.denominator().coefficient(1), 1.0);
@@ -85,7 +85,7 @@ private slots:
     {
         double maxReal = 0;
         const auto ref = reference(maxReal);
-        const Design d = posicast::ui::qft::loadDesign(QStringLiteral("builtin:pendulum"));
+        const Design d = posicast::io::loadDesign(QStringLiteral("builtin:pendulum"));
         QCOMPARE(ref.size(), d.frequencies.size());
         const auto rows = familyCheck(d, d.frequencies);
         QCOMPARE(rows.size(), 4 * d.frequencies.size());
@@ -128,7 +128,7 @@ private slots:
         // is (nearly) a dB of |y/d_I|: the bound margin equals the script's 0.870 dB to 0.01 dB.
         double maxReal = 0;
         const auto ref = reference(maxReal);
-        const Design d = posicast::ui::qft::loadDesign(QStringLiteral("builtin:pendulum"));
+        const Design d = posicast::io::loadDesign(QStringLiteral("builtin:pendulum"));
         for (const BoundMargin& m : boundMargins(d))
             if (m.omegaRadPerSec == 0.1 && m.spec == 0)
                 QVERIFY(std::abs(m.marginDb - ref.at(0.1)[2]) < 0.01);

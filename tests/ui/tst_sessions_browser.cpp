@@ -1,6 +1,8 @@
 // The session browser: lists the library newest first with interrupted sessions marked, searches, saves
 // name, tags and notes, deletes only after confirmation, and refuses a file that is not a library.
 #include "tests/ui/sessions_fixture.hpp"
+
+#include "core/control/number_text.hpp"
 #include "ui/sessions/session_browser.hpp"
 
 #include <QAbstractButton>
@@ -46,7 +48,7 @@ private slots:
             const std::int64_t c = fx::recordStep(db.toStdString(), "crashed", false, 0.5);
             sqlite3* raw = nullptr;
             sqlite3_open(db.toUtf8().constData(), &raw);
-            sqlite3_exec(raw, ("UPDATE session SET ended_utc = NULL WHERE id = " + std::to_string(c)).c_str(), nullptr,
+            sqlite3_exec(raw, ("UPDATE session SET ended_utc = NULL WHERE id = " + posicast::control::numberText(c)).c_str(), nullptr,
                          nullptr, nullptr);
             sqlite3_close(raw);
         }

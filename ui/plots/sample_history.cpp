@@ -1,5 +1,7 @@
 #include "ui/plots/sample_history.hpp"
 
+#include "core/control/number_text.hpp"
+
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -18,7 +20,7 @@ void SampleHistory::reset(std::size_t channelCount)
 {
     if (channelCount > engine::kMaxFrameChannels)
         throw std::invalid_argument("a sample history holds at most 32 channels, not "
-                                    + std::to_string(channelCount));
+                                    + control::numberText(channelCount));
     m_channelCount = channelCount;
     m_values.assign(m_capacity * channelCount, 0.0);
     m_size = 0;

@@ -52,7 +52,7 @@ DesignDocument::~DesignDocument() = default;
 bool DesignDocument::reset(const Design& design)
 {
     try {
-        design.validate();
+        design.validate().orThrow();
     } catch (const std::invalid_argument& e) {
         emit rejected(QString::fromStdString(e.what()));
         return false;
@@ -65,7 +65,7 @@ bool DesignDocument::reset(const Design& design)
 bool DesignDocument::edit(const Design& edited, const QString& text, Change change, int mergeId)
 {
     try {
-        edited.validate();
+        edited.validate().orThrow();
     } catch (const std::invalid_argument& e) {
         emit rejected(QString::fromStdString(e.what()));
         return false;

@@ -1,7 +1,7 @@
 #include "ui/qft/qft_designer_window.hpp"
 
 #include "core/qft/frequency_grid.hpp"
-#include "ui/qft/design_json.hpp"
+#include "core/io/qft_design_json.hpp"
 #include "ui/qft/design_tables.hpp"
 #include "ui/qft/nichols_chart.hpp"
 
@@ -338,7 +338,7 @@ bool QftDesignerWindow::setDesign(const Design& design)
 bool QftDesignerWindow::loadDesignFrom(const QString& source)
 {
     try {
-        const Design d = loadDesign(source);
+        const Design d = io::loadDesign(source);
         return m_document->isEmpty() ? m_document->reset(d)
                                      : m_document->edit(d, tr("Open %1").arg(source), DesignDocument::Change::Bounds);
     } catch (const std::invalid_argument& e) {
@@ -350,7 +350,7 @@ bool QftDesignerWindow::loadDesignFrom(const QString& source)
 bool QftDesignerWindow::saveDesignTo(const QString& path)
 {
     try {
-        saveDesign(design(), path);
+        io::saveDesign(design(), path);
         statusBar()->showMessage(tr("Saved %1").arg(path), 4000);
         return true;
     } catch (const std::exception& e) {

@@ -1,6 +1,8 @@
 #include "ui/sessions/replay_window.hpp"
 
+#include "core/engine/experiment.hpp"
 #include "core/engine/frame.hpp"
+#include "ui/channel_labels.hpp"
 #include "ui/sessions/filter_controls.hpp"
 
 #include <QChart>
@@ -61,8 +63,12 @@ QString describeEvent(const storage::Event& event)
     if (k == ek::kEstimatesFrozen)
         return p.value(QStringLiteral("frozen")).toBool() ? ReplayWindow::tr("estimates frozen")
                                                           : ReplayWindow::tr("estimates released");
-    if (k == ek::kReferenceProgram)
-        return ReplayWindow::tr("reference %1").arg(p.value(QStringLiteral("program")).toString());
+    if (k == ek::kReferenceProgram) {
+        // One spelling for every session, also those recorded as "square_wave" or "set_points".
+        const QString program = p.value(QStringLiteral("program")).toString();
+        const auto kind = engine::parseReferenceKind(program);
+        return ReplayWindow::tr("reference %1").arg(kind ? QString::fromLatin1(engine::referenceKindName(*kind)) : program);
+    }
     if (k == ek::kNote)
         return ReplayWindow::tr("note: %1").arg(p.value(QStringLiteral("text")).toString());
     if (k == ek::kFault)
@@ -114,7 +120,7 @@ void ReplayWindow::buildUi()
         if (index < 0)
             continue;
         const auto& info = m_reader->signalList()[static_cast<std::size_t>(index)];
-        const QString name = QStringLiteral("%1 [%2]").arg(QString::fromStdString(info.label.empty() ? info.name : info.label),
+        const QString name = QStringLiteral("%1 [%2]").arg(info.label.empty() ? QString::fromStdString(info.name) : channelLabelText(info.label),
                                                            QString::fromStdString(info.unit));
         m_series.emplace_back(QString::fromLatin1(w.channel), addSeries(m_charts[static_cast<std::size_t>(w.chart)], name, w.color, w.style));
     }

@@ -4,6 +4,7 @@
 #include "core/engine/pipeline.hpp"
 #include "core/storage/engine_recording.hpp"
 #include "core/storage/session_store.hpp"
+#include "ui/channel_labels.hpp"
 
 #include <QCoreApplication>
 #include <QPointer>
@@ -212,7 +213,7 @@ void Workbench::adoptRig(const engine::RigConfig& config, const rig::RigInfo& in
     const auto low = std::count_if(modes.begin(), modes.end(),
                                    [](const control::Mode& m) { return m.naturalFrequency < 100.0; });
     setState(State::Connected, tr("%1: %2 Hz, %n mode(s) below 100 rad/s", "", static_cast<int>(low))
-                                   .arg(QString::fromStdString(info.description))
+                                   .arg(rigDescriptionText(info))
                                    .arg(info.sampleRateHz, 0, 'f', 0));
     emit connected();
     emit notice(tr("Connected; press Start (F5) to run"), 5000);
@@ -280,7 +281,7 @@ bool Workbench::start(const engine::ExperimentConfig& experiment)
         setRecordNextRun(false);   // that was the next run
     }
     m_refreshTimer->start();
-    setState(State::Running, QString::fromStdString(m_engine->pipeline().rigInfo().description));
+    setState(State::Running, rigDescriptionText(m_engine->pipeline().rigInfo()));
     emit notice(tr("Running"), 3000);
     return true;
 }
@@ -379,7 +380,7 @@ void Workbench::emergencyStop()
         emit problem(tr("EMERGENCY STOP: the command queue was full, so the worker was stopped."));
         return;
     }
-    setState(State::EmergencyStopped, QString::fromStdString(m_engine->pipeline().rigInfo().description));
+    setState(State::EmergencyStopped, rigDescriptionText(m_engine->pipeline().rigInfo()));
     emit notice(tr("Emergency stop"), 0);
 }
 

@@ -1,5 +1,7 @@
 #include "core/rig/protocol/messages.hpp"
 
+#include "core/control/number_text.hpp"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -89,9 +91,9 @@ private:
 void checkText(const std::string& what, const std::string& s, std::size_t minBytes, std::size_t maxBytes)
 {
     if (s.size() < minBytes || s.size() > maxBytes)
-        throw std::invalid_argument("HELLO: " + what + " \"" + s + "\" has " + std::to_string(s.size()) +
-                                    " bytes; allowed are " + std::to_string(minBytes) + " to " +
-                                    std::to_string(maxBytes));
+        throw std::invalid_argument("HELLO: " + what + " \"" + s + "\" has " + control::numberText(s.size()) +
+                                    " bytes; allowed are " + control::numberText(minBytes) + " to " +
+                                    control::numberText(maxBytes));
 }
 
 } // namespace
@@ -101,30 +103,30 @@ void validateHello(const Hello& hello)
     if (hello.rateMilliHz == 0)
         throw std::invalid_argument("HELLO: the rate is 0 mHz; a rig needs a positive tick rate");
     if (hello.heartbeatMs < 10)
-        throw std::invalid_argument("HELLO: heartbeat_ms " + std::to_string(hello.heartbeatMs) +
+        throw std::invalid_argument("HELLO: heartbeat_ms " + control::numberText(hello.heartbeatMs) +
                                     " is below the minimum of 10");
     if (hello.timeoutMs < 3u * hello.heartbeatMs)
-        throw std::invalid_argument("HELLO: timeout_ms " + std::to_string(hello.timeoutMs) +
-                                    " is less than 3 x heartbeat_ms (" + std::to_string(hello.heartbeatMs) + ")");
+        throw std::invalid_argument("HELLO: timeout_ms " + control::numberText(hello.timeoutMs) +
+                                    " is less than 3 x heartbeat_ms (" + control::numberText(hello.heartbeatMs) + ")");
     checkText("rig name", hello.name, 1, kMaxRigNameBytes);
     if (hello.telemetry.empty() || hello.telemetry.size() > kMaxTelemetryChannels)
-        throw std::invalid_argument("HELLO: " + std::to_string(hello.telemetry.size()) +
+        throw std::invalid_argument("HELLO: " + control::numberText(hello.telemetry.size()) +
                                     " telemetry channels; allowed are 1 to 16");
     if (hello.commands.empty() || hello.commands.size() > kMaxCommandValues)
-        throw std::invalid_argument("HELLO: " + std::to_string(hello.commands.size()) +
+        throw std::invalid_argument("HELLO: " + control::numberText(hello.commands.size()) +
                                     " command values; allowed are 1 to 4");
     int roleCount[3] = {0, 0, 0};
     for (const auto& c : hello.telemetry) {
         checkText("channel name", c.name, 1, kMaxChannelNameBytes);
         checkText("unit of channel " + c.name, c.unit, 0, kMaxUnitBytes);
         if (c.roles > (kRolePosition | kRoleAcceleration | kRoleOutput))
-            throw std::invalid_argument("HELLO: channel " + c.name + " has unknown role bits " + std::to_string(c.roles));
+            throw std::invalid_argument("HELLO: channel " + c.name + " has unknown role bits " + control::numberText(c.roles));
         for (int bit = 0; bit < 3; ++bit)
             roleCount[bit] += (c.roles >> bit) & 1;
     }
     if (roleCount[0] != 1 || roleCount[1] > 1 || roleCount[2] > 1)
-        throw std::invalid_argument("HELLO: " + std::to_string(roleCount[0]) + " POSITION, " +
-                                    std::to_string(roleCount[1]) + " ACCELERATION and " + std::to_string(roleCount[2]) +
+        throw std::invalid_argument("HELLO: " + control::numberText(roleCount[0]) + " POSITION, " +
+                                    control::numberText(roleCount[1]) + " ACCELERATION and " + control::numberText(roleCount[2]) +
                                     " OUTPUT channels; exactly one POSITION and at most one of the others are allowed");
     for (const auto& c : hello.commands) {
         checkText("command name", c.name, 1, kMaxChannelNameBytes);
@@ -132,8 +134,8 @@ void validateHello(const Hello& hello)
         if (!std::isfinite(c.safe) || !std::isfinite(c.min) || !std::isfinite(c.max) || !(c.min <= c.safe) ||
             !(c.safe <= c.max))
             throw std::invalid_argument("HELLO: command " + c.name + " needs finite min <= safe <= max, got " +
-                                        std::to_string(c.min) + ", " + std::to_string(c.safe) + ", " +
-                                        std::to_string(c.max));
+                                        control::numberText(c.min) + ", " + control::numberText(c.safe) + ", " +
+                                        control::numberText(c.max));
     }
 }
 
@@ -151,8 +153,8 @@ Hello decodeHello(std::span<const std::uint8_t> payload)
     Hello h;
     h.version = r.u8();
     if (r.ok() && h.version != kProtocolVersion)
-        throw std::invalid_argument("HELLO: the rig speaks protocol version " + std::to_string(h.version) +
-                                    ", Posicast speaks version " + std::to_string(kProtocolVersion));
+        throw std::invalid_argument("HELLO: the rig speaks protocol version " + control::numberText(h.version) +
+                                    ", Posicast speaks version " + control::numberText(kProtocolVersion));
     h.flags = r.u8();
     h.rateMilliHz = r.u32();
     h.heartbeatMs = r.u16();
@@ -177,10 +179,10 @@ Hello decodeHello(std::span<const std::uint8_t> payload)
         h.commands.push_back(std::move(c));
     }
     if (nTelemetry > kMaxTelemetryChannels || nCommands > kMaxCommandValues)
-        throw std::invalid_argument("HELLO: " + std::to_string(nTelemetry) + " telemetry channels and " +
-                                    std::to_string(nCommands) + " commands exceed the limits of 16 and 4");
+        throw std::invalid_argument("HELLO: " + control::numberText(nTelemetry) + " telemetry channels and " +
+                                    control::numberText(nCommands) + " commands exceed the limits of 16 and 4");
     if (!r.atEnd())
-        throw std::invalid_argument("HELLO: the payload of " + std::to_string(payload.size()) +
+        throw std::invalid_argument("HELLO: the payload of " + control::numberText(payload.size()) +
                                     " bytes is truncated, too long or holds a string over its limit");
     validateHello(h);
     return h;

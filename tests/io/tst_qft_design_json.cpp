@@ -1,5 +1,5 @@
 // QFT designs as JSON: every element and spec kind survives a save and a load; bad members are named.
-#include "ui/qft/design_json.hpp"
+#include "core/io/qft_design_json.hpp"
 #include "core/qft/step_specs.hpp"
 
 #include <QTemporaryDir>
@@ -8,7 +8,7 @@
 #include <cmath>
 
 using namespace posicast::qft;
-using namespace posicast::ui::qft;
+using namespace posicast::io;
 
 namespace {
 QString errorOf(const QByteArray& json)
@@ -91,7 +91,7 @@ private slots:
         QCOMPARE(*d.specs[2].weight, inputDisturbanceWeight(0.05, 3.0));
         QByteArray bad = kMinimal;
         bad.replace("\"specs\": []", R"("specs": [{"kind": "controlEffort", "from": 1, "to": 2, "step": {"peak": 1, "settlingTime": 1}}])");
-        QVERIFY(errorOf(bad).contains(QLatin1String("design.specs[0].step")));
+        QVERIFY(errorOf(bad).contains(QLatin1String("design: specs[0].step")));
         bad = kMinimal;
         bad.replace("\"specs\": []", R"("specs": [{"kind": "tracking", "from": 1, "to": 2, "step": {"overshoot": 2, "settlingTime": 1, "riseTime": 1}}])");
         QVERIFY(errorOf(bad).contains(QLatin1String("overshoot must be in (0, 1)")));
@@ -124,7 +124,7 @@ private slots:
         for (std::size_t i = 0; i < 3; ++i)
             QVERIFY(std::abs(back.measured[0].response[i] - d.measured[0].response[i]) < 1e-12);
         json.replace("sweep.csv", "missing.csv");
-        QVERIFY(errorOf(json).contains(QLatin1String("design.plant.measured[0].csv")));
+        QVERIFY(errorOf(json).contains(QLatin1String("design: plant.measured[0].csv")));
     }
 
     void minimalDesignLoads()
@@ -138,20 +138,63 @@ private slots:
         QVERIFY(errorOf("[1,2]").contains(QLatin1String("object")));
         QVERIFY(errorOf("{\"format\": 3").contains(QLatin1String("not valid JSON")));
         QVERIFY(errorOf(QByteArray(kMinimal).replace("\"frequencies\": [1]", "\"frequencies\": [1, \"x\"]"))
-                    .contains(QLatin1String("design.frequencies[1]")));
+                    .contains(QLatin1String("design: frequencies[1]")));
         QVERIFY(errorOf(QByteArray(kMinimal).replace("\"frequencies\": [1]", "\"frequencies\": [2, 1]"))
                     .contains(QLatin1String("ascend")));
         QVERIFY(errorOf(QByteArray(kMinimal).replace("\"specs\": []", "\"specs\": [{\"kind\": \"tracking\", \"from\": 1, \"to\": 2}]"))
-                    .contains(QLatin1String("design.specs[0].alpha: missing")));
+                    .contains(QLatin1String("design: specs[0].alpha: missing")));
         QVERIFY(errorOf(QByteArray(kMinimal).replace("\"controller\": []", "\"controller\": [{\"type\": \"realPole\", \"omega\": -2}]"))
-                    .contains(QLatin1String("design.controller[0]: realPole")));
+                    .contains(QLatin1String("design: controller[0]: realPole")));
         QVERIFY(errorOf(QByteArray(kMinimal).replace("\"controller\": []", "\"controller\": [{\"type\": \"pid\"}]"))
                     .contains(QLatin1String("unknown element 'pid'")));
-        QVERIFY(errorOf(QByteArray(kMinimal).replace("posicast-qft-design", "other")).contains(QLatin1String("design.format")));
+        QVERIFY(errorOf(QByteArray(kMinimal).replace("posicast-qft-design", "other")).contains(QLatin1String("design: format")));
         QVERIFY(errorOf(QByteArray(kMinimal).replace("\"cases\": [{\"numerator\": [1], \"denominator\": [1, 1, 0]}]",
                                                      "\"parameters\": [{\"name\": \"k\", \"min\": 1, \"max\": 2}], "
                                                      "\"numerator\": [\"k*\"], \"denominator\": [\"1\"]"))
                     .contains(QLatin1String("'k*'")));
+    }
+    // Values of the wrong type and keys the format does not know are refused, named by their path.
+    void strictTypesAndKeys()
+    {
+        const QByteArray sampled = QByteArray(kMinimal).replace("\"frequencies\"", "\"sampling\": {\"interior\": \"yes\"}, \"frequencies\"");
+        QVERIFY(errorOf(sampled).contains(QLatin1String("design: sampling.interior: must be true or false, not text")));
+        const QByteArray tracking = QByteArray(kMinimal).replace(
+            "\"specs\": []", "\"specs\": [{\"kind\": \"tracking\", \"from\": 1, \"to\": 2, \"limit\": 3, "
+                             "\"alpha\": {\"numerator\": [1], \"denominator\": [1, 1]}, \"beta\": {\"numerator\": [2], \"denominator\": [1, 1]}}]");
+        QVERIFY(errorOf(tracking).contains(QLatin1String("design: specs[0].limit: unknown key")));
+        QVERIFY(errorOf(QByteArray(kMinimal).replace("\"version\": 1", "\"version\": 1, \"colour\": 1"))
+                    .contains(QLatin1String("design: colour: unknown key")));
+        QVERIFY(errorOf(QByteArray(kMinimal).replace("\"controller\": []", "\"controller\": [{\"type\": \"gain\", \"k\": 2, \"omega\": 1}]"))
+                    .contains(QLatin1String("design: controller[0].omega: unknown key")));
+    }
+    // Work is bounded by the ranges: a phase step of 1e-6 deg would ask for 360 million phases per bound,
+    // 1e-308 for more than a vector can hold; both are refused with the range.
+    void phaseStepOutsideItsRangeIsRefused()
+    {
+        for (const char* step : {"1e-6", "1e-308", "0", "45"}) {
+            const QString error = errorOf(QByteArray(kMinimal).replace("\"specs\"", QByteArray("\"phaseStepDeg\": ") + step + ", \"specs\""));
+            QVERIFY2(error.contains(QLatin1String("design: phaseStepDeg: ")) && error.contains(QLatin1String("is outside [0.1, 10] deg")),
+                     qPrintable(error));
+        }
+    }
+    // 100 points on each of two parameters with the interior is 100^2 = 10000 plants per template, more
+    // than the 2000 a template may hold; on the boundary only it is 100^2 - 98^2 = 396 plants, accepted.
+    void samplingBeyondThePlantLimitIsRefused()
+    {
+        const QByteArray twoParameters = QByteArray(kMinimal).replace(
+            "\"cases\": [{\"numerator\": [1], \"denominator\": [1, 1, 0]}]",
+            "\"parameters\": [{\"name\": \"M\", \"min\": 1, \"max\": 2}, {\"name\": \"c\", \"min\": 1, \"max\": 2}], "
+            "\"numerator\": [\"1\"], \"denominator\": [\"M\", \"c\", \"0\"]");
+        const auto withSampling = [&](const char* sampling) {
+            return QByteArray(twoParameters).replace("\"frequencies\"", QByteArray("\"sampling\": ") + sampling + ", \"frequencies\"");
+        };
+        const QString error = errorOf(withSampling(R"({"pointsPerParameter": 100, "interior": true})"));
+        QVERIFY2(error.contains(QLatin1String("design: sampling: 100 points on each of 2 parameters with the interior give 10000 plants, more than 2000")),
+                 qPrintable(error));
+        QCOMPARE(designFromJson(withSampling(R"({"pointsPerParameter": 100, "interior": false})")).plant
+                     .sample({100, false}).size(), std::size_t{396});
+        QVERIFY(errorOf(withSampling(R"({"pointsPerParameter": 101})"))
+                    .contains(QLatin1String("design: sampling.pointsPerParameter: 101 is outside [2, 100] points")));
     }
 };
 
