@@ -1,19 +1,22 @@
 #include "core/control/mode.hpp"
 
-#include "core/control/number_text.hpp"
-
-#include <stdexcept>
-
 namespace posicast::control {
+
+Status checkMode(const Mode& m)
+{
+    return firstFailure({checkRange("omega_n", m.naturalFrequency, Mode::kNaturalFrequencyRadS),
+                         checkRange("zeta", m.damping, Mode::kDampingRatio)});
+}
 
 void validateMode(const Mode& m)
 {
-    if (!(std::isfinite(m.naturalFrequency) && m.naturalFrequency > 0.0))
-        throw std::invalid_argument("omega_n = " + numberText(m.naturalFrequency)
-                                    + " rad/s: the natural frequency must be a finite number > 0");
-    if (!(m.damping >= 0.0 && m.damping < 1.0))
-        throw std::invalid_argument("zeta = " + numberText(m.damping)
-                                    + ": the damping ratio must be in [0, 1)");
+    // The designers' own wording ("zeta = 1: ..."), with the same ranges as checkMode.
+    if (!Mode::kNaturalFrequencyRadS.contains(m.naturalFrequency))
+        throw std::invalid_argument(message("omega_n = ", m.naturalFrequency, " rad/s: the natural frequency must be in ",
+                                            rangeText(Mode::kNaturalFrequencyRadS)));
+    if (!Mode::kDampingRatio.contains(m.damping))
+        throw std::invalid_argument(message("zeta = ", m.damping, ": the damping ratio must be in ",
+                                            rangeText(Mode::kDampingRatio)));
 }
 
 } // namespace posicast::control
