@@ -2,6 +2,8 @@
 // The programs as tests drive them: posicast-cli run to completion, posicast-rigd started on a
 // pseudo-terminal and stopped. Header-only, shared by the test executables that need them.
 
+#include <QByteArray>
+#include <QList>
 #include <QProcess>
 #include <QString>
 #include <QStringList>
@@ -37,6 +39,26 @@ inline bool startRigd(QProcess& rigd, const QStringList& args)
         out += rigd.readAllStandardOutput();
     }
     return out.contains("/dev/pts/");
+}
+
+// Waits up to timeoutMs for rigd to have printed every one of texts, in this order, after `from`.
+inline bool rigdSays(QProcess& rigd, QByteArray& log, const QList<QByteArray>& texts, qsizetype from = 0,
+                     int timeoutMs = 2000)
+{
+    const auto inOrder = [&] {
+        qsizetype at = from;
+        for (const QByteArray& t : texts) {
+            at = log.indexOf(t, at);
+            if (at < 0)
+                return false;
+        }
+        return true;
+    };
+    for (int i = 0; i < timeoutMs / 50 && !inOrder(); ++i) {
+        rigd.waitForReadyRead(50);
+        log += rigd.readAllStandardOutput();
+    }
+    return inOrder();
 }
 
 // Terminates p, killing it if it does not end within 3 s.

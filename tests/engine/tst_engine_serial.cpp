@@ -21,24 +21,7 @@ using namespace posicast;
 
 namespace {
 
-// Waits up to 2 s for rigd to have printed every one of texts, in this order, after `from`.
-bool rigdSays(QProcess& rigd, QByteArray& log, const QList<QByteArray>& texts, qsizetype from = 0)
-{
-    const auto inOrder = [&] {
-        qsizetype at = from;
-        for (const QByteArray& t : texts) {
-            at = log.indexOf(t, at);
-            if (at < 0)
-                return false;
-        }
-        return true;
-    };
-    for (int i = 0; i < 40 && !inOrder(); ++i) {
-        rigd.waitForReadyRead(50);
-        log += rigd.readAllStandardOutput();
-    }
-    return inOrder();
-}
+using posicast::test::rigdSays;
 
 struct Served {
     QTemporaryDir dir;

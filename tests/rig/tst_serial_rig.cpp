@@ -22,6 +22,7 @@
 namespace {
 
 using posicast::test::startRigd;
+using posicast::test::rigdSays;
 const auto stop = posicast::test::stopProcess;
 
 struct Csv {
@@ -207,7 +208,11 @@ private slots:
                    QStringLiteral("3"), QStringLiteral("--timeout"), QStringLiteral("0.5"), QStringLiteral("--frames"), frames,
                    QStringLiteral("--json")});
         QVERIFY(cli.waitForStarted());
-        QTest::qWait(1500);
+        // Killed once the run is under way (rigd says "running" at the first COMMAND), however long the
+        // CLI's start-up and connect took on a loaded machine, then 0.5 s into the run.
+        QByteArray rigdLog;
+        QVERIFY2(rigdSays(rigd, rigdLog, {"running"}, 0, 20000), rigdLog.constData());
+        QTest::qWait(500);
         rigd.kill();                                   // SIGKILL: no goodbye on the line
         rigd.waitForFinished();
         QVERIFY(cli.waitForFinished(30000));
@@ -235,9 +240,10 @@ private slots:
             QVERIFY((static_cast<unsigned>(csv.rows[k][static_cast<std::size_t>(flags)]) & 8u) != 0);
         const int received = serial.value(QStringLiteral("telemetryReceived")).toInt();
         qInfo("%d telemetry frames received, first faulted tick %zu", received, firstFault);
-        // Killed at 1.5 s wall: tick 750 at most, less by the CLI's start-up and connect and by the deadlines
-        // a loaded machine made the worker skip (docs/engine.md "Missed deadlines").
-        QVERIFY2(firstFault >= 100 && firstFault < 1500, qPrintable(QString::number(firstFault)));
+        // Killed 0.5 s into the run: about tick 250 (plus the time the kill and the fault took to reach the
+        // worker), fewer by the deadlines a loaded machine made the worker skip (docs/engine.md "Missed
+        // deadlines"); never before the run was under way.
+        QVERIFY2(firstFault >= 1 && firstFault < 250 + 500, qPrintable(QString::number(firstFault)));
         QVERIFY(std::size_t(received) <= firstFault + 1);
         QVERIFY(std::size_t(received) + 50 >= firstFault);  // what arrived before the fault was used and kept
     }
