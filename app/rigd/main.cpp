@@ -142,6 +142,14 @@ public:
             const timespec wait{0, static_cast<long>(waitNs)};
             ::ppoll(&p, 1, &wait, nullptr);
             const auto now = Clock::now();
+            // A poll on a pseudo-terminal also waits for the kernel worker that moves the host's bytes to
+            // this side (SCHED_OTHER, whatever rigd's own policy): on a machine busy with other work it can
+            // wait on the run queue for hundreds of ms, and no COMMAND reaches rigd meanwhile.
+            if (now - now0 > std::chrono::milliseconds(100))
+                log(tr("the wait for the line took %1 s (at most %2 s asked): the pseudo-terminal's kernel "
+                       "worker (or rigd itself) did not get the CPU")
+                        .arg(seconds(now - now0), 0, 'f', 3)
+                        .arg(1e-9 * static_cast<double>(waitNs), 0, 'f', 3));
             if (now < m_pausedUntil) {       // silent: whatever arrives is lost, nothing is sent
                 while (::read(m_fd, buffer.data(), buffer.size()) > 0) {
                 }
@@ -165,7 +173,8 @@ public:
             m_lastLoop = after;
             // §6.3: while RUNNING only COMMANDs feed the watchdog; heartbeats never keep a stalled host alive.
             if (m_running && after - m_lastCommandRx > timeout()) {
-                log(tr("fault HOST_SILENT: no COMMAND for %1 s").arg(seconds(after - m_lastCommandRx), 0, 'f', 3));
+                // rigd's own stalls are not counted (above): its loop was watching the line all this time.
+                log(tr("fault HOST_SILENT: no COMMAND for %1 s while rigd watched the line").arg(seconds(after - m_lastCommandRx), 0, 'f', 3));
                 send(m_encoder.fault(FaultCode::HostSilent, "host silent"));
                 goIdle();
             }
