@@ -60,7 +60,11 @@ struct Faults {
     double drop = 0.0;           // probability that a TELEMETRY is not sent
     double pauseAtS = -1.0;      // rig time [s] at which the rig goes silent, < 0: never
     double pauseForS = 0.0;      // [s]
+    int delayTicks = 0;          // TELEMETRY sent this many COMMANDs late (a delayed measurement chain)
 };
+
+// Up to this many ticks of --delay-ticks.
+constexpr int kMaxDelayTicks = 50;
 
 
 double probability(const QCommandLineParser& p, const QCommandLineOption& o, const QString& name)
@@ -310,6 +314,7 @@ private:
         if (!m_running) {
             m_running = true;
             m_tick = 0;
+            m_delayedCount = 0;
             log(tr("running"));
         }
         const CommandDescription& d = m_hello.commands.front();
@@ -330,7 +335,14 @@ private:
                 junk[i] = static_cast<std::uint8_t>(m_random());
             send(std::span<const std::uint8_t>(junk.data(), n));
         }
-        const auto wire = m_encoder.telemetry(t);
+        // --delay-ticks: this tick's TELEMETRY waits in a queue and the one of delayTicks COMMANDs ago goes
+        // out instead, with its own tick and the seq of the COMMAND it answers.
+        const auto delay = static_cast<std::size_t>(m_faults.delayTicks);
+        m_delayed[m_delayedCount++ % m_delayed.size()] = t;
+        if (m_delayedCount <= delay)
+            return;
+        const Telemetry& due = m_delayed[(m_delayedCount - 1 - delay) % m_delayed.size()];
+        const auto wire = m_encoder.telemetry(due);
         if (!(m_faults.drop > 0.0 && m_unit(m_random) < m_faults.drop))
             send(wire);
         if (m_faults.pauseAtS >= 0.0 && !m_paused && t.tick / m_rig->info().sampleRateHz >= m_faults.pauseAtS) {
@@ -359,6 +371,8 @@ private:
     std::uint64_t m_malformed = 0;
     std::uint64_t m_commandsDropped = 0;     // duplicate or older COMMAND seq
     std::uint32_t m_tick = 0;
+    std::array<Telemetry, kMaxDelayTicks + 1> m_delayed{};   // --delay-ticks: the TELEMETRY not yet sent
+    std::size_t m_delayedCount = 0;                           // TELEMETRY made since RUNNING
     std::uint16_t m_lastCommandSeq = 0;
     bool m_commandSeqKnown = false;
     bool m_running = false;
@@ -383,11 +397,12 @@ int serve(const QStringList& args)
     const QCommandLineOption drop(QStringLiteral("drop"), tr("Drop a telemetry frame with this probability."), tr("P"));
     const QCommandLineOption pauseAt(QStringLiteral("pause-at"), tr("Go silent at this rig time [s]."), tr("S"));
     const QCommandLineOption pauseFor(QStringLiteral("pause-for"), tr("Stay silent this long [s]."), tr("S"));
+    const QCommandLineOption delayTicks(QStringLiteral("delay-ticks"), tr("Send each TELEMETRY this many COMMANDs late, 0 to %1 (a delayed measurement; default 0).").arg(kMaxDelayTicks), tr("K"), QStringLiteral("0"));
     const QCommandLineOption timeout(QStringLiteral("timeout"), tr("Silence timeout the rig declares and applies itself [s] (default 0.3)."), tr("S"), QStringLiteral("0.3"));
     const QCommandLineOption keepState(QStringLiteral("keep-state"), tr("Keep the simulation's state when a new host session starts (default: reset it)."));
     const QCommandLineOption policy(QStringLiteral("policy"), tr("Scheduling of rigd's loop: fifo (SCHED_FIFO when permitted) or other (default fifo)."), tr("POLICY"), QStringLiteral("fifo"));
     const QCommandLineOption priority(QStringLiteral("priority"), tr("SCHED_FIFO priority of rigd's loop, 1 to 99 (default 80)."), tr("N"), QStringLiteral("80"));
-    parser.addOptions({rigOption, link, seed, timeout, garbage, drop, pauseAt, pauseFor, keepState, policy, priority});
+    parser.addOptions({rigOption, link, seed, timeout, garbage, drop, pauseAt, pauseFor, delayTicks, keepState, policy, priority});
     if (!parser.parse(args))
         throw Usage{parser.errorText()};
     if (parser.isSet(QStringLiteral("help"))) {
@@ -407,6 +422,10 @@ int serve(const QStringList& args)
         faults.pauseAtS = seconds(parser, pauseAt, QStringLiteral("--pause-at"));
         faults.pauseForS = seconds(parser, pauseFor, QStringLiteral("--pause-for"));
     }
+    bool delayOk = false;
+    faults.delayTicks = parser.value(delayTicks).toInt(&delayOk);
+    if (!delayOk || faults.delayTicks < 0 || faults.delayTicks > kMaxDelayTicks)
+        throw Usage{tr("--delay-ticks: '%1' is not a whole number from 0 to %2").arg(parser.value(delayTicks)).arg(kMaxDelayTicks)};
     const double timeoutS = seconds(parser, timeout, QStringLiteral("--timeout"));
     if (!(timeoutS >= 0.3 && timeoutS <= 60.0))
         throw Usage{tr("--timeout: %1 s is outside 0.3 to 60 s").arg(timeoutS)};

@@ -41,8 +41,16 @@ struct RigInfo {
 
 // One sample, as read at the end of a tick. values[i] belongs to RigInfo::channels[i].
 struct Measurement {
+    // age: kUnknownAge, the rig did not say which command it answers.
+    static constexpr std::uint32_t kUnknownAge = UINT32_MAX;
+
     std::array<double, kMaxRigChannels> values{};
     bool saturated = false;            // the actuator hit its limit during this tick
+    // How many exchanges before this one the command was sent that this measurement answers: 0, this
+    // exchange's own (a simulation, a stepped rig that answers at once); k, the answer lags k ticks (a
+    // rig whose telemetry is delayed, a late reply reused). The engine pairs the measurement with the input
+    // of its own tick by it (control/estimator.hpp's timing convention).
+    std::uint32_t age = 0;
 };
 
 class Rig {

@@ -16,6 +16,7 @@
 #include <sys/syscall.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <chrono>
@@ -561,6 +562,7 @@ void SerialRig::reset(std::uint64_t)
     m_shared->fault.store(0, std::memory_order_release);
     m_shared->silenceAtFault.store(0.0, std::memory_order_relaxed);
     m_usedSequence = 0;
+    m_recentAges.fill(0);
     IncomingTelemetry stale;
     m_shared->telemetry.take(stale);
 }
@@ -589,7 +591,9 @@ bool SerialRig::exchange(double command, Measurement& out) noexcept
             if (m_shared->telemetry.take(t)) {
                 newest = t;
                 have = true;
-                if (stepped ? t.commandId >= c.id : t.sequence > m_usedSequence)
+                // Stepped: the answer to this command, or to the one as many ticks back as the rig's
+                // answers lag (a rig whose telemetry is delayed answers an older command each tick).
+                if (stepped ? t.commandId != 0 && t.commandId + answerLag() >= c.id : t.sequence > m_usedSequence)
                     break;
             }
             if (faulted() || monotonicNowNs() >= deadlineNs) {
@@ -605,8 +609,21 @@ bool SerialRig::exchange(double command, Measurement& out) noexcept
         for (std::size_t i = 0; i < m_info.channels.size(); ++i)
             out.values[i] = static_cast<double>(newest.values[i]);
         out.saturated = (newest.status & protocol::kStatusSaturated) != 0;
+        // Which command it answers, from the COMMAND seq the rig echoes (docs/protocol.md §5.3).
+        const std::uint64_t age = newest.commandId != 0 && newest.commandId <= m_commandId ? m_commandId - newest.commandId
+                                                                                            : Measurement::kUnknownAge;
+        out.age = age < Measurement::kUnknownAge ? static_cast<std::uint32_t>(age) : Measurement::kUnknownAge;
+        if (out.age != Measurement::kUnknownAge)
+            m_recentAges[m_recentAgeCursor++ % m_recentAges.size()] = out.age;
+    } else if (out.age != Measurement::kUnknownAge) {
+        ++out.age;                              // the last measurement again, one exchange older
     }
     return !faulted();
+}
+
+std::uint32_t SerialRig::answerLag() const noexcept
+{
+    return *std::min_element(m_recentAges.begin(), m_recentAges.end());
 }
 
 bool SerialRig::faulted() const noexcept { return m_shared->fault.load(std::memory_order_acquire) != 0; }

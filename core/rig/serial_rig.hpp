@@ -4,7 +4,9 @@
 // The serial I/O runs on its own thread (a QThread owning the QSerialPort); the worker's exchange() never
 // touches the port: it writes the command into a non-blocking pipe that wakes the I/O thread, and takes
 // the newest telemetry from a lock-free mailbox. It sleeps on a futex (woken by the I/O thread) for this
-// tick's reply at most replyWaitS, then uses the newest telemetry it has and counts the tick as late. A
+// tick's reply (from a rig whose answers lag, the answer due this tick) at most replyWaitS, then uses the
+// newest telemetry it has and counts the tick as late; each measurement says which command it answers
+// (Measurement::age, from the TELEMETRY's command seq). A
 // rig-clocked rig paces the loop (pacesTheLoop()): exchange() waits for the rig's next tick.
 //
 // Faults latch (rig.hpp): a line silent for longer than the timeout, no TELEMETRY for the timeout while
@@ -19,6 +21,7 @@
 
 #include <QString>
 
+#include <array>
 #include <atomic>
 #include <memory>
 
@@ -101,6 +104,11 @@ private:
     // The worker's own state (only exchange() touches it).
     std::uint64_t m_commandId = 0;
     std::uint64_t m_usedSequence = 0;
+    // The ages (Measurement::age) of the last answers: the smallest is how many ticks the rig's answers
+    // lag its commands, which a stepped exchange() waits for.
+    std::array<std::uint32_t, 32> m_recentAges{};
+    std::size_t m_recentAgeCursor = 0;
+    std::uint32_t answerLag() const noexcept;
     double m_lastCommand = 0.0;
     std::int64_t m_lastWaitNs = 0;
 };

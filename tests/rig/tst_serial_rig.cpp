@@ -7,6 +7,7 @@
 // answers with heartbeats but no telemetry (a fault within the timeout), two runs in a row (the same
 // frames: rigd starts each host session afresh), and STOP acknowledged however a run ends.
 #include "core/rig/flexible_arm.hpp"
+#include "core/rig/serial_rig.hpp"
 
 #include <QFile>
 #include <QJsonDocument>
@@ -192,6 +193,40 @@ private slots:
         QVERIFY(bad >= stepped / 100);
         QCOMPARE(serial.value(QStringLiteral("malformed")).toInt(), 0);     // the CRC let no garbage through
         QVERIFY(run.json.value(QStringLiteral("fault")).isNull());
+    }
+
+    void aDelayedAnswerSaysWhichCommandItAnswers()
+    {
+        // rigd --delay-ticks 5 sends each TELEMETRY 5 COMMANDs late, with the seq of the COMMAND it answers:
+        // each measurement says it is 5 exchanges old (the pipeline pairs it with the input of its own tick
+        // by that, tst_engine_adaptive_pipeline), and after the host has seen the lag in its first 32
+        // answers an exchange waits for the answer due this tick instead of timing out on every one.
+        QTemporaryDir dir;
+        const QString link = dir.filePath(QStringLiteral("arm"));
+        QProcess rigd;
+        QVERIFY(startRigd(rigd, {QStringLiteral("--rig"), QStringLiteral("arm"), QStringLiteral("--link"), link,
+                                 QStringLiteral("--timeout"), QStringLiteral("3"), QStringLiteral("--delay-ticks"), QStringLiteral("5")}));
+        posicast::rig::SerialRigOptions o;
+        o.portName = link;
+        posicast::rig::SerialRig serial(o);
+        serial.reset(1);
+        posicast::rig::Measurement m;
+        int fiveOld = 0, younger = 0;
+        for (int k = 0; k < 1000; ++k) {
+            QVERIFY(serial.exchange(0.1, m));
+            if (k >= 100) {
+                fiveOld += m.age == 5;
+                younger += m.age < 5;
+            }
+        }
+        const posicast::rig::SerialLinkStatistics l = serial.statistics();
+        serial.trip("test over");
+        stop(rigd);
+        qInfo("of the last 900 answers %d were 5 exchanges old; %llu exchanges late", fiveOld,
+              static_cast<unsigned long long>(l.late));
+        QCOMPARE(younger, 0);                // never paired with a command it cannot have answered yet
+        QVERIFY(fiveOld >= 800);             // older ones: a late answer reused (a loaded machine)
+        QVERIFY(l.late < 200);               // not every exchange waited out its time
     }
 
     void killingTheRigGivesAFaultWithinTheTimeoutAndKeepsTheFrames()
