@@ -8,6 +8,7 @@
 #include <QCoreApplication>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 
@@ -82,6 +83,12 @@ struct Pipeline::State {
     control::DelayedInputTuning tuning{};       // the estimate's map, shown in the frame
     control::RetuneOutcome retune = control::RetuneOutcome::Unchanged; // of the last adaptive update
     bool lastSampleValid = true;                // the previous exchange was healthy and not saturated
+    // The estimator's input of the last kInputHistory ticks: a measurement that answers an older command
+    // (rig::Measurement::age) is paired with the input of its own tick, not the newest one.
+    static constexpr std::size_t kInputHistory = 64;
+    std::array<double, kInputHistory> inputs{};
+    std::uint32_t positionAge = 0;              // the age of position's measurement
+    std::int64_t pairedTick = -1;               // the tick whose input the estimator was last fed
     // Desired tip acceleration (Eq. 19)
     control::ModelFilter desiredAcceleration;
     double desiredGain = 0.0;                   // L / g [s^2 ... ]
@@ -180,6 +187,9 @@ void Pipeline::reset()
     s.tuning = s.shaper.map()(m_experiment.adaptive.initialA, m_experiment.adaptive.initialB);
     s.retune = control::RetuneOutcome::Unchanged;
     s.lastSampleValid = true;
+    s.inputs.fill(0.0);
+    s.positionAge = 0;
+    s.pairedTick = -1;
     s.desiredAcceleration.reset(s.reference);
     s.loopInput = s.reference;
     s.position = 0.0;
@@ -330,7 +340,8 @@ void Pipeline::step(Frame& f) noexcept
     const bool sampleValid = exchangeValid && s.lastSampleValid;
     s.lastSampleValid = exchangeValid;
     const double estimatorInput = info.closesInnerLoop ? applied : s.loopInput;
-    const control::Estimator::Estimate estimate = s.estimator.step(estimatorInput, s.position, sampleValid);
+    s.inputs[m_tick % State::kInputHistory] = estimatorInput;
+    const control::Estimator::Estimate estimate = estimateStep(sampleValid);
     const bool adapting = s.adaptiveOn && estimate.updated;
     if (adapting)
         retune();
@@ -370,7 +381,25 @@ void Pipeline::step(Frame& f) noexcept
     f.channelCount = n;
 
     s.position = v[static_cast<std::size_t>(info.positionChannel)];
+    s.positionAge = s.measurement.age;
     ++m_tick;
+}
+
+control::Estimator::Estimate Pipeline::estimateStep(bool valid) noexcept
+{
+    // position came back from the previous exchange, answering the command of tick m_tick - 1 - age: in
+    // the estimator's convention it is y_j with j = m_tick - age, paired with u_j. Fed once per answered
+    // tick: a reused (late) answer is not fed again; a gap (answers lost) is fed but not learned from.
+    State& s = *m_s;
+    const bool known = s.positionAge < State::kInputHistory && s.positionAge <= m_tick;
+    if (!known)
+        return s.estimator.step(s.inputs[m_tick % State::kInputHistory], s.position, false);
+    const auto j = static_cast<std::int64_t>(m_tick - s.positionAge);
+    if (j <= s.pairedTick)
+        return {s.estimator.a(), s.estimator.b(), false, false};
+    const bool consecutive = j == s.pairedTick + 1;
+    s.pairedTick = j;
+    return s.estimator.step(s.inputs[static_cast<std::size_t>(j) % State::kInputHistory], s.position, valid && consecutive);
 }
 
 } // namespace posicast::engine

@@ -4,6 +4,7 @@
 // are plain arithmetic on preallocated state: they never allocate, lock or throw.
 
 #include "core/control/adaptive_tuner.hpp"
+#include "core/control/estimator.hpp"
 #include "core/engine/commands.hpp"
 #include "core/engine/experiment.hpp"
 #include "core/engine/frame.hpp"
@@ -62,6 +63,8 @@ private:
     double programValue(double timeS) noexcept;
     void applyDesign(const Command& shaper) noexcept;
     void retune() noexcept;
+    // The estimator's sample: the previous exchange's measurement with the input of its own tick.
+    control::Estimator::Estimate estimateStep(bool valid) noexcept;
 
     RigConfig m_rigConfig;
     ExperimentConfig m_experiment;

@@ -54,6 +54,44 @@ private:
     std::uint64_t m_tick = 0;
 };
 
+// A simulation whose measurements come back `delay` ticks late, as from a rig with a delayed telemetry
+// path: exchange k returns the measurement of exchange k - delay (the rest position before that). It says
+// how old its answer is (Measurement::age), or, with tellsAge = false, claims every answer is fresh.
+class DelayedRig : public rig::Rig {
+public:
+    DelayedRig(std::unique_ptr<rig::Rig> inner, std::uint32_t delay, bool tellsAge)
+        : m_inner(std::move(inner)), m_delay(delay), m_tellsAge(tellsAge), m_queue(delay + 1)
+    {
+    }
+    const rig::RigInfo& info() const noexcept override { return m_inner->info(); }
+    void reset(std::uint64_t seed) override
+    {
+        m_inner->reset(seed);
+        m_count = 0;
+    }
+    bool exchange(double command, rig::Measurement& out) noexcept override
+    {
+        const bool ok = m_inner->exchange(command, m_queue[m_count % m_queue.size()]);
+        ++m_count;
+        if (m_count > m_delay) {
+            out = m_queue[(m_count - 1 - m_delay) % m_queue.size()];
+            out.age = m_tellsAge ? m_delay : 0;
+        }
+        return ok;
+    }
+    bool faulted() const noexcept override { return m_inner->faulted(); }
+    std::string faultMessage() const override { return m_inner->faultMessage(); }
+    double safeCommand() const noexcept override { return m_inner->safeCommand(); }
+    void trip(const char* reason) noexcept override { m_inner->trip(reason); }
+
+private:
+    std::unique_ptr<rig::Rig> m_inner;
+    std::uint32_t m_delay;
+    bool m_tellsAge;
+    std::vector<rig::Measurement> m_queue;
+    std::uint64_t m_count = 0;
+};
+
 ExperimentConfig experiment(const char* name, double durationS)
 {
     ExperimentConfig e = loadExperimentConfig(QLatin1String(name));
@@ -254,6 +292,30 @@ private slots:
         }
         QVERIFY(frames[3501].flags & kAdaptiveOn);
         QVERIFY(std::abs(reference[3500].values[kChanEstimateA] - reference[2999].values[kChanEstimateA]) > 1e-5);
+    }
+
+    void rlsPairsADelayedMeasurementWithTheCommandThatProducedIt()
+    {
+        // The same run with every measurement 10 ticks (20 ms) late: paired by its age, RLS sees the
+        // undelayed run's samples (10 ticks later, so its retunes and with them the commands lag a little)
+        // and ends within 0.5 % of it; paired with the newest command instead, it learns a plant 10 samples
+        // slower and ends 6.6 % off in A (measured: clean 0.8677, aligned 0.8654, skewed 0.9253).
+        const RigConfig rig = loadRigConfig(QStringLiteral("arm"));
+        const ExperimentConfig e = experiment("builtin:arm-adaptive-zv", 12.0);
+        Pipeline clean(rig, e);
+        Pipeline aligned(rig, e, std::make_unique<DelayedRig>(makeRig(rig, e.seed), 10, true));
+        Pipeline skewed(rig, e, std::make_unique<DelayedRig>(makeRig(rig, e.seed), 10, false));
+        const std::uint64_t ticks = clean.durationTicks();
+        const Frame c = run(clean, ticks).back(), a = run(aligned, ticks).back(), s = run(skewed, ticks).back();
+        const auto relative = [&](const Frame& f, std::uint32_t ch) {
+            return std::abs(f.values[ch] - c.values[ch]) / std::abs(c.values[ch]);
+        };
+        qInfo("A: clean %.5f aligned %.5f skewed %.5f; B: clean %.5f aligned %.5f skewed %.5f", c.values[kChanEstimateA],
+              a.values[kChanEstimateA], s.values[kChanEstimateA], c.values[kChanEstimateB], a.values[kChanEstimateB],
+              s.values[kChanEstimateB]);
+        QVERIFY(relative(a, kChanEstimateA) < 0.005);
+        QVERIFY(relative(a, kChanEstimateB) < 0.005);
+        QVERIFY(relative(s, kChanEstimateA) > 0.03);   // the pairing matters (the test can fail)
     }
 
     void theFrameHasTheSaturatedForce()
