@@ -20,15 +20,28 @@ using namespace posicast::engine;
 
 namespace {
 
-// A simulation that can be told to fault or to report saturation on given ticks.
-class ScriptedRig : public rig::Rig {
+// A simulation with something changed: what a double does not override goes to the simulation inside.
+class WrappedRig : public rig::Rig {
 public:
-    explicit ScriptedRig(std::unique_ptr<rig::Rig> inner) : m_inner(std::move(inner)) {}
+    explicit WrappedRig(std::unique_ptr<rig::Rig> inner) : m_inner(std::move(inner)) {}
+    const rig::RigInfo& info() const noexcept override { return m_inner->info(); }
+    bool faulted() const noexcept override { return m_inner->faulted(); }
+    std::string faultMessage() const override { return m_inner->faultMessage(); }
+    double safeCommand() const noexcept override { return m_inner->safeCommand(); }
+    void trip(const char* reason) noexcept override { m_inner->trip(reason); }
+
+protected:
+    std::unique_ptr<rig::Rig> m_inner;
+};
+
+// A simulation that can be told to fault or to report saturation on given ticks.
+class ScriptedRig : public WrappedRig {
+public:
+    explicit ScriptedRig(std::unique_ptr<rig::Rig> inner) : WrappedRig(std::move(inner)) {}
     std::uint64_t tripAt = std::numeric_limits<std::uint64_t>::max();
     std::uint64_t saturatedFrom = std::numeric_limits<std::uint64_t>::max();
     std::uint64_t saturatedUntil = 0;
 
-    const rig::RigInfo& info() const noexcept override { return m_inner->info(); }
     void reset(std::uint64_t seed) override
     {
         m_inner->reset(seed);
@@ -44,26 +57,20 @@ public:
         ++m_tick;
         return ok;
     }
-    bool faulted() const noexcept override { return m_inner->faulted(); }
-    std::string faultMessage() const override { return m_inner->faultMessage(); }
-    double safeCommand() const noexcept override { return m_inner->safeCommand(); }
-    void trip(const char* reason) noexcept override { m_inner->trip(reason); }
 
 private:
-    std::unique_ptr<rig::Rig> m_inner;
     std::uint64_t m_tick = 0;
 };
 
 // A simulation whose measurements come back `delay` ticks late, as from a rig with a delayed telemetry
 // path: exchange k returns the measurement of exchange k - delay (the rest position before that). It says
 // how old its answer is (Measurement::age), or, with tellsAge = false, claims every answer is fresh.
-class DelayedRig : public rig::Rig {
+class DelayedRig : public WrappedRig {
 public:
     DelayedRig(std::unique_ptr<rig::Rig> inner, std::uint32_t delay, bool tellsAge)
-        : m_inner(std::move(inner)), m_delay(delay), m_tellsAge(tellsAge), m_queue(delay + 1)
+        : WrappedRig(std::move(inner)), m_delay(delay), m_tellsAge(tellsAge), m_queue(delay + 1)
     {
     }
-    const rig::RigInfo& info() const noexcept override { return m_inner->info(); }
     void reset(std::uint64_t seed) override
     {
         m_inner->reset(seed);
@@ -79,13 +86,8 @@ public:
         }
         return ok;
     }
-    bool faulted() const noexcept override { return m_inner->faulted(); }
-    std::string faultMessage() const override { return m_inner->faultMessage(); }
-    double safeCommand() const noexcept override { return m_inner->safeCommand(); }
-    void trip(const char* reason) noexcept override { m_inner->trip(reason); }
 
 private:
-    std::unique_ptr<rig::Rig> m_inner;
     std::uint32_t m_delay;
     bool m_tellsAge;
     std::vector<rig::Measurement> m_queue;
