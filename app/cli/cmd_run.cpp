@@ -15,6 +15,7 @@
 
 #include <QJsonArray>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <thread>
@@ -22,22 +23,69 @@
 namespace posicast::cli {
 namespace {
 
-// The estimates' history (T for its convergence time, the rest for their final values).
-struct Recorded {
-    std::vector<double> delay, a, b, wn, zeta, k1;
+// The first time after which x stays within `band` (relative) of its final value [s], online in bounded
+// memory: the range of x over blocks of ticks, at most kBlocks of them; when they are all used, neighbours
+// merge and a block holds twice the ticks. Exact while the run has at most kBlocks ticks (65 s at 500 Hz),
+// to one block after that (0.9 s for 8 hours at 1 kHz).
+class ConvergenceMeter {
+public:
+    explicit ConvergenceMeter(double band) : m_band(band) { m_blocks.reserve(kBlocks); }
+
+    void add(double x)
+    {
+        if (m_inBlock == 0)
+            m_blocks.push_back({x, x, !std::isfinite(x)});
+        Block& b = m_blocks.back();
+        b.lo = std::min(b.lo, x);
+        b.hi = std::max(b.hi, x);
+        b.bad = b.bad || !std::isfinite(x);
+        m_last = x;
+        if (++m_inBlock < m_blockTicks)
+            return;
+        m_inBlock = 0;
+        if (m_blocks.size() < kBlocks)
+            return;
+        for (std::size_t i = 0; i < kBlocks / 2; ++i) {
+            const Block& a = m_blocks[2 * i];
+            const Block& c = m_blocks[2 * i + 1];
+            m_blocks[i] = {std::min(a.lo, c.lo), std::max(a.hi, c.hi), a.bad || c.bad};
+        }
+        m_blocks.resize(kBlocks / 2);
+        m_blockTicks *= 2;
+    }
+
+    // NaN before the first sample.
+    double timeS(double rateHz) const
+    {
+        if (m_blocks.empty())
+            return std::nan("");
+        const double tolerance = m_band * std::abs(m_last);
+        std::size_t k = m_blocks.size();
+        while (k > 0 && !m_blocks[k - 1].bad && std::abs(m_blocks[k - 1].lo - m_last) <= tolerance
+               && std::abs(m_blocks[k - 1].hi - m_last) <= tolerance)
+            --k;
+        return double(k) * double(m_blockTicks) / rateHz;
+    }
+    double resolutionS(double rateHz) const { return double(m_blockTicks) / rateHz; }
+
+private:
+    static constexpr std::size_t kBlocks = std::size_t{1} << 15;
+    struct Block {
+        double lo, hi;
+        bool bad;           // holds a non-finite sample: never within the band
+    };
+    double m_band;
+    std::vector<Block> m_blocks;
+    std::uint64_t m_blockTicks = 1;
+    std::uint64_t m_inBlock = 0;
+    double m_last = std::nan("");
 };
 
-// The first time after which x stays within `band` (relative) of its final value [s]; NaN if empty.
-double convergenceTimeS(const std::vector<double>& x, double rateHz, double band)
-{
-    if (x.empty())
-        return std::nan("");
-    const double last = x.back();
-    std::size_t k = x.size();
-    while (k > 0 && std::abs(x[k - 1] - last) <= band * std::abs(last))
-        --k;
-    return double(k) / rateHz;
-}
+// The estimates of the last healthy frame (NaN before one).
+struct Estimates {
+    double delay = std::nan(""), a = std::nan(""), b = std::nan(""), wn = std::nan(""), zeta = std::nan(""),
+           k1 = std::nan("");
+};
 
 QJsonObject serialJson(const rig::SerialRig& r, bool stopAcknowledged)
 {
@@ -229,9 +277,10 @@ int runRun(const QStringList& args)
         *framesOut << '\n';
     }
 
-    // The channels the metrics need grow with the run; nothing is reserved up front, so a long run takes
-    // memory as it goes instead of failing on one huge allocation.
-    Recorded rec;
+    // Everything is measured online as the frames arrive: a run's memory does not grow with its length
+    // (only with its number of steps, one StepMetrics each).
+    Estimates last;
+    ConvergenceMeter delayConvergence(0.02);
     std::uint64_t heldTicks = 0, refusedTicks = 0; // adaptation kept the last good design (frame.hpp)
     // Per-step metrics on the rig's output channel, measured online as the frames arrive (the one metrics
     // API, as `sessions show` and the Compare window measure a recorded run).
@@ -253,12 +302,10 @@ int runRun(const QStringList& args)
                 if (meter.add({frame.values[engine::kChanReference], frame.values[engine::kChanOutput],
                                frame.values[engine::kChanShapedReference], frame.values[engine::kChanAcceleration]}))
                     steps.push_back(meter.completed());
-                rec.delay.push_back(frame.values[engine::kChanDelay]);
-                rec.a.push_back(frame.values[engine::kChanEstimateA]);
-                rec.b.push_back(frame.values[engine::kChanEstimateB]);
-                rec.wn.push_back(frame.values[engine::kChanNaturalFrequency]);
-                rec.zeta.push_back(frame.values[engine::kChanDamping]);
-                rec.k1.push_back(frame.values[engine::kChanGainK1]);
+                last = {frame.values[engine::kChanDelay], frame.values[engine::kChanEstimateA],
+                        frame.values[engine::kChanEstimateB], frame.values[engine::kChanNaturalFrequency],
+                        frame.values[engine::kChanDamping], frame.values[engine::kChanGainK1]};
+                delayConvergence.add(last.delay);
             }
             heldTicks += (frame.flags & engine::kShaperHeld) != 0;
             refusedTicks += (frame.flags & engine::kShaperRefused) != 0;
@@ -303,7 +350,7 @@ int runRun(const QStringList& args)
     if (meter.finish())
         steps.push_back(meter.completed());
     const bool adaptiveRun = experiment.adaptive.enabled;
-    const double convergence = adaptiveRun ? convergenceTimeS(rec.delay, rateHz, 0.02) : std::nan("");
+    const double convergence = adaptiveRun ? delayConvergence.timeS(rateHz) : std::nan("");
     const double speed = stats.wallTimeS > 0.0 ? double(stats.ticks) / rateHz / stats.wallTimeS : 0.0;
     const QString unit = QString::fromStdString(layout.channels[engine::kChanOutput].unit);
 
@@ -311,7 +358,6 @@ int runRun(const QStringList& args)
         QJsonArray stepArray;
         for (const control::StepMetrics& s : steps)
             stepArray.append(stepMetricsJson(s, rateHz));
-        const auto last = [](const std::vector<double>& v) { return v.empty() ? std::nan("") : v.back(); };
         QJsonObject timing = engine::timingJson(stats);
         timing.insert(QStringLiteral("wallTimeS"), stats.wallTimeS);
         timing.insert(QStringLiteral("realTimeMultiple"), speed);
@@ -331,13 +377,14 @@ int runRun(const QStringList& args)
                    {QStringLiteral("steps"), stepArray},
                    {QStringLiteral("rmsAcceleration"), jsonNumber(meter.rmsAcceleration())},
                    {QStringLiteral("residualAcceleration"), jsonNumber(meter.residualAcceleration())},
-                   {QStringLiteral("estimates"), QJsonObject{{QStringLiteral("A"), jsonNumber(last(rec.a))},
-                                                             {QStringLiteral("B"), jsonNumber(last(rec.b))},
-                                                             {QStringLiteral("wn"), jsonNumber(last(rec.wn))},
-                                                             {QStringLiteral("zeta"), jsonNumber(last(rec.zeta))},
-                                                             {QStringLiteral("T"), jsonNumber(last(rec.delay))},
-                                                             {QStringLiteral("K1"), jsonNumber(last(rec.k1))},
+                   {QStringLiteral("estimates"), QJsonObject{{QStringLiteral("A"), jsonNumber(last.a)},
+                                                             {QStringLiteral("B"), jsonNumber(last.b)},
+                                                             {QStringLiteral("wn"), jsonNumber(last.wn)},
+                                                             {QStringLiteral("zeta"), jsonNumber(last.zeta)},
+                                                             {QStringLiteral("T"), jsonNumber(last.delay)},
+                                                             {QStringLiteral("K1"), jsonNumber(last.k1)},
                                                              {QStringLiteral("convergenceTimeS"), jsonNumber(convergence)},
+                                                             {QStringLiteral("convergenceResolutionS"), delayConvergence.resolutionS(rateHz)},
                                                              {QStringLiteral("shaperHeldTicks"), double(heldTicks)},
                                                              {QStringLiteral("shaperRefusedTicks"), double(refusedTicks)}}},
                    {QStringLiteral("metricsCover"), QJsonObject{{QStringLiteral("fromS"), 0.0},
@@ -368,10 +415,10 @@ int runRun(const QStringList& args)
                      .arg(unit)
                      .arg(number(s.rmsAcceleration, 4), 10);
     out() << tr("RMS acceleration over the run: %1 g").arg(number(meter.rmsAcceleration(), 4)) << '\n';
-    if (adaptiveRun && !rec.delay.empty()) {
+    if (adaptiveRun && healthy > 0) {
         out() << tr("Final estimates: A %1, B %2 s, wn %3 rad/s, zeta %4, T %5 s, K1 %6; T within 2 % of its final value from %7 s")
-                     .arg(rec.a.back(), 0, 'f', 4).arg(rec.b.back(), 0, 'f', 5).arg(rec.wn.back(), 0, 'f', 3)
-                     .arg(rec.zeta.back(), 0, 'f', 4).arg(rec.delay.back(), 0, 'f', 4).arg(rec.k1.back(), 0, 'f', 4)
+                     .arg(last.a, 0, 'f', 4).arg(last.b, 0, 'f', 5).arg(last.wn, 0, 'f', 3)
+                     .arg(last.zeta, 0, 'f', 4).arg(last.delay, 0, 'f', 4).arg(last.k1, 0, 'f', 4)
                      .arg(number(convergence, 2))
               << '\n';
         out() << tr("Adaptation kept the last good shaper on %1 ticks (estimate at a guard limit) and refused a redesign on %2")

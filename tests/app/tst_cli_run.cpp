@@ -11,11 +11,45 @@
 
 #include "tests/common/processes.hpp"
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <vector>
+
 namespace {
 using Result = posicast::test::CliResult;
 Result run(const QStringList& args)
 {
     return posicast::test::runCli(args, 120000);
+}
+
+// Runs posicast-cli with args (output discarded) and returns its peak resident set [KiB] (wait4's
+// ru_maxrss of that child alone), -1 if it could not run or failed.
+long peakResidentKiB(const QStringList& args)
+{
+    std::vector<QByteArray> storage{QByteArrayLiteral(POSICAST_CLI_PATH)};
+    for (const QString& a : args)
+        storage.push_back(a.toLocal8Bit());
+    std::vector<char*> argv;
+    for (QByteArray& a : storage)
+        argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    pid_t pid = 0;
+    const int e = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (e != 0)
+        return -1;
+    int status = 0;
+    rusage usage{};
+    if (::wait4(pid, &status, 0, &usage) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        return -1;
+    return usage.ru_maxrss;
 }
 } // namespace
 
@@ -52,6 +86,21 @@ private slots:
         QVERIFY(estimates[QStringLiteral("shaperHeldTicks")].toDouble() > 0.0);
         QCOMPARE(estimates[QStringLiteral("shaperRefusedTicks")].toDouble(), 0.0);
     }
+    void aRunsMemoryDoesNotGrowWithItsLength()
+    {
+        // 50 s and 1000 s of the adaptive arm (500 Hz, as fast as the machine goes): 475 000 more ticks. A run
+        // that kept 48 B a tick of estimates would need 22 MB more; the metrics are online, so the peak
+        // resident set is the same to what allocator and page-cache noise make of it.
+        const auto args = [](const char* seconds) {
+            return QStringList{QStringLiteral("run"), QStringLiteral("--rig"), QStringLiteral("arm"), QStringLiteral("--duration"),
+                               QLatin1String(seconds), QStringLiteral("--json")};
+        };
+        const long shortRun = peakResidentKiB(args("50")), longRun = peakResidentKiB(args("1000"));
+        qInfo("peak resident set: 50 s run %ld KiB, 1000 s run %ld KiB", shortRun, longRun);
+        QVERIFY(shortRun > 0 && longRun > 0);
+        QVERIFY2(longRun - shortRun < 4 * 1024, qPrintable(QStringLiteral("%1 KiB more").arg(longRun - shortRun)));
+    }
+
     void methodNamesInAnyCase()
     {
         // The registry's names, case-insensitive in every command; --json writes them in lower case.
