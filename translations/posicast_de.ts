@@ -1803,13 +1803,21 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <source>posicast-rigd: loop scheduling %1</source>
         <translation>posicast-rigd: Scheduling der Schleife %1</translation>
     </message>
+    <message>
+        <source>Send each TELEMETRY this many COMMANDs late, 0 to %1 (a delayed measurement; default 0).</source>
+        <translation>Jede TELEMETRY so viele COMMANDs später senden, 0 bis %1 (eine verzögerte Messung; Standard 0).</translation>
+    </message>
+    <message>
+        <source>K</source>
+        <translation>K</translation>
+    </message>
+    <message>
+        <source>--delay-ticks: &apos;%1&apos; is not a whole number from 0 to %2</source>
+        <translation>--delay-ticks: &apos;%1&apos; ist keine ganze Zahl von 0 bis %2</translation>
+    </message>
 </context>
 <context>
     <name>posicast::rigd::Server</name>
-    <message>
-        <source>fault HOST_SILENT: no COMMAND for %1 s</source>
-        <translation>Fehler HOST_SILENT: seit %1 s kein COMMAND</translation>
-    </message>
     <message>
         <source>host gone (no valid frame for %1 s)</source>
         <translation>Host weg (seit %1 s kein gültiger Frame)</translation>
@@ -1845,6 +1853,14 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>running</source>
         <translation>läuft</translation>
+    </message>
+    <message>
+        <source>the wait for the line took %1 s (at most %2 s asked): the pseudo-terminal&apos;s kernel worker (or rigd itself) did not get the CPU</source>
+        <translation>das Warten auf die Leitung dauerte %1 s (höchstens %2 s verlangt): der Kernel-Worker des Pseudo-Terminals (oder rigd selbst) bekam keine CPU</translation>
+    </message>
+    <message>
+        <source>fault HOST_SILENT: no COMMAND for %1 s while rigd watched the line</source>
+        <translation>Fehler HOST_SILENT: seit %1 s kein COMMAND, während rigd die Leitung beobachtete</translation>
     </message>
 </context>
 <context>
