@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <complex>
+#include <numbers>
 #include <stdexcept>
 
 // Marks a label for lupdate (app/CMakeLists.txt aliases it to QT_TRANSLATE_NOOP); no Qt in this layer.
@@ -52,10 +53,104 @@ ImpulseSequence ei(const Mode& mode, const ShaperSpec& spec) noexcept
     return result;
 }
 
+// Klipper's modified ZV (klippy/extras/shaper_defs.py, get_mzv_shaper): three impulses over 3/4 of a
+// damped period T_d, [1 - 1/sqrt2, (sqrt2 - 1) K, (1 - 1/sqrt2) K^2] at [0, 3/8, 3/4] T_d with the damping
+// correction K = exp(-0.75 zeta pi / sqrt(1 - zeta^2)) (the decay over 3/8 T_d); unit sum.
+ImpulseSequence mzv(const Mode& mode, const ShaperSpec&) noexcept
+{
+    const double k = std::exp(-0.75 * mode.damping * std::numbers::pi / std::sqrt(1.0 - mode.damping * mode.damping));
+    const double dampedPeriod = 2.0 * halfPeriod(mode);
+    const double outer = 1.0 - 1.0 / std::numbers::sqrt2;
+    const double sum = outer + (std::numbers::sqrt2 - 1.0) * k + outer * k * k;
+    const std::array<Impulse, 3> impulses{{{0.0, outer / sum},
+                                           {0.375 * dampedPeriod, (std::numbers::sqrt2 - 1.0) * k / sum},
+                                           {0.75 * dampedPeriod, outer * k * k / sum}}};
+    ImpulseSequence result;
+    ImpulseSequence::tryMake(impulses, result);
+    return result;
+}
+
+// Singhose's undamped multi-hump EI amplitudes in closed form (W. Singhose, W. Seering, N. Singer,
+// "Residual Vibration Reduction Using Vector Diagrams to Generate Shaping Inputs", ASME J. Mech. Design
+// 116, 1994; Singhose's thesis, 1997, Tables 3.2-3.3), impulses at multiples of half a period.
+// Two humps: X = (V^2 (sqrt(1 - V^2) + 1))^(1/3), A1 = A4 = (3X^2 + 2X + 3V^2) / (16X), A2 = A3 = 1/2 - A1.
+std::array<double, 4> twoHumpUndamped(double v) noexcept
+{
+    const double x = std::cbrt(v * v * (std::sqrt(1.0 - v * v) + 1.0));
+    const double a1 = x > 0.0 ? (3.0 * x * x + 2.0 * x + 3.0 * v * v) / (16.0 * x) : 0.125; // V -> 0: ZVDD
+    return {a1, 0.5 - a1, 0.5 - a1, a1};
+}
+// Three humps: A1 = A5 = (1 + 3V + 2 sqrt(2V(V + 1))) / 16, A2 = A4 = (1 - V) / 4, A3 = 1 - 2(A1 + A2).
+std::array<double, 5> threeHumpUndamped(double v) noexcept
+{
+    const double a1 = (1.0 + 3.0 * v + 2.0 * std::sqrt(2.0 * v * (v + 1.0))) / 16.0;
+    const double a2 = (1.0 - v) / 4.0;
+    return {a1, a2, 1.0 - 2.0 * (a1 + a2), a2, a1};
+}
+
+// Klipper's multi-hump EI shapers (shaper_defs.py, _get_shaper_from_expansion_coeffs): each impulse's
+// time [in undamped periods 2 pi / omega_n] and amplitude a cubic in zeta, fitted to Singhose's damped
+// solutions for V = 5 %. For another V the amplitudes are scaled by the undamped closed form's ratio
+// A_i(V) / A_i(5 %) and the sum renormalised: exact at V = 5 % (Klipper's numbers) and at zeta = 0
+// (Singhose's), an approximation between (docs/shapers.md states its accuracy).
+template <std::size_t N>
+ImpulseSequence multiHumpEi(const Mode& mode, double v, const double (&timeCoefficients)[N][4],
+                            const double (&amplitudeCoefficients)[N][4], const std::array<double, N>& undampedAtV,
+                            const std::array<double, N>& undampedAtFivePercent) noexcept
+{
+    const double z = mode.damping;
+    const auto cubic = [z](const double (&c)[4]) { return c[0] + z * (c[1] + z * (c[2] + z * c[3])); };
+    const double period = 2.0 * std::numbers::pi / mode.naturalFrequency; // Klipper's tau = 1/f [s]
+    std::array<Impulse, N> impulses{};
+    double sum = 0.0;
+    for (std::size_t i = 0; i < N; ++i) {
+        const double scale = undampedAtFivePercent[i] > 0.0 ? undampedAtV[i] / undampedAtFivePercent[i] : 1.0;
+        impulses[i] = {cubic(timeCoefficients[i]) * period, cubic(amplitudeCoefficients[i]) * scale};
+        sum += impulses[i].amplitude;
+    }
+    for (Impulse& p : impulses)
+        p.amplitude /= sum;
+    ImpulseSequence result;
+    ImpulseSequence::tryMake(impulses, result);
+    return result;
+}
+
+constexpr double kKlipperVibrationTolerance = 0.05; // the V Klipper's multi-hump fits were made for
+
+ImpulseSequence twoHumpEi(const Mode& mode, const ShaperSpec& spec) noexcept
+{
+    static constexpr double t[4][4] = {{0.0, 0.0, 0.0, 0.0},
+                                       {0.49890, 0.16270, -0.54262, 6.16180},
+                                       {0.99748, 0.18382, -1.58270, 8.17120},
+                                       {1.49920, -0.09297, -0.28338, 1.85710}};
+    static constexpr double a[4][4] = {{0.16054, 0.76699, 2.26560, -1.22750},
+                                       {0.33911, 0.45081, -2.58080, 1.73650},
+                                       {0.34089, -0.61533, -0.68765, 0.42261},
+                                       {0.15997, -0.60246, 1.00280, -0.93145}};
+    return multiHumpEi(mode, spec.tolerableVibration, t, a, twoHumpUndamped(spec.tolerableVibration),
+                       twoHumpUndamped(kKlipperVibrationTolerance));
+}
+
+ImpulseSequence threeHumpEi(const Mode& mode, const ShaperSpec& spec) noexcept
+{
+    static constexpr double t[5][4] = {{0.0, 0.0, 0.0, 0.0},
+                                       {0.49974, 0.23834, 0.44559, 12.4720},
+                                       {0.99849, 0.29808, -2.36460, 23.3990},
+                                       {1.49870, 0.10306, -2.01390, 17.0320},
+                                       {1.99960, -0.28231, 0.61536, 5.40450}};
+    static constexpr double a[5][4] = {{0.11275, 0.76632, 3.29160, -1.44380},
+                                       {0.23698, 0.61164, -2.57850, 4.85220},
+                                       {0.30008, -0.19062, -2.14560, 0.13744},
+                                       {0.23775, -0.73297, 0.46885, -2.08650},
+                                       {0.11244, -0.45439, 0.96382, -1.46000}};
+    return multiHumpEi(mode, spec.tolerableVibration, t, a, threeHumpUndamped(spec.tolerableVibration),
+                       threeHumpUndamped(kKlipperVibrationTolerance));
+}
+
 constexpr double kAnyDamping = 1.0; // every zeta a mode can have, [0, 1)
 
 // The table. Order = the enum's order.
-constexpr std::array<ShaperMethodInfo, 6> kMethods{{
+constexpr std::array<ShaperMethodInfo, 9> kMethods{{
     {ShaperMethod::Off, "off", "Off", POSICAST_TRANSLATE_NOOP("posicast::control", "Off"), ShaperKind::Passthrough, 0,
      kAnyDamping, false, nullptr},
     {ShaperMethod::Zv, "zv", "ZV", POSICAST_TRANSLATE_NOOP("posicast::control", "ZV / delayed input"),
@@ -66,6 +161,12 @@ constexpr std::array<ShaperMethodInfo, 6> kMethods{{
      kAnyDamping, false, zvdd},
     {ShaperMethod::Ei, "ei", "EI", POSICAST_TRANSLATE_NOOP("posicast::control", "EI (extra insensitive)"),
      ShaperKind::Impulse, 3, 0.3, true, ei},
+    {ShaperMethod::Mzv, "mzv", "MZV", POSICAST_TRANSLATE_NOOP("posicast::control", "MZV (modified ZV)"),
+     ShaperKind::Impulse, 3, kAnyDamping, false, mzv},
+    {ShaperMethod::TwoHumpEi, "2hump_ei", "2-hump EI", POSICAST_TRANSLATE_NOOP("posicast::control", "2-hump EI"),
+     ShaperKind::Impulse, 4, 0.3, true, twoHumpEi},
+    {ShaperMethod::ThreeHumpEi, "3hump_ei", "3-hump EI", POSICAST_TRANSLATE_NOOP("posicast::control", "3-hump EI"),
+     ShaperKind::Impulse, 5, 0.2, true, threeHumpEi},
     {ShaperMethod::PoleZero, "pz", "Pole/zero", POSICAST_TRANSLATE_NOOP("posicast::control", "Pole/zero cancellation"),
      ShaperKind::PoleZero, 0, kAnyDamping, false, nullptr},
 }};

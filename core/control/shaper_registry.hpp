@@ -24,6 +24,9 @@ enum class ShaperMethod : std::uint8_t {
     Zvd,      // 3 impulses per mode (seed 001 Eq. 2)
     Zvdd,     // 4 impulses per mode, binomial (1 + K z)^3
     Ei,       // 3 impulses per mode, extra insensitive (Singhose), tolerable vibration V
+    Mzv,      // 3 impulses per mode over 3/4 of a period, Klipper's modified ZV
+    TwoHumpEi,   // 4 impulses per mode, two-hump extra insensitive (Singhose; Klipper's 2hump_ei), V
+    ThreeHumpEi, // 5 impulses per mode, three-hump extra insensitive (Singhose; Klipper's 3hump_ei), V
     PoleZero, // C(s) = M(s) + A(1 - M(s)) + B s M(s) (seed 000 Eq. 12): a filter, not impulses
 };
 
@@ -69,7 +72,7 @@ const ShaperMethodInfo& shaperMethodInfo(ShaperMethod method) noexcept;
 std::string_view shaperMethodName(ShaperMethod method) noexcept;
 // Any case: "ZVD", "zvd" and "Zvd" are the same method; std::nullopt for anything else.
 std::optional<ShaperMethod> parseShaperMethod(std::string_view name) noexcept;
-// "off, zv, zvd, zvdd, ei, pz" (impulseOnly: only the impulse shapers), for messages and help texts.
+// "off, zv, zvd, zvdd, ei, mzv, 2hump_ei, 3hump_ei, pz" (impulseOnly: only the impulse shapers), for messages and help texts.
 std::string shaperMethodNames(bool impulseOnly = false);
 inline bool isImpulseMethod(ShaperMethod method) noexcept
 {
