@@ -49,6 +49,7 @@ target_include_directories(posicast_version INTERFACE "${PROJECT_BINARY_DIR}/gen
 # Layers, bottom up (docs/ARCHITECTURE.md). Each is its own target; links never point upward.
 add_subdirectory(core/control)
 add_subdirectory(core/qft)
+add_subdirectory(core/ident)
 add_subdirectory(core/rig)
 add_subdirectory(core/engine)
 add_subdirectory(core/storage)

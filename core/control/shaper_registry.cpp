@@ -94,7 +94,7 @@ std::array<double, 5> threeHumpUndamped(double v) noexcept
 // A_i(V) / A_i(5 %) and the sum renormalised: exact at V = 5 % (Klipper's numbers) and at zeta = 0
 // (Singhose's), an approximation between (docs/shapers.md states its accuracy).
 template <std::size_t N>
-ImpulseSequence multiHumpEi(const Mode& mode, double v, const double (&timeCoefficients)[N][4],
+ImpulseSequence multiHumpEi(const Mode& mode, const double (&timeCoefficients)[N][4],
                             const double (&amplitudeCoefficients)[N][4], const std::array<double, N>& undampedAtV,
                             const std::array<double, N>& undampedAtFivePercent) noexcept
 {
@@ -127,7 +127,7 @@ ImpulseSequence twoHumpEi(const Mode& mode, const ShaperSpec& spec) noexcept
                                        {0.33911, 0.45081, -2.58080, 1.73650},
                                        {0.34089, -0.61533, -0.68765, 0.42261},
                                        {0.15997, -0.60246, 1.00280, -0.93145}};
-    return multiHumpEi(mode, spec.tolerableVibration, t, a, twoHumpUndamped(spec.tolerableVibration),
+    return multiHumpEi(mode, t, a, twoHumpUndamped(spec.tolerableVibration),
                        twoHumpUndamped(kKlipperVibrationTolerance));
 }
 
@@ -143,7 +143,7 @@ ImpulseSequence threeHumpEi(const Mode& mode, const ShaperSpec& spec) noexcept
                                        {0.30008, -0.19062, -2.14560, 0.13744},
                                        {0.23775, -0.73297, 0.46885, -2.08650},
                                        {0.11244, -0.45439, 0.96382, -1.46000}};
-    return multiHumpEi(mode, spec.tolerableVibration, t, a, threeHumpUndamped(spec.tolerableVibration),
+    return multiHumpEi(mode, t, a, threeHumpUndamped(spec.tolerableVibration),
                        threeHumpUndamped(kKlipperVibrationTolerance));
 }
 

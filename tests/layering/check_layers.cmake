@@ -1,5 +1,5 @@
 # Include rules of docs/ARCHITECTURE.md, checked on the sources under ROOT/core:
-#  - core/control and core/qft include no Qt header;
+#  - core/control, core/qft and core/ident include no Qt header;
 #  - nothing under core/ includes a widget or chart header;
 #  - no layer includes a layer above it;
 #  - ui/workbench (the widget-free workbench) includes no widget, chart or GUI header and nothing else of ui/.
@@ -10,7 +10,7 @@ if(NOT DEFINED ROOT)
 endif()
 
 # Layer order, bottom up; a layer may include only itself and those before it.
-set(order control qft rig engine storage)
+set(order control qft ident rig engine storage)
 set(violations "")
 
 function(scan layer)
@@ -20,7 +20,7 @@ function(scan layer)
         file(STRINGS "${f}" includes REGEX "^[ \t]*#[ \t]*include")
         file(RELATIVE_PATH rel "${ROOT}" "${f}")
         foreach(line IN LISTS includes)
-            if(layer STREQUAL "control" OR layer STREQUAL "qft")
+            if(layer STREQUAL "control" OR layer STREQUAL "qft" OR layer STREQUAL "ident")
                 if(line MATCHES "[<\"](Qt[A-Za-z]*/|Q[A-Z][A-Za-z]*[>\"])")
                     list(APPEND violations "${rel}: a Qt header in core/${layer} (${line})")
                 endif()
