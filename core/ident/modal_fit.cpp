@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -498,10 +499,64 @@ ModalFit fitModes(const std::vector<FrfPoint>& points, double sampleRateHz, cons
     }
     if (!std::isfinite(bestBic))
         throw std::invalid_argument("modal fit: no model order fits the " + numberText(double(points.size())) + " points");
-    if (taper) {
-        // The chosen order once more against what Welch's estimate makes of it (WelchTaper).
-        TaperedTransform transform(*taper);
-        bestInformation = refine(best, d, bestSse, &transform);
+    std::unique_ptr<TaperedTransform> transform = taper ? std::make_unique<TaperedTransform>(*taper) : nullptr;
+    const double dof = std::max(1.0, m - double(best.parameterCount()));
+    const double top = options.toHz > 0.0 ? options.toHz : 0.45 * sampleRateHz;
+    // Covariance s^2 (J^T J)^-1 with s^2 = SSE / (M - P), times the window's equivalent noise bandwidth in
+    // bins (1.5 for Hann) when the points are Welch bins: neighbouring bins share that much information, and
+    // least squares counts them as independent. The modes' by the delta method on s = fs ln a.
+    const double correlatedBins = taper ? 1.5 : 1.0;
+    std::vector<IdentifiedMode> modes;
+    for (;;) {
+        // The chosen order against what Welch's estimate makes of it (WelchTaper).
+        if (transform)
+            bestInformation = refine(best, d, bestSse, transform.get());
+        const Eigen::MatrixXd covariance =
+            (correlatedBins * bestSse / dof) * bestInformation.completeOrthogonalDecomposition().pseudoInverse();
+        modes.clear();
+        std::vector<std::pair<std::size_t, double>> insignificant; // pair, relative sigma of omega_n
+        for (std::size_t i = 0; i < best.pairPoles.size(); ++i) {
+            const Complex a = best.pairPoles[i];
+            const ContinuousMode cm = toContinuous(a, sampleRateHz);
+            if (!(cm.zeta <= options.maximumDamping) || cm.wn < 2.0 * std::numbers::pi * options.fromHz
+                || cm.wn > 2.0 * std::numbers::pi * top)
+                continue; // background: kept in the model, not a mode of the band
+            const double h = 1e-7 * std::abs(a);
+            const ContinuousMode dr1 = toContinuous(a + h, sampleRateHz), dr0 = toContinuous(a - h, sampleRateHz);
+            const ContinuousMode di1 = toContinuous(a + Complex(0, h), sampleRateHz);
+            const ContinuousMode di0 = toContinuous(a - Complex(0, h), sampleRateHz);
+            const Eigen::Matrix2d g{{(dr1.wn - dr0.wn) / (2 * h), (di1.wn - di0.wn) / (2 * h)},
+                                    {(dr1.zeta - dr0.zeta) / (2 * h), (di1.zeta - di0.zeta) / (2 * h)}};
+            const auto base = static_cast<Eigen::Index>(4 * i);
+            const Eigen::Matrix2d c = g * covariance.block<2, 2>(base, base) * g.transpose();
+            IdentifiedMode mode;
+            mode.mode = {cm.wn, cm.zeta};
+            mode.naturalFrequencySigma = std::sqrt(std::max(0.0, c(0, 0)));
+            mode.dampingSigma = std::sqrt(std::max(0.0, c(1, 1)));
+            mode.peakGain = std::abs(best.pairResidues[i]) / std::max(1e-300, 1.0 - std::abs(a));
+            // A mode is a pole pair the data pin down: damped (not a line on the unit circle), its frequency
+            // within maximumRelativeSigma, its damping not lost in its own uncertainty.
+            const bool significant = cm.zeta >= options.minimumDamping
+                                     && mode.naturalFrequencySigma <= options.maximumRelativeSigma * cm.wn
+                                     && mode.dampingSigma <= std::max(0.5 * cm.zeta, 0.005);
+            if (!significant) {
+                // An undamped line ranks as the least determined.
+                insignificant.emplace_back(i, cm.zeta < options.minimumDamping ? 1e300 : mode.naturalFrequencySigma / cm.wn);
+                continue;
+            }
+            mode.halfPowerDamping = halfPowerDamping(points, mode.frequencyHz());
+            modes.push_back(mode);
+        }
+        if (insignificant.empty() || best.pairPoles.size() == 1)
+            break;
+        // Drop the least determined pair and fit again without it.
+        const std::size_t worst =
+            std::max_element(insignificant.begin(), insignificant.end(), [](const auto& x, const auto& y) { return x.second < y.second; })
+                ->first;
+        best.pairPoles.erase(best.pairPoles.begin() + std::ptrdiff_t(worst));
+        best.pairResidues.erase(best.pairResidues.begin() + std::ptrdiff_t(worst));
+        fitResidues(best, d);
+        bestInformation = refine(best, d, bestSse, nullptr);
     }
 
     ModalFit fit;
@@ -509,8 +564,7 @@ ModalFit fitModes(const std::vector<FrfPoint>& points, double sampleRateHz, cons
     fit.points = points.size();
     fit.polePairs = int(best.pairPoles.size());
     fit.realPoles = int(best.realPoles.size());
-    const double dof = std::max(1.0, m - double(best.parameterCount()));
-    fit.normalisedError = std::sqrt(bestSse / dof);
+    fit.normalisedError = std::sqrt(bestSse / std::max(1.0, m - double(best.parameterCount())));
     fit.direct = best.direct;
     for (std::size_t i = 0; i < best.pairPoles.size(); ++i) {
         fit.poles.push_back(best.pairPoles[i]);
@@ -520,36 +574,7 @@ ModalFit fitModes(const std::vector<FrfPoint>& points, double sampleRateHz, cons
         fit.poles.emplace_back(best.realPoles[i], 0.0);
         fit.residues.emplace_back(best.realResidues[i], 0.0);
     }
-
-    // Covariance s^2 (J^T J)^-1 with s^2 = SSE / (M - P), times the window's equivalent noise bandwidth in
-    // bins (1.5 for Hann) when the points are Welch bins: neighbouring bins share that much information, and
-    // least squares counts them as independent. The modes' by the delta method on s = fs ln a.
-    const double correlatedBins = taper ? 1.5 : 1.0;
-    const Eigen::MatrixXd covariance =
-        (correlatedBins * bestSse / dof) * bestInformation.completeOrthogonalDecomposition().pseudoInverse();
-    const double top = options.toHz > 0.0 ? options.toHz : 0.45 * sampleRateHz;
-    for (std::size_t i = 0; i < best.pairPoles.size(); ++i) {
-        const Complex a = best.pairPoles[i];
-        const ContinuousMode cm = toContinuous(a, sampleRateHz);
-        if (!(cm.zeta > 0.0 && cm.zeta <= options.maximumDamping))
-            continue;
-        if (cm.wn < 2.0 * std::numbers::pi * options.fromHz || cm.wn > 2.0 * std::numbers::pi * top)
-            continue;
-        const double h = 1e-7 * std::abs(a);
-        const ContinuousMode dr1 = toContinuous(a + h, sampleRateHz), dr0 = toContinuous(a - h, sampleRateHz);
-        const ContinuousMode di1 = toContinuous(a + Complex(0, h), sampleRateHz), di0 = toContinuous(a - Complex(0, h), sampleRateHz);
-        const Eigen::Matrix2d g{{(dr1.wn - dr0.wn) / (2 * h), (di1.wn - di0.wn) / (2 * h)},
-                                {(dr1.zeta - dr0.zeta) / (2 * h), (di1.zeta - di0.zeta) / (2 * h)}};
-        const auto base = static_cast<Eigen::Index>(4 * i);
-        const Eigen::Matrix2d c = g * covariance.block<2, 2>(base, base) * g.transpose();
-        IdentifiedMode mode;
-        mode.mode = {cm.wn, cm.zeta};
-        mode.naturalFrequencySigma = std::sqrt(std::max(0.0, c(0, 0)));
-        mode.dampingSigma = std::sqrt(std::max(0.0, c(1, 1)));
-        mode.peakGain = std::abs(best.pairResidues[i]) / std::max(1e-300, 1.0 - std::abs(a));
-        mode.halfPowerDamping = halfPowerDamping(points, mode.frequencyHz());
-        fit.modes.push_back(mode);
-    }
+    fit.modes = std::move(modes);
     std::sort(fit.modes.begin(), fit.modes.end(),
               [](const IdentifiedMode& x, const IdentifiedMode& y) { return x.mode.naturalFrequency < y.mode.naturalFrequency; });
     return fit;

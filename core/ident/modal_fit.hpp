@@ -38,7 +38,9 @@ struct ModalFitOptions {
     double toHz = 0.0;            // 0 = up to 0.45 fs
     int maxModes = 6;             // the largest number of complex pole pairs tried
     double minimumCoherence = 0.2; // bins of lower coherence are left out
-    double maximumDamping = 0.5;  // pole pairs damped more than this are not reported as modes
+    double maximumDamping = 0.5;  // pole pairs damped more than this are background, not modes
+    double minimumDamping = 0.002; // pairs below are lines on the unit circle (periodic disturbances), dropped
+    double maximumRelativeSigma = 0.05; // a pair whose omega_n is less certain than this is dropped
     int iterations = 30;          // vector-fitting iterations per order
 };
 

@@ -1,0 +1,118 @@
+#include "app/cli/identification_output.hpp"
+
+#include "app/cli/cli_support.hpp"
+
+#include <QJsonArray>
+
+#include <numbers>
+#include <stdexcept>
+
+namespace posicast::cli {
+
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+QJsonArray modesJson(const std::vector<control::Mode>& modes)
+{
+    QJsonArray a;
+    for (const control::Mode& m : modes)
+        a.append(QJsonObject{{QStringLiteral("naturalFrequency"), m.naturalFrequency}, {QStringLiteral("damping"), m.damping}});
+    return a;
+}
+
+} // namespace
+
+ident::IdentificationOptions identificationOptions(double fromHz, double toHz, int maxModes)
+{
+    if (!(fromHz >= 0.0) || !(toHz > fromHz))
+        throw UsageError(tr("--from %1 --to %2: the band must satisfy 0 <= from < to [Hz]").arg(fromHz).arg(toHz));
+    if (maxModes < 1 || maxModes > 20)
+        throw UsageError(tr("--max-modes %1: must be in [1, 20]").arg(maxModes));
+    ident::IdentificationOptions o;
+    o.fit.fromHz = fromHz;
+    o.fit.toHz = toHz;
+    o.fit.maxModes = maxModes;
+    return o;
+}
+
+ident::Identification identifyRecords(std::span<const double> input, std::span<const double> output, double sampleRateHz,
+                                      const ident::IdentificationOptions& options)
+{
+    try {
+        return ident::identify(input, output, sampleRateHz, options);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(tr("cannot identify: %1").arg(QString::fromUtf8(e.what())));
+    }
+}
+
+QJsonObject identificationJson(const ident::Identification& id)
+{
+    QJsonArray modes;
+    for (const ident::IdentifiedMode& m : id.fit.modes) {
+        QJsonObject o{{QStringLiteral("naturalFrequency"), m.mode.naturalFrequency},
+                      {QStringLiteral("naturalFrequencySigma"), m.naturalFrequencySigma},
+                      {QStringLiteral("frequencyHz"), m.frequencyHz()},
+                      {QStringLiteral("frequencyHzSigma"), m.naturalFrequencySigma / kTwoPi},
+                      {QStringLiteral("damping"), m.mode.damping},
+                      {QStringLiteral("dampingSigma"), m.dampingSigma},
+                      {QStringLiteral("peakGain"), m.peakGain}};
+        o.insert(QStringLiteral("halfPowerDamping"), m.halfPowerDamping ? QJsonValue(*m.halfPowerDamping) : QJsonValue());
+        modes.append(o);
+    }
+    QJsonArray shapers;
+    for (const ident::ShaperCandidate& c : id.ranking) {
+        QJsonArray impulses;
+        for (const control::Impulse& p : c.sequence.impulses())
+            impulses.append(QJsonObject{{QStringLiteral("time"), p.time}, {QStringLiteral("amplitude"), p.amplitude}});
+        QJsonObject o{{QStringLiteral("method"), QString::fromLatin1(control::shaperMethodName(c.spec.method).data())},
+                      {QStringLiteral("modes"), modesJson(c.modes)},
+                      {QStringLiteral("predictedVibration"), c.predictedVibration},
+                      {QStringLiteral("durationS"), c.durationS},
+                      {QStringLiteral("smoothingS"), c.smoothingS},
+                      {QStringLiteral("reason"), QString::fromStdString(c.reason)},
+                      {QStringLiteral("impulses"), impulses}};
+        if (control::shaperMethodInfo(c.spec.method).usesTolerableVibration)
+            o.insert(QStringLiteral("tolerableVibration"), c.spec.tolerableVibration);
+        shapers.append(o);
+    }
+    return {{QStringLiteral("sampleRateHz"), id.spectra.sampleRateHz},
+            {QStringLiteral("resolutionHz"), id.spectra.sampleRateHz / double(id.spectra.segmentLength)},
+            {QStringLiteral("segments"), qint64(id.spectra.segments)},
+            {QStringLiteral("points"), qint64(id.fit.points)},
+            {QStringLiteral("polePairs"), id.fit.polePairs},
+            {QStringLiteral("normalisedError"), id.fit.normalisedError},
+            {QStringLiteral("modes"), modes},
+            {QStringLiteral("shapers"), shapers}};
+}
+
+void printIdentification(const ident::Identification& id)
+{
+    out() << tr("Welch: %1 segments of %2 s (resolution %3 Hz); fit: %4 pole pairs on %5 points, normalised error %6")
+                 .arg(id.spectra.segments)
+                 .arg(double(id.spectra.segmentLength) / id.spectra.sampleRateHz)
+                 .arg(id.spectra.sampleRateHz / double(id.spectra.segmentLength), 0, 'g', 3)
+                 .arg(id.fit.polePairs)
+                 .arg(id.fit.points)
+                 .arg(id.fit.normalisedError, 0, 'g', 3)
+          << '\n';
+    out() << tr("Identified modes:") << '\n';
+    if (id.fit.modes.empty())
+        out() << "  " << tr("(none)") << '\n';
+    for (const ident::IdentifiedMode& m : id.fit.modes) {
+        out() << QStringLiteral("  wn %1 \u00b1 %2 rad/s (%3 Hz)  zeta %4 \u00b1 %5")
+                     .arg(m.mode.naturalFrequency, 8, 'f', 3)
+                     .arg(m.naturalFrequencySigma, 0, 'f', 3)
+                     .arg(m.frequencyHz(), 7, 'f', 3)
+                     .arg(m.mode.damping, 6, 'f', 4)
+                     .arg(m.dampingSigma, 0, 'f', 4);
+        if (m.halfPowerDamping)
+            out() << "  " << tr("half-power zeta %1").arg(*m.halfPowerDamping, 0, 'f', 4);
+        out() << '\n';
+    }
+    out() << tr("Shapers, best first:") << '\n';
+    for (std::size_t i = 0; i < id.ranking.size(); ++i)
+        out() << QStringLiteral("  %1. ").arg(i + 1, 2) << QString::fromStdString(id.ranking[i].reason) << '\n';
+}
+
+} // namespace posicast::cli
