@@ -1,5 +1,5 @@
-// posicast-cli shaper: the impulse sequence of a ZV/ZVD/ZVDD/EI shaper for one or more modes, and with
-// --rate the taps it runs with on that sample grid.
+// posicast-cli shaper: the impulse sequence of any impulse shaper of the registry for one or more modes
+// (SI also for bands: --band), and with --rate the taps it runs with on that sample grid.
 
 #include "app/cli/cli_support.hpp"
 #include "app/cli/shaper_options.hpp"
@@ -18,6 +18,21 @@ QJsonArray modesJson(const std::vector<control::Mode>& modes)
     for (const control::Mode& m : modes)
         array.append(QJsonObject{{QStringLiteral("naturalFrequency"), m.naturalFrequency},
                                  {QStringLiteral("damping"), m.damping}});
+    return array;
+}
+
+// Each band with the worst residual vibration over it (the designer's dense check).
+QJsonArray bandsJson(const ShaperChoice& choice)
+{
+    QJsonArray array;
+    for (std::size_t i = 0; i < choice.bands.size(); ++i) {
+        const control::InsensitivityBand& b = choice.bands[i];
+        array.append(QJsonObject{{QStringLiteral("lowFrequency"), b.lowFrequency},
+                                 {QStringLiteral("highFrequency"), b.highFrequency},
+                                 {QStringLiteral("lowDamping"), b.lowDamping},
+                                 {QStringLiteral("highDamping"), b.highDamping},
+                                 {QStringLiteral("worstResidualVibration"), choice.bandWorstVibration[i]}});
+    }
     return array;
 }
 
@@ -44,6 +59,10 @@ int runShaper(const QStringList& args)
                            {QStringLiteral("duration"), s.duration()}};
         if (control::shaperMethodInfo(choice.spec.method).usesTolerableVibration)
             result.insert(QStringLiteral("tolerableVibration"), choice.spec.tolerableVibration);
+        if (control::shaperMethodInfo(choice.spec.method).usesInsensitivity && choice.bands.empty())
+            result.insert(QStringLiteral("insensitivity"), choice.spec.insensitivity);
+        if (!choice.bands.empty())
+            result.insert(QStringLiteral("bands"), bandsJson(choice));
         QJsonArray impulses;
         for (const control::Impulse& p : s.impulses())
             impulses.append(QJsonObject{{QStringLiteral("time"), p.time}, {QStringLiteral("amplitude"), p.amplitude}});
@@ -71,6 +90,18 @@ int runShaper(const QStringList& args)
           << '\n';
     if (control::shaperMethodInfo(choice.spec.method).usesTolerableVibration)
         out() << tr("  tolerable vibration V = %1 %").arg(100.0 * choice.spec.tolerableVibration) << '\n';
+    for (std::size_t i = 0; i < choice.bands.size(); ++i)
+        out() << tr("  band %1: \u03c9 = %2 to %3 rad/s, \u03b6 = %4 to %5, worst residual vibration %6 %")
+                     .arg(i + 1)
+                     .arg(choice.bands[i].lowFrequency)
+                     .arg(choice.bands[i].highFrequency)
+                     .arg(choice.bands[i].lowDamping)
+                     .arg(choice.bands[i].highDamping)
+                     .arg(100.0 * choice.bandWorstVibration[i], 0, 'f', 3)
+              << '\n';
+    if (control::shaperMethodInfo(choice.spec.method).usesInsensitivity && choice.bands.empty())
+        out() << tr("  insensitivity I = %1 (band \u03c9n \u00b1 %2 %)").arg(choice.spec.insensitivity).arg(50.0 * choice.spec.insensitivity)
+              << '\n';
     for (std::size_t i = 0; i < choice.modes.size(); ++i) {
         const control::Mode& m = choice.modes[i];
         out() << tr("  mode %1: \u03c9n = %2 rad/s (%3 Hz), \u03b6 = %4, residual vibration %5 %")

@@ -2,6 +2,7 @@
 
 #include "core/control/impulse_shapers.hpp"
 #include "core/control/number_text.hpp"
+#include "core/control/specified_insensitivity.hpp"
 
 #include <algorithm>
 #include <array>
@@ -52,10 +53,27 @@ ImpulseSequence ei(const Mode& mode, const ShaperSpec& spec) noexcept
     return result;
 }
 
+// The SI shaper for one mode: V <= V_tol over omega_n [1 - I/2, 1 + I/2] at the mode's damping, the
+// shortest sequence on a grid of a 64th of the band top's damped period (specified_insensitivity.hpp).
+// checkShaper() has passed, so V > 0 for I > 0 and a sequence exists within the search; should the
+// program fail regardless, the ZVD sequence (the narrow-band limit) stands in rather than no shaping.
+ImpulseSequence si(const Mode& mode, const ShaperSpec& spec) noexcept
+{
+    try {
+        SpecifiedInsensitivitySpec design;
+        design.bands = {{mode.naturalFrequency * (1.0 - 0.5 * spec.insensitivity),
+                         mode.naturalFrequency * (1.0 + 0.5 * spec.insensitivity), mode.damping, mode.damping}};
+        design.tolerableVibration = spec.tolerableVibration;
+        return designSpecifiedInsensitivity(design).sequence;
+    } catch (...) {
+        return zvDnImpulses(mode, 1);
+    }
+}
+
 constexpr double kAnyDamping = 1.0; // every zeta a mode can have, [0, 1)
 
 // The table. Order = the enum's order.
-constexpr std::array<ShaperMethodInfo, 6> kMethods{{
+constexpr std::array<ShaperMethodInfo, 7> kMethods{{
     {ShaperMethod::Off, "off", "Off", POSICAST_TRANSLATE_NOOP("posicast::control", "Off"), ShaperKind::Passthrough, 0,
      kAnyDamping, false, nullptr},
     {ShaperMethod::Zv, "zv", "ZV", POSICAST_TRANSLATE_NOOP("posicast::control", "ZV / delayed input"),
@@ -66,6 +84,8 @@ constexpr std::array<ShaperMethodInfo, 6> kMethods{{
      kAnyDamping, false, zvdd},
     {ShaperMethod::Ei, "ei", "EI", POSICAST_TRANSLATE_NOOP("posicast::control", "EI (extra insensitive)"),
      ShaperKind::Impulse, 3, 0.3, true, ei},
+    {ShaperMethod::Si, "si", "SI", POSICAST_TRANSLATE_NOOP("posicast::control", "SI (specified insensitivity)"),
+     ShaperKind::Impulse, 0, kMaxSiDamping, true, si, true},
     {ShaperMethod::PoleZero, "pz", "Pole/zero", POSICAST_TRANSLATE_NOOP("posicast::control", "Pole/zero cancellation"),
      ShaperKind::PoleZero, 0, kAnyDamping, false, nullptr},
 }};
@@ -122,19 +142,47 @@ std::string shaperMethodNames(bool impulseOnly)
     return names;
 }
 
+namespace {
+
+bool inRange(double value, const ShaperParameterInfo& p) noexcept { return value >= p.min && value <= p.max; }
+
+bool validVibration(const ShaperSpec& spec) noexcept
+{
+    return !shaperMethodInfo(spec.method).usesTolerableVibration || inRange(spec.tolerableVibration, kTolerableVibration);
+}
+
+bool validInsensitivity(const ShaperSpec& spec) noexcept
+{
+    return !shaperMethodInfo(spec.method).usesInsensitivity || inRange(spec.insensitivity, kInsensitivity);
+}
+
+bool bandNeedsVibration(const ShaperSpec& spec) noexcept
+{
+    return shaperMethodInfo(spec.method).usesInsensitivity && spec.insensitivity > 0.0 && spec.tolerableVibration == 0.0;
+}
+
+} // namespace
+
 bool isValidShaperSpec(const ShaperSpec& spec) noexcept
 {
-    const double v = spec.tolerableVibration;
-    return !shaperMethodInfo(spec.method).usesTolerableVibration
-           || (v >= kTolerableVibration.min && v <= kTolerableVibration.max);
+    return validVibration(spec) && validInsensitivity(spec) && !bandNeedsVibration(spec);
 }
 
 void validateShaperSpec(const ShaperSpec& spec)
 {
-    if (!isValidShaperSpec(spec))
+    const std::string title(shaperMethodInfo(spec.method).title);
+    if (!validVibration(spec))
         throw std::invalid_argument(std::string(kTolerableVibration.symbol) + " = " + numberText(spec.tolerableVibration)
-                                    + ": the tolerable vibration of the " + std::string(shaperMethodInfo(spec.method).title)
-                                    + " shaper must be in " + rangeText(kTolerableVibration));
+                                    + ": the tolerable vibration of the " + title + " shaper must be in "
+                                    + rangeText(kTolerableVibration));
+    if (!validInsensitivity(spec))
+        throw std::invalid_argument(std::string(kInsensitivity.symbol) + " = " + numberText(spec.insensitivity)
+                                    + ": the insensitivity of the " + title + " shaper must be in "
+                                    + rangeText(kInsensitivity));
+    if (bandNeedsVibration(spec))
+        throw std::invalid_argument(std::string(kTolerableVibration.symbol) + " = 0: the " + title
+                                    + " shaper needs V > 0 for a band of width I = " + numberText(spec.insensitivity)
+                                    + " (V = 0 only with I = 0)");
 }
 
 ShaperProblem checkShaper(const ShaperSpec& spec, const Mode& mode) noexcept

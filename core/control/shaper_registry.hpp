@@ -24,6 +24,7 @@ enum class ShaperMethod : std::uint8_t {
     Zvd,      // 3 impulses per mode (seed 001 Eq. 2)
     Zvdd,     // 4 impulses per mode, binomial (1 + K z)^3
     Ei,       // 3 impulses per mode, extra insensitive (Singhose), tolerable vibration V
+    Si,       // specified insensitivity: V <= V_tol over omega_n [1 - I/2, 1 + I/2], shortest on a grid (GLPK)
     PoleZero, // C(s) = M(s) + A(1 - M(s)) + B s M(s) (seed 000 Eq. 12): a filter, not impulses
 };
 
@@ -46,9 +47,14 @@ struct ShaperParameterInfo {
 // The range is that of Singhose's EI curve fit (impulse_shapers.hpp).
 inline constexpr ShaperParameterInfo kTolerableVibration{"vtol", "V", 0.0, 0.15, 0.05};
 
+// The SI shaper's insensitivity I: the relative width of the band around each mode, omega_n [1 - I/2,
+// 1 + I/2], over which the residual vibration stays at or below V [-].
+inline constexpr ShaperParameterInfo kInsensitivity{"width", "I", 0.0, 1.0, 0.4};
+
 struct ShaperSpec {
     ShaperMethod method = ShaperMethod::Zv;
     double tolerableVibration = kTolerableVibration.defaultValue; // V [-], methods that take it only
+    double insensitivity = kInsensitivity.defaultValue;           // I [-], methods that take it only
 };
 
 struct ShaperMethodInfo {
@@ -57,11 +63,12 @@ struct ShaperMethodInfo {
     std::string_view title;  // for headings: "ZVD"
     std::string_view label;  // for a method list: "ZV / delayed input" (English; the UI translates it)
     ShaperKind kind;
-    int impulsesPerMode;     // 0 unless kind == Impulse
+    int impulsesPerMode;     // 0 unless kind == Impulse, or for a method whose count depends on the design (SI)
     double maxDamping;       // designs for modes with 0 <= zeta <= maxDamping (and zeta < 1)
     bool usesTolerableVibration;
     // The unit-sum sequence for one mode; called only once checkShaper() passed. Null unless Impulse.
     ImpulseSequence (*designMode)(const Mode& mode, const ShaperSpec& spec) noexcept;
+    bool usesInsensitivity = false; // takes I (--width); its design solves a program (design time only)
 };
 
 std::span<const ShaperMethodInfo> shaperMethods() noexcept;
@@ -76,7 +83,8 @@ inline bool isImpulseMethod(ShaperMethod method) noexcept
     return shaperMethodInfo(method).kind == ShaperKind::Impulse;
 }
 
-// The one range check of a spec's parameters (V for the methods that take it).
+// The one range check of a spec's parameters (V and I for the methods that take them; SI needs V > 0
+// for a band of width I > 0).
 bool isValidShaperSpec(const ShaperSpec& spec) noexcept;
 void validateShaperSpec(const ShaperSpec& spec); // std::invalid_argument naming the value and its range
 

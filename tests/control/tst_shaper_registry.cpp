@@ -37,9 +37,9 @@ private slots:
 
     void namesAreKlippersWhereKlipperHasTheShaper()
     {
-        // Klipper's shaper_defs.py: "zv", "zvd", "ei"; the product's own: "zvdd", "pz", "off".
-        QCOMPARE(shaperMethodNames(), std::string("off, zv, zvd, zvdd, ei, pz"));
-        QCOMPARE(shaperMethodNames(true), std::string("zv, zvd, zvdd, ei"));
+        // Klipper's shaper_defs.py: "zv", "zvd", "ei"; the product's own: "zvdd", "si", "pz", "off".
+        QCOMPARE(shaperMethodNames(), std::string("off, zv, zvd, zvdd, ei, si, pz"));
+        QCOMPARE(shaperMethodNames(true), std::string("zv, zvd, zvdd, ei, si"));
         QVERIFY(isImpulseMethod(ShaperMethod::Ei));
         QVERIFY(!isImpulseMethod(ShaperMethod::Off));
         QVERIFY(!isImpulseMethod(ShaperMethod::PoleZero));
@@ -57,6 +57,10 @@ private slots:
             if (info.kind != ShaperKind::Impulse) {
                 QCOMPARE(info.impulsesPerMode, 0);
                 QVERIFY(info.designMode == nullptr);
+                continue;
+            }
+            if (info.impulsesPerMode == 0) { // SI: as many as its program puts down (tst_control_specified_insensitivity)
+                QVERIFY(designShaper({info.method}, mode).size() >= 2);
                 continue;
             }
             QCOMPARE(info.impulsesPerMode, literature.at(info.method));

@@ -90,7 +90,7 @@ private slots:
             {R"({"reference": {"kind": "steps", "levels": [1, "x"]}})", "reference.levels[1]", "finite number"},
             {R"({"reference": {"kind": "square", "amplitude": 1, "periodS": 0}})", "reference.periodS", "must be positive"},
             {R"({"reference": {"kind": "setpoints", "points": [[1, 0], [0.5, 1]]}})", "reference.points[1]", "strictly increasing"},
-            {R"({"shaper": {"method": "zvdx"}})", "shaper.method", "not one of off, zv, zvd, zvdd, ei, pz"},
+            {R"({"shaper": {"method": "zvdx"}})", "shaper.method", "not one of off, zv, zvd, zvdd, ei, si, pz"},
             {R"({"shaper": {"method": "zv", "modes": [{"wn": 3, "zeta": 1.2}]}})", "shaper.modes[0].zeta", "[0, 1)"},
             {R"({"shaper": {"method": "zv", "modes": "measured"}})", "shaper.modes", "\"model\", \"paper\""},
             {R"({"shaper": {"method": "ei", "eiTolerance": 0.5}})", "shaper.eiTolerance", "tolerable vibration"},
