@@ -6,6 +6,7 @@ set(POSICAST_LAYER_TARGET_qft posicast_qft)
 set(POSICAST_LAYER_TARGET_rig posicast_rig)
 set(POSICAST_LAYER_TARGET_engine posicast_engine)
 set(POSICAST_LAYER_TARGET_storage posicast_storage)
+set(POSICAST_LAYER_TARGET_study posicast_study)
 set(POSICAST_LAYER_TARGET_ui posicast_ui)
 set(POSICAST_LAYER_TARGET_app posicast_appcommon)
 
@@ -22,7 +23,7 @@ if(TARGET posicast)
 endif()
 
 # The layers whose tests are built (the sanitize preset builds only the core ones).
-set(POSICAST_TEST_LAYERS "control;qft;rig;engine;storage;ui;app" CACHE STRING "Layers whose tests are built")
+set(POSICAST_TEST_LAYERS "control;qft;rig;engine;storage;study;ui;app" CACHE STRING "Layers whose tests are built")
 foreach(layer IN LISTS POSICAST_TEST_LAYERS)
     file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}/tst_*.cpp")
     foreach(source IN LISTS sources)

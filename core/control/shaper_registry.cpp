@@ -7,7 +7,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <compare>
 #include <complex>
+#include <map>
+#include <mutex>
 #include <stdexcept>
 
 // Marks a label for lupdate (app/CMakeLists.txt aliases it to QT_TRANSLATE_NOOP); no Qt in this layer.
@@ -57,14 +60,34 @@ ImpulseSequence ei(const Mode& mode, const ShaperSpec& spec) noexcept
 // shortest sequence on a grid of a 64th of the band top's damped period (specified_insensitivity.hpp).
 // checkShaper() has passed, so V > 0 for I > 0 and a sequence exists within the search; should the
 // program fail regardless, the ZVD sequence (the narrow-band limit) stands in rather than no shaping.
+// Designs are kept (a few dozen, exact keys): the same nominal mode is designed for again by every run of
+// a study and by every pipeline built for it, and a program takes milliseconds.
+struct SiKey {
+    double omega, zeta, vibration, insensitivity;
+    auto operator<=>(const SiKey&) const = default;
+};
+
 ImpulseSequence si(const Mode& mode, const ShaperSpec& spec) noexcept
 {
+    static std::mutex cacheMutex;
+    static std::map<SiKey, ImpulseSequence> cache;
+    const SiKey key{mode.naturalFrequency, mode.damping, spec.tolerableVibration, spec.insensitivity};
     try {
+        {
+            const std::lock_guard lock(cacheMutex);
+            if (const auto it = cache.find(key); it != cache.end())
+                return it->second;
+        }
         SpecifiedInsensitivitySpec design;
         design.bands = {{mode.naturalFrequency * (1.0 - 0.5 * spec.insensitivity),
                          mode.naturalFrequency * (1.0 + 0.5 * spec.insensitivity), mode.damping, mode.damping}};
         design.tolerableVibration = spec.tolerableVibration;
-        return designSpecifiedInsensitivity(design).sequence;
+        const ImpulseSequence sequence = designSpecifiedInsensitivity(design).sequence;
+        const std::lock_guard lock(cacheMutex);
+        if (cache.size() >= 64)
+            cache.clear();
+        cache.emplace(key, sequence);
+        return sequence;
     } catch (...) {
         return zvDnImpulses(mode, 1);
     }

@@ -7,6 +7,7 @@ add_library(posicast_engine STATIC
     period_stats.cpp
     pipeline.cpp
     timing_json.cpp
+    uncertainty.cpp
 )
 target_include_directories(posicast_engine PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(posicast_engine PUBLIC posicast_control posicast_qft posicast_rig Qt6::Core)

@@ -47,7 +47,7 @@ Command Command::setShaper(const ShaperSpec& spec)
     const std::span<const control::Mode> modes(spec.modes.data(), spec.modeCount);
     for (const control::Mode& m : modes)
         control::validateMode(m);
-    const control::ShaperSpec design{spec.method, spec.eiTolerance};
+    const control::ShaperSpec design{spec.method, spec.eiTolerance, spec.insensitivity};
     control::validateShaperSpec(design);
     if (spec.method == control::ShaperMethod::PoleZero) {
         // Eq. 11 cancels one second-order mode: the first (lowest) one.

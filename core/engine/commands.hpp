@@ -31,6 +31,7 @@ struct ShaperSpec {
     std::uint32_t modeCount = 0;
     std::array<control::Mode, kMaxShaperModes> modes{};
     double eiTolerance = control::kTolerableVibration.defaultValue; // EI family: tolerable vibration V
+    double insensitivity = control::kInsensitivity.defaultValue;    // SI: relative band width I
     double modelFrequencyRadS = 12.0;      // PoleZero: reference model M(s) omega_m [rad/s] (seed 000: 12)
     double modelDamping = 1.0;             // PoleZero: zeta_m (seed 000: M = 144/(s+12)^2)
 };

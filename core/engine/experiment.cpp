@@ -1,5 +1,7 @@
 #include "core/engine/experiment.hpp"
 
+#include "core/engine/uncertainty.hpp"
+
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
@@ -383,11 +385,64 @@ QStringList listBuiltins(const QString& folder)
 
 } // namespace
 
+// "uncertain": [{"name": KEY, "min": A, "max": B, "nominal": N}, ...]; KEY a physical parameter of the rig,
+// min <= nominal <= max; nominal defaults to the parameter's value and, when given, becomes it (a value
+// under "parameters" too must equal it).
+void readUncertain(const Reader& r, const QJsonValue& value, const QJsonObject& parameters, RigConfig& config)
+{
+    if (!value.isArray())
+        r.fail(QStringLiteral("uncertain"), tr("must be an array of {name, min, max, nominal}"));
+    const QJsonArray list = value.toArray();
+    QStringList known;
+    for (std::string_view n : uncertainParameterNames(config.kind))
+        known << QString::fromLatin1(n.data(), qsizetype(n.size()));
+    for (int i = 0; i < list.size(); ++i) {
+        const QString path = QStringLiteral("uncertain[%1]").arg(i);
+        if (!list[i].isObject())
+            r.fail(path, tr("must be an object {name, min, max, nominal}"));
+        const QJsonObject o = list[i].toObject();
+        r.onlyKeys(o, path, {"name", "min", "max", "nominal"});
+        qft::UncertainParameter p;
+        const QString name = r.string(o, path, "name");
+        p.name = name.toStdString();
+        double* field = rigParameter(config, p.name);
+        if (!field)
+            r.fail(path + QStringLiteral(".name"), tr("'%1' is not an uncertain parameter of this rig (one of %2)")
+                                                      .arg(name, known.join(QStringLiteral(", "))));
+        for (const qft::UncertainParameter& earlier : config.uncertain)
+            if (earlier.name == p.name)
+                r.fail(path + QStringLiteral(".name"), tr("'%1' is declared twice").arg(name));
+        if (!o.contains(QLatin1String("min")) || !o.contains(QLatin1String("max")))
+            r.fail(path, tr("needs min and max"));
+        p.min = r.number(o.value(QLatin1String("min")), path + QStringLiteral(".min"));
+        p.max = r.number(o.value(QLatin1String("max")), path + QStringLiteral(".max"));
+        p.nominal = *field;
+        r.number(o, path, "nominal", p.nominal, nullptr, nullptr);
+        if (!(p.min > 0.0 && p.min <= p.max))
+            r.fail(path, tr("min %1 and max %2: need 0 < min <= max").arg(p.min).arg(p.max));
+        if (!(p.nominal >= p.min && p.nominal <= p.max))
+            r.fail(path + QStringLiteral(".nominal"), tr("%1 is outside [min, max] = [%2, %3]").arg(p.nominal).arg(p.min).arg(p.max));
+        if (parameters.contains(name) && parameters.value(name).toDouble() != p.nominal)
+            r.fail(path + QStringLiteral(".nominal"), tr("%1 differs from parameters.%2 = %3")
+                                                         .arg(p.nominal).arg(name).arg(parameters.value(name).toDouble()));
+        *field = p.nominal;
+        config.uncertain.push_back(p);
+    }
+    std::vector<double> nominal;
+    for (const qft::UncertainParameter& p : config.uncertain)
+        nominal.push_back(p.nominal);
+    try {
+        rigSample(config, nominal); // the nominal values are a rig the simulation accepts
+    } catch (const std::invalid_argument& e) {
+        r.fail(QStringLiteral("uncertain"), QString::fromUtf8(e.what()));
+    }
+}
+
 RigConfig parseRigConfig(const QByteArray& json, const QString& name)
 {
     const Reader r(name);
     const QJsonObject root = r.document(json);
-    r.onlyKeys(root, QString(), {"rig", "description", "parameters", "prefilter", "controller"});
+    r.onlyKeys(root, QString(), {"rig", "description", "parameters", "prefilter", "controller", "uncertain"});
     RigConfig config;
     config.source = name;
     const QString kind = r.string(root, QString(), "rig");
@@ -417,6 +472,8 @@ RigConfig parseRigConfig(const QByteArray& json, const QString& name)
     } else {
         r.fail(QStringLiteral("rig"), tr("'%1' is not one of arm, pendulum").arg(kind));
     }
+    if (root.contains(QLatin1String("uncertain")))
+        readUncertain(r, root.value(QLatin1String("uncertain")), parameters, config);
     return config;
 }
 

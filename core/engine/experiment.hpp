@@ -4,6 +4,7 @@
 // Unknown keys and bad values are rejected with ConfigError naming the file, the key and why.
 
 #include "core/engine/commands.hpp"
+#include "core/qft/plant_family.hpp"
 #include "core/rig/flexible_arm.hpp"
 #include "core/rig/pendulum.hpp"
 #include "core/rig/realtime.hpp"
@@ -36,6 +37,9 @@ struct RigConfig {
     control::TransferFunction prefilter = control::TransferFunction::fromDescending({6.0688}, {1.0, 6.069});
     control::TransferFunction controller =
         control::TransferFunction::fromDescending({1955.8085, 1955.8085 * 1.616}, {1.0, 17.46 + 29.17, 17.46 * 29.17});
+    // "uncertain": parameters of "parameters" that vary over the family (name = their key, min, max,
+    // nominal = the value the rig runs with), described as a QFT plant family's parameters (uncertainty.hpp).
+    std::vector<qft::UncertainParameter> uncertain;
 };
 
 struct ReferenceProgram {
@@ -66,6 +70,7 @@ struct ShaperSettings {
     std::vector<control::Mode> customModes;        // ModeSource::Custom
     std::uint32_t modeCount = 0;          // Model/Paper: use the first (lowest) N modes; 0 = all
     double eiTolerance = control::kTolerableVibration.defaultValue; // shaper.eiTolerance: V of the EI family
+    double insensitivity = control::kInsensitivity.defaultValue;    // SI: relative band width I
 };
 
 // Seed 000 §4: RLS on A x1 + B x2 = x3 - ym, mapped to (omega_n, zeta) by Eq. 17 with the guards.

@@ -42,7 +42,7 @@ control::EstimatorOptions estimatorOptions(const AdaptiveSettings& a, double rat
 control::AdaptiveTunerOptions tunerOptions(const ExperimentConfig& e, double rateHz)
 {
     control::AdaptiveTunerOptions o;
-    o.spec = {control::ShaperMethod::Off, e.shaper.eiTolerance};
+    o.spec = {control::ShaperMethod::Off, e.shaper.eiTolerance, e.shaper.insensitivity};
     o.sampleRate = rateHz;
     o.maxDuration = kMaxShaperDurationS;
     o.model = {e.adaptive.modelFrequencyRadS, e.adaptive.modelDamping};
@@ -132,6 +132,7 @@ Pipeline::Pipeline(const RigConfig& rig, const ExperimentConfig& experiment, std
     ShaperSpec spec;
     spec.method = experiment.shaper.method;
     spec.eiTolerance = experiment.shaper.eiTolerance;
+    spec.insensitivity = experiment.shaper.insensitivity;
     spec.modelFrequencyRadS = experiment.adaptive.modelFrequencyRadS;
     spec.modelDamping = experiment.adaptive.modelDamping;
     if (spec.method != control::ShaperMethod::Off) {
@@ -220,7 +221,7 @@ double Pipeline::programValue(double t) noexcept
 void Pipeline::applyDesign(const Command& c) noexcept
 {
     const ShaperSpec& spec = c.shaper;
-    m_s->shaper.adopt({spec.method, spec.eiTolerance}, {spec.modes.data(), spec.modeCount}, c.impulses,
+    m_s->shaper.adopt({spec.method, spec.eiTolerance, spec.insensitivity}, {spec.modes.data(), spec.modeCount}, c.impulses,
                       {c.poleZeroA, c.poleZeroB});
 }
 

@@ -10,7 +10,7 @@ if(NOT DEFINED ROOT)
 endif()
 
 # Layer order, bottom up; a layer may include only itself and those before it.
-set(order control qft rig engine storage)
+set(order control qft rig engine storage study)
 set(violations "")
 
 function(scan layer)
