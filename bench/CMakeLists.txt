@@ -2,7 +2,7 @@
 # that layer. Built by the run and test commands, run by hand (docs/benchmarks.md), never by CI.
 find_package(benchmark REQUIRED)
 
-foreach(layer control qft rig engine storage ui)
+foreach(layer control qft rig engine storage study ui)
     file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}/bench_*.cpp")
     foreach(source IN LISTS sources)
         get_filename_component(what "${source}" NAME_WE)

@@ -1244,6 +1244,126 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <source>%1: &apos;%2&apos; is not one of %3</source>
         <translation>%1: &apos;%2&apos; ist keine der Methoden %3</translation>
     </message>
+    <message>
+        <source>Rig file or built-in name (pendulum, arm).</source>
+        <translation>Prüfstandsdatei oder eingebauter Name (pendulum, arm).</translation>
+    </message>
+    <message>
+        <source>A shaper to study, METHOD[:MODES] (%1; MODES: the first nominal modes it is designed for, default 1; repeatable; default zv, zvd, ei, si and zvd on all modes).</source>
+        <translation>Ein zu untersuchender Shaper, METHODE[:MODEN] (%1; MODEN: die ersten nominalen Moden, für die er entworfen wird, Vorgabe 1; wiederholbar; Vorgabe zv, zvd, ei, si und zvd auf allen Moden).</translation>
+    </message>
+    <message>
+        <source>Samples of the family (default 200).</source>
+        <translation>Stichproben der Familie (Vorgabe 200).</translation>
+    </message>
+    <message>
+        <source>Seed of the Latin hypercube (default 1).</source>
+        <translation>Startwert des Latin Hypercube (Vorgabe 1).</translation>
+    </message>
+    <message>
+        <source>Tolerable residual vibration V_tol of the recommendation and of SI (default 0.05).</source>
+        <translation>Tolerierbare Restschwingung V_tol der Empfehlung und des SI (Vorgabe 0,05).</translation>
+    </message>
+    <message>
+        <source>Residual vibration: the largest over each sample&apos;s first K closed-loop modes (default 1).</source>
+        <translation>Restschwingung: die größte über die ersten K Moden des geschlossenen Kreises jeder Stichprobe (Vorgabe 1).</translation>
+    </message>
+    <message>
+        <source>Also run the experiment on every sample (full nonlinear model).</source>
+        <translation>Zusätzlich das Experiment auf jeder Stichprobe ausführen (volles nichtlineares Modell).</translation>
+    </message>
+    <message>
+        <source>Experiment file or built-in name for --nonlinear (default: pendulum-square-zvd on the pendulum, arm-adaptive-zv on the arm).</source>
+        <translation>Experimentdatei oder eingebauter Name für --nonlinear (Vorgabe: pendulum-square-zvd beim Pendel, arm-adaptive-zv beim Arm).</translation>
+    </message>
+    <message>
+        <source>Threads (default: every core).</source>
+        <translation>Threads (Vorgabe: alle Kerne).</translation>
+    </message>
+    <message>
+        <source>Monte-Carlo over the rig&apos;s uncertain parameters: how each shaper holds up over the family.</source>
+        <translation>Monte-Carlo über die unsicheren Parameter des Prüfstands: wie sich jeder Shaper über die Familie hält.</translation>
+    </message>
+    <message>
+        <source>--experiment names the run of --nonlinear; give --nonlinear too</source>
+        <translation>--experiment benennt den Lauf von --nonlinear; auch --nonlinear angeben</translation>
+    </message>
+    <message>
+        <source>%1: %2 samples (Latin hypercube, seed %3) on %4 threads over:</source>
+        <translation>%1: %2 Stichproben (Latin Hypercube, Startwert %3) auf %4 Threads über:</translation>
+    </message>
+    <message>
+        <source>Closed-loop modes (nominal; median, range over the family):</source>
+        <translation>Moden des geschlossenen Kreises (nominal; Median, Bereich über die Familie):</translation>
+    </message>
+    <message>
+        <source>  mode %1: ωn %2 rad/s (%3, %4 .. %5), ζ %6 (%7, %8 .. %9)</source>
+        <translation>  Mode %1: ωn %2 rad/s (%3, %4 .. %5), ζ %6 (%7, %8 .. %9)</translation>
+    </message>
+    <message>
+        <source>Residual vibration over the first %1 mode(s) [%]; settling time (3 %) of the run [s]:</source>
+        <translation>Restschwingung über die ersten %1 Mode(n) [%]; Einschwingzeit (3 %) des Laufs [s]:</translation>
+    </message>
+    <message>
+        <source>shaper</source>
+        <translation>Shaper</translation>
+    </message>
+    <message>
+        <source>duration [s]</source>
+        <translation>Dauer [s]</translation>
+    </message>
+    <message>
+        <source>V median</source>
+        <translation>V Median</translation>
+    </message>
+    <message>
+        <source>V p95</source>
+        <translation>V p95</translation>
+    </message>
+    <message>
+        <source>V worst</source>
+        <translation>V schlechtest</translation>
+    </message>
+    <message>
+        <source>Ts median</source>
+        <translation>Ts Median</translation>
+    </message>
+    <message>
+        <source>Ts p95</source>
+        <translation>Ts p95</translation>
+    </message>
+    <message>
+        <source>Ts worst</source>
+        <translation>Ts schlechtest</translation>
+    </message>
+    <message>
+        <source>  %1: worst residual vibration at %2</source>
+        <translation>  %1: größte Restschwingung bei %2</translation>
+    </message>
+    <message>
+        <source>Recommended: %1, the shortest shaper whose p95 residual vibration (%2 %) stays under %3 %; it delays the reference by %4 s.</source>
+        <translation>Empfohlen: %1, der kürzeste Shaper, dessen p95-Restschwingung (%2 %) unter %3 % bleibt; er verzögert die Führungsgröße um %4 s.</translation>
+    </message>
+    <message>
+        <source>No shaper studied keeps the p95 residual vibration under %1 %; try si or a wider V_tol.</source>
+        <translation>Kein untersuchter Shaper hält die p95-Restschwingung unter %1 %; si oder ein größeres V_tol versuchen.</translation>
+    </message>
+    <message>
+        <source>Monte-Carlo over the rig&apos;s uncertain parameters: shapers over the family, and the shortest that holds.</source>
+        <translation>Monte-Carlo über die unsicheren Parameter des Prüfstands: Shaper über die Familie und der kürzeste, der hält.</translation>
+    </message>
+    <message>
+        <source>  band %1: ω = %2 to %3 rad/s, ζ = %4 to %5, worst residual vibration %6 %</source>
+        <translation>  Band %1: ω = %2 bis %3 rad/s, ζ = %4 bis %5, größte Restschwingung %6 %</translation>
+    </message>
+    <message>
+        <source>  insensitivity I = %1 (band ωn ± %2 %)</source>
+        <translation>  Unempfindlichkeit I = %1 (Band ωn ± %2 %)</translation>
+    </message>
+    <message>
+        <source>--method: &apos;%1&apos; is not METHOD[:MODES] (e.g. zvd or zvd:3)</source>
+        <translation>--method: &apos;%1&apos; ist nicht METHODE[:MODEN] (z. B. zvd oder zvd:3)</translation>
+    </message>
 </context>
 <context>
     <name>posicast::cli::RealTimeOptions</name>
@@ -1303,10 +1423,6 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>Formermethode: %1 (Groß-/Kleinschreibung beliebig).</translation>
     </message>
     <message>
-        <source>Tolerable vibration V of the EI shapers, %1 to %2 (default %3).</source>
-        <translation>Tolerierbare Schwingung V der EI-Former, %1 bis %2 (Vorgabe %3).</translation>
-    </message>
-    <message>
         <source>--method is required (%1)</source>
         <translation>--method ist erforderlich (%1)</translation>
     </message>
@@ -1317,6 +1433,38 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>--vtol applies to the EI shapers only, not to %1</source>
         <translation>--vtol gilt nur für die EI-Former, nicht für %1</translation>
+    </message>
+    <message>
+        <source>Tolerable vibration V of the EI and SI shapers, %1 to %2 (default %3).</source>
+        <translation>Tolerierbare Schwingung V der EI- und SI-Former, %1 bis %2 (Vorgabe %3).</translation>
+    </message>
+    <message>
+        <source>SI: relative width I of the band around each mode, WN (1 - I/2) to WN (1 + I/2), %1 to %2 (default %3).</source>
+        <translation>SI: relative Breite I des Bandes um jede Mode, WN (1 - I/2) bis WN (1 + I/2), %1 bis %2 (Vorgabe %3).</translation>
+    </message>
+    <message>
+        <source>SI: a band to keep V under, W0,W1 [rad/s] with optional damping Z0 or range Z0,Z1 (default 0; repeatable, all bands designed together).</source>
+        <translation>SI: ein Band, in dem V darunter bleiben soll, W0,W1 [rad/s] mit optionaler Dämpfung Z0 oder Bereich Z0,Z1 (Vorgabe 0; wiederholbar, alle Bänder gemeinsam entworfen).</translation>
+    </message>
+    <message>
+        <source>--width applies to the SI shaper only, not to %1</source>
+        <translation>--width gilt nur für den SI-Shaper, nicht für %1</translation>
+    </message>
+    <message>
+        <source>--band applies to the SI shaper only, not to %1</source>
+        <translation>--band gilt nur für den SI-Shaper, nicht für %1</translation>
+    </message>
+    <message>
+        <source>--band replaces --mode and --width; give either bands or modes</source>
+        <translation>--band ersetzt --mode und --width; entweder Bänder oder Moden angeben</translation>
+    </message>
+    <message>
+        <source>--band: &apos;%1&apos; is not W0,W1[,Z0[,Z1]] (e.g. 10,14 or 10,14,0.05)</source>
+        <translation>--band: &apos;%1&apos; ist nicht W0,W1[,Z0[,Z1]] (z. B. 10,14 oder 10,14,0.05)</translation>
+    </message>
+    <message>
+        <source>--mode WN,ZETA or --band W0,W1 is required for SI</source>
+        <translation>--mode WN,ZETA oder --band W0,W1 ist für SI erforderlich</translation>
     </message>
 </context>
 <context>
@@ -1344,6 +1492,10 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>Pole/zero cancellation</source>
         <translation>Pol-/Nullstellenkompensation</translation>
+    </message>
+    <message>
+        <source>SI (specified insensitivity)</source>
+        <translation>SI (vorgegebene Unempfindlichkeit)</translation>
     </message>
 </context>
 <context>
@@ -1495,6 +1647,38 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>must be from 0 to 0.1 s</source>
         <translation>muss zwischen 0 und 0,1 s liegen</translation>
+    </message>
+    <message>
+        <source>must be an array of {name, min, max, nominal}</source>
+        <translation>muss ein Array aus {name, min, max, nominal} sein</translation>
+    </message>
+    <message>
+        <source>must be an object {name, min, max, nominal}</source>
+        <translation>muss ein Objekt {name, min, max, nominal} sein</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not an uncertain parameter of this rig (one of %2)</source>
+        <translation>&apos;%1&apos; ist kein unsicherer Parameter dieses Prüfstands (einer von %2)</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is declared twice</source>
+        <translation>&apos;%1&apos; ist doppelt angegeben</translation>
+    </message>
+    <message>
+        <source>needs min and max</source>
+        <translation>braucht min und max</translation>
+    </message>
+    <message>
+        <source>min %1 and max %2: need 0 &lt; min &lt;= max</source>
+        <translation>min %1 und max %2: nötig ist 0 &lt; min &lt;= max</translation>
+    </message>
+    <message>
+        <source>%1 is outside [min, max] = [%2, %3]</source>
+        <translation>%1 liegt außerhalb von [min, max] = [%2, %3]</translation>
+    </message>
+    <message>
+        <source>%1 differs from parameters.%2 = %3</source>
+        <translation>%1 weicht von parameters.%2 = %3 ab</translation>
     </message>
 </context>
 <context>

@@ -13,13 +13,15 @@
 namespace posicast::cli {
 namespace {
 
+using study::StudyShaper; // unqualified in signatures below, so that lupdate keeps this file's tr() context
+
 // METHOD[:MODES]: "zvd", "zvd:3" (ZVD on the first three nominal modes).
-study::StudyShaper parseStudyShaper(const QString& text, double ei)
+StudyShaper parseStudyShaper(const QString& text, double ei)
 {
     const QStringList parts = text.split(QLatin1Char(':'));
     if (parts.size() > 2)
         throw UsageError(tr("--method: '%1' is not METHOD[:MODES] (e.g. zvd or zvd:3)").arg(text));
-    study::StudyShaper shaper;
+    StudyShaper shaper;
     shaper.spec.method = parseShaperOption(QStringLiteral("--method"), parts[0]);
     shaper.spec.tolerableVibration = ei;
     if (parts.size() == 2)
@@ -117,7 +119,7 @@ int runRobust(const QStringList& args)
         const int percent = static_cast<int>(100 * done / total);
         if (percent / 10 != lastPercent / 10 && total >= 50) {
             lastPercent = percent;
-            err() << tr("\r%1 of %2 (%3 %)").arg(done).arg(total).arg(percent) << (done == total ? "\n" : "");
+            err() << QStringLiteral("\r%1 / %2 (%3 %)").arg(done).arg(total).arg(percent) << (done == total ? "\n" : "");
             err().flush();
         }
     });
