@@ -37,7 +37,7 @@ find_package(SQLite3 REQUIRED)
 if(POSICAST_FUZZ)
     find_package(Qt6 6.4 REQUIRED COMPONENTS Core SerialPort)
 else()
-    find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts SerialPort Test LinguistTools)
+    find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts SerialPort Svg Test LinguistTools)
 endif()
 qt_standard_project_setup()
 

@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
     cmake ninja-build g++ ccache pkg-config
-    qt6-base-dev libqt6opengl6-dev qt6-charts-dev qt6-serialport-dev
+    qt6-base-dev libqt6opengl6-dev qt6-charts-dev qt6-serialport-dev qt6-svg-dev
     qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools libqt6sql6-sqlite
     libeigen3-dev libsqlite3-dev libmuparser-dev libnlopt-dev libglpk-dev libbenchmark-dev
     libpq-dev postgresql

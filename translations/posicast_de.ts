@@ -2632,6 +2632,10 @@ begonnen %4, veröffentlicht %5
         <source>&amp;Lab library...</source>
         <translation>&amp;Laborbibliothek...</translation>
     </message>
+    <message>
+        <source>&amp;Robustness...</source>
+        <translation>&amp;Robustheit...</translation>
+    </message>
 </context>
 <context>
     <name>posicast::ui::MessageBanner</name>
@@ -2998,6 +3002,137 @@ begonnen %4, veröffentlicht %5
     </message>
 </context>
 <context>
+    <name>posicast::ui::RobustnessWindow</name>
+    <message>
+        <source>Robustness</source>
+        <translation>Robustheit</translation>
+    </message>
+    <message>
+        <source>A rig whose file declares uncertain parameters</source>
+        <translation>Ein Prüfstand, dessen Datei unsichere Parameter angibt</translation>
+    </message>
+    <message>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+    <message>
+        <source>&amp;Run</source>
+        <translation>&amp;Ausführen</translation>
+    </message>
+    <message>
+        <source>Export &amp;PNG...</source>
+        <translation>Als &amp;PNG exportieren...</translation>
+    </message>
+    <message>
+        <source>Export &amp;SVG...</source>
+        <translation>Als &amp;SVG exportieren...</translation>
+    </message>
+    <message>
+        <source>Ri&amp;g:</source>
+        <translation>Prüf&amp;stand:</translation>
+    </message>
+    <message>
+        <source>Sa&amp;mples:</source>
+        <translation>Stich&amp;proben:</translation>
+    </message>
+    <message>
+        <source>S&amp;eed:</source>
+        <translation>Start&amp;wert:</translation>
+    </message>
+    <message>
+        <source>V_&amp;tol:</source>
+        <translation>V_&amp;tol:</translation>
+    </message>
+    <message>
+        <source>Sensitivity on the first mode, the family&apos;s spread shaded</source>
+        <translation>Empfindlichkeit auf der ersten Mode, die Streuung der Familie schattiert</translation>
+    </message>
+    <message>
+        <source>Residual vibration over the samples</source>
+        <translation>Restschwingung über die Stichproben</translation>
+    </message>
+    <message>
+        <source>Shaper:</source>
+        <translation>Shaper:</translation>
+    </message>
+    <message>
+        <source>Sensitivity</source>
+        <translation>Empfindlichkeit</translation>
+    </message>
+    <message>
+        <source>Map</source>
+        <translation>Karte</translation>
+    </message>
+    <message>
+        <source>Histograms</source>
+        <translation>Histogramme</translation>
+    </message>
+    <message>
+        <source>%1: %2 samples of %3 uncertain parameters, seed %4, %5 threads</source>
+        <translation>%1: %2 Stichproben von %3 unsicheren Parametern, Startwert %4, %5 Threads</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Recommended: %1&lt;/b&gt;, the shortest shaper whose p95 residual vibration (%2 %) stays under %3 % over the family; it delays the reference by %4 s.</source>
+        <translation>&lt;b&gt;Empfohlen: %1&lt;/b&gt;, der kürzeste Shaper, dessen p95-Restschwingung (%2 %) über die Familie unter %3 % bleibt; er verzögert die Führungsgröße um %4 s.</translation>
+    </message>
+    <message>
+        <source>No shaper keeps the p95 residual vibration under %1 % over the family.</source>
+        <translation>Kein Shaper hält die p95-Restschwingung über die Familie unter %1 %.</translation>
+    </message>
+    <message>
+        <source>ω [rad/s] (first mode, ζ = %1)</source>
+        <translation>ω [rad/s] (erste Mode, ζ = %1)</translation>
+    </message>
+    <message>
+        <source>residual vibration V [%]</source>
+        <translation>Restschwingung V [%]</translation>
+    </message>
+    <message>
+        <source>family (%1 .. %2 rad/s)</source>
+        <translation>Familie (%1 .. %2 rad/s)</translation>
+    </message>
+    <message>
+        <source>V_tol</source>
+        <translation>V_tol</translation>
+    </message>
+    <message>
+        <source>%1 (%2 s)</source>
+        <translation>%1 (%2 s)</translation>
+    </message>
+    <message>
+        <source>residual vibration V over the first mode [%]</source>
+        <translation>Restschwingung V über die erste Mode [%]</translation>
+    </message>
+    <message>
+        <source>samples</source>
+        <translation>Stichproben</translation>
+    </message>
+    <message>
+        <source>%1: median %2 %, p95 %3 %</source>
+        <translation>%1: Median %2 %, p95 %3 %</translation>
+    </message>
+    <message>
+        <source>Could not write %1</source>
+        <translation>%1 konnte nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <source>Export the view</source>
+        <translation>Die Ansicht exportieren</translation>
+    </message>
+    <message>
+        <source>SVG images (*.svg)</source>
+        <translation>SVG-Bilder (*.svg)</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>PNG-Bilder (*.png)</translation>
+    </message>
+</context>
+<context>
     <name>posicast::ui::SessionBrowser</name>
     <message>
         <source>stopped on error</source>
@@ -3313,6 +3448,14 @@ Experiment %7</translation>
         <source>Sensitivity (designed for ωn = %1 rad/s)</source>
         <translation>Empfindlichkeit (entworfen für ωn = %1 rad/s)</translation>
     </message>
+    <message>
+        <source>Robustness...</source>
+        <translation>Robustheit...</translation>
+    </message>
+    <message>
+        <source>How the shapers hold up over the rig&apos;s uncertain family (Tools ▸ Robustness)</source>
+        <translation>Wie sich die Shaper über die unsichere Familie des Prüfstands halten (Werkzeuge ▸ Robustheit)</translation>
+    </message>
 </context>
 <context>
     <name>posicast::ui::StatsDock</name>
@@ -3510,6 +3653,21 @@ Experiment %7</translation>
     <message>
         <source>n/a</source>
         <translation>k. A.</translation>
+    </message>
+</context>
+<context>
+    <name>posicast::ui::VibrationMap</name>
+    <message>
+        <source>Run the study to see the map.</source>
+        <translation>Die Studie ausführen, um die Karte zu sehen.</translation>
+    </message>
+    <message>
+        <source>frequency error ω/ωn − 1; black: V = V_tol (%1 %); dashed: the family&apos;s spread</source>
+        <translation>Frequenzfehler ω/ωn − 1; schwarz: V = V_tol (%1 %); gestrichelt: die Streuung der Familie</translation>
+    </message>
+    <message>
+        <source>damping ζ</source>
+        <translation>Dämpfung ζ</translation>
     </message>
 </context>
 <context>

@@ -56,6 +56,8 @@ add_library(posicast_ui STATIC
     qft/nichols_chart.hpp
     qft/qft_designer_window.cpp
     qft/qft_designer_window.hpp
+    robustness/robustness_window.cpp
+    robustness/robustness_window.hpp
     sessions/chart_data.cpp
     sessions/chart_data.hpp
     sessions/compare_window.cpp
@@ -71,7 +73,7 @@ add_library(posicast_ui STATIC
 )
 target_include_directories(posicast_ui PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(posicast_ui
-    PUBLIC posicast_workbench posicast_storage posicast_engine posicast_qft posicast_qftio posicast_rig posicast_control
-           Qt6::Widgets Qt6::Charts Qt6::SerialPort
+    PUBLIC posicast_workbench posicast_study posicast_storage posicast_engine posicast_qft posicast_qftio posicast_rig posicast_control
+           Qt6::Widgets Qt6::Charts Qt6::SerialPort Qt6::Svg
     PUBLIC posicast_version)
 posicast_set_warnings(posicast_ui)

@@ -12,6 +12,7 @@
 #include "ui/plots/live_plots.hpp"
 #include "ui/plots/plot_timeline.hpp"
 #include "ui/qft/qft_designer_window.hpp"
+#include "ui/robustness/robustness_window.hpp"
 #include "ui/sessions/lab_browser.hpp"
 #include "ui/sessions/session_browser.hpp"
 
@@ -106,6 +107,7 @@ void MainWindow::createDocks()
 
     connect(m_shapingDock, &ShapingDock::shaperToggled, this, &MainWindow::toggleShaper);
     connect(m_shapingDock, &ShapingDock::shaperDesignRequested, this, &MainWindow::sendShaperDesign);
+    connect(m_shapingDock, &ShapingDock::robustnessRequested, this, &MainWindow::openRobustness);
     connect(m_shapingDock, &ShapingDock::adaptiveToggled, m_workbench, &Workbench::setAdaptive);
     connect(m_shapingDock, &ShapingDock::freezeToggled, this,
             [this](bool frozen) { post(Command::of(frozen ? Kind::Freeze : Kind::Unfreeze)); });
@@ -225,6 +227,8 @@ void MainWindow::createMenus()
     QAction* qft = tools->addAction(tr("&QFT designer..."), this, &MainWindow::openQftDesigner);
     qft->setObjectName(QStringLiteral("actionQftDesigner"));
     qft->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
+    QAction* robustness = tools->addAction(tr("&Robustness..."), this, &MainWindow::openRobustness);
+    robustness->setObjectName(QStringLiteral("actionRobustness"));
 
     QMenu* sessions = menuBar()->addMenu(tr("Sess&ions"));
     sessions->addAction(m_actRecord);
@@ -289,6 +293,17 @@ void MainWindow::resetLayout()
 qft::QftDesignerWindow* MainWindow::qftDesigner() const
 {
     return m_qftDesigner.data();
+}
+
+void MainWindow::openRobustness()
+{
+    if (!m_robustness) {
+        m_robustness = new RobustnessWindow();
+        m_robustness->setAttribute(Qt::WA_DeleteOnClose);
+    }
+    m_robustness->show();
+    m_robustness->raise();
+    m_robustness->activateWindow();
 }
 
 void MainWindow::openQftDesigner()

@@ -23,6 +23,8 @@ class Controller;
 
 namespace posicast::ui {
 
+class RobustnessWindow;
+
 namespace qft {
 class QftDesignerWindow;
 }
@@ -70,6 +72,7 @@ public slots:
     void refresh();   // drain the frames now (the workbench's refresh timer does it 40 times a second)
     void showAbout();
     void openQftDesigner();
+    void openRobustness();
     void openSessionBrowser();
     void openLabBrowser();
     // Sends the designer's G and F to the running rig's outer loop (Tustin at the rig's rate).
@@ -102,6 +105,7 @@ private:
 
     Workbench* m_workbench = nullptr;
     QPointer<qft::QftDesignerWindow> m_qftDesigner;
+    QPointer<RobustnessWindow> m_robustness;
     int m_batchesShown = 0;
     double m_displayedDesignFrequency = 0.0;   // [rad/s] mode the shown impulse sequence was designed for
     double m_displayedDesignDamping = 0.0;

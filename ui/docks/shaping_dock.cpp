@@ -103,6 +103,10 @@ ShapingDock::ShapingDock(QWidget* parent) : QDockWidget(tr("Shaping"), parent)
     m_freeze->setObjectName(QStringLiteral("freezeToggle"));
     m_freeze->setToolTip(tr("Keep estimating but hold the shaper's tuning"));
     connect(m_freeze, &QCheckBox::toggled, this, &ShapingDock::freezeToggled);
+    auto* robustness = new QPushButton(tr("Robustness..."), body);
+    robustness->setObjectName(QStringLiteral("robustnessButton"));
+    robustness->setToolTip(tr("How the shapers hold up over the rig's uncertain family (Tools \u25b8 Robustness)"));
+    connect(robustness, &QPushButton::clicked, this, &ShapingDock::robustnessRequested);
     auto* reset = new QPushButton(tr("Reset estimates"), body);
     reset->setObjectName(QStringLiteral("resetEstimates"));
     connect(reset, &QPushButton::clicked, this, &ShapingDock::resetRequested);
@@ -243,6 +247,7 @@ ShapingDock::ShapingDock(QWidget* parent) : QDockWidget(tr("Shaping"), parent)
     auto* layout = new QVBoxLayout(body);
     layout->addWidget(m_toggle);
     layout->addLayout(form);
+    layout->addWidget(robustness);
     layout->addLayout(adaptRow);
     layout->addLayout(adaptRow2);
     layout->addWidget(readouts);

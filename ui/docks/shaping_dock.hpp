@@ -82,6 +82,7 @@ signals:
     void freezeToggled(bool frozen);
     void resetRequested();
     void postponeRequested(double seconds);
+    void robustnessRequested();           // open Tools > Robustness (the shapers over the rig's family)
 
 private:
     void updateToggleText();
