@@ -16,34 +16,24 @@ std::string compactJson(const QJsonObject& o)
     return QJsonDocument(o).toJson(QJsonDocument::Compact).toStdString();
 }
 
-const char* referenceKind(engine::ReferenceProgram::Kind kind)
-{
-    using K = engine::ReferenceProgram::Kind;
-    switch (kind) {
-    case K::Knob: return "knob";
-    case K::Steps: return "steps";
-    case K::SquareWave: return "square_wave";
-    case K::SetPoints: return "set_points";
-    }
-    return "unknown";
-}
 } // namespace
 
 std::unique_ptr<Recorder> startEngineRecording(const std::string& databasePath, const QString& rigName,
                                                const engine::RigConfig& rig, const engine::ExperimentConfig& experiment,
                                                bool serialDrive, engine::Engine& worker,
-                                               const std::vector<std::string>& tags, Recorder::ErrorCallback onError)
+                                               const std::vector<std::string>& tags, Recorder::ErrorCallback onError,
+                                               RunLength length)
 {
     if (!worker.recorderFrames())
         throw std::logic_error("the engine was made without a recorder queue");
     const std::string path = databasePath.empty() ? defaultDatabasePath() : databasePath;
-    SessionInfo info = describeRun(rigName, rig, experiment, serialDrive);
+    SessionInfo info = describeRun(rigName, rig, experiment, serialDrive, length);
     info.tags = tags;
     const std::string_view method = control::shaperMethodName(experiment.shaper.method);
     auto recorder = std::make_unique<Recorder>(path, info, worker.layout(), *worker.recorderFrames());
     namespace ek = event_kind;
     recorder->addEvent({0, ek::kReferenceProgram,
-                        compactJson({{QStringLiteral("program"), QString::fromLatin1(referenceKind(experiment.reference.kind))}})});
+                        compactJson({{QStringLiteral("program"), QString::fromLatin1(referenceProgramName(experiment.reference.kind))}})});
     recorder->addEvent({0, ek::kShaperToggled, compactJson({{QStringLiteral("on"), experiment.shaper.enabled}})});
     recorder->addEvent({0, ek::kMethodChanged, compactJson({{QStringLiteral("method"), QString::fromLatin1(method.data(), qsizetype(method.size()))}})});
     if (experiment.adaptive.enabled)

@@ -6,6 +6,7 @@
 #include "core/engine/engine.hpp"
 #include "core/engine/experiment.hpp"
 #include "core/storage/recorder.hpp"
+#include "core/storage/what_if.hpp"
 
 #include <QString>
 
@@ -22,7 +23,8 @@ namespace posicast::storage {
 std::unique_ptr<Recorder> startEngineRecording(const std::string& databasePath, const QString& rigName,
                                                const engine::RigConfig& rig, const engine::ExperimentConfig& experiment,
                                                bool serialDrive, engine::Engine& worker,
-                                               const std::vector<std::string>& tags, Recorder::ErrorCallback onError);
+                                               const std::vector<std::string>& tags, Recorder::ErrorCallback onError,
+                                               RunLength length = RunLength::Experiment);
 
 // The worker's timing at the end of a run (docs/engine.md "Timing statistics") as the payload of a
 // "timing" event: ticks, policy, lateness / compute / exchangeWait percentiles [s], missed deadlines,

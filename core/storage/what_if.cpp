@@ -5,6 +5,9 @@
 #include "core/storage/recorder.hpp"
 #include "posicast/version.hpp"
 
+#include "core/engine/modal.hpp"
+
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 
@@ -49,23 +52,110 @@ const char* modeSourceName(engine::ModeSource source)
     return "model";
 }
 
+namespace {
+QJsonArray numbers(const std::vector<double>& values)
+{
+    QJsonArray a;
+    for (double v : values)
+        a.append(v);
+    return a;
+}
+
+// Coefficients in descending powers of s, as written on paper (and as rig files spell them).
+QJsonObject transferFunctionJson(const control::TransferFunction& tf)
+{
+    const auto descending = [](const control::Polynomial& p) {
+        std::vector<double> c(p.ascending().rbegin(), p.ascending().rend());
+        return numbers(c);
+    };
+    return {{QStringLiteral("num"), descending(tf.numerator())}, {QStringLiteral("den"), descending(tf.denominator())}};
+}
+
+const char* referenceKindName(engine::ReferenceProgram::Kind kind)
+{
+    using K = engine::ReferenceProgram::Kind;
+    switch (kind) {
+    case K::Knob: return "knob";
+    case K::Steps: return "steps";
+    case K::SquareWave: return "square_wave";
+    case K::SetPoints: return "set_points";
+    }
+    return "knob";
+}
+
+QJsonObject programJson(const engine::ReferenceProgram& p)
+{
+    using K = engine::ReferenceProgram::Kind;
+    QJsonObject o{{QStringLiteral("kind"), QString::fromLatin1(referenceKindName(p.kind))},
+                  {QStringLiteral("initial"), p.initial}};
+    if (p.kind != K::Knob)
+        o.insert(QStringLiteral("startS"), p.startS);
+    if (p.kind == K::Steps) {
+        o.insert(QStringLiteral("levels"), numbers(p.levels));
+        o.insert(QStringLiteral("intervalS"), p.intervalS);
+        o.insert(QStringLiteral("repeat"), p.repeat);
+    } else if (p.kind == K::SquareWave) {
+        o.insert(QStringLiteral("amplitude"), p.amplitude);
+        o.insert(QStringLiteral("periodS"), p.periodS);
+        o.insert(QStringLiteral("offset"), p.offset);
+    } else if (p.kind == K::SetPoints) {
+        QJsonArray points;
+        for (const auto& [t, v] : p.setPoints)
+            points.append(QJsonArray{t, v});
+        o.insert(QStringLiteral("setPoints"), points);
+    }
+    return o;
+}
+} // namespace
+
+const char* referenceProgramName(engine::ReferenceProgram::Kind kind)
+{
+    return referenceKindName(kind);
+}
+
 SessionInfo describeRun(const QString& rigName, const engine::RigConfig& rig,
-                        const engine::ExperimentConfig& experiment, bool serialDrive)
+                        const engine::ExperimentConfig& experiment, bool serialDrive, RunLength length)
 {
     SessionInfo info;
     info.name = (rigName + QLatin1Char(' ') + experiment.source).toStdString();
     info.rig = rigName.toStdString();
-    info.rigParamsJson = compactJson({{QStringLiteral("source"), rig.source},
-                                      {QStringLiteral("kind"), rig.kind == engine::RigKind::Arm ? QStringLiteral("arm")
-                                                                                                : QStringLiteral("pendulum")},
-                                      {QStringLiteral("drive"), serialDrive ? QStringLiteral("serial") : QStringLiteral("simulation")}});
-    info.experimentJson = compactJson({{QStringLiteral("source"), experiment.source},
-                                       {QStringLiteral("durationS"), experiment.durationS},
-                                       {QStringLiteral("seed"), static_cast<qint64>(experiment.seed)},
-                                       {QStringLiteral("shaper"), QString::fromStdString(std::string(control::shaperMethodName(experiment.shaper.method)))},
-                                       {QStringLiteral("shaperOn"), experiment.shaper.enabled},
-                                       {QStringLiteral("modes"), QString::fromLatin1(modeSourceName(experiment.shaper.modes))},
-                                       {QStringLiteral("adaptive"), experiment.adaptive.enabled}});
+    QJsonObject rigJson{{QStringLiteral("source"), rig.source},
+                        {QStringLiteral("kind"), rig.kind == engine::RigKind::Arm ? QStringLiteral("arm")
+                                                                                  : QStringLiteral("pendulum")},
+                        {QStringLiteral("drive"), serialDrive ? QStringLiteral("serial") : QStringLiteral("simulation")}};
+    if (rig.kind == engine::RigKind::Pendulum)   // the outer loop u = G (F r_shaped - y) the run started with
+        rigJson.insert(QStringLiteral("outerLoop"), QJsonObject{{QStringLiteral("prefilter"), transferFunctionJson(rig.prefilter)},
+                                                                {QStringLiteral("controller"), transferFunctionJson(rig.controller)}});
+    info.rigParamsJson = compactJson(rigJson);
+
+    const engine::ShaperSettings& shaper = experiment.shaper;
+    QJsonObject e{{QStringLiteral("source"), experiment.source},
+                  {QStringLiteral("seed"), static_cast<qint64>(experiment.seed)},
+                  {QStringLiteral("shaper"), QString::fromStdString(std::string(control::shaperMethodName(shaper.method)))},
+                  {QStringLiteral("shaperOn"), shaper.enabled},
+                  {QStringLiteral("modes"), QString::fromLatin1(modeSourceName(shaper.modes))},
+                  {QStringLiteral("adaptive"), experiment.adaptive.enabled},
+                  {QStringLiteral("program"), programJson(experiment.reference)}};
+    if (length == RunLength::UntilStopped)
+        e.insert(QStringLiteral("untilStopped"), true);   // a live run: its length is the recorded one
+    else
+        e.insert(QStringLiteral("durationS"), experiment.durationS);
+    if (shaper.method != control::ShaperMethod::Off) {
+        // The modes the shaper was designed for (an impulse method convolves one sequence per mode).
+        QJsonArray modes;
+        try {
+            for (const control::Mode& m : engine::designModes(rig, shaper))
+                modes.append(QJsonObject{{QStringLiteral("omegaN"), m.naturalFrequency}, {QStringLiteral("zeta"), m.damping}});
+        } catch (const engine::ConfigError&) {
+            // No modes from that source (the arm has no paper modes): the shaper is designed from the estimate.
+        }
+        e.insert(QStringLiteral("shapedModes"), modes);
+        if (shaper.method == control::ShaperMethod::Ei)
+            e.insert(QStringLiteral("eiTolerance"), shaper.eiTolerance);
+    }
+    if (experiment.adaptive.enabled)
+        e.insert(QStringLiteral("adaptiveStartS"), experiment.adaptive.startS);
+    info.experimentJson = compactJson(e);
     info.appVersion = kVersion;
     return info;
 }

@@ -27,11 +27,23 @@ public:
 // "model", "paper", "custom" (as experiment files and the session description spell them).
 const char* modeSourceName(engine::ModeSource source);
 
-// The session description of a run: rig {"source","kind","drive"} and experiment {"source","durationS",
-// "seed","shaper","shaperOn","modes","adaptive"}. serialDrive: the frames came from a serial rig, the rig
-// file is only the model it was designed from.
+// How long a run lasts: its experiment's durationS, or until the operator stops it (a live run, whose
+// durationS is only a bound and is not recorded).
+enum class RunLength { Experiment, UntilStopped };
+
+// The session description of a run. rig: {"source","kind","drive"} and, for a rig with an outer loop,
+// "outerLoop" {"prefilter","controller"} as {"num","den"} in descending powers of s. experiment: {"source",
+// "seed","shaper","shaperOn","modes","adaptive","program"} with "durationS" (or "untilStopped": true),
+// "shapedModes" [{"omegaN","zeta"}, ...] (the modes the shaper was designed for; with a shaper),
+// "eiTolerance" (EI) and "adaptiveStartS" (adaptive). "program" is the reference program: "kind" (knob,
+// steps, square_wave, set_points), "initial", and its own parameters (ReferenceProgram's names).
+// serialDrive: the frames came from a serial rig, the rig file is only the model it was designed from.
 SessionInfo describeRun(const QString& rigName, const engine::RigConfig& rig,
-                        const engine::ExperimentConfig& experiment, bool serialDrive);
+                        const engine::ExperimentConfig& experiment, bool serialDrive,
+                        RunLength length = RunLength::Experiment);
+
+// "knob", "steps", "square_wave", "set_points": how sessions spell a reference program.
+const char* referenceProgramName(engine::ReferenceProgram::Kind kind);
 
 // The recorded reference as set points (ReferenceProgram::Kind::SetPoints): one at every tick where r
 // changes, at time tick / rateHz, holding the recorded value exactly; `initial` is the first sample.

@@ -8,6 +8,9 @@
 #include "core/storage/what_if.hpp"
 #include "tests/storage/recording_fixture.hpp"
 
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -59,6 +62,61 @@ std::vector<double> recorded(const SessionReader& s, const char* name)
 class TestWhatIf : public QObject {
     Q_OBJECT
 private slots:
+    // A live run on the pendulum as the workbench records it: the method with the modes it shapes, the
+    // program with its parameters, the outer loop, and no made-up duration.
+    void aLiveRunIsDescribedCompletely()
+    {
+        const engine::RigConfig rig = engine::loadRigConfig(QStringLiteral("pendulum"));
+        engine::ExperimentConfig e;
+        e.source = QStringLiteral("gui");
+        e.durationS = 86400.0;   // the live run's bound, not its length
+        e.shaper.method = control::ShaperMethod::Zvd;
+        e.shaper.enabled = true;
+        e.shaper.modes = engine::ModeSource::Paper;
+        e.reference.kind = engine::ReferenceProgram::Kind::SquareWave;
+        e.reference.amplitude = 0.5;
+        e.reference.periodS = 8.0;
+        e.reference.startS = 1.0;
+        const SessionInfo info = describeRun(QStringLiteral("pendulum"), rig, e, false, RunLength::UntilStopped);
+        const QJsonObject x = QJsonDocument::fromJson(QByteArray::fromStdString(info.experimentJson)).object();
+        QCOMPARE(x.value(QLatin1String("shaper")).toString(), QStringLiteral("zvd"));
+        QVERIFY(!x.contains(QLatin1String("durationS")));
+        QCOMPARE(x.value(QLatin1String("untilStopped")).toBool(), true);
+        // Seed 001's three modes: 2.83, 6.82, 17.1 rad/s with zeta 0.0935, 0.215, 0.0813.
+        const QJsonArray modes = x.value(QLatin1String("shapedModes")).toArray();
+        QCOMPARE(modes.size(), 3);
+        const double wn[3] = {2.83, 6.82, 17.1};
+        const double zeta[3] = {0.0935, 0.215, 0.0813};
+        for (int i = 0; i < 3; ++i) {
+            QCOMPARE(modes[i].toObject().value(QLatin1String("omegaN")).toDouble(), wn[i]);
+            QCOMPARE(modes[i].toObject().value(QLatin1String("zeta")).toDouble(), zeta[i]);
+        }
+        const QJsonObject program = x.value(QLatin1String("program")).toObject();
+        QCOMPARE(program.value(QLatin1String("kind")).toString(), QStringLiteral("square_wave"));
+        QCOMPARE(program.value(QLatin1String("amplitude")).toDouble(), 0.5);
+        QCOMPARE(program.value(QLatin1String("periodS")).toDouble(), 8.0);
+        QCOMPARE(program.value(QLatin1String("startS")).toDouble(), 1.0);
+        // Seed 001's loop: G = 1955.8 (s + 1.616) / ((s + 17.46)(s + 29.17)), F = 6.0688 / (s + 6.069).
+        const auto near = [](const QJsonArray& a, std::vector<double> b) {   // the rig file rounds to 8 digits
+            if (a.size() != static_cast<qsizetype>(b.size()))
+                return false;
+            for (std::size_t i = 0; i < b.size(); ++i)
+                if (std::abs(a[static_cast<qsizetype>(i)].toDouble() - b[i]) > 1e-7 * std::abs(b[i]))
+                    return false;
+            return true;
+        };
+        const QJsonObject rigJson = QJsonDocument::fromJson(QByteArray::fromStdString(info.rigParamsJson)).object();
+        const QJsonObject g = rigJson.value(QLatin1String("outerLoop")).toObject().value(QLatin1String("controller")).toObject();
+        QVERIFY(near(g.value(QLatin1String("num")).toArray(), {1955.8085, 1955.8085 * 1.616}));
+        QVERIFY(near(g.value(QLatin1String("den")).toArray(), {1.0, 17.46 + 29.17, 17.46 * 29.17}));
+        const QJsonObject f = rigJson.value(QLatin1String("outerLoop")).toObject().value(QLatin1String("prefilter")).toObject();
+        QVERIFY(near(f.value(QLatin1String("den")).toArray(), {1.0, 6.069}));
+        // A file's run keeps its duration.
+        const QJsonObject file = QJsonDocument::fromJson(QByteArray::fromStdString(
+            describeRun(QStringLiteral("pendulum"), rig, e, false).experimentJson)).object();
+        QCOMPARE(file.value(QLatin1String("durationS")).toDouble(), 86400.0);
+    }
+
     void setPointsAtEveryChange()
     {
         // Hand-made r at 500 Hz on ticks 10..15: 0, 0, 0.5, 0.5, 0.25, 0.25.

@@ -113,8 +113,10 @@ void LivePlots::startRun(const engine::FrameLayout& layout, RigTraits traits)
                            {tr("shaped r"), at(ch::kShapedReference), kOrange, Qt::SolidLine},
                            {tr("measured y"), at(ch::kPosition), kBlue, Qt::SolidLine},
                            {tr("payload"), payload, kGreen, Qt::SolidLine}});
+    // The desired acceleration (seed 000 Eq. 19, of the unshaped r) has spikes ten times the measured one:
+    // the axis fits the measured, and the context menu can fit the desired too.
     m_plots[1]->setSeries({{tr("desired"), traits.desiredAcceleration ? at(ch::kDesiredAcceleration) : -1, kOrange,
-                            Qt::DashLine},
+                            Qt::DashLine, false},
                            {tr("measured"), at(ch::kAcceleration), kBlue, Qt::SolidLine}});
     m_plots[2]->setSeries({{tr("A"), at(ch::kEstimateA), kBlue, Qt::SolidLine},
                            {tr("B [s]"), at(ch::kEstimateB), kVermillion, Qt::DashLine}});

@@ -15,9 +15,24 @@ void PlotTimeline::setSampleRate(double hz)
     }
 }
 
+void PlotTimeline::setMaximumWindowSeconds(double seconds)
+{
+    m_maxWindowS = std::max(seconds, kMinWindowS);
+    if (m_windowS > m_maxWindowS)
+        setWindowSeconds(m_maxWindowS);
+}
+
+void PlotTimeline::setTimeOffsetSeconds(double seconds)
+{
+    if (seconds == m_offsetS)
+        return;
+    m_offsetS = seconds;
+    emit viewChanged();
+}
+
 void PlotTimeline::setWindowSeconds(double seconds)
 {
-    seconds = std::clamp(seconds, kMinWindowS, kMaxWindowS);
+    seconds = std::clamp(seconds, kMinWindowS, m_maxWindowS);
     if (seconds == m_windowS)
         return;
     m_windowS = seconds;
@@ -72,7 +87,7 @@ void PlotTimeline::zoom(double factor, std::uint64_t anchorTick)
 {
     pause();
     const double minSpan = std::max(2.0, kMinWindowS * m_rateHz);
-    const double maxSpan = kMaxWindowS * m_rateHz;
+    const double maxSpan = m_maxWindowS * m_rateHz;
     const double newSpan = std::clamp(m_pausedSpan * factor, minSpan, maxSpan);
     const double anchor = static_cast<double>(anchorTick);
     const double begin = m_pausedEnd - m_pausedSpan;

@@ -21,6 +21,15 @@ public:
     void setSampleRate(double hz);
     double sampleRateHz() const { return m_rateHz; }
 
+    // The longest view zoom allows [s] (kMaxWindowS by default; a replay allows its whole session).
+    void setMaximumWindowSeconds(double seconds);
+    double maximumWindowSeconds() const { return m_maxWindowS; }
+
+    // What the time axis calls tick 0 [s]: labels read tick / rate - offset (a comparison aligned at a step).
+    void setTimeOffsetSeconds(double seconds);
+    double timeOffsetSeconds() const { return m_offsetS; }
+    double secondsAt(double tick) const { return tick / m_rateHz - m_offsetS; }
+
     // The window the live view shows [s]; zoom changes the paused view only.
     void setWindowSeconds(double seconds);
     double windowSeconds() const { return m_windowS; }
@@ -60,6 +69,8 @@ private:
     std::uint64_t windowTicks() const;
 
     double m_rateHz = 1000.0;
+    double m_maxWindowS = kMaxWindowS;
+    double m_offsetS = 0.0;
     double m_windowS = 10.0;
     bool m_live = true;
     std::uint64_t m_newestTick = 0;

@@ -3,7 +3,9 @@
 #include "ui/plots/plot_timeline.hpp"
 #include "ui/plots/sample_history.hpp"
 
+#include <QContextMenuEvent>
 #include <QKeyEvent>
+#include <QMenu>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QWheelEvent>
@@ -42,6 +44,7 @@ TimePlot::TimePlot(const SampleHistory* history, PlotTimeline* timeline, QWidget
     setMouseTracking(true);            // the crosshair follows the mouse without a button held
     setAttribute(Qt::WA_OpaquePaintEvent);
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
+    m_placeholder = tr("No data yet: connect a rig and start it.");
     connect(m_timeline, &PlotTimeline::cursorChanged, this, qOverload<>(&QWidget::update));
     connect(m_timeline, &PlotTimeline::viewChanged, this, qOverload<>(&QWidget::update));
 }
@@ -57,6 +60,48 @@ void TimePlot::setSeries(std::vector<PlotSeries> series)
 {
     m_series = std::move(series);
     m_columns.resize(m_series.size());
+    update();
+}
+
+void TimePlot::setSeriesVisible(std::size_t index, bool visible)
+{
+    if (index < m_series.size() && m_series[index].visible != visible) {
+        m_series[index].visible = visible;
+        update();
+    }
+}
+
+void TimePlot::setSeriesInScale(std::size_t index, bool inScale)
+{
+    if (index < m_series.size() && m_series[index].inScale != inScale) {
+        m_series[index].inScale = inScale;
+        update();
+    }
+}
+
+void TimePlot::setMarkers(std::vector<PlotMarker> markers)
+{
+    m_markers = std::move(markers);
+    update();
+}
+
+void TimePlot::setPlaceholderText(const QString& text)
+{
+    m_placeholder = text;
+    update();
+}
+
+void TimePlot::fitToVisibleData()
+{
+    m_manualRange.reset();
+    update();
+}
+
+void TimePlot::setValueRange(double lo, double hi)
+{
+    if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi))
+        return;
+    m_manualRange = std::make_pair(lo, hi);
     update();
 }
 
@@ -128,14 +173,17 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
 
     // Decimate every visible series to the columns (device pixels, so HiDPI stays sharp).
     const auto width = static_cast<std::size_t>(std::max(1.0, std::round(area.width() * painter.device()->devicePixelRatioF())));
+    // The y range: of the visible series that count for the scale, else of every visible one.
     double lo = std::numeric_limits<double>::infinity();
     double hi = -lo;
+    double loAll = lo;
+    double hiAll = hi;
     const bool haveData = m_history && !m_history->empty();
     for (std::size_t s = 0; s < m_series.size(); ++s) {
         const int ch = m_series[s].channel;
         std::vector<PixelColumn>& cols = m_columns[s];
         cols.assign(width, PixelColumn{});
-        if (!haveData || ch < 0 || static_cast<std::size_t>(ch) >= m_history->channelCount())
+        if (!haveData || !m_series[s].visible || ch < 0 || static_cast<std::size_t>(ch) >= m_history->channelCount())
             continue;
         const auto ticks = m_history->ticks();
         const auto values = m_history->channel(static_cast<std::size_t>(ch));
@@ -143,25 +191,40 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
         accumulateMinMax(ticks.newer, values.newer, window, cols);
         for (const PixelColumn& c : cols)
             if (c.count > 0) {
-                lo = std::min(lo, c.min);
-                hi = std::max(hi, c.max);
+                loAll = std::min(loAll, c.min);
+                hiAll = std::max(hiAll, c.max);
+                if (m_series[s].inScale) {
+                    lo = std::min(lo, c.min);
+                    hi = std::max(hi, c.max);
+                }
             }
+    }
+    if (!(lo <= hi)) {
+        lo = loAll;
+        hi = hiAll;
     }
     if (!(lo <= hi)) {
         lo = -1.0;
         hi = 1.0;
     }
-    // A margin, so that a flat line (an estimate at rest) never hides under the frame.
-    const double pad = hi - lo < 1e-9 * std::max(1.0, std::abs(hi)) ? std::max(1e-3, std::abs(hi) * 0.1)
-                                                                     : 0.05 * (hi - lo);
-    lo -= pad;
-    hi += pad;
-    // Snap the range to the grid step so it does not twitch on every refresh.
     const int wantedY = std::max(2, area.height() / 32);
-    const double yStep = niceStep(hi - lo, wantedY);
-    m_yMin = std::floor(lo / yStep) * yStep;
-    m_yMax = std::ceil(hi / yStep) * yStep;
-    if (m_yMax - m_yMin < yStep) m_yMax = m_yMin + yStep;
+    double yStep = 1.0;
+    if (m_manualRange) {
+        m_yMin = m_manualRange->first;
+        m_yMax = m_manualRange->second;
+        yStep = niceStep(m_yMax - m_yMin, wantedY);
+    } else {
+        // A margin, so that a flat line (an estimate at rest) never hides under the frame.
+        const double pad = hi - lo < 1e-9 * std::max(1.0, std::abs(hi)) ? std::max(1e-3, std::abs(hi) * 0.1)
+                                                                         : 0.05 * (hi - lo);
+        lo -= pad;
+        hi += pad;
+        // Snap the range to the grid step so it does not twitch on every refresh.
+        yStep = niceStep(hi - lo, wantedY);
+        m_yMin = std::floor(lo / yStep) * yStep;
+        m_yMax = std::ceil(hi / yStep) * yStep;
+        if (m_yMax - m_yMin < yStep) m_yMax = m_yMin + yStep;
+    }
     const double yScale = area.height() / (m_yMax - m_yMin);
     auto yOf = [&](double v) { return area.bottom() + 1 - (v - m_yMin) * yScale; };
 
@@ -177,7 +240,7 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
     painter.setFont(font());
     const int yDecimals = decimalsFor(yStep);
     m_readoutDecimals = yDecimals + 2;
-    for (double v = m_yMin; v <= m_yMax + yStep * 0.5; v += yStep) {
+    for (double v = std::ceil(m_yMin / yStep - 1e-9) * yStep; v <= m_yMax + yStep * 1e-6; v += yStep) {
         const int y = static_cast<int>(std::round(yOf(v)));
         painter.setPen(QPen(gridColor, 0, Qt::DotLine));
         painter.drawLine(area.left(), y, area.right(), y);
@@ -186,9 +249,8 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
         painter.drawText(QRect(rect.left(), y - fm.height() / 2, area.left() - rect.left() - 4, fm.height()),
                          Qt::AlignRight | Qt::AlignVCenter, label);
     }
-    const double rate = m_timeline->sampleRateHz();
-    const double t0 = static_cast<double>(begin) / rate;
-    const double t1 = static_cast<double>(end) / rate;
+    const double t0 = m_timeline->secondsAt(static_cast<double>(begin));
+    const double t1 = m_timeline->secondsAt(static_cast<double>(end));
     const double xScale = area.width() / (t1 - t0);
     const double tStep = niceStep(t1 - t0, std::max(2, area.width() / 90));
     const int tDecimals = decimalsFor(tStep);
@@ -223,16 +285,27 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
         painter.drawText(QPoint(x + 26, rect.top() + fm.ascent() + 2), m_shadeName);
         x += 26 + fm.horizontalAdvance(m_shadeName) + 14;
     }
-    for (const PlotSeries& s : m_series) {
+    // Hidden series are greyed (a click shows them again); those outside the scale are in italics.
+    m_legendRects.assign(m_series.size(), QRect());
+    for (std::size_t i = 0; i < m_series.size(); ++i) {
+        const PlotSeries& s = m_series[i];
         if (s.channel < 0)
             continue;
         const int y = rect.top() + fm.height() / 2 + 2;
-        painter.setPen(QPen(s.color, 2, s.style));
+        const QColor lineColour = s.visible ? s.color : pal.color(QPalette::Mid);
+        painter.setPen(QPen(lineColour, 2, s.style));
         painter.drawLine(x, y, x + 22, y);
-        painter.setPen(textColor);
+        QFont entryFont = font();
+        entryFont.setItalic(!s.inScale);
+        entryFont.setStrikeOut(!s.visible);
+        painter.setFont(entryFont);
+        painter.setPen(s.visible ? textColor : pal.color(QPalette::PlaceholderText));
         painter.drawText(QPoint(x + 26, rect.top() + fm.ascent() + 2), s.name);
-        x += 26 + fm.horizontalAdvance(s.name) + 14;
+        const int entryWidth = 26 + QFontMetrics(entryFont).horizontalAdvance(s.name);
+        m_legendRects[i] = QRect(x, rect.top(), entryWidth, fm.height() + 4);
+        x += entryWidth + 14;
     }
+    painter.setFont(font());
 
     // The curves, clipped to the plot area.
     painter.save();
@@ -240,7 +313,7 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
     painter.setRenderHint(QPainter::Antialiasing, true);
     for (std::size_t s = 0; s < m_series.size(); ++s) {
         const PlotSeries& series = m_series[s];
-        if (series.channel < 0 || !haveData)
+        if (series.channel < 0 || !series.visible || !haveData)
             continue;
         // One pixel wide (two on HiDPI): the raster engine draws antialiased hairlines on a fast path,
         // ten times faster than a 1.6 px pen (bench/ui/bench_plot_refresh).
@@ -270,12 +343,22 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
         painter.drawPolyline(m_polyline.data(), static_cast<int>(m_polyline.size()));
         m_pointsDrawn += m_polyline.size();
     }
+
+    // Event markers: a dotted line each, in the event's colour.
+    painter.setRenderHint(QPainter::Antialiasing, false);
+    for (const PlotMarker& m : m_markers) {
+        if (m.tick < begin || m.tick >= end)
+            continue;
+        const double mx = area.left() + (m_timeline->secondsAt(static_cast<double>(m.tick)) - t0) * xScale;
+        painter.setPen(QPen(m.colour, 1.5, Qt::DotLine));
+        painter.drawLine(QPointF(mx, area.top()), QPointF(mx, area.bottom()));
+    }
     painter.restore();
 
     // Crosshair and its readout.
     const auto cursor = m_timeline->cursorTick();
     if (cursor && *cursor >= begin && *cursor < end) {
-        const double cx = area.left() + (static_cast<double>(*cursor) / rate - t0) * xScale;
+        const double cx = area.left() + (m_timeline->secondsAt(static_cast<double>(*cursor)) - t0) * xScale;
         painter.setRenderHint(QPainter::Antialiasing, false);
         painter.setPen(QPen(textColor, 0, Qt::DashLine));
         painter.drawLine(QPointF(cx, area.top()), QPointF(cx, area.bottom()));
@@ -299,16 +382,14 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
     }
     if (!haveData) {
         painter.setPen(pal.color(QPalette::PlaceholderText));
-        painter.drawText(area, Qt::AlignCenter, tr("No data yet: connect a rig and start it."));
+        painter.drawText(area, Qt::AlignCenter, m_placeholder);
     }
 }
 
 void TimePlot::drawAllSamples(QPainter& painter, int channel, const QRect& area, std::uint64_t begin,
                               std::uint64_t end)
 {
-    const double rate = m_timeline->sampleRateHz();
-    const double t0 = static_cast<double>(begin) / rate;
-    const double xScale = area.width() / (static_cast<double>(end - begin) / rate);
+    const double xScale = area.width() / static_cast<double>(end - begin);
     const double yScale = area.height() / (m_yMax - m_yMin);
     const auto ticks = m_history->ticks();
     const auto values = m_history->channel(static_cast<std::size_t>(channel));
@@ -317,7 +398,7 @@ void TimePlot::drawAllSamples(QPainter& painter, int channel, const QRect& area,
         const std::uint64_t t = ticks[i];
         if (t < begin || t >= end || !std::isfinite(values[i]))
             continue;
-        m_polyline.emplace_back(area.left() + (static_cast<double>(t) / rate - t0) * xScale,
+        m_polyline.emplace_back(area.left() + static_cast<double>(t - begin) * xScale,
                                 area.bottom() + 1 - (values[i] - m_yMin) * yScale);
     }
     painter.drawPolyline(m_polyline.data(), static_cast<int>(m_polyline.size()));
@@ -333,9 +414,9 @@ QString TimePlot::readoutText() const
     const auto index = static_cast<std::size_t>(i);
     const std::uint64_t tick = m_history->ticks()[index];
     QStringList lines;
-    lines << tr("t = %1 s").arg(static_cast<double>(tick) / m_timeline->sampleRateHz(), 0, 'f', 3);
+    lines << tr("t = %1 s").arg(m_timeline->secondsAt(static_cast<double>(tick)), 0, 'f', 3);
     for (const PlotSeries& s : m_series) {
-        if (s.channel < 0 || static_cast<std::size_t>(s.channel) >= m_history->channelCount())
+        if (s.channel < 0 || !s.visible || static_cast<std::size_t>(s.channel) >= m_history->channelCount())
             continue;
         double v = m_history->channel(static_cast<std::size_t>(s.channel))[index];
         if (std::abs(v) < 0.5 * std::pow(10.0, -m_readoutDecimals))
@@ -369,6 +450,11 @@ void TimePlot::mouseMoveEvent(QMouseEvent* event)
 void TimePlot::mousePressEvent(QMouseEvent* event)
 {
     if (event->button() == Qt::LeftButton) {
+        for (std::size_t i = 0; i < m_legendRects.size(); ++i)
+            if (m_legendRects[i].contains(event->position().toPoint())) {
+                setSeriesVisible(i, !m_series[i].visible);
+                return;
+            }
         m_dragging = true;
         m_dragStartX = event->position().x();
         setCursor(Qt::ClosedHandCursor);
@@ -383,13 +469,30 @@ void TimePlot::mouseReleaseEvent(QMouseEvent* event)
     }
 }
 
-void TimePlot::mouseDoubleClickEvent(QMouseEvent*) { m_timeline->goLive(); }
+void TimePlot::mouseDoubleClickEvent(QMouseEvent*)
+{
+    m_timeline->goLive();
+    fitToVisibleData();
+}
 
 void TimePlot::wheelEvent(QWheelEvent* event)
 {
-    const double steps = event->angleDelta().y() / 120.0;
+    // Some platforms turn a Shift+wheel into a horizontal one.
+    const QPoint delta = event->angleDelta();
+    const double steps = (delta.y() != 0 ? delta.y() : delta.x()) / 120.0;
     if (steps == 0.0)
         return;
+    if (event->modifiers() & Qt::ShiftModifier) {
+        // The y axis about the value under the mouse.
+        const double factor = std::pow(0.8, steps);
+        const double fraction = m_lastArea.height() > 0
+                                    ? std::clamp((m_lastArea.bottom() + 1 - event->position().y()) / m_lastArea.height(), 0.0, 1.0)
+                                    : 0.5;
+        const double anchor = m_yMin + fraction * (m_yMax - m_yMin);
+        setValueRange(anchor - (anchor - m_yMin) * factor, anchor + (m_yMax - anchor) * factor);
+        event->accept();
+        return;
+    }
     m_timeline->zoom(std::pow(0.8, steps), static_cast<std::uint64_t>(std::llround(tickAt(event->position().x()))));
     event->accept();
 }
@@ -405,11 +508,37 @@ void TimePlot::keyPressEvent(QKeyEvent* event)
     case Qt::Key_Equal: m_timeline->zoom(0.8, centre); break;
     case Qt::Key_Minus: m_timeline->zoom(1.25, centre); break;
     case Qt::Key_End: m_timeline->goLive(); break;
+    case Qt::Key_Home: fitToVisibleData(); break;
     default: QWidget::keyPressEvent(event); return;
     }
     event->accept();
 }
 
 void TimePlot::leaveEvent(QEvent*) { m_timeline->clearCursor(); }
+
+void TimePlot::contextMenuEvent(QContextMenuEvent* event)
+{
+    QMenu menu(this);
+    QAction* fit = menu.addAction(tr("&Fit to visible data"), this, &TimePlot::fitToVisibleData);
+    fit->setShortcut(Qt::Key_Home);
+    fit->setEnabled(!isFittedToData());
+    menu.addSection(tr("Shown"));
+    for (std::size_t i = 0; i < m_series.size(); ++i) {
+        if (m_series[i].channel < 0)
+            continue;
+        QAction* shown = menu.addAction(m_series[i].name, this, [this, i](bool on) { setSeriesVisible(i, on); });
+        shown->setCheckable(true);
+        shown->setChecked(m_series[i].visible);
+    }
+    menu.addSection(tr("Fitted to the scale"));
+    for (std::size_t i = 0; i < m_series.size(); ++i) {
+        if (m_series[i].channel < 0)
+            continue;
+        QAction* scaled = menu.addAction(m_series[i].name, this, [this, i](bool on) { setSeriesInScale(i, on); });
+        scaled->setCheckable(true);
+        scaled->setChecked(m_series[i].inScale);
+    }
+    menu.exec(event->globalPos());
+}
 
 } // namespace posicast::ui

@@ -3,7 +3,10 @@
 // the shared PlotTimeline says. Each refresh decimates every series to the plot's pixel columns (min/max,
 // ui/plots/decimation.hpp), so its cost depends on the width, not on how many samples the window holds.
 // The mouse and keyboard zoom (wheel, +/-), pan (drag, arrows) and read values (crosshair) on the shared
-// timeline; double-click or End returns to live.
+// timeline; double-click or End returns to live. The y axis fits the visible data of the series that count
+// for the scale (the context menu and the legend choose them), or the range the user zoomed it to
+// (Shift+wheel); Home or "Fit to visible data" fits it again. The live plots and the replay and comparison
+// windows all draw with this one component.
 
 #include "ui/plots/decimation.hpp"
 
@@ -12,6 +15,8 @@
 #include <QString>
 #include <QWidget>
 
+#include <optional>
+#include <utility>
 #include <vector>
 
 namespace posicast::ui {
@@ -24,6 +29,14 @@ struct PlotSeries {
     int channel = -1;                   // index in the frame; -1: this rig does not have it (hidden)
     QColor color;
     Qt::PenStyle style = Qt::SolidLine;
+    bool inScale = true;   // counts for the y range fitted to the data (off: it may run off the axis)
+    bool visible = true;   // drawn; clicking its legend entry toggles it
+};
+
+// A vertical line at a tick (an event: shaper toggled, emergency stop, ...).
+struct PlotMarker {
+    std::uint64_t tick = 0;
+    QColor colour;
 };
 
 class TimePlot : public QWidget {
@@ -35,6 +48,17 @@ public:
     void setUnit(const QString& unit) { m_unit = unit; update(); }
     void setSeries(std::vector<PlotSeries> series);
     const std::vector<PlotSeries>& series() const { return m_series; }
+    void setSeriesVisible(std::size_t index, bool visible);
+    void setSeriesInScale(std::size_t index, bool inScale);
+    void setMarkers(std::vector<PlotMarker> markers);
+    const std::vector<PlotMarker>& markers() const { return m_markers; }
+    // What the plot says while the history is empty.
+    void setPlaceholderText(const QString& text);
+
+    // The y axis: fitted to the visible data (the default), or a fixed range [lo, hi] (hi > lo).
+    void fitToVisibleData();
+    void setValueRange(double lo, double hi);
+    bool isFittedToData() const { return !m_manualRange; }
 
     // Shade the background where frames carry flag (e.g. kShaperOn), and name it in the legend.
     void setShading(std::uint32_t flag, const QColor& colour, const QString& name);
@@ -64,6 +88,7 @@ protected:
     void wheelEvent(QWheelEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
     void leaveEvent(QEvent* event) override;
+    void contextMenuEvent(QContextMenuEvent* event) override;
 
 private:
     QRect plotArea(const QRect& rect) const;      // where the curves go, inside the axes
@@ -81,6 +106,10 @@ private:
     std::uint32_t m_shadeFlag = 0;
     QColor m_shadeColour;
     QString m_shadeName;
+    std::vector<PlotMarker> m_markers;
+    QString m_placeholder;
+    std::optional<std::pair<double, double>> m_manualRange;   // [lo, hi] the user zoomed the y axis to
+    std::vector<QRect> m_legendRects;                         // per series, where its legend entry was drawn
 
     // Scratch buffers reused by every paint, so a refresh does not allocate once they have grown.
     std::vector<std::vector<PixelColumn>> m_columns;

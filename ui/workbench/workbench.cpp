@@ -496,7 +496,8 @@ void Workbench::startRecording(const engine::ExperimentConfig& experiment)
                     if (self)
                         emit self->problem(tr("Recording stopped: %1. What was written is kept.").arg(text));
                 }, Qt::QueuedConnection);
-            });
+            },
+            storage::RunLength::UntilStopped);
     } catch (const std::exception& e) {
         emit problem(tr("Cannot record: %1. The run goes on unrecorded.").arg(QString::fromUtf8(e.what())));
     }
