@@ -56,8 +56,6 @@ add_library(posicast_ui STATIC
     qft/nichols_chart.hpp
     qft/qft_designer_window.cpp
     qft/qft_designer_window.hpp
-    sessions/chart_data.cpp
-    sessions/chart_data.hpp
     sessions/compare_window.cpp
     sessions/compare_window.hpp
     sessions/filter_controls.cpp
@@ -68,6 +66,10 @@ add_library(posicast_ui STATIC
     sessions/replay_window.hpp
     sessions/session_browser.cpp
     sessions/session_browser.hpp
+    sessions/session_export.cpp
+    sessions/session_export.hpp
+    sessions/session_summary.cpp
+    sessions/session_summary.hpp
 )
 target_include_directories(posicast_ui PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(posicast_ui

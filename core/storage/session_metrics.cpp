@@ -3,6 +3,8 @@
 #include "core/engine/frame.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace posicast::storage {
 
@@ -25,7 +27,10 @@ control::ResponseMetrics sessionMetrics(const SessionReader& session, const Metr
     if (window.accelerationFilter && !acceleration.empty())
         acceleration = control::zeroPhaseFilter(*window.accelerationFilter, acceleration);
     const std::vector<double> reference = values(engine::channel::kReference);
-    const std::vector<double> output = values(measuredChannel(session));
+    const std::string measured = window.measured.empty() ? measuredChannel(session) : window.measured;
+    if (session.signalIndex(measured) < 0)
+        throw std::invalid_argument("session " + std::to_string(session.summary().id) + " has no channel '" + measured + "' to measure");
+    const std::vector<double> output = values(measured.c_str());
     const std::vector<double> shaped = values(engine::channel::kShapedReference);
     const std::size_t n = std::min(reference.size(), output.size());
     return control::responseMetrics({std::span(reference).first(n), std::span(output).first(n), shaped, acceleration},

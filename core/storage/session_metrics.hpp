@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 
 namespace posicast::storage {
 
@@ -17,6 +18,7 @@ struct MetricsWindow {
     std::int64_t toTick = 0;    // exclusive; <= fromTick means to the end
     control::MetricOptions options;
     std::optional<control::Sos> accelerationFilter; // zero-phase filtered before the acceleration metrics
+    std::string measured;       // the channel whose steps are measured; empty: measuredChannel(session)
 };
 
 // The channel whose steps are measured: what the operator positions ("out"; "y" in sessions that have no

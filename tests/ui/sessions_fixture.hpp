@@ -4,10 +4,14 @@
 // through a ZV shaper (A = [1, K] / (1 + K) at [0, pi / wd]). y and y'' are the closed-form step
 // responses, superposed; the tip acceleration is y'' * 0.38 m / 9.81 m/s^2 [g] plus a small known noise.
 
+#include "core/engine/engine.hpp"
+#include "core/engine/pipeline.hpp"
+#include "core/storage/engine_recording.hpp"
 #include "core/storage/recorder.hpp"
 
 #include <cmath>
 #include <numbers>
+#include <chrono>
 #include <thread>
 
 namespace posicast::ui::testing {
@@ -112,6 +116,33 @@ inline std::int64_t recordStep(const std::string& path, const std::string& name,
     }
     recorder.stop();
     return recorder.sessionId();
+}
+
+// The simulated pendulum on its demonstration (square wave, seed 001's three modes, multi-mode ZVD), durationS
+// long, as fast as the machine goes, recorded as the workbench records a live run. Returns the session id.
+inline std::int64_t recordPendulum(const std::string& path, double durationS, bool shaperOn)
+{
+    const engine::RigConfig rig = engine::loadRigConfig(QStringLiteral("pendulum"));
+    engine::ExperimentConfig e = engine::loadExperimentConfig(QStringLiteral("builtin:pendulum-square-zvd"));
+    e.durationS = durationS;
+    e.shaper.enabled = shaperOn;
+    engine::EngineOptions options;
+    options.pacing = engine::Pacing::AsFastAsPossible;
+    options.recorderQueueCapacity = 1 << 14;
+    engine::Engine worker(std::make_unique<engine::Pipeline>(rig, e), options);
+    auto recorder = storage::startEngineRecording(path, QStringLiteral("pendulum"), rig, e, false, worker,
+                                                  {shaperOn ? "zvd" : "unshaped"}, {}, storage::RunLength::UntilStopped);
+    worker.start();
+    engine::Frame f;
+    while (worker.isRunning())
+        if (!worker.uiFrames().pop(f))
+            std::this_thread::sleep_for(std::chrono::microseconds(200));
+    worker.waitUntilFinished();
+    while (worker.uiFrames().pop(f)) {
+    }
+    storage::recordTiming(*recorder, worker.statistics());
+    recorder->stop();
+    return recorder->sessionId();
 }
 
 } // namespace posicast::ui::testing

@@ -1,8 +1,13 @@
-// The replay and comparison windows on recorded step tests (tests/ui/sessions_fixture.hpp): the charts show
+// The replay and comparison windows on recorded step tests (tests/ui/sessions_fixture.hpp): the plots show
 // the recorded samples of the window ending at the playhead, events are marked, playing advances and
-// stops at the end, the zero-phase filter removes the noise without delaying the signal, and the
-// comparison's metrics match the closed forms of the simulated mode.
+// stops at the end, the zero-phase filter removes the noise without delaying the signal and is drawn over
+// the raw trace, and the comparison's metrics match the closed forms of the simulated mode. On a recorded
+// pendulum run: the payload is plotted, every axis has its unit, the export writes valid CSV and MAT files,
+// the summary says what ran, and Compare measures the payload and names the sessions.
 #include "tests/storage/library_tools.hpp"
+#include "tests/storage/mat_reader.hpp"
+#include "ui/plots/plot_timeline.hpp"
+#include "ui/plots/time_plot.hpp"
 #include "tests/ui/sessions_fixture.hpp"
 #include "ui/sessions/compare_window.hpp"
 #include "ui/sessions/filter_controls.hpp"
@@ -13,7 +18,9 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QLabel>
-#include <QLineSeries>
+#include <QImage>
+#include <QPainter>
+#include <QSlider>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -28,7 +35,7 @@ class TestSessionsReplay : public QObject {
     Q_OBJECT
     QTemporaryDir m_dir;
     QString m_db;
-    std::int64_t m_unshaped = 0, m_shaped = 0;
+    std::int64_t m_unshaped = 0, m_shaped = 0, m_pendulumOff = 0, m_pendulumZvd = 0;
 
 private slots:
     void initTestCase()
@@ -36,6 +43,8 @@ private slots:
         m_db = m_dir.filePath(QStringLiteral("lib.posicast"));
         m_unshaped = fx::recordStep(m_db.toStdString(), "unshaped step", false);
         m_shaped = fx::recordStep(m_db.toStdString(), "ZV step", true);
+        m_pendulumOff = fx::recordPendulum(m_db.toStdString(), 6.0, false);
+        m_pendulumZvd = fx::recordPendulum(m_db.toStdString(), 6.0, true);
     }
 
     void chartsShowTheWindowEndingAtThePlayhead()
@@ -46,9 +55,10 @@ private slots:
         w.setWindowS(2.0);
         w.seek(3.0);
         QCOMPARE(w.playheadS(), 3.0);
-        const QList<QPointF> y = w.series(QStringLiteral("y"))->points();
-        QCOMPARE(y.size(), 2001); // ticks 1000..3000: few enough to draw every sample
-        QCOMPARE(y.front().x(), 1.0);
+        // The view ends just after the playhead's tick: ticks 1001..3000.
+        const QList<QPointF> y = w.shownPoints(QStringLiteral("y"));
+        QCOMPARE(y.size(), 2000);
+        QCOMPARE(y.front().x(), 1.001);
         QCOMPARE(y.back().x(), 3.0);
         for (const QPointF& p : y) {
             const auto tick = static_cast<std::uint64_t>(std::lround(p.x() * fx::kRateHz));
@@ -57,8 +67,12 @@ private slots:
         QCOMPARE(w.eventMarkersShown(), 1); // the note at 2.5 s
         w.seek(0.4);
         QCOMPARE(w.eventMarkersShown(), 2); // the reference program and the shaper toggle at 0 s
-        w.setWindowS(0.0);                  // whole session
-        QVERIFY(w.series(QStringLiteral("acc"))->points().size() <= 2 * 1200);
+        w.setWindowS(0.0);                  // whole session: every sample loaded, at most 4 points a column drawn
+        QCOMPARE(w.shownPoints(QStringLiteral("acc")).size(), 6000);
+        QImage image(800, 200, QImage::Format_ARGB32_Premultiplied);
+        QPainter painter(&image);
+        w.plotOf(QStringLiteral("acc"))->paintPlot(painter, image.rect());
+        QVERIFY(w.plotOf(QStringLiteral("acc"))->pointsDrawn() <= 4 * 800);
         w.seek(100.0);
         QCOMPARE(w.playheadS(), 6.0);
     }
@@ -92,7 +106,7 @@ private slots:
         w.seek(3.0);
         const auto errorToClean = [&] {
             double sum = 0;
-            const QList<QPointF> acc = w.series(QStringLiteral("acc"))->points();
+            const QList<QPointF> acc = w.shownPoints(QStringLiteral("acc"), w.filterControls()->isOn());
             for (const QPointF& p : acc) {
                 const auto tick = static_cast<std::uint64_t>(std::lround(p.x() * fx::kRateHz));
                 sum += std::pow(p.y() - fx::sampleAt(tick, false).accCleanG, 2);
@@ -104,6 +118,13 @@ private slots:
         QVERIFY2(std::abs(raw - fx::kNoiseG / std::sqrt(3.0)) < 0.1 * fx::kNoiseG, qPrintable(QString::number(raw)));
         w.filterControls()->setFilter(true, 5, 50.0);
         const double filtered = errorToClean();
+        // The raw trace stays under the filtered one, and is still the raw one.
+        QCOMPARE(w.shownPoints(QStringLiteral("acc")).size(), w.shownPoints(QStringLiteral("acc"), true).size());
+        QStringList names;
+        for (const PlotSeries& series : w.plotOf(QStringLiteral("acc"))->series())
+            names << series.name;
+        QVERIFY2(names.filter(QStringLiteral("(raw)")).size() == 1 && names.filter(QStringLiteral("(filtered)")).size() == 1,
+                 qPrintable(names.join(QStringLiteral(", "))));
         // 50 Hz keeps the 2 Hz mode and passes ~10 % of the white noise's band (its power ~ 0.1): a phase lag
         // of even one sample at 2 Hz would leave ~0.0035 g of error, more than the noise.
         QVERIFY2(filtered < 0.45 * raw, qPrintable(QStringLiteral("%1 vs %2").arg(filtered).arg(raw)));
@@ -131,6 +152,129 @@ private slots:
         QCOMPARE(table->verticalHeaderItem(1)->text(), QStringLiteral("Settling time (3 % band) [s]"));
         QCOMPARE(table->item(1, 0)->text(), QStringLiteral("not settled")); // 4 / (zeta wn) = 6.4 s > the record
         QVERIFY(table->item(4, 2)->text().toDouble() < 0.5); // RMS ratio B / A
+    }
+
+    void aClickOnTheSliderJumpsThere()
+    {
+        ReplayWindow w(m_db, m_unshaped);
+        w.resize(1280, 800);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.seek(0.5);
+        QSlider* slider = w.slider();
+        // At three quarters of the groove: 4.5 s of 6 s, to within the handle's width.
+        QTest::mouseClick(slider, Qt::LeftButton, {}, QPoint(slider->width() * 3 / 4, slider->height() / 2));
+        const double handleS = 6.0 * 40.0 / slider->width();
+        QVERIFY2(std::abs(w.playheadS() - 4.5) < handleS, qPrintable(QString::number(w.playheadS())));
+    }
+
+    void thePendulumReplaysEveryChannelWithUnits()
+    {
+        ReplayWindow w(m_db, m_pendulumZvd);
+        QVERIFY2(w.isValid(), qPrintable(w.errorText()));
+        w.setWindowS(5.0);
+        w.seek(6.0);
+        // The payload on the position plot, with the slider, in metres.
+        TimePlot* position = w.plotOf(QStringLiteral("out"));
+        QVERIFY(position && position == w.plotOf(QStringLiteral("y")));
+        QVERIFY(position->isVisibleTo(&w));
+        bool payload = false;
+        for (const PlotSeries& s : position->series())
+            payload = payload || (s.name == QStringLiteral("payload position") && s.visible && s.channel >= 0);
+        QVERIFY(payload);
+        QCOMPARE(position->property("mixedUnits").toBool(), false);
+        QVERIFY(!w.shownPoints(QStringLiteral("out")).isEmpty());
+        // After the step at 1 s the payload moves towards 0.3 m.
+        QVERIFY(w.shownPoints(QStringLiteral("out")).back().y() > 0.1);
+        // Every recorded channel has a plot, and every plot an axis unit.
+        for (const char* channel : {"r", "r_shaped", "u", "y", "acc", "acc_desired", "A", "B", "wn", "zeta", "T", "K1",
+                                    "theta1", "theta2", "force"})
+            QVERIFY2(w.plotOf(QString::fromLatin1(channel)), channel);
+        for (TimePlot* p : w.plots())
+            QVERIFY2(!p->accessibleName().isEmpty() && p->property("mixedUnits").isValid(), qPrintable(p->accessibleName()));
+        QImage image(800, 200, QImage::Format_ARGB32_Premultiplied);
+        for (TimePlot* p : w.plots()) {
+            QPainter painter(&image);
+            p->paintPlot(painter, image.rect());
+        }
+        QCOMPARE(w.plotOf(QStringLiteral("acc"))->property("mixedUnits").toBool(), false);
+        // The desired acceleration does not set the acceleration axis.
+        for (const PlotSeries& s : w.plotOf(QStringLiteral("acc"))->series())
+            QCOMPARE(s.inScale, s.name != QStringLiteral("desired acceleration"));
+        // Hidden channels can be shown.
+        TimePlot* angles = w.plotOf(QStringLiteral("theta1"));
+        QVERIFY(!angles->isVisibleTo(&w));
+        w.setChannelShown(QStringLiteral("theta1"), true);
+        QVERIFY(angles->isVisibleTo(&w));
+    }
+
+    void theSummarySaysWhatRan()
+    {
+        ReplayWindow w(m_db, m_pendulumZvd);
+        const QString text = w.summaryHtml();
+        // builtin:pendulum-square-zvd: ZVD on the three model modes, square wave of 0.3 m, period 40 s, from 1 s.
+        QVERIFY2(text.contains(QStringLiteral("ZVD on 3 modes")), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("square wave 0 + 0.3, period 40 s, from 1 s")), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("G(s) = (1956 s + 3161) / (s<sup>2</sup> + 46.63 s + 509.3)")), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("until stopped")), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("wake-up lateness")), qPrintable(text));
+        QVERIFY2(!text.contains(QStringLiteral("86400")), qPrintable(text));
+    }
+
+    void exportWritesCsvAndMat()
+    {
+        ReplayWindow w(m_db, m_pendulumZvd);
+        QTemporaryDir dir;
+        const QString csv = dir.filePath(QStringLiteral("run.csv"));
+        QCOMPARE(w.exportTo(csv), QString());
+        QFile csvFile(csv);
+        QVERIFY(csvFile.open(QIODevice::ReadOnly));
+        const QList<QByteArray> lines = csvFile.readAll().split('\n');
+        QVERIFY2(lines.front().startsWith("tick,t [s],r [m],"), lines.front().constData());
+        QVERIFY(lines.front().contains(",out [m],"));
+        // One row per recorded frame: 6 s at 1 kHz, a header, and the last line's newline.
+        QCOMPARE(lines.size(), 6000 + 2);
+        const QString mat = dir.filePath(QStringLiteral("run.mat"));
+        QCOMPARE(w.exportTo(mat), QString());
+        QFile matFile(mat);
+        QVERIFY(matFile.open(QIODevice::ReadOnly));
+        const auto vars = posicast::storage::testing::parseMat(matFile.readAll());
+        QVERIFY2(!vars.empty(), "not a well-formed level-5 MAT-file");
+        QCOMPARE(vars.at("out").rows, 6000u);
+        QCOMPARE(vars.at("t").values.at(1000), 1.0);
+        // A file that cannot be written is an error naming it; nothing is left behind.
+        const QString bad = dir.filePath(QStringLiteral("no/such/dir/run.csv"));
+        QVERIFY2(w.exportTo(bad).contains(QStringLiteral("no/such/dir")), qPrintable(w.exportTo(bad)));
+    }
+
+    void comparisonNamesTheSessionsAndMeasuresThePayload()
+    {
+        CompareWindow w(m_db, m_pendulumOff, m_pendulumZvd);
+        QVERIFY2(w.isValid(), qPrintable(w.errorText()));
+        QCOMPARE(w.measuredChannel(), QStringLiteral("out"));
+        QVERIFY2(w.legendA().startsWith(QStringLiteral("A: pendulum builtin:pendulum-square-zvd (#%1, ").arg(m_pendulumOff)),
+                 qPrintable(w.legendA()));
+        QVERIFY(w.legendB().contains(QStringLiteral("#%1").arg(m_pendulumZvd)));
+        QCOMPARE(w.metricsTable()->horizontalHeaderItem(0)->text(), w.legendA());
+        QStringList legends;
+        for (const PlotSeries& s : w.plots().front()->series())
+            legends << s.name;
+        QVERIFY(legends.contains(w.legendA()) && legends.contains(w.legendB()));
+        QString title;
+        for (const QLabel* label : w.findChildren<QLabel*>())
+            if (label->text().startsWith(QStringLiteral("The first step")))
+                title = label->text();
+        QVERIFY2(title.contains(QStringLiteral("payload position")) && title.contains(QStringLiteral("±3 %")), qPrintable(title));
+        // The 0.3 m step on the payload: unshaped it overshoots, the ZVD shaper on the three modes leaves
+        // less than a fifth of it (seed 001 Fig. 10).
+        QVERIFY(w.metricsA().firstStep() && w.metricsB().firstStep());
+        const double unshaped = w.metricsA().firstStep()->overshoot;
+        const double shaped = w.metricsB().firstStep()->overshoot;
+        QVERIFY2(unshaped > 0.05 && shaped < 0.2 * unshaped, qPrintable(QStringLiteral("%1 %2").arg(unshaped).arg(shaped)));
+        // Measuring the slider instead changes the numbers.
+        w.setMeasuredChannel(QStringLiteral("y"));
+        QCOMPARE(w.measuredChannel(), QStringLiteral("y"));
+        QVERIFY(w.metricsA().firstStep()->overshoot != unshaped);
     }
 
     void unreadableFilesShowTheReason()
@@ -165,7 +309,7 @@ private slots:
                 status = label->text();
         QVERIFY2(status.contains(QStringLiteral("signal 'y', ticks ")), qPrintable(status));
         QVERIFY2(status.contains(QStringLiteral(" s): checksum mismatch")), qPrintable(status));
-        QVERIFY(!w.series(QStringLiteral("acc"))->points().isEmpty()); // the other signals are drawn
+        QVERIFY(!w.shownPoints(QStringLiteral("acc")).isEmpty()); // the other signals are drawn
     }
 
     // Not a check: with POSICAST_SCREENSHOT_SECONDS=N (under a real display), shows each window for N s
@@ -185,6 +329,13 @@ private slots:
             QTest::qWait(seconds * 1000);
             w.hide();
         };
+        ReplayWindow pendulum(m_db, m_pendulumZvd);
+        pendulum.setWindowS(0.0);
+        pendulum.seek(6.0);
+        pendulum.filterControls()->setFilter(true, 5, 50.0);
+        show(pendulum, "replay_pendulum");
+        CompareWindow comparePendulum(m_db, m_pendulumOff, m_pendulumZvd);
+        show(comparePendulum, "compare_pendulum");
         ReplayWindow replay(m_db, m_unshaped);
         replay.setWindowS(5.0);
         replay.seek(5.0);

@@ -79,6 +79,49 @@ private slots:
         QVERIFY2(text.contains(QStringLiteral("= -0.3")), qPrintable(text));
         QVERIFY2(!text.contains(QStringLiteral("= 2470")), qPrintable(text));
     }
+    // Measured +-0.7 under desired +-7 spikes: the axis fits the series that count for the scale, a hidden
+    // series counts for nothing, Shift+wheel fixes a range and "fit to visible data" fits again.
+    void theAxisFitsTheSeriesInScale()
+    {
+        posicast::engine::FrameLayout layout{1000.0, {{"acc", "g", "measured"}, {"acc_desired", "g", "desired"}}};
+        SampleHistory history(2000, 2);
+        for (std::uint64_t k = 0; k < 2000; ++k) {
+            posicast::engine::Frame f;
+            f.tick = k;
+            f.channelCount = 2;
+            f.values[0] = k % 2 == 0 ? 0.7 : -0.7;
+            f.values[1] = k == 1000 ? 7.0 : k == 1001 ? -7.0 : 0.0;
+            history.append(f);
+        }
+        PlotTimeline timeline;
+        timeline.setWindowSeconds(2.0);
+        timeline.setNewestTick(1999);
+        TimePlot plot(&history, &timeline);
+        plot.setSeries({{"measured", 0, Qt::blue, Qt::SolidLine, true}, {"desired", 1, Qt::red, Qt::DashLine, false}});
+        QImage image(600, 200, QImage::Format_ARGB32_Premultiplied);
+        const auto paint = [&] {
+            QPainter painter(&image);
+            plot.paintPlot(painter, image.rect());
+        };
+        paint();
+        // 0.7 plus the 5 % margin (0.07) is 0.77, snapped up to the grid: below 1, far below 7.
+        QVERIFY2(plot.shownMax() >= 0.7 && plot.shownMax() < 1.0, qPrintable(QString::number(plot.shownMax())));
+        plot.setSeriesInScale(1, true);
+        paint();
+        QVERIFY(plot.shownMax() >= 7.0 && plot.shownMin() <= -7.0);
+        plot.setSeriesVisible(1, false);   // hidden: not drawn, not in the scale
+        paint();
+        QVERIFY(plot.shownMax() < 1.0);
+        plot.setValueRange(-0.25, 0.5);
+        paint();
+        QVERIFY(!plot.isFittedToData());
+        QCOMPARE(plot.shownMin(), -0.25);
+        QCOMPARE(plot.shownMax(), 0.5);
+        plot.fitToVisibleData();
+        paint();
+        QVERIFY(plot.isFittedToData() && plot.shownMax() >= 0.7 && plot.shownMax() < 1.0);
+    }
+
     void rangeCoversTheDataAndDecimationBoundsThePoints()
     {
         posicast::engine::FrameLayout layout{1000.0, {{"y", "rad", "position"}}};

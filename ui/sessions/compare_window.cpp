@@ -1,16 +1,17 @@
 #include "ui/sessions/compare_window.hpp"
 
 #include "core/engine/frame.hpp"
+#include "ui/plots/plot_timeline.hpp"
+#include "ui/plots/time_plot.hpp"
 #include "ui/sessions/filter_controls.hpp"
+#include "ui/sessions/session_summary.hpp"
 
-#include <QChart>
-#include <QChartView>
+#include <QComboBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
-#include <QLineSeries>
+#include <QLocale>
 #include <QTableWidget>
-#include <QValueAxis>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -19,8 +20,21 @@
 namespace posicast::ui {
 
 namespace {
-constexpr int kColumns = 1200;
+constexpr std::int64_t kMostFrames = 400000;   // longer comparisons are drawn from every k-th sample
 namespace ch = engine::channel;
+const QColor kColourA(0, 114, 178);
+const QColor kColourB(230, 159, 0);
+const QColor kGrey(110, 110, 110);
+
+// History channels: the reference of A, the measured channel of A and B, the acceleration of A and B.
+enum Channel { kRefA, kMeasuredA, kMeasuredB, kAccA, kAccB, kChannelCount };
+
+QString legendOf(const char* letter, const storage::SessionSummary& s)
+{
+    const QString started = QString::fromStdString(s.startedUtc);
+    const QString time = started.size() >= 19 ? started.mid(11, 8) : started;   // "YYYY-MM-DDTHH:MM:SS..."
+    return CompareWindow::tr("%1: %2 (#%3, %4)").arg(QLatin1String(letter), QString::fromStdString(s.name)).arg(s.id).arg(time);
+}
 
 // The tick of the first change of the reference, or the first tick: where a comparison lines up.
 std::int64_t alignmentTick(const storage::SessionReader& r)
@@ -37,12 +51,12 @@ std::int64_t alignmentTick(const storage::SessionReader& r)
 
 QString number(double v, int decimals)
 {
-    return std::isnan(v) ? QStringLiteral("–") : QString::number(v, 'f', decimals);
+    return std::isnan(v) ? QStringLiteral("–") : QLocale().toString(v, 'f', decimals);
 }
 } // namespace
 
 CompareWindow::CompareWindow(const QString& databasePath, qint64 sessionA, qint64 sessionB, QWidget* parent)
-    : QWidget(parent)
+    : QWidget(parent), m_history(1, kChannelCount)
 {
     setWindowTitle(tr("Compare sessions %1 and %2").arg(sessionA).arg(sessionB));
     auto* layout = new QVBoxLayout(this);
@@ -58,42 +72,82 @@ CompareWindow::CompareWindow(const QString& databasePath, qint64 sessionA, qint6
         layout->addWidget(label);
         return;
     }
-    const QString nameA = QString::fromStdString(m_a->summary().name);
-    const QString nameB = QString::fromStdString(m_b->summary().name);
-    m_charts = {makeTimeChart(tr("Position, aligned at the first step"), tr("position")),
-                makeTimeChart(tr("Acceleration"), tr("acceleration"))};
-    m_reference = addSeries(m_charts[0], tr("reference (A)"), QColor(120, 120, 120), Qt::DashLine);
-    m_positionA = addSeries(m_charts[0], tr("A: %1").arg(nameA), QColor(31, 119, 180));
-    m_positionB = addSeries(m_charts[0], tr("B: %1").arg(nameB), QColor(255, 127, 14));
-    m_accelerationA = addSeries(m_charts[1], tr("A: %1").arg(nameA), QColor(31, 119, 180));
-    m_accelerationB = addSeries(m_charts[1], tr("B: %1").arg(nameB), QColor(255, 127, 14));
-    for (const TimeChart& c : m_charts) {
-        auto* view = new QChartView(c.chart);
-        view->setRenderHint(QPainter::Antialiasing);
-        view->setMinimumHeight(200);
-        layout->addWidget(view, 1);
+    m_legendA = legendOf("A", m_a->summary());
+    m_legendB = legendOf("B", m_b->summary());
+    auto* header = new QLabel(tr("<span style='color:%1'>■</span> <b>%2</b>: %3, %4<br><span style='color:%5'>■</span> <b>%6</b>: %7, %8")
+                                  .arg(kColourA.name(), m_legendA.toHtmlEscaped(), QString::fromStdString(m_a->summary().startedUtc),
+                                       shaperSummary(m_a->summary()).toHtmlEscaped())
+                                  .arg(kColourB.name(), m_legendB.toHtmlEscaped(), QString::fromStdString(m_b->summary().startedUtc),
+                                       shaperSummary(m_b->summary()).toHtmlEscaped()));
+    header->setWordWrap(true);
+    layout->addWidget(header);
+
+    m_timeline = new PlotTimeline(this);
+    m_timeline->setSampleRate(m_a->summary().sampleRateHz);
+    for (const QString& title : {tr("Position, aligned at the first step"), tr("Acceleration")}) {
+        auto* plot = new TimePlot(&m_history, m_timeline, this);
+        plot->setTitle(title);
+        plot->setPlaceholderText(tr("Nothing recorded here"));
+        plot->setMinimumHeight(200);
+        m_plots.push_back(plot);
+        layout->addWidget(plot, 1);
     }
+
+    // The channels both sessions have in the unit of A's measured one: what can be measured and compared.
+    m_channel = new QComboBox;
+    m_channel->setObjectName(QStringLiteral("measuredChannel"));
+    m_channel->setToolTip(tr("The channel the position plot draws and the metrics measure"));
+    const std::string defaultChannel = storage::measuredChannel(*m_a);
+    const std::string unit = m_a->signalList()[static_cast<std::size_t>(m_a->signalIndex(defaultChannel))].unit;
+    for (const storage::SignalInfo& info : m_a->signalList())
+        if (info.unit == unit && m_b->signalIndex(info.name) >= 0 && info.name != ch::kReference && info.name != ch::kShapedReference)
+            m_channel->addItem(tr("%1 (%2)").arg(QString::fromStdString(info.label.empty() ? info.name : info.label),
+                                                 QString::fromStdString(info.name)),
+                               QString::fromStdString(info.name));
+    m_channel->setCurrentIndex(std::max(0, m_channel->findData(QString::fromStdString(defaultChannel))));
+    connect(m_channel, &QComboBox::currentIndexChanged, this, &CompareWindow::refresh);
+    auto* channelLabel = new QLabel(tr("&Measured:"));
+    channelLabel->setBuddy(m_channel);
+
     m_filter = new FilterControls(std::min(m_a->summary().sampleRateHz, m_b->summary().sampleRateHz));
     connect(m_filter, &FilterControls::changed, this, &CompareWindow::refresh);
     auto* options = new QHBoxLayout;
+    options->addWidget(channelLabel);
+    options->addWidget(m_channel);
+    options->addSpacing(12);
     options->addWidget(m_filter);
     options->addStretch(1);
     layout->addLayout(options);
 
+    m_tableTitle = new QLabel;
+    layout->addWidget(m_tableTitle);
     m_table = new QTableWidget(5, 3);
-    m_table->setHorizontalHeaderLabels({tr("A: %1").arg(nameA), tr("B: %1").arg(nameB), tr("B / A")});
+    m_table->setHorizontalHeaderLabels({m_legendA, m_legendB, tr("B / A")});
     m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_table->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
     m_table->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
     layout->addWidget(m_table);
     m_status = new QLabel;
+    m_status->setWordWrap(true);
     layout->addWidget(m_status);
-    resize(1000, 760);
+    resize(1100, 800);
     refresh();
 }
 
 CompareWindow::~CompareWindow() = default;
+
+QString CompareWindow::measuredChannel() const
+{
+    return m_channel ? m_channel->currentData().toString() : QString();
+}
+
+void CompareWindow::setMeasuredChannel(const QString& channel)
+{
+    const int i = m_channel ? m_channel->findData(channel) : -1;
+    if (i >= 0)
+        m_channel->setCurrentIndex(i);
+}
 
 void CompareWindow::refresh()
 {
@@ -106,53 +160,96 @@ void CompareWindow::refresh()
     } catch (const std::invalid_argument& e) {
         m_status->setText(QString::fromUtf8(e.what()));
     }
+    const std::string measured = measuredChannel().toStdString();
     storage::MetricsWindow window;
     window.accelerationFilter = filter;
+    window.measured = measured;
     try {
         m_metricsA = storage::sessionMetrics(*m_a, window);
         m_metricsB = storage::sessionMetrics(*m_b, window);
 
+        // One history on A's ticks, t = 0 at the alignment; B's samples go to the nearest of A's ticks.
         const std::int64_t alignA = alignmentTick(*m_a);
         const std::int64_t alignB = alignmentTick(*m_b);
         const double rateA = m_a->summary().sampleRateHz;
         const double rateB = m_b->summary().sampleRateHz;
-        const double x0 = -std::min(static_cast<double>(alignA - m_a->firstTick()) / rateA,
-                                    static_cast<double>(alignB - m_b->firstTick()) / rateB);
-        const double x1 = std::max(static_cast<double>(m_a->endTick() - alignA) / rateA,
-                                   static_cast<double>(m_b->endTick() - alignB) / rateB);
-        const auto curve = [&](const storage::SessionReader& r, std::int64_t align, const char* channel, bool filtered) {
-            const int index = r.signalIndex(channel);
+        const auto toA = [&](std::int64_t tickB) {
+            return static_cast<std::int64_t>(std::llround(static_cast<double>(tickB - alignB) * rateA / rateB));
+        };
+        const std::int64_t lead = std::max(alignA - m_a->firstTick(), -toA(m_b->firstTick()));
+        const std::int64_t length = lead + std::max(m_a->endTick() - alignA, toA(m_b->endTick()));
+        const std::int64_t stride = std::max<std::int64_t>(1, (length + kMostFrames - 1) / kMostFrames);
+        const auto frames = static_cast<std::size_t>((length + stride - 1) / stride);
+        std::vector<std::array<double, kChannelCount>> values(frames);
+        for (auto& v : values)
+            v.fill(std::nan(""));
+        const auto fill = [&](const storage::SessionReader& r, const char* name, int channel, bool filtered, bool isA) {
+            const int index = r.signalIndex(name);
             if (index < 0)
-                return QList<QPointF>{};
+                return;
             storage::Series s = r.samples(index, r.firstTick(), r.endTick());
             if (filtered && filter)
                 s.values = control::zeroPhaseFilter(*filter, s.values);
-            return decimatedPoints(s, align, r.summary().sampleRateHz, x0, x1, kColumns);
+            for (std::size_t i = 0; i < s.ticks.size(); ++i) {
+                const std::int64_t at = lead + (isA ? s.ticks[i] - alignA : toA(s.ticks[i]));
+                if (at >= 0 && at < length && at % stride == 0)
+                    values[static_cast<std::size_t>(at / stride)][static_cast<std::size_t>(channel)] = s.values[i];
+            }
         };
-        m_reference->replace(curve(*m_a, alignA, ch::kReference, false));
-        m_positionA->replace(curve(*m_a, alignA, storage::measuredChannel(*m_a), false));
-        m_positionB->replace(curve(*m_b, alignB, storage::measuredChannel(*m_b), false));
-        m_accelerationA->replace(curve(*m_a, alignA, ch::kAcceleration, true));
-        m_accelerationB->replace(curve(*m_b, alignB, ch::kAcceleration, true));
-        for (const TimeChart& c : m_charts) {
-            setTimeRange(c, x0, x1);
-            fitValueAxis(c);
+        fill(*m_a, ch::kReference, kRefA, false, true);
+        fill(*m_a, measured.c_str(), kMeasuredA, false, true);
+        fill(*m_b, measured.c_str(), kMeasuredB, false, false);
+        fill(*m_a, ch::kAcceleration, kAccA, true, true);
+        fill(*m_b, ch::kAcceleration, kAccB, true, false);
+        if (m_history.capacity() != frames)
+            m_history = SampleHistory(std::max<std::size_t>(1, frames), kChannelCount);
+        else
+            m_history.reset(kChannelCount);
+        engine::Frame frame;
+        frame.channelCount = kChannelCount;
+        for (std::size_t j = 0; j < frames; ++j) {
+            frame.tick = j * static_cast<std::uint64_t>(stride);
+            std::copy(values[j].begin(), values[j].end(), frame.values.begin());
+            m_history.append(frame);
         }
+        m_timeline->setTimeOffsetSeconds(static_cast<double>(lead) / rateA);
+        m_timeline->setMaximumWindowSeconds(std::max(PlotTimeline::kMaxWindowS, static_cast<double>(length) / rateA));
+        m_timeline->setWindowSeconds(static_cast<double>(length) / rateA);
+        m_timeline->setNewestTick(static_cast<std::uint64_t>(std::max<std::int64_t>(0, length - 1)));
+        m_timeline->goLive();
+
+        const auto unitOf = [this](const std::string& channel) {
+            const int index = m_a->signalIndex(channel);
+            return index < 0 ? QString() : QString::fromStdString(m_a->signalList()[static_cast<std::size_t>(index)].unit);
+        };
+        const QString filteredText = filter ? tr(" (filtered)") : QString();
+        m_plots[0]->setUnit(unitOf(measured));
+        m_plots[0]->setSeries({{tr("reference (A)"), kRefA, kGrey, Qt::DashLine},
+                               {m_legendA, kMeasuredA, kColourA, Qt::SolidLine},
+                               {m_legendB, kMeasuredB, kColourB, Qt::SolidLine}});
+        m_plots[1]->setUnit(unitOf(ch::kAcceleration));
+        m_plots[1]->setSeries({{m_legendA + filteredText, kAccA, kColourA, Qt::SolidLine},
+                               {m_legendB + filteredText, kAccB, kColourB, Qt::SolidLine}});
     } catch (const storage::DatabaseError& e) {
         // A damaged chunk: nothing is drawn or compared, and the status names its time range.
+        m_status->setText(QString::fromUtf8(e.what()));
+        return;
+    } catch (const std::invalid_argument& e) {
         m_status->setText(QString::fromUtf8(e.what()));
         return;
     }
 
     // The first step of each session, measured as `posicast-cli run` and `sessions show` measure it.
-    const auto unitOf = [this](const char* channel) {
+    const auto unitOf = [this](const std::string& channel) {
         const int index = m_a->signalIndex(channel);
         return index < 0 ? QString() : QString::fromStdString(m_a->signalList()[static_cast<std::size_t>(index)].unit);
     };
     const QString acc = unitOf(ch::kAcceleration);
+    m_tableTitle->setText(tr("The first step of each, measured on %1; settling within ±%2 % of the step")
+                              .arg(m_channel->currentText(), QLocale().toString(100.0 * window.options.settlingBand)));
     m_table->setVerticalHeaderLabels({tr("Overshoot [%]"),
-                                      tr("Settling time (%1 % band) [s]").arg(100.0 * window.options.settlingBand),
-                                      tr("Residual RMS after %1 s [%2]").arg(window.options.residualWindow).arg(unitOf(storage::measuredChannel(*m_a))),
+                                      tr("Settling time (%1 % band) [s]").arg(QLocale().toString(100.0 * window.options.settlingBand)),
+                                      tr("Residual RMS after %1 s [%2]").arg(QLocale().toString(window.options.residualWindow)).arg(unitOf(measured)),
                                       tr("Residual acceleration, peak [%1]").arg(acc),
                                       tr("RMS acceleration [%1]").arg(acc)});
     const control::StepMetrics none{.overshoot = control::StepMetrics::kNone, .settlingTime = control::StepMetrics::kNone,

@@ -1,24 +1,28 @@
 #pragma once
-// Two sessions side by side: their position and acceleration overlaid, each aligned at its first step of
-// the reference (or its start), and a table of their response metrics (storage::sessionMetrics) with the
-// ratio B/A. Acceleration can be zero-phase filtered before it is drawn and measured.
+// Two sessions side by side on the live view's plots (TimePlot): the measured channel the user picks
+// (the payload by default on the pendulum) and the acceleration of both, each aligned at its first step
+// of the reference (or its start), legends carrying each session's name, id and start time, and a table
+// of their response metrics on that channel (storage::sessionMetrics) with the ratio B/A and the settling
+// band stated. Acceleration can be zero-phase filtered before it is drawn and measured.
 //
 // Usage: (new CompareWindow(databasePath, idA, idB))->show(); own read-only connections.
 
 #include "core/storage/session_metrics.hpp"
-#include "ui/sessions/chart_data.hpp"
+#include "ui/plots/sample_history.hpp"
 
 #include <QWidget>
 
 #include <memory>
 
+class QComboBox;
 class QLabel;
-class QLineSeries;
 class QTableWidget;
 
 namespace posicast::ui {
 
 class FilterControls;
+class PlotTimeline;
+class TimePlot;
 
 class CompareWindow : public QWidget {
     Q_OBJECT
@@ -32,6 +36,14 @@ public:
     FilterControls* filterControls() const { return m_filter; }
     const control::ResponseMetrics& metricsA() const { return m_metricsA; }
     const control::ResponseMetrics& metricsB() const { return m_metricsB; }
+    const std::vector<TimePlot*>& plots() const { return m_plots; }
+
+    // The channel the position plot draws and the metrics measure ("out", "y", ...).
+    QString measuredChannel() const;
+    void setMeasuredChannel(const QString& channel);
+    // "A: NAME (#ID, HH:MM:SS)", as the legends and the table call a session.
+    QString legendA() const { return m_legendA; }
+    QString legendB() const { return m_legendB; }
 
 private:
     void refresh();
@@ -39,15 +51,16 @@ private:
     std::unique_ptr<storage::SessionReader> m_a;
     std::unique_ptr<storage::SessionReader> m_b;
     QString m_error;
+    QString m_legendA;
+    QString m_legendB;
     control::ResponseMetrics m_metricsA;
     control::ResponseMetrics m_metricsB;
-    std::vector<TimeChart> m_charts;
-    QLineSeries* m_positionA = nullptr;
-    QLineSeries* m_positionB = nullptr;
-    QLineSeries* m_reference = nullptr;
-    QLineSeries* m_accelerationA = nullptr;
-    QLineSeries* m_accelerationB = nullptr;
+    SampleHistory m_history;
+    PlotTimeline* m_timeline = nullptr;
+    std::vector<TimePlot*> m_plots;
+    QComboBox* m_channel = nullptr;
     QTableWidget* m_table = nullptr;
+    QLabel* m_tableTitle = nullptr;
     FilterControls* m_filter = nullptr;
     QLabel* m_status = nullptr;
 };

@@ -1,6 +1,6 @@
 #include "ui/sessions/lab_browser.hpp"
 
-#include "core/storage/export.hpp"
+#include "ui/sessions/session_export.hpp"
 #include "ui/sessions/compare_window.hpp"
 #include "ui/sessions/replay_window.hpp"
 
@@ -17,7 +17,6 @@
 #include <QVBoxLayout>
 
 #include <cmath>
-#include <fstream>
 
 namespace posicast::ui {
 
@@ -315,23 +314,12 @@ void LabBrowser::exportSelected()
     const std::vector<qint64> ids = selectedServerIds();
     if (ids.size() != 1)
         return;
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export session"), QString(),
-                                                      tr("CSV (*.csv);;MATLAB (*.mat)"));
-    if (path.isEmpty())
-        return;
     const qint64 cached = fetch(ids.front());
     if (!cached)
         return;
     try {
         const storage::SessionReader reader(m_cachePath.toStdString(), cached);
-        if (path.endsWith(QLatin1String(".mat"), Qt::CaseInsensitive)) {
-            storage::exportMat(reader, path.toStdString());
-        } else {
-            std::ofstream file(path.toStdString(), std::ios::trunc);
-            storage::exportCsv(reader, file);
-            if (!file)
-                throw std::runtime_error(tr("writing '%1' failed").arg(path).toStdString());
-        }
+        exportSessionInteractively(this, reader, QString::fromStdString(reader.summary().name));
     } catch (const std::exception& e) {
         QMessageBox::warning(this, tr("Export failed"), QString::fromUtf8(e.what()));
     }
