@@ -16,12 +16,24 @@ void accumulateMinMax(std::span<const std::uint64_t> ticks, std::span<const doub
     const auto lastTick = ticks.begin() + static_cast<std::ptrdiff_t>(n);
     auto from = std::lower_bound(firstTick, lastTick, window.begin);
     auto to = std::lower_bound(from, lastTick, window.end);
+    if (from == to)
+        return;
+    // Integer arithmetic: exact, so a sample on a column boundary always lands in the same column. Sample t
+    // is in column floor((t - begin) width / span); column c ends before offset ceil((c + 1) span / width),
+    // so one division per column crossed, not per sample.
+    std::uint64_t column = (*from - window.begin) * width / span;
+    const auto endOf = [span, width](std::uint64_t c) { return ((c + 1) * span + width - 1) / width; };
+    std::uint64_t columnEnd = endOf(column);
     for (auto it = from; it != to; ++it) {
+        const std::uint64_t offset = *it - window.begin;
+        if (offset >= columnEnd) {
+            column = offset * width / span;
+            columnEnd = endOf(column);
+        }
         const double v = values[static_cast<std::size_t>(it - firstTick)];
         if (!std::isfinite(v))
             continue;
-        // Integer arithmetic: exact, so a sample on a column boundary always lands in the same column.
-        PixelColumn& c = columns[static_cast<std::size_t>((*it - window.begin) * width / span)];
+        PixelColumn& c = columns[static_cast<std::size_t>(column)];
         if (c.count == 0)
             c.first = v;
         c.last = v;

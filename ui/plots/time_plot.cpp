@@ -8,6 +8,7 @@
 #include <QMenu>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QStaticText>
 #include <QWheelEvent>
 
 #include <algorithm>
@@ -130,14 +131,14 @@ void TimePlot::drawShading(QPainter& painter, const QRect& area, std::uint64_t b
         if (on && !runStart)
             runStart = t;
         else if (!on && runStart) {
-            painter.fillRect(QRectF(QPointF(xOf(*runStart), area.top()), QPointF(xOf(t), area.bottom())), m_shadeColour);
+            painter.fillRect(QRectF(QPointF(xOf(*runStart), area.top()), QPointF(xOf(t), area.bottom())), m_shadeOpaque);
             runStart.reset();
         }
         previous = t;
     }
     if (runStart)
         painter.fillRect(QRectF(QPointF(xOf(*runStart), area.top()), QPointF(xOf(previous + 1), area.bottom())),
-                         m_shadeColour);
+                         m_shadeOpaque);
 }
 
 void TimePlot::paintEvent(QPaintEvent*)
@@ -228,46 +229,62 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
     const double yScale = area.height() / (m_yMax - m_yMin);
     auto yOf = [&](double v) { return area.bottom() + 1 - (v - m_yMin) * yScale; };
 
-    if (m_shadeFlag != 0 && haveData)
+    if (m_shadeFlag != 0 && haveData) {
+        // The translucent colour blended onto the base once, so the fill is an opaque one (cheaper).
+        const QColor base = pal.color(QPalette::Base);
+        const double a = m_shadeColour.alphaF();
+        m_shadeOpaque = QColor::fromRgbF(a * m_shadeColour.redF() + (1 - a) * base.redF(),
+                                         a * m_shadeColour.greenF() + (1 - a) * base.greenF(),
+                                         a * m_shadeColour.blueF() + (1 - a) * base.blueF());
         drawShading(painter, area, begin, end);
+    }
 
     // Grid and axes.
-    const QColor gridColor = pal.color(QPalette::Mid);
+    // Solid grid lines, light: a dotted pen goes through the dasher on every refresh.
+    QColor gridColor = pal.color(QPalette::Mid);
+    gridColor = QColor((gridColor.red() + 2 * pal.color(QPalette::Base).red()) / 3,
+                       (gridColor.green() + 2 * pal.color(QPalette::Base).green()) / 3,
+                       (gridColor.blue() + 2 * pal.color(QPalette::Base).blue()) / 3);
     const QColor textColor = pal.color(QPalette::Text);
     const QFontMetrics fm(painter.font());
     painter.setRenderHint(QPainter::Antialiasing, false);
-    painter.setPen(QPen(gridColor, 0, Qt::DotLine));
+    painter.setPen(QPen(gridColor, 0));
     painter.setFont(font());
     const int yDecimals = decimalsFor(yStep);
     m_readoutDecimals = yDecimals + 2;
     for (double v = std::ceil(m_yMin / yStep - 1e-9) * yStep; v <= m_yMax + yStep * 1e-6; v += yStep) {
         const int y = static_cast<int>(std::round(yOf(v)));
-        painter.setPen(QPen(gridColor, 0, Qt::DotLine));
+        painter.setPen(QPen(gridColor, 0));
         painter.drawLine(area.left(), y, area.right(), y);
         painter.setPen(textColor);
         const QString label = QString::number(std::abs(v) < yStep * 1e-6 ? 0.0 : v, 'f', yDecimals);
-        painter.drawText(QRect(rect.left(), y - fm.height() / 2, area.left() - rect.left() - 4, fm.height()),
-                         Qt::AlignRight | Qt::AlignVCenter, label);
+        // Labels at the frame's edges sit inside it, clear of the title and of the time axis' unit.
+        const int labelTop = std::clamp(y - fm.height() / 2, area.top(), area.bottom() + 1 - fm.height());
+        drawText(painter, QRect(rect.left(), labelTop, area.left() - rect.left() - 4, fm.height()),
+                 Qt::AlignRight | Qt::AlignVCenter, label);
     }
     const double t0 = m_timeline->secondsAt(static_cast<double>(begin));
     const double t1 = m_timeline->secondsAt(static_cast<double>(end));
     const double xScale = area.width() / (t1 - t0);
     const double tStep = niceStep(t1 - t0, std::max(2, area.width() / 90));
     const int tDecimals = decimalsFor(tStep);
+    const int clear = fm.horizontalAdvance(QStringLiteral("000"));   // room for a tick label centred on the edge
+    const int unitRight = area.left() - clear;                       // where "t [s]" ends
     for (double t = std::ceil(t0 / tStep) * tStep; t <= t1; t += tStep) {
         const int x = static_cast<int>(std::round(area.left() + (t - t0) * xScale));
-        painter.setPen(QPen(gridColor, 0, Qt::DotLine));
+        painter.setPen(QPen(gridColor, 0));
         painter.drawLine(x, area.top(), x, area.bottom());
         painter.setPen(textColor);
-        painter.drawText(QRect(x - 40, area.bottom() + 2, 80, fm.height()), Qt::AlignHCenter | Qt::AlignTop,
-                         QString::number(t, 'f', tDecimals));
+        const QString label = QString::number(std::abs(t) < tStep * 1e-6 ? 0.0 : t, 'f', tDecimals);
+        if (x - fm.horizontalAdvance(label) / 2 < unitRight + 4)
+            continue;   // would run into "t [s]"
+        drawText(painter, QRect(x - 40, area.bottom() + 2, 80, fm.height()), Qt::AlignHCenter | Qt::AlignTop, label);
     }
     painter.setPen(QPen(pal.color(QPalette::Dark), 0));
     painter.drawRect(area.adjusted(0, 0, -1, -1));
     painter.setPen(textColor);
     // The time axis' unit in the corner under the value labels, clear of the tick labels.
-    const int clear = fm.horizontalAdvance(QStringLiteral("000"));   // room for a tick label centred on the edge
-    painter.drawText(QRect(rect.left(), area.bottom() + 2, area.left() - rect.left() - clear, fm.height()),
+    drawText(painter, QRect(rect.left(), area.bottom() + 2, unitRight - rect.left(), fm.height()),
                      Qt::AlignRight | Qt::AlignTop, tr("t [s]"));
 
     // Title and legend on one line above the plot.
@@ -276,13 +293,13 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
     painter.setFont(bold);
     const QString title = m_unit.isEmpty() ? m_title : tr("%1 [%2]").arg(m_title, m_unit);
     int x = area.left();
-    painter.drawText(QPoint(x, rect.top() + fm.ascent() + 2), title);
+    drawText(painter, QRect(x, rect.top() + 2, 10000, fm.height()), Qt::AlignLeft | Qt::AlignTop, title);
     x += QFontMetrics(bold).horizontalAdvance(title) + 16;
     painter.setFont(font());
     if (m_shadeFlag != 0) {
         painter.fillRect(QRect(x, rect.top() + 3, 22, fm.height() - 2), m_shadeColour.darker(110));
         painter.setPen(textColor);
-        painter.drawText(QPoint(x + 26, rect.top() + fm.ascent() + 2), m_shadeName);
+        drawText(painter, QRect(x + 26, rect.top() + 2, 10000, fm.height()), Qt::AlignLeft | Qt::AlignTop, m_shadeName);
         x += 26 + fm.horizontalAdvance(m_shadeName) + 14;
     }
     // Hidden series are greyed (a click shows them again); those outside the scale are in italics.
@@ -300,7 +317,7 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
         entryFont.setStrikeOut(!s.visible);
         painter.setFont(entryFont);
         painter.setPen(s.visible ? textColor : pal.color(QPalette::PlaceholderText));
-        painter.drawText(QPoint(x + 26, rect.top() + fm.ascent() + 2), s.name);
+        drawText(painter, QRect(x + 26, rect.top() + 2, 10000, fm.height()), Qt::AlignLeft | Qt::AlignTop, s.name);
         const int entryWidth = 26 + QFontMetrics(entryFont).horizontalAdvance(s.name);
         m_legendRects[i] = QRect(x, rect.top(), entryWidth, fm.height() + 4);
         x += entryWidth + 14;
@@ -326,19 +343,32 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
         }
         m_polyline.clear();
         const double columnWidth = static_cast<double>(area.width()) / static_cast<double>(width);
+        // The fewer points the rasteriser gets, the cheaper the refresh: a column whose samples span less
+        // than half a pixel is one point, and a flat run (a held reference, an estimate at rest) is one
+        // segment, whatever its length (bench/ui/bench_plot_refresh).
+        const double flatPx = 0.25;
+        const auto push = [this, flatPx](double x, double y) {
+            const std::size_t n = m_polyline.size();
+            if (n >= 2 && std::abs(m_polyline[n - 1].y() - y) < flatPx && std::abs(m_polyline[n - 2].y() - y) < flatPx)
+                m_polyline[n - 1].setX(x);
+            else
+                m_polyline.emplace_back(x, y);
+        };
         for (std::size_t p = 0; p < width; ++p) {
             const PixelColumn& c = m_columns[s][p];
             if (c.count == 0)
                 continue;
             const double px = area.left() + (static_cast<double>(p) + 0.5) * columnWidth;
-            m_polyline.emplace_back(px, yOf(c.first));
-            if (c.count > 1) {
-                // Down to the minimum and up to the maximum in the order that makes the shortest path.
-                const bool fallingFirst = c.first >= c.last;
-                m_polyline.emplace_back(px, yOf(fallingFirst ? c.max : c.min));
-                m_polyline.emplace_back(px, yOf(fallingFirst ? c.min : c.max));
-                m_polyline.emplace_back(px, yOf(c.last));
+            if (c.count == 1 || (c.max - c.min) * yScale < 0.5) {
+                push(px, yOf(c.last));
+                continue;
             }
+            // Down to the minimum and up to the maximum in the order that makes the shortest path.
+            const bool fallingFirst = c.first >= c.last;
+            push(px, yOf(c.first));
+            push(px, yOf(fallingFirst ? c.max : c.min));
+            push(px, yOf(fallingFirst ? c.min : c.max));
+            push(px, yOf(c.last));
         }
         painter.drawPolyline(m_polyline.data(), static_cast<int>(m_polyline.size()));
         m_pointsDrawn += m_polyline.size();
@@ -384,6 +414,32 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
         painter.setPen(pal.color(QPalette::PlaceholderText));
         painter.drawText(area, Qt::AlignCenter, m_placeholder);
     }
+}
+
+void TimePlot::drawText(QPainter& painter, const QRect& box, int alignment, const QString& text)
+{
+    // Laid out once and kept (tick labels repeat as the view scrolls), keyed by font and text.
+    const QString key = painter.font().key() + QLatin1Char('\n') + text;
+    auto it = m_textCache.find(key);
+    if (it == m_textCache.end()) {
+        if (m_textCache.size() > 512)
+            m_textCache.clear();
+        QStaticText laidOut(text);
+        laidOut.setTextFormat(Qt::PlainText);
+        laidOut.setPerformanceHint(QStaticText::AggressiveCaching);
+        laidOut.prepare(QTransform(), painter.font());
+        it = m_textCache.insert(key, laidOut);
+    }
+    const QSizeF size = it->size();
+    double x = box.left();
+    if (alignment & Qt::AlignRight)
+        x = box.right() + 1 - size.width();
+    else if (alignment & Qt::AlignHCenter)
+        x = box.left() + (box.width() - size.width()) / 2.0;
+    double y = box.top();
+    if (alignment & Qt::AlignVCenter)
+        y = box.top() + (box.height() - size.height()) / 2.0;
+    painter.drawStaticText(QPointF(std::round(x), std::round(y)), *it);
 }
 
 void TimePlot::drawAllSamples(QPainter& painter, int channel, const QRect& area, std::uint64_t begin,

@@ -11,6 +11,8 @@
 #include "ui/plots/decimation.hpp"
 
 #include <QColor>
+#include <QHash>
+#include <QStaticText>
 #include <QPointF>
 #include <QString>
 #include <QWidget>
@@ -95,6 +97,7 @@ private:
     double tickAt(double x) const;                // the tick under widget x (last painted area)
     void buildPolyline(const std::vector<PixelColumn>& columns, const QRect& area);
     void drawShading(QPainter& painter, const QRect& area, std::uint64_t begin, std::uint64_t end);
+    void drawText(QPainter& painter, const QRect& box, int alignment, const QString& text);
     void drawAllSamples(QPainter& painter, int channel, const QRect& area, std::uint64_t begin, std::uint64_t end);
 
     const SampleHistory* m_history;
@@ -106,6 +109,8 @@ private:
     std::uint32_t m_shadeFlag = 0;
     QColor m_shadeColour;
     QString m_shadeName;
+    QColor m_shadeOpaque;
+    QHash<QString, QStaticText> m_textCache;
     std::vector<PlotMarker> m_markers;
     QString m_placeholder;
     std::optional<std::pair<double, double>> m_manualRange;   // [lo, hi] the user zoomed the y axis to

@@ -39,7 +39,7 @@ constexpr double kFilterMarginS = 1.0;            // extra record each side, so 
 
 // Okabe-Ito colours, as the live plots use them.
 const QColor kPalette[] = {QColor(110, 110, 110), QColor(230, 159, 0), QColor(0, 114, 178), QColor(0, 158, 115),
-                           QColor(213, 94, 0),    QColor(204, 121, 167), QColor(86, 180, 233), QColor(240, 228, 66)};
+                           QColor(213, 94, 0),    QColor(204, 121, 167), QColor(86, 180, 233), QColor(0, 0, 0)};
 
 // A slider that jumps to where it is clicked (the default steps a page towards it), then drags from there.
 class JumpSlider : public QSlider {
@@ -191,10 +191,9 @@ void ReplayWindow::buildPlots()
             }
         add(labels.join(QStringLiteral(", ")), wanted, false);
     }
-    // Every channel of the history: the channels, then the filtered traces of those in g.
-    for (std::size_t i = 0; i < channels.size(); ++i)
-        if (channels[i].unit == "g" && m_filteredSignals.size() + channels.size() < engine::kMaxFrameChannels)
-            m_filteredSignals.push_back(static_cast<int>(i));
+    // The history holds the channels, then the filtered trace of the measured acceleration.
+    if (const int acc = index(ch::kAcceleration); acc >= 0 && channels.size() < engine::kMaxFrameChannels)
+        m_filteredSignals.push_back(acc);
 
     std::vector<PlotMarker> markers;
     for (const storage::Event& e : m_reader->events())

@@ -136,7 +136,7 @@ QString sessionSummaryHtml(const storage::SessionSummary& s, const std::vector<s
         rigText += QCoreApplication::translate("posicast::ui::SessionSummary", ", on a serial port");
     else if (drive == QLatin1String("simulation"))
         rigText += QCoreApplication::translate("posicast::ui::SessionSummary", ", simulated");
-    if (rig.contains(QLatin1String("source")))
+    if (rig.contains(QLatin1String("source")) && rig.value(QLatin1String("source")).toString() != QString::fromStdString(s.rig))
         rigText += QStringLiteral(" (%1)").arg(rig.value(QLatin1String("source")).toString().toHtmlEscaped());
     row(QCoreApplication::translate("posicast::ui::SessionSummary", "Rig"), QCoreApplication::translate("posicast::ui::SessionSummary", "%1, %2 Hz").arg(rigText, num(s.sampleRateHz, 6)));
     const QJsonObject loop = rig.value(QLatin1String("outerLoop")).toObject();
