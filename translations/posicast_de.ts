@@ -2,13 +2,6 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
-    <name>QChart</name>
-    <message>
-        <source>t [s]</source>
-        <translation>t [s]</translation>
-    </message>
-</context>
-<context>
     <name>control</name>
     <message>
         <source>--model: &apos;%1&apos; is not WM,ZM (e.g. 12,1)</source>
@@ -1899,28 +1892,12 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>Position, am ersten Sprung ausgerichtet</translation>
     </message>
     <message>
-        <source>position</source>
-        <translation>Position</translation>
-    </message>
-    <message>
         <source>Acceleration</source>
-        <translation>Beschleunigung</translation>
-    </message>
-    <message>
-        <source>acceleration</source>
         <translation>Beschleunigung</translation>
     </message>
     <message>
         <source>reference (A)</source>
         <translation>Sollwert (A)</translation>
-    </message>
-    <message>
-        <source>A: %1</source>
-        <translation>A: %1</translation>
-    </message>
-    <message>
-        <source>B: %1</source>
-        <translation>B: %1</translation>
     </message>
     <message>
         <source>B / A</source>
@@ -1949,6 +1926,38 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>Residual RMS after %1 s [%2]</source>
         <translation>Rest-Effektivwert nach %1 s [%2]</translation>
+    </message>
+    <message>
+        <source>%1: %2 (#%3, %4)</source>
+        <translation>%1: %2 (#%3, %4)</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:%1&apos;&gt;■&lt;/span&gt; &lt;b&gt;%2&lt;/b&gt;: %3, %4&lt;br&gt;&lt;span style=&apos;color:%5&apos;&gt;■&lt;/span&gt; &lt;b&gt;%6&lt;/b&gt;: %7, %8</source>
+        <translation>&lt;span style=&apos;color:%1&apos;&gt;■&lt;/span&gt; &lt;b&gt;%2&lt;/b&gt;: %3, %4&lt;br&gt;&lt;span style=&apos;color:%5&apos;&gt;■&lt;/span&gt; &lt;b&gt;%6&lt;/b&gt;: %7, %8</translation>
+    </message>
+    <message>
+        <source>Nothing recorded here</source>
+        <translation>Hier ist nichts aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>The channel the position plot draws and the metrics measure</source>
+        <translation>Der Kanal, den das Positionsdiagramm zeigt und die Kennwerte messen</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>&amp;Measured:</source>
+        <translation>&amp;Gemessen:</translation>
+    </message>
+    <message>
+        <source> (filtered)</source>
+        <translation> (gefiltert)</translation>
+    </message>
+    <message>
+        <source>The first step of each, measured on %1; settling within ±%2 % of the step</source>
+        <translation>Der erste Sprung jeder Sitzung, gemessen an %1; eingeschwungen innerhalb ±%2 % des Sprungs</translation>
     </message>
 </context>
 <context>
@@ -2147,18 +2156,6 @@ begonnen %4, veröffentlicht %5
     <message>
         <source>Fetching session %1 failed: %2</source>
         <translation>Abholen der Sitzung %1 fehlgeschlagen: %2</translation>
-    </message>
-    <message>
-        <source>Export session</source>
-        <translation>Sitzung exportieren</translation>
-    </message>
-    <message>
-        <source>CSV (*.csv);;MATLAB (*.mat)</source>
-        <translation>CSV (*.csv);;MATLAB (*.mat)</translation>
-    </message>
-    <message>
-        <source>writing &apos;%1&apos; failed</source>
-        <translation>Schreiben von &apos;%1&apos; fehlgeschlagen</translation>
     </message>
     <message>
         <source>Export failed</source>
@@ -2630,23 +2627,11 @@ begonnen %4, veröffentlicht %5
         <translation>Position</translation>
     </message>
     <message>
-        <source>position</source>
-        <translation>Position</translation>
-    </message>
-    <message>
         <source>Acceleration</source>
         <translation>Beschleunigung</translation>
     </message>
     <message>
-        <source>acceleration</source>
-        <translation>Beschleunigung</translation>
-    </message>
-    <message>
         <source>Command</source>
-        <translation>Stellgröße</translation>
-    </message>
-    <message>
-        <source>command</source>
         <translation>Stellgröße</translation>
     </message>
     <message>
@@ -2658,14 +2643,6 @@ begonnen %4, veröffentlicht %5
         <translation>%1 s  %2</translation>
     </message>
     <message>
-        <source>Play</source>
-        <translation>Abspielen</translation>
-    </message>
-    <message>
-        <source>%1x</source>
-        <translation>%1x</translation>
-    </message>
-    <message>
         <source>%1 s window</source>
         <translation>%1-s-Fenster</translation>
     </message>
@@ -2674,32 +2651,104 @@ begonnen %4, veröffentlicht %5
         <translation>ganze Sitzung</translation>
     </message>
     <message>
-        <source>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;%2, %3 Hz&lt;br&gt;started %4&lt;br&gt;%5</source>
-        <translation>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;%2, %3 Hz&lt;br&gt;begonnen %4&lt;br&gt;%5</translation>
-    </message>
-    <message>
-        <source>interrupted (no end was written)</source>
-        <translation>unterbrochen (kein Ende geschrieben)</translation>
-    </message>
-    <message>
-        <source>complete</source>
-        <translation>vollständig</translation>
-    </message>
-    <message>
         <source>Events</source>
         <translation>Ereignisse</translation>
     </message>
     <message>
-        <source>Pause</source>
-        <translation>Pause</translation>
-    </message>
-    <message>
-        <source>The filter applies to windows up to %1 s; this one is drawn unfiltered from the overview.</source>
-        <translation>Der Filter wirkt auf Fenster bis %1 s; dieses wird ungefiltert aus der Übersicht gezeichnet.</translation>
-    </message>
-    <message>
         <source>%1 / %2 s</source>
         <translation>%1 / %2 s</translation>
+    </message>
+    <message>
+        <source>Estimates A, B</source>
+        <translation>Schätzwerte A, B</translation>
+    </message>
+    <message>
+        <source>Estimated mode ωn, ζ</source>
+        <translation>Geschätzte Mode ωn, ζ</translation>
+    </message>
+    <message>
+        <source>Delayed input T, K1</source>
+        <translation>Verzögerter Eingang T, K1</translation>
+    </message>
+    <message>
+        <source>Nothing recorded here</source>
+        <translation>Hier ist nichts aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>%1 [%2]</source>
+        <translation>%1 [%2]</translation>
+    </message>
+    <message>
+        <source>%1 (raw)</source>
+        <translation>%1 (roh)</translation>
+    </message>
+    <message>
+        <source>%1 (filtered)</source>
+        <translation>%1 (gefiltert)</translation>
+    </message>
+    <message>
+        <source>The recorded channels: tick one to plot it</source>
+        <translation>Die aufgezeichneten Kanäle: ankreuzen, um ihn zu zeichnen</translation>
+    </message>
+    <message>
+        <source>%1 [%2] (%3)</source>
+        <translation>%1 [%2] (%3)</translation>
+    </message>
+    <message>
+        <source>The playhead: click to jump, drag to scrub</source>
+        <translation>Die Abspielposition: klicken springt dorthin, ziehen fährt durch</translation>
+    </message>
+    <message>
+        <source>&amp;Play</source>
+        <translation>&amp;Abspielen</translation>
+    </message>
+    <message>
+        <source>Replay speed</source>
+        <translation>Wiedergabegeschwindigkeit</translation>
+    </message>
+    <message>
+        <source>%1×</source>
+        <translation>%1×</translation>
+    </message>
+    <message>
+        <source>How much time the plots show, up to the playhead</source>
+        <translation>Wie viel Zeit die Diagramme bis zur Abspielposition zeigen</translation>
+    </message>
+    <message>
+        <source>&amp;Fit to visible data</source>
+        <translation>An sichtbare &amp;Daten anpassen</translation>
+    </message>
+    <message>
+        <source>Fit every plot&apos;s y axis to the data in view again (Home on a plot; Shift+wheel zooms one axis)</source>
+        <translation>Die y-Achse jedes Diagramms wieder an die sichtbaren Daten anpassen (Pos1 in einem Diagramm; Umschalt+Mausrad zoomt eine Achse)</translation>
+    </message>
+    <message>
+        <source>&amp;Export…</source>
+        <translation>&amp;Exportieren…</translation>
+    </message>
+    <message>
+        <source>Write the whole session as CSV or as a MATLAB MAT-file</source>
+        <translation>Die ganze Sitzung als CSV oder als MATLAB-MAT-Datei schreiben</translation>
+    </message>
+    <message>
+        <source>Exported to %1</source>
+        <translation>Exportiert nach %1</translation>
+    </message>
+    <message>
+        <source>Wheel: zoom · drag: pan · Shift+wheel: y axis · click a legend: hide · double-click: follow the playhead</source>
+        <translation>Mausrad: zoomen · ziehen: verschieben · Umschalt+Mausrad: y-Achse · Legende anklicken: ausblenden · Doppelklick: der Abspielposition folgen</translation>
+    </message>
+    <message>
+        <source>Channels</source>
+        <translation>Kanäle</translation>
+    </message>
+    <message>
+        <source>&amp;Pause</source>
+        <translation>&amp;Pause</translation>
+    </message>
+    <message>
+        <source>The filter applies to views up to %1 s; this one is drawn unfiltered from the overview.</source>
+        <translation>Der Filter gilt für Ansichten bis %1 s; diese wird ungefiltert aus der Übersicht gezeichnet.</translation>
     </message>
 </context>
 <context>
@@ -2934,6 +2983,172 @@ Experiment %7</translation>
     <message>
         <source>Deleting failed</source>
         <translation>Löschen fehlgeschlagen</translation>
+    </message>
+</context>
+<context>
+    <name>posicast::ui::SessionExport</name>
+    <message>
+        <source>CSV (*.csv);;MATLAB (*.mat)</source>
+        <translation>CSV (*.csv);;MATLAB (*.mat)</translation>
+    </message>
+    <message>
+        <source>Export session</source>
+        <translation>Sitzung exportieren</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>Export fehlgeschlagen</translation>
+    </message>
+</context>
+<context>
+    <name>posicast::ui::SessionSummary</name>
+    <message>
+        <source>%1 ms</source>
+        <translation>%1 ms</translation>
+    </message>
+    <message>
+        <source>not recorded</source>
+        <translation>nicht aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>aus</translation>
+    </message>
+    <message>
+        <source>%1 rad/s (ζ %2)</source>
+        <translation>%1 rad/s (ζ %2)</translation>
+    </message>
+    <message>
+        <source> on 1 mode: %1</source>
+        <translation> auf 1 Mode: %1</translation>
+    </message>
+    <message>
+        <source> on %1 modes, one sequence each, convolved: %2</source>
+        <translation> auf %1 Moden, je eine Folge, gefaltet: %2</translation>
+    </message>
+    <message>
+        <source>; modes from the rig&apos;s model</source>
+        <translation>; Moden aus dem Modell des Prüfstands</translation>
+    </message>
+    <message>
+        <source>; modes from the paper</source>
+        <translation>; Moden aus dem Paper</translation>
+    </message>
+    <message>
+        <source>; modes entered by hand</source>
+        <translation>; Moden von Hand eingegeben</translation>
+    </message>
+    <message>
+        <source>; on at the start</source>
+        <translation>; zu Beginn an</translation>
+    </message>
+    <message>
+        <source>; off at the start</source>
+        <translation>; zu Beginn aus</translation>
+    </message>
+    <message>
+        <source>; tolerable vibration %1 %</source>
+        <translation>; zulässige Restschwingung %1 %</translation>
+    </message>
+    <message>
+        <source>, from %1 s</source>
+        <translation>, ab %1 s</translation>
+    </message>
+    <message>
+        <source>the knob, starting at %1</source>
+        <translation>der Drehknopf, beginnend bei %1</translation>
+    </message>
+    <message>
+        <source>steps %1, every %2 s%3%4</source>
+        <translation>Sprünge %1, alle %2 s%3%4</translation>
+    </message>
+    <message>
+        <source>, repeated</source>
+        <translation>, wiederholt</translation>
+    </message>
+    <message>
+        <source>square wave %1 + %2, period %3 s%4</source>
+        <translation>Rechteck %1 + %2, Periode %3 s%4</translation>
+    </message>
+    <message>
+        <source>, on a serial port</source>
+        <translation>, an einer seriellen Schnittstelle</translation>
+    </message>
+    <message>
+        <source>, simulated</source>
+        <translation>, simuliert</translation>
+    </message>
+    <message>
+        <source>Rig</source>
+        <translation>Prüfstand</translation>
+    </message>
+    <message>
+        <source>%1, %2 Hz</source>
+        <translation>%1, %2 Hz</translation>
+    </message>
+    <message>
+        <source>Controller</source>
+        <translation>Regler</translation>
+    </message>
+    <message>
+        <source>G(s) = %1&lt;br&gt;F(s) = %2</source>
+        <translation>G(s) = %1&lt;br&gt;F(s) = %2</translation>
+    </message>
+    <message>
+        <source>Shaper</source>
+        <translation>Shaper</translation>
+    </message>
+    <message>
+        <source>Adaptive</source>
+        <translation>Adaptiv</translation>
+    </message>
+    <message>
+        <source>on, from %1 s</source>
+        <translation>an, ab %1 s</translation>
+    </message>
+    <message>
+        <source>Program</source>
+        <translation>Programm</translation>
+    </message>
+    <message>
+        <source>%1 s, %2 frames</source>
+        <translation>%1 s, %2 Frames</translation>
+    </message>
+    <message>
+        <source>, until stopped</source>
+        <translation>, bis zum Anhalten</translation>
+    </message>
+    <message>
+        <source>Recorded</source>
+        <translation>Aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>%1&lt;br&gt;started %2%3</source>
+        <translation>%1&lt;br&gt;begonnen %2%3</translation>
+    </message>
+    <message>
+        <source>&lt;br&gt;interrupted (no end was written)</source>
+        <translation>&lt;br&gt;unterbrochen (kein Ende geschrieben)</translation>
+    </message>
+    <message>
+        <source>Timing</source>
+        <translation>Zeitverhalten</translation>
+    </message>
+    <message>
+        <source>%1; wake-up lateness p50 %2, p99 %3, max %4; %5 missed deadlines, %6 frames dropped</source>
+        <translation>%1; Weckverspätung p50 %2, p99 %3, max. %4; %5 verpasste Fristen, %6 verworfene Frames</translation>
+    </message>
+    <message>
+        <source>Tags</source>
+        <translation>Schlagwörter</translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation>Notizen</translation>
+    </message>
+    <message>
+        <source>Version</source>
+        <translation>Version</translation>
     </message>
 </context>
 <context>
@@ -3326,6 +3541,18 @@ Experiment %7</translation>
     <message>
         <source>n/a</source>
         <translation>k. A.</translation>
+    </message>
+    <message>
+        <source>&amp;Fit to visible data</source>
+        <translation>An sichtbare &amp;Daten anpassen</translation>
+    </message>
+    <message>
+        <source>Shown</source>
+        <translation>Angezeigt</translation>
+    </message>
+    <message>
+        <source>Fitted to the scale</source>
+        <translation>Bestimmt die Skala</translation>
     </message>
 </context>
 <context>
