@@ -1,6 +1,7 @@
 #include "core/control/adaptive_tuner.hpp"
 
 #include "core/control/number_text.hpp"
+#include "core/control/shaper_registry.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -73,7 +74,9 @@ RetuneOutcome AdaptiveShaperTuner::update(double a, double b) noexcept
 
 RetuneOutcome AdaptiveShaperTuner::retuneImpulses() noexcept
 {
-    if (m_tuning.nonFinite)
+    // A design that solves a program (SI: GLPK, milliseconds, allocating) has no place in a tick: such a
+    // method keeps the design it was adopted with, and every redesign is refused (and flagged).
+    if (m_tuning.nonFinite || shaperMethodInfo(m_designer.spec().method).usesInsensitivity)
         return RetuneOutcome::Refused;
     // Without a design yet, the guarded estimate is the best there is (seed 000 starts so: T = 0.6 s).
     if (m_haveDesign && (m_tuning.aMinActed || m_tuning.zetaMaxActed))

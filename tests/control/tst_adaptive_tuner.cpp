@@ -162,6 +162,24 @@ private slots:
         QCOMPARE(zv.taps().size(), std::size_t{1});
     }
 
+    void aProgramDesignedShaperIsNeverRedesignedInTheLoop()
+    {
+        // SI solves a linear program (allocating, milliseconds): in a tick it is refused, whatever the
+        // estimate, and the shaper stays what it was (here the identity: nothing adopted yet).
+        AdaptiveTunerOptions o;
+        o.spec.method = ShaperMethod::Si;
+        o.spec.tolerableVibration = 0.05;
+        AdaptiveShaperTuner tuner(o);
+        // Eq. 17 inverted for the 2.4 Hz, zeta = 0.05 mode: well inside every impulse method's range.
+        const double wn = 1.2 * kWn;
+        const double a = 144.0 / (wn * wn), b = 2.0 * (kZeta * wn - 12.0) / (wn * wn);
+        QCOMPARE(tuner.update(a, b), RetuneOutcome::Refused);
+        QCOMPARE(tuner.taps().size(), std::size_t{1});
+        o.spec.method = ShaperMethod::Zv;
+        AdaptiveShaperTuner zv(o);
+        QCOMPARE(zv.update(a, b), RetuneOutcome::Retuned);
+    }
+
     void aGuardLimitHoldsTheLastGoodDesign()
     {
         // A good estimate, then one below A_min (0.01): the map would clamp it to A_min (wn = 10 wm),
