@@ -1244,6 +1244,154 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <source>%1: &apos;%2&apos; is not one of %3</source>
         <translation>%1: &apos;%2&apos; ist keine der Methoden %3</translation>
     </message>
+    <message>
+        <source>sweep (default), multisine or pulses.</source>
+        <translation>sweep (Vorgabe), multisine oder pulses.</translation>
+    </message>
+    <message>
+        <source>KIND</source>
+        <translation>ART</translation>
+    </message>
+    <message>
+        <source>Lower end of the band [Hz] (default 0.2).</source>
+        <translation>Untere Grenze des Bands [Hz] (Vorgabe 0,2).</translation>
+    </message>
+    <message>
+        <source>Upper end of the band [Hz] (default 50).</source>
+        <translation>Obere Grenze des Bands [Hz] (Vorgabe 50).</translation>
+    </message>
+    <message>
+        <source>Length of the excitation [s] (default 60).</source>
+        <translation>Dauer der Anregung [s] (Vorgabe 60).</translation>
+    </message>
+    <message>
+        <source>Peak of the excitation about zero [reference unit] (default 0.1).</source>
+        <translation>Scheitelwert der Anregung um null [Einheit der Führungsgröße] (Vorgabe 0,1).</translation>
+    </message>
+    <message>
+        <source>A</source>
+        <translation>A</translation>
+    </message>
+    <message>
+        <source>The most modes the fit tries (default 6).</source>
+        <translation>Höchstzahl der Moden, die die Anpassung versucht (Vorgabe 6).</translation>
+    </message>
+    <message>
+        <source>Excite a rig over a band, identify its modes (with uncertainties) and rank the shapers for it.</source>
+        <translation>Einen Prüfstand über ein Band anregen, seine Moden (mit Unsicherheiten) identifizieren und die Former dafür reihen.</translation>
+    </message>
+    <message>
+        <source>excitation: %1</source>
+        <translation>Anregung: %1</translation>
+    </message>
+    <message>
+        <source>Rig %1: %2 excitation, %3 to %4 Hz, %5 s, amplitude %6; reference r to acceleration acc</source>
+        <translation>Prüfstand %1: Anregung %2, %3 bis %4 Hz, %5 s, Amplitude %6; Führungsgröße r auf Beschleunigung acc</translation>
+    </message>
+    <message>
+        <source>Excite a rig, identify its modes and rank the shapers for it.</source>
+        <translation>Einen Prüfstand anregen, seine Moden identifizieren und die Former dafür reihen.</translation>
+    </message>
+    <message>
+        <source>session %1 has no signal &apos;%2&apos;</source>
+        <translation>Sitzung %1 hat kein Signal &apos;%2&apos;</translation>
+    </message>
+    <message>
+        <source>session %1</source>
+        <translation>Sitzung %1</translation>
+    </message>
+    <message>
+        <source>%1: cannot be read (%2)</source>
+        <translation>%1: nicht lesbar (%2)</translation>
+    </message>
+    <message>
+        <source>%1: no column &apos;%2&apos;</source>
+        <translation>%1: keine Spalte &apos;%2&apos;</translation>
+    </message>
+    <message>
+        <source>%1: no time column (t or time [s]); give the sample rate with --rate</source>
+        <translation>%1: keine Zeitspalte (t oder time [s]); geben Sie die Abtastrate mit --rate an</translation>
+    </message>
+    <message>
+        <source>%1: line %2, column %3: not a number</source>
+        <translation>%1: Zeile %2, Spalte %3: keine Zahl</translation>
+    </message>
+    <message>
+        <source>%1: the time column does not increase</source>
+        <translation>%1: die Zeitspalte steigt nicht an</translation>
+    </message>
+    <message>
+        <source>A recorded session.</source>
+        <translation>Eine aufgezeichnete Sitzung.</translation>
+    </message>
+    <message>
+        <source>ID</source>
+        <translation>ID</translation>
+    </message>
+    <message>
+        <source>A CSV file with a header line of column names.</source>
+        <translation>Eine CSV-Datei mit einer Kopfzeile aus Spaltennamen.</translation>
+    </message>
+    <message>
+        <source>The input signal or column (default r_shaped).</source>
+        <translation>Das Eingangssignal oder die Eingangsspalte (Vorgabe r_shaped).</translation>
+    </message>
+    <message>
+        <source>The output signal or column (default acc).</source>
+        <translation>Das Ausgangssignal oder die Ausgangsspalte (Vorgabe acc).</translation>
+    </message>
+    <message>
+        <source>Sample rate of the CSV [Hz] (default: from its t or time column).</source>
+        <translation>Abtastrate der CSV-Datei [Hz] (Vorgabe: aus ihrer Spalte t oder time).</translation>
+    </message>
+    <message>
+        <source>Identify the modes from a recorded session or a CSV file and rank the shapers.</source>
+        <translation>Die Moden aus einer aufgezeichneten Sitzung oder einer CSV-Datei identifizieren und die Former reihen.</translation>
+    </message>
+    <message>
+        <source>give either --session ID or --csv FILE</source>
+        <translation>geben Sie entweder --session ID oder --csv DATEI an</translation>
+    </message>
+    <message>
+        <source>%1: %2 to %3, %4 samples at %5 Hz</source>
+        <translation>%1: %2 auf %3, %4 Abtastwerte bei %5 Hz</translation>
+    </message>
+    <message>
+        <source>Welch: %1 segments of %2 s (resolution %3 Hz); fit: %4 pole pairs on %5 points, normalised error %6</source>
+        <translation>Welch: %1 Abschnitte zu %2 s (Auflösung %3 Hz); Anpassung: %4 Polpaare auf %5 Punkten, normierter Fehler %6</translation>
+    </message>
+    <message>
+        <source>Identified modes:</source>
+        <translation>Identifizierte Moden:</translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation>(keine)</translation>
+    </message>
+    <message>
+        <source>half-power zeta %1</source>
+        <translation>Halbwertsbreiten-zeta %1</translation>
+    </message>
+    <message>
+        <source>Shapers, best first:</source>
+        <translation>Former, der beste zuerst:</translation>
+    </message>
+    <message>
+        <source>--excitation: &apos;%1&apos; is not sweep, multisine or pulses</source>
+        <translation>--excitation: &apos;%1&apos; ist weder sweep noch multisine noch pulses</translation>
+    </message>
+    <message>
+        <source>--from %1 --to %2: the band must satisfy 0 &lt;= from &lt; to [Hz]</source>
+        <translation>--from %1 --to %2: für das Band muss 0 &lt;= from &lt; to gelten [Hz]</translation>
+    </message>
+    <message>
+        <source>--max-modes %1: must be in [1, 20]</source>
+        <translation>--max-modes %1: muss in [1, 20] liegen</translation>
+    </message>
+    <message>
+        <source>cannot identify: %1</source>
+        <translation>Identifikation nicht möglich: %1</translation>
+    </message>
 </context>
 <context>
     <name>posicast::cli::RealTimeOptions</name>
@@ -1344,6 +1492,18 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>Pole/zero cancellation</source>
         <translation>Pol-/Nullstellenkompensation</translation>
+    </message>
+    <message>
+        <source>MZV (modified ZV)</source>
+        <translation>MZV (modifizierter ZV)</translation>
+    </message>
+    <message>
+        <source>2-hump EI</source>
+        <translation>EI mit 2 Höckern</translation>
+    </message>
+    <message>
+        <source>3-hump EI</source>
+        <translation>EI mit 3 Höckern</translation>
     </message>
 </context>
 <context>

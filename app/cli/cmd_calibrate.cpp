@@ -12,7 +12,9 @@
 namespace posicast::cli {
 namespace {
 
-ident::ExcitationKind parseExcitation(const QString& text)
+using ExcitationKind = ident::ExcitationKind; // unqualified below, so lupdate files the strings under posicast::cli
+
+ExcitationKind parseExcitation(const QString& text)
 {
     if (text == QLatin1String("sweep"))
         return ident::ExcitationKind::Sweep;

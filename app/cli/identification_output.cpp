@@ -9,6 +9,10 @@
 
 namespace posicast::cli {
 
+// Unqualified names in the definitions below, so that lupdate files their strings under posicast::cli.
+using IdentificationOptions = ident::IdentificationOptions;
+using Identification = ident::Identification;
+
 namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
@@ -23,21 +27,21 @@ QJsonArray modesJson(const std::vector<control::Mode>& modes)
 
 } // namespace
 
-ident::IdentificationOptions identificationOptions(double fromHz, double toHz, int maxModes)
+IdentificationOptions identificationOptions(double fromHz, double toHz, int maxModes)
 {
     if (!(fromHz >= 0.0) || !(toHz > fromHz))
         throw UsageError(tr("--from %1 --to %2: the band must satisfy 0 <= from < to [Hz]").arg(fromHz).arg(toHz));
     if (maxModes < 1 || maxModes > 20)
         throw UsageError(tr("--max-modes %1: must be in [1, 20]").arg(maxModes));
-    ident::IdentificationOptions o;
+    IdentificationOptions o;
     o.fit.fromHz = fromHz;
     o.fit.toHz = toHz;
     o.fit.maxModes = maxModes;
     return o;
 }
 
-ident::Identification identifyRecords(std::span<const double> input, std::span<const double> output, double sampleRateHz,
-                                      const ident::IdentificationOptions& options)
+Identification identifyRecords(std::span<const double> input, std::span<const double> output, double sampleRateHz,
+                               const IdentificationOptions& options)
 {
     try {
         return ident::identify(input, output, sampleRateHz, options);
@@ -46,7 +50,7 @@ ident::Identification identifyRecords(std::span<const double> input, std::span<c
     }
 }
 
-QJsonObject identificationJson(const ident::Identification& id)
+QJsonObject identificationJson(const Identification& id)
 {
     QJsonArray modes;
     for (const ident::IdentifiedMode& m : id.fit.modes) {
@@ -86,7 +90,7 @@ QJsonObject identificationJson(const ident::Identification& id)
             {QStringLiteral("shapers"), shapers}};
 }
 
-void printIdentification(const ident::Identification& id)
+void printIdentification(const Identification& id)
 {
     out() << tr("Welch: %1 segments of %2 s (resolution %3 Hz); fit: %4 pole pairs on %5 points, normalised error %6")
                  .arg(id.spectra.segments)
