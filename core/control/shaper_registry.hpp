@@ -79,7 +79,7 @@ const ShaperMethodInfo& shaperMethodInfo(ShaperMethod method) noexcept;
 std::string_view shaperMethodName(ShaperMethod method) noexcept;
 // Any case: "ZVD", "zvd" and "Zvd" are the same method; std::nullopt for anything else.
 std::optional<ShaperMethod> parseShaperMethod(std::string_view name) noexcept;
-// "off, zv, zvd, zvdd, ei, mzv, 2hump_ei, 3hump_ei, pz" (impulseOnly: only the impulse shapers), for messages and help texts.
+// "off, zv, zvd, zvdd, ei, mzv, 2hump_ei, 3hump_ei, si, pz" (impulseOnly: only the impulse shapers), for messages and help texts.
 std::string shaperMethodNames(bool impulseOnly = false);
 inline bool isImpulseMethod(ShaperMethod method) noexcept
 {

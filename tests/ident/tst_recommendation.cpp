@@ -81,7 +81,10 @@ private slots:
         // Ranking: every impulse method of the registry appears, best first; the first is within the
         // acceptable band of the lowest vibration, and the more insensitive ZVD beats ZV over the damping range.
         const std::vector<ShaperCandidate> ranking = recommendShapers(points, modes);
-        QCOMPARE(ranking.size(), std::size_t(7));
+        std::size_t impulseMethods = 0;
+        for (const control::ShaperMethodInfo& info : control::shaperMethods())
+            impulseMethods += info.kind == control::ShaperKind::Impulse;
+        QCOMPARE(ranking.size(), impulseMethods);
         double lowest = 1.0;
         for (const ShaperCandidate& c : ranking)
             lowest = std::min(lowest, c.predictedVibration);
