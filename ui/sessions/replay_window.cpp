@@ -627,17 +627,20 @@ void ReplayWindow::loadRange(std::int64_t from, std::int64_t to)
             t -= origin;
     }
 
+    // A frame holds kMaxFrameChannels values: a layout that full leaves its flags signal (the last) out of
+    // the history; the flags still shade the plots.
+    const std::size_t historyChannels = std::min(channelCount, engine::kMaxFrameChannels);
     const std::size_t frames = std::max<std::size_t>(1, ticks.size());
     if (m_history.capacity() < frames || m_history.capacity() > 4 * frames + 4096)
-        m_history = SampleHistory(frames, channelCount);
+        m_history = SampleHistory(frames, historyChannels);
     else
-        m_history.reset(channelCount);
+        m_history.reset(historyChannels);
     const int flags = m_reader->signalIndex(storage::kFlagsSignal);
     engine::Frame frame;
-    frame.channelCount = static_cast<std::uint32_t>(channelCount);
+    frame.channelCount = static_cast<std::uint32_t>(historyChannels);
     for (std::size_t j = 0; j < ticks.size(); ++j) {
         frame.tick = static_cast<std::uint64_t>(ticks[j]);
-        for (std::size_t c = 0; c < channelCount; ++c)
+        for (std::size_t c = 0; c < historyChannels; ++c)
             frame.values[c] = values[c][j];
         frame.flags = flags >= 0 && std::isfinite(values[static_cast<std::size_t>(flags)][j])
                           ? static_cast<std::uint32_t>(values[static_cast<std::size_t>(flags)][j])
