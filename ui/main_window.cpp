@@ -297,7 +297,11 @@ void MainWindow::openQftDesigner()
         m_qftDesigner = new qft::QftDesignerWindow();
         m_qftDesigner->setAttribute(Qt::WA_DeleteOnClose);
         connect(m_qftDesigner, &qft::QftDesignerWindow::designApplied, this, &MainWindow::applyLoopDesign);
+        // the designer asks before a failing design goes to a running rig
+        connect(m_workbench, &Workbench::runStarted, m_qftDesigner, [this] { m_qftDesigner->setRigRunning(true); });
+        connect(m_workbench, &Workbench::runEnded, m_qftDesigner, [this] { m_qftDesigner->setRigRunning(false); });
     }
+    m_qftDesigner->setRigRunning(m_workbench->isRunning());
     m_qftDesigner->show();
     m_qftDesigner->raise();
     m_qftDesigner->activateWindow();
@@ -305,9 +309,17 @@ void MainWindow::openQftDesigner()
 
 void MainWindow::applyLoopDesign(const posicast::qft::Controller& controller, const posicast::qft::Controller& prefilter)
 {
+    // the workbench says why it refuses on its problem signal: the designer shows it too
+    QString refusal;
+    const QMetaObject::Connection listening
+        = connect(m_workbench, &Workbench::problem, this, [&refusal](const QString& text) { refusal = text; });
     const auto modes = m_workbench->setOuterLoop(prefilter.rational(), controller.rational());
-    if (!modes)
-        return;   // the workbench said why
+    disconnect(listening);
+    if (!modes) {
+        if (m_qftDesigner)
+            m_qftDesigner->showApplyResult(false, tr("Not applied: %1").arg(refusal));
+        return;
+    }
     // Offer the shaper redesign: the new closed loop's modes go into Shaping > Modes to shape, where
     // Apply modes designs the shaper for them.
     std::vector<ModeEntry> entries;
@@ -319,6 +331,8 @@ void MainWindow::applyLoopDesign(const posicast::qft::Controller& controller, co
                                 "are in Shaping > Modes to shape: Apply modes redesigns the shaper for them.",
                                 nullptr, static_cast<int>(entries.size())),
                              15000);
+    if (m_qftDesigner)
+        m_qftDesigner->showApplyResult(true, tr("Applied: the rig runs the new G and F (from the next tick)."));
 }
 
 void MainWindow::openSessionBrowser()

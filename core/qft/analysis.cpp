@@ -212,4 +212,107 @@ FamilyStepResponses familyStepResponses(const Design& design, double durationS, 
     return r;
 }
 
+// ---- classical margins ---------------------------------------------------------------------------------
+
+namespace {
+
+// The root of f on [a, b] (log10 omega) where f changes sign, by bisection to 1e-12 decades.
+double bisect(const std::function<double(double)>& f, double a, double b)
+{
+    double fa = f(a);
+    for (int i = 0; i < 60 && b - a > 1e-12; ++i) {
+        const double m = 0.5 * (a + b), fm = f(m);
+        if ((fm < 0.0) == (fa < 0.0)) {
+            a = m;
+            fa = fm;
+        } else {
+            b = m;
+        }
+    }
+    return 0.5 * (a + b);
+}
+
+double wrapTo180(double deg) { return deg - 360.0 * std::floor((deg + 180.0) / 360.0); }   // [-180, 180)
+
+} // namespace
+
+StabilityMargins stabilityMargins(const std::function<std::complex<double>(double)>& loop, double fromRadPerSec,
+                                  double toRadPerSec, int pointsPerDecade)
+{
+    StabilityMargins out;
+    const std::vector<double> grid = logGridPerDecade(fromRadPerSec, toRadPerSec, pointsPerDecade);
+    double previousPhase = 0.0, previousGain = 0.0;
+    double bestGainDistance = std::numeric_limits<double>::infinity();
+    double bestPhaseMargin = std::numeric_limits<double>::infinity();
+    std::complex<double> previousL;
+    for (std::size_t k = 0; k < grid.size(); ++k) {
+        const std::complex<double> l = loop(grid[k]);
+        const double gainDb = toDb(std::abs(l));
+        // unwrapped: the step from the previous point is below 180 deg on a fine grid
+        const double phase = k == 0 ? std::arg(l) * 180.0 / std::numbers::pi
+                                    : previousPhase + std::arg(l / previousL) * 180.0 / std::numbers::pi;
+        if (k > 0 && std::isfinite(gainDb) && std::isfinite(previousGain)) {
+            const double a = std::log10(grid[k - 1]), b = std::log10(grid[k]);
+            const std::complex<double> lA = previousL;
+            const double phaseA = previousPhase;
+            auto phaseAt = [&](double x) {
+                return phaseA + std::arg(loop(std::pow(10.0, x)) / lA) * 180.0 / std::numbers::pi;
+            };
+            // phase crossovers: -180 + 360 n between the two points
+            const double lo = std::min(previousPhase, phase), hi = std::max(previousPhase, phase);
+            for (double target = -180.0 + 360.0 * std::ceil((lo + 180.0) / 360.0); target <= hi; target += 360.0) {
+                if (target == lo && target == hi)
+                    continue;
+                const double x = bisect([&](double v) { return phaseAt(v) - target; }, a, b);
+                const double w = std::pow(10.0, x);
+                const double margin = -toDb(std::abs(loop(w)));
+                if (std::abs(margin) < bestGainDistance) {
+                    bestGainDistance = std::abs(margin);
+                    out.gainMarginDb = margin;
+                    out.phaseCrossoverRadPerSec = w;
+                }
+            }
+            // gain crossovers
+            if ((previousGain > 0.0) != (gainDb > 0.0)) {
+                const double x = bisect([&](double v) { return toDb(std::abs(loop(std::pow(10.0, v)))); }, a, b);
+                const double w = std::pow(10.0, x);
+                const double margin = wrapTo180(phaseAt(x) + 180.0);
+                if (std::abs(margin) < bestPhaseMargin) {
+                    bestPhaseMargin = std::abs(margin);
+                    out.phaseMarginDeg = margin;
+                    out.gainCrossoverRadPerSec = w;
+                }
+            }
+        }
+        previousL = l;
+        previousPhase = phase;
+        previousGain = gainDb;
+    }
+    return out;
+}
+
+FamilyMargins familyMargins(const Design& design)
+{
+    const double from = design.frequencies.front() / 100.0, to = design.frequencies.back() * 100.0;
+    const Controller& g = design.controller;
+    auto marginsOf = [&](const Rational& plant) {
+        return stabilityMargins([&](double w) { return plant.frequencyResponse(w) * g.atFrequency(w); }, from, to, 40);
+    };
+    FamilyMargins out;
+    out.nominal = marginsOf(design.plant.nominal());
+    const std::vector<Rational> plants = design.plant.sample(design.sampling);
+    for (std::size_t i = 0; i < plants.size(); ++i) {
+        const StabilityMargins m = marginsOf(plants[i]);
+        if (out.worstGainPlant < 0 || m.gainMarginDb < out.worstGain.gainMarginDb) {
+            out.worstGain = m;
+            out.worstGainPlant = static_cast<int>(i);
+        }
+        if (out.worstPhasePlant < 0 || m.phaseMarginDeg < out.worstPhase.phaseMarginDeg) {
+            out.worstPhase = m;
+            out.worstPhasePlant = static_cast<int>(i);
+        }
+    }
+    return out;
+}
+
 } // namespace posicast::qft

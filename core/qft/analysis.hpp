@@ -7,6 +7,8 @@
 #include "core/qft/design.hpp"
 
 #include <complex>
+#include <functional>
+#include <limits>
 #include <vector>
 
 namespace posicast::qft {
@@ -78,5 +80,30 @@ struct FamilyStepResponses {
     std::vector<double> alpha, beta;           // step responses of the tracking bounds (empty if none)
 };
 FamilyStepResponses familyStepResponses(const Design& design, double durationS, int samples);
+
+// The classical margins of one loop L(j omega): the gain margin -|L| [dB] at the phase crossover
+// (arg L = -180 deg mod 360) whose |L| is nearest 0 dB, and the phase margin 180 deg + arg L (wrapped into
+// (-180, 180]) at the gain crossover (|L| = 1) whose margin is smallest in size. Found on a log grid over
+// [fromRadPerSec, toRadPerSec] with the phase unwrapped along it, each crossing refined by bisection.
+// No crossing: the margin is +inf and its frequency NaN.
+struct StabilityMargins {
+    double gainMarginDb = std::numeric_limits<double>::infinity();
+    double phaseCrossoverRadPerSec = std::numeric_limits<double>::quiet_NaN();
+    double phaseMarginDeg = std::numeric_limits<double>::infinity();
+    double gainCrossoverRadPerSec = std::numeric_limits<double>::quiet_NaN();
+};
+StabilityMargins stabilityMargins(const std::function<std::complex<double>(double)>& loop, double fromRadPerSec,
+                                  double toRadPerSec, int pointsPerDecade = 100);
+
+// The margins of L0 = P0 G and the worst over the sampled family (the smallest gain margin and the
+// smallest phase margin, each of its own plant), over two decades beyond the design frequencies.
+struct FamilyMargins {
+    StabilityMargins nominal;
+    StabilityMargins worstGain;    // of the plant with the smallest gain margin
+    StabilityMargins worstPhase;   // of the plant with the smallest phase margin
+    int worstGainPlant = -1;       // index into design.plant.sample(design.sampling)
+    int worstPhasePlant = -1;
+};
+FamilyMargins familyMargins(const Design& design);
 
 } // namespace posicast::qft

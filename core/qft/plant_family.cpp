@@ -89,6 +89,18 @@ Rational PlantFamily::nominal() const
 
 std::vector<Rational> PlantFamily::sample(const TemplateSampling& sampling) const
 {
+    const std::lock_guard<std::mutex> lock(m_sampleCache->mutex);
+    SampleCache& cache = *m_sampleCache;
+    if (!cache.sampling || cache.sampling->pointsPerParameter != sampling.pointsPerParameter
+        || cache.sampling->interior != sampling.interior) {
+        cache.plants = sampleUncached(sampling);   // a throw leaves the cache as it was
+        cache.sampling = sampling;
+    }
+    return cache.plants;
+}
+
+std::vector<Rational> PlantFamily::sampleUncached(const TemplateSampling& sampling) const
+{
     if (sampling.pointsPerParameter < 2)
         throw std::invalid_argument("template sampling needs at least 2 points per parameter, got "
                                     + std::to_string(sampling.pointsPerParameter));

@@ -6,6 +6,9 @@
 #include "core/qft/rational.hpp"
 
 #include <complex>
+#include <memory>
+#include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,10 +49,21 @@ public:
     // The plant at the given parameter values (one per parameter, in order).
     Rational evaluate(const std::vector<double>& values) const;
     Rational nominal() const;
-    // Every sampled plant (box samples, then the explicit cases).
+    // Every sampled plant (box samples, then the explicit cases). The last sampling's plants are kept
+    // (a family does not change once made), so the designer's every edit does not parse them again.
     std::vector<Rational> sample(const TemplateSampling& sampling) const;
 
 private:
+    std::vector<Rational> sampleUncached(const TemplateSampling& sampling) const;
+
+    // Shared by copies of the family (they are the same family); the mutex makes it safe to sample one
+    // family from a worker thread and the GUI at once.
+    struct SampleCache {
+        std::mutex mutex;
+        std::optional<TemplateSampling> sampling;
+        std::vector<Rational> plants;
+    };
+    std::shared_ptr<SampleCache> m_sampleCache = std::make_shared<SampleCache>();
     std::vector<UncertainParameter> m_parameters;
     std::vector<std::string> m_numerator;
     std::vector<std::string> m_denominator;

@@ -157,6 +157,7 @@ PrefilterShapingResult shapePrefilter(const Design& design, const PrefilterShapi
     PrefilterShapingResult result;
     result.marginDb = -kInf;
     std::vector<double> bestX;
+    int startsDone = 0;
     const int firstOrder = options.order >= 0 ? options.order : 0;
     const int lastOrder = options.order >= 0 ? options.order : options.maxOrder;
     for (int order = firstOrder; order <= lastOrder; ++order) {
@@ -192,6 +193,11 @@ PrefilterShapingResult shapePrefilter(const Design& design, const PrefilterShapi
                     bestValue = value;
                     best = x;
                 }
+                ++startsDone;
+                if (options.progress && !options.progress({order, startsDone, std::max(result.marginDb, -bestValue)})) {
+                    result.cancelled = true;
+                    break;
+                }
             }
             const double margin = -bestValue;
             result.tried.push_back({structure, margin});
@@ -200,9 +206,15 @@ PrefilterShapingResult shapePrefilter(const Design& design, const PrefilterShapi
                 result.structure = structure;
                 bestX = best;
             }
+            if (result.cancelled)
+                break;
         }
-        if (options.order < 0 && result.marginDb >= options.requiredMarginDb)
-            break;  // the lowest sufficient order
+        if (result.cancelled || (options.order < 0 && result.marginDb >= options.requiredMarginDb))
+            break;  // cancelled, or the lowest sufficient order
+    }
+    if (bestX.empty()) {   // cancelled before a structure was done
+        result.prefilter = design.prefilter;
+        return result;
     }
     Fit fit{&band, result.structure, {}};
     double gainDb = 0.0;

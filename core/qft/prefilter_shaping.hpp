@@ -9,9 +9,16 @@
 #include "core/qft/controller_structure.hpp"
 #include "core/qft/design.hpp"
 
+#include <functional>
 #include <vector>
 
 namespace posicast::qft {
+
+struct PrefilterShapingProgress {
+    int order;               // of the structure being fitted
+    int starts;              // multistart runs done so far, over every structure
+    double bestMarginDb;     // of the best F so far (-inf before the first structure is done)
+};
 
 struct PrefilterShapingOptions {
     int order = -1;             // F's pole count; -1: the lowest of 0..maxOrder that keeps the band
@@ -19,6 +26,9 @@ struct PrefilterShapingOptions {
     int pointsPerDecade = 100;  // the fit grid (with the design frequencies and the check's 50/decade grid)
     double requiredMarginDb = 0.02;  // the band margin an order must reach to count as sufficient
     int startsPerStructure = 12;
+    // Called after every multistart run; return false to cancel (the best F so far is returned, or the
+    // design's own F when no structure was finished).
+    std::function<bool(const PrefilterShapingProgress&)> progress;
 };
 
 struct PrefilterStructureResult {
@@ -31,6 +41,7 @@ struct PrefilterShapingResult {
     ControllerStructure structure;
     double marginDb = 0.0;  // of the chosen F on the fit grid
     bool feasible = false;  // marginDb >= requiredMarginDb
+    bool cancelled = false;
     std::vector<PrefilterStructureResult> tried;  // the best of every structure tried, in order
 };
 

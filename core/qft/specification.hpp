@@ -23,6 +23,15 @@ enum class SpecKind {
 const char* specKindName(SpecKind kind);                 // "robustStability", ... (JSON and CLI)
 std::optional<SpecKind> specKindFromName(const std::string& name);
 
+// The step-response figures a tracking or disturbance spec was made from (step_specs.hpp turns them into
+// alpha/beta or W(s)); kept beside the models so that the designer and the file show the figures.
+struct StepRequirement {
+    double overshoot = 0.0;      // tracking: Mp [fraction of the step]
+    double riseTimeS = 0.0;      // tracking: 10-90 % rise time [s]
+    double peak = 0.0;           // disturbances: peak of y after a unit disturbance step
+    double settlingTimeS = 0.0;  // 2 % band [s]
+};
+
 struct Specification {
     SpecKind kind = SpecKind::OutputDisturbance;
     double fromRadPerSec = 0.0;
@@ -32,6 +41,7 @@ struct Specification {
     std::optional<Rational> weight;  // W(s): the limit is |W(j omega)| instead
     Rational alpha;                  // tracking only: lower and upper closed-loop bounds
     Rational beta;
+    std::optional<StepRequirement> step;  // the figures alpha/beta or the weight were made from
 
     bool appliesAt(double omegaRadPerSec) const
     {

@@ -133,6 +133,7 @@ Specification trackingFromStep(double overshoot, double settlingTimeS, double ri
     s.toRadPerSec = toRadPerSec;
     s.beta = upperTrackingModel(overshoot, settlingTimeS);
     s.alpha = lowerTrackingModel(riseTimeS);
+    s.step = StepRequirement{overshoot, riseTimeS, 0.0, settlingTimeS};
     s.validate();
     return s;
 }
@@ -144,6 +145,7 @@ Specification outputDisturbanceFromStep(double peak, double settlingTimeS, doubl
     s.fromRadPerSec = fromRadPerSec;
     s.toRadPerSec = toRadPerSec;
     s.weight = outputDisturbanceWeight(peak, settlingTimeS);
+    s.step = StepRequirement{0.0, 0.0, peak, settlingTimeS};
     s.validate();
     return s;
 }
@@ -155,8 +157,20 @@ Specification inputDisturbanceFromStep(double peak, double settlingTimeS, double
     s.fromRadPerSec = fromRadPerSec;
     s.toRadPerSec = toRadPerSec;
     s.weight = inputDisturbanceWeight(peak, settlingTimeS);
+    s.step = StepRequirement{0.0, 0.0, peak, settlingTimeS};
     s.validate();
     return s;
+}
+
+Specification specFromStep(SpecKind kind, const StepRequirement& step, double fromRadPerSec, double toRadPerSec)
+{
+    switch (kind) {
+    case SpecKind::Tracking: return trackingFromStep(step.overshoot, step.settlingTimeS, step.riseTimeS, fromRadPerSec, toRadPerSec);
+    case SpecKind::OutputDisturbance: return outputDisturbanceFromStep(step.peak, step.settlingTimeS, fromRadPerSec, toRadPerSec);
+    case SpecKind::InputDisturbance: return inputDisturbanceFromStep(step.peak, step.settlingTimeS, fromRadPerSec, toRadPerSec);
+    default: break;
+    }
+    throw std::invalid_argument(std::string("step figures are for tracking and disturbance specs, not ") + specKindName(kind));
 }
 
 } // namespace posicast::qft

@@ -44,5 +44,8 @@ Specification trackingFromStep(double overshoot, double settlingTimeS, double ri
                                double toRadPerSec);
 Specification outputDisturbanceFromStep(double peak, double settlingTimeS, double fromRadPerSec, double toRadPerSec);
 Specification inputDisturbanceFromStep(double peak, double settlingTimeS, double fromRadPerSec, double toRadPerSec);
+// One of the three by kind (Tracking, OutputDisturbance, InputDisturbance; std::invalid_argument otherwise).
+// Each keeps its figures in Specification::step.
+Specification specFromStep(SpecKind kind, const StepRequirement& step, double fromRadPerSec, double toRadPerSec);
 
 } // namespace posicast::qft

@@ -6,6 +6,7 @@
 #include <QTest>
 
 #include <cmath>
+#include <complex>
 
 using namespace posicast::qft;
 
@@ -106,6 +107,47 @@ private slots:
         d.frequencies = {1.0};
         for (const auto& p : nominalLoop(d, {0.1, 1.0, 10.0}))
             QVERIFY(std::abs(p.phaseDeg + 270.0) < 1e-9);
+    }
+
+    void classicalMarginsOfAThirdOrderLoop()
+    {
+        // L = K/(s (s+1) (s+2)), K = 2. Phase crossover where atan w + atan(w/2) = 90 deg: w = sqrt 2, and
+        // |L(j sqrt 2)| = K/(sqrt2 sqrt3 sqrt6) = K/6, so GM = 20 log10 3. Gain crossover: with x = w^2,
+        // x (x+1) (x+4) = K^2, i.e. x^3 + 5x^2 + 4x - 4 = 0, solved here by bisection; PM = 90 - atan w - atan(w/2).
+        const double k = 2.0;
+        double lo = 0.0, hi = 1.0;
+        for (int i = 0; i < 200; ++i) {
+            const double x = 0.5 * (lo + hi);
+            (x * x * x + 5 * x * x + 4 * x - 4 > 0 ? hi : lo) = x;
+        }
+        const double wc = std::sqrt(0.5 * (lo + hi));
+        const double pmDeg = 90.0 - (std::atan(wc) + std::atan(wc / 2.0)) * 180.0 / M_PI;
+        const StabilityMargins m = stabilityMargins(
+            [k](double w) {
+                const std::complex<double> s(0.0, w);
+                return k / (s * (s + 1.0) * (s + 2.0));
+            },
+            0.01, 100.0);
+        QVERIFY(std::abs(m.gainMarginDb - 20.0 * std::log10(3.0)) < 1e-6);
+        QVERIFY(std::abs(m.phaseCrossoverRadPerSec - std::sqrt(2.0)) < 1e-6);
+        QVERIFY(std::abs(m.phaseMarginDeg - pmDeg) < 1e-6);
+        QVERIFY(std::abs(m.gainCrossoverRadPerSec - wc) < 1e-6);
+
+        // K = 12: twice the critical gain, GM = -6.02 dB and a negative phase margin
+        const StabilityMargins unstable = stabilityMargins(
+            [](double w) {
+                const std::complex<double> s(0.0, w);
+                return 12.0 / (s * (s + 1.0) * (s + 2.0));
+            },
+            0.01, 100.0);
+        QVERIFY(std::abs(unstable.gainMarginDb + 20.0 * std::log10(2.0)) < 1e-6);
+        QVERIFY(unstable.phaseMarginDeg < 0.0);
+
+        // a loop that never reaches -180 deg: no phase crossover
+        const StabilityMargins first = stabilityMargins(
+            [](double w) { return 10.0 / std::complex<double>(1.0, w); }, 0.01, 100.0);
+        QVERIFY(std::isinf(first.gainMarginDb) && std::isnan(first.phaseCrossoverRadPerSec));
+        QVERIFY(std::abs(first.phaseMarginDeg - (180.0 - std::atan(std::sqrt(99.0)) * 180.0 / M_PI)) < 1e-6);
     }
 };
 

@@ -15,7 +15,10 @@
 #include "ui/plots/plot_timeline.hpp"
 #include "ui/plots/time_plot.hpp"
 
+#include <QApplication>
 #include <QComboBox>
+#include <QMessageBox>
+#include <QTimer>
 #include <QMenuBar>
 #include <QPushButton>
 #include <QSettings>
@@ -102,9 +105,22 @@ private slots:
         QVERIFY(w.banner()->text().contains(QStringLiteral("Start a rig first")));
         QVERIFY(w.connectRig(RigDock::RigChoice::SimulatedPendulum));
         QVERIFY(w.startRun());
+        // The seed's F leaves [alpha, beta] at 20, 50 and 100 rad/s: the designer asks before the failing
+        // design goes to the running rig; the user sends it anyway.
+        bool asked = false;
+        QTimer::singleShot(0, [&asked] {
+            auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+            if (box && box->objectName() == QLatin1String("confirmFailingApply")) {
+                asked = true;
+                box->button(QMessageBox::Yes)->click();
+            }
+        });
         apply->trigger();
+        QVERIFY(asked);
         QVERIFY2(w.statusBar()->currentMessage().contains(QStringLiteral("G and F")),
                  qPrintable(w.statusBar()->currentMessage()));
+        QVERIFY2(w.qftDesigner()->applyResultText().startsWith(QStringLiteral("Applied")),
+                 qPrintable(w.qftDesigner()->applyResultText()));   // the designer shows the result too
         // The shaper redesign is offered: the seed's G gives the pendulum's three closed-loop modes
         // (docs/rigs.md: 3.22, 11.68, 19.87 rad/s by the model), now in the Shaping dock's mode entries.
         w.shapingDock()->setMethod(posicast::control::ShaperMethod::Zvd);   // an impulse method shapes every entered mode

@@ -112,7 +112,8 @@ private slots:
         doc.undoStack()->undo();
         model.setTarget(ElementTableModel::Target::Controller);
         QCOMPARE(doc.design().controller.elements()[0].gain, pendulum().controller.elements()[0].gain);
-        QCOMPARE(model.data(gain, Qt::DisplayRole).toString(), QStringLiteral("6.2056463"));   // 8 digits
+        QCOMPARE(model.data(gain, Qt::DisplayRole).toString(), QStringLiteral("6.206"));   // shown to 4 digits
+        QCOMPARE(model.data(gain, Qt::EditRole).toString(), QStringLiteral("6.205646279"));   // edited with 10
     }
 
     void specModelParsesLimitsAndBands()

@@ -276,7 +276,16 @@ QJsonObject toJson(const Specification& s)
 {
     QJsonObject o{{QStringLiteral("kind"), QLatin1String(specKindName(s.kind))},
                   {QStringLiteral("from"), s.fromRadPerSec}, {QStringLiteral("to"), s.toRadPerSec}};
-    if (s.kind == SpecKind::Tracking) {
+    if (s.step) {   // the figures, not the models made from them: read back, they make the same models
+        QJsonObject step{{QStringLiteral("settlingTime"), s.step->settlingTimeS}};
+        if (s.kind == SpecKind::Tracking) {
+            step[QStringLiteral("overshoot")] = s.step->overshoot;
+            step[QStringLiteral("riseTime")] = s.step->riseTimeS;
+        } else {
+            step[QStringLiteral("peak")] = s.step->peak;
+        }
+        o[QStringLiteral("step")] = step;
+    } else if (s.kind == SpecKind::Tracking) {
         o[QStringLiteral("alpha")] = toJson(s.alpha);
         o[QStringLiteral("beta")] = toJson(s.beta);
     } else if (s.weight) {

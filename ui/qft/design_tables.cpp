@@ -1,6 +1,7 @@
 #include "ui/qft/design_tables.hpp"
 
 #include "core/qft/rational.hpp"
+#include "core/qft/step_specs.hpp"
 #include "ui/qft/design_document.hpp"
 
 #include <QStringList>
@@ -79,6 +80,58 @@ std::optional<Rational> parseRational(const QString& text, QString& error)
     }
 }
 
+// Step figures as shown and typed in the Limit cell: "Mp 10 %, tr 0.8 s, ts 1.5 s" for tracking,
+// "peak 0.1, ts 2 s" for a disturbance.
+QString stepText(const Specification& s)
+{
+    const StepRequirement& f = *s.step;
+    if (s.kind == SpecKind::Tracking)
+        return SpecTableModel::tr("Mp %1 %, tr %2 s, ts %3 s")
+            .arg(QString::number(100.0 * f.overshoot, 'g', 4), QString::number(f.riseTimeS, 'g', 4),
+                 QString::number(f.settlingTimeS, 'g', 4));
+    return SpecTableModel::tr("peak %1, ts %2 s").arg(QString::number(f.peak, 'g', 4), QString::number(f.settlingTimeS, 'g', 4));
+}
+
+// Parses stepText's form (the keys in any order, units optional); nullopt and why in error.
+std::optional<StepRequirement> parseStep(SpecKind kind, const QString& text, QString& error)
+{
+    StepRequirement f;
+    bool haveMp = false, haveTr = false, haveTs = false, havePeak = false;
+    for (const QString& part : text.split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+        const QStringList words = part.trimmed().split(QLatin1Char(' '), Qt::SkipEmptyParts);
+        bool ok = false;
+        const double v = words.size() >= 2 ? words[1].toDouble(&ok) : 0.0;
+        if (!ok || !std::isfinite(v)) {
+            error = SpecTableModel::tr("'%1' is not 'name value' (Mp, tr, ts or peak)").arg(part.trimmed());
+            return std::nullopt;
+        }
+        const QString key = words[0].toLower();
+        if (key == QLatin1String("mp")) {
+            f.overshoot = v / 100.0;
+            haveMp = true;
+        } else if (key == QLatin1String("tr")) {
+            f.riseTimeS = v;
+            haveTr = true;
+        } else if (key == QLatin1String("ts")) {
+            f.settlingTimeS = v;
+            haveTs = true;
+        } else if (key == QLatin1String("peak")) {
+            f.peak = v;
+            havePeak = true;
+        } else {
+            error = SpecTableModel::tr("unknown step figure '%1' (Mp, tr, ts or peak)").arg(words[0]);
+            return std::nullopt;
+        }
+    }
+    const bool complete = kind == SpecKind::Tracking ? haveMp && haveTr && haveTs : havePeak && haveTs;
+    if (!complete) {
+        error = kind == SpecKind::Tracking ? SpecTableModel::tr("a tracking step spec needs Mp [%], tr [s] and ts [s]")
+                                           : SpecTableModel::tr("a disturbance step spec needs peak and ts [s]");
+        return std::nullopt;
+    }
+    return f;
+}
+
 // A finite number typed in a cell, or nullopt (and the document told why).
 std::optional<double> parseNumber(DesignDocument& document, const QVariant& value)
 {
@@ -114,7 +167,7 @@ QString specKindLabel(SpecKind kind)
     case SpecKind::RobustStability: return SpecTableModel::tr("robust stability |T|");
     case SpecKind::OutputDisturbance: return SpecTableModel::tr("output disturbance |1/(1+L)|");
     case SpecKind::InputDisturbance: return SpecTableModel::tr("input disturbance |P/(1+L)|");
-    case SpecKind::Tracking: return SpecTableModel::tr("tracking alpha..beta");
+    case SpecKind::Tracking: return SpecTableModel::tr("tracking α..β");
     case SpecKind::ControlEffort: return SpecTableModel::tr("control effort |G/(1+L)|");
     case SpecKind::InputDisturbanceEffort: return SpecTableModel::tr("effort from input disturbance |GP/(1+L)|");
     case SpecKind::SensorNoise: return SpecTableModel::tr("sensor noise at u |G/(1+L)|");
@@ -178,7 +231,8 @@ QVariant ElementTableModel::data(const QModelIndex& index, int role) const
         return elementKindLabel(e.kind);
     if (!hasField(e.kind, index.column()))
         return QString();
-    return QString::number(field(e, index.column()), 'g', 8);
+    // shown to four digits, what a corner frequency or a damping means; edited with all of them
+    return QString::number(field(e, index.column()), 'g', role == Qt::EditRole ? 10 : 4);
 }
 
 QVariant ElementTableModel::headerData(int section, Qt::Orientation orientation, int role) const
@@ -238,6 +292,10 @@ QVariant SpecTableModel::data(const QModelIndex& index, int role) const
         return {};
     const Specification& s = m_document.design().specs[static_cast<std::size_t>(index.row())];
     if (role == Qt::ToolTipRole && index.column() == Limit) {
+        if (s.step)
+            return s.kind == SpecKind::Tracking
+                       ? tr("From the step response: overshoot Mp [%], 10-90 % rise time tr [s], 2 % settling time ts [s]")
+                       : tr("From the step response: peak of y after a unit disturbance step, 2 % settling time ts [s]");
         if (s.kind == SpecKind::Tracking)
             return tr("alpha(s) ; beta(s), each as 'numerator / denominator' in descending powers of s");
         if (s.weight)
@@ -249,6 +307,8 @@ QVariant SpecTableModel::data(const QModelIndex& index, int role) const
     switch (index.column()) {
     case Kind: return specKindLabel(s.kind);
     case Limit:
+        if (s.step)
+            return stepText(s);
         if (s.kind == SpecKind::Tracking)
             return rationalText(s.alpha) + QStringLiteral(" ; ") + rationalText(s.beta);
         if (s.weight)
@@ -289,6 +349,21 @@ bool SpecTableModel::setData(const QModelIndex& index, const QVariant& value, in
     Specification& s = d.specs[static_cast<std::size_t>(index.row())];
     const QString what = tr("Edit %1 of spec %2").arg(headerData(index.column(), Qt::Horizontal, Qt::DisplayRole).toString())
                              .arg(index.row() + 1);
+    if (index.column() == Limit && s.step) {   // step figures: the models are made again from them
+        QString error;
+        const std::optional<StepRequirement> figures = parseStep(s.kind, value.toString(), error);
+        if (!figures) {
+            m_document.reject(error);
+            return false;
+        }
+        try {
+            s = specFromStep(s.kind, *figures, s.fromRadPerSec, s.toRadPerSec);
+        } catch (const std::invalid_argument& e) {
+            m_document.reject(QString::fromUtf8(e.what()));
+            return false;
+        }
+        return m_document.edit(d, what, DesignDocument::Change::Bounds);
+    }
     if (index.column() == Limit && (s.kind == SpecKind::Tracking || s.weight)) {
         // Transfer functions: alpha ; beta for tracking, W for a weighted limit.
         const QStringList parts = value.toString().split(QLatin1Char(';'));

@@ -5,7 +5,9 @@
 #include <QPainter>
 #include <QPainterPath>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 namespace posicast::ui::qft {
@@ -16,6 +18,7 @@ namespace {
 // Bounds repeat every 360 deg: a phase shown in the chart's window -360..0
 double wrapped(double phaseDeg) { return phaseDeg - 360.0 * std::floor(phaseDeg / 360.0) - 360.0; }
 constexpr double kLegendWidth = 118.0;
+QString markerText(double omegaRadPerSec) { return QString::number(omegaRadPerSec, 'g', 3); }
 constexpr double kMargin = 46.0;
 const double kMValuesDb[] = {-12.0, -6.0, -3.0, -1.0, 0.25, 1.0, 3.0, 6.0};
 } // namespace
@@ -54,9 +57,11 @@ void NicholsChart::setLoop(const std::vector<LoopPoint>& dense, const std::vecto
     update();
 }
 
-void NicholsChart::setTemplates(const std::vector<std::vector<LoopPoint>>& loops)
+void NicholsChart::setTemplates(const std::vector<std::vector<LoopPoint>>& sampled,
+                                const std::vector<std::vector<LoopPoint>>& measured)
 {
-    m_templates = loops;
+    m_templates = sampled;
+    m_measuredTemplates = measured;
     update();
 }
 
@@ -91,11 +96,16 @@ void NicholsChart::setGainRangeDb(double lowDb, double highDb)
     update();
 }
 
-QColor NicholsChart::frequencyColour(std::size_t index, std::size_t count)
+QColor NicholsChart::frequencyColour(std::size_t index)
 {
-    // hues from red through green to violet, dark enough on white
-    const double h = count > 1 ? 0.83 * static_cast<double>(index) / static_cast<double>(count - 1) : 0.0;
-    return QColor::fromHsvF(static_cast<float>(h), 0.9f, 0.8f);
+    // Tableau's qualitative ten, darkened where they were too light for text (orange, olive, cyan), and
+    // two more; repeats after twelve.
+    static const QColor palette[] = {
+        QColor(31, 119, 180),  QColor(214, 39, 40),  QColor(44, 140, 44),  QColor(148, 103, 189),
+        QColor(200, 100, 0),   QColor(15, 130, 140), QColor(140, 86, 75),  QColor(210, 60, 170),
+        QColor(110, 110, 110), QColor(120, 120, 0),  QColor(25, 40, 120),  QColor(100, 150, 40),
+    };
+    return palette[index % std::size(palette)];
 }
 
 QRectF NicholsChart::plotRect() const
@@ -138,7 +148,7 @@ void NicholsChart::paintEvent(QPaintEvent*)
         drawMCircles(p);
     for (std::size_t i = 0; i < m_bounds.size(); ++i)
         if (frequencyVisible(i))
-            drawBound(p, m_bounds[i].combined, QPen(frequencyColour(i, m_bounds.size()), 2));
+            drawBound(p, m_bounds[i].combined, QPen(frequencyColour(i), 2));
     // the critical point (-180 deg, 0 dB)
     const QPointF c = toPixel(-180.0, 0.0);
     p.setPen(QPen(Qt::red, 2));
@@ -204,6 +214,7 @@ void NicholsChart::drawBound(QPainter& p, const Bound& bound, const QPen& pen) c
     // index by index, and where the count changes the edges are closed by a vertical connector, so a closed
     // bound comes out as a closed curve.
     p.setPen(pen);
+    QVector<QLineF> lines;   // drawn in one call: one stroke setup instead of one per segment
     std::vector<double> previous;
     double previousPhase = 0.0;
     bool anyEmpty = false;
@@ -219,16 +230,17 @@ void NicholsChart::drawBound(QPainter& p, const Bound& bound, const QPen& pen) c
         const double phase = bound.phasesDeg[k];
         if (k > 0 && edges.size() == previous.size()) {
             for (std::size_t e = 0; e < edges.size(); ++e)
-                p.drawLine(toPixel(previousPhase, previous[e]), toPixel(phase, edges[e]));
+                lines.append(QLineF(toPixel(previousPhase, previous[e]), toPixel(phase, edges[e])));
         } else if (k > 0) {
             const std::vector<double>& more = edges.size() > previous.size() ? edges : previous;
             const double at = edges.size() > previous.size() ? phase : previousPhase;
             for (std::size_t e = 0; e + 1 < more.size(); e += 2)
-                p.drawLine(toPixel(at, more[e]), toPixel(at, more[e + 1]));
+                lines.append(QLineF(toPixel(at, more[e]), toPixel(at, more[e + 1])));
         }
         previous = std::move(edges);
         previousPhase = phase;
     }
+    p.drawLines(lines);
     if (anyEmpty) {  // phases where no gain is allowed: a hatched band across the chart
         QColor fill = pen.color();
         fill.setAlpha(40);
@@ -245,31 +257,97 @@ void NicholsChart::drawLoop(QPainter& p) const
 {
     // the loop wrapped into the window, broken where it wraps
     p.setPen(QPen(Qt::black, 2));
-    for (std::size_t k = 1; k < m_loop.size(); ++k) {
-        const double a = wrapped(m_loop[k - 1].phaseDeg), b = wrapped(m_loop[k].phaseDeg);
-        if (std::abs(a - b) < 180.0)
-            p.drawLine(toPixel(a, m_loop[k - 1].gainDb), toPixel(b, m_loop[k].gainDb));
+    QPolygonF piece;
+    for (std::size_t k = 0; k < m_loop.size(); ++k) {
+        const double phase = wrapped(m_loop[k].phaseDeg);
+        if (k > 0 && std::abs(phase - wrapped(m_loop[k - 1].phaseDeg)) >= 180.0) {
+            p.drawPolyline(piece);
+            piece.clear();
+        }
+        piece.append(toPixel(phase, m_loop[k].gainDb));
     }
+    p.drawPolyline(piece);
     if (m_showTemplates) {  // L_i = P_i G at each design frequency: the family around its marker
         p.setPen(Qt::NoPen);
         for (std::size_t i = 0; i < m_templates.size(); ++i) {
             if (!frequencyVisible(i))
                 continue;
-            p.setBrush(frequencyColour(i, m_templates.size()).lighter(120));
+            p.setBrush(frequencyColour(i).lighter(120));
             for (const LoopPoint& l : m_templates[i])
                 p.drawEllipse(toPixel(wrapped(l.phaseDeg), l.gainDb), 2.5, 2.5);
         }
     }
+    for (std::size_t i = 0; i < m_measuredTemplates.size(); ++i) {
+        if (!frequencyVisible(i))
+            continue;
+        p.setPen(QPen(frequencyColour(i), 1.5));
+        p.setBrush(Qt::NoBrush);
+        for (const LoopPoint& l : m_measuredTemplates[i])
+            p.drawRect(QRectF(toPixel(wrapped(l.phaseDeg), l.gainDb) - QPointF(3.5, 3.5), QSizeF(7, 7)));
+    }
+    const std::vector<QRectF> labels = markerLabelRects();
     for (std::size_t i = 0; i < m_markers.size(); ++i) {
-        const QColor c = frequencyColour(i, m_markers.size());
+        const QColor c = frequencyColour(i);
         const QPointF at = toPixel(wrapped(m_markers[i].phaseDeg), m_markers[i].gainDb);
         p.setPen(QPen(Qt::black, 1));
         p.setBrush(c);
         p.drawEllipse(at, 5, 5);
-        p.setPen(c.darker(130));
-        p.drawText(at + QPointF(7, -5), QString::number(m_markers[i].omegaRadPerSec));
+        if (labels[i].isEmpty())
+            continue;
+        // the label in the marker's colour on a white halo, readable over bounds and grid
+        QPainterPath text;
+        text.addText(labels[i].left(), labels[i].bottom() - QFontMetricsF(font()).descent(), font(),
+                     markerText(m_markers[i].omegaRadPerSec));
+        p.setPen(QPen(Qt::white, 3, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+        p.setBrush(Qt::NoBrush);
+        p.drawPath(text);
+        p.setPen(Qt::NoPen);
+        p.setBrush(c);
+        p.drawPath(text);
     }
     p.setBrush(Qt::NoBrush);
+}
+
+std::vector<QRectF> NicholsChart::markerLabelRects() const
+{
+    const QFontMetricsF fm(font());
+    std::vector<QRectF> taken;   // markers first: no label may cover one
+    std::vector<QPointF> centres;
+    for (const LoopPoint& m : m_markers) {
+        centres.push_back(toPixel(wrapped(m.phaseDeg), m.gainDb));
+        taken.push_back(QRectF(centres.back() - QPointF(6, 6), QSizeF(12, 12)));
+    }
+    std::vector<QRectF> out(m_markers.size());
+    const QRectF area = plotRect();
+    for (std::size_t i = 0; i < m_markers.size(); ++i) {
+        if (!frequencyVisible(i) || !area.contains(centres[i]))
+            continue;
+        const QSizeF size(fm.horizontalAdvance(markerText(m_markers[i].omegaRadPerSec)) + 2, fm.height());
+        // right, left, above, below, then the diagonals, at one and two steps from the marker
+        for (double distance : {8.0, 20.0}) {
+            const QPointF offsets[] = {
+                {distance, -size.height() / 2}, {-distance - size.width(), -size.height() / 2},
+                {-size.width() / 2, -distance - size.height()}, {-size.width() / 2, distance},
+                {distance, -distance - size.height() / 2}, {distance, distance - size.height() / 2},
+                {-distance - size.width(), -distance - size.height() / 2}, {-distance - size.width(), distance - size.height() / 2},
+            };
+            for (const QPointF& offset : offsets) {
+                const QRectF candidate(centres[i] + offset, size);
+                if (!area.contains(candidate))
+                    continue;
+                const bool free = std::none_of(taken.begin(), taken.end(),
+                                               [&](const QRectF& r) { return r.intersects(candidate); });
+                if (free) {
+                    out[i] = candidate;
+                    taken.push_back(candidate);
+                    break;
+                }
+            }
+            if (!out[i].isEmpty())
+                break;
+        }
+    }
+    return out;
 }
 
 void NicholsChart::drawLegend(QPainter& p) const
@@ -279,7 +357,7 @@ void NicholsChart::drawLegend(QPainter& p) const
     p.drawText(QPointF(r.right() + 12, r.top() + 14), tr("omega [rad/s]"));
     for (std::size_t i = 0; i < m_bounds.size(); ++i) {
         const QRectF box = legendRect(i);
-        const QColor c = frequencyColour(i, m_bounds.size());
+        const QColor c = frequencyColour(i);
         p.setPen(QPen(c, 3));
         if (frequencyVisible(i))
             p.drawLine(QPointF(box.left(), box.center().y()), QPointF(box.left() + 18, box.center().y()));

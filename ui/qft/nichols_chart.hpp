@@ -20,8 +20,11 @@ public:
 
     void setBounds(const std::vector<posicast::qft::FrequencyBounds>& bounds);
     void setLoop(const std::vector<posicast::qft::LoopPoint>& dense, const std::vector<posicast::qft::LoopPoint>& markers);
-    // The family's loops L_i = P_i G at each design frequency (drawn as dots when shown).
-    void setTemplates(const std::vector<std::vector<posicast::qft::LoopPoint>>& loops);
+    // The family's loops L_i = P_i G at each design frequency: the sampled plants (dots, when shown) and
+    // the measured ones (hollow squares, always: they are data the user brought).
+    void setTemplates(const std::vector<std::vector<posicast::qft::LoopPoint>>& sampled,
+                      const std::vector<std::vector<posicast::qft::LoopPoint>>& measured = {});
+    const std::vector<std::vector<posicast::qft::LoopPoint>>& measuredTemplates() const { return m_measuredTemplates; }
     void setShowTemplates(bool show);
     void setShowMCircles(bool show);
     bool showMCircles() const { return m_showMCircles; }
@@ -29,7 +32,13 @@ public:
     bool frequencyVisible(std::size_t index) const;
     void setGainRangeDb(double lowDb, double highDb);
 
-    static QColor frequencyColour(std::size_t index, std::size_t count);
+    // A qualitative palette in frequency order: neighbours differ in hue, and every colour is dark
+    // enough to read as text on white (contrast at least 3:1).
+    static QColor frequencyColour(std::size_t index);
+
+    // Where the L0 markers' frequency labels go: beside their markers, clear of every marker and of each
+    // other (a label that finds no free place is left out; the legend names every frequency).
+    std::vector<QRectF> markerLabelRects() const;
 
     // chart coordinates <-> widget pixels
     QPointF toPixel(double phaseDeg, double gainDb) const;
@@ -72,6 +81,7 @@ private:
     std::vector<posicast::qft::Bound> m_mCircles;  // |T| = M contours, from one-point robust-stability bounds
     bool m_showMCircles = false;
     std::vector<std::vector<posicast::qft::LoopPoint>> m_templates;
+    std::vector<std::vector<posicast::qft::LoopPoint>> m_measuredTemplates;
     bool m_showTemplates = false;
     double m_lowDb = -60.0;
     double m_highDb = 60.0;

@@ -1,6 +1,10 @@
 #include "ui/qft/qft_designer_window.hpp"
 
+#include "core/qft/controller_structure.hpp"
 #include "core/qft/frequency_grid.hpp"
+#include "core/qft/loop_shaping.hpp"
+#include "core/qft/prefilter_shaping.hpp"
+#include "core/qft/step_specs.hpp"
 #include "ui/qft/design_json.hpp"
 #include "ui/qft/design_tables.hpp"
 #include "ui/qft/nichols_chart.hpp"
@@ -10,7 +14,10 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QFileDialog>
+#include <QFileInfo>
+#include <QGroupBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -20,6 +27,8 @@
 #include <QLineSeries>
 #include <QLogValueAxis>
 #include <QMenu>
+#include <QMessageBox>
+#include <QProgressDialog>
 #include <QPushButton>
 #include <QDoubleSpinBox>
 #include <QSpinBox>
@@ -28,6 +37,7 @@
 #include <QTabWidget>
 #include <QTableView>
 #include <QTableWidget>
+#include <QThread>
 #include <QUndoStack>
 
 #include <optional>
@@ -45,7 +55,8 @@ using namespace posicast::qft;
 
 namespace {
 
-constexpr int kDensePointsPerDecade = 50;   // the re-check between design frequencies, as qft check's default
+constexpr int kDensePointsPerDecade = 50;
+constexpr int kFromStep = 100;   // added to a spec kind in the "add spec" box: made from step figures   // the re-check between design frequencies, as qft check's default
 
 QString quantityLabel(CheckQuantity q)
 {
@@ -68,6 +79,55 @@ QString dbText(double v)
     if (std::isinf(v))
         return v > 0 ? QStringLiteral("+inf") : QStringLiteral("-inf");
     return QString::number(v, 'f', 2);
+}
+
+// A frequency as read off a chart: three significant digits [rad/s].
+QString omegaText(double omegaRadPerSec) { return QString::number(omegaRadPerSec, 'g', 3); }
+
+// The lowest of 1, 2, 5 x 10^k at or above x (x > 0): a chart range that moves in steps, not with every edit.
+double niceCeil(double x)
+{
+    const double decade = std::pow(10.0, std::floor(std::log10(x)));
+    for (double m : {1.0, 2.0, 5.0, 10.0})
+        if (m * decade >= x * (1 - 1e-12))
+            return m * decade;
+    return 10.0 * decade;
+}
+
+// A range change redraws every series of a chart: set it only when it changed.
+void setAxisRange(QAbstractAxis* axis, double lo, double hi)
+{
+    if (auto* v = qobject_cast<QValueAxis*>(axis); v && v->min() == lo && v->max() == hi)
+        return;
+    if (auto* l = qobject_cast<QLogValueAxis*>(axis); l && l->min() == lo && l->max() == hi)
+        return;
+    axis->setRange(lo, hi);
+}
+
+// A dB axis from lo to hi rounded out to whole steps of 10 dB (20 beyond 80 dB), ticks on them.
+void setDbAxis(QValueAxis* axis, double lowDb, double highDb)
+{
+    const double step = highDb - lowDb > 80.0 ? 20.0 : 10.0;
+    axis->setTickType(QValueAxis::TicksDynamic);
+    axis->setTickAnchor(0.0);
+    axis->setTickInterval(step);
+    axis->setLabelFormat(QStringLiteral("%.0f"));
+    setAxisRange(axis, std::floor(lowDb / step) * step, std::ceil(highDb / step) * step);
+}
+
+// The tracking band's pens, one per bound, told apart by colour and dash: alpha below, beta above.
+QPen alphaPen() { return QPen(QColor(200, 100, 0), 2, Qt::DashLine); }
+QPen betaPen() { return QPen(QColor(120, 40, 170), 2, Qt::DashDotLine); }
+
+QString marginsText(const StabilityMargins& m)
+{
+    const QString gm = std::isfinite(m.gainMarginDb)
+                           ? QftDesignerWindow::tr("GM %1 dB at %2 rad/s").arg(m.gainMarginDb, 0, 'f', 1).arg(omegaText(m.phaseCrossoverRadPerSec))
+                           : QftDesignerWindow::tr("GM inf");
+    const QString pm = std::isfinite(m.phaseMarginDeg)
+                           ? QftDesignerWindow::tr("PM %1 deg at %2 rad/s").arg(m.phaseMarginDeg, 0, 'f', 1).arg(omegaText(m.gainCrossoverRadPerSec))
+                           : QftDesignerWindow::tr("PM inf");
+    return gm + QStringLiteral(", ") + pm;
 }
 
 QTableView* makeView(QAbstractTableModel* model)
@@ -95,7 +155,7 @@ QString joinNumbers(const std::vector<double>& v)
 {
     QStringList parts;
     for (double x : v)
-        parts << QString::number(x, 'g', 10);
+        parts << QString::number(x, 'g', 6);
     return parts.join(QStringLiteral(", "));
 }
 
@@ -118,8 +178,17 @@ QftDesignerWindow::QftDesignerWindow(QWidget* parent) : QMainWindow(parent)
     m_specModel = new SpecTableModel(*m_document, this);
     connect(m_document, &DesignDocument::changed, this, &QftDesignerWindow::onDocumentChanged);
     connect(m_document, &DesignDocument::rejected, this, &QftDesignerWindow::showError);
+    m_staleTabs.assign(4, false);
     buildUi();
     loadDesignFrom(QStringLiteral("builtin:pendulum"));
+}
+
+QftDesignerWindow::~QftDesignerWindow()
+{
+    if (m_shapingThread) {   // the worker holds this window's options: it ends first
+        m_cancelShaping = true;
+        m_shapingThread->wait();
+    }
 }
 
 void QftDesignerWindow::buildUi()
@@ -143,11 +212,18 @@ void QftDesignerWindow::buildUi()
     mCircles->setObjectName(QStringLiteral("showContours"));
     bar->addWidget(mCircles);
     auto* templates = new QCheckBox(tr("Templates"));
+    m_templatesBox = templates;
     templates->setObjectName(QStringLiteral("showTemplates"));
-    templates->setToolTip(tr("Show the loops P_i G of every sampled plant at each design frequency."));
+    templates->setToolTip(tr("Show the loops P_i G of every sampled plant at each design frequency "
+                             "(measured plants are always shown, as squares)."));
     bar->addWidget(templates);
     bar->addSeparator();
-    QAction* apply = bar->addAction(tr("Apply to rig"), this, [this] { emit designApplied(design().controller, design().prefilter); });
+    QAction* importMeasured = bar->addAction(tr("Import measured plant..."), this, &QftDesignerWindow::importMeasuredFiles);
+    importMeasured->setObjectName(QStringLiteral("actionImportMeasured"));
+    importMeasured->setToolTip(tr("Add plants given as frequency-response data: a CSV of frequency [rad/s], "
+                                  "magnitude [dB], phase [deg] per plant case"));
+    bar->addSeparator();
+    QAction* apply = bar->addAction(tr("Apply to rig"), this, &QftDesignerWindow::applyToRig);
     apply->setObjectName(QStringLiteral("actionApplyDesign"));
     apply->setToolTip(tr("Send G and F to the running rig (taking effect at a tick boundary)."));
 
@@ -201,6 +277,41 @@ void QftDesignerWindow::buildUi()
     connect(add, &QPushButton::clicked, this, &QftDesignerWindow::addElement);
     connect(remove, &QPushButton::clicked, this, &QftDesignerWindow::removeElement);
 
+    // automatic shaping of G and F
+    auto* shaping = new QGroupBox(tr("Automatic shaping"));
+    auto* shapingForm = new QFormLayout(shaping);
+    auto* controllerRow = new QHBoxLayout;
+    m_structure = new QLineEdit(QStringLiteral("z1p2"));
+    m_structure->setObjectName(QStringLiteral("shapingStructure"));
+    m_structure->setToolTip(tr("The structure of G: i integrators, z real zeros, p real poles, cz complex zero "
+                               "pairs, cp complex pole pairs, each with its count (\"z1p2\", \"i1 z2 p3 cp1\")"));
+    m_fromCurrent = new QCheckBox(tr("from the current G"));
+    m_fromCurrent->setObjectName(QStringLiteral("shapingFromCurrent"));
+    auto* shapeG = new QPushButton(tr("Shape G"));
+    shapeG->setObjectName(QStringLiteral("shapeController"));
+    shapeG->setToolTip(tr("Find the G of this structure that meets every bound, keeps every plant stable and "
+                          "has the lowest high-frequency gain"));
+    controllerRow->addWidget(m_structure);
+    controllerRow->addWidget(m_fromCurrent);
+    controllerRow->addWidget(shapeG);
+    shapingForm->addRow(tr("Structure of G"), controllerRow);
+    auto* prefilterRow = new QHBoxLayout;
+    m_prefilterOrder = new QSpinBox;
+    m_prefilterOrder->setObjectName(QStringLiteral("shapingPrefilterOrder"));
+    m_prefilterOrder->setRange(-1, 8);
+    m_prefilterOrder->setValue(-1);
+    m_prefilterOrder->setSpecialValueText(tr("lowest sufficient"));
+    auto* shapeF = new QPushButton(tr("Shape F"));
+    shapeF->setObjectName(QStringLiteral("shapePrefilter"));
+    shapeF->setToolTip(tr("Find F of this order that keeps |F T_i| of every plant between alpha and beta"));
+    prefilterRow->addWidget(m_prefilterOrder);
+    prefilterRow->addStretch();
+    prefilterRow->addWidget(shapeF);
+    shapingForm->addRow(tr("Order of F"), prefilterRow);
+    cl->addWidget(shaping);
+    connect(shapeG, &QPushButton::clicked, this, &QftDesignerWindow::startControllerShaping);
+    connect(shapeF, &QPushButton::clicked, this, &QftDesignerWindow::startPrefilterShaping);
+
     // specs
     auto* specPage = new QWidget;
     auto* sl = new QVBoxLayout(specPage);
@@ -210,6 +321,12 @@ void QftDesignerWindow::buildUi()
                        SpecKind::ControlEffort, SpecKind::Tracking, SpecKind::InputDisturbanceEffort,
                        SpecKind::SensorNoise, SpecKind::WeightedSensitivity})
         m_newSpec->addItem(specKindLabel(k), static_cast<int>(k));
+    // step-response specs: the same kinds made from step figures (the item data is kind + kFromStep)
+    m_newSpec->addItem(tr("tracking from a step response (Mp, tr, ts)"), static_cast<int>(SpecKind::Tracking) + kFromStep);
+    m_newSpec->addItem(tr("output disturbance from a step response (peak, ts)"),
+                       static_cast<int>(SpecKind::OutputDisturbance) + kFromStep);
+    m_newSpec->addItem(tr("input disturbance from a step response (peak, ts)"),
+                       static_cast<int>(SpecKind::InputDisturbance) + kFromStep);
     auto* addSpecButton = new QPushButton(tr("Add"));
     auto* removeSpecButton = new QPushButton(tr("Remove"));
     specRow->addStretch();
@@ -274,6 +391,23 @@ void QftDesignerWindow::buildUi()
     form->addRow(QString(), m_interior);
     form->addRow(tr("Phase step of the bounds [deg]"), m_phaseStep);
     pl->addLayout(form);
+    auto* measuredRow = new QHBoxLayout;
+    auto* importButton = new QPushButton(tr("Import measured plant..."));
+    importButton->setObjectName(QStringLiteral("importMeasured"));
+    auto* removeMeasured = new QPushButton(tr("Remove measured plant"));
+    measuredRow->addWidget(new QLabel(tr("Measured plants")));
+    measuredRow->addStretch();
+    measuredRow->addWidget(importButton);
+    measuredRow->addWidget(removeMeasured);
+    pl->addLayout(measuredRow);
+    m_measured = makeTable({tr("Name"), tr("From [rad/s]"), tr("To [rad/s]"), tr("Points")});
+    m_measured->setObjectName(QStringLiteral("measuredTable"));
+    m_measured->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_measured->setSelectionBehavior(QAbstractItemView::SelectRows);
+    m_measured->setMaximumHeight(120);
+    pl->addWidget(m_measured);
+    connect(importButton, &QPushButton::clicked, this, &QftDesignerWindow::importMeasuredFiles);
+    connect(removeMeasured, &QPushButton::clicked, this, &QftDesignerWindow::removeMeasuredPlant);
     connect(m_parameters, &QTableWidget::itemChanged, this, &QftDesignerWindow::onPlantEdited);
     for (QLineEdit* e : {m_numerator, m_denominator, m_frequencies})
         connect(e, &QLineEdit::editingFinished, this, &QftDesignerWindow::onPlantEdited);
@@ -282,7 +416,7 @@ void QftDesignerWindow::buildUi()
     connect(m_phaseStep, &QDoubleSpinBox::valueChanged, this, &QftDesignerWindow::onPlantEdited);
 
     // analysis
-    m_margins = makeTable({tr("omega [rad/s]"), tr("Quantity"), tr("Worst [dB]"), tr("Limit [dB]"), tr("Margin [dB]"),
+    m_margins = makeTable({tr("ω [rad/s]"), tr("Quantity"), tr("Worst [dB]"), tr("Limit [dB]"), tr("Margin [dB]"),
                            tr("L0 vs bound [dB]")});
     m_margins->setObjectName(QStringLiteral("marginsTable"));
     m_margins->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -298,21 +432,33 @@ void QftDesignerWindow::buildUi()
     QChartView* stepView = makeChart(m_stepChart);
     QChartView* sensitivityView = makeChart(m_sensitivityChart);
     m_stepChart->setTitle(tr("Step responses of the family"));
+    m_stepChart->setMargins(QMargins(6, 6, 6, 6));
 
     auto* editors = new QTabWidget;
     editors->addTab(controllerPage, tr("Controller"));
     editors->addTab(specPage, tr("Specifications"));
     editors->addTab(plantPage, tr("Plant"));
-    auto* analysis = new QTabWidget;
-    analysis->setObjectName(QStringLiteral("analysisTabs"));
-    analysis->addTab(m_margins, tr("Margins"));
-    analysis->addTab(prefilterView, tr("Prefilter"));
-    analysis->addTab(sensitivityView, tr("|S|"));
-    analysis->addTab(stepView, tr("Steps"));
+    m_analysis = new QTabWidget;
+    m_analysis->setObjectName(QStringLiteral("analysisTabs"));
+    m_analysis->addTab(m_margins, tr("Margins"));
+    m_analysis->addTab(prefilterView, tr("Prefilter"));
+    m_analysis->addTab(sensitivityView, tr("|S|"));
+    m_analysis->addTab(stepView, tr("Steps"));
+    connect(m_analysis, &QTabWidget::currentChanged, this, &QftDesignerWindow::refreshAnalysisTab);
+    m_stabilityMargins = new QLabel;
+    m_stabilityMargins->setObjectName(QStringLiteral("stabilityMarginsLabel"));
+    m_stabilityMargins->setWordWrap(true);
+    m_stabilityMargins->setToolTip(tr("Classical margins of L = P G: the nominal plant, and the smallest gain and "
+                                      "phase margins over the sampled family"));
+    auto* analysisPage = new QWidget;
+    auto* al = new QVBoxLayout(analysisPage);
+    al->setContentsMargins(0, 0, 0, 0);
+    al->addWidget(m_stabilityMargins);
+    al->addWidget(m_analysis);
 
     auto* right = new QSplitter(Qt::Vertical);
     right->addWidget(editors);
-    right->addWidget(analysis);
+    right->addWidget(analysisPage);
     auto* main = new QSplitter(Qt::Horizontal);
     main->addWidget(m_chart);
     main->addWidget(right);
@@ -324,8 +470,11 @@ void QftDesignerWindow::buildUi()
     m_summary->setObjectName(QStringLiteral("summaryLabel"));
     m_error = new QLabel;
     m_error->setStyleSheet(QStringLiteral("color: #b00000"));
+    m_applyResult = new QLabel;
+    m_applyResult->setObjectName(QStringLiteral("applyResultLabel"));
     statusBar()->addWidget(m_summary);
     statusBar()->addPermanentWidget(m_error, 1);
+    statusBar()->addPermanentWidget(m_applyResult);
     resize(1400, 860);
 }
 
@@ -339,8 +488,11 @@ bool QftDesignerWindow::loadDesignFrom(const QString& source)
 {
     try {
         const Design d = loadDesign(source);
-        return m_document->isEmpty() ? m_document->reset(d)
-                                     : m_document->edit(d, tr("Open %1").arg(source), DesignDocument::Change::Bounds);
+        const bool loaded = m_document->isEmpty() ? m_document->reset(d)
+                                                  : m_document->edit(d, tr("Open %1").arg(source), DesignDocument::Change::Bounds);
+        if (loaded)   // automatic shaping starts from the design's own structure of G
+            m_structure->setText(QString::fromStdString(ControllerStructure::of(d.controller).text()));
+        return loaded;
     } catch (const std::invalid_argument& e) {
         showError(QString::fromStdString(e.what()));
         return false;
@@ -452,8 +604,18 @@ void QftDesignerWindow::onChartDragged(double deltaDb, double deltaPhaseDeg)
 void QftDesignerWindow::addSpec()
 {
     Design d = design();
+    const int choice = m_newSpec->currentData().toInt();
+    if (choice >= kFromStep) {   // figures to start from (docs/qft.md's example); edited in the table
+        const auto kind = static_cast<SpecKind>(choice - kFromStep);
+        const StepRequirement figures = kind == SpecKind::Tracking ? StepRequirement{0.1, 0.8, 0.0, 1.5}
+                                        : kind == SpecKind::OutputDisturbance ? StepRequirement{0.0, 0.0, 0.1, 2.0}
+                                                                              : StepRequirement{0.0, 0.0, 0.05, 3.0};
+        d.specs.push_back(specFromStep(kind, figures, d.frequencies.front(), d.frequencies.back()));
+        m_document->edit(d, tr("Add %1 from a step response").arg(specKindLabel(kind)), DesignDocument::Change::Bounds);
+        return;
+    }
     Specification s;
-    s.kind = static_cast<SpecKind>(m_newSpec->currentData().toInt());
+    s.kind = static_cast<SpecKind>(choice);
     s.fromRadPerSec = d.frequencies.front();
     s.toRadPerSec = d.frequencies.back();
     s.limit = s.kind == SpecKind::RobustStability ? fromDb(2.3) : 1.0;  // 2.3 dB: about 45 deg phase margin
@@ -484,9 +646,9 @@ void QftDesignerWindow::fillPlantEditor()
     for (int row = 0; row < static_cast<int>(f.parameters().size()); ++row) {
         const UncertainParameter& p = f.parameters()[static_cast<std::size_t>(row)];
         m_parameters->setItem(row, 0, new QTableWidgetItem(QString::fromStdString(p.name)));
-        m_parameters->setItem(row, 1, new QTableWidgetItem(QString::number(p.min, 'g', 8)));
-        m_parameters->setItem(row, 2, new QTableWidgetItem(QString::number(p.max, 'g', 8)));
-        m_parameters->setItem(row, 3, new QTableWidgetItem(QString::number(p.nominal, 'g', 8)));
+        m_parameters->setItem(row, 1, new QTableWidgetItem(QString::number(p.min, 'g', 6)));
+        m_parameters->setItem(row, 2, new QTableWidgetItem(QString::number(p.max, 'g', 6)));
+        m_parameters->setItem(row, 3, new QTableWidgetItem(QString::number(p.nominal, 'g', 6)));
     }
     m_numerator->setText(joinExpressions(f.numeratorExpressions()));
     m_denominator->setText(joinExpressions(f.denominatorExpressions()));
@@ -496,6 +658,14 @@ void QftDesignerWindow::fillPlantEditor()
     m_points->setValue(design().sampling.pointsPerParameter);
     m_interior->setChecked(design().sampling.interior);
     m_phaseStep->setValue(design().phaseStepDeg);
+    m_measured->setRowCount(static_cast<int>(design().measured.size()));
+    for (int row = 0; row < m_measured->rowCount(); ++row) {
+        const MeasuredPlant& m = design().measured[static_cast<std::size_t>(row)];
+        const QString cells[] = {QString::fromStdString(m.name), omegaText(m.omegaRadPerSec.front()),
+                                 omegaText(m.omegaRadPerSec.back()), QString::number(m.omegaRadPerSec.size())};
+        for (int col = 0; col < 4; ++col)
+            m_measured->setItem(row, col, new QTableWidgetItem(cells[col]));
+    }
     m_filling = false;
 }
 
@@ -571,45 +741,139 @@ void QftDesignerWindow::recomputeLoop()
     const std::clock_t cpuStart = std::clock();
     const double from = design().frequencies.front() / 10.0, to = design().frequencies.back() * 10.0;
     m_chart->setLoop(nominalLoop(design(), logGridPerDecade(from, to, 100)), nominalLoop(design(), design().frequencies));
-    std::vector<std::vector<LoopPoint>> templateLoops;
+    // the template points: the sampled plants first, then the measured ones that cover the frequency
+    const std::size_t sampledCount = design().plant.sample(design().sampling).size();
+    std::vector<std::vector<LoopPoint>> sampledLoops, measuredLoops;
     for (const FrequencyTemplate& t : designTemplates(design())) {
         const std::complex<double> g = design().controller.atFrequency(t.omegaRadPerSec);
-        std::vector<LoopPoint> loops;
-        for (const std::complex<double>& p : t.plants)
-            loops.push_back({t.omegaRadPerSec, nicholsPhaseDeg(p * g), toDb(std::abs(p * g))});
-        templateLoops.push_back(std::move(loops));
+        std::vector<LoopPoint> sampled, measured;
+        for (std::size_t i = 0; i < t.plants.size(); ++i) {
+            const std::complex<double> l = t.plants[i] * g;
+            (i < sampledCount ? sampled : measured).push_back({t.omegaRadPerSec, nicholsPhaseDeg(l), toDb(std::abs(l))});
+        }
+        sampledLoops.push_back(std::move(sampled));
+        measuredLoops.push_back(std::move(measured));
     }
-    m_chart->setTemplates(templateLoops);
-    const Evaluation evaluation = evaluate(design(), kDensePointsPerDecade);
-    fillMargins(evaluation);
-    updatePrefilterChart(evaluation.dense);
-    updateSensitivityChart(evaluation.dense);
-    updateStepChart(evaluation.settlingHorizonS());
+    m_chart->setTemplates(sampledLoops, measuredLoops);
+    try {
+        m_evaluation = evaluate(design(), kDensePointsPerDecade);
+        m_familyMargins = familyMargins(design());
+    } catch (const std::invalid_argument& e) {
+        m_evaluation.reset();
+        m_familyMargins.reset();
+        showError(QString::fromStdString(e.what()));
+        return;
+    }
+    fillMargins(*m_evaluation);
+    fillStabilityMargins();
+    // the charts wait until their tab is shown; the one in front is drawn now
+    std::fill(m_staleTabs.begin(), m_staleTabs.end(), true);
+    refreshAnalysisTab(m_analysis->currentIndex());
     m_lastUpdateMs = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
     m_lastUpdateCpuMs = 1000.0 * static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
+    const Evaluation& evaluation = *m_evaluation;
+    const QString verdict = evaluation.pass() ? tr("all specs met") : failingSummary();
     m_summary->setText(tr("%1 of %2 plants closed-loop stable (roots) | %3 | update %4 ms")
                            .arg(evaluation.stablePlants)
                            .arg(evaluation.stability.size())
-                           .arg(evaluation.pass() ? tr("all specs met") : tr("some specs FAIL"))
+                           .arg(verdict)
                            .arg(m_lastUpdateMs, 0, 'f', 1));
+    m_summary->setStyleSheet(evaluation.pass() ? QString() : QStringLiteral("color: #b00000; font-weight: bold"));
+}
+
+QString QftDesignerWindow::failingSummary() const
+{
+    if (!m_evaluation || m_evaluation->pass())
+        return {};
+    const Evaluation& e = *m_evaluation;
+    QStringList parts;
+    if (!e.stable())
+        parts << tr("%n plant(s) unstable", nullptr, static_cast<int>(e.stability.size() - e.stablePlants));
+    // the worst row of each failing spec, worst first (Evaluation::failing is sorted by margin)
+    std::vector<int> named;
+    int specs = 0;
+    for (const CheckRow& r : e.failing) {
+        if (std::find(named.begin(), named.end(), r.spec) != named.end())
+            continue;
+        named.push_back(r.spec);
+        ++specs;
+        if (specs <= 3)
+            parts << tr("spec %1 %2 at %3 rad/s by %4 dB")
+                         .arg(r.spec + 1)
+                         .arg(quantityLabel(r.quantity), omegaText(r.omegaRadPerSec))
+                         .arg(-r.marginDb, 0, 'f', 2);
+    }
+    if (specs > 3)
+        parts << tr("%n more", nullptr, specs - 3);
+    return tr("FAIL: %1").arg(parts.join(QStringLiteral("; ")));
+}
+
+void QftDesignerWindow::refreshAnalysisTab(int index)
+{
+    if (!m_evaluation || index < 1 || index >= static_cast<int>(m_staleTabs.size()) || !m_staleTabs[static_cast<std::size_t>(index)])
+        return;   // the margins table (tab 0) is always filled
+    m_staleTabs[static_cast<std::size_t>(index)] = false;
+    if (index == 1)
+        updatePrefilterChart(m_evaluation->dense);
+    else if (index == 2)
+        updateSensitivityChart(m_evaluation->dense);
+    else
+        updateStepChart(m_evaluation->settlingHorizonS());
+}
+
+void QftDesignerWindow::fillStabilityMargins()
+{
+    if (!m_familyMargins)
+        return;
+    const FamilyMargins& m = *m_familyMargins;
+    QString text = tr("Nominal plant: %1").arg(marginsText(m.nominal));
+    if (m.worstGainPlant >= 0)
+        text += QStringLiteral("  |  ")
+                + tr("Worst plant: GM %1 (plant %2), PM %3 (plant %4)")
+                      .arg(std::isfinite(m.worstGain.gainMarginDb) ? tr("%1 dB").arg(m.worstGain.gainMarginDb, 0, 'f', 1) : tr("inf"))
+                      .arg(m.worstGainPlant + 1)
+                      .arg(std::isfinite(m.worstPhase.phaseMarginDeg) ? tr("%1 deg").arg(m.worstPhase.phaseMarginDeg, 0, 'f', 1) : tr("inf"))
+                      .arg(m.worstPhasePlant + 1);
+    m_stabilityMargins->setText(text);
 }
 
 void QftDesignerWindow::fillMargins(const Evaluation& evaluation)
 {
-    // the worst dense-grid point of each (spec, quantity) follows the design-frequency rows
-    const std::vector<CheckRow>& rows = evaluation.atDesignFrequencies;
-    const std::vector<CheckRow>& worst = evaluation.denseWorst;
+    // Failing rows first, worst first (the design frequencies' and the dense grid's worst point of each
+    // spec); then the passing design-frequency rows in order; then the dense grid's passing worst points.
+    struct Line {
+        const CheckRow* row;
+        bool dense;
+    };
+    std::vector<Line> lines;
+    for (const CheckRow& r : evaluation.atDesignFrequencies)
+        if (!r.pass())
+            lines.push_back({&r, false});
+    for (const CheckRow& r : evaluation.denseWorst)
+        if (!r.pass())
+            lines.push_back({&r, true});
+    std::stable_sort(lines.begin(), lines.end(), [](const Line& a, const Line& b) { return a.row->marginDb < b.row->marginDb; });
+    for (const CheckRow& r : evaluation.atDesignFrequencies)
+        if (r.pass())
+            lines.push_back({&r, false});
+    for (const CheckRow& r : evaluation.denseWorst)
+        if (r.pass())
+            lines.push_back({&r, true});
     // Items are reused and the columns sized once per shape change: a visible table that resizes to its
     // contents on every new item takes hundreds of milliseconds here.
-    const int rowCount = static_cast<int>(rows.size() + worst.size());
+    const int rowCount = static_cast<int>(lines.size());
     const bool reshaped = m_margins->rowCount() != rowCount;
     m_margins->setUpdatesEnabled(false);
     m_margins->setRowCount(rowCount);
-    int row = 0;
-    auto put = [&](const CheckRow& r, const QString& omegaText, const QString& boundText) {
-        const QColor background = r.pass() ? QColor(220, 245, 220) : QColor(255, 215, 215);
-        const QString cells[] = {omegaText, quantityLabel(r.quantity), dbText(r.worstDb), dbText(r.limitDb),
-                                 dbText(r.marginDb), boundText};
+    for (int row = 0; row < rowCount; ++row) {
+        const CheckRow& r = *lines[static_cast<std::size_t>(row)].row;
+        const bool dense = lines[static_cast<std::size_t>(row)].dense;
+        const BoundMargin* bound = dense ? nullptr : evaluation.boundMarginOf(r);
+        const QColor background = r.pass() ? QColor(220, 245, 220) : QColor(255, 200, 200);
+        const QString cells[] = {dense ? tr("dense: %1").arg(omegaText(r.omegaRadPerSec)) : QString::number(r.omegaRadPerSec),
+                                 tr("%1 (spec %2)").arg(quantityLabel(r.quantity)).arg(r.spec + 1),
+                                 dbText(r.worstDb), dbText(r.limitDb), dbText(r.marginDb),
+                                 bound ? dbText(bound->marginDb) : QString()};
         for (int col = 0; col < 6; ++col) {
             QTableWidgetItem* item = m_margins->item(row, col);
             if (!item) {
@@ -618,15 +882,11 @@ void QftDesignerWindow::fillMargins(const Evaluation& evaluation)
             }
             item->setText(cells[col]);
             item->setBackground(background);
+            QFont font = item->font();
+            font.setBold(!r.pass());
+            item->setFont(font);
         }
-        ++row;
-    };
-    for (const CheckRow& r : rows) {
-        const BoundMargin* m = evaluation.boundMarginOf(r);
-        put(r, QString::number(r.omegaRadPerSec), m ? dbText(m->marginDb) : QString());
     }
-    for (const CheckRow& r : worst)
-        put(r, tr("dense: %1").arg(r.omegaRadPerSec, 0, 'g', 4), QString());
     if (reshaped)
         m_margins->resizeColumnsToContents();
     m_margins->setUpdatesEnabled(true);
@@ -635,11 +895,10 @@ void QftDesignerWindow::fillMargins(const Evaluation& evaluation)
 void QftDesignerWindow::updatePrefilterChart(const std::vector<CheckRow>& dense)
 {
     if (m_prefilterSeries.empty()) {  // alpha, beta, min and max of |F T_i|, made once
-        const QString names[] = {tr("alpha"), tr("beta"), tr("min |F T_i|"), tr("max |F T_i|")};
-        const QPen pens[] = {QPen(QColor(200, 0, 0), 2, Qt::DashLine), QPen(QColor(200, 0, 0), 2, Qt::DotLine),
-                             QPen(QColor(0, 80, 200), 2), QPen(QColor(0, 150, 220), 2)};
+        const QString names[] = {tr("α"), tr("β"), tr("min |F T_i|"), tr("max |F T_i|")};
+        const QPen pens[] = {alphaPen(), betaPen(), QPen(QColor(0, 80, 200), 2), QPen(QColor(0, 150, 220), 2)};
         auto* x = new QLogValueAxis;
-        x->setTitleText(tr("omega [rad/s]"));
+        x->setTitleText(tr("ω [rad/s]"));
         x->setLabelFormat(QStringLiteral("%g"));
         auto* y = new QValueAxis;
         y->setTitleText(tr("magnitude [dB]"));
@@ -664,16 +923,14 @@ void QftDesignerWindow::updatePrefilterChart(const std::vector<CheckRow>& dense)
                 points[i].append(QPointF(r.omegaRadPerSec, values[i]));
             lowest = std::min({lowest, r.alphaDb, r.familyMinDb});
         }
+    if (!points[0].isEmpty()) {
+        setAxisRange(m_prefilterChart->axes(Qt::Horizontal).front(), points[0].front().x(), points[0].back().x());
+        setDbAxis(qobject_cast<QValueAxis*>(m_prefilterChart->axes(Qt::Vertical).front()), std::max(lowest, -80.0), 10.0);
+    }
     for (int i = 0; i < 4; ++i)
         m_prefilterSeries[static_cast<std::size_t>(i)]->replace(points[i]);
-    if (!points[0].isEmpty()) {
-        m_prefilterChart->axes(Qt::Horizontal).front()->setRange(points[0].front().x(), points[0].back().x());
-        auto* y = qobject_cast<QValueAxis*>(m_prefilterChart->axes(Qt::Vertical).front());
-        y->setRange(std::floor(std::max(lowest, -80.0) / 10.0) * 10.0, 10.0);
-        y->applyNiceNumbers();
-    }
     m_prefilterChart->setTitle(points[0].isEmpty() ? tr("Prefilter fit: the design has no tracking spec")
-                                                   : tr("Prefilter fit: |F T_i| over the family against alpha and beta"));
+                                                   : tr("Prefilter fit: |F T_i| over the family against α and β"));
 }
 
 void QftDesignerWindow::updateSensitivityChart(const std::vector<CheckRow>& dense)
@@ -687,7 +944,7 @@ void QftDesignerWindow::updateSensitivityChart(const std::vector<CheckRow>& dens
     probe.specs = {s};
     if (m_sensitivitySeries.empty()) {
         auto* x = new QLogValueAxis;
-        x->setTitleText(tr("omega [rad/s]"));
+        x->setTitleText(tr("ω [rad/s]"));
         x->setLabelFormat(QStringLiteral("%g"));
         auto* y = new QValueAxis;
         y->setTitleText(tr("magnitude [dB]"));
@@ -718,21 +975,21 @@ void QftDesignerWindow::updateSensitivityChart(const std::vector<CheckRow>& dens
             limit.append(QPointF(r.omegaRadPerSec, r.limitDb));
             high = std::max(high, r.limitDb);
         }
+    if (!worst.isEmpty()) {
+        setAxisRange(m_sensitivityChart->axes(Qt::Horizontal).front(), worst.front().x(),
+                     std::max(worst.back().x(), worst.front().x() * 1.01));
+        setDbAxis(qobject_cast<QValueAxis*>(m_sensitivityChart->axes(Qt::Vertical).front()), std::max(low, -80.0), high + 3.0);
+    }
     m_sensitivitySeries[0]->replace(worst);
     m_sensitivitySeries[1]->replace(limit);
-    if (!worst.isEmpty()) {
-        m_sensitivityChart->axes(Qt::Horizontal).front()->setRange(worst.front().x(), std::max(worst.back().x(), worst.front().x() * 1.01));
-        auto* y = qobject_cast<QValueAxis*>(m_sensitivityChart->axes(Qt::Vertical).front());
-        y->setRange(std::max(low, -80.0), high + 3.0);
-        y->applyNiceNumbers();
-    }
 }
 
 void QftDesignerWindow::updateStepChart(double durationS)
 {
     FamilyStepResponses steps;
     try {
-        steps = familyStepResponses(design(), durationS, 600);
+        // the horizon in 1-2-5 steps: the time axis does not move (and redraw every curve) on each edit
+        steps = familyStepResponses(design(), niceCeil(durationS), 400);
     } catch (const std::invalid_argument& e) {
         showError(QString::fromStdString(e.what()));
         return;
@@ -745,17 +1002,22 @@ void QftDesignerWindow::updateStepChart(double durationS)
         for (QAbstractAxis* a : m_stepChart->axes())
             m_stepChart->removeAxis(a);
         auto* x = new QValueAxis;
-        x->setTitleText(tr("time [s]"));
+        x->setTitleText(tr("t [s]"));
+        x->setLabelFormat(QStringLiteral("%g"));
         auto* y = new QValueAxis;
-        y->setTitleText(tr("output y (unit step)"));
+        y->setTitleText(tr("y (unit step)"));
+        y->setTickType(QValueAxis::TicksDynamic);
+        y->setTickAnchor(0.0);
+        y->setTickInterval(0.2);
+        y->setLabelFormat(QStringLiteral("%.1f"));
         m_stepChart->addAxis(x, Qt::AlignBottom);
         m_stepChart->addAxis(y, Qt::AlignLeft);
         for (std::size_t i = 0; i < count; ++i) {
             auto* series = new QLineSeries;
             const bool family = i < steps.outputs.size();
-            series->setName(family ? tr("family") : (i == steps.outputs.size() ? tr("alpha") : tr("beta")));
-            series->setPen(family ? QPen(QColor(0, 90, 200, 140), 1.2)
-                                  : QPen(QColor(200, 0, 0), 2, i == steps.outputs.size() ? Qt::DashLine : Qt::DotLine));
+            const bool alpha = i == steps.outputs.size();
+            series->setName(family ? tr("family") : (alpha ? tr("α") : tr("β")));
+            series->setPen(family ? QPen(QColor(0, 90, 200, 140), 1.2) : (alpha ? alphaPen() : betaPen()));
             m_stepChart->addSeries(series);
             series->attachAxis(x);
             series->attachAxis(y);
@@ -764,8 +1026,12 @@ void QftDesignerWindow::updateStepChart(double durationS)
             m_stepSeries.push_back(series);
         }
     }
+    // The axes first, then the points: a range change redraws every series, so it comes before the
+    // one redraw that each replace() costs.
     double top = 1.2;
-    auto fill = [&](QLineSeries* series, const std::vector<double>& v) {
+    std::vector<QList<QPointF>> curves;
+    curves.reserve(count);
+    auto curve = [&](const std::vector<double>& v) {
         QList<QPointF> points;
         points.reserve(static_cast<qsizetype>(v.size()));
         for (std::size_t k = 0; k < v.size(); ++k) {
@@ -774,18 +1040,257 @@ void QftDesignerWindow::updateStepChart(double durationS)
             points.append(QPointF(steps.timeS[k], value));
             top = std::max(top, std::min(v[k], 5.0) * 1.05);
         }
-        series->replace(points);
+        curves.push_back(std::move(points));
     };
-    for (std::size_t i = 0; i < steps.outputs.size(); ++i)
-        fill(m_stepSeries[i], steps.outputs[i]);
+    for (const std::vector<double>& output : steps.outputs)
+        curve(output);
     if (bounds) {
-        fill(m_stepSeries[steps.outputs.size()], steps.alpha);
-        fill(m_stepSeries[steps.outputs.size() + 1], steps.beta);
+        curve(steps.alpha);
+        curve(steps.beta);
     }
-    m_stepChart->axes(Qt::Horizontal).front()->setRange(0.0, steps.timeS.back());
+    setAxisRange(m_stepChart->axes(Qt::Horizontal).front(), 0.0, steps.timeS.back());
     auto* y = qobject_cast<QValueAxis*>(m_stepChart->axes(Qt::Vertical).front());
-    y->setRange(-0.05, top);
-    y->applyNiceNumbers();
+    const double yTop = std::ceil(top / 0.2) * 0.2;
+    y->setTickInterval(yTop > 3.0 ? 1.0 : 0.2);
+    setAxisRange(y, -0.2, yTop);
+    for (std::size_t i = 0; i < count; ++i)
+        m_stepSeries[i]->replace(curves[i]);
+}
+
+// ---- Apply ----------------------------------------------------------------------------------------------
+
+void QftDesignerWindow::applyToRig()
+{
+    if (m_rigRunning && m_evaluation && !m_evaluation->pass()) {
+        QMessageBox box(QMessageBox::Warning, tr("Apply a failing design?"),
+                        tr("This design does not meet its specifications:\n%1\n\nSend G and F to the running rig anyway?")
+                            .arg(failingSummary()),
+                        QMessageBox::Yes | QMessageBox::No, this);
+        box.setObjectName(QStringLiteral("confirmFailingApply"));
+        box.setDefaultButton(QMessageBox::No);
+        box.button(QMessageBox::Yes)->setText(tr("Send anyway"));
+        box.button(QMessageBox::No)->setText(tr("Keep the rig's loop"));
+        if (box.exec() != QMessageBox::Yes) {
+            showApplyResult(false, tr("Not applied: the design fails its specs; the rig keeps its loop."));
+            return;
+        }
+    }
+    m_applyResult->clear();
+    emit designApplied(design().controller, design().prefilter);
+}
+
+void QftDesignerWindow::showApplyResult(bool applied, const QString& text)
+{
+    m_applyResult->setText(text);
+    m_applyResult->setStyleSheet(applied ? QStringLiteral("color: #106010") : QStringLiteral("color: #b00000"));
+}
+
+QString QftDesignerWindow::applyResultText() const { return m_applyResult->text(); }
+
+// ---- automatic shaping ------------------------------------------------------------------------------------
+
+void QftDesignerWindow::setShapingBudget(int globalEvaluations, int localEvaluations)
+{
+    m_globalEvaluations = globalEvaluations;
+    m_localEvaluations = localEvaluations;
+}
+
+void QftDesignerWindow::runShaping(const QString& title, std::function<void()> work, std::function<void()> finish)
+{
+    m_cancelShaping = false;
+    m_progress = new QProgressDialog(title, tr("Cancel"), 0, 100, this);
+    m_progress->setObjectName(QStringLiteral("shapingProgress"));
+    m_progress->setWindowTitle(title);
+    m_progress->setWindowModality(Qt::WindowModal);   // the design stays as it is until the result comes
+    m_progress->setMinimumDuration(0);
+    m_progress->setAutoClose(false);
+    m_progress->setAutoReset(false);
+    connect(m_progress, &QProgressDialog::canceled, this, [this] { m_cancelShaping = true; });
+    m_progress->show();
+    m_shapingThread = QThread::create(std::move(work));
+    connect(m_shapingThread, &QThread::finished, this, [this, finish = std::move(finish)] {
+        m_shapingThread->deleteLater();
+        m_shapingThread = nullptr;
+        m_progress->deleteLater();
+        m_progress = nullptr;
+        finish();
+    });
+    m_shapingThread->start();
+}
+
+void QftDesignerWindow::reportShapingProgress(int percent, const QString& text)
+{
+    if (!m_progress)
+        return;
+    m_progress->setValue(std::clamp(percent, 0, 99));
+    m_progress->setLabelText(text);
+}
+
+bool QftDesignerWindow::startControllerShaping()
+{
+    if (isShaping())
+        return false;
+    LoopShapingOptions options;
+    try {
+        options.structure = ControllerStructure::parse(m_structure->text().trimmed().toStdString());
+        if (m_fromCurrent->isChecked())
+            options.structure.parameters(design().controller);   // throws when G has another structure
+    } catch (const std::invalid_argument& e) {
+        showError(tr("Automatic shaping: %1").arg(QString::fromStdString(e.what())));
+        return false;
+    }
+    options.fromCurrent = m_fromCurrent->isChecked();
+    options.globalEvaluations = m_globalEvaluations;
+    options.localEvaluations = m_localEvaluations;
+    const int budget = options.globalEvaluations + options.localEvaluations;
+    options.progress = [this, budget](const LoopShapingProgress& p) {
+        const QString text = p.feasible ? tr("%1 stage: %2 evaluations; best feasible G so far: high-frequency gain %3")
+                                              .arg(QString::fromLatin1(p.stage)).arg(p.evaluations)
+                                              .arg(p.bestHighFrequencyGain, 0, 'g', 4)
+                                        : tr("%1 stage: %2 evaluations; no feasible G yet")
+                                              .arg(QString::fromLatin1(p.stage)).arg(p.evaluations);
+        const int percent = static_cast<int>(100.0 * p.evaluations / budget);
+        QMetaObject::invokeMethod(this, [this, percent, text] { reportShapingProgress(percent, text); }, Qt::QueuedConnection);
+        return !m_cancelShaping.load();
+    };
+    auto result = std::make_shared<std::optional<LoopShapingResult>>();
+    auto error = std::make_shared<QString>();
+    const Design start = design();   // the worker's own copy
+    runShaping(tr("Shaping G"),
+               [start, options, result, error] {
+                   try {
+                       *result = shapeLoop(start, options);
+                   } catch (const std::exception& e) {
+                       *error = QString::fromStdString(e.what());
+                   }
+               },
+               [this, start, result, error] {
+                   if (!*result) {
+                       showError(tr("Automatic shaping failed: %1").arg(*error));
+                       emit shapingFinished(false, *error);
+                       return;
+                   }
+                   const LoopShapingResult& r = **result;
+                   if (r.cancelled) {
+                       const QString text = tr("Automatic shaping of G cancelled after %1 evaluations; G unchanged.").arg(r.evaluations);
+                       statusBar()->showMessage(text, 8000);
+                       emit shapingFinished(false, text);
+                       return;
+                   }
+                   Design d = design();
+                   d.controller = r.controller;
+                   const QString text = r.feasible
+                                            ? tr("G shaped (%1): every bound met, high-frequency gain %2, %3 evaluations in %4 s")
+                                                  .arg(QString::fromStdString(ControllerStructure::of(r.controller).text()))
+                                                  .arg(r.highFrequencyGain, 0, 'g', 4).arg(r.evaluations).arg(r.seconds, 0, 'f', 1)
+                                            : tr("G shaped, but no G of this structure meets every bound (worst bound margin %1 dB): "
+                                                 "try more poles and zeros")
+                                                  .arg(r.worstBoundMarginDb, 0, 'f', 2);
+                   const bool applied = m_document->edit(d, tr("Shape G automatically"), DesignDocument::Change::Loop);
+                   statusBar()->showMessage(text, 15000);
+                   emit shapingFinished(applied, text);
+               });
+    return true;
+}
+
+bool QftDesignerWindow::startPrefilterShaping()
+{
+    if (isShaping())
+        return false;
+    if (std::none_of(design().specs.begin(), design().specs.end(), [](const Specification& s) { return s.kind == SpecKind::Tracking; })) {
+        showError(tr("Automatic shaping of F needs a tracking spec"));
+        return false;
+    }
+    PrefilterShapingOptions options;
+    options.order = m_prefilterOrder->value();
+    options.progress = [this](const PrefilterShapingProgress& p) {
+        const QString text = tr("Order %1, %2 fits; best band margin so far %3 dB")
+                                 .arg(p.order).arg(p.starts)
+                                 .arg(std::isfinite(p.bestMarginDb) ? QString::number(p.bestMarginDb, 'f', 2) : QStringLiteral("-"));
+        const int percent = static_cast<int>(100.0 * p.order / 5.0);
+        QMetaObject::invokeMethod(this, [this, percent, text] { reportShapingProgress(percent, text); }, Qt::QueuedConnection);
+        return !m_cancelShaping.load();
+    };
+    auto result = std::make_shared<std::optional<PrefilterShapingResult>>();
+    auto error = std::make_shared<QString>();
+    const Design start = design();
+    runShaping(tr("Shaping F"),
+               [start, options, result, error] {
+                   try {
+                       *result = posicast::qft::shapePrefilter(start, options);
+                   } catch (const std::exception& e) {
+                       *error = QString::fromStdString(e.what());
+                   }
+               },
+               [this, result, error] {
+                   if (!*result) {
+                       showError(tr("Automatic shaping failed: %1").arg(*error));
+                       emit shapingFinished(false, *error);
+                       return;
+                   }
+                   const PrefilterShapingResult& r = **result;
+                   if (r.cancelled) {
+                       const QString text = tr("Automatic shaping of F cancelled; F unchanged.");
+                       statusBar()->showMessage(text, 8000);
+                       emit shapingFinished(false, text);
+                       return;
+                   }
+                   Design d = design();
+                   d.prefilter = r.prefilter;
+                   const QString text = tr("F shaped (%1 poles): band margin %2 dB%3")
+                                            .arg(r.structure.poleCount())
+                                            .arg(r.marginDb, 0, 'f', 2)
+                                            .arg(r.feasible ? QString() : tr(", still outside the band somewhere"));
+                   const bool applied = m_document->edit(d, tr("Shape F automatically"), DesignDocument::Change::Loop);
+                   statusBar()->showMessage(text, 15000);
+                   emit shapingFinished(applied, text);
+               });
+    return true;
+}
+
+// ---- measured plants ----------------------------------------------------------------------------------------
+
+void QftDesignerWindow::importMeasuredFiles()
+{
+    const QStringList paths = QFileDialog::getOpenFileNames(this, tr("Import measured plants"), QString(),
+                                                            tr("Frequency responses (*.csv *.txt);;All files (*)"));
+    if (!paths.isEmpty())
+        importMeasuredPlants(paths);
+}
+
+bool QftDesignerWindow::importMeasuredPlants(const QStringList& paths)
+{
+    Design d = design();
+    for (const QString& path : paths) {
+        QFile file(path);
+        if (!file.open(QIODevice::ReadOnly | QIODevice::Text)) {
+            showError(tr("Cannot read %1: %2").arg(path, file.errorString()));
+            return false;
+        }
+        try {
+            d.measured.push_back(MeasuredPlant::fromCsv(file.readAll().toStdString(), QFileInfo(path).completeBaseName().toStdString()));
+        } catch (const std::invalid_argument& e) {
+            showError(tr("%1: %2").arg(path, QString::fromStdString(e.what())));
+            return false;
+        }
+    }
+    const bool imported = m_document->edit(d, tr("Import %n measured plant(s)", nullptr, static_cast<int>(paths.size())),
+                                           DesignDocument::Change::Bounds);
+    if (imported)
+        statusBar()->showMessage(tr("%n measured plant(s) added to the templates (squares on the chart)", nullptr,
+                                    static_cast<int>(paths.size())), 8000);
+    return imported;
+}
+
+void QftDesignerWindow::removeMeasuredPlant()
+{
+    const int row = m_measured->currentRow();
+    Design d = design();
+    if (row < 0 || row >= static_cast<int>(d.measured.size()))
+        return;
+    const QString name = QString::fromStdString(d.measured[static_cast<std::size_t>(row)].name);
+    d.measured.erase(d.measured.begin() + row);
+    m_document->edit(d, tr("Remove measured plant %1").arg(name), DesignDocument::Change::Bounds);
 }
 
 } // namespace posicast::ui::qft

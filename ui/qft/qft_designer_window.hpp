@@ -1,14 +1,21 @@
 #pragma once
 // The QFT designer: views and wiring of a DesignDocument (the design and its undo stack): plant and
 // uncertainty editor, the spec and element tables (models over the document), the interactive Nichols
-// chart, live margins from qft::evaluate, prefilter fit, |S| and family step responses.
-// designApplied(G, F) hands a finished design to whoever runs the rig.
+// chart, live margins from qft::evaluate (failing rows first), the classical margins of the nominal and
+// the worst plant, prefilter fit, |S| and family step responses, automatic shaping of G and F off the GUI
+// thread (progress, cancel, one undo step), measured plants imported from CSV.
+// designApplied(G, F) hands a design to whoever runs the rig (after a confirmation when it fails a spec
+// and a rig runs); showApplyResult() shows what became of it.
 
+#include "core/qft/analysis.hpp"
 #include "core/qft/evaluation.hpp"
 #include "ui/qft/design_document.hpp"
 
 #include <QMainWindow>
 
+#include <atomic>
+#include <functional>
+#include <optional>
 #include <vector>
 
 class QCheckBox;
@@ -18,7 +25,10 @@ class QDoubleSpinBox;
 class QLabel;
 class QLineSeries;
 class QLineEdit;
+class QProgressDialog;
 class QSpinBox;
+class QTabWidget;
+class QThread;
 class QTableView;
 class QTableWidget;
 
@@ -32,6 +42,7 @@ class QftDesignerWindow : public QMainWindow {
     Q_OBJECT
 public:
     explicit QftDesignerWindow(QWidget* parent = nullptr);
+    ~QftDesignerWindow() override;
 
     const posicast::qft::Design& design() const { return m_document->design(); }
     DesignDocument* document() const { return m_document; }
@@ -50,8 +61,35 @@ public:
     // Adds an element of G at omega [rad/s] (what the chart's right-click menu does) and selects it.
     void addElementAt(posicast::qft::ElementKind kind, double omegaRadPerSec);
 
+    // The verdict on the design as it is (nullopt while the design cannot be evaluated).
+    const std::optional<posicast::qft::Evaluation>& evaluation() const { return m_evaluation; }
+    // One line naming the failing specs, worst first, with frequency and margin (empty when all pass).
+    QString failingSummary() const;
+
+    // Apply: with a rig running, a design that fails a spec is sent only after the user confirms.
+    void applyToRig();
+    void setRigRunning(bool running) { m_rigRunning = running; }
+    // What became of the last Apply (the rig's owner says), shown in the designer's status line.
+    void showApplyResult(bool applied, const QString& text);
+    QString applyResultText() const;
+
+    // Automatic shaping of G (the structure box's structure, from scratch or the current G) or of F, on
+    // a worker thread with a progress dialog; the result is one undo step. Refused while one runs.
+    bool startControllerShaping();
+    bool startPrefilterShaping();
+    bool isShaping() const { return m_shapingThread != nullptr; }
+    void cancelShaping() { m_cancelShaping = true; }
+    // The optimiser's budget for G [evaluations]: global stage and local refinement.
+    void setShapingBudget(int globalEvaluations, int localEvaluations);
+
+    // Reads each CSV (frequency [rad/s], magnitude [dB], phase [deg] per row) as one measured plant named
+    // after its file, as one undo step; false and the reason in the status line if one cannot be read.
+    bool importMeasuredPlants(const QStringList& paths);
+
 signals:
     void designApplied(const posicast::qft::Controller& controller, const posicast::qft::Controller& prefilter);
+    // An automatic shaping ended: applied (one undo step), or not (cancelled, failed), with the reason.
+    void shapingFinished(bool applied, const QString& text);
 
 private:
     void buildUi();
@@ -63,9 +101,17 @@ private:
     void recomputeLoop();
     void fillPlantEditor();
     void fillMargins(const posicast::qft::Evaluation& evaluation);
+    void fillStabilityMargins();
+    // The analysis charts are drawn when their tab is in front: an edit marks them stale.
+    void refreshAnalysisTab(int index);
     void updatePrefilterChart(const std::vector<posicast::qft::CheckRow>& dense);
     void updateSensitivityChart(const std::vector<posicast::qft::CheckRow>& dense);
     void updateStepChart(double durationS);
+    void importMeasuredFiles();
+    void removeMeasuredPlant();
+    // Runs work on a worker thread behind a progress dialog; finish runs on the GUI thread after it.
+    void runShaping(const QString& title, std::function<void()> work, std::function<void()> finish);
+    void reportShapingProgress(int percent, const QString& text);
 
     void onPlantEdited();
     void addElement();
@@ -84,6 +130,15 @@ private:
     bool m_editingPlant = false;   // the plant editor's own edit is being applied
     double m_lastUpdateMs = 0.0;
     double m_lastUpdateCpuMs = 0.0;
+    std::optional<posicast::qft::Evaluation> m_evaluation;
+    std::optional<posicast::qft::FamilyMargins> m_familyMargins;
+    std::vector<bool> m_staleTabs;
+    bool m_rigRunning = false;
+    int m_globalEvaluations = 30000;
+    int m_localEvaluations = 6000;
+    QThread* m_shapingThread = nullptr;
+    std::atomic<bool> m_cancelShaping = false;
+    QProgressDialog* m_progress = nullptr;
 
     NicholsChart* m_chart = nullptr;
     QComboBox* m_target = nullptr;       // G or F
@@ -99,6 +154,13 @@ private:
     QCheckBox* m_interior = nullptr;
     QDoubleSpinBox* m_phaseStep = nullptr;
     QTableWidget* m_margins = nullptr;
+    QLabel* m_stabilityMargins = nullptr;
+    QTabWidget* m_analysis = nullptr;
+    QLineEdit* m_structure = nullptr;     // of G for automatic shaping
+    QCheckBox* m_fromCurrent = nullptr;
+    QSpinBox* m_prefilterOrder = nullptr; // -1: the lowest sufficient
+    QTableWidget* m_measured = nullptr;
+    QCheckBox* m_templatesBox = nullptr;
     QChart* m_prefilterChart = nullptr;
     QChart* m_stepChart = nullptr;
     QChart* m_sensitivityChart = nullptr;
@@ -107,6 +169,7 @@ private:
     std::vector<QLineSeries*> m_stepSeries;       // owned by m_stepChart
     QLabel* m_summary = nullptr;
     QLabel* m_error = nullptr;
+    QLabel* m_applyResult = nullptr;
 };
 
 } // namespace posicast::ui::qft
