@@ -2448,6 +2448,14 @@ begonnen %4, veröffentlicht %5
         <source>&amp;Lab library...</source>
         <translation>&amp;Laborbibliothek...</translation>
     </message>
+    <message>
+        <source>Not applied: %1</source>
+        <translation>Nicht angewendet: %1</translation>
+    </message>
+    <message>
+        <source>Applied: the rig runs the new G and F (from the next tick).</source>
+        <translation>Angewendet: der Prüfstand läuft mit dem neuen G und F (ab dem nächsten Takt).</translation>
+    </message>
 </context>
 <context>
     <name>posicast::ui::MessageBanner</name>
@@ -3690,10 +3698,6 @@ Experiment %7</translation>
         <translation>Templates</translation>
     </message>
     <message>
-        <source>Show the loops P_i G of every sampled plant at each design frequency.</source>
-        <translation>Die Kreise P_i G jeder abgetasteten Strecke an jeder Entwurfsfrequenz zeigen.</translation>
-    </message>
-    <message>
         <source>Apply to rig</source>
         <translation>Auf den Prüfstand anwenden</translation>
     </message>
@@ -3728,10 +3732,6 @@ Experiment %7</translation>
     <message>
         <source>Remove</source>
         <translation>Entfernen</translation>
-    </message>
-    <message>
-        <source>omega [rad/s]</source>
-        <translation>omega [rad/s]</translation>
     </message>
     <message>
         <source>Limit [dB]</source>
@@ -3862,20 +3862,8 @@ Experiment %7</translation>
         <translation>alle Spezifikationen erfüllt</translation>
     </message>
     <message>
-        <source>some specs FAIL</source>
-        <translation>einige Spezifikationen VERLETZT</translation>
-    </message>
-    <message>
         <source>dense: %1</source>
         <translation>dicht: %1</translation>
-    </message>
-    <message>
-        <source>alpha</source>
-        <translation>alpha</translation>
-    </message>
-    <message>
-        <source>beta</source>
-        <translation>beta</translation>
     </message>
     <message>
         <source>min |F T_i|</source>
@@ -3894,10 +3882,6 @@ Experiment %7</translation>
         <translation>Vorfilteranpassung: der Entwurf hat keine Führungsspezifikation</translation>
     </message>
     <message>
-        <source>Prefilter fit: |F T_i| over the family against alpha and beta</source>
-        <translation>Vorfilteranpassung: |F T_i| über die Familie gegen alpha und beta</translation>
-    </message>
-    <message>
         <source>max |S_i|</source>
         <translation>max |S_i|</translation>
     </message>
@@ -3908,14 +3892,6 @@ Experiment %7</translation>
     <message>
         <source>Sensitivity over the family</source>
         <translation>Empfindlichkeit über die Familie</translation>
-    </message>
-    <message>
-        <source>time [s]</source>
-        <translation>Zeit [s]</translation>
-    </message>
-    <message>
-        <source>output y (unit step)</source>
-        <translation>Ausgang y (Einheitssprung)</translation>
     </message>
     <message>
         <source>family</source>
@@ -3965,6 +3941,316 @@ Experiment %7</translation>
         <source>Phase step of the bounds [deg]</source>
         <translation>Phasenschritt der Schranken [Grad]</translation>
     </message>
+    <message>
+        <source>GM %1 dB at %2 rad/s</source>
+        <translation>AR %1 dB bei %2 rad/s</translation>
+    </message>
+    <message>
+        <source>GM inf</source>
+        <translation>AR unendlich</translation>
+    </message>
+    <message>
+        <source>PM %1 deg at %2 rad/s</source>
+        <translation>PR %1 Grad bei %2 rad/s</translation>
+    </message>
+    <message>
+        <source>PM inf</source>
+        <translation>PR unendlich</translation>
+    </message>
+    <message>
+        <source>Show the loops P_i G of every sampled plant at each design frequency (measured plants are always shown, as squares).</source>
+        <translation>Die Kreise P_i G jeder abgetasteten Strecke bei jeder Entwurfsfrequenz zeigen (gemessene Strecken stehen immer da, als Quadrate).</translation>
+    </message>
+    <message>
+        <source>Import measured plant...</source>
+        <translation>Gemessene Strecke importieren...</translation>
+    </message>
+    <message>
+        <source>Add plants given as frequency-response data: a CSV of frequency [rad/s], magnitude [dB], phase [deg] per plant case</source>
+        <translation>Strecken als Frequenzgangdaten hinzufügen: je Streckenfall eine CSV aus Frequenz [rad/s], Betrag [dB], Phase [Grad]</translation>
+    </message>
+    <message>
+        <source>Automatic shaping</source>
+        <translation>Automatischer Entwurf</translation>
+    </message>
+    <message>
+        <source>The structure of G: i integrators, z real zeros, p real poles, cz complex zero pairs, cp complex pole pairs, each with its count (&quot;z1p2&quot;, &quot;i1 z2 p3 cp1&quot;)</source>
+        <translation>Die Struktur von G: i Integratoren, z reelle Nullstellen, p reelle Pole, cz konjugiert komplexe Nullstellenpaare, cp komplexe Polpaare, jeweils mit Anzahl (&quot;z1p2&quot;, &quot;i1 z2 p3 cp1&quot;)</translation>
+    </message>
+    <message>
+        <source>from the current G</source>
+        <translation>vom aktuellen G aus</translation>
+    </message>
+    <message>
+        <source>Shape G</source>
+        <translation>G entwerfen</translation>
+    </message>
+    <message>
+        <source>Find the G of this structure that meets every bound, keeps every plant stable and has the lowest high-frequency gain</source>
+        <translation>Das G dieser Struktur suchen, das jede Schranke einhält, jede Strecke stabil hält und die kleinste Hochfrequenzverstärkung hat</translation>
+    </message>
+    <message>
+        <source>Structure of G</source>
+        <translation>Struktur von G</translation>
+    </message>
+    <message>
+        <source>lowest sufficient</source>
+        <translation>kleinste ausreichende</translation>
+    </message>
+    <message>
+        <source>Shape F</source>
+        <translation>F entwerfen</translation>
+    </message>
+    <message>
+        <source>Find F of this order that keeps |F T_i| of every plant between alpha and beta</source>
+        <translation>Ein F dieser Ordnung suchen, das |F T_i| jeder Strecke zwischen α und β hält</translation>
+    </message>
+    <message>
+        <source>Order of F</source>
+        <translation>Ordnung von F</translation>
+    </message>
+    <message>
+        <source>tracking from a step response (Mp, tr, ts)</source>
+        <translation>Führung aus einer Sprungantwort (Mp, tr, ts)</translation>
+    </message>
+    <message>
+        <source>output disturbance from a step response (peak, ts)</source>
+        <translation>Ausgangsstörung aus einer Sprungantwort (peak, ts)</translation>
+    </message>
+    <message>
+        <source>input disturbance from a step response (peak, ts)</source>
+        <translation>Eingangsstörung aus einer Sprungantwort (peak, ts)</translation>
+    </message>
+    <message>
+        <source>Remove measured plant</source>
+        <translation>Gemessene Strecke entfernen</translation>
+    </message>
+    <message>
+        <source>Measured plants</source>
+        <translation>Gemessene Strecken</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>From [rad/s]</source>
+        <translation>Von [rad/s]</translation>
+    </message>
+    <message>
+        <source>To [rad/s]</source>
+        <translation>Bis [rad/s]</translation>
+    </message>
+    <message>
+        <source>Points</source>
+        <translation>Punkte</translation>
+    </message>
+    <message>
+        <source>ω [rad/s]</source>
+        <translation>ω [rad/s]</translation>
+    </message>
+    <message>
+        <source>Classical margins of L = P G: the nominal plant, and the smallest gain and phase margins over the sampled family</source>
+        <translation>Klassische Reserven von L = P G: die nominale Strecke und die kleinste Amplituden- und Phasenreserve über die abgetastete Familie</translation>
+    </message>
+    <message>
+        <source>Add %1 from a step response</source>
+        <translation>%1 aus einer Sprungantwort hinzufügen</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n plant(s) unstable</source>
+        <translation>
+            <numerusform>%n Strecke instabil</numerusform>
+            <numerusform>%n Strecken instabil</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>spec %1 %2 at %3 rad/s by %4 dB</source>
+        <translation>Spezifikation %1 %2 bei %3 rad/s um %4 dB</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n more</source>
+        <translation>
+            <numerusform>%n weitere</numerusform>
+            <numerusform>%n weitere</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>FAIL: %1</source>
+        <translation>VERLETZT: %1</translation>
+    </message>
+    <message>
+        <source>Nominal plant: %1</source>
+        <translation>Nominale Strecke: %1</translation>
+    </message>
+    <message>
+        <source>Worst plant: GM %1 (plant %2), PM %3 (plant %4)</source>
+        <translation>Ungünstigste Strecke: AR %1 (Strecke %2), PR %3 (Strecke %4)</translation>
+    </message>
+    <message>
+        <source>%1 dB</source>
+        <translation>%1 dB</translation>
+    </message>
+    <message>
+        <source>inf</source>
+        <translation>unendlich</translation>
+    </message>
+    <message>
+        <source>%1 deg</source>
+        <translation>%1 Grad</translation>
+    </message>
+    <message>
+        <source>%1 (spec %2)</source>
+        <translation>%1 (Spezifikation %2)</translation>
+    </message>
+    <message>
+        <source>α</source>
+        <translation>α</translation>
+    </message>
+    <message>
+        <source>β</source>
+        <translation>β</translation>
+    </message>
+    <message>
+        <source>Prefilter fit: |F T_i| over the family against α and β</source>
+        <translation>Vorfilteranpassung: |F T_i| über die Familie gegen α und β</translation>
+    </message>
+    <message>
+        <source>t [s]</source>
+        <translation>t [s]</translation>
+    </message>
+    <message>
+        <source>y (unit step)</source>
+        <translation>y (Einheitssprung)</translation>
+    </message>
+    <message>
+        <source>Apply a failing design?</source>
+        <translation>Einen verletzenden Entwurf anwenden?</translation>
+    </message>
+    <message>
+        <source>This design does not meet its specifications:
+%1
+
+Send G and F to the running rig anyway?</source>
+        <translation>Dieser Entwurf erfüllt seine Spezifikationen nicht:
+%1
+
+G und F trotzdem an den laufenden Prüfstand senden?</translation>
+    </message>
+    <message>
+        <source>Send anyway</source>
+        <translation>Trotzdem senden</translation>
+    </message>
+    <message>
+        <source>Keep the rig&apos;s loop</source>
+        <translation>Regelkreis des Prüfstands behalten</translation>
+    </message>
+    <message>
+        <source>Not applied: the design fails its specs; the rig keeps its loop.</source>
+        <translation>Nicht angewendet: der Entwurf verletzt seine Spezifikationen; der Prüfstand behält seinen Regelkreis.</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Automatic shaping: %1</source>
+        <translation>Automatischer Entwurf: %1</translation>
+    </message>
+    <message>
+        <source>%1 stage: %2 evaluations; best feasible G so far: high-frequency gain %3</source>
+        <translation>Stufe %1: %2 Auswertungen; bestes zulässiges G bisher: Hochfrequenzverstärkung %3</translation>
+    </message>
+    <message>
+        <source>%1 stage: %2 evaluations; no feasible G yet</source>
+        <translation>Stufe %1: %2 Auswertungen; noch kein zulässiges G</translation>
+    </message>
+    <message>
+        <source>Shaping G</source>
+        <translation>G wird entworfen</translation>
+    </message>
+    <message>
+        <source>Automatic shaping failed: %1</source>
+        <translation>Automatischer Entwurf fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Automatic shaping of G cancelled after %1 evaluations; G unchanged.</source>
+        <translation>Automatischer Entwurf von G nach %1 Auswertungen abgebrochen; G unverändert.</translation>
+    </message>
+    <message>
+        <source>G shaped (%1): every bound met, high-frequency gain %2, %3 evaluations in %4 s</source>
+        <translation>G entworfen (%1): jede Schranke eingehalten, Hochfrequenzverstärkung %2, %3 Auswertungen in %4 s</translation>
+    </message>
+    <message>
+        <source>G shaped, but no G of this structure meets every bound (worst bound margin %1 dB): try more poles and zeros</source>
+        <translation>G entworfen, aber kein G dieser Struktur hält jede Schranke ein (kleinste Schrankenreserve %1 dB): mehr Pole und Nullstellen versuchen</translation>
+    </message>
+    <message>
+        <source>Shape G automatically</source>
+        <translation>G automatisch entwerfen</translation>
+    </message>
+    <message>
+        <source>Automatic shaping of F needs a tracking spec</source>
+        <translation>Der automatische Entwurf von F braucht eine Führungsspezifikation</translation>
+    </message>
+    <message>
+        <source>Order %1, %2 fits; best band margin so far %3 dB</source>
+        <translation>Ordnung %1, %2 Anpassungen; beste Bandreserve bisher %3 dB</translation>
+    </message>
+    <message>
+        <source>Shaping F</source>
+        <translation>F wird entworfen</translation>
+    </message>
+    <message>
+        <source>Automatic shaping of F cancelled; F unchanged.</source>
+        <translation>Automatischer Entwurf von F abgebrochen; F unverändert.</translation>
+    </message>
+    <message>
+        <source>F shaped (%1 poles): band margin %2 dB%3</source>
+        <translation>F entworfen (%1 Pole): Bandreserve %2 dB%3</translation>
+    </message>
+    <message>
+        <source>, still outside the band somewhere</source>
+        <translation>, stellenweise noch außerhalb des Bandes</translation>
+    </message>
+    <message>
+        <source>Shape F automatically</source>
+        <translation>F automatisch entwerfen</translation>
+    </message>
+    <message>
+        <source>Import measured plants</source>
+        <translation>Gemessene Strecken importieren</translation>
+    </message>
+    <message>
+        <source>Frequency responses (*.csv *.txt);;All files (*)</source>
+        <translation>Frequenzgänge (*.csv *.txt);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Cannot read %1: %2</source>
+        <translation>%1 ist nicht lesbar: %2</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>Import %n measured plant(s)</source>
+        <translation>
+            <numerusform>%n gemessene Strecke importieren</numerusform>
+            <numerusform>%n gemessene Strecken importieren</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n measured plant(s) added to the templates (squares on the chart)</source>
+        <translation>
+            <numerusform>%n gemessene Strecke zu den Templates hinzugefügt (Quadrate im Diagramm)</numerusform>
+            <numerusform>%n gemessene Strecken zu den Templates hinzugefügt (Quadrate im Diagramm)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Remove measured plant %1</source>
+        <translation>Gemessene Strecke %1 entfernen</translation>
+    </message>
 </context>
 <context>
     <name>posicast::ui::qft::SpecTableModel</name>
@@ -3987,10 +4273,6 @@ Experiment %7</translation>
     <message>
         <source>input disturbance |P/(1+L)|</source>
         <translation>Eingangsstörung |P/(1+L)|</translation>
-    </message>
-    <message>
-        <source>tracking alpha..beta</source>
-        <translation>Führung alpha..beta</translation>
     </message>
     <message>
         <source>control effort |G/(1+L)|</source>
@@ -4039,6 +4321,42 @@ Experiment %7</translation>
     <message>
         <source>weighted sensitivity |W/(1+L)| &lt;= 1</source>
         <translation>gewichtete Empfindlichkeit |W/(1+L)| &lt;= 1</translation>
+    </message>
+    <message>
+        <source>Mp %1 %, tr %2 s, ts %3 s</source>
+        <translation>Mp %1 %, tr %2 s, ts %3 s</translation>
+    </message>
+    <message>
+        <source>peak %1, ts %2 s</source>
+        <translation>peak %1, ts %2 s</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not &apos;name value&apos; (Mp, tr, ts or peak)</source>
+        <translation>&apos;%1&apos; hat nicht die Form &apos;Name Wert&apos; (Mp, tr, ts oder peak)</translation>
+    </message>
+    <message>
+        <source>unknown step figure &apos;%1&apos; (Mp, tr, ts or peak)</source>
+        <translation>unbekannte Sprungkenngröße &apos;%1&apos; (Mp, tr, ts oder peak)</translation>
+    </message>
+    <message>
+        <source>a tracking step spec needs Mp [%], tr [s] and ts [s]</source>
+        <translation>eine Führungsspezifikation aus der Sprungantwort braucht Mp [%], tr [s] und ts [s]</translation>
+    </message>
+    <message>
+        <source>a disturbance step spec needs peak and ts [s]</source>
+        <translation>eine Störungsspezifikation aus der Sprungantwort braucht peak und ts [s]</translation>
+    </message>
+    <message>
+        <source>tracking α..β</source>
+        <translation>Führung α..β</translation>
+    </message>
+    <message>
+        <source>From the step response: overshoot Mp [%], 10-90 % rise time tr [s], 2 % settling time ts [s]</source>
+        <translation>Aus der Sprungantwort: Überschwingen Mp [%], Anstiegszeit 10-90 % tr [s], Ausregelzeit 2 % ts [s]</translation>
+    </message>
+    <message>
+        <source>From the step response: peak of y after a unit disturbance step, 2 % settling time ts [s]</source>
+        <translation>Aus der Sprungantwort: Spitzenwert von y nach einem Einheits-Störsprung, Ausregelzeit 2 % ts [s]</translation>
     </message>
 </context>
 <context>

@@ -241,7 +241,7 @@ private slots:
 
     // For docs/img/qft-designer.png: POSICAST_SCREENSHOT_WAIT_MS=4000 on a real (Xvfb) display keeps the
     // window up while `import -window root` takes the picture (POSICAST_SCREENSHOT_TAB picks the analysis
-    // tab); skipped otherwise.
+    // tab; POSICAST_SCREENSHOT_FAILING=1 halves G's gain so that specs fail); skipped otherwise.
     void showForScreenshot()
     {
         const int waitMs = qEnvironmentVariableIntValue("POSICAST_SCREENSHOT_WAIT_MS");
@@ -251,6 +251,11 @@ private slots:
         for (QCheckBox* box : w.findChildren<QCheckBox*>())
             if (box->objectName() == QLatin1String("showContours") || box->objectName() == QLatin1String("showTemplates"))
                 box->setChecked(true);
+        if (qEnvironmentVariableIntValue("POSICAST_SCREENSHOT_FAILING") == 1) {
+            posicast::qft::Design d = w.design();
+            d.controller.scaleGain(0.5);
+            QVERIFY(w.setDesign(d));
+        }
         if (auto* tabs = w.findChild<QTabWidget*>(QStringLiteral("analysisTabs")))
             tabs->setCurrentIndex(qEnvironmentVariableIntValue("POSICAST_SCREENSHOT_TAB"));
         w.move(0, 0);
