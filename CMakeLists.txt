@@ -23,9 +23,10 @@ endif()
 include(cmake/PosicastWarnings.cmake)
 
 # Sanitizers for every target (the "sanitize" and "fuzz" presets; docs/reliability.md). UBSan findings
-# are errors, not warnings, so a test that triggers one fails.
+# are errors, not warnings, so a test that triggers one fails. Line tables only (-g1): enough for file and
+# line in every report, at a third less compile time than full debug information.
 if(POSICAST_SANITIZE OR POSICAST_FUZZ)
-    add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+    add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g1)
     add_link_options(-fsanitize=address,undefined)
 endif()
 if(POSICAST_FUZZ)
@@ -37,7 +38,7 @@ find_package(SQLite3 REQUIRED)
 if(POSICAST_FUZZ)
     find_package(Qt6 6.4 REQUIRED COMPONENTS Core SerialPort)
 else()
-    find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts SerialPort Test LinguistTools)
+    find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts SerialPort Svg Test LinguistTools)
 endif()
 qt_standard_project_setup()
 
@@ -49,9 +50,11 @@ target_include_directories(posicast_version INTERFACE "${PROJECT_BINARY_DIR}/gen
 # Layers, bottom up (docs/ARCHITECTURE.md). Each is its own target; links never point upward.
 add_subdirectory(core/control)
 add_subdirectory(core/qft)
+add_subdirectory(core/ident)
 add_subdirectory(core/rig)
 add_subdirectory(core/engine)
 add_subdirectory(core/storage)
+add_subdirectory(core/study)
 if(POSICAST_FUZZ)
     add_subdirectory(fuzz)
     return()
