@@ -2346,10 +2346,6 @@ begonnen %4, veröffentlicht %5
         <translation>&amp;NOT-HALT</translation>
     </message>
     <message>
-        <source>Put the rig in its safe state at once (Esc)</source>
-        <translation>Den Prüfstand sofort in seinen sicheren Zustand bringen (Esc)</translation>
-    </message>
-    <message>
         <source>&amp;Live plots</source>
         <translation>&amp;Live-Diagramme</translation>
     </message>
@@ -2376,10 +2372,6 @@ begonnen %4, veröffentlicht %5
     <message>
         <source>&amp;Tools</source>
         <translation>&amp;Werkzeuge</translation>
-    </message>
-    <message>
-        <source>Sess&amp;ions</source>
-        <translation>Sitz&amp;ungen</translation>
     </message>
     <message>
         <source>Cannot start: %1</source>
@@ -2414,14 +2406,6 @@ begonnen %4, veröffentlicht %5
         <translation>Pol-/Nullstellenkompensation: ein Filter, keine Impulsfolge</translation>
     </message>
     <message>
-        <source>&amp;Record</source>
-        <translation>&amp;Aufzeichnen</translation>
-    </message>
-    <message>
-        <source>Record the next run as a session in the library (Ctrl+R)</source>
-        <translation>Den nächsten Lauf als Sitzung in der Bibliothek aufzeichnen (Strg+R)</translation>
-    </message>
-    <message>
         <source>&amp;QFT designer...</source>
         <translation>&amp;QFT-Entwurf...</translation>
     </message>
@@ -2441,12 +2425,72 @@ begonnen %4, veröffentlicht %5
         <translation>&amp;Jeden Lauf aufzeichnen</translation>
     </message>
     <message>
-        <source>Record each run as a session until this is turned off</source>
-        <translation>Jeden Lauf als Sitzung aufzeichnen, bis dies ausgeschaltet wird</translation>
-    </message>
-    <message>
         <source>&amp;Lab library...</source>
         <translation>&amp;Laborbibliothek...</translation>
+    </message>
+    <message>
+        <source>Put the rig in its safe state at once (F12 always; Esc when no drop-down, dialog or editor is open)</source>
+        <translation>Den Prüfstand sofort in seinen sicheren Zustand bringen (F12 immer; Esc, wenn keine Auswahlliste, kein Dialog und kein Editor offen ist)</translation>
+    </message>
+    <message>
+        <source>&amp;Record the next run</source>
+        <translation>&amp;Nächsten Lauf aufzeichnen</translation>
+    </message>
+    <message>
+        <source>Record the next run (that one only) as a session in the library (Ctrl+R)</source>
+        <translation>Den nächsten Lauf (nur diesen) als Sitzung in der Bibliothek aufzeichnen (Strg+R)</translation>
+    </message>
+    <message>
+        <source>Record each run as a session until this is turned off (Ctrl+Shift+R)</source>
+        <translation>Jeden Lauf als Sitzung aufzeichnen, bis dies ausgeschaltet wird (Strg+Umschalt+R)</translation>
+    </message>
+    <message>
+        <source>&amp;Sessions</source>
+        <translation>&amp;Sitzungen</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP</source>
+        <translation>NOT-HALT</translation>
+    </message>
+    <message>
+        <source>rig fault</source>
+        <translation>Prüfstandsfehler</translation>
+    </message>
+    <message>
+        <source>shaper: %1</source>
+        <translation>Shaper: %1</translation>
+    </message>
+    <message>
+        <source>new G, F</source>
+        <translation>neue G, F</translation>
+    </message>
+    <message>
+        <source>● REC</source>
+        <translation>● REC</translation>
+    </message>
+    <message>
+        <source>This run is being recorded into %1</source>
+        <translation>Dieser Lauf wird in %1 aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>○ REC every run</source>
+        <translation>○ REC jeder Lauf</translation>
+    </message>
+    <message>
+        <source>○ REC next run</source>
+        <translation>○ REC nächster Lauf</translation>
+    </message>
+    <message>
+        <source>The next run will be recorded (Sessions menu)</source>
+        <translation>Der nächste Lauf wird aufgezeichnet (Menü Sitzungen)</translation>
+    </message>
+    <message>
+        <source>not recording</source>
+        <translation>keine Aufzeichnung</translation>
+    </message>
+    <message>
+        <source>Sessions &gt; Record the next run (Ctrl+R) or Record every run (Ctrl+Shift+R)</source>
+        <translation>Sitzungen &gt; Nächsten Lauf aufzeichnen (Strg+R) oder Jeden Lauf aufzeichnen (Strg+Umschalt+R)</translation>
     </message>
 </context>
 <context>
@@ -2551,10 +2595,6 @@ begonnen %4, veröffentlicht %5
         <translation>Schrittwe&amp;ite:</translation>
     </message>
     <message>
-        <source>&amp;Program:</source>
-        <translation>Pro&amp;gramm:</translation>
-    </message>
-    <message>
         <source>rad</source>
         <translation>rad</translation>
     </message>
@@ -2573,6 +2613,26 @@ begonnen %4, veröffentlicht %5
     <message>
         <source>No set points given: write time:value pairs, e.g. 0:0, 2:0.5.</source>
         <translation>Keine Sollpunkte angegeben: Paare Zeit:Wert schreiben, z. B. 0:0, 2:0.5.</translation>
+    </message>
+    <message>
+        <source>0 ↔ A</source>
+        <translation>0 ↔ A</translation>
+    </message>
+    <message>
+        <source>−A ↔ +A</source>
+        <translation>−A ↔ +A</translation>
+    </message>
+    <message>
+        <source>Levels:</source>
+        <translation>Stufen:</translation>
+    </message>
+    <message>
+        <source>Program changed: it takes effect at the next Start (Shift+F5, then F5).</source>
+        <translation>Programm geändert: Es gilt ab dem nächsten Start (Umschalt+F5, dann F5).</translation>
+    </message>
+    <message>
+        <source>Pro&amp;gram:</source>
+        <translation>Pro&amp;gramm:</translation>
     </message>
 </context>
 <context>
@@ -2725,16 +2785,8 @@ begonnen %4, veröffentlicht %5
         <translation>&amp;Verbinden</translation>
     </message>
     <message>
-        <source>&amp;Start</source>
-        <translation>&amp;Starten</translation>
-    </message>
-    <message>
         <source>St&amp;op</source>
         <translation>St&amp;oppen</translation>
-    </message>
-    <message>
-        <source>Ri&amp;g:</source>
-        <translation>P&amp;rüfstand:</translation>
     </message>
     <message>
         <source>Choose a rig and connect.</source>
@@ -2757,20 +2809,12 @@ begonnen %4, veröffentlicht %5
         <translation>NOT-HALT: Prüfstand im sicheren Zustand</translation>
     </message>
     <message>
-        <source>Rig fault: rig in its safe state</source>
-        <translation>Prüfstandsfehler: Prüfstand im sicheren Zustand</translation>
-    </message>
-    <message>
         <source>Rig on a serial port</source>
         <translation>Prüfstand an einer seriellen Schnittstelle</translation>
     </message>
     <message>
         <source>The serial port of the rig, or a device path to type, such as the one posicast-rigd prints.</source>
         <translation>Die serielle Schnittstelle des Prüfstands oder ein einzugebender Gerätepfad, etwa der, den posicast-rigd ausgibt.</translation>
-    </message>
-    <message>
-        <source>&amp;Refresh</source>
-        <translation>&amp;Aktualisieren</translation>
     </message>
     <message>
         <source>List the serial ports again</source>
@@ -2786,7 +2830,7 @@ begonnen %4, veröffentlicht %5
     </message>
     <message>
         <source>&amp;Port:</source>
-        <translation>&amp;Port:</translation>
+        <translation>S&amp;chnittstelle:</translation>
     </message>
     <message>
         <source>&amp;Baud rate:</source>
@@ -2811,6 +2855,34 @@ begonnen %4, veröffentlicht %5
     <message>
         <source>Link lost: the rig does not answer</source>
         <translation>Verbindung verloren: Der Prüfstand antwortet nicht</translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation>Aktualisieren</translation>
+    </message>
+    <message>
+        <source>Connect the chosen rig (Ctrl+K)</source>
+        <translation>Den gewählten Prüfstand verbinden (Strg+K)</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Starten</translation>
+    </message>
+    <message>
+        <source>Start a run from where the rig stands (F5)</source>
+        <translation>Einen Lauf von der Stelle starten, an der der Prüfstand steht (F5)</translation>
+    </message>
+    <message>
+        <source>Stop the run; the rig is told to stop (Shift+F5)</source>
+        <translation>Den Lauf beenden; der Prüfstand erhält den Stopp-Befehl (Umschalt+F5)</translation>
+    </message>
+    <message>
+        <source>R&amp;ig:</source>
+        <translation>P&amp;rüfstand:</translation>
+    </message>
+    <message>
+        <source>Rig fault: the run was stopped</source>
+        <translation>Prüfstandsfehler: Der Lauf wurde beendet</translation>
     </message>
 </context>
 <context>
@@ -2984,7 +3056,7 @@ Experiment %7</translation>
     </message>
     <message>
         <source>Postpo&amp;ne</source>
-        <translation>Aufschie&amp;ben</translation>
+        <translation>A&amp;ufschieben</translation>
     </message>
     <message>
         <source>Estimates</source>
@@ -3438,14 +3510,6 @@ Experiment %7</translation>
         <translation>Adaption fortgesetzt</translation>
     </message>
     <message>
-        <source>Rig fault: %1. Stop the run and check the rig; Start connects to it again.</source>
-        <translation>Prüfstandsfehler: %1. Beenden Sie den Lauf und prüfen Sie den Prüfstand; Starten verbindet ihn neu.</translation>
-    </message>
-    <message>
-        <source>The rig reported a fault and holds its safe command. Stop the run and check the rig.</source>
-        <translation>Der Prüfstand hat einen Fehler gemeldet und hält seinen sicheren Stellwert. Lauf stoppen und Prüfstand prüfen.</translation>
-    </message>
-    <message>
         <source>Recording stopped: %1. What was written is kept.</source>
         <translation>Aufzeichnung beendet: %1. Was geschrieben wurde, bleibt erhalten.</translation>
     </message>
@@ -3456,6 +3520,38 @@ Experiment %7</translation>
     <message>
         <source>Recorded session %1 (%2 frames) in %3</source>
         <translation>Sitzung %1 aufgezeichnet (%2 Frames) in %3</translation>
+    </message>
+    <message>
+        <source>The run was stopped by a rig fault at t = %1 s.</source>
+        <translation>Der Lauf wurde bei t = %1 s durch einen Prüfstandsfehler beendet.</translation>
+    </message>
+    <message>
+        <source>%1 holds its safe state. Start connects to it again.</source>
+        <translation>%1 hält seinen sicheren Zustand. Start verbindet erneut.</translation>
+    </message>
+    <message>
+        <source>Press Start (F5) to run again.</source>
+        <translation>Start (F5) drücken, um erneut zu laufen.</translation>
+    </message>
+    <message>
+        <source>new G, F</source>
+        <translation>neue G, F</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP</source>
+        <translation>NOT-HALT</translation>
+    </message>
+    <message>
+        <source>rig fault</source>
+        <translation>Prüfstandsfehler</translation>
+    </message>
+    <message>
+        <source>Rig fault: %1. The run was stopped; Start connects to the rig again.</source>
+        <translation>Prüfstandsfehler: %1. Der Lauf wurde beendet; Start verbindet erneut mit dem Prüfstand.</translation>
+    </message>
+    <message>
+        <source>The rig reported a fault and holds its safe command. The run was stopped.</source>
+        <translation>Der Prüfstand meldete einen Fehler und hält seinen sicheren Stellwert. Der Lauf wurde beendet.</translation>
     </message>
 </context>
 <context>

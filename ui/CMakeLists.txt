@@ -15,6 +15,7 @@ posicast_set_warnings(posicast_qftio)
 # posicast_workbench: the live workbench without a screen (rig, engine, recorder and serial lifecycle).
 # Qt Core only: no window, dock or widget (checked by tests/layering/check_layers.cmake and below).
 add_library(posicast_workbench STATIC
+    workbench/locale_number.hpp
     workbench/workbench.cpp
     workbench/workbench.hpp
 )
@@ -26,6 +27,8 @@ posicast_set_warnings(posicast_workbench)
 add_library(posicast_ui STATIC
     about_dialog.cpp
     about_dialog.hpp
+    emergency_stop_keys.cpp
+    emergency_stop_keys.hpp
     main_window.cpp
     main_window.hpp
     message_banner.cpp

@@ -5,6 +5,7 @@
 #include "core/qft/controller.hpp"
 #include "core/rig/serial_rig.hpp"
 #include "ui/about_dialog.hpp"
+#include "ui/emergency_stop_keys.hpp"
 #include "ui/docks/reference_dock.hpp"
 #include "ui/docks/shaping_dock.hpp"
 #include "ui/docks/stats_dock.hpp"
@@ -17,6 +18,7 @@
 
 #include <QApplication>
 #include <QCloseEvent>
+#include <QLabel>
 #include <QMenuBar>
 #include <QScreen>
 #include <QSettings>
@@ -69,6 +71,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     createMenus();
     connectWorkbench();
 
+    m_recIndicator = new QLabel(this);
+    m_recIndicator->setObjectName(QStringLiteral("recordingIndicator"));
+    statusBar()->addPermanentWidget(m_recIndicator);
+    showRecordingState();
     statusBar()->showMessage(tr("Ready"));
     // Until the user has sized it: the whole of a small screen (1366x768), a comfortable part of a large one.
     if (const QScreen* screen = QGuiApplication::primaryScreen()) {
@@ -150,20 +156,21 @@ void MainWindow::createActions()
 
     m_actEmergency = new QAction(tr("&EMERGENCY STOP"), this);
     m_actEmergency->setObjectName(QStringLiteral("actionEmergencyStop"));
-    m_actEmergency->setShortcut(QKeySequence(Qt::Key_Escape));
-    m_actEmergency->setShortcutContext(Qt::ApplicationShortcut);
-    m_actEmergency->setToolTip(tr("Put the rig in its safe state at once (Esc)"));
+    new EmergencyStopKeys(m_actEmergency, this);   // F12 always, Esc when no popup or editor has it
+    m_actEmergency->setToolTip(tr("Put the rig in its safe state at once (F12 always; Esc when no drop-down, "
+                                  "dialog or editor is open)"));
     connect(m_actEmergency, &QAction::triggered, this, &MainWindow::emergencyStop);
 
-    m_actRecord = new QAction(tr("&Record"), this);
+    m_actRecord = new QAction(tr("&Record the next run"), this);
     m_actRecord->setObjectName(QStringLiteral("actionRecord"));
     m_actRecord->setCheckable(true);
     m_actRecord->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
-    m_actRecord->setToolTip(tr("Record the next run as a session in the library (Ctrl+R)"));
+    m_actRecord->setToolTip(tr("Record the next run (that one only) as a session in the library (Ctrl+R)"));
     m_actRecordEvery = new QAction(tr("Record &every run"), this);
     m_actRecordEvery->setObjectName(QStringLiteral("actionRecordEveryRun"));
     m_actRecordEvery->setCheckable(true);
-    m_actRecordEvery->setToolTip(tr("Record each run as a session until this is turned off"));
+    m_actRecordEvery->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R));
+    m_actRecordEvery->setToolTip(tr("Record each run as a session until this is turned off (Ctrl+Shift+R)"));
 
     m_actLive = new QAction(tr("&Live plots"), this);
     m_actLive->setObjectName(QStringLiteral("actionLive"));
@@ -192,7 +199,10 @@ void MainWindow::createActions()
     }
     connect(m_actRecord, &QAction::toggled, m_workbench, &Workbench::setRecordNextRun);
     connect(m_workbench, &Workbench::recordNextRunChanged, m_actRecord, &QAction::setChecked);
-    connect(m_actRecordEvery, &QAction::toggled, m_workbench, &Workbench::setRecordEveryRun);
+    connect(m_actRecordEvery, &QAction::toggled, this, [this](bool on) {
+        m_workbench->setRecordEveryRun(on);
+        showRecordingState();
+    });
     showWorkbenchState(m_workbench->state(), m_workbench->stateDetail());
 }
 
@@ -200,7 +210,9 @@ void MainWindow::createMenus()
 {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
-    quit->setShortcut(QKeySequence::Quit);
+    quit->setShortcuts(QKeySequence::keyBindings(QKeySequence::Quit).isEmpty()
+                           ? QList<QKeySequence>{QKeySequence(Qt::CTRL | Qt::Key_Q)}
+                           : QKeySequence::keyBindings(QKeySequence::Quit));
     quit->setObjectName(QStringLiteral("actionQuit"));
 
     QMenu* rig = menuBar()->addMenu(tr("&Rig"));
@@ -215,18 +227,23 @@ void MainWindow::createMenus()
     m_viewMenu = menuBar()->addMenu(tr("&View"));
     m_viewMenu->addAction(m_actLive);
     m_viewMenu->addSeparator();
+    int dockKey = Qt::Key_1;   // Ctrl+1 ... Ctrl+4 show or hide the docks
     for (QDockWidget* dock : {static_cast<QDockWidget*>(m_rigDock), static_cast<QDockWidget*>(m_shapingDock),
-                              static_cast<QDockWidget*>(m_referenceDock), static_cast<QDockWidget*>(m_statsDock)})
+                              static_cast<QDockWidget*>(m_referenceDock), static_cast<QDockWidget*>(m_statsDock)}) {
+        dock->toggleViewAction()->setShortcut(QKeySequence(Qt::CTRL | static_cast<Qt::Key>(dockKey++)));
         m_viewMenu->addAction(dock->toggleViewAction());
+    }
     m_viewMenu->addSeparator();
-    m_viewMenu->addAction(tr("Reset &layout"), this, &MainWindow::resetLayout);
+    QAction* resetLayoutAction = m_viewMenu->addAction(tr("Reset &layout"), this, &MainWindow::resetLayout);
+    resetLayoutAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
 
     QMenu* tools = menuBar()->addMenu(tr("&Tools"));
     QAction* qft = tools->addAction(tr("&QFT designer..."), this, &MainWindow::openQftDesigner);
     qft->setObjectName(QStringLiteral("actionQftDesigner"));
     qft->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
 
-    QMenu* sessions = menuBar()->addMenu(tr("Sess&ions"));
+    QMenu* sessions = menuBar()->addMenu(tr("&Sessions"));
+    sessions->setObjectName(QStringLiteral("menuSessions"));
     sessions->addAction(m_actRecord);
     sessions->addAction(m_actRecordEvery);
     QAction* browse = sessions->addAction(tr("&Browse sessions..."), this, &MainWindow::openSessionBrowser);
@@ -234,11 +251,14 @@ void MainWindow::createMenus()
     browse->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_B));
     QAction* lab = sessions->addAction(tr("&Lab library..."), this, &MainWindow::openLabBrowser);
     lab->setObjectName(QStringLiteral("actionLabLibrary"));
+    lab->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_L));
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     QAction* about = help->addAction(tr("&About Posicast"), this, &MainWindow::showAbout);
     about->setObjectName(QStringLiteral("actionAbout"));
-    help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+    about->setShortcut(QKeySequence(Qt::Key_F1));
+    QAction* aboutQt = help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+    aboutQt->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F1));
 }
 
 // ---- settings ----------------------------------------------------------------------------------------
@@ -291,6 +311,8 @@ qft::QftDesignerWindow* MainWindow::qftDesigner() const
     return m_qftDesigner.data();
 }
 
+SessionBrowser* MainWindow::sessionBrowser() const { return m_sessionBrowser.data(); }
+
 void MainWindow::openQftDesigner()
 {
     if (!m_qftDesigner) {
@@ -323,9 +345,16 @@ void MainWindow::applyLoopDesign(const posicast::qft::Controller& controller, co
 
 void MainWindow::openSessionBrowser()
 {
-    auto* browser = new SessionBrowser(m_workbench->sessionLibrary());   // opens replay and comparison windows itself
-    browser->setAttribute(Qt::WA_DeleteOnClose);
-    browser->show();
+    // One browser: a second Ctrl+B brings it to the front, up to date.
+    if (!m_sessionBrowser) {
+        m_sessionBrowser = new SessionBrowser(m_workbench->sessionLibrary());   // opens replay and comparison windows itself
+        m_sessionBrowser->setAttribute(Qt::WA_DeleteOnClose);
+    } else {
+        m_sessionBrowser->reload();
+    }
+    m_sessionBrowser->show();
+    m_sessionBrowser->raise();
+    m_sessionBrowser->activateWindow();
 }
 
 void MainWindow::openLabBrowser()
@@ -355,6 +384,10 @@ void MainWindow::connectWorkbench()
     connect(w, &Workbench::framesArrived, this, &MainWindow::showFrames);
     connect(w, &Workbench::statisticsUpdated, this, &MainWindow::showStatistics);
     connect(w, &Workbench::problem, this, &MainWindow::showError);
+    connect(w, &Workbench::eventMarked, this, &MainWindow::markEvent);
+    connect(w, &Workbench::runEnded, this, &MainWindow::showRunEnd);
+    connect(w, &Workbench::recordNextRunChanged, this, &MainWindow::showRecordingState);
+    connect(w, &Workbench::recordingChanged, this, &MainWindow::showRecordingState);
     connect(w, &Workbench::notice, this, [this](const QString& text, int timeoutMs) {
         statusBar()->showMessage(text, timeoutMs);
     });
@@ -420,7 +453,9 @@ std::optional<engine::ExperimentConfig> MainWindow::experimentFromControls()
     case ReferenceProgramChoice::Kind::SquareWave:
         r.kind = P::SquareWave;
         r.startS = 1.0;
-        r.amplitude = program.amplitude;
+        // 0 <-> A, or -A <-> +A: the wave is offset + amplitude for the first half period, then offset.
+        r.offset = program.symmetric ? -program.amplitude : 0.0;
+        r.amplitude = program.symmetric ? 2.0 * program.amplitude : program.amplitude;
         r.periodS = program.periodS;
         break;
     case ReferenceProgramChoice::Kind::SetPoints:
@@ -472,9 +507,54 @@ void MainWindow::showRunStart()
     m_batchesShown = 0;
     m_statsDock->clear();
     m_banner->hide();
+    m_referenceDock->setRunning(true);
+    m_referenceDock->showCommandedReference(engine.pipeline().experiment().reference.initial);
+    showDelayedInputPlot();
     if (m_shapingDock->frozen())
         engine.post(Command::of(Kind::Freeze));
     showShaperDesign(engine.pipeline().initialShaper());
+}
+
+void MainWindow::showRunEnd()
+{
+    m_referenceDock->setRunning(false);
+    if (m_sessionBrowser)
+        m_sessionBrowser->reload();   // the session just recorded shows at once
+}
+
+void MainWindow::markEvent(std::uint64_t tick, Workbench::RunEvent kind, const QString& text)
+{
+    using E = Workbench::RunEvent;
+    switch (kind) {
+    case E::EmergencyStop: m_plots->addEvent(tick, tr("EMERGENCY STOP"), QColor(198, 40, 40)); break;
+    case E::RigFault: m_plots->addEvent(tick, tr("rig fault"), QColor(198, 40, 40)); break;
+    case E::ShaperChanged: m_plots->addEvent(tick, tr("shaper: %1").arg(text), QColor(0, 114, 178)); break;
+    case E::OuterLoopChanged: m_plots->addEvent(tick, tr("new G, F"), QColor(204, 121, 167)); break;
+    }
+}
+
+void MainWindow::showRecordingState()
+{
+    const bool recording = m_workbench->recorder() != nullptr;
+    if (recording) {
+        m_recIndicator->setText(tr("● REC"));
+        m_recIndicator->setStyleSheet(QStringLiteral("color: white; background: #c62828; font-weight: bold; padding: 0 6px;"));
+        m_recIndicator->setToolTip(tr("This run is being recorded into %1").arg(m_workbench->sessionLibrary()));
+    } else if (m_workbench->recordEveryRun() || m_workbench->recordNextRun()) {
+        m_recIndicator->setText(m_workbench->recordEveryRun() ? tr("○ REC every run") : tr("○ REC next run"));
+        m_recIndicator->setStyleSheet(QStringLiteral("color: #c62828; font-weight: bold; padding: 0 6px;"));
+        m_recIndicator->setToolTip(tr("The next run will be recorded (Sessions menu)"));
+    } else {
+        m_recIndicator->setText(tr("not recording"));
+        m_recIndicator->setStyleSheet(QStringLiteral("color: palette(mid); padding: 0 6px;"));
+        m_recIndicator->setToolTip(tr("Sessions > Record the next run (Ctrl+R) or Record every run (Ctrl+Shift+R)"));
+    }
+}
+
+void MainWindow::showDelayedInputPlot()
+{
+    // T and K1 are the delayed-input shaper's (seed 000 Eq. 17-18): a ZV shaper.
+    m_plots->setDelayedInputShown(m_shapingDock->method() == control::ShaperMethod::Zv);
 }
 
 void MainWindow::stopRun() { m_workbench->stop(); }
@@ -486,7 +566,7 @@ void MainWindow::refresh() { m_workbench->refresh(); }
 void MainWindow::showWorkbenchState(Workbench::State state, const QString& detail)
 {
     using S = Workbench::State;
-    const bool running = state == S::Running || state == S::EmergencyStopped || state == S::Faulted;
+    const bool running = state == S::Running || state == S::EmergencyStopped;
     const bool connecting = state == S::Connecting;
     m_actConnect->setEnabled(!running && !connecting);
     m_actStart->setEnabled(!running);
@@ -532,6 +612,7 @@ void MainWindow::sendShaperDesign()
     }
     post(command);
     showShaperDesign(command);
+    showDelayedInputPlot();
 }
 
 void MainWindow::showShaperDesign(const Command& setShaper)
@@ -606,6 +687,7 @@ void MainWindow::showFrames(const std::vector<engine::Frame>& frames)
         m_plots->append(frame);
     m_plots->refresh();
     const engine::Frame& last = frames.back();
+    m_referenceDock->showCommandedReference(last.values[engine::kChanReference]);
     const engine::FrameLayout& layout = m_workbench->engine()->layout();
     namespace ch = engine::channel;
     ShapingDock::Estimates e;

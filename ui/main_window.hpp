@@ -15,6 +15,7 @@
 #include <vector>
 
 class QAction;
+class QLabel;
 class QMenu;
 
 namespace posicast::qft {
@@ -29,6 +30,7 @@ class QftDesignerWindow;
 class LivePlots;
 class MessageBanner;
 class ReferenceDock;
+class SessionBrowser;
 class ShapingDock;
 class StatsDock;
 
@@ -53,6 +55,8 @@ public:
     StatsDock* statsDock() const { return m_statsDock; }
     MessageBanner* banner() const { return m_banner; }
     qft::QftDesignerWindow* qftDesigner() const;
+    SessionBrowser* sessionBrowser() const;   // the one browser window, while open
+    QLabel* recordingIndicator() const { return m_recIndicator; }
     // The session library the Record action writes to and Sessions > Browse opens (the application-data
     // folder unless set); tests point it elsewhere.
     void setSessionLibrary(const QString& path) { m_workbench->setSessionLibrary(path); }
@@ -94,6 +98,10 @@ private:
     void showShaperDesign(const engine::Command& setShaper);
     void showConnectedRig();
     void showRunStart();
+    void showRunEnd();
+    void markEvent(std::uint64_t tick, Workbench::RunEvent kind, const QString& text);
+    void showRecordingState();
+    void showDelayedInputPlot();
     void showFrames(const std::vector<engine::Frame>& frames);
     void showWorkbenchState(Workbench::State state, const QString& detail);
     void updateAdaptiveDisplay();
@@ -102,6 +110,7 @@ private:
 
     Workbench* m_workbench = nullptr;
     QPointer<qft::QftDesignerWindow> m_qftDesigner;
+    QPointer<SessionBrowser> m_sessionBrowser;
     int m_batchesShown = 0;
     double m_displayedDesignFrequency = 0.0;   // [rad/s] mode the shown impulse sequence was designed for
     double m_displayedDesignDamping = 0.0;
@@ -122,6 +131,7 @@ private:
     QAction* m_actRecord = nullptr;
     QAction* m_actRecordEvery = nullptr;
     QAction* m_actLive = nullptr;
+    QLabel* m_recIndicator = nullptr;
     QByteArray m_defaultState;   // the layout as built, for View > Reset layout
 };
 

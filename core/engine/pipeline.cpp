@@ -182,9 +182,10 @@ void Pipeline::reset()
     s.lastSampleValid = true;
     s.desiredAcceleration.reset(s.reference);
     s.loopInput = s.reference;
-    s.position = 0.0;
+    s.position = s.reference;   // the run starts where the rig is: at rest under its starting reference
     m_tick = 0;
     m_emergencyStop = false;
+    m_faulted = false;
     apply(m_initialShaper);
     if (!s.rig->info().closesInnerLoop)
         apply(m_outerLoop);
@@ -238,6 +239,8 @@ void Pipeline::apply(const Command& c) noexcept
     State& s = *m_s;
     switch (c.kind) {
     case Command::Kind::ShaperOn:
+        if (!s.shaperOn)
+            s.shaper.reset(s.loopInput);   // the shaper takes over from r at rest: no step at the switch
         s.shaperOn = s.shaper.spec().method != control::ShaperMethod::Off;
         break;
     case Command::Kind::ShaperOff:
@@ -246,6 +249,7 @@ void Pipeline::apply(const Command& c) noexcept
     case Command::Kind::SetShaper:
         s.design = c;
         applyDesign(c);
+        s.shaper.reset(s.loopInput);   // the new shaper starts at rest under what the loop was given
         if (c.shaper.method == control::ShaperMethod::Off)
             s.shaperOn = false;
         if (s.adaptiveOn && !s.frozen)
@@ -259,6 +263,7 @@ void Pipeline::apply(const Command& c) noexcept
         s.adaptiveOn = false;
         s.estimator.freeze(true);
         applyDesign(s.design);
+        s.shaper.reset(s.loopInput);
         break;
     case Command::Kind::Freeze:
         s.frozen = true;
@@ -301,8 +306,8 @@ void Pipeline::step(Frame& f) noexcept
     const rig::RigInfo& info = s.rig->info();
     const double t = static_cast<double>(m_tick) / m_rateHz;
 
-    // 1. Reference (held while the emergency stop is latched).
-    if (!m_emergencyStop)
+    // 1. Reference (held while the emergency stop is latched or the rig is faulted: a program stops).
+    if (!m_emergencyStop && !m_faulted)
         s.reference = s.knob ? s.knobValue : programValue(t);
     const double r = s.reference;
 
@@ -318,6 +323,8 @@ void Pipeline::step(Frame& f) noexcept
     // 4. The rig: command over [t_k, t_k+1), measurement at t_k+1. What it applied: its safe command
     // while faulted (the emergency stop trips it), else the command within its limits.
     const bool ok = s.rig->exchange(command, s.measurement);
+    if (!ok && !m_emergencyStop)
+        m_faulted = true;
     const double applied = !ok ? s.rig->safeCommand()
                            : info.commandMax > info.commandMin ? std::clamp(command, info.commandMin, info.commandMax)
                                                               : command;
@@ -345,7 +352,8 @@ void Pipeline::step(Frame& f) noexcept
     // 7. The frame.
     const auto& v = s.measurement.values;
     f.tick = m_tick;
-    f.flags = (s.shaperOn ? kShaperOn : 0u) | (adapting ? kAdaptiveOn : 0u) | (s.frozen ? kEstimatesFrozen : 0u)
+    // The shaped r drove the loop only while the rig followed the command (not its safe value).
+    f.flags = (s.shaperOn && ok ? kShaperOn : 0u) | (adapting ? kAdaptiveOn : 0u) | (s.frozen ? kEstimatesFrozen : 0u)
               | (ok ? 0u : kRigFault) | (s.measurement.saturated ? kSaturated : 0u)
               | (m_emergencyStop ? kEmergencyStop : 0u) | (s.knob ? kKnob : 0u)
               | (s.adaptiveOn && s.retune == control::RetuneOutcome::Held ? kShaperHeld : 0u)

@@ -56,6 +56,8 @@ public:
     std::uint64_t durationTicks() const noexcept { return m_durationTicks; }
     bool finished() const noexcept { return m_tick >= m_durationTicks; }
     bool emergencyStopped() const noexcept { return m_emergencyStop; }
+    // The rig faulted by itself (not by the emergency stop): the reference is held from then on.
+    bool faulted() const noexcept { return m_faulted; }
 
 private:
     struct State;
@@ -72,6 +74,7 @@ private:
     std::uint64_t m_durationTicks = 0;
     std::uint64_t m_tick = 0;
     bool m_emergencyStop = false;
+    bool m_faulted = false;
     std::unique_ptr<State> m_s;
 };
 

@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstddef>
 #include <cstdlib>
 #include <new>
@@ -74,6 +75,19 @@ ExperimentConfig experiment(const char* name, double durationS)
 {
     ExperimentConfig e = loadExperimentConfig(QLatin1String(name));
     e.durationS = durationS;
+    return e;
+}
+
+// The arm's adaptive ZV experiment on steps 0.2, 0, -0.2, 0 every 0.5 s from 1 s, repeating.
+ExperimentConfig armSteps(double durationS)
+{
+    ExperimentConfig e = experiment("builtin:arm-adaptive-zv", durationS);
+    e.reference = {};
+    e.reference.kind = ReferenceProgram::Kind::Steps;
+    e.reference.startS = 1.0;
+    e.reference.intervalS = 0.5;
+    e.reference.levels = {0.2, 0.0, -0.2, 0.0};
+    e.reference.repeat = true;
     return e;
 }
 
@@ -324,13 +338,7 @@ private slots:
     {
         // Arm at 500 Hz, steps from 1 s every 0.5 s through {0.2, 0, -0.2, 0}: by hand, r at time t >= 1 s is
         // levels[floor((t - 1) / 0.5) mod 4], so t = 3.1 s (k = 4) is back at 0.2 and t = 3.6 s (k = 5) at 0.
-        ExperimentConfig e = experiment("builtin:arm-adaptive-zv", 4.0);
-        e.reference = {};
-        e.reference.kind = ReferenceProgram::Kind::Steps;
-        e.reference.startS = 1.0;
-        e.reference.intervalS = 0.5;
-        e.reference.levels = {0.2, 0.0, -0.2, 0.0};
-        e.reference.repeat = true;
+        ExperimentConfig e = armSteps(4.0);
         Pipeline p(loadRigConfig(QStringLiteral("arm")), e);
         const std::vector<std::pair<double, double>> expected = {
             {0.5, 0.0}, {1.1, 0.2}, {1.6, 0.0}, {2.1, -0.2}, {2.6, 0.0}, {3.1, 0.2}, {3.6, 0.0}, {3.9, 0.0}};
@@ -354,6 +362,96 @@ private slots:
             if (k >= 1250)
                 QCOMPARE(f.values[kChanReference], -0.2);
         }
+    }
+    void methodSwitchWhileHoldingMovesNeitherShapedRNorY_data()
+    {
+        QTest::addColumn<bool>("adaptive");
+        QTest::newRow("fixed design") << false;
+        QTest::newRow("adaptive on") << true;
+    }
+    void methodSwitchWhileHoldingMovesNeitherShapedRNorY()
+    {
+        // The arm held at r = -0.5 rad by the knob under a two-mode ZVD (its closed loop's first two modes),
+        // then switched to pole/zero cancellation, then to ZV: at rest every shaper's output is its input,
+        // so shaped r stays -0.5 exactly and y moves by no more than the encoder's noise. The noise bound:
+        // 2000 counts/rev quantise y to 2 pi / 2000 = 3.14 mrad; two counts are allowed.
+        QFETCH(bool, adaptive);
+        ExperimentConfig e = experiment("builtin:arm-adaptive-zv", 30.0);
+        e.adaptive.enabled = adaptive;
+        Pipeline p(loadRigConfig(QStringLiteral("arm")), e);
+        ShaperSpec multiMode;
+        multiMode.method = posicast::control::ShaperMethod::Zvd;
+        multiMode.modeCount = 2;
+        multiMode.modes[0] = p.initialShaper().shaper.modes[0];
+        multiMode.modes[1] = {5.0 * multiMode.modes[0].naturalFrequency, 0.05};
+        p.apply(Command::setShaper(multiMode));
+        p.apply(Command::of(Command::Kind::ShaperOn));
+        p.apply(Command::of(Command::Kind::SetReference, -0.5));
+        Frame f;
+        for (int k = 0; k < 4000; ++k)   // 8 s: settled
+            p.step(f);
+        const double held = f.values[kChanPosition];
+        QVERIFY2(std::abs(held + 0.5) < 0.02, qPrintable(QString::number(held)));
+        const double encoderStep = 2.0 * M_PI / 2000.0;
+        ShaperSpec poleZero = multiMode;
+        poleZero.method = posicast::control::ShaperMethod::PoleZero;
+        poleZero.modeCount = 1;
+        ShaperSpec zv = poleZero;
+        zv.method = posicast::control::ShaperMethod::Zv;
+        for (const ShaperSpec& next : {poleZero, zv}) {
+            p.apply(Command::setShaper(next));
+            for (int k = 0; k < 1500; ++k) {   // 3 s after the switch
+                p.step(f);
+                QVERIFY2(std::abs(f.values[kChanShapedReference] + 0.5) < 1e-9,
+                         qPrintable(QStringLiteral("tick %1: r_shaped %2").arg(f.tick).arg(f.values[kChanShapedReference])));
+                QVERIFY2(std::abs(f.values[kChanPosition] - held) <= 2.0 * encoderStep + 1e-12,
+                         qPrintable(QStringLiteral("tick %1: y %2").arg(f.tick).arg(f.values[kChanPosition])));
+            }
+        }
+    }
+    void shaperSwitchedOnAfterAStepTakesOverFromR()
+    {
+        // With the shaper off the knob steps r to 0.4 rad; 0.1 s later (shorter than the ZV delay) the shaper
+        // is switched on. It starts at rest under what the loop was given, so the loop's input stays 0.4
+        // instead of falling back to the shaper's unfinished staircase.
+        ExperimentConfig e = experiment("builtin:arm-adaptive-zv", 10.0);
+        e.adaptive.enabled = false;
+        e.shaper.enabled = false;
+        Pipeline p(loadRigConfig(QStringLiteral("arm")), e);
+        Frame f;
+        p.step(f);
+        p.apply(Command::of(Command::Kind::SetReference, 0.4));
+        for (int k = 0; k < 50; ++k)
+            p.step(f);
+        QVERIFY(std::abs(f.values[kChanShapedReference] - 0.4) > 0.05);   // the staircase is under way
+        p.apply(Command::of(Command::Kind::ShaperOn));
+        for (int k = 0; k < 500; ++k) {
+            p.step(f);
+            QVERIFY(f.flags & kShaperOn);
+            QCOMPARE(f.values[kChanShapedReference], 0.4);
+        }
+    }
+    void aRigFaultStopsTheProgramAndTheShadedLoop()
+    {
+        // Steps 0.2, 0, -0.2, 0 every 0.5 s from 1 s; the rig faults (tripped from outside, as a dead serial
+        // line does) at 1.2 s while r = 0.2: r is held there from then on and no frame says the shaped
+        // reference drove the loop.
+        ExperimentConfig e = armSteps(10.0);
+        Pipeline p(loadRigConfig(QStringLiteral("arm")), e);
+        Frame f;
+        for (int k = 0; k < 600; ++k)
+            p.step(f);
+        QVERIFY(f.flags & kShaperOn);
+        QCOMPARE(f.values[kChanReference], 0.2);
+        p.rig().trip("line lost");
+        for (int k = 0; k < 1500; ++k) {
+            p.step(f);
+            QVERIFY(f.flags & kRigFault);
+            QVERIFY((f.flags & (kShaperOn | kEmergencyStop)) == 0);
+            QCOMPARE(f.values[kChanReference], 0.2);
+        }
+        QVERIFY(p.faulted());
+        QVERIFY(!p.emergencyStopped());
     }
     void layoutNamesEveryChannel()
     {

@@ -13,15 +13,23 @@
 #include "ui/message_banner.hpp"
 #include "ui/plots/live_plots.hpp"
 #include "ui/plots/plot_timeline.hpp"
+#include "ui/plots/sample_history.hpp"
 #include "ui/plots/time_plot.hpp"
 
+#include <QAbstractButton>
+#include <QApplication>
 #include <QComboBox>
+#include <QLabel>
+#include <QMenu>
 #include <QMenuBar>
 #include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTemporaryDir>
+#include <QToolBar>
+#include <QTableWidget>
+#include <algorithm>
 #include <cmath>
 #include <QTest>
 
@@ -41,6 +49,28 @@ bool waitForShaperFlag(MainWindow& w, bool on, std::uint64_t after)
         const engine::Frame& f = w.lastFrame();
         return f.tick > after && ((f.flags & engine::kShaperOn) != 0) == on;
     }, 5000);
+}
+
+// The value of channel `channel` in the plots' history at the frame of `tick` (NaN when not stored).
+double historyValue(const MainWindow& w, std::size_t channel, std::uint64_t tick)
+{
+    const SampleHistory& h = w.livePlots()->history();
+    const long i = h.nearestIndex(tick);
+    if (i < 0 || h.ticks()[static_cast<std::size_t>(i)] != tick)
+        return std::nan("");
+    return h.channel(channel)[static_cast<std::size_t>(i)];
+}
+
+// The mnemonic letter of a text ("St&op" -> 'o'), 0 without one ("&&" is a literal ampersand).
+QChar mnemonicOf(const QString& text)
+{
+    for (qsizetype i = 0; i + 1 < text.size(); ++i)
+        if (text[i] == QLatin1Char('&')) {
+            if (text[i + 1] != QLatin1Char('&'))
+                return text[i + 1].toLower();
+            ++i;
+        }
+    return {};
 }
 
 } // namespace
@@ -70,7 +100,8 @@ private slots:
         QVERIFY(w.findChild<QAction*>(QStringLiteral("actionAbout")) != nullptr);
         QVERIFY(!w.statusBar()->currentMessage().isEmpty());
         // The emergency stop is on Esc, the shaper toggle on F2.
-        QCOMPARE(w.findChild<QAction*>(QStringLiteral("actionEmergencyStop"))->shortcut(), QKeySequence(Qt::Key_Escape));
+        const QList<QKeySequence> stopKeys = w.findChild<QAction*>(QStringLiteral("actionEmergencyStop"))->shortcuts();
+        QVERIFY(stopKeys.contains(QKeySequence(Qt::Key_Escape)) && stopKeys.contains(QKeySequence(Qt::Key_F12)));
         QCOMPARE(w.findChild<QAction*>(QStringLiteral("actionShaper"))->shortcut(), QKeySequence(Qt::Key_F2));
     }
 
@@ -141,6 +172,208 @@ private slots:
         QVERIFY(std::find(sessions.front().tags.begin(), sessions.front().tags.end(), "gui") != sessions.front().tags.end());
         QVERIFY2(sessions.front().frameCount >= static_cast<std::int64_t>(received),
                  qPrintable(QStringLiteral("%1 frames stored, %2 shown").arg(sessions.front().frameCount).arg(received)));
+    }
+
+    void recordingIsOffAfterOneRecordedRunUnlessEveryRun()
+    {
+        QTemporaryDir dir;
+        const QString library = dir.filePath(QStringLiteral("library.posicast"));
+        MainWindow w;
+        w.setSessionLibrary(library);
+        auto* recordNext = w.findChild<QAction*>(QStringLiteral("actionRecord"));
+        auto* recordEvery = w.findChild<QAction*>(QStringLiteral("actionRecordEveryRun"));
+        QLabel* rec = w.recordingIndicator();
+        QVERIFY(!rec->text().contains(QStringLiteral("REC")));
+        recordNext->setChecked(true);
+        QVERIFY2(rec->text().contains(QStringLiteral("REC next run")), qPrintable(rec->text()));
+        QVERIFY(w.connectRig(RigDock::RigChoice::SimulatedArm));
+        auto oneRun = [&] {
+            QVERIFY(w.startRun());
+            QTRY_VERIFY_WITH_TIMEOUT(w.framesReceived() > 100, 10000);
+        };
+        oneRun();
+        QVERIFY(w.recorder() != nullptr);
+        QCOMPARE(rec->text(), QStringLiteral("● REC"));   // on screen while it records
+        w.stopRun();
+        QVERIFY(!recordNext->isChecked());
+        QVERIFY(!rec->text().contains(QStringLiteral("REC")));
+        oneRun();   // the second run is not recorded
+        QVERIFY(w.recorder() == nullptr);
+        QVERIFY(!rec->text().contains(QStringLiteral("REC")));
+        w.stopRun();
+        recordEvery->setChecked(true);
+        QVERIFY2(rec->text().contains(QStringLiteral("REC every run")), qPrintable(rec->text()));
+        for (int run = 0; run < 2; ++run) {
+            oneRun();
+            QVERIFY(w.recorder() != nullptr);
+            QCOMPARE(rec->text(), QStringLiteral("● REC"));
+            w.stopRun();
+            QVERIFY(recordEvery->isChecked());
+        }
+        posicast::storage::SessionStore store(library.toStdString());
+        QCOMPARE(store.list().size(), std::size_t{3});   // the first run and the two "every run" runs
+    }
+
+    void theSessionBrowserIsOneWindowThatRefreshesItself()
+    {
+        QTemporaryDir dir;
+        const QString library = dir.filePath(QStringLiteral("library.posicast"));
+        MainWindow w;
+        w.setSessionLibrary(library);
+        auto* browse = w.findChild<QAction*>(QStringLiteral("actionBrowseSessions"));
+        browse->trigger();
+        SessionBrowser* browser = w.sessionBrowser();
+        QVERIFY(browser && browser->isVisible());
+        QCOMPARE(browser->table()->rowCount(), 0);
+        browse->trigger();
+        QCOMPARE(w.sessionBrowser(), browser);   // the same window, not a second one
+        const QWidgetList tops = QApplication::topLevelWidgets();
+        QCOMPARE(std::count_if(tops.begin(), tops.end(),
+                               [](const QWidget* t) { return qobject_cast<const SessionBrowser*>(t) && t->isVisible(); }),
+                 1);
+        w.findChild<QAction*>(QStringLiteral("actionRecord"))->setChecked(true);
+        QVERIFY(w.connectRig(RigDock::RigChoice::SimulatedArm));
+        QVERIFY(w.startRun());
+        QTRY_VERIFY_WITH_TIMEOUT(w.framesReceived() > 100, 10000);
+        w.stopRun();
+        QCOMPARE(browser->table()->rowCount(), 1);   // the session just recorded, without a reload by hand
+        browser->close();
+    }
+
+    void escClosingAPopupLeavesTheEmergencyStopUntripped()
+    {
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.connectRig(RigDock::RigChoice::SimulatedArm));
+        QVERIFY(w.startRun());
+        QTRY_VERIFY(w.framesReceived() > 50);
+        auto* method = w.shapingDock()->findChild<QComboBox*>(QStringLiteral("shaperMethod"));
+        const int chosen = method->currentIndex();
+        method->showPopup();
+        QTRY_VERIFY(QApplication::activePopupWidget() != nullptr);
+        QTest::keyClick(QApplication::activePopupWidget(), Qt::Key_Escape);
+        QTRY_VERIFY(QApplication::activePopupWidget() == nullptr);   // Esc closed the drop-down ...
+        QCOMPARE(method->currentIndex(), chosen);
+        const std::uint64_t after = w.lastFrame().tick;
+        QTRY_VERIFY(w.lastFrame().tick > after + 50);
+        QVERIFY(!w.emergencyStopTick().has_value());                 // ... and did not trip the rig
+        QVERIFY(!(w.lastFrame().flags & engine::kEmergencyStop));
+        QCOMPARE(w.rigDock()->state(), RigDock::State::Running);
+        // F12 works even with a drop-down open (and Esc with nothing open still does: see below).
+        method->showPopup();
+        QTRY_VERIFY(QApplication::activePopupWidget() != nullptr);
+        const std::uint64_t beforeF12 = w.framesReceived();
+        QTRY_VERIFY(w.framesReceived() > beforeF12 + 50);   // the plots keep drawing with a drop-down open
+        QTest::keyClick(QApplication::activePopupWidget(), Qt::Key_F12);
+        QTRY_VERIFY(w.emergencyStopTick().has_value());
+        QCOMPARE(w.rigDock()->state(), RigDock::State::EmergencyStopped);
+        method->hidePopup();
+        w.stopRun();
+        QVERIFY(w.startRun());
+        QTRY_VERIFY(w.framesReceived() > 20);
+        QTest::keyClick(&w, Qt::Key_Escape);   // nothing open: Esc is the emergency stop
+        QTRY_VERIFY(w.emergencyStopTick().has_value());
+        w.stopRun();
+    }
+
+    void altSOpensSessionsAndMnemonicsDoNotClash()
+    {
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QApplication::setActiveWindow(&w);
+        QTest::keyClick(&w, Qt::Key_S, Qt::AltModifier);
+        auto* sessions = w.findChild<QMenu*>(QStringLiteral("menuSessions"));
+        QTRY_COMPARE(QApplication::activePopupWidget(), static_cast<QWidget*>(sessions));
+        QVERIFY(!w.engine());   // Alt+S did not start the rig
+        sessions->close();
+        // One mnemonic per letter across the menu bar and every button and buddy label of the window.
+        QMap<QChar, QString> owners;
+        QStringList clashes;
+        auto claim = [&](const QString& text) {
+            const QChar m = mnemonicOf(text);
+            if (m.isNull())
+                return;
+            if (owners.contains(m))
+                clashes << QStringLiteral("%1: %2 / %3").arg(m, owners[m], text);
+            owners[m] = text;
+        };
+        for (QAction* menu : w.menuBar()->actions())
+            claim(menu->text());
+        for (QAbstractButton* b : w.findChildren<QAbstractButton*>())
+            if (!qobject_cast<QToolBar*>(b->parentWidget()))
+                claim(b->text());
+        for (QLabel* l : w.findChildren<QLabel*>())
+            if (l->buddy())
+                claim(l->text());
+        QVERIFY2(clashes.isEmpty(), qPrintable(clashes.join(QStringLiteral("; "))));
+        // Every action in the menus shows a shortcut.
+        QStringList without;
+        for (QAction* menu : w.menuBar()->actions())
+            for (QAction* a : menu->menu()->actions())
+                if (!a->isSeparator() && a->shortcut().isEmpty())
+                    without << a->text();
+        QVERIFY2(without.isEmpty(), qPrintable(without.join(QStringLiteral(", "))));
+    }
+
+    void aRunStartsWhereTheRigIsNotAtTheKnob()
+    {
+        // The knob at 0.5 rad and the simulated arm at rest at 0: tick 0 commands no step. r, shaped r and u
+        // start at 0, the knob moves to the r actually commanded, and turning it from there is shaped.
+        MainWindow w;
+        w.show();
+        w.referenceDock()->setProgramKind(ReferenceProgramChoice::Kind::Knob);
+        QVERIFY(w.connectRig(RigDock::RigChoice::SimulatedArm));
+        w.referenceDock()->setKnobValue(0.5);
+        QVERIFY(w.startRun());
+        QTRY_VERIFY(w.framesReceived() > 100);
+        QCOMPARE(w.livePlots()->history().ticks()[0], std::uint64_t{0});
+        for (std::size_t ch : {std::size_t{engine::kChanReference}, std::size_t{engine::kChanShapedReference},
+                               std::size_t{engine::kChanCommand}})
+            for (std::uint64_t tick = 0; tick < 100; ++tick)
+                QCOMPARE(historyValue(w, ch, tick), 0.0);
+        QVERIFY(std::abs(w.referenceDock()->knobValue()) < 1e-9);
+        const QList<QLabel*> labels = w.referenceDock()->findChildren<QLabel*>();
+        QVERIFY2(std::any_of(labels.begin(), labels.end(),
+                             [](const QLabel* l) { return l->text().startsWith(QStringLiteral("r = 0.000")); }),
+                 "the readout shows the r commanded");
+        w.stopRun();
+    }
+
+    void methodSwitchWhileHoldingMovesNeitherShapedRNorY()
+    {
+        // The arm held at -0.5 rad by the knob under a multi-mode ZVD with adaptation on, then switched to
+        // pole/zero cancellation as the operator does in the Shaping dock. Noise bound: the encoder's
+        // 2000 counts/rev quantise y to 2 pi / 2000 = 3.14 mrad; two counts are allowed.
+        MainWindow w;
+        w.show();
+        w.referenceDock()->setProgramKind(ReferenceProgramChoice::Kind::Knob);
+        w.shapingDock()->setMethod(posicast::control::ShaperMethod::Zvd);
+        w.shapingDock()->setAdaptiveOn(true);
+        w.shapingDock()->setShaperOn(true);
+        QVERIFY(w.connectRig(RigDock::RigChoice::SimulatedArm));
+        QVERIFY(w.shapingDock()->modes().size() >= 2);   // the arm's closed-loop modes: multi-mode
+        QVERIFY(w.startRun());
+        QTRY_VERIFY(w.framesReceived() > 10);
+        emit w.referenceDock()->referenceSet(-0.5);
+        QTRY_VERIFY_WITH_TIMEOUT(w.lastFrame().tick > 3500, 15000);   // 7 s at 500 Hz: settled
+        const double held = w.lastFrame().values[engine::kChanPosition];
+        QVERIFY2(std::abs(held + 0.5) < 0.02, qPrintable(QString::number(held)));
+        QCOMPARE(w.lastFrame().values[engine::kChanShapedReference], -0.5);
+        const std::uint64_t switchedAt = w.lastFrame().tick;
+        w.shapingDock()->setMethod(posicast::control::ShaperMethod::PoleZero);
+        QTRY_VERIFY_WITH_TIMEOUT(w.lastFrame().tick > switchedAt + 1000, 10000);   // 2 s after the switch
+        const double encoderStep = 2.0 * M_PI / 2000.0;
+        for (std::uint64_t tick = switchedAt; tick <= switchedAt + 1000; ++tick) {
+            const double shaped = historyValue(w, engine::kChanShapedReference, tick);
+            const double y = historyValue(w, engine::kChanPosition, tick);
+            QVERIFY2(std::abs(shaped + 0.5) < 1e-9, qPrintable(QStringLiteral("tick %1: r_shaped %2").arg(tick).arg(shaped)));
+            QVERIFY2(std::abs(y - held) <= 2.0 * encoderStep + 1e-12,
+                     qPrintable(QStringLiteral("tick %1: y %2, held %3").arg(tick).arg(y).arg(held)));
+        }
+        QVERIFY(w.livePlots()->events().size() >= 1);   // the method change is marked on the plots
+        w.stopRun();
     }
 
     void aboutNamesVersionsAndLicences()

@@ -1,11 +1,17 @@
 // The workbench on a rig over a serial line: posicast-rigd serves the simulated arm on a pseudo-terminal,
 // the Rig dock connects to its --link path (off the GUI thread, with "Connecting" and a Cancel button),
-// frames arrive; Stop and closing the window trip the rig; killing posicast-rigd mid-run is reported as a
-// fault naming the port (banner and dock) while the window stays responsive, and after Stop the dock
-// says the link is lost; a bad path is a banner; a port that never answers can be cancelled.
+// frames arrive; Stop and closing the window trip the rig; killing posicast-rigd mid-run ends the run as a
+// fault naming the port (banner and dock: the link is lost), the frames after it drawn as a gap, the
+// program stopped, the moment marked on the plots; a bad path is a banner; a port that never answers can
+// be cancelled.
 #include "ui/docks/rig_dock.hpp"
 #include "ui/main_window.hpp"
 #include "ui/message_banner.hpp"
+#include "ui/plots/live_plots.hpp"
+#include "ui/plots/plot_timeline.hpp"
+#include "ui/plots/sample_history.hpp"
+#include "ui/plots/time_plot.hpp"
+#include "core/engine/pipeline.hpp"
 
 #include <QAction>
 #include <QComboBox>
@@ -22,6 +28,7 @@
 #include "tests/common/processes.hpp"
 #include "tests/common/silent_pty.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 using namespace posicast::ui;
@@ -125,20 +132,48 @@ private slots:
         QVERIFY(QTest::qWaitFor([&] { return w.framesReceived() > before + 200; }, 5000));
         rigd.kill();
         rigd.waitForFinished();
+        // The fault ends the run: no frame after it is drawn as data, the program stops, the dock says the
+        // link is down (not "connected, stopped"), and every plot marks the moment.
         QElapsedTimer clock;
         clock.start();
-        QVERIFY(QTest::qWaitFor([&] { return w.rigDock()->state() == RigDock::State::Faulted; }, 5000));
+        QVERIFY(QTest::qWaitFor([&] { return w.rigDock()->state() == RigDock::State::LinkLost; }, 5000));
         QVERIFY(clock.elapsed() < 5000);
-        QVERIFY2(w.banner()->text().contains(link), qPrintable(w.banner()->text()));
-        // Still responsive: frames (with the safe command) keep coming and Stop works.
-        const std::uint64_t atFault = w.framesReceived();
-        QVERIFY(QTest::qWaitFor([&] { return w.framesReceived() > atFault + 50; }, 3000));
-        QVERIFY((w.lastFrame().flags & engine::kRigFault) != 0);
-        w.rigDock()->stopButton()->click();
         QVERIFY(!w.engine()->isRunning());
-        // The dock tells the truth: the rig is gone, not "connected, stopped".
-        QCOMPARE(w.rigDock()->state(), RigDock::State::LinkLost);
         QVERIFY2(w.banner()->text().contains(link), qPrintable(w.banner()->text()));
+        const QList<QLabel*> dockLabels = w.rigDock()->findChildren<QLabel*>();
+        QVERIFY2(std::any_of(dockLabels.begin(), dockLabels.end(), [&](const QLabel* l) { return l->text().contains(link); }),
+                 "the dock names the port that went down");
+        const std::optional<std::uint64_t> faultTick = w.workbench()->faultTick();
+        QVERIFY(faultTick.has_value());
+        const SampleHistory& h = w.livePlots()->history();
+        const auto ticks = h.ticks();
+        const auto flags = h.flags();
+        std::size_t after = 0;
+        double heldReference = std::nan("");
+        for (std::size_t i = 0; i < ticks.size(); ++i) {
+            if (ticks[i] < *faultTick)
+                continue;
+            ++after;
+            QVERIFY(flags[i] & engine::kRigFault);
+            QVERIFY(!(flags[i] & engine::kShaperOn));   // no "shaper on" shading either
+            for (std::size_t ch : {std::size_t{engine::kChanPosition}, std::size_t{engine::kChanAcceleration},
+                                   std::size_t{engine::kChanOutput}})
+                QVERIFY2(std::isnan(h.channel(ch)[i]), qPrintable(QStringLiteral("tick %1 drawn as data").arg(ticks[i])));
+            const double r = h.channel(engine::kChanReference)[i];
+            if (std::isnan(heldReference))
+                heldReference = r;
+            QCOMPARE(r, heldReference);   // the Steps program stopped
+        }
+        QVERIFY(after >= 1);
+        for (TimePlot* plot : w.livePlots()->plots())
+            QVERIFY(plot->isHidden() || w.livePlots()->events().size() >= 1);
+        QVERIFY(std::any_of(w.livePlots()->events().begin(), w.livePlots()->events().end(),
+                            [&](const PlotEvent& e) { return e.tick == *faultTick; }));
+        // A frame after the fault reads "n/a" under the crosshair, not a value.
+        w.livePlots()->timeline()->setLive(false);
+        w.livePlots()->timeline()->setCursorTick(*faultTick);
+        QVERIFY2(w.livePlots()->plots()[0]->readoutText().contains(QStringLiteral("n/a")),
+                 qPrintable(w.livePlots()->plots()[0]->readoutText()));
         stop(rigd);
     }
 

@@ -8,6 +8,9 @@
 #include "core/storage/session_store.hpp"
 
 #include <QElapsedTimer>
+
+#include <algorithm>
+
 #include <QProcess>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -263,22 +266,54 @@ private slots:
         QVERIFY(faultedWhenTripped);
     }
 
-    void rigdDyingIsAFaultAndTheLinkStaysLostAfterStop()
+    void rigdDyingEndsTheRunAndTheLinkIsLost()
     {
         Rigd rigd;
         QVERIFY(rigd.start());
         Workbench w;
         QSignalSpy problems(&w, &Workbench::problem);
+        QSignalSpy events(&w, &Workbench::eventMarked);
+        QSignalSpy ended(&w, &Workbench::runEnded);
         QVERIFY2(runOnRigd(w, rigd), qPrintable(w.stateDetail()));
         rigd.process.kill();
         rigd.process.waitForFinished();
-        QVERIFY(QTest::qWaitFor([&] { return w.state() == State::Faulted; }, 5000));
+        // Not "faulted, still running" nor "connected, stopped": the run ended and the rig is gone.
+        QVERIFY(QTest::qWaitFor([&] { return w.state() == State::LinkLost; }, 5000));
+        QVERIFY(!w.isRunning());
+        QCOMPARE(ended.count(), 1);
         QVERIFY2(w.stateDetail().contains(rigd.link), qPrintable(w.stateDetail()));
         QVERIFY(!problems.isEmpty());
-        w.stop();
-        // Not "connected, stopped": the rig is gone.
+        QCOMPARE(w.lastTripReason(), QString::fromLatin1(Workbench::kTripFault));
+        QVERIFY(w.faultTick().has_value());
+        QVERIFY(std::any_of(events.begin(), events.end(), [&](const QList<QVariant>& e) {
+            return e.at(1).value<Workbench::RunEvent>() == Workbench::RunEvent::RigFault
+                   && e.at(0).value<std::uint64_t>() == *w.faultTick();
+        }));
+        w.stop();   // nothing runs: no change
         QCOMPARE(w.state(), State::LinkLost);
-        QVERIFY2(w.stateDetail().contains(rigd.link), qPrintable(w.stateDetail()));
+    }
+
+    void aRunStartsAtTheRigsOutputNotAtTheProgramsInitialValue()
+    {
+        // The knob program at 0.5 rad, the simulated arm at rest at 0: the first frames command 0.
+        engine::ExperimentConfig e = repeatingSteps();
+        e.reference = {};
+        e.reference.kind = engine::ReferenceProgram::Kind::Knob;
+        e.reference.initial = 0.5;
+        Workbench w;
+        QSignalSpy frames(&w, &Workbench::framesArrived);
+        QVERIFY(w.connectSimulated(Workbench::RigSource::SimulatedArm));
+        QCOMPARE(w.restingOutput(), 0.0);
+        QVERIFY(w.start(e));
+        QVERIFY(QTest::qWaitFor([&] { return w.framesReceived() > 50; }, 5000));
+        const auto first = frames.first().first().value<std::vector<engine::Frame>>();
+        QCOMPARE(first.front().tick, std::uint64_t{0});
+        for (const engine::Frame& f : first) {
+            QCOMPARE(f.values[engine::kChanReference], 0.0);
+            QCOMPARE(f.values[engine::kChanShapedReference], 0.0);
+            QCOMPARE(f.values[engine::kChanCommand], 0.0);
+        }
+        w.stop();
     }
 
     void connectingToASilentPortKeepsTheEventLoopRunningAndCancels()

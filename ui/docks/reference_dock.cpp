@@ -1,5 +1,7 @@
 #include "ui/docks/reference_dock.hpp"
 
+#include "ui/workbench/locale_number.hpp"
+
 #include <QComboBox>
 #include <QDial>
 #include <QDoubleSpinBox>
@@ -97,6 +99,11 @@ ReferenceDock::ReferenceDock(QWidget* parent) : QDockWidget(tr("Reference"), par
     m_squareAmplitude->setDecimals(3);
     m_squareAmplitude->setValue(0.5);
     m_squarePeriod = seconds(8.0, 120.0);
+    m_squareShape = new QComboBox(body);
+    m_squareShape->setObjectName(QStringLiteral("referenceSquareShape"));
+    m_squareShape->addItem(tr("0 ↔ A"), false);
+    m_squareShape->addItem(tr("−A ↔ +A"), true);
+    form->addRow(tr("Levels:"), m_squareShape);
     form->addRow(tr("Amplitude:"), m_squareAmplitude);
     form->addRow(tr("Period:"), m_squarePeriod);
     page(form);
@@ -110,6 +117,16 @@ ReferenceDock::ReferenceDock(QWidget* parent) : QDockWidget(tr("Reference"), par
     resume->setObjectName(QStringLiteral("referenceResume"));
     resume->setToolTip(tr("Hand the reference back to the program (it was started with the run)."));
     connect(resume, &QPushButton::clicked, this, &ReferenceDock::programResumed);
+    m_restartHint = new QLabel(tr("Program changed: it takes effect at the next Start (Shift+F5, then F5)."), body);
+    m_restartHint->setObjectName(QStringLiteral("referenceRestartHint"));
+    m_restartHint->setWordWrap(true);
+    m_restartHint->setStyleSheet(QStringLiteral("color: #8a6d00;"));
+    m_restartHint->hide();
+    connect(m_program, &QComboBox::currentIndexChanged, this, &ReferenceDock::programEdited);
+    connect(m_squareShape, &QComboBox::currentIndexChanged, this, &ReferenceDock::programEdited);
+    for (QDoubleSpinBox* box : {m_stepsInterval, m_squareAmplitude, m_squarePeriod, m_stepSize})
+        connect(box, &QDoubleSpinBox::valueChanged, this, &ReferenceDock::programEdited);
+    connect(m_setPoints, &QLineEdit::textEdited, this, &ReferenceDock::programEdited);
 
     auto* layout = new QVBoxLayout(body);
     auto* knobRow = new QHBoxLayout;
@@ -126,12 +143,13 @@ ReferenceDock::ReferenceDock(QWidget* parent) : QDockWidget(tr("Reference"), par
     steps->addWidget(stepUp, 1, 2);
     layout->addLayout(steps);
     auto* programForm = new QFormLayout;
-    auto* programLabel = new QLabel(tr("&Program:"), body);
+    auto* programLabel = new QLabel(tr("Pro&gram:"), body);
     programLabel->setBuddy(m_program);
     programForm->addRow(programLabel, m_program);
     layout->addLayout(programForm);
     layout->addWidget(m_programPages);
     layout->addWidget(resume);
+    layout->addWidget(m_restartHint);
     layout->addStretch();
     setWidget(body);
     setRange(-1.0, 1.0, tr("rad"));
@@ -186,9 +204,35 @@ void ReferenceDock::setKnobValue(double value)
     updateKnobLabel();
 }
 
-void ReferenceDock::updateKnobLabel()
+void ReferenceDock::updateKnobLabel() { showReadout(knobValue()); }
+
+void ReferenceDock::showReadout(double r)
 {
-    m_knobValue->setText(tr("r = %1 %2").arg(knobValue(), 0, 'f', 3).arg(m_unit));
+    m_knobValue->setText(tr("r = %1 %2").arg(localeNumber(std::abs(r) < 5e-4 ? 0.0 : r, 'f', 3), m_unit));
+}
+
+void ReferenceDock::showCommandedReference(double r)
+{
+    if (!std::isfinite(r))
+        return;
+    if (!m_knob->isSliderDown() && toKnob(std::clamp(r, m_min, m_max)) != m_knob->value()) {
+        m_silent = true;
+        m_knob->setValue(toKnob(std::clamp(r, m_min, m_max)));
+        m_silent = false;
+    }
+    showReadout(r);
+}
+
+void ReferenceDock::setRunning(bool running)
+{
+    m_running = running;
+    m_restartHint->hide();
+}
+
+void ReferenceDock::programEdited()
+{
+    if (m_running)
+        m_restartHint->show();
 }
 
 bool ReferenceDock::parseSetPoints(const QString& text, std::vector<std::pair<double, double>>& out, QString& error)
@@ -226,6 +270,7 @@ bool ReferenceDock::program(ReferenceProgramChoice& out, QString& error) const
     out.stepSize = m_stepSize->value();
     out.intervalS = m_stepsInterval->value();
     out.amplitude = m_squareAmplitude->value();
+    out.symmetric = m_squareShape->currentData().toBool();
     out.periodS = m_squarePeriod->value();
     if (out.kind == ReferenceProgramChoice::Kind::SetPoints)
         return parseSetPoints(m_setPoints->text(), out.setPoints, error);

@@ -23,6 +23,7 @@ struct ReferenceProgramChoice {
     double stepSize = 0.5;          // Steps: levels 0, +s, 0, -s, ... (rig units)
     double intervalS = 4.0;         // Steps [s]
     double amplitude = 0.5;         // SquareWave
+    bool symmetric = false;         // SquareWave: -A <-> +A; otherwise 0 <-> A
     double periodS = 8.0;           // SquareWave [s]
     std::vector<std::pair<double, double>> setPoints;   // SetPoints: (time [s], value)
 };
@@ -45,6 +46,12 @@ public:
 
     QDial* knob() const { return m_knob; }
 
+    // The r the rig is given now (the knob's or the program's), in the readout; the knob follows it unless
+    // the operator is turning it.
+    void showCommandedReference(double r);
+    // A run is on: program changes take effect at the next Start, and the dock says so when one is made.
+    void setRunning(bool running);
+
 public slots:
     void setKnobValue(double value);   // moves the knob without sending a reference
 
@@ -54,6 +61,8 @@ signals:
 
 private:
     void updateKnobLabel();
+    void showReadout(double r);
+    void programEdited();
     int toKnob(double value) const;
     double fromKnob(int position) const;
 
@@ -66,6 +75,9 @@ private:
     QDoubleSpinBox* m_squareAmplitude;
     QDoubleSpinBox* m_squarePeriod;
     QLineEdit* m_setPoints;
+    QComboBox* m_squareShape;
+    QLabel* m_restartHint;
+    bool m_running = false;
     double m_min = -1.0;
     double m_max = 1.0;
     QString m_unit;

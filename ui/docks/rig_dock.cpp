@@ -31,7 +31,7 @@ RigDock::RigDock(QWidget* parent) : QDockWidget(tr("Rig"), parent)
     m_port->setEditable(true);
     m_port->setInsertPolicy(QComboBox::NoInsert);
     m_port->setToolTip(tr("The serial port of the rig, or a device path to type, such as the one posicast-rigd prints."));
-    auto* refresh = new QPushButton(tr("&Refresh"), m_serialBox);
+    auto* refresh = new QPushButton(tr("Refresh"), m_serialBox);
     refresh->setObjectName(QStringLiteral("serialRefresh"));
     refresh->setToolTip(tr("List the serial ports again"));
     m_baud = new QSpinBox(m_serialBox);
@@ -58,10 +58,13 @@ RigDock::RigDock(QWidget* parent) : QDockWidget(tr("Rig"), parent)
 
     m_connect = new QPushButton(tr("&Connect"), body);
     m_connect->setObjectName(QStringLiteral("rigConnect"));
-    m_start = new QPushButton(tr("&Start"), body);
+    m_connect->setToolTip(tr("Connect the chosen rig (Ctrl+K)"));
+    m_start = new QPushButton(tr("Start"), body);
     m_start->setObjectName(QStringLiteral("rigStart"));
+    m_start->setToolTip(tr("Start a run from where the rig stands (F5)"));
     m_stop = new QPushButton(tr("St&op"), body);
     m_stop->setObjectName(QStringLiteral("rigStop"));
+    m_stop->setToolTip(tr("Stop the run; the rig is told to stop (Shift+F5)"));
     m_cancel = new QPushButton(tr("Cancel"), body);
     m_cancel->setObjectName(QStringLiteral("rigCancelConnect"));
     m_cancel->setToolTip(tr("Stop waiting for the rig to answer"));
@@ -78,7 +81,7 @@ RigDock::RigDock(QWidget* parent) : QDockWidget(tr("Rig"), parent)
     connect(m_cancel, &QPushButton::clicked, this, &RigDock::cancelConnectRequested);
 
     auto* form = new QFormLayout;
-    auto* rigLabel = new QLabel(tr("Ri&g:"), body);
+    auto* rigLabel = new QLabel(tr("R&ig:"), body);
     rigLabel->setBuddy(m_rig);
     form->addRow(rigLabel, m_rig);
     auto* buttons = new QHBoxLayout;
@@ -156,15 +159,15 @@ void RigDock::setState(State state, const QString& detail)
     case State::LinkLost: text = tr("Link lost: the rig does not answer"); colour = QStringLiteral("#b00020"); break;
     case State::Running: text = tr("Running"); colour = QStringLiteral("#007a4d"); break;
     case State::EmergencyStopped: text = tr("EMERGENCY STOP: rig in its safe state"); colour = QStringLiteral("#b00020"); break;
-    case State::Faulted: text = tr("Rig fault: rig in its safe state"); colour = QStringLiteral("#b00020"); break;
+    case State::Faulted: text = tr("Rig fault: the run was stopped"); colour = QStringLiteral("#b00020"); break;
     }
     m_status->setText(text);
     m_status->setStyleSheet(colour.isEmpty() ? QString()
                                              : QStringLiteral("font-weight: bold; color: %1;").arg(colour));
     m_detail->setText(detail);
     const bool connecting = state == State::Connecting;
-    const bool connected = state == State::Connected || state == State::LinkLost;
-    const bool running = state == State::Running || state == State::EmergencyStopped || state == State::Faulted;
+    const bool connected = state == State::Connected || state == State::LinkLost || state == State::Faulted;
+    const bool running = state == State::Running || state == State::EmergencyStopped;
     m_rig->setEnabled(!running && !connecting);
     m_serialBox->setEnabled(!running && !connecting);
     m_connect->setEnabled(!running && !connecting);

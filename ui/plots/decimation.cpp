@@ -18,10 +18,12 @@ void accumulateMinMax(std::span<const std::uint64_t> ticks, std::span<const doub
     auto to = std::lower_bound(from, lastTick, window.end);
     for (auto it = from; it != to; ++it) {
         const double v = values[static_cast<std::size_t>(it - firstTick)];
-        if (!std::isfinite(v))
-            continue;
         // Integer arithmetic: exact, so a sample on a column boundary always lands in the same column.
         PixelColumn& c = columns[static_cast<std::size_t>((*it - window.begin) * width / span)];
+        if (!std::isfinite(v)) {
+            ++c.skipped;
+            continue;
+        }
         if (c.count == 0)
             c.first = v;
         c.last = v;

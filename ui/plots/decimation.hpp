@@ -23,6 +23,7 @@ struct TickWindow {
 
 struct PixelColumn {
     std::uint32_t count = 0;   // samples that fell in this column; 0: the other fields are meaningless
+    std::uint32_t skipped = 0; // non-finite samples that fell in it (no measurement: drawn as a gap)
     double first = 0.0;
     double last = 0.0;
     double min = std::numeric_limits<double>::infinity();
@@ -30,8 +31,8 @@ struct PixelColumn {
 };
 
 // Adds the samples (ticks[i], values[i]), ticks ascending, that fall inside the window to columns
-// (columns.size() is the width). Non-finite values are skipped (NaN: a channel the rig does not
-// measure). Call it once per contiguous run of a ring buffer, older run first. Does not allocate.
+// (columns.size() is the width). Non-finite values are skipped and counted (NaN: a channel the rig does
+// not measure, or a frame without a valid measurement). Call it once per contiguous run of a ring buffer, older run first. Does not allocate.
 void accumulateMinMax(std::span<const std::uint64_t> ticks, std::span<const double> values, TickWindow window,
                       std::span<PixelColumn> columns) noexcept;
 

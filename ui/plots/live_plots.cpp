@@ -1,7 +1,8 @@
 #include "ui/plots/live_plots.hpp"
 
+#include "core/engine/pipeline.hpp"
+
 #include "ui/plots/plot_timeline.hpp"
-#include "ui/plots/time_plot.hpp"
 
 #include <QComboBox>
 #include <QHBoxLayout>
@@ -72,6 +73,7 @@ LivePlots::LivePlots(QWidget* parent)
     for (const QString& title : titles) {
         auto* plot = new TimePlot(&m_history, m_timeline, this);
         plot->setTitle(title);
+        plot->setEvents(&m_events);
         m_plots.push_back(plot);
         layout->addWidget(plot, 1);
     }
@@ -103,9 +105,17 @@ void LivePlots::startRun(const engine::FrameLayout& layout, RigTraits traits)
         m_history.reset(layout.channels.size());
     m_timeline->setSampleRate(rate);
     m_timeline->restart();
+    m_events.clear();
 
     namespace ch = engine::channel;
     auto at = [&layout](const char* name) { return layout.indexOf(name); };
+    m_measuredChannels = 0;
+    for (std::size_t c = 0; c < layout.channels.size() && c < 32; ++c) {
+        const std::string& key = layout.channels[c].name;
+        const bool pipelineOwn = c < engine::kFirstRigChannel;
+        if (!pipelineOwn || key == ch::kPosition || key == ch::kAcceleration || key == ch::kOutput)
+            m_measuredChannels |= 1u << c;
+    }
     const int payload = traits.separateOutput ? at(ch::kOutput) : -1;
     const int y = at(ch::kPosition);
     m_plots[0]->setUnit(y >= 0 ? QString::fromStdString(layout.channels[static_cast<std::size_t>(y)].unit) : QString());
@@ -121,6 +131,28 @@ void LivePlots::startRun(const engine::FrameLayout& layout, RigTraits traits)
     m_plots[3]->setSeries({{tr("T [s]"), at(ch::kDelay), kBlue, Qt::SolidLine},
                            {tr("K1"), at(ch::kGainK1), kPurple, Qt::DashLine}});
 }
+
+void LivePlots::append(const engine::Frame& frame) noexcept
+{
+    if (!(frame.flags & engine::kRigFault) || (frame.flags & engine::kEmergencyStop)) {
+        m_history.append(frame);
+        return;
+    }
+    engine::Frame unmeasured = frame;
+    for (std::uint32_t c = 0; c < unmeasured.channelCount; ++c)
+        if (m_measuredChannels & (1u << c))
+            unmeasured.values[c] = std::nan("");
+    m_history.append(unmeasured);
+}
+
+void LivePlots::addEvent(std::uint64_t tick, const QString& label, const QColor& colour)
+{
+    m_events.push_back({tick, label, colour});
+    for (TimePlot* plot : m_plots)
+        plot->update();
+}
+
+void LivePlots::setDelayedInputShown(bool shown) { m_plots[3]->setVisible(shown); }
 
 void LivePlots::refresh()
 {

@@ -6,6 +6,7 @@
 
 #include "core/engine/frame.hpp"
 #include "ui/plots/sample_history.hpp"
+#include "ui/plots/time_plot.hpp"
 
 #include <QWidget>
 
@@ -17,7 +18,6 @@ class QToolButton;
 namespace posicast::ui {
 
 class PlotTimeline;
-class TimePlot;
 
 class LivePlots : public QWidget {
     Q_OBJECT
@@ -32,7 +32,14 @@ public:
     // A new run on a rig with this layout: clears the history and binds the series to its channels.
     void startRun(const engine::FrameLayout& layout, RigTraits traits);
     void startRun(const engine::FrameLayout& layout) { startRun(layout, RigTraits{}); }
-    void append(const engine::Frame& frame) noexcept { m_history.append(frame); }
+    // A frame the rig did not measure (kRigFault without the emergency stop: the link is gone) keeps its
+    // reference and estimates, but its measured channels are stored as NaN: a gap, not flat data.
+    void append(const engine::Frame& frame) noexcept;
+    // Marks a moment of the run on every plot (cleared by startRun).
+    void addEvent(std::uint64_t tick, const QString& label, const QColor& colour);
+    const std::vector<PlotEvent>& events() const { return m_events; }
+    // The T, K1 plot: only while a delayed-input (ZV) shaper runs, where T and K1 mean something.
+    void setDelayedInputShown(bool shown);
     // Repaint with what has arrived (the caller's refresh timer).
     void refresh();
 
@@ -48,6 +55,8 @@ public slots:
 
 private:
     SampleHistory m_history;
+    std::vector<PlotEvent> m_events;
+    std::uint32_t m_measuredChannels = 0;   // bit c: channel c is a measurement of the rig
     PlotTimeline* m_timeline;
     std::vector<TimePlot*> m_plots;
     QComboBox* m_window;

@@ -1,5 +1,6 @@
 #include "ui/plots/time_plot.hpp"
 
+#include "ui/workbench/locale_number.hpp"
 #include "ui/plots/plot_timeline.hpp"
 #include "ui/plots/sample_history.hpp"
 
@@ -95,6 +96,35 @@ void TimePlot::drawShading(QPainter& painter, const QRect& area, std::uint64_t b
                          m_shadeColour);
 }
 
+void TimePlot::drawEvents(QPainter& painter, const QRect& area, std::uint64_t begin, std::uint64_t end)
+{
+    const double xScale = area.width() / static_cast<double>(end - begin);
+    const QFontMetrics fm(font());
+    painter.save();
+    painter.setRenderHint(QPainter::Antialiasing, false);
+    int labelRight = area.left() - 1;   // labels that would overlap the previous one go one line lower
+    int line = 0;
+    for (const PlotEvent& e : *m_events) {
+        if (e.tick < begin || e.tick >= end)
+            continue;
+        const int x = static_cast<int>(std::round(area.left() + static_cast<double>(e.tick - begin) * xScale));
+        painter.setPen(QPen(e.colour, 0, Qt::DashDotLine));
+        painter.drawLine(x, area.top(), x, area.bottom());
+        const int w = fm.horizontalAdvance(e.label) + 6;
+        line = x + 2 <= labelRight ? (line + 1) % 3 : 0;
+        QRect box(x + 2, area.top() + 2 + line * fm.height(), w, fm.height());
+        if (box.right() > area.right())
+            box.moveRight(x - 2);
+        QColor bg = palette().color(QPalette::Base);
+        bg.setAlpha(200);
+        painter.fillRect(box, bg);
+        painter.setPen(e.colour);
+        painter.drawText(box, Qt::AlignCenter, e.label);
+        labelRight = std::max(labelRight, box.right());
+    }
+    painter.restore();
+}
+
 void TimePlot::paintEvent(QPaintEvent*)
 {
     QPainter painter(this);
@@ -182,7 +212,7 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
         painter.setPen(QPen(gridColor, 0, Qt::DotLine));
         painter.drawLine(area.left(), y, area.right(), y);
         painter.setPen(textColor);
-        const QString label = QString::number(std::abs(v) < yStep * 1e-6 ? 0.0 : v, 'f', yDecimals);
+        const QString label = localeNumber(std::abs(v) < yStep * 1e-6 ? 0.0 : v, 'f', yDecimals);
         painter.drawText(QRect(rect.left(), y - fm.height() / 2, area.left() - rect.left() - 4, fm.height()),
                          Qt::AlignRight | Qt::AlignVCenter, label);
     }
@@ -192,21 +222,27 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
     const double xScale = area.width() / (t1 - t0);
     const double tStep = niceStep(t1 - t0, std::max(2, area.width() / 90));
     const int tDecimals = decimalsFor(tStep);
+    // The time axis' unit at its right end, below the axis, clear of the value labels; a tick label that
+    // would run into it is left out.
+    const QString timeUnit = tr("t [s]");
+    const QRect unitRect(area.right() - fm.horizontalAdvance(timeUnit), area.bottom() + 2,
+                         fm.horizontalAdvance(timeUnit), fm.height());
     for (double t = std::ceil(t0 / tStep) * tStep; t <= t1; t += tStep) {
         const int x = static_cast<int>(std::round(area.left() + (t - t0) * xScale));
         painter.setPen(QPen(gridColor, 0, Qt::DotLine));
         painter.drawLine(x, area.top(), x, area.bottom());
+        const QString label = localeNumber(t, 'f', tDecimals);
+        const int half = fm.horizontalAdvance(label) / 2 + 3;
+        const QRect labelRect(x - half, area.bottom() + 2, 2 * half, fm.height());
+        if (labelRect.intersects(unitRect))
+            continue;
         painter.setPen(textColor);
-        painter.drawText(QRect(x - 40, area.bottom() + 2, 80, fm.height()), Qt::AlignHCenter | Qt::AlignTop,
-                         QString::number(t, 'f', tDecimals));
+        painter.drawText(labelRect, Qt::AlignHCenter | Qt::AlignTop, label);
     }
     painter.setPen(QPen(pal.color(QPalette::Dark), 0));
     painter.drawRect(area.adjusted(0, 0, -1, -1));
     painter.setPen(textColor);
-    // The time axis' unit in the corner under the value labels, clear of the tick labels.
-    const int clear = fm.horizontalAdvance(QStringLiteral("000"));   // room for a tick label centred on the edge
-    painter.drawText(QRect(rect.left(), area.bottom() + 2, area.left() - rect.left() - clear, fm.height()),
-                     Qt::AlignRight | Qt::AlignTop, tr("t [s]"));
+    painter.drawText(unitRect, Qt::AlignRight | Qt::AlignTop, timeUnit);
 
     // Title and legend on one line above the plot.
     QFont bold = font();
@@ -253,10 +289,19 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
         }
         m_polyline.clear();
         const double columnWidth = static_cast<double>(area.width()) / static_cast<double>(width);
+        const auto flush = [&] {   // a gap: what was gathered is drawn, the next point starts a new line
+            if (m_polyline.size() > 1)
+                painter.drawPolyline(m_polyline.data(), static_cast<int>(m_polyline.size()));
+            m_pointsDrawn += m_polyline.size();
+            m_polyline.clear();
+        };
         for (std::size_t p = 0; p < width; ++p) {
             const PixelColumn& c = m_columns[s][p];
-            if (c.count == 0)
+            if (c.count == 0) {
+                if (c.skipped > 0 && !m_polyline.empty())
+                    flush();
                 continue;
+            }
             const double px = area.left() + (static_cast<double>(p) + 0.5) * columnWidth;
             m_polyline.emplace_back(px, yOf(c.first));
             if (c.count > 1) {
@@ -266,11 +311,16 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
                 m_polyline.emplace_back(px, yOf(fallingFirst ? c.min : c.max));
                 m_polyline.emplace_back(px, yOf(c.last));
             }
+            if (c.skipped > 0)
+                flush();
         }
-        painter.drawPolyline(m_polyline.data(), static_cast<int>(m_polyline.size()));
-        m_pointsDrawn += m_polyline.size();
+        if (m_polyline.size() == 1)   // a lone sample between gaps: a dot
+            m_polyline.push_back(m_polyline.back() + QPointF(0.5, 0.0));
+        flush();
     }
     painter.restore();
+    if (m_events && haveData)
+        drawEvents(painter, area, begin, end);
 
     // Crosshair and its readout.
     const auto cursor = m_timeline->cursorTick();
@@ -333,7 +383,7 @@ QString TimePlot::readoutText() const
     const auto index = static_cast<std::size_t>(i);
     const std::uint64_t tick = m_history->ticks()[index];
     QStringList lines;
-    lines << tr("t = %1 s").arg(static_cast<double>(tick) / m_timeline->sampleRateHz(), 0, 'f', 3);
+    lines << tr("t = %1 s").arg(localeNumber(static_cast<double>(tick) / m_timeline->sampleRateHz(), 'f', 3));
     for (const PlotSeries& s : m_series) {
         if (s.channel < 0 || static_cast<std::size_t>(s.channel) >= m_history->channelCount())
             continue;
@@ -341,7 +391,7 @@ QString TimePlot::readoutText() const
         if (std::abs(v) < 0.5 * std::pow(10.0, -m_readoutDecimals))
             v = 0.0;   // no "-0.00"
 
-        lines << tr("%1 = %2").arg(s.name, std::isfinite(v) ? QString::number(v, 'f', m_readoutDecimals) : tr("n/a"));
+        lines << tr("%1 = %2").arg(s.name, std::isfinite(v) ? localeNumber(v, 'f', m_readoutDecimals) : tr("n/a"));
     }
     return lines.join(QLatin1Char('\n'));
 }

@@ -12,6 +12,7 @@
 #include <QString>
 #include <QWidget>
 
+#include <cstdint>
 #include <vector>
 
 namespace posicast::ui {
@@ -26,6 +27,13 @@ struct PlotSeries {
     Qt::PenStyle style = Qt::SolidLine;
 };
 
+// A moment of the run marked on every plot (emergency stop, fault, method change, new controller).
+struct PlotEvent {
+    std::uint64_t tick = 0;
+    QString label;
+    QColor colour;
+};
+
 class TimePlot : public QWidget {
     Q_OBJECT
 public:
@@ -38,6 +46,9 @@ public:
 
     // Shade the background where frames carry flag (e.g. kShaperOn), and name it in the legend.
     void setShading(std::uint32_t flag, const QColor& colour, const QString& name);
+
+    // The events to mark (a vertical line with its label); owned by the caller, may be null.
+    void setEvents(const std::vector<PlotEvent>* events) { m_events = events; update(); }
 
     // Off only for the benchmark's baseline: draw every sample as it is.
     void setDecimation(bool on) { m_decimate = on; }
@@ -69,6 +80,7 @@ private:
     QRect plotArea(const QRect& rect) const;      // where the curves go, inside the axes
     double tickAt(double x) const;                // the tick under widget x (last painted area)
     void buildPolyline(const std::vector<PixelColumn>& columns, const QRect& area);
+    void drawEvents(QPainter& painter, const QRect& area, std::uint64_t begin, std::uint64_t end);
     void drawShading(QPainter& painter, const QRect& area, std::uint64_t begin, std::uint64_t end);
     void drawAllSamples(QPainter& painter, int channel, const QRect& area, std::uint64_t begin, std::uint64_t end);
 
@@ -81,6 +93,7 @@ private:
     std::uint32_t m_shadeFlag = 0;
     QColor m_shadeColour;
     QString m_shadeName;
+    const std::vector<PlotEvent>* m_events = nullptr;
 
     // Scratch buffers reused by every paint, so a refresh does not allocate once they have grown.
     std::vector<std::vector<PixelColumn>> m_columns;

@@ -1,9 +1,11 @@
 #include "ui/workbench/workbench.hpp"
 
+#include "core/control/shaper_registry.hpp"
 #include "core/engine/modal.hpp"
 #include "core/engine/pipeline.hpp"
 #include "core/storage/engine_recording.hpp"
 #include "core/storage/session_store.hpp"
+#include "ui/workbench/locale_number.hpp"
 
 #include <QCoreApplication>
 #include <QPointer>
@@ -132,6 +134,8 @@ bool Workbench::connectSerial(const rig::SerialRigOptions& options, std::optiona
     }
     releaseLastRun();
     m_rigConfig.reset();
+    if (m_source != RigSource::Serial || !m_serialOptions || m_serialOptions->portName != options.portName)
+        m_lastSerialOutput.reset();   // another rig: where it stands is not known
     m_source = RigSource::Serial;
     m_serialOptions = options;
     if (options.portName.isEmpty()) {
@@ -220,12 +224,17 @@ void Workbench::adoptRig(const engine::RigConfig& config, const rig::RigInfo& in
 
 // ---- running ---------------------------------------------------------------------------------------------
 
-bool Workbench::start(const engine::ExperimentConfig& experiment)
+double Workbench::restingOutput() const
+{
+    return m_source == RigSource::Serial && m_lastSerialOutput ? *m_lastSerialOutput : 0.0;
+}
+
+bool Workbench::start(const engine::ExperimentConfig& requested)
 {
     if (isRunning())
         return true;
     if (isConnecting()) {
-        m_attempt->startAfter = experiment;   // the run starts when the rig answers (unless cancelled)
+        m_attempt->startAfter = requested;   // the run starts when the rig answers (unless cancelled)
         return true;
     }
     if (!m_rigConfig && m_source != RigSource::Serial) {
@@ -238,8 +247,12 @@ bool Workbench::start(const engine::ExperimentConfig& experiment)
             emit problem(tr("Cannot start: %1").arg(tr("connect a rig first")));
             return false;
         }
-        return connectSerial(*m_serialOptions, experiment);
+        return connectSerial(*m_serialOptions, requested);
     }
+    // Bumpless: r (and with it the shaper's history, the estimator and the reference model) starts where
+    // the rig's output is, so tick 0 commands no step; the knob or the program moves it from there.
+    engine::ExperimentConfig experiment = requested;
+    experiment.reference.initial = restingOutput();
     try {
         std::unique_ptr<rig::Rig> drive;
         rig::SerialRig* serial = nullptr;
@@ -272,6 +285,7 @@ bool Workbench::start(const engine::ExperimentConfig& experiment)
     m_faultReported = false;
     m_rigTripped = false;
     m_emergencyStopTick.reset();
+    m_faultTick.reset();
     m_resumeAdaptationAtTick.reset();
     emit runStarted();   // views set up for the layout before the first frame
     m_engine->start();
@@ -325,6 +339,8 @@ void Workbench::tripRig(const char* reason)
 
 void Workbench::endRun(const char* tripReason)
 {
+    if (m_drivenSerial && m_framesReceived > 0 && !m_faultTick)
+        m_lastSerialOutput = m_lastFrame.values[engine::kChanOutput];   // where the next run starts
     // A serial rig goes safe at once with the reason given here, before the worker's own end-of-run trip;
     // a simulation is tripped once its worker has stopped (tripRig says which).
     tripRig(tripReason);
@@ -340,15 +356,28 @@ void Workbench::endRun(const char* tripReason)
 
 void Workbench::enterIdleState()
 {
+    const QString rigFault = m_faultTick ? tr("The run was stopped by a rig fault at t = %1 s.")
+                                               .arg(localeNumber(double(*m_faultTick) / m_engine->layout().sampleRateHz, 'f', 2))
+                                         : QString();
     if (m_drivenSerial) {
         const QString port = m_serialOptions ? m_serialOptions->portName : QString();
         if (!m_drivenSerial->statistics().linkUp) {
             const QString why = QString::fromStdString(m_drivenSerial->faultMessage());
-            setState(State::LinkLost, tr("The link to %1 is down (%2). Connect again when the rig is back.").arg(port, why));
+            setState(State::LinkLost, tr("The link to %1 is down (%2). Connect again when the rig is back.").arg(port, why)
+                                          + (rigFault.isEmpty() ? QString() : QLatin1Char(' ') + rigFault));
+            return;
+        }
+        if (!rigFault.isEmpty()) {
+            setState(State::Faulted, rigFault + QLatin1Char(' ')
+                                         + tr("%1 holds its safe state. Start connects to it again.").arg(port));
             return;
         }
         setState(State::Connected, tr("Stopped: %1 was told to stop and holds its safe state. Start connects to it again.")
                                        .arg(port));
+        return;
+    }
+    if (!rigFault.isEmpty() && m_rigConfig) {
+        setState(State::Faulted, rigFault + QLatin1Char(' ') + tr("Press Start (F5) to run again."));
         return;
     }
     setState(m_rigConfig ? State::Connected : State::Disconnected,
@@ -359,10 +388,30 @@ bool Workbench::post(const Command& command)
 {
     if (!isRunning())
         return false;   // nothing to tell; the controls' state is used at the next start
-    if (m_engine->post(command))
+    if (m_engine->post(command)) {
+        markCommand(command);
         return true;
+    }
     emit problem(tr("The engine did not take the command (its queue is full); try again."));
     return false;
+}
+
+void Workbench::markCommand(const Command& command)
+{
+    const std::uint64_t tick = m_framesReceived > 0 ? m_lastFrame.tick + 1 : 0;
+    if (command.kind == Kind::SetShaper) {
+        const auto title = control::shaperMethodInfo(command.shaper.method).title;
+        emit eventMarked(tick, RunEvent::ShaperChanged, QString::fromUtf8(title.data(), static_cast<qsizetype>(title.size())));
+    } else if (command.kind == Kind::SetOuterLoop) {
+        emit eventMarked(tick, RunEvent::OuterLoopChanged, tr("new G, F"));
+    }
+}
+
+bool Workbench::isForeignFault(const engine::Frame& frame) const
+{
+    // Its own trip and the emergency stop are not faults.
+    return (frame.flags & engine::kRigFault) && !(frame.flags & engine::kEmergencyStop) && !m_emergencyStopped
+           && !m_rigTripped;
 }
 
 void Workbench::emergencyStop()
@@ -437,8 +486,14 @@ void Workbench::refresh()
     m_batch.clear();
     engine::Frame frame;
     while (m_batch.size() < kBatchCapacity && queue.pop(frame)) {
-        if ((frame.flags & engine::kEmergencyStop) && !m_emergencyStopTick)
+        if ((frame.flags & engine::kEmergencyStop) && !m_emergencyStopTick) {
             m_emergencyStopTick = frame.tick;
+            emit eventMarked(frame.tick, RunEvent::EmergencyStop, tr("EMERGENCY STOP"));
+        }
+        if (!m_faultTick && isForeignFault(frame)) {
+            m_faultTick = frame.tick;
+            emit eventMarked(frame.tick, RunEvent::RigFault, tr("rig fault"));
+        }
         m_batch.push_back(frame);
     }
     ++m_refreshCount;
@@ -452,18 +507,18 @@ void Workbench::refresh()
             if (post(Command::of(Kind::AdaptiveOn)))
                 emit notice(tr("Adaptation resumed"), 3000);
         }
-        // A fault the workbench did not cause itself (its own trip and the emergency stop are not faults).
-        if ((m_lastFrame.flags & engine::kRigFault) && !(m_lastFrame.flags & engine::kEmergencyStop)
-            && !m_emergencyStopped && !m_rigTripped && !m_faultReported) {
+        // A fault the workbench did not cause itself ends the run: nothing after it is a measurement.
+        if (m_faultTick && !m_faultReported) {
             m_faultReported = true;
             QString text;
             if (m_drivenSerial && m_drivenSerial->faulted())
-                text = tr("Rig fault: %1. Stop the run and check the rig; Start connects to it again.")
+                text = tr("Rig fault: %1. The run was stopped; Start connects to the rig again.")
                            .arg(QString::fromStdString(m_drivenSerial->faultMessage()));
             else
-                text = tr("The rig reported a fault and holds its safe command. Stop the run and check the rig.");
-            setState(State::Faulted, text);
+                text = tr("The rig reported a fault and holds its safe command. The run was stopped.");
             emit problem(text);
+            endRun(kTripFault);
+            return;
         }
     }
     if (m_refreshCount % kStatisticsEvery == 0)
@@ -500,6 +555,8 @@ void Workbench::startRecording(const engine::ExperimentConfig& experiment)
     } catch (const std::exception& e) {
         emit problem(tr("Cannot record: %1. The run goes on unrecorded.").arg(QString::fromUtf8(e.what())));
     }
+    if (m_recorder)
+        emit recordingChanged(true);
 }
 
 void Workbench::finishRecording()
@@ -516,6 +573,7 @@ void Workbench::finishRecording()
                         .arg(sessionLibrary()),
                     10000);
     m_recorder.reset();
+    emit recordingChanged(false);
 }
 
 } // namespace posicast::ui

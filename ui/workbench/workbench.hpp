@@ -6,8 +6,13 @@
 //
 // Lifecycle:  Disconnected -> (connect) -> Connected -> (start) -> Running -> (stop) -> Connected
 //                  a serial connect goes through Connecting, off the GUI thread, and can be cancelled;
-//                  Running -> EmergencyStopped / Faulted (the rig holds its safe state until Stop);
-//                  after a run whose serial link died the state is LinkLost, not Connected.
+//                  Running -> EmergencyStopped (the rig holds its safe state until Stop);
+//                  Running -> Faulted / LinkLost when a rig fault ended the run;
+//                  a rig fault the workbench did not cause ends the run at once (the reference program
+//                  stops, the frames after the fault carry kRigFault and are not measurements); after a
+//                  run whose serial link died the state is LinkLost, not Connected.
+// A run starts from where the rig is (bumpless): the reference starts at the rig's output, not at the
+// knob, so the first tick commands no step.
 // Whatever ends a run (Stop, the emergency stop's queue-full fallback, the worker ending, shutDown, the
 // destructor) trips the rig (rig.hpp) so that a serial rig is sent STOP and goes safe; the emergency stop
 // trips a serial rig at once from the calling thread, before the worker even sees the command.
@@ -42,6 +47,11 @@ public:
     static constexpr const char* kTripEmergencyStop = "emergency stop";
     static constexpr const char* kTripRunEnded = "run ended";
     static constexpr const char* kTripShutDown = "workbench closed";
+    static constexpr const char* kTripFault = "rig fault";
+
+    // What the live plots mark (eventMarked).
+    enum class RunEvent { EmergencyStop, RigFault, ShaperChanged, OuterLoopChanged };
+    Q_ENUM(RunEvent)
 
     explicit Workbench(QObject* parent = nullptr);
     ~Workbench() override;   // as shutDown()
@@ -64,7 +74,8 @@ public:
     bool isConnecting() const;
 
     // ---- running
-    // Starts a run of experiment on the connected rig. A serial rig is used up by a run (a run's end trips
+    // Starts a run of experiment on the connected rig, its reference starting at the rig's output
+    // (restingOutput(); the program's own initial value is not applied as a step). A serial rig is used up by a run (a run's end trips
     // it): Start connects to it afresh first and returns true while that is under way (state Connecting).
     bool start(const engine::ExperimentConfig& experiment);
     void stop();             // ends the run and trips the rig (kTripStopped); calls off a start waiting for a connect
@@ -112,6 +123,11 @@ public:
     // The tick of the first frame that carried the emergency stop flag, once one has arrived.
     std::optional<std::uint64_t> emergencyStopTick() const { return m_emergencyStopTick; }
     QString lastTripReason() const { return m_lastTripReason; }
+    // Where the rig's output stands when the next run starts: 0 for a simulation (built at rest), the
+    // last run's final output for a serial rig (0 for one not run yet).
+    double restingOutput() const;
+    // The tick of this run's first fault frame, once one has arrived.
+    std::optional<std::uint64_t> faultTick() const { return m_faultTick; }
 
 public slots:
     void refresh();   // drains the worker's frames (the refresh timer's slot; tests may call it)
@@ -126,7 +142,11 @@ signals:
     void framesArrived(const std::vector<posicast::engine::Frame>& frames);
     void statisticsUpdated(const posicast::engine::EngineStatistics& statistics);
     void rigTripped(const QString& reason);
+    // A moment to mark on the plots: at the frame's tick (emergency stop, fault) or, for a command, at the
+    // newest frame's tick when it was posted (within one refresh of when the worker applied it).
+    void eventMarked(std::uint64_t tick, posicast::ui::Workbench::RunEvent kind, const QString& text);
     void recordNextRunChanged(bool on);
+    void recordingChanged(bool recording);            // a run's recording began or ended
     void problem(const QString& text);                // something went wrong: for a banner
     void notice(const QString& text, int timeoutMs);  // for a status bar
 
@@ -143,6 +163,8 @@ private:
     void startRecording(const engine::ExperimentConfig& experiment);
     void finishRecording();
     void releaseLastRun();
+    void markCommand(const engine::Command& command);
+    bool isForeignFault(const engine::Frame& frame) const;
 
     RigSource m_source = RigSource::SimulatedArm;
     std::optional<engine::RigConfig> m_rigConfig;
@@ -170,6 +192,8 @@ private:
     bool m_faultReported = false;
     bool m_rigTripped = false;                 // this run's rig has been tripped
     std::optional<std::uint64_t> m_emergencyStopTick;
+    std::optional<std::uint64_t> m_faultTick;
+    std::optional<double> m_lastSerialOutput;   // the last serial run's final output
     std::optional<std::uint64_t> m_resumeAdaptationAtTick;
     engine::Frame m_lastFrame{};
     std::uint64_t m_framesReceived = 0;
