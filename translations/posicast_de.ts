@@ -154,7 +154,7 @@ Befehle:
     </message>
     <message>
         <source>Estimate of A = wm^2/wn^2 (seed 000 Eq. 13).</source>
-        <translation>Schätzwert von A = wm^2/wn^2 (Seed 000, Gl. 13).</translation>
+        <translation>Schätzwert von A = wm^2/wn^2 (Vorlage 000, Gl. 13).</translation>
     </message>
     <message>
         <source>Estimate of B = 2 (zeta wn - zeta_m wm)/wn^2 [s].</source>
@@ -174,7 +174,7 @@ Befehle:
     </message>
     <message>
         <source>From an estimate (A, B) to the mode (wn, zeta) and the delayed-input shaper (T, K1, K2), seed 000 Eq. 17-18.</source>
-        <translation>Vom Schätzwert (A, B) zur Eigenform (wn, zeta) und zum Shaper mit verzögertem Eingang (T, K1, K2), Seed 000, Gl. 17-18.</translation>
+        <translation>Vom Schätzwert (A, B) zur Eigenform (wn, zeta) und zum Shaper mit verzögertem Eingang (T, K1, K2), Vorlage 000, Gl. 17-18.</translation>
     </message>
     <message>
         <source>--A and --B are required</source>
@@ -210,7 +210,7 @@ Befehle:
     </message>
     <message>
         <source>Map an estimate (A, B) to wn, zeta, T, K1, K2 (seed 000 Eq. 17-18).</source>
-        <translation>Einen Schätzwert (A, B) auf wn, zeta, T, K1, K2 abbilden (Seed 000, Gl. 17-18).</translation>
+        <translation>Einen Schätzwert (A, B) auf wn, zeta, T, K1, K2 abbilden (Vorlage 000, Gl. 17-18).</translation>
     </message>
     <message>
         <source>  residual vibration of the sampled taps on mode %1: %2 %</source>
@@ -510,7 +510,7 @@ Befehle:
     </message>
     <message>
         <source>list: only sessions whose name, rig, notes or a tag contain TEXT.</source>
-        <translation>list: nur Sitzungen, deren Name, Versuchsstand, Notizen oder ein Schlagwort TEXT enthalten.</translation>
+        <translation>list: nur Sitzungen, deren Name, Prüfstand, Notizen oder ein Schlagwort TEXT enthalten.</translation>
     </message>
     <message>
         <source>TEXT</source>
@@ -542,7 +542,7 @@ Befehle:
     </message>
     <message>
         <source>  rig %1 %2, %3 Hz, %4 frames, %5 s</source>
-        <translation>  Versuchsstand %1 %2, %3 Hz, %4 Frames, %5 s</translation>
+        <translation>  Prüfstand %1 %2, %3 Hz, %4 Frames, %5 s</translation>
     </message>
     <message>
         <source>  signals:</source>
@@ -1832,7 +1832,7 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     </message>
     <message>
         <source>new host session: simulation reset (seed %1)</source>
-        <translation>neue Host-Sitzung: Simulation zurückgesetzt (Seed %1)</translation>
+        <translation>neue Host-Sitzung: Simulation zurückgesetzt (Startwert %1)</translation>
     </message>
     <message>
         <source>new host session: simulation state kept (--keep-state)</source>
@@ -2190,8 +2190,8 @@ begonnen %4, veröffentlicht %5
         <source>%n s</source>
         <comment>plot window length</comment>
         <translation>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+            <numerusform>%n s</numerusform>
+            <numerusform>%n s</numerusform>
         </translation>
     </message>
     <message>
@@ -2306,10 +2306,6 @@ begonnen %4, veröffentlicht %5
         <translation>Über &amp;Qt</translation>
     </message>
     <message>
-        <source>Estimates reset to their initial values</source>
-        <translation>Schätzwerte auf ihre Anfangswerte zurückgesetzt</translation>
-    </message>
-    <message>
         <source>&amp;Connect</source>
         <translation>&amp;Verbinden</translation>
     </message>
@@ -2402,10 +2398,6 @@ begonnen %4, veröffentlicht %5
         <translation>Formung aus: r geht unverändert durch</translation>
     </message>
     <message>
-        <source>Pole/zero cancellation: a filter, not an impulse sequence</source>
-        <translation>Pol-/Nullstellenkompensation: ein Filter, keine Impulsfolge</translation>
-    </message>
-    <message>
         <source>&amp;QFT designer...</source>
         <translation>&amp;QFT-Entwurf...</translation>
     </message>
@@ -2491,6 +2483,69 @@ begonnen %4, veröffentlicht %5
     <message>
         <source>Sessions &gt; Record the next run (Ctrl+R) or Record every run (Ctrl+Shift+R)</source>
         <translation>Sitzungen &gt; Nächsten Lauf aufzeichnen (Strg+R) oder Jeden Lauf aufzeichnen (Strg+Umschalt+R)</translation>
+    </message>
+    <message>
+        <source>Estimates reset to A = 1, B = 0 and frozen there: no adaptive tuning until Freeze is cleared</source>
+        <translation>Schätzwerte auf A = 1, B = 0 zurückgesetzt und dort eingefroren: keine adaptive Abstimmung, bis Einfrieren aufgehoben wird</translation>
+    </message>
+    <message>
+        <source>Estimates reset to A = 1, B = 0: they are learnt again from here</source>
+        <translation>Schätzwerte auf A = 1, B = 0 zurückgesetzt: Sie werden von hier an neu gelernt</translation>
+    </message>
+    <message>
+        <source>Shaper designed: %1</source>
+        <translation>Shaper entworfen: %1</translation>
+    </message>
+    <message>
+        <source>Off: r passes unchanged.</source>
+        <translation>Aus: r geht unverändert durch.</translation>
+    </message>
+    <message>
+        <source>Pole/zero: a filter, no impulses</source>
+        <translation>Pol/Nullstelle: ein Filter, keine Impulse</translation>
+    </message>
+    <message>
+        <source>Pole/zero cancellation (seed 000 Eq. 12) for ωn = %1 rad/s, ζ = %2: A = %3, B = %4 s.</source>
+        <translation>Pol-Nullstellen-Kompensation (Vorlage 000, Gl. 12) für ωn = %1 rad/s, ζ = %2: A = %3, B = %4 s.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 on %n mode(s) (ωn = %2 rad/s): %3 impulses over %4 s.</source>
+        <translation>
+            <numerusform>%1 auf %n Mode (ωn = %2 rad/s): %3 Impulse über %4 s.</numerusform>
+            <numerusform>%1 auf %n Moden (ωn = %2 rad/s): %3 Impulse über %4 s.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Shaper OFF: the raw r drives the loop. Ready: %1</source>
+        <translation>Shaper AUS: Das unveränderte r führt den Regelkreis. Bereit: %1</translation>
+    </message>
+    <message>
+        <source>In use: %1</source>
+        <translation>In Betrieb: %1</translation>
+    </message>
+    <message>
+        <source>Refused: the estimate (ωn = %1 rad/s, ζ = %2) cannot be designed for; the last good design stays.</source>
+        <translation>Abgelehnt: Für den Schätzwert (ωn = %1 rad/s, ζ = %2) lässt sich nicht entwerfen; der letzte gute Entwurf bleibt.</translation>
+    </message>
+    <message>
+        <source>Held: the estimate sits at the guard ζ = ζmax = %1 (an almost do-nothing shaper); the last good design stays.</source>
+        <translation>Gehalten: Der Schätzwert liegt an der Schranke ζ = ζmax = %1 (ein fast wirkungsloser Shaper); der letzte gute Entwurf bleibt.</translation>
+    </message>
+    <message>
+        <source>Held: the estimate sits at the guard A = A_min = %1; the last good design stays.</source>
+        <translation>Gehalten: Der Schätzwert liegt an der Schranke A = A_min = %1; der letzte gute Entwurf bleibt.</translation>
+    </message>
+    <message>
+        <source>Frozen: estimates and tuning held (clear Freeze to adapt again).</source>
+        <translation>Eingefroren: Schätzwerte und Abstimmung gehalten (Einfrieren aufheben, um wieder zu adaptieren).</translation>
+    </message>
+    <message>
+        <source>Mode 1 follows the estimate (adaptive).</source>
+        <translation>Mode 1 folgt dem Schätzwert (adaptiv).</translation>
+    </message>
+    <message>
+        <source>Fixed design (adaptive off).</source>
+        <translation>Fester Entwurf (Adaption aus).</translation>
     </message>
 </context>
 <context>
@@ -2909,7 +2964,7 @@ begonnen %4, veröffentlicht %5
     </message>
     <message>
         <source>Search name, rig, notes, tags</source>
-        <translation>Name, Versuchsstand, Notizen, Schlagwörter durchsuchen</translation>
+        <translation>Name, Prüfstand, Notizen, Schlagwörter durchsuchen</translation>
     </message>
     <message>
         <source>Name</source>
@@ -3032,15 +3087,11 @@ Experiment %7</translation>
     </message>
     <message>
         <source>Estimate A and B online and retune the shaper from them (seed 000)</source>
-        <translation>A und B online schätzen und den Shaper daraus nachstellen (Seed 000)</translation>
+        <translation>A und B online schätzen und den Shaper daraus nachstellen (Vorlage 000)</translation>
     </message>
     <message>
         <source>Fr&amp;eeze</source>
         <translation>&amp;Einfrieren</translation>
-    </message>
-    <message>
-        <source>Keep estimating but hold the shaper&apos;s tuning</source>
-        <translation>Weiter schätzen, aber die Einstellung des Shapers halten</translation>
     </message>
     <message>
         <source>Reset estimates</source>
@@ -3052,7 +3103,7 @@ Experiment %7</translation>
     </message>
     <message>
         <source>Adaptation waits this long after the start of a run (seed 000 Fig. 7 used 2 s); Postpone pauses it for as long now.</source>
-        <translation>Die Adaption wartet so lange nach dem Start eines Laufs (Seed 000 Abb. 7: 2 s); Aufschieben pausiert sie jetzt so lange.</translation>
+        <translation>Die Adaption wartet so lange nach dem Start eines Laufs (Vorlage 000 Abb. 7: 2 s); Aufschieben pausiert sie jetzt so lange.</translation>
     </message>
     <message>
         <source>Postpo&amp;ne</source>
@@ -3088,7 +3139,7 @@ Experiment %7</translation>
     </message>
     <message>
         <source>A = ωm²/ωn² (seed 000 Eq. 13)</source>
-        <translation>A = ωm²/ωn² (Seed 000 Gl. 13)</translation>
+        <translation>A = ωm²/ωn² (Vorlage 000 Gl. 13)</translation>
     </message>
     <message>
         <source>B = 2(ζωn − ζm ωm)/ωn² [s]</source>
@@ -3104,7 +3155,7 @@ Experiment %7</translation>
     </message>
     <message>
         <source>Delay T = π/ωd [s] (seed 000 Eq. 18)</source>
-        <translation>Verzögerung T = π/ωd [s] (Seed 000 Gl. 18)</translation>
+        <translation>Verzögerung T = π/ωd [s] (Vorlage 000 Gl. 18)</translation>
     </message>
     <message>
         <source>K1 = 1/(1+K)</source>
@@ -3193,13 +3244,49 @@ Experiment %7</translation>
     <message numerus="yes">
         <source>Impulse sequence (%n impulses)</source>
         <translation>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+            <numerusform>Impulsfolge (%n Impuls)</numerusform>
+            <numerusform>Impulsfolge (%n Impulse)</numerusform>
         </translation>
     </message>
     <message>
-        <source>Sensitivity (designed for ωn = %1 rad/s)</source>
-        <translation>Empfindlichkeit (entworfen für ωn = %1 rad/s)</translation>
+        <source>Hold the estimates and the shaper&apos;s tuning where they are (RLS stops)</source>
+        <translation>Schätzwerte und Abstimmung des Shapers festhalten (RLS hält an)</translation>
+    </message>
+    <message>
+        <source>Estimates back to A = 1, B = 0 (no shaping until they are learnt again; while frozen, the shaper stays untuned until Freeze is cleared)</source>
+        <translation>Schätzwerte zurück auf A = 1, B = 0 (keine Formung, bis sie neu gelernt sind; eingefroren bleibt der Shaper unabgestimmt, bis Einfrieren aufgehoben wird)</translation>
+    </message>
+    <message>
+        <source>Adapt after:</source>
+        <translation>Adaption nach:</translation>
+    </message>
+    <message>
+        <source>Pause adaptation now for the time on the left</source>
+        <translation>Die Adaption jetzt für die links eingestellte Zeit anhalten</translation>
+    </message>
+    <message>
+        <source>estimate</source>
+        <translation>Schätzwert</translation>
+    </message>
+    <message>
+        <source>modes</source>
+        <translation>Moden</translation>
+    </message>
+    <message>
+        <source>f [Hz]</source>
+        <translation>f [Hz]</translation>
+    </message>
+    <message>
+        <source>No run yet.</source>
+        <translation>Noch kein Lauf.</translation>
+    </message>
+    <message>
+        <source>V = %1 %</source>
+        <translation>V = %1 %</translation>
+    </message>
+    <message>
+        <source>Residual vibration of the shaper in use</source>
+        <translation>Restschwingung des Shapers in Betrieb</translation>
     </message>
 </context>
 <context>
@@ -3433,8 +3520,8 @@ Experiment %7</translation>
     <message numerus="yes">
         <source>%1: %2 Hz, %n mode(s) below 100 rad/s</source>
         <translation>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+            <numerusform>%1: %2 Hz, %n Mode unter 100 rad/s</numerusform>
+            <numerusform>%1: %2 Hz, %n Moden unter 100 rad/s</numerusform>
         </translation>
     </message>
     <message>
@@ -3767,7 +3854,7 @@ Experiment %7</translation>
     </message>
     <message>
         <source>Pendulum (seed 001)</source>
-        <translation>Pendel (Seed 001)</translation>
+        <translation>Pendel (Vorlage 001)</translation>
     </message>
     <message>
         <source>Undo</source>

@@ -12,11 +12,13 @@
 #include "ui/message_banner.hpp"
 #include "ui/plots/live_plots.hpp"
 #include "ui/plots/plot_timeline.hpp"
+#include "ui/workbench/locale_number.hpp"
 #include "ui/qft/qft_designer_window.hpp"
 #include "ui/sessions/lab_browser.hpp"
 #include "ui/sessions/session_browser.hpp"
 
 #include <QApplication>
+#include <QCoreApplication>
 #include <QCloseEvent>
 #include <QLabel>
 #include <QMenuBar>
@@ -112,12 +114,24 @@ void MainWindow::createDocks()
 
     connect(m_shapingDock, &ShapingDock::shaperToggled, this, &MainWindow::toggleShaper);
     connect(m_shapingDock, &ShapingDock::shaperDesignRequested, this, &MainWindow::sendShaperDesign);
-    connect(m_shapingDock, &ShapingDock::adaptiveToggled, m_workbench, &Workbench::setAdaptive);
-    connect(m_shapingDock, &ShapingDock::freezeToggled, this,
-            [this](bool frozen) { post(Command::of(frozen ? Kind::Freeze : Kind::Unfreeze)); });
+    connect(m_shapingDock, &ShapingDock::adaptiveToggled, this, [this](bool on) {
+        m_workbench->setAdaptive(on);
+        if (!on && m_workbench->isRunning())
+            showShaperDesign(m_sentDesign);   // the worker returns to the last design sent (commands.hpp)
+        updateInUse();
+    });
+    connect(m_shapingDock, &ShapingDock::freezeToggled, this, [this](bool frozen) {
+        post(Command::of(frozen ? Kind::Freeze : Kind::Unfreeze));
+        updateInUse();
+    });
     connect(m_shapingDock, &ShapingDock::resetRequested, this, [this] {
-        if (post(Command::of(Kind::ResetEstimates)))
-            statusBar()->showMessage(tr("Estimates reset to their initial values"), 4000);
+        if (!post(Command::of(Kind::ResetEstimates)))
+            return;
+        statusBar()->showMessage(m_shapingDock->frozen()
+                                     ? tr("Estimates reset to A = 1, B = 0 and frozen there: no adaptive tuning until "
+                                          "Freeze is cleared")
+                                     : tr("Estimates reset to A = 1, B = 0: they are learnt again from here"),
+                                 8000);
     });
     connect(m_shapingDock, &ShapingDock::postponeRequested, m_workbench, &Workbench::postponeAdaptation);
 
@@ -512,7 +526,8 @@ void MainWindow::showRunStart()
     showDelayedInputPlot();
     if (m_shapingDock->frozen())
         engine.post(Command::of(Kind::Freeze));
-    showShaperDesign(engine.pipeline().initialShaper());
+    m_sentDesign = engine.pipeline().initialShaper();
+    showShaperDesign(m_sentDesign);
 }
 
 void MainWindow::showRunEnd()
@@ -611,21 +626,51 @@ void MainWindow::sendShaperDesign()
         return;
     }
     post(command);
+    m_sentDesign = command;
     showShaperDesign(command);
     showDelayedInputPlot();
+    statusBar()->showMessage(tr("Shaper designed: %1").arg(m_designText), 6000);
 }
+
+namespace {
+
+QString methodTitle(control::ShaperMethod method)
+{
+    return QCoreApplication::translate("posicast::control", control::shaperMethodInfo(method).label.data());
+}
+
+// The residual vibration of sequence on the design mode's damping, omega from 2 % of the first mode to
+// 1.5 times the highest (so that every shaped mode is in view) [rad/s].
+std::vector<QPointF> sensitivityPoints(const control::ImpulseSequence& sequence, const control::Mode& design,
+                                       double highestRadS)
+{
+    std::vector<QPointF> curve;
+    const double toRatio = 1.5 * highestRadS / design.naturalFrequency + 0.5;
+    for (const control::SensitivityPoint& p : control::sensitivityCurve(sequence, design, 0.02, toRatio, 400))
+        curve.emplace_back(p.frequencyRatio * design.naturalFrequency, p.residualVibration);
+    return curve;
+}
+
+} // namespace
 
 void MainWindow::showShaperDesign(const Command& setShaper)
 {
     const engine::ShaperSpec& spec = setShaper.shaper;
+    m_shownDesign = setShaper;
     if (spec.method == control::ShaperMethod::Off) {
         m_shapingDock->showNoSequence(tr("Shaping off: r passes unchanged"));
         m_displayedDesignFrequency = 0.0;
+        m_designText = tr("Off: r passes unchanged.");
+        updateInUse();
         return;
     }
     if (spec.method == control::ShaperMethod::PoleZero || spec.modeCount == 0) {
-        m_shapingDock->showNoSequence(tr("Pole/zero cancellation: a filter, not an impulse sequence"));
+        m_shapingDock->showNoSequence(tr("Pole/zero: a filter, no impulses"));
         m_displayedDesignFrequency = 0.0;
+        m_designText = tr("Pole/zero cancellation (seed 000 Eq. 12) for ωn = %1 rad/s, ζ = %2: A = %3, B = %4 s.")
+                           .arg(localeNumber(spec.modes[0].naturalFrequency, 'f', 2), localeNumber(spec.modes[0].damping, 'f', 3),
+                                localeNumber(setShaper.poleZeroA, 'f', 3), localeNumber(setShaper.poleZeroB, 'f', 4));
+        updateInUse();
         return;
     }
     std::vector<QPointF> impulses;
@@ -633,19 +678,77 @@ void MainWindow::showShaperDesign(const Command& setShaper)
         impulses.emplace_back(i.time, i.amplitude);
     const control::Mode& design = spec.modes[0];
     double highest = design.naturalFrequency;
-    for (std::size_t i = 0; i < spec.modeCount; ++i)
+    std::vector<double> modeFrequencies;
+    QStringList modeTexts;
+    for (std::size_t i = 0; i < spec.modeCount; ++i) {
         highest = std::max(highest, spec.modes[i].naturalFrequency);
-    std::vector<QPointF> curve;
-    const double toRatio = 1.5 * highest / design.naturalFrequency + 0.5;
-    for (const control::SensitivityPoint& p : control::sensitivityCurve(setShaper.impulses, design, 0.02, toRatio, 300))
-        curve.emplace_back(p.frequencyRatio * design.naturalFrequency, p.residualVibration);
+        modeFrequencies.push_back(spec.modes[i].naturalFrequency);
+        modeTexts << localeNumber(spec.modes[i].naturalFrequency, 'f', 1);
+    }
+    // The shaper in use, then two other impulse methods on the same modes for comparison.
+    std::vector<SensitivityCurve> curves{{methodTitle(spec.method), sensitivityPoints(setShaper.impulses, design, highest)}};
+    for (control::ShaperMethod other : {control::ShaperMethod::Zv, control::ShaperMethod::Zvd, control::ShaperMethod::Ei}) {
+        if (other == spec.method || curves.size() > 2)
+            continue;
+        engine::ShaperSpec alternative = spec;
+        alternative.method = other;
+        try {
+            curves.push_back({methodTitle(other), sensitivityPoints(Command::setShaper(alternative).impulses, design, highest)});
+        } catch (const std::exception&) {
+            // A method that cannot be designed for these modes is left out of the comparison.
+        }
+    }
     m_displayedDesignFrequency = design.naturalFrequency;
     m_displayedDesignDamping = design.damping;
     const double estimate = m_workbench->framesReceived() > 0
                                 ? channelValue(m_workbench->lastFrame(), m_workbench->engine()->layout(),
                                                engine::channel::kNaturalFrequency)
                                 : 0.0;
-    m_shapingDock->showShaper(impulses, curve, design.naturalFrequency, estimate);
+    m_shapingDock->showShaper(impulses, curves, modeFrequencies, spec.eiTolerance, estimate);
+    const double duration = impulses.empty() ? 0.0 : impulses.back().x();
+    m_designText = tr("%1 on %n mode(s) (ωn = %2 rad/s): %3 impulses over %4 s.", nullptr, static_cast<int>(spec.modeCount))
+                       .arg(methodTitle(spec.method), modeTexts.join(QStringLiteral(", ")))
+                       .arg(impulses.size())
+                       .arg(localeNumber(duration, 'f', 3));
+    updateInUse();
+}
+
+void MainWindow::updateInUse()
+{
+    // What runs, from the last frame's flags: the design shown, and why it is (or is not) the estimate's.
+    const bool running = m_workbench->isRunning() && m_workbench->framesReceived() > 0;
+    const std::uint32_t flags = running ? m_workbench->lastFrame().flags : 0u;
+    QString text = m_designText;
+    bool warning = false;
+    if (!m_shapingDock->shaperOn())
+        text = tr("Shaper OFF: the raw r drives the loop. Ready: %1").arg(text);
+    else if (running)
+        text = tr("In use: %1").arg(text);
+    if (running && m_shapingDock->adaptiveOn()) {
+        const engine::Frame& last = m_workbench->lastFrame();
+        const engine::AdaptiveSettings& guards = m_workbench->engine()->pipeline().experiment().adaptive;
+        if (flags & engine::kShaperRefused) {
+            text += QLatin1Char(' ') + tr("Refused: the estimate (ωn = %1 rad/s, ζ = %2) cannot be designed for; the last good design stays.")
+                                           .arg(localeNumber(last.values[engine::kChanNaturalFrequency], 'f', 2),
+                                                localeNumber(last.values[engine::kChanDamping], 'f', 3));
+            warning = true;
+        } else if (flags & engine::kShaperHeld) {
+            const bool dampingGuard = std::abs(last.values[engine::kChanDamping]) >= guards.maximumDamping - 1e-9;
+            text += QLatin1Char(' ')
+                    + (dampingGuard ? tr("Held: the estimate sits at the guard ζ = ζmax = %1 (an almost do-nothing shaper); the last good design stays.")
+                                          .arg(localeNumber(guards.maximumDamping, 'f', 2))
+                                    : tr("Held: the estimate sits at the guard A = A_min = %1; the last good design stays.")
+                                          .arg(localeNumber(guards.minimumA, 'g', 3)));
+            warning = true;
+        } else if (flags & engine::kEstimatesFrozen) {
+            text += QLatin1Char(' ') + tr("Frozen: estimates and tuning held (clear Freeze to adapt again).");
+        } else if (m_shownDesign.shaper.method != control::ShaperMethod::Off) {
+            text += QLatin1Char(' ') + tr("Mode 1 follows the estimate (adaptive).");
+        }
+    } else if (running && !m_shapingDock->adaptiveOn()) {
+        text += QLatin1Char(' ') + tr("Fixed design (adaptive off).");
+    }
+    m_shapingDock->showInUse(text, warning);
 }
 
 void MainWindow::updateAdaptiveDisplay()
@@ -698,8 +801,10 @@ void MainWindow::showFrames(const std::vector<engine::Frame>& frames)
     e.delayS = channelValue(last, layout, ch::kDelay);
     e.gainK1 = channelValue(last, layout, ch::kGainK1);
     m_shapingDock->showEstimates(e);
-    if (++m_batchesShown % 4 == 0)
+    if (++m_batchesShown % 4 == 0) {
         updateAdaptiveDisplay();
+        updateInUse();
+    }
 }
 
 void MainWindow::showStatistics(const engine::EngineStatistics& s)

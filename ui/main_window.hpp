@@ -96,6 +96,7 @@ private:
     bool post(const engine::Command& command) { return m_workbench->post(command); }
     void sendShaperDesign();
     void showShaperDesign(const engine::Command& setShaper);
+    void updateInUse();
     void showConnectedRig();
     void showRunStart();
     void showRunEnd();
@@ -114,6 +115,9 @@ private:
     int m_batchesShown = 0;
     double m_displayedDesignFrequency = 0.0;   // [rad/s] mode the shown impulse sequence was designed for
     double m_displayedDesignDamping = 0.0;
+    engine::Command m_shownDesign;   // the SetShaper the Shaping dock shows
+    engine::Command m_sentDesign;    // the last SetShaper the worker was given (what adaptive off returns to)
+    QString m_designText;            // that design in words
 
     // Widgets
     LivePlots* m_plots = nullptr;

@@ -1,5 +1,7 @@
 #include "ui/docks/shaping_dock.hpp"
 
+#include "ui/workbench/locale_number.hpp"
+
 #include <QChart>
 #include <QChartView>
 #include <QCheckBox>
@@ -11,6 +13,8 @@
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QLabel>
+#include <QLegend>
+#include <QLegendMarker>
 #include <QLineSeries>
 #include <QPushButton>
 #include <QScatterSeries>
@@ -29,9 +33,14 @@ namespace posicast::ui {
 
 namespace {
 
+// Impulse methods compared with the one in use in the sensitivity view (at most two others).
+constexpr int kComparedShapers = 2;
+const QColor kInUse(0, 114, 178);
+
 QChartView* compactChartView(QChart* chart, QWidget* parent)
 {
     chart->legend()->hide();
+    chart->setLocalizeNumbers(true);   // axis labels in the locale (decimal comma in German)
     chart->setMargins(QMargins(2, 2, 2, 2));
     chart->setBackgroundRoundness(0);
     auto* view = new QChartView(chart, parent);
@@ -101,10 +110,12 @@ ShapingDock::ShapingDock(QWidget* parent) : QDockWidget(tr("Shaping"), parent)
     connect(m_adaptive, &QCheckBox::toggled, this, &ShapingDock::adaptiveToggled);
     m_freeze = new QCheckBox(tr("Fr&eeze"), body);
     m_freeze->setObjectName(QStringLiteral("freezeToggle"));
-    m_freeze->setToolTip(tr("Keep estimating but hold the shaper's tuning"));
+    m_freeze->setToolTip(tr("Hold the estimates and the shaper's tuning where they are (RLS stops)"));
     connect(m_freeze, &QCheckBox::toggled, this, &ShapingDock::freezeToggled);
     auto* reset = new QPushButton(tr("Reset estimates"), body);
     reset->setObjectName(QStringLiteral("resetEstimates"));
+    reset->setToolTip(tr("Estimates back to A = 1, B = 0 (no shaping until they are learnt again; while frozen, "
+                         "the shaper stays untuned until Freeze is cleared)"));
     connect(reset, &QPushButton::clicked, this, &ShapingDock::resetRequested);
     m_postpone = new QDoubleSpinBox(body);
     m_postpone->setRange(0.0, 60.0);
@@ -113,7 +124,10 @@ ShapingDock::ShapingDock(QWidget* parent) : QDockWidget(tr("Shaping"), parent)
     m_postpone->setSuffix(tr(" s"));
     m_postpone->setToolTip(tr("Adaptation waits this long after the start of a run (seed 000 Fig. 7 used 2 s); "
                               "Postpone pauses it for as long now."));
+    auto* postponeLabel = new QLabel(tr("Adapt after:"), body);
+    postponeLabel->setToolTip(m_postpone->toolTip());
     auto* postpone = new QPushButton(tr("Postpo&ne"), body);
+    postpone->setToolTip(tr("Pause adaptation now for the time on the left"));
     postpone->setObjectName(QStringLiteral("postponeAdaptation"));
     connect(postpone, &QPushButton::clicked, this, [this] { emit postponeRequested(m_postpone->value()); });
 
@@ -206,24 +220,44 @@ ShapingDock::ShapingDock(QWidget* parent) : QDockWidget(tr("Shaping"), parent)
     }
     m_sensitivityChart = new QChart;
     m_sensitivityChart->setTitle(tr("Sensitivity: residual vibration"));
+    for (int i = 0; i < kComparedShapers; ++i) {
+        auto* other = new QLineSeries;
+        other->setPen(QPen(i == 0 ? QColor(150, 150, 150) : QColor(204, 121, 167), 1.2, Qt::DashLine));
+        m_comparisons.push_back(other);
+        m_sensitivityChart->addSeries(other);
+    }
     m_sensitivity = new QLineSeries;
-    m_sensitivity->setColor(QColor(0, 114, 178));
+    m_sensitivity->setPen(QPen(kInUse, 2.0));
     m_estimateMarker = new QLineSeries;
+    m_estimateMarker->setName(tr("estimate"));
     QPen markerPen(QColor(213, 94, 0), 2, Qt::DashLine);
     m_estimateMarker->setPen(markerPen);
+    m_toleranceLine = new QLineSeries;
+    m_toleranceLine->setPen(QPen(QColor(0, 158, 115), 1.2, Qt::DotLine));
+    m_modeMarkers = new QLineSeries;
+    m_modeMarkers->setName(tr("modes"));
+    m_modeMarkers->setPen(QPen(QColor(110, 110, 110), 1.0, Qt::DotLine));
     m_sensitivityChart->addSeries(m_sensitivity);
+    m_sensitivityChart->addSeries(m_toleranceLine);
+    m_sensitivityChart->addSeries(m_modeMarkers);
     m_sensitivityChart->addSeries(m_estimateMarker);
     m_sensitivityFrequency = makeAxis(tr("ω [rad/s]"));
+    m_sensitivityHz = makeAxis(tr("f [Hz]"));
     m_sensitivityLevel = makeAxis(tr("V [%]"));
     m_sensitivityFrequency->setLabelFormat(QStringLiteral("%.3g"));
+    m_sensitivityHz->setLabelFormat(QStringLiteral("%.3g"));
     m_sensitivityLevel->setLabelFormat(QStringLiteral("%.0f"));
     m_sensitivityLevel->setRange(0.0, 100.0);
     m_sensitivityChart->addAxis(m_sensitivityFrequency, Qt::AlignBottom);
+    m_sensitivityChart->addAxis(m_sensitivityHz, Qt::AlignTop);
     m_sensitivityChart->addAxis(m_sensitivityLevel, Qt::AlignLeft);
-    for (auto* s : {m_sensitivity, m_estimateMarker}) {
-        s->attachAxis(m_sensitivityFrequency);
-        s->attachAxis(m_sensitivityLevel);
+    std::vector<QLineSeries*> all = m_comparisons;
+    all.insert(all.end(), {m_sensitivity, m_estimateMarker, m_toleranceLine, m_modeMarkers});
+    for (QLineSeries* series : all) {
+        series->attachAxis(m_sensitivityFrequency);
+        series->attachAxis(m_sensitivityLevel);
     }
+    m_sensitivityChart->legend()->setAlignment(Qt::AlignBottom);
 
     auto* form = new QFormLayout;
     auto* methodLabel = new QLabel(tr("&Method:"), body);
@@ -237,11 +271,16 @@ ShapingDock::ShapingDock(QWidget* parent) : QDockWidget(tr("Shaping"), parent)
     adaptRow->addWidget(m_freeze);
     auto* adaptRow2 = new QHBoxLayout;
     adaptRow2->addWidget(reset);
+    adaptRow2->addWidget(postponeLabel);
     adaptRow2->addWidget(m_postpone);
     adaptRow2->addWidget(postpone);
 
     auto* layout = new QVBoxLayout(body);
     layout->addWidget(m_toggle);
+    m_inUse = new QLabel(tr("No run yet."), body);
+    m_inUse->setObjectName(QStringLiteral("shaperInUse"));
+    m_inUse->setWordWrap(true);
+    layout->addWidget(m_inUse);
     layout->addLayout(form);
     layout->addLayout(adaptRow);
     layout->addLayout(adaptRow2);
@@ -252,6 +291,10 @@ ShapingDock::ShapingDock(QWidget* parent) : QDockWidget(tr("Shaping"), parent)
     charts->setObjectName(QStringLiteral("shaperCharts"));
     charts->addTab(compactChartView(m_impulseChart, charts), tr("Impulses"));
     charts->addTab(compactChartView(m_sensitivityChart, charts), tr("Sensitivity"));
+    m_sensitivityChart->legend()->show();   // the in-use and compared shapers by name
+    QFont small = m_sensitivityChart->legend()->font();
+    small.setPointSizeF(small.pointSizeF() * 0.8);
+    m_sensitivityChart->legend()->setFont(small);
     layout->addWidget(charts, 1);
     scroll->setWidget(body);
     // Scroll vertically on a short screen, never sideways: the dock is as wide as its content needs.
@@ -342,7 +385,7 @@ void ShapingDock::showEstimates(const Estimates& e)
     const std::array<double, 6> values = {e.a, e.b, e.naturalFrequencyRadS, e.damping, e.delayS, e.gainK1};
     const std::array<QString, 6> units = {QString(), tr(" s"), tr(" rad/s"), QString(), tr(" s"), QString()};
     for (std::size_t i = 0; i < values.size(); ++i)
-        m_readouts[i]->setText(std::isfinite(values[i]) ? QString::number(values[i], 'f', 4) + units[i] : tr("–"));
+        m_readouts[i]->setText(std::isfinite(values[i]) ? localeNumber(values[i], 'f', 4) + units[i] : tr("–"));
     markEstimate(e.naturalFrequencyRadS);
 }
 
@@ -354,50 +397,79 @@ QString ShapingDock::readoutText() const
     return lines.join(QLatin1Char('\n'));
 }
 
-void ShapingDock::showShaper(const std::vector<QPointF>& impulses, const std::vector<QPointF>& sensitivity,
-                             double designFrequencyRadS, double estimatedFrequencyRadS)
+void ShapingDock::showShaper(const std::vector<QPointF>& impulses, const std::vector<SensitivityCurve>& curves,
+                             const std::vector<double>& modeFrequenciesRadS, double toleranceV,
+                             double estimatedFrequencyRadS)
 {
     QList<QPointF> stems;
     QList<QPointF> tips;
     double tMax = 0.0;
     double aMax = 0.0;
-    double aMin = 0.0;
     for (const QPointF& p : impulses) {
         // A stem down to the axis and back along it to the next: one series draws the whole sequence.
         stems << QPointF(p.x(), 0.0) << p << QPointF(p.x(), 0.0);
         tips << p;
         tMax = std::max(tMax, p.x());
         aMax = std::max(aMax, p.y());
-        aMin = std::min(aMin, p.y());
     }
     m_impulseCount = impulses.size();
     m_impulseChart->setTitle(tr("Impulse sequence (%n impulses)", "", static_cast<int>(impulses.size())));
     m_stems->replace(stems);
     m_tips->replace(tips);
-    m_impulseTime->setRange(-0.05 * std::max(tMax, 0.1), std::max(tMax, 0.1) * 1.1);
+    // Ranges from exactly 0 on round steps, so that no tick reads 2.78e-17.
+    m_impulseTime->setRange(0.0, std::max(tMax, 0.1) * 1.08);
     m_impulseTime->applyNiceNumbers();
-    m_impulseAmplitude->setRange(std::min(0.0, aMin * 1.1), std::max(0.1, aMax * 1.15));
+    m_impulseAmplitude->setRange(0.0, std::max(0.1, aMax * 1.15));
     m_impulseAmplitude->applyNiceNumbers();
 
-    m_sensitivityPoints = sensitivity;
-    QList<QPointF> curve;
-    for (const QPointF& p : sensitivity)
-        curve << QPointF(p.x(), 100.0 * p.y());
-    m_sensitivity->replace(curve);
-    const double fMax = sensitivity.empty() ? std::max(1.0, 2.0 * designFrequencyRadS) : sensitivity.back().x();
+    m_sensitivityPoints = curves.empty() ? std::vector<QPointF>{} : curves.front().points;
+    const auto toPercent = [](const std::vector<QPointF>& points) {
+        QList<QPointF> out;
+        out.reserve(static_cast<qsizetype>(points.size()));
+        for (const QPointF& p : points)
+            out << QPointF(p.x(), 100.0 * p.y());
+        return out;
+    };
+    m_sensitivity->replace(toPercent(m_sensitivityPoints));
+    m_sensitivity->setName(curves.empty() ? QString() : curves.front().name);
+    for (std::size_t i = 0; i < m_comparisons.size(); ++i) {
+        const bool shown = i + 1 < curves.size();
+        m_comparisons[i]->replace(shown ? toPercent(curves[i + 1].points) : QList<QPointF>{});
+        m_comparisons[i]->setName(shown ? curves[i + 1].name : QString());
+    }
+    const double fMax = m_sensitivityPoints.empty() ? 1.0 : m_sensitivityPoints.back().x();
     m_sensitivityFrequency->setRange(0.0, fMax);
-    m_sensitivityFrequency->applyNiceNumbers();
-    m_sensitivityChart->setTitle(designFrequencyRadS > 0.0
-                                     ? tr("Sensitivity (designed for ωn = %1 rad/s)").arg(designFrequencyRadS, 0, 'f', 2)
-                                     : tr("Sensitivity: residual vibration"));
+    m_sensitivityHz->setRange(0.0, fMax / (2.0 * M_PI));
+    m_toleranceLine->setName(tr("V = %1 %").arg(localeNumber(100.0 * toleranceV, 'f', 0)));
+    m_toleranceLine->replace(m_sensitivityPoints.empty()
+                                 ? QList<QPointF>{}
+                                 : QList<QPointF>{{0.0, 100.0 * toleranceV}, {fMax, 100.0 * toleranceV}});
+    QList<QPointF> marks;
+    for (double w : modeFrequenciesRadS)   // a vertical line per shaped mode, joined along the axis
+        marks << QPointF(w, 0.0) << QPointF(w, 100.0) << QPointF(w, 0.0);
+    m_modeMarkers->replace(m_sensitivityPoints.empty() ? QList<QPointF>{} : marks);
+    // The legend names only the curves shown.
+    const auto markers = m_sensitivityChart->legend()->markers();
+    for (QLegendMarker* marker : markers)
+        marker->setVisible(!marker->label().isEmpty() && !static_cast<QXYSeries*>(marker->series())->points().isEmpty());
+    m_sensitivityChart->setTitle(m_sensitivityPoints.empty() ? tr("Sensitivity: residual vibration")
+                                                             : tr("Residual vibration of the shaper in use"));
     markEstimate(estimatedFrequencyRadS);
 }
 
 void ShapingDock::showNoSequence(const QString& why)
 {
-    showShaper({}, {}, 0.0, 0.0);
+    showShaper({}, {}, {}, 0.0, 0.0);
     m_impulseChart->setTitle(why);
 }
+
+void ShapingDock::showInUse(const QString& text, bool warning)
+{
+    m_inUse->setText(text);
+    m_inUse->setStyleSheet(warning ? QStringLiteral("color: #b00020; font-weight: bold;") : QString());
+}
+
+QString ShapingDock::inUseText() const { return m_inUse->text(); }
 
 void ShapingDock::markEstimate(double estimatedFrequencyRadS)
 {

@@ -25,6 +25,12 @@ class QValueAxis;
 
 namespace posicast::ui {
 
+// One residual-vibration curve for the sensitivity view: V [-] against omega [rad/s].
+struct SensitivityCurve {
+    QString name;
+    std::vector<QPointF> points;
+};
+
 struct ModeEntry {
     double naturalFrequencyRadS = 0.0;   // omega_n [rad/s]
     double damping = 0.0;                // zeta
@@ -61,10 +67,15 @@ public:
     void showEstimates(const Estimates& e);
     QString readoutText() const;          // "A = ..." one a line (tests)
 
-    // The running shaper: its impulses (time [s], amplitude) and its sensitivity curve
-    // (omega [rad/s], residual vibration V), the frequency it was designed for and the current estimate.
-    void showShaper(const std::vector<QPointF>& impulses, const std::vector<QPointF>& sensitivity,
-                    double designFrequencyRadS, double estimatedFrequencyRadS);
+    // The running shaper: its impulses (time [s], amplitude) and the sensitivity view: curves[0] is the
+    // shaper in use, the others drawn lighter for comparison (omega [rad/s] to above the highest mode,
+    // residual vibration V), the modes it shapes marked, the tolerable vibration V as a line, the
+    // current estimate marked.
+    void showShaper(const std::vector<QPointF>& impulses, const std::vector<SensitivityCurve>& curves,
+                    const std::vector<double>& modeFrequenciesRadS, double toleranceV, double estimatedFrequencyRadS);
+    // What runs and why, in words (the design in use, adaptation's outcome); warning: drawn as one.
+    void showInUse(const QString& text, bool warning);
+    QString inUseText() const;
     // A shaper that is not an impulse sequence (off, pole/zero cancellation): empty charts that say why.
     void showNoSequence(const QString& why);
     std::size_t impulsesShown() const { return m_impulseCount; }
@@ -109,7 +120,12 @@ private:
     QChart* m_sensitivityChart;
     QLineSeries* m_sensitivity;
     QLineSeries* m_estimateMarker;
+    QLineSeries* m_toleranceLine;
+    QLineSeries* m_modeMarkers;
+    std::vector<QLineSeries*> m_comparisons;
     QValueAxis* m_sensitivityFrequency;
+    QValueAxis* m_sensitivityHz;
+    QLabel* m_inUse;
     QValueAxis* m_sensitivityLevel;
     std::vector<QPointF> m_sensitivityPoints;
     std::size_t m_impulseCount = 0;
