@@ -41,6 +41,9 @@ using Kind = engine::Command::Kind;
 // The knob's span for each rig, in its position unit: the arm's shaft [rad], the pendulum's payload [m].
 constexpr double kArmKnobRangeRad = 1.5;
 constexpr double kPendulumKnobRangeM = 0.5;
+// Of the Workbench's 40 Hz batches: the plots repaint on every second (20 Hz), the readouts on every fourth.
+constexpr int kPlotEveryBatches = 2;
+constexpr int kReadoutsEveryBatches = 4;
 
 double channelValue(const engine::Frame& f, const engine::FrameLayout& layout, const char* name)
 {
@@ -532,6 +535,7 @@ void MainWindow::showRunStart()
 
 void MainWindow::showRunEnd()
 {
+    m_plots->refresh();   // the last frames, whatever the repaint rate skipped
     m_referenceDock->setRunning(false);
     if (m_sessionBrowser)
         m_sessionBrowser->reload();   // the session just recorded shows at once
@@ -788,7 +792,14 @@ void MainWindow::showFrames(const std::vector<engine::Frame>& frames)
 {
     for (const engine::Frame& frame : frames)
         m_plots->append(frame);
-    m_plots->refresh();
+    // Frames are drained at 40 Hz (the worker's queue stays short); the plots repaint at 20 Hz and the
+    // readouts at 10 Hz: smooth enough to watch and read, within the GUI thread's budget (docs/gui.md
+    // "CPU use": painting the plots is most of it).
+    ++m_batchesShown;
+    if (m_batchesShown % kPlotEveryBatches == 0)
+        m_plots->refresh();
+    if (m_batchesShown % kReadoutsEveryBatches != 0)
+        return;
     const engine::Frame& last = frames.back();
     m_referenceDock->showCommandedReference(last.values[engine::kChanReference]);
     const engine::FrameLayout& layout = m_workbench->engine()->layout();
@@ -801,10 +812,8 @@ void MainWindow::showFrames(const std::vector<engine::Frame>& frames)
     e.delayS = channelValue(last, layout, ch::kDelay);
     e.gainK1 = channelValue(last, layout, ch::kGainK1);
     m_shapingDock->showEstimates(e);
-    if (++m_batchesShown % 4 == 0) {
-        updateAdaptiveDisplay();
-        updateInUse();
-    }
+    updateAdaptiveDisplay();
+    updateInUse();
 }
 
 void MainWindow::showStatistics(const engine::EngineStatistics& s)

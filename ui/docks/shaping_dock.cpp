@@ -477,6 +477,10 @@ void ShapingDock::markEstimate(double estimatedFrequencyRadS)
         m_estimateMarker->clear();
         return;
     }
+    // Redrawn only when it moved by a pixel or so: every redraw of a chart costs the GUI thread.
+    const QList<QPointF> shown = m_estimateMarker->points();
+    if (!shown.isEmpty() && std::abs(shown.front().x() - estimatedFrequencyRadS) < 2e-3 * m_sensitivityPoints.back().x())
+        return;
     m_estimateMarker->replace(QList<QPointF>{{estimatedFrequencyRadS, 0.0}, {estimatedFrequencyRadS, 100.0}});
 }
 

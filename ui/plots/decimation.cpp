@@ -16,10 +16,19 @@ void accumulateMinMax(std::span<const std::uint64_t> ticks, std::span<const doub
     const auto lastTick = ticks.begin() + static_cast<std::ptrdiff_t>(n);
     auto from = std::lower_bound(firstTick, lastTick, window.begin);
     auto to = std::lower_bound(from, lastTick, window.end);
+    if (from == to)
+        return;
+    // Column c holds the ticks t with begin + ceil(c * span / width) <= t < begin + ceil((c + 1) * span / width),
+    // which is floor((t - begin) * width / span) == c: exact integer arithmetic, one division per column
+    // crossed instead of one per sample.
+    const auto boundary = [&](std::uint64_t column) { return window.begin + (column * span + width - 1) / width; };
+    std::uint64_t column = (*from - window.begin) * width / span;
+    std::uint64_t next = boundary(column + 1);
     for (auto it = from; it != to; ++it) {
+        while (*it >= next)
+            next = boundary(++column + 1);
+        PixelColumn& c = columns[static_cast<std::size_t>(column)];
         const double v = values[static_cast<std::size_t>(it - firstTick)];
-        // Integer arithmetic: exact, so a sample on a column boundary always lands in the same column.
-        PixelColumn& c = columns[static_cast<std::size_t>((*it - window.begin) * width / span)];
         if (!std::isfinite(v)) {
             ++c.skipped;
             continue;

@@ -158,8 +158,12 @@ void LivePlots::refresh()
 {
     if (!m_history.empty())
         m_timeline->setNewestTick(m_history.lastTick());
+    // Paused, the view does not move: the timeline's own signals repaint on zoom, pan and crosshair.
+    if (!m_timeline->isLive())
+        return;
     for (TimePlot* plot : m_plots)
-        plot->update();
+        if (plot->isVisible())
+            plot->update();
 }
 
 } // namespace posicast::ui

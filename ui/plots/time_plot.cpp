@@ -273,7 +273,6 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
     // The curves, clipped to the plot area.
     painter.save();
     painter.setClipRect(area);
-    painter.setRenderHint(QPainter::Antialiasing, true);
     for (std::size_t s = 0; s < m_series.size(); ++s) {
         const PlotSeries& series = m_series[s];
         if (series.channel < 0 || !haveData)
@@ -287,6 +286,13 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
             drawAllSamples(painter, series.channel, area, begin, end);
             continue;
         }
+        // Where the series fills most columns, a column is a vertical stroke a pixel wide: drawn aliased
+        // (a fraction of the antialiased cost, bench/ui/bench_plot_refresh) it looks the same; sparse
+        // series (zoomed in) keep antialiasing for their slopes.
+        std::size_t filled = 0;
+        for (const PixelColumn& c : m_columns[s])
+            filled += c.count > 0 ? 1 : 0;
+        painter.setRenderHint(QPainter::Antialiasing, filled * 2 < width);
         m_polyline.clear();
         const double columnWidth = static_cast<double>(area.width()) / static_cast<double>(width);
         const auto flush = [&] {   // a gap: what was gathered is drawn, the next point starts a new line
