@@ -373,6 +373,9 @@ private slots:
                      qPrintable(QStringLiteral("tick %1: y %2, held %3").arg(tick).arg(y).arg(held)));
         }
         QVERIFY(w.livePlots()->events().size() >= 1);   // the method change is marked on the plots
+        // The Shaping dock says what runs now.
+        QTRY_VERIFY2(w.shapingDock()->inUseText().startsWith(QStringLiteral("In use: Pole/zero cancellation")),
+                     qPrintable(w.shapingDock()->inUseText()));
         w.stopRun();
     }
 

@@ -1,9 +1,12 @@
 #include "ui/docks/stats_dock.hpp"
 
+#include "ui/workbench/locale_number.hpp"
+
 #include <QComboBox>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QLabel>
+#include <QScrollArea>
 #include <QPainter>
 #include <QSpinBox>
 #include <QThread>
@@ -57,6 +60,7 @@ StatsDock::StatsDock(QWidget* parent) : QDockWidget(tr("Run statistics"), parent
     auto* body = new QWidget(this);
     auto* column = new QVBoxLayout(body);
     m_form = new QFormLayout;
+    m_form->setRowWrapPolicy(QFormLayout::WrapLongRows);   // a long label puts its value below, never cut off
     column->addLayout(m_form);
     auto make = [&](const QString& name, const QString& tip) {
         auto* value = new QLabel(body);
@@ -89,6 +93,9 @@ StatsDock::StatsDock(QWidget* parent) : QDockWidget(tr("Run statistics"), parent
     auto* settingsForm = new QFormLayout(settings);
     m_policyChoice = new QComboBox(settings);
     m_policyChoice->setObjectName(QStringLiteral("realTimePolicy"));
+    // Narrow enough for the dock's column at 1366x768 (the lines above wrap to the same width).
+    m_policyChoice->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_policyChoice->setMinimumContentsLength(12);
     m_policyChoice->addItem(tr("SCHED_FIFO (when permitted)"));
     m_policyChoice->addItem(tr("SCHED_OTHER, best nice value"));
     m_policyChoice->setToolTip(tr("SCHED_FIFO needs RLIMIT_RTPRIO or CAP_SYS_NICE; without them the worker falls back to the best nice value and says so above"));
@@ -113,7 +120,15 @@ StatsDock::StatsDock(QWidget* parent) : QDockWidget(tr("Run statistics"), parent
     settingsForm->addRow(tr("Spin tail:"), m_spinTailUs);
     column->addWidget(settings);
     column->addStretch(1);
-    setWidget(body);
+    // In a scroll area: on a small screen (1366x768) the dock shrinks and scrolls instead of making the
+    // window taller than the screen, and its lines wrap to the dock's width instead of being cut.
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    scroll->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOn);   // a constant width to wrap the lines to
+    scroll->setWidget(body);
+    setWidget(scroll);
     setRealTimeSettings(rig::RealTimeSettings{});
     clear();
 }
@@ -146,7 +161,7 @@ void StatsDock::clear()
 void StatsDock::showStatistics(const RunStatistics& s)
 {
     const engine::TimingStatistics& t = s.timing;
-    const auto us = [](double seconds) { return QString::number(seconds * 1e6, 'f', 0); };
+    const auto us = [](double seconds) { return localeNumber(seconds * 1e6, 'f', 0); };
     m_policy->setText(t.policy.empty() ? tr("–")
                       : t.policyProblems.empty()
                           ? QString::fromStdString(t.policy)
@@ -163,10 +178,10 @@ void StatsDock::showStatistics(const RunStatistics& s)
                         : tr("p50 %1 µs, p99 %2 µs, max %3 µs").arg(us(t.exchangeWait.p50S), us(t.exchangeWait.p99S), us(t.exchangeWait.maxS)));
     m_histogram->setCounts(t.latenessCounts);
     const double rate = s.meanPeriodS > 0.0 ? 1.0 / s.meanPeriodS : 0.0;
-    m_rate->setText(tr("%1 Hz (nominal %2 Hz)").arg(rate, 0, 'f', 1).arg(s.nominalRateHz, 0, 'f', 0));
-    m_jitter->setText(tr("%1 µs (max %2 µs)").arg(s.jitterS * 1e6, 0, 'f', 1).arg(s.maxDeviationS * 1e6, 0, 'f', 0));
+    m_rate->setText(tr("%1 Hz (nominal %2 Hz)").arg(localeNumber(rate, 'f', 1), localeNumber(s.nominalRateHz, 'f', 0)));
+    m_jitter->setText(tr("%1 µs (max %2 µs)").arg(localeNumber(s.jitterS * 1e6, 'f', 1), localeNumber(s.maxDeviationS * 1e6, 'f', 0)));
     m_dropped->setText(QString::number(s.droppedFrames));
-    m_step->setText(tr("%1 µs (max %2 µs)").arg(s.meanStepS * 1e6, 0, 'f', 1).arg(s.maxStepS * 1e6, 0, 'f', 0));
+    m_step->setText(tr("%1 µs (max %2 µs)").arg(localeNumber(s.meanStepS * 1e6, 'f', 1), localeNumber(s.maxStepS * 1e6, 'f', 0)));
     m_ticks->setText(QString::number(s.ticks));
 }
 
