@@ -187,7 +187,7 @@ void Pipeline::reset()
     s.tuning = s.shaper.map()(m_experiment.adaptive.initialA, m_experiment.adaptive.initialB);
     s.retune = control::RetuneOutcome::Unchanged;
     s.lastSampleValid = true;
-    s.inputs.fill(0.0);
+    s.inputs.fill(s.reference);   // at rest under the starting reference
     s.positionAge = 0;
     s.pairedTick = -1;
     s.desiredAcceleration.reset(s.reference);
