@@ -2,17 +2,29 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
-    <name>QChart</name>
-    <message>
-        <source>t [s]</source>
-        <translation>t [s]</translation>
-    </message>
-</context>
-<context>
     <name>control</name>
     <message>
         <source>--model: &apos;%1&apos; is not WM,ZM (e.g. 12,1)</source>
         <translation>--model: &apos;%1&apos; ist nicht WM,ZM (z. B. 12,1)</translation>
+    </message>
+</context>
+<context>
+    <name>ident</name>
+    <message>
+        <source>--excitation: &apos;%1&apos; is not sweep, multisine or pulses</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--from %1 --to %2: the band must satisfy 0 &lt;= from &lt; to [Hz]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--max-modes %1: must be in [1, 20]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot identify: %1</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1244,6 +1256,258 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <source>%1: &apos;%2&apos; is not one of %3</source>
         <translation>%1: &apos;%2&apos; ist keine der Methoden %3</translation>
     </message>
+    <message>
+        <source>Rig file or built-in name (pendulum, arm).</source>
+        <translation>Prüfstandsdatei oder eingebauter Name (pendulum, arm).</translation>
+    </message>
+    <message>
+        <source>A shaper to study, METHOD[:MODES] (%1; MODES: the first nominal modes it is designed for, default 1; repeatable; default zv, zvd, ei, si and zvd on all modes).</source>
+        <translation>Ein zu untersuchender Shaper, METHODE[:MODEN] (%1; MODEN: die ersten nominalen Moden, für die er entworfen wird, Vorgabe 1; wiederholbar; Vorgabe zv, zvd, ei, si und zvd auf allen Moden).</translation>
+    </message>
+    <message>
+        <source>Samples of the family (default 200).</source>
+        <translation>Stichproben der Familie (Vorgabe 200).</translation>
+    </message>
+    <message>
+        <source>Seed of the Latin hypercube (default 1).</source>
+        <translation>Startwert des Latin Hypercube (Vorgabe 1).</translation>
+    </message>
+    <message>
+        <source>Tolerable residual vibration V_tol of the recommendation and of SI (default 0.05).</source>
+        <translation>Tolerierbare Restschwingung V_tol der Empfehlung und des SI (Vorgabe 0,05).</translation>
+    </message>
+    <message>
+        <source>Residual vibration: the largest over each sample&apos;s first K closed-loop modes (default 1).</source>
+        <translation>Restschwingung: die größte über die ersten K Moden des geschlossenen Kreises jeder Stichprobe (Vorgabe 1).</translation>
+    </message>
+    <message>
+        <source>Also run the experiment on every sample (full nonlinear model).</source>
+        <translation>Zusätzlich das Experiment auf jeder Stichprobe ausführen (volles nichtlineares Modell).</translation>
+    </message>
+    <message>
+        <source>Experiment file or built-in name for --nonlinear (default: pendulum-square-zvd on the pendulum, arm-adaptive-zv on the arm).</source>
+        <translation>Experimentdatei oder eingebauter Name für --nonlinear (Vorgabe: pendulum-square-zvd beim Pendel, arm-adaptive-zv beim Arm).</translation>
+    </message>
+    <message>
+        <source>Threads (default: every core).</source>
+        <translation>Threads (Vorgabe: alle Kerne).</translation>
+    </message>
+    <message>
+        <source>Monte-Carlo over the rig&apos;s uncertain parameters: how each shaper holds up over the family.</source>
+        <translation>Monte-Carlo über die unsicheren Parameter des Prüfstands: wie sich jeder Shaper über die Familie hält.</translation>
+    </message>
+    <message>
+        <source>--experiment names the run of --nonlinear; give --nonlinear too</source>
+        <translation>--experiment benennt den Lauf von --nonlinear; auch --nonlinear angeben</translation>
+    </message>
+    <message>
+        <source>%1: %2 samples (Latin hypercube, seed %3) on %4 threads over:</source>
+        <translation>%1: %2 Stichproben (Latin Hypercube, Startwert %3) auf %4 Threads über:</translation>
+    </message>
+    <message>
+        <source>Closed-loop modes (nominal; median, range over the family):</source>
+        <translation>Moden des geschlossenen Kreises (nominal; Median, Bereich über die Familie):</translation>
+    </message>
+    <message>
+        <source>  mode %1: ωn %2 rad/s (%3, %4 .. %5), ζ %6 (%7, %8 .. %9)</source>
+        <translation>  Mode %1: ωn %2 rad/s (%3, %4 .. %5), ζ %6 (%7, %8 .. %9)</translation>
+    </message>
+    <message>
+        <source>Residual vibration over the first %1 mode(s) [%]; settling time (3 %) of the run [s]:</source>
+        <translation>Restschwingung über die ersten %1 Mode(n) [%]; Einschwingzeit (3 %) des Laufs [s]:</translation>
+    </message>
+    <message>
+        <source>shaper</source>
+        <translation>Shaper</translation>
+    </message>
+    <message>
+        <source>duration [s]</source>
+        <translation>Dauer [s]</translation>
+    </message>
+    <message>
+        <source>V median</source>
+        <translation>V Median</translation>
+    </message>
+    <message>
+        <source>V p95</source>
+        <translation>V p95</translation>
+    </message>
+    <message>
+        <source>V worst</source>
+        <translation>V schlechtest</translation>
+    </message>
+    <message>
+        <source>Ts median</source>
+        <translation>Ts Median</translation>
+    </message>
+    <message>
+        <source>Ts p95</source>
+        <translation>Ts p95</translation>
+    </message>
+    <message>
+        <source>Ts worst</source>
+        <translation>Ts schlechtest</translation>
+    </message>
+    <message>
+        <source>  %1: worst residual vibration at %2</source>
+        <translation>  %1: größte Restschwingung bei %2</translation>
+    </message>
+    <message>
+        <source>Recommended: %1, the shortest shaper whose p95 residual vibration (%2 %) stays under %3 %; it delays the reference by %4 s.</source>
+        <translation>Empfohlen: %1, der kürzeste Shaper, dessen p95-Restschwingung (%2 %) unter %3 % bleibt; er verzögert die Führungsgröße um %4 s.</translation>
+    </message>
+    <message>
+        <source>No shaper studied keeps the p95 residual vibration under %1 %; try si or a wider V_tol.</source>
+        <translation>Kein untersuchter Shaper hält die p95-Restschwingung unter %1 %; si oder ein größeres V_tol versuchen.</translation>
+    </message>
+    <message>
+        <source>Monte-Carlo over the rig&apos;s uncertain parameters: shapers over the family, and the shortest that holds.</source>
+        <translation>Monte-Carlo über die unsicheren Parameter des Prüfstands: Shaper über die Familie und der kürzeste, der hält.</translation>
+    </message>
+    <message>
+        <source>  band %1: ω = %2 to %3 rad/s, ζ = %4 to %5, worst residual vibration %6 %</source>
+        <translation>  Band %1: ω = %2 bis %3 rad/s, ζ = %4 bis %5, größte Restschwingung %6 %</translation>
+    </message>
+    <message>
+        <source>  insensitivity I = %1 (band ωn ± %2 %)</source>
+        <translation>  Unempfindlichkeit I = %1 (Band ωn ± %2 %)</translation>
+    </message>
+    <message>
+        <source>--method: &apos;%1&apos; is not METHOD[:MODES] (e.g. zvd or zvd:3)</source>
+        <translation>--method: &apos;%1&apos; ist nicht METHODE[:MODEN] (z. B. zvd oder zvd:3)</translation>
+    </message>
+    <message>
+        <source>sweep (default), multisine or pulses.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>KIND</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lower end of the band [Hz] (default 0.2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Upper end of the band [Hz] (default 50).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Length of the excitation [s] (default 60).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Peak of the excitation about zero [reference unit] (default 0.1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A</source>
+        <translation type="unfinished">A</translation>
+    </message>
+    <message>
+        <source>The most modes the fit tries (default 6).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Excite a rig over a band, identify its modes (with uncertainties) and rank the shapers for it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>excitation: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rig %1: %2 excitation, %3 to %4 Hz, %5 s, amplitude %6; reference r to acceleration acc</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Excite a rig, identify its modes and rank the shapers for it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>session %1 has no signal &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>session %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: cannot be read (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no column &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no time column (t or time [s]); give the sample rate with --rate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: line %2, column %3: not a number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the time column does not increase</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A recorded session.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ID</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A CSV file with a header line of column names.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The input signal or column (default r_shaped).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The output signal or column (default acc).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sample rate of the CSV [Hz] (default: from its t or time column).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Identify the modes from a recorded session or a CSV file and rank the shapers.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>give either --session ID or --csv FILE</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 to %3, %4 samples at %5 Hz</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Welch: %1 segments of %2 s (resolution %3 Hz); fit: %4 pole pairs on %5 points, normalised error %6</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Identified modes:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation type="unfinished">(keine)</translation>
+    </message>
+    <message>
+        <source>half-power zeta %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shapers, best first:</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>posicast::cli::RealTimeOptions</name>
@@ -1303,10 +1567,6 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>Formermethode: %1 (Groß-/Kleinschreibung beliebig).</translation>
     </message>
     <message>
-        <source>Tolerable vibration V of the EI shapers, %1 to %2 (default %3).</source>
-        <translation>Tolerierbare Schwingung V der EI-Former, %1 bis %2 (Vorgabe %3).</translation>
-    </message>
-    <message>
         <source>--method is required (%1)</source>
         <translation>--method ist erforderlich (%1)</translation>
     </message>
@@ -1317,6 +1577,38 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>--vtol applies to the EI shapers only, not to %1</source>
         <translation>--vtol gilt nur für die EI-Former, nicht für %1</translation>
+    </message>
+    <message>
+        <source>Tolerable vibration V of the EI and SI shapers, %1 to %2 (default %3).</source>
+        <translation>Tolerierbare Schwingung V der EI- und SI-Former, %1 bis %2 (Vorgabe %3).</translation>
+    </message>
+    <message>
+        <source>SI: relative width I of the band around each mode, WN (1 - I/2) to WN (1 + I/2), %1 to %2 (default %3).</source>
+        <translation>SI: relative Breite I des Bandes um jede Mode, WN (1 - I/2) bis WN (1 + I/2), %1 bis %2 (Vorgabe %3).</translation>
+    </message>
+    <message>
+        <source>SI: a band to keep V under, W0,W1 [rad/s] with optional damping Z0 or range Z0,Z1 (default 0; repeatable, all bands designed together).</source>
+        <translation>SI: ein Band, in dem V darunter bleiben soll, W0,W1 [rad/s] mit optionaler Dämpfung Z0 oder Bereich Z0,Z1 (Vorgabe 0; wiederholbar, alle Bänder gemeinsam entworfen).</translation>
+    </message>
+    <message>
+        <source>--width applies to the SI shaper only, not to %1</source>
+        <translation>--width gilt nur für den SI-Shaper, nicht für %1</translation>
+    </message>
+    <message>
+        <source>--band applies to the SI shaper only, not to %1</source>
+        <translation>--band gilt nur für den SI-Shaper, nicht für %1</translation>
+    </message>
+    <message>
+        <source>--band replaces --mode and --width; give either bands or modes</source>
+        <translation>--band ersetzt --mode und --width; entweder Bänder oder Moden angeben</translation>
+    </message>
+    <message>
+        <source>--band: &apos;%1&apos; is not W0,W1[,Z0[,Z1]] (e.g. 10,14 or 10,14,0.05)</source>
+        <translation>--band: &apos;%1&apos; ist nicht W0,W1[,Z0[,Z1]] (z. B. 10,14 oder 10,14,0.05)</translation>
+    </message>
+    <message>
+        <source>--mode WN,ZETA or --band W0,W1 is required for SI</source>
+        <translation>--mode WN,ZETA oder --band W0,W1 ist für SI erforderlich</translation>
     </message>
 </context>
 <context>
@@ -1344,6 +1636,22 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>Pole/zero cancellation</source>
         <translation>Pol-/Nullstellenkompensation</translation>
+    </message>
+    <message>
+        <source>SI (specified insensitivity)</source>
+        <translation>SI (vorgegebene Unempfindlichkeit)</translation>
+    </message>
+    <message>
+        <source>MZV (modified ZV)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>2-hump EI</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>3-hump EI</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1495,6 +1803,38 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>must be from 0 to 0.1 s</source>
         <translation>muss zwischen 0 und 0,1 s liegen</translation>
+    </message>
+    <message>
+        <source>must be an array of {name, min, max, nominal}</source>
+        <translation>muss ein Array aus {name, min, max, nominal} sein</translation>
+    </message>
+    <message>
+        <source>must be an object {name, min, max, nominal}</source>
+        <translation>muss ein Objekt {name, min, max, nominal} sein</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not an uncertain parameter of this rig (one of %2)</source>
+        <translation>&apos;%1&apos; ist kein unsicherer Parameter dieses Prüfstands (einer von %2)</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is declared twice</source>
+        <translation>&apos;%1&apos; ist doppelt angegeben</translation>
+    </message>
+    <message>
+        <source>needs min and max</source>
+        <translation>braucht min und max</translation>
+    </message>
+    <message>
+        <source>min %1 and max %2: need 0 &lt; min &lt;= max</source>
+        <translation>min %1 und max %2: nötig ist 0 &lt; min &lt;= max</translation>
+    </message>
+    <message>
+        <source>%1 is outside [min, max] = [%2, %3]</source>
+        <translation>%1 liegt außerhalb von [min, max] = [%2, %3]</translation>
+    </message>
+    <message>
+        <source>%1 differs from parameters.%2 = %3</source>
+        <translation>%1 weicht von parameters.%2 = %3 ab</translation>
     </message>
 </context>
 <context>
@@ -1915,28 +2255,12 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>Position, am ersten Sprung ausgerichtet</translation>
     </message>
     <message>
-        <source>position</source>
-        <translation>Position</translation>
-    </message>
-    <message>
         <source>Acceleration</source>
-        <translation>Beschleunigung</translation>
-    </message>
-    <message>
-        <source>acceleration</source>
         <translation>Beschleunigung</translation>
     </message>
     <message>
         <source>reference (A)</source>
         <translation>Sollwert (A)</translation>
-    </message>
-    <message>
-        <source>A: %1</source>
-        <translation>A: %1</translation>
-    </message>
-    <message>
-        <source>B: %1</source>
-        <translation>B: %1</translation>
     </message>
     <message>
         <source>B / A</source>
@@ -1965,6 +2289,38 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>Residual RMS after %1 s [%2]</source>
         <translation>Rest-Effektivwert nach %1 s [%2]</translation>
+    </message>
+    <message>
+        <source>%1: %2 (#%3, %4)</source>
+        <translation>%1: %2 (#%3, %4)</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:%1&apos;&gt;■&lt;/span&gt; &lt;b&gt;%2&lt;/b&gt;: %3, %4&lt;br&gt;&lt;span style=&apos;color:%5&apos;&gt;■&lt;/span&gt; &lt;b&gt;%6&lt;/b&gt;: %7, %8</source>
+        <translation>&lt;span style=&apos;color:%1&apos;&gt;■&lt;/span&gt; &lt;b&gt;%2&lt;/b&gt;: %3, %4&lt;br&gt;&lt;span style=&apos;color:%5&apos;&gt;■&lt;/span&gt; &lt;b&gt;%6&lt;/b&gt;: %7, %8</translation>
+    </message>
+    <message>
+        <source>Nothing recorded here</source>
+        <translation>Hier ist nichts aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>The channel the position plot draws and the metrics measure</source>
+        <translation>Der Kanal, den das Positionsdiagramm zeigt und die Kennwerte messen</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>&amp;Measured:</source>
+        <translation>&amp;Gemessen:</translation>
+    </message>
+    <message>
+        <source> (filtered)</source>
+        <translation> (gefiltert)</translation>
+    </message>
+    <message>
+        <source>The first step of each, measured on %1; settling within ±%2 % of the step</source>
+        <translation>Der erste Sprung jeder Sitzung, gemessen an %1; eingeschwungen innerhalb ±%2 % des Sprungs</translation>
     </message>
 </context>
 <context>
@@ -2163,18 +2519,6 @@ begonnen %4, veröffentlicht %5
     <message>
         <source>Fetching session %1 failed: %2</source>
         <translation>Abholen der Sitzung %1 fehlgeschlagen: %2</translation>
-    </message>
-    <message>
-        <source>Export session</source>
-        <translation>Sitzung exportieren</translation>
-    </message>
-    <message>
-        <source>CSV (*.csv);;MATLAB (*.mat)</source>
-        <translation>CSV (*.csv);;MATLAB (*.mat)</translation>
-    </message>
-    <message>
-        <source>writing &apos;%1&apos; failed</source>
-        <translation>Schreiben von &apos;%1&apos; fehlgeschlagen</translation>
     </message>
     <message>
         <source>Export failed</source>
@@ -2560,6 +2904,10 @@ begonnen %4, veröffentlicht %5
         <translation>Mode 1 folgt dem Schätzwert (adaptiv).</translation>
     </message>
     <message>
+        <source>&amp;Robustness...</source>
+        <translation>&amp;Robustheit...</translation>
+    </message>
+    <message>
         <source>Fixed design (adaptive off).</source>
         <translation>Fester Entwurf (Adaption aus).</translation>
     </message>
@@ -2761,23 +3109,11 @@ begonnen %4, veröffentlicht %5
         <translation>Position</translation>
     </message>
     <message>
-        <source>position</source>
-        <translation>Position</translation>
-    </message>
-    <message>
         <source>Acceleration</source>
         <translation>Beschleunigung</translation>
     </message>
     <message>
-        <source>acceleration</source>
-        <translation>Beschleunigung</translation>
-    </message>
-    <message>
         <source>Command</source>
-        <translation>Stellgröße</translation>
-    </message>
-    <message>
-        <source>command</source>
         <translation>Stellgröße</translation>
     </message>
     <message>
@@ -2789,14 +3125,6 @@ begonnen %4, veröffentlicht %5
         <translation>%1 s  %2</translation>
     </message>
     <message>
-        <source>Play</source>
-        <translation>Abspielen</translation>
-    </message>
-    <message>
-        <source>%1x</source>
-        <translation>%1x</translation>
-    </message>
-    <message>
         <source>%1 s window</source>
         <translation>%1-s-Fenster</translation>
     </message>
@@ -2805,32 +3133,104 @@ begonnen %4, veröffentlicht %5
         <translation>ganze Sitzung</translation>
     </message>
     <message>
-        <source>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;%2, %3 Hz&lt;br&gt;started %4&lt;br&gt;%5</source>
-        <translation>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;%2, %3 Hz&lt;br&gt;begonnen %4&lt;br&gt;%5</translation>
-    </message>
-    <message>
-        <source>interrupted (no end was written)</source>
-        <translation>unterbrochen (kein Ende geschrieben)</translation>
-    </message>
-    <message>
-        <source>complete</source>
-        <translation>vollständig</translation>
-    </message>
-    <message>
         <source>Events</source>
         <translation>Ereignisse</translation>
     </message>
     <message>
-        <source>Pause</source>
-        <translation>Pause</translation>
-    </message>
-    <message>
-        <source>The filter applies to windows up to %1 s; this one is drawn unfiltered from the overview.</source>
-        <translation>Der Filter wirkt auf Fenster bis %1 s; dieses wird ungefiltert aus der Übersicht gezeichnet.</translation>
-    </message>
-    <message>
         <source>%1 / %2 s</source>
         <translation>%1 / %2 s</translation>
+    </message>
+    <message>
+        <source>Estimates A, B</source>
+        <translation>Schätzwerte A, B</translation>
+    </message>
+    <message>
+        <source>Estimated mode ωn, ζ</source>
+        <translation>Geschätzte Mode ωn, ζ</translation>
+    </message>
+    <message>
+        <source>Delayed input T, K1</source>
+        <translation>Verzögerter Eingang T, K1</translation>
+    </message>
+    <message>
+        <source>Nothing recorded here</source>
+        <translation>Hier ist nichts aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>%1 [%2]</source>
+        <translation>%1 [%2]</translation>
+    </message>
+    <message>
+        <source>%1 (raw)</source>
+        <translation>%1 (roh)</translation>
+    </message>
+    <message>
+        <source>%1 (filtered)</source>
+        <translation>%1 (gefiltert)</translation>
+    </message>
+    <message>
+        <source>The recorded channels: tick one to plot it</source>
+        <translation>Die aufgezeichneten Kanäle: ankreuzen, um ihn zu zeichnen</translation>
+    </message>
+    <message>
+        <source>%1 [%2] (%3)</source>
+        <translation>%1 [%2] (%3)</translation>
+    </message>
+    <message>
+        <source>The playhead: click to jump, drag to scrub</source>
+        <translation>Die Abspielposition: klicken springt dorthin, ziehen fährt durch</translation>
+    </message>
+    <message>
+        <source>&amp;Play</source>
+        <translation>&amp;Abspielen</translation>
+    </message>
+    <message>
+        <source>Replay speed</source>
+        <translation>Wiedergabegeschwindigkeit</translation>
+    </message>
+    <message>
+        <source>%1×</source>
+        <translation>%1×</translation>
+    </message>
+    <message>
+        <source>How much time the plots show, up to the playhead</source>
+        <translation>Wie viel Zeit die Diagramme bis zur Abspielposition zeigen</translation>
+    </message>
+    <message>
+        <source>&amp;Fit to visible data</source>
+        <translation>An sichtbare &amp;Daten anpassen</translation>
+    </message>
+    <message>
+        <source>Fit every plot&apos;s y axis to the data in view again (Home on a plot; Shift+wheel zooms one axis)</source>
+        <translation>Die y-Achse jedes Diagramms wieder an die sichtbaren Daten anpassen (Pos1 in einem Diagramm; Umschalt+Mausrad zoomt eine Achse)</translation>
+    </message>
+    <message>
+        <source>&amp;Export…</source>
+        <translation>&amp;Exportieren…</translation>
+    </message>
+    <message>
+        <source>Write the whole session as CSV or as a MATLAB MAT-file</source>
+        <translation>Die ganze Sitzung als CSV oder als MATLAB-MAT-Datei schreiben</translation>
+    </message>
+    <message>
+        <source>Exported to %1</source>
+        <translation>Exportiert nach %1</translation>
+    </message>
+    <message>
+        <source>Wheel: zoom · drag: pan · Shift+wheel: y axis · click a legend: hide · double-click: follow the playhead</source>
+        <translation>Mausrad: zoomen · ziehen: verschieben · Umschalt+Mausrad: y-Achse · Legende anklicken: ausblenden · Doppelklick: der Abspielposition folgen</translation>
+    </message>
+    <message>
+        <source>Channels</source>
+        <translation>Kanäle</translation>
+    </message>
+    <message>
+        <source>&amp;Pause</source>
+        <translation>&amp;Pause</translation>
+    </message>
+    <message>
+        <source>The filter applies to views up to %1 s; this one is drawn unfiltered from the overview.</source>
+        <translation>Der Filter gilt für Ansichten bis %1 s; diese wird ungefiltert aus der Übersicht gezeichnet.</translation>
     </message>
 </context>
 <context>
@@ -2957,6 +3357,137 @@ begonnen %4, veröffentlicht %5
     </message>
 </context>
 <context>
+    <name>posicast::ui::RobustnessWindow</name>
+    <message>
+        <source>Robustness</source>
+        <translation>Robustheit</translation>
+    </message>
+    <message>
+        <source>A rig whose file declares uncertain parameters</source>
+        <translation>Ein Prüfstand, dessen Datei unsichere Parameter angibt</translation>
+    </message>
+    <message>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+    <message>
+        <source>&amp;Run</source>
+        <translation>&amp;Ausführen</translation>
+    </message>
+    <message>
+        <source>Export &amp;PNG...</source>
+        <translation>Als &amp;PNG exportieren...</translation>
+    </message>
+    <message>
+        <source>Export &amp;SVG...</source>
+        <translation>Als &amp;SVG exportieren...</translation>
+    </message>
+    <message>
+        <source>Ri&amp;g:</source>
+        <translation>Prüf&amp;stand:</translation>
+    </message>
+    <message>
+        <source>Sa&amp;mples:</source>
+        <translation>Stich&amp;proben:</translation>
+    </message>
+    <message>
+        <source>S&amp;eed:</source>
+        <translation>Start&amp;wert:</translation>
+    </message>
+    <message>
+        <source>V_&amp;tol:</source>
+        <translation>V_&amp;tol:</translation>
+    </message>
+    <message>
+        <source>Sensitivity on the first mode, the family&apos;s spread shaded</source>
+        <translation>Empfindlichkeit auf der ersten Mode, die Streuung der Familie schattiert</translation>
+    </message>
+    <message>
+        <source>Residual vibration over the samples</source>
+        <translation>Restschwingung über die Stichproben</translation>
+    </message>
+    <message>
+        <source>Shaper:</source>
+        <translation>Shaper:</translation>
+    </message>
+    <message>
+        <source>Sensitivity</source>
+        <translation>Empfindlichkeit</translation>
+    </message>
+    <message>
+        <source>Map</source>
+        <translation>Karte</translation>
+    </message>
+    <message>
+        <source>Histograms</source>
+        <translation>Histogramme</translation>
+    </message>
+    <message>
+        <source>%1: %2 samples of %3 uncertain parameters, seed %4, %5 threads</source>
+        <translation>%1: %2 Stichproben von %3 unsicheren Parametern, Startwert %4, %5 Threads</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Recommended: %1&lt;/b&gt;, the shortest shaper whose p95 residual vibration (%2 %) stays under %3 % over the family; it delays the reference by %4 s.</source>
+        <translation>&lt;b&gt;Empfohlen: %1&lt;/b&gt;, der kürzeste Shaper, dessen p95-Restschwingung (%2 %) über die Familie unter %3 % bleibt; er verzögert die Führungsgröße um %4 s.</translation>
+    </message>
+    <message>
+        <source>No shaper keeps the p95 residual vibration under %1 % over the family.</source>
+        <translation>Kein Shaper hält die p95-Restschwingung über die Familie unter %1 %.</translation>
+    </message>
+    <message>
+        <source>ω [rad/s] (first mode, ζ = %1)</source>
+        <translation>ω [rad/s] (erste Mode, ζ = %1)</translation>
+    </message>
+    <message>
+        <source>residual vibration V [%]</source>
+        <translation>Restschwingung V [%]</translation>
+    </message>
+    <message>
+        <source>family (%1 .. %2 rad/s)</source>
+        <translation>Familie (%1 .. %2 rad/s)</translation>
+    </message>
+    <message>
+        <source>V_tol</source>
+        <translation>V_tol</translation>
+    </message>
+    <message>
+        <source>%1 (%2 s)</source>
+        <translation>%1 (%2 s)</translation>
+    </message>
+    <message>
+        <source>residual vibration V over the first mode [%]</source>
+        <translation>Restschwingung V über die erste Mode [%]</translation>
+    </message>
+    <message>
+        <source>samples</source>
+        <translation>Stichproben</translation>
+    </message>
+    <message>
+        <source>%1: median %2 %, p95 %3 %</source>
+        <translation>%1: Median %2 %, p95 %3 %</translation>
+    </message>
+    <message>
+        <source>Could not write %1</source>
+        <translation>%1 konnte nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <source>Export the view</source>
+        <translation>Die Ansicht exportieren</translation>
+    </message>
+    <message>
+        <source>SVG images (*.svg)</source>
+        <translation>SVG-Bilder (*.svg)</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>PNG-Bilder (*.png)</translation>
+    </message>
+</context>
+<context>
     <name>posicast::ui::SessionBrowser</name>
     <message>
         <source>stopped on error</source>
@@ -3077,6 +3608,172 @@ Experiment %7</translation>
     <message>
         <source>Deleting failed</source>
         <translation>Löschen fehlgeschlagen</translation>
+    </message>
+</context>
+<context>
+    <name>posicast::ui::SessionExport</name>
+    <message>
+        <source>CSV (*.csv);;MATLAB (*.mat)</source>
+        <translation>CSV (*.csv);;MATLAB (*.mat)</translation>
+    </message>
+    <message>
+        <source>Export session</source>
+        <translation>Sitzung exportieren</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>Export fehlgeschlagen</translation>
+    </message>
+</context>
+<context>
+    <name>posicast::ui::SessionSummary</name>
+    <message>
+        <source>%1 ms</source>
+        <translation>%1 ms</translation>
+    </message>
+    <message>
+        <source>not recorded</source>
+        <translation>nicht aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>aus</translation>
+    </message>
+    <message>
+        <source>%1 rad/s (ζ %2)</source>
+        <translation>%1 rad/s (ζ %2)</translation>
+    </message>
+    <message>
+        <source> on 1 mode: %1</source>
+        <translation> auf 1 Mode: %1</translation>
+    </message>
+    <message>
+        <source> on %1 modes, one sequence each, convolved: %2</source>
+        <translation> auf %1 Moden, je eine Folge, gefaltet: %2</translation>
+    </message>
+    <message>
+        <source>; modes from the rig&apos;s model</source>
+        <translation>; Moden aus dem Modell des Prüfstands</translation>
+    </message>
+    <message>
+        <source>; modes from the paper</source>
+        <translation>; Moden aus dem Paper</translation>
+    </message>
+    <message>
+        <source>; modes entered by hand</source>
+        <translation>; Moden von Hand eingegeben</translation>
+    </message>
+    <message>
+        <source>; on at the start</source>
+        <translation>; zu Beginn an</translation>
+    </message>
+    <message>
+        <source>; off at the start</source>
+        <translation>; zu Beginn aus</translation>
+    </message>
+    <message>
+        <source>; tolerable vibration %1 %</source>
+        <translation>; zulässige Restschwingung %1 %</translation>
+    </message>
+    <message>
+        <source>, from %1 s</source>
+        <translation>, ab %1 s</translation>
+    </message>
+    <message>
+        <source>the knob, starting at %1</source>
+        <translation>der Drehknopf, beginnend bei %1</translation>
+    </message>
+    <message>
+        <source>steps %1, every %2 s%3%4</source>
+        <translation>Sprünge %1, alle %2 s%3%4</translation>
+    </message>
+    <message>
+        <source>, repeated</source>
+        <translation>, wiederholt</translation>
+    </message>
+    <message>
+        <source>square wave %1 + %2, period %3 s%4</source>
+        <translation>Rechteck %1 + %2, Periode %3 s%4</translation>
+    </message>
+    <message>
+        <source>, on a serial port</source>
+        <translation>, an einer seriellen Schnittstelle</translation>
+    </message>
+    <message>
+        <source>, simulated</source>
+        <translation>, simuliert</translation>
+    </message>
+    <message>
+        <source>Rig</source>
+        <translation>Prüfstand</translation>
+    </message>
+    <message>
+        <source>%1, %2 Hz</source>
+        <translation>%1, %2 Hz</translation>
+    </message>
+    <message>
+        <source>Controller</source>
+        <translation>Regler</translation>
+    </message>
+    <message>
+        <source>G(s) = %1&lt;br&gt;F(s) = %2</source>
+        <translation>G(s) = %1&lt;br&gt;F(s) = %2</translation>
+    </message>
+    <message>
+        <source>Shaper</source>
+        <translation>Shaper</translation>
+    </message>
+    <message>
+        <source>Adaptive</source>
+        <translation>Adaptiv</translation>
+    </message>
+    <message>
+        <source>on, from %1 s</source>
+        <translation>an, ab %1 s</translation>
+    </message>
+    <message>
+        <source>Program</source>
+        <translation>Programm</translation>
+    </message>
+    <message>
+        <source>%1 s, %2 frames</source>
+        <translation>%1 s, %2 Frames</translation>
+    </message>
+    <message>
+        <source>, until stopped</source>
+        <translation>, bis zum Anhalten</translation>
+    </message>
+    <message>
+        <source>Recorded</source>
+        <translation>Aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>%1&lt;br&gt;started %2%3</source>
+        <translation>%1&lt;br&gt;begonnen %2%3</translation>
+    </message>
+    <message>
+        <source>&lt;br&gt;interrupted (no end was written)</source>
+        <translation>&lt;br&gt;unterbrochen (kein Ende geschrieben)</translation>
+    </message>
+    <message>
+        <source>Timing</source>
+        <translation>Zeitverhalten</translation>
+    </message>
+    <message>
+        <source>%1; wake-up lateness p50 %2, p99 %3, max %4; %5 missed deadlines, %6 frames dropped</source>
+        <translation>%1; Weckverspätung p50 %2, p99 %3, max. %4; %5 verpasste Fristen, %6 verworfene Frames</translation>
+    </message>
+    <message>
+        <source>Tags</source>
+        <translation>Schlagwörter</translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation>Notizen</translation>
+    </message>
+    <message>
+        <source>Version</source>
+        <translation>Version</translation>
     </message>
 </context>
 <context>
@@ -3304,6 +4001,14 @@ Experiment %7</translation>
         <source>Residual vibration of the shaper in use</source>
         <translation>Restschwingung des Shapers in Betrieb</translation>
     </message>
+    <message>
+        <source>Robustness...</source>
+        <translation>Robustheit...</translation>
+    </message>
+    <message>
+        <source>How the shapers hold up over the rig&apos;s uncertain family (Tools ▸ Robustness)</source>
+        <translation>Wie sich die Shaper über die unsichere Familie des Prüfstands halten (Werkzeuge ▸ Robustheit)</translation>
+    </message>
 </context>
 <context>
     <name>posicast::ui::StatsDock</name>
@@ -3501,6 +4206,33 @@ Experiment %7</translation>
     <message>
         <source>n/a</source>
         <translation>k. A.</translation>
+    </message>
+    <message>
+        <source>&amp;Fit to visible data</source>
+        <translation>An sichtbare &amp;Daten anpassen</translation>
+    </message>
+    <message>
+        <source>Shown</source>
+        <translation>Angezeigt</translation>
+    </message>
+    <message>
+        <source>Fitted to the scale</source>
+        <translation>Bestimmt die Skala</translation>
+    </message>
+</context>
+<context>
+    <name>posicast::ui::VibrationMap</name>
+    <message>
+        <source>Run the study to see the map.</source>
+        <translation>Die Studie ausführen, um die Karte zu sehen.</translation>
+    </message>
+    <message>
+        <source>frequency error ω/ωn − 1; black: V = V_tol (%1 %); dashed: the family&apos;s spread</source>
+        <translation>Frequenzfehler ω/ωn − 1; schwarz: V = V_tol (%1 %); gestrichelt: die Streuung der Familie</translation>
+    </message>
+    <message>
+        <source>damping ζ</source>
+        <translation>Dämpfung ζ</translation>
     </message>
 </context>
 <context>

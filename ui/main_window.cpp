@@ -14,6 +14,7 @@
 #include "ui/plots/plot_timeline.hpp"
 #include "ui/workbench/locale_number.hpp"
 #include "ui/qft/qft_designer_window.hpp"
+#include "ui/robustness/robustness_window.hpp"
 #include "ui/sessions/lab_browser.hpp"
 #include "ui/sessions/session_browser.hpp"
 
@@ -117,6 +118,7 @@ void MainWindow::createDocks()
 
     connect(m_shapingDock, &ShapingDock::shaperToggled, this, &MainWindow::toggleShaper);
     connect(m_shapingDock, &ShapingDock::shaperDesignRequested, this, &MainWindow::sendShaperDesign);
+    connect(m_shapingDock, &ShapingDock::robustnessRequested, this, &MainWindow::openRobustness);
     connect(m_shapingDock, &ShapingDock::adaptiveToggled, this, [this](bool on) {
         m_workbench->setAdaptive(on);
         if (!on && m_workbench->isRunning())
@@ -258,6 +260,9 @@ void MainWindow::createMenus()
     QAction* qft = tools->addAction(tr("&QFT designer..."), this, &MainWindow::openQftDesigner);
     qft->setObjectName(QStringLiteral("actionQftDesigner"));
     qft->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
+    QAction* robustness = tools->addAction(tr("&Robustness..."), this, &MainWindow::openRobustness);
+    robustness->setObjectName(QStringLiteral("actionRobustness"));
+    robustness->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_U));
 
     QMenu* sessions = menuBar()->addMenu(tr("&Sessions"));
     sessions->setObjectName(QStringLiteral("menuSessions"));
@@ -329,6 +334,17 @@ qft::QftDesignerWindow* MainWindow::qftDesigner() const
 }
 
 SessionBrowser* MainWindow::sessionBrowser() const { return m_sessionBrowser.data(); }
+
+void MainWindow::openRobustness()
+{
+    if (!m_robustness) {
+        m_robustness = new RobustnessWindow();
+        m_robustness->setAttribute(Qt::WA_DeleteOnClose);
+    }
+    m_robustness->show();
+    m_robustness->raise();
+    m_robustness->activateWindow();
+}
 
 void MainWindow::openQftDesigner()
 {

@@ -2,12 +2,16 @@
 
 #include "core/control/impulse_shapers.hpp"
 #include "core/control/number_text.hpp"
+#include "core/control/specified_insensitivity.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <compare>
 #include <complex>
 #include <numbers>
+#include <map>
+#include <mutex>
 #include <stdexcept>
 
 // Marks a label for lupdate (app/CMakeLists.txt aliases it to QT_TRANSLATE_NOOP); no Qt in this layer.
@@ -147,10 +151,47 @@ ImpulseSequence threeHumpEi(const Mode& mode, const ShaperSpec& spec) noexcept
                        threeHumpUndamped(kKlipperVibrationTolerance));
 }
 
+// The SI shaper for one mode: V <= V_tol over omega_n [1 - I/2, 1 + I/2] at the mode's damping, the
+// shortest sequence on a grid of a 64th of the band top's damped period (specified_insensitivity.hpp).
+// checkShaper() has passed, so V > 0 for I > 0 and a sequence exists within the search; should the
+// program fail regardless, the ZVD sequence (the narrow-band limit) stands in rather than no shaping.
+// Designs are kept (a few dozen, exact keys): the same nominal mode is designed for again by every run of
+// a study and by every pipeline built for it, and a program takes milliseconds.
+struct SiKey {
+    double omega, zeta, vibration, insensitivity;
+    auto operator<=>(const SiKey&) const = default;
+};
+
+ImpulseSequence si(const Mode& mode, const ShaperSpec& spec) noexcept
+{
+    static std::mutex cacheMutex;
+    static std::map<SiKey, ImpulseSequence> cache;
+    const SiKey key{mode.naturalFrequency, mode.damping, spec.tolerableVibration, spec.insensitivity};
+    try {
+        {
+            const std::lock_guard lock(cacheMutex);
+            if (const auto it = cache.find(key); it != cache.end())
+                return it->second;
+        }
+        SpecifiedInsensitivitySpec design;
+        design.bands = {{mode.naturalFrequency * (1.0 - 0.5 * spec.insensitivity),
+                         mode.naturalFrequency * (1.0 + 0.5 * spec.insensitivity), mode.damping, mode.damping}};
+        design.tolerableVibration = spec.tolerableVibration;
+        const ImpulseSequence sequence = designSpecifiedInsensitivity(design).sequence;
+        const std::lock_guard lock(cacheMutex);
+        if (cache.size() >= 64)
+            cache.clear();
+        cache.emplace(key, sequence);
+        return sequence;
+    } catch (...) {
+        return zvDnImpulses(mode, 1);
+    }
+}
+
 constexpr double kAnyDamping = 1.0; // every zeta a mode can have, [0, 1)
 
 // The table. Order = the enum's order.
-constexpr std::array<ShaperMethodInfo, 9> kMethods{{
+constexpr std::array<ShaperMethodInfo, 10> kMethods{{
     {ShaperMethod::Off, "off", "Off", POSICAST_TRANSLATE_NOOP("posicast::control", "Off"), ShaperKind::Passthrough, 0,
      kAnyDamping, false, nullptr},
     {ShaperMethod::Zv, "zv", "ZV", POSICAST_TRANSLATE_NOOP("posicast::control", "ZV / delayed input"),
@@ -167,6 +208,8 @@ constexpr std::array<ShaperMethodInfo, 9> kMethods{{
      ShaperKind::Impulse, 4, 0.3, true, twoHumpEi},
     {ShaperMethod::ThreeHumpEi, "3hump_ei", "3-hump EI", POSICAST_TRANSLATE_NOOP("posicast::control", "3-hump EI"),
      ShaperKind::Impulse, 5, 0.2, true, threeHumpEi},
+    {ShaperMethod::Si, "si", "SI", POSICAST_TRANSLATE_NOOP("posicast::control", "SI (specified insensitivity)"),
+     ShaperKind::Impulse, 0, kMaxSiDamping, true, si, true},
     {ShaperMethod::PoleZero, "pz", "Pole/zero", POSICAST_TRANSLATE_NOOP("posicast::control", "Pole/zero cancellation"),
      ShaperKind::PoleZero, 0, kAnyDamping, false, nullptr},
 }};
@@ -223,19 +266,47 @@ std::string shaperMethodNames(bool impulseOnly)
     return names;
 }
 
+namespace {
+
+bool inRange(double value, const ShaperParameterInfo& p) noexcept { return value >= p.min && value <= p.max; }
+
+bool validVibration(const ShaperSpec& spec) noexcept
+{
+    return !shaperMethodInfo(spec.method).usesTolerableVibration || inRange(spec.tolerableVibration, kTolerableVibration);
+}
+
+bool validInsensitivity(const ShaperSpec& spec) noexcept
+{
+    return !shaperMethodInfo(spec.method).usesInsensitivity || inRange(spec.insensitivity, kInsensitivity);
+}
+
+bool bandNeedsVibration(const ShaperSpec& spec) noexcept
+{
+    return shaperMethodInfo(spec.method).usesInsensitivity && spec.insensitivity > 0.0 && spec.tolerableVibration == 0.0;
+}
+
+} // namespace
+
 bool isValidShaperSpec(const ShaperSpec& spec) noexcept
 {
-    const double v = spec.tolerableVibration;
-    return !shaperMethodInfo(spec.method).usesTolerableVibration
-           || (v >= kTolerableVibration.min && v <= kTolerableVibration.max);
+    return validVibration(spec) && validInsensitivity(spec) && !bandNeedsVibration(spec);
 }
 
 void validateShaperSpec(const ShaperSpec& spec)
 {
-    if (!isValidShaperSpec(spec))
+    const std::string title(shaperMethodInfo(spec.method).title);
+    if (!validVibration(spec))
         throw std::invalid_argument(std::string(kTolerableVibration.symbol) + " = " + numberText(spec.tolerableVibration)
-                                    + ": the tolerable vibration of the " + std::string(shaperMethodInfo(spec.method).title)
-                                    + " shaper must be in " + rangeText(kTolerableVibration));
+                                    + ": the tolerable vibration of the " + title + " shaper must be in "
+                                    + rangeText(kTolerableVibration));
+    if (!validInsensitivity(spec))
+        throw std::invalid_argument(std::string(kInsensitivity.symbol) + " = " + numberText(spec.insensitivity)
+                                    + ": the insensitivity of the " + title + " shaper must be in "
+                                    + rangeText(kInsensitivity));
+    if (bandNeedsVibration(spec))
+        throw std::invalid_argument(std::string(kTolerableVibration.symbol) + " = 0: the " + title
+                                    + " shaper needs V > 0 for a band of width I = " + numberText(spec.insensitivity)
+                                    + " (V = 0 only with I = 0)");
 }
 
 ShaperProblem checkShaper(const ShaperSpec& spec, const Mode& mode) noexcept

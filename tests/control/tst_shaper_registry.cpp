@@ -39,9 +39,9 @@ private slots:
     void namesAreKlippersWhereKlipperHasTheShaper()
     {
         // Klipper's shaper_defs.py: "zv", "mzv", "zvd", "ei", "2hump_ei", "3hump_ei"; the product's own:
-        // "zvdd", "pz", "off".
-        QCOMPARE(shaperMethodNames(), std::string("off, zv, zvd, zvdd, ei, mzv, 2hump_ei, 3hump_ei, pz"));
-        QCOMPARE(shaperMethodNames(true), std::string("zv, zvd, zvdd, ei, mzv, 2hump_ei, 3hump_ei"));
+        // "zvdd", "si", "pz", "off".
+        QCOMPARE(shaperMethodNames(), std::string("off, zv, zvd, zvdd, ei, mzv, 2hump_ei, 3hump_ei, si, pz"));
+        QCOMPARE(shaperMethodNames(true), std::string("zv, zvd, zvdd, ei, mzv, 2hump_ei, 3hump_ei, si"));
         QCOMPARE(parseShaperMethod("2HUMP_EI"), std::optional<ShaperMethod>(ShaperMethod::TwoHumpEi));
         QCOMPARE(parseShaperMethod("3Hump_EI"), std::optional<ShaperMethod>(ShaperMethod::ThreeHumpEi));
         QCOMPARE(parseShaperMethod("MZV"), std::optional<ShaperMethod>(ShaperMethod::Mzv));
@@ -65,6 +65,10 @@ private slots:
             if (info.kind != ShaperKind::Impulse) {
                 QCOMPARE(info.impulsesPerMode, 0);
                 QVERIFY(info.designMode == nullptr);
+                continue;
+            }
+            if (info.impulsesPerMode == 0) { // SI: as many as its program puts down (tst_control_specified_insensitivity)
+                QVERIFY(designShaper({info.method}, mode).size() >= 2);
                 continue;
             }
             QCOMPARE(info.impulsesPerMode, literature.at(info.method));

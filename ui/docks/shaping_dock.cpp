@@ -112,6 +112,10 @@ ShapingDock::ShapingDock(QWidget* parent) : QDockWidget(tr("Shaping"), parent)
     m_freeze->setObjectName(QStringLiteral("freezeToggle"));
     m_freeze->setToolTip(tr("Hold the estimates and the shaper's tuning where they are (RLS stops)"));
     connect(m_freeze, &QCheckBox::toggled, this, &ShapingDock::freezeToggled);
+    auto* robustness = new QPushButton(tr("Robustness..."), body);
+    robustness->setObjectName(QStringLiteral("robustnessButton"));
+    robustness->setToolTip(tr("How the shapers hold up over the rig's uncertain family (Tools \u25b8 Robustness)"));
+    connect(robustness, &QPushButton::clicked, this, &ShapingDock::robustnessRequested);
     auto* reset = new QPushButton(tr("Reset estimates"), body);
     reset->setObjectName(QStringLiteral("resetEstimates"));
     reset->setToolTip(tr("Estimates back to A = 1, B = 0 (no shaping until they are learnt again; while frozen, "
@@ -282,6 +286,7 @@ ShapingDock::ShapingDock(QWidget* parent) : QDockWidget(tr("Shaping"), parent)
     m_inUse->setWordWrap(true);
     layout->addWidget(m_inUse);
     layout->addLayout(form);
+    layout->addWidget(robustness);
     layout->addLayout(adaptRow);
     layout->addLayout(adaptRow2);
     layout->addWidget(readouts);

@@ -18,15 +18,18 @@ void accumulateMinMax(std::span<const std::uint64_t> ticks, std::span<const doub
     auto to = std::lower_bound(from, lastTick, window.end);
     if (from == to)
         return;
-    // Column c holds the ticks t with begin + ceil(c * span / width) <= t < begin + ceil((c + 1) * span / width),
-    // which is floor((t - begin) * width / span) == c: exact integer arithmetic, one division per column
-    // crossed instead of one per sample.
-    const auto boundary = [&](std::uint64_t column) { return window.begin + (column * span + width - 1) / width; };
+    // Integer arithmetic: exact, so a sample on a column boundary always lands in the same column. Sample t
+    // is in column floor((t - begin) width / span); column c ends before offset ceil((c + 1) span / width),
+    // so one division per column crossed, not per sample.
     std::uint64_t column = (*from - window.begin) * width / span;
-    std::uint64_t next = boundary(column + 1);
+    const auto endOf = [span, width](std::uint64_t c) { return ((c + 1) * span + width - 1) / width; };
+    std::uint64_t columnEnd = endOf(column);
     for (auto it = from; it != to; ++it) {
-        while (*it >= next)
-            next = boundary(++column + 1);
+        const std::uint64_t offset = *it - window.begin;
+        if (offset >= columnEnd) {
+            column = offset * width / span;
+            columnEnd = endOf(column);
+        }
         PixelColumn& c = columns[static_cast<std::size_t>(column)];
         const double v = values[static_cast<std::size_t>(it - firstTick)];
         if (!std::isfinite(v)) {

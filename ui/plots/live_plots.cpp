@@ -73,7 +73,6 @@ LivePlots::LivePlots(QWidget* parent)
     for (const QString& title : titles) {
         auto* plot = new TimePlot(&m_history, m_timeline, this);
         plot->setTitle(title);
-        plot->setEvents(&m_events);
         m_plots.push_back(plot);
         layout->addWidget(plot, 1);
     }
@@ -106,6 +105,8 @@ void LivePlots::startRun(const engine::FrameLayout& layout, RigTraits traits)
     m_timeline->setSampleRate(rate);
     m_timeline->restart();
     m_events.clear();
+    for (TimePlot* plot : m_plots)
+        plot->setMarkers({});
 
     namespace ch = engine::channel;
     auto at = [&layout](const char* name) { return layout.indexOf(name); };
@@ -123,8 +124,10 @@ void LivePlots::startRun(const engine::FrameLayout& layout, RigTraits traits)
                            {tr("shaped r"), at(ch::kShapedReference), kOrange, Qt::SolidLine},
                            {tr("measured y"), at(ch::kPosition), kBlue, Qt::SolidLine},
                            {tr("payload"), payload, kGreen, Qt::SolidLine}});
+    // The desired acceleration (seed 000 Eq. 19, of the unshaped r) has spikes ten times the measured one:
+    // the axis fits the measured, and the context menu can fit the desired too.
     m_plots[1]->setSeries({{tr("desired"), traits.desiredAcceleration ? at(ch::kDesiredAcceleration) : -1, kOrange,
-                            Qt::DashLine},
+                            Qt::DashLine, false},
                            {tr("measured"), at(ch::kAcceleration), kBlue, Qt::SolidLine}});
     m_plots[2]->setSeries({{tr("A"), at(ch::kEstimateA), kBlue, Qt::SolidLine},
                            {tr("B [s]"), at(ch::kEstimateB), kVermillion, Qt::DashLine}});
@@ -148,8 +151,11 @@ void LivePlots::append(const engine::Frame& frame) noexcept
 void LivePlots::addEvent(std::uint64_t tick, const QString& label, const QColor& colour)
 {
     m_events.push_back({tick, label, colour});
+    std::vector<PlotMarker> markers;
+    for (const PlotEvent& e : m_events)
+        markers.push_back({e.tick, e.colour});
     for (TimePlot* plot : m_plots)
-        plot->update();
+        plot->setMarkers(markers);
 }
 
 void LivePlots::setDelayedInputShown(bool shown) { m_plots[3]->setVisible(shown); }

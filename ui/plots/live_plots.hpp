@@ -19,6 +19,13 @@ namespace posicast::ui {
 
 class PlotTimeline;
 
+// A moment of the run marked on every plot (emergency stop, fault, method change, new controller).
+struct PlotEvent {
+    std::uint64_t tick = 0;
+    QString label;
+    QColor colour;
+};
+
 class LivePlots : public QWidget {
     Q_OBJECT
 public:

@@ -1,12 +1,14 @@
 #include "ui/plots/time_plot.hpp"
 
-#include "ui/workbench/locale_number.hpp"
 #include "ui/plots/plot_timeline.hpp"
 #include "ui/plots/sample_history.hpp"
 
+#include <QContextMenuEvent>
 #include <QKeyEvent>
+#include <QMenu>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QStaticText>
 #include <QWheelEvent>
 
 #include <algorithm>
@@ -43,6 +45,7 @@ TimePlot::TimePlot(const SampleHistory* history, PlotTimeline* timeline, QWidget
     setMouseTracking(true);            // the crosshair follows the mouse without a button held
     setAttribute(Qt::WA_OpaquePaintEvent);
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
+    m_placeholder = tr("No data yet: connect a rig and start it.");
     connect(m_timeline, &PlotTimeline::cursorChanged, this, qOverload<>(&QWidget::update));
     connect(m_timeline, &PlotTimeline::viewChanged, this, qOverload<>(&QWidget::update));
 }
@@ -58,6 +61,48 @@ void TimePlot::setSeries(std::vector<PlotSeries> series)
 {
     m_series = std::move(series);
     m_columns.resize(m_series.size());
+    update();
+}
+
+void TimePlot::setSeriesVisible(std::size_t index, bool visible)
+{
+    if (index < m_series.size() && m_series[index].visible != visible) {
+        m_series[index].visible = visible;
+        update();
+    }
+}
+
+void TimePlot::setSeriesInScale(std::size_t index, bool inScale)
+{
+    if (index < m_series.size() && m_series[index].inScale != inScale) {
+        m_series[index].inScale = inScale;
+        update();
+    }
+}
+
+void TimePlot::setMarkers(std::vector<PlotMarker> markers)
+{
+    m_markers = std::move(markers);
+    update();
+}
+
+void TimePlot::setPlaceholderText(const QString& text)
+{
+    m_placeholder = text;
+    update();
+}
+
+void TimePlot::fitToVisibleData()
+{
+    m_manualRange.reset();
+    update();
+}
+
+void TimePlot::setValueRange(double lo, double hi)
+{
+    if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi))
+        return;
+    m_manualRange = std::make_pair(lo, hi);
     update();
 }
 
@@ -86,43 +131,14 @@ void TimePlot::drawShading(QPainter& painter, const QRect& area, std::uint64_t b
         if (on && !runStart)
             runStart = t;
         else if (!on && runStart) {
-            painter.fillRect(QRectF(QPointF(xOf(*runStart), area.top()), QPointF(xOf(t), area.bottom())), m_shadeColour);
+            painter.fillRect(QRectF(QPointF(xOf(*runStart), area.top()), QPointF(xOf(t), area.bottom())), m_shadeOpaque);
             runStart.reset();
         }
         previous = t;
     }
     if (runStart)
         painter.fillRect(QRectF(QPointF(xOf(*runStart), area.top()), QPointF(xOf(previous + 1), area.bottom())),
-                         m_shadeColour);
-}
-
-void TimePlot::drawEvents(QPainter& painter, const QRect& area, std::uint64_t begin, std::uint64_t end)
-{
-    const double xScale = area.width() / static_cast<double>(end - begin);
-    const QFontMetrics fm(font());
-    painter.save();
-    painter.setRenderHint(QPainter::Antialiasing, false);
-    int labelRight = area.left() - 1;   // labels that would overlap the previous one go one line lower
-    int line = 0;
-    for (const PlotEvent& e : *m_events) {
-        if (e.tick < begin || e.tick >= end)
-            continue;
-        const int x = static_cast<int>(std::round(area.left() + static_cast<double>(e.tick - begin) * xScale));
-        painter.setPen(QPen(e.colour, 0, Qt::DashDotLine));
-        painter.drawLine(x, area.top(), x, area.bottom());
-        const int w = fm.horizontalAdvance(e.label) + 6;
-        line = x + 2 <= labelRight ? (line + 1) % 3 : 0;
-        QRect box(x + 2, area.top() + 2 + line * fm.height(), w, fm.height());
-        if (box.right() > area.right())
-            box.moveRight(x - 2);
-        QColor bg = palette().color(QPalette::Base);
-        bg.setAlpha(200);
-        painter.fillRect(box, bg);
-        painter.setPen(e.colour);
-        painter.drawText(box, Qt::AlignCenter, e.label);
-        labelRight = std::max(labelRight, box.right());
-    }
-    painter.restore();
+                         m_shadeOpaque);
 }
 
 void TimePlot::paintEvent(QPaintEvent*)
@@ -158,14 +174,17 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
 
     // Decimate every visible series to the columns (device pixels, so HiDPI stays sharp).
     const auto width = static_cast<std::size_t>(std::max(1.0, std::round(area.width() * painter.device()->devicePixelRatioF())));
+    // The y range: of the visible series that count for the scale, else of every visible one.
     double lo = std::numeric_limits<double>::infinity();
     double hi = -lo;
+    double loAll = lo;
+    double hiAll = hi;
     const bool haveData = m_history && !m_history->empty();
     for (std::size_t s = 0; s < m_series.size(); ++s) {
         const int ch = m_series[s].channel;
         std::vector<PixelColumn>& cols = m_columns[s];
         cols.assign(width, PixelColumn{});
-        if (!haveData || ch < 0 || static_cast<std::size_t>(ch) >= m_history->channelCount())
+        if (!haveData || !m_series[s].visible || ch < 0 || static_cast<std::size_t>(ch) >= m_history->channelCount())
             continue;
         const auto ticks = m_history->ticks();
         const auto values = m_history->channel(static_cast<std::size_t>(ch));
@@ -173,76 +192,100 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
         accumulateMinMax(ticks.newer, values.newer, window, cols);
         for (const PixelColumn& c : cols)
             if (c.count > 0) {
-                lo = std::min(lo, c.min);
-                hi = std::max(hi, c.max);
+                loAll = std::min(loAll, c.min);
+                hiAll = std::max(hiAll, c.max);
+                if (m_series[s].inScale) {
+                    lo = std::min(lo, c.min);
+                    hi = std::max(hi, c.max);
+                }
             }
+    }
+    if (!(lo <= hi)) {
+        lo = loAll;
+        hi = hiAll;
     }
     if (!(lo <= hi)) {
         lo = -1.0;
         hi = 1.0;
     }
-    // A margin, so that a flat line (an estimate at rest) never hides under the frame.
-    const double pad = hi - lo < 1e-9 * std::max(1.0, std::abs(hi)) ? std::max(1e-3, std::abs(hi) * 0.1)
-                                                                     : 0.05 * (hi - lo);
-    lo -= pad;
-    hi += pad;
-    // Snap the range to the grid step so it does not twitch on every refresh.
     const int wantedY = std::max(2, area.height() / 32);
-    const double yStep = niceStep(hi - lo, wantedY);
-    m_yMin = std::floor(lo / yStep) * yStep;
-    m_yMax = std::ceil(hi / yStep) * yStep;
-    if (m_yMax - m_yMin < yStep) m_yMax = m_yMin + yStep;
+    double yStep = 1.0;
+    if (m_manualRange) {
+        m_yMin = m_manualRange->first;
+        m_yMax = m_manualRange->second;
+        yStep = niceStep(m_yMax - m_yMin, wantedY);
+    } else {
+        // A margin, so that a flat line (an estimate at rest) never hides under the frame.
+        const double pad = hi - lo < 1e-9 * std::max(1.0, std::abs(hi)) ? std::max(1e-3, std::abs(hi) * 0.1)
+                                                                         : 0.05 * (hi - lo);
+        lo -= pad;
+        hi += pad;
+        // Snap the range to the grid step so it does not twitch on every refresh.
+        yStep = niceStep(hi - lo, wantedY);
+        m_yMin = std::floor(lo / yStep) * yStep;
+        m_yMax = std::ceil(hi / yStep) * yStep;
+        if (m_yMax - m_yMin < yStep) m_yMax = m_yMin + yStep;
+    }
     const double yScale = area.height() / (m_yMax - m_yMin);
     auto yOf = [&](double v) { return area.bottom() + 1 - (v - m_yMin) * yScale; };
 
-    if (m_shadeFlag != 0 && haveData)
+    if (m_shadeFlag != 0 && haveData) {
+        // The translucent colour blended onto the base once, so the fill is an opaque one (cheaper).
+        const QColor base = pal.color(QPalette::Base);
+        const double a = m_shadeColour.alphaF();
+        m_shadeOpaque = QColor::fromRgbF(a * m_shadeColour.redF() + (1 - a) * base.redF(),
+                                         a * m_shadeColour.greenF() + (1 - a) * base.greenF(),
+                                         a * m_shadeColour.blueF() + (1 - a) * base.blueF());
         drawShading(painter, area, begin, end);
+    }
 
     // Grid and axes.
-    const QColor gridColor = pal.color(QPalette::Mid);
+    // Solid grid lines, light: a dotted pen goes through the dasher on every refresh.
+    QColor gridColor = pal.color(QPalette::Mid);
+    gridColor = QColor((gridColor.red() + 2 * pal.color(QPalette::Base).red()) / 3,
+                       (gridColor.green() + 2 * pal.color(QPalette::Base).green()) / 3,
+                       (gridColor.blue() + 2 * pal.color(QPalette::Base).blue()) / 3);
     const QColor textColor = pal.color(QPalette::Text);
     const QFontMetrics fm(painter.font());
     painter.setRenderHint(QPainter::Antialiasing, false);
-    painter.setPen(QPen(gridColor, 0, Qt::DotLine));
+    painter.setPen(QPen(gridColor, 0));
     painter.setFont(font());
     const int yDecimals = decimalsFor(yStep);
     m_readoutDecimals = yDecimals + 2;
-    for (double v = m_yMin; v <= m_yMax + yStep * 0.5; v += yStep) {
+    for (double v = std::ceil(m_yMin / yStep - 1e-9) * yStep; v <= m_yMax + yStep * 1e-6; v += yStep) {
         const int y = static_cast<int>(std::round(yOf(v)));
-        painter.setPen(QPen(gridColor, 0, Qt::DotLine));
+        painter.setPen(QPen(gridColor, 0));
         painter.drawLine(area.left(), y, area.right(), y);
         painter.setPen(textColor);
-        const QString label = localeNumber(std::abs(v) < yStep * 1e-6 ? 0.0 : v, 'f', yDecimals);
-        painter.drawText(QRect(rect.left(), y - fm.height() / 2, area.left() - rect.left() - 4, fm.height()),
-                         Qt::AlignRight | Qt::AlignVCenter, label);
+        const QString label = QString::number(std::abs(v) < yStep * 1e-6 ? 0.0 : v, 'f', yDecimals);
+        // Labels at the frame's edges sit inside it, clear of the title and of the time axis' unit.
+        const int labelTop = std::clamp(y - fm.height() / 2, area.top(), area.bottom() + 1 - fm.height());
+        drawText(painter, QRect(rect.left(), labelTop, area.left() - rect.left() - 4, fm.height()),
+                 Qt::AlignRight | Qt::AlignVCenter, label);
     }
-    const double rate = m_timeline->sampleRateHz();
-    const double t0 = static_cast<double>(begin) / rate;
-    const double t1 = static_cast<double>(end) / rate;
+    const double t0 = m_timeline->secondsAt(static_cast<double>(begin));
+    const double t1 = m_timeline->secondsAt(static_cast<double>(end));
     const double xScale = area.width() / (t1 - t0);
     const double tStep = niceStep(t1 - t0, std::max(2, area.width() / 90));
     const int tDecimals = decimalsFor(tStep);
-    // The time axis' unit at its right end, below the axis, clear of the value labels; a tick label that
-    // would run into it is left out.
-    const QString timeUnit = tr("t [s]");
-    const QRect unitRect(area.right() - fm.horizontalAdvance(timeUnit), area.bottom() + 2,
-                         fm.horizontalAdvance(timeUnit), fm.height());
+    const int clear = fm.horizontalAdvance(QStringLiteral("000"));   // room for a tick label centred on the edge
+    const int unitRight = area.left() - clear;                       // where "t [s]" ends
     for (double t = std::ceil(t0 / tStep) * tStep; t <= t1; t += tStep) {
         const int x = static_cast<int>(std::round(area.left() + (t - t0) * xScale));
-        painter.setPen(QPen(gridColor, 0, Qt::DotLine));
+        painter.setPen(QPen(gridColor, 0));
         painter.drawLine(x, area.top(), x, area.bottom());
-        const QString label = localeNumber(t, 'f', tDecimals);
-        const int half = fm.horizontalAdvance(label) / 2 + 3;
-        const QRect labelRect(x - half, area.bottom() + 2, 2 * half, fm.height());
-        if (labelRect.intersects(unitRect))
-            continue;
         painter.setPen(textColor);
-        painter.drawText(labelRect, Qt::AlignHCenter | Qt::AlignTop, label);
+        const QString label = QString::number(std::abs(t) < tStep * 1e-6 ? 0.0 : t, 'f', tDecimals);
+        if (x - fm.horizontalAdvance(label) / 2 < unitRight + 4)
+            continue;   // would run into "t [s]"
+        drawText(painter, QRect(x - 40, area.bottom() + 2, 80, fm.height()), Qt::AlignHCenter | Qt::AlignTop, label);
     }
     painter.setPen(QPen(pal.color(QPalette::Dark), 0));
     painter.drawRect(area.adjusted(0, 0, -1, -1));
     painter.setPen(textColor);
-    painter.drawText(unitRect, Qt::AlignRight | Qt::AlignTop, timeUnit);
+    // The time axis' unit in the corner under the value labels, clear of the tick labels.
+    drawText(painter, QRect(rect.left(), area.bottom() + 2, unitRight - rect.left(), fm.height()),
+                     Qt::AlignRight | Qt::AlignTop, tr("t [s]"));
 
     // Title and legend on one line above the plot.
     QFont bold = font();
@@ -250,32 +293,44 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
     painter.setFont(bold);
     const QString title = m_unit.isEmpty() ? m_title : tr("%1 [%2]").arg(m_title, m_unit);
     int x = area.left();
-    painter.drawText(QPoint(x, rect.top() + fm.ascent() + 2), title);
+    drawText(painter, QRect(x, rect.top() + 2, 10000, fm.height()), Qt::AlignLeft | Qt::AlignTop, title);
     x += QFontMetrics(bold).horizontalAdvance(title) + 16;
     painter.setFont(font());
     if (m_shadeFlag != 0) {
         painter.fillRect(QRect(x, rect.top() + 3, 22, fm.height() - 2), m_shadeColour.darker(110));
         painter.setPen(textColor);
-        painter.drawText(QPoint(x + 26, rect.top() + fm.ascent() + 2), m_shadeName);
+        drawText(painter, QRect(x + 26, rect.top() + 2, 10000, fm.height()), Qt::AlignLeft | Qt::AlignTop, m_shadeName);
         x += 26 + fm.horizontalAdvance(m_shadeName) + 14;
     }
-    for (const PlotSeries& s : m_series) {
+    // Hidden series are greyed (a click shows them again); those outside the scale are in italics.
+    m_legendRects.assign(m_series.size(), QRect());
+    for (std::size_t i = 0; i < m_series.size(); ++i) {
+        const PlotSeries& s = m_series[i];
         if (s.channel < 0)
             continue;
         const int y = rect.top() + fm.height() / 2 + 2;
-        painter.setPen(QPen(s.color, 2, s.style));
+        const QColor lineColour = s.visible ? s.color : pal.color(QPalette::Mid);
+        painter.setPen(QPen(lineColour, 2, s.style));
         painter.drawLine(x, y, x + 22, y);
-        painter.setPen(textColor);
-        painter.drawText(QPoint(x + 26, rect.top() + fm.ascent() + 2), s.name);
-        x += 26 + fm.horizontalAdvance(s.name) + 14;
+        QFont entryFont = font();
+        entryFont.setItalic(!s.inScale);
+        entryFont.setStrikeOut(!s.visible);
+        painter.setFont(entryFont);
+        painter.setPen(s.visible ? textColor : pal.color(QPalette::PlaceholderText));
+        drawText(painter, QRect(x + 26, rect.top() + 2, 10000, fm.height()), Qt::AlignLeft | Qt::AlignTop, s.name);
+        const int entryWidth = 26 + QFontMetrics(entryFont).horizontalAdvance(s.name);
+        m_legendRects[i] = QRect(x, rect.top(), entryWidth, fm.height() + 4);
+        x += entryWidth + 14;
     }
+    painter.setFont(font());
 
     // The curves, clipped to the plot area.
     painter.save();
     painter.setClipRect(area);
+    painter.setRenderHint(QPainter::Antialiasing, true);
     for (std::size_t s = 0; s < m_series.size(); ++s) {
         const PlotSeries& series = m_series[s];
-        if (series.channel < 0 || !haveData)
+        if (series.channel < 0 || !series.visible || !haveData)
             continue;
         // One pixel wide (two on HiDPI): the raster engine draws antialiased hairlines on a fast path,
         // ten times faster than a 1.6 px pen (bench/ui/bench_plot_refresh).
@@ -286,16 +341,20 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
             drawAllSamples(painter, series.channel, area, begin, end);
             continue;
         }
-        // Where the series fills most columns, a column is a vertical stroke a pixel wide: drawn aliased
-        // (a fraction of the antialiased cost, bench/ui/bench_plot_refresh) it looks the same; sparse
-        // series (zoomed in) keep antialiasing for their slopes.
-        std::size_t filled = 0;
-        for (const PixelColumn& c : m_columns[s])
-            filled += c.count > 0 ? 1 : 0;
-        painter.setRenderHint(QPainter::Antialiasing, filled * 2 < width);
         m_polyline.clear();
         const double columnWidth = static_cast<double>(area.width()) / static_cast<double>(width);
-        const auto flush = [&] {   // a gap: what was gathered is drawn, the next point starts a new line
+        // The fewer points the rasteriser gets, the cheaper the refresh: a column whose samples span less
+        // than half a pixel is one point, and a flat run (a held reference, an estimate at rest) is one
+        // segment, whatever its length (bench/ui/bench_plot_refresh).
+        const double flatPx = 0.25;
+        const auto push = [this, flatPx](double x, double y) {
+            const std::size_t n = m_polyline.size();
+            if (n >= 2 && std::abs(m_polyline[n - 1].y() - y) < flatPx && std::abs(m_polyline[n - 2].y() - y) < flatPx)
+                m_polyline[n - 1].setX(x);
+            else
+                m_polyline.emplace_back(x, y);
+        };
+        const auto flush = [&] {   // a gap (no measurement): what was gathered is drawn, a new line starts
             if (m_polyline.size() > 1)
                 painter.drawPolyline(m_polyline.data(), static_cast<int>(m_polyline.size()));
             m_pointsDrawn += m_polyline.size();
@@ -309,29 +368,39 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
                 continue;
             }
             const double px = area.left() + (static_cast<double>(p) + 0.5) * columnWidth;
-            m_polyline.emplace_back(px, yOf(c.first));
-            if (c.count > 1) {
-                // Down to the minimum and up to the maximum in the order that makes the shortest path.
-                const bool fallingFirst = c.first >= c.last;
-                m_polyline.emplace_back(px, yOf(fallingFirst ? c.max : c.min));
-                m_polyline.emplace_back(px, yOf(fallingFirst ? c.min : c.max));
-                m_polyline.emplace_back(px, yOf(c.last));
+            if (c.count == 1 || (c.max - c.min) * yScale < 0.5) {
+                push(px, yOf(c.last));
+                if (c.skipped > 0)
+                    flush();
+                continue;
             }
+            // Down to the minimum and up to the maximum in the order that makes the shortest path.
+            const bool fallingFirst = c.first >= c.last;
+            push(px, yOf(c.first));
+            push(px, yOf(fallingFirst ? c.max : c.min));
+            push(px, yOf(fallingFirst ? c.min : c.max));
+            push(px, yOf(c.last));
             if (c.skipped > 0)
                 flush();
         }
-        if (m_polyline.size() == 1)   // a lone sample between gaps: a dot
-            m_polyline.push_back(m_polyline.back() + QPointF(0.5, 0.0));
         flush();
     }
+
+    // Event markers: a dotted line each, in the event's colour.
+    painter.setRenderHint(QPainter::Antialiasing, false);
+    for (const PlotMarker& m : m_markers) {
+        if (m.tick < begin || m.tick >= end)
+            continue;
+        const double mx = area.left() + (m_timeline->secondsAt(static_cast<double>(m.tick)) - t0) * xScale;
+        painter.setPen(QPen(m.colour, 1.5, Qt::DotLine));
+        painter.drawLine(QPointF(mx, area.top()), QPointF(mx, area.bottom()));
+    }
     painter.restore();
-    if (m_events && haveData)
-        drawEvents(painter, area, begin, end);
 
     // Crosshair and its readout.
     const auto cursor = m_timeline->cursorTick();
     if (cursor && *cursor >= begin && *cursor < end) {
-        const double cx = area.left() + (static_cast<double>(*cursor) / rate - t0) * xScale;
+        const double cx = area.left() + (m_timeline->secondsAt(static_cast<double>(*cursor)) - t0) * xScale;
         painter.setRenderHint(QPainter::Antialiasing, false);
         painter.setPen(QPen(textColor, 0, Qt::DashLine));
         painter.drawLine(QPointF(cx, area.top()), QPointF(cx, area.bottom()));
@@ -355,16 +424,40 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
     }
     if (!haveData) {
         painter.setPen(pal.color(QPalette::PlaceholderText));
-        painter.drawText(area, Qt::AlignCenter, tr("No data yet: connect a rig and start it."));
+        painter.drawText(area, Qt::AlignCenter, m_placeholder);
     }
+}
+
+void TimePlot::drawText(QPainter& painter, const QRect& box, int alignment, const QString& text)
+{
+    // Laid out once and kept (tick labels repeat as the view scrolls), keyed by font and text.
+    const QString key = painter.font().key() + QLatin1Char('\n') + text;
+    auto it = m_textCache.find(key);
+    if (it == m_textCache.end()) {
+        if (m_textCache.size() > 512)
+            m_textCache.clear();
+        QStaticText laidOut(text);
+        laidOut.setTextFormat(Qt::PlainText);
+        laidOut.setPerformanceHint(QStaticText::AggressiveCaching);
+        laidOut.prepare(QTransform(), painter.font());
+        it = m_textCache.insert(key, laidOut);
+    }
+    const QSizeF size = it->size();
+    double x = box.left();
+    if (alignment & Qt::AlignRight)
+        x = box.right() + 1 - size.width();
+    else if (alignment & Qt::AlignHCenter)
+        x = box.left() + (box.width() - size.width()) / 2.0;
+    double y = box.top();
+    if (alignment & Qt::AlignVCenter)
+        y = box.top() + (box.height() - size.height()) / 2.0;
+    painter.drawStaticText(QPointF(std::round(x), std::round(y)), *it);
 }
 
 void TimePlot::drawAllSamples(QPainter& painter, int channel, const QRect& area, std::uint64_t begin,
                               std::uint64_t end)
 {
-    const double rate = m_timeline->sampleRateHz();
-    const double t0 = static_cast<double>(begin) / rate;
-    const double xScale = area.width() / (static_cast<double>(end - begin) / rate);
+    const double xScale = area.width() / static_cast<double>(end - begin);
     const double yScale = area.height() / (m_yMax - m_yMin);
     const auto ticks = m_history->ticks();
     const auto values = m_history->channel(static_cast<std::size_t>(channel));
@@ -373,7 +466,7 @@ void TimePlot::drawAllSamples(QPainter& painter, int channel, const QRect& area,
         const std::uint64_t t = ticks[i];
         if (t < begin || t >= end || !std::isfinite(values[i]))
             continue;
-        m_polyline.emplace_back(area.left() + (static_cast<double>(t) / rate - t0) * xScale,
+        m_polyline.emplace_back(area.left() + static_cast<double>(t - begin) * xScale,
                                 area.bottom() + 1 - (values[i] - m_yMin) * yScale);
     }
     painter.drawPolyline(m_polyline.data(), static_cast<int>(m_polyline.size()));
@@ -389,15 +482,15 @@ QString TimePlot::readoutText() const
     const auto index = static_cast<std::size_t>(i);
     const std::uint64_t tick = m_history->ticks()[index];
     QStringList lines;
-    lines << tr("t = %1 s").arg(localeNumber(static_cast<double>(tick) / m_timeline->sampleRateHz(), 'f', 3));
+    lines << tr("t = %1 s").arg(m_timeline->secondsAt(static_cast<double>(tick)), 0, 'f', 3);
     for (const PlotSeries& s : m_series) {
-        if (s.channel < 0 || static_cast<std::size_t>(s.channel) >= m_history->channelCount())
+        if (s.channel < 0 || !s.visible || static_cast<std::size_t>(s.channel) >= m_history->channelCount())
             continue;
         double v = m_history->channel(static_cast<std::size_t>(s.channel))[index];
         if (std::abs(v) < 0.5 * std::pow(10.0, -m_readoutDecimals))
             v = 0.0;   // no "-0.00"
 
-        lines << tr("%1 = %2").arg(s.name, std::isfinite(v) ? localeNumber(v, 'f', m_readoutDecimals) : tr("n/a"));
+        lines << tr("%1 = %2").arg(s.name, std::isfinite(v) ? QString::number(v, 'f', m_readoutDecimals) : tr("n/a"));
     }
     return lines.join(QLatin1Char('\n'));
 }
@@ -425,6 +518,11 @@ void TimePlot::mouseMoveEvent(QMouseEvent* event)
 void TimePlot::mousePressEvent(QMouseEvent* event)
 {
     if (event->button() == Qt::LeftButton) {
+        for (std::size_t i = 0; i < m_legendRects.size(); ++i)
+            if (m_legendRects[i].contains(event->position().toPoint())) {
+                setSeriesVisible(i, !m_series[i].visible);
+                return;
+            }
         m_dragging = true;
         m_dragStartX = event->position().x();
         setCursor(Qt::ClosedHandCursor);
@@ -439,13 +537,30 @@ void TimePlot::mouseReleaseEvent(QMouseEvent* event)
     }
 }
 
-void TimePlot::mouseDoubleClickEvent(QMouseEvent*) { m_timeline->goLive(); }
+void TimePlot::mouseDoubleClickEvent(QMouseEvent*)
+{
+    m_timeline->goLive();
+    fitToVisibleData();
+}
 
 void TimePlot::wheelEvent(QWheelEvent* event)
 {
-    const double steps = event->angleDelta().y() / 120.0;
+    // Some platforms turn a Shift+wheel into a horizontal one.
+    const QPoint delta = event->angleDelta();
+    const double steps = (delta.y() != 0 ? delta.y() : delta.x()) / 120.0;
     if (steps == 0.0)
         return;
+    if (event->modifiers() & Qt::ShiftModifier) {
+        // The y axis about the value under the mouse.
+        const double factor = std::pow(0.8, steps);
+        const double fraction = m_lastArea.height() > 0
+                                    ? std::clamp((m_lastArea.bottom() + 1 - event->position().y()) / m_lastArea.height(), 0.0, 1.0)
+                                    : 0.5;
+        const double anchor = m_yMin + fraction * (m_yMax - m_yMin);
+        setValueRange(anchor - (anchor - m_yMin) * factor, anchor + (m_yMax - anchor) * factor);
+        event->accept();
+        return;
+    }
     m_timeline->zoom(std::pow(0.8, steps), static_cast<std::uint64_t>(std::llround(tickAt(event->position().x()))));
     event->accept();
 }
@@ -461,11 +576,37 @@ void TimePlot::keyPressEvent(QKeyEvent* event)
     case Qt::Key_Equal: m_timeline->zoom(0.8, centre); break;
     case Qt::Key_Minus: m_timeline->zoom(1.25, centre); break;
     case Qt::Key_End: m_timeline->goLive(); break;
+    case Qt::Key_Home: fitToVisibleData(); break;
     default: QWidget::keyPressEvent(event); return;
     }
     event->accept();
 }
 
 void TimePlot::leaveEvent(QEvent*) { m_timeline->clearCursor(); }
+
+void TimePlot::contextMenuEvent(QContextMenuEvent* event)
+{
+    QMenu menu(this);
+    QAction* fit = menu.addAction(tr("&Fit to visible data"), this, &TimePlot::fitToVisibleData);
+    fit->setShortcut(Qt::Key_Home);
+    fit->setEnabled(!isFittedToData());
+    menu.addSection(tr("Shown"));
+    for (std::size_t i = 0; i < m_series.size(); ++i) {
+        if (m_series[i].channel < 0)
+            continue;
+        QAction* shown = menu.addAction(m_series[i].name, this, [this, i](bool on) { setSeriesVisible(i, on); });
+        shown->setCheckable(true);
+        shown->setChecked(m_series[i].visible);
+    }
+    menu.addSection(tr("Fitted to the scale"));
+    for (std::size_t i = 0; i < m_series.size(); ++i) {
+        if (m_series[i].channel < 0)
+            continue;
+        QAction* scaled = menu.addAction(m_series[i].name, this, [this, i](bool on) { setSeriesInScale(i, on); });
+        scaled->setCheckable(true);
+        scaled->setChecked(m_series[i].inScale);
+    }
+    menu.exec(event->globalPos());
+}
 
 } // namespace posicast::ui
