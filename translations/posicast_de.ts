@@ -166,7 +166,7 @@ Befehle:
     </message>
     <message>
         <source>Estimate of A = wm^2/wn^2 (seed 000 Eq. 13).</source>
-        <translation>Schätzwert von A = wm^2/wn^2 (Seed 000, Gl. 13).</translation>
+        <translation>Schätzwert von A = wm^2/wn^2 (Vorlage 000, Gl. 13).</translation>
     </message>
     <message>
         <source>Estimate of B = 2 (zeta wn - zeta_m wm)/wn^2 [s].</source>
@@ -186,7 +186,7 @@ Befehle:
     </message>
     <message>
         <source>From an estimate (A, B) to the mode (wn, zeta) and the delayed-input shaper (T, K1, K2), seed 000 Eq. 17-18.</source>
-        <translation>Vom Schätzwert (A, B) zur Eigenform (wn, zeta) und zum Shaper mit verzögertem Eingang (T, K1, K2), Seed 000, Gl. 17-18.</translation>
+        <translation>Vom Schätzwert (A, B) zur Eigenform (wn, zeta) und zum Shaper mit verzögertem Eingang (T, K1, K2), Vorlage 000, Gl. 17-18.</translation>
     </message>
     <message>
         <source>--A and --B are required</source>
@@ -222,7 +222,7 @@ Befehle:
     </message>
     <message>
         <source>Map an estimate (A, B) to wn, zeta, T, K1, K2 (seed 000 Eq. 17-18).</source>
-        <translation>Einen Schätzwert (A, B) auf wn, zeta, T, K1, K2 abbilden (Seed 000, Gl. 17-18).</translation>
+        <translation>Einen Schätzwert (A, B) auf wn, zeta, T, K1, K2 abbilden (Vorlage 000, Gl. 17-18).</translation>
     </message>
     <message>
         <source>  residual vibration of the sampled taps on mode %1: %2 %</source>
@@ -522,7 +522,7 @@ Befehle:
     </message>
     <message>
         <source>list: only sessions whose name, rig, notes or a tag contain TEXT.</source>
-        <translation>list: nur Sitzungen, deren Name, Versuchsstand, Notizen oder ein Schlagwort TEXT enthalten.</translation>
+        <translation>list: nur Sitzungen, deren Name, Prüfstand, Notizen oder ein Schlagwort TEXT enthalten.</translation>
     </message>
     <message>
         <source>TEXT</source>
@@ -554,7 +554,7 @@ Befehle:
     </message>
     <message>
         <source>  rig %1 %2, %3 Hz, %4 frames, %5 s</source>
-        <translation>  Versuchsstand %1 %2, %3 Hz, %4 Frames, %5 s</translation>
+        <translation>  Prüfstand %1 %2, %3 Hz, %4 Frames, %5 s</translation>
     </message>
     <message>
         <source>  signals:</source>
@@ -2196,7 +2196,7 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     </message>
     <message>
         <source>new host session: simulation reset (seed %1)</source>
-        <translation>neue Host-Sitzung: Simulation zurückgesetzt (Seed %1)</translation>
+        <translation>neue Host-Sitzung: Simulation zurückgesetzt (Startwert %1)</translation>
     </message>
     <message>
         <source>new host session: simulation state kept (--keep-state)</source>
@@ -2566,8 +2566,8 @@ begonnen %4, veröffentlicht %5
         <source>%n s</source>
         <comment>plot window length</comment>
         <translation>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+            <numerusform>%n s</numerusform>
+            <numerusform>%n s</numerusform>
         </translation>
     </message>
     <message>
@@ -2682,10 +2682,6 @@ begonnen %4, veröffentlicht %5
         <translation>Über &amp;Qt</translation>
     </message>
     <message>
-        <source>Estimates reset to their initial values</source>
-        <translation>Schätzwerte auf ihre Anfangswerte zurückgesetzt</translation>
-    </message>
-    <message>
         <source>&amp;Connect</source>
         <translation>&amp;Verbinden</translation>
     </message>
@@ -2722,10 +2718,6 @@ begonnen %4, veröffentlicht %5
         <translation>&amp;NOT-HALT</translation>
     </message>
     <message>
-        <source>Put the rig in its safe state at once (Esc)</source>
-        <translation>Den Prüfstand sofort in seinen sicheren Zustand bringen (Esc)</translation>
-    </message>
-    <message>
         <source>&amp;Live plots</source>
         <translation>&amp;Live-Diagramme</translation>
     </message>
@@ -2752,10 +2744,6 @@ begonnen %4, veröffentlicht %5
     <message>
         <source>&amp;Tools</source>
         <translation>&amp;Werkzeuge</translation>
-    </message>
-    <message>
-        <source>Sess&amp;ions</source>
-        <translation>Sitz&amp;ungen</translation>
     </message>
     <message>
         <source>Cannot start: %1</source>
@@ -2786,18 +2774,6 @@ begonnen %4, veröffentlicht %5
         <translation>Formung aus: r geht unverändert durch</translation>
     </message>
     <message>
-        <source>Pole/zero cancellation: a filter, not an impulse sequence</source>
-        <translation>Pol-/Nullstellenkompensation: ein Filter, keine Impulsfolge</translation>
-    </message>
-    <message>
-        <source>&amp;Record</source>
-        <translation>&amp;Aufzeichnen</translation>
-    </message>
-    <message>
-        <source>Record the next run as a session in the library (Ctrl+R)</source>
-        <translation>Den nächsten Lauf als Sitzung in der Bibliothek aufzeichnen (Strg+R)</translation>
-    </message>
-    <message>
         <source>&amp;QFT designer...</source>
         <translation>&amp;QFT-Entwurf...</translation>
     </message>
@@ -2817,12 +2793,131 @@ begonnen %4, veröffentlicht %5
         <translation>&amp;Jeden Lauf aufzeichnen</translation>
     </message>
     <message>
-        <source>Record each run as a session until this is turned off</source>
-        <translation>Jeden Lauf als Sitzung aufzeichnen, bis dies ausgeschaltet wird</translation>
-    </message>
-    <message>
         <source>&amp;Lab library...</source>
         <translation>&amp;Laborbibliothek...</translation>
+    </message>
+    <message>
+        <source>Put the rig in its safe state at once (F12 always; Esc when no drop-down, dialog or editor is open)</source>
+        <translation>Den Prüfstand sofort in seinen sicheren Zustand bringen (F12 immer; Esc, wenn keine Auswahlliste, kein Dialog und kein Editor offen ist)</translation>
+    </message>
+    <message>
+        <source>&amp;Record the next run</source>
+        <translation>&amp;Nächsten Lauf aufzeichnen</translation>
+    </message>
+    <message>
+        <source>Record the next run (that one only) as a session in the library (Ctrl+R)</source>
+        <translation>Den nächsten Lauf (nur diesen) als Sitzung in der Bibliothek aufzeichnen (Strg+R)</translation>
+    </message>
+    <message>
+        <source>Record each run as a session until this is turned off (Ctrl+Shift+R)</source>
+        <translation>Jeden Lauf als Sitzung aufzeichnen, bis dies ausgeschaltet wird (Strg+Umschalt+R)</translation>
+    </message>
+    <message>
+        <source>&amp;Sessions</source>
+        <translation>&amp;Sitzungen</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP</source>
+        <translation>NOT-HALT</translation>
+    </message>
+    <message>
+        <source>rig fault</source>
+        <translation>Prüfstandsfehler</translation>
+    </message>
+    <message>
+        <source>shaper: %1</source>
+        <translation>Shaper: %1</translation>
+    </message>
+    <message>
+        <source>new G, F</source>
+        <translation>neue G, F</translation>
+    </message>
+    <message>
+        <source>● REC</source>
+        <translation>● REC</translation>
+    </message>
+    <message>
+        <source>This run is being recorded into %1</source>
+        <translation>Dieser Lauf wird in %1 aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>○ REC every run</source>
+        <translation>○ REC jeder Lauf</translation>
+    </message>
+    <message>
+        <source>○ REC next run</source>
+        <translation>○ REC nächster Lauf</translation>
+    </message>
+    <message>
+        <source>The next run will be recorded (Sessions menu)</source>
+        <translation>Der nächste Lauf wird aufgezeichnet (Menü Sitzungen)</translation>
+    </message>
+    <message>
+        <source>not recording</source>
+        <translation>keine Aufzeichnung</translation>
+    </message>
+    <message>
+        <source>Sessions &gt; Record the next run (Ctrl+R) or Record every run (Ctrl+Shift+R)</source>
+        <translation>Sitzungen &gt; Nächsten Lauf aufzeichnen (Strg+R) oder Jeden Lauf aufzeichnen (Strg+Umschalt+R)</translation>
+    </message>
+    <message>
+        <source>Estimates reset to A = 1, B = 0 and frozen there: no adaptive tuning until Freeze is cleared</source>
+        <translation>Schätzwerte auf A = 1, B = 0 zurückgesetzt und dort eingefroren: keine adaptive Abstimmung, bis Einfrieren aufgehoben wird</translation>
+    </message>
+    <message>
+        <source>Estimates reset to A = 1, B = 0: they are learnt again from here</source>
+        <translation>Schätzwerte auf A = 1, B = 0 zurückgesetzt: Sie werden von hier an neu gelernt</translation>
+    </message>
+    <message>
+        <source>Shaper designed: %1</source>
+        <translation>Shaper entworfen: %1</translation>
+    </message>
+    <message>
+        <source>Off: r passes unchanged.</source>
+        <translation>Aus: r geht unverändert durch.</translation>
+    </message>
+    <message>
+        <source>Pole/zero: a filter, no impulses</source>
+        <translation>Pol/Nullstelle: ein Filter, keine Impulse</translation>
+    </message>
+    <message>
+        <source>Pole/zero cancellation (seed 000 Eq. 12) for ωn = %1 rad/s, ζ = %2: A = %3, B = %4 s.</source>
+        <translation>Pol-Nullstellen-Kompensation (Vorlage 000, Gl. 12) für ωn = %1 rad/s, ζ = %2: A = %3, B = %4 s.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 on %n mode(s) (ωn = %2 rad/s): %3 impulses over %4 s.</source>
+        <translation>
+            <numerusform>%1 auf %n Mode (ωn = %2 rad/s): %3 Impulse über %4 s.</numerusform>
+            <numerusform>%1 auf %n Moden (ωn = %2 rad/s): %3 Impulse über %4 s.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Shaper OFF: the raw r drives the loop. Ready: %1</source>
+        <translation>Shaper AUS: Das unveränderte r führt den Regelkreis. Bereit: %1</translation>
+    </message>
+    <message>
+        <source>In use: %1</source>
+        <translation>In Betrieb: %1</translation>
+    </message>
+    <message>
+        <source>Refused: the estimate (ωn = %1 rad/s, ζ = %2) cannot be designed for; the last good design stays.</source>
+        <translation>Abgelehnt: Für den Schätzwert (ωn = %1 rad/s, ζ = %2) lässt sich nicht entwerfen; der letzte gute Entwurf bleibt.</translation>
+    </message>
+    <message>
+        <source>Held: the estimate sits at the guard ζ = ζmax = %1 (an almost do-nothing shaper); the last good design stays.</source>
+        <translation>Gehalten: Der Schätzwert liegt an der Schranke ζ = ζmax = %1 (ein fast wirkungsloser Shaper); der letzte gute Entwurf bleibt.</translation>
+    </message>
+    <message>
+        <source>Held: the estimate sits at the guard A = A_min = %1; the last good design stays.</source>
+        <translation>Gehalten: Der Schätzwert liegt an der Schranke A = A_min = %1; der letzte gute Entwurf bleibt.</translation>
+    </message>
+    <message>
+        <source>Frozen: estimates and tuning held (clear Freeze to adapt again).</source>
+        <translation>Eingefroren: Schätzwerte und Abstimmung gehalten (Einfrieren aufheben, um wieder zu adaptieren).</translation>
+    </message>
+    <message>
+        <source>Mode 1 follows the estimate (adaptive).</source>
+        <translation>Mode 1 folgt dem Schätzwert (adaptiv).</translation>
     </message>
     <message>
         <source>&amp;Robustness...</source>
@@ -2939,10 +3034,6 @@ begonnen %4, veröffentlicht %5
         <translation>Schrittwe&amp;ite:</translation>
     </message>
     <message>
-        <source>&amp;Program:</source>
-        <translation>Pro&amp;gramm:</translation>
-    </message>
-    <message>
         <source>rad</source>
         <translation>rad</translation>
     </message>
@@ -2961,6 +3052,26 @@ begonnen %4, veröffentlicht %5
     <message>
         <source>No set points given: write time:value pairs, e.g. 0:0, 2:0.5.</source>
         <translation>Keine Sollpunkte angegeben: Paare Zeit:Wert schreiben, z. B. 0:0, 2:0.5.</translation>
+    </message>
+    <message>
+        <source>0 ↔ A</source>
+        <translation>0 ↔ A</translation>
+    </message>
+    <message>
+        <source>−A ↔ +A</source>
+        <translation>−A ↔ +A</translation>
+    </message>
+    <message>
+        <source>Levels:</source>
+        <translation>Stufen:</translation>
+    </message>
+    <message>
+        <source>Program changed: it takes effect at the next Start (Shift+F5, then F5).</source>
+        <translation>Programm geändert: Es gilt ab dem nächsten Start (Umschalt+F5, dann F5).</translation>
+    </message>
+    <message>
+        <source>Pro&amp;gram:</source>
+        <translation>Pro&amp;gramm:</translation>
     </message>
 </context>
 <context>
@@ -3165,16 +3276,8 @@ begonnen %4, veröffentlicht %5
         <translation>&amp;Verbinden</translation>
     </message>
     <message>
-        <source>&amp;Start</source>
-        <translation>&amp;Starten</translation>
-    </message>
-    <message>
         <source>St&amp;op</source>
         <translation>St&amp;oppen</translation>
-    </message>
-    <message>
-        <source>Ri&amp;g:</source>
-        <translation>P&amp;rüfstand:</translation>
     </message>
     <message>
         <source>Choose a rig and connect.</source>
@@ -3197,20 +3300,12 @@ begonnen %4, veröffentlicht %5
         <translation>NOT-HALT: Prüfstand im sicheren Zustand</translation>
     </message>
     <message>
-        <source>Rig fault: rig in its safe state</source>
-        <translation>Prüfstandsfehler: Prüfstand im sicheren Zustand</translation>
-    </message>
-    <message>
         <source>Rig on a serial port</source>
         <translation>Prüfstand an einer seriellen Schnittstelle</translation>
     </message>
     <message>
         <source>The serial port of the rig, or a device path to type, such as the one posicast-rigd prints.</source>
         <translation>Die serielle Schnittstelle des Prüfstands oder ein einzugebender Gerätepfad, etwa der, den posicast-rigd ausgibt.</translation>
-    </message>
-    <message>
-        <source>&amp;Refresh</source>
-        <translation>&amp;Aktualisieren</translation>
     </message>
     <message>
         <source>List the serial ports again</source>
@@ -3226,7 +3321,7 @@ begonnen %4, veröffentlicht %5
     </message>
     <message>
         <source>&amp;Port:</source>
-        <translation>&amp;Port:</translation>
+        <translation>S&amp;chnittstelle:</translation>
     </message>
     <message>
         <source>&amp;Baud rate:</source>
@@ -3251,6 +3346,34 @@ begonnen %4, veröffentlicht %5
     <message>
         <source>Link lost: the rig does not answer</source>
         <translation>Verbindung verloren: Der Prüfstand antwortet nicht</translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation>Aktualisieren</translation>
+    </message>
+    <message>
+        <source>Connect the chosen rig (Ctrl+K)</source>
+        <translation>Den gewählten Prüfstand verbinden (Strg+K)</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Starten</translation>
+    </message>
+    <message>
+        <source>Start a run from where the rig stands (F5)</source>
+        <translation>Einen Lauf von der Stelle starten, an der der Prüfstand steht (F5)</translation>
+    </message>
+    <message>
+        <source>Stop the run; the rig is told to stop (Shift+F5)</source>
+        <translation>Den Lauf beenden; der Prüfstand erhält den Stopp-Befehl (Umschalt+F5)</translation>
+    </message>
+    <message>
+        <source>R&amp;ig:</source>
+        <translation>P&amp;rüfstand:</translation>
+    </message>
+    <message>
+        <source>Rig fault: the run was stopped</source>
+        <translation>Prüfstandsfehler: Der Lauf wurde beendet</translation>
     </message>
 </context>
 <context>
@@ -3408,7 +3531,7 @@ begonnen %4, veröffentlicht %5
     </message>
     <message>
         <source>Search name, rig, notes, tags</source>
-        <translation>Name, Versuchsstand, Notizen, Schlagwörter durchsuchen</translation>
+        <translation>Name, Prüfstand, Notizen, Schlagwörter durchsuchen</translation>
     </message>
     <message>
         <source>Name</source>
@@ -3697,15 +3820,11 @@ Experiment %7</translation>
     </message>
     <message>
         <source>Estimate A and B online and retune the shaper from them (seed 000)</source>
-        <translation>A und B online schätzen und den Shaper daraus nachstellen (Seed 000)</translation>
+        <translation>A und B online schätzen und den Shaper daraus nachstellen (Vorlage 000)</translation>
     </message>
     <message>
         <source>Fr&amp;eeze</source>
         <translation>&amp;Einfrieren</translation>
-    </message>
-    <message>
-        <source>Keep estimating but hold the shaper&apos;s tuning</source>
-        <translation>Weiter schätzen, aber die Einstellung des Shapers halten</translation>
     </message>
     <message>
         <source>Reset estimates</source>
@@ -3717,11 +3836,11 @@ Experiment %7</translation>
     </message>
     <message>
         <source>Adaptation waits this long after the start of a run (seed 000 Fig. 7 used 2 s); Postpone pauses it for as long now.</source>
-        <translation>Die Adaption wartet so lange nach dem Start eines Laufs (Seed 000 Abb. 7: 2 s); Aufschieben pausiert sie jetzt so lange.</translation>
+        <translation>Die Adaption wartet so lange nach dem Start eines Laufs (Vorlage 000 Abb. 7: 2 s); Aufschieben pausiert sie jetzt so lange.</translation>
     </message>
     <message>
         <source>Postpo&amp;ne</source>
-        <translation>Aufschie&amp;ben</translation>
+        <translation>A&amp;ufschieben</translation>
     </message>
     <message>
         <source>Estimates</source>
@@ -3753,7 +3872,7 @@ Experiment %7</translation>
     </message>
     <message>
         <source>A = ωm²/ωn² (seed 000 Eq. 13)</source>
-        <translation>A = ωm²/ωn² (Seed 000 Gl. 13)</translation>
+        <translation>A = ωm²/ωn² (Vorlage 000 Gl. 13)</translation>
     </message>
     <message>
         <source>B = 2(ζωn − ζm ωm)/ωn² [s]</source>
@@ -3769,7 +3888,7 @@ Experiment %7</translation>
     </message>
     <message>
         <source>Delay T = π/ωd [s] (seed 000 Eq. 18)</source>
-        <translation>Verzögerung T = π/ωd [s] (Seed 000 Gl. 18)</translation>
+        <translation>Verzögerung T = π/ωd [s] (Vorlage 000 Gl. 18)</translation>
     </message>
     <message>
         <source>K1 = 1/(1+K)</source>
@@ -3858,13 +3977,49 @@ Experiment %7</translation>
     <message numerus="yes">
         <source>Impulse sequence (%n impulses)</source>
         <translation>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+            <numerusform>Impulsfolge (%n Impuls)</numerusform>
+            <numerusform>Impulsfolge (%n Impulse)</numerusform>
         </translation>
     </message>
     <message>
-        <source>Sensitivity (designed for ωn = %1 rad/s)</source>
-        <translation>Empfindlichkeit (entworfen für ωn = %1 rad/s)</translation>
+        <source>Hold the estimates and the shaper&apos;s tuning where they are (RLS stops)</source>
+        <translation>Schätzwerte und Abstimmung des Shapers festhalten (RLS hält an)</translation>
+    </message>
+    <message>
+        <source>Estimates back to A = 1, B = 0 (no shaping until they are learnt again; while frozen, the shaper stays untuned until Freeze is cleared)</source>
+        <translation>Schätzwerte zurück auf A = 1, B = 0 (keine Formung, bis sie neu gelernt sind; eingefroren bleibt der Shaper unabgestimmt, bis Einfrieren aufgehoben wird)</translation>
+    </message>
+    <message>
+        <source>Adapt after:</source>
+        <translation>Adaption nach:</translation>
+    </message>
+    <message>
+        <source>Pause adaptation now for the time on the left</source>
+        <translation>Die Adaption jetzt für die links eingestellte Zeit anhalten</translation>
+    </message>
+    <message>
+        <source>estimate</source>
+        <translation>Schätzwert</translation>
+    </message>
+    <message>
+        <source>modes</source>
+        <translation>Moden</translation>
+    </message>
+    <message>
+        <source>f [Hz]</source>
+        <translation>f [Hz]</translation>
+    </message>
+    <message>
+        <source>No run yet.</source>
+        <translation>Noch kein Lauf.</translation>
+    </message>
+    <message>
+        <source>V = %1 %</source>
+        <translation>V = %1 %</translation>
+    </message>
+    <message>
+        <source>Residual vibration of the shaper in use</source>
+        <translation>Restschwingung des Shapers in Betrieb</translation>
     </message>
     <message>
         <source>Robustness...</source>
@@ -4133,8 +4288,8 @@ Experiment %7</translation>
     <message numerus="yes">
         <source>%1: %2 Hz, %n mode(s) below 100 rad/s</source>
         <translation>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+            <numerusform>%1: %2 Hz, %n Mode unter 100 rad/s</numerusform>
+            <numerusform>%1: %2 Hz, %n Moden unter 100 rad/s</numerusform>
         </translation>
     </message>
     <message>
@@ -4210,14 +4365,6 @@ Experiment %7</translation>
         <translation>Adaption fortgesetzt</translation>
     </message>
     <message>
-        <source>Rig fault: %1. Stop the run and check the rig; Start connects to it again.</source>
-        <translation>Prüfstandsfehler: %1. Beenden Sie den Lauf und prüfen Sie den Prüfstand; Starten verbindet ihn neu.</translation>
-    </message>
-    <message>
-        <source>The rig reported a fault and holds its safe command. Stop the run and check the rig.</source>
-        <translation>Der Prüfstand hat einen Fehler gemeldet und hält seinen sicheren Stellwert. Lauf stoppen und Prüfstand prüfen.</translation>
-    </message>
-    <message>
         <source>Recording stopped: %1. What was written is kept.</source>
         <translation>Aufzeichnung beendet: %1. Was geschrieben wurde, bleibt erhalten.</translation>
     </message>
@@ -4228,6 +4375,38 @@ Experiment %7</translation>
     <message>
         <source>Recorded session %1 (%2 frames) in %3</source>
         <translation>Sitzung %1 aufgezeichnet (%2 Frames) in %3</translation>
+    </message>
+    <message>
+        <source>The run was stopped by a rig fault at t = %1 s.</source>
+        <translation>Der Lauf wurde bei t = %1 s durch einen Prüfstandsfehler beendet.</translation>
+    </message>
+    <message>
+        <source>%1 holds its safe state. Start connects to it again.</source>
+        <translation>%1 hält seinen sicheren Zustand. Start verbindet erneut.</translation>
+    </message>
+    <message>
+        <source>Press Start (F5) to run again.</source>
+        <translation>Start (F5) drücken, um erneut zu laufen.</translation>
+    </message>
+    <message>
+        <source>new G, F</source>
+        <translation>neue G, F</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP</source>
+        <translation>NOT-HALT</translation>
+    </message>
+    <message>
+        <source>rig fault</source>
+        <translation>Prüfstandsfehler</translation>
+    </message>
+    <message>
+        <source>Rig fault: %1. The run was stopped; Start connects to the rig again.</source>
+        <translation>Prüfstandsfehler: %1. Der Lauf wurde beendet; Start verbindet erneut mit dem Prüfstand.</translation>
+    </message>
+    <message>
+        <source>The rig reported a fault and holds its safe command. The run was stopped.</source>
+        <translation>Der Prüfstand meldete einen Fehler und hält seinen sicheren Stellwert. Der Lauf wurde beendet.</translation>
     </message>
 </context>
 <context>
@@ -4443,7 +4622,7 @@ Experiment %7</translation>
     </message>
     <message>
         <source>Pendulum (seed 001)</source>
-        <translation>Pendel (Seed 001)</translation>
+        <translation>Pendel (Vorlage 001)</translation>
     </message>
     <message>
         <source>Undo</source>

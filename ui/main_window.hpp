@@ -15,6 +15,7 @@
 #include <vector>
 
 class QAction;
+class QLabel;
 class QMenu;
 
 namespace posicast::qft {
@@ -31,6 +32,7 @@ class QftDesignerWindow;
 class LivePlots;
 class MessageBanner;
 class ReferenceDock;
+class SessionBrowser;
 class ShapingDock;
 class StatsDock;
 
@@ -55,6 +57,8 @@ public:
     StatsDock* statsDock() const { return m_statsDock; }
     MessageBanner* banner() const { return m_banner; }
     qft::QftDesignerWindow* qftDesigner() const;
+    SessionBrowser* sessionBrowser() const;   // the one browser window, while open
+    QLabel* recordingIndicator() const { return m_recIndicator; }
     // The session library the Record action writes to and Sessions > Browse opens (the application-data
     // folder unless set); tests point it elsewhere.
     void setSessionLibrary(const QString& path) { m_workbench->setSessionLibrary(path); }
@@ -95,8 +99,13 @@ private:
     bool post(const engine::Command& command) { return m_workbench->post(command); }
     void sendShaperDesign();
     void showShaperDesign(const engine::Command& setShaper);
+    void updateInUse();
     void showConnectedRig();
     void showRunStart();
+    void showRunEnd();
+    void markEvent(std::uint64_t tick, Workbench::RunEvent kind, const QString& text);
+    void showRecordingState();
+    void showDelayedInputPlot();
     void showFrames(const std::vector<engine::Frame>& frames);
     void showWorkbenchState(Workbench::State state, const QString& detail);
     void updateAdaptiveDisplay();
@@ -105,10 +114,14 @@ private:
 
     Workbench* m_workbench = nullptr;
     QPointer<qft::QftDesignerWindow> m_qftDesigner;
+    QPointer<SessionBrowser> m_sessionBrowser;
     QPointer<RobustnessWindow> m_robustness;
     int m_batchesShown = 0;
     double m_displayedDesignFrequency = 0.0;   // [rad/s] mode the shown impulse sequence was designed for
     double m_displayedDesignDamping = 0.0;
+    engine::Command m_shownDesign;   // the SetShaper the Shaping dock shows
+    engine::Command m_sentDesign;    // the last SetShaper the worker was given (what adaptive off returns to)
+    QString m_designText;            // that design in words
 
     // Widgets
     LivePlots* m_plots = nullptr;
@@ -126,6 +139,7 @@ private:
     QAction* m_actRecord = nullptr;
     QAction* m_actRecordEvery = nullptr;
     QAction* m_actLive = nullptr;
+    QLabel* m_recIndicator = nullptr;
     QByteArray m_defaultState;   // the layout as built, for View > Reset layout
 };
 

@@ -30,10 +30,12 @@ void accumulateMinMax(std::span<const std::uint64_t> ticks, std::span<const doub
             column = offset * width / span;
             columnEnd = endOf(column);
         }
-        const double v = values[static_cast<std::size_t>(it - firstTick)];
-        if (!std::isfinite(v))
-            continue;
         PixelColumn& c = columns[static_cast<std::size_t>(column)];
+        const double v = values[static_cast<std::size_t>(it - firstTick)];
+        if (!std::isfinite(v)) {
+            ++c.skipped;
+            continue;
+        }
         if (c.count == 0)
             c.first = v;
         c.last = v;

@@ -364,13 +364,24 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
             else
                 m_polyline.emplace_back(x, y);
         };
+        const auto flush = [&] {   // a gap (no measurement): what was gathered is drawn, a new line starts
+            if (m_polyline.size() > 1)
+                painter.drawPolyline(m_polyline.data(), static_cast<int>(m_polyline.size()));
+            m_pointsDrawn += m_polyline.size();
+            m_polyline.clear();
+        };
         for (std::size_t p = 0; p < width; ++p) {
             const PixelColumn& c = m_columns[s][p];
-            if (c.count == 0)
+            if (c.count == 0) {
+                if (c.skipped > 0 && !m_polyline.empty())
+                    flush();
                 continue;
+            }
             const double px = area.left() + (static_cast<double>(p) + 0.5) * columnWidth;
             if (c.count == 1 || (c.max - c.min) * yScale < 0.5) {
                 push(px, yOf(c.last));
+                if (c.skipped > 0)
+                    flush();
                 continue;
             }
             // Down to the minimum and up to the maximum in the order that makes the shortest path.
@@ -379,9 +390,10 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
             push(px, yOf(fallingFirst ? c.max : c.min));
             push(px, yOf(fallingFirst ? c.min : c.max));
             push(px, yOf(c.last));
+            if (c.skipped > 0)
+                flush();
         }
-        painter.drawPolyline(m_polyline.data(), static_cast<int>(m_polyline.size()));
-        m_pointsDrawn += m_polyline.size();
+        flush();
     }
 
     // Event markers: a dotted line each, in the event's colour.
