@@ -9,25 +9,6 @@
     </message>
 </context>
 <context>
-    <name>ident</name>
-    <message>
-        <source>--excitation: &apos;%1&apos; is not sweep, multisine or pulses</source>
-        <translation>--excitation: &apos;%1&apos; ist weder sweep noch multisine noch pulses</translation>
-    </message>
-    <message>
-        <source>--from %1 --to %2: the band must satisfy 0 &lt;= from &lt; to [Hz]</source>
-        <translation>--from %1 --to %2: für das Band muss 0 &lt;= from &lt; to gelten [Hz]</translation>
-    </message>
-    <message>
-        <source>--max-modes %1: must be in [1, 20]</source>
-        <translation>--max-modes %1: muss in [1, 20] liegen</translation>
-    </message>
-    <message>
-        <source>cannot identify: %1</source>
-        <translation>Identifikation nicht möglich: %1</translation>
-    </message>
-</context>
-<context>
     <name>posicast::app</name>
     <message>
         <source>%1: --lang needs a language code, e.g. --lang de</source>
@@ -2930,6 +2911,10 @@ begonnen %4, veröffentlicht %5
     <message>
         <source>Applied: the rig runs the new G and F (from the next tick).</source>
         <translation>Angewendet: der Prüfstand läuft mit dem neuen G und F (ab dem nächsten Takt).</translation>
+    </message>
+    <message>
+        <source>Fixed design (adaptive off).</source>
+        <translation>Feste Auslegung (nicht adaptiv).</translation>
     </message>
 </context>
 <context>
