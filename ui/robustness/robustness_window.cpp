@@ -24,6 +24,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 namespace posicast::ui {
 
@@ -47,6 +48,15 @@ QValueAxis* axis(QChart* chart, Qt::Alignment where, const QString& title)
     a->setTitleText(title);
     chart->addAxis(a, where);
     return a;
+}
+
+// One colour per shaper, the same on every tab; ten that stay apart from their neighbours and read on
+// white (Tableau 10 with its yellow replaced by olive): the chart's own theme repeats after five.
+QPen shaperPen(std::size_t index)
+{
+    static constexpr QRgb kColours[] = {0x4e79a7, 0xf28e2b, 0xe15759, 0x76b7b2, 0x59a14f,
+                                        0xbcbd22, 0xb07aa1, 0xff9da7, 0x9c755f, 0x3b3b3b};
+    return QPen(QColor::fromRgb(kColours[index % std::size(kColours)]), 2.0);
 }
 
 void attach(QChart* chart, QAbstractSeries* s)
@@ -170,6 +180,9 @@ RobustnessWindow::RobustnessWindow(QWidget* parent)
     m_histogramView->setRenderHint(QPainter::Antialiasing);
     m_sensitivity->setTitle(tr("Sensitivity on the first mode, the family's spread shaded"));
     m_histogram->setTitle(tr("Residual vibration over the samples"));
+    // Ten shapers do not fit in a row above the plot: their names would be cut.
+    m_sensitivity->legend()->setAlignment(Qt::AlignRight);
+    m_histogram->legend()->setAlignment(Qt::AlignRight);
     auto* mapPage = new QWidget(this);
     auto* mapLayout = new QVBoxLayout(mapPage);
     auto* mapRow = new QHBoxLayout;
@@ -284,8 +297,10 @@ void RobustnessWindow::showSensitivity()
     tolerance->append(to, m_tolerance->value());
     tolerance->setPen(QPen(Qt::black, 1, Qt::DashLine));
     attach(m_sensitivity, tolerance);
-    for (const study::ShaperOutcome& o : r.shapers) {
+    for (std::size_t i = 0; i < r.shapers.size(); ++i) {
+        const study::ShaperOutcome& o = r.shapers[i];
         auto* curve = new QLineSeries;
+        curve->setPen(shaperPen(i));
         curve->setName(tr("%1 (%2 s)").arg(QString::fromStdString(o.title)).arg(o.sequence.duration(), 0, 'f', 2));
         for (int i = 0; i < kCurvePoints; ++i) {
             const double w = from + (to - from) * i / (kCurvePoints - 1);
@@ -309,12 +324,14 @@ void RobustnessWindow::showHistograms()
     QValueAxis* y = axis(m_histogram, Qt::AlignLeft, tr("samples"));
     x->setRange(0.0, 100.0 * top);
     double highest = 1.0;
-    for (const study::ShaperOutcome& o : r.shapers) {
+    for (std::size_t i = 0; i < r.shapers.size(); ++i) {
+        const study::ShaperOutcome& o = r.shapers[i];
         std::vector<int> counts(kHistogramBins, 0);
         for (double v : o.residualVibration)
             if (std::isfinite(v))
                 ++counts[static_cast<std::size_t>(std::min(kHistogramBins - 1, static_cast<int>(v / top * kHistogramBins)))];
         auto* steps = new QLineSeries;
+        steps->setPen(shaperPen(i));
         steps->setName(tr("%1: median %2 %, p95 %3 %").arg(QString::fromStdString(o.title))
                            .arg(100 * o.vibration.median, 0, 'f', 2).arg(100 * o.vibration.p95, 0, 'f', 2));
         for (int b = 0; b < kHistogramBins; ++b) {
