@@ -4524,10 +4524,6 @@ Experiment %7</translation>
         <translation>k</translation>
     </message>
     <message>
-        <source>omega [rad/s]</source>
-        <translation>omega [rad/s]</translation>
-    </message>
-    <message>
         <source>omega2 [rad/s]</source>
         <translation>omega2 [rad/s]</translation>
     </message>
@@ -4543,6 +4539,10 @@ Experiment %7</translation>
         <source>Edit %1 of %2 %3</source>
         <translation>%1 von %2 %3 bearbeiten</translation>
     </message>
+    <message>
+        <source>ω [rad/s]</source>
+        <translation>ω [rad/s]</translation>
+    </message>
 </context>
 <context>
     <name>posicast::ui::qft::NicholsChart</name>
@@ -4555,12 +4555,12 @@ Experiment %7</translation>
         <translation>Verstärkung des offenen Kreises [dB]</translation>
     </message>
     <message>
-        <source>omega [rad/s]</source>
-        <translation>omega [rad/s]</translation>
-    </message>
-    <message>
         <source>(none)</source>
         <translation>(keine)</translation>
+    </message>
+    <message>
+        <source>ω [rad/s]</source>
+        <translation>ω [rad/s]</translation>
     </message>
 </context>
 <context>
@@ -4623,7 +4623,7 @@ Experiment %7</translation>
     </message>
     <message>
         <source>Templates</source>
-        <translation>Templates</translation>
+        <translation>Schablonen</translation>
     </message>
     <message>
         <source>Apply to rig</source>

@@ -242,7 +242,7 @@ QVariant ElementTableModel::headerData(int section, Qt::Orientation orientation,
     switch (section) {
     case Kind: return tr("Element");
     case Gain: return tr("k");
-    case Omega: return tr("omega [rad/s]");
+    case Omega: return tr("\u03c9 [rad/s]");
     case Omega2: return tr("omega2 [rad/s]");
     case Zeta: return tr("zeta");
     case Zeta2: return tr("zeta2");

@@ -354,7 +354,7 @@ void NicholsChart::drawLegend(QPainter& p) const
 {
     const QRectF r = plotRect();
     p.setPen(Qt::black);
-    p.drawText(QPointF(r.right() + 12, r.top() + 14), tr("omega [rad/s]"));
+    p.drawText(QPointF(r.right() + 12, r.top() + 14), tr("\u03c9 [rad/s]"));
     for (std::size_t i = 0; i < m_bounds.size(); ++i) {
         const QRectF box = legendRect(i);
         const QColor c = frequencyColour(i);
