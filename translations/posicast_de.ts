@@ -2,13 +2,6 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
-    <name>QChart</name>
-    <message>
-        <source>t [s]</source>
-        <translation>t [s]</translation>
-    </message>
-</context>
-<context>
     <name>control</name>
     <message>
         <source>--model: &apos;%1&apos; is not WM,ZM (e.g. 12,1)</source>
@@ -154,7 +147,7 @@ Befehle:
     </message>
     <message>
         <source>Estimate of A = wm^2/wn^2 (seed 000 Eq. 13).</source>
-        <translation>Schätzwert von A = wm^2/wn^2 (Seed 000, Gl. 13).</translation>
+        <translation>Schätzwert von A = wm^2/wn^2 (Vorlage 000, Gl. 13).</translation>
     </message>
     <message>
         <source>Estimate of B = 2 (zeta wn - zeta_m wm)/wn^2 [s].</source>
@@ -174,7 +167,7 @@ Befehle:
     </message>
     <message>
         <source>From an estimate (A, B) to the mode (wn, zeta) and the delayed-input shaper (T, K1, K2), seed 000 Eq. 17-18.</source>
-        <translation>Vom Schätzwert (A, B) zur Eigenform (wn, zeta) und zum Shaper mit verzögertem Eingang (T, K1, K2), Seed 000, Gl. 17-18.</translation>
+        <translation>Vom Schätzwert (A, B) zur Eigenform (wn, zeta) und zum Shaper mit verzögertem Eingang (T, K1, K2), Vorlage 000, Gl. 17-18.</translation>
     </message>
     <message>
         <source>--A and --B are required</source>
@@ -210,7 +203,7 @@ Befehle:
     </message>
     <message>
         <source>Map an estimate (A, B) to wn, zeta, T, K1, K2 (seed 000 Eq. 17-18).</source>
-        <translation>Einen Schätzwert (A, B) auf wn, zeta, T, K1, K2 abbilden (Seed 000, Gl. 17-18).</translation>
+        <translation>Einen Schätzwert (A, B) auf wn, zeta, T, K1, K2 abbilden (Vorlage 000, Gl. 17-18).</translation>
     </message>
     <message>
         <source>  residual vibration of the sampled taps on mode %1: %2 %</source>
@@ -506,7 +499,7 @@ Befehle:
     </message>
     <message>
         <source>list: only sessions whose name, rig, notes or a tag contain TEXT.</source>
-        <translation>list: nur Sitzungen, deren Name, Versuchsstand, Notizen oder ein Schlagwort TEXT enthalten.</translation>
+        <translation>list: nur Sitzungen, deren Name, Prüfstand, Notizen oder ein Schlagwort TEXT enthalten.</translation>
     </message>
     <message>
         <source>TEXT</source>
@@ -538,7 +531,7 @@ Befehle:
     </message>
     <message>
         <source>  rig %1 %2, %3 Hz, %4 frames, %5 s</source>
-        <translation>  Versuchsstand %1 %2, %3 Hz, %4 Frames, %5 s</translation>
+        <translation>  Prüfstand %1 %2, %3 Hz, %4 Frames, %5 s</translation>
     </message>
     <message>
         <source>  signals:</source>
@@ -1244,6 +1237,274 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <source>%1 with these options: %2</source>
         <translation>%1 mit diesen Optionen: %2</translation>
     </message>
+    <message>
+        <source>Rig file or built-in name (pendulum, arm).</source>
+        <translation>Prüfstandsdatei oder eingebauter Name (pendulum, arm).</translation>
+    </message>
+    <message>
+        <source>A shaper to study, METHOD[:MODES] (%1; MODES: the first nominal modes it is designed for, default 1; repeatable; default zv, zvd, ei, si and zvd on all modes).</source>
+        <translation>Ein zu untersuchender Shaper, METHODE[:MODEN] (%1; MODEN: die ersten nominalen Moden, für die er entworfen wird, Vorgabe 1; wiederholbar; Vorgabe zv, zvd, ei, si und zvd auf allen Moden).</translation>
+    </message>
+    <message>
+        <source>Samples of the family (default 200).</source>
+        <translation>Stichproben der Familie (Vorgabe 200).</translation>
+    </message>
+    <message>
+        <source>Seed of the Latin hypercube (default 1).</source>
+        <translation>Startwert des Latin Hypercube (Vorgabe 1).</translation>
+    </message>
+    <message>
+        <source>Tolerable residual vibration V_tol of the recommendation and of SI (default 0.05).</source>
+        <translation>Tolerierbare Restschwingung V_tol der Empfehlung und des SI (Vorgabe 0,05).</translation>
+    </message>
+    <message>
+        <source>Residual vibration: the largest over each sample&apos;s first K closed-loop modes (default 1).</source>
+        <translation>Restschwingung: die größte über die ersten K Moden des geschlossenen Kreises jeder Stichprobe (Vorgabe 1).</translation>
+    </message>
+    <message>
+        <source>Also run the experiment on every sample (full nonlinear model).</source>
+        <translation>Zusätzlich das Experiment auf jeder Stichprobe ausführen (volles nichtlineares Modell).</translation>
+    </message>
+    <message>
+        <source>Experiment file or built-in name for --nonlinear (default: pendulum-square-zvd on the pendulum, arm-adaptive-zv on the arm).</source>
+        <translation>Experimentdatei oder eingebauter Name für --nonlinear (Vorgabe: pendulum-square-zvd beim Pendel, arm-adaptive-zv beim Arm).</translation>
+    </message>
+    <message>
+        <source>Threads (default: every core).</source>
+        <translation>Threads (Vorgabe: alle Kerne).</translation>
+    </message>
+    <message>
+        <source>Monte-Carlo over the rig&apos;s uncertain parameters: how each shaper holds up over the family.</source>
+        <translation>Monte-Carlo über die unsicheren Parameter des Prüfstands: wie sich jeder Shaper über die Familie hält.</translation>
+    </message>
+    <message>
+        <source>--experiment names the run of --nonlinear; give --nonlinear too</source>
+        <translation>--experiment benennt den Lauf von --nonlinear; auch --nonlinear angeben</translation>
+    </message>
+    <message>
+        <source>%1: %2 samples (Latin hypercube, seed %3) on %4 threads over:</source>
+        <translation>%1: %2 Stichproben (Latin Hypercube, Startwert %3) auf %4 Threads über:</translation>
+    </message>
+    <message>
+        <source>Closed-loop modes (nominal; median, range over the family):</source>
+        <translation>Moden des geschlossenen Kreises (nominal; Median, Bereich über die Familie):</translation>
+    </message>
+    <message>
+        <source>  mode %1: ωn %2 rad/s (%3, %4 .. %5), ζ %6 (%7, %8 .. %9)</source>
+        <translation>  Mode %1: ωn %2 rad/s (%3, %4 .. %5), ζ %6 (%7, %8 .. %9)</translation>
+    </message>
+    <message>
+        <source>Residual vibration over the first %1 mode(s) [%]; settling time (3 %) of the run [s]:</source>
+        <translation>Restschwingung über die ersten %1 Mode(n) [%]; Einschwingzeit (3 %) des Laufs [s]:</translation>
+    </message>
+    <message>
+        <source>shaper</source>
+        <translation>Shaper</translation>
+    </message>
+    <message>
+        <source>duration [s]</source>
+        <translation>Dauer [s]</translation>
+    </message>
+    <message>
+        <source>V median</source>
+        <translation>V Median</translation>
+    </message>
+    <message>
+        <source>V p95</source>
+        <translation>V p95</translation>
+    </message>
+    <message>
+        <source>V worst</source>
+        <translation>V schlechtest</translation>
+    </message>
+    <message>
+        <source>Ts median</source>
+        <translation>Ts Median</translation>
+    </message>
+    <message>
+        <source>Ts p95</source>
+        <translation>Ts p95</translation>
+    </message>
+    <message>
+        <source>Ts worst</source>
+        <translation>Ts schlechtest</translation>
+    </message>
+    <message>
+        <source>  %1: worst residual vibration at %2</source>
+        <translation>  %1: größte Restschwingung bei %2</translation>
+    </message>
+    <message>
+        <source>Recommended: %1, the shortest shaper whose p95 residual vibration (%2 %) stays under %3 %; it delays the reference by %4 s.</source>
+        <translation>Empfohlen: %1, der kürzeste Shaper, dessen p95-Restschwingung (%2 %) unter %3 % bleibt; er verzögert die Führungsgröße um %4 s.</translation>
+    </message>
+    <message>
+        <source>No shaper studied keeps the p95 residual vibration under %1 %; try si or a wider V_tol.</source>
+        <translation>Kein untersuchter Shaper hält die p95-Restschwingung unter %1 %; si oder ein größeres V_tol versuchen.</translation>
+    </message>
+    <message>
+        <source>Monte-Carlo over the rig&apos;s uncertain parameters: shapers over the family, and the shortest that holds.</source>
+        <translation>Monte-Carlo über die unsicheren Parameter des Prüfstands: Shaper über die Familie und der kürzeste, der hält.</translation>
+    </message>
+    <message>
+        <source>  band %1: ω = %2 to %3 rad/s, ζ = %4 to %5, worst residual vibration %6 %</source>
+        <translation>  Band %1: ω = %2 bis %3 rad/s, ζ = %4 bis %5, größte Restschwingung %6 %</translation>
+    </message>
+    <message>
+        <source>  insensitivity I = %1 (band ωn ± %2 %)</source>
+        <translation>  Unempfindlichkeit I = %1 (Band ωn ± %2 %)</translation>
+    </message>
+    <message>
+        <source>--method: &apos;%1&apos; is not METHOD[:MODES] (e.g. zvd or zvd:3)</source>
+        <translation>--method: &apos;%1&apos; ist nicht METHODE[:MODEN] (z. B. zvd oder zvd:3)</translation>
+    </message>
+    <message>
+        <source>--excitation: &apos;%1&apos; is not sweep, multisine or pulses</source>
+        <translation>--excitation: &apos;%1&apos; ist weder sweep noch multisine noch pulses</translation>
+    </message>
+    <message>
+        <source>sweep (default), multisine or pulses.</source>
+        <translation>sweep (Vorgabe), multisine oder pulses.</translation>
+    </message>
+    <message>
+        <source>KIND</source>
+        <translation>ART</translation>
+    </message>
+    <message>
+        <source>Lower end of the band [Hz] (default 0.2).</source>
+        <translation>Untere Grenze des Bands [Hz] (Vorgabe 0,2).</translation>
+    </message>
+    <message>
+        <source>Upper end of the band [Hz] (default 50).</source>
+        <translation>Obere Grenze des Bands [Hz] (Vorgabe 50).</translation>
+    </message>
+    <message>
+        <source>Length of the excitation [s] (default 60).</source>
+        <translation>Dauer der Anregung [s] (Vorgabe 60).</translation>
+    </message>
+    <message>
+        <source>Peak of the excitation about zero [reference unit] (default 0.1).</source>
+        <translation>Scheitelwert der Anregung um null [Einheit der Führungsgröße] (Vorgabe 0,1).</translation>
+    </message>
+    <message>
+        <source>A</source>
+        <translation>A</translation>
+    </message>
+    <message>
+        <source>The most modes the fit tries (default 6).</source>
+        <translation>Höchstzahl der Moden, die die Anpassung versucht (Vorgabe 6).</translation>
+    </message>
+    <message>
+        <source>Excite a rig over a band, identify its modes (with uncertainties) and rank the shapers for it.</source>
+        <translation>Einen Prüfstand über ein Band anregen, seine Moden (mit Unsicherheiten) identifizieren und die Former dafür reihen.</translation>
+    </message>
+    <message>
+        <source>excitation: %1</source>
+        <translation>Anregung: %1</translation>
+    </message>
+    <message>
+        <source>Rig %1: %2 excitation, %3 to %4 Hz, %5 s, amplitude %6; reference r to acceleration acc</source>
+        <translation>Prüfstand %1: Anregung %2, %3 bis %4 Hz, %5 s, Amplitude %6; Führungsgröße r auf Beschleunigung acc</translation>
+    </message>
+    <message>
+        <source>Excite a rig, identify its modes and rank the shapers for it.</source>
+        <translation>Einen Prüfstand anregen, seine Moden identifizieren und die Former dafür reihen.</translation>
+    </message>
+    <message>
+        <source>session %1 has no signal &apos;%2&apos;</source>
+        <translation>Sitzung %1 hat kein Signal &apos;%2&apos;</translation>
+    </message>
+    <message>
+        <source>session %1</source>
+        <translation>Sitzung %1</translation>
+    </message>
+    <message>
+        <source>%1: cannot be read (%2)</source>
+        <translation>%1: nicht lesbar (%2)</translation>
+    </message>
+    <message>
+        <source>%1: no column &apos;%2&apos;</source>
+        <translation>%1: keine Spalte &apos;%2&apos;</translation>
+    </message>
+    <message>
+        <source>%1: no time column (t or time [s]); give the sample rate with --rate</source>
+        <translation>%1: keine Zeitspalte (t oder time [s]); geben Sie die Abtastrate mit --rate an</translation>
+    </message>
+    <message>
+        <source>%1: line %2, column %3: not a number</source>
+        <translation>%1: Zeile %2, Spalte %3: keine Zahl</translation>
+    </message>
+    <message>
+        <source>%1: the time column does not increase</source>
+        <translation>%1: die Zeitspalte steigt nicht an</translation>
+    </message>
+    <message>
+        <source>A recorded session.</source>
+        <translation>Eine aufgezeichnete Sitzung.</translation>
+    </message>
+    <message>
+        <source>ID</source>
+        <translation>ID</translation>
+    </message>
+    <message>
+        <source>A CSV file with a header line of column names.</source>
+        <translation>Eine CSV-Datei mit einer Kopfzeile aus Spaltennamen.</translation>
+    </message>
+    <message>
+        <source>The input signal or column (default r_shaped).</source>
+        <translation>Das Eingangssignal oder die Eingangsspalte (Vorgabe r_shaped).</translation>
+    </message>
+    <message>
+        <source>The output signal or column (default acc).</source>
+        <translation>Das Ausgangssignal oder die Ausgangsspalte (Vorgabe acc).</translation>
+    </message>
+    <message>
+        <source>Sample rate of the CSV [Hz] (default: from its t or time column).</source>
+        <translation>Abtastrate der CSV-Datei [Hz] (Vorgabe: aus ihrer Spalte t oder time).</translation>
+    </message>
+    <message>
+        <source>Identify the modes from a recorded session or a CSV file and rank the shapers.</source>
+        <translation>Die Moden aus einer aufgezeichneten Sitzung oder einer CSV-Datei identifizieren und die Former reihen.</translation>
+    </message>
+    <message>
+        <source>give either --session ID or --csv FILE</source>
+        <translation>geben Sie entweder --session ID oder --csv DATEI an</translation>
+    </message>
+    <message>
+        <source>%1: %2 to %3, %4 samples at %5 Hz</source>
+        <translation>%1: %2 auf %3, %4 Abtastwerte bei %5 Hz</translation>
+    </message>
+    <message>
+        <source>--from %1 --to %2: the band must satisfy 0 &lt;= from &lt; to [Hz]</source>
+        <translation>--from %1 --to %2: für das Band muss 0 &lt;= from &lt; to gelten [Hz]</translation>
+    </message>
+    <message>
+        <source>--max-modes %1: must be in [1, 20]</source>
+        <translation>--max-modes %1: muss in [1, 20] liegen</translation>
+    </message>
+    <message>
+        <source>cannot identify: %1</source>
+        <translation>Identifikation nicht möglich: %1</translation>
+    </message>
+    <message>
+        <source>Welch: %1 segments of %2 s (resolution %3 Hz); fit: %4 pole pairs on %5 points, normalised error %6</source>
+        <translation>Welch: %1 Abschnitte zu %2 s (Auflösung %3 Hz); Anpassung: %4 Polpaare auf %5 Punkten, normierter Fehler %6</translation>
+    </message>
+    <message>
+        <source>Identified modes:</source>
+        <translation>Identifizierte Moden:</translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation>(keine)</translation>
+    </message>
+    <message>
+        <source>half-power zeta %1</source>
+        <translation>Halbwertsbreiten-zeta %1</translation>
+    </message>
+    <message>
+        <source>Shapers, best first:</source>
+        <translation>Former, der beste zuerst:</translation>
+    </message>
 </context>
 <context>
     <name>posicast::cli::RealTimeOptions</name>
@@ -1299,10 +1560,6 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>Formermethode: %1 (Groß-/Kleinschreibung beliebig).</translation>
     </message>
     <message>
-        <source>Tolerable vibration V of the EI shapers, %1 to %2 (default %3).</source>
-        <translation>Tolerierbare Schwingung V der EI-Former, %1 bis %2 (Vorgabe %3).</translation>
-    </message>
-    <message>
         <source>--method is required (%1)</source>
         <translation>--method ist erforderlich (%1)</translation>
     </message>
@@ -1313,6 +1570,38 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>--vtol applies to the EI shapers only, not to %1</source>
         <translation>--vtol gilt nur für die EI-Former, nicht für %1</translation>
+    </message>
+    <message>
+        <source>Tolerable vibration V of the EI and SI shapers, %1 to %2 (default %3).</source>
+        <translation>Tolerierbare Schwingung V der EI- und SI-Former, %1 bis %2 (Vorgabe %3).</translation>
+    </message>
+    <message>
+        <source>SI: relative width I of the band around each mode, WN (1 - I/2) to WN (1 + I/2), %1 to %2 (default %3).</source>
+        <translation>SI: relative Breite I des Bandes um jede Mode, WN (1 - I/2) bis WN (1 + I/2), %1 bis %2 (Vorgabe %3).</translation>
+    </message>
+    <message>
+        <source>SI: a band to keep V under, W0,W1 [rad/s] with optional damping Z0 or range Z0,Z1 (default 0; repeatable, all bands designed together).</source>
+        <translation>SI: ein Band, in dem V darunter bleiben soll, W0,W1 [rad/s] mit optionaler Dämpfung Z0 oder Bereich Z0,Z1 (Vorgabe 0; wiederholbar, alle Bänder gemeinsam entworfen).</translation>
+    </message>
+    <message>
+        <source>--width applies to the SI shaper only, not to %1</source>
+        <translation>--width gilt nur für den SI-Shaper, nicht für %1</translation>
+    </message>
+    <message>
+        <source>--band applies to the SI shaper only, not to %1</source>
+        <translation>--band gilt nur für den SI-Shaper, nicht für %1</translation>
+    </message>
+    <message>
+        <source>--band replaces --mode and --width; give either bands or modes</source>
+        <translation>--band ersetzt --mode und --width; entweder Bänder oder Moden angeben</translation>
+    </message>
+    <message>
+        <source>--band: &apos;%1&apos; is not W0,W1[,Z0[,Z1]] (e.g. 10,14 or 10,14,0.05)</source>
+        <translation>--band: &apos;%1&apos; ist nicht W0,W1[,Z0[,Z1]] (z. B. 10,14 oder 10,14,0.05)</translation>
+    </message>
+    <message>
+        <source>--mode WN,ZETA or --band W0,W1 is required for SI</source>
+        <translation>--mode WN,ZETA oder --band W0,W1 ist für SI erforderlich</translation>
     </message>
 </context>
 <context>
@@ -1340,6 +1629,22 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>Pole/zero cancellation</source>
         <translation>Pol-/Nullstellenkompensation</translation>
+    </message>
+    <message>
+        <source>SI (specified insensitivity)</source>
+        <translation>SI (vorgegebene Unempfindlichkeit)</translation>
+    </message>
+    <message>
+        <source>MZV (modified ZV)</source>
+        <translation>MZV (modifizierter ZV)</translation>
+    </message>
+    <message>
+        <source>2-hump EI</source>
+        <translation>EI mit 2 Höckern</translation>
+    </message>
+    <message>
+        <source>3-hump EI</source>
+        <translation>EI mit 3 Höckern</translation>
     </message>
 </context>
 <context>
@@ -1395,6 +1700,34 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>missing: an experiment needs a reference program (knob, steps, square or setpoints)</source>
         <translation>fehlt: ein Experiment braucht ein Sollwertprogramm (knob, steps, square oder setpoints)</translation>
+    </message>
+    <message>
+        <source>must be an object {name, min, max, nominal}</source>
+        <translation>muss ein Objekt {name, min, max, nominal} sein</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not an uncertain parameter of this rig (one of %2)</source>
+        <translation>&apos;%1&apos; ist kein unsicherer Parameter dieses Prüfstands (einer von %2)</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is declared twice</source>
+        <translation>&apos;%1&apos; ist doppelt angegeben</translation>
+    </message>
+    <message>
+        <source>needs min and max</source>
+        <translation>braucht min und max</translation>
+    </message>
+    <message>
+        <source>min %1 and max %2: need 0 &lt; min &lt;= max</source>
+        <translation>min %1 und max %2: nötig ist 0 &lt; min &lt;= max</translation>
+    </message>
+    <message>
+        <source>%1 is outside [min, max] = [%2, %3]</source>
+        <translation>%1 liegt außerhalb von [min, max] = [%2, %3]</translation>
+    </message>
+    <message>
+        <source>%1 differs from parameters.%2 = %3</source>
+        <translation>%1 weicht von parameters.%2 = %3 ab</translation>
     </message>
 </context>
 <context>
@@ -1724,13 +2057,21 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <source>posicast-rigd: loop scheduling %1</source>
         <translation>posicast-rigd: Scheduling der Schleife %1</translation>
     </message>
+    <message>
+        <source>Send each TELEMETRY this many COMMANDs late, 0 to %1 (a delayed measurement; default 0).</source>
+        <translation>Jede TELEMETRY so viele COMMANDs später senden, 0 bis %1 (eine verzögerte Messung; Standard 0).</translation>
+    </message>
+    <message>
+        <source>K</source>
+        <translation>K</translation>
+    </message>
+    <message>
+        <source>--delay-ticks: &apos;%1&apos; is not a whole number from 0 to %2</source>
+        <translation>--delay-ticks: &apos;%1&apos; ist keine ganze Zahl von 0 bis %2</translation>
+    </message>
 </context>
 <context>
     <name>posicast::rigd::Server</name>
-    <message>
-        <source>fault HOST_SILENT: no COMMAND for %1 s</source>
-        <translation>Fehler HOST_SILENT: seit %1 s kein COMMAND</translation>
-    </message>
     <message>
         <source>host gone (no valid frame for %1 s)</source>
         <translation>Host weg (seit %1 s kein gültiger Frame)</translation>
@@ -1753,7 +2094,7 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     </message>
     <message>
         <source>new host session: simulation reset (seed %1)</source>
-        <translation>neue Host-Sitzung: Simulation zurückgesetzt (Seed %1)</translation>
+        <translation>neue Host-Sitzung: Simulation zurückgesetzt (Startwert %1)</translation>
     </message>
     <message>
         <source>new host session: simulation state kept (--keep-state)</source>
@@ -1766,6 +2107,14 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>running</source>
         <translation>läuft</translation>
+    </message>
+    <message>
+        <source>the wait for the line took %1 s (at most %2 s asked): the pseudo-terminal&apos;s kernel worker (or rigd itself) did not get the CPU</source>
+        <translation>das Warten auf die Leitung dauerte %1 s (höchstens %2 s verlangt): der Kernel-Worker des Pseudo-Terminals (oder rigd selbst) bekam keine CPU</translation>
+    </message>
+    <message>
+        <source>fault HOST_SILENT: no COMMAND for %1 s while rigd watched the line</source>
+        <translation>Fehler HOST_SILENT: seit %1 s kein COMMAND, während rigd die Leitung beobachtete</translation>
     </message>
 </context>
 <context>
@@ -1820,28 +2169,12 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>Position, am ersten Sprung ausgerichtet</translation>
     </message>
     <message>
-        <source>position</source>
-        <translation>Position</translation>
-    </message>
-    <message>
         <source>Acceleration</source>
-        <translation>Beschleunigung</translation>
-    </message>
-    <message>
-        <source>acceleration</source>
         <translation>Beschleunigung</translation>
     </message>
     <message>
         <source>reference (A)</source>
         <translation>Sollwert (A)</translation>
-    </message>
-    <message>
-        <source>A: %1</source>
-        <translation>A: %1</translation>
-    </message>
-    <message>
-        <source>B: %1</source>
-        <translation>B: %1</translation>
     </message>
     <message>
         <source>B / A</source>
@@ -1870,6 +2203,38 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>Residual RMS after %1 s [%2]</source>
         <translation>Rest-Effektivwert nach %1 s [%2]</translation>
+    </message>
+    <message>
+        <source>%1: %2 (#%3, %4)</source>
+        <translation>%1: %2 (#%3, %4)</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:%1&apos;&gt;■&lt;/span&gt; &lt;b&gt;%2&lt;/b&gt;: %3, %4&lt;br&gt;&lt;span style=&apos;color:%5&apos;&gt;■&lt;/span&gt; &lt;b&gt;%6&lt;/b&gt;: %7, %8</source>
+        <translation>&lt;span style=&apos;color:%1&apos;&gt;■&lt;/span&gt; &lt;b&gt;%2&lt;/b&gt;: %3, %4&lt;br&gt;&lt;span style=&apos;color:%5&apos;&gt;■&lt;/span&gt; &lt;b&gt;%6&lt;/b&gt;: %7, %8</translation>
+    </message>
+    <message>
+        <source>Nothing recorded here</source>
+        <translation>Hier ist nichts aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>The channel the position plot draws and the metrics measure</source>
+        <translation>Der Kanal, den das Positionsdiagramm zeigt und die Kennwerte messen</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>&amp;Measured:</source>
+        <translation>&amp;Gemessen:</translation>
+    </message>
+    <message>
+        <source> (filtered)</source>
+        <translation> (gefiltert)</translation>
+    </message>
+    <message>
+        <source>The first step of each, measured on %1; settling within ±%2 % of the step</source>
+        <translation>Der erste Sprung jeder Sitzung, gemessen an %1; eingeschwungen innerhalb ±%2 % des Sprungs</translation>
     </message>
 </context>
 <context>
@@ -2070,18 +2435,6 @@ begonnen %4, veröffentlicht %5
         <translation>Abholen der Sitzung %1 fehlgeschlagen: %2</translation>
     </message>
     <message>
-        <source>Export session</source>
-        <translation>Sitzung exportieren</translation>
-    </message>
-    <message>
-        <source>CSV (*.csv);;MATLAB (*.mat)</source>
-        <translation>CSV (*.csv);;MATLAB (*.mat)</translation>
-    </message>
-    <message>
-        <source>writing &apos;%1&apos; failed</source>
-        <translation>Schreiben von &apos;%1&apos; fehlgeschlagen</translation>
-    </message>
-    <message>
         <source>Export failed</source>
         <translation>Export fehlgeschlagen</translation>
     </message>
@@ -2111,8 +2464,8 @@ begonnen %4, veröffentlicht %5
         <source>%n s</source>
         <comment>plot window length</comment>
         <translation>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+            <numerusform>%n s</numerusform>
+            <numerusform>%n s</numerusform>
         </translation>
     </message>
     <message>
@@ -2227,10 +2580,6 @@ begonnen %4, veröffentlicht %5
         <translation>Über &amp;Qt</translation>
     </message>
     <message>
-        <source>Estimates reset to their initial values</source>
-        <translation>Schätzwerte auf ihre Anfangswerte zurückgesetzt</translation>
-    </message>
-    <message>
         <source>&amp;Connect</source>
         <translation>&amp;Verbinden</translation>
     </message>
@@ -2267,10 +2616,6 @@ begonnen %4, veröffentlicht %5
         <translation>&amp;NOT-HALT</translation>
     </message>
     <message>
-        <source>Put the rig in its safe state at once (Esc)</source>
-        <translation>Den Prüfstand sofort in seinen sicheren Zustand bringen (Esc)</translation>
-    </message>
-    <message>
         <source>&amp;Live plots</source>
         <translation>&amp;Live-Diagramme</translation>
     </message>
@@ -2297,10 +2642,6 @@ begonnen %4, veröffentlicht %5
     <message>
         <source>&amp;Tools</source>
         <translation>&amp;Werkzeuge</translation>
-    </message>
-    <message>
-        <source>Sess&amp;ions</source>
-        <translation>Sitz&amp;ungen</translation>
     </message>
     <message>
         <source>Cannot start: %1</source>
@@ -2331,18 +2672,6 @@ begonnen %4, veröffentlicht %5
         <translation>Formung aus: r geht unverändert durch</translation>
     </message>
     <message>
-        <source>Pole/zero cancellation: a filter, not an impulse sequence</source>
-        <translation>Pol-/Nullstellenkompensation: ein Filter, keine Impulsfolge</translation>
-    </message>
-    <message>
-        <source>&amp;Record</source>
-        <translation>&amp;Aufzeichnen</translation>
-    </message>
-    <message>
-        <source>Record the next run as a session in the library (Ctrl+R)</source>
-        <translation>Den nächsten Lauf als Sitzung in der Bibliothek aufzeichnen (Strg+R)</translation>
-    </message>
-    <message>
         <source>&amp;QFT designer...</source>
         <translation>&amp;QFT-Entwurf...</translation>
     </message>
@@ -2362,12 +2691,147 @@ begonnen %4, veröffentlicht %5
         <translation>&amp;Jeden Lauf aufzeichnen</translation>
     </message>
     <message>
-        <source>Record each run as a session until this is turned off</source>
-        <translation>Jeden Lauf als Sitzung aufzeichnen, bis dies ausgeschaltet wird</translation>
-    </message>
-    <message>
         <source>&amp;Lab library...</source>
         <translation>&amp;Laborbibliothek...</translation>
+    </message>
+    <message>
+        <source>Put the rig in its safe state at once (F12 always; Esc when no drop-down, dialog or editor is open)</source>
+        <translation>Den Prüfstand sofort in seinen sicheren Zustand bringen (F12 immer; Esc, wenn keine Auswahlliste, kein Dialog und kein Editor offen ist)</translation>
+    </message>
+    <message>
+        <source>&amp;Record the next run</source>
+        <translation>&amp;Nächsten Lauf aufzeichnen</translation>
+    </message>
+    <message>
+        <source>Record the next run (that one only) as a session in the library (Ctrl+R)</source>
+        <translation>Den nächsten Lauf (nur diesen) als Sitzung in der Bibliothek aufzeichnen (Strg+R)</translation>
+    </message>
+    <message>
+        <source>Record each run as a session until this is turned off (Ctrl+Shift+R)</source>
+        <translation>Jeden Lauf als Sitzung aufzeichnen, bis dies ausgeschaltet wird (Strg+Umschalt+R)</translation>
+    </message>
+    <message>
+        <source>&amp;Sessions</source>
+        <translation>&amp;Sitzungen</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP</source>
+        <translation>NOT-HALT</translation>
+    </message>
+    <message>
+        <source>rig fault</source>
+        <translation>Prüfstandsfehler</translation>
+    </message>
+    <message>
+        <source>shaper: %1</source>
+        <translation>Shaper: %1</translation>
+    </message>
+    <message>
+        <source>new G, F</source>
+        <translation>neue G, F</translation>
+    </message>
+    <message>
+        <source>● REC</source>
+        <translation>● REC</translation>
+    </message>
+    <message>
+        <source>This run is being recorded into %1</source>
+        <translation>Dieser Lauf wird in %1 aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>○ REC every run</source>
+        <translation>○ REC jeder Lauf</translation>
+    </message>
+    <message>
+        <source>○ REC next run</source>
+        <translation>○ REC nächster Lauf</translation>
+    </message>
+    <message>
+        <source>The next run will be recorded (Sessions menu)</source>
+        <translation>Der nächste Lauf wird aufgezeichnet (Menü Sitzungen)</translation>
+    </message>
+    <message>
+        <source>not recording</source>
+        <translation>keine Aufzeichnung</translation>
+    </message>
+    <message>
+        <source>Sessions &gt; Record the next run (Ctrl+R) or Record every run (Ctrl+Shift+R)</source>
+        <translation>Sitzungen &gt; Nächsten Lauf aufzeichnen (Strg+R) oder Jeden Lauf aufzeichnen (Strg+Umschalt+R)</translation>
+    </message>
+    <message>
+        <source>Estimates reset to A = 1, B = 0 and frozen there: no adaptive tuning until Freeze is cleared</source>
+        <translation>Schätzwerte auf A = 1, B = 0 zurückgesetzt und dort eingefroren: keine adaptive Abstimmung, bis Einfrieren aufgehoben wird</translation>
+    </message>
+    <message>
+        <source>Estimates reset to A = 1, B = 0: they are learnt again from here</source>
+        <translation>Schätzwerte auf A = 1, B = 0 zurückgesetzt: Sie werden von hier an neu gelernt</translation>
+    </message>
+    <message>
+        <source>Shaper designed: %1</source>
+        <translation>Shaper entworfen: %1</translation>
+    </message>
+    <message>
+        <source>Off: r passes unchanged.</source>
+        <translation>Aus: r geht unverändert durch.</translation>
+    </message>
+    <message>
+        <source>Pole/zero: a filter, no impulses</source>
+        <translation>Pol/Nullstelle: ein Filter, keine Impulse</translation>
+    </message>
+    <message>
+        <source>Pole/zero cancellation (seed 000 Eq. 12) for ωn = %1 rad/s, ζ = %2: A = %3, B = %4 s.</source>
+        <translation>Pol-Nullstellen-Kompensation (Vorlage 000, Gl. 12) für ωn = %1 rad/s, ζ = %2: A = %3, B = %4 s.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 on %n mode(s) (ωn = %2 rad/s): %3 impulses over %4 s.</source>
+        <translation>
+            <numerusform>%1 auf %n Mode (ωn = %2 rad/s): %3 Impulse über %4 s.</numerusform>
+            <numerusform>%1 auf %n Moden (ωn = %2 rad/s): %3 Impulse über %4 s.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Shaper OFF: the raw r drives the loop. Ready: %1</source>
+        <translation>Shaper AUS: Das unveränderte r führt den Regelkreis. Bereit: %1</translation>
+    </message>
+    <message>
+        <source>In use: %1</source>
+        <translation>In Betrieb: %1</translation>
+    </message>
+    <message>
+        <source>Refused: the estimate (ωn = %1 rad/s, ζ = %2) cannot be designed for; the last good design stays.</source>
+        <translation>Abgelehnt: Für den Schätzwert (ωn = %1 rad/s, ζ = %2) lässt sich nicht entwerfen; der letzte gute Entwurf bleibt.</translation>
+    </message>
+    <message>
+        <source>Held: the estimate sits at the guard ζ = ζmax = %1 (an almost do-nothing shaper); the last good design stays.</source>
+        <translation>Gehalten: Der Schätzwert liegt an der Schranke ζ = ζmax = %1 (ein fast wirkungsloser Shaper); der letzte gute Entwurf bleibt.</translation>
+    </message>
+    <message>
+        <source>Held: the estimate sits at the guard A = A_min = %1; the last good design stays.</source>
+        <translation>Gehalten: Der Schätzwert liegt an der Schranke A = A_min = %1; der letzte gute Entwurf bleibt.</translation>
+    </message>
+    <message>
+        <source>Frozen: estimates and tuning held (clear Freeze to adapt again).</source>
+        <translation>Eingefroren: Schätzwerte und Abstimmung gehalten (Einfrieren aufheben, um wieder zu adaptieren).</translation>
+    </message>
+    <message>
+        <source>Mode 1 follows the estimate (adaptive).</source>
+        <translation>Mode 1 folgt dem Schätzwert (adaptiv).</translation>
+    </message>
+    <message>
+        <source>&amp;Robustness...</source>
+        <translation>&amp;Robustheit...</translation>
+    </message>
+    <message>
+        <source>Not applied: %1</source>
+        <translation>Nicht angewendet: %1</translation>
+    </message>
+    <message>
+        <source>Applied: the rig runs the new G and F (from the next tick).</source>
+        <translation>Angewendet: der Prüfstand läuft mit dem neuen G und F (ab dem nächsten Takt).</translation>
+    </message>
+    <message>
+        <source>Fixed design (adaptive off).</source>
+        <translation>Feste Auslegung (nicht adaptiv).</translation>
     </message>
 </context>
 <context>
@@ -2472,10 +2936,6 @@ begonnen %4, veröffentlicht %5
         <translation>Schrittwe&amp;ite:</translation>
     </message>
     <message>
-        <source>&amp;Program:</source>
-        <translation>Pro&amp;gramm:</translation>
-    </message>
-    <message>
         <source>rad</source>
         <translation>rad</translation>
     </message>
@@ -2494,6 +2954,26 @@ begonnen %4, veröffentlicht %5
     <message>
         <source>No set points given: write time:value pairs, e.g. 0:0, 2:0.5.</source>
         <translation>Keine Sollpunkte angegeben: Paare Zeit:Wert schreiben, z. B. 0:0, 2:0.5.</translation>
+    </message>
+    <message>
+        <source>0 ↔ A</source>
+        <translation>0 ↔ A</translation>
+    </message>
+    <message>
+        <source>−A ↔ +A</source>
+        <translation>−A ↔ +A</translation>
+    </message>
+    <message>
+        <source>Levels:</source>
+        <translation>Stufen:</translation>
+    </message>
+    <message>
+        <source>Program changed: it takes effect at the next Start (Shift+F5, then F5).</source>
+        <translation>Programm geändert: Es gilt ab dem nächsten Start (Umschalt+F5, dann F5).</translation>
+    </message>
+    <message>
+        <source>Pro&amp;gram:</source>
+        <translation>Pro&amp;gramm:</translation>
     </message>
 </context>
 <context>
@@ -2551,23 +3031,11 @@ begonnen %4, veröffentlicht %5
         <translation>Position</translation>
     </message>
     <message>
-        <source>position</source>
-        <translation>Position</translation>
-    </message>
-    <message>
         <source>Acceleration</source>
         <translation>Beschleunigung</translation>
     </message>
     <message>
-        <source>acceleration</source>
-        <translation>Beschleunigung</translation>
-    </message>
-    <message>
         <source>Command</source>
-        <translation>Stellgröße</translation>
-    </message>
-    <message>
-        <source>command</source>
         <translation>Stellgröße</translation>
     </message>
     <message>
@@ -2579,14 +3047,6 @@ begonnen %4, veröffentlicht %5
         <translation>%1 s  %2</translation>
     </message>
     <message>
-        <source>Play</source>
-        <translation>Abspielen</translation>
-    </message>
-    <message>
-        <source>%1x</source>
-        <translation>%1x</translation>
-    </message>
-    <message>
         <source>%1 s window</source>
         <translation>%1-s-Fenster</translation>
     </message>
@@ -2595,32 +3055,104 @@ begonnen %4, veröffentlicht %5
         <translation>ganze Sitzung</translation>
     </message>
     <message>
-        <source>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;%2, %3 Hz&lt;br&gt;started %4&lt;br&gt;%5</source>
-        <translation>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;%2, %3 Hz&lt;br&gt;begonnen %4&lt;br&gt;%5</translation>
-    </message>
-    <message>
-        <source>interrupted (no end was written)</source>
-        <translation>unterbrochen (kein Ende geschrieben)</translation>
-    </message>
-    <message>
-        <source>complete</source>
-        <translation>vollständig</translation>
-    </message>
-    <message>
         <source>Events</source>
         <translation>Ereignisse</translation>
     </message>
     <message>
-        <source>Pause</source>
-        <translation>Pause</translation>
-    </message>
-    <message>
-        <source>The filter applies to windows up to %1 s; this one is drawn unfiltered from the overview.</source>
-        <translation>Der Filter wirkt auf Fenster bis %1 s; dieses wird ungefiltert aus der Übersicht gezeichnet.</translation>
-    </message>
-    <message>
         <source>%1 / %2 s</source>
         <translation>%1 / %2 s</translation>
+    </message>
+    <message>
+        <source>Estimates A, B</source>
+        <translation>Schätzwerte A, B</translation>
+    </message>
+    <message>
+        <source>Estimated mode ωn, ζ</source>
+        <translation>Geschätzte Mode ωn, ζ</translation>
+    </message>
+    <message>
+        <source>Delayed input T, K1</source>
+        <translation>Verzögerter Eingang T, K1</translation>
+    </message>
+    <message>
+        <source>Nothing recorded here</source>
+        <translation>Hier ist nichts aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>%1 [%2]</source>
+        <translation>%1 [%2]</translation>
+    </message>
+    <message>
+        <source>%1 (raw)</source>
+        <translation>%1 (roh)</translation>
+    </message>
+    <message>
+        <source>%1 (filtered)</source>
+        <translation>%1 (gefiltert)</translation>
+    </message>
+    <message>
+        <source>The recorded channels: tick one to plot it</source>
+        <translation>Die aufgezeichneten Kanäle: ankreuzen, um ihn zu zeichnen</translation>
+    </message>
+    <message>
+        <source>%1 [%2] (%3)</source>
+        <translation>%1 [%2] (%3)</translation>
+    </message>
+    <message>
+        <source>The playhead: click to jump, drag to scrub</source>
+        <translation>Die Abspielposition: klicken springt dorthin, ziehen fährt durch</translation>
+    </message>
+    <message>
+        <source>&amp;Play</source>
+        <translation>&amp;Abspielen</translation>
+    </message>
+    <message>
+        <source>Replay speed</source>
+        <translation>Wiedergabegeschwindigkeit</translation>
+    </message>
+    <message>
+        <source>%1×</source>
+        <translation>%1×</translation>
+    </message>
+    <message>
+        <source>How much time the plots show, up to the playhead</source>
+        <translation>Wie viel Zeit die Diagramme bis zur Abspielposition zeigen</translation>
+    </message>
+    <message>
+        <source>&amp;Fit to visible data</source>
+        <translation>An sichtbare &amp;Daten anpassen</translation>
+    </message>
+    <message>
+        <source>Fit every plot&apos;s y axis to the data in view again (Home on a plot; Shift+wheel zooms one axis)</source>
+        <translation>Die y-Achse jedes Diagramms wieder an die sichtbaren Daten anpassen (Pos1 in einem Diagramm; Umschalt+Mausrad zoomt eine Achse)</translation>
+    </message>
+    <message>
+        <source>&amp;Export…</source>
+        <translation>&amp;Exportieren…</translation>
+    </message>
+    <message>
+        <source>Write the whole session as CSV or as a MATLAB MAT-file</source>
+        <translation>Die ganze Sitzung als CSV oder als MATLAB-MAT-Datei schreiben</translation>
+    </message>
+    <message>
+        <source>Exported to %1</source>
+        <translation>Exportiert nach %1</translation>
+    </message>
+    <message>
+        <source>Wheel: zoom · drag: pan · Shift+wheel: y axis · click a legend: hide · double-click: follow the playhead</source>
+        <translation>Mausrad: zoomen · ziehen: verschieben · Umschalt+Mausrad: y-Achse · Legende anklicken: ausblenden · Doppelklick: der Abspielposition folgen</translation>
+    </message>
+    <message>
+        <source>Channels</source>
+        <translation>Kanäle</translation>
+    </message>
+    <message>
+        <source>&amp;Pause</source>
+        <translation>&amp;Pause</translation>
+    </message>
+    <message>
+        <source>The filter applies to views up to %1 s; this one is drawn unfiltered from the overview.</source>
+        <translation>Der Filter gilt für Ansichten bis %1 s; diese wird ungefiltert aus der Übersicht gezeichnet.</translation>
     </message>
 </context>
 <context>
@@ -2646,16 +3178,8 @@ begonnen %4, veröffentlicht %5
         <translation>&amp;Verbinden</translation>
     </message>
     <message>
-        <source>&amp;Start</source>
-        <translation>&amp;Starten</translation>
-    </message>
-    <message>
         <source>St&amp;op</source>
         <translation>St&amp;oppen</translation>
-    </message>
-    <message>
-        <source>Ri&amp;g:</source>
-        <translation>P&amp;rüfstand:</translation>
     </message>
     <message>
         <source>Choose a rig and connect.</source>
@@ -2678,20 +3202,12 @@ begonnen %4, veröffentlicht %5
         <translation>NOT-HALT: Prüfstand im sicheren Zustand</translation>
     </message>
     <message>
-        <source>Rig fault: rig in its safe state</source>
-        <translation>Prüfstandsfehler: Prüfstand im sicheren Zustand</translation>
-    </message>
-    <message>
         <source>Rig on a serial port</source>
         <translation>Prüfstand an einer seriellen Schnittstelle</translation>
     </message>
     <message>
         <source>The serial port of the rig, or a device path to type, such as the one posicast-rigd prints.</source>
         <translation>Die serielle Schnittstelle des Prüfstands oder ein einzugebender Gerätepfad, etwa der, den posicast-rigd ausgibt.</translation>
-    </message>
-    <message>
-        <source>&amp;Refresh</source>
-        <translation>&amp;Aktualisieren</translation>
     </message>
     <message>
         <source>List the serial ports again</source>
@@ -2707,7 +3223,7 @@ begonnen %4, veröffentlicht %5
     </message>
     <message>
         <source>&amp;Port:</source>
-        <translation>&amp;Port:</translation>
+        <translation>S&amp;chnittstelle:</translation>
     </message>
     <message>
         <source>&amp;Baud rate:</source>
@@ -2732,6 +3248,165 @@ begonnen %4, veröffentlicht %5
     <message>
         <source>Link lost: the rig does not answer</source>
         <translation>Verbindung verloren: Der Prüfstand antwortet nicht</translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation>Aktualisieren</translation>
+    </message>
+    <message>
+        <source>Connect the chosen rig (Ctrl+K)</source>
+        <translation>Den gewählten Prüfstand verbinden (Strg+K)</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Starten</translation>
+    </message>
+    <message>
+        <source>Start a run from where the rig stands (F5)</source>
+        <translation>Einen Lauf von der Stelle starten, an der der Prüfstand steht (F5)</translation>
+    </message>
+    <message>
+        <source>Stop the run; the rig is told to stop (Shift+F5)</source>
+        <translation>Den Lauf beenden; der Prüfstand erhält den Stopp-Befehl (Umschalt+F5)</translation>
+    </message>
+    <message>
+        <source>R&amp;ig:</source>
+        <translation>P&amp;rüfstand:</translation>
+    </message>
+    <message>
+        <source>Rig fault: the run was stopped</source>
+        <translation>Prüfstandsfehler: Der Lauf wurde beendet</translation>
+    </message>
+</context>
+<context>
+    <name>posicast::ui::RobustnessWindow</name>
+    <message>
+        <source>Robustness</source>
+        <translation>Robustheit</translation>
+    </message>
+    <message>
+        <source>A rig whose file declares uncertain parameters</source>
+        <translation>Ein Prüfstand, dessen Datei unsichere Parameter angibt</translation>
+    </message>
+    <message>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+    <message>
+        <source>&amp;Run</source>
+        <translation>&amp;Ausführen</translation>
+    </message>
+    <message>
+        <source>Export &amp;PNG...</source>
+        <translation>Als &amp;PNG exportieren...</translation>
+    </message>
+    <message>
+        <source>Export &amp;SVG...</source>
+        <translation>Als &amp;SVG exportieren...</translation>
+    </message>
+    <message>
+        <source>Ri&amp;g:</source>
+        <translation>Prüf&amp;stand:</translation>
+    </message>
+    <message>
+        <source>Sa&amp;mples:</source>
+        <translation>Stich&amp;proben:</translation>
+    </message>
+    <message>
+        <source>S&amp;eed:</source>
+        <translation>Start&amp;wert:</translation>
+    </message>
+    <message>
+        <source>V_&amp;tol:</source>
+        <translation>V_&amp;tol:</translation>
+    </message>
+    <message>
+        <source>Sensitivity on the first mode, the family&apos;s spread shaded</source>
+        <translation>Empfindlichkeit auf der ersten Mode, die Streuung der Familie schattiert</translation>
+    </message>
+    <message>
+        <source>Residual vibration over the samples</source>
+        <translation>Restschwingung über die Stichproben</translation>
+    </message>
+    <message>
+        <source>Shaper:</source>
+        <translation>Shaper:</translation>
+    </message>
+    <message>
+        <source>Sensitivity</source>
+        <translation>Empfindlichkeit</translation>
+    </message>
+    <message>
+        <source>Map</source>
+        <translation>Karte</translation>
+    </message>
+    <message>
+        <source>Histograms</source>
+        <translation>Histogramme</translation>
+    </message>
+    <message>
+        <source>%1: %2 samples of %3 uncertain parameters, seed %4, %5 threads</source>
+        <translation>%1: %2 Stichproben von %3 unsicheren Parametern, Startwert %4, %5 Threads</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Recommended: %1&lt;/b&gt;, the shortest shaper whose p95 residual vibration (%2 %) stays under %3 % over the family; it delays the reference by %4 s.</source>
+        <translation>&lt;b&gt;Empfohlen: %1&lt;/b&gt;, der kürzeste Shaper, dessen p95-Restschwingung (%2 %) über die Familie unter %3 % bleibt; er verzögert die Führungsgröße um %4 s.</translation>
+    </message>
+    <message>
+        <source>No shaper keeps the p95 residual vibration under %1 % over the family.</source>
+        <translation>Kein Shaper hält die p95-Restschwingung über die Familie unter %1 %.</translation>
+    </message>
+    <message>
+        <source>ω [rad/s] (first mode, ζ = %1)</source>
+        <translation>ω [rad/s] (erste Mode, ζ = %1)</translation>
+    </message>
+    <message>
+        <source>residual vibration V [%]</source>
+        <translation>Restschwingung V [%]</translation>
+    </message>
+    <message>
+        <source>family (%1 .. %2 rad/s)</source>
+        <translation>Familie (%1 .. %2 rad/s)</translation>
+    </message>
+    <message>
+        <source>V_tol</source>
+        <translation>V_tol</translation>
+    </message>
+    <message>
+        <source>%1 (%2 s)</source>
+        <translation>%1 (%2 s)</translation>
+    </message>
+    <message>
+        <source>residual vibration V over the first mode [%]</source>
+        <translation>Restschwingung V über die erste Mode [%]</translation>
+    </message>
+    <message>
+        <source>samples</source>
+        <translation>Stichproben</translation>
+    </message>
+    <message>
+        <source>%1: median %2 %, p95 %3 %</source>
+        <translation>%1: Median %2 %, p95 %3 %</translation>
+    </message>
+    <message>
+        <source>Could not write %1</source>
+        <translation>%1 konnte nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <source>Export the view</source>
+        <translation>Die Ansicht exportieren</translation>
+    </message>
+    <message>
+        <source>SVG images (*.svg)</source>
+        <translation>SVG-Bilder (*.svg)</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>PNG-Bilder (*.png)</translation>
     </message>
 </context>
 <context>
@@ -2758,7 +3433,7 @@ begonnen %4, veröffentlicht %5
     </message>
     <message>
         <source>Search name, rig, notes, tags</source>
-        <translation>Name, Versuchsstand, Notizen, Schlagwörter durchsuchen</translation>
+        <translation>Name, Prüfstand, Notizen, Schlagwörter durchsuchen</translation>
     </message>
     <message>
         <source>Name</source>
@@ -2858,6 +3533,172 @@ Experiment %7</translation>
     </message>
 </context>
 <context>
+    <name>posicast::ui::SessionExport</name>
+    <message>
+        <source>CSV (*.csv);;MATLAB (*.mat)</source>
+        <translation>CSV (*.csv);;MATLAB (*.mat)</translation>
+    </message>
+    <message>
+        <source>Export session</source>
+        <translation>Sitzung exportieren</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>Export fehlgeschlagen</translation>
+    </message>
+</context>
+<context>
+    <name>posicast::ui::SessionSummary</name>
+    <message>
+        <source>%1 ms</source>
+        <translation>%1 ms</translation>
+    </message>
+    <message>
+        <source>not recorded</source>
+        <translation>nicht aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>aus</translation>
+    </message>
+    <message>
+        <source>%1 rad/s (ζ %2)</source>
+        <translation>%1 rad/s (ζ %2)</translation>
+    </message>
+    <message>
+        <source> on 1 mode: %1</source>
+        <translation> auf 1 Mode: %1</translation>
+    </message>
+    <message>
+        <source> on %1 modes, one sequence each, convolved: %2</source>
+        <translation> auf %1 Moden, je eine Folge, gefaltet: %2</translation>
+    </message>
+    <message>
+        <source>; modes from the rig&apos;s model</source>
+        <translation>; Moden aus dem Modell des Prüfstands</translation>
+    </message>
+    <message>
+        <source>; modes from the paper</source>
+        <translation>; Moden aus dem Paper</translation>
+    </message>
+    <message>
+        <source>; modes entered by hand</source>
+        <translation>; Moden von Hand eingegeben</translation>
+    </message>
+    <message>
+        <source>; on at the start</source>
+        <translation>; zu Beginn an</translation>
+    </message>
+    <message>
+        <source>; off at the start</source>
+        <translation>; zu Beginn aus</translation>
+    </message>
+    <message>
+        <source>; tolerable vibration %1 %</source>
+        <translation>; zulässige Restschwingung %1 %</translation>
+    </message>
+    <message>
+        <source>, from %1 s</source>
+        <translation>, ab %1 s</translation>
+    </message>
+    <message>
+        <source>the knob, starting at %1</source>
+        <translation>der Drehknopf, beginnend bei %1</translation>
+    </message>
+    <message>
+        <source>steps %1, every %2 s%3%4</source>
+        <translation>Sprünge %1, alle %2 s%3%4</translation>
+    </message>
+    <message>
+        <source>, repeated</source>
+        <translation>, wiederholt</translation>
+    </message>
+    <message>
+        <source>square wave %1 + %2, period %3 s%4</source>
+        <translation>Rechteck %1 + %2, Periode %3 s%4</translation>
+    </message>
+    <message>
+        <source>, on a serial port</source>
+        <translation>, an einer seriellen Schnittstelle</translation>
+    </message>
+    <message>
+        <source>, simulated</source>
+        <translation>, simuliert</translation>
+    </message>
+    <message>
+        <source>Rig</source>
+        <translation>Prüfstand</translation>
+    </message>
+    <message>
+        <source>%1, %2 Hz</source>
+        <translation>%1, %2 Hz</translation>
+    </message>
+    <message>
+        <source>Controller</source>
+        <translation>Regler</translation>
+    </message>
+    <message>
+        <source>G(s) = %1&lt;br&gt;F(s) = %2</source>
+        <translation>G(s) = %1&lt;br&gt;F(s) = %2</translation>
+    </message>
+    <message>
+        <source>Shaper</source>
+        <translation>Shaper</translation>
+    </message>
+    <message>
+        <source>Adaptive</source>
+        <translation>Adaptiv</translation>
+    </message>
+    <message>
+        <source>on, from %1 s</source>
+        <translation>an, ab %1 s</translation>
+    </message>
+    <message>
+        <source>Program</source>
+        <translation>Programm</translation>
+    </message>
+    <message>
+        <source>%1 s, %2 frames</source>
+        <translation>%1 s, %2 Frames</translation>
+    </message>
+    <message>
+        <source>, until stopped</source>
+        <translation>, bis zum Anhalten</translation>
+    </message>
+    <message>
+        <source>Recorded</source>
+        <translation>Aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>%1&lt;br&gt;started %2%3</source>
+        <translation>%1&lt;br&gt;begonnen %2%3</translation>
+    </message>
+    <message>
+        <source>&lt;br&gt;interrupted (no end was written)</source>
+        <translation>&lt;br&gt;unterbrochen (kein Ende geschrieben)</translation>
+    </message>
+    <message>
+        <source>Timing</source>
+        <translation>Zeitverhalten</translation>
+    </message>
+    <message>
+        <source>%1; wake-up lateness p50 %2, p99 %3, max %4; %5 missed deadlines, %6 frames dropped</source>
+        <translation>%1; Weckverspätung p50 %2, p99 %3, max. %4; %5 verpasste Fristen, %6 verworfene Frames</translation>
+    </message>
+    <message>
+        <source>Tags</source>
+        <translation>Schlagwörter</translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation>Notizen</translation>
+    </message>
+    <message>
+        <source>Version</source>
+        <translation>Version</translation>
+    </message>
+</context>
+<context>
     <name>posicast::ui::ShapingDock</name>
     <message>
         <source>Shaping</source>
@@ -2881,15 +3722,11 @@ Experiment %7</translation>
     </message>
     <message>
         <source>Estimate A and B online and retune the shaper from them (seed 000)</source>
-        <translation>A und B online schätzen und den Shaper daraus nachstellen (Seed 000)</translation>
+        <translation>A und B online schätzen und den Shaper daraus nachstellen (Vorlage 000)</translation>
     </message>
     <message>
         <source>Fr&amp;eeze</source>
         <translation>&amp;Einfrieren</translation>
-    </message>
-    <message>
-        <source>Keep estimating but hold the shaper&apos;s tuning</source>
-        <translation>Weiter schätzen, aber die Einstellung des Shapers halten</translation>
     </message>
     <message>
         <source>Reset estimates</source>
@@ -2901,11 +3738,11 @@ Experiment %7</translation>
     </message>
     <message>
         <source>Adaptation waits this long after the start of a run (seed 000 Fig. 7 used 2 s); Postpone pauses it for as long now.</source>
-        <translation>Die Adaption wartet so lange nach dem Start eines Laufs (Seed 000 Abb. 7: 2 s); Aufschieben pausiert sie jetzt so lange.</translation>
+        <translation>Die Adaption wartet so lange nach dem Start eines Laufs (Vorlage 000 Abb. 7: 2 s); Aufschieben pausiert sie jetzt so lange.</translation>
     </message>
     <message>
         <source>Postpo&amp;ne</source>
-        <translation>Aufschie&amp;ben</translation>
+        <translation>A&amp;ufschieben</translation>
     </message>
     <message>
         <source>Estimates</source>
@@ -2937,7 +3774,7 @@ Experiment %7</translation>
     </message>
     <message>
         <source>A = ωm²/ωn² (seed 000 Eq. 13)</source>
-        <translation>A = ωm²/ωn² (Seed 000 Gl. 13)</translation>
+        <translation>A = ωm²/ωn² (Vorlage 000 Gl. 13)</translation>
     </message>
     <message>
         <source>B = 2(ζωn − ζm ωm)/ωn² [s]</source>
@@ -2953,7 +3790,7 @@ Experiment %7</translation>
     </message>
     <message>
         <source>Delay T = π/ωd [s] (seed 000 Eq. 18)</source>
-        <translation>Verzögerung T = π/ωd [s] (Seed 000 Gl. 18)</translation>
+        <translation>Verzögerung T = π/ωd [s] (Vorlage 000 Gl. 18)</translation>
     </message>
     <message>
         <source>K1 = 1/(1+K)</source>
@@ -3042,13 +3879,57 @@ Experiment %7</translation>
     <message numerus="yes">
         <source>Impulse sequence (%n impulses)</source>
         <translation>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+            <numerusform>Impulsfolge (%n Impuls)</numerusform>
+            <numerusform>Impulsfolge (%n Impulse)</numerusform>
         </translation>
     </message>
     <message>
-        <source>Sensitivity (designed for ωn = %1 rad/s)</source>
-        <translation>Empfindlichkeit (entworfen für ωn = %1 rad/s)</translation>
+        <source>Hold the estimates and the shaper&apos;s tuning where they are (RLS stops)</source>
+        <translation>Schätzwerte und Abstimmung des Shapers festhalten (RLS hält an)</translation>
+    </message>
+    <message>
+        <source>Estimates back to A = 1, B = 0 (no shaping until they are learnt again; while frozen, the shaper stays untuned until Freeze is cleared)</source>
+        <translation>Schätzwerte zurück auf A = 1, B = 0 (keine Formung, bis sie neu gelernt sind; eingefroren bleibt der Shaper unabgestimmt, bis Einfrieren aufgehoben wird)</translation>
+    </message>
+    <message>
+        <source>Adapt after:</source>
+        <translation>Adaption nach:</translation>
+    </message>
+    <message>
+        <source>Pause adaptation now for the time on the left</source>
+        <translation>Die Adaption jetzt für die links eingestellte Zeit anhalten</translation>
+    </message>
+    <message>
+        <source>estimate</source>
+        <translation>Schätzwert</translation>
+    </message>
+    <message>
+        <source>modes</source>
+        <translation>Moden</translation>
+    </message>
+    <message>
+        <source>f [Hz]</source>
+        <translation>f [Hz]</translation>
+    </message>
+    <message>
+        <source>No run yet.</source>
+        <translation>Noch kein Lauf.</translation>
+    </message>
+    <message>
+        <source>V = %1 %</source>
+        <translation>V = %1 %</translation>
+    </message>
+    <message>
+        <source>Residual vibration of the shaper in use</source>
+        <translation>Restschwingung des Shapers in Betrieb</translation>
+    </message>
+    <message>
+        <source>Robustness...</source>
+        <translation>Robustheit...</translation>
+    </message>
+    <message>
+        <source>How the shapers hold up over the rig&apos;s uncertain family (Tools ▸ Robustness)</source>
+        <translation>Wie sich die Shaper über die unsichere Familie des Prüfstands halten (Werkzeuge ▸ Robustheit)</translation>
     </message>
 </context>
 <context>
@@ -3248,6 +4129,33 @@ Experiment %7</translation>
         <source>n/a</source>
         <translation>k. A.</translation>
     </message>
+    <message>
+        <source>&amp;Fit to visible data</source>
+        <translation>An sichtbare &amp;Daten anpassen</translation>
+    </message>
+    <message>
+        <source>Shown</source>
+        <translation>Angezeigt</translation>
+    </message>
+    <message>
+        <source>Fitted to the scale</source>
+        <translation>Bestimmt die Skala</translation>
+    </message>
+</context>
+<context>
+    <name>posicast::ui::VibrationMap</name>
+    <message>
+        <source>Run the study to see the map.</source>
+        <translation>Die Studie ausführen, um die Karte zu sehen.</translation>
+    </message>
+    <message>
+        <source>frequency error ω/ωn − 1; black: V = V_tol (%1 %); dashed: the family&apos;s spread</source>
+        <translation>Frequenzfehler ω/ωn − 1; schwarz: V = V_tol (%1 %); gestrichelt: die Streuung der Familie</translation>
+    </message>
+    <message>
+        <source>damping ζ</source>
+        <translation>Dämpfung ζ</translation>
+    </message>
 </context>
 <context>
     <name>posicast::ui::Workbench</name>
@@ -3282,8 +4190,8 @@ Experiment %7</translation>
     <message numerus="yes">
         <source>%1: %2 Hz, %n mode(s) below 100 rad/s</source>
         <translation>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+            <numerusform>%1: %2 Hz, %n Mode unter 100 rad/s</numerusform>
+            <numerusform>%1: %2 Hz, %n Moden unter 100 rad/s</numerusform>
         </translation>
     </message>
     <message>
@@ -3359,14 +4267,6 @@ Experiment %7</translation>
         <translation>Adaption fortgesetzt</translation>
     </message>
     <message>
-        <source>Rig fault: %1. Stop the run and check the rig; Start connects to it again.</source>
-        <translation>Prüfstandsfehler: %1. Beenden Sie den Lauf und prüfen Sie den Prüfstand; Starten verbindet ihn neu.</translation>
-    </message>
-    <message>
-        <source>The rig reported a fault and holds its safe command. Stop the run and check the rig.</source>
-        <translation>Der Prüfstand hat einen Fehler gemeldet und hält seinen sicheren Stellwert. Lauf stoppen und Prüfstand prüfen.</translation>
-    </message>
-    <message>
         <source>Recording stopped: %1. What was written is kept.</source>
         <translation>Aufzeichnung beendet: %1. Was geschrieben wurde, bleibt erhalten.</translation>
     </message>
@@ -3377,6 +4277,38 @@ Experiment %7</translation>
     <message>
         <source>Recorded session %1 (%2 frames) in %3</source>
         <translation>Sitzung %1 aufgezeichnet (%2 Frames) in %3</translation>
+    </message>
+    <message>
+        <source>The run was stopped by a rig fault at t = %1 s.</source>
+        <translation>Der Lauf wurde bei t = %1 s durch einen Prüfstandsfehler beendet.</translation>
+    </message>
+    <message>
+        <source>%1 holds its safe state. Start connects to it again.</source>
+        <translation>%1 hält seinen sicheren Zustand. Start verbindet erneut.</translation>
+    </message>
+    <message>
+        <source>Press Start (F5) to run again.</source>
+        <translation>Start (F5) drücken, um erneut zu laufen.</translation>
+    </message>
+    <message>
+        <source>new G, F</source>
+        <translation>neue G, F</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP</source>
+        <translation>NOT-HALT</translation>
+    </message>
+    <message>
+        <source>rig fault</source>
+        <translation>Prüfstandsfehler</translation>
+    </message>
+    <message>
+        <source>Rig fault: %1. The run was stopped; Start connects to the rig again.</source>
+        <translation>Prüfstandsfehler: %1. Der Lauf wurde beendet; Start verbindet erneut mit dem Prüfstand.</translation>
+    </message>
+    <message>
+        <source>The rig reported a fault and holds its safe command. The run was stopped.</source>
+        <translation>Der Prüfstand meldete einen Fehler und hält seinen sicheren Stellwert. Der Lauf wurde beendet.</translation>
     </message>
 </context>
 <context>
@@ -3525,10 +4457,6 @@ Experiment %7</translation>
         <translation>k</translation>
     </message>
     <message>
-        <source>omega [rad/s]</source>
-        <translation>omega [rad/s]</translation>
-    </message>
-    <message>
         <source>omega2 [rad/s]</source>
         <translation>omega2 [rad/s]</translation>
     </message>
@@ -3544,6 +4472,10 @@ Experiment %7</translation>
         <source>Edit %1 of %2 %3</source>
         <translation>%1 von %2 %3 bearbeiten</translation>
     </message>
+    <message>
+        <source>ω [rad/s]</source>
+        <translation>ω [rad/s]</translation>
+    </message>
 </context>
 <context>
     <name>posicast::ui::qft::NicholsChart</name>
@@ -3556,12 +4488,12 @@ Experiment %7</translation>
         <translation>Verstärkung des offenen Kreises [dB]</translation>
     </message>
     <message>
-        <source>omega [rad/s]</source>
-        <translation>omega [rad/s]</translation>
-    </message>
-    <message>
         <source>(none)</source>
         <translation>(keine)</translation>
+    </message>
+    <message>
+        <source>ω [rad/s]</source>
+        <translation>ω [rad/s]</translation>
     </message>
 </context>
 <context>
@@ -3608,7 +4540,7 @@ Experiment %7</translation>
     </message>
     <message>
         <source>Pendulum (seed 001)</source>
-        <translation>Pendel (Seed 001)</translation>
+        <translation>Pendel (Vorlage 001)</translation>
     </message>
     <message>
         <source>Undo</source>
@@ -3624,11 +4556,7 @@ Experiment %7</translation>
     </message>
     <message>
         <source>Templates</source>
-        <translation>Templates</translation>
-    </message>
-    <message>
-        <source>Show the loops P_i G of every sampled plant at each design frequency.</source>
-        <translation>Die Kreise P_i G jeder abgetasteten Strecke an jeder Entwurfsfrequenz zeigen.</translation>
+        <translation>Schablonen</translation>
     </message>
     <message>
         <source>Apply to rig</source>
@@ -3665,10 +4593,6 @@ Experiment %7</translation>
     <message>
         <source>Remove</source>
         <translation>Entfernen</translation>
-    </message>
-    <message>
-        <source>omega [rad/s]</source>
-        <translation>omega [rad/s]</translation>
     </message>
     <message>
         <source>Limit [dB]</source>
@@ -3799,20 +4723,8 @@ Experiment %7</translation>
         <translation>alle Spezifikationen erfüllt</translation>
     </message>
     <message>
-        <source>some specs FAIL</source>
-        <translation>einige Spezifikationen VERLETZT</translation>
-    </message>
-    <message>
         <source>dense: %1</source>
         <translation>dicht: %1</translation>
-    </message>
-    <message>
-        <source>alpha</source>
-        <translation>alpha</translation>
-    </message>
-    <message>
-        <source>beta</source>
-        <translation>beta</translation>
     </message>
     <message>
         <source>min |F T_i|</source>
@@ -3831,10 +4743,6 @@ Experiment %7</translation>
         <translation>Vorfilteranpassung: der Entwurf hat keine Führungsspezifikation</translation>
     </message>
     <message>
-        <source>Prefilter fit: |F T_i| over the family against alpha and beta</source>
-        <translation>Vorfilteranpassung: |F T_i| über die Familie gegen alpha und beta</translation>
-    </message>
-    <message>
         <source>max |S_i|</source>
         <translation>max |S_i|</translation>
     </message>
@@ -3845,14 +4753,6 @@ Experiment %7</translation>
     <message>
         <source>Sensitivity over the family</source>
         <translation>Empfindlichkeit über die Familie</translation>
-    </message>
-    <message>
-        <source>time [s]</source>
-        <translation>Zeit [s]</translation>
-    </message>
-    <message>
-        <source>output y (unit step)</source>
-        <translation>Ausgang y (Einheitssprung)</translation>
     </message>
     <message>
         <source>family</source>
@@ -3902,6 +4802,316 @@ Experiment %7</translation>
         <source>Phase step of the bounds [deg]</source>
         <translation>Phasenschritt der Schranken [Grad]</translation>
     </message>
+    <message>
+        <source>GM %1 dB at %2 rad/s</source>
+        <translation>AR %1 dB bei %2 rad/s</translation>
+    </message>
+    <message>
+        <source>GM inf</source>
+        <translation>AR unendlich</translation>
+    </message>
+    <message>
+        <source>PM %1 deg at %2 rad/s</source>
+        <translation>PR %1 Grad bei %2 rad/s</translation>
+    </message>
+    <message>
+        <source>PM inf</source>
+        <translation>PR unendlich</translation>
+    </message>
+    <message>
+        <source>Show the loops P_i G of every sampled plant at each design frequency (measured plants are always shown, as squares).</source>
+        <translation>Die Kreise P_i G jeder abgetasteten Strecke bei jeder Entwurfsfrequenz zeigen (gemessene Strecken stehen immer da, als Quadrate).</translation>
+    </message>
+    <message>
+        <source>Import measured plant...</source>
+        <translation>Gemessene Strecke importieren...</translation>
+    </message>
+    <message>
+        <source>Add plants given as frequency-response data: a CSV of frequency [rad/s], magnitude [dB], phase [deg] per plant case</source>
+        <translation>Strecken als Frequenzgangdaten hinzufügen: je Streckenfall eine CSV aus Frequenz [rad/s], Betrag [dB], Phase [Grad]</translation>
+    </message>
+    <message>
+        <source>Automatic shaping</source>
+        <translation>Automatischer Entwurf</translation>
+    </message>
+    <message>
+        <source>The structure of G: i integrators, z real zeros, p real poles, cz complex zero pairs, cp complex pole pairs, each with its count (&quot;z1p2&quot;, &quot;i1 z2 p3 cp1&quot;)</source>
+        <translation>Die Struktur von G: i Integratoren, z reelle Nullstellen, p reelle Pole, cz konjugiert komplexe Nullstellenpaare, cp komplexe Polpaare, jeweils mit Anzahl (&quot;z1p2&quot;, &quot;i1 z2 p3 cp1&quot;)</translation>
+    </message>
+    <message>
+        <source>from the current G</source>
+        <translation>vom aktuellen G aus</translation>
+    </message>
+    <message>
+        <source>Shape G</source>
+        <translation>G entwerfen</translation>
+    </message>
+    <message>
+        <source>Find the G of this structure that meets every bound, keeps every plant stable and has the lowest high-frequency gain</source>
+        <translation>Das G dieser Struktur suchen, das jede Schranke einhält, jede Strecke stabil hält und die kleinste Hochfrequenzverstärkung hat</translation>
+    </message>
+    <message>
+        <source>Structure of G</source>
+        <translation>Struktur von G</translation>
+    </message>
+    <message>
+        <source>lowest sufficient</source>
+        <translation>kleinste ausreichende</translation>
+    </message>
+    <message>
+        <source>Shape F</source>
+        <translation>F entwerfen</translation>
+    </message>
+    <message>
+        <source>Find F of this order that keeps |F T_i| of every plant between alpha and beta</source>
+        <translation>Ein F dieser Ordnung suchen, das |F T_i| jeder Strecke zwischen α und β hält</translation>
+    </message>
+    <message>
+        <source>Order of F</source>
+        <translation>Ordnung von F</translation>
+    </message>
+    <message>
+        <source>tracking from a step response (Mp, tr, ts)</source>
+        <translation>Führung aus einer Sprungantwort (Mp, tr, ts)</translation>
+    </message>
+    <message>
+        <source>output disturbance from a step response (peak, ts)</source>
+        <translation>Ausgangsstörung aus einer Sprungantwort (peak, ts)</translation>
+    </message>
+    <message>
+        <source>input disturbance from a step response (peak, ts)</source>
+        <translation>Eingangsstörung aus einer Sprungantwort (peak, ts)</translation>
+    </message>
+    <message>
+        <source>Remove measured plant</source>
+        <translation>Gemessene Strecke entfernen</translation>
+    </message>
+    <message>
+        <source>Measured plants</source>
+        <translation>Gemessene Strecken</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>From [rad/s]</source>
+        <translation>Von [rad/s]</translation>
+    </message>
+    <message>
+        <source>To [rad/s]</source>
+        <translation>Bis [rad/s]</translation>
+    </message>
+    <message>
+        <source>Points</source>
+        <translation>Punkte</translation>
+    </message>
+    <message>
+        <source>ω [rad/s]</source>
+        <translation>ω [rad/s]</translation>
+    </message>
+    <message>
+        <source>Classical margins of L = P G: the nominal plant, and the smallest gain and phase margins over the sampled family</source>
+        <translation>Klassische Reserven von L = P G: die nominale Strecke und die kleinste Amplituden- und Phasenreserve über die abgetastete Familie</translation>
+    </message>
+    <message>
+        <source>Add %1 from a step response</source>
+        <translation>%1 aus einer Sprungantwort hinzufügen</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n plant(s) unstable</source>
+        <translation>
+            <numerusform>%n Strecke instabil</numerusform>
+            <numerusform>%n Strecken instabil</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>spec %1 %2 at %3 rad/s by %4 dB</source>
+        <translation>Spezifikation %1 %2 bei %3 rad/s um %4 dB</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n more</source>
+        <translation>
+            <numerusform>%n weitere</numerusform>
+            <numerusform>%n weitere</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>FAIL: %1</source>
+        <translation>VERLETZT: %1</translation>
+    </message>
+    <message>
+        <source>Nominal plant: %1</source>
+        <translation>Nominale Strecke: %1</translation>
+    </message>
+    <message>
+        <source>Worst plant: GM %1 (plant %2), PM %3 (plant %4)</source>
+        <translation>Ungünstigste Strecke: AR %1 (Strecke %2), PR %3 (Strecke %4)</translation>
+    </message>
+    <message>
+        <source>%1 dB</source>
+        <translation>%1 dB</translation>
+    </message>
+    <message>
+        <source>inf</source>
+        <translation>unendlich</translation>
+    </message>
+    <message>
+        <source>%1 deg</source>
+        <translation>%1 Grad</translation>
+    </message>
+    <message>
+        <source>%1 (spec %2)</source>
+        <translation>%1 (Spezifikation %2)</translation>
+    </message>
+    <message>
+        <source>α</source>
+        <translation>α</translation>
+    </message>
+    <message>
+        <source>β</source>
+        <translation>β</translation>
+    </message>
+    <message>
+        <source>Prefilter fit: |F T_i| over the family against α and β</source>
+        <translation>Vorfilteranpassung: |F T_i| über die Familie gegen α und β</translation>
+    </message>
+    <message>
+        <source>t [s]</source>
+        <translation>t [s]</translation>
+    </message>
+    <message>
+        <source>y (unit step)</source>
+        <translation>y (Einheitssprung)</translation>
+    </message>
+    <message>
+        <source>Apply a failing design?</source>
+        <translation>Einen verletzenden Entwurf anwenden?</translation>
+    </message>
+    <message>
+        <source>This design does not meet its specifications:
+%1
+
+Send G and F to the running rig anyway?</source>
+        <translation>Dieser Entwurf erfüllt seine Spezifikationen nicht:
+%1
+
+G und F trotzdem an den laufenden Prüfstand senden?</translation>
+    </message>
+    <message>
+        <source>Send anyway</source>
+        <translation>Trotzdem senden</translation>
+    </message>
+    <message>
+        <source>Keep the rig&apos;s loop</source>
+        <translation>Regelkreis des Prüfstands behalten</translation>
+    </message>
+    <message>
+        <source>Not applied: the design fails its specs; the rig keeps its loop.</source>
+        <translation>Nicht angewendet: der Entwurf verletzt seine Spezifikationen; der Prüfstand behält seinen Regelkreis.</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Automatic shaping: %1</source>
+        <translation>Automatischer Entwurf: %1</translation>
+    </message>
+    <message>
+        <source>%1 stage: %2 evaluations; best feasible G so far: high-frequency gain %3</source>
+        <translation>Stufe %1: %2 Auswertungen; bestes zulässiges G bisher: Hochfrequenzverstärkung %3</translation>
+    </message>
+    <message>
+        <source>%1 stage: %2 evaluations; no feasible G yet</source>
+        <translation>Stufe %1: %2 Auswertungen; noch kein zulässiges G</translation>
+    </message>
+    <message>
+        <source>Shaping G</source>
+        <translation>G wird entworfen</translation>
+    </message>
+    <message>
+        <source>Automatic shaping failed: %1</source>
+        <translation>Automatischer Entwurf fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Automatic shaping of G cancelled after %1 evaluations; G unchanged.</source>
+        <translation>Automatischer Entwurf von G nach %1 Auswertungen abgebrochen; G unverändert.</translation>
+    </message>
+    <message>
+        <source>G shaped (%1): every bound met, high-frequency gain %2, %3 evaluations in %4 s</source>
+        <translation>G entworfen (%1): jede Schranke eingehalten, Hochfrequenzverstärkung %2, %3 Auswertungen in %4 s</translation>
+    </message>
+    <message>
+        <source>G shaped, but no G of this structure meets every bound (worst bound margin %1 dB): try more poles and zeros</source>
+        <translation>G entworfen, aber kein G dieser Struktur hält jede Schranke ein (kleinste Schrankenreserve %1 dB): mehr Pole und Nullstellen versuchen</translation>
+    </message>
+    <message>
+        <source>Shape G automatically</source>
+        <translation>G automatisch entwerfen</translation>
+    </message>
+    <message>
+        <source>Automatic shaping of F needs a tracking spec</source>
+        <translation>Der automatische Entwurf von F braucht eine Führungsspezifikation</translation>
+    </message>
+    <message>
+        <source>Order %1, %2 fits; best band margin so far %3 dB</source>
+        <translation>Ordnung %1, %2 Anpassungen; beste Bandreserve bisher %3 dB</translation>
+    </message>
+    <message>
+        <source>Shaping F</source>
+        <translation>F wird entworfen</translation>
+    </message>
+    <message>
+        <source>Automatic shaping of F cancelled; F unchanged.</source>
+        <translation>Automatischer Entwurf von F abgebrochen; F unverändert.</translation>
+    </message>
+    <message>
+        <source>F shaped (%1 poles): band margin %2 dB%3</source>
+        <translation>F entworfen (%1 Pole): Bandreserve %2 dB%3</translation>
+    </message>
+    <message>
+        <source>, still outside the band somewhere</source>
+        <translation>, stellenweise noch außerhalb des Bandes</translation>
+    </message>
+    <message>
+        <source>Shape F automatically</source>
+        <translation>F automatisch entwerfen</translation>
+    </message>
+    <message>
+        <source>Import measured plants</source>
+        <translation>Gemessene Strecken importieren</translation>
+    </message>
+    <message>
+        <source>Frequency responses (*.csv *.txt);;All files (*)</source>
+        <translation>Frequenzgänge (*.csv *.txt);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Cannot read %1: %2</source>
+        <translation>%1 ist nicht lesbar: %2</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>Import %n measured plant(s)</source>
+        <translation>
+            <numerusform>%n gemessene Strecke importieren</numerusform>
+            <numerusform>%n gemessene Strecken importieren</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n measured plant(s) added to the templates (squares on the chart)</source>
+        <translation>
+            <numerusform>%n gemessene Strecke zu den Templates hinzugefügt (Quadrate im Diagramm)</numerusform>
+            <numerusform>%n gemessene Strecken zu den Templates hinzugefügt (Quadrate im Diagramm)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Remove measured plant %1</source>
+        <translation>Gemessene Strecke %1 entfernen</translation>
+    </message>
 </context>
 <context>
     <name>posicast::ui::qft::SpecTableModel</name>
@@ -3924,10 +5134,6 @@ Experiment %7</translation>
     <message>
         <source>input disturbance |P/(1+L)|</source>
         <translation>Eingangsstörung |P/(1+L)|</translation>
-    </message>
-    <message>
-        <source>tracking alpha..beta</source>
-        <translation>Führung alpha..beta</translation>
     </message>
     <message>
         <source>control effort |G/(1+L)|</source>
@@ -3976,6 +5182,42 @@ Experiment %7</translation>
     <message>
         <source>weighted sensitivity |W/(1+L)| &lt;= 1</source>
         <translation>gewichtete Empfindlichkeit |W/(1+L)| &lt;= 1</translation>
+    </message>
+    <message>
+        <source>Mp %1 %, tr %2 s, ts %3 s</source>
+        <translation>Mp %1 %, tr %2 s, ts %3 s</translation>
+    </message>
+    <message>
+        <source>peak %1, ts %2 s</source>
+        <translation>peak %1, ts %2 s</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not &apos;name value&apos; (Mp, tr, ts or peak)</source>
+        <translation>&apos;%1&apos; hat nicht die Form &apos;Name Wert&apos; (Mp, tr, ts oder peak)</translation>
+    </message>
+    <message>
+        <source>unknown step figure &apos;%1&apos; (Mp, tr, ts or peak)</source>
+        <translation>unbekannte Sprungkenngröße &apos;%1&apos; (Mp, tr, ts oder peak)</translation>
+    </message>
+    <message>
+        <source>a tracking step spec needs Mp [%], tr [s] and ts [s]</source>
+        <translation>eine Führungsspezifikation aus der Sprungantwort braucht Mp [%], tr [s] und ts [s]</translation>
+    </message>
+    <message>
+        <source>a disturbance step spec needs peak and ts [s]</source>
+        <translation>eine Störungsspezifikation aus der Sprungantwort braucht peak und ts [s]</translation>
+    </message>
+    <message>
+        <source>tracking α..β</source>
+        <translation>Führung α..β</translation>
+    </message>
+    <message>
+        <source>From the step response: overshoot Mp [%], 10-90 % rise time tr [s], 2 % settling time ts [s]</source>
+        <translation>Aus der Sprungantwort: Überschwingen Mp [%], Anstiegszeit 10-90 % tr [s], Ausregelzeit 2 % ts [s]</translation>
+    </message>
+    <message>
+        <source>From the step response: peak of y after a unit disturbance step, 2 % settling time ts [s]</source>
+        <translation>Aus der Sprungantwort: Spitzenwert von y nach einem Einheits-Störsprung, Ausregelzeit 2 % ts [s]</translation>
     </message>
 </context>
 <context>

@@ -62,6 +62,11 @@ QString channelLabelText(const std::string& key)
     return text ? QCoreApplication::translate("posicast::ui::channels", text) : QString::fromStdString(key);
 }
 
+QString channelText(const std::string& key, const std::string& name)
+{
+    return key.empty() ? QString::fromStdString(name) : channelLabelText(key);
+}
+
 QString rigDescriptionText(const rig::RigInfo& info)
 {
     for (const char* text : kRigDescriptions)

@@ -5,18 +5,23 @@
 #include "core/qft/controller.hpp"
 #include "core/rig/serial_rig.hpp"
 #include "ui/about_dialog.hpp"
+#include "ui/emergency_stop_keys.hpp"
 #include "ui/docks/reference_dock.hpp"
 #include "ui/docks/shaping_dock.hpp"
 #include "ui/docks/stats_dock.hpp"
 #include "ui/message_banner.hpp"
 #include "ui/plots/live_plots.hpp"
 #include "ui/plots/plot_timeline.hpp"
+#include "ui/workbench/locale_number.hpp"
 #include "ui/qft/qft_designer_window.hpp"
+#include "ui/robustness/robustness_window.hpp"
 #include "ui/sessions/lab_browser.hpp"
 #include "ui/sessions/session_browser.hpp"
 
 #include <QApplication>
+#include <QCoreApplication>
 #include <QCloseEvent>
+#include <QLabel>
 #include <QMenuBar>
 #include <QScreen>
 #include <QSettings>
@@ -37,6 +42,9 @@ using Kind = engine::Command::Kind;
 // The knob's span for each rig, in its position unit: the arm's shaft [rad], the pendulum's payload [m].
 constexpr double kArmKnobRangeRad = 1.5;
 constexpr double kPendulumKnobRangeM = 0.5;
+// Of the Workbench's 40 Hz batches: the plots repaint on every second (20 Hz), the readouts on every fourth.
+constexpr int kPlotEveryBatches = 2;
+constexpr int kReadoutsEveryBatches = 4;
 
 double channelValue(const engine::Frame& f, const engine::FrameLayout& layout, const char* name)
 {
@@ -69,6 +77,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     createMenus();
     connectWorkbench();
 
+    m_recIndicator = new QLabel(this);
+    m_recIndicator->setObjectName(QStringLiteral("recordingIndicator"));
+    statusBar()->addPermanentWidget(m_recIndicator);
+    showRecordingState();
     statusBar()->showMessage(tr("Ready"));
     // Until the user has sized it: the whole of a small screen (1366x768), a comfortable part of a large one.
     if (const QScreen* screen = QGuiApplication::primaryScreen()) {
@@ -106,12 +118,25 @@ void MainWindow::createDocks()
 
     connect(m_shapingDock, &ShapingDock::shaperToggled, this, &MainWindow::toggleShaper);
     connect(m_shapingDock, &ShapingDock::shaperDesignRequested, this, &MainWindow::sendShaperDesign);
-    connect(m_shapingDock, &ShapingDock::adaptiveToggled, m_workbench, &Workbench::setAdaptive);
-    connect(m_shapingDock, &ShapingDock::freezeToggled, this,
-            [this](bool frozen) { post(Command::of(frozen ? Kind::Freeze : Kind::Unfreeze)); });
+    connect(m_shapingDock, &ShapingDock::robustnessRequested, this, &MainWindow::openRobustness);
+    connect(m_shapingDock, &ShapingDock::adaptiveToggled, this, [this](bool on) {
+        m_workbench->setAdaptive(on);
+        if (!on && m_workbench->isRunning())
+            showShaperDesign(m_sentDesign);   // the worker returns to the last design sent (commands.hpp)
+        updateInUse();
+    });
+    connect(m_shapingDock, &ShapingDock::freezeToggled, this, [this](bool frozen) {
+        post(Command::of(frozen ? Kind::Freeze : Kind::Unfreeze));
+        updateInUse();
+    });
     connect(m_shapingDock, &ShapingDock::resetRequested, this, [this] {
-        if (post(Command::of(Kind::ResetEstimates)))
-            statusBar()->showMessage(tr("Estimates reset to their initial values"), 4000);
+        if (!post(Command::of(Kind::ResetEstimates)))
+            return;
+        statusBar()->showMessage(m_shapingDock->frozen()
+                                     ? tr("Estimates reset to A = 1, B = 0 and frozen there: no adaptive tuning until "
+                                          "Freeze is cleared")
+                                     : tr("Estimates reset to A = 1, B = 0: they are learnt again from here"),
+                                 8000);
     });
     connect(m_shapingDock, &ShapingDock::postponeRequested, m_workbench, &Workbench::postponeAdaptation);
 
@@ -150,20 +175,21 @@ void MainWindow::createActions()
 
     m_actEmergency = new QAction(tr("&EMERGENCY STOP"), this);
     m_actEmergency->setObjectName(QStringLiteral("actionEmergencyStop"));
-    m_actEmergency->setShortcut(QKeySequence(Qt::Key_Escape));
-    m_actEmergency->setShortcutContext(Qt::ApplicationShortcut);
-    m_actEmergency->setToolTip(tr("Put the rig in its safe state at once (Esc)"));
+    new EmergencyStopKeys(m_actEmergency, this);   // F12 always, Esc when no popup or editor has it
+    m_actEmergency->setToolTip(tr("Put the rig in its safe state at once (F12 always; Esc when no drop-down, "
+                                  "dialog or editor is open)"));
     connect(m_actEmergency, &QAction::triggered, this, &MainWindow::emergencyStop);
 
-    m_actRecord = new QAction(tr("&Record"), this);
+    m_actRecord = new QAction(tr("&Record the next run"), this);
     m_actRecord->setObjectName(QStringLiteral("actionRecord"));
     m_actRecord->setCheckable(true);
     m_actRecord->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
-    m_actRecord->setToolTip(tr("Record the next run as a session in the library (Ctrl+R)"));
+    m_actRecord->setToolTip(tr("Record the next run (that one only) as a session in the library (Ctrl+R)"));
     m_actRecordEvery = new QAction(tr("Record &every run"), this);
     m_actRecordEvery->setObjectName(QStringLiteral("actionRecordEveryRun"));
     m_actRecordEvery->setCheckable(true);
-    m_actRecordEvery->setToolTip(tr("Record each run as a session until this is turned off"));
+    m_actRecordEvery->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R));
+    m_actRecordEvery->setToolTip(tr("Record each run as a session until this is turned off (Ctrl+Shift+R)"));
 
     m_actLive = new QAction(tr("&Live plots"), this);
     m_actLive->setObjectName(QStringLiteral("actionLive"));
@@ -192,7 +218,10 @@ void MainWindow::createActions()
     }
     connect(m_actRecord, &QAction::toggled, m_workbench, &Workbench::setRecordNextRun);
     connect(m_workbench, &Workbench::recordNextRunChanged, m_actRecord, &QAction::setChecked);
-    connect(m_actRecordEvery, &QAction::toggled, m_workbench, &Workbench::setRecordEveryRun);
+    connect(m_actRecordEvery, &QAction::toggled, this, [this](bool on) {
+        m_workbench->setRecordEveryRun(on);
+        showRecordingState();
+    });
     showWorkbenchState(m_workbench->state(), m_workbench->stateDetail());
 }
 
@@ -200,7 +229,9 @@ void MainWindow::createMenus()
 {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
-    quit->setShortcut(QKeySequence::Quit);
+    quit->setShortcuts(QKeySequence::keyBindings(QKeySequence::Quit).isEmpty()
+                           ? QList<QKeySequence>{QKeySequence(Qt::CTRL | Qt::Key_Q)}
+                           : QKeySequence::keyBindings(QKeySequence::Quit));
     quit->setObjectName(QStringLiteral("actionQuit"));
 
     QMenu* rig = menuBar()->addMenu(tr("&Rig"));
@@ -215,18 +246,26 @@ void MainWindow::createMenus()
     m_viewMenu = menuBar()->addMenu(tr("&View"));
     m_viewMenu->addAction(m_actLive);
     m_viewMenu->addSeparator();
+    int dockKey = Qt::Key_1;   // Ctrl+1 ... Ctrl+4 show or hide the docks
     for (QDockWidget* dock : {static_cast<QDockWidget*>(m_rigDock), static_cast<QDockWidget*>(m_shapingDock),
-                              static_cast<QDockWidget*>(m_referenceDock), static_cast<QDockWidget*>(m_statsDock)})
+                              static_cast<QDockWidget*>(m_referenceDock), static_cast<QDockWidget*>(m_statsDock)}) {
+        dock->toggleViewAction()->setShortcut(QKeySequence(Qt::CTRL | static_cast<Qt::Key>(dockKey++)));
         m_viewMenu->addAction(dock->toggleViewAction());
+    }
     m_viewMenu->addSeparator();
-    m_viewMenu->addAction(tr("Reset &layout"), this, &MainWindow::resetLayout);
+    QAction* resetLayoutAction = m_viewMenu->addAction(tr("Reset &layout"), this, &MainWindow::resetLayout);
+    resetLayoutAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
 
     QMenu* tools = menuBar()->addMenu(tr("&Tools"));
     QAction* qft = tools->addAction(tr("&QFT designer..."), this, &MainWindow::openQftDesigner);
     qft->setObjectName(QStringLiteral("actionQftDesigner"));
     qft->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
+    QAction* robustness = tools->addAction(tr("&Robustness..."), this, &MainWindow::openRobustness);
+    robustness->setObjectName(QStringLiteral("actionRobustness"));
+    robustness->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_U));
 
-    QMenu* sessions = menuBar()->addMenu(tr("Sess&ions"));
+    QMenu* sessions = menuBar()->addMenu(tr("&Sessions"));
+    sessions->setObjectName(QStringLiteral("menuSessions"));
     sessions->addAction(m_actRecord);
     sessions->addAction(m_actRecordEvery);
     QAction* browse = sessions->addAction(tr("&Browse sessions..."), this, &MainWindow::openSessionBrowser);
@@ -234,11 +273,14 @@ void MainWindow::createMenus()
     browse->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_B));
     QAction* lab = sessions->addAction(tr("&Lab library..."), this, &MainWindow::openLabBrowser);
     lab->setObjectName(QStringLiteral("actionLabLibrary"));
+    lab->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_L));
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     QAction* about = help->addAction(tr("&About Posicast"), this, &MainWindow::showAbout);
     about->setObjectName(QStringLiteral("actionAbout"));
-    help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+    about->setShortcut(QKeySequence(Qt::Key_F1));
+    QAction* aboutQt = help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+    aboutQt->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F1));
 }
 
 // ---- settings ----------------------------------------------------------------------------------------
@@ -291,13 +333,30 @@ qft::QftDesignerWindow* MainWindow::qftDesigner() const
     return m_qftDesigner.data();
 }
 
+SessionBrowser* MainWindow::sessionBrowser() const { return m_sessionBrowser.data(); }
+
+void MainWindow::openRobustness()
+{
+    if (!m_robustness) {
+        m_robustness = new RobustnessWindow();
+        m_robustness->setAttribute(Qt::WA_DeleteOnClose);
+    }
+    m_robustness->show();
+    m_robustness->raise();
+    m_robustness->activateWindow();
+}
+
 void MainWindow::openQftDesigner()
 {
     if (!m_qftDesigner) {
         m_qftDesigner = new qft::QftDesignerWindow();
         m_qftDesigner->setAttribute(Qt::WA_DeleteOnClose);
         connect(m_qftDesigner, &qft::QftDesignerWindow::designApplied, this, &MainWindow::applyLoopDesign);
+        // the designer asks before a failing design goes to a running rig
+        connect(m_workbench, &Workbench::runStarted, m_qftDesigner, [this] { m_qftDesigner->setRigRunning(true); });
+        connect(m_workbench, &Workbench::runEnded, m_qftDesigner, [this] { m_qftDesigner->setRigRunning(false); });
     }
+    m_qftDesigner->setRigRunning(m_workbench->isRunning());
     m_qftDesigner->show();
     m_qftDesigner->raise();
     m_qftDesigner->activateWindow();
@@ -305,9 +364,17 @@ void MainWindow::openQftDesigner()
 
 void MainWindow::applyLoopDesign(const posicast::qft::Controller& controller, const posicast::qft::Controller& prefilter)
 {
+    // the workbench says why it refuses on its problem signal: the designer shows it too
+    QString refusal;
+    const QMetaObject::Connection listening
+        = connect(m_workbench, &Workbench::problem, this, [&refusal](const QString& text) { refusal = text; });
     const auto modes = m_workbench->setOuterLoop(prefilter.rational(), controller.rational());
-    if (!modes)
-        return;   // the workbench said why
+    disconnect(listening);
+    if (!modes) {
+        if (m_qftDesigner)
+            m_qftDesigner->showApplyResult(false, tr("Not applied: %1").arg(refusal));
+        return;
+    }
     // Offer the shaper redesign: the new closed loop's modes go into Shaping > Modes to shape, where
     // Apply modes designs the shaper for them.
     std::vector<ModeEntry> entries;
@@ -319,13 +386,22 @@ void MainWindow::applyLoopDesign(const posicast::qft::Controller& controller, co
                                 "are in Shaping > Modes to shape: Apply modes redesigns the shaper for them.",
                                 nullptr, static_cast<int>(entries.size())),
                              15000);
+    if (m_qftDesigner)
+        m_qftDesigner->showApplyResult(true, tr("Applied: the rig runs the new G and F (from the next tick)."));
 }
 
 void MainWindow::openSessionBrowser()
 {
-    auto* browser = new SessionBrowser(m_workbench->sessionLibrary());   // opens replay and comparison windows itself
-    browser->setAttribute(Qt::WA_DeleteOnClose);
-    browser->show();
+    // One browser: a second Ctrl+B brings it to the front, up to date.
+    if (!m_sessionBrowser) {
+        m_sessionBrowser = new SessionBrowser(m_workbench->sessionLibrary());   // opens replay and comparison windows itself
+        m_sessionBrowser->setAttribute(Qt::WA_DeleteOnClose);
+    } else {
+        m_sessionBrowser->reload();
+    }
+    m_sessionBrowser->show();
+    m_sessionBrowser->raise();
+    m_sessionBrowser->activateWindow();
 }
 
 void MainWindow::openLabBrowser()
@@ -355,6 +431,10 @@ void MainWindow::connectWorkbench()
     connect(w, &Workbench::framesArrived, this, &MainWindow::showFrames);
     connect(w, &Workbench::statisticsUpdated, this, &MainWindow::showStatistics);
     connect(w, &Workbench::problem, this, &MainWindow::showError);
+    connect(w, &Workbench::eventMarked, this, &MainWindow::markEvent);
+    connect(w, &Workbench::runEnded, this, &MainWindow::showRunEnd);
+    connect(w, &Workbench::recordNextRunChanged, this, &MainWindow::showRecordingState);
+    connect(w, &Workbench::recordingChanged, this, &MainWindow::showRecordingState);
     connect(w, &Workbench::notice, this, [this](const QString& text, int timeoutMs) {
         statusBar()->showMessage(text, timeoutMs);
     });
@@ -420,7 +500,9 @@ std::optional<engine::ExperimentConfig> MainWindow::experimentFromControls()
     case ReferenceProgramChoice::Kind::SquareWave:
         r.kind = P::SquareWave;
         r.startS = 1.0;
-        r.amplitude = program.amplitude;
+        // 0 <-> A, or -A <-> +A: the wave is offset + amplitude for the first half period, then offset.
+        r.offset = program.symmetric ? -program.amplitude : 0.0;
+        r.amplitude = program.symmetric ? 2.0 * program.amplitude : program.amplitude;
         r.periodS = program.periodS;
         break;
     case ReferenceProgramChoice::Kind::SetPoints:
@@ -472,9 +554,56 @@ void MainWindow::showRunStart()
     m_batchesShown = 0;
     m_statsDock->clear();
     m_banner->hide();
+    m_referenceDock->setRunning(true);
+    m_referenceDock->showCommandedReference(engine.pipeline().experiment().reference.initial);
+    showDelayedInputPlot();
     if (m_shapingDock->frozen())
         engine.post(Command::of(Kind::Freeze));
-    showShaperDesign(engine.pipeline().initialShaper());
+    m_sentDesign = engine.pipeline().initialShaper();
+    showShaperDesign(m_sentDesign);
+}
+
+void MainWindow::showRunEnd()
+{
+    m_plots->refresh();   // the last frames, whatever the repaint rate skipped
+    m_referenceDock->setRunning(false);
+    if (m_sessionBrowser)
+        m_sessionBrowser->reload();   // the session just recorded shows at once
+}
+
+void MainWindow::markEvent(std::uint64_t tick, Workbench::RunEvent kind, const QString& text)
+{
+    using E = Workbench::RunEvent;
+    switch (kind) {
+    case E::EmergencyStop: m_plots->addEvent(tick, tr("EMERGENCY STOP"), QColor(198, 40, 40)); break;
+    case E::RigFault: m_plots->addEvent(tick, tr("rig fault"), QColor(198, 40, 40)); break;
+    case E::ShaperChanged: m_plots->addEvent(tick, tr("shaper: %1").arg(text), QColor(0, 114, 178)); break;
+    case E::OuterLoopChanged: m_plots->addEvent(tick, tr("new G, F"), QColor(204, 121, 167)); break;
+    }
+}
+
+void MainWindow::showRecordingState()
+{
+    const bool recording = m_workbench->recorder() != nullptr;
+    if (recording) {
+        m_recIndicator->setText(tr("● REC"));
+        m_recIndicator->setStyleSheet(QStringLiteral("color: white; background: #c62828; font-weight: bold; padding: 0 6px;"));
+        m_recIndicator->setToolTip(tr("This run is being recorded into %1").arg(m_workbench->sessionLibrary()));
+    } else if (m_workbench->recordEveryRun() || m_workbench->recordNextRun()) {
+        m_recIndicator->setText(m_workbench->recordEveryRun() ? tr("○ REC every run") : tr("○ REC next run"));
+        m_recIndicator->setStyleSheet(QStringLiteral("color: #c62828; font-weight: bold; padding: 0 6px;"));
+        m_recIndicator->setToolTip(tr("The next run will be recorded (Sessions menu)"));
+    } else {
+        m_recIndicator->setText(tr("not recording"));
+        m_recIndicator->setStyleSheet(QStringLiteral("color: palette(mid); padding: 0 6px;"));
+        m_recIndicator->setToolTip(tr("Sessions > Record the next run (Ctrl+R) or Record every run (Ctrl+Shift+R)"));
+    }
+}
+
+void MainWindow::showDelayedInputPlot()
+{
+    // T and K1 are the delayed-input shaper's (seed 000 Eq. 17-18): a ZV shaper.
+    m_plots->setDelayedInputShown(m_shapingDock->method() == control::ShaperMethod::Zv);
 }
 
 void MainWindow::stopRun() { m_workbench->stop(); }
@@ -486,7 +615,7 @@ void MainWindow::refresh() { m_workbench->refresh(); }
 void MainWindow::showWorkbenchState(Workbench::State state, const QString& detail)
 {
     using S = Workbench::State;
-    const bool running = state == S::Running || state == S::EmergencyStopped || state == S::Faulted;
+    const bool running = state == S::Running || state == S::EmergencyStopped;
     const bool connecting = state == S::Connecting;
     m_actConnect->setEnabled(!running && !connecting);
     m_actStart->setEnabled(!running);
@@ -531,20 +660,51 @@ void MainWindow::sendShaperDesign()
         return;
     }
     post(command);
+    m_sentDesign = command;
     showShaperDesign(command);
+    showDelayedInputPlot();
+    statusBar()->showMessage(tr("Shaper designed: %1").arg(m_designText), 6000);
 }
+
+namespace {
+
+QString methodTitle(control::ShaperMethod method)
+{
+    return QCoreApplication::translate("posicast::control", control::shaperMethodInfo(method).label.data());
+}
+
+// The residual vibration of sequence on the design mode's damping, omega from 2 % of the first mode to
+// 1.5 times the highest (so that every shaped mode is in view) [rad/s].
+std::vector<QPointF> sensitivityPoints(const control::ImpulseSequence& sequence, const control::Mode& design,
+                                       double highestRadS)
+{
+    std::vector<QPointF> curve;
+    const double toRatio = 1.5 * highestRadS / design.naturalFrequency + 0.5;
+    for (const control::SensitivityPoint& p : control::sensitivityCurve(sequence, design, 0.02, toRatio, 400))
+        curve.emplace_back(p.frequencyRatio * design.naturalFrequency, p.residualVibration);
+    return curve;
+}
+
+} // namespace
 
 void MainWindow::showShaperDesign(const Command& setShaper)
 {
     const engine::ShaperSpec& spec = setShaper.shaper;
+    m_shownDesign = setShaper;
     if (spec.method == control::ShaperMethod::Off) {
         m_shapingDock->showNoSequence(tr("Shaping off: r passes unchanged"));
         m_displayedDesignFrequency = 0.0;
+        m_designText = tr("Off: r passes unchanged.");
+        updateInUse();
         return;
     }
     if (spec.method == control::ShaperMethod::PoleZero || spec.modeCount == 0) {
-        m_shapingDock->showNoSequence(tr("Pole/zero cancellation: a filter, not an impulse sequence"));
+        m_shapingDock->showNoSequence(tr("Pole/zero: a filter, no impulses"));
         m_displayedDesignFrequency = 0.0;
+        m_designText = tr("Pole/zero cancellation (seed 000 Eq. 12) for ωn = %1 rad/s, ζ = %2: A = %3, B = %4 s.")
+                           .arg(localeNumber(spec.modes[0].naturalFrequency, 'f', 2), localeNumber(spec.modes[0].damping, 'f', 3),
+                                localeNumber(setShaper.poleZeroA, 'f', 3), localeNumber(setShaper.poleZeroB, 'f', 4));
+        updateInUse();
         return;
     }
     std::vector<QPointF> impulses;
@@ -552,19 +712,77 @@ void MainWindow::showShaperDesign(const Command& setShaper)
         impulses.emplace_back(i.time, i.amplitude);
     const control::Mode& design = spec.modes[0];
     double highest = design.naturalFrequency;
-    for (std::size_t i = 0; i < spec.modeCount; ++i)
+    std::vector<double> modeFrequencies;
+    QStringList modeTexts;
+    for (std::size_t i = 0; i < spec.modeCount; ++i) {
         highest = std::max(highest, spec.modes[i].naturalFrequency);
-    std::vector<QPointF> curve;
-    const double toRatio = 1.5 * highest / design.naturalFrequency + 0.5;
-    for (const control::SensitivityPoint& p : control::sensitivityCurve(setShaper.impulses, design, 0.02, toRatio, 300))
-        curve.emplace_back(p.frequencyRatio * design.naturalFrequency, p.residualVibration);
+        modeFrequencies.push_back(spec.modes[i].naturalFrequency);
+        modeTexts << localeNumber(spec.modes[i].naturalFrequency, 'f', 1);
+    }
+    // The shaper in use, then two other impulse methods on the same modes for comparison.
+    std::vector<SensitivityCurve> curves{{methodTitle(spec.method), sensitivityPoints(setShaper.impulses, design, highest)}};
+    for (control::ShaperMethod other : {control::ShaperMethod::Zv, control::ShaperMethod::Zvd, control::ShaperMethod::Ei}) {
+        if (other == spec.method || curves.size() > 2)
+            continue;
+        engine::ShaperSpec alternative = spec;
+        alternative.method = other;
+        try {
+            curves.push_back({methodTitle(other), sensitivityPoints(Command::setShaper(alternative).impulses, design, highest)});
+        } catch (const std::exception&) {
+            // A method that cannot be designed for these modes is left out of the comparison.
+        }
+    }
     m_displayedDesignFrequency = design.naturalFrequency;
     m_displayedDesignDamping = design.damping;
     const double estimate = m_workbench->framesReceived() > 0
                                 ? channelValue(m_workbench->lastFrame(), m_workbench->engine()->layout(),
                                                engine::channel::kNaturalFrequency)
                                 : 0.0;
-    m_shapingDock->showShaper(impulses, curve, design.naturalFrequency, estimate);
+    m_shapingDock->showShaper(impulses, curves, modeFrequencies, spec.eiTolerance, estimate);
+    const double duration = impulses.empty() ? 0.0 : impulses.back().x();
+    m_designText = tr("%1 on %n mode(s) (ωn = %2 rad/s): %3 impulses over %4 s.", nullptr, static_cast<int>(spec.modeCount))
+                       .arg(methodTitle(spec.method), modeTexts.join(QStringLiteral(", ")))
+                       .arg(impulses.size())
+                       .arg(localeNumber(duration, 'f', 3));
+    updateInUse();
+}
+
+void MainWindow::updateInUse()
+{
+    // What runs, from the last frame's flags: the design shown, and why it is (or is not) the estimate's.
+    const bool running = m_workbench->isRunning() && m_workbench->framesReceived() > 0;
+    const std::uint32_t flags = running ? m_workbench->lastFrame().flags : 0u;
+    QString text = m_designText;
+    bool warning = false;
+    if (!m_shapingDock->shaperOn())
+        text = tr("Shaper OFF: the raw r drives the loop. Ready: %1").arg(text);
+    else if (running)
+        text = tr("In use: %1").arg(text);
+    if (running && m_shapingDock->adaptiveOn()) {
+        const engine::Frame& last = m_workbench->lastFrame();
+        const engine::AdaptiveSettings& guards = m_workbench->engine()->pipeline().experiment().adaptive;
+        if (flags & engine::kShaperRefused) {
+            text += QLatin1Char(' ') + tr("Refused: the estimate (ωn = %1 rad/s, ζ = %2) cannot be designed for; the last good design stays.")
+                                           .arg(localeNumber(last.values[engine::kChanNaturalFrequency], 'f', 2),
+                                                localeNumber(last.values[engine::kChanDamping], 'f', 3));
+            warning = true;
+        } else if (flags & engine::kShaperHeld) {
+            const bool dampingGuard = std::abs(last.values[engine::kChanDamping]) >= guards.maximumDamping - 1e-9;
+            text += QLatin1Char(' ')
+                    + (dampingGuard ? tr("Held: the estimate sits at the guard ζ = ζmax = %1 (an almost do-nothing shaper); the last good design stays.")
+                                          .arg(localeNumber(guards.maximumDamping, 'f', 2))
+                                    : tr("Held: the estimate sits at the guard A = A_min = %1; the last good design stays.")
+                                          .arg(localeNumber(guards.minimumA, 'g', 3)));
+            warning = true;
+        } else if (flags & engine::kEstimatesFrozen) {
+            text += QLatin1Char(' ') + tr("Frozen: estimates and tuning held (clear Freeze to adapt again).");
+        } else if (m_shownDesign.shaper.method != control::ShaperMethod::Off) {
+            text += QLatin1Char(' ') + tr("Mode 1 follows the estimate (adaptive).");
+        }
+    } else if (running && !m_shapingDock->adaptiveOn()) {
+        text += QLatin1Char(' ') + tr("Fixed design (adaptive off).");
+    }
+    m_shapingDock->showInUse(text, warning);
 }
 
 void MainWindow::updateAdaptiveDisplay()
@@ -604,8 +822,16 @@ void MainWindow::showFrames(const std::vector<engine::Frame>& frames)
 {
     for (const engine::Frame& frame : frames)
         m_plots->append(frame);
-    m_plots->refresh();
+    // Frames are drained at 40 Hz (the worker's queue stays short); the plots repaint at 20 Hz and the
+    // readouts at 10 Hz: smooth enough to watch and read, within the GUI thread's budget (docs/gui.md
+    // "CPU use": painting the plots is most of it).
+    ++m_batchesShown;
+    if (m_batchesShown % kPlotEveryBatches == 0)
+        m_plots->refresh();
+    if (m_batchesShown % kReadoutsEveryBatches != 0)
+        return;
     const engine::Frame& last = frames.back();
+    m_referenceDock->showCommandedReference(last.values[engine::kChanReference]);
     const engine::FrameLayout& layout = m_workbench->engine()->layout();
     namespace ch = engine::channel;
     ShapingDock::Estimates e;
@@ -616,8 +842,8 @@ void MainWindow::showFrames(const std::vector<engine::Frame>& frames)
     e.delayS = channelValue(last, layout, ch::kDelay);
     e.gainK1 = channelValue(last, layout, ch::kGainK1);
     m_shapingDock->showEstimates(e);
-    if (++m_batchesShown % 4 == 0)
-        updateAdaptiveDisplay();
+    updateAdaptiveDisplay();
+    updateInUse();
 }
 
 void MainWindow::showStatistics(const engine::EngineStatistics& s)

@@ -15,6 +15,7 @@
 #include <vector>
 
 class QAction;
+class QLabel;
 class QMenu;
 
 namespace posicast::qft {
@@ -23,12 +24,15 @@ class Controller;
 
 namespace posicast::ui {
 
+class RobustnessWindow;
+
 namespace qft {
 class QftDesignerWindow;
 }
 class LivePlots;
 class MessageBanner;
 class ReferenceDock;
+class SessionBrowser;
 class ShapingDock;
 class StatsDock;
 
@@ -53,6 +57,8 @@ public:
     StatsDock* statsDock() const { return m_statsDock; }
     MessageBanner* banner() const { return m_banner; }
     qft::QftDesignerWindow* qftDesigner() const;
+    SessionBrowser* sessionBrowser() const;   // the one browser window, while open
+    QLabel* recordingIndicator() const { return m_recIndicator; }
     // The session library the Record action writes to and Sessions > Browse opens (the application-data
     // folder unless set); tests point it elsewhere.
     void setSessionLibrary(const QString& path) { m_workbench->setSessionLibrary(path); }
@@ -70,6 +76,7 @@ public slots:
     void refresh();   // drain the frames now (the workbench's refresh timer does it 40 times a second)
     void showAbout();
     void openQftDesigner();
+    void openRobustness();
     void openSessionBrowser();
     void openLabBrowser();
     // Sends the designer's G and F to the running rig's outer loop (Tustin at the rig's rate).
@@ -92,8 +99,13 @@ private:
     bool post(const engine::Command& command) { return m_workbench->post(command); }
     void sendShaperDesign();
     void showShaperDesign(const engine::Command& setShaper);
+    void updateInUse();
     void showConnectedRig();
     void showRunStart();
+    void showRunEnd();
+    void markEvent(std::uint64_t tick, Workbench::RunEvent kind, const QString& text);
+    void showRecordingState();
+    void showDelayedInputPlot();
     void showFrames(const std::vector<engine::Frame>& frames);
     void showWorkbenchState(Workbench::State state, const QString& detail);
     void updateAdaptiveDisplay();
@@ -102,9 +114,14 @@ private:
 
     Workbench* m_workbench = nullptr;
     QPointer<qft::QftDesignerWindow> m_qftDesigner;
+    QPointer<SessionBrowser> m_sessionBrowser;
+    QPointer<RobustnessWindow> m_robustness;
     int m_batchesShown = 0;
     double m_displayedDesignFrequency = 0.0;   // [rad/s] mode the shown impulse sequence was designed for
     double m_displayedDesignDamping = 0.0;
+    engine::Command m_shownDesign;   // the SetShaper the Shaping dock shows
+    engine::Command m_sentDesign;    // the last SetShaper the worker was given (what adaptive off returns to)
+    QString m_designText;            // that design in words
 
     // Widgets
     LivePlots* m_plots = nullptr;
@@ -122,6 +139,7 @@ private:
     QAction* m_actRecord = nullptr;
     QAction* m_actRecordEvery = nullptr;
     QAction* m_actLive = nullptr;
+    QLabel* m_recIndicator = nullptr;
     QByteArray m_defaultState;   // the layout as built, for View > Reset layout
 };
 

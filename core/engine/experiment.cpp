@@ -1,6 +1,7 @@
 #include "core/engine/experiment.hpp"
 
 #include "core/engine/modal.hpp"
+#include "core/engine/uncertainty.hpp"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -151,7 +152,7 @@ ReferenceProgram readReference(const JsonReader& r, const QJsonObject& o)
 ShaperSettings readShaper(const JsonReader& r, const QJsonObject& o)
 {
     const QString path = QStringLiteral("shaper");
-    r.onlyKeys(o, path, {"enabled", "method", "modes", "modeCount", "eiTolerance"});
+    r.onlyKeys(o, path, {"enabled", "method", "modes", "modeCount", "eiTolerance", "insensitivity"});
     ShaperSettings s;
     s.enabled = true;
     r.boolean(o, path, "enabled", s.enabled);
@@ -189,6 +190,7 @@ ShaperSettings readShaper(const JsonReader& r, const QJsonObject& o)
         r.fail(path + QStringLiteral(".modeCount"), tr("must not be negative (got %1)").arg(count));
     s.modeCount = std::uint32_t(count);
     r.number(o, path, "eiTolerance", s.eiTolerance);
+    r.number(o, path, "insensitivity", s.insensitivity);
     return s;
 }
 
@@ -316,7 +318,9 @@ control::Status ShaperSettings::validate() const
     if (modeCount > kMaxShaperModes)
         return Status::failure("modeCount", control::message(modeCount, " is outside [0, ", kMaxShaperModes, "] modes"));
     const control::Range tolerableVibration{control::kTolerableVibration.min, control::kTolerableVibration.max, ""};
-    return checkRange("eiTolerance", eiTolerance, tolerableVibration);
+    const control::Range insensitivityRange{control::kInsensitivity.min, control::kInsensitivity.max, ""};
+    return control::firstFailure({checkRange("eiTolerance", eiTolerance, tolerableVibration),
+                                  checkRange("insensitivity", insensitivity, insensitivityRange)});
 }
 
 control::Status AdaptiveSettings::validate() const
@@ -388,11 +392,64 @@ control::Status RigConfig::validate() const
     return {};
 }
 
+namespace {
+// "uncertain": [{"name": KEY, "min": A, "max": B, "nominal": N}, ...]; KEY a physical parameter of the rig,
+// min <= nominal <= max; nominal defaults to the parameter's value and, when given, becomes it (a value
+// under "parameters" too must equal it).
+void readUncertain(const JsonReader& r, const QJsonValue& value, const QJsonObject& parameters, RigConfig& config)
+{
+    const QJsonArray list = r.array(value, QStringLiteral("uncertain"));
+    QStringList known;
+    for (std::string_view n : uncertainParameterNames(config.kind))
+        known << QString::fromLatin1(n.data(), qsizetype(n.size()));
+    for (int i = 0; i < list.size(); ++i) {
+        const QString path = JsonReader::at(QStringLiteral("uncertain"), i);
+        if (!list[i].isObject())
+            r.fail(path, tr("must be an object {name, min, max, nominal}"));
+        const QJsonObject o = list[i].toObject();
+        r.onlyKeys(o, path, {"name", "min", "max", "nominal"});
+        qft::UncertainParameter p;
+        const QString name = r.string(o, path, "name");
+        p.name = name.toStdString();
+        double* field = rigParameter(config, p.name);
+        if (!field)
+            r.fail(path + QStringLiteral(".name"), tr("'%1' is not an uncertain parameter of this rig (one of %2)")
+                                                      .arg(name, known.join(QStringLiteral(", "))));
+        for (const qft::UncertainParameter& earlier : config.uncertain)
+            if (earlier.name == p.name)
+                r.fail(path + QStringLiteral(".name"), tr("'%1' is declared twice").arg(name));
+        if (!o.contains(QLatin1String("min")) || !o.contains(QLatin1String("max")))
+            r.fail(path, tr("needs min and max"));
+        p.min = r.number(o.value(QLatin1String("min")), path + QStringLiteral(".min"));
+        p.max = r.number(o.value(QLatin1String("max")), path + QStringLiteral(".max"));
+        p.nominal = *field;
+        r.number(o, path, "nominal", p.nominal);
+        if (!(p.min > 0.0 && p.min <= p.max))
+            r.fail(path, tr("min %1 and max %2: need 0 < min <= max").arg(p.min).arg(p.max));
+        if (!(p.nominal >= p.min && p.nominal <= p.max))
+            r.fail(path + QStringLiteral(".nominal"), tr("%1 is outside [min, max] = [%2, %3]").arg(p.nominal).arg(p.min).arg(p.max));
+        if (parameters.contains(name) && parameters.value(name).toDouble() != p.nominal)
+            r.fail(path + QStringLiteral(".nominal"), tr("%1 differs from parameters.%2 = %3")
+                                                         .arg(p.nominal).arg(name).arg(parameters.value(name).toDouble()));
+        *field = p.nominal;
+        config.uncertain.push_back(p);
+    }
+    std::vector<double> nominal;
+    for (const qft::UncertainParameter& p : config.uncertain)
+        nominal.push_back(p.nominal);
+    try {
+        rigSample(config, nominal); // the nominal values are a rig the simulation accepts
+    } catch (const std::invalid_argument& e) {
+        r.fail(QStringLiteral("uncertain"), QString::fromUtf8(e.what()));
+    }
+}
+} // namespace
+
 RigConfig parseRigConfig(const QByteArray& json, const QString& name)
 {
     const JsonReader r(name);
     const QJsonObject root = r.document(json);
-    r.onlyKeys(root, QString(), {"rig", "description", "parameters", "prefilter", "controller"});
+    r.onlyKeys(root, QString(), {"rig", "description", "parameters", "prefilter", "controller", "uncertain"});
     RigConfig config;
     config.source = name;
     const QString kind = r.string(root, QString(), "rig");
@@ -413,6 +470,10 @@ RigConfig parseRigConfig(const QByteArray& json, const QString& name)
         r.fail(QStringLiteral("rig"), tr("'%1' is not one of arm, pendulum").arg(kind));
     }
     r.check(config.validate());
+    if (JsonReader::has(root, "uncertain")) {   // on a valid rig, so that a failure here is the family's
+        readUncertain(r, root.value(QLatin1String("uncertain")), parameters, config);
+        r.check(config.validate());              // the nominal values it set
+    }
     return config;
 }
 

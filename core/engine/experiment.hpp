@@ -8,6 +8,7 @@
 #include "core/control/parameter_range.hpp"
 #include "core/engine/commands.hpp"
 #include "core/io/json_reader.hpp"
+#include "core/qft/plant_family.hpp"
 #include "core/rig/flexible_arm.hpp"
 #include "core/rig/pendulum.hpp"
 #include "core/rig/realtime.hpp"
@@ -45,6 +46,9 @@ struct RigConfig {
     control::TransferFunction prefilter = control::TransferFunction::fromDescending({6.0688}, {1.0, 6.069});
     control::TransferFunction controller =
         control::TransferFunction::fromDescending({1955.8085, 1955.8085 * 1.616}, {1.0, 17.46 + 29.17, 17.46 * 29.17});
+    // "uncertain": parameters of "parameters" that vary over the family (name = their key, min, max,
+    // nominal = the value the rig runs with), described as a QFT plant family's parameters (uncertainty.hpp).
+    std::vector<qft::UncertainParameter> uncertain;
 
     // The rig's parameters (keys "parameters.NAME"), then what is derived from them: the closed loop must
     // be stable, and a failure names the inputs that make it unstable.
@@ -89,8 +93,9 @@ struct ShaperSettings {
     std::vector<control::Mode> customModes;        // ModeSource::Custom
     std::uint32_t modeCount = 0;          // Model/Paper: use the first (lowest) N modes; 0 = all (at most kMaxShaperModes)
     double eiTolerance = control::kTolerableVibration.defaultValue; // shaper.eiTolerance: V of the EI family
-    // eiTolerance: the registry's kTolerableVibration (one range for files, the command line and the
-    // designers); customModes: control::Mode's ranges.
+    double insensitivity = control::kInsensitivity.defaultValue;    // SI: relative band width I
+    // eiTolerance, insensitivity: the registry's kTolerableVibration and kInsensitivity (one range for
+    // files, the command line and the designers); customModes: control::Mode's ranges.
 
     control::Status validate() const;
 };

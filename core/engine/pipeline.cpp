@@ -6,6 +6,7 @@
 #include "core/engine/modal.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 
@@ -40,7 +41,7 @@ control::EstimatorOptions estimatorOptions(const AdaptiveSettings& a, double rat
 control::AdaptiveTunerOptions tunerOptions(const ExperimentConfig& e, double rateHz)
 {
     control::AdaptiveTunerOptions o;
-    o.spec = {control::ShaperMethod::Off, e.shaper.eiTolerance};
+    o.spec = {control::ShaperMethod::Off, e.shaper.eiTolerance, e.shaper.insensitivity};
     o.sampleRate = rateHz;
     o.maxDuration = kMaxShaperDurationS;
     o.model = {e.adaptive.modelFrequencyRadS, e.adaptive.modelDamping};
@@ -80,6 +81,12 @@ struct Pipeline::State {
     control::DelayedInputTuning tuning{};       // the estimate's map, shown in the frame
     control::RetuneOutcome retune = control::RetuneOutcome::Unchanged; // of the last adaptive update
     bool lastSampleValid = true;                // the previous exchange was healthy and not saturated
+    // The estimator's input of the last kInputHistory ticks: a measurement that answers an older command
+    // (rig::Measurement::age) is paired with the input of its own tick, not the newest one.
+    static constexpr std::size_t kInputHistory = 64;
+    std::array<double, kInputHistory> inputs{};
+    std::uint32_t positionAge = 0;              // the age of position's measurement
+    std::int64_t pairedTick = -1;               // the tick whose input the estimator was last fed
     // Desired tip acceleration (Eq. 19)
     control::ModelFilter desiredAcceleration;
     double desiredGain = 0.0;                   // L / g [s^2 ... ]
@@ -129,6 +136,7 @@ Pipeline::Pipeline(const RigConfig& rig, const ExperimentConfig& experiment, std
     ShaperSpec spec;
     spec.method = experiment.shaper.method;
     spec.eiTolerance = experiment.shaper.eiTolerance;
+    spec.insensitivity = experiment.shaper.insensitivity;
     spec.modelFrequencyRadS = experiment.adaptive.modelFrequencyRadS;
     spec.modelDamping = experiment.adaptive.modelDamping;
     if (spec.method != control::ShaperMethod::Off) {
@@ -177,11 +185,15 @@ void Pipeline::reset()
     s.tuning = s.shaper.map()(m_experiment.adaptive.initialA, m_experiment.adaptive.initialB);
     s.retune = control::RetuneOutcome::Unchanged;
     s.lastSampleValid = true;
+    s.inputs.fill(s.reference);   // at rest under the starting reference
+    s.positionAge = 0;
+    s.pairedTick = -1;
     s.desiredAcceleration.reset(s.reference);
     s.loopInput = s.reference;
-    s.position = 0.0;
+    s.position = s.reference;   // the run starts where the rig is: at rest under its starting reference
     m_tick = 0;
     m_emergencyStop = false;
+    m_faulted = false;
     apply(m_initialShaper);
     if (!s.rig->info().closesInnerLoop)
         apply(m_outerLoop);
@@ -217,7 +229,7 @@ double Pipeline::programValue(double t) noexcept
 void Pipeline::applyDesign(const Command& c) noexcept
 {
     const ShaperSpec& spec = c.shaper;
-    m_s->shaper.adopt({spec.method, spec.eiTolerance}, {spec.modes.data(), spec.modeCount}, c.impulses,
+    m_s->shaper.adopt({spec.method, spec.eiTolerance, spec.insensitivity}, {spec.modes.data(), spec.modeCount}, c.impulses,
                       {c.poleZeroA, c.poleZeroB});
 }
 
@@ -235,6 +247,8 @@ void Pipeline::apply(const Command& c) noexcept
     State& s = *m_s;
     switch (c.kind) {
     case Command::Kind::ShaperOn:
+        if (!s.shaperOn)
+            s.shaper.reset(s.loopInput);   // the shaper takes over from r at rest: no step at the switch
         s.shaperOn = s.shaper.spec().method != control::ShaperMethod::Off;
         break;
     case Command::Kind::ShaperOff:
@@ -243,6 +257,7 @@ void Pipeline::apply(const Command& c) noexcept
     case Command::Kind::SetShaper:
         s.design = c;
         applyDesign(c);
+        s.shaper.reset(s.loopInput);   // the new shaper starts at rest under what the loop was given
         if (c.shaper.method == control::ShaperMethod::Off)
             s.shaperOn = false;
         if (s.adaptiveOn && !s.frozen)
@@ -256,6 +271,7 @@ void Pipeline::apply(const Command& c) noexcept
         s.adaptiveOn = false;
         s.estimator.freeze(true);
         applyDesign(s.design);
+        s.shaper.reset(s.loopInput);
         break;
     case Command::Kind::Freeze:
         s.frozen = true;
@@ -298,8 +314,8 @@ void Pipeline::step(Frame& f) noexcept
     const rig::RigInfo& info = s.rig->info();
     const double t = static_cast<double>(m_tick) / m_rateHz;
 
-    // 1. Reference (held while the emergency stop is latched).
-    if (!m_emergencyStop)
+    // 1. Reference (held while the emergency stop is latched or the rig is faulted: a program stops).
+    if (!m_emergencyStop && !m_faulted)
         s.reference = s.knob ? s.knobValue : programValue(t);
     const double r = s.reference;
 
@@ -315,6 +331,8 @@ void Pipeline::step(Frame& f) noexcept
     // 4. The rig: command over [t_k, t_k+1), measurement at t_k+1. What it applied: its safe command
     // while faulted (the emergency stop trips it), else the command within its limits.
     const bool ok = s.rig->exchange(command, s.measurement);
+    if (!ok && !m_emergencyStop)
+        m_faulted = true;
     const double applied = !ok ? s.rig->safeCommand()
                            : info.commandMax > info.commandMin ? std::clamp(command, info.commandMin, info.commandMax)
                                                               : command;
@@ -327,7 +345,8 @@ void Pipeline::step(Frame& f) noexcept
     const bool sampleValid = exchangeValid && s.lastSampleValid;
     s.lastSampleValid = exchangeValid;
     const double estimatorInput = info.closesInnerLoop ? applied : s.loopInput;
-    const control::Estimator::Estimate estimate = s.estimator.step(estimatorInput, s.position, sampleValid);
+    s.inputs[m_tick % State::kInputHistory] = estimatorInput;
+    const control::Estimator::Estimate estimate = estimateStep(sampleValid);
     const bool adapting = s.adaptiveOn && estimate.updated;
     if (adapting)
         retune();
@@ -342,7 +361,8 @@ void Pipeline::step(Frame& f) noexcept
     // 7. The frame.
     const auto& v = s.measurement.values;
     f.tick = m_tick;
-    f.flags = (s.shaperOn ? kShaperOn : 0u) | (adapting ? kAdaptiveOn : 0u) | (s.frozen ? kEstimatesFrozen : 0u)
+    // The shaped r drove the loop only while the rig followed the command (not its safe value).
+    f.flags = (s.shaperOn && ok ? kShaperOn : 0u) | (adapting ? kAdaptiveOn : 0u) | (s.frozen ? kEstimatesFrozen : 0u)
               | (ok ? 0u : kRigFault) | (s.measurement.saturated ? kSaturated : 0u)
               | (m_emergencyStop ? kEmergencyStop : 0u) | (s.knob ? kKnob : 0u)
               | (s.adaptiveOn && s.retune == control::RetuneOutcome::Held ? kShaperHeld : 0u)
@@ -367,7 +387,25 @@ void Pipeline::step(Frame& f) noexcept
     f.channelCount = n;
 
     s.position = v[static_cast<std::size_t>(info.positionChannel)];
+    s.positionAge = s.measurement.age;
     ++m_tick;
+}
+
+control::Estimator::Estimate Pipeline::estimateStep(bool valid) noexcept
+{
+    // position came back from the previous exchange, answering the command of tick m_tick - 1 - age: in
+    // the estimator's convention it is y_j with j = m_tick - age, paired with u_j. Fed once per answered
+    // tick: a reused (late) answer is not fed again; a gap (answers lost) is fed but not learned from.
+    State& s = *m_s;
+    const bool known = s.positionAge < State::kInputHistory && s.positionAge <= m_tick;
+    if (!known)
+        return s.estimator.step(s.inputs[m_tick % State::kInputHistory], s.position, false);
+    const auto j = static_cast<std::int64_t>(m_tick - s.positionAge);
+    if (j <= s.pairedTick)
+        return {s.estimator.a(), s.estimator.b(), false, false};
+    const bool consecutive = j == s.pairedTick + 1;
+    s.pairedTick = j;
+    return s.estimator.step(s.inputs[static_cast<std::size_t>(j) % State::kInputHistory], s.position, valid && consecutive);
 }
 
 } // namespace posicast::engine

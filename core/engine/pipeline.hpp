@@ -4,6 +4,7 @@
 // are plain arithmetic on preallocated state: they never allocate, lock or throw.
 
 #include "core/control/adaptive_tuner.hpp"
+#include "core/control/estimator.hpp"
 #include "core/engine/commands.hpp"
 #include "core/engine/experiment.hpp"
 #include "core/engine/frame.hpp"
@@ -56,12 +57,16 @@ public:
     std::uint64_t durationTicks() const noexcept { return m_durationTicks; }
     bool finished() const noexcept { return m_tick >= m_durationTicks; }
     bool emergencyStopped() const noexcept { return m_emergencyStop; }
+    // The rig faulted by itself (not by the emergency stop): the reference is held from then on.
+    bool faulted() const noexcept { return m_faulted; }
 
 private:
     struct State;
     double programValue(double timeS) noexcept;
     void applyDesign(const Command& shaper) noexcept;
     void retune() noexcept;
+    // The estimator's sample: the previous exchange's measurement with the input of its own tick.
+    control::Estimator::Estimate estimateStep(bool valid) noexcept;
 
     RigConfig m_rigConfig;
     ExperimentConfig m_experiment;
@@ -72,6 +77,7 @@ private:
     std::uint64_t m_durationTicks = 0;
     std::uint64_t m_tick = 0;
     bool m_emergencyStop = false;
+    bool m_faulted = false;
     std::unique_ptr<State> m_s;
 };
 

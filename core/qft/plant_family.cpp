@@ -109,6 +109,18 @@ std::vector<Rational> PlantFamily::sample(const TemplateSampling& sampling) cons
         throw std::invalid_argument(control::message(sampling.pointsPerParameter, " points on each of ", m_parameters.size(),
                                                      " parameters", sampling.interior ? " with the interior" : "", " give ",
                                                      sampledPlantCount(sampling), " plants, more than ", kMaxTemplatePlants));
+    const std::lock_guard<std::mutex> lock(m_sampleCache->mutex);
+    SampleCache& cache = *m_sampleCache;
+    if (!cache.sampling || cache.sampling->pointsPerParameter != sampling.pointsPerParameter
+        || cache.sampling->interior != sampling.interior) {
+        cache.plants = sampleUncached(sampling);   // a throw leaves the cache as it was
+        cache.sampling = sampling;
+    }
+    return cache.plants;
+}
+
+std::vector<Rational> PlantFamily::sampleUncached(const TemplateSampling& sampling) const
+{
     std::vector<Rational> plants;
     if (isParametric()) {
         const std::size_t n = m_parameters.size();

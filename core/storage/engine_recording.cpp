@@ -13,12 +13,13 @@ namespace posicast::storage {
 std::unique_ptr<Recorder> startEngineRecording(const std::string& databasePath, const QString& rigName,
                                                const engine::RigConfig& rig, const engine::ExperimentConfig& experiment,
                                                bool serialDrive, engine::Engine& worker,
-                                               const std::vector<std::string>& tags, Recorder::ErrorCallback onError)
+                                               const std::vector<std::string>& tags, Recorder::ErrorCallback onError,
+                                               RunLength length)
 {
     if (!worker.recorderFrames())
         throw std::logic_error("the engine was made without a recorder queue");
     const std::string path = databasePath.empty() ? defaultDatabasePath() : databasePath;
-    SessionInfo info = describeRun(rigName, rig, experiment, serialDrive);
+    SessionInfo info = describeRun(rigName, rig, experiment, serialDrive, length);
     info.tags = tags;
     const std::string_view method = control::shaperMethodName(experiment.shaper.method);
     auto recorder = std::make_unique<Recorder>(path, info, worker.layout(), *worker.recorderFrames());

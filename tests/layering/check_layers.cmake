@@ -1,5 +1,5 @@
 # Layer rules of docs/ARCHITECTURE.md, checked on the sources and CMakeLists.txt files under ROOT:
-#  - core/control and core/qft include no Qt header;
+#  - core/control, core/qft and core/ident include no Qt header;
 #  - nothing under core/ includes a widget or chart header;
 #  - no layer includes a layer above it (core, then ui/, then app/; order in cmake/PosicastLayerOrder.cmake);
 #  - no target links a layer above it (target_link_libraries in the layers' CMakeLists.txt);
@@ -20,6 +20,9 @@ function(layer_rank layer out)
     set(${out} ${rank} PARENT_SCOPE)
 endfunction()
 
+# Everything below ui/ is core/.
+list(FIND POSICAST_LAYER_ORDER ui uiRank)
+
 function(sources_of folder out)
     file(GLOB_RECURSE files "${ROOT}/${folder}/*.hpp" "${ROOT}/${folder}/*.cpp" "${ROOT}/${folder}/*.h")
     set(${out} "${files}" PARENT_SCOPE)
@@ -33,12 +36,12 @@ foreach(layer IN LISTS POSICAST_LAYER_ORDER)
         file(STRINGS "${f}" includes REGEX "^[ \t]*#[ \t]*include")
         file(RELATIVE_PATH rel "${ROOT}" "${f}")
         foreach(line IN LISTS includes)
-            if(layer STREQUAL "control" OR layer STREQUAL "qft")
+            if(layer STREQUAL "control" OR layer STREQUAL "qft" OR layer STREQUAL "ident")
                 if(line MATCHES "[<\"](Qt[A-Za-z]*/|Q[A-Z][A-Za-z]*[>\"])")
                     list(APPEND violations "${rel}: a Qt header in core/${layer} (${line})")
                 endif()
             endif()
-            if(rank LESS 6 AND line MATCHES "[<\"](QtWidgets|QtCharts|QWidget|QMainWindow|QDialog|QChart|QApplication|QPushButton|QLabel)[/>\"]")
+            if(rank LESS uiRank AND line MATCHES "[<\"](QtWidgets|QtCharts|QWidget|QMainWindow|QDialog|QChart|QApplication|QPushButton|QLabel)[/>\"]")
                 list(APPEND violations "${rel}: a widget header in core/ (${line})")
             endif()
             foreach(other IN LISTS POSICAST_LAYER_ORDER)

@@ -7,6 +7,7 @@
 // answers with heartbeats but no telemetry (a fault within the timeout), two runs in a row (the same
 // frames: rigd starts each host session afresh), and STOP acknowledged however a run ends.
 #include "core/rig/flexible_arm.hpp"
+#include "core/rig/serial_rig.hpp"
 
 #include <QFile>
 #include <QJsonDocument>
@@ -22,6 +23,7 @@
 namespace {
 
 using posicast::test::startRigd;
+using posicast::test::rigdSays;
 const auto stop = posicast::test::stopProcess;
 
 struct Csv {
@@ -193,6 +195,40 @@ private slots:
         QVERIFY(run.json.value(QStringLiteral("fault")).isNull());
     }
 
+    void aDelayedAnswerSaysWhichCommandItAnswers()
+    {
+        // rigd --delay-ticks 5 sends each TELEMETRY 5 COMMANDs late, with the seq of the COMMAND it answers:
+        // each measurement says it is 5 exchanges old (the pipeline pairs it with the input of its own tick
+        // by that, tst_engine_adaptive_pipeline), and after the host has seen the lag in its first 32
+        // answers an exchange waits for the answer due this tick instead of timing out on every one.
+        QTemporaryDir dir;
+        const QString link = dir.filePath(QStringLiteral("arm"));
+        QProcess rigd;
+        QVERIFY(startRigd(rigd, {QStringLiteral("--rig"), QStringLiteral("arm"), QStringLiteral("--link"), link,
+                                 QStringLiteral("--timeout"), QStringLiteral("3"), QStringLiteral("--delay-ticks"), QStringLiteral("5")}));
+        posicast::rig::SerialRigOptions o;
+        o.portName = link;
+        posicast::rig::SerialRig serial(o);
+        serial.reset(1);
+        posicast::rig::Measurement m;
+        int fiveOld = 0, younger = 0;
+        for (int k = 0; k < 1000; ++k) {
+            QVERIFY(serial.exchange(0.1, m));
+            if (k >= 100) {
+                fiveOld += m.age == 5;
+                younger += m.age < 5;
+            }
+        }
+        const posicast::rig::SerialLinkStatistics l = serial.statistics();
+        serial.trip("test over");
+        stop(rigd);
+        qInfo("of the last 900 answers %d were 5 exchanges old; %llu exchanges late", fiveOld,
+              static_cast<unsigned long long>(l.late));
+        QCOMPARE(younger, 0);                // never paired with a command it cannot have answered yet
+        QVERIFY(fiveOld >= 800);             // older ones: a late answer reused (a loaded machine)
+        QVERIFY(l.late < 200);               // not every exchange waited out its time
+    }
+
     void killingTheRigGivesAFaultWithinTheTimeoutAndKeepsTheFrames()
     {
         QTemporaryDir dir;
@@ -207,7 +243,11 @@ private slots:
                    QStringLiteral("3"), QStringLiteral("--timeout"), QStringLiteral("0.5"), QStringLiteral("--frames"), frames,
                    QStringLiteral("--json")});
         QVERIFY(cli.waitForStarted());
-        QTest::qWait(1500);
+        // Killed once the run is under way (rigd says "running" at the first COMMAND), however long the
+        // CLI's start-up and connect took on a loaded machine, then 0.5 s into the run.
+        QByteArray rigdLog;
+        QVERIFY2(rigdSays(rigd, rigdLog, {"running"}, 0, 20000), rigdLog.constData());
+        QTest::qWait(500);
         rigd.kill();                                   // SIGKILL: no goodbye on the line
         rigd.waitForFinished();
         QVERIFY(cli.waitForFinished(30000));
@@ -235,9 +275,10 @@ private slots:
             QVERIFY((static_cast<unsigned>(csv.rows[k][static_cast<std::size_t>(flags)]) & 8u) != 0);
         const int received = serial.value(QStringLiteral("telemetryReceived")).toInt();
         qInfo("%d telemetry frames received, first faulted tick %zu", received, firstFault);
-        // Killed at 1.5 s wall: tick 750 at most, less by the CLI's start-up and connect and by the deadlines
-        // a loaded machine made the worker skip (docs/engine.md "Missed deadlines").
-        QVERIFY2(firstFault >= 100 && firstFault < 1500, qPrintable(QString::number(firstFault)));
+        // Killed 0.5 s into the run: about tick 250 (plus the time the kill and the fault took to reach the
+        // worker), fewer by the deadlines a loaded machine made the worker skip (docs/engine.md "Missed
+        // deadlines"); never before the run was under way.
+        QVERIFY2(firstFault >= 1 && firstFault < 250 + 500, qPrintable(QString::number(firstFault)));
         QVERIFY(std::size_t(received) <= firstFault + 1);
         QVERIFY(std::size_t(received) + 50 >= firstFault);  // what arrived before the fault was used and kept
     }

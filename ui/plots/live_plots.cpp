@@ -1,7 +1,8 @@
 #include "ui/plots/live_plots.hpp"
 
+#include "core/engine/pipeline.hpp"
+
 #include "ui/plots/plot_timeline.hpp"
-#include "ui/plots/time_plot.hpp"
 
 #include <QComboBox>
 #include <QHBoxLayout>
@@ -103,9 +104,19 @@ void LivePlots::startRun(const engine::FrameLayout& layout, RigTraits traits)
         m_history.reset(layout.channels.size());
     m_timeline->setSampleRate(rate);
     m_timeline->restart();
+    m_events.clear();
+    for (TimePlot* plot : m_plots)
+        plot->setMarkers({});
 
     namespace ch = engine::channel;
     auto at = [&layout](const char* name) { return layout.indexOf(name); };
+    m_measuredChannels = 0;
+    for (std::size_t c = 0; c < layout.channels.size() && c < 32; ++c) {
+        const std::string& key = layout.channels[c].name;
+        const bool pipelineOwn = c < engine::kFirstRigChannel;
+        if (!pipelineOwn || key == ch::kPosition || key == ch::kAcceleration || key == ch::kOutput)
+            m_measuredChannels |= 1u << c;
+    }
     const int payload = traits.separateOutput ? at(ch::kOutput) : -1;
     const int y = at(ch::kPosition);
     m_plots[0]->setUnit(y >= 0 ? QString::fromStdString(layout.channels[static_cast<std::size_t>(y)].unit) : QString());
@@ -113,8 +124,10 @@ void LivePlots::startRun(const engine::FrameLayout& layout, RigTraits traits)
                            {tr("shaped r"), at(ch::kShapedReference), kOrange, Qt::SolidLine},
                            {tr("measured y"), at(ch::kPosition), kBlue, Qt::SolidLine},
                            {tr("payload"), payload, kGreen, Qt::SolidLine}});
+    // The desired acceleration (seed 000 Eq. 19, of the unshaped r) has spikes ten times the measured one:
+    // the axis fits the measured, and the context menu can fit the desired too.
     m_plots[1]->setSeries({{tr("desired"), traits.desiredAcceleration ? at(ch::kDesiredAcceleration) : -1, kOrange,
-                            Qt::DashLine},
+                            Qt::DashLine, false},
                            {tr("measured"), at(ch::kAcceleration), kBlue, Qt::SolidLine}});
     m_plots[2]->setSeries({{tr("A"), at(ch::kEstimateA), kBlue, Qt::SolidLine},
                            {tr("B [s]"), at(ch::kEstimateB), kVermillion, Qt::DashLine}});
@@ -122,12 +135,41 @@ void LivePlots::startRun(const engine::FrameLayout& layout, RigTraits traits)
                            {tr("K1"), at(ch::kGainK1), kPurple, Qt::DashLine}});
 }
 
+void LivePlots::append(const engine::Frame& frame) noexcept
+{
+    if (!(frame.flags & engine::kRigFault) || (frame.flags & engine::kEmergencyStop)) {
+        m_history.append(frame);
+        return;
+    }
+    engine::Frame unmeasured = frame;
+    for (std::uint32_t c = 0; c < unmeasured.channelCount; ++c)
+        if (m_measuredChannels & (1u << c))
+            unmeasured.values[c] = std::nan("");
+    m_history.append(unmeasured);
+}
+
+void LivePlots::addEvent(std::uint64_t tick, const QString& label, const QColor& colour)
+{
+    m_events.push_back({tick, label, colour});
+    std::vector<PlotMarker> markers;
+    for (const PlotEvent& e : m_events)
+        markers.push_back({e.tick, e.colour});
+    for (TimePlot* plot : m_plots)
+        plot->setMarkers(markers);
+}
+
+void LivePlots::setDelayedInputShown(bool shown) { m_plots[3]->setVisible(shown); }
+
 void LivePlots::refresh()
 {
     if (!m_history.empty())
         m_timeline->setNewestTick(m_history.lastTick());
+    // Paused, the view does not move: the timeline's own signals repaint on zoom, pan and crosshair.
+    if (!m_timeline->isLive())
+        return;
     for (TimePlot* plot : m_plots)
-        plot->update();
+        if (plot->isVisible())
+            plot->update();
 }
 
 } // namespace posicast::ui
