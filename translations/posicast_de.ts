@@ -2916,6 +2916,18 @@ begonnen %4, veröffentlicht %5
         <source>Fixed design (adaptive off).</source>
         <translation>Feste Auslegung (nicht adaptiv).</translation>
     </message>
+    <message>
+        <source>&amp;Name the recording...</source>
+        <translation>Aufzeichnung &amp;benennen …</translation>
+    </message>
+    <message>
+        <source>Name, tags and notes of the recording under way or of the next one (Ctrl+Shift+N)</source>
+        <translation>Name, Schlagwörter und Notizen der laufenden oder der nächsten Aufzeichnung (Strg+Umschalt+N)</translation>
+    </message>
+    <message>
+        <source>program: %1</source>
+        <translation>Programm: %1</translation>
+    </message>
 </context>
 <context>
     <name>posicast::ui::MessageBanner</name>
@@ -2926,6 +2938,53 @@ begonnen %4, veröffentlicht %5
     <message>
         <source>Hide this message</source>
         <translation>Diese Meldung ausblenden</translation>
+    </message>
+</context>
+<context>
+    <name>posicast::ui::RecordingDetailsBar</name>
+    <message>
+        <source>The session&apos;s name in the library (empty: rig, method, date and time)</source>
+        <translation>Der Name der Sitzung in der Bibliothek (leer: Prüfstand, Methode, Datum und Uhrzeit)</translation>
+    </message>
+    <message>
+        <source>comma separated</source>
+        <translation>durch Kommas getrennt</translation>
+    </message>
+    <message>
+        <source>Tags to find the session by; they stay for the next recording</source>
+        <translation>Schlagwörter, unter denen die Sitzung zu finden ist; sie bleiben für die nächste Aufzeichnung</translation>
+    </message>
+    <message>
+        <source>what is being tried</source>
+        <translation>was erprobt wird</translation>
+    </message>
+    <message>
+        <source>Hide until the next recording (Sessions &gt; Name the recording (Ctrl+Shift+N) shows it again)</source>
+        <translation>Bis zur nächsten Aufzeichnung ausblenden (Sitzungen &gt; Aufzeichnung benennen (Strg+Umschalt+N) zeigt es wieder)</translation>
+    </message>
+    <message>
+        <source>Name:</source>
+        <translation>Name:</translation>
+    </message>
+    <message>
+        <source>Tags:</source>
+        <translation>Schlagwörter:</translation>
+    </message>
+    <message>
+        <source>Notes:</source>
+        <translation>Notizen:</translation>
+    </message>
+    <message>
+        <source>&lt;b style=&apos;color:#c62828&apos;&gt;● REC&lt;/b&gt; session %1</source>
+        <translation>&lt;b style=&apos;color:#c62828&apos;&gt;● REC&lt;/b&gt; Sitzung %1</translation>
+    </message>
+    <message>
+        <source>Next recording</source>
+        <translation>Nächste Aufzeichnung</translation>
+    </message>
+    <message>
+        <source>rig, method, date and time</source>
+        <translation>Prüfstand, Methode, Datum und Uhrzeit</translation>
     </message>
 </context>
 <context>
@@ -2969,10 +3028,6 @@ begonnen %4, veröffentlicht %5
     <message>
         <source>Set points</source>
         <translation>Sollpunkte</translation>
-    </message>
-    <message>
-        <source>What drives the reference when a run starts; the knob takes over when moved.</source>
-        <translation>Was den Sollwert beim Start eines Laufs vorgibt; der Drehknopf übernimmt, sobald er bewegt wird.</translation>
     </message>
     <message>
         <source> s</source>
@@ -3051,12 +3106,20 @@ begonnen %4, veröffentlicht %5
         <translation>Stufen:</translation>
     </message>
     <message>
-        <source>Program changed: it takes effect at the next Start (Shift+F5, then F5).</source>
-        <translation>Programm geändert: Es gilt ab dem nächsten Start (Umschalt+F5, dann F5).</translation>
-    </message>
-    <message>
         <source>Pro&amp;gram:</source>
         <translation>Pro&amp;gramm:</translation>
+    </message>
+    <message>
+        <source>What drives the reference; changed during a run it takes over from the next tick, from the r then commanded. The knob takes over when moved.</source>
+        <translation>Was den Sollwert vorgibt; während eines Laufs geändert, übernimmt es ab dem nächsten Takt, vom dann vorgegebenen r aus. Der Drehknopf übernimmt, sobald er bewegt wird.</translation>
+    </message>
+    <message>
+        <source>Program changed at t = %1 s: it runs from the r then commanded (steps and square waves begin 1 s later; set-point times count from the change).</source>
+        <translation>Programm geändert bei t = %1 s: es läuft vom dann vorgegebenen r aus (Sprünge und Rechteck beginnen 1 s später; Sollpunkt-Zeiten zählen ab der Änderung).</translation>
+    </message>
+    <message>
+        <source>Program not changed: %1</source>
+        <translation>Programm nicht geändert: %1</translation>
     </message>
 </context>
 <context>
@@ -4358,10 +4421,6 @@ Experiment %7</translation>
         <translation>Aufzeichnen nicht möglich: %1. Der Lauf geht ohne Aufzeichnung weiter.</translation>
     </message>
     <message>
-        <source>Recorded session %1 (%2 frames) in %3</source>
-        <translation>Sitzung %1 aufgezeichnet (%2 Frames) in %3</translation>
-    </message>
-    <message>
         <source>The run was stopped by a rig fault at t = %1 s.</source>
         <translation>Der Lauf wurde bei t = %1 s durch einen Prüfstandsfehler beendet.</translation>
     </message>
@@ -4392,6 +4451,50 @@ Experiment %7</translation>
     <message>
         <source>The rig reported a fault and holds its safe command. The run was stopped.</source>
         <translation>Der Prüfstand meldete einen Fehler und hält seinen sicheren Stellwert. Der Lauf wurde beendet.</translation>
+    </message>
+    <message>
+        <source>%1 (serial)</source>
+        <translation>%1 (seriell)</translation>
+    </message>
+    <message>
+        <source>arm</source>
+        <translation>Arm</translation>
+    </message>
+    <message>
+        <source>pendulum</source>
+        <translation>Pendel</translation>
+    </message>
+    <message>
+        <source>unshaped</source>
+        <translation>ungeformt</translation>
+    </message>
+    <message>
+        <source>%1 adaptive</source>
+        <translation>%1 adaptiv</translation>
+    </message>
+    <message>
+        <source>%1, %2, %3</source>
+        <translation>%1, %2, %3</translation>
+    </message>
+    <message>
+        <source>Recorded session %1 &quot;%2&quot; (%3 frames) in %4</source>
+        <translation>Sitzung %1 „%2“ aufgezeichnet (%3 Frames) in %4</translation>
+    </message>
+    <message>
+        <source>knob</source>
+        <translation>Drehknopf</translation>
+    </message>
+    <message>
+        <source>steps</source>
+        <translation>Sprünge</translation>
+    </message>
+    <message>
+        <source>square wave</source>
+        <translation>Rechteck</translation>
+    </message>
+    <message>
+        <source>set points</source>
+        <translation>Sollpunkte</translation>
     </message>
 </context>
 <context>

@@ -67,6 +67,8 @@ add_library(posicast_ui STATIC
     sessions/filter_controls.hpp
     sessions/lab_browser.cpp
     sessions/lab_browser.hpp
+    sessions/recording_details_bar.cpp
+    sessions/recording_details_bar.hpp
     sessions/replay_window.cpp
     sessions/replay_window.hpp
     sessions/session_browser.cpp

@@ -16,6 +16,7 @@
 #include "ui/qft/qft_designer_window.hpp"
 #include "ui/robustness/robustness_window.hpp"
 #include "ui/sessions/lab_browser.hpp"
+#include "ui/sessions/recording_details_bar.hpp"
 #include "ui/sessions/session_browser.hpp"
 
 #include <QApplication>
@@ -72,6 +73,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     setCentralWidget(central);
 
     m_workbench = new Workbench(this);
+    m_recordingDetails = new RecordingDetailsBar(m_workbench, central);
+    layout->insertWidget(1, m_recordingDetails);
     createDocks();
     createActions();
     createMenus();
@@ -144,6 +147,7 @@ void MainWindow::createDocks()
             [this](double value) { post(Command::of(Kind::SetReference, value)); });
     connect(m_referenceDock, &ReferenceDock::programResumed, this,
             [this] { post(Command::of(Kind::ResumeProgram)); });
+    connect(m_referenceDock, &ReferenceDock::programChanged, this, &MainWindow::changeProgram);
 }
 
 void MainWindow::createActions()
@@ -217,6 +221,12 @@ void MainWindow::createActions()
                                              " padding: 4px 14px; border-radius: 3px; }"));
     }
     connect(m_actRecord, &QAction::toggled, m_workbench, &Workbench::setRecordNextRun);
+    // Choosing to record asks for the session's name, tags and notes in the strip above the plots.
+    for (QAction* choice : {m_actRecord, m_actRecordEvery})
+        connect(choice, &QAction::triggered, this, [this](bool on) {
+            if (on)
+                m_recordingDetails->ask();
+        });
     connect(m_workbench, &Workbench::recordNextRunChanged, m_actRecord, &QAction::setChecked);
     connect(m_actRecordEvery, &QAction::toggled, this, [this](bool on) {
         m_workbench->setRecordEveryRun(on);
@@ -268,6 +278,10 @@ void MainWindow::createMenus()
     sessions->setObjectName(QStringLiteral("menuSessions"));
     sessions->addAction(m_actRecord);
     sessions->addAction(m_actRecordEvery);
+    QAction* name = sessions->addAction(tr("&Name the recording..."), m_recordingDetails, &RecordingDetailsBar::ask);
+    name->setObjectName(QStringLiteral("actionNameRecording"));
+    name->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N));
+    name->setToolTip(tr("Name, tags and notes of the recording under way or of the next one (Ctrl+Shift+N)"));
     QAction* browse = sessions->addAction(tr("&Browse sessions..."), this, &MainWindow::openSessionBrowser);
     browse->setObjectName(QStringLiteral("actionBrowseSessions"));
     browse->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_B));
@@ -484,32 +498,7 @@ std::optional<engine::ExperimentConfig> MainWindow::experimentFromControls()
         showError(tr("Cannot start: %1").arg(error));
         return std::nullopt;
     }
-    using P = engine::ReferenceProgram::Kind;
-    engine::ReferenceProgram r;
-    r.initial = m_referenceDock->knobValue();
-    switch (program.kind) {
-    case ReferenceProgramChoice::Kind::Knob: r.kind = P::Knob; break;
-    case ReferenceProgramChoice::Kind::Steps:
-        // 0, +s, 0, -s, and again, for as long as the run lasts.
-        r.kind = P::Steps;
-        r.startS = 1.0;
-        r.intervalS = program.intervalS;
-        r.levels = {program.stepSize, 0.0, -program.stepSize, 0.0};
-        r.repeat = true;
-        break;
-    case ReferenceProgramChoice::Kind::SquareWave:
-        r.kind = P::SquareWave;
-        r.startS = 1.0;
-        // 0 <-> A, or -A <-> +A: the wave is offset + amplitude for the first half period, then offset.
-        r.offset = program.symmetric ? -program.amplitude : 0.0;
-        r.amplitude = program.symmetric ? 2.0 * program.amplitude : program.amplitude;
-        r.periodS = program.periodS;
-        break;
-    case ReferenceProgramChoice::Kind::SetPoints:
-        r.kind = P::SetPoints;
-        r.setPoints = program.setPoints;
-        break;
-    }
+    const engine::ReferenceProgram r = program.toReferenceProgram(m_referenceDock->knobValue());
 
     engine::ShaperSettings shaper;
     shaper.enabled = m_shapingDock->shaperOn();
@@ -542,6 +531,27 @@ bool MainWindow::startRun()
     }
     m_workbench->setRealTimeSettings(m_statsDock->realTimeSettings());
     return m_workbench->start(*experiment);
+}
+
+void MainWindow::changeProgram()
+{
+    if (!m_workbench->isRunning())
+        return;   // the next Start reads the dock
+    ReferenceProgramChoice program;
+    QString error;
+    if (!m_referenceDock->program(program, error)) {
+        m_referenceDock->showProgramRefused(error);
+        return;
+    }
+    Command command;
+    try {
+        command = Command::setProgram(program.toReferenceProgram(0.0));   // its start is the r commanded then
+    } catch (const std::exception& e) {
+        m_referenceDock->showProgramRefused(QString::fromUtf8(e.what()));
+        return;
+    }
+    if (post(command))
+        m_referenceDock->showProgramApplied(double(m_workbench->lastFrame().tick + 1) / m_workbench->engine()->layout().sampleRateHz);
 }
 
 void MainWindow::showRunStart()
@@ -579,6 +589,7 @@ void MainWindow::markEvent(std::uint64_t tick, Workbench::RunEvent kind, const Q
     case E::RigFault: m_plots->addEvent(tick, tr("rig fault"), QColor(198, 40, 40)); break;
     case E::ShaperChanged: m_plots->addEvent(tick, tr("shaper: %1").arg(text), QColor(0, 114, 178)); break;
     case E::OuterLoopChanged: m_plots->addEvent(tick, tr("new G, F"), QColor(204, 121, 167)); break;
+    case E::ProgramChanged: m_plots->addEvent(tick, tr("program: %1").arg(text), QColor(0, 158, 115)); break;
     }
 }
 

@@ -31,6 +31,7 @@ class QftDesignerWindow;
 }
 class LivePlots;
 class MessageBanner;
+class RecordingDetailsBar;
 class ReferenceDock;
 class SessionBrowser;
 class ShapingDock;
@@ -59,6 +60,7 @@ public:
     qft::QftDesignerWindow* qftDesigner() const;
     SessionBrowser* sessionBrowser() const;   // the one browser window, while open
     QLabel* recordingIndicator() const { return m_recIndicator; }
+    RecordingDetailsBar* recordingDetails() const { return m_recordingDetails; }
     // The session library the Record action writes to and Sessions > Browse opens (the application-data
     // folder unless set); tests point it elsewhere.
     void setSessionLibrary(const QString& path) { m_workbench->setSessionLibrary(path); }
@@ -101,6 +103,7 @@ private:
     void showShaperDesign(const engine::Command& setShaper);
     void updateInUse();
     void showConnectedRig();
+    void changeProgram();   // the Reference dock's program, changed during a run, from the next tick
     void showRunStart();
     void showRunEnd();
     void markEvent(std::uint64_t tick, Workbench::RunEvent kind, const QString& text);
@@ -126,6 +129,7 @@ private:
     // Widgets
     LivePlots* m_plots = nullptr;
     MessageBanner* m_banner = nullptr;
+    RecordingDetailsBar* m_recordingDetails = nullptr;
     RigDock* m_rigDock = nullptr;
     ShapingDock* m_shapingDock = nullptr;
     ReferenceDock* m_referenceDock = nullptr;

@@ -13,6 +13,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace posicast::engine {
@@ -20,6 +21,10 @@ namespace posicast::engine {
 inline constexpr std::size_t kMaxShaperModes = 4;
 inline constexpr std::size_t kMaxOuterLoopOrder = 8;
 inline constexpr std::size_t kMaxOuterLoopSections = (kMaxOuterLoopOrder + 1) / 2;
+inline constexpr std::size_t kMaxLiveProgramLevels = 16;      // Steps levels a program changed mid-run holds
+inline constexpr std::size_t kMaxLiveProgramSetPoints = 128;  // set points a program changed mid-run holds
+
+struct ReferenceProgram;
 
 // F(z) or G(z) of the outer loop as second-order sections, in fixed arrays.
 using OuterLoopSections = control::FixedSos<kMaxOuterLoopSections>;
@@ -36,6 +41,23 @@ struct ShaperSpec {
     double modelDamping = 1.0;             // PoleZero: zeta_m (seed 000: M = 144/(s+12)^2)
 };
 
+// A reference program in fixed arrays, for a program changed while the worker runs (Command::SetProgram).
+// Its times count from the tick the command is applied; before startS it holds the r then commanded.
+struct LiveProgram {
+    enum class Kind : std::uint8_t { Knob, Steps, SquareWave, SetPoints };   // as ReferenceProgram::Kind
+    Kind kind = Kind::Knob;
+    double startS = 0.0;                  // [s] after the change
+    double intervalS = 4.0;               // Steps [s]
+    std::array<double, kMaxLiveProgramLevels> levels{};
+    std::uint32_t levelCount = 0;
+    bool repeat = false;
+    double amplitude = 0.0;               // SquareWave
+    double periodS = 0.0;                 // SquareWave [s]
+    double offset = 0.0;                  // SquareWave
+    std::array<std::pair<double, double>, kMaxLiveProgramSetPoints> setPoints{};   // (time after the change [s], value)
+    std::uint32_t setPointCount = 0;
+};
+
 struct Command {
     enum class Kind : std::uint8_t {
         ShaperOn,          // the shaped reference drives the loop
@@ -48,6 +70,7 @@ struct Command {
         ResetEstimates,    // estimates back to the experiment's initial A, B (covariance too)
         SetReference,      // operator knob: r = value from now on (the reference program stops)
         ResumeProgram,     // the reference program takes over again from the current time
+        SetProgram,        // a new reference program (built by setProgram), from this tick and the r now commanded
         SetOuterLoop,      // new F and G (built by setOuterLoop); rigs that close their own loop ignore it
         EmergencyStop,     // latch: the rig is tripped and gets its safe command until Pipeline::reset()
     };
@@ -60,11 +83,16 @@ struct Command {
     double poleZeroB = 0.0;      // [s]
     OuterLoopSections prefilter{};   // SetOuterLoop: F(z)
     OuterLoopSections controller{};  // SetOuterLoop: G(z)
+    LiveProgram program{};           // SetProgram
 
     static Command of(Kind kind, double value = 0.0);
     // Designs the impulse sequence of spec at design time; throws std::invalid_argument for a bad spec.
     static Command setShaper(const ShaperSpec& spec);
     // Discretises F and G (Tustin, control::tustin) at sampleRateHz; throws std::invalid_argument if improper or too long.
+    // Copies program into fixed arrays; its `initial` is ignored (the program starts from the r commanded
+    // when it is applied). Throws std::invalid_argument naming the bad value (a non-positive interval or
+    // period, non-finite values, times not ascending, more levels or set points than the arrays hold).
+    static Command setProgram(const ReferenceProgram& program);
     static Command setOuterLoop(const control::TransferFunction& prefilter, const control::TransferFunction& controller,
                                 double sampleRateHz);
 };

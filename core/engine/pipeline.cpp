@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <optional>
+#include <span>
 
 namespace posicast::engine {
 namespace {
@@ -51,6 +52,26 @@ control::AdaptiveTunerOptions tunerOptions(const ExperimentConfig& e, double rat
     return o;
 }
 
+// The rig channels the pipeline's own channels already carry (y, acc, u): not repeated in the frame.
+bool carriedByPipeline(const rig::RigInfo& info, std::size_t channel) noexcept
+{
+    const int i = static_cast<int>(channel);
+    return i == info.positionChannel || i == info.accelerationChannel || i == info.appliedCommandChannel;
+}
+
+// The running reference program, over the experiment's vectors or a LiveProgram's arrays.
+struct ProgramView {
+    ReferenceProgram::Kind kind = ReferenceProgram::Kind::Knob;
+    double startS = 0.0;
+    double intervalS = 1.0;
+    std::span<const double> levels;
+    bool repeat = false;
+    double amplitude = 0.0;
+    double periodS = 1.0;
+    double offset = 0.0;
+    std::span<const std::pair<double, double>> setPoints;
+};
+
 } // namespace
 
 struct Pipeline::State {
@@ -65,10 +86,15 @@ struct Pipeline::State {
 
     std::unique_ptr<rig::Rig> rig;
     rig::Measurement measurement{};
-    // Reference
+    // Reference: the program running (the experiment's, or one changed mid-run held in liveProgram), the
+    // run time its own time counts from and the r it holds before it starts; or the knob.
     bool knob = false;
     double knobValue = 0.0;
     double reference = 0.0;
+    ProgramView program;
+    LiveProgram liveProgram;
+    double programOriginS = 0.0;
+    double programHeld = 0.0;
     std::size_t setPointCursor = 0;
     // Shaper: the method in use, its design and its adaptation (control/adaptive_tuner.hpp)
     Command design;                             // the last SetShaper (what AdaptiveOff returns to)
@@ -127,7 +153,7 @@ Pipeline::Pipeline(const RigConfig& rig, const ExperimentConfig& experiment, std
         {channel::kOutput, out.unit, out.label},
     };
     for (std::size_t i = 0; i < info.channels.size(); ++i)
-        if (int(i) != info.positionChannel && int(i) != info.accelerationChannel)
+        if (!carriedByPipeline(info, i))
             m_layout.channels.push_back({info.channels[i].name, info.channels[i].unit, info.channels[i].label});
 
     // Eq. 19: a_d = (L/g) s^2 M r. For the pendulum r is already a length: L = 1 m.
@@ -177,6 +203,11 @@ void Pipeline::reset()
     s.measurement = {};
     s.knob = false;
     s.knobValue = s.reference = m_experiment.reference.initial;
+    const ReferenceProgram& program = m_experiment.reference;
+    s.program = {program.kind, program.startS, program.intervalS, program.levels, program.repeat,
+                 program.amplitude, program.periodS, program.offset, program.setPoints};
+    s.programOriginS = 0.0;
+    s.programHeld = program.initial;
     s.setPointCursor = 0;
     s.shaper.reset(s.reference);
     s.prefilter.reset();
@@ -205,14 +236,15 @@ void Pipeline::reset()
         retune();
 }
 
-double Pipeline::programValue(double t) noexcept
+double Pipeline::programValue(double runTimeS) noexcept
 {
-    const ReferenceProgram& p = m_experiment.reference;
+    const ProgramView& p = m_s->program;
+    const double t = runTimeS - m_s->programOriginS;   // the program's own time
     if (t < p.startS && p.kind != ReferenceProgram::Kind::SetPoints)
-        return p.initial;
+        return m_s->programHeld;
     switch (p.kind) {
     case ReferenceProgram::Kind::Knob:
-        return p.initial;
+        return m_s->programHeld;
     case ReferenceProgram::Kind::Steps: {
         const auto k = static_cast<std::size_t>(std::floor((t - p.startS) / p.intervalS));
         return p.levels[p.repeat ? k % p.levels.size() : std::min(k, p.levels.size() - 1)];
@@ -223,10 +255,10 @@ double Pipeline::programValue(double t) noexcept
         std::size_t& i = m_s->setPointCursor;
         while (i < p.setPoints.size() && p.setPoints[i].first <= t)
             ++i;
-        return i == 0 ? p.initial : p.setPoints[i - 1].second;
+        return i == 0 ? m_s->programHeld : p.setPoints[i - 1].second;
     }
     }
-    return p.initial;
+    return m_s->programHeld;
 }
 
 void Pipeline::applyDesign(const Command& c) noexcept
@@ -298,6 +330,18 @@ void Pipeline::apply(const Command& c) noexcept
     case Command::Kind::ResumeProgram:
         s.knob = false;
         break;
+    case Command::Kind::SetProgram: {
+        // Bumpless: the new program starts now, holding the r commanded until its own start.
+        s.liveProgram = c.program;
+        const LiveProgram& p = s.liveProgram;
+        s.program = {static_cast<ReferenceProgram::Kind>(p.kind), p.startS, p.intervalS, {p.levels.data(), p.levelCount},
+                     p.repeat, p.amplitude, p.periodS, p.offset, {p.setPoints.data(), p.setPointCount}};
+        s.programOriginS = static_cast<double>(m_tick) / m_rateHz;
+        s.programHeld = s.reference;
+        s.setPointCursor = 0;
+        s.knob = false;
+        break;
+    }
     case Command::Kind::SetOuterLoop:
         if (!s.rig->info().closesInnerLoop) {
             s.prefilter.setCoefficients(c.prefilter);
@@ -385,7 +429,7 @@ void Pipeline::step(Frame& f) noexcept
     f.values[kChanOutput] = v[static_cast<std::size_t>(info.outputChannel)];
     std::uint32_t n = kFirstRigChannel;
     for (std::size_t i = 0; i < info.channels.size(); ++i)
-        if (int(i) != info.positionChannel && int(i) != info.accelerationChannel)
+        if (!carriedByPipeline(info, i))
             f.values[n++] = v[i];
     f.channelCount = n;
 

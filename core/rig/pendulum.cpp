@@ -86,6 +86,7 @@ Pendulum::Pendulum(const PendulumParameters& parameters, std::uint64_t seed)
                        {"force", "N", translated(QT_TRANSLATE_NOOP("posicast::rig", "applied force"))}};
     m_info.positionChannel = 0;
     m_info.accelerationChannel = 4;
+    m_info.appliedCommandChannel = 5;   // the clamped force, as the engine's u
     m_info.outputChannel = 3;
     reset(seed);
 }

@@ -37,6 +37,10 @@ struct RigInfo {
     int positionChannel = 0;           // fed back by the outer loop and to the estimator (arm: shaft, pendulum: slider)
     int accelerationChannel = 1;       // tip / payload acceleration [g]
     int outputChannel = 0;             // what the operator positions and the metrics judge (arm: shaft, pendulum: payload)
+    // A channel that reports the command exactly as applied (within the limits, or the safe value), which
+    // the engine's u already carries: it is left out of the frame so that no channel is recorded twice.
+    // -1: none (a serial rig's own force reading is a measurement and stays).
+    int appliedCommandChannel = -1;
 };
 
 // One sample, as read at the end of a tick. values[i] belongs to RigInfo::channels[i].

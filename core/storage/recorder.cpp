@@ -105,6 +105,12 @@ void Recorder::addEvent(const Event& event)
     m_events.push_back(event);
 }
 
+void Recorder::setDetails(const SessionDetails& details)
+{
+    const std::lock_guard lock(m_eventMutex);
+    m_details = details;
+}
+
 std::string Recorder::errorMessage() const
 {
     const std::lock_guard lock(m_errorMutex);
@@ -196,11 +202,13 @@ void Recorder::commitBatch()
 {
     closeChunks();
     std::vector<Event> events;
+    std::optional<SessionDetails> details;
     {
         const std::lock_guard lock(m_eventMutex);
         events.swap(m_events);
+        details.swap(m_details);
     }
-    if (m_ready.empty() && events.empty())
+    if (m_ready.empty() && events.empty() && !details)
         return;
     try {
         Transaction transaction(*m_db);
@@ -229,6 +237,11 @@ void Recorder::commitBatch()
         Statement event(*m_db, "INSERT INTO event(session, tick, kind, payload) VALUES (?1, ?2, ?3, ?4)");
         for (const Event& e : events)
             event.bind(1, m_sessionId).bind(2, e.tick).bind(3, e.kind).bind(4, e.payloadJson).run();
+        if (details) {
+            Statement(*m_db, "UPDATE session SET name = ?2, notes = ?3 WHERE id = ?1")
+                .bind(1, m_sessionId).bind(2, details->name).bind(3, details->notes).run();
+            replaceTags(*m_db, m_sessionId, details->tags);
+        }
         if (m_framesInBatch > 0) {
             Statement(*m_db, "UPDATE session SET first_tick = coalesce(first_tick, ?2), last_tick = ?3, "
                              "frame_count = frame_count + ?4 WHERE id = ?1")

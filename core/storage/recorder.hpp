@@ -16,6 +16,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -53,6 +54,9 @@ public:
 
     // From any thread except the real-time one (takes a mutex): written with the next batch.
     void addEvent(const Event& event);
+    // The session's name, notes and tags (all three replaced), from any thread but the real-time one:
+    // written with the next batch, or at stop() at the latest.
+    void setDetails(const SessionDetails& details);
 
     std::int64_t sessionId() const { return m_sessionId; }
     bool failed() const { return m_failed.load(); }
@@ -97,8 +101,9 @@ private:
     std::string m_blob;
     std::uint64_t m_framesLost = 0;
 
-    std::mutex m_eventMutex;
+    std::mutex m_eventMutex;   // guards m_events and m_details
     std::vector<Event> m_events;
+    std::optional<SessionDetails> m_details;
 
     mutable std::mutex m_errorMutex;
     std::string m_error;

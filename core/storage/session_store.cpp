@@ -123,12 +123,17 @@ void SessionStore::setTags(std::int64_t id, const std::vector<std::string>& tags
 {
     requireSession(id);
     Transaction transaction(m_db);
-    Statement(m_db, "DELETE FROM tag WHERE session = ?1").bind(1, id).run();
-    Statement insert(m_db, "INSERT OR IGNORE INTO tag(session, name) VALUES (?1, ?2)");
+    replaceTags(m_db, id, tags);
+    transaction.commit();
+}
+
+void replaceTags(const Database& db, std::int64_t session, const std::vector<std::string>& tags)
+{
+    Statement(db, "DELETE FROM tag WHERE session = ?1").bind(1, session).run();
+    Statement insert(db, "INSERT OR IGNORE INTO tag(session, name) VALUES (?1, ?2)");
     for (const std::string& tag : tags)
         if (!tag.empty())
-            insert.bind(1, id).bind(2, tag).run();
-    transaction.commit();
+            insert.bind(1, session).bind(2, tag).run();
 }
 
 void SessionStore::addEvent(std::int64_t id, const Event& event)

@@ -29,6 +29,13 @@ struct Event {
     std::string payloadJson = "{}";
 };
 
+// What a person says about a session: its name, notes and tags (edited during or after the recording).
+struct SessionDetails {
+    std::string name;
+    std::string notes;
+    std::vector<std::string> tags;
+};
+
 // What is known about a session before its first frame.
 struct SessionInfo {
     std::string name;
@@ -97,6 +104,9 @@ private:
 
     Database m_db;
 };
+
+// Replaces a session's tags (empty ones are left out); inside the caller's transaction.
+void replaceTags(const Database& db, std::int64_t session, const std::vector<std::string>& tags);
 
 // Reads one session's summary from any open database (shared by the store and the reader).
 SessionSummary readSummary(const Database& db, std::int64_t id);

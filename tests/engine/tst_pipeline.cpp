@@ -146,7 +146,7 @@ private slots:
             Command::of(Command::Kind::Unfreeze), Command::of(Command::Kind::ResetEstimates),
             Command::of(Command::Kind::SetReference, 0.2), Command::of(Command::Kind::ResumeProgram),
             Command::setOuterLoop(r.prefilter, r.controller, p.sampleRateHz()),
-            Command::of(Command::Kind::AdaptiveOff)};
+            Command::of(Command::Kind::AdaptiveOff), Command::setProgram(armSteps(1.0).reference)};
         QCOMPARE(allocationsDuring(p, 3000, commands), 0L);
     }
     void commandsTakeEffectAtATickBoundary()
@@ -431,6 +431,76 @@ private slots:
             QCOMPARE(f.values[kChanShapedReference], 0.4);
         }
     }
+    void programChangedMidRunStartsFromTheCommandedR()
+    {
+        // Arm at 500 Hz, fixed ZV design, steps 0.2, 0, -0.2, 0 every 2 s from 1 s. At t0 = 2.5 s (r = 0.2,
+        // the shaper long at rest) the program becomes a square wave -0.3 <-> +0.3 (offset -0.3, amplitude
+        // 0.6), period 2 s, starting 1 s after the change. By hand: r holds 0.2 on [2.5, 3.5) s (the old
+        // program would have stepped to 0 at 3 s), then is +0.3 on [3.5, 4.5), -0.3 on [4.5, 5.5), +0.3 on
+        // [5.5, 6.5). The shaped r never jumps by more than the shaper lets a step through in one tick:
+        // its largest impulse times the largest step of r (0.6), and it settles on r within each half period.
+        ExperimentConfig e = armSteps(10.0);
+        e.reference.intervalS = 2.0;
+        e.adaptive.enabled = false;
+        Pipeline p(loadRigConfig(QStringLiteral("arm")), e);
+        Frame f;
+        for (int k = 0; k < 1250; ++k)
+            p.step(f);
+        QCOMPARE(f.values[kChanReference], 0.2);
+        const double before = f.values[kChanShapedReference];
+        QCOMPARE(before, 0.2);
+        ReferenceProgram square;
+        square.kind = ReferenceProgram::Kind::SquareWave;
+        square.startS = 1.0;
+        square.offset = -0.3;
+        square.amplitude = 0.6;
+        square.periodS = 2.0;
+        p.apply(Command::setProgram(square));
+        double largestImpulse = 0.0;
+        for (const posicast::control::Impulse& i : p.initialShaper().impulses.impulses())
+            largestImpulse = std::max(largestImpulse, std::abs(i.amplitude));
+        QVERIFY(largestImpulse > 0.0 && largestImpulse < 1.0);   // a real shaper, not the identity
+        double previousShaped = before;
+        for (int k = 1250; k < 3250; ++k) {
+            p.step(f);
+            const double t = k / 500.0;
+            const double expected = t < 3.5 ? 0.2 : t < 4.5 ? 0.3 : t < 5.5 ? -0.3 : 0.3;
+            QVERIFY2(f.values[kChanReference] == expected,
+                     qPrintable(QStringLiteral("t %1: r %2, expected %3").arg(t).arg(f.values[kChanReference]).arg(expected)));
+            const double shaped = f.values[kChanShapedReference];
+            QVERIFY2(std::abs(shaped - previousShaped) <= largestImpulse * 0.6 + 1e-12,
+                     qPrintable(QStringLiteral("t %1: r_shaped jumped from %2 to %3").arg(t).arg(previousShaped).arg(shaped)));
+            if (t < 3.5 || std::abs(t - 4.4) < 1e-9 || std::abs(t - 5.4) < 1e-9)
+                QVERIFY2(std::abs(shaped - expected) < 1e-9, qPrintable(QStringLiteral("t %1: r_shaped %2").arg(t).arg(shaped)));
+            previousShaped = shaped;
+        }
+        // A program change also hands r back from the knob.
+        p.apply(Command::of(Command::Kind::SetReference, 0.1));
+        p.step(f);
+        QCOMPARE(f.values[kChanReference], 0.1);
+        ReferenceProgram knob;   // "knob only": holds the r commanded
+        p.apply(Command::setProgram(knob));
+        p.step(f);
+        QVERIFY((f.flags & kKnob) == 0);
+        QCOMPARE(f.values[kChanReference], 0.1);
+    }
+    void setProgramRefusesWhatItCannotHold()
+    {
+        ReferenceProgram steps;
+        steps.kind = ReferenceProgram::Kind::Steps;
+        steps.intervalS = 0.0;
+        steps.levels = {1.0};
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, Command::setProgram(steps));
+        steps.intervalS = 1.0;
+        steps.levels.assign(kMaxLiveProgramLevels + 1, 0.1);
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, Command::setProgram(steps));
+        ReferenceProgram points;
+        points.kind = ReferenceProgram::Kind::SetPoints;
+        points.setPoints = {{1.0, 0.1}, {1.0, 0.2}};
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, Command::setProgram(points));
+        points.setPoints = {{0.0, 0.1}, {1.0, std::nan("")}};
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, Command::setProgram(points));
+    }
     void aRigFaultStopsTheProgramAndTheShadedLoop()
     {
         // Steps 0.2, 0, -0.2, 0 every 0.5 s from 1 s; the rig faults (tripped from outside, as a dead serial
@@ -463,7 +533,8 @@ private slots:
         QCOMPARE(l.indexOf("x"), -1);                          // the slider is the position channel "y"
         QCOMPARE(l.indexOf("theta1"), int(kFirstRigChannel));
         QCOMPARE(l.indexOf("p"), int(kFirstRigChannel) + 2);   // also "out", what the operator positions
-        QCOMPARE(l.indexOf("force"), int(kFirstRigChannel) + 3);
+        QCOMPARE(l.indexOf("force"), -1);                      // the applied force is u: not recorded twice
+        QCOMPARE(l.channels.size(), std::size_t(kFirstRigChannel) + 3);   // theta1, theta2, p
         Frame f;
         p.step(f);
         QCOMPARE(std::size_t(f.channelCount), l.channels.size());

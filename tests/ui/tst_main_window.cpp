@@ -9,6 +9,7 @@
 #include "ui/main_window.hpp"
 #include "core/storage/session_store.hpp"
 #include "ui/qft/qft_designer_window.hpp"
+#include "ui/sessions/recording_details_bar.hpp"
 #include "ui/sessions/session_browser.hpp"
 #include "ui/message_banner.hpp"
 #include "ui/plots/live_plots.hpp"
@@ -19,6 +20,8 @@
 #include <QAbstractButton>
 #include <QApplication>
 #include <QComboBox>
+#include <QLineEdit>
+#include <QPlainTextEdit>
 #include <QLabel>
 #include <QMenu>
 #include <QMessageBox>
@@ -227,6 +230,125 @@ private slots:
         }
         posicast::storage::SessionStore store(library.toStdString());
         QCOMPARE(store.list().size(), std::size_t{3});   // the first run and the two "every run" runs
+    }
+
+    void aRecordingIsNamedTaggedAndAnnotatedBeforeDuringAndAfter()
+    {
+        QTemporaryDir dir;
+        const QString library = dir.filePath(QStringLiteral("library.posicast"));
+        MainWindow w;
+        w.setSessionLibrary(library);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        RecordingDetailsBar* bar = w.recordingDetails();
+        QVERIFY(!bar->isVisibleTo(&w));   // nothing to record: nothing asked
+        // Choosing to record asks, without a dialog: the strip shows and the cursor is in the name.
+        w.findChild<QAction*>(QStringLiteral("actionRecord"))->trigger();
+        QVERIFY(bar->isVisibleTo(&w));
+        QVERIFY(QApplication::activeModalWidget() == nullptr);
+        QTRY_VERIFY(bar->nameEdit()->hasFocus());
+        // Before the run: tags and notes (the name left empty, so the default one is used).
+        bar->tagsEdit()->setText(QStringLiteral("payload 200 g, zvd trial"));
+        emit bar->tagsEdit()->editingFinished();
+        bar->notesEdit()->setText(QStringLiteral("before lunch"));
+        emit bar->notesEdit()->editingFinished();
+        QVERIFY(w.connectRig(RigDock::RigChoice::SimulatedArm));
+        QVERIFY(w.startRun());
+        QVERIFY(w.recorder() != nullptr);
+        const qint64 id = w.recorder()->sessionId();
+        // The default name says rig, method and when: "arm, ZV adaptive, 2026-12-15 20:31".
+        const QString defaultName = bar->nameEdit()->text();
+        const QString today = QDate::currentDate().toString(QStringLiteral("yyyy-MM-dd"));
+        QVERIFY2(defaultName.startsWith(QStringLiteral("arm, ")) && defaultName.contains(today)
+                     && defaultName != QStringLiteral("arm gui"),
+                 qPrintable(defaultName));
+        const QString method = QString::fromLatin1(posicast::control::shaperMethodInfo(w.shapingDock()->method()).title.data());
+        QVERIFY2(defaultName.contains(method), qPrintable(defaultName + QStringLiteral(" / ") + method));
+        QTRY_VERIFY_WITH_TIMEOUT(w.framesReceived() > 100, 10000);
+        // During the run: renamed in place; it reaches the library while the run goes on.
+        bar->nameEdit()->setText(QStringLiteral("arm, step response, trial 3"));
+        emit bar->nameEdit()->editingFinished();
+        QVERIFY(w.workbench()->isRunning());
+        QTRY_VERIFY_WITH_TIMEOUT(posicast::storage::SessionStore(library.toStdString(), posicast::storage::Database::Mode::ReadOnlyLive)
+                                         .get(id).name == "arm, step response, trial 3",
+                                 5000);
+        w.stopRun();
+        {
+            posicast::storage::SessionStore store(library.toStdString());
+            const auto s = store.get(id);
+            QCOMPARE(QString::fromStdString(s.name), QStringLiteral("arm, step response, trial 3"));
+            QCOMPARE(QString::fromStdString(s.notes), QStringLiteral("before lunch"));
+            const std::vector<std::string> expected{"gui", "payload 200 g", "zvd trial"};
+            std::vector<std::string> tags = s.tags;
+            std::sort(tags.begin(), tags.end());
+            QCOMPARE(tags, expected);
+        }
+        // The next recording gets its own name and notes; the tags stay.
+        QVERIFY(bar->nameEdit()->text().isEmpty() && bar->notesEdit()->text().isEmpty());
+        QCOMPARE(w.workbench()->recordingDetails().tags.size(), 3);
+        // Afterwards: edited in the session browser.
+        w.findChild<QAction*>(QStringLiteral("actionBrowseSessions"))->trigger();
+        SessionBrowser* browser = w.sessionBrowser();
+        QVERIFY(browser);
+        browser->selectSessions({id});
+        QCOMPARE(browser->nameEdit()->text(), QStringLiteral("arm, step response, trial 3"));
+        browser->notesEdit()->setPlainText(QStringLiteral("before lunch; the encoder slipped at 4 s"));
+        browser->saveDetails();
+        QCOMPARE(QString::fromStdString(posicast::storage::SessionStore(library.toStdString()).get(id).notes),
+                 QStringLiteral("before lunch; the encoder slipped at 4 s"));
+        browser->close();
+    }
+
+    void aProgramChangedMidRunAppliesFromTheCommandedR()
+    {
+        // The arm runs the knob-only program at r = 0 with a fixed ZV design. Mid-run the Reference dock is
+        // switched to its square wave (0 <-> 0.5 rad, period 8 s by default): the dock applies it (no
+        // restart needed), r holds 0 for the program's first second, then goes to 0.5, and r_shaped never
+        // jumps by more than the shaper lets a step through in one tick (its largest impulse times 0.5).
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.connectRig(RigDock::RigChoice::SimulatedArm));
+        w.shapingDock()->setMethod(posicast::control::ShaperMethod::Zv);
+        w.shapingDock()->setAdaptiveOn(false);
+        w.shapingDock()->setShaperOn(true);
+        w.referenceDock()->setProgramKind(ReferenceProgramChoice::Kind::Knob);
+        QVERIFY(w.startRun());
+        QTRY_VERIFY_WITH_TIMEOUT(w.framesReceived() > 250, 10000);
+        const std::size_t r = static_cast<std::size_t>(channelOf(w, engine::channel::kReference));
+        const std::size_t shaped = static_cast<std::size_t>(channelOf(w, engine::channel::kShapedReference));
+        double largestImpulse = 0.0;
+        for (const posicast::control::Impulse& i : w.engine()->pipeline().initialShaper().impulses.impulses())
+            largestImpulse = std::max(largestImpulse, std::abs(i.amplitude));
+        QVERIFY(largestImpulse > 0.0 && largestImpulse < 1.0);
+        w.referenceDock()->setProgramKind(ReferenceProgramChoice::Kind::SquareWave);
+        QTRY_VERIFY_WITH_TIMEOUT(w.referenceDock()->programStatus()->isVisible(), 3000);
+        QVERIFY2(w.referenceDock()->programStatus()->text().contains(QStringLiteral("Program changed")),
+                 qPrintable(w.referenceDock()->programStatus()->text()));
+        QTRY_VERIFY_WITH_TIMEOUT(w.lastFrame().values[r] > 0.4, 10000);
+        w.stopRun();
+        const SampleHistory& h = w.livePlots()->history();
+        std::size_t first = h.size();
+        for (std::size_t i = 0; i < h.size(); ++i)
+            if (h.channel(r)[i] != 0.0) {
+                first = i;
+                break;
+            }
+        QVERIFY(first < h.size());
+        QCOMPARE(h.channel(r)[first], 0.5);
+        // The program started from the r then commanded (0), held for 1 s: a step, not a jump at the change.
+        std::size_t changed = h.size();
+        for (const auto& e : w.livePlots()->events())
+            if (e.label.startsWith(QStringLiteral("program")))
+                changed = static_cast<std::size_t>(std::max<long>(0, h.nearestIndex(e.tick)));
+        QVERIFY(changed < first);
+        const double rate = w.engine()->layout().sampleRateHz;
+        const double heldS = double(h.ticks()[first] - h.ticks()[changed]) / rate;
+        QVERIFY2(std::abs(heldS - 1.0) < 0.1, qPrintable(QString::number(heldS)));
+        for (std::size_t i = 1; i < h.size(); ++i)
+            if (h.ticks()[i] == h.ticks()[i - 1] + 1)
+                QVERIFY2(std::abs(h.channel(shaped)[i] - h.channel(shaped)[i - 1]) <= largestImpulse * 0.5 + 1e-12,
+                         qPrintable(QStringLiteral("tick %1").arg(h.ticks()[i])));
     }
 
     void theSessionBrowserIsOneWindowThatRefreshesItself()

@@ -188,8 +188,16 @@ private slots:
         QVERIFY(w.shownPoints(QStringLiteral("out")).back().y() > 0.1);
         // Every recorded channel has a plot, and every plot an axis unit.
         for (const char* channel : {"r", "r_shaped", "u", "y", "acc", "acc_desired", "A", "B", "wn", "zeta", "T", "K1",
-                                    "theta1", "theta2", "force"})
+                                    "theta1", "theta2"})
             QVERIFY2(w.plotOf(QString::fromLatin1(channel)), channel);
+        // No trace twice: the applied force is u, one series (the simulation's force channel is not recorded).
+        QVERIFY(!w.plotOf(QStringLiteral("force")));
+        QStringList drawn;
+        for (TimePlot* p : w.plots())
+            for (const PlotSeries& s : p->series())
+                drawn << s.name;
+        QCOMPARE(drawn.removeDuplicates(), 0);
+        QCOMPARE(w.plotOf(QStringLiteral("u"))->series().size(), std::size_t(1));
         for (TimePlot* p : w.plots())
             QVERIFY2(!p->accessibleName().isEmpty() && p->property("mixedUnits").isValid(), qPrintable(p->accessibleName()));
         QImage image(800, 200, QImage::Format_ARGB32_Premultiplied);

@@ -11,6 +11,7 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QStackedWidget>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -19,7 +20,40 @@
 namespace posicast::ui {
 
 namespace {
-constexpr int kKnobSteps = 1000;   // knob resolution over its range
+constexpr int kKnobSteps = 1000;       // knob resolution over its range
+constexpr int kProgramEditsMs = 400;   // edits within this are one program change
+constexpr double kProgramStartS = 1.0; // steps and square waves begin this long after the start or change
+}
+
+engine::ReferenceProgram ReferenceProgramChoice::toReferenceProgram(double initial) const
+{
+    using P = engine::ReferenceProgram::Kind;
+    engine::ReferenceProgram r;
+    r.initial = initial;
+    switch (kind) {
+    case Kind::Knob: r.kind = P::Knob; break;
+    case Kind::Steps:
+        // 0, +s, 0, -s, and again, for as long as the run lasts.
+        r.kind = P::Steps;
+        r.startS = kProgramStartS;
+        r.intervalS = intervalS;
+        r.levels = {stepSize, 0.0, -stepSize, 0.0};
+        r.repeat = true;
+        break;
+    case Kind::SquareWave:
+        r.kind = P::SquareWave;
+        r.startS = kProgramStartS;
+        // 0 <-> A, or -A <-> +A: the wave is offset + amplitude for the first half period, then offset.
+        r.offset = symmetric ? -amplitude : 0.0;
+        r.amplitude = symmetric ? 2.0 * amplitude : amplitude;
+        r.periodS = periodS;
+        break;
+    case Kind::SetPoints:
+        r.kind = P::SetPoints;
+        r.setPoints = setPoints;
+        break;
+    }
+    return r;
 }
 
 ReferenceDock::ReferenceDock(QWidget* parent) : QDockWidget(tr("Reference"), parent)
@@ -70,7 +104,8 @@ ReferenceDock::ReferenceDock(QWidget* parent) : QDockWidget(tr("Reference"), par
     m_program->addItem(tr("Steps"), static_cast<int>(ReferenceProgramChoice::Kind::Steps));
     m_program->addItem(tr("Square wave"), static_cast<int>(ReferenceProgramChoice::Kind::SquareWave));
     m_program->addItem(tr("Set points"), static_cast<int>(ReferenceProgramChoice::Kind::SetPoints));
-    m_program->setToolTip(tr("What drives the reference when a run starts; the knob takes over when moved."));
+    m_program->setToolTip(tr("What drives the reference; changed during a run it takes over from the next tick, "
+                             "from the r then commanded. The knob takes over when moved."));
     m_programPages = new QStackedWidget(body);
     auto page = [this](QFormLayout*& form) {
         auto* w = new QWidget(m_programPages);
@@ -117,16 +152,33 @@ ReferenceDock::ReferenceDock(QWidget* parent) : QDockWidget(tr("Reference"), par
     resume->setObjectName(QStringLiteral("referenceResume"));
     resume->setToolTip(tr("Hand the reference back to the program (it was started with the run)."));
     connect(resume, &QPushButton::clicked, this, &ReferenceDock::programResumed);
-    m_restartHint = new QLabel(tr("Program changed: it takes effect at the next Start (Shift+F5, then F5)."), body);
-    m_restartHint->setObjectName(QStringLiteral("referenceRestartHint"));
-    m_restartHint->setWordWrap(true);
-    m_restartHint->setStyleSheet(QStringLiteral("color: #8a6d00;"));
-    m_restartHint->hide();
+    m_programStatus = new QLabel(body);
+    m_programStatus->setObjectName(QStringLiteral("referenceProgramStatus"));
+    m_programStatus->setWordWrap(true);
+    m_programStatus->hide();
+    m_programEdits = new QTimer(this);
+    m_programEdits->setSingleShot(true);
+    m_programEdits->setInterval(kProgramEditsMs);
+    connect(m_programEdits, &QTimer::timeout, this, [this] {
+        if (m_running)
+            emit programChanged();
+    });
     connect(m_program, &QComboBox::currentIndexChanged, this, &ReferenceDock::programEdited);
     connect(m_squareShape, &QComboBox::currentIndexChanged, this, &ReferenceDock::programEdited);
-    for (QDoubleSpinBox* box : {m_stepsInterval, m_squareAmplitude, m_squarePeriod, m_stepSize})
+    for (QDoubleSpinBox* box : {m_stepsInterval, m_squareAmplitude, m_squarePeriod})
         connect(box, &QDoubleSpinBox::valueChanged, this, &ReferenceDock::programEdited);
-    connect(m_setPoints, &QLineEdit::textEdited, this, &ReferenceDock::programEdited);
+    // The step size also sizes Step +/-: it changes the program only when the program is the steps.
+    connect(m_stepSize, &QDoubleSpinBox::valueChanged, this, [this] {
+        if (programKind() == ReferenceProgramChoice::Kind::Steps)
+            programEdited();
+    });
+    // Set points are sent when the text is finished (Enter or leaving the field), not at every key.
+    connect(m_setPoints, &QLineEdit::editingFinished, this, [this] {
+        if (m_setPoints->isModified()) {
+            m_setPoints->setModified(false);
+            programEdited();
+        }
+    });
 
     auto* layout = new QVBoxLayout(body);
     auto* knobRow = new QHBoxLayout;
@@ -149,7 +201,7 @@ ReferenceDock::ReferenceDock(QWidget* parent) : QDockWidget(tr("Reference"), par
     layout->addLayout(programForm);
     layout->addWidget(m_programPages);
     layout->addWidget(resume);
-    layout->addWidget(m_restartHint);
+    layout->addWidget(m_programStatus);
     layout->addStretch();
     setWidget(body);
     setRange(-1.0, 1.0, tr("rad"));
@@ -226,13 +278,30 @@ void ReferenceDock::showCommandedReference(double r)
 void ReferenceDock::setRunning(bool running)
 {
     m_running = running;
-    m_restartHint->hide();
+    m_programEdits->stop();
+    m_programStatus->hide();
 }
 
 void ReferenceDock::programEdited()
 {
     if (m_running)
-        m_restartHint->show();
+        m_programEdits->start();   // (again): the change is sent once the edits pause
+}
+
+void ReferenceDock::showProgramApplied(double tS)
+{
+    m_programStatus->setStyleSheet(QString());
+    m_programStatus->setText(tr("Program changed at t = %1 s: it runs from the r then commanded (steps and square "
+                                "waves begin 1 s later; set-point times count from the change).")
+                                 .arg(localeNumber(tS, 'f', 1)));
+    m_programStatus->show();
+}
+
+void ReferenceDock::showProgramRefused(const QString& why)
+{
+    m_programStatus->setStyleSheet(QStringLiteral("color: #c62828;"));
+    m_programStatus->setText(tr("Program not changed: %1").arg(why));
+    m_programStatus->show();
 }
 
 bool ReferenceDock::parseSetPoints(const QString& text, std::vector<std::pair<double, double>>& out, QString& error)

@@ -2,6 +2,8 @@
 // Reference dock: the knob that stands for the operator's potentiometer (seed 000 §5, seed 001), step
 // buttons, and the reference programs (steps, square wave, set points) a run starts with.
 
+#include "core/engine/experiment.hpp"
+
 #include <QDockWidget>
 
 #include <utility>
@@ -13,6 +15,7 @@ class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
 class QStackedWidget;
+class QTimer;
 
 namespace posicast::ui {
 
@@ -26,6 +29,9 @@ struct ReferenceProgramChoice {
     bool symmetric = false;         // SquareWave: -A <-> +A; otherwise 0 <-> A
     double periodS = 8.0;           // SquareWave [s]
     std::vector<std::pair<double, double>> setPoints;   // SetPoints: (time [s], value)
+
+    // As the engine runs it: steps and square waves begin 1 s after the start (or the change), from initial.
+    engine::ReferenceProgram toReferenceProgram(double initial) const;
 };
 
 class ReferenceDock : public QDockWidget {
@@ -49,8 +55,12 @@ public:
     // The r the rig is given now (the knob's or the program's), in the readout; the knob follows it unless
     // the operator is turning it.
     void showCommandedReference(double r);
-    // A run is on: program changes take effect at the next Start, and the dock says so when one is made.
+    // A run is on: a program change is sent (programChanged) and applied from the next tick.
     void setRunning(bool running);
+    // What became of the last change made during the run: applied (at run time tS), or why not.
+    void showProgramApplied(double tS);
+    void showProgramRefused(const QString& why);
+    QLabel* programStatus() const { return m_programStatus; }
 
 public slots:
     void setKnobValue(double value);   // moves the knob without sending a reference
@@ -58,6 +68,9 @@ public slots:
 signals:
     void referenceSet(double value);   // the operator moved the knob or pressed a step button
     void programResumed();             // hand r back to the program
+    // During a run, the program or one of its settings was changed (edits are gathered for a moment, so
+    // that typing 10 sends 10, not 1 and then 10): the window sends the new program to the worker.
+    void programChanged();
 
 private:
     void updateKnobLabel();
@@ -76,7 +89,8 @@ private:
     QDoubleSpinBox* m_squarePeriod;
     QLineEdit* m_setPoints;
     QComboBox* m_squareShape;
-    QLabel* m_restartHint;
+    QLabel* m_programStatus;
+    QTimer* m_programEdits;
     bool m_running = false;
     double m_min = -1.0;
     double m_max = 1.0;

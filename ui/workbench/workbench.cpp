@@ -5,9 +5,11 @@
 #include "core/engine/pipeline.hpp"
 #include "core/storage/engine_recording.hpp"
 #include "core/storage/session_store.hpp"
+#include "core/storage/what_if.hpp"
 #include "ui/workbench/locale_number.hpp"
 
 #include <QCoreApplication>
+#include <QDateTime>
 #include <QPointer>
 #include <QTimer>
 
@@ -25,6 +27,18 @@ using Kind = engine::Command::Kind;
 constexpr double kRunLengthS = 24.0 * 3600.0;   // a live run lasts until Stop
 constexpr int kStatisticsEvery = 10;            // refreshes between statistics updates (4 Hz)
 constexpr std::size_t kBatchCapacity = 8192;    // frames per refresh, as the UI queue holds
+
+QString programKindText(engine::ReferenceProgram::Kind kind)
+{
+    using K = engine::ReferenceProgram::Kind;
+    switch (kind) {
+    case K::Knob: return QCoreApplication::translate("posicast::ui::Workbench", "knob");
+    case K::Steps: return QCoreApplication::translate("posicast::ui::Workbench", "steps");
+    case K::SquareWave: return QCoreApplication::translate("posicast::ui::Workbench", "square wave");
+    case K::SetPoints: return QCoreApplication::translate("posicast::ui::Workbench", "set points");
+    }
+    return {};
+}
 
 } // namespace
 
@@ -404,6 +418,12 @@ void Workbench::markCommand(const Command& command)
         emit eventMarked(tick, RunEvent::ShaperChanged, QString::fromUtf8(title.data(), static_cast<qsizetype>(title.size())));
     } else if (command.kind == Kind::SetOuterLoop) {
         emit eventMarked(tick, RunEvent::OuterLoopChanged, tr("new G, F"));
+    } else if (command.kind == Kind::SetProgram) {
+        const auto kind = static_cast<engine::ReferenceProgram::Kind>(command.program.kind);
+        emit eventMarked(tick, RunEvent::ProgramChanged, programKindText(kind));
+        if (m_recorder)   // the session says when its reference changed program
+            m_recorder->addEvent({static_cast<std::int64_t>(tick), storage::event_kind::kReferenceProgram,
+                                  QStringLiteral("{\"program\":\"%1\"}").arg(QLatin1String(storage::referenceProgramName(kind))).toStdString()});
     }
 }
 
@@ -536,11 +556,58 @@ void Workbench::refresh()
 
 // ---- recording ---------------------------------------------------------------------------------------------
 
+namespace {
+
+storage::SessionDetails toSessionDetails(const Workbench::RecordingDetails& d)
+{
+    storage::SessionDetails out{d.name.trimmed().toStdString(), d.notes.toStdString(), {}};
+    for (const QString& tag : d.tags)
+        if (!tag.trimmed().isEmpty())
+            out.tags.push_back(tag.trimmed().toStdString());
+    return out;
+}
+
+} // namespace
+
+QString Workbench::defaultSessionName(const engine::ExperimentConfig& experiment) const
+{
+    QString rig = !m_rigConfig ? QString()
+                  : m_source == RigSource::Serial ? tr("%1 (serial)").arg(QString::fromStdString(m_rigInfo.name))
+                  : m_rigConfig->kind == engine::RigKind::Arm ? tr("arm") : tr("pendulum");
+    const engine::ShaperSettings& shaper = experiment.shaper;
+    QString method;
+    if (shaper.method == control::ShaperMethod::Off || !shaper.enabled) {
+        method = tr("unshaped");
+    } else {
+        const auto title = control::shaperMethodInfo(shaper.method).title;
+        method = QString::fromUtf8(title.data(), static_cast<qsizetype>(title.size()));
+        if (experiment.adaptive.enabled)
+            method = tr("%1 adaptive").arg(method);
+    }
+    return tr("%1, %2, %3").arg(rig, method, QDateTime::currentDateTime().toString(QStringLiteral("yyyy-MM-dd HH:mm")));
+}
+
+void Workbench::setRecordingDetails(const RecordingDetails& details)
+{
+    m_details = details;
+    if (m_recorder) {
+        if (m_details.name.trimmed().isEmpty())   // a session always has a name: the one it was given at its start
+            m_details.name = m_recordingDefaultName;
+        m_recorder->setDetails(toSessionDetails(m_details));
+    }
+}
+
 void Workbench::startRecording(const engine::ExperimentConfig& experiment)
 {
     const QString rigName = m_drivenSerial ? QString::fromStdString(m_rigInfo.name)
                             : m_rigConfig->kind == engine::RigKind::Arm ? QStringLiteral("arm")
                                                                         : QStringLiteral("pendulum");
+    m_recordingDefaultName = defaultSessionName(experiment);
+    RecordingDetails details = m_details;
+    if (details.name.trimmed().isEmpty())
+        details.name = m_recordingDefaultName;
+    if (!details.tags.contains(QStringLiteral("gui")))
+        details.tags.prepend(QStringLiteral("gui"));   // recorded at the workbench
     try {
         // A write error arrives on the recorder's thread; the message is passed on from this one.
         QPointer<Workbench> self(this);
@@ -556,8 +623,12 @@ void Workbench::startRecording(const engine::ExperimentConfig& experiment)
     } catch (const std::exception& e) {
         emit problem(tr("Cannot record: %1. The run goes on unrecorded.").arg(QString::fromUtf8(e.what())));
     }
-    if (m_recorder)
+    if (m_recorder) {
+        m_details = details;
+        m_recorder->setDetails(toSessionDetails(m_details));   // written with the first batch
         emit recordingChanged(true);
+    }
+    emit recordingDetailsChanged();
 }
 
 void Workbench::finishRecording()
@@ -568,13 +639,17 @@ void Workbench::finishRecording()
         storage::recordTiming(*m_recorder, m_engine->statistics());   // the run's timing, kept with the session
     m_recorder->stop();
     if (!m_recorder->failed())
-        emit notice(tr("Recorded session %1 (%2 frames) in %3")
+        emit notice(tr("Recorded session %1 \"%2\" (%3 frames) in %4")
                         .arg(m_recorder->sessionId())
+                        .arg(m_details.name)
                         .arg(m_recorder->framesCommitted())
                         .arg(sessionLibrary()),
                     10000);
     m_recorder.reset();
+    m_details.name.clear();   // the next session gets its own name and notes; the tags stay
+    m_details.notes.clear();
     emit recordingChanged(false);
+    emit recordingDetailsChanged();
 }
 
 } // namespace posicast::ui

@@ -24,6 +24,7 @@
 
 #include <QObject>
 #include <QString>
+#include <QStringList>
 
 #include <memory>
 #include <optional>
@@ -50,7 +51,7 @@ public:
     static constexpr const char* kTripFault = "rig fault";
 
     // What the live plots mark (eventMarked).
-    enum class RunEvent { EmergencyStop, RigFault, ShaperChanged, OuterLoopChanged };
+    enum class RunEvent { EmergencyStop, RigFault, ShaperChanged, OuterLoopChanged, ProgramChanged };
     Q_ENUM(RunEvent)
 
     explicit Workbench(QObject* parent = nullptr);
@@ -101,6 +102,20 @@ public:
     // Record every run until this is turned off.
     void setRecordEveryRun(bool on) { m_recordEveryRun = on; }
     bool recordEveryRun() const { return m_recordEveryRun; }
+    // The name, notes and tags of a recorded session. An empty name stands for the default one
+    // (defaultSessionName(): rig, method, date and time).
+    struct RecordingDetails {
+        QString name;
+        QString notes;
+        QStringList tags;
+    };
+    // While a run is recorded: its session's details, written at once (with the recorder's next batch).
+    // Otherwise: those the next recording starts with. When a recording ends, its name and notes are
+    // cleared for the next one and its tags kept (they usually describe a series of runs).
+    void setRecordingDetails(const RecordingDetails& details);
+    RecordingDetails recordingDetails() const { return m_details; }
+    // What a session recorded from experiment now is called unless named: "arm, ZVD adaptive, 2026-12-15 20:31".
+    QString defaultSessionName(const engine::ExperimentConfig& experiment) const;
     // The session library runs are recorded into (empty: the application-data default).
     void setSessionLibrary(const QString& path) { m_sessionLibrary = path; }
     QString sessionLibrary() const;
@@ -147,6 +162,7 @@ signals:
     void eventMarked(std::uint64_t tick, posicast::ui::Workbench::RunEvent kind, const QString& text);
     void recordNextRunChanged(bool on);
     void recordingChanged(bool recording);            // a run's recording began or ended
+    void recordingDetailsChanged();                   // recordingDetails() changed (a recording began or ended)
     void problem(const QString& text);                // something went wrong: for a banner
     void notice(const QString& text, int timeoutMs);  // for a status bar
 
@@ -186,6 +202,8 @@ private:
     QString m_stateDetail;
     QString m_sessionLibrary;
     QString m_lastTripReason;
+    RecordingDetails m_details;
+    QString m_recordingDefaultName;            // the recording's name unless the operator gives one
     bool m_recordNextRun = false;
     bool m_recordEveryRun = false;
     bool m_emergencyStopped = false;
