@@ -3133,10 +3133,6 @@ begonnen %4, veröffentlicht %5
         <translation>Shaper aus</translation>
     </message>
     <message>
-        <source>method %1</source>
-        <translation>Verfahren %1</translation>
-    </message>
-    <message>
         <source>%1 = %2</source>
         <translation>%1 = %2</translation>
     </message>
@@ -3147,10 +3143,6 @@ begonnen %4, veröffentlicht %5
     <message>
         <source>estimates released</source>
         <translation>Schätzwerte freigegeben</translation>
-    </message>
-    <message>
-        <source>reference %1</source>
-        <translation>Sollwert %1</translation>
     </message>
     <message>
         <source>note: %1</source>
@@ -3299,6 +3291,54 @@ begonnen %4, veröffentlicht %5
     <message>
         <source>The filter applies to views up to %1 s; this one is drawn unfiltered from the overview.</source>
         <translation>Der Filter gilt für Ansichten bis %1 s; diese wird ungefiltert aus der Übersicht gezeichnet.</translation>
+    </message>
+    <message>
+        <source>method: %1</source>
+        <translation>Methode: %1</translation>
+    </message>
+    <message>
+        <source>adaptation from t = %1 s</source>
+        <translation>Adaption ab t = %1 s</translation>
+    </message>
+    <message>
+        <source>ωn = %1 rad/s</source>
+        <translation>ωn = %1 rad/s</translation>
+    </message>
+    <message>
+        <source>ζ = %1</source>
+        <translation>ζ = %1</translation>
+    </message>
+    <message>
+        <source>knob</source>
+        <translation>Drehknopf</translation>
+    </message>
+    <message>
+        <source>steps</source>
+        <translation>Sprünge</translation>
+    </message>
+    <message>
+        <source>square wave</source>
+        <translation>Rechteck</translation>
+    </message>
+    <message>
+        <source>set points</source>
+        <translation>Sollpunkte</translation>
+    </message>
+    <message>
+        <source>program: %1 from session %2</source>
+        <translation>Programm: %1 aus Sitzung %2</translation>
+    </message>
+    <message>
+        <source>program: %1</source>
+        <translation>Programm: %1</translation>
+    </message>
+    <message>
+        <source>timing of the run</source>
+        <translation>Zeitverhalten des Laufs</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
     </message>
 </context>
 <context>

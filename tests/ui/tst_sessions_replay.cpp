@@ -4,6 +4,7 @@
 // the raw trace, and the comparison's metrics match the closed forms of the simulated mode. On a recorded
 // pendulum run: the payload is plotted, every axis has its unit, the export writes valid CSV and MAT files,
 // the summary says what ran, and Compare measures the payload and names the sessions.
+#include "core/storage/session_reader.hpp"
 #include "tests/storage/library_tools.hpp"
 #include "tests/storage/mat_reader.hpp"
 #include "ui/plots/plot_timeline.hpp"
@@ -214,6 +215,42 @@ private slots:
         QVERIFY(!angles->isVisibleTo(&w));
         w.setChannelShown(QStringLiteral("theta1"), true);
         QVERIFY(angles->isVisibleTo(&w));
+    }
+
+    void eventsAreStoredByKeyAndShownInWords()
+    {
+        // The pendulum session's start events: stored with stable keys (the same in every language) ...
+        posicast::storage::SessionReader reader(m_db.toStdString(), m_pendulumZvd);
+        QStringList kinds;
+        for (const posicast::storage::Event& e : reader.events())
+            kinds << QString::fromStdString(e.kind);
+        QVERIFY(kinds.contains(QStringLiteral("reference_program")) && kinds.contains(QStringLiteral("method_changed"))
+                && kinds.contains(QStringLiteral("shaper_toggled")));
+        // ... and shown in words, on the event list and beside the markers on every plot.
+        const auto text = [](const char* kind, const char* payload) {
+            return describeEvent({0, kind, payload});
+        };
+        QCOMPARE(text("reference_program", R"({"program":"square_wave"})"), QStringLiteral("program: square wave"));
+        QCOMPARE(text("reference_program", R"({"program":"square"})"), QStringLiteral("program: square wave"));
+        QCOMPARE(text("reference_program", R"({"program":"set_points","fromSession":7})"),
+                 QStringLiteral("program: set points from session 7"));
+        QCOMPARE(text("method_changed", R"({"method":"zvd"})"), QStringLiteral("method: ZVD"));
+        QCOMPARE(text("method_changed", R"({"method":"zv"})"), QStringLiteral("method: ZV / delayed input"));
+        QCOMPARE(text("parameter_changed", R"({"name":"adaptive_start_s","value":2})"),
+                 QStringLiteral("adaptation from t = 2 s"));
+        QCOMPARE(text("shaper_toggled", R"({"on":true})"), QStringLiteral("shaper on"));
+        QCOMPARE(text("some_future_kind", R"({"x":1})"), QStringLiteral(R"(some future kind ({"x":1}))"));
+        ReplayWindow w(m_db, m_pendulumZvd);
+        QVERIFY2(w.isValid(), qPrintable(w.errorText()));
+        for (TimePlot* p : w.plots()) {
+            QStringList labels;
+            for (const PlotMarker& m : p->markers()) {
+                QVERIFY2(!m.label.isEmpty() && !m.label.contains(QLatin1Char('_')), qPrintable(m.label));
+                labels << m.label;
+            }
+            QVERIFY2(labels.contains(QStringLiteral("program: square wave")) && labels.contains(QStringLiteral("method: ZVD")),
+                     qPrintable(labels.join(QStringLiteral(" | "))));
+        }
     }
 
     void theSummarySaysWhatRan()

@@ -153,7 +153,7 @@ void LivePlots::addEvent(std::uint64_t tick, const QString& label, const QColor&
     m_events.push_back({tick, label, colour});
     std::vector<PlotMarker> markers;
     for (const PlotEvent& e : m_events)
-        markers.push_back({e.tick, e.colour});
+        markers.push_back({e.tick, e.colour, e.label});
     for (TimePlot* plot : m_plots)
         plot->setMarkers(markers);
 }

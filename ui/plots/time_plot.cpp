@@ -12,6 +12,7 @@
 #include <QWheelEvent>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 
@@ -396,7 +397,11 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
         flush();
     }
 
-    // Event markers: a dotted line each, in the event's colour.
+    // Event markers: a dotted line each, in the event's colour, its label beside it at the top; labels that
+    // would overlap go one row down (up to kMarkerRows, then the line alone).
+    constexpr int kMarkerRows = 3;
+    std::array<double, kMarkerRows> rowEnd;
+    rowEnd.fill(-1e9);
     painter.setRenderHint(QPainter::Antialiasing, false);
     for (const PlotMarker& m : m_markers) {
         if (m.tick < begin || m.tick >= end)
@@ -404,6 +409,18 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
         const double mx = area.left() + (m_timeline->secondsAt(static_cast<double>(m.tick)) - t0) * xScale;
         painter.setPen(QPen(m.colour, 1.5, Qt::DotLine));
         painter.drawLine(QPointF(mx, area.top()), QPointF(mx, area.bottom()));
+        if (m.label.isEmpty())
+            continue;
+        const int width = fm.horizontalAdvance(m.label);
+        for (int row = 0; row < kMarkerRows; ++row) {
+            if (rowEnd[static_cast<std::size_t>(row)] > mx)
+                continue;
+            painter.setPen(m.colour.darker(120));
+            drawText(painter, QRect(static_cast<int>(mx) + 3, area.top() + 1 + row * fm.height(), width + 2, fm.height()),
+                     Qt::AlignLeft | Qt::AlignTop, m.label);
+            rowEnd[static_cast<std::size_t>(row)] = mx + width + 8;
+            break;
+        }
     }
     painter.restore();
 

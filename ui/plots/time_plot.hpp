@@ -39,6 +39,7 @@ struct PlotSeries {
 struct PlotMarker {
     std::uint64_t tick = 0;
     QColor colour;
+    QString label;   // written beside the line at the top of the plot, for people (empty: the line only)
 };
 
 class TimePlot : public QWidget {

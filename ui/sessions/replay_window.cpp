@@ -1,5 +1,6 @@
 #include "ui/sessions/replay_window.hpp"
 
+#include "core/control/shaper_registry.hpp"
 #include "core/engine/frame.hpp"
 #include "ui/plots/plot_timeline.hpp"
 #include "ui/plots/time_plot.hpp"
@@ -8,6 +9,7 @@
 #include "ui/sessions/session_summary.hpp"
 
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QHBoxLayout>
 #include <QJsonDocument>
@@ -80,28 +82,59 @@ QColor eventColor(const std::string& kind)
 
 QString describeEvent(const storage::Event& event)
 {
+    // Stored keys and values stay as recorded (stable across languages); what people read is translated.
     const QJsonObject p = QJsonDocument::fromJson(QByteArray::fromStdString(event.payloadJson)).object();
     const std::string& k = event.kind;
     namespace ek = storage::event_kind;
+    const QLocale locale;
     if (k == ek::kShaperToggled)
         return p.value(QStringLiteral("on")).toBool() ? ReplayWindow::tr("shaper on") : ReplayWindow::tr("shaper off");
-    if (k == ek::kMethodChanged)
-        return ReplayWindow::tr("method %1").arg(p.value(QStringLiteral("method")).toString());
-    if (k == ek::kParameterChanged)
-        return ReplayWindow::tr("%1 = %2").arg(p.value(QStringLiteral("name")).toString())
-            .arg(p.value(QStringLiteral("value")).toDouble());
+    if (k == ek::kMethodChanged) {
+        const QString name = p.value(QStringLiteral("method")).toString();
+        const auto method = control::parseShaperMethod(name.toStdString());
+        return ReplayWindow::tr("method: %1")
+            .arg(method ? QCoreApplication::translate("posicast::control", control::shaperMethodInfo(*method).label.data()) : name);
+    }
+    if (k == ek::kParameterChanged) {
+        const QString name = p.value(QStringLiteral("name")).toString();
+        const double value = p.value(QStringLiteral("value")).toDouble();
+        if (name == QLatin1String("adaptive_start_s"))
+            return ReplayWindow::tr("adaptation from t = %1 s").arg(locale.toString(value, 'g', 4));
+        if (name == QLatin1String("wn"))
+            return ReplayWindow::tr("ωn = %1 rad/s").arg(locale.toString(value, 'g', 4));
+        if (name == QLatin1String("zeta"))
+            return ReplayWindow::tr("ζ = %1").arg(locale.toString(value, 'g', 4));
+        return ReplayWindow::tr("%1 = %2").arg(name, locale.toString(value, 'g', 6));
+    }
     if (k == ek::kEstimatesFrozen)
         return p.value(QStringLiteral("frozen")).toBool() ? ReplayWindow::tr("estimates frozen")
                                                           : ReplayWindow::tr("estimates released");
-    if (k == ek::kReferenceProgram)
-        return ReplayWindow::tr("reference %1").arg(p.value(QStringLiteral("program")).toString());
+    if (k == ek::kReferenceProgram) {
+        // Every spelling a version wrote: "square_wave" / "square", "set_points" / "setpoints".
+        const QString program = p.value(QStringLiteral("program")).toString();
+        QString text = program;
+        if (program == QLatin1String("knob"))
+            text = ReplayWindow::tr("knob");
+        else if (program == QLatin1String("steps"))
+            text = ReplayWindow::tr("steps");
+        else if (program == QLatin1String("square_wave") || program == QLatin1String("square"))
+            text = ReplayWindow::tr("square wave");
+        else if (program == QLatin1String("set_points") || program == QLatin1String("setpoints"))
+            text = ReplayWindow::tr("set points");
+        if (p.contains(QStringLiteral("fromSession")))
+            return ReplayWindow::tr("program: %1 from session %2").arg(text).arg(p.value(QStringLiteral("fromSession")).toInteger());
+        return ReplayWindow::tr("program: %1").arg(text);
+    }
     if (k == ek::kNote)
         return ReplayWindow::tr("note: %1").arg(p.value(QStringLiteral("text")).toString());
     if (k == ek::kFault)
         return ReplayWindow::tr("fault: %1").arg(p.value(QStringLiteral("message")).toString());
-    return QString::fromStdString(k + " " + event.payloadJson);
+    if (k == ek::kTiming)
+        return ReplayWindow::tr("timing of the run");
+    // A kind this version does not know (a newer session): its key in words, and what it carries.
+    return ReplayWindow::tr("%1 (%2)").arg(QString::fromStdString(k).replace(QLatin1Char('_'), QLatin1Char(' ')),
+                                          QString::fromStdString(event.payloadJson));
 }
-
 
 // One plot of the replay: the channels it draws, which of them fit its y axis, which are shown.
 struct ReplayWindow::Group {
@@ -198,7 +231,7 @@ void ReplayWindow::buildPlots()
     std::vector<PlotMarker> markers;
     for (const storage::Event& e : m_reader->events())
         if (e.kind != storage::event_kind::kTiming)
-            markers.push_back({static_cast<std::uint64_t>(e.tick - m_reader->firstTick()), eventColor(e.kind)});
+            markers.push_back({static_cast<std::uint64_t>(e.tick - m_reader->firstTick()), eventColor(e.kind), describeEvent(e)});
     for (Group& g : m_groups) {
         g.plot = new TimePlot(&m_history, m_timeline, this);
         g.plot->setTitle(g.title);
