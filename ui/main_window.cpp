@@ -46,6 +46,7 @@ constexpr double kPendulumKnobRangeM = 0.5;
 // Of the Workbench's 40 Hz batches: the plots repaint on every second (20 Hz), the readouts on every fourth.
 constexpr int kPlotEveryBatches = 2;
 constexpr int kReadoutsEveryBatches = 4;
+constexpr qint64 kRetunedDesignRedrawMs = 500;   // the retuned sequence and its sensitivity, at most 2 Hz
 
 double channelValue(const engine::Frame& f, const engine::FrameLayout& layout, const char* name)
 {
@@ -813,6 +814,11 @@ void MainWindow::updateAdaptiveDisplay()
     if (std::abs(wn - m_displayedDesignFrequency) < 0.01 * m_displayedDesignFrequency
         && std::abs(zeta - m_displayedDesignDamping) < 0.005)
         return;
+    // Redesigning and redrawing the two shaper charts is the window's dearest update after the plots: while
+    // the estimate moves it is done at most every kRetunedDesignRedrawMs (docs/gui.md "CPU use").
+    if (m_retunedDesignShown.isValid() && m_retunedDesignShown.elapsed() < kRetunedDesignRedrawMs)
+        return;
+    m_retunedDesignShown.start();
     engine::ShaperSpec spec;
     spec.method = m_shapingDock->method();
     const std::vector<ModeEntry> modes = m_shapingDock->modes();

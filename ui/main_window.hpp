@@ -8,6 +8,7 @@
 #include "ui/docks/rig_dock.hpp"
 #include "ui/workbench/workbench.hpp"
 
+#include <QElapsedTimer>
 #include <QMainWindow>
 #include <QPointer>
 
@@ -125,6 +126,7 @@ private:
     engine::Command m_shownDesign;   // the SetShaper the Shaping dock shows
     engine::Command m_sentDesign;    // the last SetShaper the worker was given (what adaptive off returns to)
     QString m_designText;            // that design in words
+    QElapsedTimer m_retunedDesignShown;   // since the last redraw of a design retuned by adaptation
 
     // Widgets
     LivePlots* m_plots = nullptr;

@@ -161,7 +161,7 @@ void TimePlot::paintEvent(QPaintEvent*)
 QRect TimePlot::plotArea(const QRect& rect) const
 {
     const QFontMetrics fm(font());
-    const int left = fm.horizontalAdvance(QStringLiteral("-0.0000")) + 10;
+    const int left = textWidth(font(), QStringLiteral("-0.0000")) + 10;
     const int top = fm.height() + 6;       // the title and legend line
     const int bottom = fm.height() + 4;    // the time labels
     return rect.adjusted(left, top, -8, -bottom);
@@ -279,7 +279,7 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
     const double xScale = area.width() / (t1 - t0);
     const double tStep = niceStep(t1 - t0, std::max(2, area.width() / 90));
     const int tDecimals = decimalsFor(tStep);
-    const int clear = fm.horizontalAdvance(QStringLiteral("000"));   // room for a tick label centred on the edge
+    const int clear = textWidth(font(), QStringLiteral("000"));   // room for a tick label centred on the edge
     const int unitRight = area.left() - clear;                       // where "t [s]" ends
     for (double t = std::ceil(t0 / tStep) * tStep; t <= t1; t += tStep) {
         const int x = static_cast<int>(std::round(area.left() + (t - t0) * xScale));
@@ -287,7 +287,7 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
         painter.drawLine(x, area.top(), x, area.bottom());
         painter.setPen(textColor);
         const QString label = QString::number(std::abs(t) < tStep * 1e-6 ? 0.0 : t, 'f', tDecimals);
-        if (x - fm.horizontalAdvance(label) / 2 < unitRight + 4)
+        if (x - textWidth(font(), label) / 2 < unitRight + 4)
             continue;   // would run into "t [s]"
         drawText(painter, QRect(x - 40, area.bottom() + 2, 80, fm.height()), Qt::AlignHCenter | Qt::AlignTop, label);
     }
@@ -305,13 +305,13 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
     const QString title = m_unit.isEmpty() ? m_title : tr("%1 [%2]").arg(m_title, m_unit);
     int x = area.left();
     drawText(painter, QRect(x, rect.top() + 2, 10000, fm.height()), Qt::AlignLeft | Qt::AlignTop, title);
-    x += QFontMetrics(bold).horizontalAdvance(title) + 16;
+    x += textWidth(bold, title) + 16;
     painter.setFont(font());
     if (m_shadeFlag != 0) {
         painter.fillRect(QRect(x, rect.top() + 3, 22, fm.height() - 2), m_shadeColour.darker(110));
         painter.setPen(textColor);
         drawText(painter, QRect(x + 26, rect.top() + 2, 10000, fm.height()), Qt::AlignLeft | Qt::AlignTop, m_shadeName);
-        x += 26 + fm.horizontalAdvance(m_shadeName) + 14;
+        x += 26 + textWidth(font(), m_shadeName) + 14;
     }
     // Hidden series are greyed (a click shows them again); those outside the scale are in italics.
     m_legendRects.assign(m_series.size(), QRect());
@@ -329,7 +329,7 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
         painter.setFont(entryFont);
         painter.setPen(s.visible ? textColor : pal.color(QPalette::PlaceholderText));
         drawText(painter, QRect(x + 26, rect.top() + 2, 10000, fm.height()), Qt::AlignLeft | Qt::AlignTop, s.name);
-        const int entryWidth = 26 + QFontMetrics(entryFont).horizontalAdvance(s.name);
+        const int entryWidth = 26 + textWidth(entryFont, s.name);
         m_legendRects[i] = QRect(x, rect.top(), entryWidth, fm.height() + 4);
         x += entryWidth + 14;
     }
@@ -411,7 +411,7 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
         painter.drawLine(QPointF(mx, area.top()), QPointF(mx, area.bottom()));
         if (m.label.isEmpty())
             continue;
-        const int width = fm.horizontalAdvance(m.label);
+        const int width = textWidth(font(), m.label);
         for (int row = 0; row < kMarkerRows; ++row) {
             if (rowEnd[static_cast<std::size_t>(row)] > mx)
                 continue;
@@ -455,10 +455,36 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
     }
 }
 
+const QString& TimePlot::fontKey(const QFont& font) const
+{
+    // QFont::key() writes the whole description out each time; a plot uses a handful of fonts.
+    for (const auto& [known, key] : m_fontKeys)
+        if (known == font)
+            return key;
+    if (m_fontKeys.size() >= 8)
+        m_fontKeys.clear();
+    m_fontKeys.emplace_back(font, font.key());
+    return m_fontKeys.back().second;
+}
+
+int TimePlot::textWidth(const QFont& font, const QString& text) const
+{
+    // Measuring shapes the text (HarfBuzz) each time: the widths, like the laid-out labels, are kept.
+    const QString key = fontKey(font) + QLatin1Char('\n') + text;
+    auto it = m_widthCache.constFind(key);
+    if (it != m_widthCache.constEnd())
+        return *it;
+    if (m_widthCache.size() > 512)
+        m_widthCache.clear();
+    const int width = QFontMetrics(font).horizontalAdvance(text);
+    m_widthCache.insert(key, width);
+    return width;
+}
+
 void TimePlot::drawText(QPainter& painter, const QRect& box, int alignment, const QString& text)
 {
     // Laid out once and kept (tick labels repeat as the view scrolls), keyed by font and text.
-    const QString key = painter.font().key() + QLatin1Char('\n') + text;
+    const QString key = fontKey(painter.font()) + QLatin1Char('\n') + text;
     auto it = m_textCache.find(key);
     if (it == m_textCache.end()) {
         if (m_textCache.size() > 512)

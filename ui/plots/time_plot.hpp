@@ -99,6 +99,8 @@ private:
     void buildPolyline(const std::vector<PixelColumn>& columns, const QRect& area);
     void drawShading(QPainter& painter, const QRect& area, std::uint64_t begin, std::uint64_t end);
     void drawText(QPainter& painter, const QRect& box, int alignment, const QString& text);
+    int textWidth(const QFont& font, const QString& text) const;   // [px], cached per font and text
+    const QString& fontKey(const QFont& font) const;
     void drawAllSamples(QPainter& painter, int channel, const QRect& area, std::uint64_t begin, std::uint64_t end);
 
     const SampleHistory* m_history;
@@ -112,6 +114,8 @@ private:
     QString m_shadeName;
     QColor m_shadeOpaque;
     QHash<QString, QStaticText> m_textCache;
+    mutable QHash<QString, int> m_widthCache;
+    mutable std::vector<std::pair<QFont, QString>> m_fontKeys;   // QFont::key() of the fonts used
     std::vector<PlotMarker> m_markers;
     QString m_placeholder;
     std::optional<std::pair<double, double>> m_manualRange;   // [lo, hi] the user zoomed the y axis to
