@@ -110,6 +110,32 @@ private slots:
         QCOMPARE(reader.events(2000, 4999).size(), 1u);
     }
 
+    void detailsAreReplacedWhileRecordingAndAtStop()
+    {
+        // Renamed, annotated and re-tagged while frames go in (written with a batch: readable before the end),
+        // then once more just before stop() (written by stop()). Empty tags are left out, duplicates once.
+        QTemporaryDir dir;
+        const std::string path = dir.filePath("lib.posicast").toStdString();
+        engine::SpscQueue<engine::Frame> queue(512);
+        RecorderOptions options;
+        options.commitInterval = std::chrono::milliseconds(20);
+        Recorder recorder(path, info(), fx::layout(), queue, options);
+        recorder.start();
+        recorder.setDetails({"trial 3", "payload 200 g", {"arm", "", "payload", "payload"}});
+        std::thread producer(produce, std::ref(queue), 500, 500, 500, true);
+        producer.join();
+        QTRY_COMPARE_WITH_TIMEOUT(SessionReader(path, recorder.sessionId(), Database::Mode::ReadOnlyLive).summary().name,
+                                  std::string("trial 3"), 5000);
+        QVERIFY(!SessionReader(path, recorder.sessionId(), Database::Mode::ReadOnlyLive).summary().endedUtc);
+        recorder.setDetails({"trial 3b", "payload 200 g; encoder slipped", {"zv"}});
+        recorder.stop();
+        const SessionSummary s = SessionReader(path, recorder.sessionId()).summary();
+        QCOMPARE(s.name, std::string("trial 3b"));
+        QCOMPARE(s.notes, std::string("payload 200 g; encoder slipped"));
+        QCOMPARE(s.tags, (std::vector<std::string>{"zv"}));
+        QCOMPARE(s.frameCount, 500);
+    }
+
     void overviewIsTheMinMaxOfEachPixel()
     {
         QTemporaryDir dir;
