@@ -7,6 +7,7 @@
 #include "ui/sessions/filter_controls.hpp"
 #include "ui/sessions/session_export.hpp"
 #include "ui/sessions/session_summary.hpp"
+#include "ui/workbench/workbench.hpp"
 
 #include <QComboBox>
 #include <QCoreApplication>
@@ -30,6 +31,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 
 namespace posicast::ui {
@@ -111,16 +113,18 @@ QString describeEvent(const storage::Event& event)
                                                           : ReplayWindow::tr("estimates released");
     if (k == ek::kReferenceProgram) {
         // Every spelling a version wrote: "square_wave" / "square", "set_points" / "setpoints".
+        using K = engine::ReferenceProgram::Kind;
         const QString program = p.value(QStringLiteral("program")).toString();
-        QString text = program;
+        std::optional<K> kind;
         if (program == QLatin1String("knob"))
-            text = ReplayWindow::tr("knob");
+            kind = K::Knob;
         else if (program == QLatin1String("steps"))
-            text = ReplayWindow::tr("steps");
+            kind = K::Steps;
         else if (program == QLatin1String("square_wave") || program == QLatin1String("square"))
-            text = ReplayWindow::tr("square wave");
+            kind = K::SquareWave;
         else if (program == QLatin1String("set_points") || program == QLatin1String("setpoints"))
-            text = ReplayWindow::tr("set points");
+            kind = K::SetPoints;
+        const QString text = kind ? referenceProgramText(*kind) : program;
         if (p.contains(QStringLiteral("fromSession")))
             return ReplayWindow::tr("program: %1 from session %2").arg(text).arg(p.value(QStringLiteral("fromSession")).toInteger());
         return ReplayWindow::tr("program: %1").arg(text);

@@ -28,18 +28,6 @@ constexpr double kRunLengthS = 24.0 * 3600.0;   // a live run lasts until Stop
 constexpr int kStatisticsEvery = 10;            // refreshes between statistics updates (4 Hz)
 constexpr std::size_t kBatchCapacity = 8192;    // frames per refresh, as the UI queue holds
 
-QString programKindText(engine::ReferenceProgram::Kind kind)
-{
-    using K = engine::ReferenceProgram::Kind;
-    switch (kind) {
-    case K::Knob: return QCoreApplication::translate("posicast::ui::Workbench", "knob");
-    case K::Steps: return QCoreApplication::translate("posicast::ui::Workbench", "steps");
-    case K::SquareWave: return QCoreApplication::translate("posicast::ui::Workbench", "square wave");
-    case K::SetPoints: return QCoreApplication::translate("posicast::ui::Workbench", "set points");
-    }
-    return {};
-}
-
 } // namespace
 
 // One serial connect, shared by the thread that waits for the rig's HELLO and the workbench.
@@ -62,6 +50,18 @@ Workbench::Workbench(QObject* parent) : QObject(parent)
 }
 
 Workbench::~Workbench() { shutDown(); }
+
+QString referenceProgramText(engine::ReferenceProgram::Kind kind)
+{
+    using K = engine::ReferenceProgram::Kind;
+    switch (kind) {
+    case K::Knob: return Workbench::tr("knob");
+    case K::Steps: return Workbench::tr("steps");
+    case K::SquareWave: return Workbench::tr("square wave");
+    case K::SetPoints: return Workbench::tr("set points");
+    }
+    return {};
+}
 
 engine::ExperimentConfig Workbench::liveExperiment(const engine::ReferenceProgram& reference,
                                                    const engine::ShaperSettings& shaper,
@@ -420,7 +420,7 @@ void Workbench::markCommand(const Command& command)
         emit eventMarked(tick, RunEvent::OuterLoopChanged, tr("new G, F"));
     } else if (command.kind == Kind::SetProgram) {
         const auto kind = static_cast<engine::ReferenceProgram::Kind>(command.program.kind);
-        emit eventMarked(tick, RunEvent::ProgramChanged, programKindText(kind));
+        emit eventMarked(tick, RunEvent::ProgramChanged, referenceProgramText(kind));
         if (m_recorder)   // the session says when its reference changed program
             m_recorder->addEvent({static_cast<std::int64_t>(tick), storage::event_kind::kReferenceProgram,
                                   QStringLiteral("{\"program\":\"%1\"}").arg(QLatin1String(storage::referenceProgramName(kind))).toStdString()});

@@ -219,4 +219,7 @@ private:
     std::vector<engine::Frame> m_batch;
 };
 
+// A reference program's kind for people ("square wave"), in the interface's language.
+QString referenceProgramText(engine::ReferenceProgram::Kind kind);
+
 } // namespace posicast::ui
