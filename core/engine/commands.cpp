@@ -1,13 +1,14 @@
 #include "core/engine/commands.hpp"
 
 #include "core/control/iir.hpp"
+#include "core/control/number_text.hpp"
 #include "core/control/impulse_shapers.hpp"
 #include "core/control/lti.hpp"
 #include "core/control/pole_zero_shaper.hpp"
+#include "core/control/status.hpp"
 #include "core/engine/experiment.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -18,8 +19,8 @@ OuterLoopSections discretise(const control::TransferFunction& tf, double sampleR
 {
     const int order = tf.denominator().degree();
     if (order > static_cast<int>(kMaxOuterLoopOrder))
-        throw std::invalid_argument(std::string(what) + ": order " + std::to_string(order) + " above "
-                                    + std::to_string(kMaxOuterLoopOrder));
+        throw std::invalid_argument(std::string(what) + ": order " + control::numberText(order) + " above "
+                                    + control::numberText(kMaxOuterLoopOrder));
     try {
         return OuterLoopSections::from(control::tustin(tf, 1.0 / sampleRateHz), what);
     } catch (const std::invalid_argument& e) {
@@ -44,8 +45,8 @@ Command Command::setShaper(const ShaperSpec& spec)
     if (spec.method == control::ShaperMethod::Off)
         return c;
     if (spec.modeCount == 0 || spec.modeCount > kMaxShaperModes)
-        throw std::invalid_argument("shaper: needs 1 to " + std::to_string(kMaxShaperModes) + " modes, got "
-                                    + std::to_string(spec.modeCount));
+        throw std::invalid_argument("shaper: needs 1 to " + control::numberText(kMaxShaperModes) + " modes, got "
+                                    + control::numberText(spec.modeCount));
     const std::span<const control::Mode> modes(spec.modes.data(), spec.modeCount);
     for (const control::Mode& m : modes)
         control::validateMode(m);
@@ -71,59 +72,32 @@ static_assert(static_cast<int>(LiveProgram::Kind::Steps) == static_cast<int>(Ref
 
 Command Command::setProgram(const ReferenceProgram& program)
 {
-    const auto bad = [](const std::string& what) { return std::invalid_argument("reference program: " + what); };
-    const auto finite = [&](double v, const char* name) {
-        if (!std::isfinite(v))
-            throw bad(std::string(name) + " must be finite, got " + std::to_string(v));
-    };
+    program.validate().within("reference program").orThrow();
+    using K = ReferenceProgram::Kind;
+    if (program.kind == K::Steps && program.levels.size() > kMaxLiveProgramLevels)
+        throw std::invalid_argument(control::message("reference program: a program changed mid-run holds up to ",
+                                                     kMaxLiveProgramLevels, " levels, got ", program.levels.size(),
+                                                     " (start a new run for more)"));
+    if (program.kind == K::SetPoints && program.setPoints.size() > kMaxLiveProgramSetPoints)
+        throw std::invalid_argument(control::message("reference program: a program changed mid-run holds up to ",
+                                                     kMaxLiveProgramSetPoints, " set points, got ", program.setPoints.size(),
+                                                     " (start a new run for more)"));
     Command c = of(Kind::SetProgram);
     LiveProgram& p = c.program;
-    using K = ReferenceProgram::Kind;
     p.kind = static_cast<LiveProgram::Kind>(program.kind);
-    finite(program.startS, "startS");
-    if (program.startS < 0.0)
-        throw bad("startS must be >= 0 s, got " + std::to_string(program.startS));
     p.startS = program.startS;
-    switch (program.kind) {
-    case K::Knob: break;
-    case K::Steps:
-        if (!(program.intervalS > 0.0) || !std::isfinite(program.intervalS))
-            throw bad("the step interval must be positive, got " + std::to_string(program.intervalS) + " s");
-        if (program.levels.empty() || program.levels.size() > kMaxLiveProgramLevels)
-            throw bad("a program changed mid-run holds 1 to " + std::to_string(kMaxLiveProgramLevels) + " levels, got "
-                      + std::to_string(program.levels.size()) + " (start a new run for more)");
-        for (std::size_t i = 0; i < program.levels.size(); ++i) {
-            finite(program.levels[i], "a level");
-            p.levels[i] = program.levels[i];
-        }
+    p.intervalS = program.intervalS;
+    p.repeat = program.repeat;
+    p.amplitude = program.amplitude;
+    p.periodS = program.periodS;
+    p.offset = program.offset;
+    if (program.kind == K::Steps) {
+        std::copy(program.levels.begin(), program.levels.end(), p.levels.begin());
         p.levelCount = static_cast<std::uint32_t>(program.levels.size());
-        p.intervalS = program.intervalS;
-        p.repeat = program.repeat;
-        break;
-    case K::SquareWave:
-        if (!(program.periodS > 0.0) || !std::isfinite(program.periodS))
-            throw bad("the period must be positive, got " + std::to_string(program.periodS) + " s");
-        finite(program.amplitude, "the amplitude");
-        finite(program.offset, "the offset");
-        p.periodS = program.periodS;
-        p.amplitude = program.amplitude;
-        p.offset = program.offset;
-        break;
-    case K::SetPoints:
-        if (program.setPoints.empty() || program.setPoints.size() > kMaxLiveProgramSetPoints)
-            throw bad("a program changed mid-run holds 1 to " + std::to_string(kMaxLiveProgramSetPoints)
-                      + " set points, got " + std::to_string(program.setPoints.size()) + " (start a new run for more)");
-        for (std::size_t i = 0; i < program.setPoints.size(); ++i) {
-            const auto& [t, v] = program.setPoints[i];
-            finite(t, "a set point's time");
-            finite(v, "a set point's value");
-            if (t < 0.0 || (i > 0 && t <= program.setPoints[i - 1].first))
-                throw bad("set point " + std::to_string(i + 1) + ": times must be >= 0 s and ascending, got "
-                          + std::to_string(t) + " s");
-            p.setPoints[i] = program.setPoints[i];
-        }
+    }
+    if (program.kind == K::SetPoints) {
+        std::copy(program.setPoints.begin(), program.setPoints.end(), p.setPoints.begin());
         p.setPointCount = static_cast<std::uint32_t>(program.setPoints.size());
-        break;
     }
     return c;
 }
@@ -132,7 +106,7 @@ Command Command::setOuterLoop(const control::TransferFunction& prefilter, const 
                               double sampleRateHz)
 {
     if (!(sampleRateHz > 0.0))
-        throw std::invalid_argument("outer loop: sample rate must be positive, got " + std::to_string(sampleRateHz));
+        throw std::invalid_argument("outer loop: sample rate must be positive, got " + control::numberText(sampleRateHz));
     Command c = of(Kind::SetOuterLoop);
     c.prefilter = discretise(prefilter, sampleRateHz, "prefilter F");
     c.controller = discretise(controller, sampleRateHz, "controller G");

@@ -1,6 +1,6 @@
 #include "core/engine/uncertainty.hpp"
 
-#include "core/control/number_text.hpp"
+#include "core/control/status.hpp"
 
 #include <stdexcept>
 #include <string>
@@ -64,27 +64,22 @@ double* rigParameter(RigConfig& rig, std::string_view name)
 RigConfig rigSample(const RigConfig& rig, std::span<const double> values)
 {
     if (values.size() != rig.uncertain.size())
-        throw std::invalid_argument("rig sample: " + std::to_string(values.size()) + " values for "
-                                    + std::to_string(rig.uncertain.size()) + " uncertain parameters");
+        throw std::invalid_argument(control::message("rig sample: ", values.size(), " values for ", rig.uncertain.size(),
+                                                     " uncertain parameters"));
     RigConfig sample = rig;
     for (std::size_t i = 0; i < values.size(); ++i) {
         double* field = rigParameter(sample, rig.uncertain[i].name);
         if (!field)
-            throw std::invalid_argument("rig sample: " + rig.uncertain[i].name + " is not an uncertain parameter of this rig");
+            throw std::invalid_argument(control::message("rig sample: ", rig.uncertain[i].name, " is not an uncertain parameter of this rig"));
         *field = values[i];
     }
     // The payload is this value, not a draw of the run's seed.
     sample.pendulum.payloadMassMinKg = sample.pendulum.payloadMassMaxKg = sample.pendulum.payloadMassKg;
-    try {
-        if (sample.kind == RigKind::Arm)
-            sample.arm.validate();
-        else
-            sample.pendulum.validate();
-    } catch (const std::invalid_argument& e) {
-        std::string values_text;
+    if (const control::Status valid = sample.kind == RigKind::Arm ? sample.arm.validate() : sample.pendulum.validate(); !valid) {
+        std::string valuesText;
         for (std::size_t i = 0; i < values.size(); ++i)
-            values_text += (i ? ", " : "") + rig.uncertain[i].name + " = " + control::numberText(values[i]);
-        throw std::invalid_argument("rig sample (" + values_text + "): " + e.what());
+            valuesText += control::message(i ? ", " : "", rig.uncertain[i].name, " = ", values[i]);
+        throw std::invalid_argument(control::message("rig sample (", valuesText, "): ", valid.error().text()));
     }
     return sample;
 }

@@ -1,7 +1,10 @@
 #include "core/storage/what_if.hpp"
 
+#include "core/control/number_text.hpp"
+
 #include "core/engine/engine.hpp"
 #include "core/engine/pipeline.hpp"
+#include "core/io/json_reader.hpp"
 #include "core/storage/recorder.hpp"
 #include "posicast/version.hpp"
 
@@ -18,11 +21,6 @@
 namespace posicast::storage {
 
 namespace {
-std::string compactJson(const QJsonObject& o)
-{
-    return QJsonDocument(o).toJson(QJsonDocument::Compact).toStdString();
-}
-
 QJsonObject parseObject(const std::string& json)
 {
     return QJsonDocument::fromJson(QByteArray::fromStdString(json)).object();
@@ -30,7 +28,7 @@ QJsonObject parseObject(const std::string& json)
 
 std::string sessionName(const SessionSummary& s)
 {
-    return "session " + std::to_string(s.id);
+    return "session " + control::numberText(s.id);
 }
 
 std::string shaperText(const engine::ExperimentConfig& e)
@@ -71,22 +69,10 @@ QJsonObject transferFunctionJson(const control::TransferFunction& tf)
     return {{QStringLiteral("num"), descending(tf.numerator())}, {QStringLiteral("den"), descending(tf.denominator())}};
 }
 
-const char* referenceKindName(engine::ReferenceProgram::Kind kind)
-{
-    using K = engine::ReferenceProgram::Kind;
-    switch (kind) {
-    case K::Knob: return "knob";
-    case K::Steps: return "steps";
-    case K::SquareWave: return "square_wave";
-    case K::SetPoints: return "set_points";
-    }
-    return "knob";
-}
-
 QJsonObject programJson(const engine::ReferenceProgram& p)
 {
     using K = engine::ReferenceProgram::Kind;
-    QJsonObject o{{QStringLiteral("kind"), QString::fromLatin1(referenceKindName(p.kind))},
+    QJsonObject o{{QStringLiteral("kind"), QString::fromLatin1(engine::referenceKindName(p.kind))},
                   {QStringLiteral("initial"), p.initial}};
     if (p.kind != K::Knob)
         o.insert(QStringLiteral("startS"), p.startS);
@@ -108,11 +94,6 @@ QJsonObject programJson(const engine::ReferenceProgram& p)
 }
 } // namespace
 
-const char* referenceProgramName(engine::ReferenceProgram::Kind kind)
-{
-    return referenceKindName(kind);
-}
-
 SessionInfo describeRun(const QString& rigName, const engine::RigConfig& rig,
                         const engine::ExperimentConfig& experiment, bool serialDrive, RunLength length)
 {
@@ -126,7 +107,7 @@ SessionInfo describeRun(const QString& rigName, const engine::RigConfig& rig,
     if (rig.kind == engine::RigKind::Pendulum)   // the outer loop u = G (F r_shaped - y) the run started with
         rigJson.insert(QStringLiteral("outerLoop"), QJsonObject{{QStringLiteral("prefilter"), transferFunctionJson(rig.prefilter)},
                                                                 {QStringLiteral("controller"), transferFunctionJson(rig.controller)}});
-    info.rigParamsJson = compactJson(rigJson);
+    info.rigParamsJson = io::compactJson(rigJson);
 
     const engine::ShaperSettings& shaper = experiment.shaper;
     QJsonObject e{{QStringLiteral("source"), experiment.source},
@@ -155,7 +136,7 @@ SessionInfo describeRun(const QString& rigName, const engine::RigConfig& rig,
     }
     if (experiment.adaptive.enabled)
         e.insert(QStringLiteral("adaptiveStartS"), experiment.adaptive.startS);
-    info.experimentJson = compactJson(e);
+    info.experimentJson = io::compactJson(e);
     info.appVersion = kVersion;
     return info;
 }
@@ -163,7 +144,7 @@ SessionInfo describeRun(const QString& rigName, const engine::RigConfig& rig,
 engine::ReferenceProgram setPointsFromRecording(const Series& reference, double rateHz)
 {
     if (!(rateHz > 0.0))
-        throw std::invalid_argument("set points need a positive sample rate, got " + std::to_string(rateHz) + " Hz");
+        throw std::invalid_argument("set points need a positive sample rate, got " + control::numberText(rateHz) + " Hz");
     engine::ReferenceProgram program;
     program.kind = engine::ReferenceProgram::Kind::SetPoints;
     if (reference.values.empty())
@@ -241,8 +222,8 @@ WhatIfResult whatIf(const SessionReader& session, const WhatIfOptions& options)
     engine::Engine worker(std::make_unique<engine::Pipeline>(rig, e), engineOptions);
     result.layout = worker.layout();
     if (result.layout.sampleRateHz != s.sampleRateHz)
-        throw WhatIfError(sessionName(s) + " was recorded at " + std::to_string(s.sampleRateHz) + " Hz, the rig "
-                          + rig.source.toStdString() + " runs at " + std::to_string(result.layout.sampleRateHz) + " Hz");
+        throw WhatIfError(sessionName(s) + " was recorded at " + control::numberText(s.sampleRateHz) + " Hz, the rig "
+                          + rig.source.toStdString() + " runs at " + control::numberText(result.layout.sampleRateHz) + " Hz");
 
     std::unique_ptr<Recorder> recorder;
     if (!options.recordTo.empty()) {
@@ -253,11 +234,11 @@ WhatIfResult whatIf(const SessionReader& session, const WhatIfOptions& options)
                      + rig.source.toStdString() + " with shaper " + shaperText(e) + ".";
         recorder = std::make_unique<Recorder>(options.recordTo, info, worker.layout(), *worker.recorderFrames());
         recorder->addEvent({0, event_kind::kReferenceProgram,
-                            compactJson({{QStringLiteral("program"), QStringLiteral("set_points")},
+                            io::compactJson({{QStringLiteral("program"), QString::fromLatin1(engine::referenceKindName(engine::ReferenceProgram::Kind::SetPoints))},
                                          {QStringLiteral("fromSession"), static_cast<qint64>(s.id)}})});
-        recorder->addEvent({0, event_kind::kShaperToggled, compactJson({{QStringLiteral("on"), e.shaper.enabled}})});
+        recorder->addEvent({0, event_kind::kShaperToggled, io::compactJson({{QStringLiteral("on"), e.shaper.enabled}})});
         recorder->addEvent({0, event_kind::kMethodChanged,
-                            compactJson({{QStringLiteral("method"), QString::fromStdString(std::string(control::shaperMethodName(e.shaper.method)))}})});
+                            io::compactJson({{QStringLiteral("method"), QString::fromStdString(std::string(control::shaperMethodName(e.shaper.method)))}})});
         recorder->start();
     }
 

@@ -1,6 +1,7 @@
 #include "ui/sessions/compare_window.hpp"
 
 #include "core/engine/frame.hpp"
+#include "ui/channel_labels.hpp"
 #include "ui/plots/plot_timeline.hpp"
 #include "ui/plots/time_plot.hpp"
 #include "ui/sessions/filter_controls.hpp"
@@ -101,7 +102,7 @@ CompareWindow::CompareWindow(const QString& databasePath, qint64 sessionA, qint6
     const std::string unit = m_a->signalList()[static_cast<std::size_t>(m_a->signalIndex(defaultChannel))].unit;
     for (const storage::SignalInfo& info : m_a->signalList())
         if (info.unit == unit && m_b->signalIndex(info.name) >= 0 && info.name != ch::kReference && info.name != ch::kShapedReference)
-            m_channel->addItem(tr("%1 (%2)").arg(QString::fromStdString(info.label.empty() ? info.name : info.label),
+            m_channel->addItem(tr("%1 (%2)").arg(channelText(info.label, info.name),
                                                  QString::fromStdString(info.name)),
                                QString::fromStdString(info.name));
     m_channel->setCurrentIndex(std::max(0, m_channel->findData(QString::fromStdString(defaultChannel))));

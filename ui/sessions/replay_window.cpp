@@ -1,7 +1,9 @@
 #include "ui/sessions/replay_window.hpp"
 
 #include "core/control/shaper_registry.hpp"
+#include "core/engine/experiment.hpp"
 #include "core/engine/frame.hpp"
+#include "ui/channel_labels.hpp"
 #include "ui/plots/plot_timeline.hpp"
 #include "ui/plots/time_plot.hpp"
 #include "ui/sessions/filter_controls.hpp"
@@ -112,18 +114,9 @@ QString describeEvent(const storage::Event& event)
         return p.value(QStringLiteral("frozen")).toBool() ? ReplayWindow::tr("estimates frozen")
                                                           : ReplayWindow::tr("estimates released");
     if (k == ek::kReferenceProgram) {
-        // Every spelling a version wrote: "square_wave" / "square", "set_points" / "setpoints".
-        using K = engine::ReferenceProgram::Kind;
+        // One reading for every spelling a version wrote ("square" / "square_wave", "setpoints" / "set_points").
         const QString program = p.value(QStringLiteral("program")).toString();
-        std::optional<K> kind;
-        if (program == QLatin1String("knob"))
-            kind = K::Knob;
-        else if (program == QLatin1String("steps"))
-            kind = K::Steps;
-        else if (program == QLatin1String("square_wave") || program == QLatin1String("square"))
-            kind = K::SquareWave;
-        else if (program == QLatin1String("set_points") || program == QLatin1String("setpoints"))
-            kind = K::SetPoints;
+        const auto kind = engine::parseReferenceKind(program);
         const QString text = kind ? referenceProgramText(*kind) : program;
         if (p.contains(QStringLiteral("fromSession")))
             return ReplayWindow::tr("program: %1 from session %2").arg(text).arg(p.value(QStringLiteral("fromSession")).toInteger());
@@ -224,7 +217,7 @@ void ReplayWindow::buildPlots()
         for (std::size_t i = 0; i < channels.size(); ++i)
             if (!placed[i] && channels[i].unit == unit) {
                 wanted.emplace_back(static_cast<int>(i), true);
-                labels << QString::fromStdString(channels[i].label.empty() ? channels[i].name : channels[i].label);
+                labels << channelText(channels[i].label, channels[i].name);
             }
         add(labels.join(QStringLiteral(", ")), wanted, false);
     }
@@ -267,7 +260,7 @@ void ReplayWindow::applySeries()
         const bool mixed = g.plot->property("mixedUnits").toBool();
         for (std::size_t k = 0; k < g.channels.size(); ++k) {
             const storage::SignalInfo& info = channels[static_cast<std::size_t>(g.channels[k])];
-            QString name = QString::fromStdString(info.label.empty() ? info.name : info.label);
+            QString name = channelText(info.label, info.name);
             if (mixed)
                 name = tr("%1 [%2]").arg(name, info.unit.empty() ? QStringLiteral("1") : QString::fromStdString(info.unit));
             const QColor c = kPalette[colour++ % std::size(kPalette)];
@@ -315,7 +308,7 @@ void ReplayWindow::buildUi()
     for (std::size_t gi = 0; gi < m_groups.size(); ++gi)
         for (std::size_t k = 0; k < m_groups[gi].channels.size(); ++k) {
             const storage::SignalInfo& info = m_reader->signalList()[static_cast<std::size_t>(m_groups[gi].channels[k])];
-            auto* item = new QListWidgetItem(tr("%1 [%2] (%3)").arg(QString::fromStdString(info.label.empty() ? info.name : info.label),
+            auto* item = new QListWidgetItem(tr("%1 [%2] (%3)").arg(channelText(info.label, info.name),
                                                                     info.unit.empty() ? QStringLiteral("1") : QString::fromStdString(info.unit),
                                                                     QString::fromStdString(info.name)));
             item->setFlags(Qt::ItemIsUserCheckable | Qt::ItemIsEnabled);

@@ -113,11 +113,11 @@ QString programSummary(const storage::SessionSummary& session)
             .arg(num(p.value(QLatin1String("intervalS")).toDouble()))
             .arg(p.value(QLatin1String("repeat")).toBool() ? QCoreApplication::translate("posicast::ui::SessionSummary", ", repeated") : QString(), from);
     }
-    if (kind == QLatin1String("square_wave"))
+    if (kind == QLatin1String("square") || kind == QLatin1String("square_wave"))   // also as older sessions spell it
         return QCoreApplication::translate("posicast::ui::SessionSummary", "square wave %1 + %2, period %3 s%4").arg(num(p.value(QLatin1String("offset")).toDouble()))
             .arg(num(p.value(QLatin1String("amplitude")).toDouble()))
             .arg(num(p.value(QLatin1String("periodS")).toDouble()), from);
-    if (kind == QLatin1String("set_points"))
+    if (kind == QLatin1String("setpoints") || kind == QLatin1String("set_points"))
         return QCoreApplication::translate("posicast::ui::SessionSummary", "%n set point(s)", nullptr, static_cast<int>(p.value(QLatin1String("setPoints")).toArray().size()));
     return QCoreApplication::translate("posicast::ui::SessionSummary", "not recorded");
 }
