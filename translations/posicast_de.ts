@@ -3226,22 +3226,6 @@ begonnen %4, veröffentlicht %5
         <translation>ζ = %1</translation>
     </message>
     <message>
-        <source>knob</source>
-        <translation>Drehknopf</translation>
-    </message>
-    <message>
-        <source>steps</source>
-        <translation>Sprünge</translation>
-    </message>
-    <message>
-        <source>square wave</source>
-        <translation>Rechteck</translation>
-    </message>
-    <message>
-        <source>set points</source>
-        <translation>Sollpunkte</translation>
-    </message>
-    <message>
         <source>program: %1 from session %2</source>
         <translation>Programm: %1 aus Sitzung %2</translation>
     </message>
