@@ -34,7 +34,7 @@ endif()
 file(GLOB POSICAST_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp"
                                                  "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.hpp")
 qt_add_executable(posicast-cli ${POSICAST_CLI_SOURCES})
-target_link_libraries(posicast-cli PRIVATE posicast_study posicast_storage posicast_engine posicast_ident posicast_qft posicast_qftio posicast_rig
+target_link_libraries(posicast-cli PRIVATE posicast_study posicast_storage posicast_engine posicast_ident posicast_identio posicast_qft posicast_qftio posicast_rig
                                            posicast_control posicast_appcommon)
 posicast_set_warnings(posicast-cli)
 

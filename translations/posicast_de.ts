@@ -2238,6 +2238,351 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     </message>
 </context>
 <context>
+    <name>posicast::ui::CalibrateWindow</name>
+    <message>
+        <source>Calibrate the rig</source>
+        <translation>Prüfstand kalibrieren</translation>
+    </message>
+    <message>
+        <source>Logarithmic sine sweep</source>
+        <translation>Logarithmischer Sinus-Sweep</translation>
+    </message>
+    <message>
+        <source>Multisine (Schroeder phases)</source>
+        <translation>Multisinus (Schroeder-Phasen)</translation>
+    </message>
+    <message>
+        <source>Pulse train</source>
+        <translation>Pulsfolge</translation>
+    </message>
+    <message>
+        <source>Sweep: equal time per octave, the most energy per band. Multisine: periodic, low crest factor. Pulses: free decays between alternating pulses.</source>
+        <translation>Sweep: gleiche Zeit je Oktave, die meiste Energie je Band. Multisinus: periodisch, kleiner Scheitelfaktor. Pulse: freie Ausschwingvorgänge zwischen Pulsen wechselnden Vorzeichens.</translation>
+    </message>
+    <message>
+        <source> Hz</source>
+        <translation> Hz</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>The largest deviation of the reference from where the rig stands</source>
+        <translation>Die größte Abweichung der Führungsgröße von der Lage, in der der Prüfstand steht</translation>
+    </message>
+    <message>
+        <source>The most mode pairs the fit tries; the information criterion picks the order</source>
+        <translation>Die meisten Modenpaare, die die Anpassung versucht; das Informationskriterium wählt die Ordnung</translation>
+    </message>
+    <message>
+        <source>Record the run as a session</source>
+        <translation>Lauf als Sitzung aufzeichnen</translation>
+    </message>
+    <message>
+        <source>Keep the excitation in the session library, to re-analyse it with posicast-cli identify --session</source>
+        <translation>Die Anregung in der Sitzungsbibliothek behalten, um sie mit posicast-cli identify --session erneut auszuwerten</translation>
+    </message>
+    <message>
+        <source>&amp;Excitation:</source>
+        <translation>&amp;Anregung:</translation>
+    </message>
+    <message>
+        <source>&amp;From:</source>
+        <translation>&amp;Von:</translation>
+    </message>
+    <message>
+        <source>&amp;To:</source>
+        <translation>&amp;Bis:</translation>
+    </message>
+    <message>
+        <source>&amp;Duration:</source>
+        <translation>&amp;Dauer:</translation>
+    </message>
+    <message>
+        <source>&amp;Amplitude:</source>
+        <translation>Am&amp;plitude:</translation>
+    </message>
+    <message>
+        <source>Most &amp;modes:</source>
+        <translation>Höchstens &amp;Moden:</translation>
+    </message>
+    <message>
+        <source>Excitation (shaper off)</source>
+        <translation>Anregung (Former aus)</translation>
+    </message>
+    <message>
+        <source>&amp;Run calibration</source>
+        <translation>Kalibrierung &amp;starten</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation>Abbre&amp;chen</translation>
+    </message>
+    <message>
+        <source>Stop the excitation (the rig is tripped to its safe state, as by Stop)</source>
+        <translation>Die Anregung beenden (der Prüfstand geht in seinen sicheren Zustand, wie bei Stopp)</translation>
+    </message>
+    <message>
+        <source>f [Hz]</source>
+        <translation>f [Hz]</translation>
+    </message>
+    <message>
+        <source>ωn [rad/s]</source>
+        <translation>ωn [rad/s]</translation>
+    </message>
+    <message>
+        <source>ζ [-]</source>
+        <translation>ζ [-]</translation>
+    </message>
+    <message>
+        <source>half-power ζ [-]</source>
+        <translation>Halbwertsbreiten-ζ [-]</translation>
+    </message>
+    <message>
+        <source>model ωn [rad/s]</source>
+        <translation>Modell ωn [rad/s]</translation>
+    </message>
+    <message>
+        <source>error ωn</source>
+        <translation>Fehler ωn</translation>
+    </message>
+    <message>
+        <source>model ζ [-]</source>
+        <translation>Modell ζ [-]</translation>
+    </message>
+    <message>
+        <source>error ζ</source>
+        <translation>Fehler ζ</translation>
+    </message>
+    <message>
+        <source>Identified modes, ± one standard deviation; the model&apos;s closed-loop modes beside them on a simulated rig</source>
+        <translation>Identifizierte Moden, ± eine Standardabweichung; bei einem simulierten Prüfstand daneben die Moden des geschlossenen Kreises aus dem Modell</translation>
+    </message>
+    <message>
+        <source>shaper</source>
+        <translation>Former</translation>
+    </message>
+    <message>
+        <source>designed for [Hz]</source>
+        <translation>ausgelegt für [Hz]</translation>
+    </message>
+    <message>
+        <source>predicted vibration [%]</source>
+        <translation>vorhergesagte Schwingung [%]</translation>
+    </message>
+    <message>
+        <source>duration [s]</source>
+        <translation>Dauer [s]</translation>
+    </message>
+    <message>
+        <source>smoothing [s]</source>
+        <translation>Glättung [s]</translation>
+    </message>
+    <message>
+        <source>why</source>
+        <translation>Begründung</translation>
+    </message>
+    <message>
+        <source>Every shaper of the registry on the dominant mode and on all identified modes, best first: the vibration it is predicted to leave in the measured response (worst over 0.5–1.5 times the identified damping)</source>
+        <translation>Jeder Former des Verzeichnisses auf der dominanten Mode und auf allen identifizierten Moden, der beste zuerst: die Schwingung, die er in der gemessenen Antwort voraussichtlich übrig lässt (die schlechteste über das 0,5- bis 1,5-Fache der identifizierten Dämpfung)</translation>
+    </message>
+    <message>
+        <source>&amp;Use recommended shaper</source>
+        <translation>Empfohlenen Former &amp;verwenden</translation>
+    </message>
+    <message>
+        <source>Put the chosen shaper and its modes into the Shaping dock and design it (adaptive tuning off: the measured modes replace the estimate)</source>
+        <translation>Den gewählten Former und seine Moden in die Formung übernehmen und auslegen (adaptive Abstimmung aus: die gemessenen Moden ersetzen die Schätzung)</translation>
+    </message>
+    <message>
+        <source>Export &amp;JSON...</source>
+        <translation>&amp;JSON exportieren...</translation>
+    </message>
+    <message>
+        <source>Save &amp;graph...</source>
+        <translation>&amp;Grafik speichern...</translation>
+    </message>
+    <message>
+        <source>Identified modes</source>
+        <translation>Identifizierte Moden</translation>
+    </message>
+    <message>
+        <source>Shapers, best first</source>
+        <translation>Former, der beste zuerst</translation>
+    </message>
+    <message>
+        <source>Emergency stop: the calibration was abandoned. The rig holds its safe state until Stop (Shift+F5).</source>
+        <translation>Not-Halt: Die Kalibrierung wurde abgebrochen. Der Prüfstand hält seinen sicheren Zustand bis Stopp (Umschalt+F5).</translation>
+    </message>
+    <message>
+        <source>The rig stopped the run (%1): the calibration was abandoned.</source>
+        <translation>Der Prüfstand hat den Lauf beendet (%1): Die Kalibrierung wurde abgebrochen.</translation>
+    </message>
+    <message>
+        <source>The run ended before the excitation did: the calibration was abandoned.</source>
+        <translation>Der Lauf endete vor der Anregung: Die Kalibrierung wurde abgebrochen.</translation>
+    </message>
+    <message>
+        <source>Choose the excitation and press Run calibration. It runs on the connected rig with the shaper off; F12 stops it at once.</source>
+        <translation>Anregung wählen und „Kalibrierung starten“ drücken. Sie läuft auf dem verbundenen Prüfstand mit ausgeschaltetem Former; F12 hält sie sofort an.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;No rig connected.&lt;/b&gt; Connect one (Rig ▸ Connect, Ctrl+K), then calibrate it.</source>
+        <translation>&lt;b&gt;Kein Prüfstand verbunden.&lt;/b&gt; Einen verbinden (Prüfstand ▸ Verbinden, Strg+K), dann kalibrieren.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Rig:&lt;/b&gt; %1, %2 Hz%3</source>
+        <translation>&lt;b&gt;Prüfstand:&lt;/b&gt; %1, %2 Hz%3</translation>
+    </message>
+    <message>
+        <source> (serial)</source>
+        <translation> (seriell)</translation>
+    </message>
+    <message>
+        <source> (simulated)</source>
+        <translation> (simuliert)</translation>
+    </message>
+    <message>
+        <source>Connect a rig first (Rig ▸ Connect, Ctrl+K).</source>
+        <translation>Zuerst einen Prüfstand verbinden (Prüfstand ▸ Verbinden, Strg+K).</translation>
+    </message>
+    <message>
+        <source>Stop the run first (Shift+F5): the calibration runs the rig itself, with the shaper off.</source>
+        <translation>Zuerst den Lauf stoppen (Umschalt+F5): Die Kalibrierung betreibt den Prüfstand selbst, mit ausgeschaltetem Former.</translation>
+    </message>
+    <message>
+        <source>Cannot run this excitation: %1</source>
+        <translation>Diese Anregung kann nicht laufen: %1</translation>
+    </message>
+    <message>
+        <source>Exciting the rig: %1 s of %2 to %3 Hz ...</source>
+        <translation>Der Prüfstand wird angeregt: %1 s von %2 bis %3 Hz ...</translation>
+    </message>
+    <message>
+        <source>The calibration did not start (see the main window&apos;s message).</source>
+        <translation>Die Kalibrierung ist nicht gestartet (siehe die Meldung im Hauptfenster).</translation>
+    </message>
+    <message>
+        <source>This rig&apos;s frames carry no reference or no acceleration: it cannot be calibrated.</source>
+        <translation>Die Datensätze dieses Prüfstands enthalten keine Führungsgröße oder keine Beschleunigung: Er kann nicht kalibriert werden.</translation>
+    </message>
+    <message>
+        <source>The rig went to its safe state: the calibration was abandoned.</source>
+        <translation>Der Prüfstand ging in seinen sicheren Zustand: Die Kalibrierung wurde abgebrochen.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n sample(s) of the excitation were lost (the display could not keep up); an identification needs every sample. Run it again.</source>
+        <translation>
+            <numerusform>%n Abtastwert der Anregung ging verloren (die Anzeige kam nicht mit); eine Identifikation braucht jeden Abtastwert. Bitte erneut starten.</numerusform>
+            <numerusform>%n Abtastwerte der Anregung gingen verloren (die Anzeige kam nicht mit); eine Identifikation braucht jeden Abtastwert. Bitte erneut starten.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 s of %2 s</source>
+        <translation>%1 s von %2 s</translation>
+    </message>
+    <message>
+        <source>Cancelled: the excitation was stopped and the rig tripped to its safe state; nothing was identified.</source>
+        <translation>Abgebrochen: Die Anregung wurde beendet und der Prüfstand in seinen sicheren Zustand versetzt; nichts wurde identifiziert.</translation>
+    </message>
+    <message>
+        <source>Cancelled: the identification was dropped.</source>
+        <translation>Abgebrochen: Die Identifikation wurde verworfen.</translation>
+    </message>
+    <message>
+        <source>Identifying: Welch spectra, modal fit, shaper ranking ...</source>
+        <translation>Identifikation: Welch-Spektren, Modalanpassung, Rangfolge der Former ...</translation>
+    </message>
+    <message>
+        <source>Cannot identify: %1</source>
+        <translation>Identifikation nicht möglich: %1</translation>
+    </message>
+    <message>
+        <source>done</source>
+        <translation>fertig</translation>
+    </message>
+    <message>
+        <source>%1/%2</source>
+        <translation>%1/%2</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>mode %1</source>
+        <translation>Mode %1</translation>
+    </message>
+    <message>
+        <source>leaves more than %1 %</source>
+        <translation>lässt mehr als %1 % übrig</translation>
+    </message>
+    <message>
+        <source>recommended: the shortest within %1 %</source>
+        <translation>empfohlen: der kürzeste innerhalb %1 %</translation>
+    </message>
+    <message>
+        <source>within %1 %, but longer</source>
+        <translation>innerhalb %1 %, aber länger</translation>
+    </message>
+    <message>
+        <source>Welch: %1 segments of %2 s (resolution %3 Hz); fit: %4 pole pairs on %5 points, normalised error %6.</source>
+        <translation>Welch: %1 Abschnitte zu %2 s (Auflösung %3 Hz); Anpassung: %4 Polpaare auf %5 Punkten, normierter Fehler %6.</translation>
+    </message>
+    <message>
+        <source>No mode was identified in the band: try a longer excitation, a larger amplitude or another band.</source>
+        <translation>Im Band wurde keine Mode identifiziert: eine längere Anregung, eine größere Amplitude oder ein anderes Band versuchen.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Identified %n mode(s). Recommended: %1.</source>
+        <translation>
+            <numerusform>%n Mode identifiziert. Empfohlen: %1.</numerusform>
+            <numerusform>%n Moden identifiziert. Empfohlen: %1.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>keiner</translation>
+    </message>
+    <message>
+        <source>&amp;Use selected shaper</source>
+        <translation>Gewählten Former &amp;verwenden</translation>
+    </message>
+    <message>
+        <source>Not exported: %1</source>
+        <translation>Nicht exportiert: %1</translation>
+    </message>
+    <message>
+        <source>Exported to %1</source>
+        <translation>Exportiert nach %1</translation>
+    </message>
+    <message>
+        <source>Cannot write %1</source>
+        <translation>%1 kann nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <source>Graph saved to %1</source>
+        <translation>Grafik gespeichert unter %1</translation>
+    </message>
+    <message>
+        <source>Export the calibration</source>
+        <translation>Kalibrierung exportieren</translation>
+    </message>
+    <message>
+        <source>JSON (*.json)</source>
+        <translation>JSON (*.json)</translation>
+    </message>
+    <message>
+        <source>Save the graph</source>
+        <translation>Grafik speichern</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png);;SVG drawing (*.svg)</source>
+        <translation>PNG-Bild (*.png);;SVG-Zeichnung (*.svg)</translation>
+    </message>
+</context>
+<context>
     <name>posicast::ui::CompareWindow</name>
     <message>
         <source>Compare sessions %1 and %2</source>
@@ -2341,6 +2686,53 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>cut-off</source>
         <translation>Grenzfrequenz</translation>
+    </message>
+</context>
+<context>
+    <name>posicast::ui::FrfPlot</name>
+    <message>
+        <source>Run a calibration: the measured frequency response, the fitted model and the coherence appear here.</source>
+        <translation>Eine Kalibrierung starten: Hier erscheinen der gemessene Frequenzgang, das angepasste Modell und die Kohärenz.</translation>
+    </message>
+    <message>
+        <source>|H| [dB re 1 %1]</source>
+        <translation>|H| [dB bez. auf 1 %1]</translation>
+    </message>
+    <message>
+        <source>phase [°]</source>
+        <translation>Phase [°]</translation>
+    </message>
+    <message>
+        <source>coherence γ² [-]</source>
+        <translation>Kohärenz γ² [-]</translation>
+    </message>
+    <message>
+        <source>frequency f [Hz]</source>
+        <translation>Frequenz f [Hz]</translation>
+    </message>
+    <message>
+        <source>mode %1: %2 Hz</source>
+        <translation>Mode %1: %2 Hz</translation>
+    </message>
+    <message>
+        <source>measured H1</source>
+        <translation>gemessen H1</translation>
+    </message>
+    <message>
+        <source>fitted model</source>
+        <translation>angepasstes Modell</translation>
+    </message>
+    <message>
+        <source>left by %1</source>
+        <translation>übrig mit %1</translation>
+    </message>
+    <message>
+        <source>identified mode</source>
+        <translation>identifizierte Mode</translation>
+    </message>
+    <message>
+        <source>Frequency response</source>
+        <translation>Frequenzgang</translation>
     </message>
 </context>
 <context>
@@ -2915,6 +3307,14 @@ begonnen %4, veröffentlicht %5
     <message>
         <source>Fixed design (adaptive off).</source>
         <translation>Feste Auslegung (nicht adaptiv).</translation>
+    </message>
+    <message>
+        <source>&amp;Calibrate...</source>
+        <translation>&amp;Kalibrieren...</translation>
+    </message>
+    <message>
+        <source>The Shaping dock takes %1 modes: the shaper was designed for the lowest %1 of the %2 identified.</source>
+        <translation>Die Formung nimmt %1 Moden auf: Der Former wurde für die niedrigsten %1 der %2 identifizierten ausgelegt.</translation>
     </message>
 </context>
 <context>

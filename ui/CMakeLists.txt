@@ -12,6 +12,16 @@ qt_add_resources(posicast_qftio qft_designs
     FILES "${PROJECT_SOURCE_DIR}/resources/qft/pendulum.json")
 posicast_set_warnings(posicast_qftio)
 
+# posicast_identio: identifications and calibrations as JSON (Qt Core only), shared by the Calibrate window
+# and posicast-cli.
+add_library(posicast_identio STATIC
+    calibrate/identification_json.cpp
+    calibrate/identification_json.hpp
+)
+target_include_directories(posicast_identio PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(posicast_identio PUBLIC posicast_ident Qt6::Core)
+posicast_set_warnings(posicast_identio)
+
 # posicast_workbench: the live workbench without a screen (rig, engine, recorder and serial lifecycle).
 # Qt Core only: no window, dock or widget (checked by tests/layering/check_layers.cmake and below).
 add_library(posicast_workbench STATIC
@@ -27,6 +37,10 @@ posicast_set_warnings(posicast_workbench)
 add_library(posicast_ui STATIC
     about_dialog.cpp
     about_dialog.hpp
+    calibrate/calibrate_window.cpp
+    calibrate/calibrate_window.hpp
+    calibrate/frf_plot.cpp
+    calibrate/frf_plot.hpp
     emergency_stop_keys.cpp
     emergency_stop_keys.hpp
     main_window.cpp
@@ -78,7 +92,7 @@ add_library(posicast_ui STATIC
 )
 target_include_directories(posicast_ui PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(posicast_ui
-    PUBLIC posicast_workbench posicast_study posicast_storage posicast_engine posicast_qft posicast_qftio posicast_rig posicast_control
+    PUBLIC posicast_workbench posicast_identio posicast_ident posicast_study posicast_storage posicast_engine posicast_qft posicast_qftio posicast_rig posicast_control
            Qt6::Widgets Qt6::Charts Qt6::SerialPort Qt6::Svg
     PUBLIC posicast_version)
 posicast_set_warnings(posicast_ui)

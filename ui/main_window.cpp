@@ -14,6 +14,7 @@
 #include "ui/plots/plot_timeline.hpp"
 #include "ui/workbench/locale_number.hpp"
 #include "ui/qft/qft_designer_window.hpp"
+#include "ui/calibrate/calibrate_window.hpp"
 #include "ui/robustness/robustness_window.hpp"
 #include "ui/sessions/lab_browser.hpp"
 #include "ui/sessions/session_browser.hpp"
@@ -263,6 +264,9 @@ void MainWindow::createMenus()
     QAction* robustness = tools->addAction(tr("&Robustness..."), this, &MainWindow::openRobustness);
     robustness->setObjectName(QStringLiteral("actionRobustness"));
     robustness->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_U));
+    QAction* calibrate = tools->addAction(tr("&Calibrate..."), this, &MainWindow::openCalibrate);
+    calibrate->setObjectName(QStringLiteral("actionCalibrate"));
+    calibrate->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_I));
 
     QMenu* sessions = menuBar()->addMenu(tr("&Sessions"));
     sessions->setObjectName(QStringLiteral("menuSessions"));
@@ -344,6 +348,43 @@ void MainWindow::openRobustness()
     m_robustness->show();
     m_robustness->raise();
     m_robustness->activateWindow();
+}
+
+CalibrateWindow* MainWindow::calibrateWindow() const { return m_calibrate.data(); }
+
+void MainWindow::openCalibrate()
+{
+    if (!m_calibrate) {
+        m_calibrate = new CalibrateWindow(m_workbench);
+        m_calibrate->setAttribute(Qt::WA_DeleteOnClose);
+        connect(m_calibrate, &CalibrateWindow::shaperChosen, this, &MainWindow::useCalibratedShaper);
+    }
+    m_calibrate->show();
+    m_calibrate->raise();
+    m_calibrate->activateWindow();
+}
+
+void MainWindow::useCalibratedShaper(const ident::ShaperCandidate& candidate)
+{
+    // The measured modes replace the adaptive estimate (docs/identification.md, "Calibrate, then run").
+    m_shapingDock->setAdaptiveOn(false);
+    m_workbench->setAdaptive(false);
+    std::vector<ModeEntry> modes;
+    for (const control::Mode& m : candidate.modes)
+        modes.push_back({m.naturalFrequency, m.damping});
+    m_shapingDock->setModes(modes);
+    m_shapingDock->setEiTolerance(candidate.spec.tolerableVibration);
+    {
+        const QSignalBlocker quiet(m_shapingDock);   // one design below, not one per control set
+        m_shapingDock->setMethod(candidate.spec.method);
+    }
+    sendShaperDesign();
+    if (!m_shapingDock->shaperOn())
+        toggleShaper(true);
+    if (modes.size() > std::size_t(ShapingDock::kMaxModes))
+        showError(tr("The Shaping dock takes %1 modes: the shaper was designed for the lowest %1 of the %2 identified.")
+                      .arg(ShapingDock::kMaxModes)
+                      .arg(modes.size()));
 }
 
 void MainWindow::openQftDesigner()

@@ -21,9 +21,13 @@ class QMenu;
 namespace posicast::qft {
 class Controller;
 }
+namespace posicast::ident {
+struct ShaperCandidate;
+}
 
 namespace posicast::ui {
 
+class CalibrateWindow;
 class RobustnessWindow;
 
 namespace qft {
@@ -58,6 +62,7 @@ public:
     MessageBanner* banner() const { return m_banner; }
     qft::QftDesignerWindow* qftDesigner() const;
     SessionBrowser* sessionBrowser() const;   // the one browser window, while open
+    CalibrateWindow* calibrateWindow() const;   // the one Calibrate window, while open
     QLabel* recordingIndicator() const { return m_recIndicator; }
     // The session library the Record action writes to and Sessions > Browse opens (the application-data
     // folder unless set); tests point it elsewhere.
@@ -77,6 +82,10 @@ public slots:
     void showAbout();
     void openQftDesigner();
     void openRobustness();
+    void openCalibrate();
+    // A calibration's shaper into the Shaping dock (method, modes, V_tol; adaptive off), designed and sent
+    // as the dock's own changes are.
+    void useCalibratedShaper(const posicast::ident::ShaperCandidate& candidate);
     void openSessionBrowser();
     void openLabBrowser();
     // Sends the designer's G and F to the running rig's outer loop (Tustin at the rig's rate).
@@ -116,6 +125,7 @@ private:
     QPointer<qft::QftDesignerWindow> m_qftDesigner;
     QPointer<SessionBrowser> m_sessionBrowser;
     QPointer<RobustnessWindow> m_robustness;
+    QPointer<CalibrateWindow> m_calibrate;
     int m_batchesShown = 0;
     double m_displayedDesignFrequency = 0.0;   // [rad/s] mode the shown impulse sequence was designed for
     double m_displayedDesignDamping = 0.0;

@@ -89,13 +89,7 @@ int runCalibrate(const QStringList& args)
     const ident::Identification id = identifyRecords(input, output, rate, options);
 
     if (parser.isSet(json)) {
-        QJsonObject result = identificationJson(id);
-        result.insert(QStringLiteral("rig"), rig.source);
-        result.insert(QStringLiteral("excitation"), parser.value(excitation));
-        result.insert(QStringLiteral("fromHz"), settings.fromHz);
-        result.insert(QStringLiteral("toHz"), settings.toHz);
-        result.insert(QStringLiteral("durationS"), settings.durationS);
-        result.insert(QStringLiteral("amplitude"), settings.amplitude);
+        const QJsonObject result = ui::calibrationJson(id, rig.source, settings);
         printJson(result);
         return 0;
     }

@@ -128,7 +128,7 @@ int runIdentify(const QStringList& args)
         parseNumber(QStringLiteral("--from"), parser.value(from)), upper, parseInteger(QStringLiteral("--max-modes"), parser.value(maxModes)));
     const ident::Identification id = identifyRecords(records.input, records.output, records.sampleRateHz, options);
     if (parser.isSet(json)) {
-        QJsonObject result = identificationJson(id);
+        QJsonObject result = ui::identificationJson(id);
         result.insert(QStringLiteral("source"), records.source);
         result.insert(QStringLiteral("input"), parser.value(input));
         result.insert(QStringLiteral("output"), parser.value(output));

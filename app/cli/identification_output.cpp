@@ -2,9 +2,6 @@
 
 #include "app/cli/cli_support.hpp"
 
-#include <QJsonArray>
-
-#include <numbers>
 #include <stdexcept>
 
 namespace posicast::cli {
@@ -12,20 +9,6 @@ namespace posicast::cli {
 // Unqualified names in the definitions below, so that lupdate files their strings under posicast::cli.
 using IdentificationOptions = ident::IdentificationOptions;
 using Identification = ident::Identification;
-
-namespace {
-
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
-
-QJsonArray modesJson(const std::vector<control::Mode>& modes)
-{
-    QJsonArray a;
-    for (const control::Mode& m : modes)
-        a.append(QJsonObject{{QStringLiteral("naturalFrequency"), m.naturalFrequency}, {QStringLiteral("damping"), m.damping}});
-    return a;
-}
-
-} // namespace
 
 IdentificationOptions identificationOptions(double fromHz, double toHz, int maxModes)
 {
@@ -48,46 +31,6 @@ Identification identifyRecords(std::span<const double> input, std::span<const do
     } catch (const std::invalid_argument& e) {
         throw UsageError(tr("cannot identify: %1").arg(QString::fromUtf8(e.what())));
     }
-}
-
-QJsonObject identificationJson(const Identification& id)
-{
-    QJsonArray modes;
-    for (const ident::IdentifiedMode& m : id.fit.modes) {
-        QJsonObject o{{QStringLiteral("naturalFrequency"), m.mode.naturalFrequency},
-                      {QStringLiteral("naturalFrequencySigma"), m.naturalFrequencySigma},
-                      {QStringLiteral("frequencyHz"), m.frequencyHz()},
-                      {QStringLiteral("frequencyHzSigma"), m.naturalFrequencySigma / kTwoPi},
-                      {QStringLiteral("damping"), m.mode.damping},
-                      {QStringLiteral("dampingSigma"), m.dampingSigma},
-                      {QStringLiteral("peakGain"), m.peakGain}};
-        o.insert(QStringLiteral("halfPowerDamping"), m.halfPowerDamping ? QJsonValue(*m.halfPowerDamping) : QJsonValue());
-        modes.append(o);
-    }
-    QJsonArray shapers;
-    for (const ident::ShaperCandidate& c : id.ranking) {
-        QJsonArray impulses;
-        for (const control::Impulse& p : c.sequence.impulses())
-            impulses.append(QJsonObject{{QStringLiteral("time"), p.time}, {QStringLiteral("amplitude"), p.amplitude}});
-        QJsonObject o{{QStringLiteral("method"), QString::fromLatin1(control::shaperMethodName(c.spec.method).data())},
-                      {QStringLiteral("modes"), modesJson(c.modes)},
-                      {QStringLiteral("predictedVibration"), c.predictedVibration},
-                      {QStringLiteral("durationS"), c.durationS},
-                      {QStringLiteral("smoothingS"), c.smoothingS},
-                      {QStringLiteral("reason"), QString::fromStdString(c.reason)},
-                      {QStringLiteral("impulses"), impulses}};
-        if (control::shaperMethodInfo(c.spec.method).usesTolerableVibration)
-            o.insert(QStringLiteral("tolerableVibration"), c.spec.tolerableVibration);
-        shapers.append(o);
-    }
-    return {{QStringLiteral("sampleRateHz"), id.spectra.sampleRateHz},
-            {QStringLiteral("resolutionHz"), id.spectra.sampleRateHz / double(id.spectra.segmentLength)},
-            {QStringLiteral("segments"), qint64(id.spectra.segments)},
-            {QStringLiteral("points"), qint64(id.fit.points)},
-            {QStringLiteral("polePairs"), id.fit.polePairs},
-            {QStringLiteral("normalisedError"), id.fit.normalisedError},
-            {QStringLiteral("modes"), modes},
-            {QStringLiteral("shapers"), shapers}};
 }
 
 void printIdentification(const Identification& id)

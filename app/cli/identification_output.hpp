@@ -1,8 +1,9 @@
 #pragma once
 // What `identify` and `calibrate` print: the identified modes with their uncertainties and the ranked
-// shapers, as text or as JSON.
+// shapers, as text (the JSON is ui/calibrate/identification_json.hpp, shared with the Calibrate window).
 
 #include "core/ident/identification.hpp"
+#include "ui/calibrate/identification_json.hpp" // identificationJson, the JSON the Calibrate window exports too
 
 #include <QJsonObject>
 #include <QString>
@@ -18,10 +19,6 @@ ident::IdentificationOptions identificationOptions(double fromHz, double toHz, i
 ident::Identification identifyRecords(std::span<const double> input, std::span<const double> output, double sampleRateHz,
                                       const ident::IdentificationOptions& options);
 
-// modes: [{naturalFrequency [rad/s], naturalFrequencySigma, frequencyHz, frequencyHzSigma, damping,
-// dampingSigma, halfPowerDamping|null}], shapers: ranked [{method, modes, predictedVibration, durationS,
-// smoothingS, reason, impulses}], and the spectra's resolution.
-QJsonObject identificationJson(const ident::Identification& id);
 void printIdentification(const ident::Identification& id);
 
 } // namespace posicast::cli

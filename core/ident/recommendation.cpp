@@ -35,22 +35,28 @@ std::string modesText(const std::vector<control::Mode>& modes)
 
 } // namespace
 
+double residualVibrationAt(const control::ImpulseSequence& sequence, double frequencyHz,
+                           const std::vector<IdentifiedMode>& modes, double dampingFactor)
+{
+    const double w = 2.0 * std::numbers::pi * frequencyHz;
+    double zeta = 0.0, distance = 1e300;
+    for (const IdentifiedMode& m : modes) {
+        const double d = std::abs(std::log(w / m.mode.naturalFrequency));
+        if (d < distance) {
+            distance = d;
+            zeta = m.mode.damping;
+        }
+    }
+    return control::residualVibration(sequence, {w, std::min(0.99, zeta * dampingFactor)});
+}
+
 double predictedVibration(const control::ImpulseSequence& sequence, const std::vector<FrfPoint>& measured,
                           const std::vector<IdentifiedMode>& modes, double dampingFactor)
 {
     double weighted = 0.0, total = 0.0;
     for (const FrfPoint& p : measured) {
-        const double w = 2.0 * std::numbers::pi * p.frequencyHz;
-        double zeta = 0.0, distance = 1e300;
-        for (const IdentifiedMode& m : modes) {
-            const double d = std::abs(std::log(w / m.mode.naturalFrequency));
-            if (d < distance) {
-                distance = d;
-                zeta = m.mode.damping;
-            }
-        }
         const double weight = std::norm(p.response);
-        const double v = control::residualVibration(sequence, {w, std::min(0.99, zeta * dampingFactor)});
+        const double v = residualVibrationAt(sequence, p.frequencyHz, modes, dampingFactor);
         weighted += weight * v * v;
         total += weight;
     }
@@ -81,7 +87,7 @@ std::vector<ShaperCandidate> recommendShapers(const std::vector<FrfPoint>& measu
             const std::optional<control::ImpulseSequence> sequence = control::tryDesignShaper(spec, design);
             if (!sequence)
                 continue; // a mode outside the method's damping range, or too many impulses
-            ShaperCandidate c{spec, design, *sequence, 0.0, sequence->duration(), smoothing(*sequence), {}};
+            ShaperCandidate c{spec, design, *sequence, 0.0, sequence->duration(), smoothing(*sequence), 0.0, {}};
             for (double factor : options.dampingFactors)
                 c.predictedVibration = std::max(c.predictedVibration, predictedVibration(*sequence, measured, modes, factor));
             candidates.push_back(std::move(c));
@@ -101,6 +107,7 @@ std::vector<ShaperCandidate> recommendShapers(const std::vector<FrfPoint>& measu
     });
     for (std::size_t i = 0; i < candidates.size(); ++i) {
         ShaperCandidate& c = candidates[i];
+        c.acceptableVibration = acceptable;
         const std::string what = std::string(control::shaperMethodInfo(c.spec.method).title) + " on " + modesText(c.modes)
                                  + ": predicted vibration " + percent(c.predictedVibration) + ", " + numberText(c.durationS) + " s";
         if (c.predictedVibration <= acceptable)

@@ -27,8 +27,14 @@ struct ShaperCandidate {
     double predictedVibration = 1.0;    // sqrt(sum |H|^2 V^2 / sum |H|^2), worst over the damping range [-]
     double durationS = 0.0;             // last impulse [s]
     double smoothingS = 0.0;            // RMS spread of the impulse times about their mean, sqrt(sum A (t - tbar)^2) [s]
+    double acceptableVibration = 0.0;   // the ranking's bound: candidates at or under it are ranked by duration [-]
     std::string reason;                 // why it is where it is in the ranking (English)
 };
+
+// The sequence's residual vibration on a mode at frequencyHz with the damping of the nearest identified mode
+// (in log frequency) times dampingFactor [-]: what the shaper leaves of the response there.
+double residualVibrationAt(const control::ImpulseSequence& sequence, double frequencyHz,
+                           const std::vector<IdentifiedMode>& modes, double dampingFactor);
 
 // Residual vibration predicted for a sequence from the measured response: the measured |H(f)|^2 weights the
 // sequence's residual vibration on a mode at f with the damping of the nearest identified mode times factor.

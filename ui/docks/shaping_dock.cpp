@@ -323,6 +323,7 @@ void ShapingDock::setMethod(control::ShaperMethod method)
 }
 
 double ShapingDock::eiTolerance() const { return m_eiTolerance->value() / 100.0; }
+void ShapingDock::setEiTolerance(double fraction) { m_eiTolerance->setValue(100.0 * fraction); }
 
 std::vector<ModeEntry> ShapingDock::modes() const
 {

@@ -53,6 +53,7 @@ public:
     control::ShaperMethod method() const;
     void setMethod(control::ShaperMethod method);
     double eiTolerance() const;           // tolerable residual vibration V (fraction)
+    void setEiTolerance(double fraction);
     // The modes entered (enabled rows): an impulse method shapes all of them (multi-mode), the first is
     // the one adaptation re-tunes; pole/zero cancellation uses the first.
     std::vector<ModeEntry> modes() const;

@@ -1,0 +1,87 @@
+#include "ui/calibrate/identification_json.hpp"
+
+#include "core/control/shaper_registry.hpp"
+
+#include <QJsonArray>
+
+#include <numbers>
+
+namespace posicast::ui {
+
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+QJsonArray modesJson(const std::vector<control::Mode>& modes)
+{
+    QJsonArray a;
+    for (const control::Mode& m : modes)
+        a.append(QJsonObject{{QStringLiteral("naturalFrequency"), m.naturalFrequency}, {QStringLiteral("damping"), m.damping}});
+    return a;
+}
+
+} // namespace
+
+QJsonObject identificationJson(const ident::Identification& id)
+{
+    QJsonArray modes;
+    for (const ident::IdentifiedMode& m : id.fit.modes) {
+        QJsonObject o{{QStringLiteral("naturalFrequency"), m.mode.naturalFrequency},
+                      {QStringLiteral("naturalFrequencySigma"), m.naturalFrequencySigma},
+                      {QStringLiteral("frequencyHz"), m.frequencyHz()},
+                      {QStringLiteral("frequencyHzSigma"), m.naturalFrequencySigma / kTwoPi},
+                      {QStringLiteral("damping"), m.mode.damping},
+                      {QStringLiteral("dampingSigma"), m.dampingSigma},
+                      {QStringLiteral("peakGain"), m.peakGain}};
+        o.insert(QStringLiteral("halfPowerDamping"), m.halfPowerDamping ? QJsonValue(*m.halfPowerDamping) : QJsonValue());
+        modes.append(o);
+    }
+    QJsonArray shapers;
+    for (const ident::ShaperCandidate& c : id.ranking) {
+        QJsonArray impulses;
+        for (const control::Impulse& p : c.sequence.impulses())
+            impulses.append(QJsonObject{{QStringLiteral("time"), p.time}, {QStringLiteral("amplitude"), p.amplitude}});
+        QJsonObject o{{QStringLiteral("method"), QString::fromLatin1(control::shaperMethodName(c.spec.method).data())},
+                      {QStringLiteral("modes"), modesJson(c.modes)},
+                      {QStringLiteral("predictedVibration"), c.predictedVibration},
+                      {QStringLiteral("durationS"), c.durationS},
+                      {QStringLiteral("smoothingS"), c.smoothingS},
+                      {QStringLiteral("reason"), QString::fromStdString(c.reason)},
+                      {QStringLiteral("impulses"), impulses}};
+        if (control::shaperMethodInfo(c.spec.method).usesTolerableVibration)
+            o.insert(QStringLiteral("tolerableVibration"), c.spec.tolerableVibration);
+        shapers.append(o);
+    }
+    return {{QStringLiteral("sampleRateHz"), id.spectra.sampleRateHz},
+            {QStringLiteral("resolutionHz"), id.spectra.sampleRateHz / double(id.spectra.segmentLength)},
+            {QStringLiteral("segments"), qint64(id.spectra.segments)},
+            {QStringLiteral("points"), qint64(id.fit.points)},
+            {QStringLiteral("polePairs"), id.fit.polePairs},
+            {QStringLiteral("normalisedError"), id.fit.normalisedError},
+            {QStringLiteral("modes"), modes},
+            {QStringLiteral("shapers"), shapers}};
+}
+
+QString excitationName(ident::ExcitationKind kind)
+{
+    switch (kind) {
+    case ident::ExcitationKind::Sweep: return QStringLiteral("sweep");
+    case ident::ExcitationKind::Multisine: return QStringLiteral("multisine");
+    case ident::ExcitationKind::Pulses: return QStringLiteral("pulses");
+    }
+    return {};
+}
+
+QJsonObject calibrationJson(const ident::Identification& id, const QString& rig, const ident::ExcitationSettings& excitation)
+{
+    QJsonObject result = identificationJson(id);
+    result.insert(QStringLiteral("rig"), rig);
+    result.insert(QStringLiteral("excitation"), excitationName(excitation.kind));
+    result.insert(QStringLiteral("fromHz"), excitation.fromHz);
+    result.insert(QStringLiteral("toHz"), excitation.toHz);
+    result.insert(QStringLiteral("durationS"), excitation.durationS);
+    result.insert(QStringLiteral("amplitude"), excitation.amplitude);
+    return result;
+}
+
+} // namespace posicast::ui
