@@ -562,18 +562,6 @@ Befehle:
         <translation>Sitzung %1 gelöscht</translation>
     </message>
     <message>
-        <source>Baud rate of a serial rig (default 921600).</source>
-        <translation>Baudrate eines seriellen Prüfstands (Standard 921600).</translation>
-    </message>
-    <message>
-        <source>A serial line silent this long is a fault [s] (default: the rig&apos;s).</source>
-        <translation>Eine so lange stumme serielle Leitung ist ein Fehler [s] (Standard: der Wert des Prüfstands).</translation>
-    </message>
-    <message>
-        <source>The model a serial rig is designed from: arm, pendulum or a rig file (default: the name the rig announces).</source>
-        <translation>Das Modell, nach dem ein serieller Prüfstand ausgelegt wird: arm, pendulum oder eine Prüfstandsdatei (Standard: der Name, den der Prüfstand meldet).</translation>
-    </message>
-    <message>
         <source>Write every frame to FILE as CSV.</source>
         <translation>Jeden Frame als CSV in DATEI schreiben.</translation>
     </message>
@@ -1504,6 +1492,30 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>Shapers, best first:</source>
         <translation>Former, der beste zuerst:</translation>
+    </message>
+    <message>
+        <source>arm, pendulum, a rig file or serial:PATH.</source>
+        <translation>arm, pendulum, eine Prüfstandsdatei oder serial:PFAD.</translation>
+    </message>
+    <message>
+        <source>the rig faulted at t = %1 s: nothing was identified</source>
+        <translation>der Prüfstand meldete bei t = %1 s einen Fehler: nichts wurde identifiziert</translation>
+    </message>
+    <message>
+        <source>%1 frames of the excitation were lost: an identification needs every sample</source>
+        <translation>%1 Datensätze der Anregung gingen verloren: eine Identifikation braucht jeden Abtastwert</translation>
+    </message>
+    <message>
+        <source>Baud rate of a serial rig (default 921600).</source>
+        <translation>Baudrate eines seriellen Prüfstands (Standard 921600).</translation>
+    </message>
+    <message>
+        <source>A serial line silent this long is a fault [s] (default: the rig&apos;s).</source>
+        <translation>Eine so lange stumme serielle Leitung ist ein Fehler [s] (Standard: der Wert des Prüfstands).</translation>
+    </message>
+    <message>
+        <source>The model a serial rig is designed from: arm, pendulum or a rig file (default: the name the rig announces).</source>
+        <translation>Das Modell, nach dem ein serieller Prüfstand ausgelegt wird: arm, pendulum oder eine Prüfstandsdatei (Standard: der Name, den der Prüfstand meldet).</translation>
     </message>
 </context>
 <context>
@@ -2580,6 +2592,10 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>PNG-Bild (*.png);;SVG-Zeichnung (*.svg)</translation>
+    </message>
+    <message>
+        <source>The rig is not connected: the calibration was abandoned.</source>
+        <translation>Der Prüfstand ist nicht verbunden: Die Kalibrierung wurde abgebrochen.</translation>
     </message>
 </context>
 <context>

@@ -1,5 +1,6 @@
-// posicast-cli calibrate: run an excitation program on a simulated rig (shaper off), identify its modes
-// from the reference-to-acceleration response and rank the shapers for it.
+// posicast-cli calibrate: run an excitation program on a rig (simulated, as fast as it goes; or serial, in
+// real time) with the shaper off, identify its modes from the reference-to-acceleration response and rank
+// the shapers for it; --record keeps the run as a session that `identify --session` re-analyses.
 
 #include "app/cli/cli_support.hpp"
 #include "app/cli/identification_output.hpp"
@@ -7,7 +8,9 @@
 #include "core/engine/pipeline.hpp"
 #include "core/ident/excitation.hpp"
 
+#include <chrono>
 #include <stdexcept>
+#include <thread>
 
 namespace posicast::cli {
 namespace {
@@ -29,7 +32,8 @@ int runCalibrate(const QStringList& args)
 {
     QCommandLineParser parser;
     const QCommandLineOption json(QStringLiteral("json"), tr("Print the result as JSON."));
-    const QCommandLineOption rigOption(QStringLiteral("rig"), tr("arm, pendulum or a rig file."), tr("RIG"), QStringLiteral("arm"));
+    const QCommandLineOption rigOption(QStringLiteral("rig"), tr("arm, pendulum, a rig file or serial:PATH."), tr("RIG"),
+                                       QStringLiteral("arm"));
     const QCommandLineOption excitation(QStringLiteral("excitation"), tr("sweep (default), multisine or pulses."), tr("KIND"),
                                         QStringLiteral("sweep"));
     const QCommandLineOption from(QStringLiteral("from"), tr("Lower end of the band [Hz] (default 0.2)."), QStringLiteral("HZ"),
@@ -44,16 +48,28 @@ int runCalibrate(const QStringList& args)
     const QCommandLineOption maxModes(QStringLiteral("max-modes"), tr("The most modes the fit tries (default 6)."), tr("N"),
                                       QStringLiteral("6"));
     const QCommandLineOption seed(QStringLiteral("seed"), tr("Random seed of the rig's noise."), tr("N"), QStringLiteral("1"));
-    parser.addOptions({json, rigOption, excitation, from, to, duration, amplitude, maxModes, seed});
+    const QCommandLineOption record(QStringLiteral("record"), tr("Record the run as a session (see 'posicast-cli sessions')."));
+    const QCommandLineOption db(QStringLiteral("db"), tr("Session library for --record (default: the setting, else the application-data folder)."), tr("FILE"));
+    const SerialOptions serialFlags = serialOptions();
+    const RealTimeOptions rt;
+    parser.addOptions({json, rigOption, excitation, from, to, duration, amplitude, maxModes, seed, record, db});
+    parser.addOptions(serialFlags.all());
+    parser.addOptions(rt.all());
     if (!parseArguments(parser, args,
                         tr("Excite a rig over a band, identify its modes (with uncertainties) and rank the shapers for it.")))
         return 0;
 
-    const engine::RigConfig rig = loadRig(parser.value(rigOption));
+    if (parser.isSet(db) && !parser.isSet(record))
+        throw UsageError(tr("--db names the library for --record; give --record too (or use 'posicast-cli sessions --db')"));
+    // A serial rig is connected first: its HELLO names the model (and the rate).
+    QString rigName = parser.value(rigOption);
+    std::unique_ptr<rig::SerialRig> serial = connectSerialRig(parser.value(rigOption), parser, serialFlags, rt, rigName);
+    rig::SerialRig* const serialRig = serial.get();
+    const engine::RigConfig rig = loadRig(rigName);
     engine::ExperimentConfig experiment;
     experiment.source = QStringLiteral("calibrate");
     experiment.seed = static_cast<std::uint64_t>(parseInteger(QStringLiteral("--seed"), parser.value(seed)));
-    const double rate = engine::Pipeline(rig, experiment).sampleRateHz();
+    const double rate = serialRig ? serialRig->info().sampleRateHz : engine::Pipeline(rig, experiment).sampleRateHz();
 
     ident::ExcitationSettings settings;
     settings.kind = parseExcitation(parser.value(excitation));
@@ -72,29 +88,66 @@ int runCalibrate(const QStringList& args)
     for (std::size_t k = 0; k < program.size(); ++k)
         experiment.reference.setPoints.emplace_back(double(k) / rate, program[k]);
 
-    engine::Pipeline pipeline(rig, experiment);
-    const int in = pipeline.layout().indexOf(engine::channel::kShapedReference);
-    const int outIndex = pipeline.layout().indexOf(engine::channel::kAcceleration);
+    // The run: a simulation as fast as it goes (every frame kept), a serial rig in real time; tripped at its end.
+    engine::EngineOptions engineOptions;
+    engineOptions.pacing = serialRig ? engine::Pacing::RealTime : engine::Pacing::AsFastAsPossible;
+    engineOptions.uiQueueCapacity = 1 << 14;
+    engineOptions.realTime = rt.apply(parser, experiment.realTime);
+    if (parser.isSet(record))
+        engineOptions.recorderQueueCapacity = 1 << 14;
+    engine::Engine worker(std::make_unique<engine::Pipeline>(rig, experiment, std::move(serial)), engineOptions);
+    const std::unique_ptr<storage::Recorder> recorder =
+        parser.isSet(record) ? startRecording(parser.value(db), rigName, rig, experiment, worker, serialRig != nullptr) : nullptr;
+    const int in = worker.layout().indexOf(engine::channel::kShapedReference);
+    const int outIndex = worker.layout().indexOf(engine::channel::kAcceleration);
     std::vector<double> input, output;
     input.reserve(program.size());
     output.reserve(program.size());
+    std::uint64_t lost = 0, faultTick = 0;
+    bool faulted = false;
     engine::Frame frame;
-    while (!pipeline.finished()) {
-        pipeline.step(frame);
-        input.push_back(frame.values[std::size_t(in)]);
-        output.push_back(frame.values[std::size_t(outIndex)]);
-    }
+    const auto drain = [&] {
+        bool any = false;
+        while (worker.uiFrames().pop(frame)) {
+            any = true;
+            if (frame.flags & engine::kRigFault) {
+                if (!faulted)
+                    faultTick = frame.tick;
+                faulted = true;
+            }
+            if (faulted || input.size() >= program.size())
+                continue;
+            lost += frame.tick - input.size() - lost;   // a real-time worker drops what the queue cannot take
+            input.push_back(frame.values[std::size_t(in)]);
+            output.push_back(frame.values[std::size_t(outIndex)]);
+        }
+        return any;
+    };
+    worker.start();
+    while (worker.isRunning())
+        if (!drain())
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    worker.waitUntilFinished();
+    drain();
+    if (serialRig)
+        serialRig->waitForStopAcknowledged(1e-3 * serialRig->hello().timeoutMs);
+    if (recorder)
+        finishRecording(*recorder, worker.statistics());
+    if (faulted)
+        throw RunError(tr("the rig faulted at t = %1 s: nothing was identified").arg(double(faultTick) / rate));
+    if (lost > 0)
+        throw RunError(tr("%1 frames of the excitation were lost: an identification needs every sample").arg(lost));
     const ident::IdentificationOptions options =
         identificationOptions(settings.fromHz, settings.toHz, parseInteger(QStringLiteral("--max-modes"), parser.value(maxModes)));
     const ident::Identification id = identifyRecords(input, output, rate, options);
 
     if (parser.isSet(json)) {
-        const QJsonObject result = ui::calibrationJson(id, rig.source, settings);
+        const QJsonObject result = ui::calibrationJson(id, serialRig ? parser.value(rigOption) : rig.source, settings);
         printJson(result);
         return 0;
     }
     out() << tr("Rig %1: %2 excitation, %3 to %4 Hz, %5 s, amplitude %6; reference r to acceleration acc")
-                 .arg(rig.source, parser.value(excitation))
+                 .arg(serialRig ? parser.value(rigOption) : rig.source, parser.value(excitation))
                  .arg(settings.fromHz)
                  .arg(settings.toHz)
                  .arg(settings.durationS)

@@ -116,21 +116,6 @@ QString number(double v, int decimals)
     return std::isfinite(v) ? QString::number(v, 'f', decimals) : QStringLiteral("-");
 }
 
-// --record: the recorder on the run's recorder queue; a library that cannot be opened is a run error. A
-// write error is reported once, when the run ends, with what it cost.
-std::unique_ptr<storage::Recorder> startRecording(const QString& databasePath, const QString& rigName,
-                                                  const engine::RigConfig& rig,
-                                                  const engine::ExperimentConfig& experiment, engine::Engine& worker,
-                                                  bool serialDrive)
-{
-    try {
-        return storage::startEngineRecording(databasePath.toStdString(), rigName, rig, experiment, serialDrive, worker,
-                                             {"cli"}, nullptr);
-    } catch (const storage::DatabaseError& e) {
-        throw RunError(QString::fromUtf8(e.what()));
-    }
-}
-
 int runRun(const QStringList& args)
 {
     QCommandLineParser parser;
@@ -149,13 +134,12 @@ int runRun(const QStringList& args)
     const QCommandLineOption realtime(QStringLiteral("realtime"), tr("Pace the run in real time (reports jitter)."));
     const QCommandLineOption record(QStringLiteral("record"), tr("Record the run as a session (see 'posicast-cli sessions')."));
     const QCommandLineOption db(QStringLiteral("db"), tr("Session library for --record (default: the setting, else the application-data folder)."), tr("FILE"));
-    const QCommandLineOption baud(QStringLiteral("baud"), tr("Baud rate of a serial rig (default 921600)."), tr("N"));
-    const QCommandLineOption timeout(QStringLiteral("timeout"), tr("A serial line silent this long is a fault [s] (default: the rig's)."), tr("S"));
-    const QCommandLineOption model(QStringLiteral("model"), tr("The model a serial rig is designed from: arm, pendulum or a rig file (default: the name the rig announces)."), tr("RIG"));
+    const SerialOptions serialFlags = serialOptions();
     const QCommandLineOption frames(QStringLiteral("frames"), tr("Write every frame to FILE as CSV."), tr("FILE"));
     const RealTimeOptions rt;
     parser.addOptions({json, rigOption, experimentOption, duration, method, mode, modes, adaptive, fixed, seed, realtime,
-                       record, db, baud, timeout, model, frames});
+                       record, db, frames});
+    parser.addOptions(serialFlags.all());
     parser.addOptions(rt.all());
     if (!parseArguments(parser, args, tr("Run an experiment on a simulated rig, headless.")))
         return 0;
@@ -163,32 +147,7 @@ int runRun(const QStringList& args)
     // Which rig and experiment. A serial rig is connected first: its HELLO names the model to design from.
     QString experimentName = parser.value(experimentOption);
     QString rigName = parser.value(rigOption);
-    std::unique_ptr<rig::SerialRig> serial;
-    if (rigName.startsWith(QLatin1String("serial:"))) {
-        rig::SerialRigOptions so;
-        so.portName = rigName.mid(7);
-        if (so.portName.isEmpty())
-            throw UsageError(tr("--rig serial:PATH needs the path of the serial port"));
-        if (parser.isSet(baud)) {
-            so.baudRate = parseInteger(QStringLiteral("--baud"), parser.value(baud));
-            if (so.baudRate <= 0)
-                throw UsageError(tr("--baud: must be positive"));
-        }
-        if (parser.isSet(timeout)) {
-            so.silenceTimeoutS = parseNumber(QStringLiteral("--timeout"), parser.value(timeout));
-            if (!(so.silenceTimeoutS > 0.0))
-                throw UsageError(tr("--timeout: must be positive"));
-        }
-        so.ioThread = rig::servingSettings(rt.apply(parser, rig::RealTimeSettings{}));
-        try {
-            serial = std::make_unique<rig::SerialRig>(so);
-        } catch (const std::runtime_error& e) {
-            throw RunError(QString::fromUtf8(e.what()));
-        }
-        rigName = parser.isSet(model) ? parser.value(model) : QString::fromStdString(serial->info().name);
-    } else if (parser.isSet(model) || parser.isSet(baud) || parser.isSet(timeout)) {
-        throw UsageError(tr("--model, --baud and --timeout are for --rig serial:PATH"));
-    }
+    std::unique_ptr<rig::SerialRig> serial = connectSerialRig(parser.value(rigOption), parser, serialFlags, rt, rigName);
     rig::SerialRig* const serialRig = serial.get();
     if (experimentName.isEmpty())
         experimentName = rigName.contains(QLatin1String("pendulum")) ? QStringLiteral("builtin:pendulum-square-zvd")
@@ -335,14 +294,8 @@ int runRun(const QStringList& args)
     // (docs/protocol.md §5.6: up to the rig's timeout).
     const double stopWaitS = serialRig ? 1e-3 * serialRig->hello().timeoutMs : 0.0;
     const bool stopAcknowledged = serialRig && serialRig->waitForStopAcknowledged(stopWaitS);
-    if (recorder) {
-        storage::recordTiming(*recorder, stats);
-        recorder->stop();
-        if (recorder->failed())
-            throw RunError(QString::fromStdString(recorder->errorMessage()) + QLatin1Char(' ')
-                           + tr("%1 frames after them were not recorded.").arg(recorder->framesLost()));
-        err() << tr("Recorded session %1 (%2 frames)").arg(recorder->sessionId()).arg(recorder->framesCommitted()) << '\n';
-    }
+    if (recorder)
+        finishRecording(*recorder, stats);
     const QString faultText = !stats.rigFaulted ? QString()
                               : serialRig       ? QString::fromStdString(serialRig->faultMessage())
                                                 : QString::fromStdString(worker.pipeline().rigInfo().name + ": fault");

@@ -1,6 +1,8 @@
 #include "app/cli/run_support.hpp"
 
 #include "app/cli/cli_support.hpp"
+#include "core/storage/database.hpp"
+#include "core/storage/engine_recording.hpp"
 
 #include <stdexcept>
 
@@ -69,6 +71,74 @@ rig::RealTimeSettings RealTimeOptions::apply(const QCommandLineParser& parser, r
         throw UsageError(QString::fromUtf8(e.what()));
     }
     return s;
+}
+
+// A free function, so that lupdate files the strings under posicast::cli, where tr() looks them up.
+SerialOptions serialOptions()
+{
+    return {QCommandLineOption(QStringLiteral("baud"), tr("Baud rate of a serial rig (default 921600)."), tr("N")),
+            QCommandLineOption(QStringLiteral("timeout"), tr("A serial line silent this long is a fault [s] (default: the rig's)."),
+                               tr("S")),
+            QCommandLineOption(QStringLiteral("model"),
+                               tr("The model a serial rig is designed from: arm, pendulum or a rig file (default: the name "
+                                  "the rig announces)."),
+                               tr("RIG"))};
+}
+
+std::unique_ptr<rig::SerialRig> connectSerialRig(const QString& rigOption, const QCommandLineParser& parser,
+                                                 const SerialOptions& serial, const RealTimeOptions& realTime,
+                                                 QString& modelName)
+{
+    if (!rigOption.startsWith(QLatin1String("serial:"))) {
+        if (parser.isSet(serial.model) || parser.isSet(serial.baud) || parser.isSet(serial.timeout))
+            throw UsageError(tr("--model, --baud and --timeout are for --rig serial:PATH"));
+        return nullptr;
+    }
+    rig::SerialRigOptions so;
+    so.portName = rigOption.mid(7);
+    if (so.portName.isEmpty())
+        throw UsageError(tr("--rig serial:PATH needs the path of the serial port"));
+    if (parser.isSet(serial.baud)) {
+        so.baudRate = parseInteger(QStringLiteral("--baud"), parser.value(serial.baud));
+        if (so.baudRate <= 0)
+            throw UsageError(tr("--baud: must be positive"));
+    }
+    if (parser.isSet(serial.timeout)) {
+        so.silenceTimeoutS = parseNumber(QStringLiteral("--timeout"), parser.value(serial.timeout));
+        if (!(so.silenceTimeoutS > 0.0))
+            throw UsageError(tr("--timeout: must be positive"));
+    }
+    so.ioThread = rig::servingSettings(realTime.apply(parser, rig::RealTimeSettings{}));
+    std::unique_ptr<rig::SerialRig> rig;
+    try {
+        rig = std::make_unique<rig::SerialRig>(so);
+    } catch (const std::runtime_error& e) {
+        throw RunError(QString::fromUtf8(e.what()));
+    }
+    modelName = parser.isSet(serial.model) ? parser.value(serial.model) : QString::fromStdString(rig->info().name);
+    return rig;
+}
+
+std::unique_ptr<storage::Recorder> startRecording(const QString& databasePath, const QString& rigName,
+                                                  const engine::RigConfig& rig, const engine::ExperimentConfig& experiment,
+                                                  engine::Engine& worker, bool serialDrive)
+{
+    try {
+        return storage::startEngineRecording(databasePath.toStdString(), rigName, rig, experiment, serialDrive, worker,
+                                             {"cli"}, nullptr);
+    } catch (const storage::DatabaseError& e) {
+        throw RunError(QString::fromUtf8(e.what()));
+    }
+}
+
+void finishRecording(storage::Recorder& recorder, const engine::EngineStatistics& statistics)
+{
+    storage::recordTiming(recorder, statistics);
+    recorder.stop();
+    if (recorder.failed())
+        throw RunError(QString::fromStdString(recorder.errorMessage()) + QLatin1Char(' ')
+                       + tr("%1 frames after them were not recorded.").arg(recorder.framesLost()));
+    err() << tr("Recorded session %1 (%2 frames)").arg(recorder.sessionId()).arg(recorder.framesCommitted()) << '\n';
 }
 
 } // namespace posicast::cli

@@ -1,8 +1,11 @@
 #pragma once
-// What `run` and `modes` share: choosing the rig and experiment files from the command line.
+// What `run`, `calibrate` and `modes` share: choosing the rig and experiment files from the command line,
+// connecting a serial rig, recording a run.
 
 #include "core/engine/engine.hpp"
 #include "core/engine/experiment.hpp"
+#include "core/rig/serial_rig.hpp"
+#include "core/storage/recorder.hpp"
 
 #include <QCommandLineParser>
 #include <QString>
@@ -25,5 +28,29 @@ struct RealTimeOptions {
 
     QCommandLineOption policy, priority, cpu, spinTail, noLock;
 };
+
+// --baud N, --timeout S, --model RIG: the options of --rig serial:PATH (serialOptions() makes them).
+struct SerialOptions {
+    QCommandLineOption baud, timeout, model;
+
+    QList<QCommandLineOption> all() const { return {baud, timeout, model}; }
+};
+SerialOptions serialOptions();
+
+// A serial rig, connected (it has answered HELLO), when rigOption is serial:PATH; null otherwise (then
+// --baud, --timeout and --model are a UsageError). modelName: the rig file or built-in name to design
+// from, --model or what the rig announces. A rig that does not answer is a RunError.
+std::unique_ptr<rig::SerialRig> connectSerialRig(const QString& rigOption, const QCommandLineParser& parser,
+                                                 const SerialOptions& serial, const RealTimeOptions& realTime,
+                                                 QString& modelName);
+
+// --record [--db FILE]: the recorder on the run's recorder queue (worker built with recorderQueueCapacity);
+// a library that cannot be opened is a RunError.
+std::unique_ptr<storage::Recorder> startRecording(const QString& databasePath, const QString& rigName,
+                                                  const engine::RigConfig& rig, const engine::ExperimentConfig& experiment,
+                                                  engine::Engine& worker, bool serialDrive);
+// Ends the recording with the run's timing; a write error is a RunError saying what it cost. Reports the
+// session on stderr.
+void finishRecording(storage::Recorder& recorder, const engine::EngineStatistics& statistics);
 
 } // namespace posicast::cli

@@ -1,9 +1,11 @@
 // posicast-cli calibrate and identify as a user runs them: the simulated arm's modes found by a sweep,
 // against the closed-loop modes `modes` computes from its model; the same record identified again from a
-// CSV file; clear refusals.
+// CSV file; a calibration recorded with --record re-analysed by identify --session; a calibration of a
+// serial rig (posicast-rigd serving the pendulum), which is told to stop at the end; clear refusals.
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -53,6 +55,58 @@ private slots:
         QVERIFY(shapers.size() >= 7);
         QVERIFY(shapers[0].toObject().value(QStringLiteral("predictedVibration")).toDouble() < 0.05);
         QVERIFY(!shapers[0].toObject().value(QStringLiteral("reason")).toString().isEmpty());
+    }
+
+    void calibrateRecordsASessionThatIdentifyReadsAgain()
+    {
+        QTemporaryDir dir;
+        const QString db = dir.filePath(QStringLiteral("sessions.sqlite"));
+        const QJsonObject calibrated = runJson({QStringLiteral("calibrate"), QStringLiteral("--rig"), QStringLiteral("pendulum"),
+                                                QStringLiteral("--to"), QStringLiteral("5"), QStringLiteral("--duration"),
+                                                QStringLiteral("60"), QStringLiteral("--record"), QStringLiteral("--db"), db});
+        const QJsonArray modes = calibrated.value(QStringLiteral("modes")).toArray();
+        QVERIFY(!modes.isEmpty());
+        // The session holds the run's every sample: the same records, the same modes to the last digit.
+        const QJsonObject again = runJson({QStringLiteral("identify"), QStringLiteral("--session"), QStringLiteral("1"),
+                                           QStringLiteral("--db"), db, QStringLiteral("--from"), QStringLiteral("0.2"),
+                                           QStringLiteral("--to"), QStringLiteral("5")});
+        const QJsonArray reread = again.value(QStringLiteral("modes")).toArray();
+        QCOMPARE(reread.size(), modes.size());
+        for (int i = 0; i < modes.size(); ++i)
+            QCOMPARE(reread[i].toObject().value(QStringLiteral("naturalFrequency")).toDouble(),
+                     modes[i].toObject().value(QStringLiteral("naturalFrequency")).toDouble());
+        // The pendulum's first mode, against its linearised model (docs/identification.md: -0.8 %); 5 %.
+        const QJsonObject model = runJson({QStringLiteral("modes"), QStringLiteral("--rig"), QStringLiteral("pendulum")});
+        const double wn = model.value(QStringLiteral("computed")).toArray()[0].toObject().value(QStringLiteral("wn")).toDouble();
+        QVERIFY(std::abs(modes[0].toObject().value(QStringLiteral("naturalFrequency")).toDouble() / wn - 1.0) < 0.05);
+        const auto noRecord = runCli({QStringLiteral("calibrate"), QStringLiteral("--db"), db});
+        QCOMPARE(noRecord.exitCode, 2);
+    }
+
+    void calibrateRunsOnASerialRigAndStopsIt()
+    {
+        QTemporaryDir dir;
+        const QString link = dir.filePath(QStringLiteral("tty"));
+        QProcess rigd;
+        QVERIFY(posicast::test::startRigd(rigd, {QStringLiteral("--rig"), QStringLiteral("pendulum"), QStringLiteral("--link"), link}));
+        // 30 s in real time over 0.2-5 Hz: the pendulum's third mode (3.16 Hz) is resolved well (docs: -1 %).
+        const posicast::test::CliResult r =
+            runCli({QStringLiteral("calibrate"), QStringLiteral("--rig"), QStringLiteral("serial:") + link, QStringLiteral("--to"),
+                    QStringLiteral("5"), QStringLiteral("--duration"), QStringLiteral("30"), QStringLiteral("--json")},
+                   120000);
+        QByteArray log;
+        const bool stopped = posicast::test::rigdSays(rigd, log, {"STOP received", "safe value applied"});
+        posicast::test::stopProcess(rigd);
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QVERIFY2(stopped, log.constData());
+        const QJsonObject id = QJsonDocument::fromJson(r.out.toUtf8()).object();
+        QCOMPARE(id.value(QStringLiteral("rig")).toString(), QStringLiteral("serial:") + link);
+        const QJsonObject model = runJson({QStringLiteral("modes"), QStringLiteral("--rig"), QStringLiteral("pendulum")});
+        const double third = model.value(QStringLiteral("computed")).toArray()[2].toObject().value(QStringLiteral("wn")).toDouble();
+        bool found = false;
+        for (const QJsonValue m : id.value(QStringLiteral("modes")).toArray())
+            found = found || std::abs(m.toObject().value(QStringLiteral("naturalFrequency")).toDouble() / third - 1.0) < 0.03;
+        QVERIFY2(found, qPrintable(r.out));
     }
 
     void identifyReadsACsvRecord()

@@ -263,6 +263,8 @@ CalibrateWindow::CalibrateWindow(Workbench* workbench, QWidget* parent) : QWidge
             else if (state == Workbench::State::Faulted || state == Workbench::State::LinkLost)
                 abandon(tr("The rig stopped the run (%1): the calibration was abandoned.").arg(m_workbench->stateDetail()),
                         RunEnd::LeaveIt);
+            else if (state == Workbench::State::Disconnected)   // a serial rig that did not answer the start's connect
+                abandon(tr("The rig is not connected: the calibration was abandoned."), RunEnd::LeaveIt);
         });
         connect(m_workbench, &Workbench::framesArrived, this, &CalibrateWindow::collect);
         connect(m_workbench, &Workbench::runEnded, this, [this] {
