@@ -2597,6 +2597,26 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <source>The rig is not connected: the calibration was abandoned.</source>
         <translation>Der Prüfstand ist nicht verbunden: Die Kalibrierung wurde abgebrochen.</translation>
     </message>
+    <message>
+        <source>session </source>
+        <translation>Sitzung </translation>
+    </message>
+    <message>
+        <source>&amp;Identify</source>
+        <translation>&amp;Identifizieren</translation>
+    </message>
+    <message>
+        <source>Identify a recorded run of the session library (r_shaped to acc) over the band above, e.g. a calibration recorded earlier</source>
+        <translation>Einen aufgezeichneten Lauf der Sitzungsbibliothek (r_shaped nach acc) über das Band oben identifizieren, z. B. eine früher aufgezeichnete Kalibrierung</translation>
+    </message>
+    <message>
+        <source>Recorded run</source>
+        <translation>Aufgezeichneter Lauf</translation>
+    </message>
+    <message>
+        <source>session %1</source>
+        <translation>Sitzung %1</translation>
+    </message>
 </context>
 <context>
     <name>posicast::ui::CompareWindow</name>

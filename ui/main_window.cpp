@@ -456,6 +456,8 @@ void MainWindow::openLabBrowser()
 
 void MainWindow::closeEvent(QCloseEvent* event)
 {
+    if (m_calibrate)
+        m_calibrate->close();   // it is a view of this window's rig
     m_workbench->shutDown();   // the run ends and the rig is tripped, as on Stop
     saveSettings();
     event->accept();

@@ -3,7 +3,8 @@
 // time) finds the first mode the pendulum's linearised model has — derived here from Table 1 of the seed
 // and its controller G, independently of the product's modal analysis —, fills the modes and the ranking,
 // exports the JSON of posicast-cli calibrate --json, and "Use recommended shaper" changes the Shaping
-// dock's design in use.
+// dock's design in use; a calibration recorded by posicast-cli calibrate --record is identified again from
+// the session library to the last digit.
 // With POSICAST_SCREENSHOT=path the window is saved there after the calibration (docs/img/calibrate.png,
 // taken under Xvfb: see docs/identification.md).
 #include "core/ident/identification.hpp"
@@ -11,6 +12,7 @@
 #include "ui/calibrate/frf_plot.hpp"
 #include "ui/docks/shaping_dock.hpp"
 #include "ui/main_window.hpp"
+#include "tests/common/processes.hpp"
 
 #include <Eigen/Dense>
 
@@ -174,6 +176,39 @@ private slots:
         w.stopRun();
         QVERIFY(!bench->isRunning());
         QVERIFY(!window->result().has_value());
+        window->close();
+    }
+
+    void aRecordedCalibrationIsIdentifiedAgain()
+    {
+        QTemporaryDir dir;
+        const QString library = dir.filePath(QStringLiteral("sessions.sqlite"));
+        const posicast::test::CliResult cli = posicast::test::runCli(
+            {QStringLiteral("calibrate"), QStringLiteral("--rig"), QStringLiteral("pendulum"), QStringLiteral("--to"),
+             QStringLiteral("5"), QStringLiteral("--duration"), QStringLiteral("40"), QStringLiteral("--record"),
+             QStringLiteral("--db"), library, QStringLiteral("--json")});
+        QVERIFY2(cli.exitCode == 0, qPrintable(cli.err));
+        const QJsonArray expected = QJsonDocument::fromJson(cli.out.toUtf8()).object()[QStringLiteral("modes")].toArray();
+        QVERIFY(!expected.isEmpty());
+
+        MainWindow w;
+        w.setSessionLibrary(library);
+        CalibrateWindow* window = openCalibrate(w);
+        window->setExcitation(sweep(0.2, 5.0, 40.0)); // the band of the analysis
+        QVERIFY(window->identifySession(1));
+        QTRY_VERIFY_WITH_TIMEOUT(window->phase() == CalibrateWindow::Phase::Idle, 30000);
+        QVERIFY2(window->result().has_value(), qPrintable(window->statusLabel()->text()));
+        const auto& modes = window->result()->fit.modes;
+        QCOMPARE(qsizetype(modes.size()), expected.size());
+        for (std::size_t i = 0; i < modes.size(); ++i)
+            QCOMPARE(modes[i].mode.naturalFrequency, expected[qsizetype(i)].toObject()[QStringLiteral("naturalFrequency")].toDouble());
+        QCOMPARE(window->modesTable()->rowCount(), int(modes.size()));
+        QVERIFY(window->modesTable()->item(0, 4)->text() != QStringLiteral("—")); // the pendulum's model beside
+        // A session that is not there says so.
+        QVERIFY(window->identifySession(99));
+        QTRY_VERIFY_WITH_TIMEOUT(window->phase() == CalibrateWindow::Phase::Idle, 30000);
+        QVERIFY(!window->result().has_value());
+        QVERIFY(window->statusLabel()->text().contains(QStringLiteral("99")));
         window->close();
     }
 

@@ -2,7 +2,9 @@
 
 #include "core/control/impulse_shapers.hpp"
 #include "core/control/shaper_registry.hpp"
+#include "core/engine/modal.hpp"
 #include "core/storage/atomic_file.hpp"
+#include "core/storage/session_reader.hpp"
 #include "ui/calibrate/frf_plot.hpp"
 #include "ui/calibrate/identification_json.hpp"
 #include "ui/workbench/locale_number.hpp"
@@ -30,6 +32,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -85,8 +88,13 @@ QString unitOf(const rig::RigInfo& info, int channel)
 
 } // namespace
 
-// One identification on its own thread: the records go in, the result or the error come out.
+// One identification on its own thread: the records (or the session to read them from) go in, the result
+// or the error come out.
 struct CalibrateWindow::Job {
+    std::string libraryPath;            // a recorded session: read on the thread
+    std::int64_t sessionId = 0;
+    QString rigName;                    // the session's rig, and the units of its r_shaped and acc
+    QString inputUnit, outputUnit;
     std::vector<double> input, output;
     double sampleRateHz = 0.0;
     ident::IdentificationOptions options;
@@ -144,6 +152,20 @@ CalibrateWindow::CalibrateWindow(Workbench* workbench, QWidget* parent) : QWidge
     auto* excitationBox = new QGroupBox(tr("Excitation (shaper off)"), this);
     excitationBox->setLayout(form);
 
+    m_session = new QSpinBox(this);
+    m_session->setObjectName(QStringLiteral("calibrationSession"));
+    m_session->setRange(1, std::numeric_limits<int>::max());
+    m_session->setPrefix(tr("session "));
+    m_identifySession = new QPushButton(tr("&Identify"), this);
+    m_identifySession->setObjectName(QStringLiteral("identifySession"));
+    m_identifySession->setToolTip(tr("Identify a recorded run of the session library (r_shaped to acc) over the band "
+                                     "above, e.g. a calibration recorded earlier"));
+    auto* sessionRow = new QHBoxLayout;
+    sessionRow->addWidget(m_session, 1);
+    sessionRow->addWidget(m_identifySession);
+    auto* sessionBox = new QGroupBox(tr("Recorded run"), this);
+    sessionBox->setLayout(sessionRow);
+
     m_run = new QPushButton(tr("&Run calibration"), this);
     m_run->setObjectName(QStringLiteral("runCalibration"));
     m_run->setDefault(true);
@@ -174,6 +196,7 @@ CalibrateWindow::CalibrateWindow(Workbench* workbench, QWidget* parent) : QWidge
     left->addWidget(m_progress);
     left->addWidget(m_status);
     left->addWidget(m_summary);
+    left->addWidget(sessionBox);
     left->addStretch(1);
     auto* leftPanel = new QWidget(this);
     leftPanel->setLayout(left);
@@ -240,6 +263,7 @@ CalibrateWindow::CalibrateWindow(Workbench* workbench, QWidget* parent) : QWidge
 
     connect(m_run, &QPushButton::clicked, this, &CalibrateWindow::runCalibration);
     connect(m_cancel, &QPushButton::clicked, this, &CalibrateWindow::cancel);
+    connect(m_identifySession, &QPushButton::clicked, this, [this] { identifySession(m_session->value()); });
     connect(m_useShaper, &QPushButton::clicked, this, [this] {
         const int row = m_ranking->currentRow();
         if (m_result && row >= 0 && std::size_t(row) < m_result->ranking.size())
@@ -351,7 +375,8 @@ void CalibrateWindow::setPhase(Phase phase)
     const bool idle = phase == Phase::Idle;
     m_run->setEnabled(idle);
     m_cancel->setEnabled(!idle);
-    for (QWidget* w : std::initializer_list<QWidget*>{m_kind, m_from, m_to, m_duration, m_amplitude, m_maxModes, m_record})
+    for (QWidget* w : std::initializer_list<QWidget*>{m_kind, m_from, m_to, m_duration, m_amplitude, m_maxModes, m_record,
+                                                      m_session, m_identifySession})
         w->setEnabled(idle);
     const bool haveResult = idle && m_result && !m_result->ranking.empty();
     m_useShaper->setEnabled(haveResult && m_ranking->currentRow() >= 0);
@@ -403,11 +428,8 @@ bool CalibrateWindow::runCalibration()
     m_output.reserve(m_samples);
     m_inputIndex = m_outputIndex = -1;
     m_modelModes = m_workbench->isSerial() ? std::vector<control::Mode>{} : m_workbench->closedLoopModes();
-    m_result.reset();
-    m_modes->setRowCount(0);
-    m_ranking->setRowCount(0);
-    m_plot->clear();
-    m_summary->clear();
+    m_responseUnit = tr("%1/%2").arg(unitOf(info, info.accelerationChannel), unitOf(info, info.outputChannel));
+    resetResult();
     m_progress->setRange(0, 1000);
     m_progress->setValue(0);
     setPhase(Phase::Exciting);
@@ -421,6 +443,30 @@ bool CalibrateWindow::runCalibration()
         m_status->setText(tr("The calibration did not start (see the main window's message)."));
         return false;
     }
+    return true;
+}
+
+void CalibrateWindow::resetResult()
+{
+    m_result.reset();
+    m_modes->setRowCount(0);
+    m_ranking->setRowCount(0);
+    m_plot->clear();
+    m_summary->clear();
+}
+
+bool CalibrateWindow::identifySession(std::int64_t sessionId)
+{
+    if (m_phase != Phase::Idle)
+        return false;
+    m_running = excitation();
+    auto job = std::make_shared<Job>();
+    job->libraryPath = (m_workbench ? m_workbench->sessionLibrary() : QString()).toStdString();
+    job->sessionId = sessionId;
+    m_rigName = tr("session %1").arg(sessionId);
+    m_modelModes.clear();
+    resetResult();
+    startIdentification(std::move(job));
     return true;
 }
 
@@ -457,7 +503,13 @@ void CalibrateWindow::collect(const std::vector<engine::Frame>& frames)
     if (m_input.size() < m_samples)
         return;
     // The whole excitation is in: identify, and end the run as Stop does (the rig tripped).
-    startIdentification();
+    auto job = std::make_shared<Job>();
+    job->input = std::move(m_input);
+    job->output = std::move(m_output);
+    job->sampleRateHz = m_sampleRateHz;
+    m_input.clear();
+    m_output.clear();
+    startIdentification(std::move(job));
     stopRunSoon();
 }
 
@@ -507,18 +559,12 @@ void CalibrateWindow::closeEvent(QCloseEvent* event)
     event->accept();
 }
 
-void CalibrateWindow::startIdentification()
+void CalibrateWindow::startIdentification(std::shared_ptr<Job> job)
 {
     setPhase(Phase::Identifying);
     m_progress->setRange(0, 0);   // busy: the fit gives no fraction done
     m_progress->setFormat(QString());
     m_status->setText(tr("Identifying: Welch spectra, modal fit, shaper ranking ..."));
-    auto job = std::make_shared<Job>();
-    job->input = std::move(m_input);
-    job->output = std::move(m_output);
-    m_input.clear();
-    m_output.clear();
-    job->sampleRateHz = m_sampleRateHz;
     job->options.fit.fromHz = m_running.fromHz;
     job->options.fit.toHz = m_running.toHz;
     job->options.fit.maxModes = m_maxModes->value();
@@ -528,6 +574,20 @@ void CalibrateWindow::startIdentification()
     QPointer<CalibrateWindow> self(this);
     m_thread = std::thread([job, self] {
         try {
+            if (job->sessionId > 0) {
+                const storage::SessionReader reader(job->libraryPath, job->sessionId);
+                const auto series = [&](const char* name, QString& unit) {
+                    const int index = reader.signalIndex(name);
+                    if (index < 0)
+                        throw std::invalid_argument(std::string("the session has no signal ") + name);
+                    unit = QString::fromStdString(reader.signalList()[std::size_t(index)].unit);
+                    return reader.samples(index, reader.firstTick(), reader.endTick()).values;
+                };
+                job->input = series(engine::channel::kShapedReference, job->inputUnit);
+                job->output = series(engine::channel::kAcceleration, job->outputUnit);
+                job->sampleRateHz = reader.summary().sampleRateHz;
+                job->rigName = QString::fromStdString(reader.summary().rig);
+            }
             job->result = ident::identify(job->input, job->output, job->sampleRateHz, job->options);
         } catch (const std::exception& e) {
             job->error = QString::fromUtf8(e.what());
@@ -553,6 +613,15 @@ void CalibrateWindow::finishIdentification(const std::shared_ptr<Job>& job)
         return;
     }
     m_result = std::move(job->result);
+    if (job->sessionId > 0) {
+        m_rigName = job->rigName;
+        m_responseUnit = tr("%1/%2").arg(job->outputUnit, job->inputUnit);
+        try {   // the model the session's rig names, when it names a built-in one
+            m_modelModes = engine::closedLoopModes(engine::loadRigConfig(QStringLiteral("builtin:") + job->rigName));
+        } catch (const std::exception&) {
+            m_modelModes.clear();
+        }
+    }
     showResult();
     setPhase(Phase::Idle);
     m_progress->setValue(1000);
@@ -563,7 +632,6 @@ void CalibrateWindow::finishIdentification(const std::shared_ptr<Job>& job)
 void CalibrateWindow::showResult()
 {
     const ident::Identification& id = *m_result;
-    const rig::RigInfo& info = m_workbench ? m_workbench->rigInfo() : rig::RigInfo{};
     FrfCurves curves;
     for (std::size_t k = 1; k < id.spectra.frequencyHz.size(); ++k) {
         const double f = id.spectra.frequencyHz[k];
@@ -581,7 +649,7 @@ void CalibrateWindow::showResult()
     }
     for (const ident::IdentifiedMode& m : id.fit.modes)
         curves.modeHz.push_back(m.frequencyHz());
-    curves.responseUnit = tr("%1/%2").arg(unitOf(info, info.accelerationChannel), unitOf(info, info.outputChannel));
+    curves.responseUnit = m_responseUnit;
     m_plot->setCurves(std::move(curves));
 
     m_modes->setRowCount(int(id.fit.modes.size()));

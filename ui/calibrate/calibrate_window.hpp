@@ -50,6 +50,9 @@ public:
 
     // Starts the excitation on the connected rig; false (and the status says why) when it cannot.
     bool runCalibration();
+    // Identifies a recorded session of the workbench's library (r_shaped to acc) over the controls' band,
+    // off the GUI thread; false (and the status says why) when a calibration is under way.
+    bool identifySession(std::int64_t sessionId);
     // Ends a calibration in progress: the run is stopped (the rig tripped, as by Stop), nothing identified.
     void cancel();
     Phase phase() const { return m_phase; }
@@ -66,6 +69,7 @@ public:
     QPushButton* runButton() const { return m_run; }
     QPushButton* cancelButton() const { return m_cancel; }
     QPushButton* useShaperButton() const { return m_useShaper; }
+    QPushButton* identifySessionButton() const { return m_identifySession; }
     QLabel* statusLabel() const { return m_status; }
 
 signals:
@@ -87,7 +91,8 @@ private:
     enum class RunEnd { StopNow, StopSoon, LeaveIt };
     void abandon(const QString& why, RunEnd end);
     void stopRunSoon();
-    void startIdentification();
+    void startIdentification(std::shared_ptr<Job> job);
+    void resetResult();
     void finishIdentification(const std::shared_ptr<Job>& job);
     void showResult();
     void showSelectedShaper();
@@ -106,6 +111,7 @@ private:
     std::uint64_t m_firstTick = 0;
     std::vector<double> m_input, m_output;
     std::vector<control::Mode> m_modelModes;   // the simulated rig's model, for comparison
+    QString m_responseUnit;             // of |H|: the acceleration's unit per the reference's
     std::shared_ptr<Job> m_job;
     std::thread m_thread;
     std::optional<ident::Identification> m_result;
@@ -118,6 +124,8 @@ private:
     QDoubleSpinBox* m_amplitude;
     QSpinBox* m_maxModes;
     QCheckBox* m_record;
+    QSpinBox* m_session;
+    QPushButton* m_identifySession;
     QPushButton* m_run;
     QPushButton* m_cancel;
     QProgressBar* m_progress;
