@@ -142,7 +142,7 @@ int runCalibrate(const QStringList& args)
     const ident::Identification id = identifyRecords(input, output, rate, options);
 
     if (parser.isSet(json)) {
-        const QJsonObject result = ui::calibrationJson(id, serialRig ? parser.value(rigOption) : rig.source, settings);
+        const QJsonObject result = io::calibrationJson(id, serialRig ? parser.value(rigOption) : rig.source, settings);
         printJson(result);
         return 0;
     }

@@ -1,9 +1,9 @@
 #pragma once
 // What `identify` and `calibrate` print: the identified modes with their uncertainties and the ranked
-// shapers, as text (the JSON is ui/calibrate/identification_json.hpp, shared with the Calibrate window).
+// shapers, as text (the JSON is core/io/identification_json.hpp, shared with the Calibrate window).
 
 #include "core/ident/identification.hpp"
-#include "ui/calibrate/identification_json.hpp" // identificationJson, the JSON the Calibrate window exports too
+#include "core/io/identification_json.hpp" // identificationJson, the JSON the Calibrate window exports too
 
 #include <QJsonObject>
 #include <QString>

@@ -2,6 +2,7 @@
 
 #include "core/control/impulse_shapers.hpp"
 #include "core/control/number_text.hpp"
+#include "core/control/status.hpp"
 
 #include <glpk.h>
 
@@ -196,14 +197,14 @@ std::optional<Attempt> tryLength(std::vector<ConstraintPoint>& points, std::span
     return std::nullopt;
 }
 
-std::string bandText(std::size_t index) { return "band " + std::to_string(index + 1); }
+std::string bandText(std::size_t index) { return message("band ", index + 1); }
 
 } // namespace
 
 void SpecifiedInsensitivitySpec::validate() const
 {
     if (bands.empty() || bands.size() > 8)
-        throw std::invalid_argument("bands: " + std::to_string(bands.size()) + " given, the SI shaper takes 1 to 8");
+        throw std::invalid_argument(message("bands: ", bands.size(), " given, the SI shaper takes 1 to 8"));
     for (std::size_t i = 0; i < bands.size(); ++i) {
         const InsensitivityBand& b = bands[i];
         if (!(std::isfinite(b.lowFrequency) && b.lowFrequency > 0.0))

@@ -1,5 +1,9 @@
 #include "core/storage/session_metrics.hpp"
 
+#include "core/control/number_text.hpp"
+
+#include "core/control/response_metrics.hpp"
+#include "core/control/status.hpp"
 #include "core/engine/frame.hpp"
 
 #include <algorithm>
@@ -29,7 +33,7 @@ control::ResponseMetrics sessionMetrics(const SessionReader& session, const Metr
     const std::vector<double> reference = values(engine::channel::kReference);
     const std::string measured = window.measured.empty() ? measuredChannel(session) : window.measured;
     if (session.signalIndex(measured) < 0)
-        throw std::invalid_argument("session " + std::to_string(session.summary().id) + " has no channel '" + measured + "' to measure");
+        throw std::invalid_argument(control::message("session ", session.summary().id, " has no channel '", measured, "' to measure"));
     const std::vector<double> output = values(measured.c_str());
     const std::vector<double> shaped = values(engine::channel::kShapedReference);
     const std::size_t n = std::min(reference.size(), output.size());

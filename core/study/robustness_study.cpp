@@ -4,6 +4,7 @@
 #include "core/control/number_text.hpp"
 #include "core/control/response_metrics.hpp"
 #include "core/control/specified_insensitivity.hpp"
+#include "core/control/status.hpp"
 #include "core/engine/modal.hpp"
 #include "core/engine/pipeline.hpp"
 #include "core/engine/uncertainty.hpp"
@@ -70,7 +71,7 @@ std::string shaperTitle(const StudyShaper& s)
 {
     std::string title(control::shaperMethodInfo(s.spec.method).title);
     if (s.modes > 1)
-        title += " x" + std::to_string(s.modes);
+        title += control::message(" x", s.modes);
     return title;
 }
 
@@ -79,7 +80,7 @@ std::string shaperTitle(const StudyShaper& s)
 void StudyOptions::validate(const engine::RigConfig& rig) const
 {
     if (samples < 1 || samples > 100000)
-        throw std::invalid_argument("samples = " + std::to_string(samples) + ": must be in [1, 100000]");
+        throw std::invalid_argument(control::message("samples = ", samples, ": must be in [1, 100000]"));
     if (rig.uncertain.empty())
         throw std::invalid_argument(rig.source.toStdString()
                                     + ": the rig declares no uncertain parameters (\"uncertain\" in the rig file)");
@@ -91,18 +92,18 @@ void StudyOptions::validate(const engine::RigConfig& rig) const
             throw std::invalid_argument("method " + std::string(info.name)
                                         + ": the study takes the impulse shapers and off, not the pole/zero filter");
         if (s.modes < 1 || s.modes > engine::kMaxShaperModes)
-            throw std::invalid_argument(shaperTitle(s) + ": modes = " + std::to_string(s.modes) + ": must be in [1, "
-                                        + std::to_string(engine::kMaxShaperModes) + "]");
+            throw std::invalid_argument(control::message(shaperTitle(s), ": modes = ", s.modes, ": must be in [1, ",
+                                                         engine::kMaxShaperModes, "]"));
         control::validateShaperSpec(s.spec);
     }
     if (evaluatedModes < 1 || evaluatedModes > engine::kMaxShaperModes)
-        throw std::invalid_argument("evaluated modes = " + std::to_string(evaluatedModes) + ": must be in [1, "
-                                    + std::to_string(engine::kMaxShaperModes) + "]");
+        throw std::invalid_argument(control::message("evaluated modes = ", evaluatedModes, ": must be in [1, ",
+                                                     engine::kMaxShaperModes, "]"));
     if (!(tolerableVibration > 0.0 && tolerableVibration <= control::kTolerableVibration.max))
         throw std::invalid_argument("V_tol = " + control::numberText(tolerableVibration) + ": must be in (0, "
                                     + control::numberText(control::kTolerableVibration.max) + "]");
     if (threads > 1024)
-        throw std::invalid_argument("threads = " + std::to_string(threads) + ": must be in [0, 1024]");
+        throw std::invalid_argument(control::message("threads = ", threads, ": must be in [0, 1024]"));
 }
 
 Distribution distributionOf(const std::vector<double>& values)
@@ -165,7 +166,7 @@ RunMeasure runHeadless(const engine::RigConfig& rig, const engine::ExperimentCon
     while (!pipeline.finished()) {
         pipeline.step(frame);
         if ((frame.flags & engine::kRigFault) != 0)
-            throw std::runtime_error("rig fault at tick " + std::to_string(frame.tick) + ": " + pipeline.rig().faultMessage());
+            throw std::runtime_error(control::message("rig fault at tick ", frame.tick, ": ", pipeline.rig().faultMessage()));
         if (meter.add({frame.values[engine::kChanReference], frame.values[engine::kChanOutput],
                        frame.values[engine::kChanShapedReference], frame.values[engine::kChanAcceleration]}))
             take(meter.completed());
@@ -186,8 +187,8 @@ StudyResult runStudy(const engine::RigConfig& rig, const StudyOptions& options, 
     result.nominalModes = engine::closedLoopModes(rig);
     const std::size_t modeCount = result.nominalModes.size();
     if (modeCount < options.evaluatedModes)
-        throw std::invalid_argument("evaluated modes = " + std::to_string(options.evaluatedModes) + ": the nominal rig has "
-                                    + std::to_string(modeCount) + " underdamped closed-loop modes");
+        throw std::invalid_argument(control::message("evaluated modes = ", options.evaluatedModes, ": the nominal rig has ",
+                                                     modeCount, " underdamped closed-loop modes"));
     const std::size_t n = options.samples;
     const bool nonlinear = options.experiment.has_value();
     const std::size_t total = n * (nonlinear ? 1 + options.shapers.size() : 1);

@@ -3,10 +3,10 @@
 #include "core/control/impulse_shapers.hpp"
 #include "core/control/shaper_registry.hpp"
 #include "core/engine/modal.hpp"
+#include "core/io/identification_json.hpp"
 #include "core/storage/atomic_file.hpp"
 #include "core/storage/session_reader.hpp"
 #include "ui/calibrate/frf_plot.hpp"
-#include "ui/calibrate/identification_json.hpp"
 #include "ui/workbench/locale_number.hpp"
 #include "ui/workbench/workbench.hpp"
 
@@ -741,7 +741,7 @@ bool CalibrateWindow::exportJson(const QString& path)
 {
     if (!m_result)
         return false;
-    const QByteArray text = QJsonDocument(calibrationJson(*m_result, m_rigName, m_running)).toJson(QJsonDocument::Indented);
+    const QByteArray text = QJsonDocument(io::calibrationJson(*m_result, m_rigName, m_running)).toJson(QJsonDocument::Indented);
     try {
         storage::AtomicFile file(path.toStdString());
         file.stream().write(text.constData(), text.size());

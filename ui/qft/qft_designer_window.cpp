@@ -2,10 +2,10 @@
 
 #include "core/qft/controller_structure.hpp"
 #include "core/qft/frequency_grid.hpp"
+#include "core/io/qft_design_json.hpp"
 #include "core/qft/loop_shaping.hpp"
 #include "core/qft/prefilter_shaping.hpp"
 #include "core/qft/step_specs.hpp"
-#include "ui/qft/design_json.hpp"
 #include "ui/qft/design_tables.hpp"
 #include "ui/qft/nichols_chart.hpp"
 
@@ -487,7 +487,7 @@ bool QftDesignerWindow::setDesign(const Design& design)
 bool QftDesignerWindow::loadDesignFrom(const QString& source)
 {
     try {
-        const Design d = loadDesign(source);
+        const Design d = io::loadDesign(source);
         const bool loaded = m_document->isEmpty() ? m_document->reset(d)
                                                   : m_document->edit(d, tr("Open %1").arg(source), DesignDocument::Change::Bounds);
         if (loaded)   // automatic shaping starts from the design's own structure of G
@@ -502,7 +502,7 @@ bool QftDesignerWindow::loadDesignFrom(const QString& source)
 bool QftDesignerWindow::saveDesignTo(const QString& path)
 {
     try {
-        saveDesign(design(), path);
+        io::saveDesign(design(), path);
         statusBar()->showMessage(tr("Saved %1").arg(path), 4000);
         return true;
     } catch (const std::exception& e) {

@@ -1,6 +1,8 @@
 #include "ui/sessions/replay_window.hpp"
 
+#include "core/engine/experiment.hpp"
 #include "core/engine/frame.hpp"
+#include "ui/channel_labels.hpp"
 #include "ui/plots/plot_timeline.hpp"
 #include "ui/plots/time_plot.hpp"
 #include "ui/sessions/filter_controls.hpp"
@@ -93,8 +95,12 @@ QString describeEvent(const storage::Event& event)
     if (k == ek::kEstimatesFrozen)
         return p.value(QStringLiteral("frozen")).toBool() ? ReplayWindow::tr("estimates frozen")
                                                           : ReplayWindow::tr("estimates released");
-    if (k == ek::kReferenceProgram)
-        return ReplayWindow::tr("reference %1").arg(p.value(QStringLiteral("program")).toString());
+    if (k == ek::kReferenceProgram) {
+        // One spelling for every session, also those recorded as "square_wave" or "set_points".
+        const QString program = p.value(QStringLiteral("program")).toString();
+        const auto kind = engine::parseReferenceKind(program);
+        return ReplayWindow::tr("reference %1").arg(kind ? QString::fromLatin1(engine::referenceKindName(*kind)) : program);
+    }
     if (k == ek::kNote)
         return ReplayWindow::tr("note: %1").arg(p.value(QStringLiteral("text")).toString());
     if (k == ek::kFault)
@@ -187,7 +193,7 @@ void ReplayWindow::buildPlots()
         for (std::size_t i = 0; i < channels.size(); ++i)
             if (!placed[i] && channels[i].unit == unit) {
                 wanted.emplace_back(static_cast<int>(i), true);
-                labels << QString::fromStdString(channels[i].label.empty() ? channels[i].name : channels[i].label);
+                labels << channelText(channels[i].label, channels[i].name);
             }
         add(labels.join(QStringLiteral(", ")), wanted, false);
     }
@@ -230,7 +236,7 @@ void ReplayWindow::applySeries()
         const bool mixed = g.plot->property("mixedUnits").toBool();
         for (std::size_t k = 0; k < g.channels.size(); ++k) {
             const storage::SignalInfo& info = channels[static_cast<std::size_t>(g.channels[k])];
-            QString name = QString::fromStdString(info.label.empty() ? info.name : info.label);
+            QString name = channelText(info.label, info.name);
             if (mixed)
                 name = tr("%1 [%2]").arg(name, info.unit.empty() ? QStringLiteral("1") : QString::fromStdString(info.unit));
             const QColor c = kPalette[colour++ % std::size(kPalette)];
@@ -278,7 +284,7 @@ void ReplayWindow::buildUi()
     for (std::size_t gi = 0; gi < m_groups.size(); ++gi)
         for (std::size_t k = 0; k < m_groups[gi].channels.size(); ++k) {
             const storage::SignalInfo& info = m_reader->signalList()[static_cast<std::size_t>(m_groups[gi].channels[k])];
-            auto* item = new QListWidgetItem(tr("%1 [%2] (%3)").arg(QString::fromStdString(info.label.empty() ? info.name : info.label),
+            auto* item = new QListWidgetItem(tr("%1 [%2] (%3)").arg(channelText(info.label, info.name),
                                                                     info.unit.empty() ? QStringLiteral("1") : QString::fromStdString(info.unit),
                                                                     QString::fromStdString(info.name)));
             item->setFlags(Qt::ItemIsUserCheckable | Qt::ItemIsEnabled);

@@ -1,4 +1,4 @@
-#include "ui/calibrate/identification_json.hpp"
+#include "core/io/identification_json.hpp"
 
 #include "core/control/shaper_registry.hpp"
 
@@ -6,7 +6,7 @@
 
 #include <numbers>
 
-namespace posicast::ui {
+namespace posicast::io {
 
 namespace {
 
@@ -84,4 +84,4 @@ QJsonObject calibrationJson(const ident::Identification& id, const QString& rig,
     return result;
 }
 
-} // namespace posicast::ui
+} // namespace posicast::io

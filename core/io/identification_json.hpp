@@ -1,7 +1,6 @@
 #pragma once
 // A calibration as JSON, one schema for `posicast-cli identify --json`, `posicast-cli calibrate --json` and
-// the Calibrate window's export (docs/identification.md, "Command line"). Qt Core only: the CLI links it
-// without widgets.
+// the Calibrate window's export (docs/identification.md, "Command line").
 
 #include "core/ident/excitation.hpp"
 #include "core/ident/identification.hpp"
@@ -9,7 +8,7 @@
 #include <QJsonObject>
 #include <QString>
 
-namespace posicast::ui {
+namespace posicast::io {
 
 // modes: [{naturalFrequency [rad/s], naturalFrequencySigma, frequencyHz, frequencyHzSigma, damping,
 // dampingSigma, peakGain, halfPowerDamping|null}], shapers: ranked [{method, modes, predictedVibration,
@@ -23,4 +22,4 @@ QString excitationName(ident::ExcitationKind kind);
 // identificationJson with what was run: rig, excitation, fromHz, toHz, durationS, amplitude.
 QJsonObject calibrationJson(const ident::Identification& id, const QString& rig, const ident::ExcitationSettings& excitation);
 
-} // namespace posicast::ui
+} // namespace posicast::io
