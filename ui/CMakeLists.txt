@@ -16,6 +16,10 @@ posicast_set_warnings(posicast_workbench)
 add_library(posicast_ui STATIC
     about_dialog.cpp
     about_dialog.hpp
+    calibrate/calibrate_window.cpp
+    calibrate/calibrate_window.hpp
+    calibrate/frf_plot.cpp
+    calibrate/frf_plot.hpp
     emergency_stop_keys.cpp
     emergency_stop_keys.hpp
     main_window.cpp
@@ -69,7 +73,7 @@ add_library(posicast_ui STATIC
 )
 target_include_directories(posicast_ui PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(posicast_ui
-    PUBLIC posicast_workbench posicast_study posicast_storage posicast_engine posicast_io posicast_qft posicast_rig posicast_control
+    PUBLIC posicast_workbench posicast_ident posicast_study posicast_storage posicast_engine posicast_io posicast_qft posicast_rig posicast_control
            Qt6::Widgets Qt6::Charts Qt6::SerialPort Qt6::Svg
     PUBLIC posicast_version)
 posicast_set_warnings(posicast_ui)
