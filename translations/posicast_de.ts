@@ -3275,7 +3275,7 @@ begonnen %4, veröffentlicht %5
     </message>
     <message>
         <source>&amp;Calibrate...</source>
-        <translation><translation>&amp;Kalibrieren...</translation>amp;Kalibrieren …</translation>
+        <translation>&amp;Kalibrieren …</translation>
     </message>
     <message>
         <source>The Shaping dock takes %1 modes: the shaper was designed for the lowest %1 of the %2 identified.</source>
