@@ -14,8 +14,10 @@
 #include "ui/plots/plot_timeline.hpp"
 #include "ui/workbench/locale_number.hpp"
 #include "ui/qft/qft_designer_window.hpp"
+#include "ui/calibrate/calibrate_window.hpp"
 #include "ui/robustness/robustness_window.hpp"
 #include "ui/sessions/lab_browser.hpp"
+#include "ui/sessions/recording_details_bar.hpp"
 #include "ui/sessions/session_browser.hpp"
 
 #include <QApplication>
@@ -45,6 +47,7 @@ constexpr double kPendulumKnobRangeM = 0.5;
 // Of the Workbench's 40 Hz batches: the plots repaint on every second (20 Hz), the readouts on every fourth.
 constexpr int kPlotEveryBatches = 2;
 constexpr int kReadoutsEveryBatches = 4;
+constexpr qint64 kRetunedDesignRedrawMs = 500;   // the retuned sequence and its sensitivity, at most 2 Hz
 
 double channelValue(const engine::Frame& f, const engine::FrameLayout& layout, const char* name)
 {
@@ -72,6 +75,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     setCentralWidget(central);
 
     m_workbench = new Workbench(this);
+    m_recordingDetails = new RecordingDetailsBar(m_workbench, central);
+    layout->insertWidget(1, m_recordingDetails);
     createDocks();
     createActions();
     createMenus();
@@ -144,6 +149,7 @@ void MainWindow::createDocks()
             [this](double value) { post(Command::of(Kind::SetReference, value)); });
     connect(m_referenceDock, &ReferenceDock::programResumed, this,
             [this] { post(Command::of(Kind::ResumeProgram)); });
+    connect(m_referenceDock, &ReferenceDock::programChanged, this, &MainWindow::changeProgram);
 }
 
 void MainWindow::createActions()
@@ -217,6 +223,12 @@ void MainWindow::createActions()
                                              " padding: 4px 14px; border-radius: 3px; }"));
     }
     connect(m_actRecord, &QAction::toggled, m_workbench, &Workbench::setRecordNextRun);
+    // Choosing to record asks for the session's name, tags and notes in the strip above the plots.
+    for (QAction* choice : {m_actRecord, m_actRecordEvery})
+        connect(choice, &QAction::triggered, this, [this](bool on) {
+            if (on)
+                m_recordingDetails->ask();
+        });
     connect(m_workbench, &Workbench::recordNextRunChanged, m_actRecord, &QAction::setChecked);
     connect(m_actRecordEvery, &QAction::toggled, this, [this](bool on) {
         m_workbench->setRecordEveryRun(on);
@@ -263,11 +275,18 @@ void MainWindow::createMenus()
     QAction* robustness = tools->addAction(tr("&Robustness..."), this, &MainWindow::openRobustness);
     robustness->setObjectName(QStringLiteral("actionRobustness"));
     robustness->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_U));
+    QAction* calibrate = tools->addAction(tr("&Calibrate..."), this, &MainWindow::openCalibrate);
+    calibrate->setObjectName(QStringLiteral("actionCalibrate"));
+    calibrate->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_I));
 
     QMenu* sessions = menuBar()->addMenu(tr("&Sessions"));
     sessions->setObjectName(QStringLiteral("menuSessions"));
     sessions->addAction(m_actRecord);
     sessions->addAction(m_actRecordEvery);
+    QAction* name = sessions->addAction(tr("&Name the recording..."), m_recordingDetails, &RecordingDetailsBar::ask);
+    name->setObjectName(QStringLiteral("actionNameRecording"));
+    name->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N));
+    name->setToolTip(tr("Name, tags and notes of the recording under way or of the next one (Ctrl+Shift+N)"));
     QAction* browse = sessions->addAction(tr("&Browse sessions..."), this, &MainWindow::openSessionBrowser);
     browse->setObjectName(QStringLiteral("actionBrowseSessions"));
     browse->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_B));
@@ -346,6 +365,43 @@ void MainWindow::openRobustness()
     m_robustness->activateWindow();
 }
 
+CalibrateWindow* MainWindow::calibrateWindow() const { return m_calibrate.data(); }
+
+void MainWindow::openCalibrate()
+{
+    if (!m_calibrate) {
+        m_calibrate = new CalibrateWindow(m_workbench);
+        m_calibrate->setAttribute(Qt::WA_DeleteOnClose);
+        connect(m_calibrate, &CalibrateWindow::shaperChosen, this, &MainWindow::useCalibratedShaper);
+    }
+    m_calibrate->show();
+    m_calibrate->raise();
+    m_calibrate->activateWindow();
+}
+
+void MainWindow::useCalibratedShaper(const ident::ShaperCandidate& candidate)
+{
+    // The measured modes replace the adaptive estimate (docs/identification.md, "Calibrate, then run").
+    m_shapingDock->setAdaptiveOn(false);
+    m_workbench->setAdaptive(false);
+    std::vector<ModeEntry> modes;
+    for (const control::Mode& m : candidate.modes)
+        modes.push_back({m.naturalFrequency, m.damping});
+    m_shapingDock->setModes(modes);
+    m_shapingDock->setEiTolerance(candidate.spec.tolerableVibration);
+    {
+        const QSignalBlocker quiet(m_shapingDock);   // one design below, not one per control set
+        m_shapingDock->setMethod(candidate.spec.method);
+    }
+    sendShaperDesign();
+    if (!m_shapingDock->shaperOn())
+        toggleShaper(true);
+    if (modes.size() > std::size_t(ShapingDock::kMaxModes))
+        showError(tr("The Shaping dock takes %1 modes: the shaper was designed for the lowest %1 of the %2 identified.")
+                      .arg(ShapingDock::kMaxModes)
+                      .arg(modes.size()));
+}
+
 void MainWindow::openQftDesigner()
 {
     if (!m_qftDesigner) {
@@ -415,6 +471,8 @@ void MainWindow::openLabBrowser()
 
 void MainWindow::closeEvent(QCloseEvent* event)
 {
+    if (m_calibrate)
+        m_calibrate->close();   // it is a view of this window's rig
     m_workbench->shutDown();   // the run ends and the rig is tripped, as on Stop
     saveSettings();
     event->accept();
@@ -484,32 +542,7 @@ std::optional<engine::ExperimentConfig> MainWindow::experimentFromControls()
         showError(tr("Cannot start: %1").arg(error));
         return std::nullopt;
     }
-    using P = engine::ReferenceProgram::Kind;
-    engine::ReferenceProgram r;
-    r.initial = m_referenceDock->knobValue();
-    switch (program.kind) {
-    case ReferenceProgramChoice::Kind::Knob: r.kind = P::Knob; break;
-    case ReferenceProgramChoice::Kind::Steps:
-        // 0, +s, 0, -s, and again, for as long as the run lasts.
-        r.kind = P::Steps;
-        r.startS = 1.0;
-        r.intervalS = program.intervalS;
-        r.levels = {program.stepSize, 0.0, -program.stepSize, 0.0};
-        r.repeat = true;
-        break;
-    case ReferenceProgramChoice::Kind::SquareWave:
-        r.kind = P::SquareWave;
-        r.startS = 1.0;
-        // 0 <-> A, or -A <-> +A: the wave is offset + amplitude for the first half period, then offset.
-        r.offset = program.symmetric ? -program.amplitude : 0.0;
-        r.amplitude = program.symmetric ? 2.0 * program.amplitude : program.amplitude;
-        r.periodS = program.periodS;
-        break;
-    case ReferenceProgramChoice::Kind::SetPoints:
-        r.kind = P::SetPoints;
-        r.setPoints = program.setPoints;
-        break;
-    }
+    const engine::ReferenceProgram r = program.toReferenceProgram(m_referenceDock->knobValue());
 
     engine::ShaperSettings shaper;
     shaper.enabled = m_shapingDock->shaperOn();
@@ -542,6 +575,27 @@ bool MainWindow::startRun()
     }
     m_workbench->setRealTimeSettings(m_statsDock->realTimeSettings());
     return m_workbench->start(*experiment);
+}
+
+void MainWindow::changeProgram()
+{
+    if (!m_workbench->isRunning())
+        return;   // the next Start reads the dock
+    ReferenceProgramChoice program;
+    QString error;
+    if (!m_referenceDock->program(program, error)) {
+        m_referenceDock->showProgramRefused(error);
+        return;
+    }
+    Command command;
+    try {
+        command = Command::setProgram(program.toReferenceProgram(0.0));   // its start is the r commanded then
+    } catch (const std::exception& e) {
+        m_referenceDock->showProgramRefused(QString::fromUtf8(e.what()));
+        return;
+    }
+    if (post(command))
+        m_referenceDock->showProgramApplied(double(m_workbench->lastFrame().tick + 1) / m_workbench->engine()->layout().sampleRateHz);
 }
 
 void MainWindow::showRunStart()
@@ -579,6 +633,7 @@ void MainWindow::markEvent(std::uint64_t tick, Workbench::RunEvent kind, const Q
     case E::RigFault: m_plots->addEvent(tick, tr("rig fault"), QColor(198, 40, 40)); break;
     case E::ShaperChanged: m_plots->addEvent(tick, tr("shaper: %1").arg(text), QColor(0, 114, 178)); break;
     case E::OuterLoopChanged: m_plots->addEvent(tick, tr("new G, F"), QColor(204, 121, 167)); break;
+    case E::ProgramChanged: m_plots->addEvent(tick, tr("program: %1").arg(text), QColor(0, 158, 115)); break;
     }
 }
 
@@ -802,6 +857,11 @@ void MainWindow::updateAdaptiveDisplay()
     if (std::abs(wn - m_displayedDesignFrequency) < 0.01 * m_displayedDesignFrequency
         && std::abs(zeta - m_displayedDesignDamping) < 0.005)
         return;
+    // Redesigning and redrawing the two shaper charts is the window's dearest update after the plots: while
+    // the estimate moves it is done at most every kRetunedDesignRedrawMs (docs/gui.md "CPU use").
+    if (m_retunedDesignShown.isValid() && m_retunedDesignShown.elapsed() < kRetunedDesignRedrawMs)
+        return;
+    m_retunedDesignShown.start();
     engine::ShaperSpec spec;
     spec.method = m_shapingDock->method();
     const std::vector<ModeEntry> modes = m_shapingDock->modes();

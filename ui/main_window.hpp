@@ -8,6 +8,7 @@
 #include "ui/docks/rig_dock.hpp"
 #include "ui/workbench/workbench.hpp"
 
+#include <QElapsedTimer>
 #include <QMainWindow>
 #include <QPointer>
 
@@ -21,9 +22,13 @@ class QMenu;
 namespace posicast::qft {
 class Controller;
 }
+namespace posicast::ident {
+struct ShaperCandidate;
+}
 
 namespace posicast::ui {
 
+class CalibrateWindow;
 class RobustnessWindow;
 
 namespace qft {
@@ -31,6 +36,7 @@ class QftDesignerWindow;
 }
 class LivePlots;
 class MessageBanner;
+class RecordingDetailsBar;
 class ReferenceDock;
 class SessionBrowser;
 class ShapingDock;
@@ -58,7 +64,9 @@ public:
     MessageBanner* banner() const { return m_banner; }
     qft::QftDesignerWindow* qftDesigner() const;
     SessionBrowser* sessionBrowser() const;   // the one browser window, while open
+    CalibrateWindow* calibrateWindow() const;   // the one Calibrate window, while open
     QLabel* recordingIndicator() const { return m_recIndicator; }
+    RecordingDetailsBar* recordingDetails() const { return m_recordingDetails; }
     // The session library the Record action writes to and Sessions > Browse opens (the application-data
     // folder unless set); tests point it elsewhere.
     void setSessionLibrary(const QString& path) { m_workbench->setSessionLibrary(path); }
@@ -77,6 +85,10 @@ public slots:
     void showAbout();
     void openQftDesigner();
     void openRobustness();
+    void openCalibrate();
+    // A calibration's shaper into the Shaping dock (method, modes, V_tol; adaptive off), designed and sent
+    // as the dock's own changes are.
+    void useCalibratedShaper(const posicast::ident::ShaperCandidate& candidate);
     void openSessionBrowser();
     void openLabBrowser();
     // Sends the designer's G and F to the running rig's outer loop (Tustin at the rig's rate).
@@ -101,6 +113,7 @@ private:
     void showShaperDesign(const engine::Command& setShaper);
     void updateInUse();
     void showConnectedRig();
+    void changeProgram();   // the Reference dock's program, changed during a run, from the next tick
     void showRunStart();
     void showRunEnd();
     void markEvent(std::uint64_t tick, Workbench::RunEvent kind, const QString& text);
@@ -116,16 +129,19 @@ private:
     QPointer<qft::QftDesignerWindow> m_qftDesigner;
     QPointer<SessionBrowser> m_sessionBrowser;
     QPointer<RobustnessWindow> m_robustness;
+    QPointer<CalibrateWindow> m_calibrate;
     int m_batchesShown = 0;
     double m_displayedDesignFrequency = 0.0;   // [rad/s] mode the shown impulse sequence was designed for
     double m_displayedDesignDamping = 0.0;
     engine::Command m_shownDesign;   // the SetShaper the Shaping dock shows
     engine::Command m_sentDesign;    // the last SetShaper the worker was given (what adaptive off returns to)
     QString m_designText;            // that design in words
+    QElapsedTimer m_retunedDesignShown;   // since the last redraw of a design retuned by adaptation
 
     // Widgets
     LivePlots* m_plots = nullptr;
     MessageBanner* m_banner = nullptr;
+    RecordingDetailsBar* m_recordingDetails = nullptr;
     RigDock* m_rigDock = nullptr;
     ShapingDock* m_shapingDock = nullptr;
     ReferenceDock* m_referenceDock = nullptr;

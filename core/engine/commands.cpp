@@ -5,6 +5,8 @@
 #include "core/control/impulse_shapers.hpp"
 #include "core/control/lti.hpp"
 #include "core/control/pole_zero_shaper.hpp"
+#include "core/control/status.hpp"
+#include "core/engine/experiment.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -60,6 +62,43 @@ Command Command::setShaper(const ShaperSpec& spec)
         return c;
     }
     c.impulses = control::designShaper(design, modes);
+    return c;
+}
+
+// LiveProgram::Kind mirrors ReferenceProgram::Kind (the pipeline converts between them).
+static_assert(static_cast<int>(LiveProgram::Kind::Steps) == static_cast<int>(ReferenceProgram::Kind::Steps)
+              && static_cast<int>(LiveProgram::Kind::SquareWave) == static_cast<int>(ReferenceProgram::Kind::SquareWave)
+              && static_cast<int>(LiveProgram::Kind::SetPoints) == static_cast<int>(ReferenceProgram::Kind::SetPoints));
+
+Command Command::setProgram(const ReferenceProgram& program)
+{
+    program.validate().within("reference program").orThrow();
+    using K = ReferenceProgram::Kind;
+    if (program.kind == K::Steps && program.levels.size() > kMaxLiveProgramLevels)
+        throw std::invalid_argument(control::message("reference program: a program changed mid-run holds up to ",
+                                                     kMaxLiveProgramLevels, " levels, got ", program.levels.size(),
+                                                     " (start a new run for more)"));
+    if (program.kind == K::SetPoints && program.setPoints.size() > kMaxLiveProgramSetPoints)
+        throw std::invalid_argument(control::message("reference program: a program changed mid-run holds up to ",
+                                                     kMaxLiveProgramSetPoints, " set points, got ", program.setPoints.size(),
+                                                     " (start a new run for more)"));
+    Command c = of(Kind::SetProgram);
+    LiveProgram& p = c.program;
+    p.kind = static_cast<LiveProgram::Kind>(program.kind);
+    p.startS = program.startS;
+    p.intervalS = program.intervalS;
+    p.repeat = program.repeat;
+    p.amplitude = program.amplitude;
+    p.periodS = program.periodS;
+    p.offset = program.offset;
+    if (program.kind == K::Steps) {
+        std::copy(program.levels.begin(), program.levels.end(), p.levels.begin());
+        p.levelCount = static_cast<std::uint32_t>(program.levels.size());
+    }
+    if (program.kind == K::SetPoints) {
+        std::copy(program.setPoints.begin(), program.setPoints.end(), p.setPoints.begin());
+        p.setPointCount = static_cast<std::uint32_t>(program.setPoints.size());
+    }
     return c;
 }
 
