@@ -207,13 +207,13 @@ Specification specification(const JsonReader& r, const QJsonValue& v, const QStr
         if (*kind == SpecKind::Tracking) {
             r.onlyKeys(step, p, {"overshoot", "settlingTime", "riseTime"});
             const double overshoot = figure("overshoot"), ts = figure("settlingTime"), rise = figure("riseTime");
-            return withPath(r, p, [&] { return trackingFromStep(overshoot, ts, rise, from, to); });
+            const StepRequirement figures{overshoot, rise, 0.0, ts};
+            return withPath(r, p, [&] { return specFromStep(*kind, figures, from, to); });
         }
         r.onlyKeys(step, p, {"peak", "settlingTime"});
         const double peak = figure("peak"), ts = figure("settlingTime");
-        if (*kind == SpecKind::OutputDisturbance)
-            return withPath(r, p, [&] { return outputDisturbanceFromStep(peak, ts, from, to); });
-        return withPath(r, p, [&] { return inputDisturbanceFromStep(peak, ts, from, to); });
+        const StepRequirement figures{0.0, 0.0, peak, ts};
+        return withPath(r, p, [&] { return specFromStep(*kind, figures, from, to); });
     }
     Specification s;
     s.kind = *kind;

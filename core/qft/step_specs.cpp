@@ -125,53 +125,31 @@ StepFigures stepFigures(const std::vector<double>& y, double dtS, double finalVa
     return f;
 }
 
-Specification trackingFromStep(double overshoot, double settlingTimeS, double riseTimeS, double fromRadPerSec,
-                               double toRadPerSec)
-{
-    Specification s;
-    s.kind = SpecKind::Tracking;
-    s.fromRadPerSec = fromRadPerSec;
-    s.toRadPerSec = toRadPerSec;
-    s.beta = upperTrackingModel(overshoot, settlingTimeS);
-    s.alpha = lowerTrackingModel(riseTimeS);
-    s.step = StepRequirement{overshoot, riseTimeS, 0.0, settlingTimeS};
-    s.validate();
-    return s;
-}
-
-Specification outputDisturbanceFromStep(double peak, double settlingTimeS, double fromRadPerSec, double toRadPerSec)
-{
-    Specification s;
-    s.kind = SpecKind::OutputDisturbance;
-    s.fromRadPerSec = fromRadPerSec;
-    s.toRadPerSec = toRadPerSec;
-    s.weight = outputDisturbanceWeight(peak, settlingTimeS);
-    s.step = StepRequirement{0.0, 0.0, peak, settlingTimeS};
-    s.validate();
-    return s;
-}
-
-Specification inputDisturbanceFromStep(double peak, double settlingTimeS, double fromRadPerSec, double toRadPerSec)
-{
-    Specification s;
-    s.kind = SpecKind::InputDisturbance;
-    s.fromRadPerSec = fromRadPerSec;
-    s.toRadPerSec = toRadPerSec;
-    s.weight = inputDisturbanceWeight(peak, settlingTimeS);
-    s.step = StepRequirement{0.0, 0.0, peak, settlingTimeS};
-    s.validate();
-    return s;
-}
-
 Specification specFromStep(SpecKind kind, const StepRequirement& step, double fromRadPerSec, double toRadPerSec)
 {
+    Specification s;
+    s.kind = kind;
+    s.fromRadPerSec = fromRadPerSec;
+    s.toRadPerSec = toRadPerSec;
     switch (kind) {
-    case SpecKind::Tracking: return trackingFromStep(step.overshoot, step.settlingTimeS, step.riseTimeS, fromRadPerSec, toRadPerSec);
-    case SpecKind::OutputDisturbance: return outputDisturbanceFromStep(step.peak, step.settlingTimeS, fromRadPerSec, toRadPerSec);
-    case SpecKind::InputDisturbance: return inputDisturbanceFromStep(step.peak, step.settlingTimeS, fromRadPerSec, toRadPerSec);
-    default: break;
+    case SpecKind::Tracking:
+        s.beta = upperTrackingModel(step.overshoot, step.settlingTimeS);
+        s.alpha = lowerTrackingModel(step.riseTimeS);
+        s.step = StepRequirement{step.overshoot, step.riseTimeS, 0.0, step.settlingTimeS};
+        break;
+    case SpecKind::OutputDisturbance:
+        s.weight = outputDisturbanceWeight(step.peak, step.settlingTimeS);
+        s.step = StepRequirement{0.0, 0.0, step.peak, step.settlingTimeS};
+        break;
+    case SpecKind::InputDisturbance:
+        s.weight = inputDisturbanceWeight(step.peak, step.settlingTimeS);
+        s.step = StepRequirement{0.0, 0.0, step.peak, step.settlingTimeS};
+        break;
+    default:
+        throw std::invalid_argument(std::string("step figures are for tracking and disturbance specs, not ") + specKindName(kind));
     }
-    throw std::invalid_argument(std::string("step figures are for tracking and disturbance specs, not ") + specKindName(kind));
+    s.validate();
+    return s;
 }
 
 } // namespace posicast::qft

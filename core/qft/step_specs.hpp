@@ -38,14 +38,10 @@ struct StepFigures {
 StepFigures stepFigures(const std::vector<double>& y, double dtS, double finalValue, double bandReference,
                         double band = 0.02);
 
-// Specs from step figures, over [fromRadPerSec, toRadPerSec]: throw std::invalid_argument naming the bad
-// figure and its allowed range.
-Specification trackingFromStep(double overshoot, double settlingTimeS, double riseTimeS, double fromRadPerSec,
-                               double toRadPerSec);
-Specification outputDisturbanceFromStep(double peak, double settlingTimeS, double fromRadPerSec, double toRadPerSec);
-Specification inputDisturbanceFromStep(double peak, double settlingTimeS, double fromRadPerSec, double toRadPerSec);
-// One of the three by kind (Tracking, OutputDisturbance, InputDisturbance; std::invalid_argument otherwise).
-// Each keeps its figures in Specification::step.
+// A spec from step figures, over [fromRadPerSec, toRadPerSec], by kind: Tracking (overshoot, rise and
+// settling time), OutputDisturbance or InputDisturbance (peak and settling time); the other figures of
+// `step` are not read. Throws std::invalid_argument naming the bad figure and its allowed range, or the
+// kind when it is none of the three. The spec keeps its figures in Specification::step.
 Specification specFromStep(SpecKind kind, const StepRequirement& step, double fromRadPerSec, double toRadPerSec);
 
 } // namespace posicast::qft

@@ -97,12 +97,14 @@ private slots:
 
     void specsFromSteps()
     {
-        const Specification t = trackingFromStep(0.1, 1.5, 0.8, 0.1, 100);
+        // StepRequirement{overshoot, riseTimeS, peak, settlingTimeS}
+        const Specification t = specFromStep(SpecKind::Tracking, {0.1, 0.8, 0.0, 1.5}, 0.1, 100);
         QCOMPARE(t.kind, SpecKind::Tracking);
         QVERIFY(t.limitAt(1.0) >= 1.0);  // beta above alpha
-        QCOMPARE(outputDisturbanceFromStep(0.1, 2.0, 0.1, 100).kind, SpecKind::OutputDisturbance);
-        QVERIFY(inputDisturbanceFromStep(0.05, 3.0, 0.1, 100).weight.has_value());
-        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, trackingFromStep(0.1, -1.0, 0.8, 0.1, 100));
+        QCOMPARE(specFromStep(SpecKind::OutputDisturbance, {0.0, 0.0, 0.1, 2.0}, 0.1, 100).kind, SpecKind::OutputDisturbance);
+        QVERIFY(specFromStep(SpecKind::InputDisturbance, {0.0, 0.0, 0.05, 3.0}, 0.1, 100).weight.has_value());
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, specFromStep(SpecKind::Tracking, {0.1, 0.8, 0.0, -1.0}, 0.1, 100));
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, specFromStep(SpecKind::ControlEffort, {0.1, 0.8, 0.0, 1.5}, 0.1, 100));
     }
 };
 
