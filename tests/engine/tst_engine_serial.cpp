@@ -21,8 +21,6 @@ using namespace posicast;
 
 namespace {
 
-using posicast::test::rigdSays;
-
 struct Served {
     QTemporaryDir dir;
     QProcess rigd;
@@ -61,6 +59,33 @@ void waitForTicks(const engine::Engine& e, std::uint64_t ticks)
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
 }
 
+// rigd serving the arm, a serial rig connected to it and a started worker driving it (destroyed in
+// reverse: the worker stops before rigd does).
+struct ServedRun {
+    Served served;
+    rig::SerialRig* rig = nullptr;
+    std::unique_ptr<engine::Engine> worker;
+    bool start(bool untilStopped)
+    {
+        if (!served.start())
+            return false;
+        auto serial = connectTo(served.link);
+        rig = serial.get();
+        worker = makeEngine(std::move(serial), untilStopped);
+        worker->start();
+        return true;
+    }
+    // Started until stopped, and past its first 128 ticks.
+    bool startRunning()
+    {
+        if (!start(true))
+            return false;
+        waitForTicks(*worker, 128);
+        return true;
+    }
+    bool rigdSays(const QList<QByteArray>& texts) { return test::rigdSays(served.rigd, served.log, texts); }
+};
+
 } // namespace
 
 class TestEngineSerial : public QObject {
@@ -68,56 +93,47 @@ class TestEngineSerial : public QObject {
 private slots:
     void theUsersStopSendsStopAndTheRigGoesSafe()
     {
-        Served s;
-        QVERIFY(s.start());
-        auto serial = connectTo(s.link);
-        rig::SerialRig* rig = serial.get();
-        auto worker = makeEngine(std::move(serial), true);
-        worker->start();
-        waitForTicks(*worker, 128);
-        QVERIFY(rigdSays(s.rigd, s.log, {"running"}));
+        ServedRun run;
+        QVERIFY(run.startRunning());
+        rig::SerialRig* rig = run.rig;
+        engine::Engine* worker = run.worker.get();
+        QVERIFY(run.rigdSays({"running"}));
         worker->stop();
         QVERIFY(rig->waitForStopAcknowledged(3.0));
-        QVERIFY(rigdSays(s.rigd, s.log, {"running", "STOP received", "safe value applied"}));
+        QVERIFY(run.rigdSays({"running", "STOP received", "safe value applied"}));
     }
 
     void thePostedEmergencyStopSendsStop()
     {
-        Served s;
-        QVERIFY(s.start());
-        auto serial = connectTo(s.link);
-        rig::SerialRig* rig = serial.get();
-        auto worker = makeEngine(std::move(serial), true);
-        worker->start();
-        waitForTicks(*worker, 128);
+        ServedRun run;
+        QVERIFY(run.startRunning());
+        rig::SerialRig* rig = run.rig;
+        engine::Engine* worker = run.worker.get();
         QVERIFY(worker->post(engine::Command::of(engine::Command::Kind::EmergencyStop)));
         // STOP goes out at once, while the worker still runs (it keeps ticking on the safe value).
         const bool acked = rig->waitForStopAcknowledged(3.0);
-        rigdSays(s.rigd, s.log, {"safe value applied"});
+        run.rigdSays({"safe value applied"});
         QVERIFY2(acked, qPrintable(QStringLiteral("%1 STOPs sent, %2 acknowledged; rigd: %3")
                                        .arg(rig->statistics().stopsSent).arg(rig->statistics().stopsAcknowledged)
-                                       .arg(QString::fromUtf8(s.log))));
+                                       .arg(QString::fromUtf8(run.served.log))));
         QVERIFY(worker->isRunning());
-        QVERIFY2(rigdSays(s.rigd, s.log, {"running", "STOP received", "safe value applied"}), s.log.constData());
+        QVERIFY2(run.rigdSays({"running", "STOP received", "safe value applied"}), run.served.log.constData());
         worker->stop();
     }
 
     // The GUI's emergency stop trips the rig straight from its own thread, not through the queue.
     void aTripFromAnotherThreadSendsStopWhileTheWorkerRuns()
     {
-        Served s;
-        QVERIFY(s.start());
-        auto serial = connectTo(s.link);
-        rig::SerialRig* rig = serial.get();
-        auto worker = makeEngine(std::move(serial), true);
-        worker->start();
-        waitForTicks(*worker, 128);
+        ServedRun run;
+        QVERIFY(run.startRunning());
+        rig::SerialRig* rig = run.rig;
+        engine::Engine* worker = run.worker.get();
         std::thread gui([rig] { rig->trip("emergency stop"); });
         gui.join();
         QVERIFY(rig->waitForStopAcknowledged(3.0));
         QVERIFY(rig->faulted());
         QVERIFY(QString::fromStdString(rig->faultMessage()).contains(QStringLiteral("emergency stop")));
-        QVERIFY(rigdSays(s.rigd, s.log, {"running", "STOP received", "safe value applied"}));
+        QVERIFY(run.rigdSays({"running", "STOP received", "safe value applied"}));
         waitForTicks(*worker, worker->statistics().ticks + 64);
         QVERIFY(worker->statistics().rigFaulted);   // the worker saw the fault: its frames carry kRigFault
         worker->stop();
@@ -126,17 +142,15 @@ private slots:
     // The experiment's end; and the timing of that real-time run.
     void theEndOfTheRunSendsStopAndTheTimingAddsUp()
     {
-        Served s;
-        QVERIFY(s.start());
-        auto serial = connectTo(s.link);
-        rig::SerialRig* rig = serial.get();
-        auto worker = makeEngine(std::move(serial), false);
-        worker->start();
+        ServedRun run;
+        QVERIFY(run.start(false));
+        rig::SerialRig* rig = run.rig;
+        engine::Engine* worker = run.worker.get();
         worker->waitUntilFinished();
         const bool acked = rig->waitForStopAcknowledged(3.0);
         QVERIFY2(acked, qPrintable(QStringLiteral("%1 STOPs sent, %2 acknowledged")
                                        .arg(rig->statistics().stopsSent).arg(rig->statistics().stopsAcknowledged)));
-        QVERIFY(rigdSays(s.rigd, s.log, {"running", "STOP received", "safe value applied"}));
+        QVERIFY(run.rigdSays({"running", "STOP received", "safe value applied"}));
 
         const engine::EngineStatistics st = worker->statistics();
         QCOMPARE(st.ticks, std::uint64_t{500});                          // 1 s at 500 Hz
