@@ -88,15 +88,8 @@ void Recorder::stop()
     m_stopRequested.store(true, std::memory_order_release);
     if (m_thread.joinable())
         m_thread.join();
-    if (!m_ended && !m_failed.load()) {
-        // Never started or already joined: whatever is queued still belongs to the session.
-        engine::Frame frame;
-        while (m_frames.pop(frame))
-            take(frame);
-        commitBatch();
-        if (!m_failed.load())
-            writeEnd(nullptr);
-    }
+    if (!m_ended && !m_failed.load())
+        finish();   // never started, or already joined: whatever is queued still belongs to the session
     m_ended = true;
 }
 
@@ -136,12 +129,18 @@ void Recorder::run()
         if (!took)
             std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
+    finish();
+    m_ended = true;
+}
+
+void Recorder::finish()
+{
+    engine::Frame frame;
     while (m_frames.pop(frame))
         take(frame);
     commitBatch();
     if (!m_failed.load())
         writeEnd(nullptr);
-    m_ended = true;
 }
 
 void Recorder::discardUntilStopped()

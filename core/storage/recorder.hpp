@@ -73,6 +73,7 @@ private:
     void run();
     void take(const engine::Frame& frame);
     void discardUntilStopped();
+    void finish();   // the queue drained into the last batch, committed, and the session's end written
     void closeChunks();
     void commitBatch();
     void writeEnd(const std::string* reason);
