@@ -3,6 +3,8 @@
 // pseudo-terminal and stopped. Header-only, shared by the test executables that need them.
 
 #include <QByteArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QList>
 #include <QProcess>
 #include <QString>
@@ -23,6 +25,29 @@ inline CliResult runCli(const QStringList& args, int timeoutMs = 60000)
     p.start(QStringLiteral(POSICAST_CLI_PATH), args);
     p.waitForFinished(timeoutMs);
     return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+}
+
+// Runs posicast-cli with args and --json: the object it printed (empty, with a warning showing stderr,
+// when the command failed).
+inline QJsonObject runCliJson(const QStringList& args)
+{
+    const CliResult r = runCli(args + QStringList{QStringLiteral("--json")});
+    if (r.exitCode != 0)
+        qWarning("%s", qPrintable(r.err));
+    return QJsonDocument::fromJson(r.out.toUtf8()).object();
+}
+
+// What is wrong with r as a usage error that names `named` (exit status 2, one line on stderr containing
+// it); empty when nothing is.
+inline QString usageErrorProblem(const CliResult& r, const QString& named)
+{
+    if (r.exitCode != 2)
+        return QStringLiteral("exit status %1, not 2; stderr: %2").arg(r.exitCode).arg(r.err);
+    if (r.err.trimmed().count(QLatin1Char('\n')) != 0)
+        return QStringLiteral("more than one line on stderr: %1").arg(r.err);
+    if (!r.err.contains(named))
+        return QStringLiteral("stderr does not name '%1': %2").arg(named, r.err);
+    return {};
 }
 
 // Starts posicast-rigd with args and waits for the line naming its device.

@@ -14,17 +14,7 @@
 namespace {
 using Result = posicast::test::CliResult;
 using posicast::test::runCli;
-Result run(const QStringList& args)
-{
-    return runCli(args);
-}
-QJsonObject runJson(const QStringList& args)
-{
-    const Result r = run(args + QStringList{QStringLiteral("--json")});
-    if (r.exitCode != 0)
-        qWarning("%s", qPrintable(r.err));
-    return QJsonDocument::fromJson(r.out.toUtf8()).object();
-}
+using posicast::test::runCliJson;
 } // namespace
 
 class TestCliShaper : public QObject {
@@ -32,7 +22,7 @@ class TestCliShaper : public QObject {
 private slots:
     void zvJsonMatchesSeedEquation1()
     {
-        const QJsonObject o = runJson({QStringLiteral("shaper"), QStringLiteral("--method"), QStringLiteral("zv"),
+        const QJsonObject o = runCliJson({QStringLiteral("shaper"), QStringLiteral("--method"), QStringLiteral("zv"),
                                        QStringLiteral("--mode"), QStringLiteral("10,0.1"), QStringLiteral("--rate"),
                                        QStringLiteral("100")});
         const QJsonArray impulses = o.value(QStringLiteral("impulses")).toArray();
@@ -53,7 +43,7 @@ private slots:
     }
     void threeModeZvdHas27Impulses()
     {
-        const QJsonObject o = runJson({QStringLiteral("shaper"), QStringLiteral("--method"), QStringLiteral("zvd"),
+        const QJsonObject o = runCliJson({QStringLiteral("shaper"), QStringLiteral("--method"), QStringLiteral("zvd"),
                                        QStringLiteral("--mode"), QStringLiteral("2.83,0.0935"), QStringLiteral("--mode"),
                                        QStringLiteral("6.82,0.215"), QStringLiteral("--mode"), QStringLiteral("17.1,0.0813")});
         const QJsonArray impulses = o.value(QStringLiteral("impulses")).toArray();
@@ -66,7 +56,7 @@ private slots:
     void sensitivityOfUndampedZv()
     {
         // V(r) = |cos(pi r / 2)| for the undamped ZV.
-        const QJsonObject o = runJson({QStringLiteral("sensitivity"), QStringLiteral("--method"), QStringLiteral("zv"),
+        const QJsonObject o = runCliJson({QStringLiteral("sensitivity"), QStringLiteral("--method"), QStringLiteral("zv"),
                                        QStringLiteral("--mode"), QStringLiteral("10,0"), QStringLiteral("--from"),
                                        QStringLiteral("0.5"), QStringLiteral("--to"), QStringLiteral("1.5"),
                                        QStringLiteral("--points"), QStringLiteral("5")});
@@ -81,12 +71,12 @@ private slots:
         const QStringList args{QStringLiteral("shaper"), QStringLiteral("--method"), QStringLiteral("ei"),
                                QStringLiteral("--vtol"), QStringLiteral("0.05"), QStringLiteral("--mode"),
                                QStringLiteral("10,0.05"), QStringLiteral("--rate"), QStringLiteral("500")};
-        const Result r = run(args);
+        const Result r = runCli(args);
         QCOMPARE(r.exitCode, 0);
         QVERIFY2(r.out.contains(QStringLiteral("rad/s")) && r.out.contains(QStringLiteral("time [s]"))
                      && r.out.contains(QStringLiteral("500 Hz")),
                  qPrintable(r.out));
-        const Result de = run(QStringList{QStringLiteral("--lang"), QStringLiteral("de")} + args);
+        const Result de = runCli(QStringList{QStringLiteral("--lang"), QStringLiteral("de")} + args);
         QVERIFY2(de.out.contains(QStringLiteral("Zeit [s]")) && de.out.contains(QStringLiteral("Abgetastet")), qPrintable(de.out));
     }
     void badValuesExitTwoNamingThem_data()
@@ -116,10 +106,8 @@ private slots:
     {
         QFETCH(QStringList, args);
         QFETCH(QString, named);
-        const Result r = run(args);
-        QCOMPARE(r.exitCode, 2);
-        QCOMPARE(r.err.trimmed().count(QLatin1Char('\n')), 0);
-        QVERIFY2(r.err.contains(named), qPrintable(r.err));
+        const QString problem = posicast::test::usageErrorProblem(runCli(args), named);
+        QVERIFY2(problem.isEmpty(), qPrintable(problem));
     }
 };
 

@@ -20,10 +20,7 @@ Result run(const QStringList& args)
 }
 QJsonObject runJson(const QStringList& args)
 {
-    const Result r = run(args + QStringList{QStringLiteral("--json")});
-    if (r.exitCode != 0)
-        qWarning("%s", qPrintable(r.err));
-    return QJsonDocument::fromJson(r.out.toUtf8()).object();
+    return posicast::test::runCliJson(QStringList{QStringLiteral("tune")} + args);
 }
 double number(const QJsonObject& o, const char* key) { return o.value(QLatin1String(key)).toDouble(); }
 } // namespace
@@ -103,10 +100,8 @@ private slots:
     {
         QFETCH(QStringList, args);
         QFETCH(QString, named);
-        const Result r = run(args);
-        QCOMPARE(r.exitCode, 2);
-        QCOMPARE(r.err.trimmed().count(QLatin1Char('\n')), 0);
-        QVERIFY2(r.err.contains(named), qPrintable(r.err));
+        const QString problem = posicast::test::usageErrorProblem(run(args), named);
+        QVERIFY2(problem.isEmpty(), qPrintable(problem));
     }
 };
 

@@ -12,18 +12,7 @@
 #include <cmath>
 
 using posicast::test::runCli;
-
-namespace {
-
-QJsonObject runJson(const QStringList& args)
-{
-    const posicast::test::CliResult r = runCli(args + QStringList{QStringLiteral("--json")});
-    if (r.exitCode != 0)
-        qWarning("%s", qPrintable(r.err));
-    return QJsonDocument::fromJson(r.out.toUtf8()).object();
-}
-
-} // namespace
+using posicast::test::runCliJson;
 
 class TestCliIdentify : public QObject {
     Q_OBJECT
@@ -33,10 +22,10 @@ private slots:
         // The model's modes are the linearised arm; the simulation adds encoder quantisation and noise, which
         // the identification sees (docs/identification.md: +0.19, +0.10, -0.05 % in wn). Tolerances: 1 % in
         // wn, 15 % in zeta; and the first-ranked shaper leaves under 5 % in the measured spectrum.
-        const QJsonObject model = runJson({QStringLiteral("modes"), QStringLiteral("--rig"), QStringLiteral("arm")});
+        const QJsonObject model = runCliJson({QStringLiteral("modes"), QStringLiteral("--rig"), QStringLiteral("arm")});
         const QJsonArray computed = model.value(QStringLiteral("computed")).toArray();
         QCOMPARE(computed.size(), 3);
-        const QJsonObject id = runJson({QStringLiteral("calibrate"), QStringLiteral("--rig"), QStringLiteral("arm")});
+        const QJsonObject id = runCliJson({QStringLiteral("calibrate"), QStringLiteral("--rig"), QStringLiteral("arm")});
         const QJsonArray modes = id.value(QStringLiteral("modes")).toArray();
         QCOMPARE(modes.size(), 3);
         for (int i = 0; i < 3; ++i) {
@@ -64,7 +53,7 @@ private slots:
                      .exitCode,
                  0);
         // A step experiment excites the first mode well: found within 1 % of the model's 12.709 rad/s.
-        const QJsonObject id = runJson({QStringLiteral("identify"), QStringLiteral("--csv"), csv, QStringLiteral("--input"),
+        const QJsonObject id = runCliJson({QStringLiteral("identify"), QStringLiteral("--csv"), csv, QStringLiteral("--input"),
                                         QStringLiteral("r"), QStringLiteral("--output"), QStringLiteral("acc"),
                                         QStringLiteral("--rate"), QStringLiteral("500")});
         const QJsonArray modes = id.value(QStringLiteral("modes")).toArray();
