@@ -8,6 +8,7 @@
 #include "core/storage/recorder.hpp"
 #include "core/storage/session_metrics.hpp"
 #include "core/storage/what_if.hpp"
+#include "tests/common/engine_run.hpp"
 #include "tests/storage/recording_fixture.hpp"
 
 #include <QJsonArray>
@@ -16,8 +17,6 @@
 #include <QTemporaryDir>
 #include <QTest>
 
-#include <chrono>
-#include <thread>
 
 using namespace posicast;
 using namespace posicast::storage;
@@ -42,14 +41,7 @@ std::int64_t recordUnshapedArmRun(const std::string& path)
     engine::Engine worker(std::make_unique<engine::Pipeline>(rig, e), options);
     Recorder recorder(path, describeRun(QStringLiteral("arm"), rig, e, false), worker.layout(), *worker.recorderFrames());
     recorder.start();
-    worker.start();
-    engine::Frame f;
-    while (worker.isRunning())
-        if (!worker.uiFrames().pop(f))
-            std::this_thread::sleep_for(std::chrono::microseconds(200));
-    worker.waitUntilFinished();
-    while (worker.uiFrames().pop(f)) {
-    }
+    posicast::test::runToTheEnd(worker);
     recorder.stop();
     return recorder.sessionId();
 }

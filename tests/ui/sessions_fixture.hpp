@@ -8,10 +8,10 @@
 #include "core/engine/pipeline.hpp"
 #include "core/storage/engine_recording.hpp"
 #include "core/storage/recorder.hpp"
+#include "tests/common/engine_run.hpp"
 
 #include <cmath>
 #include <numbers>
-#include <chrono>
 #include <thread>
 
 namespace posicast::ui::testing {
@@ -132,14 +132,7 @@ inline std::int64_t recordPendulum(const std::string& path, double durationS, bo
     engine::Engine worker(std::make_unique<engine::Pipeline>(rig, e), options);
     auto recorder = storage::startEngineRecording(path, QStringLiteral("pendulum"), rig, e, false, worker,
                                                   {shaperOn ? "zvd" : "unshaped"}, {}, storage::RunLength::UntilStopped);
-    worker.start();
-    engine::Frame f;
-    while (worker.isRunning())
-        if (!worker.uiFrames().pop(f))
-            std::this_thread::sleep_for(std::chrono::microseconds(200));
-    worker.waitUntilFinished();
-    while (worker.uiFrames().pop(f)) {
-    }
+    posicast::test::runToTheEnd(worker);
     storage::recordTiming(*recorder, worker.statistics());
     recorder->stop();
     return recorder->sessionId();
