@@ -8,6 +8,7 @@
 // hour of recording. POSICAST_BENCH_LAB_SECONDS shortens the session (e.g. 600 for a quick look).
 #include "core/storage/lab_library.hpp"
 #include "core/storage/lab_publisher.hpp"
+#include "bench/storage/synthetic_session.hpp"
 #include "core/storage/recorder.hpp"
 #include "tests/common/postgres_cluster.hpp"
 
@@ -35,34 +36,12 @@ struct Fixture {
 };
 Fixture* fixture = nullptr;
 
-engine::FrameLayout layout()
-{
-    engine::FrameLayout l;
-    l.sampleRateHz = 1000.0;
-    for (const char* name : {"r", "r_shaped", "u", "y", "acc", "acc_desired", "A", "B", "wn", "zeta", "T", "K1", "i"})
-        l.channels.push_back({name, "", name});
-    return l;
-}
-
 std::int64_t recordSession(const std::string& path, std::uint64_t frames)
 {
-    engine::SpscQueue<engine::Frame> queue(8192);
     SessionInfo info;
     info.rig = "bench";
     info.experimentJson = R"({"shaper":"ZVD"})";
-    Recorder recorder(path, info, layout(), queue);
-    recorder.start();
-    engine::Frame f;
-    f.channelCount = 13;
-    for (std::uint64_t t = 0; t < frames; ++t) {
-        f.tick = t;
-        for (std::size_t c = 0; c < 13; ++c)
-            f.values[c] = std::sin(0.001 * static_cast<double>(t) * static_cast<double>(c + 1));
-        while (!queue.push(f))
-            std::this_thread::yield();
-    }
-    recorder.stop();
-    return recorder.sessionId();
+    return bench::recordSyntheticSession(path, info, frames);
 }
 
 void BM_RecordLocally(benchmark::State& state)

@@ -6,6 +6,7 @@
 // BM_OpenAndOverviewOneHour: a 1-hour 1 kHz session (3.6 M frames, chunks of 200 samples as a real-time
 // recording at 200 ms batches writes them): open a SessionReader and compute the 1920-pixel overview of
 // every signal. Baseline BM_OverviewFromAllSamples: the same overview of one signal from decoding every sample.
+#include "bench/storage/synthetic_session.hpp"
 #include "core/storage/recorder.hpp"
 #include "core/storage/sample_codec.hpp"
 #include "core/storage/session_reader.hpp"
@@ -22,25 +23,6 @@ using namespace posicast;
 using namespace posicast::storage;
 
 namespace {
-engine::FrameLayout layout()
-{
-    engine::FrameLayout l;
-    l.sampleRateHz = 1000.0;
-    for (const char* name : {"r", "r_shaped", "u", "y", "acc", "acc_desired", "A", "B", "wn", "zeta", "T", "K1", "i"})
-        l.channels.push_back({name, "", name});
-    return l;
-}
-
-engine::Frame frame(std::uint64_t tick)
-{
-    engine::Frame f;
-    f.tick = tick;
-    f.channelCount = 13;
-    for (std::size_t c = 0; c < 13; ++c)
-        f.values[c] = std::sin(0.001 * static_cast<double>(tick) * static_cast<double>(c + 1));
-    return f;
-}
-
 SessionInfo info()
 {
     SessionInfo i;
@@ -50,13 +32,7 @@ SessionInfo info()
 
 void record(const std::string& path, std::uint64_t frames, RecorderOptions options)
 {
-    engine::SpscQueue<engine::Frame> queue(8192);
-    Recorder recorder(path, info(), layout(), queue, options);
-    recorder.start();
-    for (std::uint64_t t = 0; t < frames; ++t)
-        while (!queue.push(frame(t)))
-            std::this_thread::yield();
-    recorder.stop();
+    bench::recordSyntheticSession(path, info(), frames, options);
 }
 
 void BM_RecorderBatched(benchmark::State& state)
@@ -81,7 +57,7 @@ void BM_OneTransactionPerFrame(benchmark::State& state)
         const std::string path = dir.filePath("bench.posicast").toStdString();
         std::int64_t session = 0;
         {
-            Recorder r(path, info(), layout(), unused); // only to create the session and its signals
+            Recorder r(path, info(), bench::syntheticLayout(), unused); // only to create the session and its signals
             session = r.sessionId();
         }
         Database db(path);
@@ -93,7 +69,7 @@ void BM_OneTransactionPerFrame(benchmark::State& state)
         Statement samples(db, "INSERT INTO chunk_samples(signal, t0, samples) VALUES (?1, ?2, ?3)");
         std::string blob;
         for (std::uint64_t t = 0; t < frames; ++t) {
-            const engine::Frame f = frame(t);
+            const engine::Frame f = bench::syntheticFrame(t);
             Transaction tx(db);
             for (std::size_t s = 0; s < signalIds.size(); ++s) {
                 const double v = s < 13 ? f.values[s] : 0.0;
