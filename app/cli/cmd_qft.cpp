@@ -51,7 +51,13 @@ QString specName(const Design& d, int index)
     return index < 0 ? tr("all specs") : QString::fromLatin1(specKindName(d.specs[static_cast<std::size_t>(index)].kind));
 }
 
-Design designOption(QCommandLineParser& parser, const QCommandLineOption& option)
+// --design, the option every qft subcommand takes its design from.
+QCommandLineOption designOption()
+{
+    return QCommandLineOption(QStringLiteral("design"), tr("The design: a JSON file or builtin:pendulum."), tr("FILE"));
+}
+
+Design designFrom(QCommandLineParser& parser, const QCommandLineOption& option)
 {
     if (!parser.isSet(option))
         throw UsageError(tr("--design FILE|builtin:pendulum is required"));
@@ -62,12 +68,12 @@ int runBounds(const QStringList& args)
 {
     QCommandLineParser parser;
     const QCommandLineOption json(QStringLiteral("json"), tr("Print the result as JSON (every phase; null is an infinite end)."));
-    const QCommandLineOption design(QStringLiteral("design"), tr("The design: a JSON file or builtin:pendulum."), tr("FILE"));
+    const QCommandLineOption design = designOption();
     const QCommandLineOption every(QStringLiteral("every"), tr("Print every DEG degrees of phase (text output; default 10)."), tr("DEG"));
     parser.addOptions({json, design, every});
     if (!parseArguments(parser, args, tr("QFT bounds of a design: the allowed |L0| [dB] per design frequency and phase.")))
         return 0;
-    const Design d = designOption(parser, design);
+    const Design d = designFrom(parser, design);
     const double everyDeg = parser.isSet(every) ? parseNumber(QStringLiteral("--every"), parser.value(every)) : 10.0;
     if (!(everyDeg >= d.phaseStepDeg))
         throw UsageError(tr("--every must be at least the design's phase step (%1 deg)").arg(d.phaseStepDeg));
@@ -117,14 +123,14 @@ int runCheck(const QStringList& args)
 {
     QCommandLineParser parser;
     const QCommandLineOption json(QStringLiteral("json"), tr("Print the result as JSON."));
-    const QCommandLineOption design(QStringLiteral("design"), tr("The design: a JSON file or builtin:pendulum."), tr("FILE"));
+    const QCommandLineOption design = designOption();
     const QCommandLineOption dense(QStringLiteral("dense"), tr("Points per decade of the re-check between design frequencies (default 50)."), tr("N"));
     parser.addOptions({json, design, dense});
     if (!parseArguments(parser, args, tr("Check a QFT design over its plant family: per design frequency and spec the "
                                          "worst case against its limit, a dense re-check, and closed-loop stability. "
                                          "Exit status 1 when anything fails.")))
         return 0;
-    const Design d = designOption(parser, design);
+    const Design d = designFrom(parser, design);
     const int perDecade = parser.isSet(dense) ? parseInteger(QStringLiteral("--dense"), parser.value(dense)) : 50;
     if (perDecade < 1 || perDecade > 10000)
         throw UsageError(tr("--dense must be from 1 to 10000 points per decade, got %1").arg(perDecade));
@@ -235,7 +241,7 @@ int runPrefilter(const QStringList& args)
 {
     QCommandLineParser parser;
     const QCommandLineOption json(QStringLiteral("json"), tr("Print the result as JSON."));
-    const QCommandLineOption design(QStringLiteral("design"), tr("The design: a JSON file or builtin:pendulum."), tr("FILE"));
+    const QCommandLineOption design = designOption();
     const QCommandLineOption order(QStringLiteral("order"), tr("F's order (pole count, 0 to 8); default: the lowest of 0 to 4 that keeps the band."), tr("N"));
     const QCommandLineOption outFile(QStringLiteral("out"), tr("Write the design with the new F to FILE."), tr("FILE"));
     parser.addOptions({json, design, order, outFile});
@@ -243,7 +249,7 @@ int runPrefilter(const QStringList& args)
                                          "plant of the family over each tracking spec's range, with G as it is. "
                                          "Exit status 1 when no F of the order keeps the band.")))
         return 0;
-    Design d = designOption(parser, design);
+    Design d = designFrom(parser, design);
     PrefilterShapingOptions options;
     if (parser.isSet(order)) {
         options.order = parseInteger(QStringLiteral("--order"), parser.value(order));
@@ -290,7 +296,7 @@ int runShape(const QStringList& args)
 {
     QCommandLineParser parser;
     const QCommandLineOption json(QStringLiteral("json"), tr("Print the result as JSON."));
-    const QCommandLineOption design(QStringLiteral("design"), tr("The design: a JSON file or builtin:pendulum."), tr("FILE"));
+    const QCommandLineOption design = designOption();
     const QCommandLineOption structure(QStringLiteral("structure"), tr("G's structure: i, z, p, cz, cp with counts (integrators, real zeros and poles, complex zero and pole pairs), e.g. z1p2; default: that of the design's G."), tr("SPEC"));
     const QCommandLineOption fromCurrent(QStringLiteral("from-current"), tr("Start from the design's G (local refinement only) instead of from scratch."));
     const QCommandLineOption keepPrefilter(QStringLiteral("keep-prefilter"), tr("Keep the design's F instead of shaping a new one for the new G."));
@@ -301,7 +307,7 @@ int runShape(const QStringList& args)
                                          "frequency, keeps every plant stable and has the lowest high-frequency gain; "
                                          "then F for it. Exit status 1 when no feasible G was found.")))
         return 0;
-    Design d = designOption(parser, design);
+    Design d = designFrom(parser, design);
     LoopShapingOptions options;
     try {
         options.structure = parser.isSet(structure) ? ControllerStructure::parse(parser.value(structure).toStdString())
