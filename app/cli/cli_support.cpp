@@ -66,6 +66,15 @@ SplitArguments splitArguments(const QStringList& args, qsizetype first, const QS
     return split;
 }
 
+std::optional<QStringList> parseActionArguments(QCommandLineParser& parser, const QStringList& args, qsizetype first,
+                                                const QStringList& valueOptions, const QString& description)
+{
+    const SplitArguments split = splitArguments(args, first, valueOptions);
+    if (!parseArguments(parser, QStringList{args.value(0) + QLatin1Char(' ') + args.value(1)} + split.options, description))
+        return std::nullopt;
+    return split.positional;
+}
+
 QTextStream& out()
 {
     static QTextStream stream(stdout);

@@ -10,6 +10,8 @@
 #include <QJsonObject>
 #include <QTextStream>
 
+#include <optional>
+
 namespace posicast::cli {
 
 // Translates in the "posicast::cli" context, the one lupdate gives tr() calls in this namespace.
@@ -30,6 +32,12 @@ struct SplitArguments {
     QStringList positional;
 };
 SplitArguments splitArguments(const QStringList& args, qsizetype first, const QStringList& valueOptions);
+
+// "COMMAND ACTION ...": splits args from index first on (as splitArguments), parses the options with parser
+// (as parseArguments, --help naming "COMMAND ACTION") and returns the positional arguments; std::nullopt
+// when --help was given and the help has been printed.
+std::optional<QStringList> parseActionArguments(QCommandLineParser& parser, const QStringList& args, qsizetype first,
+                                                const QStringList& valueOptions, const QString& description);
 
 QTextStream& out();
 QTextStream& err();

@@ -365,16 +365,15 @@ std::optional<int> runLabSessions(QStringList& args)
                                    QStringLiteral("--search"), QStringLiteral("--rig"), QStringLiteral("--bench"),
                                    QStringLiteral("--tag"), QStringLiteral("--method"), QStringLiteral("--since"),
                                    QStringLiteral("--until")};
-    const SplitArguments split = splitArguments(args, 2, valueOptions);
-    const QStringList optionArgs = QStringList{args.value(0) + QLatin1Char(' ') + action} + split.options;
-    const QStringList& positional = split.positional;
-    if (!parseArguments(parser, optionArgs,
-                        tr("Sessions on the lab server.\n"
-                           "  sessions publish ID|--all [--server URL] [--db FILE] [--user NAME]\n"
-                           "  sessions list --server URL [--bench B] [--user U] [--rig R] [--tag T] [--method M] [--since DATE] [--until DATE]\n"
-                           "  sessions show ID --server URL\n"
-                           "  sessions export|whatif ID --server URL ... (as for local sessions)")))
+    const QString help = tr("Sessions on the lab server.\n"
+                            "  sessions publish ID|--all [--server URL] [--db FILE] [--user NAME]\n"
+                            "  sessions list --server URL [--bench B] [--user U] [--rig R] [--tag T] [--method M] [--since DATE] [--until DATE]\n"
+                            "  sessions show ID --server URL\n"
+                            "  sessions export|whatif ID --server URL ... (as for local sessions)");
+    const std::optional<QStringList> parsed = parseActionArguments(parser, args, 2, valueOptions, help);
+    if (!parsed)
         return 0;
+    const QStringList& positional = *parsed;
     if (positional.size() > 1 || (action == QLatin1String("list") && !positional.isEmpty()))
         throw UsageError(tr("unexpected argument '%1'").arg(positional.last()));
     if (action == QLatin1String("publish"))

@@ -291,17 +291,16 @@ int runSessions(const QStringList& given)
     const QStringList valueOptions{QStringLiteral("--db"), QStringLiteral("--search"), QStringLiteral("--format"),
                                    QStringLiteral("--out"), QStringLiteral("--shaper"), QStringLiteral("--modes"),
                                    QStringLiteral("--model")};
-    const SplitArguments split = splitArguments(args, actions.contains(action) ? 2 : 1, valueOptions);
-    const QStringList optionArgs = QStringList{args.value(0) + QLatin1Char(' ') + action} + split.options;
-    const QStringList& positional = split.positional;
-    if (!parseArguments(parser, optionArgs,
-                        tr("Lists, shows, exports, deletes, verifies and re-runs (what if) recorded sessions.\n"
-                           "  sessions list [--search TEXT]\n  sessions show ID\n"
-                           "  sessions export ID --format csv|mat --out FILE\n  sessions delete ID\n"
-                           "  sessions verify [ID]\n"
-                           "  sessions whatif ID --shaper METHOD [--adaptive|--no-adaptive] [--modes model|paper] [--record]\n"
-                           "  sessions publish ID|--all --server URL; list, show, export, whatif --server URL: the lab library")))
+    const QString help = tr("Lists, shows, exports, deletes, verifies and re-runs (what if) recorded sessions.\n"
+                            "  sessions list [--search TEXT]\n  sessions show ID\n"
+                            "  sessions export ID --format csv|mat --out FILE\n  sessions delete ID\n"
+                            "  sessions verify [ID]\n"
+                            "  sessions whatif ID --shaper METHOD [--adaptive|--no-adaptive] [--modes model|paper] [--record]\n"
+                            "  sessions publish ID|--all --server URL; list, show, export, whatif --server URL: the lab library");
+    const std::optional<QStringList> parsed = parseActionArguments(parser, args, actions.contains(action) ? 2 : 1, valueOptions, help);
+    if (!parsed)
         return 0;
+    const QStringList& positional = *parsed;
     if (!actions.contains(action))
         throw UsageError(action.isEmpty() ? tr("say what to do: list, show, export, delete, verify or whatif")
                                           : tr("unknown action '%1' (list, show, export, delete, verify or whatif)").arg(action));
