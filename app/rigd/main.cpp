@@ -13,6 +13,7 @@
 #include "core/rig/protocol/decoder.hpp"
 #include "core/rig/protocol/messages.hpp"
 #include "core/rig/realtime.hpp"
+#include "core/rig/stall.hpp"
 #include "posicast/version.hpp"
 
 #include <QCommandLineParser>
@@ -167,14 +168,8 @@ public:
                                [this](const FrameView& f) { handle(f); });
             }
             const auto after = Clock::now();
-            // rigd itself stalled (a loaded or paused machine; the loop wakes every 10 ms at least): the time
-            // it could not look at the line is not the host's silence.
-            const auto stall = after - m_lastLoop;
-            if (stall > std::chrono::milliseconds(50)) {
-                m_lastCommandRx = std::min(after, m_lastCommandRx + stall);
-                m_lastRx = std::min(after, m_lastRx + stall);
-            }
-            m_lastLoop = after;
+            // rigd itself stalled: the time it could not look at the line is not the host's silence.
+            rig::excuseOwnStall(after, m_lastLoop, {&m_lastCommandRx, &m_lastRx});
             // §6.3: while RUNNING only COMMANDs feed the watchdog; heartbeats never keep a stalled host alive.
             if (m_running && after - m_lastCommandRx > timeout()) {
                 // rigd's own stalls are not counted (above): its loop was watching the line all this time.

@@ -4,6 +4,7 @@
 #include "core/rig/protocol/latest.hpp"
 #include "core/rig/protocol/telemetry_sequence.hpp"
 #include "core/rig/realtime.hpp"
+#include "core/rig/stall.hpp"
 
 #include <QCoreApplication>
 #include <QSerialPort>
@@ -392,15 +393,9 @@ private:
 
     void onTimer()
     {
-        // This thread itself stalled (the timer fires every 10 ms): the time it could not read the line
-        // is not the rig's silence; judge the silence on the time it was looking.
+        // This thread itself stalled (the timer fires every 10 ms): not the rig's silence.
         const auto now = Clock::now();
-        const auto stall = now - m_lastTimer;
-        if (stall > std::chrono::milliseconds(50)) {
-            m_lastRx = std::min(now, m_lastRx + stall);
-            m_lastTelemetry = std::min(now, m_lastTelemetry + stall);
-        }
-        m_lastTimer = now;
+        excuseOwnStall(now, m_lastTimer, {&m_lastRx, &m_lastTelemetry});
         const bool open = m_port->isOpen();
         if (!open) {
             if (secondsSince(m_lastOpenAttempt) > 0.5)

@@ -3,6 +3,7 @@
 // whose exact percentiles are known in closed form, within the bins' 1/32 resolution. Pacer: a tick that
 // wakes late by more than a period skips the deadlines it missed and the next one is back on the grid.
 #include "core/rig/realtime.hpp"
+#include "core/rig/stall.hpp"
 #include "core/rig/timing_histogram.hpp"
 
 #include <QTest>
@@ -99,6 +100,22 @@ private slots:
         s.spinTailS = -1e-6;
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, posicast::rig::validate(s));
         QCOMPARE(posicast::rig::servingSettings(posicast::rig::RealTimeSettings{}).priority, 81);
+    }
+
+    // A watcher's own stall moves the last-heard times on by it, never past now; a short gap does not.
+    void aWatchersOwnStallIsNotThePeersSilence()
+    {
+        using std::chrono::milliseconds;
+        const std::chrono::steady_clock::time_point t0{};
+        std::chrono::steady_clock::time_point look = t0, recent = t0 + milliseconds(150), old = t0 - milliseconds(1000);
+        posicast::rig::excuseOwnStall(t0 + milliseconds(200), look, {&recent, &old});   // a 200 ms stall
+        QVERIFY(look == t0 + milliseconds(200));
+        QVERIFY(recent == t0 + milliseconds(200));   // 150 + 200 ms, held at now
+        QVERIFY(old == t0 - milliseconds(800));      // -1000 + 200 ms
+        posicast::rig::excuseOwnStall(t0 + milliseconds(230), look, {&recent, &old});   // 30 ms: no stall
+        QVERIFY(look == t0 + milliseconds(230));
+        QVERIFY(recent == t0 + milliseconds(200));
+        QVERIFY(old == t0 - milliseconds(800));
     }
 };
 
