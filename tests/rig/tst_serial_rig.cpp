@@ -24,7 +24,6 @@ namespace {
 
 using posicast::test::startRigd;
 using posicast::test::rigdSays;
-const auto stop = posicast::test::stopProcess;
 
 struct Csv {
     QStringList header;
@@ -72,6 +71,25 @@ CliRun runCli(const QStringList& args, int timeoutMs = 60000)
     return r;
 }
 
+// posicast-rigd serving the simulated arm on a pseudo-terminal in a temporary folder; stopped at the end.
+struct ServedArm {
+    QTemporaryDir dir;
+    QString link = dir.filePath(QStringLiteral("arm"));
+    QProcess rigd;
+    // rigd with these options besides --rig arm --link.
+    bool start(const QStringList& options)
+    {
+        return startRigd(rigd, QStringList{QStringLiteral("--rig"), QStringLiteral("arm"), QStringLiteral("--link"), link} + options);
+    }
+    // `posicast-cli run --rig serial:LINK` with these options.
+    CliRun run(const QStringList& options) const
+    {
+        return runCli(QStringList{QStringLiteral("run"), QStringLiteral("--rig"), QStringLiteral("serial:") + link} + options);
+    }
+    void stop() { posicast::test::stopProcess(rigd); }
+    ~ServedArm() { stop(); }
+};
+
 // docs/protocol.md §7: round to nearest binary32.
 bool withinFloat32(double received, double exact)
 {
@@ -85,18 +103,14 @@ class TestSerialRig : public QObject {
 private slots:
     void runOverAPtyMatchesTheSimulationInProcess()
     {
-        QTemporaryDir dir;
-        const QString link = dir.filePath(QStringLiteral("arm"));
-        const QString frames = dir.filePath(QStringLiteral("frames.csv"));
-        QProcess rigd;
+        ServedArm served;
+        const QString frames = served.dir.filePath(QStringLiteral("frames.csv"));
         // A generous timeout: on a loaded machine a process can stall for a few hundred ms; this test is
         // about the numbers, the fault tests below use short timeouts.
-        QVERIFY(startRigd(rigd, {QStringLiteral("--rig"), QStringLiteral("arm"), QStringLiteral("--link"), link,
-                                 QStringLiteral("--seed"), QStringLiteral("1"), QStringLiteral("--timeout"), QStringLiteral("3")}));
-        const CliRun run = runCli({QStringLiteral("run"), QStringLiteral("--rig"), QStringLiteral("serial:") + link,
-                                   QStringLiteral("--duration"), QStringLiteral("3"), QStringLiteral("--frames"), frames,
-                                   QStringLiteral("--json")});
-        stop(rigd);
+        QVERIFY(served.start({QStringLiteral("--seed"), QStringLiteral("1"), QStringLiteral("--timeout"), QStringLiteral("3")}));
+        const CliRun run = served.run({QStringLiteral("--duration"), QStringLiteral("3"), QStringLiteral("--frames"), frames,
+                                       QStringLiteral("--json")});
+        served.stop();
         QVERIFY2(run.exitCode == 0, run.stderrText.constData());
         const QJsonObject serial = run.json.value(QStringLiteral("serial")).toObject();
         QCOMPARE(serial.value(QStringLiteral("rateHz")).toDouble(), 500.0);
@@ -162,16 +176,12 @@ private slots:
 
     void garbageAndDroppedFramesAreCountedAndTheRunCompletes()
     {
-        QTemporaryDir dir;
-        const QString link = dir.filePath(QStringLiteral("arm"));
-        QProcess rigd;
-        QVERIFY(startRigd(rigd, {QStringLiteral("--rig"), QStringLiteral("arm"), QStringLiteral("--link"), link,
-                                 QStringLiteral("--garbage"), QStringLiteral("0.05"), QStringLiteral("--drop"),
-                                 QStringLiteral("0.05"), QStringLiteral("--seed"), QStringLiteral("7"),
-                                 QStringLiteral("--timeout"), QStringLiteral("3")}));
-        const CliRun run = runCli({QStringLiteral("run"), QStringLiteral("--rig"), QStringLiteral("serial:") + link,
-                                   QStringLiteral("--duration"), QStringLiteral("3"), QStringLiteral("--json")});
-        stop(rigd);
+        ServedArm served;
+        QVERIFY(served.start({QStringLiteral("--garbage"), QStringLiteral("0.05"), QStringLiteral("--drop"),
+                              QStringLiteral("0.05"), QStringLiteral("--seed"), QStringLiteral("7"),
+                              QStringLiteral("--timeout"), QStringLiteral("3")}));
+        const CliRun run = served.run({QStringLiteral("--duration"), QStringLiteral("3"), QStringLiteral("--json")});
+        served.stop();
         QVERIFY2(run.exitCode == 0, run.stderrText.constData());
         const QJsonObject serial = run.json.value(QStringLiteral("serial")).toObject();
         const int received = serial.value(QStringLiteral("telemetryReceived")).toInt();
@@ -201,13 +211,10 @@ private slots:
         // each measurement says it is 5 exchanges old (the pipeline pairs it with the input of its own tick
         // by that, tst_engine_adaptive_pipeline), and after the host has seen the lag in its first 32
         // answers an exchange waits for the answer due this tick instead of timing out on every one.
-        QTemporaryDir dir;
-        const QString link = dir.filePath(QStringLiteral("arm"));
-        QProcess rigd;
-        QVERIFY(startRigd(rigd, {QStringLiteral("--rig"), QStringLiteral("arm"), QStringLiteral("--link"), link,
-                                 QStringLiteral("--timeout"), QStringLiteral("3"), QStringLiteral("--delay-ticks"), QStringLiteral("5")}));
+        ServedArm served;
+        QVERIFY(served.start({QStringLiteral("--timeout"), QStringLiteral("3"), QStringLiteral("--delay-ticks"), QStringLiteral("5")}));
         posicast::rig::SerialRigOptions o;
-        o.portName = link;
+        o.portName = served.link;
         posicast::rig::SerialRig serial(o);
         serial.reset(1);
         posicast::rig::Measurement m;
@@ -221,7 +228,7 @@ private slots:
         }
         const posicast::rig::SerialLinkStatistics l = serial.statistics();
         serial.trip("test over");
-        stop(rigd);
+        served.stop();
         qInfo("of the last 900 answers %d were 5 exchanges old; %llu exchanges late", fiveOld,
               static_cast<unsigned long long>(l.late));
         QCOMPARE(younger, 0);                // never paired with a command it cannot have answered yet
@@ -231,31 +238,28 @@ private slots:
 
     void killingTheRigGivesAFaultWithinTheTimeoutAndKeepsTheFrames()
     {
-        QTemporaryDir dir;
-        const QString link = dir.filePath(QStringLiteral("arm"));
-        const QString frames = dir.filePath(QStringLiteral("frames.csv"));
-        QProcess rigd;
-        QVERIFY(startRigd(rigd, {QStringLiteral("--rig"), QStringLiteral("arm"), QStringLiteral("--link"), link,
-                                 QStringLiteral("--timeout"), QStringLiteral("3")}));
+        ServedArm served;
+        const QString frames = served.dir.filePath(QStringLiteral("frames.csv"));
+        QVERIFY(served.start({QStringLiteral("--timeout"), QStringLiteral("3")}));
         QProcess cli;
         cli.start(QStringLiteral(POSICAST_CLI_PATH),
-                  {QStringLiteral("run"), QStringLiteral("--rig"), QStringLiteral("serial:") + link, QStringLiteral("--duration"),
+                  {QStringLiteral("run"), QStringLiteral("--rig"), QStringLiteral("serial:") + served.link, QStringLiteral("--duration"),
                    QStringLiteral("3"), QStringLiteral("--timeout"), QStringLiteral("0.5"), QStringLiteral("--frames"), frames,
                    QStringLiteral("--json")});
         QVERIFY(cli.waitForStarted());
         // Killed once the run is under way (rigd says "running" at the first COMMAND), however long the
         // CLI's start-up and connect took on a loaded machine, then 0.5 s into the run.
         QByteArray rigdLog;
-        QVERIFY2(rigdSays(rigd, rigdLog, {"running"}, 0, 20000), rigdLog.constData());
+        QVERIFY2(rigdSays(served.rigd, rigdLog, {"running"}, 0, 20000), rigdLog.constData());
         QTest::qWait(500);
-        rigd.kill();                                   // SIGKILL: no goodbye on the line
-        rigd.waitForFinished();
+        served.rigd.kill();                                   // SIGKILL: no goodbye on the line
+        served.rigd.waitForFinished();
         QVERIFY(cli.waitForFinished(30000));
         QCOMPARE(cli.exitCode(), 1);                   // a faulted run
         const QJsonObject json = QJsonDocument::fromJson(cli.readAllStandardOutput()).object();
         const QString fault = json.value(QStringLiteral("fault")).toString();
         qInfo("fault: %s", qPrintable(fault));
-        QVERIFY(fault.contains(link));
+        QVERIFY(fault.contains(served.link));
         const QJsonObject serial = json.value(QStringLiteral("serial")).toObject();
         const double silence = serial.value(QStringLiteral("silenceAtFaultS")).toDouble();
         // The timeout, plus the I/O thread's timer being late on a loaded machine.
@@ -285,16 +289,12 @@ private slots:
 
     void aPauseLongerThanTheTimeoutFaultsAndTheRigComesBack()
     {
-        QTemporaryDir dir;
-        const QString link = dir.filePath(QStringLiteral("arm"));
-        QProcess rigd;
-        QVERIFY(startRigd(rigd, {QStringLiteral("--rig"), QStringLiteral("arm"), QStringLiteral("--link"), link,
-                                 QStringLiteral("--pause-at"), QStringLiteral("0.5"), QStringLiteral("--pause-for"),
-                                 QStringLiteral("0.8")}));
-        const CliRun run = runCli({QStringLiteral("run"), QStringLiteral("--rig"), QStringLiteral("serial:") + link,
-                                   QStringLiteral("--duration"), QStringLiteral("2.5"), QStringLiteral("--timeout"),
-                                   QStringLiteral("0.3"), QStringLiteral("--json")});
-        stop(rigd);
+        ServedArm served;
+        QVERIFY(served.start({QStringLiteral("--pause-at"), QStringLiteral("0.5"), QStringLiteral("--pause-for"),
+                              QStringLiteral("0.8")}));
+        const CliRun run = served.run({QStringLiteral("--duration"), QStringLiteral("2.5"), QStringLiteral("--timeout"),
+                                       QStringLiteral("0.3"), QStringLiteral("--json")});
+        served.stop();
         QCOMPARE(run.exitCode, 1);
         const QJsonObject serial = run.json.value(QStringLiteral("serial")).toObject();
         QVERIFY(run.json.value(QStringLiteral("fault")).toString().contains(QStringLiteral("silent")));
@@ -308,17 +308,13 @@ private slots:
     // sending heartbeats but no telemetry: a fault within the timeout, exit status 1, metrics marked.
     void telemetryDroppedEntirelyIsAFaultWithinTheTimeout()
     {
-        QTemporaryDir dir;
-        const QString link = dir.filePath(QStringLiteral("arm"));
-        QProcess rigd;
-        QVERIFY(startRigd(rigd, {QStringLiteral("--rig"), QStringLiteral("arm"), QStringLiteral("--link"), link,
-                                 QStringLiteral("--drop"), QStringLiteral("1")}));
-        const CliRun run = runCli({QStringLiteral("run"), QStringLiteral("--rig"), QStringLiteral("serial:") + link,
-                                   QStringLiteral("--duration"), QStringLiteral("5"), QStringLiteral("--timeout"),
-                                   QStringLiteral("0.3"), QStringLiteral("--json")});
-        rigd.waitForReadyRead(500);
-        const QByteArray rigdLog = rigd.readAllStandardOutput();
-        stop(rigd);
+        ServedArm served;
+        QVERIFY(served.start({QStringLiteral("--drop"), QStringLiteral("1")}));
+        const CliRun run = served.run({QStringLiteral("--duration"), QStringLiteral("5"), QStringLiteral("--timeout"),
+                                       QStringLiteral("0.3"), QStringLiteral("--json")});
+        served.rigd.waitForReadyRead(500);
+        const QByteArray rigdLog = served.rigd.readAllStandardOutput();
+        served.stop();
         QCOMPARE(run.exitCode, 1);
         QVERIFY2(run.json.value(QStringLiteral("fault")).toString().contains(QStringLiteral("no telemetry")),
                  run.stderrText.constData());
@@ -339,25 +335,21 @@ private slots:
     // at most that many rows of each run may differ.
     void twoSerialRunsInARowGiveTheSameFrames()
     {
-        QTemporaryDir dir;
-        const QString link = dir.filePath(QStringLiteral("arm"));
-        QProcess rigd;
-        QVERIFY(startRigd(rigd, {QStringLiteral("--rig"), QStringLiteral("arm"), QStringLiteral("--link"), link,
-                                 QStringLiteral("--timeout"), QStringLiteral("3")}));
+        ServedArm served;
+        QVERIFY(served.start({QStringLiteral("--timeout"), QStringLiteral("3")}));
         std::vector<Csv> csv;
         int late = 0;
         for (int k = 0; k < 2; ++k) {
-            const QString frames = dir.filePath(QStringLiteral("frames%1.csv").arg(k));
+            const QString frames = served.dir.filePath(QStringLiteral("frames%1.csv").arg(k));
             // Fixed shaper, no adaptation: the commands do not depend on the measurements.
-            const CliRun run = runCli({QStringLiteral("run"), QStringLiteral("--rig"), QStringLiteral("serial:") + link,
-                                       QStringLiteral("--duration"), QStringLiteral("2"), QStringLiteral("--shaper"),
-                                       QStringLiteral("zv"), QStringLiteral("--no-adaptive"), QStringLiteral("--frames"),
-                                       frames, QStringLiteral("--json")});
+            const CliRun run = served.run({QStringLiteral("--duration"), QStringLiteral("2"), QStringLiteral("--shaper"),
+                                           QStringLiteral("zv"), QStringLiteral("--no-adaptive"), QStringLiteral("--frames"),
+                                           frames, QStringLiteral("--json")});
             QVERIFY2(run.exitCode == 0, run.stderrText.constData());
             late += run.json.value(QStringLiteral("serial")).toObject().value(QStringLiteral("late")).toInt();
             csv.push_back(readCsv(frames));
         }
-        stop(rigd);
+        served.stop();
         QCOMPARE(csv[0].rows.size(), std::size_t{1000});
         QCOMPARE(csv[1].rows.size(), csv[0].rows.size());
         const int y = csv[0].column("y");
@@ -374,19 +366,15 @@ private slots:
     // However a run ends, the rig gets STOP, acknowledges it and applies its safe value (rigd says so).
     void aRunThatEndsLeavesTheRigStoppedAndSafe()
     {
-        QTemporaryDir dir;
-        const QString link = dir.filePath(QStringLiteral("arm"));
-        QProcess rigd;
-        QVERIFY(startRigd(rigd, {QStringLiteral("--rig"), QStringLiteral("arm"), QStringLiteral("--link"), link,
-                                 QStringLiteral("--timeout"), QStringLiteral("3")}));
-        const CliRun run = runCli({QStringLiteral("run"), QStringLiteral("--rig"), QStringLiteral("serial:") + link,
-                                   QStringLiteral("--duration"), QStringLiteral("1"), QStringLiteral("--json")});
+        ServedArm served;
+        QVERIFY(served.start({QStringLiteral("--timeout"), QStringLiteral("3")}));
+        const CliRun run = served.run({QStringLiteral("--duration"), QStringLiteral("1"), QStringLiteral("--json")});
         QByteArray log;
         for (int i = 0; i < 20 && !log.contains("safe value applied"); ++i) {
-            rigd.waitForReadyRead(50);
-            log += rigd.readAllStandardOutput();
+            served.rigd.waitForReadyRead(50);
+            log += served.rigd.readAllStandardOutput();
         }
-        stop(rigd);
+        served.stop();
         QVERIFY2(run.exitCode == 0, run.stderrText.constData());
         QVERIFY(run.json.value(QStringLiteral("serial")).toObject().value(QStringLiteral("stopAcknowledged")).toBool());
         QVERIFY(log.contains("running"));
