@@ -134,35 +134,35 @@ private slots:
         QVERIFY2(zoomed.contains(QStringLiteral("2.048-3.072 s")), qPrintable(zoomed));
     }
 
-    void aLibraryWithoutATableIsRefusedUnchanged()
+    // A damaged schema: reading, opening the store and starting a recording are all refused, naming the
+    // damage, and leave the file and its folder as they were (no -wal or -shm left beside it).
+    void aDamagedSchemaIsRefusedUnchanged_data()
     {
-        QTemporaryDir dir;
-        const QString path = dir.filePath(QStringLiteral("lib.posicast"));
-        const std::int64_t id = record(path.toStdString(), 100);
-        fx::sqlOnFile(path, "DROP TABLE event");
-        const QByteArray before = sha256(path);
-        const QStringList files = filesIn(dir);
-        const QString read = errorOf([&] { SessionReader(path.toStdString(), id); });
-        QVERIFY2(read.contains(QStringLiteral("no table 'event'")), qPrintable(read));
-        engine::SpscQueue<engine::Frame> queue(16);
-        const QString write = errorOf([&] { Recorder(path.toStdString(), SessionInfo{}, fx::layout(), queue); });
-        QVERIFY2(write.contains(QStringLiteral("no table 'event'")), qPrintable(write));
-        QCOMPARE(sha256(path), before);
-        QCOMPARE(filesIn(dir), files); // no -wal or -shm left beside it
+        QTest::addColumn<QString>("damage");
+        QTest::addColumn<QString>("readError");
+        QTest::addColumn<QString>("writeError");
+        QTest::newRow("no event table") << "DROP TABLE event" << "no table 'event'" << "no table 'event'";
+        QTest::newRow("newer schema") << "PRAGMA journal_mode=WAL; PRAGMA user_version=99" << "newer Posicast (schema 99"
+                                      << "schema 99";
     }
-
-    void aNewerSchemaIsRefusedUnchanged()
+    void aDamagedSchemaIsRefusedUnchanged()
     {
+        QFETCH(QString, damage);
+        QFETCH(QString, readError);
+        QFETCH(QString, writeError);
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("lib.posicast"));
         const std::int64_t id = record(path.toStdString(), 100);
-        fx::sqlOnFile(path, "PRAGMA journal_mode=WAL; PRAGMA user_version=99");
+        fx::sqlOnFile(path, damage.toUtf8().constData());
         const QByteArray before = sha256(path);
         const QStringList files = filesIn(dir);
         const QString read = errorOf([&] { SessionReader(path.toStdString(), id); });
-        QVERIFY2(read.contains(QStringLiteral("newer Posicast (schema 99")), qPrintable(read));
-        const QString write = errorOf([&] { SessionStore store(path.toStdString()); });
-        QVERIFY2(write.contains(QStringLiteral("schema 99")), qPrintable(write));
+        QVERIFY2(read.contains(readError), qPrintable(read));
+        const QString store = errorOf([&] { SessionStore(path.toStdString()); });
+        QVERIFY2(store.contains(writeError), qPrintable(store));
+        engine::SpscQueue<engine::Frame> queue(16);
+        const QString recording = errorOf([&] { Recorder(path.toStdString(), SessionInfo{}, fx::layout(), queue); });
+        QVERIFY2(recording.contains(writeError), qPrintable(recording));
         QCOMPARE(sha256(path), before);
         QCOMPARE(filesIn(dir), files);
     }
