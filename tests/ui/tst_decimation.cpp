@@ -148,6 +148,10 @@ private slots:
         QCOMPARE(h.nearestIndex(0), 0L);
         QCOMPARE(h.nearestIndex(5), 2L);
         QCOMPARE(h.nearestIndex(100), 4L);
+        // Stored ticks 3..7 at positions 0..4, wrapped across the two runs.
+        QCOMPARE(h.firstIndexFrom(0), std::size_t{0});
+        QCOMPARE(h.firstIndexFrom(6), std::size_t{3});
+        QCOMPARE(h.firstIndexFrom(8), std::size_t{5});
         // Decimating the two runs one after the other equals decimating the unwrapped data.
         std::vector<std::uint64_t> flatTicks;
         std::vector<double> flatValues;

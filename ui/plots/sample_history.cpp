@@ -60,12 +60,10 @@ SampleHistory::Runs<double> SampleHistory::channel(std::size_t index) const
     return runsOf(m_values.data() + index * m_capacity);
 }
 
-long SampleHistory::nearestIndex(std::uint64_t tick) const
+std::size_t SampleHistory::firstIndexFrom(std::uint64_t tick) const
 {
-    if (m_size == 0)
-        return -1;
     const Runs<std::uint64_t> t = ticks();
-    // Binary search over the logical (oldest-first) order of the two runs.
+    // Binary search over the logical (oldest-first) order of the two runs (ticks ascend).
     std::size_t lo = 0;
     std::size_t hi = t.size();
     while (lo < hi) {
@@ -75,6 +73,15 @@ long SampleHistory::nearestIndex(std::uint64_t tick) const
         else
             hi = mid;
     }
+    return lo;
+}
+
+long SampleHistory::nearestIndex(std::uint64_t tick) const
+{
+    if (m_size == 0)
+        return -1;
+    const Runs<std::uint64_t> t = ticks();
+    const std::size_t lo = firstIndexFrom(tick);
     if (lo == t.size())
         return static_cast<long>(lo - 1);
     if (lo > 0 && tick - t[lo - 1] < t[lo] - tick)

@@ -41,6 +41,8 @@ public:
     Runs<std::uint32_t> flags() const;                // Frame::flags of each stored frame
     Runs<double> channel(std::size_t index) const;   // index < channelCount()
 
+    // Position (0 = oldest) of the first stored sample at or after tick; size() when there is none.
+    std::size_t firstIndexFrom(std::uint64_t tick) const;
     // Position (0 = oldest) of the stored sample nearest to tick, or -1 when empty.
     long nearestIndex(std::uint64_t tick) const;
 

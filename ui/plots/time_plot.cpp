@@ -123,17 +123,8 @@ void TimePlot::drawShading(QPainter& painter, const QRect& area, std::uint64_t b
     auto xOf = [&](std::uint64_t t) { return area.left() + static_cast<double>(t - begin) * xScale; };
     std::optional<std::uint64_t> runStart;
     std::uint64_t previous = begin;
-    // From the first frame in view (ticks ascend), not through the whole history.
-    std::size_t lo = 0;
-    std::size_t hi = ticks.size();
-    while (lo < hi) {
-        const std::size_t mid = lo + (hi - lo) / 2;
-        if (ticks[mid] < begin)
-            lo = mid + 1;
-        else
-            hi = mid;
-    }
-    for (std::size_t i = lo; i < ticks.size(); ++i) {
+    // From the first frame in view, not through the whole history.
+    for (std::size_t i = m_history->firstIndexFrom(begin); i < ticks.size(); ++i) {
         const std::uint64_t t = ticks[i];
         if (t >= end)
             break;
