@@ -2,6 +2,7 @@
 
 #include "ui/plots/plot_timeline.hpp"
 #include "ui/plots/sample_history.hpp"
+#include "ui/workbench/locale_number.hpp"
 
 #include <QContextMenuEvent>
 #include <QKeyEvent>
@@ -259,7 +260,7 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
         painter.setPen(QPen(gridColor, 0));
         painter.drawLine(area.left(), y, area.right(), y);
         painter.setPen(textColor);
-        const QString label = QString::number(std::abs(v) < yStep * 1e-6 ? 0.0 : v, 'f', yDecimals);
+        const QString label = localeNumber(std::abs(v) < yStep * 1e-6 ? 0.0 : v, 'f', yDecimals);
         // Labels at the frame's edges sit inside it, clear of the title and of the time axis' unit.
         const int labelTop = std::clamp(y - fm.height() / 2, area.top(), area.bottom() + 1 - fm.height());
         drawText(painter, QRect(rect.left(), labelTop, area.left() - rect.left() - 4, fm.height()),
@@ -277,7 +278,7 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
         painter.setPen(QPen(gridColor, 0));
         painter.drawLine(x, area.top(), x, area.bottom());
         painter.setPen(textColor);
-        const QString label = QString::number(std::abs(t) < tStep * 1e-6 ? 0.0 : t, 'f', tDecimals);
+        const QString label = localeNumber(std::abs(t) < tStep * 1e-6 ? 0.0 : t, 'f', tDecimals);
         if (x - textWidth(font(), label) / 2 < unitRight + 4)
             continue;   // would run into "t [s]"
         drawText(painter, QRect(x - 40, area.bottom() + 2, 80, fm.height()), Qt::AlignHCenter | Qt::AlignTop, label);
@@ -534,7 +535,7 @@ QString TimePlot::readoutText() const
         if (std::abs(v) < 0.5 * std::pow(10.0, -m_readoutDecimals))
             v = 0.0;   // no "-0.00"
 
-        lines << tr("%1 = %2").arg(s.name, std::isfinite(v) ? QString::number(v, 'f', m_readoutDecimals) : tr("n/a"));
+        lines << tr("%1 = %2").arg(s.name, std::isfinite(v) ? localeNumber(v, 'f', m_readoutDecimals) : tr("n/a"));
     }
     return lines.join(QLatin1Char('\n'));
 }

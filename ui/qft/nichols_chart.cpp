@@ -1,5 +1,7 @@
 #include "ui/qft/nichols_chart.hpp"
 
+#include "ui/workbench/locale_number.hpp"
+
 #include <QContextMenuEvent>
 #include <QMouseEvent>
 #include <QPainter>
@@ -18,7 +20,7 @@ namespace {
 // Bounds repeat every 360 deg: a phase shown in the chart's window -360..0
 double wrapped(double phaseDeg) { return phaseDeg - 360.0 * std::floor(phaseDeg / 360.0) - 360.0; }
 constexpr double kLegendWidth = 118.0;
-QString markerText(double omegaRadPerSec) { return QString::number(omegaRadPerSec, 'g', 3); }
+QString markerText(double omegaRadPerSec) { return localeNumber(omegaRadPerSec, 'g', 3); }
 constexpr double kMargin = 46.0;
 const double kMValuesDb[] = {-12.0, -6.0, -3.0, -1.0, 0.25, 1.0, 3.0, 6.0};
 } // namespace
@@ -172,11 +174,11 @@ void NicholsChart::drawGrid(QPainter& p) const
     p.drawRect(r);
     const QFontMetrics fm(font());
     for (int ph = -360; ph <= 0; ph += 45) {
-        const QString t = QString::number(ph);
+        const QString t = localeNumber(ph);
         p.drawText(QPointF(toPixel(ph, m_lowDb).x() - fm.horizontalAdvance(t) / 2.0, r.bottom() + fm.height()), t);
     }
     for (double g = std::ceil(m_lowDb / step) * step; g <= m_highDb; g += step) {
-        const QString t = QString::number(g);
+        const QString t = localeNumber(g);
         p.drawText(QPointF(r.left() - fm.horizontalAdvance(t) - 4, toPixel(-360, g).y() + fm.ascent() / 2.0), t);
     }
     p.drawText(QRectF(r.left(), r.bottom() + fm.height() + 2, r.width(), fm.height() + 4), Qt::AlignHCenter,
@@ -362,7 +364,7 @@ void NicholsChart::drawLegend(QPainter& p) const
         if (frequencyVisible(i))
             p.drawLine(QPointF(box.left(), box.center().y()), QPointF(box.left() + 18, box.center().y()));
         p.setPen(frequencyVisible(i) ? Qt::black : Qt::gray);
-        QString label = QString::number(m_bounds[i].omegaRadPerSec);
+        QString label = localeNumber(m_bounds[i].omegaRadPerSec);
         if (m_bounds[i].combined.shape == BoundShape::Empty)
             label += QLatin1Char(' ') + tr("(none)");
         p.drawText(QPointF(box.left() + 24, box.bottom() - 3), label);

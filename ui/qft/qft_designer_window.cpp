@@ -423,6 +423,7 @@ void QftDesignerWindow::buildUi()
     m_margins->horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
     auto makeChart = [](QChart*& chart) {
         chart = new QChart;
+        chart->setLocalizeNumbers(true);   // axis labels in the locale, as the tables
         chart->legend()->setAlignment(Qt::AlignBottom);
         auto* view = new QChartView(chart);
         view->setRenderHint(QPainter::Antialiasing);

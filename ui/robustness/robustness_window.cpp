@@ -2,6 +2,7 @@
 
 #include "core/control/impulse_shapers.hpp"
 #include "core/engine/modal.hpp"
+#include "ui/workbench/locale_number.hpp"
 
 #include <QAreaSeries>
 #include <QChart>
@@ -117,7 +118,7 @@ void VibrationMap::paintEvent(QPaintEvent*)
         p.drawText(QRectF(at.x() - 30, plot.bottom() + 2, 60, 16), Qt::AlignCenter, QStringLiteral("%1 %").arg(100 * error));
         const double zeta = i * kMaxDamping / 4;
         const QPointF y = toPixel(-kMaxError, zeta);
-        p.drawText(QRectF(0, y.y() - 8, plot.left() - 4, 16), Qt::AlignRight | Qt::AlignVCenter, QString::number(zeta, 'f', 3));
+        p.drawText(QRectF(0, y.y() - 8, plot.left() - 4, 16), Qt::AlignRight | Qt::AlignVCenter, localeNumber(zeta, 'f', 3));
     }
     p.drawText(QRectF(plot.left(), plot.bottom() + 18, plot.width(), 18), Qt::AlignCenter,
                tr("frequency error \u03c9/\u03c9n \u2212 1; black: V = V_tol (%1 %); dashed: the family's spread").arg(100 * m_tolerance));
@@ -146,6 +147,8 @@ RobustnessWindow::RobustnessWindow(QWidget* parent)
 {
     setWindowTitle(tr("Robustness"));
     setObjectName(QStringLiteral("robustnessWindow"));
+    m_sensitivity->setLocalizeNumbers(true);   // axis labels in the locale (decimal comma in German)
+    m_histogram->setLocalizeNumbers(true);
     m_rig->addItems(engine::builtinRigs());
     m_rig->setCurrentText(QStringLiteral("pendulum"));
     m_rig->setToolTip(tr("A rig whose file declares uncertain parameters"));

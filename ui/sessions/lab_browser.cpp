@@ -3,6 +3,7 @@
 #include "ui/sessions/session_export.hpp"
 #include "ui/sessions/compare_window.hpp"
 #include "ui/sessions/replay_window.hpp"
+#include "ui/workbench/locale_number.hpp"
 
 #include <QFileDialog>
 #include <QGridLayout>
@@ -200,8 +201,8 @@ void LabBrowser::reload()
         const QString cells[kColumnCount] = {QString::fromStdString(s.name), QString::fromStdString(s.startedUtc).left(19),
                                              QString::fromStdString(l.bench), QString::fromStdString(l.user),
                                              QString::fromStdString(s.rig), QString::fromStdString(l.method),
-                                             QString::number(s.durationS(), 'f', 1), status, joined(s.tags),
-                                             std::isfinite(rms) ? QString::number(rms, 'g', 4) : QStringLiteral("-")};
+                                             localeNumber(s.durationS(), 'f', 1), status, joined(s.tags),
+                                             std::isfinite(rms) ? localeNumber(rms, 'g', 4) : QStringLiteral("-")};
         for (int c = 0; c < kColumnCount; ++c) {
             auto* item = new QTableWidgetItem(cells[c]);
             item->setData(Qt::UserRole, static_cast<qint64>(s.id));

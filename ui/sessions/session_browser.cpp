@@ -2,6 +2,7 @@
 
 #include "ui/sessions/compare_window.hpp"
 #include "ui/sessions/replay_window.hpp"
+#include "ui/workbench/locale_number.hpp"
 
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -136,7 +137,7 @@ void SessionBrowser::reload()
     for (int row = 0; row < static_cast<int>(sessions.size()); ++row) {
         const storage::SessionSummary& s = sessions[static_cast<std::size_t>(row)];
         const QString cells[kColumnCount] = {QString::fromStdString(s.name), QString::fromStdString(s.startedUtc).left(19),
-                                             QString::fromStdString(s.rig), QString::number(s.durationS(), 'f', 1),
+                                             QString::fromStdString(s.rig), localeNumber(s.durationS(), 'f', 1),
                                              statusText(s), joinTags(s.tags)};
         for (int c = 0; c < kColumnCount; ++c) {
             auto* item = new QTableWidgetItem(cells[c]);
