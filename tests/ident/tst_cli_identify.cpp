@@ -50,13 +50,13 @@ private slots:
     {
         QTemporaryDir dir;
         const QString db = dir.filePath(QStringLiteral("sessions.sqlite"));
-        const QJsonObject calibrated = runJson({QStringLiteral("calibrate"), QStringLiteral("--rig"), QStringLiteral("pendulum"),
+        const QJsonObject calibrated = runCliJson({QStringLiteral("calibrate"), QStringLiteral("--rig"), QStringLiteral("pendulum"),
                                                 QStringLiteral("--to"), QStringLiteral("5"), QStringLiteral("--duration"),
                                                 QStringLiteral("60"), QStringLiteral("--record"), QStringLiteral("--db"), db});
         const QJsonArray modes = calibrated.value(QStringLiteral("modes")).toArray();
         QVERIFY(!modes.isEmpty());
         // The session holds the run's every sample: the same records, the same modes to the last digit.
-        const QJsonObject again = runJson({QStringLiteral("identify"), QStringLiteral("--session"), QStringLiteral("1"),
+        const QJsonObject again = runCliJson({QStringLiteral("identify"), QStringLiteral("--session"), QStringLiteral("1"),
                                            QStringLiteral("--db"), db, QStringLiteral("--from"), QStringLiteral("0.2"),
                                            QStringLiteral("--to"), QStringLiteral("5")});
         const QJsonArray reread = again.value(QStringLiteral("modes")).toArray();
@@ -65,7 +65,7 @@ private slots:
             QCOMPARE(reread[i].toObject().value(QStringLiteral("naturalFrequency")).toDouble(),
                      modes[i].toObject().value(QStringLiteral("naturalFrequency")).toDouble());
         // The pendulum's first mode, against its linearised model (docs/identification.md: -0.8 %); 5 %.
-        const QJsonObject model = runJson({QStringLiteral("modes"), QStringLiteral("--rig"), QStringLiteral("pendulum")});
+        const QJsonObject model = runCliJson({QStringLiteral("modes"), QStringLiteral("--rig"), QStringLiteral("pendulum")});
         const double wn = model.value(QStringLiteral("computed")).toArray()[0].toObject().value(QStringLiteral("wn")).toDouble();
         QVERIFY(std::abs(modes[0].toObject().value(QStringLiteral("naturalFrequency")).toDouble() / wn - 1.0) < 0.05);
         const auto noRecord = runCli({QStringLiteral("calibrate"), QStringLiteral("--db"), db});
@@ -90,7 +90,7 @@ private slots:
         QVERIFY2(stopped, log.constData());
         const QJsonObject id = QJsonDocument::fromJson(r.out.toUtf8()).object();
         QCOMPARE(id.value(QStringLiteral("rig")).toString(), QStringLiteral("serial:") + link);
-        const QJsonObject model = runJson({QStringLiteral("modes"), QStringLiteral("--rig"), QStringLiteral("pendulum")});
+        const QJsonObject model = runCliJson({QStringLiteral("modes"), QStringLiteral("--rig"), QStringLiteral("pendulum")});
         const double third = model.value(QStringLiteral("computed")).toArray()[2].toObject().value(QStringLiteral("wn")).toDouble();
         bool found = false;
         for (const QJsonValue m : id.value(QStringLiteral("modes")).toArray())
