@@ -89,13 +89,8 @@ int runCalibrate(const QStringList& args)
         experiment.reference.setPoints.emplace_back(double(k) / rate, program[k]);
 
     // The run: a simulation as fast as it goes (every frame kept), a serial rig in real time; tripped at its end.
-    engine::EngineOptions engineOptions;
-    engineOptions.pacing = serialRig ? engine::Pacing::RealTime : engine::Pacing::AsFastAsPossible;
-    engineOptions.uiQueueCapacity = 1 << 14;
-    engineOptions.realTime = rt.apply(parser, experiment.realTime);
-    if (parser.isSet(record))
-        engineOptions.recorderQueueCapacity = 1 << 14;
-    engine::Engine worker(std::make_unique<engine::Pipeline>(rig, experiment, std::move(serial)), engineOptions);
+    engine::Engine worker(std::make_unique<engine::Pipeline>(rig, experiment, std::move(serial)),
+                          headlessEngineOptions(serialRig != nullptr, rt.apply(parser, experiment.realTime), parser.isSet(record)));
     const std::unique_ptr<storage::Recorder> recorder =
         parser.isSet(record) ? startRecording(parser.value(db), rigName, rig, experiment, worker, serialRig != nullptr) : nullptr;
     const int in = worker.layout().indexOf(engine::channel::kShapedReference);

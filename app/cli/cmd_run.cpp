@@ -206,15 +206,9 @@ int runRun(const QStringList& args)
     if (const control::Status s = experiment.validate(); !s)
         throw UsageError(tr("%1 with these options: %2").arg(experimentName, QString::fromStdString(s.error().text())));
 
-    // The engine. (A recorder attaches here: set options.recorderQueueCapacity and drain
-    // engine.recorderFrames() with engine.layout() in its own thread.)
-    engine::EngineOptions options;
-    options.pacing = parser.isSet(realtime) || serialRig ? engine::Pacing::RealTime : engine::Pacing::AsFastAsPossible;
-    options.uiQueueCapacity = 1 << 14;
-    options.realTime = rt.apply(parser, experiment.realTime);
-    if (parser.isSet(record))
-        options.recorderQueueCapacity = 1 << 14;
-    engine::Engine worker(std::make_unique<engine::Pipeline>(rig, experiment, std::move(serial)), options);
+    const bool realTimePacing = parser.isSet(realtime) || serialRig != nullptr;
+    engine::Engine worker(std::make_unique<engine::Pipeline>(rig, experiment, std::move(serial)),
+                          headlessEngineOptions(realTimePacing, rt.apply(parser, experiment.realTime), parser.isSet(record)));
     const std::unique_ptr<storage::Recorder> recorder =
         parser.isSet(record) ? startRecording(parser.value(db), rigName, rig, experiment, worker, serialRig != nullptr) : nullptr;
     const engine::FrameLayout& layout = worker.layout();
@@ -386,7 +380,7 @@ int runRun(const QStringList& args)
                  .arg(stats.meanStepS * 1e6, 0, 'f', 2).arg(stats.maxStepS * 1e6, 0, 'f', 1)
                  .arg(stats.uiDropped)
           << '\n';
-    if (options.pacing == engine::Pacing::RealTime) {
+    if (realTimePacing) {
         const engine::TimingStatistics& t = stats.timing;
         const auto us = [](double s) { return QString::number(s * 1e6, 'f', 0); };
         out() << tr("Pacing: %1%2").arg(QString::fromStdString(t.policy),

@@ -116,6 +116,17 @@ std::unique_ptr<rig::SerialRig> connectSerialRig(const QString& rigOption, const
     return rig;
 }
 
+engine::EngineOptions headlessEngineOptions(bool realTimePacing, const rig::RealTimeSettings& realTime, bool recording)
+{
+    engine::EngineOptions options;
+    options.pacing = realTimePacing ? engine::Pacing::RealTime : engine::Pacing::AsFastAsPossible;
+    options.uiQueueCapacity = 1 << 14;
+    options.realTime = realTime;
+    if (recording)
+        options.recorderQueueCapacity = 1 << 14;
+    return options;
+}
+
 std::unique_ptr<storage::Recorder> startRecording(const QString& databasePath, const QString& rigName,
                                                   const engine::RigConfig& rig, const engine::ExperimentConfig& experiment,
                                                   engine::Engine& worker, bool serialDrive)

@@ -44,6 +44,10 @@ std::unique_ptr<rig::SerialRig> connectSerialRig(const QString& rigOption, const
                                                  const SerialOptions& serial, const RealTimeOptions& realTime,
                                                  QString& modelName);
 
+// The worker's options for a headless run: paced in real time or as fast as it goes, with a UI queue (and,
+// when recording, a recorder queue) deep enough for the command's reader.
+engine::EngineOptions headlessEngineOptions(bool realTimePacing, const rig::RealTimeSettings& realTime, bool recording);
+
 // --record [--db FILE]: the recorder on the run's recorder queue (worker built with recorderQueueCapacity);
 // a library that cannot be opened is a RunError.
 std::unique_ptr<storage::Recorder> startRecording(const QString& databasePath, const QString& rigName,
