@@ -2,9 +2,13 @@
 # posicast-cli latency beside cyclictest (Debian package rt-tests) at 1 kHz, SCHED_FIFO and SCHED_OTHER,
 # idle and under two niced busy loops; prints one table row per run (docs/engine.md "Checking a PC").
 # Usage: scripts/measure_latency.sh [SECONDS per run, default 60] [path to posicast-cli]
+#        [loads, default "idle busy"] [policies, default "fifo other"]
+# e.g. `scripts/measure_latency.sh 600 build/release/bin/posicast-cli busy fifo`: the 10-minute pair alone.
 set -euo pipefail
 seconds=${1:-60}
 cli=${2:-build/release/bin/posicast-cli}
+loads_to_run=${3:-idle busy}
+policies_to_run=${4:-fifo other}
 command -v cyclictest >/dev/null || { echo "cyclictest not found: apt-get install rt-tests" >&2; exit 1; }
 
 # p50/p99/p99.9/max [us] and wake-ups later than one period from cyclictest's 1-us histogram.
@@ -46,9 +50,9 @@ trap 'stop_load 2>/dev/null || true' EXIT
 
 echo "| load | policy | tool | p50 [us] | p99 [us] | p99.9 [us] | max [us] | later than 1 period |"
 echo "|---|---|---|---|---|---|---|---|"
-for load in idle busy; do
+for load in $loads_to_run; do
     [[ $load == busy ]] && start_load
-    for policy in fifo other; do
+    for policy in $policies_to_run; do
         if [[ $policy == fifo ]]; then
             c=$(cyclictest -m -t1 -p80 --policy=fifo -i1000 -D"$seconds" -q -h20000 | cyclic_row)
         else
