@@ -487,7 +487,7 @@ void MainWindow::connectWorkbench()
     connect(w, &Workbench::connected, this, &MainWindow::showConnectedRig);
     connect(w, &Workbench::runStarted, this, &MainWindow::showRunStart);
     connect(w, &Workbench::framesArrived, this, &MainWindow::showFrames);
-    connect(w, &Workbench::statisticsUpdated, this, &MainWindow::showStatistics);
+    connect(w, &Workbench::statisticsUpdated, m_statsDock, &StatsDock::showStatistics);
     connect(w, &Workbench::problem, this, &MainWindow::showError);
     connect(w, &Workbench::eventMarked, this, &MainWindow::markEvent);
     connect(w, &Workbench::runEnded, this, &MainWindow::showRunEnd);
@@ -904,22 +904,6 @@ void MainWindow::showFrames(const std::vector<engine::Frame>& frames)
     m_shapingDock->showEstimates(e);
     updateAdaptiveDisplay();
     updateInUse();
-}
-
-void MainWindow::showStatistics(const engine::EngineStatistics& s)
-{
-    RunStatistics r;
-    r.nominalRateHz = s.nominalPeriodS > 0.0 ? 1.0 / s.nominalPeriodS : 0.0;
-    r.meanPeriodS = s.meanPeriodS;
-    r.jitterS = s.jitterS;
-    r.maxDeviationS = s.maxDeviationS;
-    r.overruns = s.overruns;
-    r.ticks = s.ticks;
-    r.droppedFrames = s.uiDropped;
-    r.meanStepS = s.meanStepS;
-    r.maxStepS = s.maxStepS;
-    r.timing = s.timing;
-    m_statsDock->showStatistics(r);
 }
 
 void MainWindow::showError(const QString& text)

@@ -122,7 +122,6 @@ private:
     void showFrames(const std::vector<engine::Frame>& frames);
     void showWorkbenchState(Workbench::State state, const QString& detail);
     void updateAdaptiveDisplay();
-    void showStatistics(const engine::EngineStatistics& s);
     void showError(const QString& text);
 
     Workbench* m_workbench = nullptr;

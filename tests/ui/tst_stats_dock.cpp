@@ -15,8 +15,8 @@ private slots:
     void showsTheTimingAsGiven()
     {
         ui::StatsDock dock;
-        ui::RunStatistics s;
-        s.nominalRateHz = 1000.0;
+        engine::EngineStatistics s;
+        s.nominalPeriodS = 1e-3;
         s.meanPeriodS = 1e-3;
         s.overruns = 3;
         s.timing.policy = "SCHED_FIFO 80, memory locked";

@@ -158,7 +158,7 @@ void StatsDock::clear()
     m_histogram->setCounts({});
 }
 
-void StatsDock::showStatistics(const RunStatistics& s)
+void StatsDock::showStatistics(const engine::EngineStatistics& s)
 {
     const engine::TimingStatistics& t = s.timing;
     const auto us = [](double seconds) { return localeNumber(seconds * 1e6, 'f', 0); };
@@ -178,9 +178,9 @@ void StatsDock::showStatistics(const RunStatistics& s)
                         : tr("p50 %1 µs, p99 %2 µs, max %3 µs").arg(us(t.exchangeWait.p50S), us(t.exchangeWait.p99S), us(t.exchangeWait.maxS)));
     m_histogram->setCounts(t.latenessCounts);
     const double rate = s.meanPeriodS > 0.0 ? 1.0 / s.meanPeriodS : 0.0;
-    m_rate->setText(tr("%1 Hz (nominal %2 Hz)").arg(localeNumber(rate, 'f', 1), localeNumber(s.nominalRateHz, 'f', 0)));
+    m_rate->setText(tr("%1 Hz (nominal %2 Hz)").arg(localeNumber(rate, 'f', 1), localeNumber(s.nominalPeriodS > 0.0 ? 1.0 / s.nominalPeriodS : 0.0, 'f', 0)));
     m_jitter->setText(tr("%1 µs (max %2 µs)").arg(localeNumber(s.jitterS * 1e6, 'f', 1), localeNumber(s.maxDeviationS * 1e6, 'f', 0)));
-    m_dropped->setText(QString::number(s.droppedFrames));
+    m_dropped->setText(QString::number(s.uiDropped));
     m_step->setText(tr("%1 µs (max %2 µs)").arg(localeNumber(s.meanStepS * 1e6, 'f', 1), localeNumber(s.maxStepS * 1e6, 'f', 0)));
     m_ticks->setText(QString::number(s.ticks));
 }

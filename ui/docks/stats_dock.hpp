@@ -20,19 +20,6 @@ class QSpinBox;
 
 namespace posicast::ui {
 
-struct RunStatistics {
-    double nominalRateHz = 0.0;
-    double meanPeriodS = 0.0;     // [s]
-    double jitterS = 0.0;         // [s] standard deviation of the period
-    double maxDeviationS = 0.0;   // [s]
-    std::uint64_t overruns = 0;   // missed deadlines: ticks that woke more than one period late
-    std::uint64_t ticks = 0;
-    std::uint64_t droppedFrames = 0;   // the UI queue was full
-    double meanStepS = 0.0;       // [s] compute time of one tick
-    double maxStepS = 0.0;
-    engine::TimingStatistics timing;   // percentiles, misses, skipped ticks, policy
-};
-
 // The wake-up lateness histogram on engine::TimingStatistics::kLatenessEdgesNs, bars on a log scale.
 class LatenessHistogram : public QWidget {
     Q_OBJECT
@@ -54,7 +41,7 @@ class StatsDock : public QDockWidget {
     Q_OBJECT
 public:
     explicit StatsDock(QWidget* parent = nullptr);
-    void showStatistics(const RunStatistics& s);
+    void showStatistics(const engine::EngineStatistics& s);
     void clear();
     QString text() const;   // everything shown, one "name: value" a line (tests, copying)
 
