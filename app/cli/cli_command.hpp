@@ -1,6 +1,6 @@
 #pragma once
-// posicast-cli subcommands register themselves here: one file per subcommand, each defining a
-// CliRegistration at namespace scope. main() looks them up by name.
+// posicast-cli's subcommands: one file per subcommand (app/cli/cmd_NAME.cpp) defining its run function,
+// listed once, with its summary, in the table of main.cpp. main() looks them up by name.
 
 #include <QString>
 #include <QStringList>
@@ -28,13 +28,25 @@ struct CliCommand {
     int (*run)(const QStringList& args);  // args[0] is the subcommand's name; returns the exit status
 };
 
+// Every subcommand, by name.
 const std::vector<CliCommand>& commands();
 
 // Runs the subcommand named by args[0]; prints usage errors as one line. Returns the exit status.
 int dispatch(const QStringList& args);
 
-struct CliRegistration {
-    explicit CliRegistration(CliCommand command);
-};
+// The subcommands (args[0] is the subcommand's name; each returns the exit status).
+int runCalibrate(const QStringList& args);
+int runDemo(const QStringList& args);
+int runIdentify(const QStringList& args);
+int runLab(const QStringList& args);
+int runLatency(const QStringList& args);
+int runModes(const QStringList& args);
+int runQft(const QStringList& args);
+int runRobust(const QStringList& args);
+int runRun(const QStringList& args);
+int runSensitivity(const QStringList& args);
+int runSessions(const QStringList& args);
+int runShaper(const QStringList& args);
+int runTune(const QStringList& args);
 
 } // namespace posicast::cli

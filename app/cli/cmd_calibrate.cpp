@@ -28,6 +28,8 @@ ExcitationKind parseExcitation(const QString& text)
     throw UsageError(tr("--excitation: '%1' is not sweep, multisine or pulses").arg(text));
 }
 
+} // namespace
+
 int runCalibrate(const QStringList& args)
 {
     QCommandLineParser parser;
@@ -152,9 +154,4 @@ int runCalibrate(const QStringList& args)
     return 0;
 }
 
-const CliRegistration registration{
-    {"calibrate", QT_TRANSLATE_NOOP("posicast::cli", "Excite a rig, identify its modes and rank the shapers for it."),
-     &runCalibrate}};
-
-} // namespace
 } // namespace posicast::cli

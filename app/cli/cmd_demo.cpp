@@ -14,6 +14,8 @@ struct DemoRun {
     QStringList arguments;      // of `posicast-cli run`
 };
 
+} // namespace
+
 int runDemo(const QStringList& args)
 {
     QCommandLineParser parser;
@@ -53,8 +55,4 @@ int runDemo(const QStringList& args)
     return 0;
 }
 
-const CliRegistration registration{
-    {"demo", QT_TRANSLATE_NOOP("posicast::cli", "Show what Posicast does, headless (the README's run command)."), &runDemo}};
-
-} // namespace
 } // namespace posicast::cli

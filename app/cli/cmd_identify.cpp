@@ -86,6 +86,8 @@ Records fromCsv(const QString& file, const QString& inputName, const QString& ou
     return r;
 }
 
+} // namespace
+
 int runIdentify(const QStringList& args)
 {
     QCommandLineParser parser;
@@ -144,9 +146,4 @@ int runIdentify(const QStringList& args)
     return 0;
 }
 
-const CliRegistration registration{
-    {"identify", QT_TRANSLATE_NOOP("posicast::cli", "Identify the modes from a recorded session or a CSV file and rank the shapers."),
-     &runIdentify}};
-
-} // namespace
 } // namespace posicast::cli

@@ -244,6 +244,8 @@ void redirectToCache(QStringList& args)
     args << QStringLiteral("--db") << QString::fromStdString(cache);
 }
 
+} // namespace
+
 int runLab(const QStringList& args)
 {
     const QString action = args.value(1);
@@ -327,11 +329,6 @@ int runLab(const QStringList& args)
         out() << tr("  %1: %2 sessions").arg(QString::fromStdString(bench)).arg(count) << '\n';
     return 0;
 }
-
-const CliRegistration registration{
-    {"lab", QT_TRANSLATE_NOOP("posicast::cli", "Create or migrate the lab library on a PostgreSQL server; its status and connection."), &runLab}};
-
-} // namespace
 
 std::optional<int> runLabSessions(QStringList& args)
 {

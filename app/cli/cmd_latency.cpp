@@ -24,6 +24,8 @@ struct LatencyResult {
     std::uint64_t skipped = 0;
 };
 
+} // namespace
+
 int runLatency(const QStringList& args)
 {
     QCommandLineParser parser;
@@ -98,9 +100,4 @@ int runLatency(const QStringList& args)
     return 0;
 }
 
-const CliRegistration registration{
-    {"latency", QT_TRANSLATE_NOOP("posicast::cli", "Measure the real-time loop's wake-up lateness on this machine (as cyclictest)."),
-     &runLatency}};
-
-} // namespace
 } // namespace posicast::cli

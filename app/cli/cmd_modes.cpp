@@ -39,6 +39,8 @@ void printModes(const QString& title, const std::vector<control::Mode>& modes)
                      .arg(control::halfPeriod(m), 7, 'f', 4);
 }
 
+} // namespace
+
 int runModes(const QStringList& args)
 {
     QCommandLineParser parser;
@@ -106,8 +108,4 @@ int runModes(const QStringList& args)
     return 0;
 }
 
-const CliRegistration registration{
-    {"modes", QT_TRANSLATE_NOOP("posicast::cli", "Closed-loop modes of a rig, computed and as the seed gives them."), &runModes}};
-
-} // namespace
 } // namespace posicast::cli

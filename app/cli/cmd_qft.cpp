@@ -375,6 +375,8 @@ int runShape(const QStringList& args)
     return r.feasible ? 0 : 1;
 }
 
+} // namespace
+
 int runQft(const QStringList& args)
 {
     const QString usage = tr("usage: qft bounds|check|prefilter|shape --design FILE|builtin:pendulum [--json]");
@@ -396,8 +398,4 @@ int runQft(const QStringList& args)
     throw UsageError(tr("unknown qft command '%1' (bounds, check, prefilter or shape)").arg(sub));
 }
 
-const CliRegistration registration{
-    {"qft", QT_TRANSLATE_NOOP("posicast::cli", "QFT design: bounds per frequency and phase, check over the plant family, automatic loop and prefilter shaping."), &runQft}};
-
-} // namespace
 } // namespace posicast::cli

@@ -52,6 +52,8 @@ QString parametersText(const study::StudyResult& r, std::size_t sample)
     return parts.join(QStringLiteral(", "));
 }
 
+} // namespace
+
 int runRobust(const QStringList& args)
 {
     QCommandLineParser parser;
@@ -221,9 +223,4 @@ int runRobust(const QStringList& args)
     return 0;
 }
 
-const CliRegistration registration{
-    {"robust", QT_TRANSLATE_NOOP("posicast::cli", "Monte-Carlo over the rig's uncertain parameters: shapers over the family, and the shortest that holds."),
-     &runRobust}};
-
-} // namespace
 } // namespace posicast::cli

@@ -116,6 +116,8 @@ QString number(double v, int decimals)
     return std::isfinite(v) ? QString::number(v, 'f', decimals) : QStringLiteral("-");
 }
 
+} // namespace
+
 int runRun(const QStringList& args)
 {
     QCommandLineParser parser;
@@ -411,8 +413,4 @@ int runRun(const QStringList& args)
     return 0;
 }
 
-const CliRegistration registration{
-    {"run", QT_TRANSLATE_NOOP("posicast::cli", "Run an experiment on a simulated rig, headless, and print its metrics."), &runRun}};
-
-} // namespace
 } // namespace posicast::cli

@@ -7,7 +7,6 @@
 #include <QJsonArray>
 
 namespace posicast::cli {
-namespace {
 
 int runSensitivity(const QStringList& args)
 {
@@ -78,9 +77,4 @@ int runSensitivity(const QStringList& args)
     return 0;
 }
 
-const CliRegistration registration{
-    {"sensitivity", QT_TRANSLATE_NOOP("posicast::cli", "Residual vibration of a shaper against the frequency ratio (sensitivity curve)."),
-     &runSensitivity}};
-
-} // namespace
 } // namespace posicast::cli

@@ -264,6 +264,8 @@ int verify(const std::string& path, qint64 onlyId, bool asJson)
     return allOk ? 0 : 1;
 }
 
+} // namespace
+
 int runSessions(const QStringList& given)
 {
     QStringList args = given;
@@ -425,8 +427,4 @@ int runSessions(const QStringList& given)
     return 0;
 }
 
-const CliRegistration registration{
-    {"sessions", QT_TRANSLATE_NOOP("posicast::cli", "List, show, export (CSV, MAT), delete, verify or re-run (what if) recorded sessions."), &runSessions}};
-
-} // namespace
 } // namespace posicast::cli

@@ -36,6 +36,8 @@ QJsonArray bandsJson(const ShaperChoice& choice)
     return array;
 }
 
+} // namespace
+
 int runShaper(const QStringList& args)
 {
     QCommandLineParser parser;
@@ -139,9 +141,4 @@ int runShaper(const QStringList& args)
     return 0;
 }
 
-const CliRegistration registration{
-    {"shaper", QT_TRANSLATE_NOOP("posicast::cli", "Design an impulse shaper (any of the registry's) for one or more modes."),
-     &runShaper}};
-
-} // namespace
 } // namespace posicast::cli

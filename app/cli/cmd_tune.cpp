@@ -19,6 +19,8 @@ control::ReferenceModel parseModel(const QString& text)
     return {parseNumber(QStringLiteral("--model"), parts[0]), parseNumber(QStringLiteral("--model"), parts[1])};
 }
 
+} // namespace
+
 int runTune(const QStringList& args)
 {
     QCommandLineParser parser;
@@ -97,9 +99,4 @@ int runTune(const QStringList& args)
     return 0;
 }
 
-const CliRegistration registration{
-    {"tune", QT_TRANSLATE_NOOP("posicast::cli", "Map an estimate (A, B) to wn, zeta, T, K1, K2 (seed 000 Eq. 17-18)."),
-     &runTune}};
-
-} // namespace
 } // namespace posicast::cli

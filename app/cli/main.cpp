@@ -12,11 +12,21 @@
 namespace posicast::cli {
 
 namespace {
-std::vector<CliCommand>& registry()
-{
-    static std::vector<CliCommand> all;
-    return all;
-}
+const std::vector<CliCommand> kCommands{
+    {"calibrate", QT_TRANSLATE_NOOP("posicast::cli", "Excite a rig, identify its modes and rank the shapers for it."), &runCalibrate},
+    {"demo", QT_TRANSLATE_NOOP("posicast::cli", "Show what Posicast does, headless (the README's run command)."), &runDemo},
+    {"identify", QT_TRANSLATE_NOOP("posicast::cli", "Identify the modes from a recorded session or a CSV file and rank the shapers."), &runIdentify},
+    {"lab", QT_TRANSLATE_NOOP("posicast::cli", "Create or migrate the lab library on a PostgreSQL server; its status and connection."), &runLab},
+    {"latency", QT_TRANSLATE_NOOP("posicast::cli", "Measure the real-time loop's wake-up lateness on this machine (as cyclictest)."), &runLatency},
+    {"modes", QT_TRANSLATE_NOOP("posicast::cli", "Closed-loop modes of a rig, computed and as the seed gives them."), &runModes},
+    {"qft", QT_TRANSLATE_NOOP("posicast::cli", "QFT design: bounds per frequency and phase, check over the plant family, automatic loop and prefilter shaping."), &runQft},
+    {"robust", QT_TRANSLATE_NOOP("posicast::cli", "Monte-Carlo over the rig's uncertain parameters: shapers over the family, and the shortest that holds."), &runRobust},
+    {"run", QT_TRANSLATE_NOOP("posicast::cli", "Run an experiment on a simulated rig, headless, and print its metrics."), &runRun},
+    {"sensitivity", QT_TRANSLATE_NOOP("posicast::cli", "Residual vibration of a shaper against the frequency ratio (sensitivity curve)."), &runSensitivity},
+    {"sessions", QT_TRANSLATE_NOOP("posicast::cli", "List, show, export (CSV, MAT), delete, verify or re-run (what if) recorded sessions."), &runSessions},
+    {"shaper", QT_TRANSLATE_NOOP("posicast::cli", "Design an impulse shaper (any of the registry's) for one or more modes."), &runShaper},
+    {"tune", QT_TRANSLATE_NOOP("posicast::cli", "Map an estimate (A, B) to wn, zeta, T, K1, K2 (seed 000 Eq. 17-18)."), &runTune},
+};
 
 void printHelp()
 {
@@ -29,18 +39,7 @@ void printHelp()
 }
 } // namespace
 
-const std::vector<CliCommand>& commands()
-{
-    auto& all = registry();
-    std::sort(all.begin(), all.end(),
-              [](const CliCommand& a, const CliCommand& b) { return qstrcmp(a.name, b.name) < 0; });
-    return all;
-}
-
-CliRegistration::CliRegistration(CliCommand command)
-{
-    registry().push_back(command);
-}
+const std::vector<CliCommand>& commands() { return kCommands; }
 
 int dispatch(const QStringList& args)
 {
