@@ -34,27 +34,23 @@ int runCalibrate(const QStringList& args)
 {
     QCommandLineParser parser;
     const QCommandLineOption json(QStringLiteral("json"), tr("Print the result as JSON."));
+    const FitBandOptions band;
     const QCommandLineOption rigOption(QStringLiteral("rig"), tr("arm, pendulum, a rig file or serial:PATH."), tr("RIG"),
                                        QStringLiteral("arm"));
     const QCommandLineOption excitation(QStringLiteral("excitation"), tr("sweep (default), multisine or pulses."), tr("KIND"),
                                         QStringLiteral("sweep"));
-    const QCommandLineOption from(QStringLiteral("from"), tr("Lower end of the band [Hz] (default 0.2)."), QStringLiteral("HZ"),
-                                  QStringLiteral("0.2"));
-    const QCommandLineOption to(QStringLiteral("to"), tr("Upper end of the band [Hz] (default 50)."), QStringLiteral("HZ"),
-                                QStringLiteral("50"));
     const QCommandLineOption duration(QStringLiteral("duration"), tr("Length of the excitation [s] (default 60)."),
                                       QStringLiteral("S"), QStringLiteral("60"));
     const QCommandLineOption amplitude(QStringLiteral("amplitude"),
                                        tr("Peak of the excitation about zero [reference unit] (default 0.1)."), tr("A"),
                                        QStringLiteral("0.1"));
-    const QCommandLineOption maxModes(QStringLiteral("max-modes"), tr("The most modes the fit tries (default 6)."), tr("N"),
-                                      QStringLiteral("6"));
     const QCommandLineOption seed(QStringLiteral("seed"), tr("Random seed of the rig's noise."), tr("N"), QStringLiteral("1"));
     const QCommandLineOption record(QStringLiteral("record"), tr("Record the run as a session (see 'posicast-cli sessions')."));
     const QCommandLineOption db(QStringLiteral("db"), tr("Session library for --record (default: the setting, else the application-data folder)."), tr("FILE"));
     const SerialOptions serialFlags = serialOptions();
     const RealTimeOptions rt;
-    parser.addOptions({json, rigOption, excitation, from, to, duration, amplitude, maxModes, seed, record, db});
+    parser.addOptions({json, rigOption, excitation, duration, amplitude, seed, record, db});
+    parser.addOptions(band.all());
     parser.addOptions(serialFlags.all());
     parser.addOptions(rt.all());
     if (!parseArguments(parser, args,
@@ -75,8 +71,9 @@ int runCalibrate(const QStringList& args)
 
     ident::ExcitationSettings settings;
     settings.kind = parseExcitation(parser.value(excitation));
-    settings.fromHz = parseNumber(QStringLiteral("--from"), parser.value(from));
-    settings.toHz = std::min(parseNumber(QStringLiteral("--to"), parser.value(to)), 0.45 * rate);
+    const ident::IdentificationOptions options = band.read(parser, rate);
+    settings.fromHz = options.fit.fromHz;
+    settings.toHz = options.fit.toHz;
     settings.durationS = parseNumber(QStringLiteral("--duration"), parser.value(duration));
     settings.amplitude = parseNumber(QStringLiteral("--amplitude"), parser.value(amplitude));
     std::vector<double> program;
@@ -134,8 +131,6 @@ int runCalibrate(const QStringList& args)
         throw RunError(tr("the rig faulted at t = %1 s: nothing was identified").arg(double(faultTick) / rate));
     if (lost > 0)
         throw RunError(tr("%1 frames of the excitation were lost: an identification needs every sample").arg(lost));
-    const ident::IdentificationOptions options =
-        identificationOptions(settings.fromHz, settings.toHz, parseInteger(QStringLiteral("--max-modes"), parser.value(maxModes)));
     const ident::Identification id = identifyRecords(input, output, rate, options);
 
     if (parser.isSet(json)) {

@@ -102,13 +102,9 @@ int runIdentify(const QStringList& args)
                                     QStringLiteral("acc"));
     const QCommandLineOption rate(QStringLiteral("rate"), tr("Sample rate of the CSV [Hz] (default: from its t or time column)."),
                                   QStringLiteral("HZ"));
-    const QCommandLineOption from(QStringLiteral("from"), tr("Lower end of the band [Hz] (default 0.2)."), QStringLiteral("HZ"),
-                                  QStringLiteral("0.2"));
-    const QCommandLineOption to(QStringLiteral("to"), tr("Upper end of the band [Hz] (default 50)."), QStringLiteral("HZ"),
-                                QStringLiteral("50"));
-    const QCommandLineOption maxModes(QStringLiteral("max-modes"), tr("The most modes the fit tries (default 6)."), tr("N"),
-                                      QStringLiteral("6"));
-    parser.addOptions({json, session, db, csv, input, output, rate, from, to, maxModes});
+    const FitBandOptions band;
+    parser.addOptions({json, session, db, csv, input, output, rate});
+    parser.addOptions(band.all());
     if (!parseArguments(parser, args, tr("Identify the modes from a recorded session or a CSV file and rank the shapers.")))
         return 0;
     if (parser.isSet(session) == parser.isSet(csv))
@@ -125,9 +121,7 @@ int runIdentify(const QStringList& args)
             r = parseNumber(QStringLiteral("--rate"), parser.value(rate));
         records = fromCsv(parser.value(csv), parser.value(input), parser.value(output), r);
     }
-    const double upper = std::min(parseNumber(QStringLiteral("--to"), parser.value(to)), 0.45 * records.sampleRateHz);
-    const ident::IdentificationOptions options = identificationOptions(
-        parseNumber(QStringLiteral("--from"), parser.value(from)), upper, parseInteger(QStringLiteral("--max-modes"), parser.value(maxModes)));
+    const ident::IdentificationOptions options = band.read(parser, records.sampleRateHz);
     const ident::Identification id = identifyRecords(records.input, records.output, records.sampleRateHz, options);
     if (parser.isSet(json)) {
         QJsonObject result = io::identificationJson(id);

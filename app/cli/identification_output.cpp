@@ -2,6 +2,7 @@
 
 #include "app/cli/cli_support.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace posicast::cli {
@@ -10,16 +11,26 @@ namespace posicast::cli {
 using IdentificationOptions = ident::IdentificationOptions;
 using Identification = ident::Identification;
 
-IdentificationOptions identificationOptions(double fromHz, double toHz, int maxModes)
+FitBandOptions::FitBandOptions()
+    : from(QStringLiteral("from"), tr("Lower end of the band [Hz] (default 0.2)."), QStringLiteral("HZ"), QStringLiteral("0.2")),
+      to(QStringLiteral("to"), tr("Upper end of the band [Hz] (default 50)."), QStringLiteral("HZ"), QStringLiteral("50")),
+      maxModes(QStringLiteral("max-modes"), tr("The most modes the fit tries (default 6)."), tr("N"), QStringLiteral("6"))
 {
+}
+
+IdentificationOptions FitBandOptions::read(const QCommandLineParser& parser, double sampleRateHz) const
+{
+    const double fromHz = parseNumber(QStringLiteral("--from"), parser.value(from));
+    const double toHz = std::min(parseNumber(QStringLiteral("--to"), parser.value(to)), 0.45 * sampleRateHz);
+    const int modes = parseInteger(QStringLiteral("--max-modes"), parser.value(maxModes));
     if (!(fromHz >= 0.0) || !(toHz > fromHz))
         throw UsageError(tr("--from %1 --to %2: the band must satisfy 0 <= from < to [Hz]").arg(fromHz).arg(toHz));
-    if (maxModes < 1 || maxModes > 20)
-        throw UsageError(tr("--max-modes %1: must be in [1, 20]").arg(maxModes));
+    if (modes < 1 || modes > 20)
+        throw UsageError(tr("--max-modes %1: must be in [1, 20]").arg(modes));
     IdentificationOptions o;
     o.fit.fromHz = fromHz;
     o.fit.toHz = toHz;
-    o.fit.maxModes = maxModes;
+    o.fit.maxModes = modes;
     return o;
 }
 

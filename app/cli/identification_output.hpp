@@ -5,15 +5,25 @@
 #include "core/ident/identification.hpp"
 #include "core/io/identification_json.hpp" // identificationJson, the JSON the Calibrate window exports too
 
+#include <QCommandLineOption>
+#include <QCommandLineParser>
 #include <QJsonObject>
+#include <QList>
 #include <QString>
 
 #include <span>
 
 namespace posicast::cli {
 
-// --from HZ, --to HZ, --max-modes N: the fit's band and order (UsageError naming a bad value).
-ident::IdentificationOptions identificationOptions(double fromHz, double toHz, int maxModes);
+// --from HZ, --to HZ, --max-modes N: the fit's band and order, as identify and calibrate take them.
+struct FitBandOptions {
+    FitBandOptions();
+    QList<QCommandLineOption> all() const { return {from, to, maxModes}; }
+    // The band (its top kept under 0.45 fs) and the order; UsageError naming a bad value.
+    ident::IdentificationOptions read(const QCommandLineParser& parser, double sampleRateHz) const;
+
+    QCommandLineOption from, to, maxModes;
+};
 
 // Runs the identification; an std::invalid_argument from it becomes a UsageError with its message.
 ident::Identification identifyRecords(std::span<const double> input, std::span<const double> output, double sampleRateHz,
