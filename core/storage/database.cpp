@@ -185,11 +185,16 @@ Database::Database(const std::string& path, Mode mode) : m_path(path)
                             + ", this version reads up to " + control::numberText(kSchemaVersion) + ")");
     // Every check runs on a read-only connection first; only a file that passes them is reopened to write.
     open(Mode::ReadOnly);
-    if (mode == Mode::ReadWrite)
-        checkIntegrity(); // before anything is written: never add to a file whose b-trees are broken
-    if (mode == Mode::ReadWrite || (mode == Mode::ReadOnlyLive && !fs::exists(path + "-wal", ec) && folderWritable(file))) {
-        close();
-        open(mode);
+    try {
+        if (mode == Mode::ReadWrite)
+            checkIntegrity(); // before anything is written: never add to a file whose b-trees are broken
+        if (mode == Mode::ReadWrite || (mode == Mode::ReadOnlyLive && !fs::exists(path + "-wal", ec) && folderWritable(file))) {
+            close();
+            open(mode);
+        }
+    } catch (...) {
+        close(); // a refused file keeps no connection: the destructor does not run for a throwing constructor
+        throw;
     }
 }
 

@@ -3,6 +3,7 @@
 #include "core/storage/database.hpp"
 #include "core/storage/session_store.hpp"
 
+#include <QDir>
 #include <QFile>
 #include <QTemporaryDir>
 #include <QTest>
@@ -24,6 +25,11 @@ void writeFile(const QString& path, const QByteArray& data)
     QFile f(path);
     f.open(QIODevice::WriteOnly);
     f.write(data);
+}
+// Descriptors this process has open (Linux): a refused file must keep none.
+qsizetype openDescriptors()
+{
+    return QDir(QStringLiteral("/proc/self/fd")).entryList(QDir::Files | QDir::System).size();
 }
 void rawSql(const QString& path, const char* sql)
 {
@@ -132,6 +138,7 @@ private slots:
             for (int i = 0; i < 64; ++i)
                 bytes[page * pageSize + i] = static_cast<char>(0xA5 ^ i);
         writeFile(path, bytes);
+        const qsizetype descriptors = openDescriptors();
         try {
             Database db(path.toStdString());
             QFAIL("a damaged file was opened for writing");
@@ -139,6 +146,7 @@ private slots:
             QVERIFY2(QString::fromUtf8(e.what()).contains("damaged"), e.what());
             QVERIFY2(QString::fromUtf8(e.what()).contains(path), e.what());
         }
+        QCOMPARE(openDescriptors(), descriptors);   // the read-only connection that found the damage is closed
         QCOMPARE(contents(path), bytes);
         QVERIFY(!QFile::exists(path + "-wal"));
     }
