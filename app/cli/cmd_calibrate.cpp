@@ -34,7 +34,7 @@ int runCalibrate(const QStringList& args)
 {
     QCommandLineParser parser;
     const QCommandLineOption json(QStringLiteral("json"), tr("Print the result as JSON."));
-    const FitBandOptions band;
+    const FitBandOptions band = fitBandOptions();
     const QCommandLineOption rigOption(QStringLiteral("rig"), tr("arm, pendulum, a rig file or serial:PATH."), tr("RIG"),
                                        QStringLiteral("arm"));
     const QCommandLineOption excitation(QStringLiteral("excitation"), tr("sweep (default), multisine or pulses."), tr("KIND"),
@@ -71,7 +71,7 @@ int runCalibrate(const QStringList& args)
 
     ident::ExcitationSettings settings;
     settings.kind = parseExcitation(parser.value(excitation));
-    const ident::IdentificationOptions options = band.read(parser, rate);
+    const ident::IdentificationOptions options = readFitBand(parser, band, rate);
     settings.fromHz = options.fit.fromHz;
     settings.toHz = options.fit.toHz;
     settings.durationS = parseNumber(QStringLiteral("--duration"), parser.value(duration));

@@ -102,7 +102,7 @@ int runIdentify(const QStringList& args)
                                     QStringLiteral("acc"));
     const QCommandLineOption rate(QStringLiteral("rate"), tr("Sample rate of the CSV [Hz] (default: from its t or time column)."),
                                   QStringLiteral("HZ"));
-    const FitBandOptions band;
+    const FitBandOptions band = fitBandOptions();
     parser.addOptions({json, session, db, csv, input, output, rate});
     parser.addOptions(band.all());
     if (!parseArguments(parser, args, tr("Identify the modes from a recorded session or a CSV file and rank the shapers.")))
@@ -121,7 +121,7 @@ int runIdentify(const QStringList& args)
             r = parseNumber(QStringLiteral("--rate"), parser.value(rate));
         records = fromCsv(parser.value(csv), parser.value(input), parser.value(output), r);
     }
-    const ident::IdentificationOptions options = band.read(parser, records.sampleRateHz);
+    const ident::IdentificationOptions options = readFitBand(parser, band, records.sampleRateHz);
     const ident::Identification id = identifyRecords(records.input, records.output, records.sampleRateHz, options);
     if (parser.isSet(json)) {
         QJsonObject result = io::identificationJson(id);

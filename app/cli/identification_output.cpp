@@ -11,18 +11,18 @@ namespace posicast::cli {
 using IdentificationOptions = ident::IdentificationOptions;
 using Identification = ident::Identification;
 
-FitBandOptions::FitBandOptions()
-    : from(QStringLiteral("from"), tr("Lower end of the band [Hz] (default 0.2)."), QStringLiteral("HZ"), QStringLiteral("0.2")),
-      to(QStringLiteral("to"), tr("Upper end of the band [Hz] (default 50)."), QStringLiteral("HZ"), QStringLiteral("50")),
-      maxModes(QStringLiteral("max-modes"), tr("The most modes the fit tries (default 6)."), tr("N"), QStringLiteral("6"))
+FitBandOptions fitBandOptions()
 {
+    return {{QStringLiteral("from"), tr("Lower end of the band [Hz] (default 0.2)."), QStringLiteral("HZ"), QStringLiteral("0.2")},
+            {QStringLiteral("to"), tr("Upper end of the band [Hz] (default 50)."), QStringLiteral("HZ"), QStringLiteral("50")},
+            {QStringLiteral("max-modes"), tr("The most modes the fit tries (default 6)."), tr("N"), QStringLiteral("6")}};
 }
 
-IdentificationOptions FitBandOptions::read(const QCommandLineParser& parser, double sampleRateHz) const
+IdentificationOptions readFitBand(const QCommandLineParser& parser, const FitBandOptions& band, double sampleRateHz)
 {
-    const double fromHz = parseNumber(QStringLiteral("--from"), parser.value(from));
-    const double toHz = std::min(parseNumber(QStringLiteral("--to"), parser.value(to)), 0.45 * sampleRateHz);
-    const int modes = parseInteger(QStringLiteral("--max-modes"), parser.value(maxModes));
+    const double fromHz = parseNumber(QStringLiteral("--from"), parser.value(band.from));
+    const double toHz = std::min(parseNumber(QStringLiteral("--to"), parser.value(band.to)), 0.45 * sampleRateHz);
+    const int modes = parseInteger(QStringLiteral("--max-modes"), parser.value(band.maxModes));
     if (!(fromHz >= 0.0) || !(toHz > fromHz))
         throw UsageError(tr("--from %1 --to %2: the band must satisfy 0 <= from < to [Hz]").arg(fromHz).arg(toHz));
     if (modes < 1 || modes > 20)

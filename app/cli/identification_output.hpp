@@ -17,13 +17,12 @@ namespace posicast::cli {
 
 // --from HZ, --to HZ, --max-modes N: the fit's band and order, as identify and calibrate take them.
 struct FitBandOptions {
-    FitBandOptions();
-    QList<QCommandLineOption> all() const { return {from, to, maxModes}; }
-    // The band (its top kept under 0.45 fs) and the order; UsageError naming a bad value.
-    ident::IdentificationOptions read(const QCommandLineParser& parser, double sampleRateHz) const;
-
     QCommandLineOption from, to, maxModes;
+    QList<QCommandLineOption> all() const { return {from, to, maxModes}; }
 };
+FitBandOptions fitBandOptions();
+// The band (its top kept under 0.45 fs) and the order; UsageError naming a bad value.
+ident::IdentificationOptions readFitBand(const QCommandLineParser& parser, const FitBandOptions& band, double sampleRateHz);
 
 // Runs the identification; an std::invalid_argument from it becomes a UsageError with its message.
 ident::Identification identifyRecords(std::span<const double> input, std::span<const double> output, double sampleRateHz,
