@@ -587,15 +587,21 @@ void MainWindow::changeProgram()
         m_referenceDock->showProgramRefused(error);
         return;
     }
+    const engine::ReferenceProgram reference = program.toReferenceProgram(0.0);   // its start is the r commanded then
+    const double rateHz = m_workbench->engine()->layout().sampleRateHz;
     Command command;
     try {
-        command = Command::setProgram(program.toReferenceProgram(0.0));   // its start is the r commanded then
+        const engine::RigConfig* rig = m_workbench->rigConfig();
+        command = Command::setProgram(reference, rig ? engine::excitationBounds(*rig, rateHz) : engine::ExcitationBounds{});
     } catch (const std::exception& e) {
         m_referenceDock->showProgramRefused(QString::fromUtf8(e.what()));
         return;
     }
-    if (post(command))
-        m_referenceDock->showProgramApplied(double(m_workbench->lastFrame().tick + 1) / m_workbench->engine()->layout().sampleRateHz);
+    if (post(command)) {
+        const double changeS = double(m_workbench->lastFrame().tick + 1) / rateHz;
+        m_referenceDock->showProgramApplied(changeS);
+        m_referenceDock->followProgram(reference, changeS);
+    }
 }
 
 void MainWindow::showRunStart()
@@ -609,6 +615,7 @@ void MainWindow::showRunStart()
     m_statsDock->clear();
     m_banner->hide();
     m_referenceDock->setRunning(true);
+    m_referenceDock->followProgram(engine.pipeline().experiment().reference, 0.0);
     m_referenceDock->showCommandedReference(engine.pipeline().experiment().reference.initial);
     showDelayedInputPlot();
     if (m_shapingDock->frozen())
@@ -893,6 +900,7 @@ void MainWindow::showFrames(const std::vector<engine::Frame>& frames)
     const engine::Frame& last = frames.back();
     m_referenceDock->showCommandedReference(last.values[engine::kChanReference]);
     const engine::FrameLayout& layout = m_workbench->engine()->layout();
+    m_referenceDock->showRunTime(double(last.tick + 1) / layout.sampleRateHz);
     namespace ch = engine::channel;
     ShapingDock::Estimates e;
     e.a = channelValue(last, layout, ch::kEstimateA);

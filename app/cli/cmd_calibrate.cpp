@@ -69,7 +69,7 @@ int runCalibrate(const QStringList& args)
     engine::ExperimentConfig experiment;
     experiment.source = QStringLiteral("calibrate");
     experiment.seed = static_cast<std::uint64_t>(parseInteger(QStringLiteral("--seed"), parser.value(seed)));
-    const double rate = serialRig ? serialRig->info().sampleRateHz : engine::Pipeline(rig, experiment).sampleRateHz();
+    const double rate = serialRig ? serialRig->info().sampleRateHz : rig.sampleRateHz();
 
     ident::ExcitationSettings settings;
     settings.kind = parseExcitation(parser.value(excitation));
@@ -77,16 +77,11 @@ int runCalibrate(const QStringList& args)
     settings.toHz = std::min(parseNumber(QStringLiteral("--to"), parser.value(to)), 0.45 * rate);
     settings.durationS = parseNumber(QStringLiteral("--duration"), parser.value(duration));
     settings.amplitude = parseNumber(QStringLiteral("--amplitude"), parser.value(amplitude));
-    std::vector<double> program;
-    try {
-        program = ident::excitationSignal(settings, rate);
-    } catch (const std::invalid_argument& e) {
-        throw UsageError(tr("excitation: %1").arg(QString::fromUtf8(e.what())));
-    }
     experiment.durationS = settings.durationS;
-    experiment.reference.kind = engine::ReferenceProgram::Kind::SetPoints;
-    for (std::size_t k = 0; k < program.size(); ++k)
-        experiment.reference.setPoints.emplace_back(double(k) / rate, program[k]);
+    experiment.reference = engine::excitationProgram(settings);
+    if (const control::Status s = experiment.reference.validateOn(engine::excitationBounds(rig, rate)); !s)
+        throw UsageError(tr("excitation: %1").arg(QString::fromStdString(s.error().text())));
+    const std::size_t samples = ident::excitationSamples(settings, rate);
 
     // The run: a simulation as fast as it goes (every frame kept), a serial rig in real time; tripped at its end.
     engine::Engine worker(std::make_unique<engine::Pipeline>(rig, experiment, std::move(serial)),
@@ -96,8 +91,8 @@ int runCalibrate(const QStringList& args)
     const int in = worker.layout().indexOf(engine::channel::kShapedReference);
     const int outIndex = worker.layout().indexOf(engine::channel::kAcceleration);
     std::vector<double> input, output;
-    input.reserve(program.size());
-    output.reserve(program.size());
+    input.reserve(samples);
+    output.reserve(samples);
     std::uint64_t lost = 0, faultTick = 0;
     bool faulted = false;
     engine::Frame frame;
@@ -110,7 +105,7 @@ int runCalibrate(const QStringList& args)
                     faultTick = frame.tick;
                 faulted = true;
             }
-            if (faulted || input.size() >= program.size())
+            if (faulted || input.size() >= samples)
                 continue;
             lost += frame.tick - input.size() - lost;   // a real-time worker drops what the queue cannot take
             input.push_back(frame.values[std::size_t(in)]);

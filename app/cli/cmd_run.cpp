@@ -205,6 +205,10 @@ int runRun(const QStringList& args)
         experiment.adaptive.enabled = false;
     if (const control::Status s = experiment.validate(); !s)
         throw UsageError(tr("%1 with these options: %2").arg(experimentName, QString::fromStdString(s.error().text())));
+    // What the rig bounds (an excitation's band and swing), on the rate it runs at.
+    const double runRateHz = serialRig ? serialRig->info().sampleRateHz : rig.sampleRateHz();
+    if (const control::Status s = experiment.reference.validateOn(engine::excitationBounds(rig, runRateHz)); !s)
+        throw UsageError(tr("%1 on rig %2: %3").arg(experimentName, rigName, QString::fromStdString(s.within("reference").error().text())));
 
     const bool realTimePacing = parser.isSet(realtime) || serialRig != nullptr;
     engine::Engine worker(std::make_unique<engine::Pipeline>(rig, experiment, std::move(serial)),

@@ -10,7 +10,7 @@ add_library(posicast_engine STATIC
     uncertainty.cpp
 )
 target_include_directories(posicast_engine PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(posicast_engine PUBLIC posicast_control posicast_qft posicast_rig posicast_io Qt6::Core)
+target_link_libraries(posicast_engine PUBLIC posicast_control posicast_qft posicast_ident posicast_rig posicast_io Qt6::Core)
 posicast_set_warnings(posicast_engine)
 
 # The built-in rig and experiment files, embedded (":/rigs/NAME.json", ":/experiments/NAME.json").

@@ -68,11 +68,15 @@ Command Command::setShaper(const ShaperSpec& spec)
 // LiveProgram::Kind mirrors ReferenceProgram::Kind (the pipeline converts between them).
 static_assert(static_cast<int>(LiveProgram::Kind::Steps) == static_cast<int>(ReferenceProgram::Kind::Steps)
               && static_cast<int>(LiveProgram::Kind::SquareWave) == static_cast<int>(ReferenceProgram::Kind::SquareWave)
-              && static_cast<int>(LiveProgram::Kind::SetPoints) == static_cast<int>(ReferenceProgram::Kind::SetPoints));
+              && static_cast<int>(LiveProgram::Kind::SetPoints) == static_cast<int>(ReferenceProgram::Kind::SetPoints)
+              && static_cast<int>(LiveProgram::Kind::Sweep) == static_cast<int>(ReferenceProgram::Kind::Sweep)
+              && static_cast<int>(LiveProgram::Kind::Multisine) == static_cast<int>(ReferenceProgram::Kind::Multisine)
+              && static_cast<int>(LiveProgram::Kind::Pulses) == static_cast<int>(ReferenceProgram::Kind::Pulses));
 
-Command Command::setProgram(const ReferenceProgram& program)
+Command Command::setProgram(const ReferenceProgram& program, const ExcitationBounds& rig)
 {
     program.validate().within("reference program").orThrow();
+    program.validateOn(rig).within("reference program").orThrow();
     using K = ReferenceProgram::Kind;
     if (program.kind == K::Steps && program.levels.size() > kMaxLiveProgramLevels)
         throw std::invalid_argument(control::message("reference program: a program changed mid-run holds up to ",
@@ -99,6 +103,8 @@ Command Command::setProgram(const ReferenceProgram& program)
         std::copy(program.setPoints.begin(), program.setPoints.end(), p.setPoints.begin());
         p.setPointCount = static_cast<std::uint32_t>(program.setPoints.size());
     }
+    if (program.isExcitation())
+        p.excitation = ident::designExcitation(program.excitationSettings(), rig.sampleRateHz);
     return c;
 }
 

@@ -9,6 +9,7 @@
 #include "core/control/lti.hpp"
 #include "core/control/mode.hpp"
 #include "core/control/shaper_registry.hpp"
+#include "core/ident/excitation.hpp"
 
 #include <array>
 #include <cstddef>
@@ -26,6 +27,13 @@ inline constexpr std::size_t kMaxLiveProgramSetPoints = 128;  // set points a pr
 
 struct ReferenceProgram;
 
+// What a rig allows an excitation program: a band below half its sample rate [Hz] and a peak deviation
+// within its limit [m or rad] (RigConfig::peakExcitation). 0: not known, and an excitation is refused.
+struct ExcitationBounds {
+    double sampleRateHz = 0.0;
+    double peakDeviation = 0.0;
+};
+
 // F(z) or G(z) of the outer loop as second-order sections, in fixed arrays.
 using OuterLoopSections = control::FixedSos<kMaxOuterLoopSections>;
 
@@ -42,9 +50,10 @@ struct ShaperSpec {
 };
 
 // A reference program in fixed arrays, for a program changed while the worker runs (Command::SetProgram).
-// Its times count from the tick the command is applied; before startS it holds the r then commanded.
+// Its times count from the tick the command is applied; before startS it holds the r then commanded. An
+// excitation swings about that r too (its offset is the r commanded when it is applied) and rests there.
 struct LiveProgram {
-    enum class Kind : std::uint8_t { Knob, Steps, SquareWave, SetPoints };   // as ReferenceProgram::Kind
+    enum class Kind : std::uint8_t { Knob, Steps, SquareWave, SetPoints, Sweep, Multisine, Pulses };   // as ReferenceProgram::Kind
     Kind kind = Kind::Knob;
     double startS = 0.0;                  // [s] after the change
     double intervalS = 4.0;               // Steps [s]
@@ -56,6 +65,7 @@ struct LiveProgram {
     double offset = 0.0;                  // SquareWave
     std::array<std::pair<double, double>, kMaxLiveProgramSetPoints> setPoints{};   // (time after the change [s], value)
     std::uint32_t setPointCount = 0;
+    ident::ExcitationWaveform excitation{};   // Sweep, Multisine, Pulses: designed for the rig's rate
 };
 
 struct Command {
@@ -90,9 +100,10 @@ struct Command {
     static Command setShaper(const ShaperSpec& spec);
     // Discretises F and G (Tustin, control::tustin) at sampleRateHz; throws std::invalid_argument if improper or too long.
     // Copies program into fixed arrays; its `initial` is ignored (the program starts from the r commanded
-    // when it is applied). Throws std::invalid_argument naming the bad value (a non-positive interval or
-    // period, non-finite values, times not ascending, more levels or set points than the arrays hold).
-    static Command setProgram(const ReferenceProgram& program);
+    // when it is applied); an excitation is designed for rig (its rate and limit). Throws
+    // std::invalid_argument naming the bad value (a non-positive interval or period, non-finite values,
+    // times not ascending, more levels or set points than the arrays hold, an excitation the rig refuses).
+    static Command setProgram(const ReferenceProgram& program, const ExcitationBounds& rig = {});
     static Command setOuterLoop(const control::TransferFunction& prefilter, const control::TransferFunction& controller,
                                 double sampleRateHz);
 };

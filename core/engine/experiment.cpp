@@ -113,7 +113,8 @@ ReferenceProgram readReference(const JsonReader& r, const QJsonObject& o)
     // Only the file spelling here: the older event spellings are for recorded sessions.
     const auto kind = parseReferenceKind(kindName);
     if (!kind || kindName != QLatin1String(referenceKindName(*kind)))
-        r.fail(path + QStringLiteral(".kind"), tr("'%1' is not one of knob, steps, square, setpoints").arg(kindName));
+        r.fail(path + QStringLiteral(".kind"),
+               tr("'%1' is not one of knob, steps, square, setpoints, sweep, multisine, pulses").arg(kindName));
     ref.kind = *kind;
     switch (ref.kind) {
     case ReferenceProgram::Kind::Knob:
@@ -143,6 +144,30 @@ ReferenceProgram readReference(const JsonReader& r, const QJsonObject& o)
                 r.fail(JsonReader::at(key, i), tr("must be a pair [time_s, value]"));
             ref.setPoints.emplace_back(pair[0], pair[1]);
         }
+        break;
+    }
+    case ReferenceProgram::Kind::Sweep:
+    case ReferenceProgram::Kind::Multisine:
+    case ReferenceProgram::Kind::Pulses: {
+        if (ref.kind == ReferenceProgram::Kind::Pulses)
+            r.onlyKeys(o, path, {"kind", "initial", "startS", "fromHz", "toHz", "durationS", "amplitude", "offset",
+                                 "pulseWidthS", "pulsePeriodS"});
+        else
+            r.onlyKeys(o, path, {"kind", "initial", "startS", "fromHz", "toHz", "durationS", "amplitude", "offset"});
+        // The band, the length and the swing are the experimenter's to state: no defaults for them.
+        for (const char* key : {"fromHz", "toHz", "durationS", "amplitude"})
+            if (!JsonReader::has(o, key))
+                r.fail(path, tr("an excitation (%1) needs fromHz, toHz, durationS and amplitude").arg(kindName));
+        ident::ExcitationSettings& e = ref.excitation;
+        e.kind = excitationKind(ref.kind);
+        e.offset = ref.initial;   // it swings about, and rests at, where it starts unless told otherwise
+        r.number(o, path, "fromHz", e.fromHz);
+        r.number(o, path, "toHz", e.toHz);
+        r.number(o, path, "durationS", e.durationS);
+        r.number(o, path, "amplitude", e.amplitude);
+        r.number(o, path, "offset", e.offset);
+        r.number(o, path, "pulseWidthS", e.pulseWidthS);
+        r.number(o, path, "pulsePeriodS", e.pulsePeriodS);
         break;
     }
     }
@@ -243,6 +268,9 @@ const char* referenceKindName(ReferenceProgram::Kind kind)
     case ReferenceProgram::Kind::Steps: return "steps";
     case ReferenceProgram::Kind::SquareWave: return "square";
     case ReferenceProgram::Kind::SetPoints: return "setpoints";
+    case ReferenceProgram::Kind::Sweep: return "sweep";
+    case ReferenceProgram::Kind::Multisine: return "multisine";
+    case ReferenceProgram::Kind::Pulses: return "pulses";
     }
     return "knob";
 }
@@ -250,7 +278,7 @@ const char* referenceKindName(ReferenceProgram::Kind kind)
 std::optional<ReferenceProgram::Kind> parseReferenceKind(const QString& name)
 {
     using K = ReferenceProgram::Kind;
-    for (K kind : {K::Knob, K::Steps, K::SquareWave, K::SetPoints})
+    for (K kind : {K::Knob, K::Steps, K::SquareWave, K::SetPoints, K::Sweep, K::Multisine, K::Pulses})
         if (name == QLatin1String(referenceKindName(kind)))
             return kind;
     if (name == QLatin1String("square_wave"))   // sessions recorded before the spellings were one
@@ -296,8 +324,77 @@ control::Status ReferenceProgram::validate() const
                                                              " s follows ", setPoints[i - 1].first, " s)"));
         }
         return {};
+    case Kind::Sweep:
+    case Kind::Multisine:
+    case Kind::Pulses:
+        return excitationSettings().validate(0.0);   // the band against the rig's rate: validateOn
     }
     return {};
+}
+
+bool ReferenceProgram::isExcitation() const noexcept
+{
+    return kind == Kind::Sweep || kind == Kind::Multisine || kind == Kind::Pulses;
+}
+
+control::Status ReferenceProgram::validateOn(const ExcitationBounds& rig) const
+{
+    using control::Status;
+    if (!isExcitation())
+        return {};
+    if (!(rig.sampleRateHz > 0.0 && rig.peakDeviation > 0.0))
+        return Status::failure("kind", control::message("an excitation (", referenceKindName(kind),
+                                                        ") is designed for the rig it runs on: its sample rate and "
+                                                        "excitation limit are needed"));
+    const ident::ExcitationSettings e = excitationSettings();
+    if (Status s = e.validate(rig.sampleRateHz); !s)
+        return s;
+    if (e.amplitude > rig.peakDeviation)
+        return Status::failure("amplitude", control::message(e.amplitude, " is above the rig's excitation limit ", rig.peakDeviation,
+                                                             " (the largest peak deviation it may be swung by: excitationLimit in "
+                                                             "the rig file)"));
+    return {};
+}
+
+ident::ExcitationSettings ReferenceProgram::excitationSettings() const
+{
+    ident::ExcitationSettings e = excitation;
+    e.kind = excitationKind(kind);
+    return e;
+}
+
+ident::ExcitationKind excitationKind(ReferenceProgram::Kind kind)
+{
+    switch (kind) {
+    case ReferenceProgram::Kind::Multisine: return ident::ExcitationKind::Multisine;
+    case ReferenceProgram::Kind::Pulses: return ident::ExcitationKind::Pulses;
+    default: return ident::ExcitationKind::Sweep;
+    }
+}
+
+ReferenceProgram::Kind referenceKind(ident::ExcitationKind kind)
+{
+    switch (kind) {
+    case ident::ExcitationKind::Sweep: return ReferenceProgram::Kind::Sweep;
+    case ident::ExcitationKind::Multisine: return ReferenceProgram::Kind::Multisine;
+    case ident::ExcitationKind::Pulses: return ReferenceProgram::Kind::Pulses;
+    }
+    return ReferenceProgram::Kind::Sweep;
+}
+
+ReferenceProgram excitationProgram(const ident::ExcitationSettings& excitation)
+{
+    ReferenceProgram p;
+    p.kind = referenceKind(excitation.kind);
+    p.initial = excitation.offset;
+    p.startS = 0.0;
+    p.excitation = excitation;
+    return p;
+}
+
+ExcitationBounds excitationBounds(const RigConfig& rig, double sampleRateHz)
+{
+    return {sampleRateHz, rig.peakExcitation()};
 }
 
 control::Status ShaperSettings::validate() const
@@ -356,6 +453,18 @@ control::Status ExperimentConfig::validate() const
     return {};
 }
 
+double RigConfig::sampleRateHz() const
+{
+    return kind == RigKind::Arm ? arm.sampleRateHz : pendulum.sampleRateHz;
+}
+
+double RigConfig::peakExcitation() const
+{
+    if (excitationLimit > 0.0)
+        return excitationLimit;
+    return kind == RigKind::Arm ? kArmExcitationLimitRad : kPendulumExcitationLimitM;
+}
+
 namespace {
 // Descending powers of s, as the file writes them.
 std::string coefficientsText(const control::Polynomial& p)
@@ -371,6 +480,8 @@ std::string coefficientsText(const control::Polynomial& p)
 control::Status RigConfig::validate() const
 {
     using control::Status;
+    if (Status s = control::checkRange("excitationLimit", excitationLimit, kExcitationLimit); !s)
+        return s;
     if (Status s = (kind == RigKind::Arm ? arm.validate() : pendulum.validate()).within("parameters"); !s)
         return s;
     // Derived: the closed loop the pipeline runs must be stable, or no shaper or estimate means anything.
@@ -449,9 +560,10 @@ RigConfig parseRigConfig(const QByteArray& json, const QString& name)
 {
     const JsonReader r(name);
     const QJsonObject root = r.document(json);
-    r.onlyKeys(root, QString(), {"rig", "description", "parameters", "prefilter", "controller", "uncertain"});
+    r.onlyKeys(root, QString(), {"rig", "description", "parameters", "prefilter", "controller", "uncertain", "excitationLimit"});
     RigConfig config;
     config.source = name;
+    r.number(root, QString(), "excitationLimit", config.excitationLimit);
     const QString kind = r.string(root, QString(), "rig");
     const QJsonObject parameters = JsonReader::has(root, "parameters") ? r.object(root, QString(), "parameters") : QJsonObject();
     if (kind == QLatin1String("arm")) {
@@ -522,7 +634,7 @@ ExperimentConfig parseExperimentConfig(const QByteArray& json, const QString& na
     r.check(config.validate());
     // An experiment says what drives it: "{}" is not a run.
     if (!JsonReader::has(root, "reference"))
-        r.fail(QStringLiteral("reference"), tr("missing: an experiment needs a reference program (knob, steps, square or setpoints)"));
+        r.fail(QStringLiteral("reference"), tr("missing: an experiment needs a reference program (knob, steps, square, setpoints, sweep, multisine or pulses)"));
     return config;
 }
 

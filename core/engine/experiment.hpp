@@ -7,6 +7,7 @@
 
 #include "core/control/parameter_range.hpp"
 #include "core/engine/commands.hpp"
+#include "core/ident/excitation.hpp"
 #include "core/io/json_reader.hpp"
 #include "core/qft/plant_family.hpp"
 #include "core/rig/flexible_arm.hpp"
@@ -49,6 +50,18 @@ struct RigConfig {
     // "uncertain": parameters of "parameters" that vary over the family (name = their key, min, max,
     // nominal = the value the rig runs with), described as a QFT plant family's parameters (uncertainty.hpp).
     std::vector<qft::UncertainParameter> uncertain;
+    // "excitationLimit": the largest peak deviation an excitation program (sweep, multisine, pulses) may
+    // swing the reference by [m or rad]; 0 = the kind's default, kArmExcitationLimitRad or
+    // kPendulumExcitationLimitM.
+    double excitationLimit = 0.0;
+    static constexpr Range kExcitationLimit{0.0, 1e3, "m or rad"};
+    // The arm: 0.5 rad, the steps seed 000's operator made (the PD loop's torque stays well inside its
+    // limit); the pendulum: 0.3 m, seed 001's square wave (the slider's travel on the rig of Fig. 9).
+    static constexpr double kArmExcitationLimitRad = 0.5;
+    static constexpr double kPendulumExcitationLimitM = 0.3;
+
+    double sampleRateHz() const;          // of the simulation it describes [Hz]
+    double peakExcitation() const;        // excitationLimit, or the kind's default
 
     // The rig's parameters (keys "parameters.NAME"), then what is derived from them: the closed loop must
     // be stable, and a failure names the inputs that make it unstable.
@@ -61,6 +74,9 @@ struct ReferenceProgram {
         Steps,       // levels[k] from startS + k intervalS on, held after the last (or repeated: `repeat`)
         SquareWave,  // offset + amplitude for the first half of each period from startS, offset for the second
         SetPoints,   // (time [s], value) pairs, ascending times; value held from its time on
+        Sweep,       // excitation programs (core/ident/excitation.hpp) from startS, then `excitation.offset` held:
+        Multisine,   //   a logarithmic sine sweep over [fromHz, toHz], a multisine over the band,
+        Pulses,      //   a train of pulses of alternating sign
     };
     Kind kind = Kind::Knob;
     double initial = 0.0;                 // before the program starts
@@ -72,14 +88,31 @@ struct ReferenceProgram {
     double periodS = 0.0;                 // SquareWave
     double offset = 0.0;                  // SquareWave
     std::vector<std::pair<double, double>> setPoints;   // SetPoints
+    // Sweep, Multisine, Pulses: band, amplitude (the peak deviation), offset (the resting level), the
+    // excitation's durationS and the pulses' width and period; its kind is the program's (excitationKind).
+    ident::ExcitationSettings excitation;
     static constexpr Range kIntervalS{1e-3, 86400.0, "s"};
     static constexpr Range kPeriodS{1e-3, 86400.0, "s"};
     // initial, levels, amplitude, offset and set-point values: kReferenceValue; times: kProgramTimeS;
-    // at most kMaxProgramPoints levels or set points. Keys as the experiment file spells them.
+    // at most kMaxProgramPoints levels or set points; an excitation's keys: ident::ExcitationSettings's
+    // ranges. Keys as the experiment file spells them.
     control::Status validate() const;
+    // What needs the rig: an excitation's band below half its sample rate, its amplitude within the rig's
+    // peakExcitation(). Ok for the other kinds.
+    control::Status validateOn(const ExcitationBounds& rig) const;
+    bool isExcitation() const noexcept;
+    // `excitation` with its kind set from the program's.
+    ident::ExcitationSettings excitationSettings() const;
 };
 
-// One spelling per kind, in files and in recorded events: "knob", "steps", "square", "setpoints".
+// The excitation's kind of an excitation program (Sweep, Multisine or Pulses), and back.
+ident::ExcitationKind excitationKind(ReferenceProgram::Kind kind);
+ReferenceProgram::Kind referenceKind(ident::ExcitationKind kind);
+// The program that runs an excitation from t = 0, resting at its offset before and after it.
+ReferenceProgram excitationProgram(const ident::ExcitationSettings& excitation);
+
+// One spelling per kind, in files and in recorded events: "knob", "steps", "square", "setpoints", "sweep",
+// "multisine", "pulses".
 const char* referenceKindName(ReferenceProgram::Kind kind);
 // Also reads the spellings older sessions recorded ("square_wave", "set_points").
 std::optional<ReferenceProgram::Kind> parseReferenceKind(const QString& name);
@@ -147,6 +180,9 @@ struct ExperimentConfig {
     // needing a shaper to tune.
     control::Status validate() const;
 };
+
+// What a rig allows an excitation: sampleRateHz its drive's rate (a serial rig's own), the limit its config's.
+ExcitationBounds excitationBounds(const RigConfig& rig, double sampleRateHz);
 
 // Parse from JSON bytes; name is what error messages call the file.
 RigConfig parseRigConfig(const QByteArray& json, const QString& name);

@@ -68,6 +68,7 @@ struct ProgramView {
     double periodS = 1.0;
     double offset = 0.0;
     std::span<const std::pair<double, double>> setPoints;
+    const ident::ExcitationWaveform* excitation = nullptr;   // Sweep, Multisine, Pulses
 };
 
 } // namespace
@@ -90,6 +91,7 @@ struct Pipeline::State {
     double knobValue = 0.0;
     double reference = 0.0;
     ProgramView program;
+    ident::ExcitationWaveform experimentExcitation;   // the experiment's excitation, designed at construction
     LiveProgram liveProgram;
     double programOriginS = 0.0;
     double programHeld = 0.0;
@@ -123,10 +125,13 @@ struct Pipeline::State {
 Pipeline::Pipeline(const RigConfig& rig, const ExperimentConfig& experiment, std::unique_ptr<rig::Rig> drive)
     : m_rigConfig(rig), m_experiment(experiment)
 {
-    m_rateHz = drive ? drive->info().sampleRateHz
-                     : rig.kind == RigKind::Arm ? rig.arm.sampleRateHz : rig.pendulum.sampleRateHz;
+    m_rateHz = drive ? drive->info().sampleRateHz : rig.sampleRateHz();
     m_durationTicks = static_cast<std::uint64_t>(std::llround(experiment.durationS * m_rateHz));
+    // An excitation must suit the rig (its band, its swing): refused here, before anything runs.
+    experiment.reference.validateOn(excitationBounds(rig, m_rateHz)).within("reference").orThrow();
     m_s = std::make_unique<State>(rig, experiment, m_rateHz, std::move(drive));
+    if (experiment.reference.isExcitation())
+        m_s->experimentExcitation = ident::designExcitation(experiment.reference.excitationSettings(), m_rateHz);
     const rig::RigInfo& info = m_s->rig->info();
 
     // The layout: the pipeline's channels (frame.hpp), then the rig's other channels.
@@ -202,7 +207,7 @@ void Pipeline::reset()
     s.knobValue = s.reference = m_experiment.reference.initial;
     const ReferenceProgram& program = m_experiment.reference;
     s.program = {program.kind, program.startS, program.intervalS, program.levels, program.repeat,
-                 program.amplitude, program.periodS, program.offset, program.setPoints};
+                 program.amplitude, program.periodS, program.offset, program.setPoints, &s.experimentExcitation};
     s.programOriginS = 0.0;
     s.programHeld = program.initial;
     s.setPointCursor = 0;
@@ -254,6 +259,10 @@ double Pipeline::programValue(double runTimeS) noexcept
             ++i;
         return i == 0 ? m_s->programHeld : p.setPoints[i - 1].second;
     }
+    case ReferenceProgram::Kind::Sweep:
+    case ReferenceProgram::Kind::Multisine:
+    case ReferenceProgram::Kind::Pulses:
+        return p.excitation->value(t - p.startS);   // closed form; its offset once it has run
     }
     return m_s->programHeld;
 }
@@ -330,9 +339,10 @@ void Pipeline::apply(const Command& c) noexcept
     case Command::Kind::SetProgram: {
         // Bumpless: the new program starts now, holding the r commanded until its own start.
         s.liveProgram = c.program;
+        s.liveProgram.excitation.settings.offset = s.reference;   // an excitation swings about the r commanded
         const LiveProgram& p = s.liveProgram;
         s.program = {static_cast<ReferenceProgram::Kind>(p.kind), p.startS, p.intervalS, {p.levels.data(), p.levelCount},
-                     p.repeat, p.amplitude, p.periodS, p.offset, {p.setPoints.data(), p.setPointCount}};
+                     p.repeat, p.amplitude, p.periodS, p.offset, {p.setPoints.data(), p.setPointCount}, &p.excitation};
         s.programOriginS = static_cast<double>(m_tick) / m_rateHz;
         s.programHeld = s.reference;
         s.setPointCursor = 0;

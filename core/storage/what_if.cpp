@@ -89,6 +89,17 @@ QJsonObject programJson(const engine::ReferenceProgram& p)
         for (const auto& [t, v] : p.setPoints)
             points.append(QJsonArray{t, v});
         o.insert(QStringLiteral("setPoints"), points);
+    } else if (p.isExcitation()) {
+        const ident::ExcitationSettings& e = p.excitation;
+        o.insert(QStringLiteral("fromHz"), e.fromHz);
+        o.insert(QStringLiteral("toHz"), e.toHz);
+        o.insert(QStringLiteral("durationS"), e.durationS);
+        o.insert(QStringLiteral("amplitude"), e.amplitude);
+        o.insert(QStringLiteral("offset"), e.offset);
+        if (p.kind == K::Pulses) {
+            o.insert(QStringLiteral("pulseWidthS"), e.pulseWidthS);
+            o.insert(QStringLiteral("pulsePeriodS"), e.pulsePeriodS);
+        }
     }
     return o;
 }

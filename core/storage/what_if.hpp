@@ -36,7 +36,8 @@ enum class RunLength { Experiment, UntilStopped };
 // "seed","shaper","shaperOn","modes","adaptive","program"} with "durationS" (or "untilStopped": true),
 // "shapedModes" [{"omegaN","zeta"}, ...] (the modes the shaper was designed for; with a shaper),
 // "eiTolerance" (EI) and "adaptiveStartS" (adaptive). "program" is the reference program: "kind" (engine::referenceKindName:
-// knob, steps, square, setpoints), "initial", and its own parameters (ReferenceProgram's names).
+// knob, steps, square, setpoints, sweep, multisine, pulses), "initial", and its own parameters
+// (ReferenceProgram's names; an excitation's as ident::ExcitationSettings names them).
 // serialDrive: the frames came from a serial rig, the rig file is only the model it was designed from.
 SessionInfo describeRun(const QString& rigName, const engine::RigConfig& rig,
                         const engine::ExperimentConfig& experiment, bool serialDrive,

@@ -132,6 +132,16 @@ private slots:
             << runWith("--experiment")
             << QByteArray(R"({"reference": {"kind": "knob"}, "adaptive": {"enabled": true, "memoryS": 0}})") << 2
             << "in.json: adaptive.memoryS: 0 is outside [0.01, 3600] s";
+        // An excitation the rig cannot take: a swing over its limit (the arm's 0.5 rad), a band above its
+        // Nyquist rate (the arm samples at 500 Hz); both need the rig, so they name it.
+        QTest::newRow("experiment sweep amplitude over the arm's limit")
+            << runWith("--experiment")
+            << QByteArray(R"({"reference": {"kind": "sweep", "fromHz": 1, "toHz": 20, "durationS": 10, "amplitude": 0.6}})") << 2
+            << "in.json on rig arm: reference.amplitude: 0.6 is above the rig's excitation limit 0.5";
+        QTest::newRow("experiment pulses above the arm's Nyquist rate")
+            << runWith("--experiment")
+            << QByteArray(R"({"reference": {"kind": "pulses", "fromHz": 1, "toHz": 300, "durationS": 10, "amplitude": 0.1}})") << 2
+            << "in.json on rig arm: reference.toHz: 300 Hz must lie below half the rig's sample rate (250 Hz of 500 Hz)";
 
         // QFT designs: bounded work (phase step, plants per template), strict types and keys.
         const QStringList bounds{"qft", "bounds", "--design", "in.json"};

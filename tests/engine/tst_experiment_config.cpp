@@ -154,7 +154,7 @@ private slots:
              "bad.json: adaptive.memoryS: 0 is outside [0.01, 3600] s"},
             {R"({"reference": {"kind": "knob"}, "shaper": {"method": "zv", "modes": [{"wn": 1e-308, "zeta": 0.1}]}})",
              "bad.json: shaper.modes[0].wn: 1e-308 is outside [0.01, 100000] rad/s"},
-            {R"({})", "bad.json: reference: missing: an experiment needs a reference program (knob, steps, square or setpoints)"},
+            {R"({})", "bad.json: reference: missing: an experiment needs a reference program (knob, steps, square, setpoints, sweep, multisine or pulses)"},
         };
         for (const Case& c : experimentCases)
             QCOMPARE(experimentError(c.json), QString::fromUtf8(c.message));

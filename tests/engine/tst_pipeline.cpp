@@ -149,6 +149,23 @@ private slots:
             Command::of(Command::Kind::AdaptiveOff), Command::setProgram(armSteps(1.0).reference)};
         QCOMPARE(allocationsDuring(p, 3000, commands), 0L);
     }
+    void excitationTicksNeverAllocate()
+    {
+        // Each excitation in the tick, from the experiment and sent mid-run (designed before the count).
+        const RigConfig arm = loadRigConfig(QStringLiteral("arm"));
+        using K = ReferenceProgram::Kind;
+        using EK = posicast::ident::ExcitationKind;
+        for (const auto& [kind, excitation] : {std::pair{K::Sweep, EK::Sweep}, std::pair{K::Multisine, EK::Multisine},
+                                               std::pair{K::Pulses, EK::Pulses}}) {
+            ExperimentConfig e = loadExperimentConfig(QStringLiteral("builtin:arm-sweep"));
+            e.reference.kind = kind;
+            e.reference.startS = 0.0;
+            e.reference.excitation = {excitation, 1.0, 20.0, 5.0, 0.1, 0.0};
+            Pipeline p(arm, e);
+            const std::vector<Command> commands = {Command::setProgram(e.reference, excitationBounds(arm, p.sampleRateHz()))};
+            QCOMPARE(allocationsDuring(p, 4000, commands), 0L);
+        }
+    }
     void commandsTakeEffectAtATickBoundary()
     {
         // The worker runs ahead of this thread by at most the queue's 4 frames; the knob command lands

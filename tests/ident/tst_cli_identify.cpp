@@ -72,6 +72,37 @@ private slots:
         QCOMPARE(noRecord.exitCode, 2);
     }
 
+    void aRecordedSweepExperimentIsIdentified()
+    {
+        // The built-in arm-sweep experiment (0.2-50 Hz, 60 s, 0.1 rad), run and recorded as an ordinary
+        // session: identify --session finds the arm's first mode within 1 % of the model's (the calibrate
+        // case's tolerance: the same excitation and rig), and the session's event names the program.
+        QTemporaryDir dir;
+        const QString db = dir.filePath(QStringLiteral("sessions.sqlite"));
+        const posicast::test::CliResult run = runCli({QStringLiteral("run"), QStringLiteral("--experiment"),
+                                                      QStringLiteral("builtin:arm-sweep"), QStringLiteral("--record"),
+                                                      QStringLiteral("--db"), db, QStringLiteral("--json")});
+        QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+        const QJsonObject id = runCliJson({QStringLiteral("identify"), QStringLiteral("--session"), QStringLiteral("1"),
+                                        QStringLiteral("--db"), db});
+        const QJsonArray modes = id.value(QStringLiteral("modes")).toArray();
+        QVERIFY2(!modes.isEmpty(), qPrintable(QJsonDocument(id).toJson()));
+        const QJsonObject model = runCliJson({QStringLiteral("modes"), QStringLiteral("--rig"), QStringLiteral("arm")});
+        const double wn = model.value(QStringLiteral("computed")).toArray()[0].toObject().value(QStringLiteral("wn")).toDouble();
+        const double found = modes[0].toObject().value(QStringLiteral("naturalFrequency")).toDouble();
+        QVERIFY2(std::abs(found / wn - 1.0) < 0.01, qPrintable(QStringLiteral("%1 against %2 rad/s").arg(found).arg(wn)));
+        const QJsonObject session = runCliJson({QStringLiteral("sessions"), QStringLiteral("show"), QStringLiteral("1"),
+                                             QStringLiteral("--db"), db});
+        const QJsonObject program = session.value(QStringLiteral("experiment")).toObject().value(QStringLiteral("program")).toObject();
+        QCOMPARE(program.value(QStringLiteral("kind")).toString(), QStringLiteral("sweep"));
+        QCOMPARE(program.value(QStringLiteral("toHz")).toDouble(), 50.0);
+        bool named = false;
+        for (const QJsonValue e : session.value(QStringLiteral("events")).toArray())
+            named = named || e.toObject().value(QStringLiteral("payload")).toObject().value(QStringLiteral("program")).toString()
+                                 == QLatin1String("sweep");
+        QVERIFY2(named, qPrintable(QJsonDocument(session).toJson()));
+    }
+
     void calibrateRunsOnASerialRigAndStopsIt()
     {
         QTemporaryDir dir;

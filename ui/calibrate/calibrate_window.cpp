@@ -51,9 +51,10 @@ struct RigDefaults {
 
 RigDefaults defaultsFor(const engine::RigConfig* config)
 {
+    const double limit = config ? config->peakExcitation() : engine::RigConfig{}.peakExcitation();   // the rig's bound
     if (config && config->kind == engine::RigKind::Pendulum)
-        return {0.2, 10.0, 120.0, 0.1, 0.3};   // [m]; its payload's acceleration is in the noise above 10 Hz
-    return {0.2, 50.0, 60.0, 0.1, 0.5};        // [rad]
+        return {0.2, 10.0, 120.0, 0.1, limit};   // [m]; its payload's acceleration is in the noise above 10 Hz
+    return {0.2, 50.0, 60.0, 0.1, limit};        // [rad]
 }
 
 QString methodTitle(control::ShaperMethod method)
@@ -401,19 +402,14 @@ bool CalibrateWindow::runCalibration()
     const rig::RigInfo& info = m_workbench->rigInfo();
     ident::ExcitationSettings settings = excitation();
     settings.offset = m_workbench->restingOutput();
-    std::vector<double> program;
-    try {
-        program = ident::excitationSignal(settings, info.sampleRateHz);
-    } catch (const std::invalid_argument& e) {
-        m_status->setText(tr("Cannot run this excitation: %1").arg(QString::fromUtf8(e.what())));
+    // The engine's excitation program: evaluated in the tick, back at the offset after it.
+    const engine::ReferenceProgram reference = engine::excitationProgram(settings);
+    const engine::ExcitationBounds bounds =
+        m_workbench->rigConfig() ? engine::excitationBounds(*m_workbench->rigConfig(), info.sampleRateHz) : engine::ExcitationBounds{};
+    if (const control::Status s = reference.validateOn(bounds); !s) {
+        m_status->setText(tr("Cannot run this excitation: %1").arg(QString::fromStdString(s.error().text())));
         return false;
     }
-    engine::ReferenceProgram reference;
-    reference.kind = engine::ReferenceProgram::Kind::SetPoints;
-    reference.setPoints.reserve(program.size() + 1);
-    for (std::size_t k = 0; k < program.size(); ++k)
-        reference.setPoints.emplace_back(double(k) / info.sampleRateHz, program[k]);
-    reference.setPoints.emplace_back(settings.durationS, settings.offset);   // back to where it started
     engine::ShaperSettings shaper;   // off: the rig sees the excitation itself
     engine::ExperimentConfig experiment = Workbench::liveExperiment(reference, shaper, engine::AdaptiveSettings{});
     experiment.source = QStringLiteral("calibrate");
@@ -421,7 +417,7 @@ bool CalibrateWindow::runCalibration()
     m_running = settings;
     m_rigName = QString::fromStdString(info.name);
     m_sampleRateHz = info.sampleRateHz;
-    m_samples = program.size();
+    m_samples = ident::excitationSamples(settings, info.sampleRateHz);
     m_input.clear();
     m_output.clear();
     m_input.reserve(m_samples);

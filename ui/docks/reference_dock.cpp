@@ -9,6 +9,7 @@
 #include <QGridLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QStackedWidget>
 #include <QTimer>
@@ -22,8 +23,15 @@ namespace posicast::ui {
 namespace {
 constexpr int kKnobSteps = 1000;       // knob resolution over its range
 constexpr int kProgramEditsMs = 400;   // edits within this are one program change
-constexpr double kProgramStartS = 1.0; // steps and square waves begin this long after the start or change
+constexpr double kProgramStartS = 1.0; // programs begin this long after the start or change
+constexpr int kExcitationPage = 4;     // the page the three excitations share
+
+bool isExcitation(ReferenceProgramChoice::Kind kind)
+{
+    using K = ReferenceProgramChoice::Kind;
+    return kind == K::Sweep || kind == K::Multisine || kind == K::Pulses;
 }
+} // namespace
 
 engine::ReferenceProgram ReferenceProgramChoice::toReferenceProgram(double initial) const
 {
@@ -52,6 +60,18 @@ engine::ReferenceProgram ReferenceProgramChoice::toReferenceProgram(double initi
         r.kind = P::SetPoints;
         r.setPoints = setPoints;
         break;
+    case Kind::Sweep:
+    case Kind::Multisine:
+    case Kind::Pulses: {
+        ident::ExcitationSettings e = excitation;
+        e.kind = kind == Kind::Sweep       ? ident::ExcitationKind::Sweep
+                 : kind == Kind::Multisine ? ident::ExcitationKind::Multisine
+                                           : ident::ExcitationKind::Pulses;
+        e.offset = initial;
+        r = engine::excitationProgram(e);
+        r.startS = kProgramStartS;
+        break;
+    }
     }
     return r;
 }
@@ -104,8 +124,12 @@ ReferenceDock::ReferenceDock(QWidget* parent) : QDockWidget(tr("Reference"), par
     m_program->addItem(tr("Steps"), static_cast<int>(ReferenceProgramChoice::Kind::Steps));
     m_program->addItem(tr("Square wave"), static_cast<int>(ReferenceProgramChoice::Kind::SquareWave));
     m_program->addItem(tr("Set points"), static_cast<int>(ReferenceProgramChoice::Kind::SetPoints));
+    m_program->addItem(tr("Sine sweep"), static_cast<int>(ReferenceProgramChoice::Kind::Sweep));
+    m_program->addItem(tr("Multisine"), static_cast<int>(ReferenceProgramChoice::Kind::Multisine));
+    m_program->addItem(tr("Pulse train"), static_cast<int>(ReferenceProgramChoice::Kind::Pulses));
     m_program->setToolTip(tr("What drives the reference; changed during a run it takes over from the next tick, "
-                             "from the r then commanded. The knob takes over when moved."));
+                             "from the r then commanded. The knob takes over when moved. The sine sweep, "
+                             "multisine and pulse train excite the rig for identification."));
     m_programPages = new QStackedWidget(body);
     auto page = [this](QFormLayout*& form) {
         auto* w = new QWidget(m_programPages);
@@ -145,7 +169,56 @@ ReferenceDock::ReferenceDock(QWidget* parent) : QDockWidget(tr("Reference"), par
     m_setPoints = new QLineEdit(QStringLiteral("0:0, 2:0.5, 6:-0.5, 10:0"), body);
     m_setPoints->setToolTip(tr("Time [s] and value pairs, times ascending, e.g. 0:0, 2:0.5, 6:-0.5"));
     form->addRow(tr("t:value:"), m_setPoints);
-    connect(m_program, &QComboBox::currentIndexChanged, m_programPages, &QStackedWidget::setCurrentIndex);
+    page(m_excitationForm);
+    const auto hertz = [body](double value) {
+        auto* s = new QDoubleSpinBox(body);
+        s->setRange(0.01, 5000.0);
+        s->setDecimals(2);
+        s->setValue(value);
+        s->setSuffix(tr(" Hz"));
+        return s;
+    };
+    m_excitationFrom = hertz(0.2);
+    m_excitationFrom->setObjectName(QStringLiteral("referenceExcitationFrom"));
+    m_excitationTo = hertz(20.0);
+    m_excitationTo->setObjectName(QStringLiteral("referenceExcitationTo"));
+    m_excitationTo->setToolTip(tr("The band's upper end: below half the rig's sample rate."));
+    m_excitationAmplitude = new QDoubleSpinBox(body);
+    m_excitationAmplitude->setObjectName(QStringLiteral("referenceExcitationAmplitude"));
+    m_excitationAmplitude->setRange(0.001, 10.0);
+    m_excitationAmplitude->setDecimals(3);
+    m_excitationAmplitude->setValue(0.1);
+    m_excitationAmplitude->setToolTip(tr("The peak deviation from the level it swings about; the rig's excitation "
+                                         "limit bounds it (0.5 rad on the arm, 0.3 m on the pendulum, unless the "
+                                         "rig file says otherwise)."));
+    m_excitationDuration = seconds(60.0, 3600.0);
+    m_excitationDuration->setObjectName(QStringLiteral("referenceExcitationDuration"));
+    m_excitationDuration->setToolTip(tr("How long the excitation lasts; then r rests at its level. At least four "
+                                        "periods of the lower band edge."));
+    const auto autoSeconds = [body](double max) {
+        auto* s = new QDoubleSpinBox(body);
+        s->setRange(0.0, max);
+        s->setDecimals(3);
+        s->setSingleStep(0.01);
+        s->setSuffix(tr(" s"));
+        s->setSpecialValueText(tr("auto"));
+        return s;
+    };
+    m_pulseWidth = autoSeconds(60.0);
+    m_pulseWidth->setToolTip(tr("Width of each pulse; auto: half a period of the upper band edge."));
+    m_pulsePeriod = autoSeconds(600.0);
+    m_pulsePeriod->setToolTip(tr("Time from one pulse to the next; auto: five periods of the lower band edge, at "
+                                 "most a quarter of the duration."));
+    m_excitationForm->addRow(tr("From:"), m_excitationFrom);
+    m_excitationForm->addRow(tr("To:"), m_excitationTo);
+    m_excitationForm->addRow(tr("Amplitude:"), m_excitationAmplitude);
+    m_excitationForm->addRow(tr("Duration:"), m_excitationDuration);
+    m_excitationForm->addRow(tr("Pulse width:"), m_pulseWidth);
+    m_excitationForm->addRow(tr("Pulse period:"), m_pulsePeriod);
+    auto* cancelHint = new QLabel(tr("Stop (Shift+F5) or another program cancels it."), body);
+    cancelHint->setWordWrap(true);
+    m_excitationForm->addRow(cancelHint);
+    connect(m_program, &QComboBox::currentIndexChanged, this, &ReferenceDock::showProgramPage);
     setProgramKind(ReferenceProgramChoice::Kind::Steps);   // seed 000's operator stepped the arm
 
     auto* resume = new QPushButton(tr("R&un program"), body);
@@ -156,6 +229,11 @@ ReferenceDock::ReferenceDock(QWidget* parent) : QDockWidget(tr("Reference"), par
     m_programStatus->setObjectName(QStringLiteral("referenceProgramStatus"));
     m_programStatus->setWordWrap(true);
     m_programStatus->hide();
+    m_excitationProgress = new QProgressBar(body);
+    m_excitationProgress->setObjectName(QStringLiteral("referenceExcitationProgress"));
+    m_excitationProgress->setRange(0, 1000);
+    m_excitationProgress->setAccessibleName(tr("Excitation progress"));
+    m_excitationProgress->hide();
     m_programEdits = new QTimer(this);
     m_programEdits->setSingleShot(true);
     m_programEdits->setInterval(kProgramEditsMs);
@@ -165,7 +243,8 @@ ReferenceDock::ReferenceDock(QWidget* parent) : QDockWidget(tr("Reference"), par
     });
     connect(m_program, &QComboBox::currentIndexChanged, this, &ReferenceDock::programEdited);
     connect(m_squareShape, &QComboBox::currentIndexChanged, this, &ReferenceDock::programEdited);
-    for (QDoubleSpinBox* box : {m_stepsInterval, m_squareAmplitude, m_squarePeriod})
+    for (QDoubleSpinBox* box : {m_stepsInterval, m_squareAmplitude, m_squarePeriod, m_excitationFrom, m_excitationTo,
+                                m_excitationAmplitude, m_excitationDuration, m_pulseWidth, m_pulsePeriod})
         connect(box, &QDoubleSpinBox::valueChanged, this, &ReferenceDock::programEdited);
     // The step size also sizes Step +/-: it changes the program only when the program is the steps.
     connect(m_stepSize, &QDoubleSpinBox::valueChanged, this, [this] {
@@ -201,6 +280,7 @@ ReferenceDock::ReferenceDock(QWidget* parent) : QDockWidget(tr("Reference"), par
     layout->addLayout(programForm);
     layout->addWidget(m_programPages);
     layout->addWidget(resume);
+    layout->addWidget(m_excitationProgress);
     layout->addWidget(m_programStatus);
     layout->addStretch();
     setWidget(body);
@@ -214,7 +294,7 @@ void ReferenceDock::setRange(double minimum, double maximum, const QString& unit
     m_min = minimum;
     m_max = maximum;
     m_unit = unit;
-    for (QDoubleSpinBox* s : {m_stepSize, m_squareAmplitude}) {
+    for (QDoubleSpinBox* s : {m_stepSize, m_squareAmplitude, m_excitationAmplitude}) {
         s->setSuffix(QLatin1Char(' ') + unit);
         s->setMaximum(maximum - minimum);
     }
@@ -244,7 +324,49 @@ void ReferenceDock::setProgramKind(ReferenceProgramChoice::Kind kind)
         m_program->setCurrentIndex(i);
 }
 
+void ReferenceDock::showProgramPage()
+{
+    const ReferenceProgramChoice::Kind kind = programKind();
+    m_programPages->setCurrentIndex(isExcitation(kind) ? kExcitationPage : m_program->currentIndex());
+    const bool pulses = kind == ReferenceProgramChoice::Kind::Pulses;
+    m_excitationForm->setRowVisible(m_pulseWidth, pulses);
+    m_excitationForm->setRowVisible(m_pulsePeriod, pulses);
+}
+
+void ReferenceDock::followProgram(const engine::ReferenceProgram& program, double tS)
+{
+    m_excitationLengthS = program.isExcitation() ? program.excitation.durationS : 0.0;
+    m_excitationBeginS = tS + program.startS;
+    m_excitationProgress->setVisible(m_excitationLengthS > 0.0);
+    showRunTime(tS);
+}
+
+void ReferenceDock::showRunTime(double tS)
+{
+    if (!(m_excitationLengthS > 0.0))
+        return;
+    const double doneS = std::clamp(tS - m_excitationBeginS, 0.0, m_excitationLengthS);
+    m_excitationProgress->setValue(static_cast<int>(std::lround(1000.0 * doneS / m_excitationLengthS)));
+    if (tS < m_excitationBeginS)
+        m_excitationProgress->setFormat(tr("Excitation begins in %1 s").arg(localeNumber(m_excitationBeginS - tS, 'f', 1)));
+    else if (doneS < m_excitationLengthS)
+        m_excitationProgress->setFormat(tr("Excitation: %1 s of %2 s")
+                                            .arg(localeNumber(doneS, 'f', 1), localeNumber(m_excitationLengthS, 'f', 0)));
+    else
+        m_excitationProgress->setFormat(tr("Excitation done: r rests at its level"));
+}
+
 void ReferenceDock::setSetPointsText(const QString& text) { m_setPoints->setText(text); }
+
+void ReferenceDock::setExcitation(const ident::ExcitationSettings& e)
+{
+    m_excitationFrom->setValue(e.fromHz);
+    m_excitationTo->setValue(e.toHz);
+    m_excitationAmplitude->setValue(e.amplitude);
+    m_excitationDuration->setValue(e.durationS);
+    m_pulseWidth->setValue(e.pulseWidthS);
+    m_pulsePeriod->setValue(e.pulsePeriodS);
+}
 
 double ReferenceDock::knobValue() const { return fromKnob(m_knob->value()); }
 
@@ -280,6 +402,11 @@ void ReferenceDock::setRunning(bool running)
     m_running = running;
     m_programEdits->stop();
     m_programStatus->hide();
+    if (!running && m_excitationLengthS > 0.0 && m_excitationProgress->value() < m_excitationProgress->maximum())
+        m_excitationProgress->setFormat(tr("Excitation stopped at %1 s of %2 s")
+                                            .arg(localeNumber(m_excitationLengthS * m_excitationProgress->value() / 1000.0, 'f', 1),
+                                                 localeNumber(m_excitationLengthS, 'f', 0)));
+    m_excitationLengthS = 0.0;   // a new run follows its own program
 }
 
 void ReferenceDock::programEdited()
@@ -291,8 +418,9 @@ void ReferenceDock::programEdited()
 void ReferenceDock::showProgramApplied(double tS)
 {
     m_programStatus->setStyleSheet(QString());
-    m_programStatus->setText(tr("Program changed at t = %1 s: it runs from the r then commanded (steps and square "
-                                "waves begin 1 s later; set-point times count from the change).")
+    m_programStatus->setText(tr("Program changed at t = %1 s: it runs from the r then commanded (steps, square "
+                                "waves and excitations begin 1 s later, an excitation about that r; set-point times "
+                                "count from the change).")
                                  .arg(localeNumber(tS, 'f', 1)));
     m_programStatus->show();
 }
@@ -341,6 +469,12 @@ bool ReferenceDock::program(ReferenceProgramChoice& out, QString& error) const
     out.amplitude = m_squareAmplitude->value();
     out.symmetric = m_squareShape->currentData().toBool();
     out.periodS = m_squarePeriod->value();
+    out.excitation.fromHz = m_excitationFrom->value();
+    out.excitation.toHz = m_excitationTo->value();
+    out.excitation.amplitude = m_excitationAmplitude->value();
+    out.excitation.durationS = m_excitationDuration->value();
+    out.excitation.pulseWidthS = m_pulseWidth->value();
+    out.excitation.pulsePeriodS = m_pulsePeriod->value();
     if (out.kind == ReferenceProgramChoice::Kind::SetPoints)
         return parseSetPoints(m_setPoints->text(), out.setPoints, error);
     return true;

@@ -1,6 +1,7 @@
 #pragma once
 // Reference dock: the knob that stands for the operator's potentiometer (seed 000 §5, seed 001), step
-// buttons, and the reference programs (steps, square wave, set points) a run starts with.
+// buttons, and the reference programs (steps, square wave, set points, and the excitations: sine sweep,
+// multisine, pulse train) a run starts with, with an excitation's progress.
 
 #include "core/engine/experiment.hpp"
 
@@ -12,8 +13,10 @@
 class QComboBox;
 class QDial;
 class QDoubleSpinBox;
+class QFormLayout;
 class QLabel;
 class QLineEdit;
+class QProgressBar;
 class QStackedWidget;
 class QTimer;
 
@@ -21,7 +24,7 @@ namespace posicast::ui {
 
 // A reference program as the dock describes it; the window turns it into the engine's ReferenceProgram.
 struct ReferenceProgramChoice {
-    enum class Kind { Knob, Steps, SquareWave, SetPoints };
+    enum class Kind { Knob, Steps, SquareWave, SetPoints, Sweep, Multisine, Pulses };
     Kind kind = Kind::Knob;
     double stepSize = 0.5;          // Steps: levels 0, +s, 0, -s, ... (rig units)
     double intervalS = 4.0;         // Steps [s]
@@ -29,8 +32,12 @@ struct ReferenceProgramChoice {
     bool symmetric = false;         // SquareWave: -A <-> +A; otherwise 0 <-> A
     double periodS = 8.0;           // SquareWave [s]
     std::vector<std::pair<double, double>> setPoints;   // SetPoints: (time [s], value)
+    // Sweep, Multisine, Pulses: band, amplitude, duration, pulse width and period (kind and offset are the
+    // program's: toReferenceProgram sets them).
+    ident::ExcitationSettings excitation;
 
-    // As the engine runs it: steps and square waves begin 1 s after the start (or the change), from initial.
+    // As the engine runs it: steps, square waves and excitations begin 1 s after the start (or the change),
+    // from initial; an excitation swings about initial (a change mid-run: about the r then commanded).
     engine::ReferenceProgram toReferenceProgram(double initial) const;
 };
 
@@ -45,6 +52,8 @@ public:
     ReferenceProgramChoice::Kind programKind() const;
     void setProgramKind(ReferenceProgramChoice::Kind kind);
     void setSetPointsText(const QString& text);
+    // The excitation page's fields (band, amplitude, duration, pulse width and period; kind and offset unused).
+    void setExcitation(const ident::ExcitationSettings& excitation);
     // The program chosen; false (and error says what is wrong, naming the entry) if it cannot run.
     bool program(ReferenceProgramChoice& out, QString& error) const;
     // Parses set points "t:v, t:v, ..." (times [s] ascending); false and error naming the bad entry.
@@ -60,6 +69,11 @@ public:
     // What became of the last change made during the run: applied (at run time tS), or why not.
     void showProgramApplied(double tS);
     void showProgramRefused(const QString& why);
+    // The program the run started with, or changed to, at run time tS: an excitation's progress is shown
+    // from it (showRunTime) until the run ends or another program takes over.
+    void followProgram(const engine::ReferenceProgram& program, double tS);
+    void showRunTime(double tS);
+    QProgressBar* excitationProgress() const { return m_excitationProgress; }
     QLabel* programStatus() const { return m_programStatus; }
 
 public slots:
@@ -77,6 +91,7 @@ private:
     void showReadout(double r);
     void programEdited();
     int toKnob(double value) const;
+    void showProgramPage();
     double fromKnob(int position) const;
 
     QDial* m_knob;
@@ -89,6 +104,16 @@ private:
     QDoubleSpinBox* m_squarePeriod;
     QLineEdit* m_setPoints;
     QComboBox* m_squareShape;
+    QDoubleSpinBox* m_excitationFrom;
+    QDoubleSpinBox* m_excitationTo;
+    QDoubleSpinBox* m_excitationAmplitude;
+    QDoubleSpinBox* m_excitationDuration;
+    QDoubleSpinBox* m_pulseWidth;
+    QDoubleSpinBox* m_pulsePeriod;
+    QFormLayout* m_excitationForm = nullptr;
+    QProgressBar* m_excitationProgress;
+    double m_excitationBeginS = 0.0;    // run time the followed excitation begins [s]
+    double m_excitationLengthS = 0.0;   // its duration [s]; 0: no excitation followed
     QLabel* m_programStatus;
     QTimer* m_programEdits;
     bool m_running = false;

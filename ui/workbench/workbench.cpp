@@ -59,6 +59,9 @@ QString referenceProgramText(engine::ReferenceProgram::Kind kind)
     case K::Steps: return Workbench::tr("steps");
     case K::SquareWave: return Workbench::tr("square wave");
     case K::SetPoints: return Workbench::tr("set points");
+    case K::Sweep: return Workbench::tr("sine sweep");
+    case K::Multisine: return Workbench::tr("multisine");
+    case K::Pulses: return Workbench::tr("pulse train");
     }
     return {};
 }
