@@ -1517,6 +1517,10 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <source>The model a serial rig is designed from: arm, pendulum or a rig file (default: the name the rig announces).</source>
         <translation>Das Modell, nach dem ein serieller Prüfstand ausgelegt wird: arm, pendulum oder eine Prüfstandsdatei (Standard: der Name, den der Prüfstand meldet).</translation>
     </message>
+    <message>
+        <source>%1 on rig %2: %3</source>
+        <translation>%1 auf Prüfstand %2: %3</translation>
+    </message>
 </context>
 <context>
     <name>posicast::cli::RealTimeOptions</name>
@@ -1682,10 +1686,6 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>muss ein Paar [Zeit_s, Wert] sein</translation>
     </message>
     <message>
-        <source>&apos;%1&apos; is not one of knob, steps, square, setpoints</source>
-        <translation>&apos;%1&apos; ist keines von knob, steps, square, setpoints</translation>
-    </message>
-    <message>
         <source>must be &quot;model&quot;, &quot;paper&quot; or a list of {&quot;wn&quot;, &quot;zeta&quot;}</source>
         <translation>muss &quot;model&quot;, &quot;paper&quot; oder eine Liste von {&quot;wn&quot;, &quot;zeta&quot;} sein</translation>
     </message>
@@ -1708,10 +1708,6 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>must not be negative (got %1)</source>
         <translation>darf nicht negativ sein (erhalten: %1)</translation>
-    </message>
-    <message>
-        <source>missing: an experiment needs a reference program (knob, steps, square or setpoints)</source>
-        <translation>fehlt: ein Experiment braucht ein Sollwertprogramm (knob, steps, square oder setpoints)</translation>
     </message>
     <message>
         <source>must be an object {name, min, max, nominal}</source>
@@ -1740,6 +1736,18 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>%1 differs from parameters.%2 = %3</source>
         <translation>%1 weicht von parameters.%2 = %3 ab</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not one of knob, steps, square, setpoints, sweep, multisine, pulses</source>
+        <translation>&apos;%1&apos; ist keines von knob, steps, square, setpoints, sweep, multisine, pulses</translation>
+    </message>
+    <message>
+        <source>an excitation (%1) needs fromHz, toHz, durationS and amplitude</source>
+        <translation>eine Anregung (%1) braucht fromHz, toHz, durationS und amplitude</translation>
+    </message>
+    <message>
+        <source>missing: an experiment needs a reference program (knob, steps, square, setpoints, sweep, multisine or pulses)</source>
+        <translation>fehlt: ein Experiment braucht ein Sollwertprogramm (knob, steps, square, setpoints, sweep, multisine oder pulses)</translation>
     </message>
 </context>
 <context>
@@ -3463,16 +3471,100 @@ begonnen %4, veröffentlicht %5
         <translation>Pro&amp;gramm:</translation>
     </message>
     <message>
-        <source>What drives the reference; changed during a run it takes over from the next tick, from the r then commanded. The knob takes over when moved.</source>
-        <translation>Was den Sollwert vorgibt; während eines Laufs geändert, übernimmt es ab dem nächsten Takt, vom dann vorgegebenen r aus. Der Drehknopf übernimmt, sobald er bewegt wird.</translation>
-    </message>
-    <message>
-        <source>Program changed at t = %1 s: it runs from the r then commanded (steps and square waves begin 1 s later; set-point times count from the change).</source>
-        <translation>Programm geändert bei t = %1 s: es läuft vom dann vorgegebenen r aus (Sprünge und Rechteck beginnen 1 s später; Sollpunkt-Zeiten zählen ab der Änderung).</translation>
-    </message>
-    <message>
         <source>Program not changed: %1</source>
         <translation>Programm nicht geändert: %1</translation>
+    </message>
+    <message>
+        <source>Sine sweep</source>
+        <translation>Sinus-Sweep</translation>
+    </message>
+    <message>
+        <source>Multisine</source>
+        <translation>Multisinus</translation>
+    </message>
+    <message>
+        <source>Pulse train</source>
+        <translation>Pulsfolge</translation>
+    </message>
+    <message>
+        <source>What drives the reference; changed during a run it takes over from the next tick, from the r then commanded. The knob takes over when moved. The sine sweep, multisine and pulse train excite the rig for identification.</source>
+        <translation>Was den Sollwert vorgibt; während eines Laufs geändert, übernimmt es ab dem nächsten Takt, vom dann vorgegebenen r aus. Der Drehknopf übernimmt, sobald er bewegt wird. Sinus-Sweep, Multisinus und Pulsfolge regen den Prüfstand zur Identifikation an.</translation>
+    </message>
+    <message>
+        <source> Hz</source>
+        <translation> Hz</translation>
+    </message>
+    <message>
+        <source>The band&apos;s upper end: below half the rig&apos;s sample rate.</source>
+        <translation>Das obere Ende des Bands: unter der halben Abtastrate des Prüfstands.</translation>
+    </message>
+    <message>
+        <source>The peak deviation from the level it swings about; the rig&apos;s excitation limit bounds it (0.5 rad on the arm, 0.3 m on the pendulum, unless the rig file says otherwise).</source>
+        <translation>Die größte Abweichung von dem Niveau, um das sie schwingt; die Anregungsgrenze des Prüfstands beschränkt sie (0,5 rad am Arm, 0,3 m am Pendel, sofern die Prüfstandsdatei nichts anderes sagt).</translation>
+    </message>
+    <message>
+        <source>How long the excitation lasts; then r rests at its level. At least four periods of the lower band edge.</source>
+        <translation>Wie lange die Anregung dauert; danach ruht r auf seinem Niveau. Mindestens vier Perioden der unteren Bandgrenze.</translation>
+    </message>
+    <message>
+        <source>auto</source>
+        <translation>auto</translation>
+    </message>
+    <message>
+        <source>Width of each pulse; auto: half a period of the upper band edge.</source>
+        <translation>Breite jedes Pulses; auto: eine halbe Periode der oberen Bandgrenze.</translation>
+    </message>
+    <message>
+        <source>Time from one pulse to the next; auto: five periods of the lower band edge, at most a quarter of the duration.</source>
+        <translation>Zeit von einem Puls zum nächsten; auto: fünf Perioden der unteren Bandgrenze, höchstens ein Viertel der Dauer.</translation>
+    </message>
+    <message>
+        <source>From:</source>
+        <translation>Von:</translation>
+    </message>
+    <message>
+        <source>To:</source>
+        <translation>Bis:</translation>
+    </message>
+    <message>
+        <source>Duration:</source>
+        <translation>Dauer:</translation>
+    </message>
+    <message>
+        <source>Pulse width:</source>
+        <translation>Pulsbreite:</translation>
+    </message>
+    <message>
+        <source>Pulse period:</source>
+        <translation>Pulsperiode:</translation>
+    </message>
+    <message>
+        <source>Stop (Shift+F5) or another program cancels it.</source>
+        <translation>Stopp (Umschalt+F5) oder ein anderes Programm bricht sie ab.</translation>
+    </message>
+    <message>
+        <source>Excitation progress</source>
+        <translation>Fortschritt der Anregung</translation>
+    </message>
+    <message>
+        <source>Excitation begins in %1 s</source>
+        <translation>Anregung beginnt in %1 s</translation>
+    </message>
+    <message>
+        <source>Excitation: %1 s of %2 s</source>
+        <translation>Anregung: %1 s von %2 s</translation>
+    </message>
+    <message>
+        <source>Excitation done: r rests at its level</source>
+        <translation>Anregung fertig: r ruht auf seinem Niveau</translation>
+    </message>
+    <message>
+        <source>Excitation stopped at %1 s of %2 s</source>
+        <translation>Anregung gestoppt bei %1 s von %2 s</translation>
+    </message>
+    <message>
+        <source>Program changed at t = %1 s: it runs from the r then commanded (steps, square waves and excitations begin 1 s later, an excitation about that r; set-point times count from the change).</source>
+        <translation>Programm geändert bei t = %1 s: es läuft vom dann vorgegebenen r aus (Sprünge, Rechteck und Anregungen beginnen 1 s später, eine Anregung um dieses r; Sollpunkt-Zeiten zählen ab der Änderung).</translation>
     </message>
 </context>
 <context>
@@ -4872,6 +4964,18 @@ Experiment %7</translation>
     <message>
         <source>set points</source>
         <translation>Sollpunkte</translation>
+    </message>
+    <message>
+        <source>sine sweep</source>
+        <translation>Sinus-Sweep</translation>
+    </message>
+    <message>
+        <source>multisine</source>
+        <translation>Multisinus</translation>
+    </message>
+    <message>
+        <source>pulse train</source>
+        <translation>Pulsfolge</translation>
     </message>
 </context>
 <context>
