@@ -2,7 +2,9 @@
 // train are selectable with their fields, run on the simulated arm with their progress shown (elapsed of
 // total), are cancelled by choosing another program, are applied mid-run from the r then commanded, and
 // an amplitude above the rig's excitation limit or a band above its Nyquist rate is refused naming it.
+// With POSICAST_SCREENSHOT=path the main window is saved there during the sweep (docs/img/reference_sweep.png).
 #include "ui/docks/reference_dock.hpp"
+#include "ui/docks/shaping_dock.hpp"
 #include "ui/main_window.hpp"
 #include "ui/message_banner.hpp"
 #include "ui/plots/live_plots.hpp"
@@ -108,6 +110,8 @@ private slots:
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         QVERIFY(w.connectRig(RigDock::RigChoice::SimulatedArm));
+        w.shapingDock()->setShaperOn(false);   // as an identification runs: the rig sees the excitation itself
+        w.shapingDock()->setAdaptiveOn(false);
         ReferenceDock* dock = w.referenceDock();
         dock->setProgramKind(ReferenceProgramChoice::Kind::Sweep);
         dock->setExcitation(shortSweep());
@@ -117,6 +121,11 @@ private slots:
         // Elapsed of total while it runs (it begins 1 s after the start), then it swings r by its amplitude.
         QTRY_VERIFY_WITH_TIMEOUT(progress->value() > 100 && progress->value() < 1000, 20000);
         QVERIFY2(progress->format().contains(QStringLiteral("of 4 s")), qPrintable(progress->format()));
+        // With POSICAST_SCREENSHOT=path the window is saved there mid-sweep (docs/img/reference_sweep.png).
+        if (const QByteArray shot = qgetenv("POSICAST_SCREENSHOT"); !shot.isEmpty()) {
+            QTRY_VERIFY_WITH_TIMEOUT(progress->value() > 600, 20000);
+            QVERIFY(w.grab().save(QString::fromLocal8Bit(shot)));
+        }
         QTRY_VERIFY_WITH_TIMEOUT(progress->value() == 1000, 30000);
         QVERIFY2(progress->format().contains(QStringLiteral("done")), qPrintable(progress->format()));
         const double swing = largestSwing(w, 0, 0.0);
