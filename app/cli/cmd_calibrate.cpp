@@ -7,6 +7,7 @@
 #include "app/cli/run_support.hpp"
 #include "core/engine/pipeline.hpp"
 #include "core/ident/excitation.hpp"
+#include "core/storage/calibration_session.hpp"
 
 #include <chrono>
 #include <stdexcept>
@@ -93,6 +94,8 @@ int runCalibrate(const QStringList& args)
                           headlessEngineOptions(serialRig != nullptr, rt.apply(parser, experiment.realTime), parser.isSet(record)));
     const std::unique_ptr<storage::Recorder> recorder =
         parser.isSet(record) ? startRecording(parser.value(db), rigName, rig, experiment, worker, serialRig != nullptr) : nullptr;
+    if (recorder)   // re-opened, the session is identified over its own band and samples
+        recorder->addEvent(storage::excitationEvent(settings));
     const int in = worker.layout().indexOf(engine::channel::kShapedReference);
     const int outIndex = worker.layout().indexOf(engine::channel::kAcceleration);
     std::vector<double> input, output;

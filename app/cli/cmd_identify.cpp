@@ -3,7 +3,7 @@
 
 #include "app/cli/cli_support.hpp"
 #include "app/cli/identification_output.hpp"
-#include "core/storage/session_reader.hpp"
+#include "core/storage/calibration_session.hpp"
 #include "core/storage/session_store.hpp"
 
 #include <QFile>
@@ -18,21 +18,16 @@ struct Records {
     std::vector<double> input, output;
     double sampleRateHz = 0.0;
     QString source;
+    std::optional<ident::ExcitationSettings> excitation;   // a calibration's, kept with its session
 };
 
 Records fromSession(const std::string& path, std::int64_t id, const QString& inputName, const QString& outputName)
 {
     try {
-        const storage::SessionReader reader(path, id);
-        const auto series = [&](const QString& name) {
-            const int index = reader.signalIndex(name.toStdString());
-            if (index < 0)
-                throw UsageError(tr("session %1 has no signal '%2'").arg(id).arg(name));
-            return reader.samples(index, reader.firstTick(), reader.endTick()).values;
-        };
-        Records r{series(inputName), series(outputName), reader.summary().sampleRateHz, tr("session %1").arg(id)};
-        return r;
-    } catch (const storage::DatabaseError& e) {
+        storage::RecordedResponse recorded = storage::readRecordedResponse(path, id, inputName.toStdString(), outputName.toStdString());
+        return {std::move(recorded.input), std::move(recorded.output), recorded.session.sampleRateHz, tr("session %1").arg(id),
+                recorded.excitation};
+    } catch (const std::exception& e) {   // no such session or signal, a damaged chunk, a bad excitation event
         throw UsageError(QString::fromUtf8(e.what()));
     }
 }
@@ -100,9 +95,9 @@ int runIdentify(const QStringList& args)
                                     QStringLiteral("acc"));
     const QCommandLineOption rate(QStringLiteral("rate"), tr("Sample rate of the CSV [Hz] (default: from its t or time column)."),
                                   QStringLiteral("HZ"));
-    const QCommandLineOption from(QStringLiteral("from"), tr("Lower end of the band [Hz] (default 0.2)."), QStringLiteral("HZ"),
+    const QCommandLineOption from(QStringLiteral("from"), tr("Lower end of the band [Hz] (default: a recorded calibration's own, else 0.2)."), QStringLiteral("HZ"),
                                   QStringLiteral("0.2"));
-    const QCommandLineOption to(QStringLiteral("to"), tr("Upper end of the band [Hz] (default 50)."), QStringLiteral("HZ"),
+    const QCommandLineOption to(QStringLiteral("to"), tr("Upper end of the band [Hz] (default: a recorded calibration's own, else 50)."), QStringLiteral("HZ"),
                                 QStringLiteral("50"));
     const QCommandLineOption maxModes(QStringLiteral("max-modes"), tr("The most modes the fit tries (default 6)."), tr("N"),
                                       QStringLiteral("6"));
@@ -123,9 +118,14 @@ int runIdentify(const QStringList& args)
             r = parseNumber(QStringLiteral("--rate"), parser.value(rate));
         records = fromCsv(parser.value(csv), parser.value(input), parser.value(output), r);
     }
-    const double upper = std::min(parseNumber(QStringLiteral("--to"), parser.value(to)), 0.45 * records.sampleRateHz);
-    const ident::IdentificationOptions options = identificationOptions(
-        parseNumber(QStringLiteral("--from"), parser.value(from)), upper, parseInteger(QStringLiteral("--max-modes"), parser.value(maxModes)));
+    // A calibration's own band unless the options name another.
+    const double lower = records.excitation && !parser.isSet(from) ? records.excitation->fromHz
+                                                                   : parseNumber(QStringLiteral("--from"), parser.value(from));
+    const double upper = std::min(records.excitation && !parser.isSet(to) ? records.excitation->toHz
+                                                                          : parseNumber(QStringLiteral("--to"), parser.value(to)),
+                                  0.45 * records.sampleRateHz);
+    const ident::IdentificationOptions options =
+        identificationOptions(lower, upper, parseInteger(QStringLiteral("--max-modes"), parser.value(maxModes)));
     const ident::Identification id = identifyRecords(records.input, records.output, records.sampleRateHz, options);
     if (parser.isSet(json)) {
         QJsonObject result = io::identificationJson(id);

@@ -32,10 +32,15 @@ void validateExcitation(const ExcitationSettings& s, double fs)
                                     + numberText(s.pulsePeriodS) + " s)");
 }
 
+std::size_t excitationLength(const ExcitationSettings& s, double fs)
+{
+    return static_cast<std::size_t>(std::floor(s.durationS * fs));
+}
+
 std::vector<double> excitationSignal(const ExcitationSettings& s, double fs)
 {
     validateExcitation(s, fs);
-    const auto n = static_cast<std::size_t>(std::floor(s.durationS * fs));
+    const std::size_t n = excitationLength(s, fs);
     std::vector<double> x(n, 0.0);
     const double twoPi = 2.0 * std::numbers::pi;
     switch (s.kind) {

@@ -3,6 +3,7 @@
 // multisine (Schroeder phases, lines evenly spread in log frequency) and a pulse train. Each is a signal
 // offset + amplitude * s(t) with |s| <= 1, so the amplitude is the limit the rig sees. Design-time code.
 
+#include <cstddef>
 #include <vector>
 
 namespace posicast::ident {
@@ -22,6 +23,9 @@ struct ExcitationSettings {
 
 // Throws std::invalid_argument naming the bad value and its range.
 void validateExcitation(const ExcitationSettings& settings, double sampleRateHz);
+
+// The excitation's samples at fs: floor(durationS fs).
+std::size_t excitationLength(const ExcitationSettings& settings, double sampleRateHz);
 
 // The excitation at every sample k / fs, k = 0 .. durationS fs - 1, within offset +- amplitude.
 // Sweep: s = sin(2 pi f0 L (e^{t/L} - 1)), L = T / ln(f1/f0) (Farina's exponential sweep), faded in and out

@@ -2,9 +2,11 @@
 
 #include "core/control/shaper_registry.hpp"
 
+#include <QCoreApplication>
 #include <QJsonArray>
 
 #include <numbers>
+#include <stdexcept>
 
 namespace posicast::io {
 
@@ -72,15 +74,49 @@ QString excitationName(ident::ExcitationKind kind)
     return {};
 }
 
+QJsonObject excitationJson(const ident::ExcitationSettings& excitation)
+{
+    return {{QStringLiteral("excitation"), excitationName(excitation.kind)},
+            {QStringLiteral("fromHz"), excitation.fromHz},
+            {QStringLiteral("toHz"), excitation.toHz},
+            {QStringLiteral("durationS"), excitation.durationS},
+            {QStringLiteral("amplitude"), excitation.amplitude}};
+}
+
+ident::ExcitationSettings readExcitation(const JsonReader& reader, const QJsonObject& o, const QString& path,
+                                         double sampleRateHz)
+{
+    reader.onlyKeys(o, path, {"excitation", "fromHz", "toHz", "durationS", "amplitude"});
+    ident::ExcitationSettings settings;
+    const QString kind = reader.string(o, path, "excitation");
+    bool known = false;
+    for (const ident::ExcitationKind k : {ident::ExcitationKind::Sweep, ident::ExcitationKind::Multisine, ident::ExcitationKind::Pulses})
+        if (kind == excitationName(k)) {
+            settings.kind = k;
+            known = true;
+        }
+    if (!known)
+        reader.fail(JsonReader::join(path, "excitation"),
+                    QCoreApplication::translate("posicast::io", "unknown excitation '%1' (sweep, multisine or pulses)").arg(kind));
+    settings.fromHz = reader.number(reader.required(o, path, "fromHz"), JsonReader::join(path, "fromHz"));
+    settings.toHz = reader.number(reader.required(o, path, "toHz"), JsonReader::join(path, "toHz"));
+    settings.durationS = reader.number(reader.required(o, path, "durationS"), JsonReader::join(path, "durationS"));
+    settings.amplitude = reader.number(reader.required(o, path, "amplitude"), JsonReader::join(path, "amplitude"));
+    try {
+        ident::validateExcitation(settings, sampleRateHz);
+    } catch (const std::invalid_argument& e) {
+        reader.fail(path, QString::fromUtf8(e.what()));
+    }
+    return settings;
+}
+
 QJsonObject calibrationJson(const ident::Identification& id, const QString& rig, const ident::ExcitationSettings& excitation)
 {
     QJsonObject result = identificationJson(id);
     result.insert(QStringLiteral("rig"), rig);
-    result.insert(QStringLiteral("excitation"), excitationName(excitation.kind));
-    result.insert(QStringLiteral("fromHz"), excitation.fromHz);
-    result.insert(QStringLiteral("toHz"), excitation.toHz);
-    result.insert(QStringLiteral("durationS"), excitation.durationS);
-    result.insert(QStringLiteral("amplitude"), excitation.amplitude);
+    const QJsonObject run = excitationJson(excitation);
+    for (auto it = run.constBegin(); it != run.constEnd(); ++it)
+        result.insert(it.key(), it.value());
     return result;
 }
 

@@ -4,6 +4,7 @@
 
 #include "core/ident/excitation.hpp"
 #include "core/ident/identification.hpp"
+#include "core/io/json_reader.hpp"
 
 #include <QJsonObject>
 #include <QString>
@@ -19,7 +20,14 @@ QJsonObject identificationJson(const ident::Identification& id);
 // The registry's name of an excitation kind: sweep, multisine, pulses.
 QString excitationName(ident::ExcitationKind kind);
 
-// identificationJson with what was run: rig, excitation, fromHz, toHz, durationS, amplitude.
+// What was run: excitation (its name), fromHz, toHz, durationS, amplitude.
+QJsonObject excitationJson(const ident::ExcitationSettings& excitation);
+// Those keys read strictly (all required, no others; the kind one of the names, the numbers as
+// validateExcitation wants them at sampleRateHz); FileError "FILE: path.KEY: why".
+ident::ExcitationSettings readExcitation(const JsonReader& reader, const QJsonObject& o, const QString& path,
+                                         double sampleRateHz);
+
+// identificationJson with the rig and excitationJson.
 QJsonObject calibrationJson(const ident::Identification& id, const QString& rig, const ident::ExcitationSettings& excitation);
 
 } // namespace posicast::io

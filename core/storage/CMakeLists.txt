@@ -4,6 +4,7 @@ pkg_check_modules(LibPQ REQUIRED IMPORTED_TARGET libpq)
 
 add_library(posicast_storage STATIC
     atomic_file.cpp
+    calibration_session.cpp
     checksum.cpp
     database.cpp
     engine_recording.cpp

@@ -21,6 +21,7 @@ inline constexpr const char* kReferenceProgram = "reference_program"; // {"progr
 inline constexpr const char* kNote = "note";                          // {"text": "..."}
 inline constexpr const char* kFault = "fault";                        // {"message": "..."}
 inline constexpr const char* kTiming = "timing";                      // the worker's timing at the end (engine_recording.hpp)
+inline constexpr const char* kExcitation = "excitation";              // a calibration's program (calibration_session.hpp)
 } // namespace event_kind
 
 struct Event {

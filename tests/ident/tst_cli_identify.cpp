@@ -1,7 +1,7 @@
 // posicast-cli calibrate and identify as a user runs them: the simulated arm's modes found by a sweep,
 // against the closed-loop modes `modes` computes from its model; the same record identified again from a
-// CSV file; a calibration recorded with --record re-analysed by identify --session; a calibration of a
-// serial rig (posicast-rigd serving the pendulum), which is told to stop at the end; clear refusals.
+// CSV file; a calibration recorded with --record re-analysed by identify --session (over the band it kept,
+// or the one given); a calibration of a serial rig (posicast-rigd serving the pendulum), which is told to stop at the end; clear refusals.
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -63,6 +63,15 @@ private slots:
         QCOMPARE(reread.size(), modes.size());
         for (int i = 0; i < modes.size(); ++i)
             QCOMPARE(reread[i].toObject().value(QStringLiteral("naturalFrequency")).toDouble(),
+                     modes[i].toObject().value(QStringLiteral("naturalFrequency")).toDouble());
+        // Without --from and --to: the band the calibration kept with it (0.2-5 Hz), the same modes again.
+        const QJsonArray ownBand = runCliJson({QStringLiteral("identify"), QStringLiteral("--session"), QStringLiteral("1"),
+                                               QStringLiteral("--db"), db})
+                                       .value(QStringLiteral("modes"))
+                                       .toArray();
+        QCOMPARE(ownBand.size(), modes.size());
+        for (int i = 0; i < modes.size(); ++i)
+            QCOMPARE(ownBand[i].toObject().value(QStringLiteral("naturalFrequency")).toDouble(),
                      modes[i].toObject().value(QStringLiteral("naturalFrequency")).toDouble());
         // The pendulum's first mode, against its linearised model (docs/identification.md: -0.8 %); 5 %.
         const QJsonObject model = runCliJson({QStringLiteral("modes"), QStringLiteral("--rig"), QStringLiteral("pendulum")});
