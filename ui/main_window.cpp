@@ -452,6 +452,12 @@ void MainWindow::openSessionBrowser()
     if (!m_sessionBrowser) {
         m_sessionBrowser = new SessionBrowser(m_workbench->sessionLibrary());   // opens replay and comparison windows itself
         m_sessionBrowser->setAttribute(Qt::WA_DeleteOnClose);
+        connect(m_sessionBrowser, &SessionBrowser::calibrateRequested, this, [this](qint64 sessionId) {
+            const QString library = m_sessionBrowser->libraryPath();
+            openCalibrate();
+            if (!m_calibrate->identifySession(sessionId, library))
+                showError(tr("Calibrate is busy with a calibration: open session %1 again when it is done.").arg(sessionId));
+        });
     } else {
         m_sessionBrowser->reload();
     }

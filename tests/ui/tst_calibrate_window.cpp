@@ -13,6 +13,7 @@
 #include "ui/docks/shaping_dock.hpp"
 #include "ui/main_window.hpp"
 #include "tests/common/processes.hpp"
+#include "tests/ui/calibrate_fixture.hpp"
 
 #include <Eigen/Dense>
 
@@ -37,6 +38,8 @@
 using posicast::ui::CalibrateWindow;
 using posicast::ui::MainWindow;
 using posicast::ui::Workbench;
+using posicast::ui::testing::openCalibrate;
+using posicast::ui::testing::sweep;
 
 namespace {
 
@@ -87,23 +90,6 @@ ModalPair pendulumFirstMode()
         if (s.imag() > 1e-9 && std::abs(s) < lowest.naturalFrequency)
             lowest = {std::abs(s), -s.real() / std::abs(s)};
     return lowest;
-}
-
-CalibrateWindow* openCalibrate(MainWindow& w)
-{
-    w.findChild<QAction*>(QStringLiteral("actionCalibrate"))->trigger();
-    return w.calibrateWindow();
-}
-
-posicast::ident::ExcitationSettings sweep(double fromHz, double toHz, double durationS)
-{
-    posicast::ident::ExcitationSettings s;
-    s.kind = posicast::ident::ExcitationKind::Sweep;
-    s.fromHz = fromHz;
-    s.toHz = toHz;
-    s.durationS = durationS;
-    s.amplitude = 0.1; // [m]
-    return s;
 }
 
 } // namespace
@@ -262,7 +248,7 @@ private slots:
         QCOMPARE(ranking->currentRow(), 0);
         QVERIFY(ranking->item(0, 5)->text().startsWith(QStringLiteral("recommended")));
         QVERIFY(!window->plot()->curves().frequencyHz.empty());
-        QCOMPARE(window->plot()->curves().shapedMagnitude.size(), window->plot()->curves().frequencyHz.size());
+        QCOMPARE(window->plot()->curves().shapers.size(), id.ranking.size()); // every candidate's curve (tst_calibrate_window_graph)
 
         // The JSON has calibrate --json's schema.
         const QString jsonPath = dir.filePath(QStringLiteral("calibration.json"));

@@ -5,7 +5,7 @@
 #include "core/engine/modal.hpp"
 #include "core/io/identification_json.hpp"
 #include "core/storage/atomic_file.hpp"
-#include "core/storage/session_reader.hpp"
+#include "core/storage/calibration_session.hpp"
 #include "ui/calibrate/frf_plot.hpp"
 #include "ui/workbench/locale_number.hpp"
 #include "ui/workbench/workbench.hpp"
@@ -25,6 +25,7 @@
 #include <QPointer>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QShowEvent>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QTableWidget>
@@ -93,8 +94,7 @@ QString unitOf(const rig::RigInfo& info, int channel)
 struct CalibrateWindow::Job {
     std::string libraryPath;            // a recorded session: read on the thread
     std::int64_t sessionId = 0;
-    QString rigName;                    // the session's rig, and the units of its r_shaped and acc
-    QString inputUnit, outputUnit;
+    std::optional<storage::RecordedResponse> recorded;   // what was read of it
     std::vector<double> input, output;
     double sampleRateHz = 0.0;
     ident::IdentificationOptions options;
@@ -152,19 +152,35 @@ CalibrateWindow::CalibrateWindow(Workbench* workbench, QWidget* parent) : QWidge
     auto* excitationBox = new QGroupBox(tr("Excitation (shaper off)"), this);
     excitationBox->setLayout(form);
 
+    m_calibrations = new QComboBox(this);
+    m_calibrations->setObjectName(QStringLiteral("recordedCalibrations"));
+    m_calibrations->setPlaceholderText(tr("no calibration recorded yet"));
+    m_calibrations->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_calibrations->setMinimumContentsLength(16);
+    m_openCalibration = new QPushButton(tr("&Open"), this);
+    m_openCalibration->setObjectName(QStringLiteral("openCalibration"));
+    m_openCalibration->setToolTip(tr("Identify the chosen calibration again, over the band and the samples of its own "
+                                     "excitation"));
+    auto* calibrationRow = new QHBoxLayout;
+    calibrationRow->addWidget(m_calibrations, 1);
+    calibrationRow->addWidget(m_openCalibration);
     m_session = new QSpinBox(this);
     m_session->setObjectName(QStringLiteral("calibrationSession"));
     m_session->setRange(1, std::numeric_limits<int>::max());
     m_session->setPrefix(tr("session "));
     m_identifySession = new QPushButton(tr("&Identify"), this);
     m_identifySession->setObjectName(QStringLiteral("identifySession"));
-    m_identifySession->setToolTip(tr("Identify a recorded run of the session library (r_shaped to acc) over the band "
-                                     "above, e.g. a calibration recorded earlier"));
+    m_identifySession->setToolTip(tr("Identify any recorded run of the session library (r_shaped to acc): a "
+                                     "calibration over its own band, another run over the band above"));
     auto* sessionRow = new QHBoxLayout;
     sessionRow->addWidget(m_session, 1);
     sessionRow->addWidget(m_identifySession);
-    auto* sessionBox = new QGroupBox(tr("Recorded run"), this);
-    sessionBox->setLayout(sessionRow);
+    auto* sessionLayout = new QVBoxLayout;
+    sessionLayout->addLayout(calibrationRow);
+    sessionLayout->addWidget(new QLabel(tr("Any recorded run:"), this));
+    sessionLayout->addLayout(sessionRow);
+    auto* sessionBox = new QGroupBox(tr("Recorded calibrations"), this);
+    sessionBox->setLayout(sessionLayout);
 
     m_run = new QPushButton(tr("&Run calibration"), this);
     m_run->setObjectName(QStringLiteral("runCalibration"));
@@ -237,9 +253,21 @@ CalibrateWindow::CalibrateWindow(Workbench* workbench, QWidget* parent) : QWidge
     m_export->setObjectName(QStringLiteral("exportCalibration"));
     m_saveGraph = new QPushButton(tr("Save &graph..."), this);
     m_saveGraph->setObjectName(QStringLiteral("saveCalibrationGraph"));
+    m_graphMagnitude = new QComboBox(this);
+    m_graphMagnitude->setObjectName(QStringLiteral("graphMagnitude"));
+    m_graphMagnitude->addItem(tr("Frequency response |H|"), int(FrfPlot::Magnitude::Response));
+    m_graphMagnitude->addItem(tr("Acceleration PSD"), int(FrfPlot::Magnitude::OutputPsd));
+    m_graphMagnitude->setToolTip(tr("The graph's first panel: the measured response with what each shaper leaves of "
+                                    "it, |H| V; or the acceleration's power spectral density with S V²"));
+    m_allShapers = new QCheckBox(tr("Every &shaper"), this);
+    m_allShapers->setObjectName(QStringLiteral("showAllShapers"));
+    m_allShapers->setChecked(true);
+    m_allShapers->setToolTip(tr("Draw what every ranked shaper leaves, or only the selected one"));
     auto* resultButtons = new QHBoxLayout;
     resultButtons->addWidget(m_useShaper);
     resultButtons->addStretch(1);
+    resultButtons->addWidget(m_graphMagnitude);
+    resultButtons->addWidget(m_allShapers);
     resultButtons->addWidget(m_saveGraph);
     resultButtons->addWidget(m_export);
 
@@ -264,6 +292,14 @@ CalibrateWindow::CalibrateWindow(Workbench* workbench, QWidget* parent) : QWidge
     connect(m_run, &QPushButton::clicked, this, &CalibrateWindow::runCalibration);
     connect(m_cancel, &QPushButton::clicked, this, &CalibrateWindow::cancel);
     connect(m_identifySession, &QPushButton::clicked, this, [this] { identifySession(m_session->value()); });
+    connect(m_openCalibration, &QPushButton::clicked, this, [this] {
+        if (m_calibrations->currentIndex() >= 0)
+            identifySession(m_calibrations->currentData().toLongLong());
+    });
+    connect(m_allShapers, &QCheckBox::toggled, m_plot, &FrfPlot::setShowAllShapers);
+    connect(m_graphMagnitude, &QComboBox::currentIndexChanged, this, [this] {
+        m_plot->setMagnitude(FrfPlot::Magnitude(m_graphMagnitude->currentData().toInt()));
+    });
     connect(m_useShaper, &QPushButton::clicked, this, [this] {
         const int row = m_ranking->currentRow();
         if (m_result && row >= 0 && std::size_t(row) < m_result->ranking.size())
@@ -291,6 +327,12 @@ CalibrateWindow::CalibrateWindow(Workbench* workbench, QWidget* parent) : QWidge
                 abandon(tr("The rig is not connected: the calibration was abandoned."), RunEnd::LeaveIt);
         });
         connect(m_workbench, &Workbench::framesArrived, this, &CalibrateWindow::collect);
+        connect(m_workbench, &Workbench::recordingChanged, this, [this](bool recording) {
+            if (recording && m_phase == Phase::Exciting)   // this calibration is recorded: it keeps its excitation
+                m_workbench->addRecordingEvent(storage::excitationEvent(m_running));
+            else if (!recording)
+                refreshCalibrations();
+        });
         connect(m_workbench, &Workbench::runEnded, this, [this] {
             if (m_phase == Phase::Exciting)
                 abandon(tr("The run ended before the excitation did: the calibration was abandoned."), RunEnd::LeaveIt);
@@ -298,6 +340,7 @@ CalibrateWindow::CalibrateWindow(Workbench* workbench, QWidget* parent) : QWidge
     }
     showRig();
     applyRigDefaults();
+    refreshCalibrations();
     setPhase(Phase::Idle);
     m_status->setText(tr("Choose the excitation and press Run calibration. It runs on the connected rig with the "
                          "shaper off; F12 stops it at once."));
@@ -376,8 +419,9 @@ void CalibrateWindow::setPhase(Phase phase)
     m_run->setEnabled(idle);
     m_cancel->setEnabled(!idle);
     for (QWidget* w : std::initializer_list<QWidget*>{m_kind, m_from, m_to, m_duration, m_amplitude, m_maxModes, m_record,
-                                                      m_session, m_identifySession})
+                                                      m_calibrations, m_session, m_identifySession})
         w->setEnabled(idle);
+    m_openCalibration->setEnabled(idle && m_calibrations->count() > 0);
     const bool haveResult = idle && m_result && !m_result->ranking.empty();
     m_useShaper->setEnabled(haveResult && m_ranking->currentRow() >= 0);
     m_export->setEnabled(idle && m_result.has_value());
@@ -455,13 +499,13 @@ void CalibrateWindow::resetResult()
     m_summary->clear();
 }
 
-bool CalibrateWindow::identifySession(std::int64_t sessionId)
+bool CalibrateWindow::identifySession(std::int64_t sessionId, const QString& libraryPath)
 {
     if (m_phase != Phase::Idle)
         return false;
-    m_running = excitation();
+    m_running = excitation();   // unless the session kept its own
     auto job = std::make_shared<Job>();
-    job->libraryPath = (m_workbench ? m_workbench->sessionLibrary() : QString()).toStdString();
+    job->libraryPath = (!libraryPath.isEmpty() ? libraryPath : m_workbench ? m_workbench->sessionLibrary() : QString()).toStdString();
     job->sessionId = sessionId;
     m_rigName = tr("session %1").arg(sessionId);
     m_modelModes.clear();
@@ -559,6 +603,35 @@ void CalibrateWindow::closeEvent(QCloseEvent* event)
     event->accept();
 }
 
+void CalibrateWindow::showEvent(QShowEvent* event)
+{
+    QWidget::showEvent(event);
+    refreshCalibrations();
+}
+
+void CalibrateWindow::refreshCalibrations()
+{
+    const QVariant kept = m_calibrations->currentData();
+    m_calibrations->clear();
+    QString tip = tr("The calibrations of the session library, newest first (recorded here with \"Record the run\" or "
+                     "by posicast-cli calibrate --record)");
+    std::vector<storage::SessionSummary> sessions;
+    if (m_workbench) {
+        try {
+            sessions = storage::calibrationSessions(m_workbench->sessionLibrary().toStdString());
+        } catch (const std::exception& e) {
+            tip = tr("Cannot read the session library: %1").arg(QString::fromUtf8(e.what()));
+        }
+    }
+    m_calibrations->setToolTip(tip);
+    for (const storage::SessionSummary& session : sessions)
+        m_calibrations->addItem(tr("%1: %2").arg(session.id).arg(QString::fromStdString(session.name)), qint64(session.id));
+    // The one chosen before, else the newest (with a placeholder text a combo box chooses none by itself).
+    if (m_calibrations->count() > 0)
+        m_calibrations->setCurrentIndex(std::max(0, kept.isValid() ? m_calibrations->findData(kept) : 0));
+    m_openCalibration->setEnabled(m_phase == Phase::Idle && m_calibrations->count() > 0);
+}
+
 void CalibrateWindow::startIdentification(std::shared_ptr<Job> job)
 {
     setPhase(Phase::Identifying);
@@ -568,6 +641,10 @@ void CalibrateWindow::startIdentification(std::shared_ptr<Job> job)
     job->options.fit.fromHz = m_running.fromHz;
     job->options.fit.toHz = m_running.toHz;
     job->options.fit.maxModes = m_maxModes->value();
+    if (job->sessionId == 0 && m_workbench && m_workbench->isConnected()) {
+        const rig::RigInfo& info = m_workbench->rigInfo();
+        m_outputUnit = unitOf(info, info.accelerationChannel);
+    }
     m_job = job;
     if (m_thread.joinable())
         m_thread.join();
@@ -575,20 +652,16 @@ void CalibrateWindow::startIdentification(std::shared_ptr<Job> job)
     m_thread = std::thread([job, self] {
         try {
             if (job->sessionId > 0) {
-                const storage::SessionReader reader(job->libraryPath, job->sessionId);
-                const auto series = [&](const char* name, QString& unit) {
-                    const int index = reader.signalIndex(name);
-                    if (index < 0)
-                        throw std::invalid_argument(std::string("the session has no signal ") + name);
-                    unit = QString::fromStdString(reader.signalList()[std::size_t(index)].unit);
-                    return reader.samples(index, reader.firstTick(), reader.endTick()).values;
-                };
-                job->input = series(engine::channel::kShapedReference, job->inputUnit);
-                job->output = series(engine::channel::kAcceleration, job->outputUnit);
-                job->sampleRateHz = reader.summary().sampleRateHz;
-                job->rigName = QString::fromStdString(reader.summary().rig);
+                const storage::RecordedResponse& r = job->recorded.emplace(storage::readRecordedResponse(
+                    job->libraryPath, job->sessionId, engine::channel::kShapedReference, engine::channel::kAcceleration));
+                if (r.excitation) {   // the calibration's own band
+                    job->options.fit.fromHz = r.excitation->fromHz;
+                    job->options.fit.toHz = r.excitation->toHz;
+                }
+                job->result = ident::identify(r.input, r.output, r.session.sampleRateHz, job->options);
+            } else {
+                job->result = ident::identify(job->input, job->output, job->sampleRateHz, job->options);
             }
-            job->result = ident::identify(job->input, job->output, job->sampleRateHz, job->options);
         } catch (const std::exception& e) {
             job->error = QString::fromUtf8(e.what());
         }
@@ -613,16 +686,34 @@ void CalibrateWindow::finishIdentification(const std::shared_ptr<Job>& job)
         return;
     }
     m_result = std::move(job->result);
-    if (job->sessionId > 0) {
-        m_rigName = job->rigName;
-        m_responseUnit = tr("%1/%2").arg(job->outputUnit, job->inputUnit);
+    QString opened;   // what the status says of a session's band
+    if (job->recorded) {
+        const storage::RecordedResponse& r = *job->recorded;
+        m_rigName = QString::fromStdString(r.session.rig);
+        m_outputUnit = QString::fromStdString(r.outputUnit);
+        m_responseUnit = tr("%1/%2").arg(m_outputUnit, QString::fromStdString(r.inputUnit));
         try {   // the model the session's rig names, when it names a built-in one
-            m_modelModes = engine::closedLoopModes(engine::loadRigConfig(QStringLiteral("builtin:") + job->rigName));
+            m_modelModes = engine::closedLoopModes(engine::loadRigConfig(QStringLiteral("builtin:") + m_rigName));
         } catch (const std::exception&) {
             m_modelModes.clear();
         }
+        if (r.excitation) {   // the controls show it, ready to run the same calibration again
+            m_running = *r.excitation;
+            setExcitation(*r.excitation);
+            opened = tr("Session %1, a calibration: identified over its own excitation (%2 to %3 Hz, %4 s).")
+                         .arg(job->sessionId)
+                         .arg(localeNumber(m_running.fromHz, 'g', 3), localeNumber(m_running.toHz, 'g', 3),
+                              localeNumber(m_running.durationS, 'f', 0));
+        } else if (storage::isCalibration(r.session)) {
+            opened = tr("Session %1 is a calibration recorded without its excitation (by an older version): identified "
+                        "over the band set here.").arg(job->sessionId);
+        } else {
+            opened = tr("Session %1 is not a calibration: identified over the band set here.").arg(job->sessionId);
+        }
     }
     showResult();
+    if (!opened.isEmpty())
+        m_status->setText(opened + QLatin1Char(' ') + m_status->text());
     setPhase(Phase::Idle);
     m_progress->setValue(1000);
     m_progress->setFormat(tr("done"));
@@ -640,6 +731,7 @@ void CalibrateWindow::showResult()
         curves.frequencyHz.push_back(f);
         curves.measured.push_back(id.spectra.frf(k));
         curves.coherence.push_back(id.spectra.coherence(k));
+        curves.outputPsd.push_back(id.spectra.outputPsd[k]);
     }
     const double logLow = std::log10(m_running.fromHz), logHigh = std::log10(m_running.toHz);
     for (int i = 0; i < kFittedPoints; ++i) {
@@ -649,7 +741,29 @@ void CalibrateWindow::showResult()
     }
     for (const ident::IdentifiedMode& m : id.fit.modes)
         curves.modeHz.push_back(m.frequencyHz());
+    // What each candidate leaves of the response: V(f) at the identified damping (the legend's numbers are
+    // the ranking's, worst over the damping range).
+    for (const ident::ShaperCandidate& c : id.ranking) {
+        ShaperCurve shaper;
+        const std::string_view title = control::shaperMethodInfo(c.spec.method).title;   // short: "MZV", as Klipper's
+        const QString name = QString::fromUtf8(title.data(), qsizetype(title.size()));
+        const QString vibration = localeNumber(100.0 * c.predictedVibration, 'f', 1);
+        const QString duration = localeNumber(c.durationS, 'f', 3);
+        shaper.allModes = c.modes.size() > 1;
+        shaper.label = shaper.allModes
+                           ? tr("%1 on %n modes: %2 %, %3 s", nullptr, int(c.modes.size()))
+                                 .arg(name, vibration, duration)
+                           : tr("%1 at %2 Hz: %3 %, %4 s")
+                                 .arg(name, localeNumber(c.modes.front().naturalFrequency / kTwoPi, 'f', 2),
+                                      vibration, duration);
+        shaper.colour = FrfPlot::shaperColour(c.spec.method);
+        shaper.vibration.reserve(curves.frequencyHz.size());
+        for (double f : curves.frequencyHz)
+            shaper.vibration.push_back(ident::residualVibrationAt(c.sequence, f, id.fit.modes, 1.0));
+        curves.shapers.push_back(std::move(shaper));
+    }
     curves.responseUnit = m_responseUnit;
+    curves.outputUnit = m_outputUnit;
     m_plot->setCurves(std::move(curves));
 
     m_modes->setRowCount(int(id.fit.modes.size()));
@@ -694,6 +808,7 @@ void CalibrateWindow::showResult()
                             : row == 0 ? tr("recommended: the shortest within %1 %").arg(acceptable)
                                        : tr("within %1 %, but longer").arg(acceptable);
         m_ranking->setItem(row, 0, cell(methodTitle(c.spec.method), Qt::AlignLeft | Qt::AlignVCenter));
+        m_ranking->item(row, 0)->setIcon(m_plot->shaperIcon(std::size_t(row)));   // its line in the graph
         m_ranking->setItem(row, 1, cell(hz.join(QStringLiteral(", ")), Qt::AlignLeft | Qt::AlignVCenter));
         m_ranking->setItem(row, 2, cell(localeNumber(100.0 * c.predictedVibration, 'f', 1)));
         m_ranking->setItem(row, 3, cell(localeNumber(c.durationS, 'f', 3)));
@@ -724,17 +839,7 @@ void CalibrateWindow::showSelectedShaper()
     const int row = m_ranking->currentRow();
     m_useShaper->setText(row <= 0 ? tr("&Use recommended shaper") : tr("&Use selected shaper"));
     m_useShaper->setEnabled(m_phase == Phase::Idle && m_result && row >= 0);
-    if (!m_result || row < 0 || std::size_t(row) >= m_result->ranking.size())
-        return;
-    // What the chosen shaper leaves of the measured response: |H(f)| V(f), V at the identified damping.
-    const ident::ShaperCandidate& c = m_result->ranking[std::size_t(row)];
-    std::vector<double> shaped;
-    const FrfCurves& curves = m_plot->curves();
-    shaped.reserve(curves.frequencyHz.size());
-    for (std::size_t i = 0; i < curves.frequencyHz.size(); ++i)
-        shaped.push_back(std::abs(curves.measured[i])
-                         * ident::residualVibrationAt(c.sequence, curves.frequencyHz[i], m_result->fit.modes, 1.0));
-    m_plot->setShaped(std::move(shaped), methodTitle(c.spec.method));
+    m_plot->setSelectedShaper(row);
 }
 
 bool CalibrateWindow::exportJson(const QString& path)

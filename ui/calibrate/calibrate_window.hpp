@@ -4,10 +4,12 @@
 // rig) runs as an ordinary run of the Workbench with the shaper off, so Stop, the emergency stop (F12) and
 // closing this window end it as they end any run and leave the rig safe. Its frames (reference r_shaped in,
 // acceleration out) are identified off the GUI thread by core/ident (Welch H1, modal fit, ranking); the
-// window shows the measured response with the fitted model, the coherence and the modes marked, the modes
-// with their uncertainties (beside the model's, for a simulated rig), and the ranked shapers. "Use
-// recommended shaper" hands the chosen candidate to the Shaping dock; the result exports as JSON (the
-// schema of posicast-cli calibrate --json) and the graph as PNG or SVG.
+// window shows the measured response (or the acceleration PSD) with the fitted model, what every ranked
+// shaper leaves of it, the coherence and the modes marked, the modes with their uncertainties (beside the
+// model's, for a simulated rig), and the ranked shapers. "Use recommended shaper" hands the chosen candidate
+// to the Shaping dock; the result exports as JSON (the schema of posicast-cli calibrate --json) and the
+// graph as PNG or SVG. A recorded calibration keeps its excitation (core/storage/calibration_session.hpp)
+// and re-opens from the window's list or the session browser over its own band.
 
 #include "core/engine/frame.hpp"
 #include "core/ident/excitation.hpp"
@@ -50,9 +52,13 @@ public:
 
     // Starts the excitation on the connected rig; false (and the status says why) when it cannot.
     bool runCalibration();
-    // Identifies a recorded session of the workbench's library (r_shaped to acc) over the controls' band,
-    // off the GUI thread; false (and the status says why) when a calibration is under way.
-    bool identifySession(std::int64_t sessionId);
+    // Identifies a recorded session (r_shaped to acc) of libraryPath (empty: the workbench's library), off
+    // the GUI thread: a calibration that kept its excitation over its own band and samples (the controls
+    // then show that excitation), any other session over the controls' band. false (and the status says
+    // why) when a calibration is under way.
+    bool identifySession(std::int64_t sessionId, const QString& libraryPath = QString());
+    // Re-reads the list of recorded calibrations from the workbench's library.
+    void refreshCalibrations();
     // Ends a calibration in progress: the run is stopped (the rig tripped, as by Stop), nothing identified.
     void cancel();
     Phase phase() const { return m_phase; }
@@ -70,6 +76,10 @@ public:
     QPushButton* cancelButton() const { return m_cancel; }
     QPushButton* useShaperButton() const { return m_useShaper; }
     QPushButton* identifySessionButton() const { return m_identifySession; }
+    QComboBox* calibrationList() const { return m_calibrations; }   // item data: the session id
+    QPushButton* openCalibrationButton() const { return m_openCalibration; }
+    QCheckBox* allShapersBox() const { return m_allShapers; }
+    QComboBox* graphMagnitudeBox() const { return m_graphMagnitude; }
     QLabel* statusLabel() const { return m_status; }
 
 signals:
@@ -79,6 +89,7 @@ signals:
 
 protected:
     void closeEvent(QCloseEvent* event) override;
+    void showEvent(QShowEvent* event) override;
 
 private:
     struct Job;
@@ -112,6 +123,7 @@ private:
     std::vector<double> m_input, m_output;
     std::vector<control::Mode> m_modelModes;   // the simulated rig's model, for comparison
     QString m_responseUnit;             // of |H|: the acceleration's unit per the reference's
+    QString m_outputUnit;               // the acceleration's
     std::shared_ptr<Job> m_job;
     std::thread m_thread;
     std::optional<ident::Identification> m_result;
@@ -124,6 +136,8 @@ private:
     QDoubleSpinBox* m_amplitude;
     QSpinBox* m_maxModes;
     QCheckBox* m_record;
+    QComboBox* m_calibrations;
+    QPushButton* m_openCalibration;
     QSpinBox* m_session;
     QPushButton* m_identifySession;
     QPushButton* m_run;
@@ -136,6 +150,8 @@ private:
     QPushButton* m_useShaper;
     QPushButton* m_export;
     QPushButton* m_saveGraph;
+    QCheckBox* m_allShapers;
+    QComboBox* m_graphMagnitude;
     QLabel* m_summary;
 };
 

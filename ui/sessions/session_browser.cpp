@@ -1,5 +1,7 @@
 #include "ui/sessions/session_browser.hpp"
 
+#include "core/storage/calibration_session.hpp"
+#include "core/storage/session_reader.hpp"
 #include "ui/sessions/compare_window.hpp"
 #include "ui/sessions/replay_window.hpp"
 #include "ui/workbench/locale_number.hpp"
@@ -9,6 +11,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMenu>
 #include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QPushButton>
@@ -19,7 +22,8 @@
 namespace posicast::ui {
 
 namespace {
-enum Column { kName, kStarted, kRig, kDuration, kStatus, kTags, kColumnCount };
+enum Column { kName, kStarted, kRig, kDuration, kStatus, kCalibration, kTags, kColumnCount };
+constexpr int kCalibrationRole = Qt::UserRole + 1;   // on the name cell: the session is a calibration
 
 QString joinTags(const std::vector<std::string>& tags)
 {
@@ -34,6 +38,33 @@ QString statusText(const storage::SessionSummary& s)
     if (s.endReason)
         return SessionBrowser::tr("stopped on error");
     return s.interrupted() ? SessionBrowser::tr("interrupted") : SessionBrowser::tr("complete");
+}
+
+QString excitationKindText(ident::ExcitationKind kind)
+{
+    switch (kind) {
+    case ident::ExcitationKind::Sweep: return SessionBrowser::tr("sine sweep");
+    case ident::ExcitationKind::Multisine: return SessionBrowser::tr("multisine");
+    case ident::ExcitationKind::Pulses: return SessionBrowser::tr("pulse train");
+    }
+    return {};
+}
+
+// What the details say of a calibration's excitation (read from its events).
+QString calibrationText(const QString& libraryPath, const storage::SessionSummary& s)
+{
+    try {
+        const storage::SessionReader reader(libraryPath.toStdString(), s.id);
+        const std::optional<ident::ExcitationSettings> e = storage::recordedExcitation(s, reader.events());
+        if (!e)
+            return SessionBrowser::tr("Calibration, recorded without its excitation (an older version): Calibrate "
+                                      "identifies it over the band set there.");
+        return SessionBrowser::tr("Calibration: %1, %2 to %3 Hz, %4 s, amplitude %5")
+            .arg(excitationKindText(e->kind), localeNumber(e->fromHz, 'g', 3), localeNumber(e->toHz, 'g', 3),
+                 localeNumber(e->durationS, 'f', 0), localeNumber(e->amplitude, 'g', 3));
+    } catch (const std::exception& e) {
+        return SessionBrowser::tr("Calibration: %1").arg(QString::fromUtf8(e.what()));
+    }
 }
 } // namespace
 
@@ -56,7 +87,8 @@ SessionBrowser::SessionBrowser(const QString& databasePath, QWidget* parent) : Q
     connect(m_search, &QLineEdit::textChanged, this, &SessionBrowser::reload);
 
     m_table = new QTableWidget(0, kColumnCount);
-    m_table->setHorizontalHeaderLabels({tr("Name"), tr("Started (UTC)"), tr("Rig"), tr("Duration [s]"), tr("Status"), tr("Tags")});
+    m_table->setHorizontalHeaderLabels({tr("Name"), tr("Started (UTC)"), tr("Rig"), tr("Duration [s]"), tr("Status"),
+                                        tr("Kind"), tr("Tags")});
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
     m_table->setSelectionMode(QAbstractItemView::ExtendedSelection);
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -64,6 +96,8 @@ SessionBrowser::SessionBrowser(const QString& databasePath, QWidget* parent) : Q
     m_table->horizontalHeader()->setStretchLastSection(true);
     connect(m_table, &QTableWidget::itemSelectionChanged, this, &SessionBrowser::showDetails);
     connect(m_table, &QTableWidget::cellDoubleClicked, this, &SessionBrowser::replaySelected);
+    m_table->setContextMenuPolicy(Qt::CustomContextMenu);
+    connect(m_table, &QWidget::customContextMenuRequested, this, &SessionBrowser::showContextMenu);
 
     m_name = new QLineEdit;
     m_tags = new QLineEdit;
@@ -77,17 +111,20 @@ SessionBrowser::SessionBrowser(const QString& databasePath, QWidget* parent) : Q
     m_replay = new QPushButton(tr("Replay"));
     m_compare = new QPushButton(tr("Compare two"));
     m_compare->setToolTip(tr("Select two sessions to compare them"));
+    m_calibrate = new QPushButton(tr("Open in Calibrate"));
+    m_calibrate->setObjectName(QStringLiteral("openInCalibrate"));
     connect(m_save, &QPushButton::clicked, this, &SessionBrowser::saveDetails);
     connect(m_delete, &QPushButton::clicked, this, &SessionBrowser::deleteSelected);
     connect(m_replay, &QPushButton::clicked, this, &SessionBrowser::replaySelected);
     connect(m_compare, &QPushButton::clicked, this, &SessionBrowser::compareSelected);
+    connect(m_calibrate, &QPushButton::clicked, this, &SessionBrowser::calibrateSelected);
 
     auto* form = new QFormLayout;
     form->addRow(tr("Name"), m_name);
     form->addRow(tr("Tags"), m_tags);
     form->addRow(tr("Notes"), m_notes);
     auto* buttons = new QHBoxLayout;
-    for (QPushButton* b : {m_save, m_delete, m_replay, m_compare})
+    for (QPushButton* b : {m_save, m_delete, m_replay, m_compare, m_calibrate})
         buttons->addWidget(b);
     auto* details = new QWidget;
     auto* detailsLayout = new QVBoxLayout(details);
@@ -136,12 +173,14 @@ void SessionBrowser::reload()
     m_table->setRowCount(static_cast<int>(sessions.size()));
     for (int row = 0; row < static_cast<int>(sessions.size()); ++row) {
         const storage::SessionSummary& s = sessions[static_cast<std::size_t>(row)];
+        const bool calibration = storage::isCalibration(s);
         const QString cells[kColumnCount] = {QString::fromStdString(s.name), QString::fromStdString(s.startedUtc).left(19),
                                              QString::fromStdString(s.rig), localeNumber(s.durationS(), 'f', 1),
-                                             statusText(s), joinTags(s.tags)};
+                                             statusText(s), calibration ? tr("calibration") : QString(), joinTags(s.tags)};
         for (int c = 0; c < kColumnCount; ++c) {
             auto* item = new QTableWidgetItem(cells[c]);
             item->setData(Qt::UserRole, static_cast<qint64>(s.id));
+            item->setData(kCalibrationRole, calibration);
             if (s.interrupted() || s.endReason)
                 item->setForeground(QColor(170, 90, 0));
             m_table->setItem(row, c, item);
@@ -188,6 +227,11 @@ void SessionBrowser::showDetails()
         w->setEnabled(one);
     m_delete->setEnabled(!ids.isEmpty());
     m_compare->setEnabled(ids.size() == 2);
+    m_calibrate->setEnabled(selectedIsCalibration());
+    m_calibrate->setToolTip(m_calibrate->isEnabled()
+                                ? tr("Show this calibration's modes and shapers in Tools ▸ Calibrate")
+                                : tr("Only a calibration (recorded by Tools ▸ Calibrate or posicast-cli calibrate --record) "
+                                     "opens in Calibrate: select one"));
     if (!one) {
         m_name->clear();
         m_tags->clear();
@@ -208,6 +252,8 @@ void SessionBrowser::showDetails()
             info += QLatin1Char('\n') + tr("Interrupted: the recording ended without writing its end; everything committed is readable.");
         if (s.endReason)
             info += QLatin1Char('\n') + QString::fromStdString(*s.endReason);
+        if (storage::isCalibration(s))
+            info += QLatin1Char('\n') + calibrationText(m_path, s);
         m_info->setText(info);
     } catch (const std::exception& e) {
         m_info->setText(QString::fromUtf8(e.what()));
@@ -268,6 +314,37 @@ void SessionBrowser::compareSelected()
     const QList<qint64> ids = selectedSessions();
     if (ids.size() == 2)
         emit compareRequested(ids[0], ids[1]);
+}
+
+bool SessionBrowser::selectedIsCalibration() const
+{
+    const QList<QModelIndex> rows = m_table->selectionModel()->selectedRows();
+    return rows.size() == 1 && m_table->item(rows.first().row(), 0)->data(kCalibrationRole).toBool();
+}
+
+void SessionBrowser::calibrateSelected()
+{
+    if (selectedIsCalibration())
+        emit calibrateRequested(selectedSessions().first());
+}
+
+void SessionBrowser::showContextMenu(const QPoint& position)
+{
+    const int row = m_table->rowAt(position.y());
+    if (row < 0)
+        return;
+    if (!m_table->selectionModel()->isRowSelected(row, QModelIndex()))
+        selectSessions({m_table->item(row, 0)->data(Qt::UserRole).toLongLong()});
+    QMenu menu(this);
+    // The buttons' actions, enabled as they are.
+    for (QPushButton* button : {m_replay, m_calibrate, m_compare, m_delete}) {
+        QAction* action = menu.addAction(button->text());
+        connect(action, &QAction::triggered, button, &QPushButton::click);
+        action->setEnabled(button->isEnabled());
+        action->setToolTip(button->toolTip());
+    }
+    menu.setToolTipsVisible(true);
+    menu.exec(m_table->viewport()->mapToGlobal(position));
 }
 
 } // namespace posicast::ui

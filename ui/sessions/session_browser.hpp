@@ -1,7 +1,9 @@
 #pragma once
-// The session library: a searchable list of recorded sessions (newest first, interrupted ones marked),
-// the selected session's name, tags and notes to edit, delete with confirmation, replay one session or
-// compare two (select both). Replay and Compare open their own windows and are also signalled.
+// The session library: a searchable list of recorded sessions (newest first, interrupted ones marked,
+// calibrations marked with their excitation), the selected session's name, tags and notes to edit, delete
+// with confirmation, replay one session or compare two (select both). Replay and Compare open their own
+// windows and are also signalled; "Open in Calibrate" (a calibration only) is signalled for the main window,
+// which shows it in Tools ▸ Calibrate. The same actions are in the list's context menu.
 //
 // Usage: (new SessionBrowser(databasePath))->show(); storage::defaultDatabasePath() gives the default.
 // A file that is not a Posicast library (or newer, or damaged) shows the reason and is not touched.
@@ -35,6 +37,8 @@ public:
     void selectSessions(const QList<qint64>& ids);
     QList<qint64> selectedSessions() const;
     QTableWidget* table() const { return m_table; }
+    QString libraryPath() const { return m_path; }
+    QPushButton* openInCalibrateButton() const { return m_calibrate; }
 
     // The detail editors, for the selected session.
     QLineEdit* nameEdit() const { return m_name; }
@@ -46,13 +50,17 @@ public slots:
     void deleteSelected();   // asks first
     void replaySelected();
     void compareSelected();
+    void calibrateSelected();   // one calibration selected: calibrateRequested
 
 signals:
     void replayRequested(qint64 sessionId);
     void compareRequested(qint64 sessionA, qint64 sessionB);
+    void calibrateRequested(qint64 sessionId);
 
 private:
     void showDetails();
+    void showContextMenu(const QPoint& position);
+    bool selectedIsCalibration() const;
 
     QString m_path;
     std::unique_ptr<storage::SessionStore> m_store;
@@ -67,6 +75,7 @@ private:
     QPushButton* m_delete = nullptr;
     QPushButton* m_replay = nullptr;
     QPushButton* m_compare = nullptr;
+    QPushButton* m_calibrate = nullptr;
 };
 
 } // namespace posicast::ui

@@ -3,6 +3,7 @@
 #include "core/control/shaper_registry.hpp"
 #include "core/engine/modal.hpp"
 #include "core/engine/pipeline.hpp"
+#include "core/storage/calibration_session.hpp"
 #include "core/storage/engine_recording.hpp"
 #include "core/storage/session_store.hpp"
 #include "ui/channel_labels.hpp"
@@ -576,7 +577,9 @@ QString Workbench::defaultSessionName(const engine::ExperimentConfig& experiment
                   : m_rigConfig->kind == engine::RigKind::Arm ? tr("arm") : tr("pendulum");
     const engine::ShaperSettings& shaper = experiment.shaper;
     QString method;
-    if (shaper.method == control::ShaperMethod::Off || !shaper.enabled) {
+    if (experiment.source == QLatin1String(storage::kCalibrationSource)) {
+        method = tr("calibration");   // the excitation, shaper off
+    } else if (shaper.method == control::ShaperMethod::Off || !shaper.enabled) {
         method = tr("unshaped");
     } else {
         const auto title = control::shaperMethodInfo(shaper.method).title;
@@ -585,6 +588,14 @@ QString Workbench::defaultSessionName(const engine::ExperimentConfig& experiment
             method = tr("%1 adaptive").arg(method);
     }
     return tr("%1, %2, %3").arg(rig, method, QDateTime::currentDateTime().toString(QStringLiteral("yyyy-MM-dd HH:mm")));
+}
+
+bool Workbench::addRecordingEvent(const storage::Event& event)
+{
+    if (!m_recorder)
+        return false;
+    m_recorder->addEvent(event);
+    return true;
 }
 
 void Workbench::setRecordingDetails(const RecordingDetails& details)

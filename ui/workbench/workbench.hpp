@@ -120,6 +120,8 @@ public:
     void setSessionLibrary(const QString& path) { m_sessionLibrary = path; }
     QString sessionLibrary() const;
     const storage::Recorder* recorder() const { return m_recorder.get(); }
+    // While a run is recorded: adds the event to its session (written with the next batch); false otherwise.
+    bool addRecordingEvent(const storage::Event& event);
 
     // ---- what is going on
     State state() const { return m_state; }
