@@ -1398,10 +1398,6 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>Einen Prüfstand anregen, seine Moden identifizieren und die Former dafür reihen.</translation>
     </message>
     <message>
-        <source>session %1 has no signal &apos;%2&apos;</source>
-        <translation>Sitzung %1 hat kein Signal &apos;%2&apos;</translation>
-    </message>
-    <message>
         <source>session %1</source>
         <translation>Sitzung %1</translation>
     </message>
@@ -1516,6 +1512,14 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>The model a serial rig is designed from: arm, pendulum or a rig file (default: the name the rig announces).</source>
         <translation>Das Modell, nach dem ein serieller Prüfstand ausgelegt wird: arm, pendulum oder eine Prüfstandsdatei (Standard: der Name, den der Prüfstand meldet).</translation>
+    </message>
+    <message>
+        <source>Lower end of the band [Hz] (default: a recorded calibration&apos;s own, else 0.2).</source>
+        <translation>Untere Grenze des Bandes [Hz] (Vorgabe: das einer aufgezeichneten Kalibrierung, sonst 0.2).</translation>
+    </message>
+    <message>
+        <source>Upper end of the band [Hz] (default: a recorded calibration&apos;s own, else 50).</source>
+        <translation>Obere Grenze des Bandes [Hz] (Vorgabe: das einer aufgezeichneten Kalibrierung, sonst 50).</translation>
     </message>
 </context>
 <context>
@@ -1867,6 +1871,10 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>%1: cannot be read: %2</source>
         <translation>%1: kann nicht gelesen werden: %2</translation>
+    </message>
+    <message>
+        <source>unknown excitation &apos;%1&apos; (sweep, multisine or pulses)</source>
+        <translation>unbekannte Anregung &apos;%1&apos; (sweep, multisine oder pulses)</translation>
     </message>
 </context>
 <context>
@@ -2523,16 +2531,87 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>&amp;Identifizieren</translation>
     </message>
     <message>
-        <source>Identify a recorded run of the session library (r_shaped to acc) over the band above, e.g. a calibration recorded earlier</source>
-        <translation>Einen aufgezeichneten Lauf der Sitzungsbibliothek (r_shaped nach acc) über das Band oben identifizieren, z. B. eine früher aufgezeichnete Kalibrierung</translation>
-    </message>
-    <message>
-        <source>Recorded run</source>
-        <translation>Aufgezeichneter Lauf</translation>
-    </message>
-    <message>
         <source>session %1</source>
         <translation>Sitzung %1</translation>
+    </message>
+    <message>
+        <source>no calibration recorded yet</source>
+        <translation>noch keine Kalibrierung aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>&amp;Open</source>
+        <translation>Ö&amp;ffnen</translation>
+    </message>
+    <message>
+        <source>Identify the chosen calibration again, over the band and the samples of its own excitation</source>
+        <translation>Die gewählte Kalibrierung erneut identifizieren, über das Band und die Abtastwerte ihrer eigenen Anregung</translation>
+    </message>
+    <message>
+        <source>Identify any recorded run of the session library (r_shaped to acc): a calibration over its own band, another run over the band above</source>
+        <translation>Einen beliebigen aufgezeichneten Lauf der Sitzungsbibliothek identifizieren (r_shaped nach acc): eine Kalibrierung über ihr eigenes Band, einen anderen Lauf über das Band oben</translation>
+    </message>
+    <message>
+        <source>Any recorded run:</source>
+        <translation>Beliebiger aufgezeichneter Lauf:</translation>
+    </message>
+    <message>
+        <source>Recorded calibrations</source>
+        <translation>Aufgezeichnete Kalibrierungen</translation>
+    </message>
+    <message>
+        <source>Frequency response |H|</source>
+        <translation>Frequenzgang |H|</translation>
+    </message>
+    <message>
+        <source>Acceleration PSD</source>
+        <translation>Leistungsdichte der Beschleunigung</translation>
+    </message>
+    <message>
+        <source>The graph&apos;s first panel: the measured response with what each shaper leaves of it, |H| V; or the acceleration&apos;s power spectral density with S V²</source>
+        <translation>Das erste Feld der Grafik: der gemessene Frequenzgang mit dem, was jeder Former davon übrig lässt, |H| V; oder die spektrale Leistungsdichte der Beschleunigung mit S V²</translation>
+    </message>
+    <message>
+        <source>Every &amp;shaper</source>
+        <translation>A&amp;lle Former</translation>
+    </message>
+    <message>
+        <source>Draw what every ranked shaper leaves, or only the selected one</source>
+        <translation>Zeichnen, was jeder bewertete Former übrig lässt, oder nur der gewählte</translation>
+    </message>
+    <message>
+        <source>The calibrations of the session library, newest first (recorded here with &quot;Record the run&quot; or by posicast-cli calibrate --record)</source>
+        <translation>Die Kalibrierungen der Sitzungsbibliothek, die neueste zuerst (hier mit „Lauf als Sitzung aufzeichnen“ oder mit posicast-cli calibrate --record aufgezeichnet)</translation>
+    </message>
+    <message>
+        <source>Cannot read the session library: %1</source>
+        <translation>Die Sitzungsbibliothek kann nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Session %1, a calibration: identified over its own excitation (%2 to %3 Hz, %4 s).</source>
+        <translation>Sitzung %1, eine Kalibrierung: über ihre eigene Anregung identifiziert (%2 bis %3 Hz, %4 s).</translation>
+    </message>
+    <message>
+        <source>Session %1 is a calibration recorded without its excitation (by an older version): identified over the band set here.</source>
+        <translation>Sitzung %1 ist eine Kalibrierung, die ohne ihre Anregung aufgezeichnet wurde (von einer älteren Version): über das hier eingestellte Band identifiziert.</translation>
+    </message>
+    <message>
+        <source>Session %1 is not a calibration: identified over the band set here.</source>
+        <translation>Sitzung %1 ist keine Kalibrierung: über das hier eingestellte Band identifiziert.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 on %n modes: %2 %, %3 s</source>
+        <translation>
+            <numerusform>%1 auf %n Mode: %2 %, %3 s</numerusform>
+            <numerusform>%1 auf %n Moden: %2 %, %3 s</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 at %2 Hz: %3 %, %4 s</source>
+        <translation>%1 bei %2 Hz: %3 %, %4 s</translation>
     </message>
 </context>
 <context>
@@ -2644,10 +2723,6 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
 <context>
     <name>posicast::ui::FrfPlot</name>
     <message>
-        <source>Run a calibration: the measured frequency response, the fitted model and the coherence appear here.</source>
-        <translation>Eine Kalibrierung starten: Hier erscheinen der gemessene Frequenzgang, das angepasste Modell und die Kohärenz.</translation>
-    </message>
-    <message>
         <source>|H| [dB re 1 %1]</source>
         <translation>|H| [dB bez. auf 1 %1]</translation>
     </message>
@@ -2676,16 +2751,28 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>angepasstes Modell</translation>
     </message>
     <message>
-        <source>left by %1</source>
-        <translation>übrig mit %1</translation>
-    </message>
-    <message>
         <source>identified mode</source>
         <translation>identifizierte Mode</translation>
     </message>
     <message>
         <source>Frequency response</source>
         <translation>Frequenzgang</translation>
+    </message>
+    <message>
+        <source>Run a calibration: the measured frequency response, the fitted model, what each shaper leaves of it and the coherence appear here.</source>
+        <translation>Eine Kalibrierung ausführen: Hier erscheinen der gemessene Frequenzgang, das angepasste Modell, was jeder Former davon übrig lässt, und die Kohärenz.</translation>
+    </message>
+    <message>
+        <source>measured PSD</source>
+        <translation>gemessene Leistungsdichte</translation>
+    </message>
+    <message>
+        <source>left by each shaper (vibration, duration):</source>
+        <translation>übrig mit jedem Former (Schwingung, Dauer):</translation>
+    </message>
+    <message>
+        <source>PSD [dB re 1 %1²/Hz]</source>
+        <translation>Leistungsdichte [dB re 1 %1²/Hz]</translation>
     </message>
 </context>
 <context>
@@ -3280,6 +3367,10 @@ begonnen %4, veröffentlicht %5
     <message>
         <source>The Shaping dock takes %1 modes: the shaper was designed for the lowest %1 of the %2 identified.</source>
         <translation>Die Formung nimmt %1 Moden auf: Der Former wurde für die niedrigsten %1 der %2 identifizierten ausgelegt.</translation>
+    </message>
+    <message>
+        <source>Calibrate is busy with a calibration: open session %1 again when it is done.</source>
+        <translation>Kalibrieren ist mit einer Kalibrierung beschäftigt: Sitzung %1 erneut öffnen, wenn sie fertig ist.</translation>
     </message>
 </context>
 <context>
@@ -4053,6 +4144,50 @@ Experiment %7</translation>
     <message>
         <source>Deleting failed</source>
         <translation>Löschen fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>sine sweep</source>
+        <translation>Sinus-Sweep</translation>
+    </message>
+    <message>
+        <source>multisine</source>
+        <translation>Multisinus</translation>
+    </message>
+    <message>
+        <source>pulse train</source>
+        <translation>Pulsfolge</translation>
+    </message>
+    <message>
+        <source>Calibration, recorded without its excitation (an older version): Calibrate identifies it over the band set there.</source>
+        <translation>Kalibrierung, ohne ihre Anregung aufgezeichnet (eine ältere Version): Kalibrieren identifiziert sie über das dort eingestellte Band.</translation>
+    </message>
+    <message>
+        <source>Calibration: %1, %2 to %3 Hz, %4 s, amplitude %5</source>
+        <translation>Kalibrierung: %1, %2 bis %3 Hz, %4 s, Amplitude %5</translation>
+    </message>
+    <message>
+        <source>Calibration: %1</source>
+        <translation>Kalibrierung: %1</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>Art</translation>
+    </message>
+    <message>
+        <source>Open in Calibrate</source>
+        <translation>In Kalibrieren öffnen</translation>
+    </message>
+    <message>
+        <source>calibration</source>
+        <translation>Kalibrierung</translation>
+    </message>
+    <message>
+        <source>Show this calibration&apos;s modes and shapers in Tools ▸ Calibrate</source>
+        <translation>Die Moden und Former dieser Kalibrierung in Werkzeuge ▸ Kalibrieren zeigen</translation>
+    </message>
+    <message>
+        <source>Only a calibration (recorded by Tools ▸ Calibrate or posicast-cli calibrate --record) opens in Calibrate: select one</source>
+        <translation>Nur eine Kalibrierung (aufgezeichnet mit Werkzeuge ▸ Kalibrieren oder posicast-cli calibrate --record) öffnet sich in Kalibrieren: eine auswählen</translation>
     </message>
 </context>
 <context>
@@ -4872,6 +5007,10 @@ Experiment %7</translation>
     <message>
         <source>set points</source>
         <translation>Sollpunkte</translation>
+    </message>
+    <message>
+        <source>calibration</source>
+        <translation>Kalibrierung</translation>
     </message>
 </context>
 <context>
