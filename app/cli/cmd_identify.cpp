@@ -3,7 +3,7 @@
 
 #include "app/cli/cli_support.hpp"
 #include "app/cli/identification_output.hpp"
-#include "core/storage/session_reader.hpp"
+#include "core/storage/calibration_session.hpp"
 #include "core/storage/session_store.hpp"
 
 #include <QFile>
@@ -18,21 +18,16 @@ struct Records {
     std::vector<double> input, output;
     double sampleRateHz = 0.0;
     QString source;
+    std::optional<ident::ExcitationSettings> excitation;   // a calibration's, kept with its session
 };
 
 Records fromSession(const std::string& path, std::int64_t id, const QString& inputName, const QString& outputName)
 {
     try {
-        const storage::SessionReader reader(path, id);
-        const auto series = [&](const QString& name) {
-            const int index = reader.signalIndex(name.toStdString());
-            if (index < 0)
-                throw UsageError(tr("session %1 has no signal '%2'").arg(id).arg(name));
-            return reader.samples(index, reader.firstTick(), reader.endTick()).values;
-        };
-        Records r{series(inputName), series(outputName), reader.summary().sampleRateHz, tr("session %1").arg(id)};
-        return r;
-    } catch (const storage::DatabaseError& e) {
+        storage::RecordedResponse recorded = storage::readRecordedResponse(path, id, inputName.toStdString(), outputName.toStdString());
+        return {std::move(recorded.input), std::move(recorded.output), recorded.session.sampleRateHz, tr("session %1").arg(id),
+                recorded.excitation};
+    } catch (const std::exception& e) {   // no such session or signal, a damaged chunk, a bad excitation event
         throw UsageError(QString::fromUtf8(e.what()));
     }
 }
@@ -102,7 +97,7 @@ int runIdentify(const QStringList& args)
                                     QStringLiteral("acc"));
     const QCommandLineOption rate(QStringLiteral("rate"), tr("Sample rate of the CSV [Hz] (default: from its t or time column)."),
                                   QStringLiteral("HZ"));
-    const FitBandOptions band = fitBandOptions();
+    const FitBandOptions band = fitBandOptions(true);
     parser.addOptions({json, session, db, csv, input, output, rate});
     parser.addOptions(band.all());
     if (!parseArguments(parser, args, tr("Identify the modes from a recorded session or a CSV file and rank the shapers.")))
@@ -121,7 +116,9 @@ int runIdentify(const QStringList& args)
             r = parseNumber(QStringLiteral("--rate"), parser.value(rate));
         records = fromCsv(parser.value(csv), parser.value(input), parser.value(output), r);
     }
-    const ident::IdentificationOptions options = readFitBand(parser, band, records.sampleRateHz);
+    // A calibration's own band unless the options name another.
+    const ident::IdentificationOptions options =
+        readFitBand(parser, band, records.sampleRateHz, records.excitation ? &*records.excitation : nullptr);
     const ident::Identification id = identifyRecords(records.input, records.output, records.sampleRateHz, options);
     if (parser.isSet(json)) {
         QJsonObject result = io::identificationJson(id);

@@ -11,17 +11,25 @@ namespace posicast::cli {
 using IdentificationOptions = ident::IdentificationOptions;
 using Identification = ident::Identification;
 
-FitBandOptions fitBandOptions()
+FitBandOptions fitBandOptions(bool forRecordings)
 {
-    return {{QStringLiteral("from"), tr("Lower end of the band [Hz] (default 0.2)."), QStringLiteral("HZ"), QStringLiteral("0.2")},
-            {QStringLiteral("to"), tr("Upper end of the band [Hz] (default 50)."), QStringLiteral("HZ"), QStringLiteral("50")},
+    const QString fromHelp = forRecordings ? tr("Lower end of the band [Hz] (default: a recorded calibration's own, else 0.2).")
+                                           : tr("Lower end of the band [Hz] (default 0.2).");
+    const QString toHelp = forRecordings ? tr("Upper end of the band [Hz] (default: a recorded calibration's own, else 50).")
+                                         : tr("Upper end of the band [Hz] (default 50).");
+    return {{QStringLiteral("from"), fromHelp, QStringLiteral("HZ"), QStringLiteral("0.2")},
+            {QStringLiteral("to"), toHelp, QStringLiteral("HZ"), QStringLiteral("50")},
             {QStringLiteral("max-modes"), tr("The most modes the fit tries (default 6)."), tr("N"), QStringLiteral("6")}};
 }
 
-IdentificationOptions readFitBand(const QCommandLineParser& parser, const FitBandOptions& band, double sampleRateHz)
+IdentificationOptions readFitBand(const QCommandLineParser& parser, const FitBandOptions& band, double sampleRateHz,
+                                  const ident::ExcitationSettings* recorded)
 {
-    const double fromHz = parseNumber(QStringLiteral("--from"), parser.value(band.from));
-    const double toHz = std::min(parseNumber(QStringLiteral("--to"), parser.value(band.to)), 0.45 * sampleRateHz);
+    const double fromHz = recorded && !parser.isSet(band.from) ? recorded->fromHz
+                                                                : parseNumber(QStringLiteral("--from"), parser.value(band.from));
+    const double toHz = std::min(recorded && !parser.isSet(band.to) ? recorded->toHz
+                                                                      : parseNumber(QStringLiteral("--to"), parser.value(band.to)),
+                                 0.45 * sampleRateHz);
     const int modes = parseInteger(QStringLiteral("--max-modes"), parser.value(band.maxModes));
     if (!(fromHz >= 0.0) || !(toHz > fromHz))
         throw UsageError(tr("--from %1 --to %2: the band must satisfy 0 <= from < to [Hz]").arg(fromHz).arg(toHz));

@@ -346,7 +346,8 @@ void ReferenceDock::showRunTime(double tS)
     if (!(m_excitationLengthS > 0.0))
         return;
     const double doneS = std::clamp(tS - m_excitationBeginS, 0.0, m_excitationLengthS);
-    m_excitationProgress->setValue(static_cast<int>(std::lround(1000.0 * doneS / m_excitationLengthS)));
+    // Rounded down: the bar is full only when the excitation is done (and says so).
+    m_excitationProgress->setValue(static_cast<int>(std::floor(1000.0 * doneS / m_excitationLengthS)));
     if (tS < m_excitationBeginS)
         m_excitationProgress->setFormat(tr("Excitation begins in %1 s").arg(localeNumber(m_excitationBeginS - tS, 'f', 1)));
     else if (doneS < m_excitationLengthS)
