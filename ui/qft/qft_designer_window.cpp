@@ -1123,8 +1123,9 @@ void QftDesignerWindow::reportShapingProgress(int percent, const QString& text)
 {
     if (!m_progress)
         return;
-    m_progress->setValue(std::clamp(percent, 0, 99));
     m_progress->setLabelText(text);
+    // Last: setValue() of a modal dialog processes events, and the shaping's end among them drops m_progress.
+    m_progress->setValue(std::clamp(percent, 0, 99));
 }
 
 bool QftDesignerWindow::startControllerShaping()
