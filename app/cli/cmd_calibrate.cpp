@@ -20,12 +20,8 @@ using ExcitationKind = ident::ExcitationKind; // unqualified below, so lupdate f
 
 ExcitationKind parseExcitation(const QString& text)
 {
-    if (text == QLatin1String("sweep"))
-        return ident::ExcitationKind::Sweep;
-    if (text == QLatin1String("multisine"))
-        return ident::ExcitationKind::Multisine;
-    if (text == QLatin1String("pulses"))
-        return ident::ExcitationKind::Pulses;
+    if (const std::optional<ExcitationKind> kind = ident::parseExcitationKind(text.toStdString()))
+        return *kind;
     throw UsageError(tr("--excitation: '%1' is not sweep, multisine or pulses").arg(text));
 }
 

@@ -66,6 +66,24 @@ std::size_t excitationSamples(const ExcitationSettings& settings, double sampleR
     return static_cast<std::size_t>(std::floor(settings.durationS * sampleRateHz));
 }
 
+const char* excitationKindName(ExcitationKind kind)
+{
+    switch (kind) {
+    case ExcitationKind::Sweep: return "sweep";
+    case ExcitationKind::Multisine: return "multisine";
+    case ExcitationKind::Pulses: return "pulses";
+    }
+    return "";
+}
+
+std::optional<ExcitationKind> parseExcitationKind(std::string_view name)
+{
+    for (const ExcitationKind k : {ExcitationKind::Sweep, ExcitationKind::Multisine, ExcitationKind::Pulses})
+        if (name == excitationKindName(k))
+            return k;
+    return std::nullopt;
+}
+
 double ExcitationWaveform::value(double t) const noexcept
 {
     const ExcitationSettings& s = settings;

@@ -10,6 +10,8 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 namespace posicast::ident {
@@ -45,6 +47,10 @@ void validateExcitation(const ExcitationSettings& settings, double sampleRateHz)
 
 // Samples of the excitation at sampleRateHz: floor(durationS fs).
 std::size_t excitationSamples(const ExcitationSettings& settings, double sampleRateHz);
+
+// The one spelling of each kind, in files, events and on the command line: "sweep", "multisine", "pulses".
+const char* excitationKindName(ExcitationKind kind);
+std::optional<ExcitationKind> parseExcitationKind(std::string_view name);
 
 // An excitation ready to evaluate at any time: fixed-size, trivially copyable, closed-form arithmetic.
 struct ExcitationWaveform {

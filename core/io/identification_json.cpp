@@ -66,12 +66,7 @@ QJsonObject identificationJson(const ident::Identification& id)
 
 QString excitationName(ident::ExcitationKind kind)
 {
-    switch (kind) {
-    case ident::ExcitationKind::Sweep: return QStringLiteral("sweep");
-    case ident::ExcitationKind::Multisine: return QStringLiteral("multisine");
-    case ident::ExcitationKind::Pulses: return QStringLiteral("pulses");
-    }
-    return {};
+    return QString::fromLatin1(ident::excitationKindName(kind));
 }
 
 QJsonObject excitationJson(const ident::ExcitationSettings& excitation)
@@ -89,15 +84,11 @@ ident::ExcitationSettings readExcitation(const JsonReader& reader, const QJsonOb
     reader.onlyKeys(o, path, {"excitation", "fromHz", "toHz", "durationS", "amplitude"});
     ident::ExcitationSettings settings;
     const QString kind = reader.string(o, path, "excitation");
-    bool known = false;
-    for (const ident::ExcitationKind k : {ident::ExcitationKind::Sweep, ident::ExcitationKind::Multisine, ident::ExcitationKind::Pulses})
-        if (kind == excitationName(k)) {
-            settings.kind = k;
-            known = true;
-        }
+    const std::optional<ident::ExcitationKind> known = ident::parseExcitationKind(kind.toStdString());
     if (!known)
         reader.fail(JsonReader::join(path, "excitation"),
                     QCoreApplication::translate("posicast::io", "unknown excitation '%1' (sweep, multisine or pulses)").arg(kind));
+    settings.kind = *known;
     settings.fromHz = reader.number(reader.required(o, path, "fromHz"), JsonReader::join(path, "fromHz"));
     settings.toHz = reader.number(reader.required(o, path, "toHz"), JsonReader::join(path, "toHz"));
     settings.durationS = reader.number(reader.required(o, path, "durationS"), JsonReader::join(path, "durationS"));
