@@ -1690,10 +1690,6 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>muss ein Paar [Zeit_s, Wert] sein</translation>
     </message>
     <message>
-        <source>must be &quot;model&quot;, &quot;paper&quot; or a list of {&quot;wn&quot;, &quot;zeta&quot;}</source>
-        <translation>muss &quot;model&quot;, &quot;paper&quot; oder eine Liste von {&quot;wn&quot;, &quot;zeta&quot;} sein</translation>
-    </message>
-    <message>
         <source>the arm closes its own loop (PD): it takes no prefilter or controller</source>
         <translation>der Arm schließt seinen eigenen Kreis (PD): er nimmt kein Vorfilter und keinen Regler</translation>
     </message>
@@ -1752,6 +1748,10 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>missing: an experiment needs a reference program (knob, steps, square, setpoints, sweep, multisine or pulses)</source>
         <translation>fehlt: ein Experiment braucht ein Sollwertprogramm (knob, steps, square, setpoints, sweep, multisine oder pulses)</translation>
+    </message>
+    <message>
+        <source>must be &quot;model&quot;, &quot;paper&quot; or a list of {&quot;naturalFrequency&quot;, &quot;damping&quot;}</source>
+        <translation>muss &quot;model&quot;, &quot;paper&quot; oder eine Liste von {&quot;naturalFrequency&quot;, &quot;damping&quot;} sein</translation>
     </message>
 </context>
 <context>

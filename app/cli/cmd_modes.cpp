@@ -7,6 +7,7 @@
 #include "core/control/impulse_shapers.hpp"
 #include "core/engine/commands.hpp"
 #include "core/engine/modal.hpp"
+#include "core/io/mode_json.hpp"
 
 #include <QJsonArray>
 
@@ -16,13 +17,14 @@
 namespace posicast::cli {
 namespace {
 
-QJsonArray modesJson(const std::vector<control::Mode>& modes)
+QJsonArray modesWithHalfPeriods(const std::vector<control::Mode>& modes)
 {
     QJsonArray a;
-    for (const control::Mode& m : modes)
-        a.append(QJsonObject{{QStringLiteral("wn"), m.naturalFrequency},
-                             {QStringLiteral("zeta"), m.damping},
-                             {QStringLiteral("halfPeriodS"), control::halfPeriod(m)}});
+    for (const control::Mode& m : modes) {
+        QJsonObject o = io::modeJson(m);
+        o.insert(QStringLiteral("halfPeriodS"), control::halfPeriod(m));
+        a.append(o);
+    }
     return a;
 }
 
@@ -62,8 +64,8 @@ int runModes(const QStringList& args)
     const std::vector<control::Mode> paper = engine::paperModes(rig.kind);
 
     QJsonObject result{{QStringLiteral("rig"), rig.source},
-                       {QStringLiteral("computed"), modesJson(computed)},
-                       {QStringLiteral("paper"), modesJson(paper)}};
+                       {QStringLiteral("computed"), modesWithHalfPeriods(computed)},
+                       {QStringLiteral("paper"), modesWithHalfPeriods(paper)}};
     engine::Command shaper;
     const bool design = parser.isSet(method);
     if (design) {

@@ -6,6 +6,7 @@
 #include "app/cli/run_support.hpp"
 #include "app/cli/shaper_options.hpp"
 #include "core/engine/modal.hpp"
+#include "core/io/mode_json.hpp"
 #include "core/study/robustness_study.hpp"
 
 #include <QJsonArray>
@@ -133,8 +134,7 @@ int runRobust(const QStringList& args)
                                           {QStringLiteral("max"), p.max}, {QStringLiteral("nominal"), p.nominal}});
         QJsonArray modeArray;
         for (std::size_t k = 0; k < r.nominalModes.size(); ++k)
-            modeArray.append(QJsonObject{{QStringLiteral("nominal"), QJsonObject{{QStringLiteral("naturalFrequency"), r.nominalModes[k].naturalFrequency},
-                                                                                 {QStringLiteral("damping"), r.nominalModes[k].damping}}},
+            modeArray.append(QJsonObject{{QStringLiteral("nominal"), io::modeJson(r.nominalModes[k])},
                                          {QStringLiteral("naturalFrequency"), distributionJson(r.modeFrequency[k])},
                                          {QStringLiteral("naturalFrequencyMin"), jsonNumber(r.modeFrequencyMin[k])},
                                          {QStringLiteral("naturalFrequencyMax"), jsonNumber(r.modeFrequencyMax[k])},

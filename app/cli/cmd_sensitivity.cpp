@@ -3,6 +3,7 @@
 
 #include "app/cli/cli_support.hpp"
 #include "app/cli/shaper_options.hpp"
+#include "core/io/mode_json.hpp"
 
 #include <QJsonArray>
 
@@ -43,9 +44,9 @@ int runSensitivity(const QStringList& args)
             QJsonArray v;
             for (const auto& p : curves[i])
                 v.append(p.residualVibration);
-            modes.append(QJsonObject{{QStringLiteral("naturalFrequency"), choice.modes[i].naturalFrequency},
-                                     {QStringLiteral("damping"), choice.modes[i].damping},
-                                     {QStringLiteral("residualVibration"), v}});
+            QJsonObject mode = io::modeJson(choice.modes[i]);
+            mode.insert(QStringLiteral("residualVibration"), v);
+            modes.append(mode);
         }
         printJson({{QStringLiteral("method"), methodName(choice.spec.method)},
                    {QStringLiteral("ratios"), ratios},

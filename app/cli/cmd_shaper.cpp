@@ -4,6 +4,7 @@
 #include "app/cli/cli_support.hpp"
 #include "app/cli/shaper_options.hpp"
 #include "core/control/streaming_shaper.hpp"
+#include "core/io/mode_json.hpp"
 
 #include <QJsonArray>
 
@@ -11,15 +12,6 @@
 
 namespace posicast::cli {
 namespace {
-
-QJsonArray modesJson(const std::vector<control::Mode>& modes)
-{
-    QJsonArray array;
-    for (const control::Mode& m : modes)
-        array.append(QJsonObject{{QStringLiteral("naturalFrequency"), m.naturalFrequency},
-                                 {QStringLiteral("damping"), m.damping}});
-    return array;
-}
 
 // Each band with the worst residual vibration over it (the designer's dense check).
 QJsonArray bandsJson(const ShaperChoice& choice)
@@ -57,7 +49,7 @@ int runShaper(const QStringList& args)
 
     if (parser.isSet(json)) {
         QJsonObject result{{QStringLiteral("method"), methodName(choice.spec.method)},
-                           {QStringLiteral("modes"), modesJson(choice.modes)},
+                           {QStringLiteral("modes"), io::modesJson(choice.modes)},
                            {QStringLiteral("duration"), s.duration()}};
         if (control::shaperMethodInfo(choice.spec.method).usesTolerableVibration)
             result.insert(QStringLiteral("tolerableVibration"), choice.spec.tolerableVibration);

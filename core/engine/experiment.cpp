@@ -2,6 +2,7 @@
 
 #include "core/engine/modal.hpp"
 #include "core/engine/uncertainty.hpp"
+#include "core/io/mode_json.hpp"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -198,16 +199,10 @@ ShaperSettings readShaper(const JsonReader& r, const QJsonObject& o)
         s.modes = ModeSource::Custom;
         const QJsonArray a = modes.toArray();
         for (qsizetype i = 0; i < a.size(); ++i) {
-            const QString key = JsonReader::at(path + QStringLiteral(".modes"), i);
-            const QJsonObject m = r.object(a[i], key);
-            r.onlyKeys(m, key, {"wn", "zeta"});
-            control::Mode mode{};
-            mode.naturalFrequency = r.number(r.required(m, key, "wn"), JsonReader::join(key, "wn"));
-            mode.damping = r.number(r.required(m, key, "zeta"), JsonReader::join(key, "zeta"));
-            s.customModes.push_back(mode);
+            s.customModes.push_back(io::readMode(r, a[i], JsonReader::at(path + QStringLiteral(".modes"), i)));
         }
     } else if (!modes.isUndefined()) {
-        r.fail(path + QStringLiteral(".modes"), tr("must be \"model\", \"paper\" or a list of {\"wn\", \"zeta\"}"));
+        r.fail(path + QStringLiteral(".modes"), tr("must be \"model\", \"paper\" or a list of {\"naturalFrequency\", \"damping\"}"));
     }
     int count = 0;
     r.integer(o, path, "modeCount", count);
@@ -406,8 +401,8 @@ control::Status ShaperSettings::validate() const
             return Status::failure("modes", control::message("needs 1 to ", kMaxShaperModes, " modes, got ", customModes.size()));
         for (std::size_t i = 0; i < customModes.size(); ++i) {
             const std::string key = control::message("modes[", i, "]");
-            if (Status s = control::firstFailure({checkRange("wn", customModes[i].naturalFrequency, control::Mode::kNaturalFrequencyRadS),
-                                                  checkRange("zeta", customModes[i].damping, control::Mode::kDampingRatio)});
+            if (Status s = control::firstFailure({checkRange("naturalFrequency", customModes[i].naturalFrequency, control::Mode::kNaturalFrequencyRadS),
+                                                  checkRange("damping", customModes[i].damping, control::Mode::kDampingRatio)});
                 !s)
                 return s.within(key);
         }

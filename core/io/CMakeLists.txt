@@ -3,6 +3,7 @@
 add_library(posicast_io STATIC
     identification_json.cpp
     json_reader.cpp
+    mode_json.cpp
     qft_design_json.cpp
 )
 target_include_directories(posicast_io PUBLIC "${PROJECT_SOURCE_DIR}")

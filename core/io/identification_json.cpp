@@ -1,6 +1,7 @@
 #include "core/io/identification_json.hpp"
 
 #include "core/control/shaper_registry.hpp"
+#include "core/io/mode_json.hpp"
 
 #include <QCoreApplication>
 #include <QJsonArray>
@@ -13,14 +14,6 @@ namespace posicast::io {
 namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
-
-QJsonArray modesJson(const std::vector<control::Mode>& modes)
-{
-    QJsonArray a;
-    for (const control::Mode& m : modes)
-        a.append(QJsonObject{{QStringLiteral("naturalFrequency"), m.naturalFrequency}, {QStringLiteral("damping"), m.damping}});
-    return a;
-}
 
 } // namespace
 

@@ -5,6 +5,7 @@
 #include "core/engine/engine.hpp"
 #include "core/engine/pipeline.hpp"
 #include "core/io/json_reader.hpp"
+#include "core/io/mode_json.hpp"
 #include "core/storage/recorder.hpp"
 #include "posicast/version.hpp"
 
@@ -137,7 +138,7 @@ SessionInfo describeRun(const QString& rigName, const engine::RigConfig& rig,
         QJsonArray modes;
         try {
             for (const control::Mode& m : engine::designModes(rig, shaper))
-                modes.append(QJsonObject{{QStringLiteral("omegaN"), m.naturalFrequency}, {QStringLiteral("zeta"), m.damping}});
+                modes.append(io::modeJson(m));
         } catch (const engine::ConfigError&) {
             // No modes from that source (the arm has no paper modes): the shaper is designed from the estimate.
         }

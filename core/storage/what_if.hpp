@@ -34,7 +34,7 @@ enum class RunLength { Experiment, UntilStopped };
 // The session description of a run. rig: {"source","kind","drive"} and, for a rig with an outer loop,
 // "outerLoop" {"prefilter","controller"} as {"num","den"} in descending powers of s. experiment: {"source",
 // "seed","shaper","shaperOn","modes","adaptive","program"} with "durationS" (or "untilStopped": true),
-// "shapedModes" [{"omegaN","zeta"}, ...] (the modes the shaper was designed for; with a shaper),
+// "shapedModes" [{"naturalFrequency","damping"}, ...] (the modes the shaper was designed for; with a shaper),
 // "eiTolerance" (EI) and "adaptiveStartS" (adaptive). "program" is the reference program: "kind" (engine::referenceKindName:
 // knob, steps, square, setpoints, sweep, multisine, pulses), "initial", and its own parameters
 // (ReferenceProgram's names; an excitation's as ident::ExcitationSettings names them).

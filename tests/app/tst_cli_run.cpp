@@ -183,7 +183,7 @@ private slots:
         QCOMPARE(r.exitCode, 0);
         const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
         QCOMPARE(o[QStringLiteral("computed")].toArray().size(), 3);
-        QCOMPARE(o[QStringLiteral("paper")].toArray()[0].toObject()[QStringLiteral("wn")].toDouble(), 2.83);
+        QCOMPARE(o[QStringLiteral("paper")].toArray()[0].toObject()[QStringLiteral("naturalFrequency")].toDouble(), 2.83);
         QCOMPARE(o[QStringLiteral("shaper")].toObject()[QStringLiteral("impulses")].toArray().size(), 27);
     }
     void badExperimentFileExitsTwoNamingFileAndKey()
@@ -192,11 +192,11 @@ private slots:
         const QString path = dir.filePath(QStringLiteral("exp.json"));
         QFile f(path);
         QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write(R"({"durationS": 5, "shaper": {"method": "zv", "modes": [{"wn": 3, "zeta": 1.5}]}})");
+        f.write(R"({"durationS": 5, "shaper": {"method": "zv", "modes": [{"naturalFrequency": 3, "damping": 1.5}]}})");
         f.close();
         const Result r = run({QStringLiteral("run"), QStringLiteral("--experiment"), path});
         QCOMPARE(r.exitCode, 2);
-        QVERIFY2(r.err.contains(path + QStringLiteral(": shaper.modes[0].zeta: 1.5 is outside [0, 1)")), qPrintable(r.err));
+        QVERIFY2(r.err.contains(path + QStringLiteral(": shaper.modes[0].damping: 1.5 is outside [0, 1)")), qPrintable(r.err));
         QCOMPARE(r.err.count(QLatin1Char('\n')), 1);
     }
     // Files that would have run with nonsense: an empty experiment, a 1 GHz rig, a reference of 1e308.

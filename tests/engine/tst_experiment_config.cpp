@@ -62,12 +62,18 @@ private slots:
         QCOMPARE(sq.reference.kind, ReferenceProgram::Kind::SquareWave);
         QCOMPARE(sq.reference.amplitude, 0.3);
         const ExperimentConfig sp = parseExperimentConfig(
-            R"({"reference": {"kind": "setpoints", "points": [[0.5, 1], [2, -1]]}, "shaper": {"method": "ei", "modes": [{"wn": 3, "zeta": 0.1}]}})",
+            R"({"reference": {"kind": "setpoints", "points": [[0.5, 1], [2, -1]]}, "shaper": {"method": "ei", "modes": [{"naturalFrequency": 3, "damping": 0.1}]}})",
             QStringLiteral("x"));
         QCOMPARE(sp.reference.setPoints.size(), std::size_t(2));
         QCOMPARE(sp.reference.setPoints[1].second, -1.0);
         QCOMPARE(sp.shaper.modes, ModeSource::Custom);
         QCOMPARE(sp.shaper.customModes[0].naturalFrequency, 3.0);
+        QCOMPARE(sp.shaper.customModes[0].damping, 0.1);
+        // Files written before the one mode spelling say {"wn", "zeta"}: read as the same mode.
+        const ExperimentConfig older = parseExperimentConfig(
+            R"({"reference": {"kind": "knob"}, "shaper": {"method": "ei", "modes": [{"wn": 3, "zeta": 0.1}]}})", QStringLiteral("x"));
+        QCOMPARE(older.shaper.customModes[0].naturalFrequency, 3.0);
+        QCOMPARE(older.shaper.customModes[0].damping, 0.1);
     }
     void unknownKeysAreRejectedWithFileAndKey()
     {
@@ -96,7 +102,8 @@ private slots:
             {R"({"reference": {"kind": "square", "amplitude": 1, "periodS": 0}})", "reference.periodS", "0 is outside [0.001, 86400] s"},
             {R"({"reference": {"kind": "setpoints", "points": [[1, 0], [0.5, 1]]}})", "reference.points[1]", "strictly increasing"},
             {R"({"shaper": {"method": "zvdx"}})", "shaper.method", "not one of off, zv, zvd, zvdd, ei, mzv, 2hump_ei, 3hump_ei, si, pz"},
-            {R"({"shaper": {"method": "zv", "modes": [{"wn": 3, "zeta": 1.2}]}})", "shaper.modes[0].zeta", "1.2 is outside [0, 1)"},
+            {R"({"shaper": {"method": "zv", "modes": [{"naturalFrequency": 3, "damping": 1.2}]}})", "shaper.modes[0].damping", "1.2 is outside [0, 1)"},
+            {R"({"shaper": {"method": "zv", "modes": [{"wn": 3, "damping": 0.1}]}})", "shaper.modes[0].damping", "unknown"},
             {R"({"shaper": {"method": "zv", "modes": "measured"}})", "shaper.modes", "\"model\", \"paper\""},
             {R"({"shaper": {"method": "ei", "eiTolerance": 0.5}})", "shaper.eiTolerance", "0.5 is outside [0, 0.15]"},
             {R"({"adaptive": {"enabled": true, "maximumDamping": 1}})", "adaptive.maximumDamping", "1 is outside (0, 1)"},
@@ -152,8 +159,8 @@ private slots:
             // a forgetting time, in seconds, as the file spells it (not the factor it becomes)
             {R"({"reference": {"kind": "knob"}, "shaper": {"method": "zv"}, "adaptive": {"memoryS": 0}})",
              "bad.json: adaptive.memoryS: 0 is outside [0.01, 3600] s"},
-            {R"({"reference": {"kind": "knob"}, "shaper": {"method": "zv", "modes": [{"wn": 1e-308, "zeta": 0.1}]}})",
-             "bad.json: shaper.modes[0].wn: 1e-308 is outside [0.01, 100000] rad/s"},
+            {R"({"reference": {"kind": "knob"}, "shaper": {"method": "zv", "modes": [{"naturalFrequency": 1e-308, "damping": 0.1}]}})",
+             "bad.json: shaper.modes[0].naturalFrequency: 1e-308 is outside [0.01, 100000] rad/s"},
             {R"({})", "bad.json: reference: missing: an experiment needs a reference program (knob, steps, square, setpoints, sweep, multisine or pulses)"},
         };
         for (const Case& c : experimentCases)

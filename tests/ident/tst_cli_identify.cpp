@@ -34,8 +34,8 @@ private slots:
             const QJsonObject m = modes[i].toObject(), c = computed[i].toObject();
             const double wn = m.value(QStringLiteral("naturalFrequency")).toDouble();
             const double zeta = m.value(QStringLiteral("damping")).toDouble();
-            QVERIFY2(std::abs(wn / c.value(QStringLiteral("wn")).toDouble() - 1.0) < 0.01, qPrintable(QString::number(wn)));
-            QVERIFY2(std::abs(zeta / c.value(QStringLiteral("zeta")).toDouble() - 1.0) < 0.15, qPrintable(QString::number(zeta)));
+            QVERIFY2(std::abs(wn / c.value(QStringLiteral("naturalFrequency")).toDouble() - 1.0) < 0.01, qPrintable(QString::number(wn)));
+            QVERIFY2(std::abs(zeta / c.value(QStringLiteral("damping")).toDouble() - 1.0) < 0.15, qPrintable(QString::number(zeta)));
             QVERIFY(std::abs(m.value(QStringLiteral("frequencyHz")).toDouble() * 2.0 * M_PI - wn) < 1e-9 * wn);
             QVERIFY(m.value(QStringLiteral("naturalFrequencySigma")).toDouble() > 0.0);
             QVERIFY(m.value(QStringLiteral("dampingSigma")).toDouble() > 0.0);
@@ -75,7 +75,7 @@ private slots:
                      modes[i].toObject().value(QStringLiteral("naturalFrequency")).toDouble());
         // The pendulum's first mode, against its linearised model (docs/identification.md: -0.8 %); 5 %.
         const QJsonObject model = runCliJson({QStringLiteral("modes"), QStringLiteral("--rig"), QStringLiteral("pendulum")});
-        const double wn = model.value(QStringLiteral("computed")).toArray()[0].toObject().value(QStringLiteral("wn")).toDouble();
+        const double wn = model.value(QStringLiteral("computed")).toArray()[0].toObject().value(QStringLiteral("naturalFrequency")).toDouble();
         QVERIFY(std::abs(modes[0].toObject().value(QStringLiteral("naturalFrequency")).toDouble() / wn - 1.0) < 0.05);
         const auto noRecord = runCli({QStringLiteral("calibrate"), QStringLiteral("--db"), db});
         QCOMPARE(noRecord.exitCode, 2);
@@ -97,7 +97,7 @@ private slots:
         const QJsonArray modes = id.value(QStringLiteral("modes")).toArray();
         QVERIFY2(!modes.isEmpty(), qPrintable(QJsonDocument(id).toJson()));
         const QJsonObject model = runCliJson({QStringLiteral("modes"), QStringLiteral("--rig"), QStringLiteral("arm")});
-        const double wn = model.value(QStringLiteral("computed")).toArray()[0].toObject().value(QStringLiteral("wn")).toDouble();
+        const double wn = model.value(QStringLiteral("computed")).toArray()[0].toObject().value(QStringLiteral("naturalFrequency")).toDouble();
         const double found = modes[0].toObject().value(QStringLiteral("naturalFrequency")).toDouble();
         QVERIFY2(std::abs(found / wn - 1.0) < 0.01, qPrintable(QStringLiteral("%1 against %2 rad/s").arg(found).arg(wn)));
         const QJsonObject session = runCliJson({QStringLiteral("sessions"), QStringLiteral("show"), QStringLiteral("1"),
@@ -131,7 +131,7 @@ private slots:
         const QJsonObject id = QJsonDocument::fromJson(r.out.toUtf8()).object();
         QCOMPARE(id.value(QStringLiteral("rig")).toString(), QStringLiteral("serial:") + link);
         const QJsonObject model = runCliJson({QStringLiteral("modes"), QStringLiteral("--rig"), QStringLiteral("pendulum")});
-        const double third = model.value(QStringLiteral("computed")).toArray()[2].toObject().value(QStringLiteral("wn")).toDouble();
+        const double third = model.value(QStringLiteral("computed")).toArray()[2].toObject().value(QStringLiteral("naturalFrequency")).toDouble();
         bool found = false;
         for (const QJsonValue m : id.value(QStringLiteral("modes")).toArray())
             found = found || std::abs(m.toObject().value(QStringLiteral("naturalFrequency")).toDouble() / third - 1.0) < 0.03;

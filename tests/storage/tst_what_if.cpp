@@ -82,8 +82,8 @@ private slots:
         const double wn[3] = {2.83, 6.82, 17.1};
         const double zeta[3] = {0.0935, 0.215, 0.0813};
         for (int i = 0; i < 3; ++i) {
-            QCOMPARE(modes[i].toObject().value(QLatin1String("omegaN")).toDouble(), wn[i]);
-            QCOMPARE(modes[i].toObject().value(QLatin1String("zeta")).toDouble(), zeta[i]);
+            QCOMPARE(modes[i].toObject().value(QLatin1String("naturalFrequency")).toDouble(), wn[i]);
+            QCOMPARE(modes[i].toObject().value(QLatin1String("damping")).toDouble(), zeta[i]);
         }
         const QJsonObject program = x.value(QLatin1String("program")).toObject();
         QCOMPARE(program.value(QLatin1String("kind")).toString(), QStringLiteral("square"));

@@ -259,6 +259,8 @@ private slots:
         const QString text = w.summaryHtml();
         // builtin:pendulum-square-zvd: ZVD on the three model modes, square wave of 0.3 m, period 40 s, from 1 s.
         QVERIFY2(text.contains(QStringLiteral("ZVD on 3 modes")), qPrintable(text));
+        // The first closed-loop mode, 3.2203 rad/s, zeta 0.1238 (tests/rig/data/make_pendulum_reference.py).
+        QVERIFY2(text.contains(QStringLiteral("3.22 rad/s (ζ 0.124)")), qPrintable(text));
         QVERIFY2(text.contains(QStringLiteral("square wave 0 + 0.3, period 40 s, from 1 s")), qPrintable(text));
         QVERIFY2(text.contains(QStringLiteral("G(s) = (1956 s + 3161) / (s<sup>2</sup> + 46.63 s + 509.3)")), qPrintable(text));
         QVERIFY2(text.contains(QStringLiteral("until stopped")), qPrintable(text));

@@ -76,9 +76,13 @@ QString shaperSummary(const storage::SessionSummary& session)
     const QJsonArray modes = e.value(QLatin1String("shapedModes")).toArray();
     if (!modes.isEmpty()) {
         QStringList list;
-        for (const QJsonValue& m : modes)
-            list << QCoreApplication::translate("posicast::ui::SessionSummary", "%1 rad/s (ζ %2)").arg(num(m.toObject().value(QLatin1String("omegaN")).toDouble()),
-                                              num(m.toObject().value(QLatin1String("zeta")).toDouble(), 3));
+        for (const QJsonValue& m : modes) {
+            // Sessions recorded before the one mode spelling (core/io/mode_json.hpp) wrote {"omegaN", "zeta"}.
+            const QJsonObject o = m.toObject();
+            const double frequency = o.value(o.contains(QLatin1String("omegaN")) ? QLatin1String("omegaN") : QLatin1String("naturalFrequency")).toDouble();
+            const double damping = o.value(o.contains(QLatin1String("zeta")) ? QLatin1String("zeta") : QLatin1String("damping")).toDouble();
+            list << QCoreApplication::translate("posicast::ui::SessionSummary", "%1 rad/s (ζ %2)").arg(num(frequency), num(damping, 3));
+        }
         text += modes.size() == 1 ? QCoreApplication::translate("posicast::ui::SessionSummary", " on 1 mode: %1").arg(list.join(QString()))
                                   : QCoreApplication::translate("posicast::ui::SessionSummary", " on %1 modes, one sequence each, convolved: %2").arg(modes.size()).arg(list.join(QStringLiteral(", ")));
     }
