@@ -5,13 +5,13 @@
 #include "app/cli/cli_support.hpp"
 #include "app/cli/identification_output.hpp"
 #include "app/cli/run_support.hpp"
+#include "core/engine/headless_run.hpp"
 #include "core/engine/pipeline.hpp"
 #include "core/ident/excitation.hpp"
 #include "core/storage/calibration_session.hpp"
 
 #include <chrono>
 #include <stdexcept>
-#include <thread>
 
 namespace posicast::cli {
 namespace {
@@ -93,30 +93,18 @@ int runCalibrate(const QStringList& args)
     output.reserve(samples);
     std::uint64_t lost = 0, faultTick = 0;
     bool faulted = false;
-    engine::Frame frame;
-    const auto drain = [&] {
-        bool any = false;
-        while (worker.uiFrames().pop(frame)) {
-            any = true;
-            if (frame.flags & engine::kRigFault) {
-                if (!faulted)
-                    faultTick = frame.tick;
-                faulted = true;
-            }
-            if (faulted || input.size() >= samples)
-                continue;
-            lost += frame.tick - input.size() - lost;   // a real-time worker drops what the queue cannot take
-            input.push_back(frame.values[std::size_t(in)]);
-            output.push_back(frame.values[std::size_t(outIndex)]);
+    engine::runToTheEnd(worker, [&](const engine::Frame& frame) {
+        if (frame.flags & engine::kRigFault) {
+            if (!faulted)
+                faultTick = frame.tick;
+            faulted = true;
         }
-        return any;
-    };
-    worker.start();
-    while (worker.isRunning())
-        if (!drain())
-            std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    worker.waitUntilFinished();
-    drain();
+        if (faulted || input.size() >= samples)
+            return;
+        lost += frame.tick - input.size() - lost;   // a real-time worker drops what the queue cannot take
+        input.push_back(frame.values[std::size_t(in)]);
+        output.push_back(frame.values[std::size_t(outIndex)]);
+    }, std::chrono::milliseconds(1));
     if (serialRig)
         serialRig->waitForStopAcknowledged(1e-3 * serialRig->hello().timeoutMs);
     if (recorder)

@@ -6,7 +6,7 @@
 #include "app/cli/run_support.hpp"
 #include "app/cli/shaper_options.hpp"
 #include "core/control/response_metrics.hpp"
-#include "core/engine/engine.hpp"
+#include "core/engine/headless_run.hpp"
 #include "core/storage/atomic_file.hpp"
 #include "core/storage/engine_recording.hpp"
 #include "core/engine/modal.hpp"
@@ -18,7 +18,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <thread>
 
 namespace posicast::cli {
 namespace {
@@ -251,39 +250,27 @@ int runRun(const QStringList& args)
     // A latched fault: the metrics cover the healthy part before it only.
     std::size_t healthy = 0;
     bool faultSeen = false;
-    worker.start();
-    engine::Frame frame;
-    const auto drain = [&] {
-        bool any = false;
-        while (worker.uiFrames().pop(frame)) {
-            any = true;
-            faultSeen = faultSeen || (frame.flags & engine::kRigFault) != 0;
-            if (!faultSeen) {
-                ++healthy;
-                if (meter.add({frame.values[engine::kChanReference], frame.values[engine::kChanOutput],
-                               frame.values[engine::kChanShapedReference], frame.values[engine::kChanAcceleration]}))
-                    steps.push_back(meter.completed());
-                last = {frame.values[engine::kChanDelay], frame.values[engine::kChanEstimateA],
-                        frame.values[engine::kChanEstimateB], frame.values[engine::kChanNaturalFrequency],
-                        frame.values[engine::kChanDamping], frame.values[engine::kChanGainK1]};
-                delayConvergence.add(last.delay);
-            }
-            heldTicks += (frame.flags & engine::kShaperHeld) != 0;
-            refusedTicks += (frame.flags & engine::kShaperRefused) != 0;
-            if (framesOut) {
-                *framesOut << frame.tick << ',' << frame.flags;
-                for (std::uint32_t i = 0; i < frame.channelCount; ++i)
-                    *framesOut << ',' << frame.values[i];
-                *framesOut << '\n';
-            }
+    engine::runToTheEnd(worker, [&](const engine::Frame& frame) {
+        faultSeen = faultSeen || (frame.flags & engine::kRigFault) != 0;
+        if (!faultSeen) {
+            ++healthy;
+            if (meter.add({frame.values[engine::kChanReference], frame.values[engine::kChanOutput],
+                           frame.values[engine::kChanShapedReference], frame.values[engine::kChanAcceleration]}))
+                steps.push_back(meter.completed());
+            last = {frame.values[engine::kChanDelay], frame.values[engine::kChanEstimateA],
+                    frame.values[engine::kChanEstimateB], frame.values[engine::kChanNaturalFrequency],
+                    frame.values[engine::kChanDamping], frame.values[engine::kChanGainK1]};
+            delayConvergence.add(last.delay);
         }
-        return any;
-    };
-    while (worker.isRunning())
-        if (!drain())
-            std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    worker.waitUntilFinished();
-    drain();
+        heldTicks += (frame.flags & engine::kShaperHeld) != 0;
+        refusedTicks += (frame.flags & engine::kShaperRefused) != 0;
+        if (framesOut) {
+            *framesOut << frame.tick << ',' << frame.flags;
+            for (std::uint32_t i = 0; i < frame.channelCount; ++i)
+                *framesOut << ',' << frame.values[i];
+            *framesOut << '\n';
+        }
+    }, std::chrono::milliseconds(1));
     if (framesFile) {
         try {
             framesFile->commit();

@@ -2,7 +2,7 @@
 
 #include "core/control/number_text.hpp"
 
-#include "core/engine/engine.hpp"
+#include "core/engine/headless_run.hpp"
 #include "core/engine/pipeline.hpp"
 #include "core/io/json_reader.hpp"
 #include "core/io/mode_json.hpp"
@@ -17,7 +17,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <thread>
 
 namespace posicast::storage {
 
@@ -255,21 +254,7 @@ WhatIfResult whatIf(const SessionReader& session, const WhatIfOptions& options)
     }
 
     result.frames.reserve(static_cast<std::size_t>(worker.pipeline().durationTicks()));
-    worker.start();
-    engine::Frame frame;
-    const auto drain = [&] {
-        bool any = false;
-        while (worker.uiFrames().pop(frame)) {
-            result.frames.push_back(frame);
-            any = true;
-        }
-        return any;
-    };
-    while (worker.isRunning())
-        if (!drain())
-            std::this_thread::sleep_for(std::chrono::microseconds(200));
-    worker.waitUntilFinished();
-    drain();
+    engine::runToTheEnd(worker, [&](const engine::Frame& frame) { result.frames.push_back(frame); });
     if (recorder) {
         recorder->stop();
         if (recorder->failed())

@@ -1,24 +1,15 @@
 #pragma once
-// Runs a worker to the end of its experiment as a headless caller does: the UI queue is emptied as it
-// fills (a full queue only drops frames, but a test should not depend on that) and once more after the end.
+// Runs a worker to the end of its experiment as a headless caller does (core/engine/headless_run.hpp),
+// its frames dropped: the UI queue is emptied as it fills (a full queue only drops frames, but a test should
+// not depend on that) and once more after the end.
 
-#include "core/engine/engine.hpp"
-
-#include <chrono>
-#include <thread>
+#include "core/engine/headless_run.hpp"
 
 namespace posicast::test {
 
 inline void runToTheEnd(engine::Engine& worker)
 {
-    worker.start();
-    engine::Frame f;
-    while (worker.isRunning())
-        if (!worker.uiFrames().pop(f))
-            std::this_thread::sleep_for(std::chrono::microseconds(200));
-    worker.waitUntilFinished();
-    while (worker.uiFrames().pop(f)) {
-    }
+    engine::runToTheEnd(worker, [](const engine::Frame&) {});
 }
 
 } // namespace posicast::test
