@@ -49,6 +49,14 @@ int parseInteger(const QString& option, const QString& text)
     return value;
 }
 
+namespace {
+
+// Arguments of a subcommand with positional ones among the options.
+struct SplitArguments {
+    QStringList options;
+    QStringList positional;
+};
+
 SplitArguments splitArguments(const QStringList& args, qsizetype first, const QStringList& valueOptions)
 {
     SplitArguments split;
@@ -66,9 +74,18 @@ SplitArguments splitArguments(const QStringList& args, qsizetype first, const QS
     return split;
 }
 
+} // namespace
+
 std::optional<QStringList> parseActionArguments(QCommandLineParser& parser, const QStringList& args, qsizetype first,
-                                                const QStringList& valueOptions, const QString& description)
+                                                const QList<QCommandLineOption>& options, const QString& description)
 {
+    QStringList valueOptions;
+    for (const QCommandLineOption& o : options) {
+        parser.addOption(o);
+        if (!o.valueName().isEmpty())
+            for (const QString& name : o.names())
+                valueOptions << (name.size() == 1 ? QStringLiteral("-") : QStringLiteral("--")) + name;
+    }
     const SplitArguments split = splitArguments(args, first, valueOptions);
     if (!parseArguments(parser, QStringList{args.value(0) + QLatin1Char(' ') + args.value(1)} + split.options, description))
         return std::nullopt;

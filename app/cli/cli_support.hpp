@@ -25,19 +25,13 @@ bool parseArguments(QCommandLineParser& parser, const QStringList& args, const Q
 double parseNumber(const QString& option, const QString& text);
 int parseInteger(const QString& option, const QString& text);
 
-// Arguments of a subcommand with positional ones among the options: from index first on, what starts
-// with '-' is an option (followed by its value if it is one of valueOptions), the rest is positional.
-struct SplitArguments {
-    QStringList options;
-    QStringList positional;
-};
-SplitArguments splitArguments(const QStringList& args, qsizetype first, const QStringList& valueOptions);
-
-// "COMMAND ACTION ...": splits args from index first on (as splitArguments), parses the options with parser
-// (as parseArguments, --help naming "COMMAND ACTION") and returns the positional arguments; std::nullopt
-// when --help was given and the help has been printed.
+// "COMMAND ACTION ...": adds options to parser, splits args from index first on into options and
+// positional arguments (what starts with '-' is an option, followed by its value if it has a value name;
+// "-1" is a bad id, not an option), parses the options (as parseArguments, --help
+// naming "COMMAND ACTION") and returns the positional arguments; std::nullopt when --help was given and the
+// help has been printed.
 std::optional<QStringList> parseActionArguments(QCommandLineParser& parser, const QStringList& args, qsizetype first,
-                                                const QStringList& valueOptions, const QString& description);
+                                                const QList<QCommandLineOption>& options, const QString& description);
 
 QTextStream& out();
 QTextStream& err();

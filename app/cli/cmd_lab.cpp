@@ -356,18 +356,12 @@ std::optional<int> runLabSessions(QStringList& args)
     const QCommandLineOption method(QStringLiteral("method"), tr("list: only sessions recorded with this shaper."), tr("METHOD"));
     const QCommandLineOption since(QStringLiteral("since"), tr("list: started at or after (ISO 8601 date or time, UTC)."), tr("DATE"));
     const QCommandLineOption until(QStringLiteral("until"), tr("list: started before (ISO 8601 date or time, UTC)."), tr("DATE"));
-    for (const auto& o : {server, db, all, user, json, search, rig, bench, tag, method, since, until})
-        parser.addOption(o);
-    const QStringList valueOptions{QStringLiteral("--server"), QStringLiteral("--db"), QStringLiteral("--user"),
-                                   QStringLiteral("--search"), QStringLiteral("--rig"), QStringLiteral("--bench"),
-                                   QStringLiteral("--tag"), QStringLiteral("--method"), QStringLiteral("--since"),
-                                   QStringLiteral("--until")};
     const QString help = tr("Sessions on the lab server.\n"
                             "  sessions publish ID|--all [--server URL] [--db FILE] [--user NAME]\n"
                             "  sessions list --server URL [--bench B] [--user U] [--rig R] [--tag T] [--method M] [--since DATE] [--until DATE]\n"
                             "  sessions show ID --server URL\n"
                             "  sessions export|whatif ID --server URL ... (as for local sessions)");
-    const std::optional<QStringList> parsed = parseActionArguments(parser, args, 2, valueOptions, help);
+    const std::optional<QStringList> parsed = parseActionArguments(parser, args, 2, {server, db, all, user, json, search, rig, bench, tag, method, since, until}, help);
     if (!parsed)
         return 0;
     const QStringList& positional = *parsed;

@@ -286,20 +286,16 @@ int runSessions(const QStringList& given)
     const QCommandLineOption modes(QStringLiteral("modes"), tr("whatif: design from the rig's 'model' modes or the 'paper' ones."), tr("SOURCE"));
     const QCommandLineOption model(QStringLiteral("model"), tr("whatif: simulate this rig (arm, pendulum or a rig file); needed for sessions of a serial rig."), tr("RIG"));
     const QCommandLineOption record(QStringLiteral("record"), tr("whatif: record the re-run as a session tagged 'what-if'."));
-    for (const auto& o : {db, json, search, format, outFile, shaper, adaptive, fixed, modes, model, record})
-        parser.addOption(o);
 
     // The action and a session id are positional; everything else is an option.
-    const QStringList valueOptions{QStringLiteral("--db"), QStringLiteral("--search"), QStringLiteral("--format"),
-                                   QStringLiteral("--out"), QStringLiteral("--shaper"), QStringLiteral("--modes"),
-                                   QStringLiteral("--model")};
     const QString help = tr("Lists, shows, exports, deletes, verifies and re-runs (what if) recorded sessions.\n"
                             "  sessions list [--search TEXT]\n  sessions show ID\n"
                             "  sessions export ID --format csv|mat --out FILE\n  sessions delete ID\n"
                             "  sessions verify [ID]\n"
                             "  sessions whatif ID --shaper METHOD [--adaptive|--no-adaptive] [--modes model|paper] [--record]\n"
                             "  sessions publish ID|--all --server URL; list, show, export, whatif --server URL: the lab library");
-    const std::optional<QStringList> parsed = parseActionArguments(parser, args, actions.contains(action) ? 2 : 1, valueOptions, help);
+    const std::optional<QStringList> parsed = parseActionArguments(parser, args, actions.contains(action) ? 2 : 1,
+                                                                   {db, json, search, format, outFile, shaper, adaptive, fixed, modes, model, record}, help);
     if (!parsed)
         return 0;
     const QStringList& positional = *parsed;
