@@ -155,7 +155,7 @@ int whatIf(const std::string& path, qint64 id, const QCommandLineParser& parser)
         printJson({{QStringLiteral("session"), static_cast<qint64>(id)},
                    {QStringLiteral("shaper"), shaper},
                    {QStringLiteral("adaptive"), run.experiment.adaptive.enabled},
-                   {QStringLiteral("modes"), QString::fromLatin1(storage::modeSourceName(run.experiment.shaper.modes))},
+                   {QStringLiteral("modes"), QString::fromLatin1(engine::modeSourceName(run.experiment.shaper.modes))},
                    {QStringLiteral("setPoints"), static_cast<qint64>(run.experiment.reference.setPoints.size())},
                    {QStringLiteral("frames"), static_cast<qint64>(run.frames.size())},
                    {QStringLiteral("recordedSession"), run.sessionId > 0 ? QJsonValue(static_cast<qint64>(run.sessionId)) : QJsonValue()},

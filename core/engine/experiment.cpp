@@ -1,5 +1,7 @@
 #include "core/engine/experiment.hpp"
 
+#include "core/control/enum_names.hpp"
+
 #include "core/engine/modal.hpp"
 #include "core/engine/uncertainty.hpp"
 #include "core/io/mode_json.hpp"
@@ -191,16 +193,14 @@ ShaperSettings readShaper(const JsonReader& r, const QJsonObject& o)
         s.method = *method;
     }
     const QJsonValue modes = o.value(QLatin1String("modes"));
-    if (modes.isString() && modes.toString() == QLatin1String("model")) {
-        s.modes = ModeSource::Model;
-    } else if (modes.isString() && modes.toString() == QLatin1String("paper")) {
-        s.modes = ModeSource::Paper;
+    const auto named = modes.isString() ? parseModeSource(modes.toString()) : std::nullopt;
+    if (named && *named != ModeSource::Custom) {
+        s.modes = *named;
     } else if (modes.isArray()) {
         s.modes = ModeSource::Custom;
         const QJsonArray a = modes.toArray();
-        for (qsizetype i = 0; i < a.size(); ++i) {
+        for (qsizetype i = 0; i < a.size(); ++i)
             s.customModes.push_back(io::readMode(r, a[i], JsonReader::at(path + QStringLiteral(".modes"), i)));
-        }
     } else if (!modes.isUndefined()) {
         r.fail(path + QStringLiteral(".modes"), tr("must be \"model\", \"paper\" or a list of {\"naturalFrequency\", \"damping\"}"));
     }
@@ -256,31 +256,39 @@ QStringList listBuiltins(const QString& folder)
 
 } // namespace
 
+namespace {
+using K = ReferenceProgram::Kind;
+constexpr control::EnumName<K> kReferenceKindNames[] = {
+    {K::Knob, "knob"}, {K::Steps, "steps"}, {K::SquareWave, "square"}, {K::SetPoints, "setpoints"},
+    {K::Sweep, "sweep"}, {K::Multisine, "multisine"}, {K::Pulses, "pulses"}};
+// Sessions recorded before the spellings were one.
+constexpr control::EnumName<K> kOlderReferenceKindNames[] = {{K::SquareWave, "square_wave"}, {K::SetPoints, "set_points"}};
+
+constexpr control::EnumName<ModeSource> kModeSourceNames[] = {
+    {ModeSource::Model, "model"}, {ModeSource::Paper, "paper"}, {ModeSource::Custom, "custom"}};
+} // namespace
+
 const char* referenceKindName(ReferenceProgram::Kind kind)
 {
-    switch (kind) {
-    case ReferenceProgram::Kind::Knob: return "knob";
-    case ReferenceProgram::Kind::Steps: return "steps";
-    case ReferenceProgram::Kind::SquareWave: return "square";
-    case ReferenceProgram::Kind::SetPoints: return "setpoints";
-    case ReferenceProgram::Kind::Sweep: return "sweep";
-    case ReferenceProgram::Kind::Multisine: return "multisine";
-    case ReferenceProgram::Kind::Pulses: return "pulses";
-    }
-    return "knob";
+    return control::enumName(kReferenceKindNames, kind, "knob");
 }
 
 std::optional<ReferenceProgram::Kind> parseReferenceKind(const QString& name)
 {
-    using K = ReferenceProgram::Kind;
-    for (K kind : {K::Knob, K::Steps, K::SquareWave, K::SetPoints, K::Sweep, K::Multisine, K::Pulses})
-        if (name == QLatin1String(referenceKindName(kind)))
-            return kind;
-    if (name == QLatin1String("square_wave"))   // sessions recorded before the spellings were one
-        return K::SquareWave;
-    if (name == QLatin1String("set_points"))
-        return K::SetPoints;
-    return std::nullopt;
+    const QByteArray utf8 = name.toUtf8();
+    if (const auto kind = control::enumFromName(kReferenceKindNames, utf8.toStdString()))
+        return kind;
+    return control::enumFromName(kOlderReferenceKindNames, utf8.toStdString());
+}
+
+const char* modeSourceName(ModeSource source)
+{
+    return control::enumName(kModeSourceNames, source, "model");
+}
+
+std::optional<ModeSource> parseModeSource(const QString& name)
+{
+    return control::enumFromName(kModeSourceNames, name.toStdString());
 }
 
 control::Status ReferenceProgram::validate() const

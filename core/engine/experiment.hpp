@@ -118,6 +118,9 @@ const char* referenceKindName(ReferenceProgram::Kind kind);
 std::optional<ReferenceProgram::Kind> parseReferenceKind(const QString& name);
 
 enum class ModeSource { Model, Paper, Custom };
+// One spelling per source, in files and session descriptions: "model", "paper", "custom".
+const char* modeSourceName(ModeSource source);
+std::optional<ModeSource> parseModeSource(const QString& name);
 
 struct ShaperSettings {
     bool enabled = false;                 // shaped (true) or raw (false) reference drives the loop at start

@@ -1,5 +1,7 @@
 #include "core/ident/excitation.hpp"
 
+#include "core/control/enum_names.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -66,22 +68,17 @@ std::size_t excitationSamples(const ExcitationSettings& settings, double sampleR
     return static_cast<std::size_t>(std::floor(settings.durationS * sampleRateHz));
 }
 
+constexpr control::EnumName<ExcitationKind> kExcitationKindNames[] = {
+    {ExcitationKind::Sweep, "sweep"}, {ExcitationKind::Multisine, "multisine"}, {ExcitationKind::Pulses, "pulses"}};
+
 const char* excitationKindName(ExcitationKind kind)
 {
-    switch (kind) {
-    case ExcitationKind::Sweep: return "sweep";
-    case ExcitationKind::Multisine: return "multisine";
-    case ExcitationKind::Pulses: return "pulses";
-    }
-    return "";
+    return control::enumName(kExcitationKindNames, kind, "");
 }
 
 std::optional<ExcitationKind> parseExcitationKind(std::string_view name)
 {
-    for (const ExcitationKind k : {ExcitationKind::Sweep, ExcitationKind::Multisine, ExcitationKind::Pulses})
-        if (name == excitationKindName(k))
-            return k;
-    return std::nullopt;
+    return control::enumFromName(kExcitationKindNames, name);
 }
 
 double ExcitationWaveform::value(double t) const noexcept

@@ -1,5 +1,6 @@
 #include "core/qft/controller.hpp"
 
+#include "core/control/enum_names.hpp"
 #include "core/control/number_text.hpp"
 
 #include <cmath>
@@ -8,10 +9,7 @@
 namespace posicast::qft {
 
 namespace {
-constexpr struct {
-    ElementKind kind;
-    const char* name;
-} kNames[] = {{ElementKind::Gain, "gain"},           {ElementKind::Integrator, "integrator"},
+constexpr control::EnumName<ElementKind> kNames[] = {{ElementKind::Gain, "gain"},           {ElementKind::Integrator, "integrator"},
               {ElementKind::RealPole, "realPole"},   {ElementKind::RealZero, "realZero"},
               {ElementKind::ComplexPole, "complexPole"}, {ElementKind::ComplexZero, "complexZero"},
               {ElementKind::LeadLag, "leadLag"},     {ElementKind::Notch, "notch"}};
@@ -35,18 +33,12 @@ void requireDamping(double v, const char* what, ElementKind kind)
 
 const char* elementKindName(ElementKind kind)
 {
-    for (const auto& n : kNames)
-        if (n.kind == kind)
-            return n.name;
-    return "?";
+    return control::enumName(kNames, kind);
 }
 
 std::optional<ElementKind> elementKindFromName(const std::string& name)
 {
-    for (const auto& n : kNames)
-        if (name == n.name)
-            return n.kind;
-    return std::nullopt;
+    return control::enumFromName(kNames, name);
 }
 
 void Element::validate() const

@@ -1,5 +1,6 @@
 #include "core/qft/specification.hpp"
 
+#include "core/control/enum_names.hpp"
 #include "core/control/number_text.hpp"
 
 #include <cmath>
@@ -10,10 +11,7 @@
 namespace posicast::qft {
 
 namespace {
-constexpr struct {
-    SpecKind kind;
-    const char* name;
-} kNames[] = {{SpecKind::RobustStability, "robustStability"},
+constexpr control::EnumName<SpecKind> kNames[] = {{SpecKind::RobustStability, "robustStability"},
               {SpecKind::OutputDisturbance, "outputDisturbance"},
               {SpecKind::InputDisturbance, "inputDisturbance"},
               {SpecKind::Tracking, "tracking"},
@@ -25,18 +23,12 @@ constexpr struct {
 
 const char* specKindName(SpecKind kind)
 {
-    for (const auto& n : kNames)
-        if (n.kind == kind)
-            return n.name;
-    return "?";
+    return control::enumName(kNames, kind);
 }
 
 std::optional<SpecKind> specKindFromName(const std::string& name)
 {
-    for (const auto& n : kNames)
-        if (name == n.name)
-            return n.kind;
-    return std::nullopt;
+    return control::enumFromName(kNames, name);
 }
 
 double Specification::limitAt(double omegaRadPerSec) const

@@ -35,22 +35,10 @@ std::string shaperText(const engine::ExperimentConfig& e)
 {
     std::string text(control::shaperMethodName(e.shaper.method));
     if (e.shaper.method != control::ShaperMethod::Off)
-        text += std::string(e.adaptive.enabled ? ", adaptive" : ", fixed") + ", " + modeSourceName(e.shaper.modes) + " modes";
+        text += std::string(e.adaptive.enabled ? ", adaptive" : ", fixed") + ", " + engine::modeSourceName(e.shaper.modes) + " modes";
     return text;
 }
-} // namespace
 
-const char* modeSourceName(engine::ModeSource source)
-{
-    switch (source) {
-    case engine::ModeSource::Model: return "model";
-    case engine::ModeSource::Paper: return "paper";
-    case engine::ModeSource::Custom: return "custom";
-    }
-    return "model";
-}
-
-namespace {
 QJsonArray numbers(const std::vector<double>& values)
 {
     QJsonArray a;
@@ -125,7 +113,7 @@ SessionInfo describeRun(const QString& rigName, const engine::RigConfig& rig,
                   {QStringLiteral("seed"), static_cast<qint64>(experiment.seed)},
                   {QStringLiteral("shaper"), QString::fromStdString(std::string(control::shaperMethodName(shaper.method)))},
                   {QStringLiteral("shaperOn"), shaper.enabled},
-                  {QStringLiteral("modes"), QString::fromLatin1(modeSourceName(shaper.modes))},
+                  {QStringLiteral("modes"), QString::fromLatin1(engine::modeSourceName(shaper.modes))},
                   {QStringLiteral("adaptive"), experiment.adaptive.enabled},
                   {QStringLiteral("program"), programJson(experiment.reference)}};
     if (length == RunLength::UntilStopped)
@@ -181,12 +169,10 @@ engine::ExperimentConfig recordedExperiment(const SessionSummary& session)
         e.shaper.method = *method;
     e.shaper.enabled = recorded.value(QLatin1String("shaperOn")).toBool(e.shaper.method != control::ShaperMethod::Off);
     e.adaptive.enabled = recorded.value(QLatin1String("adaptive")).toBool(e.adaptive.enabled);
-    const QString modes = recorded.value(QLatin1String("modes")).toString();
-    if (modes == QLatin1String("model"))
-        e.shaper.modes = engine::ModeSource::Model;
-    else if (modes == QLatin1String("paper"))
-        e.shaper.modes = engine::ModeSource::Paper;
-    else if (modes == QLatin1String("custom") && e.shaper.modes != engine::ModeSource::Custom)
+    const auto modes = engine::parseModeSource(recorded.value(QLatin1String("modes")).toString());
+    if (modes && *modes != engine::ModeSource::Custom)
+        e.shaper.modes = *modes;
+    else if (modes && e.shaper.modes != engine::ModeSource::Custom)
         throw WhatIfError(sessionName(session) + " designed its shaper for modes given on the command line, which "
                           "are not recorded: choose the modes (model or paper)");
     return e;

@@ -24,9 +24,6 @@ public:
     using std::invalid_argument::invalid_argument;
 };
 
-// "model", "paper", "custom" (as experiment files and the session description spell them).
-const char* modeSourceName(engine::ModeSource source);
-
 // How long a run lasts: its experiment's durationS, or until the operator stops it (a live run, whose
 // durationS is only a bound and is not recorded).
 enum class RunLength { Experiment, UntilStopped };
