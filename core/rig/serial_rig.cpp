@@ -625,7 +625,8 @@ bool SerialRig::faulted() const noexcept { return m_shared->fault.load(std::memo
 
 std::string SerialRig::faultMessage() const
 {
-    switch (static_cast<FaultKind>(m_shared->fault.load(std::memory_order_acquire))) {
+    const auto kind = static_cast<FaultKind>(m_shared->fault.load(std::memory_order_acquire));
+    switch (kind) {
     case FaultKind::None:
         return {};
     case FaultKind::Tripped: {
@@ -633,17 +634,15 @@ std::string SerialRig::faultMessage() const
         return tr("stopped: %1").arg(QString::fromUtf8(reason ? reason : "")).toStdString();
     }
     case FaultKind::Silent:
-        return tr("the serial line %1 was silent for %2 s (timeout %3 s); the rig holds its safe value")
-            .arg(m_options.portName)
+    case FaultKind::NoTelemetry: {
+        const QString text = kind == FaultKind::Silent
+            ? tr("the serial line %1 was silent for %2 s (timeout %3 s); the rig holds its safe value")
+            : tr("no telemetry from the rig on %1 for %2 s (timeout %3 s) although commands were sent; the rig holds its safe value");
+        return text.arg(m_options.portName)
             .arg(m_shared->silenceAtFault.load(), 0, 'f', 3)
             .arg(m_shared->timeoutS, 0, 'f', 3)
             .toStdString();
-    case FaultKind::NoTelemetry:
-        return tr("no telemetry from the rig on %1 for %2 s (timeout %3 s) although commands were sent; the rig holds its safe value")
-            .arg(m_options.portName)
-            .arg(m_shared->silenceAtFault.load(), 0, 'f', 3)
-            .arg(m_shared->timeoutS, 0, 'f', 3)
-            .toStdString();
+    }
     case FaultKind::Closed:
         return tr("the serial line %1 closed; the rig holds its safe value").arg(m_options.portName).toStdString();
     case FaultKind::RigFault: {

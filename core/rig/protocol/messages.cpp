@@ -88,6 +88,17 @@ private:
     bool m_ok = true;
 };
 
+// The payload's last field: count values (1 to N, as read just before), and nothing after them.
+template <std::size_t N>
+bool readValues(Reader& r, std::uint8_t count, std::array<float, N>& values) noexcept
+{
+    if (!r.ok() || count < 1 || count > N)
+        return false;
+    for (std::size_t i = 0; i < count; ++i)
+        values[i] = r.f32();
+    return r.atEnd();
+}
+
 void checkText(const std::string& what, const std::string& s, std::size_t minBytes, std::size_t maxBytes)
 {
     if (s.size() < minBytes || s.size() > maxBytes)
@@ -199,11 +210,7 @@ bool decodeCommand(std::span<const std::uint8_t> payload, Command& out) noexcept
 {
     Reader r(payload);
     out.count = r.u8();
-    if (!r.ok() || out.count < 1 || out.count > kMaxCommandValues)
-        return false;
-    for (std::size_t i = 0; i < out.count; ++i)
-        out.values[i] = r.f32();
-    return r.atEnd();
+    return readValues(r, out.count, out.values);
 }
 
 bool decodeTelemetry(std::span<const std::uint8_t> payload, Telemetry& out) noexcept
@@ -213,11 +220,7 @@ bool decodeTelemetry(std::span<const std::uint8_t> payload, Telemetry& out) noex
     out.commandSeq = r.u16();
     out.status = r.u8();
     out.count = r.u8();
-    if (!r.ok() || out.count < 1 || out.count > kMaxTelemetryChannels)
-        return false;
-    for (std::size_t i = 0; i < out.count; ++i)
-        out.values[i] = r.f32();
-    return r.atEnd();
+    return readValues(r, out.count, out.values);
 }
 
 bool decodeHeartbeat(std::span<const std::uint8_t> payload, std::uint32_t& badFrames) noexcept
