@@ -118,7 +118,7 @@ void FlexibleArm::reset(std::uint64_t seed)
     m_x.setZero();
     m_holdAngle = 0.0;
     m_holdLatched = false;
-    m_fault.store(nullptr, std::memory_order_release);
+    m_fault.clear();
 }
 
 FlexibleArm::State FlexibleArm::derivative(const State& x, double setPoint, double& torque) const noexcept
@@ -160,7 +160,7 @@ bool FlexibleArm::exchange(double command, Measurement& out) noexcept
     }
     if (!m_x.allFinite()) {
         m_x.setZero();
-        m_fault.store("the arm simulation diverged (non-finite state)", std::memory_order_release);
+        m_fault.replace("the arm simulation diverged (non-finite state)");
         m_holdAngle = 0.0;
         m_holdLatched = true;
     }
@@ -190,8 +190,7 @@ double FlexibleArm::safeCommand() const noexcept
 void FlexibleArm::trip(const char* reason) noexcept
 {
     // Only the latch here (any thread); the worker's next exchange() holds the shaft where it is then.
-    const char* none = nullptr;
-    m_fault.compare_exchange_strong(none, reason, std::memory_order_acq_rel);
+    m_fault.trip(reason);
 }
 
 ArmLinearModel FlexibleArm::linearModel() const

@@ -10,12 +10,11 @@
 
 #include "core/control/parameter_range.hpp"
 #include "core/rig/encoder.hpp"
+#include "core/rig/fault_latch.hpp"
 #include "core/rig/noise.hpp"
 #include "core/rig/rig.hpp"
 
 #include <Eigen/Dense>
-
-#include <atomic>
 
 #include <array>
 #include <vector>
@@ -84,8 +83,8 @@ public:
     const RigInfo& info() const noexcept override { return m_info; }
     void reset(std::uint64_t seed) override;
     bool exchange(double command, Measurement& out) noexcept override;
-    bool faulted() const noexcept override { return m_fault.load(std::memory_order_acquire) != nullptr; }
-    std::string faultMessage() const override { const char* f = m_fault.load(std::memory_order_acquire); return f ? f : ""; }
+    bool faulted() const noexcept override { return m_fault.latched(); }
+    std::string faultMessage() const override { return m_fault.message(); }
     double safeCommand() const noexcept override;
     void trip(const char* reason) noexcept override;
 
@@ -110,7 +109,7 @@ private:
     State m_x = State::Zero();
     double m_holdAngle = 0.0;                     // the safe set-point, latched at the fault
     bool m_holdLatched = false;                   // m_holdAngle belongs to the present fault
-    std::atomic<const char*> m_fault{nullptr};    // latched by the first trip, from any thread
+    FaultLatch m_fault;
 };
 
 } // namespace posicast::rig

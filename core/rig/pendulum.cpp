@@ -96,7 +96,7 @@ void Pendulum::reset(std::uint64_t seed)
         m_payloadMass = m_p.payloadMassMinKg + (m_p.payloadMassMaxKg - m_p.payloadMassMinKg) * m_noise.uniformOpenZero();
     m_coinForce = 0.0;
     m_x.setZero();
-    m_fault.store(nullptr, std::memory_order_release);
+    m_fault.clear();
 }
 
 Pendulum::State Pendulum::derivative(const State& x, double forceN, double payloadForceN) const noexcept
@@ -148,7 +148,7 @@ bool Pendulum::exchange(double command, Measurement& out) noexcept
         integrate(force, m_coinForce, h);
     if (!m_x.allFinite()) {
         m_x.setZero();
-        m_fault.store("the pendulum simulation diverged (non-finite state)", std::memory_order_release);
+        m_fault.replace("the pendulum simulation diverged (non-finite state)");
     }
     const State dx = derivative(m_x, force, m_coinForce);
     const double l1 = m_p.link1LengthM, l2 = m_p.link2LengthM;
@@ -164,8 +164,7 @@ bool Pendulum::exchange(double command, Measurement& out) noexcept
 
 void Pendulum::trip(const char* reason) noexcept
 {
-    const char* none = nullptr;
-    m_fault.compare_exchange_strong(none, reason, std::memory_order_acq_rel);
+    m_fault.trip(reason);
 }
 
 PendulumLinearModel Pendulum::linearModel() const

@@ -8,12 +8,11 @@
 //           acc = p'' / g (payload accelerometer) [g], force (applied, after the limit) [N].
 
 #include "core/control/parameter_range.hpp"
+#include "core/rig/fault_latch.hpp"
 #include "core/rig/noise.hpp"
 #include "core/rig/rig.hpp"
 
 #include <Eigen/Dense>
-
-#include <atomic>
 
 namespace posicast::rig {
 
@@ -77,8 +76,8 @@ public:
     const RigInfo& info() const noexcept override { return m_info; }
     void reset(std::uint64_t seed) override;
     bool exchange(double command, Measurement& out) noexcept override;
-    bool faulted() const noexcept override { return m_fault.load(std::memory_order_acquire) != nullptr; }
-    std::string faultMessage() const override { const char* f = m_fault.load(std::memory_order_acquire); return f ? f : ""; }
+    bool faulted() const noexcept override { return m_fault.latched(); }
+    std::string faultMessage() const override { return m_fault.message(); }
     double safeCommand() const noexcept override { return 0.0; }
     void trip(const char* reason) noexcept override;
 
@@ -101,7 +100,7 @@ private:
     double m_payloadMass = 0.2;
     double m_coinForce = 0.0;
     State m_x = State::Zero();
-    std::atomic<const char*> m_fault{nullptr};    // latched by the first trip, from any thread
+    FaultLatch m_fault;
 };
 
 } // namespace posicast::rig
