@@ -14,6 +14,7 @@
 #include "ui/main_window.hpp"
 #include "tests/common/processes.hpp"
 #include "tests/ui/calibrate_fixture.hpp"
+#include "tests/common/own_settings.hpp"
 
 #include <Eigen/Dense>
 
@@ -26,7 +27,6 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
-#include <QSettings>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -97,12 +97,7 @@ ModalPair pendulumFirstMode()
 class TestCalibrateWindow : public QObject {
     Q_OBJECT
 private slots:
-    void initTestCase()
-    {
-        QCoreApplication::setOrganizationName(QStringLiteral("posicast-tests"));
-        QCoreApplication::setApplicationName(QStringLiteral("tst_ui_calibrate_window"));
-        QSettings().clear();
-    }
+    void initTestCase() { posicast::test::useOwnSettings(); }
 
     void theToolsMenuOpensItWithItsShortcut()
     {

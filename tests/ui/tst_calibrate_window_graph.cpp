@@ -17,6 +17,7 @@
 #include "tests/common/processes.hpp"
 #include "tests/ui/calibrate_fixture.hpp"
 #include "tests/ui/sessions_fixture.hpp"
+#include "tests/common/own_settings.hpp"
 
 #include <QAction>
 #include <QApplication>
@@ -29,7 +30,6 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QSet>
-#include <QSettings>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -99,9 +99,7 @@ private:
 private slots:
     void initTestCase()
     {
-        QCoreApplication::setOrganizationName(QStringLiteral("posicast-tests"));
-        QCoreApplication::setApplicationName(QStringLiteral("tst_ui_calibrate_window_graph"));
-        QSettings().clear();
+        posicast::test::useOwnSettings();
         m_library = m_dir.filePath(QStringLiteral("sessions.sqlite"));
         const posicast::test::CliResult cli = posicast::test::runCli(
             {QStringLiteral("calibrate"), QStringLiteral("--rig"), QStringLiteral("pendulum"), QStringLiteral("--to"),

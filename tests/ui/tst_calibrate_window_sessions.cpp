@@ -10,6 +10,7 @@
 #include "ui/sessions/session_browser.hpp"
 #include "tests/ui/calibrate_fixture.hpp"
 #include "tests/ui/sessions_fixture.hpp"
+#include "tests/common/own_settings.hpp"
 
 #include <QAction>
 #include <QApplication>
@@ -17,7 +18,6 @@
 #include <QComboBox>
 #include <QLabel>
 #include <QPushButton>
-#include <QSettings>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -46,12 +46,7 @@ int rowOf(QTableWidget* table, qint64 session)
 class TestCalibrateWindowSessions : public QObject {
     Q_OBJECT
 private slots:
-    void initTestCase()
-    {
-        QCoreApplication::setOrganizationName(QStringLiteral("posicast-tests"));
-        QCoreApplication::setApplicationName(QStringLiteral("tst_ui_calibrate_window_sessions"));
-        QSettings().clear();
-    }
+    void initTestCase() { posicast::test::useOwnSettings(); }
 
     void aRecordedCalibrationReopensFromTheSessionBrowser()
     {

@@ -29,7 +29,6 @@
 #include <QMenuBar>
 #include <QPushButton>
 #include <QSettings>
-#include <QStandardPaths>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QToolBar>
@@ -39,6 +38,7 @@
 #include <QTest>
 
 #include "posicast/version.hpp"
+#include "tests/common/own_settings.hpp"
 
 using namespace posicast::ui;
 namespace engine = posicast::engine;
@@ -83,13 +83,7 @@ QChar mnemonicOf(const QString& text)
 class TestMainWindow : public QObject {
     Q_OBJECT
 private slots:
-    void initTestCase()
-    {
-        QStandardPaths::setTestModeEnabled(true);
-        QCoreApplication::setOrganizationName(QStringLiteral("PosicastTest"));
-        QCoreApplication::setApplicationName(QStringLiteral("tst_ui_main_window"));
-        QSettings().clear();
-    }
+    void initTestCase() { posicast::test::useOwnSettings(); }
 
     void titleMenusAndStatusBar()
     {

@@ -9,14 +9,13 @@
 #include "ui/message_banner.hpp"
 #include "ui/plots/live_plots.hpp"
 #include "ui/plots/sample_history.hpp"
+#include "tests/common/own_settings.hpp"
 
 #include <QApplication>
 #include <QComboBox>
 #include <QLabel>
 #include <QProgressBar>
-#include <QSettings>
 #include <QStackedWidget>
-#include <QStandardPaths>
 #include <QTest>
 
 #include <cmath>
@@ -49,13 +48,7 @@ double largestSwing(const MainWindow& w, std::uint64_t from, double about)
 class TestReferenceDock : public QObject {
     Q_OBJECT
 private slots:
-    void initTestCase()
-    {
-        QStandardPaths::setTestModeEnabled(true);
-        QCoreApplication::setOrganizationName(QStringLiteral("PosicastTest"));
-        QCoreApplication::setApplicationName(QStringLiteral("tst_ui_reference_dock"));
-        QSettings().clear();
-    }
+    void initTestCase() { posicast::test::useOwnSettings(); }
 
     void theThreeExcitationsAreSelectableWithTheirFields()
     {

@@ -6,6 +6,7 @@
 #include "ui/docks/shaping_dock.hpp"
 #include "ui/main_window.hpp"
 #include "ui/robustness/robustness_window.hpp"
+#include "tests/common/own_settings.hpp"
 
 #include <QAction>
 #include <QApplication>
@@ -17,7 +18,6 @@
 #include <QLabel>
 #include <QLineSeries>
 #include <QPushButton>
-#include <QSettings>
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -29,12 +29,7 @@ using posicast::ui::RobustnessWindow;
 class TestRobustnessWindow : public QObject {
     Q_OBJECT
 private slots:
-    void initTestCase()
-    {
-        QCoreApplication::setOrganizationName(QStringLiteral("posicast-tests"));
-        QCoreApplication::setApplicationName(QStringLiteral("tst_ui_robustness_window"));
-        QSettings().clear();
-    }
+    void initTestCase() { posicast::test::useOwnSettings(); }
 
     void theMenuAndTheShapingDockOpenIt()
     {

@@ -19,12 +19,11 @@
 #include <QLabel>
 #include <QProcess>
 #include <QPushButton>
-#include <QSettings>
-#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
 
+#include "tests/common/own_settings.hpp"
 #include "tests/common/processes.hpp"
 #include "tests/common/silent_pty.hpp"
 
@@ -55,13 +54,7 @@ void connectSerial(MainWindow& w, const QString& path)
 class TestSerialWorkbench : public QObject {
     Q_OBJECT
 private slots:
-    void initTestCase()
-    {
-        QStandardPaths::setTestModeEnabled(true);
-        QCoreApplication::setOrganizationName(QStringLiteral("PosicastTest"));
-        QCoreApplication::setApplicationName(QStringLiteral("tst_ui_serial_workbench"));
-        QSettings().clear();
-    }
+    void initTestCase() { posicast::test::useOwnSettings(); }
 
     void serialChoiceShowsPortControls()
     {
