@@ -5,7 +5,9 @@
 #include <sqlite3.h>
 
 #include <QCryptographicHash>
+#include <QDir>
 #include <QFile>
+#include <QMap>
 #include <QString>
 #include <QTest>
 
@@ -29,6 +31,16 @@ inline QByteArray sha256(const QString& path)
 {
     QFile f(path);
     return f.open(QIODevice::ReadOnly) ? QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256) : QByteArray();
+}
+
+// Every file in the folder, hidden ones too, with the SHA-256 of its content: the same before and after
+// when nothing was created, changed, truncated or removed.
+inline QMap<QString, QByteArray> snapshot(const QString& folder)
+{
+    QMap<QString, QByteArray> files;
+    for (const QString& name : QDir(folder).entryList(QDir::Files | QDir::Hidden))
+        files.insert(name, sha256(QDir(folder).filePath(name)));
+    return files;
 }
 
 } // namespace posicast::storage::testing

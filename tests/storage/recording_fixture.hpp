@@ -1,11 +1,17 @@
 #pragma once
 // A deterministic rig for the storage tests: every channel's value is a known function of the tick, so a
-// test can say exactly what each recorded sample must be.
+// test can say exactly what each recorded sample must be; and its frames recorded into a library.
 
 #include "core/engine/frame.hpp"
+#include "core/storage/recorder.hpp"
 
+#include <QString>
+#include <QTemporaryDir>
+
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace posicast::storage::testing {
 
@@ -47,5 +53,42 @@ inline engine::Frame frame(std::uint64_t tick)
         f.values[c] = value(tick, c);
     return f;
 }
+
+// A session of the fixture's rig, recorded as the flexible arm, named `name`.
+inline SessionInfo armSession(std::string name)
+{
+    SessionInfo info;
+    info.name = std::move(name);
+    info.rig = "flexible-arm";
+    return info;
+}
+
+// Records frames first .. first + count - 1 as session `info`, with `events`, into the library at path
+// (created if missing). The recorder is never started: stop() takes every queued frame at once, so the
+// chunks are exactly the recorder's chunkSamples (1024) long whatever the machine's load, which the tests
+// of chunk damage count on. It has stopped (its WAL checkpointed) when this returns. The session's id.
+inline std::int64_t recordFrames(const std::string& path, const SessionInfo& info, std::uint64_t count,
+                                 const std::vector<Event>& events = {}, std::uint64_t first = 0)
+{
+    engine::SpscQueue<engine::Frame> queue(std::max<std::uint64_t>(count, 1));   // room for every frame
+    Recorder recorder(path, info, layout(), queue);
+    for (const Event& e : events)
+        recorder.addEvent(e);
+    for (std::uint64_t t = first; t < first + count; ++t)
+        queue.push(frame(t));
+    recorder.stop();
+    return recorder.sessionId();
+}
+
+// A library in a temporary folder of its own, holding one session: frames 0 .. frames - 1 as `info`.
+struct RecordedLibrary {
+    RecordedLibrary(std::uint64_t frames, const SessionInfo& info, const char* fileName = "lib.posicast")
+        : path(dir.filePath(QLatin1String(fileName))), session(recordFrames(path.toStdString(), info, frames))
+    {
+    }
+    QTemporaryDir dir;
+    QString path;           // the library file
+    std::int64_t session;   // the id of the recorded session
+};
 
 } // namespace posicast::storage::testing

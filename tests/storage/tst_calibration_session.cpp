@@ -4,14 +4,11 @@
 // session all its samples; only sessions whose experiment source is "calibrate" are listed as calibrations.
 #include "core/io/json_reader.hpp"
 #include "core/storage/calibration_session.hpp"
-#include "core/storage/recorder.hpp"
 #include "tests/storage/recording_fixture.hpp"
 
 #include <QFile>
 #include <QTemporaryDir>
 #include <QTest>
-
-#include <thread>
 
 using namespace posicast;
 using namespace posicast::storage;
@@ -26,16 +23,7 @@ std::int64_t record(const std::string& path, bool calibration, std::uint64_t fra
     info.name = calibration ? "arm, calibration" : "arm, unshaped";
     info.rig = "arm";
     info.experimentJson = calibration ? R"({"source":"calibrate","shaper":"off"})" : R"({"source":"gui","shaper":"off"})";
-    engine::SpscQueue<engine::Frame> queue(512);
-    Recorder recorder(path, info, fx::layout(), queue);
-    for (const Event& e : events)
-        recorder.addEvent(e);
-    recorder.start();
-    for (std::uint64_t t = 0; t < frames; ++t)
-        while (!queue.push(fx::frame(t)))
-            std::this_thread::yield();
-    recorder.stop();
-    return recorder.sessionId();
+    return fx::recordFrames(path, info, frames, events);
 }
 
 ident::ExcitationSettings sweep()

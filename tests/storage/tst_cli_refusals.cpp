@@ -1,22 +1,18 @@
 // What posicast-cli (and posicast) refuse, and that a refusal leaves every file as it was: each case of a
 // bad argument or a bad library exits with one clear line, and the files beside it are compared by hash
 // and by listing before and after. An export killed with SIGKILL mid-write leaves the previous file intact.
-#include "core/storage/recorder.hpp"
 #include "tests/common/processes.hpp"
 #include "tests/storage/library_tools.hpp"
 #include "tests/storage/recording_fixture.hpp"
 
 #include <signal.h>
 
-#include <QCryptographicHash>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QRegularExpression>
 #include <QFile>
 #include <QTemporaryDir>
 #include <QTest>
-
-#include <thread>
 
 using namespace posicast;
 using namespace posicast::storage;
@@ -25,34 +21,7 @@ namespace fx = posicast::storage::testing;
 using fx::sha256;
 
 namespace {
-std::int64_t record(const std::string& path, std::uint64_t n)
-{
-    engine::SpscQueue<engine::Frame> queue(1 << 12);
-    SessionInfo info;
-    info.name = "refusals";
-    info.rig = "flexible-arm";
-    Recorder recorder(path, info, fx::layout(), queue);
-    recorder.start();
-    for (std::uint64_t t = 0; t < n; ++t)
-        while (!queue.push(fx::frame(t)))
-            std::this_thread::yield();
-    recorder.stop();
-    return recorder.sessionId();
-}
-
-
-// Every file in the folder with the hash of its content.
-QMap<QString, QByteArray> snapshot(const QString& folder)
-{
-    QMap<QString, QByteArray> files;
-    for (const QString& name : QDir(folder).entryList(QDir::Files | QDir::Hidden)) {
-        QFile f(QDir(folder).filePath(name));
-        if (f.open(QIODevice::ReadOnly))
-            files.insert(name, QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256));
-    }
-    return files;
-}
-
+SessionInfo session() { return fx::armSession("refusals"); }
 
 // One line on stderr (the message), nothing else.
 bool oneLine(const QString& err)
@@ -96,17 +65,15 @@ private slots:
         QFETCH(QStringList, args);
         QFETCH(int, status);
         QFETCH(QString, expected);
-        QTemporaryDir dir;
-        const QString lib = dir.filePath(QStringLiteral("lib.posicast"));
-        record(lib.toStdString(), 100);
-        const auto before = snapshot(dir.path());
+        const fx::RecordedLibrary lib(100, session());
+        const auto before = fx::snapshot(lib.dir.path());
         for (QString& a : args)
-            a.replace(QLatin1String("LIB"), lib).replace(QLatin1String("DIR"), dir.path());
+            a.replace(QLatin1String("LIB"), lib.path).replace(QLatin1String("DIR"), lib.dir.path());
         const auto r = runCli(args);
         QCOMPARE(r.exitCode, status);
         QVERIFY2(r.err.contains(expected), qPrintable(r.err));
         QVERIFY2(oneLine(r.err), qPrintable(r.err));
-        QCOMPARE(snapshot(dir.path()), before); // nothing created, changed or truncated
+        QCOMPARE(fx::snapshot(lib.dir.path()), before); // nothing created, changed or truncated
     }
 
     void theWorkbenchRefusesAnUnknownOption()
@@ -146,81 +113,76 @@ private slots:
         QFETCH(QString, damage);
         QFETCH(QString, expected);
         QFETCH(bool, wholeLibrary);
-        QTemporaryDir dir;
-        const QString lib = dir.filePath(QStringLiteral("lib.posicast"));
-        record(lib.toStdString(), 500);
-        fx::sqlOnFile(lib, damage.toUtf8().constData());
-        QFile(lib + QStringLiteral("-wal")).remove(); // as a cleanly closed file
-        QFile(lib + QStringLiteral("-shm")).remove();
-        const auto before = snapshot(dir.path());
-        const QString out = dir.filePath(QStringLiteral("out.csv"));
+        const fx::RecordedLibrary lib(500, session());
+        fx::sqlOnFile(lib.path, damage.toUtf8().constData());
+        QFile(lib.path + QStringLiteral("-wal")).remove(); // as a cleanly closed file
+        QFile(lib.path + QStringLiteral("-shm")).remove();
+        const auto before = fx::snapshot(lib.dir.path());
+        const QString out = lib.dir.filePath(QStringLiteral("out.csv"));
         QList<QStringList> commands{
-            {"sessions", "show", "1", "--db", lib},
-            {"sessions", "list", "--db", lib},
-            {"sessions", "verify", "--db", lib},
-            {"sessions", "export", "1", "--format", "csv", "--out", out, "--db", lib},
-            {"sessions", "export", "1", "--format", "mat", "--out", out, "--db", lib},
-            {"sessions", "whatif", "1", "--shaper", "zv", "--db", lib}};
+            {"sessions", "show", "1", "--db", lib.path},
+            {"sessions", "list", "--db", lib.path},
+            {"sessions", "verify", "--db", lib.path},
+            {"sessions", "export", "1", "--format", "csv", "--out", out, "--db", lib.path},
+            {"sessions", "export", "1", "--format", "mat", "--out", out, "--db", lib.path},
+            {"sessions", "whatif", "1", "--shaper", "zv", "--db", lib.path}};
         if (wholeLibrary)
-            commands += QList<QStringList>{{"sessions", "delete", "1", "--db", lib},
-                                           {"run", "--rig", "arm", "--duration", "0.2", "--record", "--db", lib}};
+            commands += QList<QStringList>{{"sessions", "delete", "1", "--db", lib.path},
+                                           {"run", "--rig", "arm", "--duration", "0.2", "--record", "--db", lib.path}};
         for (const QStringList& args : commands) {
             const auto r = runCli(args);
             QVERIFY2(r.exitCode == 1, qPrintable(args.join(QLatin1Char(' ')) + QStringLiteral(": ") + r.err));
             QVERIFY2((r.err + r.out).contains(expected), qPrintable(args.join(QLatin1Char(' ')) + QStringLiteral(": ") + r.err));
-            QCOMPARE(snapshot(dir.path()), before);
+            QCOMPARE(fx::snapshot(lib.dir.path()), before);
         }
     }
 
     void aDamagedChunkIsReportedAndNotExported()
     {
-        QTemporaryDir dir;
-        const QString lib = dir.filePath(QStringLiteral("lib.posicast"));
-        record(lib.toStdString(), 3000);
+        const fx::RecordedLibrary lib(3000, session());
         // A flipped bit in the samples of the chunk of "y" that starts at tick 1024 (1 kHz: 1.024 s).
-        fx::sqlOnFile(lib, "UPDATE chunk_samples SET samples = "
+        fx::sqlOnFile(lib.path, "UPDATE chunk_samples SET samples = "
                  "substr(samples, 1, 99) || (CASE WHEN substr(samples, 100, 1) = x'00' THEN x'01' ELSE x'00' END) "
                  "|| substr(samples, 101) WHERE t0 = 1024 AND signal = (SELECT id FROM signal WHERE name = 'y')");
-        auto r = runCli({"sessions", "verify", "--db", lib});
+        auto r = runCli({"sessions", "verify", "--db", lib.path});
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.out.contains(QStringLiteral("signal 'y', ticks 1024-2047 (1.024-2.048 s): checksum mismatch")), qPrintable(r.out));
-        r = runCli({"sessions", "verify", "1", "--db", lib, "--json"});
+        r = runCli({"sessions", "verify", "1", "--db", lib.path, "--json"});
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.out.contains(QStringLiteral("\"firstTick\":1024")), qPrintable(r.out));
 
-        const QString out = dir.filePath(QStringLiteral("arm.csv"));
+        const QString out = lib.dir.filePath(QStringLiteral("arm.csv"));
         QFile previous(out);
         QVERIFY(previous.open(QIODevice::WriteOnly));
         previous.write("the previous export\n");
         previous.close();
-        const auto before = snapshot(dir.path());
+        const auto before = fx::snapshot(lib.dir.path());
         for (const char* format : {"csv", "mat"}) {
-            r = runCli({"sessions", "export", "1", "--format", QString::fromLatin1(format), "--out", out, "--db", lib});
+            r = runCli({"sessions", "export", "1", "--format", QString::fromLatin1(format), "--out", out, "--db", lib.path});
             QCOMPARE(r.exitCode, 1);
             QVERIFY2(r.err.contains(QStringLiteral("ticks 1024-2047 (1.024-2.048 s)")), qPrintable(r.err));
-            QCOMPARE(snapshot(dir.path()), before);
+            QCOMPARE(fx::snapshot(lib.dir.path()), before);
         }
     }
 
     void aKilledExportLeavesThePreviousFile()
     {
-        QTemporaryDir dir;
-        const QString lib = dir.filePath(QStringLiteral("long.posicast"));
-        record(lib.toStdString(), 200000); // 200 s at 1 kHz: a CSV of about 60 MB, some seconds to write
+        // 200 s at 1 kHz: a CSV of about 60 MB, some seconds to write
+        const fx::RecordedLibrary lib(200000, session(), "long.posicast");
         int kept = 0;
         for (int k = 0; k < 5; ++k) {
             const QString format = k % 2 == 0 ? QStringLiteral("csv") : QStringLiteral("mat");
-            const QString out = dir.filePath(QStringLiteral("export.") + format);
+            const QString out = lib.dir.filePath(QStringLiteral("export.") + format);
             if (!QFile::exists(out))
-                QCOMPARE(runCli({"sessions", "export", "1", "--format", format, "--out", out, "--db", lib}, 300000).exitCode, 0);
+                QCOMPARE(runCli({"sessions", "export", "1", "--format", format, "--out", out, "--db", lib.path}, 300000).exitCode, 0);
             const QByteArray before = sha256(out);
             QProcess p;
-            p.start(QStringLiteral(POSICAST_CLI_PATH), {"sessions", "export", "1", "--format", format, "--out", out, "--db", lib});
+            p.start(QStringLiteral(POSICAST_CLI_PATH), {"sessions", "export", "1", "--format", format, "--out", out, "--db", lib.path});
             QVERIFY(p.waitForStarted());
             // Kill it once the temporary file beside the target holds some megabytes.
             bool writing = false;
             for (int i = 0; i < 3000 && !writing && p.state() == QProcess::Running; ++i) {
-                for (const QFileInfo& f : QDir(dir.path()).entryInfoList(QDir::Files | QDir::Hidden))
+                for (const QFileInfo& f : QDir(lib.dir.path()).entryInfoList(QDir::Files | QDir::Hidden))
                     writing = writing || (f.fileName().startsWith(QStringLiteral(".export.")) && f.size() > (2 << 20));
                 if (!writing)
                     QThread::msleep(2);
@@ -231,7 +193,7 @@ private slots:
             QCOMPARE(p.exitStatus(), QProcess::CrashExit);
             kept += sha256(out) == before ? 1 : 0;
             // The killed process could not remove its temporary file; nothing else is touched.
-            for (const QFileInfo& f : QDir(dir.path()).entryInfoList(QDir::Files | QDir::Hidden))
+            for (const QFileInfo& f : QDir(lib.dir.path()).entryInfoList(QDir::Files | QDir::Hidden))
                 if (f.fileName().startsWith(QStringLiteral(".export.")))
                     QFile::remove(f.filePath());
         }
@@ -241,14 +203,13 @@ private slots:
     void aLibraryOnAReadOnlyFilesystemCanBeListed()
     {
         // The folder bind-mounted read-only in a mount namespace of its own (needs CAP_SYS_ADMIN).
-        QTemporaryDir dir;
-        const QString lib = dir.filePath(QStringLiteral("lib.posicast"));
-        record(lib.toStdString(), 1500); // WAL mode in its header, no -wal file: SQLite alone cannot open it here
+        // WAL mode in its header, no -wal file: SQLite alone cannot open it here
+        const fx::RecordedLibrary lib(1500, session());
         const QString cli = QStringLiteral(POSICAST_CLI_PATH);
         const QString script = QStringLiteral("mount --bind '%1' '%1' && mount -o remount,ro,bind '%1' || exit 77; "
                                               "touch '%1/probe' 2>/dev/null && exit 78; "
                                               "'%2' sessions list --db '%3' && '%2' sessions verify --db '%3'")
-                                   .arg(dir.path(), cli, lib);
+                                   .arg(lib.dir.path(), cli, lib.path);
         QProcess p;
         p.start(QStringLiteral("unshare"), {QStringLiteral("-m"), QStringLiteral("sh"), QStringLiteral("-c"), script});
         if (!p.waitForFinished(60000) || p.exitCode() == 77 || p.error() == QProcess::FailedToStart)
@@ -263,11 +224,9 @@ private slots:
     void aFullDiskKeepsWhatFitsAndThePreviousExport()
     {
         // A real full disk: a 3 MB tmpfs in a mount namespace of its own (needs CAP_SYS_ADMIN).
-        QTemporaryDir dir;
-        const QString disk = dir.filePath(QStringLiteral("disk"));
+        const fx::RecordedLibrary lib(20000, session()); // a CSV of about 6 MB
+        const QString disk = lib.dir.filePath(QStringLiteral("disk"));
         QVERIFY(QDir().mkpath(disk));
-        const QString lib = dir.filePath(QStringLiteral("lib.posicast"));
-        record(lib.toStdString(), 20000); // a CSV of about 6 MB
         const QString cli = QStringLiteral(POSICAST_CLI_PATH);
         const QString script =
             QStringLiteral("mount -t tmpfs -o size=3m none '%1' || exit 77; "
@@ -277,7 +236,7 @@ private slots:
                            "rm -f '%1/run.posicast'*; dd if=/dev/zero of='%1/filler' bs=1k count=1500 2>/dev/null; "
                            "'%2' sessions export 1 --format csv --out '%1/old.csv' --db '%3' 2>&1; echo \"export=$?\"; "
                            "cat '%1/old.csv'; ls -a '%1'")
-                .arg(disk, cli, lib, dir.filePath(QStringLiteral("run.err"))); // not on the full disk
+                .arg(disk, cli, lib.path, lib.dir.filePath(QStringLiteral("run.err"))); // not on the full disk
         QProcess p;
         p.start(QStringLiteral("unshare"), {QStringLiteral("-m"), QStringLiteral("sh"), QStringLiteral("-c"), script});
         if (!p.waitForFinished(300000) || p.exitCode() == 77 || p.error() == QProcess::FailedToStart)

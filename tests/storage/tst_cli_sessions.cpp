@@ -1,5 +1,4 @@
 // posicast-cli sessions list|show|export|delete on a library written by the recorder.
-#include "core/storage/recorder.hpp"
 #include "tests/storage/recording_fixture.hpp"
 
 #include <QFile>
@@ -33,17 +32,9 @@ Result cli(const QStringList& args)
 
 std::int64_t record(const std::string& path, const std::string& name, std::uint64_t frames)
 {
-    engine::SpscQueue<engine::Frame> queue(4096);
-    SessionInfo info;
-    info.name = name;
-    info.rig = "flexible-arm";
+    SessionInfo info = fx::armSession(name);
     info.tags = {"demo"};
-    Recorder recorder(path, info, fx::layout(), queue);
-    for (std::uint64_t t = 0; t < frames; ++t)
-        queue.push(fx::frame(t));
-    recorder.addEvent({42, event_kind::kMethodChanged, R"({"method":"ZVD"})"});
-    recorder.stop();
-    return recorder.sessionId();
+    return fx::recordFrames(path, info, frames, {{42, event_kind::kMethodChanged, R"({"method":"ZVD"})"}});
 }
 } // namespace
 

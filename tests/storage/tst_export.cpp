@@ -2,7 +2,6 @@
 // MAT-file parsed here element by element (independently of the writer) and, where Debian's scipy is
 // installed, read back by scipy.io.loadmat (tests/storage/data/check_mat.py).
 #include "core/storage/export.hpp"
-#include "core/storage/recorder.hpp"
 #include "tests/storage/mat_reader.hpp"
 #include "tests/storage/recording_fixture.hpp"
 
@@ -25,16 +24,10 @@ constexpr std::uint64_t kFirst = 5, kCount = 300;
 
 std::int64_t recordSession(const std::string& path)
 {
-    engine::SpscQueue<engine::Frame> queue(1024);
-    SessionInfo info;
-    info.rig = "flexible-arm";
-    Recorder recorder(path, info, fx::layout(), queue);
-    for (std::uint64_t t = kFirst; t < kFirst + kCount; ++t)
-        queue.push(fx::frame(t));
-    recorder.addEvent({10, event_kind::kShaperToggled, R"({"on":true})"});
-    recorder.addEvent({200, event_kind::kNote, R"({"text":"payload swapped"})"});
-    recorder.stop();
-    return recorder.sessionId();
+    return fx::recordFrames(path, fx::armSession(""), kCount,
+                            {{10, event_kind::kShaperToggled, R"({"on":true})"},
+                             {200, event_kind::kNote, R"({"text":"payload swapped"})"}},
+                            kFirst);
 }
 
 } // namespace

@@ -2,7 +2,7 @@
 // flipped byte inside a stored sample blob (which SQLite's integrity_check does not see) reported by
 // verify() and by replay with the chunk's time range, the schema check at open (a missing table, a newer
 // version, a version reset to 0 over a full schema), integers out of range refused before arithmetic,
-// reads that never create or change a file (checked by hash and by listing the folder), old libraries
+// reads that never create or change a file (every file in the folder checked by hash), old libraries
 // (schema 2, no checksums) still read and migrate, and a fast recording into a nearly full disk keeping
 // what fits.
 #include "core/storage/checksum.hpp"
@@ -12,9 +12,6 @@
 #include "tests/storage/library_tools.hpp"
 #include "tests/storage/recording_fixture.hpp"
 
-
-#include <QCryptographicHash>
-#include <QDir>
 #include <QFile>
 #include <QTemporaryDir>
 #include <QTest>
@@ -25,31 +22,12 @@
 using namespace posicast;
 using namespace posicast::storage;
 namespace fx = posicast::storage::testing;
-using fx::sha256;
 
 namespace {
 constexpr std::size_t kAcc = 4; // fx::layout(): the acceleration channel, signal "acc"
 
-// Records frames 0 .. n-1 of the fixture in chunks of 1024; the recorder is gone (WAL checkpointed) after.
-std::int64_t record(const std::string& path, std::uint64_t n)
-{
-    engine::SpscQueue<engine::Frame> queue(1 << 14);
-    SessionInfo info;
-    info.name = "damage";
-    info.rig = "flexible-arm";
-    Recorder recorder(path, info, fx::layout(), queue);
-    for (std::uint64_t t = 0; t < n; ++t)
-        queue.push(fx::frame(t));
-    recorder.stop();
-    return recorder.sessionId();
-}
-
-
-
-QStringList filesIn(const QTemporaryDir& dir)
-{
-    return QDir(dir.path()).entryList(QDir::Files | QDir::Hidden, QDir::Name);
-}
+// The sessions recorded here (in chunks of 1024 samples, the recorder's default).
+SessionInfo session() { return fx::armSession("damage"); }
 
 // The bytes of the chunk of signal `channel` starting at t0 as the recorder stores them.
 QByteArray chunkBytes(std::size_t channel, std::uint64_t t0, std::size_t n)
@@ -89,12 +67,10 @@ private slots:
 
     void aFlippedByteInAChunkIsReportedWithItsTimeRange()
     {
-        QTemporaryDir dir;
-        const QString path = dir.filePath(QStringLiteral("lib.posicast"));
-        const std::int64_t id = record(path.toStdString(), 5000);
+        const fx::RecordedLibrary lib(5000, session());
 
         // Flip one byte of the stored samples of signal "acc", ticks 2048..3071, in the file itself.
-        QFile file(path);
+        QFile file(lib.path);
         QVERIFY(file.open(QIODevice::ReadWrite));
         QByteArray raw = file.readAll();
         const qsizetype at = raw.indexOf(chunkBytes(kAcc, 2048, 1024).left(48));
@@ -105,7 +81,7 @@ private slots:
         QCOMPARE(file.write(raw), raw.size());
         file.close();
 
-        SessionReader reader(path.toStdString(), id);
+        SessionReader reader(lib.path.toStdString(), lib.session);
         {
             // SQLite's own check sees nothing wrong: only the checksum does.
             Statement check(reader.database(), "PRAGMA integrity_check");
@@ -150,32 +126,26 @@ private slots:
         QFETCH(QString, damage);
         QFETCH(QString, readError);
         QFETCH(QString, writeError);
-        QTemporaryDir dir;
-        const QString path = dir.filePath(QStringLiteral("lib.posicast"));
-        const std::int64_t id = record(path.toStdString(), 100);
-        fx::sqlOnFile(path, damage.toUtf8().constData());
-        const QByteArray before = sha256(path);
-        const QStringList files = filesIn(dir);
-        const QString read = errorOf([&] { SessionReader(path.toStdString(), id); });
+        const fx::RecordedLibrary lib(100, session());
+        fx::sqlOnFile(lib.path, damage.toUtf8().constData());
+        const auto before = fx::snapshot(lib.dir.path());
+        const QString read = errorOf([&] { SessionReader(lib.path.toStdString(), lib.session); });
         QVERIFY2(read.contains(readError), qPrintable(read));
-        const QString store = errorOf([&] { SessionStore(path.toStdString()); });
+        const QString store = errorOf([&] { SessionStore(lib.path.toStdString()); });
         QVERIFY2(store.contains(writeError), qPrintable(store));
         engine::SpscQueue<engine::Frame> queue(16);
-        const QString recording = errorOf([&] { Recorder(path.toStdString(), SessionInfo{}, fx::layout(), queue); });
+        const QString recording = errorOf([&] { Recorder(lib.path.toStdString(), SessionInfo{}, fx::layout(), queue); });
         QVERIFY2(recording.contains(writeError), qPrintable(recording));
-        QCOMPARE(sha256(path), before);
-        QCOMPARE(filesIn(dir), files);
+        QCOMPARE(fx::snapshot(lib.dir.path()), before);
     }
 
     void aVersionResetOverAFullSchemaMigrates()
     {
-        QTemporaryDir dir;
-        const QString path = dir.filePath(QStringLiteral("lib.posicast"));
-        const std::int64_t id = record(path.toStdString(), 100);
-        fx::sqlOnFile(path, "PRAGMA user_version=0");
-        const QString write = errorOf([&] { SessionStore store(path.toStdString()); });
+        const fx::RecordedLibrary lib(100, session());
+        fx::sqlOnFile(lib.path, "PRAGMA user_version=0");
+        const QString write = errorOf([&] { SessionStore store(lib.path.toStdString()); });
         QVERIFY2(write.isEmpty(), qPrintable(write)); // not "table meta already exists"
-        SessionReader reader(path.toStdString(), id);
+        SessionReader reader(lib.path.toStdString(), lib.session);
         QCOMPARE(reader.database().schemaVersion(), Database::kSchemaVersion);
         QVERIFY(reader.verify().ok());
     }
@@ -198,23 +168,19 @@ private slots:
     {
         QFETCH(QString, change);
         QFETCH(QString, expected);
-        QTemporaryDir dir;
-        const QString path = dir.filePath(QStringLiteral("lib.posicast"));
-        const std::int64_t id = record(path.toStdString(), 100);
-        fx::sqlOnFile(path, change.toUtf8().constData());
-        const QString read = errorOf([&] { SessionReader(path.toStdString(), id); });
+        const fx::RecordedLibrary lib(100, session());
+        fx::sqlOnFile(lib.path, change.toUtf8().constData());
+        const QString read = errorOf([&] { SessionReader(lib.path.toStdString(), lib.session); });
         QVERIFY2(read.contains(expected), qPrintable(read));
         QVERIFY2(read.contains(QStringLiteral("damaged")), qPrintable(read));
     }
 
     void aChunkOutOfRangeIsDamageNotArithmetic()
     {
-        QTemporaryDir dir;
-        const QString path = dir.filePath(QStringLiteral("lib.posicast"));
-        const std::int64_t id = record(path.toStdString(), 2000);
-        fx::sqlOnFile(path, "UPDATE chunk SET n = 9223372036854775807 WHERE t0 = 1024 AND signal = "
+        const fx::RecordedLibrary lib(2000, session());
+        fx::sqlOnFile(lib.path, "UPDATE chunk SET n = 9223372036854775807 WHERE t0 = 1024 AND signal = "
                   "(SELECT id FROM signal WHERE name = 'y')");
-        SessionReader reader(path.toStdString(), id);
+        SessionReader reader(lib.path.toStdString(), lib.session);
         const VerifyReport report = reader.verify();
         QCOMPARE(report.damage.size(), std::size_t(1));
         QCOMPARE(report.damage.front().signal, std::string("y"));
@@ -231,49 +197,43 @@ private slots:
         QVERIFY2(read.contains(QStringLiteral("there is no session library at")), qPrintable(read));
         const QString list = errorOf([&] { SessionStore(path, Database::Mode::ReadOnly); });
         QVERIFY(!list.isEmpty());
-        QVERIFY(filesIn(dir).isEmpty());
+        QVERIFY(fx::snapshot(dir.path()).isEmpty());
         const QString folder = errorOf([&] { SessionReader(dir.path().toStdString(), 1); });
         QVERIFY2(folder.contains(QStringLiteral("is a folder")), qPrintable(folder));
     }
 
     void aValidLibraryIsReadWithoutSideFiles()
     {
-        QTemporaryDir dir;
-        const QString path = dir.filePath(QStringLiteral("lib.posicast"));
-        const std::int64_t id = record(path.toStdString(), 3000);
-        const QByteArray before = sha256(path);
-        const QStringList files = filesIn(dir);
+        const fx::RecordedLibrary lib(3000, session());
+        const auto before = fx::snapshot(lib.dir.path());
         {
-            SessionReader reader(path.toStdString(), id);
+            SessionReader reader(lib.path.toStdString(), lib.session);
             QCOMPARE(reader.samples(0, 0, 3000).values.size(), std::size_t(3000));
             QVERIFY(reader.verify().ok());
-            QCOMPARE(filesIn(dir), files);
+            QCOMPARE(fx::snapshot(lib.dir.path()), before);
         }
-        QCOMPARE(sha256(path), before);
-        QCOMPARE(filesIn(dir), files);
+        QCOMPARE(fx::snapshot(lib.dir.path()), before);
     }
 
     void aSchema2LibraryReadsAndMigrates()
     {
-        QTemporaryDir dir;
-        const QString path = dir.filePath(QStringLiteral("old.posicast"));
-        const std::int64_t id = record(path.toStdString(), 1500);
+        const fx::RecordedLibrary lib(1500, session(), "old.posicast");
         // What a library of schema 2 looks like: no checksum column.
-        fx::sqlOnFile(path, "ALTER TABLE chunk_samples DROP COLUMN crc; PRAGMA user_version=2");
+        fx::sqlOnFile(lib.path, "ALTER TABLE chunk_samples DROP COLUMN crc; PRAGMA user_version=2");
         {
-            SessionReader reader(path.toStdString(), id);
+            SessionReader reader(lib.path.toStdString(), lib.session);
             QVERIFY(!reader.database().hasChunkChecksums());
             QCOMPARE(reader.samples(3, 0, 1500).values[1499], fx::value(1499, 3));
             const VerifyReport report = reader.verify();
             QVERIFY(report.ok());
             QCOMPARE(report.unchecked, report.chunks);
         }
-        const std::int64_t next = record(path.toStdString(), 100); // migrates to 3
-        SessionReader reader(path.toStdString(), next);
+        const std::int64_t next = fx::recordFrames(lib.path.toStdString(), session(), 100); // migrates to 3
+        SessionReader reader(lib.path.toStdString(), next);
         QCOMPARE(reader.database().schemaVersion(), 3);
         QVERIFY(reader.database().hasChunkChecksums());
         QCOMPARE(reader.verify().unchecked, std::uint64_t(0));
-        QCOMPARE(SessionReader(path.toStdString(), id).verify().unchecked, std::uint64_t(2 * (fx::kChannels + 1)));
+        QCOMPARE(SessionReader(lib.path.toStdString(), lib.session).verify().unchecked, std::uint64_t(2 * (fx::kChannels + 1)));
     }
 
     void aFastRecordingIntoANearlyFullDiskKeepsWhatFits()
