@@ -2,6 +2,7 @@
 // the exact EI shapers (checked-in scripts under data/), the delayed-input zeros of seed 000 Eq. 8-9, and
 // sampling: a 40 Hz ZV split over two samples against the same shaper rounded to the nearest sample.
 #include "core/control/impulse_shapers.hpp"
+#include "tests/common/error_message.hpp"
 #include "core/control/polynomial.hpp"
 #include "core/control/streaming_shaper.hpp"
 #include "tests/common/test_data.hpp"
@@ -155,14 +156,7 @@ private slots:
     }
     void badValuesAreNamed()
     {
-        const auto message = [](auto&& f) -> QString {
-            try {
-                f();
-            } catch (const std::invalid_argument& e) {
-                return QString::fromUtf8(e.what());
-            }
-            return {};
-        };
+        const auto message = [](auto&& f) { return posicast::test::messageOf<std::invalid_argument>(f); };
         QVERIFY(message([] { designZv({10.0, 1.0}); }).contains(QStringLiteral("zeta = 1")));
         QVERIFY(message([] { designZvd({10.0, -0.1}); }).contains(QStringLiteral("zeta = -0.1")));
         QVERIFY(message([] { designZv({10.0, std::nan("")}); }).contains(QStringLiteral("zeta = nan")));

@@ -4,6 +4,7 @@
 // forms at chosen samples (Farina's exponential sweep, the pulse train), stays within offset +- amplitude
 // and rests at its offset after the excitation, also when it is started mid-run.
 #include "core/engine/pipeline.hpp"
+#include "tests/common/error_message.hpp"
 
 #include <QTest>
 
@@ -18,12 +19,7 @@ using namespace posicast::engine;
 namespace {
 QString experimentError(const QByteArray& json)
 {
-    try {
-        parseExperimentConfig(json, QStringLiteral("bad.json"));
-    } catch (const ConfigError& e) {
-        return QString::fromUtf8(e.what());
-    }
-    return {};
+    return posicast::test::messageOf<ConfigError>([&] { parseExperimentConfig(json, QStringLiteral("bad.json")); });
 }
 
 // A sweep experiment on the arm with this reference object.

@@ -2,6 +2,7 @@
 // physical range are rejected with a message naming the file, the key (as a dotted path) and why.
 #include "core/engine/experiment.hpp"
 #include "core/engine/modal.hpp"
+#include "tests/common/error_message.hpp"
 
 #include <QFile>
 #include <QJsonDocument>
@@ -15,21 +16,13 @@ namespace {
 // The message of the ConfigError that parsing json throws (empty if it does not throw).
 QString experimentError(const char* json)
 {
-    try {
-        parseExperimentConfig(QByteArray(json), QStringLiteral("bad.json"));
-    } catch (const ConfigError& e) {
-        return QString::fromUtf8(e.what());
-    }
-    return {};
+    return posicast::test::messageOf<ConfigError>(
+        [&] { parseExperimentConfig(QByteArray(json), QStringLiteral("bad.json")); });
 }
 QString rigError(const char* json)
 {
-    try {
-        parseRigConfig(QByteArray(json), QStringLiteral("rig.json"));
-    } catch (const ConfigError& e) {
-        return QString::fromUtf8(e.what());
-    }
-    return {};
+    return posicast::test::messageOf<ConfigError>(
+        [&] { parseRigConfig(QByteArray(json), QStringLiteral("rig.json")); });
 }
 } // namespace
 

@@ -1,6 +1,7 @@
 // QFT designs as JSON: every element and spec kind survives a save and a load; bad members are named.
 #include "core/io/qft_design_json.hpp"
 #include "core/qft/step_specs.hpp"
+#include "tests/common/error_message.hpp"
 
 #include <QTemporaryDir>
 #include <QTest>
@@ -13,12 +14,7 @@ using namespace posicast::io;
 namespace {
 QString errorOf(const QByteArray& json)
 {
-    try {
-        designFromJson(json);
-    } catch (const std::invalid_argument& e) {
-        return QString::fromUtf8(e.what());
-    }
-    return {};
+    return posicast::test::messageOf<std::invalid_argument>([&] { designFromJson(json); });
 }
 const QByteArray kMinimal = R"({"format": "posicast-qft-design", "version": 1,
     "plant": {"cases": [{"numerator": [1], "denominator": [1, 1, 0]}]},

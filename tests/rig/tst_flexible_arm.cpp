@@ -2,6 +2,7 @@
 // (data/make_arm_modes.py), the first mode near 2 Hz (half period near seed 000's tuned 0.25 s), the
 // encoder's quantisation, the torque limit, the accelerometer noise, faults and bit-for-bit seeding.
 #include "core/rig/flexible_arm.hpp"
+#include "tests/common/error_message.hpp"
 
 #include <QFile>
 #include <QJsonArray>
@@ -154,12 +155,9 @@ private slots:
     {
         FlexibleArmParameters p;
         p.beamModes = 5;
-        try {
-            FlexibleArm arm(p);
-            QFAIL("accepted 5 beam modes");
-        } catch (const std::invalid_argument& e) {
-            QVERIFY(QString::fromUtf8(e.what()).contains(QStringLiteral("beamModes")));
-        }
+        const QString message = posicast::test::messageOf<std::invalid_argument>([&] { FlexibleArm arm(p); });
+        QVERIFY2(!message.isEmpty(), "accepted 5 beam modes");
+        QVERIFY2(message.contains(QStringLiteral("beamModes")), qPrintable(message));
     }
 };
 

@@ -3,6 +3,7 @@
 // RK4's error against a 10x finer step, the mass matrix, the payload channels, the force limit and the
 // uncertain payload.
 #include "core/rig/pendulum.hpp"
+#include "tests/common/error_message.hpp"
 
 #include <QFile>
 #include <QJsonArray>
@@ -151,12 +152,9 @@ private slots:
     {
         PendulumParameters p;
         p.payloadMassMaxKg = 0.1;   // below the minimum
-        try {
-            Pendulum pendulum(p);
-            QFAIL("accepted max < min");
-        } catch (const std::invalid_argument& e) {
-            QVERIFY(QString::fromUtf8(e.what()).contains(QStringLiteral("payloadMassMaxKg")));
-        }
+        const QString message = posicast::test::messageOf<std::invalid_argument>([&] { Pendulum pendulum(p); });
+        QVERIFY2(!message.isEmpty(), "accepted max < min");
+        QVERIFY2(message.contains(QStringLiteral("payloadMassMaxKg")), qPrintable(message));
     }
 };
 

@@ -11,6 +11,7 @@
 #include "core/storage/session_reader.hpp"
 #include "tests/storage/library_tools.hpp"
 #include "tests/storage/recording_fixture.hpp"
+#include "tests/common/error_message.hpp"
 
 #include <QFile>
 #include <QTemporaryDir>
@@ -40,16 +41,7 @@ QByteArray chunkBytes(std::size_t channel, std::uint64_t t0, std::size_t n)
     return QByteArray::fromStdString(bytes);
 }
 
-template <typename F>
-QString errorOf(F&& f)
-{
-    try {
-        f();
-    } catch (const std::exception& e) {
-        return QString::fromUtf8(e.what());
-    }
-    return {};
-}
+using posicast::test::messageOf;
 } // namespace
 
 class TestLibraryDamage : public QObject {
@@ -101,12 +93,12 @@ private slots:
         QCOMPARE(report.chunks, std::uint64_t(5 * (fx::kChannels + 1))); // 5 chunks (1024 x 4 + 904) per signal
 
         // Replay: the damaged range is refused with its time range, the rest reads.
-        const QString message = errorOf([&] { (void)reader.samples(int(kAcc), 0, reader.endTick()); });
+        const QString message = messageOf([&] { (void)reader.samples(int(kAcc), 0, reader.endTick()); });
         QVERIFY2(message.contains(QStringLiteral("ticks 2048-3071 (2.048-3.072 s)")), qPrintable(message));
         QVERIFY2(message.contains(QStringLiteral("checksum mismatch")), qPrintable(message));
         QCOMPARE(reader.samples(int(kAcc), 0, 2048).values.size(), std::size_t(2048));
         QCOMPARE(reader.samples(int(kAcc) + 1, 0, reader.endTick()).values.size(), std::size_t(5000));
-        const QString zoomed = errorOf([&] { (void)reader.overview(int(kAcc), 2000, 2100, 50); });
+        const QString zoomed = messageOf([&] { (void)reader.overview(int(kAcc), 2000, 2100, 50); });
         QVERIFY2(zoomed.contains(QStringLiteral("2.048-3.072 s")), qPrintable(zoomed));
     }
 
@@ -129,12 +121,12 @@ private slots:
         const fx::RecordedLibrary lib(100, session());
         fx::sqlOnFile(lib.path, damage.toUtf8().constData());
         const auto before = fx::snapshot(lib.dir.path());
-        const QString read = errorOf([&] { SessionReader(lib.path.toStdString(), lib.session); });
+        const QString read = messageOf([&] { SessionReader(lib.path.toStdString(), lib.session); });
         QVERIFY2(read.contains(readError), qPrintable(read));
-        const QString store = errorOf([&] { SessionStore(lib.path.toStdString()); });
+        const QString store = messageOf([&] { SessionStore(lib.path.toStdString()); });
         QVERIFY2(store.contains(writeError), qPrintable(store));
         engine::SpscQueue<engine::Frame> queue(16);
-        const QString recording = errorOf([&] { Recorder(lib.path.toStdString(), SessionInfo{}, fx::layout(), queue); });
+        const QString recording = messageOf([&] { Recorder(lib.path.toStdString(), SessionInfo{}, fx::layout(), queue); });
         QVERIFY2(recording.contains(writeError), qPrintable(recording));
         QCOMPARE(fx::snapshot(lib.dir.path()), before);
     }
@@ -143,7 +135,7 @@ private slots:
     {
         const fx::RecordedLibrary lib(100, session());
         fx::sqlOnFile(lib.path, "PRAGMA user_version=0");
-        const QString write = errorOf([&] { SessionStore store(lib.path.toStdString()); });
+        const QString write = messageOf([&] { SessionStore store(lib.path.toStdString()); });
         QVERIFY2(write.isEmpty(), qPrintable(write)); // not "table meta already exists"
         SessionReader reader(lib.path.toStdString(), lib.session);
         QCOMPARE(reader.database().schemaVersion(), Database::kSchemaVersion);
@@ -170,7 +162,7 @@ private slots:
         QFETCH(QString, expected);
         const fx::RecordedLibrary lib(100, session());
         fx::sqlOnFile(lib.path, change.toUtf8().constData());
-        const QString read = errorOf([&] { SessionReader(lib.path.toStdString(), lib.session); });
+        const QString read = messageOf([&] { SessionReader(lib.path.toStdString(), lib.session); });
         QVERIFY2(read.contains(expected), qPrintable(read));
         QVERIFY2(read.contains(QStringLiteral("damaged")), qPrintable(read));
     }
@@ -186,19 +178,19 @@ private slots:
         QCOMPARE(report.damage.front().signal, std::string("y"));
         QCOMPARE(report.damage.front().firstTick, std::int64_t(1024));
         QVERIFY(QString::fromStdString(report.damage.front().what).contains(QStringLiteral("9223372036854775807 samples")));
-        QVERIFY(!errorOf([&] { (void)reader.samples(reader.signalIndex("y"), 0, 2000); }).isEmpty());
+        QVERIFY(!messageOf([&] { (void)reader.samples(reader.signalIndex("y"), 0, 2000); }).isEmpty());
     }
 
     void readsNeverCreateALibrary()
     {
         QTemporaryDir dir;
         const std::string path = dir.filePath(QStringLiteral("typo.posicast")).toStdString();
-        const QString read = errorOf([&] { SessionReader(path, 1); });
+        const QString read = messageOf([&] { SessionReader(path, 1); });
         QVERIFY2(read.contains(QStringLiteral("there is no session library at")), qPrintable(read));
-        const QString list = errorOf([&] { SessionStore(path, Database::Mode::ReadOnly); });
+        const QString list = messageOf([&] { SessionStore(path, Database::Mode::ReadOnly); });
         QVERIFY(!list.isEmpty());
         QVERIFY(fx::snapshot(dir.path()).isEmpty());
-        const QString folder = errorOf([&] { SessionReader(dir.path().toStdString(), 1); });
+        const QString folder = messageOf([&] { SessionReader(dir.path().toStdString(), 1); });
         QVERIFY2(folder.contains(QStringLiteral("is a folder")), qPrintable(folder));
     }
 
