@@ -38,6 +38,20 @@ void rawSql(const QString& path, const char* sql)
     sqlite3_exec(db, sql, nullptr, nullptr, nullptr);
     sqlite3_close(db);
 }
+// Opening path for writing is refused with a DatabaseError whose message holds each of `expected`, and
+// the file is left byte for byte as it was.
+void refusedUntouched(const QString& path, const QStringList& expected)
+{
+    const QByteArray before = contents(path);
+    try {
+        Database db(path.toStdString());
+        QFAIL(qPrintable(path + QStringLiteral(" was opened as a session database")));
+    } catch (const DatabaseError& e) {
+        for (const QString& text : expected)
+            QVERIFY2(QString::fromUtf8(e.what()).contains(text), e.what());
+    }
+    QCOMPARE(contents(path), before);
+}
 } // namespace
 
 class TestDatabase : public QObject {
@@ -81,28 +95,14 @@ private slots:
         QTemporaryDir dir;
         const QString path = dir.filePath("notes.txt");
         writeFile(path, QByteArray("these are my lab notes, not a database\n").repeated(40));
-        const QByteArray before = contents(path);
-        try {
-            Database db(path.toStdString());
-            QFAIL("a text file was opened as a session database");
-        } catch (const DatabaseError& e) {
-            QVERIFY2(QString::fromUtf8(e.what()).contains(path), e.what());
-        }
-        QCOMPARE(contents(path), before);
+        refusedUntouched(path, {path});
     }
     void refusesForeignSqlite()
     {
         QTemporaryDir dir;
         const QString path = dir.filePath("other.sqlite");
         rawSql(path, "CREATE TABLE x(a); INSERT INTO x VALUES (1);");
-        const QByteArray before = contents(path);
-        try {
-            Database db(path.toStdString());
-            QFAIL("a foreign SQLite file was accepted");
-        } catch (const DatabaseError& e) {
-            QVERIFY2(QString::fromUtf8(e.what()).contains("not a Posicast session database"), e.what());
-        }
-        QCOMPARE(contents(path), before);
+        refusedUntouched(path, {QStringLiteral("not a Posicast session database")});
     }
     void refusesNewerSchema()
     {
@@ -110,14 +110,7 @@ private slots:
         const QString path = dir.filePath("future.posicast");
         { Database db(path.toStdString()); }
         rawSql(path, "PRAGMA user_version=99;");
-        const QByteArray before = contents(path);
-        try {
-            Database db(path.toStdString());
-            QFAIL("a newer schema was accepted");
-        } catch (const DatabaseError& e) {
-            QVERIFY2(QString::fromUtf8(e.what()).contains("newer"), e.what());
-        }
-        QCOMPARE(contents(path), before);
+        refusedUntouched(path, {QStringLiteral("newer")});
     }
     void refusesDamagedFileUntouched()
     {
@@ -139,15 +132,8 @@ private slots:
                 bytes[page * pageSize + i] = static_cast<char>(0xA5 ^ i);
         writeFile(path, bytes);
         const qsizetype descriptors = openDescriptors();
-        try {
-            Database db(path.toStdString());
-            QFAIL("a damaged file was opened for writing");
-        } catch (const DatabaseError& e) {
-            QVERIFY2(QString::fromUtf8(e.what()).contains("damaged"), e.what());
-            QVERIFY2(QString::fromUtf8(e.what()).contains(path), e.what());
-        }
+        refusedUntouched(path, {QStringLiteral("damaged"), path});
         QCOMPARE(openDescriptors(), descriptors);   // the read-only connection that found the damage is closed
-        QCOMPARE(contents(path), bytes);
         QVERIFY(!QFile::exists(path + "-wal"));
     }
     void refusesTruncatedFileUntouched()
