@@ -123,6 +123,12 @@ public:
                 return r;
         return std::nullopt;
     }
+    // §6.4: a HELLO request (seq) starts a session; the HELLO that answers it, within 1 s.
+    std::optional<Received> startSession(std::uint16_t seq = 0)
+    {
+        send(MessageType::Hello, seq, {kProtocolVersion});
+        return waitFor(MessageType::Hello, 1000);
+    }
     // The bad_frames of the next HEARTBEAT (rigd heartbeats every 100 ms while idle).
     std::optional<std::uint32_t> nextHeartbeatCount()
     {
@@ -189,8 +195,7 @@ private slots:
     {
         Host host(m_link);
         QVERIFY(host.ok());
-        host.send(MessageType::Hello, 0, {kProtocolVersion});
-        const auto hello = host.waitFor(MessageType::Hello, 1000);
+        const auto hello = host.startSession();
         QVERIFY(hello);
         const Hello h = decodeHello(hello->payload);
         QCOMPARE(QString::fromStdString(h.name), QStringLiteral("arm"));
@@ -232,16 +237,14 @@ private slots:
     {
         Host host(m_link);
         QVERIFY(host.ok());
-        host.send(MessageType::Hello, 0, {kProtocolVersion});
-        QVERIFY(host.waitFor(MessageType::Hello, 1000));
+        QVERIFY(host.startSession());
         std::vector<Telemetry> first;
         for (std::uint16_t k = 0; k < 20; ++k) {
             const auto t = host.command(static_cast<std::uint16_t>(500 + k), 0.3f);
             QVERIFY(t);
             first.push_back(*t);
         }
-        host.send(MessageType::Hello, 520, {kProtocolVersion});   // HELLO while RUNNING: IDLE, then HELLO
-        QVERIFY(host.waitFor(MessageType::Hello, 1000));
+        QVERIFY(host.startSession(520));   // HELLO while RUNNING: IDLE, then HELLO
         for (std::uint16_t k = 0; k < 20; ++k) {
             const auto t = host.command(k, 0.3f);
             QVERIFY2(t, qPrintable(QStringLiteral("COMMAND seq %1 after the new session got no TELEMETRY").arg(k)));
@@ -264,8 +267,7 @@ private slots:
         };
         Host host(m_link);
         QVERIFY(host.ok());
-        host.send(MessageType::Hello, 0, {kProtocolVersion});
-        QVERIFY(host.waitFor(MessageType::Hello, 1000));
+        QVERIFY(host.startSession());
         std::uint16_t seq = 1;
         for (const auto& payload : bad) {
             QVERIFY(host.command(seq++, 0.0f));                          // RUNNING
@@ -293,8 +295,7 @@ private slots:
     {
         Host host(m_link);
         QVERIFY(host.ok());
-        host.send(MessageType::Hello, 0, {kProtocolVersion});
-        QVERIFY(host.waitFor(MessageType::Hello, 1000));
+        QVERIFY(host.startSession());
         QVERIFY(host.command(1, 0.0f));
         host.send(MessageType::Stop, 2);
         QVERIFY(host.waitFor(MessageType::Stop, 500));
@@ -333,8 +334,7 @@ private slots:
     {
         Host host(m_link);
         QVERIFY(host.ok());
-        host.send(MessageType::Hello, 0, {kProtocolVersion});
-        QVERIFY(host.waitFor(MessageType::Hello, 1000));
+        QVERIFY(host.startSession());
         QVERIFY(host.command(1, 0.0f));
         QElapsedTimer clock;
         clock.start();
