@@ -3,6 +3,7 @@
 // behaviour (ASan, UBSan), every delimited run of bytes counted exactly once.
 #include "core/rig/protocol/decoder.hpp"
 #include "core/rig/protocol/messages.hpp"
+#include "tests/common/delimited_runs.hpp"
 
 #include <cstdint>
 #include <cstdlib>
@@ -19,16 +20,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::size_t chunk = 1 + data[0] % 64;
     const std::span<const std::uint8_t> stream(data + 1, size - 1);
     Decoder decoder;
-    std::uint64_t delimitedRuns = 0;
-    bool inRun = false;
-    for (const std::uint8_t b : stream) {
-        if (b == 0x00) {
-            delimitedRuns += inRun ? 1 : 0;
-            inRun = false;
-        } else {
-            inRun = true;
-        }
-    }
     const auto onFrame = [](const FrameView& frame) {
         switch (static_cast<MessageType>(frame.type)) {
         case MessageType::Hello:
@@ -70,7 +61,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (std::size_t at = 0; at < stream.size(); at += chunk)
         decoder.feed(stream.subspan(at, std::min(chunk, stream.size() - at)), onFrame);
     const DecoderCounts& counts = decoder.counts();
-    if (counts.bytes != stream.size() || counts.frames + counts.bad() != delimitedRuns)
+    if (counts.bytes != stream.size() || counts.frames + counts.bad() != posicast::test::delimitedRuns(stream))
         std::abort(); // the decoder lost or double-counted a frame
     return 0;
 }

@@ -4,6 +4,7 @@
 // that was left intact. Set POSICAST_FUZZ_SEED to replay a run, POSICAST_FUZZ_SECONDS to run longer.
 #include "core/rig/protocol/decoder.hpp"
 #include "core/rig/protocol/messages.hpp"
+#include "tests/common/delimited_runs.hpp"
 
 #include <QElapsedTimer>
 #include <QTest>
@@ -13,6 +14,7 @@
 
 using namespace posicast::rig::protocol;
 using Bytes = std::vector<std::uint8_t>;
+using posicast::test::delimitedRuns;
 
 namespace {
 
@@ -28,22 +30,6 @@ double secondsFromEnvironment()
     bool ok = false;
     const double s = qEnvironmentVariable("POSICAST_FUZZ_SECONDS").toDouble(&ok);
     return ok && s > 0 ? s : 1.5;
-}
-
-// The test's own count of what the decoder must account for: runs of non-zero bytes closed by 0x00.
-std::uint64_t delimitedRuns(const Bytes& stream)
-{
-    std::uint64_t runs = 0;
-    bool inRun = false;
-    for (const std::uint8_t b : stream) {
-        if (b == 0) {
-            runs += inRun ? 1 : 0;
-            inRun = false;
-        } else {
-            inRun = true;
-        }
-    }
-    return runs;
 }
 
 struct Decoded {
