@@ -21,8 +21,8 @@
 #include <QPushButton>
 #include <QTemporaryDir>
 #include <QTest>
-#include <QTimer>
 
+#include "tests/common/event_loop.hpp"
 #include "tests/common/own_settings.hpp"
 #include "tests/common/processes.hpp"
 #include "tests/common/silent_pty.hpp"
@@ -211,11 +211,7 @@ private slots:
             saysConnecting = saysConnecting || label->text().contains(QStringLiteral("Connecting to %1").arg(silent));
         QVERIFY(saysConnecting);
         // The window keeps working: its event loop runs and F2 toggles the shaper at once.
-        int ticks = 0;
-        QTimer timer;
-        connect(&timer, &QTimer::timeout, this, [&] { ++ticks; });
-        timer.start(20);
-        QTest::qWait(800);
+        const int ticks = posicast::test::timerTicksDuring(800);
         QVERIFY2(ticks >= 20, qPrintable(QString::number(ticks)));
         const bool shaperWasOn = w.findChild<QAction*>(QStringLiteral("actionShaper"))->isChecked();
         QTest::keyClick(&w, Qt::Key_F2);

@@ -16,8 +16,8 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
-#include <QTimer>
 
+#include "tests/common/event_loop.hpp"
 #include "tests/common/processes.hpp"
 #include "tests/common/silent_pty.hpp"
 
@@ -330,11 +330,7 @@ private slots:
         QVERIFY(w.stateDetail().contains(pty.slave));
         QVERIFY(w.isConnecting());
         // The event loop runs meanwhile: a 20 ms timer keeps firing for a second.
-        int ticks = 0;
-        QTimer timer;
-        connect(&timer, &QTimer::timeout, this, [&] { ++ticks; });
-        timer.start(20);
-        QTest::qWait(1000);
+        const int ticks = posicast::test::timerTicksDuring(1000);
         QVERIFY2(ticks >= 25, qPrintable(QString::number(ticks)));
         QCOMPARE(w.state(), State::Connecting);
         QVERIFY(!pty.slaveClosed());   // the attempt holds the port open
