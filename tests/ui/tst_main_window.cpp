@@ -39,9 +39,11 @@
 
 #include "posicast/version.hpp"
 #include "tests/common/own_settings.hpp"
+#include "tests/ui/main_window_fixture.hpp"
 
 using namespace posicast::ui;
 namespace engine = posicast::engine;
+using posicast::ui::testing::showOnRig;
 
 namespace {
 
@@ -300,9 +302,7 @@ private slots:
         // restart needed), r holds 0 for the program's first second, then goes to 0.5, and r_shaped never
         // jumps by more than the shaper lets a step through in one tick (its largest impulse times 0.5).
         MainWindow w;
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY(w.connectRig(RigDock::RigChoice::SimulatedArm));
+        QVERIFY(showOnRig(w, RigDock::RigChoice::SimulatedArm));
         w.shapingDock()->setMethod(posicast::control::ShaperMethod::Zv);
         w.shapingDock()->setAdaptiveOn(false);
         w.shapingDock()->setShaperOn(true);
@@ -374,9 +374,7 @@ private slots:
     void escClosingAPopupLeavesTheEmergencyStopUntripped()
     {
         MainWindow w;
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY(w.connectRig(RigDock::RigChoice::SimulatedArm));
+        QVERIFY(showOnRig(w, RigDock::RigChoice::SimulatedArm));
         QVERIFY(w.startRun());
         QTRY_VERIFY(w.framesReceived() > 50);
         auto* method = w.shapingDock()->findChild<QComboBox*>(QStringLiteral("shaperMethod"));
@@ -524,9 +522,7 @@ private slots:
     {
         MainWindow w;
         w.resize(1366, 768);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY(w.connectRig(RigDock::RigChoice::SimulatedArm));
+        QVERIFY(showOnRig(w, RigDock::RigChoice::SimulatedArm));
         w.shapingDock()->setMethod(posicast::control::ShaperMethod::Zv);
         w.shapingDock()->setAdaptiveOn(true);
         w.shapingDock()->setShaperOn(true);
@@ -604,9 +600,7 @@ private slots:
     void emergencyStopReachesTheRigWithinOneTick()
     {
         MainWindow w;
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY(w.connectRig(RigDock::RigChoice::SimulatedArm));
+        QVERIFY(showOnRig(w, RigDock::RigChoice::SimulatedArm));
         QVERIFY(w.startRun());
         QTRY_VERIFY(w.framesReceived() > 100);
         // Drain, press Esc, and count what the worker produced meanwhile: the newest tick finished before the
@@ -640,9 +634,7 @@ private slots:
     void pendulumRunShowsThePayload()
     {
         MainWindow w;
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY(w.connectRig(RigDock::RigChoice::SimulatedPendulum));
+        QVERIFY(showOnRig(w, RigDock::RigChoice::SimulatedPendulum));
         w.shapingDock()->setAdaptiveOn(false);
         w.referenceDock()->setProgramKind(ReferenceProgramChoice::Kind::SquareWave);
         QVERIFY(w.startRun());
@@ -659,9 +651,7 @@ private slots:
     void badInputIsABannerNotAFreeze()
     {
         MainWindow w;
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY(w.connectRig(RigDock::RigChoice::SimulatedArm));
+        QVERIFY(showOnRig(w, RigDock::RigChoice::SimulatedArm));
         w.referenceDock()->setProgramKind(ReferenceProgramChoice::Kind::SetPoints);
         w.referenceDock()->setSetPointsText(QStringLiteral("0:0, 2:0.5, 1:oops"));
         QVERIFY(!w.startRun());

@@ -10,6 +10,7 @@
 #include "ui/plots/live_plots.hpp"
 #include "ui/plots/sample_history.hpp"
 #include "tests/common/own_settings.hpp"
+#include "tests/ui/main_window_fixture.hpp"
 
 #include <QApplication>
 #include <QComboBox>
@@ -22,6 +23,7 @@
 
 using namespace posicast::ui;
 namespace engine = posicast::engine;
+using posicast::ui::testing::showOnRig;
 using posicast::ident::ExcitationKind;
 using posicast::ident::ExcitationSettings;
 
@@ -100,9 +102,7 @@ private slots:
     void aSweepRunsWithItsProgressAndAnotherProgramCancelsIt()
     {
         MainWindow w;
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY(w.connectRig(RigDock::RigChoice::SimulatedArm));
+        QVERIFY(showOnRig(w, RigDock::RigChoice::SimulatedArm));
         w.shapingDock()->setShaperOn(false);   // as an identification runs: the rig sees the excitation itself
         w.shapingDock()->setAdaptiveOn(false);
         ReferenceDock* dock = w.referenceDock();
@@ -151,9 +151,7 @@ private slots:
     void theRigsLimitsAreRefusedNamingThem()
     {
         MainWindow w;
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY(w.connectRig(RigDock::RigChoice::SimulatedArm));
+        QVERIFY(showOnRig(w, RigDock::RigChoice::SimulatedArm));
         ReferenceDock* dock = w.referenceDock();
         dock->setProgramKind(ReferenceProgramChoice::Kind::Multisine);
         ExcitationSettings tooLarge = shortSweep();
