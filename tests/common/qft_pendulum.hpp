@@ -5,6 +5,7 @@
 // seed's G and F. Header-only, shared by tests/qft and bench/qft.
 
 #include "core/qft/design.hpp"
+#include "tests/common/qft_band_spec.hpp"
 
 namespace posicast::test {
 
@@ -16,14 +17,7 @@ inline qft::Design seedPendulum(int pointsPerParameter = 5, bool interior = fals
     d.plant = PlantFamily({{"M", 0.54, 0.66, 0.6}, {"c", 0.9, 1.1, 1.0}}, {"1"}, {"M", "c", "0"});
     d.sampling = {pointsPerParameter, interior};
     d.frequencies = {0.1, 0.2, 0.5, 1, 2, 3, 5, 8, 10, 20, 50, 100};
-    auto spec = [](SpecKind kind, double limitDb) {
-        Specification s;
-        s.kind = kind;
-        s.fromRadPerSec = 0.1;
-        s.toRadPerSec = 100;
-        s.limit = fromDb(limitDb);
-        return s;
-    };
+    const auto spec = [](SpecKind kind, double limitDb) { return bandSpec(kind, 0.1, 100, fromDb(limitDb)); };
     Specification tracking = spec(SpecKind::Tracking, 0);
     tracking.alpha = Rational::fromDescending({24.75}, {1, 10, 25});
     tracking.beta = Rational::fromDescending({101}, {1, 14, 100});

@@ -1,6 +1,7 @@
 // Loop analysis: step responses against closed forms, stability by roots, margins and family checks on
 // cases small enough to work by hand.
 #include "core/qft/analysis.hpp"
+#include "tests/common/qft_band_spec.hpp"
 #include "tests/qft/first_order_loop.hpp"
 
 #include <QTest>
@@ -49,12 +50,7 @@ private slots:
         // P = 1/(s - 1), G = 3 at 1 rad/s: L = 3/(j - 1), |1 + L| = |(j + 2)/(j - 1)| = sqrt(5/2),
         // |S| = sqrt(2/5) = -3.979 dB; against W = 0 dB the check margin is 3.979 dB.
         Design d = firstOrderLoop(3.0);
-        Specification s;
-        s.kind = SpecKind::OutputDisturbance;
-        s.fromRadPerSec = 0.5;
-        s.toRadPerSec = 2.0;
-        s.limit = 1.0;
-        d.specs = {s};
+        d.specs = {posicast::test::bandSpec(SpecKind::OutputDisturbance, 0.5, 2.0, 1.0)};
         const auto rows = familyCheck(d, {1.0});
         QCOMPARE(rows.size(), std::size_t{1});
         QVERIFY(std::abs(rows[0].worstDb - 10.0 * std::log10(0.4)) < 1e-12);
@@ -73,14 +69,7 @@ private slots:
         //   u/n  = G/(1 + L) = 3 (j - 1)/(j + 2): |.| = 3 sqrt(2/5)
         //   W S with W(s) = 2 (s + 1)/(s + 4): |W(j)| = 2 sqrt(2/17), |S| = sqrt(2/5), |W S| = 4/sqrt 85
         Design d = firstOrderLoop(3.0);
-        auto spec = [](SpecKind kind, double limit) {
-            Specification s;
-            s.kind = kind;
-            s.fromRadPerSec = 0.5;
-            s.toRadPerSec = 2.0;
-            s.limit = limit;
-            return s;
-        };
+        const auto spec = [](SpecKind kind, double limit) { return posicast::test::bandSpec(kind, 0.5, 2.0, limit); };
         Specification weighted = spec(SpecKind::WeightedSensitivity, 1.0);
         weighted.weight = Rational::fromDescending({2, 2}, {1, 4});
         d.specs = {spec(SpecKind::InputDisturbanceEffort, 2.0), spec(SpecKind::SensorNoise, 1.5), weighted};

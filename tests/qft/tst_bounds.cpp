@@ -2,6 +2,7 @@
 // plane of L) and against a brute-force evaluation of the specs on a fine (phase, gain) grid.
 #include "core/qft/bounds.hpp"
 #include "core/qft/design.hpp"
+#include "tests/common/qft_band_spec.hpp"
 #include "tests/common/qft_pendulum.hpp"
 
 #include <QTest>
@@ -22,15 +23,7 @@ FrequencyTemplate onePoint(std::complex<double> p)
     return {1.0, p, {p}};
 }
 
-Specification spec(SpecKind kind, double limit)
-{
-    Specification s;
-    s.kind = kind;
-    s.fromRadPerSec = 0.1;
-    s.toRadPerSec = 100.0;
-    s.limit = limit;
-    return s;
-}
+Specification spec(SpecKind kind, double limit) { return posicast::test::bandSpec(kind, 0.1, 100.0, limit); }
 
 bool contains(const GainSet& set, double gDb)
 {

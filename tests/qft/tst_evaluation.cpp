@@ -2,6 +2,7 @@
 // P = 1/(s - 1), G = k, one closed-loop pole at 1 - k, and
 // |S(j w)|^2 = |j w - 1|^2 / |j w - 1 + k|^2 = (w^2 + 1) / (w^2 + (k - 1)^2).
 #include "core/qft/evaluation.hpp"
+#include "tests/common/qft_band_spec.hpp"
 #include "tests/qft/first_order_loop.hpp"
 
 #include <QTest>
@@ -16,12 +17,7 @@ Design loop(double k) { return posicast::qft::test::firstOrderLoop(k); }
 
 Specification outputDisturbance(double limit)
 {
-    Specification s;
-    s.kind = SpecKind::OutputDisturbance;
-    s.fromRadPerSec = 0.5;
-    s.toRadPerSec = 2.0;
-    s.limit = limit;
-    return s;
+    return posicast::test::bandSpec(SpecKind::OutputDisturbance, 0.5, 2.0, limit);
 }
 
 // |S(j w)| [dB] of the loop with gain k, by the closed form above.
