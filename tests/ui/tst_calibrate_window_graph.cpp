@@ -43,6 +43,7 @@ using posicast::ui::CalibrateWindow;
 using posicast::ui::FrfPlot;
 using posicast::ui::MainWindow;
 using posicast::ui::testing::openCalibrate;
+using posicast::ui::testing::sweep;
 
 namespace {
 
@@ -260,11 +261,7 @@ private slots:
         w.setSessionLibrary(m_library);
         CalibrateWindow* window = openCalibrate(w);
         // Not a calibration: identified over the band set in the window, and said so.
-        posicast::ident::ExcitationSettings band;
-        band.fromHz = 0.5;
-        band.toHz = 10.0;
-        band.durationS = 20.0;
-        window->setExcitation(band);
+        window->setExcitation(sweep(0.5, 10.0, 20.0));
         QVERIFY(window->identifySession(2));
         QTRY_VERIFY_WITH_TIMEOUT(window->phase() == CalibrateWindow::Phase::Idle, 60000);
         QVERIFY2(window->result().has_value(), qPrintable(window->statusLabel()->text()));   // a step: no mode, but a result
@@ -274,10 +271,7 @@ private slots:
 
         // A calibration recorded before the excitation was kept (its event removed): over the window's band.
         posicast::storage::Database(m_library.toStdString()).exec("DELETE FROM event WHERE kind = 'excitation'");
-        band.fromHz = 0.3;
-        band.toHz = 5.0;
-        band.durationS = 40.0;
-        window->setExcitation(band);
+        window->setExcitation(sweep(0.3, 5.0, 40.0));
         QVERIFY(window->identifySession(1));
         QTRY_VERIFY_WITH_TIMEOUT(window->phase() == CalibrateWindow::Phase::Idle, 60000);
         QVERIFY2(window->result().has_value(), qPrintable(window->statusLabel()->text()));
