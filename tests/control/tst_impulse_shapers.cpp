@@ -2,9 +2,9 @@
 // the exact EI shapers (checked-in scripts under data/), the delayed-input zeros of seed 000 Eq. 8-9, and
 // sampling: a 40 Hz ZV split over two samples against the same shaper rounded to the nearest sample.
 #include "core/control/impulse_shapers.hpp"
-#include "tests/common/error_message.hpp"
 #include "core/control/polynomial.hpp"
 #include "core/control/streaming_shaper.hpp"
+#include "tests/common/error_message.hpp"
 #include "tests/common/test_data.hpp"
 
 #include <QTest>

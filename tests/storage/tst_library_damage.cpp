@@ -9,9 +9,9 @@
 #include "core/storage/recorder.hpp"
 #include "core/storage/sample_codec.hpp"
 #include "core/storage/session_reader.hpp"
+#include "tests/common/error_message.hpp"
 #include "tests/storage/library_tools.hpp"
 #include "tests/storage/recording_fixture.hpp"
-#include "tests/common/error_message.hpp"
 
 #include <QFile>
 #include <QTemporaryDir>
