@@ -4,6 +4,7 @@
 #include "core/control/impulse_shapers.hpp"
 #include "core/control/polynomial.hpp"
 #include "core/control/streaming_shaper.hpp"
+#include "tests/common/error_message.hpp"
 #include "tests/common/test_data.hpp"
 
 #include <QTest>
@@ -155,14 +156,7 @@ private slots:
     }
     void badValuesAreNamed()
     {
-        const auto message = [](auto&& f) -> QString {
-            try {
-                f();
-            } catch (const std::invalid_argument& e) {
-                return QString::fromUtf8(e.what());
-            }
-            return {};
-        };
+        const auto message = [](auto&& f) { return posicast::test::messageOf<std::invalid_argument>(f); };
         QVERIFY(message([] { designZv({10.0, 1.0}); }).contains(QStringLiteral("zeta = 1")));
         QVERIFY(message([] { designZvd({10.0, -0.1}); }).contains(QStringLiteral("zeta = -0.1")));
         QVERIFY(message([] { designZv({10.0, std::nan("")}); }).contains(QStringLiteral("zeta = nan")));

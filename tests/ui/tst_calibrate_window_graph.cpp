@@ -17,6 +17,7 @@
 #include "tests/common/processes.hpp"
 #include "tests/ui/calibrate_fixture.hpp"
 #include "tests/ui/sessions_fixture.hpp"
+#include "tests/common/own_settings.hpp"
 
 #include <QAction>
 #include <QApplication>
@@ -29,7 +30,6 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QSet>
-#include <QSettings>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -43,6 +43,7 @@ using posicast::ui::CalibrateWindow;
 using posicast::ui::FrfPlot;
 using posicast::ui::MainWindow;
 using posicast::ui::testing::openCalibrate;
+using posicast::ui::testing::sweep;
 
 namespace {
 
@@ -99,9 +100,7 @@ private:
 private slots:
     void initTestCase()
     {
-        QCoreApplication::setOrganizationName(QStringLiteral("posicast-tests"));
-        QCoreApplication::setApplicationName(QStringLiteral("tst_ui_calibrate_window_graph"));
-        QSettings().clear();
+        posicast::test::useOwnSettings();
         m_library = m_dir.filePath(QStringLiteral("sessions.sqlite"));
         const posicast::test::CliResult cli = posicast::test::runCli(
             {QStringLiteral("calibrate"), QStringLiteral("--rig"), QStringLiteral("pendulum"), QStringLiteral("--to"),
@@ -262,11 +261,7 @@ private slots:
         w.setSessionLibrary(m_library);
         CalibrateWindow* window = openCalibrate(w);
         // Not a calibration: identified over the band set in the window, and said so.
-        posicast::ident::ExcitationSettings band;
-        band.fromHz = 0.5;
-        band.toHz = 10.0;
-        band.durationS = 20.0;
-        window->setExcitation(band);
+        window->setExcitation(sweep(0.5, 10.0, 20.0));
         QVERIFY(window->identifySession(2));
         QTRY_VERIFY_WITH_TIMEOUT(window->phase() == CalibrateWindow::Phase::Idle, 60000);
         QVERIFY2(window->result().has_value(), qPrintable(window->statusLabel()->text()));   // a step: no mode, but a result
@@ -276,10 +271,7 @@ private slots:
 
         // A calibration recorded before the excitation was kept (its event removed): over the window's band.
         posicast::storage::Database(m_library.toStdString()).exec("DELETE FROM event WHERE kind = 'excitation'");
-        band.fromHz = 0.3;
-        band.toHz = 5.0;
-        band.durationS = 40.0;
-        window->setExcitation(band);
+        window->setExcitation(sweep(0.3, 5.0, 40.0));
         QVERIFY(window->identifySession(1));
         QTRY_VERIFY_WITH_TIMEOUT(window->phase() == CalibrateWindow::Phase::Idle, 60000);
         QVERIFY2(window->result().has_value(), qPrintable(window->statusLabel()->text()));

@@ -9,20 +9,21 @@
 #include "ui/message_banner.hpp"
 #include "ui/plots/live_plots.hpp"
 #include "ui/plots/sample_history.hpp"
+#include "tests/common/own_settings.hpp"
+#include "tests/ui/main_window_fixture.hpp"
 
 #include <QApplication>
 #include <QComboBox>
 #include <QLabel>
 #include <QProgressBar>
-#include <QSettings>
 #include <QStackedWidget>
-#include <QStandardPaths>
 #include <QTest>
 
 #include <cmath>
 
 using namespace posicast::ui;
 namespace engine = posicast::engine;
+using posicast::ui::testing::showOnRig;
 using posicast::ident::ExcitationKind;
 using posicast::ident::ExcitationSettings;
 
@@ -49,13 +50,7 @@ double largestSwing(const MainWindow& w, std::uint64_t from, double about)
 class TestReferenceDock : public QObject {
     Q_OBJECT
 private slots:
-    void initTestCase()
-    {
-        QStandardPaths::setTestModeEnabled(true);
-        QCoreApplication::setOrganizationName(QStringLiteral("PosicastTest"));
-        QCoreApplication::setApplicationName(QStringLiteral("tst_ui_reference_dock"));
-        QSettings().clear();
-    }
+    void initTestCase() { posicast::test::useOwnSettings(); }
 
     void theThreeExcitationsAreSelectableWithTheirFields()
     {
@@ -107,9 +102,7 @@ private slots:
     void aSweepRunsWithItsProgressAndAnotherProgramCancelsIt()
     {
         MainWindow w;
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY(w.connectRig(RigDock::RigChoice::SimulatedArm));
+        QVERIFY(showOnRig(w, RigDock::RigChoice::SimulatedArm));
         w.shapingDock()->setShaperOn(false);   // as an identification runs: the rig sees the excitation itself
         w.shapingDock()->setAdaptiveOn(false);
         ReferenceDock* dock = w.referenceDock();
@@ -158,9 +151,7 @@ private slots:
     void theRigsLimitsAreRefusedNamingThem()
     {
         MainWindow w;
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY(w.connectRig(RigDock::RigChoice::SimulatedArm));
+        QVERIFY(showOnRig(w, RigDock::RigChoice::SimulatedArm));
         ReferenceDock* dock = w.referenceDock();
         dock->setProgramKind(ReferenceProgramChoice::Kind::Multisine);
         ExcitationSettings tooLarge = shortSweep();
