@@ -22,6 +22,8 @@ add_library(posicast_ui STATIC
     calibrate/frf_plot.hpp
     emergency_stop_keys.cpp
     emergency_stop_keys.hpp
+    form_fields.cpp
+    form_fields.hpp
     main_window.cpp
     main_window.hpp
     message_banner.cpp

@@ -7,6 +7,7 @@
 #include "core/storage/atomic_file.hpp"
 #include "core/storage/calibration_session.hpp"
 #include "ui/calibrate/frf_plot.hpp"
+#include "ui/form_fields.hpp"
 #include "ui/workbench/locale_number.hpp"
 #include "ui/workbench/workbench.hpp"
 
@@ -119,18 +120,14 @@ CalibrateWindow::CalibrateWindow(Workbench* workbench, QWidget* parent) : QWidge
     m_kind->addItem(tr("Pulse train"), int(ident::ExcitationKind::Pulses));
     m_kind->setToolTip(tr("Sweep: equal time per octave, the most energy per band. Multisine: periodic, low crest "
                           "factor. Pulses: free decays between alternating pulses."));
-    const auto spin = [this](const char* name, double low, double high, int decimals, const QString& suffix) {
-        auto* box = new QDoubleSpinBox(this);
-        box->setObjectName(QString::fromLatin1(name));
-        box->setRange(low, high);
-        box->setDecimals(decimals);
-        box->setSuffix(suffix);
-        return box;
-    };
-    m_from = spin("excitationFrom", 0.01, 200.0, 2, tr(" Hz"));
-    m_to = spin("excitationTo", 0.1, 500.0, 1, tr(" Hz"));
-    m_duration = spin("excitationDuration", 5.0, 1200.0, 0, tr(" s"));
-    m_amplitude = spin("excitationAmplitude", 0.001, 0.5, 3, QString());
+    m_from = quantitySpinBox(this, 0.01, 200.0, 2, tr(" Hz"));
+    m_from->setObjectName(QStringLiteral("excitationFrom"));
+    m_to = quantitySpinBox(this, 0.1, 500.0, 1, tr(" Hz"));
+    m_to->setObjectName(QStringLiteral("excitationTo"));
+    m_duration = quantitySpinBox(this, 5.0, 1200.0, 0, tr(" s"));
+    m_duration->setObjectName(QStringLiteral("excitationDuration"));
+    m_amplitude = quantitySpinBox(this, 0.001, 0.5, 3);   // its suffix is the rig's unit
+    m_amplitude->setObjectName(QStringLiteral("excitationAmplitude"));
     m_amplitude->setToolTip(tr("The largest deviation of the reference from where the rig stands"));
     m_maxModes = new QSpinBox(this);
     m_maxModes->setObjectName(QStringLiteral("maxModes"));

@@ -1,5 +1,6 @@
 #include "ui/docks/reference_dock.hpp"
 
+#include "ui/form_fields.hpp"
 #include "ui/workbench/locale_number.hpp"
 
 #include <QComboBox>
@@ -104,10 +105,8 @@ ReferenceDock::ReferenceDock(QWidget* parent) : QDockWidget(tr("Reference"), par
             emit referenceSet(knobValue());
     });
 
-    m_stepSize = new QDoubleSpinBox(body);
+    m_stepSize = quantitySpinBox(body, 0.001, 10.0, 3);   // its suffix and top are the rig's (setRange)
     m_stepSize->setObjectName(QStringLiteral("referenceStepSize"));
-    m_stepSize->setDecimals(3);
-    m_stepSize->setRange(0.001, 10.0);
     m_stepSize->setValue(0.5);
     auto* stepUp = new QPushButton(tr("Step &+"), body);
     stepUp->setObjectName(QStringLiteral("referenceStepUp"));
@@ -138,11 +137,8 @@ ReferenceDock::ReferenceDock(QWidget* parent) : QDockWidget(tr("Reference"), par
         m_programPages->addWidget(w);
     };
     auto seconds = [body](double value, double max) {
-        auto* s = new QDoubleSpinBox(body);
-        s->setRange(0.1, max);
-        s->setDecimals(1);
+        QDoubleSpinBox* s = quantitySpinBox(body, 0.1, max, 1, tr(" s"));
         s->setValue(value);
-        s->setSuffix(tr(" s"));
         return s;
     };
     QFormLayout* form = nullptr;
@@ -153,9 +149,7 @@ ReferenceDock::ReferenceDock(QWidget* parent) : QDockWidget(tr("Reference"), par
     form->addRow(tr("Every:"), m_stepsInterval);
     form->addRow(new QLabel(tr("Levels 0, +step, 0, −step, … (step size above)"), body));
     page(form);
-    m_squareAmplitude = new QDoubleSpinBox(body);
-    m_squareAmplitude->setRange(0.001, 10.0);
-    m_squareAmplitude->setDecimals(3);
+    m_squareAmplitude = quantitySpinBox(body, 0.001, 10.0, 3);
     m_squareAmplitude->setValue(0.5);
     m_squarePeriod = seconds(8.0, 120.0);
     m_squareShape = new QComboBox(body);
@@ -171,11 +165,8 @@ ReferenceDock::ReferenceDock(QWidget* parent) : QDockWidget(tr("Reference"), par
     form->addRow(tr("t:value:"), m_setPoints);
     page(m_excitationForm);
     const auto hertz = [body](double value) {
-        auto* s = new QDoubleSpinBox(body);
-        s->setRange(0.01, 5000.0);
-        s->setDecimals(2);
+        QDoubleSpinBox* s = quantitySpinBox(body, 0.01, 5000.0, 2, tr(" Hz"));
         s->setValue(value);
-        s->setSuffix(tr(" Hz"));
         return s;
     };
     m_excitationFrom = hertz(0.2);
@@ -183,10 +174,8 @@ ReferenceDock::ReferenceDock(QWidget* parent) : QDockWidget(tr("Reference"), par
     m_excitationTo = hertz(20.0);
     m_excitationTo->setObjectName(QStringLiteral("referenceExcitationTo"));
     m_excitationTo->setToolTip(tr("The band's upper end: below half the rig's sample rate."));
-    m_excitationAmplitude = new QDoubleSpinBox(body);
+    m_excitationAmplitude = quantitySpinBox(body, 0.001, 10.0, 3);
     m_excitationAmplitude->setObjectName(QStringLiteral("referenceExcitationAmplitude"));
-    m_excitationAmplitude->setRange(0.001, 10.0);
-    m_excitationAmplitude->setDecimals(3);
     m_excitationAmplitude->setValue(0.1);
     m_excitationAmplitude->setToolTip(tr("The peak deviation from the level it swings about; the rig's excitation "
                                          "limit bounds it (0.5 rad on the arm, 0.3 m on the pendulum, unless the "
@@ -196,11 +185,8 @@ ReferenceDock::ReferenceDock(QWidget* parent) : QDockWidget(tr("Reference"), par
     m_excitationDuration->setToolTip(tr("How long the excitation lasts; then r rests at its level. At least four "
                                         "periods of the lower band edge."));
     const auto autoSeconds = [body](double max) {
-        auto* s = new QDoubleSpinBox(body);
-        s->setRange(0.0, max);
-        s->setDecimals(3);
+        QDoubleSpinBox* s = quantitySpinBox(body, 0.0, max, 3, tr(" s"));
         s->setSingleStep(0.01);
-        s->setSuffix(tr(" s"));
         s->setSpecialValueText(tr("auto"));
         return s;
     };
@@ -274,9 +260,7 @@ ReferenceDock::ReferenceDock(QWidget* parent) : QDockWidget(tr("Reference"), par
     steps->addWidget(stepUp, 1, 2);
     layout->addLayout(steps);
     auto* programForm = new QFormLayout;
-    auto* programLabel = new QLabel(tr("Pro&gram:"), body);
-    programLabel->setBuddy(m_program);
-    programForm->addRow(programLabel, m_program);
+    programForm->addRow(tr("Pro&gram:"), m_program);
     layout->addLayout(programForm);
     layout->addWidget(m_programPages);
     layout->addWidget(resume);
@@ -319,9 +303,7 @@ ReferenceProgramChoice::Kind ReferenceDock::programKind() const
 
 void ReferenceDock::setProgramKind(ReferenceProgramChoice::Kind kind)
 {
-    const int i = m_program->findData(static_cast<int>(kind));
-    if (i >= 0)
-        m_program->setCurrentIndex(i);
+    selectItemWithData(m_program, static_cast<int>(kind));
 }
 
 void ReferenceDock::showProgramPage()

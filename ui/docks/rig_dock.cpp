@@ -1,6 +1,7 @@
 #include "ui/docks/rig_dock.hpp"
 
 #include "core/rig/serial_rig.hpp"
+#include "ui/form_fields.hpp"
 
 #include <QComboBox>
 #include <QFormLayout>
@@ -49,9 +50,7 @@ RigDock::RigDock(QWidget* parent) : QDockWidget(tr("Rig"), parent)
     auto* portLabel = new QLabel(tr("&Port:"), m_serialBox);
     portLabel->setBuddy(m_port);
     serialForm->addRow(portLabel, portRow);
-    auto* baudLabel = new QLabel(tr("&Baud rate:"), m_serialBox);
-    baudLabel->setBuddy(m_baud);
-    serialForm->addRow(baudLabel, m_baud);
+    serialForm->addRow(tr("&Baud rate:"), m_baud);
     refreshSerialPorts();
     connect(refresh, &QPushButton::clicked, this, &RigDock::refreshSerialPorts);
     connect(m_rig, &QComboBox::currentIndexChanged, this, &RigDock::showSerialControls);
@@ -81,9 +80,7 @@ RigDock::RigDock(QWidget* parent) : QDockWidget(tr("Rig"), parent)
     connect(m_cancel, &QPushButton::clicked, this, &RigDock::cancelConnectRequested);
 
     auto* form = new QFormLayout;
-    auto* rigLabel = new QLabel(tr("R&ig:"), body);
-    rigLabel->setBuddy(m_rig);
-    form->addRow(rigLabel, m_rig);
+    form->addRow(tr("R&ig:"), m_rig);
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(m_connect);
     buttons->addWidget(m_start);
@@ -113,10 +110,7 @@ QString RigDock::serialPort() const
 
 void RigDock::setSerialPort(const QString& path)
 {
-    const int i = m_port->findData(path);
-    if (i >= 0)
-        m_port->setCurrentIndex(i);
-    else
+    if (!selectItemWithData(m_port, path))
         m_port->setEditText(path);
 }
 
@@ -142,9 +136,7 @@ RigDock::RigChoice RigDock::rigChoice() const { return static_cast<RigChoice>(m_
 
 void RigDock::setRigChoice(RigChoice choice)
 {
-    const int i = m_rig->findData(static_cast<int>(choice));
-    if (i >= 0)
-        m_rig->setCurrentIndex(i);
+    selectItemWithData(m_rig, static_cast<int>(choice));
 }
 
 void RigDock::setState(State state, const QString& detail)

@@ -1,5 +1,6 @@
 #include "ui/docks/shaping_dock.hpp"
 
+#include "ui/form_fields.hpp"
 #include "ui/workbench/locale_number.hpp"
 
 #include <QChart>
@@ -96,11 +97,8 @@ ShapingDock::ShapingDock(QWidget* parent) : QDockWidget(tr("Shaping"), parent)
         updateModeRows();
         emit shaperDesignRequested();
     });
-    m_eiTolerance = new QDoubleSpinBox(body);
-    m_eiTolerance->setRange(0.5, 50.0);
-    m_eiTolerance->setDecimals(1);
+    m_eiTolerance = quantitySpinBox(body, 0.5, 50.0, 1, tr(" %"));
     m_eiTolerance->setValue(5.0);
-    m_eiTolerance->setSuffix(tr(" %"));
     m_eiTolerance->setToolTip(tr("EI: the residual vibration tolerated at the design frequency"));
     connect(m_eiTolerance, &QDoubleSpinBox::editingFinished, this, &ShapingDock::shaperDesignRequested);
 
@@ -121,11 +119,8 @@ ShapingDock::ShapingDock(QWidget* parent) : QDockWidget(tr("Shaping"), parent)
     reset->setToolTip(tr("Estimates back to A = 1, B = 0 (no shaping until they are learnt again; while frozen, "
                          "the shaper stays untuned until Freeze is cleared)"));
     connect(reset, &QPushButton::clicked, this, &ShapingDock::resetRequested);
-    m_postpone = new QDoubleSpinBox(body);
-    m_postpone->setRange(0.0, 60.0);
-    m_postpone->setDecimals(1);
+    m_postpone = quantitySpinBox(body, 0.0, 60.0, 1, tr(" s"));
     m_postpone->setValue(2.0);
-    m_postpone->setSuffix(tr(" s"));
     m_postpone->setToolTip(tr("Adaptation waits this long after the start of a run (seed 000 Fig. 7 used 2 s); "
                               "Postpone pauses it for as long now."));
     auto* postponeLabel = new QLabel(tr("Adapt after:"), body);
@@ -167,13 +162,9 @@ ShapingDock::ShapingDock(QWidget* parent) : QDockWidget(tr("Shaping"), parent)
     modes->addWidget(new QLabel(tr("ωn [rad/s]"), modesBox), 0, 1);
     modes->addWidget(new QLabel(tr("ζ"), modesBox), 0, 2);
     for (int i = 0; i < kMaxModes; ++i) {
-        auto* w = new QDoubleSpinBox(modesBox);
-        w->setRange(0.01, 10000.0);
-        w->setDecimals(3);
+        QDoubleSpinBox* w = quantitySpinBox(modesBox, 0.01, 10000.0, 3);
         w->setValue(12.0 * (i + 1));
-        auto* z = new QDoubleSpinBox(modesBox);
-        z->setRange(0.0, 0.99);
-        z->setDecimals(4);
+        QDoubleSpinBox* z = quantitySpinBox(modesBox, 0.0, 0.99, 4);
         z->setSingleStep(0.01);
         z->setValue(0.05);
         w->setObjectName(QStringLiteral("modeFrequency%1").arg(i));
@@ -264,12 +255,8 @@ ShapingDock::ShapingDock(QWidget* parent) : QDockWidget(tr("Shaping"), parent)
     m_sensitivityChart->legend()->setAlignment(Qt::AlignBottom);
 
     auto* form = new QFormLayout;
-    auto* methodLabel = new QLabel(tr("&Method:"), body);
-    methodLabel->setBuddy(m_method);
-    form->addRow(methodLabel, m_method);
-    auto* eiLabel = new QLabel(tr("EI to&lerance:"), body);
-    eiLabel->setBuddy(m_eiTolerance);
-    form->addRow(eiLabel, m_eiTolerance);
+    form->addRow(tr("&Method:"), m_method);
+    form->addRow(tr("EI to&lerance:"), m_eiTolerance);
     auto* adaptRow = new QHBoxLayout;
     adaptRow->addWidget(m_adaptive);
     adaptRow->addWidget(m_freeze);
@@ -317,9 +304,7 @@ control::ShaperMethod ShapingDock::method() const
 
 void ShapingDock::setMethod(control::ShaperMethod method)
 {
-    const int i = m_method->findData(static_cast<int>(method));
-    if (i >= 0)
-        m_method->setCurrentIndex(i);
+    selectItemWithData(m_method, static_cast<int>(method));
 }
 
 double ShapingDock::eiTolerance() const { return m_eiTolerance->value() / 100.0; }

@@ -2,6 +2,7 @@
 
 #include "core/engine/pipeline.hpp"
 
+#include "ui/form_fields.hpp"
 #include "ui/plots/plot_timeline.hpp"
 
 #include <QComboBox>
@@ -88,9 +89,7 @@ LivePlots::LivePlots(QWidget* parent)
 
 void LivePlots::setWindowSeconds(double seconds)
 {
-    const int i = m_window->findData(static_cast<int>(std::lround(seconds)));
-    if (i >= 0)
-        m_window->setCurrentIndex(i);
+    selectItemWithData(m_window, static_cast<int>(std::lround(seconds)));
     m_timeline->setWindowSeconds(seconds);
 }
 

@@ -2,6 +2,7 @@
 
 #include "core/engine/frame.hpp"
 #include "ui/channel_labels.hpp"
+#include "ui/form_fields.hpp"
 #include "ui/plots/plot_timeline.hpp"
 #include "ui/plots/time_plot.hpp"
 #include "ui/sessions/filter_controls.hpp"
@@ -145,9 +146,8 @@ QString CompareWindow::measuredChannel() const
 
 void CompareWindow::setMeasuredChannel(const QString& channel)
 {
-    const int i = m_channel ? m_channel->findData(channel) : -1;
-    if (i >= 0)
-        m_channel->setCurrentIndex(i);
+    if (m_channel)
+        selectItemWithData(m_channel, channel);
 }
 
 void CompareWindow::refresh()

@@ -4,6 +4,7 @@
 #include "core/engine/experiment.hpp"
 #include "core/engine/frame.hpp"
 #include "ui/channel_labels.hpp"
+#include "ui/form_fields.hpp"
 #include "ui/plots/plot_timeline.hpp"
 #include "ui/plots/time_plot.hpp"
 #include "ui/sessions/filter_controls.hpp"
@@ -483,9 +484,7 @@ void ReplayWindow::setSpeed(double factor)
     m_speed = std::clamp(factor, 0.01, 100.0);
     if (m_speedBox) {
         const QSignalBlocker block(m_speedBox);
-        const int index = m_speedBox->findData(m_speed);
-        if (index >= 0)
-            m_speedBox->setCurrentIndex(index);
+        selectItemWithData(m_speedBox, m_speed);
     }
 }
 
@@ -496,9 +495,7 @@ void ReplayWindow::setWindowS(double seconds)
     m_windowS = seconds > 0.0 ? std::min(seconds, durationS()) : durationS();
     if (m_windowBox) {
         const QSignalBlocker block(m_windowBox);
-        const int index = m_windowBox->findData(seconds > 0.0 ? seconds : 0.0);
-        if (index >= 0)
-            m_windowBox->setCurrentIndex(index);
+        selectItemWithData(m_windowBox, seconds > 0.0 ? seconds : 0.0);
     }
     m_timeline->setWindowSeconds(std::max(m_windowS, PlotTimeline::kMinWindowS));
     m_timeline->goLive();
