@@ -72,6 +72,8 @@ add_library(posicast_ui STATIC
     sessions/session_export.hpp
     sessions/session_summary.cpp
     sessions/session_summary.hpp
+    sessions/session_table.cpp
+    sessions/session_table.hpp
 )
 target_include_directories(posicast_ui PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(posicast_ui

@@ -139,6 +139,14 @@ CompareWindow::CompareWindow(const QString& databasePath, qint64 sessionA, qint6
 
 CompareWindow::~CompareWindow() = default;
 
+CompareWindow* CompareWindow::open(const QString& databasePath, qint64 sessionA, qint64 sessionB)
+{
+    auto* window = new CompareWindow(databasePath, sessionA, sessionB);
+    window->setAttribute(Qt::WA_DeleteOnClose);
+    window->show();
+    return window;
+}
+
 QString CompareWindow::measuredChannel() const
 {
     return m_channel ? m_channel->currentData().toString() : QString();

@@ -5,7 +5,7 @@
 // of their response metrics on that channel (storage::sessionMetrics) with the ratio B/A and the settling
 // band stated. Acceleration can be zero-phase filtered before it is drawn and measured.
 //
-// Usage: (new CompareWindow(databasePath, idA, idB))->show(); own read-only connections.
+// Usage: CompareWindow::open(databasePath, idA, idB); own read-only connections.
 
 #include "core/storage/session_metrics.hpp"
 #include "ui/plots/sample_history.hpp"
@@ -29,6 +29,9 @@ class CompareWindow : public QWidget {
 public:
     CompareWindow(const QString& databasePath, qint64 sessionA, qint64 sessionB, QWidget* parent = nullptr);
     ~CompareWindow() override;
+
+    // A comparison in a window of its own, shown, deleted when closed.
+    static CompareWindow* open(const QString& databasePath, qint64 sessionA, qint64 sessionB);
 
     bool isValid() const { return m_a && m_b; }
     QString errorText() const { return m_error; }

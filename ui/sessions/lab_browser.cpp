@@ -3,6 +3,7 @@
 #include "ui/sessions/session_export.hpp"
 #include "ui/sessions/compare_window.hpp"
 #include "ui/sessions/replay_window.hpp"
+#include "ui/sessions/session_table.hpp"
 #include "ui/workbench/locale_number.hpp"
 
 #include <QFileDialog>
@@ -14,7 +15,6 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSplitter>
-#include <QTableWidget>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -22,15 +22,7 @@
 namespace posicast::ui {
 
 namespace {
-enum Column { kName, kStarted, kBench, kUser, kRig, kMethod, kDuration, kStatus, kTags, kRmsAcc, kColumnCount };
-
-QString joined(const std::vector<std::string>& items)
-{
-    QStringList list;
-    for (const std::string& t : items)
-        list << QString::fromStdString(t);
-    return list.join(QStringLiteral(", "));
-}
+enum Column { kName, kStarted, kBench, kUser, kRig, kMethod, kDuration, kStatus, kTags, kRmsAcc };
 
 double metricValue(const storage::LabSession& s, const char* name)
 {
@@ -79,13 +71,8 @@ LabBrowser::LabBrowser(const QString& serverUrl, const QString& localLibrary, QW
         filters->addWidget(edit, 1, column++);
     }
 
-    m_table = new QTableWidget(0, kColumnCount);
-    m_table->setHorizontalHeaderLabels({tr("Name"), tr("Started (UTC)"), tr("Bench"), tr("User"), tr("Rig"), tr("Method"),
-                                        tr("Duration [s]"), tr("Status"), tr("Tags"), tr("RMS acc")});
-    m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
-    m_table->setSelectionMode(QAbstractItemView::ExtendedSelection);
-    m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    m_table->verticalHeader()->hide();
+    m_table = new SessionTable({tr("Name"), tr("Started (UTC)"), tr("Bench"), tr("User"), tr("Rig"), tr("Method"),
+                                tr("Duration [s]"), tr("Status"), tr("Tags"), tr("RMS acc")});
     connect(m_table, &QTableWidget::itemSelectionChanged, this, &LabBrowser::showDetails);
     connect(m_table, &QTableWidget::cellDoubleClicked, this, &LabBrowser::replaySelected);
 
@@ -197,23 +184,20 @@ void LabBrowser::reload()
         const storage::LabSession& l = m_sessions[static_cast<std::size_t>(row)];
         const storage::SessionSummary& s = l.summary;
         const double rms = metricValue(l, "rms_acceleration");
-        const QString status = s.endReason ? tr("stopped on error") : s.interrupted() ? tr("interrupted") : tr("complete");
-        const QString cells[kColumnCount] = {QString::fromStdString(s.name), QString::fromStdString(s.startedUtc).left(19),
-                                             QString::fromStdString(l.bench), QString::fromStdString(l.user),
-                                             QString::fromStdString(s.rig), QString::fromStdString(l.method),
-                                             localeNumber(s.durationS(), 'f', 1), status, joined(s.tags),
-                                             std::isfinite(rms) ? localeNumber(rms, 'g', 4) : QStringLiteral("-")};
-        for (int c = 0; c < kColumnCount; ++c) {
-            auto* item = new QTableWidgetItem(cells[c]);
-            item->setData(Qt::UserRole, static_cast<qint64>(s.id));
+        const QStringList cells = {QString::fromStdString(s.name), QString::fromStdString(s.startedUtc).left(19),
+                                   QString::fromStdString(l.bench), QString::fromStdString(l.user),
+                                   QString::fromStdString(s.rig), QString::fromStdString(l.method),
+                                   localeNumber(s.durationS(), 'f', 1), SessionTable::statusText(s),
+                                   SessionTable::listText(s.tags),
+                                   std::isfinite(rms) ? localeNumber(rms, 'g', 4) : QStringLiteral("-")};
+        const std::vector<QTableWidgetItem*> items = m_table->setSessionRow(row, cells, s.id);
+        for (QTableWidgetItem* item : items)
             if (!l.ownBench)
                 item->setToolTip(tr("Published by bench '%1': read-only here").arg(QString::fromStdString(l.bench)));
-            if (c == kBench && l.ownBench) {
-                QFont bold = item->font();
-                bold.setBold(true);
-                item->setFont(bold);
-            }
-            m_table->setItem(row, c, item);
+        if (l.ownBench) {
+            QFont bold = items[kBench]->font();
+            bold.setBold(true);
+            items[kBench]->setFont(bold);
         }
     }
     m_table->resizeColumnsToContents();
@@ -228,17 +212,9 @@ void LabBrowser::selectRows(const QList<int>& rows)
                                           QItemSelectionModel::Select | QItemSelectionModel::Rows);
 }
 
-std::vector<qint64> LabBrowser::selectedServerIds() const
-{
-    std::vector<qint64> ids;
-    for (const QModelIndex& index : m_table->selectionModel()->selectedRows())
-        ids.push_back(m_table->item(index.row(), 0)->data(Qt::UserRole).toLongLong());
-    return ids;
-}
-
 void LabBrowser::showDetails()
 {
-    const std::vector<qint64> ids = selectedServerIds();
+    const std::vector<qint64> ids = m_table->selectedSessionIds();
     m_replay->setEnabled(ids.size() == 1);
     m_export->setEnabled(ids.size() == 1);
     m_compare->setEnabled(ids.size() == 2);
@@ -286,33 +262,27 @@ qint64 LabBrowser::fetch(qint64 serverId)
 
 void LabBrowser::replaySelected()
 {
-    const std::vector<qint64> ids = selectedServerIds();
+    const std::vector<qint64> ids = m_table->selectedSessionIds();
     if (ids.size() != 1)
         return;
-    if (const qint64 cached = fetch(ids.front())) {
-        auto* w = new ReplayWindow(m_cachePath, cached);
-        w->setAttribute(Qt::WA_DeleteOnClose);
-        w->show();
-    }
+    if (const qint64 cached = fetch(ids.front()))
+        ReplayWindow::open(m_cachePath, cached);
 }
 
 void LabBrowser::compareSelected()
 {
-    const std::vector<qint64> ids = selectedServerIds();
+    const std::vector<qint64> ids = m_table->selectedSessionIds();
     if (ids.size() != 2)
         return;
     const qint64 a = fetch(ids[0]);
     const qint64 b = a ? fetch(ids[1]) : 0;
-    if (a && b) {
-        auto* w = new CompareWindow(m_cachePath, a, b);
-        w->setAttribute(Qt::WA_DeleteOnClose);
-        w->show();
-    }
+    if (a && b)
+        CompareWindow::open(m_cachePath, a, b);
 }
 
 void LabBrowser::exportSelected()
 {
-    const std::vector<qint64> ids = selectedServerIds();
+    const std::vector<qint64> ids = m_table->selectedSessionIds();
     if (ids.size() != 1)
         return;
     const qint64 cached = fetch(ids.front());

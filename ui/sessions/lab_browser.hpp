@@ -9,6 +9,7 @@
 
 #include "core/storage/lab_library.hpp"
 #include "core/storage/lab_publisher.hpp"
+#include "ui/sessions/session_table.hpp"
 
 #include <QWidget>
 
@@ -18,7 +19,6 @@
 class QLabel;
 class QLineEdit;
 class QPushButton;
-class QTableWidget;
 
 namespace posicast::ui {
 
@@ -50,7 +50,6 @@ public slots:
 private:
     void showDetails();
     void showState(const QString& text, bool problem);
-    std::vector<qint64> selectedServerIds() const;
     qint64 fetch(qint64 serverId);   // the id in the cache, 0 after a failure (shown)
 
     QString m_localLibrary;
@@ -61,7 +60,7 @@ private:
     std::vector<storage::LabSession> m_sessions;
     QLineEdit* m_server = nullptr;
     std::vector<std::pair<const char*, QLineEdit*>> m_filters;
-    QTableWidget* m_table = nullptr;
+    SessionTable* m_table = nullptr;
     QLabel* m_state = nullptr;
     QLabel* m_info = nullptr;
     QPushButton* m_replay = nullptr;

@@ -166,6 +166,14 @@ ReplayWindow::ReplayWindow(const QString& databasePath, qint64 sessionId, QWidge
 
 ReplayWindow::~ReplayWindow() = default;
 
+ReplayWindow* ReplayWindow::open(const QString& databasePath, qint64 sessionId)
+{
+    auto* window = new ReplayWindow(databasePath, sessionId);
+    window->setAttribute(Qt::WA_DeleteOnClose);
+    window->show();
+    return window;
+}
+
 void ReplayWindow::buildPlots()
 {
     const auto& channels = m_reader->signalList();

@@ -7,7 +7,7 @@
 // (double-click one to jump to it), the zero-phase filter drawn over the raw acceleration, export to CSV
 // or MAT, and the session's description as a summary.
 //
-// Usage: (new ReplayWindow(databasePath, sessionId))->show(); it opens its own read-only connection. A
+// Usage: ReplayWindow::open(databasePath, sessionId); it opens its own read-only connection. A
 // file it cannot read (not Posicast's, newer, damaged, no such session) shows the reason instead.
 
 #include "core/storage/session_reader.hpp"
@@ -38,6 +38,9 @@ class ReplayWindow : public QWidget {
 public:
     ReplayWindow(const QString& databasePath, qint64 sessionId, QWidget* parent = nullptr);
     ~ReplayWindow() override;
+
+    // A replay in a window of its own, shown, deleted when closed.
+    static ReplayWindow* open(const QString& databasePath, qint64 sessionId);
 
     bool isValid() const { return m_reader != nullptr; }
     QString errorText() const { return m_error; }

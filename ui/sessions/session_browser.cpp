@@ -4,6 +4,7 @@
 #include "core/storage/session_reader.hpp"
 #include "ui/sessions/compare_window.hpp"
 #include "ui/sessions/replay_window.hpp"
+#include "ui/sessions/session_table.hpp"
 #include "ui/workbench/locale_number.hpp"
 
 #include <QFormLayout>
@@ -16,29 +17,12 @@
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QSplitter>
-#include <QTableWidget>
 #include <QVBoxLayout>
 
 namespace posicast::ui {
 
 namespace {
-enum Column { kName, kStarted, kRig, kDuration, kStatus, kCalibration, kTags, kColumnCount };
 constexpr int kCalibrationRole = Qt::UserRole + 1;   // on the name cell: the session is a calibration
-
-QString joinTags(const std::vector<std::string>& tags)
-{
-    QStringList list;
-    for (const std::string& t : tags)
-        list << QString::fromStdString(t);
-    return list.join(QStringLiteral(", "));
-}
-
-QString statusText(const storage::SessionSummary& s)
-{
-    if (s.endReason)
-        return SessionBrowser::tr("stopped on error");
-    return s.interrupted() ? SessionBrowser::tr("interrupted") : SessionBrowser::tr("complete");
-}
 
 QString excitationKindText(ident::ExcitationKind kind)
 {
@@ -86,13 +70,8 @@ SessionBrowser::SessionBrowser(const QString& databasePath, QWidget* parent) : Q
     m_search->setClearButtonEnabled(true);
     connect(m_search, &QLineEdit::textChanged, this, &SessionBrowser::reload);
 
-    m_table = new QTableWidget(0, kColumnCount);
-    m_table->setHorizontalHeaderLabels({tr("Name"), tr("Started (UTC)"), tr("Rig"), tr("Duration [s]"), tr("Status"),
-                                        tr("Kind"), tr("Tags")});
-    m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
-    m_table->setSelectionMode(QAbstractItemView::ExtendedSelection);
-    m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    m_table->verticalHeader()->hide();
+    m_table = new SessionTable({tr("Name"), tr("Started (UTC)"), tr("Rig"), tr("Duration [s]"), tr("Status"), tr("Kind"),
+                                tr("Tags")});
     m_table->horizontalHeader()->setStretchLastSection(true);
     connect(m_table, &QTableWidget::itemSelectionChanged, this, &SessionBrowser::showDetails);
     connect(m_table, &QTableWidget::cellDoubleClicked, this, &SessionBrowser::replaySelected);
@@ -143,16 +122,8 @@ SessionBrowser::SessionBrowser(const QString& databasePath, QWidget* parent) : Q
     splitter->setStretchFactor(0, 3);
     splitter->setStretchFactor(1, 2);
     layout->addWidget(splitter);
-    connect(this, &SessionBrowser::replayRequested, this, [this](qint64 id) {
-        auto* w = new ReplayWindow(m_path, id);
-        w->setAttribute(Qt::WA_DeleteOnClose);
-        w->show();
-    });
-    connect(this, &SessionBrowser::compareRequested, this, [this](qint64 a, qint64 b) {
-        auto* w = new CompareWindow(m_path, a, b);
-        w->setAttribute(Qt::WA_DeleteOnClose);
-        w->show();
-    });
+    connect(this, &SessionBrowser::replayRequested, this, [this](qint64 id) { ReplayWindow::open(m_path, id); });
+    connect(this, &SessionBrowser::compareRequested, this, [this](qint64 a, qint64 b) { CompareWindow::open(m_path, a, b); });
     resize(1000, 520);
     reload();
 }
@@ -174,16 +145,14 @@ void SessionBrowser::reload()
     for (int row = 0; row < static_cast<int>(sessions.size()); ++row) {
         const storage::SessionSummary& s = sessions[static_cast<std::size_t>(row)];
         const bool calibration = storage::isCalibration(s);
-        const QString cells[kColumnCount] = {QString::fromStdString(s.name), QString::fromStdString(s.startedUtc).left(19),
-                                             QString::fromStdString(s.rig), localeNumber(s.durationS(), 'f', 1),
-                                             statusText(s), calibration ? tr("calibration") : QString(), joinTags(s.tags)};
-        for (int c = 0; c < kColumnCount; ++c) {
-            auto* item = new QTableWidgetItem(cells[c]);
-            item->setData(Qt::UserRole, static_cast<qint64>(s.id));
+        const QStringList cells = {QString::fromStdString(s.name), QString::fromStdString(s.startedUtc).left(19),
+                                   QString::fromStdString(s.rig), localeNumber(s.durationS(), 'f', 1),
+                                   SessionTable::statusText(s), calibration ? tr("calibration") : QString(),
+                                   SessionTable::listText(s.tags)};
+        for (QTableWidgetItem* item : m_table->setSessionRow(row, cells, s.id)) {
             item->setData(kCalibrationRole, calibration);
             if (s.interrupted() || s.endReason)
                 item->setForeground(QColor(170, 90, 0));
-            m_table->setItem(row, c, item);
         }
     }
     m_table->resizeColumnsToContents();
@@ -203,7 +172,7 @@ void SessionBrowser::selectSessions(const QList<qint64>& ids)
         return;
     m_table->clearSelection();
     for (int row = 0; row < m_table->rowCount(); ++row)
-        if (ids.contains(m_table->item(row, 0)->data(Qt::UserRole).toLongLong()))
+        if (ids.contains(m_table->sessionId(row)))
             m_table->selectionModel()->select(m_table->model()->index(row, 0),
                                               QItemSelectionModel::Select | QItemSelectionModel::Rows);
 }
@@ -213,8 +182,8 @@ QList<qint64> SessionBrowser::selectedSessions() const
     QList<qint64> ids;
     if (!m_table)
         return ids;
-    for (const QModelIndex& index : m_table->selectionModel()->selectedRows())
-        ids << m_table->item(index.row(), 0)->data(Qt::UserRole).toLongLong();
+    for (const qint64 id : m_table->selectedSessionIds())
+        ids << id;
     std::sort(ids.begin(), ids.end());
     return ids;
 }
@@ -242,7 +211,7 @@ void SessionBrowser::showDetails()
     try {
         const storage::SessionSummary s = m_store->get(ids.first());
         m_name->setText(QString::fromStdString(s.name));
-        m_tags->setText(joinTags(s.tags));
+        m_tags->setText(SessionTable::listText(s.tags));
         m_notes->setPlainText(QString::fromStdString(s.notes));
         QString info = tr("Session %1, %2 at %3 Hz, %4 frames, app %5\nrig parameters %6\nexperiment %7")
                            .arg(s.id).arg(QString::fromStdString(s.rig)).arg(s.sampleRateHz).arg(s.frameCount)
@@ -334,7 +303,7 @@ void SessionBrowser::showContextMenu(const QPoint& position)
     if (row < 0)
         return;
     if (!m_table->selectionModel()->isRowSelected(row, QModelIndex()))
-        selectSessions({m_table->item(row, 0)->data(Qt::UserRole).toLongLong()});
+        selectSessions({m_table->sessionId(row)});
     QMenu menu(this);
     // The buttons' actions, enabled as they are.
     for (QPushButton* button : {m_replay, m_calibrate, m_compare, m_delete}) {

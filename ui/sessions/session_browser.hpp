@@ -9,6 +9,7 @@
 // A file that is not a Posicast library (or newer, or damaged) shows the reason and is not touched.
 
 #include "core/storage/session_store.hpp"
+#include "ui/sessions/session_table.hpp"
 
 #include <QWidget>
 
@@ -18,7 +19,6 @@ class QLabel;
 class QLineEdit;
 class QPlainTextEdit;
 class QPushButton;
-class QTableWidget;
 
 namespace posicast::ui {
 
@@ -66,7 +66,7 @@ private:
     std::unique_ptr<storage::SessionStore> m_store;
     QString m_error;
     QLineEdit* m_search = nullptr;
-    QTableWidget* m_table = nullptr;
+    SessionTable* m_table = nullptr;
     QLineEdit* m_name = nullptr;
     QLineEdit* m_tags = nullptr;
     QPlainTextEdit* m_notes = nullptr;
