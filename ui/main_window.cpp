@@ -33,6 +33,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace posicast::ui {
 
@@ -54,6 +55,34 @@ double channelValue(const engine::Frame& f, const engine::FrameLayout& layout, c
     const int i = layout.indexOf(name);
     return i >= 0 && static_cast<std::uint32_t>(i) < f.channelCount ? f.values[static_cast<std::size_t>(i)]
                                                                     : std::nan("");
+}
+
+// Modes as the Shaping dock lists them, the first `most` of them.
+std::vector<ModeEntry> modeEntries(const std::vector<control::Mode>& modes, std::size_t most = std::numeric_limits<std::size_t>::max())
+{
+    std::vector<ModeEntry> entries;
+    for (const control::Mode& m : modes)
+        if (entries.size() < most)
+            entries.push_back({m.naturalFrequency, m.damping});
+    return entries;
+}
+
+// An action as the tests and the toolbar find it (by its object name), with its shortcut and tool tip.
+QAction* named(QAction* action, const char* objectName, const QKeySequence& shortcut, const QString& toolTip = {})
+{
+    action->setObjectName(QString::fromLatin1(objectName));
+    action->setShortcut(shortcut);
+    if (!toolTip.isEmpty())
+        action->setToolTip(toolTip);
+    return action;
+}
+
+// A tool window this window keeps one of: shown in front, with the focus.
+void bringToFront(QWidget* window)
+{
+    window->show();
+    window->raise();
+    window->activateWindow();
 }
 
 } // namespace
@@ -154,55 +183,40 @@ void MainWindow::createDocks()
 
 void MainWindow::createActions()
 {
-    m_actConnect = new QAction(tr("&Connect"), this);
-    m_actConnect->setObjectName(QStringLiteral("actionConnect"));
-    m_actConnect->setShortcut(QKeySequence(tr("Ctrl+K")));
+    m_actConnect = named(new QAction(tr("&Connect"), this), "actionConnect", QKeySequence(tr("Ctrl+K")));
     connect(m_actConnect, &QAction::triggered, this, [this] { connectRig(m_rigDock->rigChoice()); });
 
-    m_actStart = new QAction(tr("&Start"), this);
-    m_actStart->setObjectName(QStringLiteral("actionStart"));
-    m_actStart->setShortcut(QKeySequence(Qt::Key_F5));
-    m_actStart->setToolTip(tr("Start a run on the rig (F5)"));
+    m_actStart = named(new QAction(tr("&Start"), this), "actionStart", QKeySequence(Qt::Key_F5),
+                       tr("Start a run on the rig (F5)"));
     connect(m_actStart, &QAction::triggered, this, &MainWindow::startRun);
 
-    m_actStop = new QAction(tr("St&op"), this);
-    m_actStop->setObjectName(QStringLiteral("actionStop"));
-    m_actStop->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F5));
-    m_actStop->setToolTip(tr("Stop the run (Shift+F5)"));
+    m_actStop = named(new QAction(tr("St&op"), this), "actionStop", QKeySequence(Qt::SHIFT | Qt::Key_F5),
+                      tr("Stop the run (Shift+F5)"));
     connect(m_actStop, &QAction::triggered, this, &MainWindow::stopRun);
 
-    m_actShaper = new QAction(tr("S&haper on"), this);
-    m_actShaper->setObjectName(QStringLiteral("actionShaper"));
+    m_actShaper = named(new QAction(tr("S&haper on"), this), "actionShaper", QKeySequence(Qt::Key_F2),
+                        tr("Shaped or raw reference into the loop (F2)"));
     m_actShaper->setCheckable(true);
-    m_actShaper->setShortcut(QKeySequence(Qt::Key_F2));
     m_actShaper->setShortcutContext(Qt::ApplicationShortcut);
-    m_actShaper->setToolTip(tr("Shaped or raw reference into the loop (F2)"));
     connect(m_actShaper, &QAction::triggered, this, &MainWindow::toggleShaper);
 
-    m_actEmergency = new QAction(tr("&EMERGENCY STOP"), this);
-    m_actEmergency->setObjectName(QStringLiteral("actionEmergencyStop"));
-    new EmergencyStopKeys(m_actEmergency, this);   // F12 always, Esc when no popup or editor has it
-    m_actEmergency->setToolTip(tr("Put the rig in its safe state at once (F12 always; Esc when no drop-down, "
-                                  "dialog or editor is open)"));
+    // No shortcut of its own: EmergencyStopKeys gives it F12 always, Esc when no popup or editor has it.
+    m_actEmergency = named(new QAction(tr("&EMERGENCY STOP"), this), "actionEmergencyStop", QKeySequence(),
+                           tr("Put the rig in its safe state at once (F12 always; Esc when no drop-down, "
+                              "dialog or editor is open)"));
+    new EmergencyStopKeys(m_actEmergency, this);
     connect(m_actEmergency, &QAction::triggered, this, &MainWindow::emergencyStop);
 
-    m_actRecord = new QAction(tr("&Record the next run"), this);
-    m_actRecord->setObjectName(QStringLiteral("actionRecord"));
-    m_actRecord->setCheckable(true);
-    m_actRecord->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
-    m_actRecord->setToolTip(tr("Record the next run (that one only) as a session in the library (Ctrl+R)"));
-    m_actRecordEvery = new QAction(tr("Record &every run"), this);
-    m_actRecordEvery->setObjectName(QStringLiteral("actionRecordEveryRun"));
-    m_actRecordEvery->setCheckable(true);
-    m_actRecordEvery->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R));
-    m_actRecordEvery->setToolTip(tr("Record each run as a session until this is turned off (Ctrl+Shift+R)"));
-
-    m_actLive = new QAction(tr("&Live plots"), this);
-    m_actLive->setObjectName(QStringLiteral("actionLive"));
-    m_actLive->setCheckable(true);
+    m_actRecord = named(new QAction(tr("&Record the next run"), this), "actionRecord", QKeySequence(Qt::CTRL | Qt::Key_R),
+                        tr("Record the next run (that one only) as a session in the library (Ctrl+R)"));
+    m_actRecordEvery = named(new QAction(tr("Record &every run"), this), "actionRecordEveryRun",
+                             QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R),
+                             tr("Record each run as a session until this is turned off (Ctrl+Shift+R)"));
+    m_actLive = named(new QAction(tr("&Live plots"), this), "actionLive", QKeySequence(Qt::Key_F9),
+                      tr("Follow the newest data, or pause the plots to inspect them (F9)"));
+    for (QAction* choice : {m_actRecord, m_actRecordEvery, m_actLive})
+        choice->setCheckable(true);
     m_actLive->setChecked(true);
-    m_actLive->setShortcut(QKeySequence(Qt::Key_F9));
-    m_actLive->setToolTip(tr("Follow the newest data, or pause the plots to inspect them (F9)"));
     connect(m_actLive, &QAction::toggled, m_plots->timeline(), &PlotTimeline::setLive);
     connect(m_plots->timeline(), &PlotTimeline::liveChanged, m_actLive, &QAction::setChecked);
 
@@ -269,35 +283,27 @@ void MainWindow::createMenus()
     resetLayoutAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
 
     QMenu* tools = menuBar()->addMenu(tr("&Tools"));
-    QAction* qft = tools->addAction(tr("&QFT designer..."), this, &MainWindow::openQftDesigner);
-    qft->setObjectName(QStringLiteral("actionQftDesigner"));
-    qft->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
-    QAction* robustness = tools->addAction(tr("&Robustness..."), this, &MainWindow::openRobustness);
-    robustness->setObjectName(QStringLiteral("actionRobustness"));
-    robustness->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_U));
-    QAction* calibrate = tools->addAction(tr("&Calibrate..."), this, &MainWindow::openCalibrate);
-    calibrate->setObjectName(QStringLiteral("actionCalibrate"));
-    calibrate->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_I));
+    named(tools->addAction(tr("&QFT designer..."), this, &MainWindow::openQftDesigner), "actionQftDesigner",
+          QKeySequence(Qt::CTRL | Qt::Key_D));
+    named(tools->addAction(tr("&Robustness..."), this, &MainWindow::openRobustness), "actionRobustness",
+          QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_U));
+    named(tools->addAction(tr("&Calibrate..."), this, &MainWindow::openCalibrate), "actionCalibrate",
+          QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_I));
 
     QMenu* sessions = menuBar()->addMenu(tr("&Sessions"));
     sessions->setObjectName(QStringLiteral("menuSessions"));
     sessions->addAction(m_actRecord);
     sessions->addAction(m_actRecordEvery);
-    QAction* name = sessions->addAction(tr("&Name the recording..."), m_recordingDetails, &RecordingDetailsBar::ask);
-    name->setObjectName(QStringLiteral("actionNameRecording"));
-    name->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N));
-    name->setToolTip(tr("Name, tags and notes of the recording under way or of the next one (Ctrl+Shift+N)"));
-    QAction* browse = sessions->addAction(tr("&Browse sessions..."), this, &MainWindow::openSessionBrowser);
-    browse->setObjectName(QStringLiteral("actionBrowseSessions"));
-    browse->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_B));
-    QAction* lab = sessions->addAction(tr("&Lab library..."), this, &MainWindow::openLabBrowser);
-    lab->setObjectName(QStringLiteral("actionLabLibrary"));
-    lab->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_L));
+    named(sessions->addAction(tr("&Name the recording..."), m_recordingDetails, &RecordingDetailsBar::ask),
+          "actionNameRecording", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N),
+          tr("Name, tags and notes of the recording under way or of the next one (Ctrl+Shift+N)"));
+    named(sessions->addAction(tr("&Browse sessions..."), this, &MainWindow::openSessionBrowser), "actionBrowseSessions",
+          QKeySequence(Qt::CTRL | Qt::Key_B));
+    named(sessions->addAction(tr("&Lab library..."), this, &MainWindow::openLabBrowser), "actionLabLibrary",
+          QKeySequence(Qt::CTRL | Qt::Key_L));
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
-    QAction* about = help->addAction(tr("&About Posicast"), this, &MainWindow::showAbout);
-    about->setObjectName(QStringLiteral("actionAbout"));
-    about->setShortcut(QKeySequence(Qt::Key_F1));
+    named(help->addAction(tr("&About Posicast"), this, &MainWindow::showAbout), "actionAbout", QKeySequence(Qt::Key_F1));
     QAction* aboutQt = help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
     aboutQt->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F1));
 }
@@ -360,9 +366,7 @@ void MainWindow::openRobustness()
         m_robustness = new RobustnessWindow();
         m_robustness->setAttribute(Qt::WA_DeleteOnClose);
     }
-    m_robustness->show();
-    m_robustness->raise();
-    m_robustness->activateWindow();
+    bringToFront(m_robustness);
 }
 
 CalibrateWindow* MainWindow::calibrateWindow() const { return m_calibrate.data(); }
@@ -374,9 +378,7 @@ void MainWindow::openCalibrate()
         m_calibrate->setAttribute(Qt::WA_DeleteOnClose);
         connect(m_calibrate, &CalibrateWindow::shaperChosen, this, &MainWindow::useCalibratedShaper);
     }
-    m_calibrate->show();
-    m_calibrate->raise();
-    m_calibrate->activateWindow();
+    bringToFront(m_calibrate);
 }
 
 void MainWindow::useCalibratedShaper(const ident::ShaperCandidate& candidate)
@@ -384,9 +386,7 @@ void MainWindow::useCalibratedShaper(const ident::ShaperCandidate& candidate)
     // The measured modes replace the adaptive estimate (docs/identification.md, "Calibrate, then run").
     m_shapingDock->setAdaptiveOn(false);
     m_workbench->setAdaptive(false);
-    std::vector<ModeEntry> modes;
-    for (const control::Mode& m : candidate.modes)
-        modes.push_back({m.naturalFrequency, m.damping});
+    const std::vector<ModeEntry> modes = modeEntries(candidate.modes);
     m_shapingDock->setModes(modes);
     m_shapingDock->setEiTolerance(candidate.spec.tolerableVibration);
     {
@@ -413,9 +413,7 @@ void MainWindow::openQftDesigner()
         connect(m_workbench, &Workbench::runEnded, m_qftDesigner, [this] { m_qftDesigner->setRigRunning(false); });
     }
     m_qftDesigner->setRigRunning(m_workbench->isRunning());
-    m_qftDesigner->show();
-    m_qftDesigner->raise();
-    m_qftDesigner->activateWindow();
+    bringToFront(m_qftDesigner);
 }
 
 void MainWindow::applyLoopDesign(const posicast::qft::Controller& controller, const posicast::qft::Controller& prefilter)
@@ -433,10 +431,7 @@ void MainWindow::applyLoopDesign(const posicast::qft::Controller& controller, co
     }
     // Offer the shaper redesign: the new closed loop's modes go into Shaping > Modes to shape, where
     // Apply modes designs the shaper for them.
-    std::vector<ModeEntry> entries;
-    for (const control::Mode& m : *modes)
-        if (entries.size() < 4)
-            entries.push_back({m.naturalFrequency, m.damping});
+    const std::vector<ModeEntry> entries = modeEntries(*modes, ShapingDock::kMaxModes);
     m_shapingDock->setModes(entries);
     statusBar()->showMessage(tr("New G and F sent to the rig (from the next tick). The new closed loop's %n mode(s) "
                                 "are in Shaping > Modes to shape: Apply modes redesigns the shaper for them.",
@@ -461,9 +456,7 @@ void MainWindow::openSessionBrowser()
     } else {
         m_sessionBrowser->reload();
     }
-    m_sessionBrowser->show();
-    m_sessionBrowser->raise();
-    m_sessionBrowser->activateWindow();
+    bringToFront(m_sessionBrowser);
 }
 
 void MainWindow::openLabBrowser()
@@ -529,9 +522,7 @@ void MainWindow::showConnectedRig()
     const engine::RigConfig& config = *m_workbench->rigConfig();
     const rig::RigInfo& info = m_workbench->rigInfo();
     // Start from the closed loop's own modes (the estimator takes over when adaptive is on).
-    std::vector<ModeEntry> modes;
-    for (const control::Mode& m : m_workbench->closedLoopModes())
-        modes.push_back({m.naturalFrequency, m.damping});
+    const std::vector<ModeEntry> modes = modeEntries(m_workbench->closedLoopModes());
     if (!modes.empty())
         m_shapingDock->setModes(modes);
     const QString unit = QString::fromStdString(info.channels[static_cast<std::size_t>(info.outputChannel)].unit);
@@ -711,7 +702,7 @@ void MainWindow::toggleShaper(bool on)
         statusBar()->showMessage(on ? tr("Shaper on") : tr("Shaper off"), 2000);
 }
 
-void MainWindow::sendShaperDesign()
+engine::ShaperSpec MainWindow::shaperSpecFromDock() const
 {
     engine::ShaperSpec spec;
     spec.method = m_shapingDock->method();
@@ -720,9 +711,14 @@ void MainWindow::sendShaperDesign()
     for (std::size_t i = 0; i < spec.modeCount; ++i)
         spec.modes[i] = {modes[i].naturalFrequencyRadS, modes[i].damping};
     spec.eiTolerance = m_shapingDock->eiTolerance();
+    return spec;
+}
+
+void MainWindow::sendShaperDesign()
+{
     Command command;
     try {
-        command = Command::setShaper(spec);
+        command = Command::setShaper(shaperSpecFromDock());
     } catch (const std::exception& e) {
         showError(tr("Shaper not changed: %1").arg(QString::fromLocal8Bit(e.what())));
         return;
@@ -875,15 +871,10 @@ void MainWindow::updateAdaptiveDisplay()
     if (m_retunedDesignShown.isValid() && m_retunedDesignShown.elapsed() < kRetunedDesignRedrawMs)
         return;
     m_retunedDesignShown.start();
-    engine::ShaperSpec spec;
-    spec.method = m_shapingDock->method();
-    const std::vector<ModeEntry> modes = m_shapingDock->modes();
     // The worker retunes the first mode to the estimate and keeps the others (control/adaptive_tuner.hpp).
-    spec.modeCount = static_cast<std::uint32_t>(std::clamp<std::size_t>(modes.size(), 1, engine::kMaxShaperModes));
+    engine::ShaperSpec spec = shaperSpecFromDock();
+    spec.modeCount = std::max<std::uint32_t>(spec.modeCount, 1);
     spec.modes[0] = {wn, zeta};
-    for (std::size_t i = 1; i < spec.modeCount; ++i)
-        spec.modes[i] = {modes[i].naturalFrequencyRadS, modes[i].damping};
-    spec.eiTolerance = m_shapingDock->eiTolerance();
     try {
         showShaperDesign(Command::setShaper(spec));
     } catch (const std::exception&) {

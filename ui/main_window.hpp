@@ -109,6 +109,7 @@ private:
     std::optional<engine::ExperimentConfig> experimentFromControls();
     rig::SerialRigOptions serialOptions() const;
     bool post(const engine::Command& command) { return m_workbench->post(command); }
+    engine::ShaperSpec shaperSpecFromDock() const;   // the Shaping dock's method, modes and EI tolerance
     void sendShaperDesign();
     void showShaperDesign(const engine::Command& setShaper);
     void updateInUse();
