@@ -115,6 +115,31 @@ void setDbAxis(QValueAxis* axis, double lowDb, double highDb)
     setAxisRange(axis, std::floor(lowDb / step) * step, std::ceil(highDb / step) * step);
 }
 
+// A frequency chart's axes: log ω [rad/s] along the bottom, magnitude [dB] up the left; {x, y}.
+std::pair<QAbstractAxis*, QValueAxis*> addFrequencyAxes(QChart* chart)
+{
+    auto* x = new QLogValueAxis;
+    x->setTitleText(QftDesignerWindow::tr("ω [rad/s]"));
+    x->setLabelFormat(QStringLiteral("%g"));
+    auto* y = new QValueAxis;
+    y->setTitleText(QftDesignerWindow::tr("magnitude [dB]"));
+    chart->addAxis(x, Qt::AlignBottom);
+    chart->addAxis(y, Qt::AlignLeft);
+    return {x, y};
+}
+
+// A named line of chart, drawn against the axes x and y.
+QLineSeries* addLineSeries(QChart* chart, const QString& name, const QPen& pen, QAbstractAxis* x, QAbstractAxis* y)
+{
+    auto* series = new QLineSeries;
+    series->setName(name);
+    series->setPen(pen);
+    chart->addSeries(series);
+    series->attachAxis(x);
+    series->attachAxis(y);
+    return series;
+}
+
 // The tracking band's pens, one per bound, told apart by colour and dash: alpha below, beta above.
 QPen alphaPen() { return QPen(QColor(200, 100, 0), 2, Qt::DashLine); }
 QPen betaPen() { return QPen(QColor(120, 40, 170), 2, Qt::DashDotLine); }
@@ -898,22 +923,9 @@ void QftDesignerWindow::updatePrefilterChart(const std::vector<CheckRow>& dense)
     if (m_prefilterSeries.empty()) {  // alpha, beta, min and max of |F T_i|, made once
         const QString names[] = {tr("α"), tr("β"), tr("min |F T_i|"), tr("max |F T_i|")};
         const QPen pens[] = {alphaPen(), betaPen(), QPen(QColor(0, 80, 200), 2), QPen(QColor(0, 150, 220), 2)};
-        auto* x = new QLogValueAxis;
-        x->setTitleText(tr("ω [rad/s]"));
-        x->setLabelFormat(QStringLiteral("%g"));
-        auto* y = new QValueAxis;
-        y->setTitleText(tr("magnitude [dB]"));
-        m_prefilterChart->addAxis(x, Qt::AlignBottom);
-        m_prefilterChart->addAxis(y, Qt::AlignLeft);
-        for (int i = 0; i < 4; ++i) {
-            auto* series = new QLineSeries;
-            series->setName(names[i]);
-            series->setPen(pens[i]);
-            m_prefilterChart->addSeries(series);
-            series->attachAxis(x);
-            series->attachAxis(y);
-            m_prefilterSeries.push_back(series);
-        }
+        const auto [x, y] = addFrequencyAxes(m_prefilterChart);
+        for (int i = 0; i < 4; ++i)
+            m_prefilterSeries.push_back(addLineSeries(m_prefilterChart, names[i], pens[i], x, y));
     }
     QList<QPointF> points[4];
     double lowest = 0.0;
@@ -944,24 +956,10 @@ void QftDesignerWindow::updateSensitivityChart(const std::vector<CheckRow>& dens
     s.toRadPerSec = std::max(design().frequencies.back(), s.fromRadPerSec);
     probe.specs = {s};
     if (m_sensitivitySeries.empty()) {
-        auto* x = new QLogValueAxis;
-        x->setTitleText(tr("ω [rad/s]"));
-        x->setLabelFormat(QStringLiteral("%g"));
-        auto* y = new QValueAxis;
-        y->setTitleText(tr("magnitude [dB]"));
-        m_sensitivityChart->addAxis(x, Qt::AlignBottom);
-        m_sensitivityChart->addAxis(y, Qt::AlignLeft);
-        const QString names[] = {tr("max |S_i|"), tr("output-disturbance limit")};
-        const QPen pens[] = {QPen(QColor(0, 80, 200), 2), QPen(QColor(200, 0, 0), 2, Qt::DashLine)};
-        for (int i = 0; i < 2; ++i) {
-            auto* series = new QLineSeries;
-            series->setName(names[i]);
-            series->setPen(pens[i]);
-            m_sensitivityChart->addSeries(series);
-            series->attachAxis(x);
-            series->attachAxis(y);
-            m_sensitivitySeries.push_back(series);
-        }
+        const auto [x, y] = addFrequencyAxes(m_sensitivityChart);
+        m_sensitivitySeries.push_back(addLineSeries(m_sensitivityChart, tr("max |S_i|"), QPen(QColor(0, 80, 200), 2), x, y));
+        m_sensitivitySeries.push_back(addLineSeries(m_sensitivityChart, tr("output-disturbance limit"),
+                                                    QPen(QColor(200, 0, 0), 2, Qt::DashLine), x, y));
         m_sensitivityChart->setTitle(tr("Sensitivity over the family"));
     }
     QList<QPointF> worst, limit;
@@ -1014,14 +1012,11 @@ void QftDesignerWindow::updateStepChart(double durationS)
         m_stepChart->addAxis(x, Qt::AlignBottom);
         m_stepChart->addAxis(y, Qt::AlignLeft);
         for (std::size_t i = 0; i < count; ++i) {
-            auto* series = new QLineSeries;
             const bool family = i < steps.outputs.size();
             const bool alpha = i == steps.outputs.size();
-            series->setName(family ? tr("family") : (alpha ? tr("α") : tr("β")));
-            series->setPen(family ? QPen(QColor(0, 90, 200, 140), 1.2) : (alpha ? alphaPen() : betaPen()));
-            m_stepChart->addSeries(series);
-            series->attachAxis(x);
-            series->attachAxis(y);
+            QLineSeries* series
+                = addLineSeries(m_stepChart, family ? tr("family") : (alpha ? tr("α") : tr("β")),
+                                family ? QPen(QColor(0, 90, 200, 140), 1.2) : (alpha ? alphaPen() : betaPen()), x, y);
             if (family && i > 0)  // one legend entry for the whole family
                 m_stepChart->legend()->markers(series).front()->setVisible(false);
             m_stepSeries.push_back(series);
@@ -1096,7 +1091,37 @@ void QftDesignerWindow::setShapingBudget(int globalEvaluations, int localEvaluat
     m_localEvaluations = localEvaluations;
 }
 
-void QftDesignerWindow::runShaping(const QString& title, std::function<void()> work, std::function<void()> finish)
+template <class Result>
+void QftDesignerWindow::runShaping(const QString& title, std::function<Result()> shape, std::function<void(const Result&)> finish)
+{
+    auto result = std::make_shared<std::optional<Result>>();
+    auto error = std::make_shared<QString>();
+    startShapingThread(
+        title,
+        [shape = std::move(shape), result, error] {
+            try {
+                *result = shape();
+            } catch (const std::exception& e) {
+                *error = QString::fromStdString(e.what());
+            }
+        },
+        [this, result, error, finish = std::move(finish)] {
+            if (!*result) {
+                showError(tr("Automatic shaping failed: %1").arg(*error));
+                emit shapingFinished(false, *error);
+                return;
+            }
+            finish(**result);
+        });
+}
+
+void QftDesignerWindow::endShaping(bool applied, const QString& text, int shownMs)
+{
+    statusBar()->showMessage(text, shownMs);
+    emit shapingFinished(applied, text);
+}
+
+void QftDesignerWindow::startShapingThread(const QString& title, std::function<void()> work, std::function<void()> finish)
 {
     m_cancelShaping = false;
     m_progress = new QProgressDialog(title, tr("Cancel"), 0, 100, this);
@@ -1155,43 +1180,26 @@ bool QftDesignerWindow::startControllerShaping()
         QMetaObject::invokeMethod(this, [this, percent, text] { reportShapingProgress(percent, text); }, Qt::QueuedConnection);
         return !m_cancelShaping.load();
     };
-    auto result = std::make_shared<std::optional<LoopShapingResult>>();
-    auto error = std::make_shared<QString>();
     const Design start = design();   // the worker's own copy
-    runShaping(tr("Shaping G"),
-               [start, options, result, error] {
-                   try {
-                       *result = shapeLoop(start, options);
-                   } catch (const std::exception& e) {
-                       *error = QString::fromStdString(e.what());
-                   }
-               },
-               [this, start, result, error] {
-                   if (!*result) {
-                       showError(tr("Automatic shaping failed: %1").arg(*error));
-                       emit shapingFinished(false, *error);
-                       return;
-                   }
-                   const LoopShapingResult& r = **result;
-                   if (r.cancelled) {
-                       const QString text = tr("Automatic shaping of G cancelled after %1 evaluations; G unchanged.").arg(r.evaluations);
-                       statusBar()->showMessage(text, 8000);
-                       emit shapingFinished(false, text);
-                       return;
-                   }
-                   Design d = design();
-                   d.controller = r.controller;
-                   const QString text = r.feasible
-                                            ? tr("G shaped (%1): every bound met, high-frequency gain %2, %3 evaluations in %4 s")
-                                                  .arg(QString::fromStdString(ControllerStructure::of(r.controller).text()))
-                                                  .arg(r.highFrequencyGain, 0, 'g', 4).arg(r.evaluations).arg(r.seconds, 0, 'f', 1)
-                                            : tr("G shaped, but no G of this structure meets every bound (worst bound margin %1 dB): "
-                                                 "try more poles and zeros")
-                                                  .arg(r.worstBoundMarginDb, 0, 'f', 2);
-                   const bool applied = m_document->edit(d, tr("Shape G automatically"), DesignDocument::Change::Loop);
-                   statusBar()->showMessage(text, 15000);
-                   emit shapingFinished(applied, text);
-               });
+    runShaping<LoopShapingResult>(
+        tr("Shaping G"), [start, options] { return shapeLoop(start, options); },
+        [this](const LoopShapingResult& r) {
+            if (r.cancelled) {
+                endShaping(false, tr("Automatic shaping of G cancelled after %1 evaluations; G unchanged.").arg(r.evaluations),
+                           8000);
+                return;
+            }
+            Design d = design();
+            d.controller = r.controller;
+            const QString text = r.feasible
+                                     ? tr("G shaped (%1): every bound met, high-frequency gain %2, %3 evaluations in %4 s")
+                                           .arg(QString::fromStdString(ControllerStructure::of(r.controller).text()))
+                                           .arg(r.highFrequencyGain, 0, 'g', 4).arg(r.evaluations).arg(r.seconds, 0, 'f', 1)
+                                     : tr("G shaped, but no G of this structure meets every bound (worst bound margin %1 dB): "
+                                          "try more poles and zeros")
+                                           .arg(r.worstBoundMarginDb, 0, 'f', 2);
+            endShaping(m_document->edit(d, tr("Shape G automatically"), DesignDocument::Change::Loop), text, 15000);
+        });
     return true;
 }
 
@@ -1213,40 +1221,22 @@ bool QftDesignerWindow::startPrefilterShaping()
         QMetaObject::invokeMethod(this, [this, percent, text] { reportShapingProgress(percent, text); }, Qt::QueuedConnection);
         return !m_cancelShaping.load();
     };
-    auto result = std::make_shared<std::optional<PrefilterShapingResult>>();
-    auto error = std::make_shared<QString>();
     const Design start = design();
-    runShaping(tr("Shaping F"),
-               [start, options, result, error] {
-                   try {
-                       *result = posicast::qft::shapePrefilter(start, options);
-                   } catch (const std::exception& e) {
-                       *error = QString::fromStdString(e.what());
-                   }
-               },
-               [this, result, error] {
-                   if (!*result) {
-                       showError(tr("Automatic shaping failed: %1").arg(*error));
-                       emit shapingFinished(false, *error);
-                       return;
-                   }
-                   const PrefilterShapingResult& r = **result;
-                   if (r.cancelled) {
-                       const QString text = tr("Automatic shaping of F cancelled; F unchanged.");
-                       statusBar()->showMessage(text, 8000);
-                       emit shapingFinished(false, text);
-                       return;
-                   }
-                   Design d = design();
-                   d.prefilter = r.prefilter;
-                   const QString text = tr("F shaped (%1 poles): band margin %2 dB%3")
-                                            .arg(r.structure.poleCount())
-                                            .arg(r.marginDb, 0, 'f', 2)
-                                            .arg(r.feasible ? QString() : tr(", still outside the band somewhere"));
-                   const bool applied = m_document->edit(d, tr("Shape F automatically"), DesignDocument::Change::Loop);
-                   statusBar()->showMessage(text, 15000);
-                   emit shapingFinished(applied, text);
-               });
+    runShaping<PrefilterShapingResult>(
+        tr("Shaping F"), [start, options] { return posicast::qft::shapePrefilter(start, options); },
+        [this](const PrefilterShapingResult& r) {
+            if (r.cancelled) {
+                endShaping(false, tr("Automatic shaping of F cancelled; F unchanged."), 8000);
+                return;
+            }
+            Design d = design();
+            d.prefilter = r.prefilter;
+            const QString text = tr("F shaped (%1 poles): band margin %2 dB%3")
+                                     .arg(r.structure.poleCount())
+                                     .arg(r.marginDb, 0, 'f', 2)
+                                     .arg(r.feasible ? QString() : tr(", still outside the band somewhere"));
+            endShaping(m_document->edit(d, tr("Shape F automatically"), DesignDocument::Change::Loop), text, 15000);
+        });
     return true;
 }
 

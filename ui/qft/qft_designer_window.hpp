@@ -109,8 +109,14 @@ private:
     void updateStepChart(double durationS);
     void importMeasuredFiles();
     void removeMeasuredPlant();
-    // Runs work on a worker thread behind a progress dialog; finish runs on the GUI thread after it.
-    void runShaping(const QString& title, std::function<void()> work, std::function<void()> finish);
+    // Runs shape() on a worker thread behind a progress dialog; back on the GUI thread a failure is shown
+    // and finish is given the result (cancelled or not).
+    template <class Result>
+    void runShaping(const QString& title, std::function<Result()> shape, std::function<void(const Result&)> finish);
+    // Runs work on a worker thread behind the progress dialog; finish runs on the GUI thread after it.
+    void startShapingThread(const QString& title, std::function<void()> work, std::function<void()> finish);
+    // The end of an automatic shaping: text in the status bar for shownMs, and shapingFinished.
+    void endShaping(bool applied, const QString& text, int shownMs);
     void reportShapingProgress(int percent, const QString& text);
 
     void onPlantEdited();
