@@ -196,6 +196,21 @@ void DesignTableModel::follow()
     }
 }
 
+QVariant DesignTableModel::headerData(int section, Qt::Orientation orientation, int role) const
+{
+    if (orientation != Qt::Horizontal || role != Qt::DisplayRole || section < 0 || section >= m_columns)
+        return {};
+    return columnTitle(section);
+}
+
+Qt::ItemFlags DesignTableModel::flags(const QModelIndex& index) const
+{
+    if (!inRange(index))
+        return Qt::NoItemFlags;
+    const Qt::ItemFlags base = Qt::ItemIsEnabled | Qt::ItemIsSelectable;
+    return isEditable(index) ? base | Qt::ItemIsEditable : base;
+}
+
 int DesignTableModel::rowCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : m_rows; }
 
 int DesignTableModel::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : m_columns; }
@@ -235,11 +250,9 @@ QVariant ElementTableModel::data(const QModelIndex& index, int role) const
     return QString::number(field(e, index.column()), 'g', role == Qt::EditRole ? 10 : 4);
 }
 
-QVariant ElementTableModel::headerData(int section, Qt::Orientation orientation, int role) const
+QString ElementTableModel::columnTitle(int column) const
 {
-    if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
-        return {};
-    switch (section) {
+    switch (column) {
     case Kind: return tr("Element");
     case Gain: return tr("k");
     case Omega: return tr("\u03c9 [rad/s]");
@@ -250,13 +263,9 @@ QVariant ElementTableModel::headerData(int section, Qt::Orientation orientation,
     return {};
 }
 
-Qt::ItemFlags ElementTableModel::flags(const QModelIndex& index) const
+bool ElementTableModel::isEditable(const QModelIndex& index) const
 {
-    if (!inRange(index))
-        return Qt::NoItemFlags;
-    const Qt::ItemFlags base = Qt::ItemIsEnabled | Qt::ItemIsSelectable;
-    return hasField(elements()[static_cast<std::size_t>(index.row())].kind, index.column()) ? base | Qt::ItemIsEditable
-                                                                                            : base;
+    return hasField(elements()[static_cast<std::size_t>(index.row())].kind, index.column());
 }
 
 bool ElementTableModel::setData(const QModelIndex& index, const QVariant& value, int role)
@@ -270,8 +279,7 @@ bool ElementTableModel::setData(const QModelIndex& index, const QVariant& value,
     Controller& c = m_target == Target::Prefilter ? d.prefilter : d.controller;
     Element& e = c.elements()[static_cast<std::size_t>(index.row())];
     field(e, index.column()) = *v;
-    return m_document.edit(d, tr("Edit %1 of %2 %3").arg(headerData(index.column(), Qt::Horizontal, Qt::DisplayRole).toString(),
-                                                          elementKindLabel(e.kind))
+    return m_document.edit(d, tr("Edit %1 of %2 %3").arg(columnTitle(index.column()), elementKindLabel(e.kind))
                                   .arg(index.row() + 1),
                            DesignDocument::Change::Loop);
 }
@@ -320,11 +328,9 @@ QVariant SpecTableModel::data(const QModelIndex& index, int role) const
     return {};
 }
 
-QVariant SpecTableModel::headerData(int section, Qt::Orientation orientation, int role) const
+QString SpecTableModel::columnTitle(int column) const
 {
-    if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
-        return {};
-    switch (section) {
+    switch (column) {
     case Kind: return tr("Specification");
     case Limit: return tr("Limit [dB]");
     case From: return tr("From [rad/s]");
@@ -333,13 +339,7 @@ QVariant SpecTableModel::headerData(int section, Qt::Orientation orientation, in
     return {};
 }
 
-Qt::ItemFlags SpecTableModel::flags(const QModelIndex& index) const
-{
-    if (!inRange(index))
-        return Qt::NoItemFlags;
-    const Qt::ItemFlags base = Qt::ItemIsEnabled | Qt::ItemIsSelectable;
-    return index.column() == Kind ? base : base | Qt::ItemIsEditable;
-}
+bool SpecTableModel::isEditable(const QModelIndex& index) const { return index.column() != Kind; }
 
 bool SpecTableModel::setData(const QModelIndex& index, const QVariant& value, int role)
 {
@@ -347,8 +347,7 @@ bool SpecTableModel::setData(const QModelIndex& index, const QVariant& value, in
         return false;
     Design d = m_document.design();
     Specification& s = d.specs[static_cast<std::size_t>(index.row())];
-    const QString what = tr("Edit %1 of spec %2").arg(headerData(index.column(), Qt::Horizontal, Qt::DisplayRole).toString())
-                             .arg(index.row() + 1);
+    const QString what = tr("Edit %1 of spec %2").arg(columnTitle(index.column())).arg(index.row() + 1);
     if (index.column() == Limit && s.step) {   // step figures: the models are made again from them
         QString error;
         const std::optional<StepRequirement> figures = parseStep(s.kind, value.toString(), error);

@@ -16,16 +16,21 @@ QString elementKindLabel(posicast::qft::ElementKind kind);
 QString specKindLabel(posicast::qft::SpecKind kind);
 
 // What both tables share: rows that follow the document (a redraw that keeps the selection while the
-// number of rows stays, a reset when it changes), a fixed set of columns.
+// number of rows stays, a reset when it changes), a fixed set of titled columns, selectable cells of which
+// some are editable.
 class DesignTableModel : public QAbstractTableModel {
     Q_OBJECT
 public:
     int rowCount(const QModelIndex& parent = {}) const override;
     int columnCount(const QModelIndex& parent = {}) const override;
+    QVariant headerData(int section, Qt::Orientation orientation, int role = Qt::DisplayRole) const final;
+    Qt::ItemFlags flags(const QModelIndex& index) const final;
 
 protected:
     DesignTableModel(DesignDocument& document, int columns, QObject* parent);
     virtual int documentRows() const = 0;   // rows the document has now
+    virtual QString columnTitle(int column) const = 0;
+    virtual bool isEditable(const QModelIndex& index) const = 0;   // a cell of a row in range
     void follow();                          // the document changed
     bool inRange(const QModelIndex& index) const { return index.isValid() && index.row() < m_rows; }
 
@@ -48,12 +53,12 @@ public:
     void setTarget(Target target);
 
     QVariant data(const QModelIndex& index, int role) const override;
-    QVariant headerData(int section, Qt::Orientation orientation, int role) const override;
-    Qt::ItemFlags flags(const QModelIndex& index) const override;
     bool setData(const QModelIndex& index, const QVariant& value, int role) override;
 
 private:
     int documentRows() const override { return static_cast<int>(elements().size()); }
+    QString columnTitle(int column) const override;
+    bool isEditable(const QModelIndex& index) const override;
     const std::vector<posicast::qft::Element>& elements() const;
 
     Target m_target = Target::Controller;
@@ -67,12 +72,12 @@ public:
     explicit SpecTableModel(DesignDocument& document, QObject* parent = nullptr);
 
     QVariant data(const QModelIndex& index, int role) const override;
-    QVariant headerData(int section, Qt::Orientation orientation, int role) const override;
-    Qt::ItemFlags flags(const QModelIndex& index) const override;
     bool setData(const QModelIndex& index, const QVariant& value, int role) override;
 
 private:
     int documentRows() const override;
+    QString columnTitle(int column) const override;
+    bool isEditable(const QModelIndex& index) const override;
 };
 
 } // namespace posicast::ui::qft
