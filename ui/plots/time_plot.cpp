@@ -635,22 +635,19 @@ void TimePlot::contextMenuEvent(QContextMenuEvent* event)
     QAction* fit = menu.addAction(tr("&Fit to visible data"), this, &TimePlot::fitToVisibleData);
     fit->setShortcut(Qt::Key_Home);
     fit->setEnabled(!isFittedToData());
-    menu.addSection(tr("Shown"));
-    for (std::size_t i = 0; i < m_series.size(); ++i) {
-        if (m_series[i].channel < 0)
-            continue;
-        QAction* shown = menu.addAction(m_series[i].name, this, [this, i](bool on) { setSeriesVisible(i, on); });
-        shown->setCheckable(true);
-        shown->setChecked(m_series[i].visible);
-    }
-    menu.addSection(tr("Fitted to the scale"));
-    for (std::size_t i = 0; i < m_series.size(); ++i) {
-        if (m_series[i].channel < 0)
-            continue;
-        QAction* scaled = menu.addAction(m_series[i].name, this, [this, i](bool on) { setSeriesInScale(i, on); });
-        scaled->setCheckable(true);
-        scaled->setChecked(m_series[i].inScale);
-    }
+    // A section of one check box per series this rig has: a flag of the series and the setter that changes it.
+    const auto addSeriesChecks = [&](const QString& title, bool PlotSeries::*flag, void (TimePlot::*set)(std::size_t, bool)) {
+        menu.addSection(title);
+        for (std::size_t i = 0; i < m_series.size(); ++i) {
+            if (m_series[i].channel < 0)
+                continue;
+            QAction* check = menu.addAction(m_series[i].name, this, [this, i, set](bool on) { (this->*set)(i, on); });
+            check->setCheckable(true);
+            check->setChecked(m_series[i].*flag);
+        }
+    };
+    addSeriesChecks(tr("Shown"), &PlotSeries::visible, &TimePlot::setSeriesVisible);
+    addSeriesChecks(tr("Fitted to the scale"), &PlotSeries::inScale, &TimePlot::setSeriesInScale);
     menu.exec(event->globalPos());
 }
 
