@@ -2906,18 +2906,6 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>Laborserver nicht erreichbar: %1</translation>
     </message>
     <message>
-        <source>stopped on error</source>
-        <translation>wegen Fehler angehalten</translation>
-    </message>
-    <message>
-        <source>interrupted</source>
-        <translation>unterbrochen</translation>
-    </message>
-    <message>
-        <source>complete</source>
-        <translation>vollständig</translation>
-    </message>
-    <message>
         <source>Published by bench &apos;%1&apos;: read-only here</source>
         <translation>Von Messplatz &apos;%1&apos; veröffentlicht: hier nur lesbar</translation>
     </message>
@@ -4118,18 +4106,6 @@ begonnen %4, veröffentlicht %5
 <context>
     <name>posicast::ui::SessionBrowser</name>
     <message>
-        <source>stopped on error</source>
-        <translation>wegen Fehler angehalten</translation>
-    </message>
-    <message>
-        <source>interrupted</source>
-        <translation>unterbrochen</translation>
-    </message>
-    <message>
-        <source>complete</source>
-        <translation>vollständig</translation>
-    </message>
-    <message>
         <source>Sessions — %1</source>
         <translation>Sitzungen — %1</translation>
     </message>
@@ -4446,6 +4422,21 @@ Experiment %7</translation>
     <message>
         <source>Version</source>
         <translation>Version</translation>
+    </message>
+</context>
+<context>
+    <name>posicast::ui::SessionTable</name>
+    <message>
+        <source>stopped on error</source>
+        <translation>wegen Fehler angehalten</translation>
+    </message>
+    <message>
+        <source>interrupted</source>
+        <translation>unterbrochen</translation>
+    </message>
+    <message>
+        <source>complete</source>
+        <translation>vollständig</translation>
     </message>
 </context>
 <context>

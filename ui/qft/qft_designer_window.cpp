@@ -1091,7 +1091,7 @@ void QftDesignerWindow::setShapingBudget(int globalEvaluations, int localEvaluat
     m_localEvaluations = localEvaluations;
 }
 
-template <class Result>
+template <typename Result>
 void QftDesignerWindow::runShaping(const QString& title, std::function<Result()> shape, std::function<void(const Result&)> finish)
 {
     auto result = std::make_shared<std::optional<Result>>();

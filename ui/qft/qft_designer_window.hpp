@@ -111,7 +111,7 @@ private:
     void removeMeasuredPlant();
     // Runs shape() on a worker thread behind a progress dialog; back on the GUI thread a failure is shown
     // and finish is given the result (cancelled or not).
-    template <class Result>
+    template <typename Result>
     void runShaping(const QString& title, std::function<Result()> shape, std::function<void(const Result&)> finish);
     // Runs work on a worker thread behind the progress dialog; finish runs on the GUI thread after it.
     void startShapingThread(const QString& title, std::function<void()> work, std::function<void()> finish);
