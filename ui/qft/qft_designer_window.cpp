@@ -166,6 +166,18 @@ QTableView* makeView(QAbstractTableModel* model)
     return view;
 }
 
+// The right end of the row above an editable table: the choice of what to add, Add and Remove; {Add, Remove}.
+std::pair<QPushButton*, QPushButton*> addChoiceButtons(QHBoxLayout* row, QComboBox* choice)
+{
+    auto* add = new QPushButton(QftDesignerWindow::tr("Add"));
+    auto* remove = new QPushButton(QftDesignerWindow::tr("Remove"));
+    row->addStretch();
+    row->addWidget(choice);
+    row->addWidget(add);
+    row->addWidget(remove);
+    return {add, remove};
+}
+
 QTableWidget* makeTable(const QStringList& headers)
 {
     auto* t = new QTableWidget(0, static_cast<int>(headers.size()));
@@ -284,13 +296,8 @@ void QftDesignerWindow::buildUi()
     for (ElementKind k : {ElementKind::Gain, ElementKind::Integrator, ElementKind::RealPole, ElementKind::RealZero,
                           ElementKind::ComplexPole, ElementKind::ComplexZero, ElementKind::LeadLag, ElementKind::Notch})
         m_newElement->addItem(elementKindLabel(k), static_cast<int>(k));
-    auto* add = new QPushButton(tr("Add"));
-    auto* remove = new QPushButton(tr("Remove"));
     targetRow->addWidget(m_target);
-    targetRow->addStretch();
-    targetRow->addWidget(m_newElement);
-    targetRow->addWidget(add);
-    targetRow->addWidget(remove);
+    const auto [add, remove] = addChoiceButtons(targetRow, m_newElement);
     cl->addLayout(targetRow);
     m_elements = makeView(m_elementModel);
     m_elements->setObjectName(QStringLiteral("elementsTable"));
@@ -352,12 +359,7 @@ void QftDesignerWindow::buildUi()
                        static_cast<int>(SpecKind::OutputDisturbance) + kFromStep);
     m_newSpec->addItem(tr("input disturbance from a step response (peak, ts)"),
                        static_cast<int>(SpecKind::InputDisturbance) + kFromStep);
-    auto* addSpecButton = new QPushButton(tr("Add"));
-    auto* removeSpecButton = new QPushButton(tr("Remove"));
-    specRow->addStretch();
-    specRow->addWidget(m_newSpec);
-    specRow->addWidget(addSpecButton);
-    specRow->addWidget(removeSpecButton);
+    const auto [addSpecButton, removeSpecButton] = addChoiceButtons(specRow, m_newSpec);
     sl->addLayout(specRow);
     m_specs = makeView(m_specModel);
     m_specs->setObjectName(QStringLiteral("specsTable"));
