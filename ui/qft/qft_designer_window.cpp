@@ -6,6 +6,7 @@
 #include "core/qft/loop_shaping.hpp"
 #include "core/qft/prefilter_shaping.hpp"
 #include "core/qft/step_specs.hpp"
+#include "ui/form_fields.hpp"
 #include "ui/qft/design_tables.hpp"
 #include "ui/qft/nichols_chart.hpp"
 
@@ -404,10 +405,8 @@ void QftDesignerWindow::buildUi()
     m_points = new QSpinBox;
     m_points->setRange(2, 50);
     m_interior = new QCheckBox(tr("include the interior of the box"));
-    m_phaseStep = new QDoubleSpinBox;
+    m_phaseStep = quantitySpinBox(nullptr, 0.1, 10.0, 2);
     m_phaseStep->setObjectName(QStringLiteral("phaseStep"));
-    m_phaseStep->setRange(0.1, 10.0);
-    m_phaseStep->setDecimals(2);
     m_phaseStep->setSingleStep(0.5);
     m_phaseStep->setKeyboardTracking(false);  // recompute the bounds when the value is complete
     m_phaseStep->setToolTip(tr("The phase grid of the bounds on -360..0 deg: finer is smoother and slower"));

@@ -2,6 +2,7 @@
 
 #include "core/control/impulse_shapers.hpp"
 #include "core/engine/modal.hpp"
+#include "ui/form_fields.hpp"
 #include "ui/workbench/locale_number.hpp"
 
 #include <QAreaSeries>
@@ -134,7 +135,7 @@ RobustnessWindow::RobustnessWindow(QWidget* parent)
       m_rig(new QComboBox(this)),
       m_samples(new QSpinBox(this)),
       m_seed(new QSpinBox(this)),
-      m_tolerance(new QDoubleSpinBox(this)),
+      m_tolerance(quantitySpinBox(this, 0.5, 15.0, 1, tr(" %"))),
       m_tabs(new QTabWidget(this)),
       m_sensitivity(new QChart),
       m_sensitivityView(new QChartView(m_sensitivity, this)),
@@ -156,10 +157,7 @@ RobustnessWindow::RobustnessWindow(QWidget* parent)
     m_samples->setValue(200);
     m_seed->setRange(0, 1000000);
     m_seed->setValue(1);
-    m_tolerance->setRange(0.5, 15.0);
-    m_tolerance->setDecimals(1);
     m_tolerance->setValue(5.0);
-    m_tolerance->setSuffix(tr(" %"));
     auto* run = new QPushButton(tr("&Run"), this);
     run->setObjectName(QStringLiteral("runStudy"));
     connect(run, &QPushButton::clicked, this, &RobustnessWindow::runStudy);

@@ -1,5 +1,7 @@
 #include "ui/sessions/filter_controls.hpp"
 
+#include "ui/form_fields.hpp"
+
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>
@@ -13,16 +15,13 @@ namespace posicast::ui {
 
 FilterControls::FilterControls(double sampleRateHz, QWidget* parent)
     : QWidget(parent), m_rateHz(sampleRateHz), m_on(new QCheckBox(tr("Zero-phase filter acceleration"))),
-      m_order(new QSpinBox), m_cutoff(new QDoubleSpinBox)
+      m_order(new QSpinBox), m_cutoff(quantitySpinBox(nullptr, 0.1, std::max(0.2, 0.49 * sampleRateHz), 1, tr(" Hz")))
 {
     m_on->setToolTip(tr("Butterworth low-pass run forward and backward (no phase lag), as the seed did"));
     m_order->setRange(1, 10);
     m_order->setValue(5);
     m_order->setPrefix(tr("order "));
-    m_cutoff->setDecimals(1);
-    m_cutoff->setRange(0.1, std::max(0.2, 0.49 * sampleRateHz));
     m_cutoff->setValue(std::min(50.0, 0.49 * sampleRateHz));
-    m_cutoff->setSuffix(tr(" Hz"));
     auto* layout = new QHBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(m_on);
