@@ -2,6 +2,7 @@
 
 #include "core/engine/frame.hpp"
 #include "ui/channel_labels.hpp"
+#include "ui/form_fields.hpp"
 #include "ui/plots/plot_timeline.hpp"
 #include "ui/plots/time_plot.hpp"
 #include "ui/sessions/filter_controls.hpp"
@@ -138,6 +139,14 @@ CompareWindow::CompareWindow(const QString& databasePath, qint64 sessionA, qint6
 
 CompareWindow::~CompareWindow() = default;
 
+CompareWindow* CompareWindow::open(const QString& databasePath, qint64 sessionA, qint64 sessionB)
+{
+    auto* window = new CompareWindow(databasePath, sessionA, sessionB);
+    window->setAttribute(Qt::WA_DeleteOnClose);
+    window->show();
+    return window;
+}
+
 QString CompareWindow::measuredChannel() const
 {
     return m_channel ? m_channel->currentData().toString() : QString();
@@ -145,9 +154,8 @@ QString CompareWindow::measuredChannel() const
 
 void CompareWindow::setMeasuredChannel(const QString& channel)
 {
-    const int i = m_channel ? m_channel->findData(channel) : -1;
-    if (i >= 0)
-        m_channel->setCurrentIndex(i);
+    if (m_channel)
+        selectItemWithData(m_channel, channel);
 }
 
 void CompareWindow::refresh()
