@@ -235,10 +235,10 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
     if (m_shadeFlag != 0 && haveData) {
         // The translucent colour blended onto the base once, so the fill is an opaque one (cheaper).
         const QColor base = pal.color(QPalette::Base);
-        const double a = m_shadeColour.alphaF();
-        m_shadeOpaque = QColor::fromRgbF(a * m_shadeColour.redF() + (1 - a) * base.redF(),
-                                         a * m_shadeColour.greenF() + (1 - a) * base.greenF(),
-                                         a * m_shadeColour.blueF() + (1 - a) * base.blueF());
+        const float a = m_shadeColour.alphaF();
+        m_shadeOpaque = QColor::fromRgbF(a * m_shadeColour.redF() + (1.0f - a) * base.redF(),
+                                         a * m_shadeColour.greenF() + (1.0f - a) * base.greenF(),
+                                         a * m_shadeColour.blueF() + (1.0f - a) * base.blueF());
         drawShading(painter, area, begin, end);
     }
 
@@ -350,12 +350,12 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
         // than half a pixel is one point, and a flat run (a held reference, an estimate at rest) is one
         // segment, whatever its length (bench/ui/bench_plot_refresh).
         const double flatPx = 0.25;
-        const auto push = [this, flatPx](double x, double y) {
+        const auto push = [this, flatPx](double px, double y) {
             const std::size_t n = m_polyline.size();
             if (n >= 2 && std::abs(m_polyline[n - 1].y() - y) < flatPx && std::abs(m_polyline[n - 2].y() - y) < flatPx)
-                m_polyline[n - 1].setX(x);
+                m_polyline[n - 1].setX(px);
             else
-                m_polyline.emplace_back(x, y);
+                m_polyline.emplace_back(px, y);
         };
         const auto flush = [&] {   // a gap (no measurement): what was gathered is drawn, a new line starts
             if (m_polyline.size() > 1)
@@ -403,14 +403,14 @@ void TimePlot::paintPlot(QPainter& painter, const QRect& rect)
         painter.drawLine(QPointF(mx, area.top()), QPointF(mx, area.bottom()));
         if (m.label.isEmpty())
             continue;
-        const int width = textWidth(font(), m.label);
+        const int labelWidth = textWidth(font(), m.label);
         for (int row = 0; row < kMarkerRows; ++row) {
             if (rowEnd[static_cast<std::size_t>(row)] > mx)
                 continue;
             painter.setPen(m.colour.darker(120));
-            drawText(painter, QRect(static_cast<int>(mx) + 3, area.top() + 1 + row * fm.height(), width + 2, fm.height()),
+            drawText(painter, QRect(static_cast<int>(mx) + 3, area.top() + 1 + row * fm.height(), labelWidth + 2, fm.height()),
                      Qt::AlignLeft | Qt::AlignTop, m.label);
-            rowEnd[static_cast<std::size_t>(row)] = mx + width + 8;
+            rowEnd[static_cast<std::size_t>(row)] = mx + labelWidth + 8;
             break;
         }
     }

@@ -303,8 +303,8 @@ void RobustnessWindow::showSensitivity()
         auto* curve = new QLineSeries;
         curve->setPen(shaperPen(i));
         curve->setName(tr("%1 (%2 s)").arg(QString::fromStdString(o.title)).arg(o.sequence.duration(), 0, 'f', 2));
-        for (int i = 0; i < kCurvePoints; ++i) {
-            const double w = from + (to - from) * i / (kCurvePoints - 1);
+        for (int k = 0; k < kCurvePoints; ++k) {
+            const double w = from + (to - from) * k / (kCurvePoints - 1);
             curve->append(w, 100.0 * control::residualVibration(o.sequence, {w, nominal.damping}));
         }
         attach(m_sensitivity, curve);
