@@ -105,8 +105,7 @@ int runCalibrate(const QStringList& args)
         input.push_back(frame.values[std::size_t(in)]);
         output.push_back(frame.values[std::size_t(outIndex)]);
     }, std::chrono::milliseconds(1));
-    if (serialRig)
-        serialRig->waitForStopAcknowledged(1e-3 * serialRig->hello().timeoutMs);
+    const bool stopAcknowledged = serialRig && serialRig->waitForStopAcknowledged(1e-3 * serialRig->hello().timeoutMs);
     if (recorder)
         finishRecording(*recorder, worker.statistics());
     if (faulted)
@@ -116,7 +115,9 @@ int runCalibrate(const QStringList& args)
     const ident::Identification id = identifyRecords(input, output, rate, options);
 
     if (parser.isSet(json)) {
-        const QJsonObject result = io::calibrationJson(id, serialRig ? parser.value(rigOption) : rig.source, settings);
+        QJsonObject result = io::calibrationJson(id, serialRig ? parser.value(rigOption) : rig.source, settings);
+        if (serialRig)   // how the line carried the excitation: late ticks reused the rig's previous answer
+            result.insert(QStringLiteral("serial"), serialJson(*serialRig, stopAcknowledged));
         printJson(result);
         return 0;
     }
@@ -127,6 +128,8 @@ int runCalibrate(const QStringList& args)
                  .arg(settings.durationS)
                  .arg(settings.amplitude)
           << '\n';
+    if (serialRig)
+        printSerialLine(*serialRig);
     printIdentification(id);
     return 0;
 }

@@ -86,30 +86,6 @@ struct Estimates {
            k1 = std::nan("");
 };
 
-QJsonObject serialJson(const rig::SerialRig& r, bool stopAcknowledged)
-{
-    const rig::SerialLinkStatistics l = r.statistics();
-    return {{QStringLiteral("stopAcknowledged"), stopAcknowledged},
-            {QStringLiteral("telemetryReceived"), double(l.telemetryReceived)},
-            {QStringLiteral("telemetryMissing"), double(l.telemetryMissing)},
-            {QStringLiteral("telemetryOutOfOrder"), double(l.telemetryOutOfOrder)},
-            {QStringLiteral("telemetryDuplicates"), double(l.telemetryDuplicates)},
-            {QStringLiteral("late"), double(l.late)},
-            {QStringLiteral("badFrames"), double(l.badFrames)},
-            {QStringLiteral("malformed"), double(l.malformed)},
-            {QStringLiteral("commandsSent"), double(l.commandsSent)},
-            {QStringLiteral("commandsLost"), double(l.commandsLost)},
-            {QStringLiteral("rigBadFrames"), double(l.rigBadFrames)},
-            {QStringLiteral("reconnects"), double(l.reconnects)},
-            {QStringLiteral("silenceAtFaultS"), l.silenceAtFaultS},
-            {QStringLiteral("stopsSent"), double(l.stopsSent)},
-            {QStringLiteral("stopsAcknowledged"), double(l.stopsAcknowledged)},
-            {QStringLiteral("ioThreadPolicy"), QString::fromStdString(l.ioThreadPolicy)},
-            {QStringLiteral("linkUp"), l.linkUp},
-            {QStringLiteral("rateHz"), r.info().sampleRateHz},
-            {QStringLiteral("rigName"), QString::fromStdString(r.info().name)}};
-}
-
 QString number(double v, int decimals)
 {
     return std::isfinite(v) ? QString::number(v, 'f', decimals) : QStringLiteral("-");
@@ -389,11 +365,7 @@ int runRun(const QStringList& args)
     if (stats.rigFaulted)
         out() << tr("The metrics cover the healthy part before the fault only: 0 to %1 s.").arg(double(healthy) / rateHz, 0, 'f', 3) << '\n';
     if (serialRig) {
-        const rig::SerialLinkStatistics l = serialRig->statistics();
-        out() << tr("Serial line: %1 telemetry frames, %2 missing, %3 out of order, %4 late; %5 bad frames, %6 malformed; %7 commands sent; the rig dropped %8; %9 reconnects")
-                     .arg(l.telemetryReceived).arg(l.telemetryMissing).arg(l.telemetryOutOfOrder).arg(l.late)
-                     .arg(l.badFrames).arg(l.malformed).arg(l.commandsSent).arg(l.rigBadFrames).arg(l.reconnects)
-              << '\n';
+        printSerialLine(*serialRig);
         out() << (stopAcknowledged ? tr("The rig acknowledged STOP and holds its safe value.")
                                    : tr("The rig did not acknowledge STOP within %1 s.").arg(stopWaitS))
               << '\n';

@@ -8,6 +8,7 @@
 #include "core/storage/recorder.hpp"
 
 #include <QCommandLineParser>
+#include <QJsonObject>
 #include <QString>
 
 namespace posicast::cli {
@@ -56,5 +57,10 @@ std::unique_ptr<storage::Recorder> startRecording(const QString& databasePath, c
 // Ends the recording with the run's timing; a write error is a RunError saying what it cost. Reports the
 // session on stderr.
 void finishRecording(storage::Recorder& recorder, const engine::EngineStatistics& statistics);
+
+// What went over a serial rig's line (SerialLinkStatistics) and whether the rig acknowledged STOP: as
+// JSON ("serial" of run and calibrate --json), and as the text line run and calibrate print.
+QJsonObject serialJson(const rig::SerialRig& r, bool stopAcknowledged);
+void printSerialLine(const rig::SerialRig& r);
 
 } // namespace posicast::cli

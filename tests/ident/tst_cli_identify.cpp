@@ -130,6 +130,10 @@ private slots:
         QVERIFY2(stopped, log.constData());
         const QJsonObject id = QJsonDocument::fromJson(r.out.toUtf8()).object();
         QCOMPARE(id.value(QStringLiteral("rig")).toString(), QStringLiteral("serial:") + link);
+        // What the line carried is in the result; the rig's acknowledgement of STOP among it.
+        const QJsonObject line = id.value(QStringLiteral("serial")).toObject();
+        QVERIFY2(line.value(QStringLiteral("stopAcknowledged")).toBool(), qPrintable(r.out));
+        QVERIFY2(line.value(QStringLiteral("telemetryReceived")).toDouble() >= 30000.0, qPrintable(r.out));   // 30 s at 1 kHz
         const QJsonObject model = runCliJson({QStringLiteral("modes"), QStringLiteral("--rig"), QStringLiteral("pendulum")});
         const double third = model.value(QStringLiteral("computed")).toArray()[2].toObject().value(QStringLiteral("naturalFrequency")).toDouble();
         bool found = false;
