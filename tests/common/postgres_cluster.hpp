@@ -194,3 +194,13 @@ private:
 };
 
 } // namespace posicast::test
+
+// In a QtTest's initTestCase(): skips the test where PostgreSQL's server is not installed, else starts
+// cluster, failing the test with what went wrong when it cannot.
+#define POSICAST_START_POSTGRES(cluster)                                                         \
+    do {                                                                                         \
+        if (!posicast::test::PostgresCluster::available())                                       \
+            QSKIP(qPrintable(posicast::test::PostgresCluster::missingMessage()));                \
+        QString startError;                                                                      \
+        QVERIFY2((cluster).start(&startError), qPrintable(startError));                          \
+    } while (false)

@@ -177,10 +177,8 @@ private:
 private slots:
     void initTestCase()
     {
-        if (!test::PostgresCluster::available())
-            QSKIP(qPrintable(test::PostgresCluster::missingMessage()));
+        POSICAST_START_POSTGRES(m_cluster);
         QString error;
-        QVERIFY2(m_cluster.start(&error), qPrintable(error));
         const test::CliResult init = test::runCli({QStringLiteral("lab"), QStringLiteral("init"), QStringLiteral("--server"),
                                                    QString::fromStdString(m_cluster.url(QStringLiteral("admin")))});
         QVERIFY2(init.exitCode == 0, qPrintable(init.err));

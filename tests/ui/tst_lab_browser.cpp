@@ -39,10 +39,8 @@ private:
 private slots:
     void initTestCase()
     {
-        if (!test::PostgresCluster::available())
-            QSKIP(qPrintable(test::PostgresCluster::missingMessage()));
+        POSICAST_START_POSTGRES(m_cluster);
         QString error;
-        QVERIFY2(m_cluster.start(&error), qPrintable(error));
         LabLibrary(m_cluster.url(QStringLiteral("admin"))).initialise();
         for (const char* bench : {"bench_a", "bench_b"})
             QVERIFY2(m_cluster.addBench(QString::fromLatin1(bench), &error), qPrintable(error));
