@@ -3848,6 +3848,10 @@ begonnen %4, veröffentlicht %5
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
+    <message>
+        <source>excitation: %1, %2 to %3 Hz, %4 s, amplitude %5</source>
+        <translation>Anregung: %1, %2 bis %3 Hz, %4 s, Amplitude %5</translation>
+    </message>
 </context>
 <context>
     <name>posicast::ui::RigDock</name>

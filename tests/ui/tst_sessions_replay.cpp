@@ -239,6 +239,8 @@ private slots:
         QCOMPARE(text("parameter_changed", R"({"name":"adaptive_start_s","value":2})"),
                  QStringLiteral("adaptation from t = 2 s"));
         QCOMPARE(text("shaper_toggled", R"({"on":true})"), QStringLiteral("shaper on"));
+        QCOMPARE(text("excitation", R"({"excitation":"sweep","fromHz":0.2,"toHz":5,"durationS":30,"amplitude":0.05})"),
+                 QStringLiteral("excitation: sine sweep, 0.2 to 5 Hz, 30 s, amplitude 0.05"));
         QCOMPARE(text("some_future_kind", R"({"x":1})"), QStringLiteral(R"(some future kind ({"x":1}))"));
         ReplayWindow w(m_db, m_pendulumZvd);
         QVERIFY2(w.isValid(), qPrintable(w.errorText()));

@@ -123,6 +123,14 @@ QString describeEvent(const storage::Event& event)
             return ReplayWindow::tr("program: %1 from session %2").arg(text).arg(p.value(QStringLiteral("fromSession")).toInteger());
         return ReplayWindow::tr("program: %1").arg(text);
     }
+    if (k == ek::kExcitation) {
+        const QString name = p.value(QStringLiteral("excitation")).toString();
+        const auto kind = ident::parseExcitationKind(name.toStdString());
+        const auto number = [&](const char* key) { return locale.toString(p.value(QLatin1String(key)).toDouble(), 'g', 4); };
+        return ReplayWindow::tr("excitation: %1, %2 to %3 Hz, %4 s, amplitude %5")
+            .arg(kind ? referenceProgramText(engine::referenceKind(*kind)) : name, number("fromHz"), number("toHz"),
+                 number("durationS"), number("amplitude"));
+    }
     if (k == ek::kNote)
         return ReplayWindow::tr("note: %1").arg(p.value(QStringLiteral("text")).toString());
     if (k == ek::kFault)
