@@ -42,7 +42,8 @@ void StepMeter::Swing::add(double a) noexcept
 
 double StepMeter::Swing::half() const { return count >= 2 ? (hi - lo) / 2.0 : kNaN; }
 
-StepMeter::StepMeter(double sampleRate, const MetricOptions& options) : m_rate(sampleRate), m_options(options)
+StepMeter::StepMeter(double sampleRate, const MetricOptions& options)
+    : m_rate(sampleRate), m_options(options), m_measuresSteps(options.stepsNotMeasured.empty())
 {
     if (!(std::isfinite(sampleRate) && sampleRate > 0.0))
         throw std::invalid_argument("rate = " + numberText(sampleRate) + " Hz: the sample rate must be > 0");
@@ -96,7 +97,7 @@ bool StepMeter::add(const MetricSample& s) noexcept
     const std::size_t k = m_samples++;
     const double shaped = std::isnan(s.shapedReference) ? s.reference : s.shapedReference;
     bool closed = false;
-    if (k > 0 && std::abs(s.reference - m_previousReference) > m_options.stepThreshold) {
+    if (m_measuresSteps && k > 0 && std::abs(s.reference - m_previousReference) > m_options.stepThreshold) {
         if (m_open) {
             close(k);
             closed = true;
@@ -168,6 +169,7 @@ ResponseMetrics responseMetrics(const ResponseRecord& record, double sampleRate,
     StepMeter meter(sampleRate, options);
     ResponseMetrics m;
     m.settlingBand = options.settlingBand;
+    m.stepsNotMeasured = options.stepsNotMeasured;
     for (std::size_t k = 0; k < record.reference.size(); ++k)
         if (meter.add({record.reference[k], record.output[k], at(record.shapedReference, k), at(record.acceleration, k)}))
             m.steps.push_back(meter.completed());

@@ -8,10 +8,16 @@
 // report all measure with StepMeter (directly, or through responseMetrics for a whole record), and every
 // output states the band it used. StepMeter is online: fed sample by sample it keeps O(1) state, so a run
 // of any length is measured in bounded memory.
+//
+// A reference that is not stepwise (an excitation: a sweep moves it every tick) has no steps to measure: a
+// "step" per tick would read as overshoots of millions of percent. The caller says so in
+// MetricOptions::stepsNotMeasured (decided once from the reference program, engine::stepsNotMeasured);
+// then only the record's acceleration figures are measured and every output says why there are no steps.
 
 #include <cstddef>
 #include <limits>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace posicast::control {
@@ -20,6 +26,9 @@ struct MetricOptions {
     double settlingBand = 0.03;   // x / 100: the band is +- settlingBand * |step| around the new value
     double residualWindow = 2.0;  // [s] after the step, where the residual RMS starts
     double stepThreshold = 0.0;   // a change of the reference larger than this is a step
+    // Empty: the reference is stepwise and its steps are measured. Otherwise why they are not, the
+    // reference's kind ("sweep"): no step is opened, only the record's acceleration figures are measured.
+    std::string stepsNotMeasured;
 
     // Throws std::invalid_argument naming a band outside (0, 1), a negative window or threshold.
     void validate() const;
@@ -52,7 +61,7 @@ struct MetricSample {
 
 // The online form: add() one sample at a time; when a step of the reference closes the segment before it,
 // add() returns true and completed() holds that segment's metrics; finish() closes the last one. O(1) state,
-// add() never allocates or throws.
+// add() never allocates or throws. With options.stepsNotMeasured set, add() and finish() never close a step.
 class StepMeter {
 public:
     // Throws std::invalid_argument naming a bad rate [Hz] or option.
@@ -69,6 +78,7 @@ public:
     double residualAcceleration() const;
     std::size_t samples() const { return m_samples; }
     const MetricOptions& options() const { return m_options; }
+    bool measuresSteps() const { return m_measuresSteps; }
 
 private:
     // Peak-to-peak of the acceleration since the last change of the shaped reference.
@@ -84,6 +94,7 @@ private:
 
     double m_rate;
     MetricOptions m_options;
+    bool m_measuresSteps;   // options.stepsNotMeasured is empty
     std::size_t m_samples = 0;
     double m_previousReference = 0.0;
     double m_previousShaped = 0.0;
@@ -113,6 +124,8 @@ private:
 // The metrics of a whole record: every step, and the record's acceleration figures.
 struct ResponseMetrics {
     double settlingBand = 0.0;                        // [-] the band every step was measured in
+    std::string stepsNotMeasured;                     // MetricOptions::stepsNotMeasured: empty if the steps were
+                                                      // measured (then an empty `steps` means none happened)
     std::vector<StepMetrics> steps;
     double rmsAcceleration = StepMetrics::kNone;      // over the whole record
     double residualAcceleration = StepMetrics::kNone; // from the shaped reference's last change to the end

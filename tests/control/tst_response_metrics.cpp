@@ -1,7 +1,8 @@
 // Response metrics per step against closed forms and data/make_shaper_reference.py: overshoot
 // exp(-zeta pi / sqrt(1 - zeta^2)) and the exact x % settling crossing of a second-order step response;
 // a first-order step (2 % settling at tau ln 50), a steady tone for the residual acceleration and the RMS
-// acceleration (amplitude / sqrt 2 over whole periods); the online meter fed sample by sample.
+// acceleration (amplitude / sqrt 2 over whole periods); the online meter fed sample by sample; a reference
+// that is not stepwise (stepsNotMeasured) gives no steps and keeps the acceleration figures.
 #include "core/control/response_metrics.hpp"
 #include "tests/common/test_data.hpp"
 
@@ -193,6 +194,36 @@ private slots:
         }
         QCOMPARE(meter.samples(), std::size_t{30});
         QCOMPARE(meter.rmsAcceleration(), 0.5);
+    }
+    void referenceThatIsNotStepwiseHasNoSteps()
+    {
+        // r moves every sample (a 1 Hz sine, as an excitation does) and stops at 1 s; acc is a 5 Hz tone of
+        // 0.3 over 2 s (ten whole periods): RMS 0.3 / sqrt 2 over the record, and half its peak-to-peak after
+        // r stopped is the amplitude (the peaks at 1.05 + 0.2 k s lie on the grid).
+        const double rate = 1000.0;
+        const std::size_t n = 2000;
+        std::vector<double> r(n, 0.0), acc(n);
+        for (std::size_t k = 0; k < n; ++k) {
+            const double t = static_cast<double>(k) / rate;
+            r[k] = k < 1000 ? std::sin(2.0 * std::numbers::pi * t) : 0.0;
+            acc[k] = 0.3 * std::sin(2.0 * std::numbers::pi * 5.0 * t);
+        }
+        QVERIFY(stepMetrics(r, r, rate).size() > 900); // what the reason stops: a "step" per sample
+        MetricOptions options;
+        options.stepsNotMeasured = "sweep";
+        const ResponseMetrics m = responseMetrics({r, r, {}, acc}, rate, options);
+        QVERIFY(m.steps.empty());
+        QCOMPARE(m.stepsNotMeasured, std::string("sweep"));
+        QVERIFY(std::abs(m.rmsAcceleration - 0.3 / std::sqrt(2.0)) < 1e-12);
+        QVERIFY(std::abs(m.residualAcceleration - 0.3) < 1e-12);
+        QVERIFY(responseMetrics({r, r, {}, acc}, rate).stepsNotMeasured.empty()); // measured by default
+
+        StepMeter meter(rate, options);
+        QVERIFY(!meter.measuresSteps());
+        for (std::size_t k = 0; k < n; ++k)
+            QVERIFY(!meter.add({r[k], r[k], r[k], acc[k]}));
+        QVERIFY(!meter.finish());
+        QVERIFY(std::abs(meter.rmsAcceleration() - 0.3 / std::sqrt(2.0)) < 1e-12);
     }
     void badInputIsNamed()
     {
