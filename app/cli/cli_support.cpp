@@ -128,4 +128,19 @@ QJsonObject stepMetricsJson(const control::StepMetrics& m, double rateHz)
             {QStringLiteral("residualAcceleration"), jsonNumber(m.residualAcceleration)}};
 }
 
+QJsonValue stepsNotMeasuredJson(const std::string& why)
+{
+    return why.empty() ? QJsonValue() : QJsonValue(QString::fromStdString(why));
+}
+
+QString noStepsText(const std::string& why, qint64 sessionId, const QString& database)
+{
+    const QString inDatabase = database.isEmpty() ? QString() : QStringLiteral(" --db ") + database;
+    const QString identify = sessionId > 0 ? QStringLiteral("posicast-cli identify --session %1%2").arg(sessionId).arg(inDatabase)
+                                           : tr("record the run (--record), then posicast-cli identify --session ID");
+    return tr("No steps: the reference is an excitation (%1), and overshoot, settling and residual RMS do not apply "
+              "to it. What applies is its identification: %2")
+        .arg(QString::fromStdString(why), identify);
+}
+
 } // namespace posicast::cli

@@ -11,6 +11,7 @@
 #include <QTextStream>
 
 #include <optional>
+#include <string>
 
 namespace posicast::cli {
 
@@ -46,5 +47,14 @@ QJsonValue jsonNumber(double v);
 // step, from the record's start), from, to, overshootPercent, settlingBandPercent, settlingTimeS,
 // residualRms, rmsAcceleration, residualAcceleration.
 QJsonObject stepMetricsJson(const control::StepMetrics& m, double rateHz);
+
+// "stepsNotMeasured" as run and sessions show write it beside "steps": the reference's kind when it is not
+// stepwise (control::ResponseMetrics::stepsNotMeasured), null when its steps were measured, so that a script
+// tells "no step happened" from "not a stepwise reference".
+QJsonValue stepsNotMeasuredJson(const std::string& why);
+
+// The line in place of the steps of a reference that is not stepwise, pointing to what applies instead: its
+// identification, of sessionId (0: the run was not recorded) in the library database (empty: the default).
+QString noStepsText(const std::string& why, qint64 sessionId, const QString& database);
 
 } // namespace posicast::cli

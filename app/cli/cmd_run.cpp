@@ -243,8 +243,9 @@ int runRun(const QStringList& args)
     ConvergenceMeter delayConvergence(0.02);
     std::uint64_t heldTicks = 0, refusedTicks = 0; // adaptation kept the last good design (frame.hpp)
     // Per-step metrics on the rig's output channel, measured online as the frames arrive (the one metrics
-    // API, as `sessions show` and the Compare window measure a recorded run).
-    const control::MetricOptions metricOptions;
+    // API, as `sessions show` and the Compare window measure a recorded run); none of an excitation.
+    control::MetricOptions metricOptions;
+    metricOptions.stepsNotMeasured = engine::stepsNotMeasured(experiment.reference.kind);
     control::StepMeter meter(rateHz, metricOptions);
     std::vector<control::StepMetrics> steps;
     // A latched fault: the metrics cover the healthy part before it only.
@@ -317,6 +318,7 @@ int runRun(const QStringList& args)
                    {QStringLiteral("settlingBandPercent"), 100.0 * metricOptions.settlingBand},
                    {QStringLiteral("residualWindowS"), metricOptions.residualWindow},
                    {QStringLiteral("steps"), stepArray},
+                   {QStringLiteral("stepsNotMeasured"), stepsNotMeasuredJson(metricOptions.stepsNotMeasured)},
                    {QStringLiteral("rmsAcceleration"), jsonNumber(meter.rmsAcceleration())},
                    {QStringLiteral("residualAcceleration"), jsonNumber(meter.residualAcceleration())},
                    {QStringLiteral("estimates"), QJsonObject{{QStringLiteral("A"), jsonNumber(last.a)},
@@ -345,7 +347,11 @@ int runRun(const QStringList& args)
                  .arg(rateHz)
                  .arg(experiment.seed)
           << '\n';
-    out() << tr("   time    from ->     to   overshoot  settling(%1 %)  residual RMS  RMS acc [g]").arg(100.0 * metricOptions.settlingBand) << '\n';
+    if (!meter.measuresSteps())
+        out() << noStepsText(metricOptions.stepsNotMeasured, recorder ? recorder->sessionId() : 0,
+                             parser.isSet(db) ? parser.value(db) : QString()) << '\n';
+    else
+        out() << tr("   time    from ->     to   overshoot  settling(%1 %)  residual RMS  RMS acc [g]").arg(100.0 * metricOptions.settlingBand) << '\n';
     for (const control::StepMetrics& s : steps)
         out() << QStringLiteral("%1 s %2 -> %3 %4 %  %5 s  %6 %7  %8\n")
                      .arg(double(s.begin) / rateHz, 6, 'f', 2)

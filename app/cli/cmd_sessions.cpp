@@ -78,6 +78,7 @@ QJsonObject toJson(const control::ResponseMetrics& m, const control::MetricOptio
     return {{QStringLiteral("settlingBandPercent"), 100.0 * m.settlingBand},
             {QStringLiteral("residualWindowS"), options.residualWindow},
             {QStringLiteral("steps"), steps},
+            {QStringLiteral("stepsNotMeasured"), stepsNotMeasuredJson(m.stepsNotMeasured)},
             {QStringLiteral("rmsAcceleration"), jsonNumber(m.rmsAcceleration)},
             {QStringLiteral("residualAcceleration"), jsonNumber(m.residualAcceleration)}};
 }
@@ -91,7 +92,8 @@ control::ResponseMetrics recordMetrics(const std::vector<double>& reference, con
     return control::responseMetrics({std::span(reference).first(n), std::span(output).first(n), shaped, acceleration}, rateHz);
 }
 
-// sessions whatif: the recorded reference re-run with another shaper; per-step metrics side by side.
+// sessions whatif: the recorded reference re-run with another shaper; per-step metrics side by side. Refused
+// for an excitation (storage::stepsNotMeasured), which has no steps.
 int whatIf(const std::string& path, qint64 id, const QCommandLineParser& parser)
 {
     const auto option = [&](const char* name) { return parser.value(QString::fromLatin1(name)); };
@@ -124,6 +126,13 @@ int whatIf(const std::string& path, qint64 id, const QCommandLineParser& parser)
     } catch (const storage::NoSuchSession& e) {
         throw UsageError(QString::fromUtf8(e.what()));
     }
+    // A what-if compares the responses to the recorded steps; re-running an excitation with another shaper
+    // would only print its samples as steps. What answers "which shaper?" for it is its identification.
+    if (const std::string why = storage::stepsNotMeasured(*reader); !why.empty())
+        throw UsageError(tr("session %1's reference is an excitation (%2): a what-if compares the responses to its steps, "
+                            "and an excitation has none. Its identification ranks what each shaper leaves of the "
+                            "measured modes: posicast-cli identify --session %1%3")
+                             .arg(id).arg(QString::fromStdString(why), isSet("db") ? QStringLiteral(" --db ") + option("db") : QString()));
     const storage::WhatIfResult run = storage::whatIf(*reader, options);
 
     namespace ch = engine::channel;
@@ -377,11 +386,14 @@ int runSessions(const QStringList& given)
         for (const auto& e : reader.events())
             out() << "    " << e.tick << ' ' << QString::fromStdString(e.kind) << ' '
                   << QString::fromStdString(e.payloadJson) << '\n';
-        out() << tr("  metrics of %1 per step (settling in a %2 % band, residual RMS from %3 s):")
-                     .arg(QLatin1String(storage::measuredChannel(reader)))
-                     .arg(100.0 * metrics.settlingBand)
-                     .arg(window.options.residualWindow)
-              << '\n';
+        if (!metrics.stepsNotMeasured.empty())
+            out() << "  " << noStepsText(metrics.stepsNotMeasured, s.id, parser.isSet(db) ? parser.value(db) : QString()) << '\n';
+        else
+            out() << tr("  metrics of %1 per step (settling in a %2 % band, residual RMS from %3 s):")
+                         .arg(QLatin1String(storage::measuredChannel(reader)))
+                         .arg(100.0 * metrics.settlingBand)
+                         .arg(window.options.residualWindow)
+                  << '\n';
         for (const control::StepMetrics& m : metrics.steps)
             out() << tr("    %1 s  %2 -> %3: overshoot %4 %, settling %5 s, residual RMS %6")
                          .arg(double(m.begin) / s.sampleRateHz, 0, 'f', 3)
@@ -389,6 +401,13 @@ int runSessions(const QStringList& given)
                          .arg(std::isfinite(m.overshoot) ? QString::number(100.0 * m.overshoot, 'f', 1) : QStringLiteral("-"))
                          .arg(std::isfinite(m.settlingTime) ? QString::number(m.settlingTime, 'f', 3) : tr("not settled"))
                          .arg(std::isfinite(m.residualRms) ? QString::number(m.residualRms, 'g', 4) : QStringLiteral("-"))
+                  << '\n';
+        // What a record says whatever its reference: the acceleration over all of it.
+        const int acc = reader.signalIndex(engine::channel::kAcceleration);
+        if (acc >= 0)
+            out() << tr("  RMS acceleration over the session: %1 %2")
+                         .arg(std::isfinite(metrics.rmsAcceleration) ? QString::number(metrics.rmsAcceleration, 'g', 4) : QStringLiteral("-"),
+                              QString::fromStdString(reader.signalList()[static_cast<std::size_t>(acc)].unit))
                   << '\n';
         return 0;
     }

@@ -335,9 +335,14 @@ control::Status ReferenceProgram::validate() const
     return {};
 }
 
-bool ReferenceProgram::isExcitation() const noexcept
+bool ReferenceProgram::isExcitation(Kind kind) noexcept
 {
     return kind == Kind::Sweep || kind == Kind::Multisine || kind == Kind::Pulses;
+}
+
+std::string stepsNotMeasured(ReferenceProgram::Kind kind)
+{
+    return ReferenceProgram::isExcitation(kind) ? std::string(referenceKindName(kind)) : std::string();
 }
 
 control::Status ReferenceProgram::validateOn(const ExcitationBounds& rig) const

@@ -21,6 +21,7 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -100,7 +101,8 @@ struct ReferenceProgram {
     // What needs the rig: an excitation's band below half its sample rate, its amplitude within the rig's
     // peakExcitation(). Ok for the other kinds.
     control::Status validateOn(const ExcitationBounds& rig) const;
-    bool isExcitation() const noexcept;
+    bool isExcitation() const noexcept { return isExcitation(kind); }
+    static bool isExcitation(Kind kind) noexcept;   // Sweep, Multisine, Pulses
     // `excitation` with its kind set from the program's.
     ident::ExcitationSettings excitationSettings() const;
 };
@@ -110,6 +112,12 @@ ident::ExcitationKind excitationKind(ReferenceProgram::Kind kind);
 ReferenceProgram::Kind referenceKind(ident::ExcitationKind kind);
 // The program that runs an excitation from t = 0, resting at its offset before and after it.
 ReferenceProgram excitationProgram(const ident::ExcitationSettings& excitation);
+
+// Why step metrics (control::StepMeter) do not apply to a reference of this kind, for
+// control::MetricOptions::stepsNotMeasured: an excitation (sweep, multisine, pulses) moves the reference every
+// tick, so it has no steps; its kind's name (referenceKindName). Empty for the stepwise kinds. The one
+// decision: `posicast-cli run` asks it of its experiment, storage::sessionMetrics of a recorded session.
+std::string stepsNotMeasured(ReferenceProgram::Kind kind);
 
 // One spelling per kind, in files and in recorded events: "knob", "steps", "square", "setpoints", "sweep",
 // "multisine", "pulses".

@@ -25,8 +25,16 @@ struct MetricsWindow {
 // "out" channel). The same channel `posicast-cli run` measures.
 const char* measuredChannel(const SessionReader& session);
 
+// Why the steps of the session's reference over the window are not measured (engine::stepsNotMeasured of
+// the programs in force there): the program its description records (describeRun's "program": {"kind"}),
+// then each reference_program event that changed it. The first excitation's kind ("sweep"); empty when every
+// program there is stepwise or the session records none (sessions of older builds: measured as before).
+std::string stepsNotMeasured(const SessionReader& session, const MetricsWindow& window = {});
+
 // The metrics of one session over a window, from its r, r_shaped (r if missing), measured output and acc
-// channels. Throws std::invalid_argument on a bad option.
+// channels; the steps only if its reference is stepwise there (options.stepsNotMeasured is set from
+// stepsNotMeasured(session, window), whatever the window's options say). Throws std::invalid_argument on a
+// bad option.
 control::ResponseMetrics sessionMetrics(const SessionReader& session, const MetricsWindow& window = {});
 
 } // namespace posicast::storage
