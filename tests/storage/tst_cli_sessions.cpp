@@ -217,6 +217,79 @@ private slots:
         QVERIFY(r.err.contains("session 3 does not record its rig file"));
     }
 
+    // A sweep (an excitation) moves r every tick: no steps, the reason said in run and sessions show (text and
+    // --json), the RMS acceleration kept; whatif refuses it. A stepwise run says "stepsNotMeasured": null.
+    void anExcitationHasNoStepsAndSaysWhy()
+    {
+        QTemporaryDir dir;
+        const QString db = dir.filePath(QStringLiteral("lib.posicast"));
+        const QString experiment = dir.filePath(QStringLiteral("sweep.json"));
+        QFile file(experiment);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(R"({"rig": "arm", "durationS": 5, "seed": 1, "reference": {"kind": "sweep", "initial": 0, "startS": 0.5,
+                       "fromHz": 1, "toHz": 20, "durationS": 4, "amplitude": 0.05}})");
+        file.close();
+        Result r = cli({"run", "--rig", "arm", "--experiment", experiment, "--record", "--db", db, "--json"});
+        QVERIFY2(r.status == 0, r.err.constData());
+        const QJsonObject ran = QJsonDocument::fromJson(r.out).object();
+        QVERIFY(ran.value("steps").isArray() && ran.value("steps").toArray().isEmpty());
+        QCOMPARE(ran.value("stepsNotMeasured").toString(), QStringLiteral("sweep"));
+
+        r = cli({"sessions", "show", "1", "--db", db, "--json"});
+        QCOMPARE(r.status, 0);
+        const QJsonObject metrics = QJsonDocument::fromJson(r.out).object().value("metrics").toObject();
+        QVERIFY(metrics.value("steps").isArray() && metrics.value("steps").toArray().isEmpty());
+        QCOMPARE(metrics.value("stepsNotMeasured").toString(), QStringLiteral("sweep"));
+
+        // The recorded samples, summed here: r moved on most ticks (what a step per tick would have been),
+        // and the RMS of acc is what both outputs kept.
+        const QString csv = dir.filePath(QStringLiteral("sweep.csv"));
+        QCOMPARE(cli({"sessions", "export", "1", "--db", db, "--format", "csv", "--out", csv}).status, 0);
+        QFile f(csv);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QList<QByteArray> lines = f.readAll().trimmed().split('\n');
+        const QList<QByteArray> header = lines[0].split(',');
+        const auto column = [&](const char* name) {
+            for (qsizetype c = 0; c < header.size(); ++c)
+                if (header[c].startsWith(QByteArray(name) + " ["))
+                    return c;
+            return qsizetype{-1};
+        };
+        const qsizetype rColumn = column("r"), accColumn = column("acc");
+        QVERIFY(rColumn > 0 && accColumn > 0);
+        double squares = 0.0, previous = 0.0;
+        int moves = 0;
+        for (qsizetype k = 1; k < lines.size(); ++k) {
+            const QList<QByteArray> cells = lines[k].split(',');
+            const double value = cells[rColumn].toDouble(), acc = cells[accColumn].toDouble();
+            moves += k > 1 && value != previous;
+            previous = value;
+            squares += acc * acc;
+        }
+        QVERIFY2(moves > 1000, qPrintable(QString::number(moves)));   // 4 s of sweep at 500 Hz
+        const double rms = std::sqrt(squares / static_cast<double>(lines.size() - 1));
+        for (const QJsonObject& o : {ran, metrics})
+            QVERIFY2(std::abs(o.value("rmsAcceleration").toDouble() - rms) < 1e-9 * rms,
+                     qPrintable(QString::number(o.value("rmsAcceleration").toDouble(), 'g', 17)));
+
+        r = cli({"sessions", "show", "1", "--db", db});
+        QCOMPARE(r.status, 0);
+        QVERIFY2(r.out.contains("No steps: the reference is an excitation (sweep)"), r.out.constData());
+        QVERIFY(r.out.contains("posicast-cli identify --session 1 --db"));
+        QVERIFY(r.out.contains("RMS acceleration over the session"));
+        QVERIFY(!r.out.contains("overshoot 0.0 %"));
+
+        r = cli({"sessions", "whatif", "1", "--shaper", "zv", "--db", db});
+        QCOMPARE(r.status, 2);
+        QVERIFY2(r.err.contains("excitation (sweep)") && r.err.contains("identify --session 1"), r.err.constData());
+        QVERIFY(r.out.isEmpty());
+
+        r = cli({"run", "--rig", "arm", "--duration", "3", "--json"});
+        QCOMPARE(r.status, 0);
+        const QJsonObject stepwise = QJsonDocument::fromJson(r.out).object();
+        QVERIFY(stepwise.contains("stepsNotMeasured") && stepwise.value("stepsNotMeasured").isNull());
+    }
+
     void badUsageAndBadFiles()
     {
         QTemporaryDir dir;
