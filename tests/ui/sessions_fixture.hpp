@@ -118,12 +118,14 @@ inline std::int64_t recordStep(const std::string& path, const std::string& name,
     return recorder.sessionId();
 }
 
-// The simulated pendulum on its demonstration (square wave, seed 001's three modes, multi-mode ZVD), durationS
-// long, as fast as the machine goes, recorded as the workbench records a live run. Returns the session id.
-inline std::int64_t recordPendulum(const std::string& path, double durationS, bool shaperOn)
+// The simulated pendulum on its demonstration (square wave, seed 001's three modes, multi-mode ZVD; or another
+// built-in experiment), durationS long, as fast as the machine goes, recorded as the workbench records a live
+// run. Returns the session id.
+inline std::int64_t recordPendulum(const std::string& path, double durationS, bool shaperOn,
+                                   const char* experiment = "builtin:pendulum-square-zvd")
 {
     const engine::RigConfig rig = engine::loadRigConfig(QStringLiteral("pendulum"));
-    engine::ExperimentConfig e = engine::loadExperimentConfig(QStringLiteral("builtin:pendulum-square-zvd"));
+    engine::ExperimentConfig e = engine::loadExperimentConfig(QString::fromLatin1(experiment));
     e.durationS = durationS;
     e.shaper.enabled = shaperOn;
     engine::EngineOptions options;

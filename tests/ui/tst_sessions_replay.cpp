@@ -3,7 +3,8 @@
 // stops at the end, the zero-phase filter removes the noise without delaying the signal and is drawn over
 // the raw trace, and the comparison's metrics match the closed forms of the simulated mode. On a recorded
 // pendulum run: the payload is plotted, every axis has its unit, the export writes valid CSV and MAT files,
-// the summary says what ran, and Compare measures the payload and names the sessions.
+// the summary says what ran, and Compare measures the payload and names the sessions; a sweep (an excitation)
+// has no step rows in Compare, only its acceleration (POSICAST_SCREENSHOT_DIR=FOLDER saves that window).
 #include "core/storage/session_reader.hpp"
 #include "tests/storage/library_tools.hpp"
 #include "tests/storage/mat_reader.hpp"
@@ -16,6 +17,7 @@
 #include "ui/sessions/session_browser.hpp"
 
 #include <QApplication>
+#include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QLabel>
@@ -36,7 +38,7 @@ class TestSessionsReplay : public QObject {
     Q_OBJECT
     QTemporaryDir m_dir;
     QString m_db;
-    std::int64_t m_unshaped = 0, m_shaped = 0, m_pendulumOff = 0, m_pendulumZvd = 0;
+    std::int64_t m_unshaped = 0, m_shaped = 0, m_pendulumOff = 0, m_pendulumZvd = 0, m_pendulumSweep = 0;
 
 private slots:
     void initTestCase()
@@ -46,6 +48,7 @@ private slots:
         m_shaped = fx::recordStep(m_db.toStdString(), "ZV step", true);
         m_pendulumOff = fx::recordPendulum(m_db.toStdString(), 6.0, false);
         m_pendulumZvd = fx::recordPendulum(m_db.toStdString(), 6.0, true);
+        m_pendulumSweep = fx::recordPendulum(m_db.toStdString(), 6.0, false, "builtin:pendulum-sweep");
     }
 
     void chartsShowTheWindowEndingAtThePlayhead()
@@ -153,6 +156,43 @@ private slots:
         QCOMPARE(table->verticalHeaderItem(1)->text(), QStringLiteral("Settling time (3 % band) [s]"));
         QCOMPARE(table->item(1, 0)->text(), QStringLiteral("not settled")); // 4 / (zeta wn) = 6.4 s > the record
         QVERIFY(table->item(4, 2)->text().toDouble() < 0.5); // RMS ratio B / A
+    }
+
+    void comparisonOfASweepSaysItHasNoSteps()
+    {
+        CompareWindow w(m_db, m_pendulumSweep, m_pendulumOff);
+        QVERIFY2(w.isValid(), qPrintable(w.errorText()));
+        QVERIFY(w.metricsA().steps.empty());
+        QCOMPARE(w.metricsA().stepsNotMeasured, std::string("sweep"));
+        QVERIFY(w.metricsB().firstStep());   // the square wave's steps are measured as before
+        QTableWidget* table = w.metricsTable();
+        for (int row = 0; row < 3; ++row) {
+            QCOMPARE(table->item(row, 0)->text(), QStringLiteral("no steps: sine sweep (excitation)"));
+            QCOMPARE(table->item(row, 2)->text(), QStringLiteral("–"));
+        }
+        QCOMPARE(table->item(0, 1)->text(), QString::number(100.0 * w.metricsB().firstStep()->overshoot, 'f', 1));
+        // The RMS acceleration of the sweep is kept: the recorded acc, summed here.
+        const storage::SessionReader sweep(m_db.toStdString(), m_pendulumSweep);
+        const std::vector<double> acc =
+            sweep.samples(sweep.signalIndex(engine::channel::kAcceleration), sweep.firstTick(), sweep.endTick()).values;
+        double squares = 0.0;
+        for (double a : acc)
+            squares += a * a;
+        QCOMPARE(table->item(4, 0)->text(), QString::number(std::sqrt(squares / static_cast<double>(acc.size())), 'f', 4));
+        QVERIFY2(w.stepsNote().contains(QStringLiteral("has no steps: its reference is a sine sweep, an excitation"))
+                     && w.stepsNote().contains(QStringLiteral("Open in Calibrate")) && w.stepsNote().contains(w.legendA()),
+                 qPrintable(w.stepsNote()));
+        QVERIFY(!w.stepsNote().contains(w.legendB()));
+
+        CompareWindow stepwise(m_db, m_pendulumOff, m_pendulumZvd);
+        QVERIFY(stepwise.stepsNote().isEmpty());
+
+        // POSICAST_SCREENSHOT_DIR=FOLDER: the window as drawn, to look at.
+        if (const QString folder = qEnvironmentVariable("POSICAST_SCREENSHOT_DIR"); !folder.isEmpty()) {
+            w.show();
+            QTest::qWait(300);
+            QVERIFY(w.grab().save(QDir(folder).filePath(QStringLiteral("compare-sweep.png"))));
+        }
     }
 
     void aClickOnTheSliderJumpsThere()
@@ -391,6 +431,8 @@ private slots:
         show(replay, "replay_filtered");
         CompareWindow compare(m_db, m_unshaped, m_shaped);
         show(compare, "compare");
+        CompareWindow compareSweep(m_db, m_pendulumSweep, m_pendulumOff);
+        show(compareSweep, "compare_sweep");
         SessionBrowser browser(m_db);
         browser.selectSessions({m_shaped});
         show(browser, "browser");

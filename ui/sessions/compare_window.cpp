@@ -7,6 +7,7 @@
 #include "ui/plots/time_plot.hpp"
 #include "ui/sessions/filter_controls.hpp"
 #include "ui/sessions/session_summary.hpp"
+#include "ui/workbench/workbench.hpp"
 
 #include <QComboBox>
 #include <QHBoxLayout>
@@ -54,6 +55,14 @@ std::int64_t alignmentTick(const storage::SessionReader& r)
 QString number(double v, int decimals)
 {
     return std::isnan(v) ? QStringLiteral("–") : QLocale().toString(v, 'f', decimals);
+}
+
+// The reference kind a session's steps were not measured for, as the interface names it ("sine sweep").
+QString referenceText(const std::string& kindName)
+{
+    const QString name = QString::fromStdString(kindName);
+    const auto kind = engine::parseReferenceKind(name);
+    return kind ? referenceProgramText(*kind) : name;
 }
 } // namespace
 
@@ -130,6 +139,11 @@ CompareWindow::CompareWindow(const QString& databasePath, qint64 sessionA, qint6
     m_table->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
     m_table->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
     layout->addWidget(m_table);
+    m_stepsNote = new QLabel;
+    m_stepsNote->setObjectName(QStringLiteral("stepsNotMeasured"));
+    m_stepsNote->setWordWrap(true);
+    m_stepsNote->hide();
+    layout->addWidget(m_stepsNote);
     m_status = new QLabel;
     m_status->setWordWrap(true);
     layout->addWidget(m_status);
@@ -254,8 +268,10 @@ void CompareWindow::refresh()
         return index < 0 ? QString() : QString::fromStdString(m_a->signalList()[static_cast<std::size_t>(index)].unit);
     };
     const QString acc = unitOf(ch::kAcceleration);
-    m_tableTitle->setText(tr("The first step of each, measured on %1; settling within ±%2 % of the step")
-                              .arg(m_channel->currentText(), QLocale().toString(100.0 * window.options.settlingBand)));
+    const bool neitherHasSteps = !m_metricsA.stepsNotMeasured.empty() && !m_metricsB.stepsNotMeasured.empty();
+    m_tableTitle->setText(neitherHasSteps ? tr("Measured on %1; neither reference has steps").arg(m_channel->currentText())
+                                          : tr("The first step of each, measured on %1; settling within ±%2 % of the step")
+                                                .arg(m_channel->currentText(), QLocale().toString(100.0 * window.options.settlingBand)));
     m_table->setVerticalHeaderLabels({tr("Overshoot [%]"),
                                       tr("Settling time (%1 % band) [s]").arg(QLocale().toString(100.0 * window.options.settlingBand)),
                                       tr("Residual RMS after %1 s [%2]").arg(QLocale().toString(window.options.residualWindow)).arg(unitOf(measured)),
@@ -275,14 +291,37 @@ void CompareWindow::refresh()
         {m_metricsA.rmsAcceleration, m_metricsB.rmsAcceleration,
          control::rmsRatio(m_metricsA.rmsAcceleration, m_metricsB.rmsAcceleration)}};
     const int decimals[5] = {1, 3, 5, 4, 4};
+    constexpr int kStepRows = 3;   // the first step's; the acceleration rows after them are the record's
+    // An excitation's reference has no steps: its step cells say so instead of a number.
+    const control::ResponseMetrics* const metricsOf[2] = {&m_metricsA, &m_metricsB};
+    const auto noSteps = [&](int c) { return c < 2 && !metricsOf[c]->stepsNotMeasured.empty(); };
     for (int r = 0; r < 5; ++r)
         for (int c = 0; c < 3; ++c) {
             // A settling time of NaN means the output was still outside the band when the record ended.
             const bool unsettled = r == 1 && c < 2 && std::isnan(rows[r][c]);
-            auto* item = new QTableWidgetItem(unsettled ? tr("not settled") : number(rows[r][c], c == 2 ? 3 : decimals[r]));
+            QString text = unsettled ? tr("not settled") : number(rows[r][c], c == 2 ? 3 : decimals[r]);
+            if (r < kStepRows && noSteps(c))
+                text = tr("no steps: %1 (excitation)").arg(referenceText(metricsOf[c]->stepsNotMeasured));
+            else if (r < kStepRows && c == 2 && (noSteps(0) || noSteps(1)))
+                text = number(std::nan(""), 0);
+            auto* item = new QTableWidgetItem(text);
             item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
             m_table->setItem(r, c, item);
         }
+    QStringList notes;
+    for (int c = 0; c < 2; ++c)
+        if (noSteps(c))
+            notes << tr("%1 has no steps: its reference is a %2, an excitation, and overshoot, settling and residual RMS "
+                        "do not apply to it. What applies is its identification: Open in Calibrate in the session "
+                        "browser, or Tools ▸ Calibrate…")
+                         .arg(c == 0 ? m_legendA : m_legendB, referenceText(metricsOf[c]->stepsNotMeasured));
+    m_stepsNote->setText(notes.join(QLatin1Char('\n')));
+    m_stepsNote->setVisible(!notes.isEmpty());
+}
+
+QString CompareWindow::stepsNote() const
+{
+    return m_stepsNote && !m_stepsNote->isHidden() ? m_stepsNote->text() : QString();
 }
 
 } // namespace posicast::ui

@@ -3,7 +3,9 @@
 // (the payload by default on the pendulum) and the acceleration of both, each aligned at its first step
 // of the reference (or its start), legends carrying each session's name, id and start time, and a table
 // of their response metrics on that channel (storage::sessionMetrics) with the ratio B/A and the settling
-// band stated. Acceleration can be zero-phase filtered before it is drawn and measured.
+// band stated. A session whose reference is not stepwise (an excitation: ResponseMetrics::stepsNotMeasured)
+// has no step rows: its cells and a note say so and point to its identification (Open in Calibrate). Acceleration
+// can be zero-phase filtered before it is drawn and measured.
 //
 // Usage: CompareWindow::open(databasePath, idA, idB); own read-only connections.
 
@@ -36,6 +38,8 @@ public:
     bool isValid() const { return m_a && m_b; }
     QString errorText() const { return m_error; }
     QTableWidget* metricsTable() const { return m_table; }
+    // Why a session has no step rows (empty when both were measured).
+    QString stepsNote() const;
     FilterControls* filterControls() const { return m_filter; }
     const control::ResponseMetrics& metricsA() const { return m_metricsA; }
     const control::ResponseMetrics& metricsB() const { return m_metricsB; }
@@ -64,6 +68,7 @@ private:
     QComboBox* m_channel = nullptr;
     QTableWidget* m_table = nullptr;
     QLabel* m_tableTitle = nullptr;
+    QLabel* m_stepsNote = nullptr;
     FilterControls* m_filter = nullptr;
     QLabel* m_status = nullptr;
 };
