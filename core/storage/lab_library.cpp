@@ -681,7 +681,7 @@ PublishOutcome LabLibrary::publish(const SessionReader& local, const std::string
             {id, control::numberText(e.tick), e.kind, e.payloadJson});
 
     // The metrics the browser lists and sorts by: the first step's, in control's metrics API (NaN where a
-    // metric does not apply).
+    // metric does not apply: an excitation has no steps, sessionMetrics decides), and the acceleration's.
     control::ResponseMetrics metrics;
     try {
         metrics = sessionMetrics(local);

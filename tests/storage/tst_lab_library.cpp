@@ -15,7 +15,9 @@
 
 #include <libpq-fe.h>
 
+#include <cmath>
 #include <cstring>
+#include <map>
 #include <thread>
 
 using namespace posicast;
@@ -34,15 +36,17 @@ struct Recording {
     bool interrupted = false;
 };
 
-// Records a session of fixture frames (values known per tick) with two events; returns its id.
-std::int64_t record(const QString& library, const Recording& r)
+// Records a session of fixture frames (values known per tick) with two events; returns its id. program: the
+// reference program's kind its description records (none if empty).
+std::int64_t record(const QString& library, const Recording& r, const std::string& program = {})
 {
     engine::SpscQueue<engine::Frame> queue(8192);
     SessionInfo info;
     info.name = r.name.toStdString();
     info.rig = r.rig;
     info.rigParamsJson = R"({"source":"builtin:arm"})";
-    info.experimentJson = R"({"shaper":")" + r.shaper + R"(","seed":7})";
+    info.experimentJson = R"({"shaper":")" + r.shaper + R"(","seed":7)"
+                          + (program.empty() ? std::string() : R"(,"program":{"kind":")" + program + R"("})") + "}";
     info.appVersion = "test";
     info.tags = r.tags;
     info.notes = "notes of " + info.name;
@@ -478,6 +482,25 @@ private slots:
         const auto left = unpublishedSessions(m_benchA.toStdString(), lab);
         QCOMPARE(left, std::vector<std::int64_t>{recording});
         expectSameSession(m_benchA, done, m_cache, lab.fetch(published.at(0).at(1).toLongLong(), m_cache));
+    }
+
+    // The fixture's r moves every tick: as a sweep it has no steps, so the step metrics stored are null and
+    // the acceleration's are kept (the RMS of its acc, sin(0.005 t) + 2, summed here).
+    void anExcitationIsPublishedWithoutStepMetrics()
+    {
+        const std::int64_t id = record(m_benchA, {QStringLiteral("arm sweep"), "flexible-arm", "off", {}, 2000, 0, 0, false}, "sweep");
+        LabLibrary lab(m_cluster.url(QStringLiteral("bench_a")));
+        const auto results = publishSessions(m_benchA.toStdString(), lab, {id}, {"alice"});
+        QCOMPARE(results.size(), std::size_t(1));
+        const LabSession s = lab.get(results[0].outcome.serverId);
+        double squares = 0.0;
+        for (std::uint64_t t = 0; t < 2000; ++t)
+            squares += std::pow(std::sin(0.005 * static_cast<double>(t)) + 2.0, 2);
+        std::map<std::string, double> metrics(s.metrics.begin(), s.metrics.end());
+        QCOMPARE(metrics.size(), std::size_t(5));
+        for (const char* step : {"overshoot_percent", "settling_time_s", "residual_rms"})
+            QVERIFY2(std::isnan(metrics.at(step)), step);
+        QVERIFY(std::abs(metrics.at("rms_acceleration") - std::sqrt(squares / 2000.0)) < 1e-9);
     }
 
     void cleanupTestCase()
