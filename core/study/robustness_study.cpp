@@ -104,6 +104,12 @@ void StudyOptions::validate(const engine::RigConfig& rig) const
                                     + control::numberText(control::kTolerableVibration.max) + "]");
     if (threads > 1024)
         throw std::invalid_argument(control::message("threads = ", threads, ": must be in [0, 1024]"));
+    // The nonlinear runs are measured per step (settling, residual vibration): an excitation has none.
+    const std::string why = experiment ? engine::stepsNotMeasured(experiment->reference.kind) : std::string();
+    if (!why.empty())
+        throw std::invalid_argument(control::message(experiment->source.toStdString(), ": the reference is an excitation (",
+                                                     why, "), which has no steps to measure settling and residual "
+                                                     "vibration on; give a stepwise experiment"));
 }
 
 Distribution distributionOf(const std::vector<double>& values)

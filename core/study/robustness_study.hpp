@@ -39,7 +39,8 @@ struct StudyOptions {
     std::optional<engine::ExperimentConfig> experiment; // a nonlinear run per sample and shaper
     unsigned threads = 0;                // 0: every core (std::thread::hardware_concurrency)
 
-    void validate(const engine::RigConfig& rig) const; // std::invalid_argument naming the value and range
+    // std::invalid_argument naming the value and range, or an experiment whose reference is not stepwise.
+    void validate(const engine::RigConfig& rig) const;
 };
 
 // Median, 95th percentile (nearest rank on the sorted values), worst (largest) and the sample it came from;

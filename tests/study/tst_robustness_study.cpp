@@ -202,6 +202,9 @@ private slots:
         engine::RigConfig certain = rig;
         certain.uncertain.clear();
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, study::runStudy(certain, linearOptions(10, 1, 1)));
+        o = linearOptions(10, 1, 1);
+        o.experiment = engine::loadExperimentConfig(QStringLiteral("builtin:pendulum-sweep"));   // no steps to measure
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, study::runStudy(rig, o));
     }
 };
 
