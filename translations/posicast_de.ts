@@ -1525,6 +1525,22 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <source>Upper end of the band [Hz] (default: a recorded calibration&apos;s own, else 50).</source>
         <translation>Obere Grenze des Bandes [Hz] (Vorgabe: das einer aufgezeichneten Kalibrierung, sonst 50).</translation>
     </message>
+    <message>
+        <source>record the run (--record), then posicast-cli identify --session ID</source>
+        <translation>den Lauf aufzeichnen (--record), dann posicast-cli identify --session ID</translation>
+    </message>
+    <message>
+        <source>No steps: the reference is an excitation (%1), and overshoot, settling and residual RMS do not apply to it. What applies is its identification: %2</source>
+        <translation>Keine Sprünge: der Sollwert ist eine Anregung (%1), und Überschwingen, Einschwingen und Rest-Effektivwert gelten für sie nicht. Was gilt, ist ihre Identifikation: %2</translation>
+    </message>
+    <message>
+        <source>session %1&apos;s reference is an excitation (%2): a what-if compares the responses to its steps, and an excitation has none. Its identification ranks what each shaper leaves of the measured modes: posicast-cli identify --session %1%3</source>
+        <translation>Der Sollwert von Sitzung %1 ist eine Anregung (%2): ein Was-wäre-wenn vergleicht die Antworten auf ihre Sprünge, und eine Anregung hat keine. Ihre Identifikation ordnet, was jeder Former von den gemessenen Moden übrig lässt: posicast-cli identify --session %1%3</translation>
+    </message>
+    <message>
+        <source>  RMS acceleration over the session: %1 %2</source>
+        <translation>  RMS-Beschleunigung über die Sitzung: %1 %2</translation>
+    </message>
 </context>
 <context>
     <name>posicast::cli::RealTimeOptions</name>
@@ -2703,6 +2719,18 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>The first step of each, measured on %1; settling within ±%2 % of the step</source>
         <translation>Der erste Sprung jeder Sitzung, gemessen an %1; eingeschwungen innerhalb ±%2 % des Sprungs</translation>
+    </message>
+    <message>
+        <source>Measured on %1; neither reference has steps</source>
+        <translation>Gemessen an %1; keiner der Sollwerte hat Sprünge</translation>
+    </message>
+    <message>
+        <source>no steps: %1 (excitation)</source>
+        <translation>keine Sprünge: %1 (Anregung)</translation>
+    </message>
+    <message>
+        <source>%1 has no steps: its reference is a %2, an excitation, and overshoot, settling and residual RMS do not apply to it. What applies is its identification: Open in Calibrate in the session browser, or Tools ▸ Calibrate…</source>
+        <translation>%1 hat keine Sprünge: ihr Sollwert ist eine Anregung (%2), und Überschwingen, Einschwingen und Rest-Effektivwert gelten für sie nicht. Was gilt, ist ihre Identifikation: „In Kalibrieren öffnen“ im Fenster Sitzungen, oder Werkzeuge ▸ Kalibrieren …</translation>
     </message>
 </context>
 <context>
