@@ -138,12 +138,21 @@ void Engine::run() noexcept
     const Clock::time_point begin = Clock::now();
     Clock::time_point previousStart = begin;
     pacer.start();
-    // Blocking hand-over, only when nothing waits on the clock (AsFastAsPossible).
+    // In real time a full queue drops the frame (counted): the deadline comes first. When nothing waits on
+    // the clock (AsFastAsPossible) the worker waits for room instead, and only a stop request while it
+    // waits drops (and counts) the frame.
     const auto deliver = [&](SpscQueue<Frame>& q) {
-        if (q.push(frame) || realTime)
+        if (realTime) {
+            q.push(frame);
             return;
-        while (!m_stopRequested.load(std::memory_order_relaxed) && !q.push(frame))
+        }
+        while (!q.tryPush(frame)) {
+            if (m_stopRequested.load(std::memory_order_relaxed)) {
+                q.push(frame);
+                return;
+            }
             std::this_thread::yield();
+        }
     };
     const auto publish = [&] {
         m_ticks.store(steps, std::memory_order_relaxed);

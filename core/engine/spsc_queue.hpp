@@ -31,12 +31,19 @@ public:
     // Producer side. Returns false (and counts a drop) if the queue is full.
     bool push(const T& item) noexcept
     {
+        if (tryPush(item))
+            return true;
+        m_dropped.fetch_add(1, std::memory_order_relaxed);
+        return false;
+    }
+    // Producer side, for a producer that may wait for room and try again: false if the queue is full,
+    // nothing counted (the item is not dropped yet).
+    bool tryPush(const T& item) noexcept
+    {
         const std::size_t head = m_head.load(std::memory_order_relaxed);
         const std::size_t next = increment(head);
-        if (next == m_tail.load(std::memory_order_acquire)) {
-            m_dropped.fetch_add(1, std::memory_order_relaxed);
+        if (next == m_tail.load(std::memory_order_acquire))
             return false;
-        }
         m_slots[head] = item;
         m_head.store(next, std::memory_order_release);
         return true;

@@ -185,6 +185,8 @@ private slots:
                 QVERIFY(engine.post(Command::of(Command::Kind::SetReference, 0.123)));
         }
         engine.waitUntilFinished();
+        // Not paced, the worker waited for room in the 4-frame queue: every frame came, none counts as dropped.
+        QCOMPARE(engine.statistics().uiDropped, std::uint64_t(0));
         std::size_t first = frames.size();
         for (std::size_t i = 0; i < frames.size(); ++i)
             if (frames[i].values[kChanReference] == 0.123) {

@@ -29,6 +29,11 @@ private slots:
             QCOMPARE(v, expected);
         }
         QVERIFY(!q.pop(v));
+        // A producer that may wait tries without dropping: nothing more is counted.
+        SpscQueue<int> w(1);
+        QVERIFY(w.tryPush(1));
+        QVERIFY(!w.tryPush(2));
+        QCOMPARE(w.dropped(), std::uint64_t{0});
     }
     void twoThreadsSeeEveryItemInOrder()
     {
