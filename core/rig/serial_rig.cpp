@@ -234,6 +234,7 @@ private:
             if (!m_running) {
                 m_sequence.restart();       // the rig restarts its ticks at 0 when it enters RUNNING (§6.1)
                 m_running = true;
+                m_telemetryThisRun = false;
                 m_lastTelemetry = Clock::now();   // telemetry is due from now on (§6.3)
             }
             protocol::Command command;
@@ -330,7 +331,10 @@ private:
             const bool solicited = m_helloOutstanding > 0;
             if (solicited)
                 --m_helloOutstanding;
-            if (m_running && !solicited) {
+            // The rig sends in order: a HELLO before the run's first TELEMETRY was sent before the run's
+            // commands reached it, the answer to a request of ours that an earlier HELLO was taken for (its
+            // boot HELLO, delivered late by a loaded tty layer after the port was cleared).
+            if (m_running && !solicited && m_telemetryThisRun) {
                 // The rig restarted (or another host asked it to) during the run: it is IDLE now (§6.4).
                 {
                     std::lock_guard lock(m_s.textMutex);
@@ -373,6 +377,7 @@ private:
             return;
         }
         m_lastRx = m_lastTelemetry = Clock::now();
+        m_telemetryThisRun = m_telemetryThisRun || m_running;
         const auto verdict = m_sequence.accept(t.tick);
         m_s.missing.store(m_sequence.missing(), std::memory_order_relaxed);
         m_s.outOfOrder.store(m_sequence.outOfOrder(), std::memory_order_relaxed);
@@ -459,6 +464,7 @@ private:
     Clock::time_point m_lastTimer = Clock::now();
     std::uint64_t m_fresh = 0;
     bool m_running = false;                 // commands have gone out since the last STOP: telemetry is due
+    bool m_telemetryThisRun = false;        // a TELEMETRY has come since m_running was set
     bool m_stopSent = false;
     bool m_sessionRequested = false;        // a HELLO request of reset() awaits its HELLO
     int m_helloOutstanding = 0;             // HELLO requests sent and not yet answered

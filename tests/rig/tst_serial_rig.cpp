@@ -5,7 +5,9 @@
 // and dropped frames (the run completes, the counts are reported), a rig killed mid-run (a fault within
 // the timeout, every frame up to it recorded), a rig that pauses and comes back (reconnect), a rig that
 // answers with heartbeats but no telemetry (a fault within the timeout), two runs in a row (the same
-// frames: rigd starts each host session afresh), and STOP acknowledged however a run ends.
+// frames: rigd starts each host session afresh), STOP acknowledged however a run ends, and a scripted rig
+// whose HELLOs arrive one request late (the answer to reset()'s request after the run's first COMMAND)
+// running without a false "restarted" fault.
 #include "core/rig/flexible_arm.hpp"
 #include "core/rig/serial_rig.hpp"
 
@@ -16,14 +18,79 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include "core/rig/protocol/decoder.hpp"
+#include "core/rig/protocol/messages.hpp"
 #include "tests/common/processes.hpp"
+#include "tests/common/silent_pty.hpp"
 
+#include <poll.h>
+
+#include <atomic>
 #include <cmath>
+#include <thread>
 
 namespace {
 
 using posicast::test::startRigd;
 using posicast::test::rigdSays;
+
+// A stepped rig on the master side of a pseudo-terminal whose HELLOs reach the host one request late, as a
+// loaded tty layer can deliver them: its boot HELLO answers the host's connect request, its answer to that
+// request reset()'s request, and its answer to reset()'s request goes out after the run's first COMMAND
+// (before that COMMAND's TELEMETRY: a rig sends in order). Each COMMAND is answered with one TELEMETRY.
+void runLateHelloRig(int master, const std::atomic<bool>& done, std::atomic<int>& telemetrySent)
+{
+    using namespace posicast::rig::protocol;
+    Hello hello;
+    hello.flags = kStepped;
+    hello.rateMilliHz = 1000000;
+    hello.heartbeatMs = 100;
+    hello.timeoutMs = 3000;
+    hello.name = "late hello rig";
+    hello.telemetry = {{"x", "m", kRolePosition | kRoleOutput}, {"acc", "g", kRoleAcceleration}};
+    hello.commands = {{"force", "N", 0.0f, -10.0f, 10.0f}};
+    Encoder encoder;
+    Decoder decoder;
+    const auto send = [&](std::span<const std::uint8_t> bytes) { (void)::write(master, bytes.data(), bytes.size()); };
+    int requests = 0;
+    bool answerAfterFirstCommand = false;
+    std::uint32_t tick = 0;
+    while (!done.load()) {
+        pollfd p{master, POLLIN, 0};
+        if (::poll(&p, 1, 20) <= 0)
+            continue;
+        std::uint8_t buffer[512];
+        const ssize_t n = ::read(master, buffer, sizeof buffer);
+        if (n <= 0)
+            continue;
+        decoder.feed(std::span<const std::uint8_t>(buffer, static_cast<std::size_t>(n)), [&](const FrameView& f) {
+            switch (static_cast<MessageType>(f.type)) {
+            case MessageType::Hello:   // request 1 gets the boot HELLO, request 2 the answer to request 1
+                send(encoder.hello(hello));
+                answerAfterFirstCommand = answerAfterFirstCommand || ++requests == 2;   // request 2's, held back
+                return;
+            case MessageType::Command: {
+                if (answerAfterFirstCommand) {
+                    send(encoder.hello(hello));
+                    answerAfterFirstCommand = false;
+                }
+                Telemetry t;
+                t.tick = tick++;
+                t.commandSeq = f.seq;
+                t.count = 2;
+                send(encoder.telemetry(t));
+                telemetrySent.fetch_add(1);
+                return;
+            }
+            case MessageType::Stop:
+                send(encoder.stop());
+                return;
+            default:
+                return;
+            }
+        });
+    }
+}
 
 struct Csv {
     QStringList header;
@@ -361,6 +428,35 @@ private slots:
                 csv[0].rows[k][std::size_t(acc)] != csv[1].rows[k][std::size_t(acc)])
                 ++differing;
         QVERIFY2(differing <= late, qPrintable(QStringLiteral("%1 rows differ, %2 late ticks").arg(differing).arg(late)));
+    }
+
+    void aHelloAnsweringAnEarlierRequestIsNoRestart()
+    {
+        posicast::test::SilentPty pty;
+        QVERIFY(pty.open());
+        std::atomic<bool> done{false};
+        std::atomic<int> telemetrySent{0};
+        std::thread rig(runLateHelloRig, pty.master, std::cref(done), std::ref(telemetrySent));
+        bool healthy = false;
+        std::string fault;
+        try {
+            posicast::rig::SerialRigOptions o;
+            o.portName = pty.slave;
+            posicast::rig::SerialRig serial(o);
+            serial.reset(1);
+            posicast::rig::Measurement m;
+            healthy = true;
+            for (int k = 0; k < 200 && healthy; ++k)
+                healthy = serial.exchange(0.0, m);
+            fault = serial.faultMessage();
+            serial.trip("test over");
+        } catch (const std::exception& e) {
+            fault = e.what();
+        }
+        done = true;
+        rig.join();
+        QVERIFY2(healthy, fault.c_str());
+        QVERIFY(telemetrySent.load() >= 200);   // the run went on: every command answered
     }
 
     // However a run ends, the rig gets STOP, acknowledges it and applies its safe value (rigd says so).
