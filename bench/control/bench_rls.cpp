@@ -4,6 +4,7 @@
 // temporaries each step). Same process, same data (a recorded square-wave run of a 2 Hz plant); both
 // must agree on the estimate before anything is timed. Prints ns per tick and the ratio.
 #include "core/control/estimator.hpp"
+#include "bench/cpu_time_reporter.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -139,36 +140,6 @@ void naiveDynamicBaseline(benchmark::State& state)
 }
 BENCHMARK(naiveDynamicBaseline);
 
-// Console output plus the ratio of the two mean CPU times at the end (CPU, not wall, time: the build
-// machine's cores are shared).
-class RatioReporter : public benchmark::ConsoleReporter {
-public:
-    void ReportRuns(const std::vector<Run>& runs) override
-    {
-        for (const Run& r : runs)
-            if (r.run_type == Run::RT_Iteration || r.aggregate_name == "mean")
-                m_times[r.run_name.function_name].push_back(r.GetAdjustedCPUTime());
-        ConsoleReporter::ReportRuns(runs);
-    }
-    void printRatio() const
-    {
-        auto mean = [this](const char* name) {
-            const auto it = m_times.find(name);
-            if (it == m_times.end() || it->second.empty())
-                return std::nan("");
-            double s = 0.0;
-            for (double t : it->second)
-                s += t;
-            return s / static_cast<double>(it->second.size());
-        };
-        const double fixed = mean("estimatorStepFixedSize"), naive = mean("naiveDynamicBaseline");
-        std::printf("estimator tick: %.1f ns CPU, naive dynamic-size baseline: %.1f ns CPU, ratio baseline/fixed = %.1f\n",
-                    fixed, naive, naive / fixed);
-    }
-
-private:
-    std::map<std::string, std::vector<double>> m_times;
-};
 } // namespace
 
 int main(int argc, char** argv)
@@ -177,9 +148,11 @@ int main(int argc, char** argv)
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv))
         return 1;
-    RatioReporter reporter;
+    posicast::bench::CpuTimeReporter reporter;
     benchmark::RunSpecifiedBenchmarks(&reporter);
-    reporter.printRatio();
+    const double fixed = reporter.cpuTime("estimatorStepFixedSize"), naive = reporter.cpuTime("naiveDynamicBaseline");
+    std::printf("estimator tick: %.1f ns CPU, naive dynamic-size baseline: %.1f ns CPU, ratio baseline/fixed = %.1f\n",
+                fixed, naive, naive / fixed);
     benchmark::Shutdown();
     return 0;
 }

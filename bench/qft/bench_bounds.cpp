@@ -4,6 +4,7 @@
 // a redraw that recomputes the bounds too. Prints both ratios (of CPU time) after the table.
 #include "core/qft/analysis.hpp"
 #include "core/qft/frequency_grid.hpp"
+#include "bench/cpu_time_reporter.hpp"
 #include "tests/common/qft_pendulum.hpp"
 
 #include <benchmark/benchmark.h>
@@ -124,37 +125,16 @@ void redrawWithBoundsBaseline(benchmark::State& state)
 }
 BENCHMARK(redrawWithBoundsBaseline)->Unit(benchmark::kMillisecond);
 
-class RatioReporter : public benchmark::ConsoleReporter {
-public:
-    void ReportRuns(const std::vector<Run>& runs) override
-    {
-        // CPU time (the machine is shared): the mean when repeated, else the single run
-        for (const Run& r : runs)
-            if (r.run_type == Run::RT_Iteration || r.aggregate_name == "mean")
-                m_ms[r.run_name.str()] = r.GetAdjustedCPUTime();
-        ConsoleReporter::ReportRuns(runs);
-    }
-    void ratio(const char* fast, const char* slow) const
-    {
-        const auto f = m_ms.find(fast), s = m_ms.find(slow);
-        if (f != m_ms.end() && s != m_ms.end())
-            std::printf("%s / %s = %.1f (CPU time)\n", slow, fast, s->second / f->second);
-    }
-
-private:
-    std::map<std::string, double> m_ms;
-};
-
 } // namespace
 
 int main(int argc, char** argv)
 {
     benchmark::Initialize(&argc, argv);
-    RatioReporter reporter;
+    posicast::bench::CpuTimeReporter reporter;
     benchmark::RunSpecifiedBenchmarks(&reporter);
-    reporter.ratio("boundsQuadratic", "boundsBisectionBaseline/iterations:3");
-    reporter.ratio("boundsQuadratic", "boundsQuadratic100Plants");
-    reporter.ratio("redrawL0", "redrawWithBoundsBaseline");
+    reporter.printRatio("boundsQuadratic", "boundsBisectionBaseline");
+    reporter.printRatio("boundsQuadratic", "boundsQuadratic100Plants");
+    reporter.printRatio("redrawL0", "redrawWithBoundsBaseline");
     benchmark::Shutdown();
     return 0;
 }

@@ -7,12 +7,14 @@
 #include "core/qft/evaluation.hpp"
 #include "ui/qft/design_document.hpp"
 #include "ui/qft/qft_designer_window.hpp"
+#include "bench/cpu_time_reporter.hpp"
 
 #include <benchmark/benchmark.h>
 
 #include <QApplication>
 #include <QTabWidget>
 
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <string>
@@ -64,19 +66,6 @@ BENCHMARK(editStepsTab)->Unit(benchmark::kMillisecond);
 BENCHMARK(repaintBaseline)->Unit(benchmark::kMillisecond);
 BENCHMARK(evaluateOnly)->Unit(benchmark::kMillisecond);
 
-// Keeps each benchmark's CPU time per iteration for the ratios printed at the end.
-class RatioReporter : public benchmark::ConsoleReporter {
-public:
-    void ReportRuns(const std::vector<Run>& runs) override
-    {
-        ConsoleReporter::ReportRuns(runs);
-        for (const Run& run : runs)
-            if (run.run_type == Run::RT_Iteration || run.aggregate_name == "mean")
-                cpuMs[run.run_name.function_name] = run.GetAdjustedCPUTime();
-    }
-    std::map<std::string, double> cpuMs;
-};
-
 } // namespace
 
 int main(int argc, char** argv)
@@ -84,12 +73,12 @@ int main(int argc, char** argv)
     qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication app(argc, argv);
     benchmark::Initialize(&argc, argv);
-    RatioReporter reporter;
+    posicast::bench::CpuTimeReporter reporter;
     benchmark::RunSpecifiedBenchmarks(&reporter);
-    const auto& t = reporter.cpuMs;
-    if (t.count("repaintBaseline") && t.count("editMarginsTab") && t.count("editStepsTab"))
+    const double paint = reporter.cpuTime("repaintBaseline");
+    if (std::isfinite(reporter.cpuTime("editMarginsTab") / paint) && std::isfinite(reporter.cpuTime("editStepsTab") / paint))
         std::printf("edit + paint against a paint without an edit (CPU): Margins tab %.2fx, Steps tab %.2fx\n",
-                    t.at("editMarginsTab") / t.at("repaintBaseline"), t.at("editStepsTab") / t.at("repaintBaseline"));
+                    reporter.cpuTime("editMarginsTab") / paint, reporter.cpuTime("editStepsTab") / paint);
     benchmark::Shutdown();
     return 0;
 }
