@@ -275,10 +275,10 @@ const char* referenceKindName(ReferenceProgram::Kind kind)
 
 std::optional<ReferenceProgram::Kind> parseReferenceKind(const QString& name)
 {
-    const QByteArray utf8 = name.toUtf8();
-    if (const auto kind = control::enumFromName(kReferenceKindNames, utf8.toStdString()))
+    const std::string text = name.toStdString();
+    if (const auto kind = control::enumFromName(kReferenceKindNames, text))
         return kind;
-    return control::enumFromName(kOlderReferenceKindNames, utf8.toStdString());
+    return control::enumFromName(kOlderReferenceKindNames, text);
 }
 
 const char* modeSourceName(ModeSource source)

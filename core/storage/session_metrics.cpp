@@ -53,23 +53,19 @@ std::string stepsNotMeasured(const SessionReader& session, const MetricsWindow& 
     // The program at the window's start, then every change inside it.
     std::optional<engine::ReferenceProgram::Kind> kind =
         kindOf(objectOf(session.summary().experimentJson).value(QLatin1String("program")).toObject().value(QLatin1String("kind")));
-    std::vector<engine::ReferenceProgram::Kind> inForce;
+    const auto reason = [&] { return kind ? engine::stepsNotMeasured(*kind) : std::string(); };
     for (const Event& e : session.events(std::numeric_limits<std::int64_t>::min(), ticks.to)) {
         if (e.kind != event_kind::kReferenceProgram)
             continue;
         const auto changed = kindOf(objectOf(e.payloadJson).value(QLatin1String("program")));
         if (!changed)
             continue;
-        if (e.tick > ticks.from && kind)
-            inForce.push_back(*kind);   // in force from before the window up to this change inside it
+        if (e.tick > ticks.from)   // the program in force from before the window up to this change inside it
+            if (std::string why = reason(); !why.empty())
+                return why;
         kind = changed;
     }
-    if (kind)
-        inForce.push_back(*kind);
-    for (const engine::ReferenceProgram::Kind k : inForce)
-        if (std::string why = engine::stepsNotMeasured(k); !why.empty())
-            return why;
-    return {};
+    return reason();
 }
 
 control::ResponseMetrics sessionMetrics(const SessionReader& session, const MetricsWindow& window)
