@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # posicast-cli latency beside cyclictest (Debian package rt-tests) at 1 kHz, SCHED_FIFO and SCHED_OTHER,
-# idle and under two niced busy loops; prints one table row per run (docs/engine.md "Checking a PC").
+# idle and under two niced busy loops, one after the other; prints one table row per run and, per pair,
+# posicast's p99 over cyclictest's (docs/engine.md "Checking a PC").
 # Usage: scripts/measure_latency.sh [SECONDS per run, default 60] [path to posicast-cli]
 #        [loads, default "idle busy"] [policies, default "fifo other"]
 # e.g. `scripts/measure_latency.sh 600 build/release/bin/posicast-cli busy fifo`: the 10-minute pair alone.
@@ -48,8 +49,8 @@ start_load() { for _ in 1 2; do nice -n 19 sh -c 'while :; do :; done' & loads+=
 stop_load() { for p in "${loads[@]}"; do kill "$p"; done; loads=(); }
 trap 'stop_load 2>/dev/null || true' EXIT
 
-echo "| load | policy | tool | p50 [us] | p99 [us] | p99.9 [us] | max [us] | later than 1 period |"
-echo "|---|---|---|---|---|---|---|---|"
+echo "| load | policy | tool | p50 [us] | p99 [us] | p99.9 [us] | max [us] | later than 1 period | p99 / cyclictest's |"
+echo "|---|---|---|---|---|---|---|---|---|"
 for load in $loads_to_run; do
     [[ $load == busy ]] && start_load
     for policy in $policies_to_run; do
@@ -58,9 +59,10 @@ for load in $loads_to_run; do
         else
             c=$(nice -n -20 cyclictest -m -t1 -p0 --policy=other -i1000 -D"$seconds" -q -h20000 | cyclic_row)
         fi
-        echo "| $load | $policy | cyclictest | $c |"
+        echo "| $load | $policy | cyclictest | $c | |"
         p=$("$cli" latency --rate 1000 --duration "$seconds" --policy "$policy" --json | posicast_row)
-        echo "| $load | $policy | posicast-cli latency | $p |"
+        ratio=$(python3 -c 'import sys; a, b = (float(x.split("|")[1]) for x in sys.argv[1:]); print(f"{a / b:.2f}" if b else "-")' "$p" "$c")
+        echo "| $load | $policy | posicast-cli latency | $p | $ratio |"
     done
     [[ $load == busy ]] && stop_load
 done

@@ -1580,6 +1580,10 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <source>--policy: &apos;%1&apos; is not fifo or other</source>
         <translation>--policy: &apos;%1&apos; ist weder fifo noch other</translation>
     </message>
+    <message>
+        <source>Do not ask the kernel for 0 us CPU wake-up latency (/dev/cpu_dma_latency) while the loop runs.</source>
+        <translation>Den Kernel nicht um 0 us Aufwachlatenz der CPUs bitten (/dev/cpu_dma_latency), solange die Schleife läuft.</translation>
+    </message>
 </context>
 <context>
     <name>posicast::cli::ShaperOptions</name>
@@ -4874,6 +4878,14 @@ Experiment %7</translation>
     <message>
         <source>p50 %1 µs, p99 %2 µs, max %3 µs</source>
         <translation>p50 %1 µs, p99 %2 µs, max %3 µs</translation>
+    </message>
+    <message>
+        <source>Hold CPU wake-up latency at 0 µs</source>
+        <translation>Aufwachlatenz der CPUs bei 0 µs halten</translation>
+    </message>
+    <message>
+        <source>Ask the kernel (/dev/cpu_dma_latency) to keep the CPUs out of deep idle states while the run lasts: wake-ups come on time, at some power; needs write access to /dev/cpu_dma_latency</source>
+        <translation>Den Kernel (/dev/cpu_dma_latency) bitten, die CPUs während des Laufs aus tiefen Ruhezuständen herauszuhalten: Aufwachen kommt pünktlich, auf Kosten etwas Leistung; braucht Schreibrecht auf /dev/cpu_dma_latency</translation>
     </message>
 </context>
 <context>

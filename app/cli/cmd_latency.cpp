@@ -78,6 +78,7 @@ int runLatency(const QStringList& args)
                    {QStringLiteral("durationS"), durationS},
                    {QStringLiteral("policy"), QString::fromStdString(result.report.describe())},
                    {QStringLiteral("policyProblems"), QString::fromStdString(result.report.problems)},
+                   {QStringLiteral("cpuLatencyHeld"), result.report.cpuLatencyHeld},
                    {QStringLiteral("wakeups"), double(result.wakeups)},
                    {QStringLiteral("lateness"), engine::timingSummaryJson(s)},
                    {QStringLiteral("missedDeadlines"), double(result.missed)},

@@ -37,13 +37,14 @@ RealTimeOptions::RealTimeOptions()
       priority(QStringLiteral("priority"), tr("SCHED_FIFO priority of the worker, 1 to 99 (default 80; the serial I/O thread runs one above)."), tr("N")),
       cpu(QStringLiteral("cpu"), tr("Pin the worker to this CPU (default: any)."), tr("N")),
       spinTail(QStringLiteral("spin-tail-us"), tr("Busy-wait this long before each deadline instead of sleeping [us] (default 0: off)."), tr("US")),
-      noLock(QStringLiteral("no-mlock"), tr("Do not lock the process's memory (mlockall)."))
+      noLock(QStringLiteral("no-mlock"), tr("Do not lock the process's memory (mlockall).")),
+      noLatencyHold(QStringLiteral("no-latency-hold"), tr("Do not ask the kernel for 0 us CPU wake-up latency (/dev/cpu_dma_latency) while the loop runs."))
 {
 }
 
 QList<QCommandLineOption> RealTimeOptions::all() const
 {
-    return {policy, priority, cpu, spinTail, noLock};
+    return {policy, priority, cpu, spinTail, noLock, noLatencyHold};
 }
 
 rig::RealTimeSettings RealTimeOptions::apply(const QCommandLineParser& parser, rig::RealTimeSettings s) const
@@ -62,6 +63,8 @@ rig::RealTimeSettings RealTimeOptions::apply(const QCommandLineParser& parser, r
         s.spinTailS = 1e-6 * parseNumber(QStringLiteral("--spin-tail-us"), parser.value(spinTail));
     if (parser.isSet(noLock))
         s.lockMemory = false;
+    if (parser.isSet(noLatencyHold))
+        s.holdCpuLatency = false;
     try {
         rig::validate(s);
     } catch (const std::invalid_argument& e) {

@@ -27,7 +27,7 @@ struct RealTimeOptions {
     // settings with what was given on the command line applied over it; UsageError naming a bad value.
     rig::RealTimeSettings apply(const QCommandLineParser& parser, rig::RealTimeSettings settings) const;
 
-    QCommandLineOption policy, priority, cpu, spinTail, noLock;
+    QCommandLineOption policy, priority, cpu, spinTail, noLock, noLatencyHold;
 };
 
 // --baud N, --timeout S, --model RIG: the options of --rig serial:PATH (serialOptions() makes them).

@@ -12,7 +12,7 @@ namespace posicast::control {
 
 namespace {
 
-ImpulseSequence designUnchecked(const ShaperSpec& spec, const Mode& mode) noexcept
+ImpulseSequence designUnchecked(const ShaperSpec& spec, const Mode& mode)
 {
     return shaperMethodInfo(spec.method).designMode(mode, spec);
 }
@@ -44,11 +44,15 @@ std::optional<ImpulseSequence> tryDesignShaper(const ShaperSpec& spec, std::span
     if (modes.empty())
         return std::nullopt;
     ImpulseSequence result;
-    for (const Mode& mode : modes) {
-        if (checkShaper(spec, mode) != ShaperProblem::None)
-            return std::nullopt;
-        if (!ImpulseSequence::tryConvolve(result, designUnchecked(spec, mode), result))
-            return std::nullopt;
+    try {
+        for (const Mode& mode : modes) {
+            if (checkShaper(spec, mode) != ShaperProblem::None)
+                return std::nullopt;
+            if (!ImpulseSequence::tryConvolve(result, designUnchecked(spec, mode), result))
+                return std::nullopt;
+        }
+    } catch (const std::invalid_argument&) {
+        return std::nullopt;   // a design program that found no sequence (SI): designShaper() says why
     }
     return result;
 }

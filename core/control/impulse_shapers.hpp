@@ -35,7 +35,8 @@ ImpulseSequence designEi(const Mode& mode, double tolerableVibration = kTolerabl
 // coincident impulses merged. spec.method must be an impulse shaper.
 ImpulseSequence designShaper(const ShaperSpec& spec, std::span<const Mode> modes);
 ImpulseSequence designShaper(const ShaperSpec& spec, const Mode& mode);
-// The same, allocation-free and noexcept: std::nullopt where designShaper would throw.
+// The same, noexcept: std::nullopt where designShaper would throw. Allocation-free but for a design that
+// solves a program (SI, design time only).
 std::optional<ImpulseSequence> tryDesignShaper(const ShaperSpec& spec, std::span<const Mode> modes) noexcept;
 
 // The delayed-input (posicast) shaper C(s) = K1 + K2 e^{-sT} of seed 000 Eq. 3.

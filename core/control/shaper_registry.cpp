@@ -153,8 +153,8 @@ ImpulseSequence threeHumpEi(const Mode& mode, const ShaperSpec& spec) noexcept
 
 // The SI shaper for one mode: V <= V_tol over omega_n [1 - I/2, 1 + I/2] at the mode's damping, the
 // shortest sequence on a grid of a 64th of the band top's damped period (specified_insensitivity.hpp).
-// checkShaper() has passed, so V > 0 for I > 0 and a sequence exists within the search; should the
-// program fail regardless, the ZVD sequence (the narrow-band limit) stands in rather than no shaping.
+// checkShaper() has passed, so V > 0 for I > 0; a program that still finds no sequence within its search
+// (a wide band at a tiny V) is an error naming why, never another shaper in SI's place.
 // Designs are kept (a few dozen, exact keys): the same nominal mode is designed for again by every run of
 // a study and by every pipeline built for it, and a program takes milliseconds.
 struct SiKey {
@@ -162,30 +162,26 @@ struct SiKey {
     auto operator<=>(const SiKey&) const = default;
 };
 
-ImpulseSequence si(const Mode& mode, const ShaperSpec& spec) noexcept
+ImpulseSequence si(const Mode& mode, const ShaperSpec& spec)
 {
     static std::mutex cacheMutex;
     static std::map<SiKey, ImpulseSequence> cache;
     const SiKey key{mode.naturalFrequency, mode.damping, spec.tolerableVibration, spec.insensitivity};
-    try {
-        {
-            const std::lock_guard lock(cacheMutex);
-            if (const auto it = cache.find(key); it != cache.end())
-                return it->second;
-        }
-        SpecifiedInsensitivitySpec design;
-        design.bands = {{mode.naturalFrequency * (1.0 - 0.5 * spec.insensitivity),
-                         mode.naturalFrequency * (1.0 + 0.5 * spec.insensitivity), mode.damping, mode.damping}};
-        design.tolerableVibration = spec.tolerableVibration;
-        const ImpulseSequence sequence = designSpecifiedInsensitivity(design).sequence;
+    {
         const std::lock_guard lock(cacheMutex);
-        if (cache.size() >= 64)
-            cache.clear();
-        cache.emplace(key, sequence);
-        return sequence;
-    } catch (...) {
-        return zvDnImpulses(mode, 1);
+        if (const auto it = cache.find(key); it != cache.end())
+            return it->second;
     }
+    SpecifiedInsensitivitySpec design;
+    design.bands = {{mode.naturalFrequency * (1.0 - 0.5 * spec.insensitivity),
+                     mode.naturalFrequency * (1.0 + 0.5 * spec.insensitivity), mode.damping, mode.damping}};
+    design.tolerableVibration = spec.tolerableVibration;
+    const ImpulseSequence sequence = designSpecifiedInsensitivity(design).sequence;
+    const std::lock_guard lock(cacheMutex);
+    if (cache.size() >= 64)
+        cache.clear();
+    cache.emplace(key, sequence);
+    return sequence;
 }
 
 constexpr double kAnyDamping = 1.0; // every zeta a mode can have, [0, 1)

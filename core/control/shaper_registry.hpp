@@ -70,7 +70,9 @@ struct ShaperMethodInfo {
     double maxDamping;       // designs for modes with 0 <= zeta <= maxDamping (and zeta < 1)
     bool usesTolerableVibration;
     // The unit-sum sequence for one mode; called only once checkShaper() passed. Null unless Impulse.
-    ImpulseSequence (*designMode)(const Mode& mode, const ShaperSpec& spec) noexcept;
+    // Plain arithmetic that cannot fail, but for a design that solves a program (SI), which throws
+    // std::invalid_argument naming why it found no sequence.
+    ImpulseSequence (*designMode)(const Mode& mode, const ShaperSpec& spec);
     bool usesInsensitivity = false; // takes I (--width); its design solves a program (design time only)
 };
 

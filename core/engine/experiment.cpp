@@ -601,7 +601,7 @@ RigConfig parseRigConfig(const QByteArray& json, const QString& name)
 rig::RealTimeSettings readRealTime(const JsonReader& r, const QJsonObject& o)
 {
     const QString path = QStringLiteral("realtime");
-    r.onlyKeys(o, path, {"policy", "priority", "cpu", "spinTailS", "lockMemory"});
+    r.onlyKeys(o, path, {"policy", "priority", "cpu", "spinTailS", "lockMemory", "holdCpuLatency"});
     rig::RealTimeSettings s;
     if (JsonReader::has(o, "policy")) {
         const QString policy = r.string(o, path, "policy");
@@ -613,6 +613,7 @@ rig::RealTimeSettings readRealTime(const JsonReader& r, const QJsonObject& o)
     r.integer(o, path, "cpu", s.cpu);
     r.number(o, path, "spinTailS", s.spinTailS);
     r.boolean(o, path, "lockMemory", s.lockMemory);
+    r.boolean(o, path, "holdCpuLatency", s.holdCpuLatency);
     return s;
 }
 

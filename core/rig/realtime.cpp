@@ -3,12 +3,14 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <stdexcept>
 #include <string>
 
 #ifdef __linux__
 #include <pthread.h>
+#include <fcntl.h>
 #include <sched.h>
 #include <sys/mman.h>
 #include <sys/prctl.h>
@@ -25,6 +27,8 @@ std::string ThreadReport::describe() const
     std::string s = fifo ? "SCHED_FIFO " + control::numberText(priority) : "SCHED_OTHER nice " + control::numberText(nice);
     if (memoryLocked)
         s += ", memory locked";
+    if (cpuLatencyHeld)
+        s += ", wake-up latency held at 0 us";
     if (cpu >= 0)
         s += ", CPU " + control::numberText(cpu);
     if (spinTailS > 0.0)
@@ -87,6 +91,47 @@ bool lockMemory(std::string& problems)
     return false;
 }
 
+// The kernel's PM QoS request for CPU wake-up latency: a value written to /dev/cpu_dma_latency holds while
+// the file stays open. Without it an idle CPU may enter a deep C-state (or a guest's halt-poll may give up)
+// and the worker's wake-up comes tens of microseconds late. One request per real-time thread, closed when
+// the thread ends, so it lasts exactly as long as the run.
+class CpuLatencyRequest {
+public:
+    CpuLatencyRequest() = default;
+    CpuLatencyRequest(const CpuLatencyRequest&) = delete;
+    CpuLatencyRequest& operator=(const CpuLatencyRequest&) = delete;
+    ~CpuLatencyRequest() { release(); }
+
+    bool hold(std::string& problems)
+    {
+        release();
+        const int fd = ::open("/dev/cpu_dma_latency", O_WRONLY | O_CLOEXEC);
+        const std::int32_t zeroUs = 0;
+        if (fd >= 0 && ::write(fd, &zeroUs, sizeof zeroUs) == static_cast<ssize_t>(sizeof zeroUs)) {
+            m_fd = fd;
+            return true;
+        }
+        const int e = errno;
+        if (fd >= 0)
+            ::close(fd);
+        append(problems, std::string("wake-up latency not held at 0 us (/dev/cpu_dma_latency: ") + std::strerror(e)
+                             + "; it is root's: give a group write access to it with a udev rule, see docs/engine.md)");
+        return false;
+    }
+
+    void release() noexcept
+    {
+        if (m_fd >= 0)
+            ::close(m_fd);
+        m_fd = -1;
+    }
+
+private:
+    int m_fd = -1;
+};
+
+thread_local CpuLatencyRequest t_cpuLatency;
+
 // The lowest nice value this thread may set: RLIMIT_NICE allows 20 - rlim_cur, CAP_SYS_NICE allows -20.
 int bestNice()
 {
@@ -112,6 +157,10 @@ ThreadReport makeCurrentThreadRealTime(const RealTimeSettings& s)
         r.memoryLocked = lockMemory(r.problems);
         prefaultStack();
     }
+    if (s.holdCpuLatency)
+        r.cpuLatencyHeld = t_cpuLatency.hold(r.problems);
+    else
+        t_cpuLatency.release();
     if (s.cpu >= 0) {
         cpu_set_t set;
         CPU_ZERO(&set);

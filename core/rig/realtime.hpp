@@ -4,7 +4,9 @@
 //
 // makeCurrentThreadRealTime(): SCHED_FIFO at the requested priority when RLIMIT_RTPRIO or CAP_SYS_NICE
 // allows it, otherwise SCHED_OTHER at the best nice value allowed; memory locked (mlockall) and the
-// stack prefaulted when permitted; optionally pinned to one CPU. It says what it got (ThreadReport).
+// stack prefaulted when permitted; optionally pinned to one CPU; the CPUs' wake-up latency held at 0 us
+// (the kernel's PM QoS request, /dev/cpu_dma_latency, as cyclictest holds it) for as long as the thread
+// lives, when permitted. It says what it got (ThreadReport).
 //
 // DeadlinePacer: absolute deadlines t0 + k h on CLOCK_MONOTONIC, slept with clock_nanosleep(TIMER_ABSTIME)
 // in an EINTR loop, optionally the last part spun. The missed-deadline policy is "skip and keep the
@@ -24,6 +26,7 @@ struct RealTimeSettings {
     int cpu = -1;                  // pin the thread to this CPU; -1: any
     double spinTailS = 0.0;        // busy-wait this long before each deadline instead of sleeping [s]; 0: off
     bool lockMemory = true;        // mlockall and prefault the stack, when permitted
+    bool holdCpuLatency = true;    // ask the kernel for 0 us CPU wake-up latency while the thread runs, when permitted
 
     static constexpr control::Range kPriority{1.0, 99.0, ""};
     static constexpr control::Range kCpu{-1.0, 1023.0, ""};         // -1: any; whether it exists: validate() below
@@ -38,11 +41,13 @@ struct ThreadReport {
     int priority = 0;              // its SCHED_FIFO priority
     int nice = 0;                  // the nice value under SCHED_OTHER
     bool memoryLocked = false;
+    bool cpuLatencyHeld = false;   // the 0 us wake-up latency request is held (released when the thread ends)
     int cpu = -1;                  // pinned to this CPU, -1: not pinned
     double spinTailS = 0.0;
     std::string problems;          // what was asked for and refused, for people; empty if nothing
 
-    // "SCHED_FIFO 80" or "SCHED_OTHER nice -20", then ", memory locked", ", CPU 1", ", spin 50 us".
+    // "SCHED_FIFO 80" or "SCHED_OTHER nice -20", then ", memory locked", ", wake-up latency held at 0 us",
+    // ", CPU 1", ", spin 50 us".
     std::string describe() const;
 };
 
@@ -51,7 +56,8 @@ struct ThreadReport {
 void validate(const RealTimeSettings& settings);
 
 // Applies settings to the calling thread. Design time (may allocate); never throws for a refused policy,
-// it falls back and says so.
+// it falls back and says so. The wake-up latency request is the thread's: it ends with the thread (or with
+// the thread's next call).
 ThreadReport makeCurrentThreadRealTime(const RealTimeSettings& settings);
 
 // The settings of a thread that serves a real-time thread (the serial I/O thread for the worker): the same

@@ -113,13 +113,14 @@ private slots:
         QVERIFY(bias[2] > 10.0 * bias[0] && bias[2] > 1e-2);
     }
 
-    void convergesToEq13WithinOnePercent()
+    // Noise-free and deterministic: what docs/adaptive.md claims, 0.01 % (5.7e-5 and 6.9e-5 measured).
+    void convergesToEq13WithinAHundredthOfAPercent()
     {
         Estimator est;
         const Run run = simulate(est, 30.0, squareWave);
         qInfo("A = %.6f (Eq. 13: %.6f), B = %.6f (Eq. 13: %.6f)", run.a, kA, run.b, kB);
-        QVERIFY2(std::abs(run.a - kA) < 0.01 * std::abs(kA), qPrintable(QString::number(run.a)));
-        QVERIFY2(std::abs(run.b - kB) < 0.01 * std::abs(kB), qPrintable(QString::number(run.b)));
+        QVERIFY2(std::abs(run.a - kA) < 1e-4 * std::abs(kA), qPrintable(QString::number(run.a, 'g', 9)));
+        QVERIFY2(std::abs(run.b - kB) < 1e-4 * std::abs(kB), qPrintable(QString::number(run.b, 'g', 9)));
         QVERIFY(run.maxTrace <= 20.0 + 1e-9); // trace(P0) = 2 * 10
     }
 

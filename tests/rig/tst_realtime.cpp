@@ -2,15 +2,46 @@
 // definition (values below 32 ns exact, then 32 bins per power of two), nearest-rank percentiles of data
 // whose exact percentiles are known in closed form, within the bins' 1/32 resolution. Pacer: a tick that
 // wakes late by more than a period skips the deadlines it missed and the next one is back on the grid.
+// Wake-up latency: the PM QoS request is held (the kernel's effective value reads 0) exactly while the
+// thread that asked for it lives, or refused with a message naming the file.
 #include "core/rig/realtime.hpp"
 #include "core/rig/stall.hpp"
 #include "core/rig/timing_histogram.hpp"
 
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
 #include <QTest>
 
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <thread>
+
+namespace {
+
+// How many of this process's file descriptors are open on /dev/cpu_dma_latency.
+int latencyRequestsHeld()
+{
+    int n = 0;
+    const QDir fds(QStringLiteral("/proc/self/fd"));
+    for (const QString& fd : fds.entryList(QDir::System | QDir::NoDotAndDotDot))
+        if (QFileInfo(fds.filePath(fd)).symLinkTarget() == QLatin1String("/dev/cpu_dma_latency"))
+            ++n;
+    return n;
+}
+
+// The kernel's effective request [us]: the smallest any process holds.
+std::int32_t effectiveLatencyUs()
+{
+    QFile f(QStringLiteral("/dev/cpu_dma_latency"));
+    std::int32_t us = -1;
+    if (f.open(QIODevice::ReadOnly))
+        f.read(reinterpret_cast<char*>(&us), sizeof us);
+    return us;
+}
+
+} // namespace
 
 using posicast::rig::DeadlinePacer;
 using posicast::rig::TimingHistogram;
@@ -100,6 +131,43 @@ private slots:
         s.spinTailS = -1e-6;
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, posicast::rig::validate(s));
         QCOMPARE(posicast::rig::servingSettings(posicast::rig::RealTimeSettings{}).priority, 81);
+    }
+
+    void theWakeUpLatencyRequestLastsAsLongAsTheThread()
+    {
+        if (!QFileInfo::exists(QStringLiteral("/dev/cpu_dma_latency")))
+            QSKIP("this kernel has no /dev/cpu_dma_latency");
+        const int before = latencyRequestsHeld();
+        posicast::rig::RealTimeSettings s;
+        s.fifo = false;
+        s.lockMemory = false;
+        posicast::rig::ThreadReport report;
+        int whileHeld = -1;
+        std::int32_t effectiveWhileHeld = -1;
+        std::thread([&] {
+            report = posicast::rig::makeCurrentThreadRealTime(s);
+            whileHeld = latencyRequestsHeld();
+            effectiveWhileHeld = effectiveLatencyUs();
+        }).join();
+        if (!report.cpuLatencyHeld) {
+            // Not root and no udev rule: refused, said, and the thread went on.
+            QVERIFY2(report.problems.find("/dev/cpu_dma_latency") != std::string::npos, report.problems.c_str());
+            QCOMPARE(whileHeld, before);
+        } else {
+            QCOMPARE(whileHeld, before + 1);
+            QCOMPARE(effectiveWhileHeld, 0);
+            QVERIFY(report.describe().find("wake-up latency held at 0 us") != std::string::npos);
+        }
+        QCOMPARE(latencyRequestsHeld(), before);   // released with the thread
+
+        s.holdCpuLatency = false;
+        std::thread([&] {
+            report = posicast::rig::makeCurrentThreadRealTime(s);
+            whileHeld = latencyRequestsHeld();
+        }).join();
+        QVERIFY(!report.cpuLatencyHeld);
+        QCOMPARE(whileHeld, before);
+        QVERIFY(report.problems.find("/dev/cpu_dma_latency") == std::string::npos);
     }
 
     // A watcher's own stall moves the last-heard times on by it, never past now; a short gap does not.

@@ -1,7 +1,8 @@
 // The Monte-Carlo study: the Latin hypercube puts one sample in every stratum of every parameter; the
 // result is the same for the same seed, different for another, and independent of the thread count
-// (linear and nonlinear); the numbers it reports follow from its samples (modes recomputed here, residual
-// vibration by the closed form written here); the recommendation is the shortest shaper under V_tol.
+// (linear and nonlinear); the numbers it reports follow from its samples (each sample's closed-loop modes
+// recomputed here from the pendulum's equations of motion linearised by hand, residual vibration by the
+// closed form written here); the recommendation is the shortest shaper under V_tol.
 #include "core/control/impulse_shapers.hpp"
 #include "core/engine/experiment.hpp"
 #include "core/engine/modal.hpp"
@@ -9,6 +10,8 @@
 #include "core/study/robustness_study.hpp"
 
 #include <QTest>
+
+#include <Eigen/Dense>
 
 #include <algorithm>
 #include <cmath>
@@ -60,6 +63,51 @@ bool sameResult(const study::StudyResult& a, const study::StudyResult& b)
             return false;
     }
     return a.recommended == b.recommended;
+}
+
+// The two-staged pendulum of seed 001 (Eq. 6; ../shared/reference/pendulum-model.md) linearised about rest
+// by hand, for q = (x, theta1, theta2): M q'' + C q' + K q = e_x F, with
+//   M = [[mt, -a, -b], [-a, J11, J12], [-b, J12, J22]],  mt = m + m1 + m2 + mp,
+//       a = m1 l1/2 + (m2 + mp) l1,  b = m2 l2/2 + mp l2,
+//       J11 = m1 l1^2/4 + J1 + (m2 + mp) l1^2 + J2 + Jp,  J12 = (m2/2 + mp) l1 l2 + J2 + Jp,
+//       J22 = m2 l2^2/4 + mp l2^2 + J2 + Jp;
+//   C = diag(c, c1, c2);  K = g [[0, 0, 0], [0, a + b, b], [0, b, b]]  (sin theta ~ theta),
+// closed by the rig file's controller F = G(s) (r - x), G = (n1 s + n0) / (s^2 + d1 s + d0), in
+// controllable canonical form. The parameters are the built-in rig file's; payload mass, slider mass and
+// slider friction are the sample's (the rig file's "uncertain" list, in its order).
+std::vector<control::Mode> pendulumModesByHand(double payloadMass, double sliderMass, double sliderFriction)
+{
+    const double m = sliderMass, m1 = 0.1, m2 = 0.2, mp = payloadMass;
+    const double j1 = 7.5e-4, j2 = 0.0082, jp = 0.001, l1 = 0.3, l2 = 0.7, g = 9.81;
+    const double c = sliderFriction, c1 = 0.01, c2 = 0.01;
+    const double n1 = 1955.8085, n0 = 3160.5865, d1 = 46.63, d0 = 509.3082;
+    const double a = m1 * l1 / 2 + (m2 + mp) * l1, b = m2 * l2 / 2 + mp * l2;
+    Eigen::Matrix3d mass;
+    mass << m + m1 + m2 + mp, -a, -b,
+        -a, m1 * l1 * l1 / 4 + j1 + (m2 + mp) * l1 * l1 + j2 + jp, (m2 / 2 + mp) * l1 * l2 + j2 + jp,
+        -b, (m2 / 2 + mp) * l1 * l2 + j2 + jp, m2 * l2 * l2 / 4 + mp * l2 * l2 + j2 + jp;
+    Eigen::Matrix3d stiffness;
+    stiffness << 0, 0, 0, 0, g * (a + b), g * b, 0, g * b, g * b;
+    const Eigen::Matrix3d damping = Eigen::Vector3d(c, c1, c2).asDiagonal();
+    const Eigen::Matrix3d massInverse = mass.inverse();
+    const Eigen::Vector3d force = massInverse.col(0);   // M^-1 e_x
+    // State (q, q', z1, z2): G's states z' = [[0, 1], [-d0, -d1]] z + [0, 1] e, F = n0 z1 + n1 z2, e = -x.
+    Eigen::Matrix<double, 8, 8> closed = Eigen::Matrix<double, 8, 8>::Zero();
+    closed.block<3, 3>(0, 3) = Eigen::Matrix3d::Identity();
+    closed.block<3, 3>(3, 0) = -massInverse * stiffness;
+    closed.block<3, 3>(3, 3) = -massInverse * damping;
+    closed.block<3, 1>(3, 6) = n0 * force;
+    closed.block<3, 1>(3, 7) = n1 * force;
+    closed(6, 7) = 1.0;
+    closed(7, 6) = -d0;
+    closed(7, 7) = -d1;
+    closed(7, 0) = -1.0;
+    std::vector<control::Mode> modes;
+    for (const std::complex<double>& e : Eigen::EigenSolver<Eigen::Matrix<double, 8, 8>>(closed).eigenvalues())
+        if (e.imag() > 1e-9)
+            modes.push_back({std::abs(e), -e.real() / std::abs(e)});
+    std::sort(modes.begin(), modes.end(), [](const control::Mode& x, const control::Mode& y) { return x.naturalFrequency < y.naturalFrequency; });
+    return modes;
 }
 
 } // namespace
@@ -162,10 +210,20 @@ private slots:
         const study::StudyResult r = study::runStudy(rig, o);
         QCOMPARE(r.nominalModes.size(), engine::closedLoopModes(rig).size());
         for (std::size_t i = 0; i < o.samples; i += 7) {
-            const std::vector<control::Mode> modes = engine::closedLoopModes(engine::rigSample(rig, r.samples[i]));
-            QCOMPARE(r.modes[i][0].naturalFrequency, modes[0].naturalFrequency);
+            const std::vector<double>& p = r.samples[i];   // payload mass, slider mass, slider friction
+            const std::vector<control::Mode> modes = pendulumModesByHand(p[0], p[1], p[2]);
+            QCOMPARE(modes.size(), std::size_t(3));
+            QCOMPARE(r.modes[i].size(), modes.size());
+            for (std::size_t k = 0; k < modes.size(); ++k) {
+                QVERIFY2(std::abs(r.modes[i][k].naturalFrequency - modes[k].naturalFrequency) < 1e-6 * modes[k].naturalFrequency,
+                         qPrintable(QStringLiteral("sample %1 mode %2: %3 rad/s, by hand %4").arg(i).arg(k)
+                                        .arg(r.modes[i][k].naturalFrequency, 0, 'g', 10).arg(modes[k].naturalFrequency, 0, 'g', 10)));
+                QVERIFY(std::abs(r.modes[i][k].damping - modes[k].damping) < 1e-6);
+            }
+            // The worst of the two evaluated modes, by the closed form, on the modes just checked.
+            const std::vector<control::Mode>& m = r.modes[i];
             for (const study::ShaperOutcome& s : r.shapers) {
-                const double expected = std::max(closedFormVibration(s.sequence, modes[0]), closedFormVibration(s.sequence, modes[1]));
+                const double expected = std::max(closedFormVibration(s.sequence, m[0]), closedFormVibration(s.sequence, m[1]));
                 QVERIFY(std::abs(s.residualVibration[i] - expected) < 1e-12);
             }
         }

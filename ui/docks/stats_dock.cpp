@@ -2,6 +2,7 @@
 
 #include "ui/workbench/locale_number.hpp"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QFormLayout>
 #include <QGroupBox>
@@ -117,7 +118,12 @@ StatsDock::StatsDock(QWidget* parent) : QDockWidget(tr("Run statistics"), parent
     settingsForm->addRow(tr("Policy:"), m_policyChoice);
     settingsForm->addRow(tr("Priority:"), m_priority);
     settingsForm->addRow(tr("CPU:"), m_cpu);
+    m_holdCpuLatency = new QCheckBox(tr("Hold CPU wake-up latency at 0 µs"), settings);
+    m_holdCpuLatency->setObjectName(QStringLiteral("realTimeHoldCpuLatency"));
+    m_holdCpuLatency->setToolTip(tr("Ask the kernel (/dev/cpu_dma_latency) to keep the CPUs out of deep idle states while the run lasts: "
+                                    "wake-ups come on time, at some power; needs write access to /dev/cpu_dma_latency"));
     settingsForm->addRow(tr("Spin tail:"), m_spinTailUs);
+    settingsForm->addRow(QString(), m_holdCpuLatency);
     column->addWidget(settings);
     column->addStretch(1);
     // In a scroll area: on a small screen (1366x768) the dock shrinks and scrolls instead of making the
@@ -140,6 +146,7 @@ rig::RealTimeSettings StatsDock::realTimeSettings() const
     s.priority = m_priority->value();
     s.cpu = m_cpu->value();
     s.spinTailS = 1e-6 * m_spinTailUs->value();
+    s.holdCpuLatency = m_holdCpuLatency->isChecked();
     return s;
 }
 
@@ -149,6 +156,7 @@ void StatsDock::setRealTimeSettings(const rig::RealTimeSettings& s)
     m_priority->setValue(s.priority);
     m_cpu->setValue(s.cpu);
     m_spinTailUs->setValue(static_cast<int>(std::lround(s.spinTailS * 1e6)));
+    m_holdCpuLatency->setChecked(s.holdCpuLatency);
 }
 
 void StatsDock::clear()

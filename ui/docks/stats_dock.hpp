@@ -13,6 +13,7 @@
 #include <array>
 #include <cstdint>
 
+class QCheckBox;
 class QComboBox;
 class QFormLayout;
 class QLabel;
@@ -66,6 +67,7 @@ private:
     QSpinBox* m_priority;
     QSpinBox* m_cpu;
     QSpinBox* m_spinTailUs;
+    QCheckBox* m_holdCpuLatency;
 };
 
 } // namespace posicast::ui
