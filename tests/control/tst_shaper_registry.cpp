@@ -10,6 +10,7 @@
 #include <cctype>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -155,6 +156,30 @@ private slots:
         for (const double v : {0.02, 0.1, 0.15})
             QVERIFY(std::abs(residualVibration(designShaper({ShaperMethod::ThreeHumpEi, v}, Mode{10.0, 0.0}), {10.0, 0.0}) - v)
                     < 0.002);
+    }
+
+    // A design program that finds nothing is an error naming why, never another shaper in SI's place (it
+    // was ZVD, silently). The registry's SI design function is handed a spec no program can meet - V = 0
+    // over a band of finite width - which checkShaper() keeps from every caller: what it does with a
+    // failed program, cheaply (a search that runs out of length takes minutes of linear programs).
+    void aFailedSiDesignIsAnErrorNotAnotherShaper()
+    {
+        const ShaperMethodInfo& si = shaperMethodInfo(ShaperMethod::Si);
+        const ShaperSpec impossible{ShaperMethod::Si, 0.0, 0.4};
+        const Mode mode{10.0, 0.05};
+        QVERIFY(checkShaper(impossible, mode) != ShaperProblem::None);
+        try {
+            const ImpulseSequence s = si.designMode(mode, impossible);
+            QFAIL(qPrintable(QStringLiteral("designed %1 impulses over %2 s").arg(s.size()).arg(s.duration())));
+        } catch (const std::invalid_argument& e) {
+            const QString message = QString::fromUtf8(e.what());
+            QVERIFY2(message.contains(QStringLiteral("V = 0")) && message.contains(QStringLiteral("band")), qPrintable(message));
+        }
+        // A design that can be met is the program's, not ZVD's: V <= 5 % over +-20 % of omega_n.
+        const ImpulseSequence met = designShaper({ShaperMethod::Si, 0.05, 0.4}, mode);
+        QVERIFY(met.size() != 3 || std::abs(met.duration() - 2.0 * std::numbers::pi / (10.0 * std::sqrt(1 - 0.0025))) > 1e-9);
+        QVERIFY(residualVibration(met, {8.0, 0.05}) <= 0.05 + 1e-9);
+        QVERIFY(residualVibration(met, {12.0, 0.05}) <= 0.05 + 1e-9);
     }
 
     void dampingLimitsAreTheTables()
