@@ -5,6 +5,7 @@
 #include "app/cli/cli_support.hpp"
 #include "app/cli/identification_output.hpp"
 #include "app/cli/run_support.hpp"
+#include "app/common/termination_signals.hpp"
 #include "core/engine/headless_run.hpp"
 #include "core/engine/pipeline.hpp"
 #include "core/ident/excitation.hpp"
@@ -56,6 +57,8 @@ int runCalibrate(const QStringList& args)
 
     if (parser.isSet(db) && !parser.isSet(record))
         throw UsageError(tr("--db names the library for --record; give --record too (or use 'posicast-cli sessions --db')"));
+    // SIGTERM and SIGINT from here on end the run safely: the rig tripped, the recording closed.
+    app::TerminationSignals::install();
     // A serial rig is connected first: its HELLO names the model (and the rate).
     QString rigName = parser.value(rigOption);
     std::unique_ptr<rig::SerialRig> serial = connectSerialRig(parser.value(rigOption), parser, serialFlags, rt, rigName);
@@ -91,25 +94,22 @@ int runCalibrate(const QStringList& args)
     std::vector<double> input, output;
     input.reserve(samples);
     output.reserve(samples);
-    std::uint64_t lost = 0, faultTick = 0;
+    std::uint64_t lost = 0;
     bool faulted = false;
     engine::runToTheEnd(worker, [&](const engine::Frame& frame) {
-        if (frame.flags & engine::kRigFault) {
-            if (!faulted)
-                faultTick = frame.tick;
-            faulted = true;
-        }
+        faulted = faulted || (frame.flags & engine::kRigFault) != 0;
         if (faulted || input.size() >= samples)
             return;
         lost += frame.tick - input.size() - lost;   // a real-time worker drops what the queue cannot take
         input.push_back(frame.values[std::size_t(in)]);
         output.push_back(frame.values[std::size_t(outIndex)]);
-    }, std::chrono::milliseconds(1));
-    const bool stopAcknowledged = serialRig && serialRig->waitForStopAcknowledged(1e-3 * serialRig->hello().timeoutMs);
-    if (recorder)
-        finishRecording(*recorder, worker.statistics());
-    if (faulted)
-        throw RunError(tr("the rig faulted at t = %1 s: nothing was identified").arg(double(faultTick) / rate));
+    }, std::chrono::milliseconds(1), &app::TerminationSignals::flag());
+    const RunEnd end = endRun(worker, serialRig, recorder.get());
+    const bool stopAcknowledged = end.stopAcknowledged;
+    if (end.statistics.rigFaulted)
+        throw RunError(tr("%1: nothing was identified").arg(end.faultText()));
+    if (end.signal != 0)
+        return reportInterruption(QStringLiteral("calibrate"), end);
     if (lost > 0)
         throw RunError(tr("%1 frames of the excitation were lost: an identification needs every sample").arg(lost));
     const ident::Identification id = identifyRecords(input, output, rate, options);
@@ -128,8 +128,10 @@ int runCalibrate(const QStringList& args)
                  .arg(settings.durationS)
                  .arg(settings.amplitude)
           << '\n';
-    if (serialRig)
+    if (serialRig) {
         printSerialLine(*serialRig);
+        out() << tr("After the run: %1.").arg(end.safeState) << '\n';
+    }
     printIdentification(id);
     return 0;
 }

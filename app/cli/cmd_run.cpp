@@ -5,6 +5,7 @@
 #include "app/cli/cli_support.hpp"
 #include "app/cli/run_support.hpp"
 #include "app/cli/shaper_options.hpp"
+#include "app/common/termination_signals.hpp"
 #include "core/control/response_metrics.hpp"
 #include "core/engine/headless_run.hpp"
 #include "core/storage/atomic_file.hpp"
@@ -121,6 +122,8 @@ int runRun(const QStringList& args)
     if (!parseArguments(parser, args, tr("Run an experiment on a simulated rig, headless.")))
         return 0;
 
+    // SIGTERM and SIGINT from here on end the run safely: the rig tripped, the recording closed.
+    app::TerminationSignals::install();
     // Which rig and experiment. A serial rig is connected first: its HELLO names the model to design from.
     QString experimentName = parser.value(experimentOption);
     QString rigName = parser.value(rigOption);
@@ -247,7 +250,7 @@ int runRun(const QStringList& args)
                 *framesOut << ',' << frame.values[i];
             *framesOut << '\n';
         }
-    }, std::chrono::milliseconds(1));
+    }, std::chrono::milliseconds(1), &app::TerminationSignals::flag());
     if (framesFile) {
         try {
             framesFile->commit();
@@ -255,16 +258,12 @@ int runRun(const QStringList& args)
             throw RunError(QString::fromUtf8(e.what()));
         }
     }
-    const engine::EngineStatistics stats = worker.statistics();
-    // The worker tripped the rig when it ended: a serial rig got STOP; wait for its acknowledgement.
-    // (docs/protocol.md §5.6: up to the rig's timeout).
-    const double stopWaitS = serialRig ? 1e-3 * serialRig->hello().timeoutMs : 0.0;
-    const bool stopAcknowledged = serialRig && serialRig->waitForStopAcknowledged(stopWaitS);
-    if (recorder)
-        finishRecording(*recorder, stats);
-    const QString faultText = !stats.rigFaulted ? QString()
-                              : serialRig       ? QString::fromStdString(serialRig->faultMessage())
-                                                : QString::fromStdString(worker.pipeline().rigInfo().name + ": fault");
+    const RunEnd end = endRun(worker, serialRig, recorder.get());
+    const engine::EngineStatistics& stats = end.statistics;
+    if (end.signal != 0 && !stats.rigFaulted)
+        return reportInterruption(QStringLiteral("run"), end);
+    const bool stopAcknowledged = end.stopAcknowledged;
+    const QString faultText = stats.rigFaulted ? end.faultText() : QString();
 
     if (meter.finish())
         steps.push_back(meter.completed());
@@ -313,7 +312,10 @@ int runRun(const QStringList& args)
                    {QStringLiteral("timing"), timing},
                    {QStringLiteral("serial"), serialRig ? serialJson(*serialRig, stopAcknowledged) : QJsonValue()},
                    {QStringLiteral("fault"), faultText.isEmpty() ? QJsonValue() : QJsonValue(faultText)}});
-        return stats.rigFaulted ? 1 : 0;
+        if (!stats.rigFaulted)
+            return 0;
+        err() << "posicast-cli run: " << faultText << '\n';   // the JSON on stdout, the one line as without --json
+        return 1;
     }
 
     out() << tr("Rig %1, experiment %2, shaper %3%4, %5 s at %6 Hz, seed %7")
@@ -372,13 +374,10 @@ int runRun(const QStringList& args)
         out() << tr("The metrics cover the healthy part before the fault only: 0 to %1 s.").arg(double(healthy) / rateHz, 0, 'f', 3) << '\n';
     if (serialRig) {
         printSerialLine(*serialRig);
-        out() << (stopAcknowledged ? tr("The rig acknowledged STOP and holds its safe value.")
-                                   : tr("The rig did not acknowledge STOP within %1 s.").arg(stopWaitS))
-              << '\n';
+        out() << tr("After the run: %1.").arg(end.safeState) << '\n';
     }
     if (stats.rigFaulted)
-        throw RunError(faultText.isEmpty() ? tr("the rig reported a fault during the run")
-                                           : tr("the rig reported a fault during the run: %1").arg(faultText));
+        throw RunError(faultText);
     return 0;
 }
 

@@ -1,6 +1,8 @@
 #include "app/cli/run_support.hpp"
 
 #include "app/cli/cli_support.hpp"
+#include "app/common/termination_signals.hpp"
+#include "core/io/json_reader.hpp"
 #include "core/storage/database.hpp"
 #include "core/storage/engine_recording.hpp"
 
@@ -106,6 +108,7 @@ std::unique_ptr<rig::SerialRig> connectSerialRig(const QString& rigOption, const
             throw UsageError(tr("--timeout: must be positive"));
     }
     so.ioThread = rig::servingSettings(realTime.apply(parser, rig::RealTimeSettings{}));
+    so.cancel = app::TerminationSignals::cancelFlag();   // SIGTERM / SIGINT abandon the wait for the HELLO
     std::unique_ptr<rig::SerialRig> rig;
     try {
         rig = std::make_unique<rig::SerialRig>(so);
@@ -120,6 +123,7 @@ engine::EngineOptions headlessEngineOptions(bool realTimePacing, const rig::Real
 {
     engine::EngineOptions options;
     options.pacing = realTimePacing ? engine::Pacing::RealTime : engine::Pacing::AsFastAsPossible;
+    options.endAtFault = true;          // a fault ends a headless run when it happens, not at its planned end
     options.uiQueueCapacity = 1 << 14;
     options.realTime = realTime;
     if (recording)
@@ -139,20 +143,72 @@ std::unique_ptr<storage::Recorder> startRecording(const QString& databasePath, c
     }
 }
 
-void finishRecording(storage::Recorder& recorder, const engine::EngineStatistics& statistics)
+QString RunEnd::faultText() const
 {
-    storage::recordTiming(recorder, statistics);
-    recorder.stop();
-    if (recorder.failed())
-        throw RunError(QString::fromStdString(recorder.errorMessage()) + QLatin1Char(' ')
-                       + tr("%1 frames after them were not recorded.").arg(recorder.framesLost()));
-    err() << tr("Recorded session %1 (%2 frames)").arg(recorder.sessionId()).arg(recorder.framesCommitted()) << '\n';
+    const QString at = tr("%1 at %2 s").arg(fault).arg(atS, 0, 'f', 3);
+    return serial ? tr("%1; %2").arg(at, safeState) : at;
+}
+
+QString RunEnd::interruptionText() const
+{
+    const QString at = tr("interrupted by %1 at %2 s").arg(app::TerminationSignals::name(signal)).arg(atS, 0, 'f', 3);
+    return serial ? tr("%1; %2").arg(at, safeState) : at;
+}
+
+RunEnd endRun(engine::Engine& worker, rig::SerialRig* serial, storage::Recorder* recorder)
+{
+    RunEnd end;
+    end.statistics = worker.statistics();
+    const engine::EngineStatistics& stats = end.statistics;
+    const double rateHz = worker.pipeline().sampleRateHz();
+    end.signal = app::TerminationSignals::received();
+    if (stats.rigFaulted) {
+        end.fault = QString::fromStdString(worker.pipeline().rig().faultMessage());
+        end.atS = double(stats.firstFaultTick) / rateHz;
+    } else {
+        end.atS = double(stats.ticks) / rateHz;
+    }
+    // The worker tripped the rig when it ended: a serial rig got STOP (retried by its I/O thread); wait for
+    // the acknowledgement, up to the rig's timeout (docs/protocol.md §5.6).
+    if (serial) {
+        end.serial = true;
+        end.stopAcknowledged = serial->waitForStopAcknowledged(serial->stopWaitS());
+        end.safeState = QString::fromStdString(serial->safeStateText(end.stopAcknowledged));
+    }
+    if (!recorder)
+        return end;
+    // What the session says of its end: the fault at its tick (the frames before it are all it holds),
+    // or the signal; a run that ended as planned has no end reason.
+    if (stats.rigFaulted) {
+        recorder->addEvent({static_cast<std::int64_t>(stats.firstFaultTick), storage::event_kind::kFault,
+                            io::compactJson({{QStringLiteral("message"), end.fault}})});
+        recorder->setEndReason(tr("the rig faulted at %1 s: %2").arg(end.atS, 0, 'f', 3).arg(end.fault).toStdString());
+    } else if (end.signal != 0) {
+        recorder->setEndReason(tr("interrupted by %1 at %2 s")
+                                   .arg(app::TerminationSignals::name(end.signal))
+                                   .arg(end.atS, 0, 'f', 3)
+                                   .toStdString());
+    }
+    storage::recordTiming(*recorder, stats);
+    recorder->stop();
+    if (recorder->failed())
+        throw RunError(QString::fromStdString(recorder->errorMessage()) + QLatin1Char(' ')
+                       + tr("%1 frames after them were not recorded.").arg(recorder->framesLost()));
+    err() << tr("Recorded session %1 (%2 frames)").arg(recorder->sessionId()).arg(recorder->framesCommitted()) << '\n';
+    return end;
+}
+
+int reportInterruption(const QString& command, const RunEnd& end)
+{
+    err() << "posicast-cli " << command << ": " << end.interruptionText() << '\n';
+    return app::TerminationSignals::exitCode(end.signal);
 }
 
 QJsonObject serialJson(const rig::SerialRig& r, bool stopAcknowledged)
 {
     const rig::SerialLinkStatistics l = r.statistics();
     return {{QStringLiteral("stopAcknowledged"), stopAcknowledged},
+            {QStringLiteral("safeState"), QString::fromStdString(r.safeStateText(stopAcknowledged))},
             {QStringLiteral("telemetryReceived"), double(l.telemetryReceived)},
             {QStringLiteral("telemetryMissing"), double(l.telemetryMissing)},
             {QStringLiteral("telemetryOutOfOrder"), double(l.telemetryOutOfOrder)},

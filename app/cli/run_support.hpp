@@ -46,7 +46,7 @@ std::unique_ptr<rig::SerialRig> connectSerialRig(const QString& rigOption, const
                                                  QString& modelName);
 
 // The worker's options for a headless run: paced in real time or as fast as it goes, with a UI queue (and,
-// when recording, a recorder queue) deep enough for the command's reader.
+// when recording, a recorder queue) deep enough for the command's reader; it ends at the first fault tick.
 engine::EngineOptions headlessEngineOptions(bool realTimePacing, const rig::RealTimeSettings& realTime, bool recording);
 
 // --record [--db FILE]: the recorder on the run's recorder queue (worker built with recorderQueueCapacity);
@@ -54,12 +54,35 @@ engine::EngineOptions headlessEngineOptions(bool realTimePacing, const rig::Real
 std::unique_ptr<storage::Recorder> startRecording(const QString& databasePath, const QString& rigName,
                                                   const engine::RigConfig& rig, const engine::ExperimentConfig& experiment,
                                                   engine::Engine& worker, bool serialDrive);
-// Ends the recording with the run's timing; a write error is a RunError saying what it cost. Reports the
-// session on stderr.
-void finishRecording(storage::Recorder& recorder, const engine::EngineStatistics& statistics);
 
-// What went over a serial rig's line (SerialLinkStatistics) and whether the rig acknowledged STOP: as
-// JSON ("serial" of run and calibrate --json), and as the text line run and calibrate print.
+// How a headless run ended: as planned, at a rig fault, or interrupted by SIGTERM / SIGINT; and for a serial
+// rig, what made it safe.
+struct RunEnd {
+    engine::EngineStatistics statistics;
+    int signal = 0;                 // the signal that interrupted the run (TerminationSignals), 0 if none
+    QString fault;                  // the rig's fault in the host's words, empty if none
+    double atS = 0.0;               // run time of the fault tick, or of the end [s]
+    bool serial = false;
+    bool stopAcknowledged = false;  // serial: the rig acknowledged the STOP of the run's end
+    QString safeState;              // serial: what made the rig safe (SerialRig::safeStateText)
+
+    // "the serial line X closed at 2.250 s; the rig's watchdog makes it safe within 300 ms"
+    QString faultText() const;
+    // "interrupted by SIGTERM at 5.120 s; the rig acknowledged STOP"
+    QString interruptionText() const;
+};
+
+// After runToTheEnd: waits (serial, at most the rig's timeout) for the acknowledgement of the STOP the
+// worker's end sent, and, when recording, keeps the fault as an event at its tick and the end's reason
+// (fault or signal), adds the timing and stops the recorder (a write error is a RunError saying what it
+// cost; the session is reported on stderr).
+RunEnd endRun(engine::Engine& worker, rig::SerialRig* serial, storage::Recorder* recorder);
+// An interrupted run's one line on stderr ("posicast-cli COMMAND: interrupted by ..."); returns the exit
+// status a shell gives a process that signal ended (128 + signal).
+int reportInterruption(const QString& command, const RunEnd& end);
+
+// What went over a serial rig's line (SerialLinkStatistics), whether the rig acknowledged STOP and what made
+// it safe: as JSON ("serial" of run and calibrate --json), and as the text line run and calibrate print.
 QJsonObject serialJson(const rig::SerialRig& r, bool stopAcknowledged);
 void printSerialLine(const rig::SerialRig& r);
 

@@ -3,8 +3,11 @@
 // exercised for real. It prints the device path; --link makes a stable symlink to it. Fault injection
 // (garbage bytes, dropped telemetry, a silent pause) is for tests and demonstrations.
 //
-// The simulated rig is stepped (§6.2): one tick per COMMAND, so its results do not depend on the line's
-// latency and match the same simulation run in-process to the float32 rounding of §7. Each host session
+// The simulated rig is stepped by default (§6.2): one tick per COMMAND, so its results do not depend on the
+// line's latency and match the same simulation run in-process to the float32 rounding of §7. With --clock
+// rig it is rig-clocked instead, as a microcontroller rig with a timer: it ticks on its own absolute
+// deadlines (the simulation runs in IDLE too, holding the safe value), sends one TELEMETRY per tick while
+// RUNNING and applies the newest COMMAND at each tick boundary (LATE when none came). Each host session
 // (a HELLO request) starts the simulation afresh unless --keep-state; every state change is printed with
 // a UTC timestamp: host connected, new session, running, STOP received, safe value applied, fault, host gone.
 
@@ -89,11 +92,11 @@ double seconds(const QCommandLineParser& p, const QCommandLineOption& o, const Q
 }
 
 // The HELLO that describes a simulated rig.
-Hello helloFor(const rig::Rig& r, std::uint16_t timeoutMs)
+Hello helloFor(const rig::Rig& r, std::uint16_t timeoutMs, bool stepped)
 {
     const rig::RigInfo& info = r.info();
     Hello h;
-    h.flags = kStepped | (info.closesInnerLoop ? kInnerLoop : 0);
+    h.flags = static_cast<std::uint8_t>((stepped ? kStepped : 0) | (info.closesInnerLoop ? kInnerLoop : 0));
     h.rateMilliHz = static_cast<std::uint32_t>(std::llround(info.sampleRateHz * 1000.0));
     h.heartbeatMs = 100;
     h.timeoutMs = timeoutMs;
@@ -118,14 +121,16 @@ Hello helloFor(const rig::Rig& r, std::uint16_t timeoutMs)
 struct ServerOptions {
     std::uint16_t timeoutMs = 300;
     bool keepState = false;
+    bool rigClocked = false;           // --clock rig: ticks on its own timer (§6.2)
     std::uint64_t seed = 1;
 };
 
 class Server {
 public:
     Server(int master, std::unique_ptr<rig::Rig> rig, const ServerOptions& options, const Faults& faults)
-        : m_fd(master), m_rig(std::move(rig)), m_options(options), m_hello(helloFor(*m_rig, options.timeoutMs)),
-          m_faults(faults), m_random(options.seed)
+        : m_fd(master), m_rig(std::move(rig)), m_options(options),
+          m_hello(helloFor(*m_rig, options.timeoutMs, !options.rigClocked)), m_faults(faults), m_random(options.seed),
+          m_period(std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / m_rig->info().sampleRateHz)))
     {
     }
 
@@ -133,14 +138,17 @@ public:
     {
         send(m_encoder.hello(m_hello));     // once after "boot" (§5.1)
         std::array<std::uint8_t, 4096> buffer;
+        m_nextTick = Clock::now();
         while (!g_stop) {
-            // Sleep until a byte arrives or the next heartbeat / watchdog is due (absolute deadlines).
+            // Sleep until a byte arrives or the next heartbeat / watchdog / tick is due (absolute deadlines).
             const auto now0 = Clock::now();
             auto due = m_lastTx + heartbeat();
             if (m_running)
                 due = std::min(due, m_lastCommandRx + timeout());
             if (m_hostPresent)
                 due = std::min(due, m_lastRx + timeout());
+            if (m_options.rigClocked)
+                due = std::min(due, m_nextTick);
             const auto waitNs = std::clamp<std::int64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(due - now0).count(),
                                                          0, 10'000'000);
             pollfd p{m_fd, POLLIN, 0};
@@ -158,6 +166,7 @@ public:
             if (now < m_pausedUntil) {       // silent: whatever arrives is lost, nothing is sent
                 while (::read(m_fd, buffer.data(), buffer.size()) > 0) {
                 }
+                m_nextTick = std::max(m_nextTick, now);   // the timer stands still too
                 continue;
             }
             for (;;) {
@@ -167,6 +176,8 @@ public:
                 m_decoder.feed(std::span<const std::uint8_t>(buffer.data(), static_cast<std::size_t>(n)),
                                [this](const FrameView& f) { handle(f); });
             }
+            if (m_options.rigClocked)
+                tickOnTime();
             const auto after = Clock::now();
             // rigd itself stalled: the time it could not look at the line is not the host's silence.
             rig::excuseOwnStall(after, m_lastLoop, {&m_lastCommandRx, &m_lastRx});
@@ -237,7 +248,10 @@ private:
             m_commandSeqKnown = true;
             m_lastCommandSeq = f.seq;
             m_lastCommandRx = Clock::now();
-            step(f.seq, c.values[0]);
+            if (m_options.rigClocked)
+                take(f.seq, c.values[0]);
+            else
+                step(f.seq, c.values[0]);
             return;
         }
         case MessageType::Stop:
@@ -279,6 +293,7 @@ private:
             goIdle();
         m_commandSeqKnown = false;
         m_commandsDropped = 0;
+        m_appliedSeq = 0;
         if (!m_options.keepState) {
             m_rig->reset(m_options.seed);
             m_random.seed(m_options.seed);
@@ -297,32 +312,98 @@ private:
         if (!m_running && !always)
             return;
         m_running = false;
+        m_commandPending = false;
+        m_status = kStatusSafe;
         log(tr("safe value applied (%1 = %2 %3)")
                 .arg(QString::fromStdString(m_hello.commands.front().name))
                 .arg(m_rig->safeCommand())
                 .arg(QString::fromStdString(m_hello.commands.front().unit)));
     }
 
+    // IDLE -> RUNNING on the first valid COMMAND: the ticks count from 0 again (§6.1).
+    void startRunning()
+    {
+        if (m_running)
+            return;
+        m_running = true;
+        m_tick = 0;
+        m_delayedCount = 0;
+        log(tr("running"));
+    }
+
     // One stepped tick (§6.2): the command over one period, then the measurement.
     void step(std::uint16_t commandSeq, float value)
     {
-        if (!m_running) {
-            m_running = true;
-            m_tick = 0;
-            m_delayedCount = 0;
-            log(tr("running"));
-        }
+        startRunning();
         const CommandDescription& d = m_hello.commands.front();
         const float applied = std::clamp(value, d.min, d.max);
         rig::Measurement m;
         m_rig->exchange(static_cast<double>(applied), m);
+        sendTelemetry(telemetryOf(m, commandSeq, static_cast<std::uint8_t>((applied != value || m.saturated) ? kStatusSaturated : 0)));
+    }
+
+    // Rig-clocked: a COMMAND waits for the next tick boundary; the newest one wins (§6.2).
+    void take(std::uint16_t commandSeq, float value)
+    {
+        startRunning();
+        m_commandPending = true;
+        m_pendingSeq = commandSeq;
+        m_pendingValue = value;
+    }
+
+    // Rig-clocked: every tick boundary that is due, on absolute deadlines (a late loop catches up, as a
+    // timer interrupt would; after a stall of more than kMaxCatchUp ticks the grid starts again from now).
+    void tickOnTime()
+    {
+        static constexpr int kMaxCatchUp = 50;
+        const auto now = Clock::now();
+        int done = 0;
+        while (m_nextTick <= now && done < kMaxCatchUp) {
+            tick();
+            m_nextTick += m_period;
+            ++done;
+        }
+        if (m_nextTick <= now)
+            m_nextTick = now + m_period;
+    }
+
+    // One rig-clocked tick boundary k (§6.2): the measurement of k (made over [k-1, k)) goes out as
+    // TELEMETRY while RUNNING, then the newest COMMAND is applied over [k, k+1) - or the previous one is
+    // held, and the next TELEMETRY says LATE. While IDLE the safe value holds the simulation.
+    void tick()
+    {
+        if (m_running)
+            sendTelemetry(telemetryOf(m_measurement, m_appliedSeq, m_status));
+        const CommandDescription& d = m_hello.commands.front();
+        if (m_commandPending) {
+            m_commandPending = false;
+            m_setPoint = std::clamp(m_pendingValue, d.min, d.max);
+            m_appliedSeq = m_pendingSeq;
+            m_status = m_setPoint != m_pendingValue ? kStatusSaturated : 0;
+        } else if (m_running) {
+            m_status = static_cast<std::uint8_t>((m_status & ~kStatusSafe) | kStatusLate);
+        }
+        m_rig->exchange(m_running ? static_cast<double>(m_setPoint) : m_rig->safeCommand(), m_measurement);
+        if (m_measurement.saturated)
+            m_status |= kStatusSaturated;
+    }
+
+    Telemetry telemetryOf(const rig::Measurement& m, std::uint16_t commandSeq, std::uint8_t status)
+    {
         Telemetry t;
         t.tick = m_tick++;
         t.commandSeq = commandSeq;
-        t.status = static_cast<std::uint8_t>((applied != value || m.saturated) ? kStatusSaturated : 0);
+        t.status = status;
         t.count = static_cast<std::uint8_t>(m_hello.telemetry.size());
         for (std::size_t i = 0; i < t.count; ++i)
             t.values[i] = static_cast<float>(m.values[i]);   // round to nearest (§7)
+        return t;
+    }
+
+    // A TELEMETRY out, through the fault injection: garbage before it, a delay of K ticks, a drop, the
+    // pause it may start.
+    void sendTelemetry(const Telemetry& t)
+    {
         if (m_faults.garbage > 0.0 && m_unit(m_random) < m_faults.garbage) {
             std::array<std::uint8_t, 32> junk;
             const std::size_t n = 1 + m_random() % junk.size();
@@ -366,6 +447,17 @@ private:
     std::uint64_t m_malformed = 0;
     std::uint64_t m_commandsDropped = 0;     // duplicate or older COMMAND seq
     std::uint32_t m_tick = 0;
+    // Rig-clocked (--clock rig): the timer's grid, the command applied over the present tick and the
+    // newest one received for the next, and the measurement of the coming boundary.
+    Clock::duration m_period;
+    Clock::time_point m_nextTick{};
+    float m_setPoint = 0.0f;
+    std::uint16_t m_appliedSeq = 0;
+    std::uint8_t m_status = kStatusSafe;
+    bool m_commandPending = false;
+    std::uint16_t m_pendingSeq = 0;
+    float m_pendingValue = 0.0f;
+    rig::Measurement m_measurement;
     std::array<Telemetry, kMaxDelayTicks + 1> m_delayed{};   // --delay-ticks: the TELEMETRY not yet sent
     std::size_t m_delayedCount = 0;                           // TELEMETRY made since RUNNING
     std::uint16_t m_lastCommandSeq = 0;
@@ -397,7 +489,8 @@ int serve(const QStringList& args)
     const QCommandLineOption keepState(QStringLiteral("keep-state"), tr("Keep the simulation's state when a new host session starts (default: reset it)."));
     const QCommandLineOption policy(QStringLiteral("policy"), tr("Scheduling of rigd's loop: fifo (SCHED_FIFO when permitted) or other (default fifo)."), tr("POLICY"), QStringLiteral("fifo"));
     const QCommandLineOption priority(QStringLiteral("priority"), tr("SCHED_FIFO priority of rigd's loop, 1 to 99 (default 80)."), tr("N"), QStringLiteral("80"));
-    parser.addOptions({rigOption, link, seed, timeout, garbage, drop, pauseAt, pauseFor, delayTicks, keepState, policy, priority});
+    const QCommandLineOption clock(QStringLiteral("clock"), tr("Who clocks the ticks: stepped (one per COMMAND, the host's clock) or rig (rigd's own timer, as a microcontroller's; default stepped)."), tr("CLOCK"), QStringLiteral("stepped"));
+    parser.addOptions({rigOption, link, seed, timeout, garbage, drop, pauseAt, pauseFor, delayTicks, keepState, policy, priority, clock});
     if (!parser.parse(args))
         throw Usage{parser.errorText()};
     if (parser.isSet(QStringLiteral("help"))) {
@@ -428,6 +521,10 @@ int serve(const QStringList& args)
     const std::uint64_t seedValue = parser.value(seed).toULongLong(&ok);
     if (!ok)
         throw Usage{tr("--seed: '%1' is not a whole number >= 0").arg(parser.value(seed))};
+
+    if (parser.value(clock) != QLatin1String("stepped") && parser.value(clock) != QLatin1String("rig"))
+        throw Usage{tr("--clock: '%1' is not stepped or rig").arg(parser.value(clock))};
+    const bool rigClocked = parser.value(clock) == QLatin1String("rig");
 
     rig::RealTimeSettings realTime;
     if (parser.value(policy) != QLatin1String("fifo") && parser.value(policy) != QLatin1String("other"))
@@ -484,8 +581,9 @@ int serve(const QStringList& args)
     }
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
-    QTextStream(stdout) << tr("posicast-rigd: %1 at %2 Hz on %3").arg(QString::fromStdString(rig->info().name))
-                               .arg(rig->info().sampleRateHz).arg(device)
+    QTextStream(stdout) << tr("posicast-rigd: %1 at %2 Hz, %3, on %4").arg(QString::fromStdString(rig->info().name))
+                               .arg(rig->info().sampleRateHz)
+                               .arg(rigClocked ? tr("rig-clocked") : tr("stepped"), device)
                         << (linkPath.isEmpty() ? QString() : tr(" (link %1)").arg(linkPath)) << Qt::endl;
 
     const rig::ThreadReport report = rig::makeCurrentThreadRealTime(realTime);
@@ -494,6 +592,7 @@ int serve(const QStringList& args)
                         << Qt::endl;
 
     ServerOptions options;
+    options.rigClocked = rigClocked;
     options.timeoutMs = static_cast<std::uint16_t>(std::lround(timeoutS * 1000.0));
     options.keepState = parser.isSet(keepState);
     options.seed = seedValue;

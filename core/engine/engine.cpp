@@ -116,7 +116,8 @@ void Engine::run() noexcept
     const auto periodNs = static_cast<std::int64_t>(std::llround(periodS * 1e9));
     const bool realTime = m_options.pacing == Pacing::RealTime;
     rig::Rig& drive = m_pipeline->rig();
-    const bool pacedByRig = realTime && drive.pacesTheLoop();
+    const bool rigClocked = drive.pacesTheLoop();
+    const bool pacedByRig = realTime && rigClocked;
     if (realTime) {
         m_threadReport = rig::makeCurrentThreadRealTime(m_options.realTime);
         m_pacedByRig = pacedByRig;
@@ -134,6 +135,9 @@ void Engine::run() noexcept
     std::uint64_t steps = 0;
     std::uint64_t applied = 0;
     bool faultSeen = false;
+    // Whether the worker sleeps on its own deadlines: in real time unless the rig's clock paces the loop,
+    // and also after a rig-clocked rig faulted (it answers at once then, so the worker would spin).
+    bool ownClock = realTime && !pacedByRig;
 
     const Clock::time_point begin = Clock::now();
     Clock::time_point previousStart = begin;
@@ -174,10 +178,12 @@ void Engine::run() noexcept
             break;
         }
         bool late = false;
-        if (realTime && !pacedByRig) {
+        if (ownClock) {
             const rig::DeadlinePacer::Wake wake = pacer.wait();
-            m_lateness.add(wake.latenessNs);
-            late = wake.missed;
+            if (realTime) {
+                m_lateness.add(wake.latenessNs);
+                late = wake.missed;
+            }
         }
         const Clock::time_point start = Clock::now();
         if (steps > 0)
@@ -202,16 +208,22 @@ void Engine::run() noexcept
         if (late)
             frame.flags |= kLateTick;
 
-        deliver(*m_ui);
-        if (m_recorder)
-            deliver(*m_recorder);
         if ((frame.flags & kRigFault) != 0 && !faultSeen) {
             faultSeen = true;
             m_firstFaultTick.store(frame.tick, std::memory_order_relaxed);
             m_rigFaulted.store(true, std::memory_order_release);
+            if (!ownClock && (realTime || rigClocked)) {
+                ownClock = true;
+                pacer.start();       // the grid from now: the next tick follows at once, then one a period
+            }
         }
+        deliver(*m_ui);
+        if (m_recorder && !faultSeen)   // the fault tick and after: not what the rig measured
+            deliver(*m_recorder);
         if ((steps & 63u) == 0)
             publish();
+        if (faultSeen && m_options.endAtFault)
+            break;
     }
     // However the worker ends - duration, stop(), a fault - the rig is left safe: a serial rig gets STOP.
     drive.trip("the run ended");

@@ -12,8 +12,14 @@
 // SCHED_FIFO when permitted, else the best nice value; memory locked; optional CPU and spin tail) and
 // sleeps to absolute deadlines; a tick that wakes more than one period late skips the deadlines it missed
 // and keeps the phase, counts them and sets kLateTick in its frame. A rig that paces the loop itself
-// (rig-clocked serial) is waited for instead. At the end the worker trips the rig: a serial rig gets
-// STOP and holds its safe value.
+// (rig-clocked serial) is waited for instead, until it faults (or the emergency stop trips it): a faulted
+// rig answers at once, so from the fault tick on the worker sleeps on its own deadlines again and never
+// spins. At the end the worker trips the rig: a serial rig gets STOP (retried until acknowledged).
+//
+// A fault (kRigFault: the rig faulted, the emergency stop, a trip from outside) ends what is recorded: the
+// recorder queue gets the frames before the first fault tick only (nothing the rig did not measure, and a
+// session's metrics cover its healthy part). The UI queue goes on getting frames (marked kRigFault) until
+// the run ends, at the fault tick itself when EngineOptions::endAtFault (a headless run).
 //
 // Lifecycle (as Qt's Mandelbrot example's worker): start() spawns the thread, stop() asks it to finish
 // the current tick and joins; the destructor stops. One thread (the owner's, e.g. the GUI thread) posts.
@@ -43,6 +49,7 @@ struct EngineOptions {
     std::size_t recorderQueueCapacity = 0;      // 0: no recorder queue (recorderFrames() is null)
     std::size_t commandQueueCapacity = 64;
     bool stopAtDuration = true;                 // finish after the experiment's duration (false: until stop())
+    bool endAtFault = false;                    // finish at the first fault tick (after handing it to the UI queue)
     rig::RealTimeSettings realTime;             // the worker thread's policy under Pacing::RealTime
 };
 
@@ -80,7 +87,8 @@ struct EngineStatistics {
     bool running = false;
     bool finished = false;             // reached the experiment's duration
     bool rigFaulted = false;
-    std::uint64_t firstFaultTick = 0;  // the first tick with kRigFault (valid when rigFaulted)
+    std::uint64_t firstFaultTick = 0;  // the first tick with kRigFault (valid when rigFaulted); the recorder
+                                       // queue got the ticks before it only
     TimingStatistics timing;
 };
 

@@ -3,16 +3,21 @@
 // started, every UI frame handed to onFrame(const Frame&) on the calling thread as the queue fills, and the
 // queue drained once more after the end. While the queue is empty the caller sleeps `idle`: a simulation
 // running as fast as it can fills the queue within milliseconds, a real-time run at its sample rate.
+// interrupt (optional, e.g. a SIGTERM / SIGINT flag set by a signal handler) is polled as often: once it is
+// nonzero the worker is stopped, which trips the rig (a serial rig gets STOP), and the frames it made up to
+// then are still handed over.
 
 #include "core/engine/engine.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <thread>
 
 namespace posicast::engine {
 
 template <class OnFrame>
-void runToTheEnd(Engine& worker, OnFrame&& onFrame, std::chrono::microseconds idle = std::chrono::microseconds(200))
+void runToTheEnd(Engine& worker, OnFrame&& onFrame, std::chrono::microseconds idle = std::chrono::microseconds(200),
+                 const std::atomic<int>* interrupt = nullptr)
 {
     Frame frame;
     const auto drain = [&] {
@@ -24,9 +29,14 @@ void runToTheEnd(Engine& worker, OnFrame&& onFrame, std::chrono::microseconds id
         return any;
     };
     worker.start();
-    while (worker.isRunning())
+    while (worker.isRunning()) {
+        if (interrupt && interrupt->load(std::memory_order_relaxed) != 0)
+            break;
         if (!drain())
             std::this_thread::sleep_for(idle);
+    }
+    if (interrupt && interrupt->load(std::memory_order_relaxed) != 0)
+        worker.stop();   // ends the tick (a worker waiting for room in a queue stops waiting) and joins
     worker.waitUntilFinished();
     drain();
 }

@@ -198,6 +198,11 @@ rig::Rig& Pipeline::rig() noexcept
     return *m_s->rig;
 }
 
+const rig::Rig& Pipeline::rig() const noexcept
+{
+    return *m_s->rig;
+}
+
 void Pipeline::reset()
 {
     State& s = *m_s;

@@ -39,6 +39,7 @@ public:
     const FrameLayout& layout() const { return m_layout; }
     const rig::RigInfo& rigInfo() const;
     rig::Rig& rig() noexcept;                      // the rig it drives (the worker trips it when it ends)
+    const rig::Rig& rig() const noexcept;
     const RigConfig& rigConfig() const { return m_rigConfig; }
     const ExperimentConfig& experiment() const { return m_experiment; }
     // The shaper designed at construction, and the modes it was designed for.

@@ -55,6 +55,10 @@ enum class FaultKind : int { None, Tripped, Silent, NoTelemetry, Closed, RigFaul
 // One record through the command pipe with this id asks the I/O thread for a new host session (HELLO).
 constexpr std::uint64_t kNewSession = ~std::uint64_t{0};
 
+// A STOP not acknowledged is sent again this often [s] (twice the I/O thread's timer), up to the rig's
+// timeout.
+constexpr double kStopRetryS = 0.02;
+
 // Futex on a 32-bit counter: the worker sleeps until the I/O thread bumps it or an absolute
 // CLOCK_MONOTONIC deadline passes (FUTEX_WAIT_BITSET takes an absolute time).
 void futexWaitUntil(std::atomic<std::uint32_t>& word, std::uint32_t seen, std::int64_t deadlineNs) noexcept
@@ -100,10 +104,15 @@ struct SerialShared {
         malformed{0}, commandsSent{0}, commandsLost{0}, rigBadFrames{0}, reconnects{0}, stopsSent{0},
         stopsAcknowledged{0};
     std::atomic<std::uint64_t> sessions{0};              // HELLOs received in answer to a new-session request
+    // STOP (§5.6), retried until acknowledged: trip() counts its request in stopAsked before it wakes the
+    // I/O thread; the I/O thread stores in stopAnswered the requests it had seen when an acknowledgement
+    // came, and in stopUnsendable those it found the port closed for (no STOP can go out).
+    std::atomic<std::uint64_t> stopAsked{0}, stopAnswered{0}, stopUnsendable{0};
     // Bumped (and futex-woken) on every fresh telemetry and every fault, so that exchange() can sleep.
     std::atomic<std::uint32_t> wakeups{0};
     std::atomic<double> silenceAtFault{0.0};
     double timeoutS = 0.3;                            // [s], fixed once the first HELLO is in
+    double rigTimeoutS = 0.3;                         // the rig's own watchdog (HELLO timeout_ms) [s]
     double heartbeatS = 0.1;                          // [s]
 
     mutable std::mutex textMutex;                     // guards the strings and the HELLO below
@@ -113,6 +122,15 @@ struct SerialShared {
     QString rigFaultText;
     QString ioPolicy;                                 // what the I/O thread's scheduling got
 
+    // The fault reset() recovers from, cleared by the I/O thread when the new session's HELLO is in: a
+    // fault latched after that (by the I/O thread, which handles frames in order, or by a trip() from any
+    // thread) is never cleared by it.
+    void clearFault() noexcept
+    {
+        tripReason.store(nullptr, std::memory_order_relaxed);
+        silenceAtFault.store(0.0, std::memory_order_relaxed);
+        fault.store(0, std::memory_order_release);
+    }
     bool latch(FaultKind kind) noexcept
     {
         int none = 0;
@@ -164,10 +182,8 @@ public slots:
     void end()
     {
         if (m_port->isOpen()) {
-            if (!m_stopSent || m_running) {
-                send(m_encoder.stop());
-                m_s.stopsSent.fetch_add(1, std::memory_order_relaxed);
-            }
+            if (!m_stopSent || m_running)
+                sendStop();
             m_port->flush();
             m_port->waitForBytesWritten(100);
             m_port->close();
@@ -221,12 +237,19 @@ private:
             if (c.id == kNewSession) {          // reset(): a new host session, the rig starts afresh (§6.4)
                 m_running = false;
                 m_stopSent = false;
+                m_stopPending = false;
                 m_sessionRequested = true;
                 requestHello();
                 continue;
             }
             if (m_s.fault.load(std::memory_order_acquire) != 0) {
-                sendStopOnce();
+                // A trip() asks for a STOP of its own (fresh proof that the rig is safe), unless one is
+                // being retried already: that one answers it too.
+                const std::uint64_t asked = m_s.stopAsked.load(std::memory_order_acquire);
+                if (asked != m_stopAskedSeen && !m_stopPending)
+                    m_stopSent = false;
+                m_stopAskedSeen = asked;
+                requestStop();
                 continue;
             }
             if (c.id == 0 || !m_s.linkUp.load(std::memory_order_acquire))
@@ -247,14 +270,41 @@ private:
         }
     }
 
-    void sendStopOnce()
+    // STOP for a latched fault (§5.6): sent once and retried every kStopRetryS until the rig acknowledges
+    // it, for at most the rig's timeout (its own watchdog has made it safe by then). With the port closed
+    // nothing can go out: the rig's watchdog is all there is.
+    void requestStop()
     {
+        m_running = false;
         if (m_stopSent)
             return;
         m_stopSent = true;
-        m_running = false;
+        if (!m_port->isOpen()) {
+            m_s.stopUnsendable.store(m_stopAskedSeen, std::memory_order_release);
+            return;
+        }
+        m_stopPending = true;
+        m_stopStarted = Clock::now();
+        sendStop();
+    }
+
+    void sendStop()
+    {
         send(m_encoder.stop());
-        m_s.stopsSent.fetch_add(1, std::memory_order_relaxed);
+        m_lastStop = Clock::now();
+        m_s.stopsSent.fetch_add(1, std::memory_order_release);
+    }
+
+    void retryStop()
+    {
+        if (!m_stopPending)
+            return;
+        if (!m_port->isOpen() || secondsSince(m_stopStarted) > m_s.rigTimeoutS) {
+            m_stopPending = false;          // given up: the rig's watchdog makes it safe
+            return;
+        }
+        if (secondsSince(m_lastStop) >= kStopRetryS)
+            sendStop();
     }
 
     void onReadyRead()
@@ -290,7 +340,11 @@ private:
         case MessageType::Stop:             // the rig's acknowledgement: it applies its safe value (§5.6)
             if (f.payload.empty()) {
                 m_lastRx = Clock::now();
-                m_s.stopsAcknowledged.fetch_add(1, std::memory_order_relaxed);
+                m_s.stopsAcknowledged.fetch_add(1, std::memory_order_release);
+                m_stopPending = false;
+                // The rig is IDLE (no COMMAND goes out while a fault is latched): this answers every
+                // request seen so far.
+                m_s.stopAnswered.store(m_stopAskedSeen, std::memory_order_release);
             } else {
                 m_s.malformed.fetch_add(1, std::memory_order_relaxed);
             }
@@ -327,6 +381,10 @@ private:
         try {
             protocol::Hello hello = protocol::decodeHello(payload);
             m_lastRx = Clock::now();
+            // A rig that comes back after a silence answers the request it heard; those sent while it could
+            // not (a paused or rebooting rig) are never answered, so they are not waited for.
+            if (m_s.helloSeen.load(std::memory_order_relaxed) && !m_s.linkUp.load(std::memory_order_relaxed))
+                m_helloOutstanding = std::min(m_helloOutstanding, 1);
             // The rig answers requests in order: a HELLO while requests are outstanding answers one of ours.
             const bool solicited = m_helloOutstanding > 0;
             if (solicited)
@@ -345,6 +403,8 @@ private:
             }
             if (m_sessionRequested && m_helloOutstanding == 0) {
                 m_sessionRequested = false;
+                m_stopSent = false;
+                m_s.clearFault();
                 m_s.sessions.fetch_add(1, std::memory_order_release);
             }
             std::lock_guard lock(m_s.textMutex);
@@ -352,6 +412,7 @@ private:
                 m_s.hello = std::move(hello);
                 m_s.timeoutS = m_options.silenceTimeoutS > 0.0 ? m_options.silenceTimeoutS : 1e-3 * m_s.hello.timeoutMs;
                 m_s.heartbeatS = 1e-3 * m_s.hello.heartbeatMs;
+                m_s.rigTimeoutS = 1e-3 * m_s.hello.timeoutMs;
                 m_s.helloSeen.store(true, std::memory_order_release);
                 m_s.linkUp.store(true, std::memory_order_release);
             } else if (!sameLayout(hello, m_s.hello)) {
@@ -407,10 +468,13 @@ private:
                 tryOpen();
             return;
         }
-        if (m_s.fault.load(std::memory_order_acquire) != 0)
-            sendStopOnce();
-        else
+        if (m_s.fault.load(std::memory_order_acquire) != 0) {
+            requestStop();
+            retryStop();
+        } else {
             m_stopSent = false;
+            m_stopPending = false;
+        }
         const bool up = m_s.linkUp.load(std::memory_order_acquire);
         const double heartbeatS = m_s.helloSeen.load(std::memory_order_acquire) ? m_s.heartbeatS : 0.25;
         // HELLO requests every 250 ms until a HELLO arrives, at start-up and after a fault alike (§6.4).
@@ -427,7 +491,7 @@ private:
             if (m_s.fault.load(std::memory_order_acquire) == 0)
                 m_s.silenceAtFault.store(secondsSince(m_lastTelemetry), std::memory_order_relaxed);
             m_s.latch(FaultKind::NoTelemetry);
-            sendStopOnce();
+            requestStop();
             return;
         }
         if (up && secondsSince(m_lastTx) > heartbeatS)
@@ -465,7 +529,10 @@ private:
     std::uint64_t m_fresh = 0;
     bool m_running = false;                 // commands have gone out since the last STOP: telemetry is due
     bool m_telemetryThisRun = false;        // a TELEMETRY has come since m_running was set
-    bool m_stopSent = false;
+    bool m_stopSent = false;                // the STOP for the latched fault went out (or could not)
+    bool m_stopPending = false;             // ... and is being retried: no acknowledgement yet
+    Clock::time_point m_stopStarted{}, m_lastStop{};
+    std::uint64_t m_stopAskedSeen = 0;      // SerialShared::stopAsked when the I/O thread last looked
     bool m_sessionRequested = false;        // a HELLO request of reset() awaits its HELLO
     int m_helloOutstanding = 0;             // HELLO requests sent and not yet answered
 };
@@ -559,9 +626,8 @@ void SerialRig::reset(std::uint64_t)
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
     if (!answered())
         throw std::runtime_error(tr("the rig on %1 does not answer").arg(m_options.portName).toStdString());
-    m_shared->tripReason.store(nullptr, std::memory_order_relaxed);
-    m_shared->fault.store(0, std::memory_order_release);
-    m_shared->silenceAtFault.store(0.0, std::memory_order_relaxed);
+    // The fault was cleared by the I/O thread with the session's HELLO (SerialShared::clearFault): what
+    // latched since - a FAULT right behind that HELLO, a trip() - stays.
     m_usedSequence = 0;
     m_recentAges.fill(0);
     IncomingTelemetry stale;
@@ -637,20 +703,20 @@ std::string SerialRig::faultMessage() const
         return {};
     case FaultKind::Tripped: {
         const char* reason = m_shared->tripReason.load(std::memory_order_acquire);
-        return tr("stopped: %1").arg(QString::fromUtf8(reason ? reason : "")).toStdString();
+        return reason ? tr("stopped: %1").arg(QString::fromUtf8(reason)).toStdString() : tr("stopped").toStdString();
     }
     case FaultKind::Silent:
     case FaultKind::NoTelemetry: {
         const QString text = kind == FaultKind::Silent
-            ? tr("the serial line %1 was silent for %2 s (timeout %3 s); the rig holds its safe value")
-            : tr("no telemetry from the rig on %1 for %2 s (timeout %3 s) although commands were sent; the rig holds its safe value");
+            ? tr("the serial line %1 was silent for %2 s (timeout %3 s)")
+            : tr("no telemetry from the rig on %1 for %2 s (timeout %3 s) although commands were sent");
         return text.arg(m_options.portName)
             .arg(m_shared->silenceAtFault.load(), 0, 'f', 3)
             .arg(m_shared->timeoutS, 0, 'f', 3)
             .toStdString();
     }
     case FaultKind::Closed:
-        return tr("the serial line %1 closed; the rig holds its safe value").arg(m_options.portName).toStdString();
+        return tr("the serial line %1 closed").arg(m_options.portName).toStdString();
     case FaultKind::RigFault: {
         std::lock_guard lock(m_shared->textMutex);
         return m_shared->rigFaultText.toStdString();
@@ -672,19 +738,40 @@ void SerialRig::trip(const char* reason) noexcept
     const char* none = nullptr;
     m_shared->tripReason.compare_exchange_strong(none, reason, std::memory_order_acq_rel);
     m_shared->latch(FaultKind::Tripped);
+    m_shared->stopAsked.fetch_add(1, std::memory_order_acq_rel);
     m_shared->post({});
 }
 
 bool SerialRig::waitForStopAcknowledged(double timeoutS) const
 {
+    // Every trip() so far, or - when none came yet (an emergency stop posted to the worker, not yet
+    // applied) - the first one.
+    const std::uint64_t asked = std::max<std::uint64_t>(1, m_shared->stopAsked.load(std::memory_order_acquire));
     const auto started = Clock::now();
-    while (m_shared->stopsAcknowledged.load(std::memory_order_acquire) < m_shared->stopsSent.load(std::memory_order_acquire)
-           || m_shared->stopsSent.load(std::memory_order_acquire) == 0) {
-        if (secondsSince(started) >= timeoutS)
+    while (m_shared->stopAnswered.load(std::memory_order_acquire) < asked) {
+        if (m_shared->stopUnsendable.load(std::memory_order_acquire) >= asked || secondsSince(started) >= timeoutS)
             return false;
         std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
     return true;
+}
+
+double SerialRig::stopWaitS() const noexcept
+{
+    return 1e-3 * m_hello.timeoutMs;
+}
+
+std::string SerialRig::safeStateText(bool acknowledged) const
+{
+    const int watchdogMs = m_hello.timeoutMs;
+    if (acknowledged)
+        return tr("the rig acknowledged STOP").toStdString();
+    if (m_shared->stopUnsendable.load(std::memory_order_acquire) >= m_shared->stopAsked.load(std::memory_order_acquire))
+        return tr("the rig's watchdog makes it safe within %1 ms").arg(watchdogMs).toStdString();
+    return tr("no acknowledgement in %1 ms: the rig's watchdog makes it safe within %2 ms")
+        .arg(std::lround(1e3 * stopWaitS()))
+        .arg(watchdogMs)
+        .toStdString();
 }
 
 SerialLinkStatistics SerialRig::statistics() const

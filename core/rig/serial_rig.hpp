@@ -11,9 +11,12 @@
 //
 // Faults latch (rig.hpp): a line silent for longer than the timeout, no TELEMETRY for the timeout while
 // commands go out (heartbeats alone do not count), a closed port, a FAULT from the rig, or trip() (from
-// any thread). The host then sends STOP (the rig acknowledges it and applies its own safe value) and no further commands;
-// exchange() returns false with the last measurement. The I/O thread keeps trying to reach the rig
-// (reopening the port, HELLO requests) and reports when it is back; reset() clears the fault once it is.
+// any thread). The host then sends STOP - again every 20 ms until the rig acknowledges it (it then applies
+// its own safe value), for at most the rig's timeout, after which the rig's own watchdog has made it safe -
+// and no further commands; exchange() returns false at once with the last measurement (the engine paces
+// itself from then on). The I/O thread keeps trying to reach the rig (reopening the port, HELLO requests)
+// and reports when it is back; reset() asks for a new host session, whose HELLO clears the fault in the
+// I/O thread, so that a fault latched after that HELLO is never lost.
 
 #include "core/rig/protocol/messages.hpp"
 #include "core/rig/realtime.hpp"
@@ -77,7 +80,8 @@ public:
     SerialRig& operator=(const SerialRig&) = delete;
 
     const RigInfo& info() const noexcept override { return m_info; }
-    // Sends STOP, waits (up to connectTimeoutS) for the link, clears the fault. The rig's state is its
+    // Starts a new host session (HELLO request, §6.4), waits (up to connectTimeoutS) for its HELLO, with
+    // which the I/O thread clears the fault; one latched after that HELLO stays. The rig's state is its
     // own: a serial rig cannot be re-seeded. Throws std::runtime_error if the rig does not answer.
     void reset(std::uint64_t seed) override;
     bool exchange(double command, Measurement& out) noexcept override;
@@ -90,8 +94,17 @@ public:
 
     const protocol::Hello& hello() const { return m_hello; }
     SerialLinkStatistics statistics() const;
-    // Waits until the rig has acknowledged every STOP sent (and at least one was sent); false on timeout.
+    // Waits until the rig has acknowledged a STOP sent for every trip() so far, or for the first one if
+    // none came yet (the I/O thread retries it); false on timeout, at once when the port is closed (no
+    // STOP can go out).
+    // Any thread; the CLI and the workbench wait stopWaitS() after a run.
     bool waitForStopAcknowledged(double timeoutS) const;
+    // How long to wait for that acknowledgement: the rig's declared timeout (its watchdog) [s].
+    double stopWaitS() const noexcept;
+    // In words for people, what made the rig safe after waitForStopAcknowledged() returned acknowledged:
+    // "the rig acknowledged STOP", "no acknowledgement in N ms: the rig's watchdog makes it safe within
+    // M ms", or, with the port closed, "the rig's watchdog makes it safe within M ms".
+    std::string safeStateText(bool acknowledged) const;
 
 private:
     SerialRigOptions m_options;

@@ -105,6 +105,12 @@ void Recorder::setDetails(const SessionDetails& details)
     m_details = details;
 }
 
+void Recorder::setEndReason(const std::string& reason)
+{
+    const std::lock_guard lock(m_eventMutex);
+    m_endReason = reason;
+}
+
 std::string Recorder::errorMessage() const
 {
     const std::lock_guard lock(m_errorMutex);
@@ -145,8 +151,14 @@ void Recorder::finish()
     while (m_frames.pop(frame))
         take(frame);
     commitBatch();
-    if (!m_failed.load())
-        writeEnd(nullptr);
+    if (m_failed.load())
+        return;
+    std::optional<std::string> reason;
+    {
+        const std::lock_guard lock(m_eventMutex);
+        reason = m_endReason;
+    }
+    writeEnd(reason ? &*reason : nullptr, true);
 }
 
 void Recorder::discardUntilStopped()
@@ -260,7 +272,7 @@ void Recorder::commitBatch()
     m_ready.clear();
 }
 
-void Recorder::writeEnd(const std::string* reason)
+void Recorder::writeEnd(const std::string* reason, bool failOnError)
 {
     try {
         Statement end(*m_db, "UPDATE session SET ended_utc = ?2, end_reason = ?3 WHERE id = ?1");
@@ -271,7 +283,7 @@ void Recorder::writeEnd(const std::string* reason)
             end.bindNull(3);
         end.run();
     } catch (const DatabaseError& e) {
-        if (!reason)
+        if (failOnError)
             failWith(e.what());
     }
 }
@@ -293,7 +305,7 @@ void Recorder::failWith(const std::string& reason)
     m_framesInBatch = 0;
     m_bytesInBatch = 0;
     // Best effort: the end and its reason (a full disk may refuse even this; then it reads as interrupted).
-    writeEnd(&message);
+    writeEnd(&message, false);
     if (m_onError)
         m_onError(message);
 }

@@ -57,6 +57,9 @@ public:
     // The session's name, notes and tags (all three replaced), from any thread but the real-time one:
     // written with the next batch, or at stop() at the latest.
     void setDetails(const SessionDetails& details);
+    // Why the run ended, when not at its planned end (a rig fault, SIGTERM): written as the session's
+    // end_reason by stop() (a session without one ended as planned). From any thread but the real-time one.
+    void setEndReason(const std::string& reason);
 
     std::int64_t sessionId() const { return m_sessionId; }
     bool failed() const { return m_failed.load(); }
@@ -80,7 +83,7 @@ private:
     void finish();   // the queue drained into the last batch, committed, and the session's end written
     void closeChunks();
     void commitBatch();
-    void writeEnd(const std::string* reason);
+    void writeEnd(const std::string* reason, bool failOnError);   // failOnError: a failed write is failWith()
     void failWith(const std::string& message);
 
     std::unique_ptr<Database> m_db;
@@ -102,9 +105,10 @@ private:
     std::string m_blob;
     std::uint64_t m_framesLost = 0;
 
-    std::mutex m_eventMutex;   // guards m_events and m_details
+    std::mutex m_eventMutex;   // guards m_events, m_details and m_endReason
     std::vector<Event> m_events;
     std::optional<SessionDetails> m_details;
+    std::optional<std::string> m_endReason;
 
     mutable std::mutex m_errorMutex;
     std::string m_error;

@@ -11,7 +11,10 @@
 #include "core/rig/flexible_arm.hpp"
 #include "core/rig/serial_rig.hpp"
 
+#include <QDateTime>
 #include <QFile>
+#include <QJsonArray>
+#include <QRegularExpression>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -24,8 +27,10 @@
 #include "tests/common/silent_pty.hpp"
 
 #include <poll.h>
+#include <signal.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <thread>
 
@@ -92,6 +97,97 @@ void runLateHelloRig(int master, const std::atomic<bool>& done, std::atomic<int>
     }
 }
 
+// A stepped rig on the master side of a pseudo-terminal, scripted for the endings: it answers HELLO
+// requests (while faultBehindHello, with a FAULT written in the same write() right behind the HELLO, so
+// that the host's I/O thread handles both before reset() can look), COMMANDs with TELEMETRY, and
+// acknowledges a STOP only from the ackFromStop-th on (0: never), counting the STOPs it got.
+struct ScriptedRig {
+    std::atomic<bool> faultBehindHello{false};
+    int ackFromStop = 1;
+    std::uint16_t timeoutMs = 300;
+    std::atomic<int> stopsReceived{0};
+    std::atomic<int> helloRequests{0};
+    std::atomic<bool> done{false};
+    posicast::test::SilentPty pty;
+    std::thread thread;
+
+    bool start()
+    {
+        if (!pty.open())
+            return false;
+        thread = std::thread([this] { serve(); });
+        return true;
+    }
+    ~ScriptedRig()
+    {
+        done = true;
+        if (thread.joinable())
+            thread.join();
+    }
+
+    void serve()
+    {
+        using namespace posicast::rig::protocol;
+        Hello hello;
+        hello.flags = kStepped;
+        hello.rateMilliHz = 500000;
+        hello.heartbeatMs = 100;
+        hello.timeoutMs = timeoutMs;
+        hello.name = "scripted rig";
+        hello.telemetry = {{"x", "m", kRolePosition | kRoleOutput}, {"acc", "g", kRoleAcceleration}};
+        hello.commands = {{"force", "N", 0.0f, -10.0f, 10.0f}};
+        Encoder encoder;
+        Decoder decoder;
+        const auto send = [&](const std::vector<std::uint8_t>& bytes) { (void)::write(pty.master, bytes.data(), bytes.size()); };
+        const auto bytes = [](std::span<const std::uint8_t> b) { return std::vector<std::uint8_t>(b.begin(), b.end()); };
+        std::uint32_t tick = 0;
+        auto lastBeat = std::chrono::steady_clock::now();
+        while (!done.load()) {
+            if (std::chrono::steady_clock::now() - lastBeat > std::chrono::milliseconds(hello.heartbeatMs)) {
+                send(bytes(encoder.heartbeat(0)));   // the line stays alive while nobody commands
+                lastBeat = std::chrono::steady_clock::now();
+            }
+            pollfd p{pty.master, POLLIN, 0};
+            if (::poll(&p, 1, 10) <= 0)
+                continue;
+            std::uint8_t buffer[512];
+            const ssize_t n = ::read(pty.master, buffer, sizeof buffer);
+            if (n <= 0)
+                continue;
+            decoder.feed(std::span<const std::uint8_t>(buffer, static_cast<std::size_t>(n)), [&](const FrameView& f) {
+                switch (static_cast<MessageType>(f.type)) {
+                case MessageType::Hello: {
+                    std::vector<std::uint8_t> out = bytes(encoder.hello(hello));
+                    ++helloRequests;
+                    if (faultBehindHello.load()) {
+                        const auto fault = encoder.fault(FaultCode::Sensor, "encoder lost");
+                        out.insert(out.end(), fault.begin(), fault.end());
+                    }
+                    send(out);
+                    return;
+                }
+                case MessageType::Command: {
+                    Telemetry t;
+                    t.tick = tick++;
+                    t.commandSeq = f.seq;
+                    t.count = 2;
+                    send(bytes(encoder.telemetry(t)));
+                    return;
+                }
+                case MessageType::Stop:
+                    if (ackFromStop > 0 && ++stopsReceived >= ackFromStop)
+                        send(bytes(encoder.stop()));
+                    else if (ackFromStop == 0)
+                        ++stopsReceived;
+                    return;
+                default:
+                    return;
+                }
+            });
+        }
+    }
+};
+
 struct Csv {
     QStringList header;
     std::vector<std::vector<double>> rows;
@@ -156,6 +252,29 @@ struct ServedArm {
     void stop() { posicast::test::stopProcess(rigd); }
     ~ServedArm() { stop(); }
 };
+
+// posicast-cli with args, started once rigd is up, and waited for until rigd says "running" (the run's
+// first COMMAND, however long the start-up and connect took on a loaded machine) and settleMs more: a run
+// under way. rigd's log so far is in rigdLog, its "running" at `running`.
+bool startRunUnderWay(ServedArm& served, QProcess& cli, const QStringList& args, QByteArray& rigdLog, qsizetype& running,
+                      int settleMs)
+{
+    cli.start(QStringLiteral(POSICAST_CLI_PATH), args);
+    if (!cli.waitForStarted() || !rigdSays(served.rigd, rigdLog, {"running"}, 0, 20000))
+        return false;
+    running = rigdLog.indexOf("running");
+    QTest::qWait(settleMs);
+    return true;
+}
+
+// How long cli takes from now to end [s] (at most 30 s; -1 if it does not end).
+double secondsUntilItEnds(QProcess& cli)
+{
+    const auto from = std::chrono::steady_clock::now();
+    if (!cli.waitForFinished(30000))
+        return -1.0;
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - from).count();
+}
 
 // docs/protocol.md §7: round to nearest binary32.
 bool withinFloat32(double received, double exact)
@@ -303,72 +422,143 @@ private slots:
         QVERIFY(l.late < 200);               // not every exchange waited out its time
     }
 
-    void killingTheRigGivesAFaultWithinTheTimeoutAndKeepsTheFrames()
+    // A fault ends a headless run when it happens: rigd killed 2 s into an hour-long run (SIGKILL: its end
+    // of the line closes), and the CLI exits 1 within 1 s of the kill, in the host's words - the line
+    // closed, so no STOP could go out and the rig's own watchdog is what makes it safe - with the frames up
+    // to the fault tick and none after. Recorded, the session keeps the fault as an event at that tick and
+    // as its end reason, and holds the healthy frames only (its metrics cover them alone).
+    void killingTheRigEndsTheRunWithinASecond_data()
     {
+        QTest::addColumn<QString>("clock");
+        QTest::newRow("stepped") << QStringLiteral("stepped");
+        QTest::newRow("rig-clocked") << QStringLiteral("rig");
+    }
+    void killingTheRigEndsTheRunWithinASecond()
+    {
+        QFETCH(QString, clock);
         ServedArm served;
         const QString frames = served.dir.filePath(QStringLiteral("frames.csv"));
-        QVERIFY(served.start({QStringLiteral("--timeout"), QStringLiteral("3")}));
+        const QString db = served.dir.filePath(QStringLiteral("library.posicast"));
+        QVERIFY(served.start({QStringLiteral("--timeout"), QStringLiteral("1"), QStringLiteral("--clock"), clock}));
         QProcess cli;
-        cli.start(QStringLiteral(POSICAST_CLI_PATH),
-                  {QStringLiteral("run"), QStringLiteral("--rig"), QStringLiteral("serial:") + served.link, QStringLiteral("--duration"),
-                   QStringLiteral("3"), QStringLiteral("--timeout"), QStringLiteral("0.5"), QStringLiteral("--frames"), frames,
-                   QStringLiteral("--json")});
-        QVERIFY(cli.waitForStarted());
-        // Killed once the run is under way (rigd says "running" at the first COMMAND), however long the
-        // CLI's start-up and connect took on a loaded machine, then 0.5 s into the run.
         QByteArray rigdLog;
-        QVERIFY2(rigdSays(served.rigd, rigdLog, {"running"}, 0, 20000), rigdLog.constData());
-        QTest::qWait(500);
-        served.rigd.kill();                                   // SIGKILL: no goodbye on the line
-        served.rigd.waitForFinished();
-        QVERIFY(cli.waitForFinished(30000));
-        QCOMPARE(cli.exitCode(), 1);                   // a faulted run
+        qsizetype running = 0;
+        QVERIFY2(startRunUnderWay(served, cli,
+                                  {QStringLiteral("run"), QStringLiteral("--rig"), QStringLiteral("serial:") + served.link,
+                                   QStringLiteral("--duration"), QStringLiteral("3600"), QStringLiteral("--frames"), frames,
+                                   QStringLiteral("--record"), QStringLiteral("--db"), db, QStringLiteral("--json")},
+                                  rigdLog, running, 2000),
+                 rigdLog.constData());
+        served.rigd.kill();
+        const double exitS = secondsUntilItEnds(cli);
+        QVERIFY2(exitS >= 0.0 && exitS < 1.0, qPrintable(QStringLiteral("the CLI exited %1 s after the kill").arg(exitS)));
+        QCOMPARE(cli.exitCode(), 1);
         const QJsonObject json = QJsonDocument::fromJson(cli.readAllStandardOutput()).object();
+        const QString stderrText = QString::fromUtf8(cli.readAllStandardError());
         const QString fault = json.value(QStringLiteral("fault")).toString();
-        qInfo("fault: %s", qPrintable(fault));
-        QVERIFY(fault.contains(served.link));
+        qInfo("exit %.3f s after the kill: %s", exitS, qPrintable(fault));
+        const QRegularExpressionMatch m =
+            QRegularExpression(QStringLiteral("^the serial line (.*) closed at ([0-9.]+) s; the rig's watchdog makes it safe within 1000 ms$"))
+                .match(fault);
+        QVERIFY2(m.hasMatch(), qPrintable(fault));
+        QCOMPARE(m.captured(1), served.link);
+        const double atS = m.captured(2).toDouble();
+        QVERIFY2(atS >= 1.9 && atS <= 3.0, qPrintable(fault));    // 2 s into the run, plus the kill's way to the host
+        QVERIFY(stderrText.contains(QStringLiteral("posicast-cli run: ") + fault));
+        QVERIFY(!stderrText.contains(QStringLiteral("reported")) && !stderrText.contains(QStringLiteral("holds its safe value")));
         const QJsonObject serial = json.value(QStringLiteral("serial")).toObject();
-        const double silence = serial.value(QStringLiteral("silenceAtFaultS")).toDouble();
-        // The timeout, plus the I/O thread's timer being late on a loaded machine.
-        QVERIFY2(silence <= 0.5 + 0.4, qPrintable(QStringLiteral("fault after %1 s of silence").arg(silence)));
+        QVERIFY(!serial.value(QStringLiteral("stopAcknowledged")).toBool());
 
-        // Every tick is in the file; those before the fault carry no fault flag, those after do.
+        // The frames: up to the fault tick (the last, flagged), none after it.
         const Csv csv = readCsv(frames);
-        QCOMPARE(csv.rows.size(), std::size_t{1500});
         const int flags = csv.column("flags");
-        std::size_t firstFault = csv.rows.size();
-        for (std::size_t k = 0; k < csv.rows.size(); ++k)
-            if ((static_cast<unsigned>(csv.rows[k][static_cast<std::size_t>(flags)]) & 8u) != 0) {   // kRigFault
-                firstFault = k;
-                break;
+        QVERIFY(!csv.rows.empty() && flags >= 0);
+        const auto faulted = [&](std::size_t k) { return (static_cast<unsigned>(csv.rows[k][std::size_t(flags)]) & 8u) != 0; };   // kRigFault
+        const std::size_t faultTick = csv.rows.size() - 1;
+        QVERIFY(faulted(faultTick));
+        for (std::size_t k = 0; k < faultTick; ++k)
+            QVERIFY(!faulted(k));
+        QCOMPARE(atS, std::round(double(faultTick) / 500.0 * 1000.0) / 1000.0);
+
+        // The session: "stopped on error" with the fault as its reason and an event, the healthy frames only.
+        const posicast::test::CliResult show = posicast::test::runCli(
+            {QStringLiteral("sessions"), QStringLiteral("show"), QStringLiteral("1"), QStringLiteral("--db"), db, QStringLiteral("--json")});
+        QCOMPARE(show.exitCode, 0);
+        const QJsonObject session = QJsonDocument::fromJson(show.out.toUtf8()).object();
+        QVERIFY(!session.value(QStringLiteral("interrupted")).toBool());
+        QCOMPARE(session.value(QStringLiteral("endReason")).toString(),
+                 QStringLiteral("the rig faulted at %1 s: the serial line %2 closed").arg(m.captured(2), served.link));
+        QCOMPARE(session.value(QStringLiteral("frames")).toInteger(), qint64(faultTick));
+        bool faultEvent = false;
+        for (const QJsonValue e : session.value(QStringLiteral("events")).toArray())
+            if (e.toObject().value(QStringLiteral("kind")).toString() == QLatin1String("fault")) {
+                faultEvent = true;
+                QCOMPARE(e.toObject().value(QStringLiteral("tick")).toInteger(), qint64(faultTick));
+                QCOMPARE(e.toObject().value(QStringLiteral("payload")).toObject().value(QStringLiteral("message")).toString(),
+                         QStringLiteral("the serial line %1 closed").arg(served.link));
             }
-        for (std::size_t k = firstFault; k < csv.rows.size(); ++k)
-            QVERIFY((static_cast<unsigned>(csv.rows[k][static_cast<std::size_t>(flags)]) & 8u) != 0);
-        const int received = serial.value(QStringLiteral("telemetryReceived")).toInt();
-        qInfo("%d telemetry frames received, first faulted tick %zu", received, firstFault);
-        // Killed 0.5 s into the run: about tick 250 (plus the time the kill and the fault took to reach the
-        // worker), fewer by the deadlines a loaded machine made the worker skip (docs/engine.md "Missed
-        // deadlines"); never before the run was under way.
-        QVERIFY2(firstFault >= 1 && firstFault < 250 + 500, qPrintable(QString::number(firstFault)));
-        QVERIFY(std::size_t(received) <= firstFault + 1);
-        QVERIFY(std::size_t(received) + 50 >= firstFault);  // what arrived before the fault was used and kept
+        QVERIFY(faultEvent);
+        const posicast::test::CliResult list = posicast::test::runCli(
+            {QStringLiteral("sessions"), QStringLiteral("list"), QStringLiteral("--db"), db});
+        QVERIFY2(!list.out.contains(QStringLiteral("complete")), qPrintable(list.out));
     }
 
+    // calibrate too ends at the fault, within 1 s of the kill, naming it: nothing is identified.
+    void killingTheRigEndsACalibrationWithinASecond()
+    {
+        ServedArm served;
+        QVERIFY(served.start({QStringLiteral("--timeout"), QStringLiteral("1"), QStringLiteral("--clock"), QStringLiteral("rig")}));
+        QProcess cli;
+        QByteArray rigdLog;
+        qsizetype running = 0;
+        QVERIFY2(startRunUnderWay(served, cli,
+                                  {QStringLiteral("calibrate"), QStringLiteral("--rig"), QStringLiteral("serial:") + served.link,
+                                   QStringLiteral("--duration"), QStringLiteral("600")},
+                                  rigdLog, running, 2000),
+                 rigdLog.constData());
+        served.rigd.kill();
+        const double exitS = secondsUntilItEnds(cli);
+        const QString stderrText = QString::fromUtf8(cli.readAllStandardError());
+        qInfo("exit %.3f s after the kill: %s", exitS, qPrintable(stderrText.trimmed()));
+        QVERIFY2(exitS >= 0.0 && exitS < 1.0, qPrintable(QString::number(exitS)));
+        QCOMPARE(cli.exitCode(), 1);
+        QVERIFY2(QRegularExpression(QStringLiteral("^posicast-cli calibrate: the serial line .* closed at [0-9.]+ s; the rig's watchdog makes "
+                                                   "it safe within 1000 ms: nothing was identified\n$"))
+                     .match(stderrText)
+                     .hasMatch(),
+                 qPrintable(stderrText));
+    }
+
+    // A rig that goes silent for longer than the timeout is a fault at the timeout (the host's words: the
+    // line was silent), and the I/O thread brings the rig back when it answers again (a reconnect);
+    // reset() then starts a new session on it.
     void aPauseLongerThanTheTimeoutFaultsAndTheRigComesBack()
     {
         ServedArm served;
         QVERIFY(served.start({QStringLiteral("--pause-at"), QStringLiteral("0.5"), QStringLiteral("--pause-for"),
                               QStringLiteral("0.8")}));
-        const CliRun run = served.run({QStringLiteral("--duration"), QStringLiteral("2.5"), QStringLiteral("--timeout"),
-                                       QStringLiteral("0.3"), QStringLiteral("--json")});
-        served.stop();
-        QCOMPARE(run.exitCode, 1);
-        const QJsonObject serial = run.json.value(QStringLiteral("serial")).toObject();
-        QVERIFY(run.json.value(QStringLiteral("fault")).toString().contains(QStringLiteral("silent")));
-        const double silence = serial.value(QStringLiteral("silenceAtFaultS")).toDouble();
+        posicast::rig::SerialRigOptions o;
+        o.portName = served.link;
+        o.silenceTimeoutS = 0.3;
+        posicast::rig::SerialRig serial(o);
+        serial.reset(1);
+        posicast::rig::Measurement m;
+        int k = 0;
+        while (k < 2500 && serial.exchange(0.0, m)) {   // 2 ms a tick: at most 5 s
+            ++k;
+            std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        }
+        QVERIFY(serial.faulted());
+        const QString fault = QString::fromStdString(serial.faultMessage());
+        QVERIFY2(fault.startsWith(QStringLiteral("the serial line %1 was silent for").arg(served.link)), qPrintable(fault));
+        const double silence = serial.statistics().silenceAtFaultS;
         QVERIFY2(silence >= 0.3 && silence <= 0.3 + 0.4, qPrintable(QStringLiteral("fault after %1 s of silence").arg(silence)));
-        QVERIFY(serial.value(QStringLiteral("reconnects")).toInt() >= 1);   // the HELLO came back after the pause
-        QVERIFY(serial.value(QStringLiteral("linkUp")).toBool());
+        QVERIFY(QTest::qWaitFor([&] { return serial.statistics().reconnects >= 1; }, 5000));   // the HELLO came back
+        QVERIFY(serial.statistics().linkUp);
+        serial.reset(1);
+        QVERIFY(!serial.faulted());
+        QVERIFY(serial.exchange(0.0, m));
+        serial.trip("test over");
     }
 
     // docs/protocol.md §6.3: while commanding, only TELEMETRY proves the rig runs. rigd --drop 1 keeps
@@ -457,6 +647,180 @@ private slots:
         rig.join();
         QVERIFY2(healthy, fault.c_str());
         QVERIFY(telemetrySent.load() >= 200);   // the run went on: every command answered
+    }
+
+    // STOP is retried (every 20 ms, up to the rig's timeout) until the rig acknowledges it: a rig that lets
+    // the first two go unanswered acknowledges the third, and the wait says so.
+    void stopIsRetriedUntilAcknowledged()
+    {
+        ScriptedRig scripted;
+        scripted.ackFromStop = 3;
+        scripted.timeoutMs = 1000;   // the retries' window: ample on a loaded machine
+        QVERIFY(scripted.start());
+        posicast::rig::SerialRigOptions o;
+        o.portName = scripted.pty.slave;
+        posicast::rig::SerialRig serial(o);
+        QCOMPARE(serial.stopWaitS(), 1.0);
+        serial.trip("test over");
+        const bool acknowledged = serial.waitForStopAcknowledged(serial.stopWaitS());
+        const posicast::rig::SerialLinkStatistics l = serial.statistics();
+        QVERIFY2(acknowledged, qPrintable(QStringLiteral("%1 STOPs sent, %2 received").arg(l.stopsSent).arg(scripted.stopsReceived.load())));
+        QCOMPARE(scripted.stopsReceived.load(), 3);
+        QCOMPARE(l.stopsAcknowledged, std::uint64_t{1});
+        QCOMPARE(serial.safeStateText(true), std::string("the rig acknowledged STOP"));
+        // Acknowledged: no more retries.
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        QCOMPARE(scripted.stopsReceived.load(), 3);
+    }
+
+    // A rig that never acknowledges gets STOP again for its declared timeout (300 ms) and no longer; the
+    // wait returns false after that time and says what makes the rig safe.
+    void anUnacknowledgedStopIsRetriedForTheRigsTimeoutOnly()
+    {
+        ScriptedRig scripted;
+        scripted.ackFromStop = 0;
+        QVERIFY(scripted.start());
+        posicast::rig::SerialRigOptions o;
+        o.portName = scripted.pty.slave;
+        posicast::rig::SerialRig serial(o);
+        serial.trip("test over");
+        const auto began = std::chrono::steady_clock::now();
+        QVERIFY(!serial.waitForStopAcknowledged(serial.stopWaitS()));
+        QVERIFY(std::chrono::steady_clock::now() - began >= std::chrono::milliseconds(300));
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        const std::uint64_t sent = serial.statistics().stopsSent;
+        // One at once, then one per 20 ms (the I/O thread's 10 ms timer) within the 300 ms: 16 at most; at
+        // least a few even when the machine is loaded.
+        QVERIFY2(sent >= 3 && sent <= 16, qPrintable(QString::number(sent)));
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+        QCOMPARE(serial.statistics().stopsSent, sent);   // given up: the rig's watchdog has made it safe
+        QCOMPARE(serial.safeStateText(false),
+                 std::string("no acknowledgement in 300 ms: the rig's watchdog makes it safe within 300 ms"));
+    }
+
+    // reset() clears the fault it recovers from, never one latched after the new session's HELLO: the rig
+    // reports a FAULT right behind that HELLO, in the same write(), which the I/O thread handles before
+    // reset() can look. (reset() used to clear the fault itself once it saw the HELLO, losing this one.)
+    void aFaultRightBehindTheSessionsHelloSurvivesReset()
+    {
+        ScriptedRig scripted;
+        QVERIFY(scripted.start());
+        posicast::rig::SerialRigOptions o;
+        o.portName = scripted.pty.slave;
+        posicast::rig::SerialRig serial(o);
+        serial.trip("before the reset");
+        QVERIFY(serial.faulted());
+        serial.reset(1);
+        QVERIFY(!serial.faulted());                   // the fault it recovers from: cleared
+        scripted.faultBehindHello = true;
+        serial.reset(1);
+        QVERIFY2(serial.faulted(), "the FAULT behind the session's HELLO was lost");
+        QCOMPARE(serial.faultMessage(), std::string("the rig reported fault 4: encoder lost"));
+    }
+
+    // rigd --clock rig ticks on its own timer (HELLO STEPPED = 0), as a microcontroller rig does: the run is
+    // paced by the rig's telemetry, every tick of it, and its end is acknowledged.
+    void aRigClockedRunIsPacedByTheRig()
+    {
+        ServedArm served;
+        QVERIFY(served.start({QStringLiteral("--clock"), QStringLiteral("rig"), QStringLiteral("--timeout"), QStringLiteral("1")}));
+        const CliRun run = served.run({QStringLiteral("--duration"), QStringLiteral("3"), QStringLiteral("--json")});
+        served.stop();
+        QVERIFY2(run.exitCode == 0, run.stderrText.constData());
+        const QJsonObject timing = run.json.value(QStringLiteral("timing")).toObject();
+        const QJsonObject serial = run.json.value(QStringLiteral("serial")).toObject();
+        QVERIFY(timing.value(QStringLiteral("pacedByRig")).toBool());
+        QCOMPARE(timing.value(QStringLiteral("ticks")).toInt(), 1500);
+        const double wallS = timing.value(QStringLiteral("wallTimeS")).toDouble();
+        const int received = serial.value(QStringLiteral("telemetryReceived")).toInt();
+        qInfo("1500 ticks in %.3f s of wall time; %d telemetry frames, %d late ticks", wallS, received,
+              serial.value(QStringLiteral("late")).toInt());
+        // The rig's clock, 2 ms a tick: about 3 s (a tick whose telemetry was late reuses the last one, so on
+        // a loaded machine the host may tick a little more often than the rig), never as fast as it could.
+        QVERIFY2(wallS >= 2.8 && wallS <= 3.5, qPrintable(QString::number(wallS)));
+        QVERIFY(received >= 1400 && received <= 1501);
+        QVERIFY(serial.value(QStringLiteral("stopAcknowledged")).toBool());
+        QCOMPARE(serial.value(QStringLiteral("safeState")).toString(), QStringLiteral("the rig acknowledged STOP"));
+    }
+
+    // SIGTERM and SIGINT of the CLI mid-run trip the rig: STOP, acknowledged, said on stderr, the exit
+    // status a shell gives a process the signal ended; the recording is closed with what was measured and
+    // says why it ended.
+    void aSignalToTheCliTripsTheRigAndClosesTheRecording_data()
+    {
+        QTest::addColumn<int>("signal");
+        QTest::newRow("SIGTERM") << int(SIGTERM);
+        QTest::newRow("SIGINT") << int(SIGINT);
+    }
+    void aSignalToTheCliTripsTheRigAndClosesTheRecording()
+    {
+        QFETCH(int, signal);
+        const QString name = signal == SIGTERM ? QStringLiteral("SIGTERM") : QStringLiteral("SIGINT");
+        ServedArm served;
+        const QString db = served.dir.filePath(QStringLiteral("library.posicast"));
+        QVERIFY(served.start({QStringLiteral("--clock"), QStringLiteral("rig"), QStringLiteral("--timeout"), QStringLiteral("1")}));
+        QProcess cli;
+        QByteArray rigdLog;
+        qsizetype running = 0;
+        QVERIFY2(startRunUnderWay(served, cli,
+                                  {QStringLiteral("run"), QStringLiteral("--rig"), QStringLiteral("serial:") + served.link,
+                                   QStringLiteral("--duration"), QStringLiteral("3600"), QStringLiteral("--record"), QStringLiteral("--db"), db},
+                                  rigdLog, running, 1000),
+                 rigdLog.constData());
+        QCOMPARE(::kill(static_cast<pid_t>(cli.processId()), signal), 0);
+        const double exitS = secondsUntilItEnds(cli);
+        QCOMPARE(cli.exitStatus(), QProcess::NormalExit);        // it ended itself, safely
+        QCOMPARE(cli.exitCode(), 128 + signal);
+        const QString stderrText = QString::fromUtf8(cli.readAllStandardError());
+        qInfo("exit %.3f s after %s: %s", exitS, qPrintable(name), qPrintable(stderrText.trimmed()));
+        QVERIFY2(exitS >= 0.0 && exitS < 1.0, qPrintable(QString::number(exitS)));
+        const QRegularExpressionMatch m =
+            QRegularExpression(QStringLiteral("posicast-cli run: interrupted by %1 at ([0-9.]+) s; the rig acknowledged STOP\n$").arg(name))
+                .match(stderrText);
+        QVERIFY2(m.hasMatch(), qPrintable(stderrText));
+        QVERIFY2(rigdSays(served.rigd, rigdLog, {"STOP received", "safe value applied"}, running), rigdLog.constData());
+
+        const posicast::test::CliResult show = posicast::test::runCli(
+            {QStringLiteral("sessions"), QStringLiteral("show"), QStringLiteral("1"), QStringLiteral("--db"), db, QStringLiteral("--json")});
+        QCOMPARE(show.exitCode, 0);
+        const QJsonObject session = QJsonDocument::fromJson(show.out.toUtf8()).object();
+        QCOMPARE(session.value(QStringLiteral("endReason")).toString(), QStringLiteral("interrupted by %1 at %2 s").arg(name, m.captured(1)));
+        // Every tick measured up to the signal is kept: 1 s of the run and more, at 500 Hz.
+        const qint64 frames = session.value(QStringLiteral("frames")).toInteger();
+        QCOMPARE(frames, qint64(std::llround(m.captured(1).toDouble() * 500.0)));
+        QVERIFY(frames >= 500);
+    }
+
+    // SIGKILL of the CLI: nothing on the host side can act, the rig's own watchdog does. rigd (rig-clocked,
+    // 0.5 s) sends FAULT HOST_SILENT within its timeout + 20 ms of wall time after the kill, as its log's
+    // UTC timestamps show.
+    void aKilledCliLeavesTheRigToItsWatchdog()
+    {
+        ServedArm served;
+        QVERIFY(served.start({QStringLiteral("--clock"), QStringLiteral("rig"), QStringLiteral("--timeout"), QStringLiteral("0.5")}));
+        QProcess cli;
+        QByteArray rigdLog;
+        qsizetype running = 0;
+        // The host's own silence timeout is longer: a loaded machine must not end the run before the kill.
+        QVERIFY2(startRunUnderWay(served, cli,
+                                  {QStringLiteral("run"), QStringLiteral("--rig"), QStringLiteral("serial:") + served.link,
+                                   QStringLiteral("--duration"), QStringLiteral("3600"), QStringLiteral("--timeout"), QStringLiteral("3")},
+                                  rigdLog, running, 1000),
+                 rigdLog.constData());
+        QVERIFY2(!rigdLog.contains("HOST_SILENT"), rigdLog.constData());
+        const QDateTime killed = QDateTime::currentDateTimeUtc();
+        cli.kill();
+        QVERIFY(cli.waitForFinished(5000));
+        QVERIFY2(rigdSays(served.rigd, rigdLog, {"fault HOST_SILENT"}, running, 3000), rigdLog.constData());
+        // "posicast-rigd: 2026-01-01T12:00:00.123Z fault HOST_SILENT: ..."
+        const qsizetype at = rigdLog.indexOf("fault HOST_SILENT", running);
+        const qsizetype lineStart = rigdLog.lastIndexOf('\n', at) + 1;
+        const QByteArray stamp = rigdLog.mid(lineStart, at - lineStart).trimmed().split(' ').value(1);
+        const QDateTime silent = QDateTime::fromString(QString::fromLatin1(stamp), Qt::ISODateWithMs);
+        QVERIFY2(silent.isValid(), stamp.constData());
+        const qint64 afterMs = killed.msecsTo(silent);
+        qInfo("HOST_SILENT %lld ms after the kill (timeout 500 ms)", static_cast<long long>(afterMs));
+        QVERIFY2(afterMs >= 400 && afterMs <= 500 + 20, qPrintable(QString::number(afterMs)));
     }
 
     // However a run ends, the rig gets STOP, acknowledges it and applies its safe value (rigd says so).
