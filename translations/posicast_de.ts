@@ -350,10 +350,6 @@ Befehle:
         <translation>Endschätzwerte: A %1, B %2 s, wn %3 rad/s, zeta %4, T %5 s, K1 %6; T innerhalb 2 % seines Endwerts ab %7 s</translation>
     </message>
     <message>
-        <source>the rig reported a fault during the run</source>
-        <translation>der Prüfstand hat während des Laufs einen Fehler gemeldet</translation>
-    </message>
-    <message>
         <source>Run an experiment on a simulated rig, headless, and print its metrics.</source>
         <translation>Ein Experiment auf einem simulierten Prüfstand ohne Oberfläche ausführen und seine Kennwerte ausgeben.</translation>
     </message>
@@ -580,10 +576,6 @@ Befehle:
     <message>
         <source>Serial line: %1 telemetry frames, %2 missing, %3 out of order, %4 late; %5 bad frames, %6 malformed; %7 commands sent; the rig dropped %8; %9 reconnects</source>
         <translation>Serielle Leitung: %1 Telemetrie-Frames, %2 fehlend, %3 außer der Reihe, %4 verspätet; %5 fehlerhafte Frames, %6 ungültige; %7 Stellbefehle gesendet; der Prüfstand verwarf %8; %9 Wiederverbindungen</translation>
-    </message>
-    <message>
-        <source>the rig reported a fault during the run: %1</source>
-        <translation>der Prüfstand hat während des Laufs einen Fehler gemeldet: %1</translation>
     </message>
     <message>
         <source>Usage: posicast-cli %1 [options]</source>
@@ -1156,14 +1148,6 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>Die Kennwerte decken nur den fehlerfreien Teil vor dem Fehler ab: 0 bis %1 s.</translation>
     </message>
     <message>
-        <source>The rig acknowledged STOP and holds its safe value.</source>
-        <translation>Der Prüfstand hat STOP bestätigt und hält seinen sicheren Wert.</translation>
-    </message>
-    <message>
-        <source>The rig did not acknowledge STOP within %1 s.</source>
-        <translation>Der Prüfstand hat STOP nicht innerhalb von %1 s bestätigt.</translation>
-    </message>
-    <message>
         <source>whatif needs --shaper METHOD (%1)</source>
         <translation>whatif braucht --shaper METHODE (%1)</translation>
     </message>
@@ -1494,10 +1478,6 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>arm, pendulum, eine Prüfstandsdatei oder serial:PFAD.</translation>
     </message>
     <message>
-        <source>the rig faulted at t = %1 s: nothing was identified</source>
-        <translation>der Prüfstand meldete bei t = %1 s einen Fehler: nichts wurde identifiziert</translation>
-    </message>
-    <message>
         <source>%1 frames of the excitation were lost: an identification needs every sample</source>
         <translation>%1 Datensätze der Anregung gingen verloren: eine Identifikation braucht jeden Abtastwert</translation>
     </message>
@@ -1540,6 +1520,30 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>  RMS acceleration over the session: %1 %2</source>
         <translation>  RMS-Beschleunigung über die Sitzung: %1 %2</translation>
+    </message>
+    <message>
+        <source>%1: nothing was identified</source>
+        <translation>%1: nichts wurde identifiziert</translation>
+    </message>
+    <message>
+        <source>After the run: %1.</source>
+        <translation>Nach dem Lauf: %1.</translation>
+    </message>
+    <message>
+        <source>the rig faulted at %1 s: %2</source>
+        <translation>der Prüfstand geriet bei %1 s in einen Fehler: %2</translation>
+    </message>
+    <message>
+        <source>interrupted by %1 at %2 s</source>
+        <translation>unterbrochen durch %1 bei %2 s</translation>
+    </message>
+    <message>
+        <source>%1 at %2 s</source>
+        <translation>%1 bei %2 s</translation>
+    </message>
+    <message>
+        <source>%1; %2</source>
+        <translation>%1; %2</translation>
     </message>
 </context>
 <context>
@@ -1951,20 +1955,36 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>angehalten: %1</translation>
     </message>
     <message>
-        <source>the serial line %1 was silent for %2 s (timeout %3 s); the rig holds its safe value</source>
-        <translation>die serielle Leitung %1 war %2 s lang stumm (Zeitgrenze %3 s); der Prüfstand hält seinen sicheren Wert</translation>
-    </message>
-    <message>
-        <source>the serial line %1 closed; the rig holds its safe value</source>
-        <translation>die serielle Leitung %1 wurde geschlossen; der Prüfstand hält seinen sicheren Wert</translation>
-    </message>
-    <message>
         <source>connecting to %1 was cancelled</source>
         <translation>das Verbinden mit %1 wurde abgebrochen</translation>
     </message>
     <message>
-        <source>no telemetry from the rig on %1 for %2 s (timeout %3 s) although commands were sent; the rig holds its safe value</source>
-        <translation>keine Telemetrie vom Prüfstand an %1 seit %2 s (Zeitgrenze %3 s), obwohl Befehle gesendet wurden; der Prüfstand hält seinen sicheren Wert</translation>
+        <source>stopped</source>
+        <translation>gestoppt</translation>
+    </message>
+    <message>
+        <source>the serial line %1 was silent for %2 s (timeout %3 s)</source>
+        <translation>die serielle Leitung %1 war %2 s lang stumm (Zeitgrenze %3 s)</translation>
+    </message>
+    <message>
+        <source>no telemetry from the rig on %1 for %2 s (timeout %3 s) although commands were sent</source>
+        <translation>keine Telemetrie vom Prüfstand an %1 seit %2 s (Zeitgrenze %3 s), obwohl Befehle gesendet wurden</translation>
+    </message>
+    <message>
+        <source>the serial line %1 closed</source>
+        <translation>die serielle Leitung %1 wurde geschlossen</translation>
+    </message>
+    <message>
+        <source>the rig acknowledged STOP</source>
+        <translation>der Prüfstand hat STOP bestätigt</translation>
+    </message>
+    <message>
+        <source>the rig&apos;s watchdog makes it safe within %1 ms</source>
+        <translation>der Watchdog des Prüfstands macht ihn binnen %1 ms sicher</translation>
+    </message>
+    <message>
+        <source>no acknowledgement in %1 ms: the rig&apos;s watchdog makes it safe within %2 ms</source>
+        <translation>keine Bestätigung binnen %1 ms: der Watchdog des Prüfstands macht ihn binnen %2 ms sicher</translation>
     </message>
 </context>
 <context>
@@ -2062,10 +2082,6 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>posicast-rigd: der Link %1 kann nicht angelegt werden</translation>
     </message>
     <message>
-        <source>posicast-rigd: %1 at %2 Hz on %3</source>
-        <translation>posicast-rigd: %1 mit %2 Hz an %3</translation>
-    </message>
-    <message>
         <source> (link %1)</source>
         <translation> (Link %1)</translation>
     </message>
@@ -2112,6 +2128,30 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>--delay-ticks: &apos;%1&apos; is not a whole number from 0 to %2</source>
         <translation>--delay-ticks: &apos;%1&apos; ist keine ganze Zahl von 0 bis %2</translation>
+    </message>
+    <message>
+        <source>Who clocks the ticks: stepped (one per COMMAND, the host&apos;s clock) or rig (rigd&apos;s own timer, as a microcontroller&apos;s; default stepped).</source>
+        <translation>Wer die Takte vorgibt: stepped (einer je COMMAND, der Takt des Hosts) oder rig (rigds eigener Zeitgeber, wie der eines Mikrocontrollers; Vorgabe stepped).</translation>
+    </message>
+    <message>
+        <source>CLOCK</source>
+        <translation>TAKT</translation>
+    </message>
+    <message>
+        <source>--clock: &apos;%1&apos; is not stepped or rig</source>
+        <translation>--clock: &apos;%1&apos; ist weder stepped noch rig</translation>
+    </message>
+    <message>
+        <source>posicast-rigd: %1 at %2 Hz, %3, on %4</source>
+        <translation>posicast-rigd: %1 mit %2 Hz, %3, an %4</translation>
+    </message>
+    <message>
+        <source>rig-clocked</source>
+        <translation>vom Prüfstand getaktet</translation>
+    </message>
+    <message>
+        <source>stepped</source>
+        <translation>schrittweise</translation>
     </message>
 </context>
 <context>

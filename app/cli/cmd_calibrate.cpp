@@ -107,7 +107,7 @@ int runCalibrate(const QStringList& args)
     const RunEnd end = endRun(worker, serialRig, recorder.get());
     const bool stopAcknowledged = end.stopAcknowledged;
     if (end.statistics.rigFaulted)
-        throw RunError(tr("%1: nothing was identified").arg(end.faultText()));
+        throw RunError(tr("%1: nothing was identified").arg(faultText(end)));
     if (end.signal != 0)
         return reportInterruption(QStringLiteral("calibrate"), end);
     if (lost > 0)

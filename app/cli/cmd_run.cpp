@@ -263,7 +263,7 @@ int runRun(const QStringList& args)
     if (end.signal != 0 && !stats.rigFaulted)
         return reportInterruption(QStringLiteral("run"), end);
     const bool stopAcknowledged = end.stopAcknowledged;
-    const QString faultText = stats.rigFaulted ? end.faultText() : QString();
+    const QString fault = stats.rigFaulted ? faultText(end) : QString();
 
     if (meter.finish())
         steps.push_back(meter.completed());
@@ -311,10 +311,10 @@ int runRun(const QStringList& args)
                                                                 {QStringLiteral("healthyOnly"), stats.rigFaulted}}},
                    {QStringLiteral("timing"), timing},
                    {QStringLiteral("serial"), serialRig ? serialJson(*serialRig, stopAcknowledged) : QJsonValue()},
-                   {QStringLiteral("fault"), faultText.isEmpty() ? QJsonValue() : QJsonValue(faultText)}});
+                   {QStringLiteral("fault"), fault.isEmpty() ? QJsonValue() : QJsonValue(fault)}});
         if (!stats.rigFaulted)
             return 0;
-        err() << "posicast-cli run: " << faultText << '\n';   // the JSON on stdout, the one line as without --json
+        err() << "posicast-cli run: " << fault << '\n';   // the JSON on stdout, the one line as without --json
         return 1;
     }
 
@@ -377,7 +377,7 @@ int runRun(const QStringList& args)
         out() << tr("After the run: %1.").arg(end.safeState) << '\n';
     }
     if (stats.rigFaulted)
-        throw RunError(faultText);
+        throw RunError(fault);
     return 0;
 }
 

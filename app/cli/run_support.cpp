@@ -143,16 +143,17 @@ std::unique_ptr<storage::Recorder> startRecording(const QString& databasePath, c
     }
 }
 
-QString RunEnd::faultText() const
+// Free functions, so that lupdate files the strings under posicast::cli, where tr() looks them up.
+QString faultText(const RunEnd& end)
 {
-    const QString at = tr("%1 at %2 s").arg(fault).arg(atS, 0, 'f', 3);
-    return serial ? tr("%1; %2").arg(at, safeState) : at;
+    const QString at = tr("%1 at %2 s").arg(end.fault).arg(end.atS, 0, 'f', 3);
+    return end.serial ? tr("%1; %2").arg(at, end.safeState) : at;
 }
 
-QString RunEnd::interruptionText() const
+QString interruptionText(const RunEnd& end)
 {
-    const QString at = tr("interrupted by %1 at %2 s").arg(app::TerminationSignals::name(signal)).arg(atS, 0, 'f', 3);
-    return serial ? tr("%1; %2").arg(at, safeState) : at;
+    const QString at = tr("interrupted by %1 at %2 s").arg(app::TerminationSignals::name(end.signal)).arg(end.atS, 0, 'f', 3);
+    return end.serial ? tr("%1; %2").arg(at, end.safeState) : at;
 }
 
 RunEnd endRun(engine::Engine& worker, rig::SerialRig* serial, storage::Recorder* recorder)
@@ -200,7 +201,7 @@ RunEnd endRun(engine::Engine& worker, rig::SerialRig* serial, storage::Recorder*
 
 int reportInterruption(const QString& command, const RunEnd& end)
 {
-    err() << "posicast-cli " << command << ": " << end.interruptionText() << '\n';
+    err() << "posicast-cli " << command << ": " << interruptionText(end) << '\n';
     return app::TerminationSignals::exitCode(end.signal);
 }
 

@@ -65,12 +65,11 @@ struct RunEnd {
     bool serial = false;
     bool stopAcknowledged = false;  // serial: the rig acknowledged the STOP of the run's end
     QString safeState;              // serial: what made the rig safe (SerialRig::safeStateText)
-
-    // "the serial line X closed at 2.250 s; the rig's watchdog makes it safe within 300 ms"
-    QString faultText() const;
-    // "interrupted by SIGTERM at 5.120 s; the rig acknowledged STOP"
-    QString interruptionText() const;
 };
+// "the serial line X closed at 2.250 s; the rig's watchdog makes it safe within 300 ms"
+QString faultText(const RunEnd& end);
+// "interrupted by SIGTERM at 5.120 s; the rig acknowledged STOP"
+QString interruptionText(const RunEnd& end);
 
 // After runToTheEnd: waits (serial, at most the rig's timeout) for the acknowledgement of the STOP the
 // worker's end sent, and, when recording, keeps the fault as an event at its tick and the end's reason
