@@ -1,7 +1,10 @@
-# Shared by the three programs: the version, the --lang flag and the translations.
+# Shared by the three programs: the version, the --lang flag, the translations and the safe end on
+# SIGTERM / SIGINT.
 add_library(posicast_appcommon STATIC
     common/i18n.cpp
     common/i18n.hpp
+    common/termination_signals.cpp
+    common/termination_signals.hpp
 )
 target_include_directories(posicast_appcommon PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(posicast_appcommon PUBLIC Qt6::Core posicast_version)
