@@ -3187,10 +3187,6 @@ begonnen %4, veröffentlicht %5
         <translation>Start nicht möglich: %1</translation>
     </message>
     <message>
-        <source>EMERGENCY STOP: the rig holds its safe state until this run ends. Stop (Shift+F5), check the rig, then start a new run.</source>
-        <translation>NOT-HALT: Der Prüfstand hält seinen sicheren Zustand bis zum Ende dieses Laufs. Stoppen (Umschalt+F5), Prüfstand prüfen und dann einen neuen Lauf starten.</translation>
-    </message>
-    <message>
         <source>Shaper on, but the method is Off: choose a method to shape r</source>
         <translation>Shaper an, aber die Methode ist Aus: eine Methode wählen, um r zu formen</translation>
     </message>
@@ -3395,6 +3391,38 @@ begonnen %4, veröffentlicht %5
     <message>
         <source>Calibrate is busy with a calibration: open session %1 again when it is done.</source>
         <translation>Kalibrieren ist mit einer Kalibrierung beschäftigt: Sitzung %1 erneut öffnen, wenn sie fertig ist.</translation>
+    </message>
+    <message>
+        <source>%1 received: the run is stopped and the rig tripped before Posicast exits</source>
+        <translation>%1 empfangen: Der Lauf wird gestoppt und der Prüfstand ausgelöst, bevor Posicast endet</translation>
+    </message>
+    <message>
+        <source>Closing once the rig has acknowledged STOP (at most %1 ms) ...</source>
+        <translation>Wird geschlossen, sobald der Prüfstand STOP bestätigt hat (höchstens %1 ms) ...</translation>
+    </message>
+    <message>
+        <source>Stop (Shift+F5), check the rig, then start a new run.</source>
+        <translation>Stoppen (Umschalt+F5), Prüfstand prüfen und dann einen neuen Lauf starten.</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP: the rig holds its safe state until this run ends.</source>
+        <translation>NOT-HALT: Der Prüfstand hält seinen sicheren Zustand bis zum Ende dieses Laufs.</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP: STOP sent to the rig, waiting for its acknowledgement.</source>
+        <translation>NOT-HALT: STOP an den Prüfstand gesendet, warte auf seine Bestätigung.</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP: %1; it holds its safe state until this run ends.</source>
+        <translation>NOT-HALT: %1; er hält seinen sicheren Zustand bis zum Ende dieses Laufs.</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP: %1.</source>
+        <translation>NOT-HALT: %1.</translation>
+    </message>
+    <message>
+        <source>The rig did not answer STOP: %1.</source>
+        <translation>Der Prüfstand hat STOP nicht beantwortet: %1.</translation>
     </message>
 </context>
 <context>
@@ -4992,10 +5020,6 @@ Experiment %7</translation>
         <translation>Die Verbindung zu %1 ist unterbrochen (%2). Erneut verbinden, wenn der Prüfstand wieder da ist.</translation>
     </message>
     <message>
-        <source>Stopped: %1 was told to stop and holds its safe state. Start connects to it again.</source>
-        <translation>Angehalten: %1 wurde gestoppt und hält seinen sicheren Zustand. Start verbindet erneut.</translation>
-    </message>
-    <message>
         <source>Press Start (F5) to run.</source>
         <translation>Starten (F5) drücken, um zu laufen.</translation>
     </message>
@@ -5050,10 +5074,6 @@ Experiment %7</translation>
     <message>
         <source>The run was stopped by a rig fault at t = %1 s.</source>
         <translation>Der Lauf wurde bei t = %1 s durch einen Prüfstandsfehler beendet.</translation>
-    </message>
-    <message>
-        <source>%1 holds its safe state. Start connects to it again.</source>
-        <translation>%1 hält seinen sicheren Zustand. Start verbindet erneut.</translation>
     </message>
     <message>
         <source>Press Start (F5) to run again.</source>
@@ -5138,6 +5158,26 @@ Experiment %7</translation>
     <message>
         <source>calibration</source>
         <translation>Kalibrierung</translation>
+    </message>
+    <message>
+        <source>STOP sent: waiting up to %1 ms for the rig&apos;s acknowledgement</source>
+        <translation>STOP gesendet: warte bis zu %1 ms auf die Bestätigung des Prüfstands</translation>
+    </message>
+    <message>
+        <source>rig acknowledged STOP (in %1 ms)</source>
+        <translation>Prüfstand hat STOP bestätigt (nach %1 ms)</translation>
+    </message>
+    <message>
+        <source>no acknowledgement in %1 ms: the rig&apos;s watchdog makes it safe within %2 ms</source>
+        <translation>keine Bestätigung in %1 ms: Der Watchdog des Prüfstands bringt ihn innerhalb von %2 ms in den sicheren Zustand</translation>
+    </message>
+    <message>
+        <source>%1 was sent STOP. Start connects to it again.</source>
+        <translation>An %1 wurde STOP gesendet. Start verbindet erneut.</translation>
+    </message>
+    <message>
+        <source>Stopped: %1 was sent STOP. Start connects to it again.</source>
+        <translation>Angehalten: An %1 wurde STOP gesendet. Start verbindet erneut.</translation>
     </message>
 </context>
 <context>

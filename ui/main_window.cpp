@@ -4,6 +4,7 @@
 #include "core/engine/pipeline.hpp"
 #include "core/qft/controller.hpp"
 #include "core/rig/serial_rig.hpp"
+#include "core/storage/session_store.hpp"
 #include "ui/about_dialog.hpp"
 #include "ui/emergency_stop_keys.hpp"
 #include "ui/docks/reference_dock.hpp"
@@ -254,7 +255,8 @@ void MainWindow::createActions()
 void MainWindow::createMenus()
 {
     QMenu* file = menuBar()->addMenu(tr("&File"));
-    QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+    QAction* quit = file->addAction(tr("&Quit"), this, &MainWindow::quit);
+    quit->setShortcutContext(Qt::ApplicationShortcut);   // from the tool windows too
     quit->setShortcuts(QKeySequence::keyBindings(QKeySequence::Quit).isEmpty()
                            ? QList<QKeySequence>{QKeySequence(Qt::CTRL | Qt::Key_Q)}
                            : QKeySequence::keyBindings(QKeySequence::Quit));
@@ -468,11 +470,46 @@ void MainWindow::openLabBrowser()
     browser->show();
 }
 
+void MainWindow::quit() { close(); }
+
+void MainWindow::quitOnSignal(int signalNumber, const QString& signalName)
+{
+    if (m_workbench->recorder()) {
+        const std::int64_t tick = m_workbench->framesReceived() > 0 ? std::int64_t(m_workbench->lastFrame().tick) : 0;
+        m_workbench->addRecordingEvent({tick, storage::event_kind::kNote,
+                                        QStringLiteral("{\"text\":\"interrupted: posicast received %1 (signal %2)\"}")
+                                            .arg(signalName)
+                                            .arg(signalNumber)
+                                            .toStdString()});
+    }
+    statusBar()->showMessage(tr("%1 received: the run is stopped and the rig tripped before Posicast exits").arg(signalName));
+    m_closeReason = Workbench::kTripSignal;
+    quit();
+}
+
+void MainWindow::closeToolWindows()
+{
+    // The main window is the application: its tool windows (the QFT designer, Calibrate, the session
+    // browser and the replay and comparison windows it opened, ...) close with it. Floating docks and
+    // dialogs have a parent and are not among them.
+    for (QWidget* top : QApplication::topLevelWidgets())
+        if (top != this && !top->parentWidget() && top->isVisible() && !qobject_cast<MainWindow*>(top))
+            top->close();
+}
+
 void MainWindow::closeEvent(QCloseEvent* event)
 {
-    if (m_calibrate)
-        m_calibrate->close();   // it is a view of this window's rig
-    m_workbench->shutDown();   // the run ends and the rig is tripped, as on Stop
+    closeToolWindows();   // Calibrate among them: its excitation ends as on Stop
+    m_workbench->shutDown(m_closeReason);   // the run ends and the rig is tripped, as on Stop
+    if (m_workbench->isAwaitingStopAcknowledgement()) {
+        // Until a serial rig has answered STOP or its timeout has passed (bounded, the event loop runs on);
+        // showStopAcknowledgement() closes the window then.
+        m_closeWhenAcknowledged = true;
+        statusBar()->showMessage(tr("Closing once the rig has acknowledged STOP (at most %1 ms) ...")
+                                     .arg(m_workbench->drivenSerialRig()->hello().timeoutMs));
+        event->ignore();
+        return;
+    }
     saveSettings();
     event->accept();
 }
@@ -492,6 +529,7 @@ void MainWindow::connectWorkbench()
     connect(w, &Workbench::runEnded, this, &MainWindow::showRunEnd);
     connect(w, &Workbench::recordNextRunChanged, this, &MainWindow::showRecordingState);
     connect(w, &Workbench::recordingChanged, this, &MainWindow::showRecordingState);
+    connect(w, &Workbench::stopAcknowledgementChanged, this, &MainWindow::showStopAcknowledgement);
     connect(w, &Workbench::notice, this, [this](const QString& text, int timeoutMs) {
         statusBar()->showMessage(text, timeoutMs);
     });
@@ -638,6 +676,11 @@ void MainWindow::markEvent(std::uint64_t tick, Workbench::RunEvent kind, const Q
     case E::ShaperChanged: m_plots->addEvent(tick, tr("shaper: %1").arg(text), QColor(0, 114, 178)); break;
     case E::OuterLoopChanged: m_plots->addEvent(tick, tr("new G, F"), QColor(204, 121, 167)); break;
     case E::ProgramChanged: m_plots->addEvent(tick, tr("program: %1").arg(text), QColor(0, 158, 115)); break;
+    case E::StopAcknowledgement:
+        m_plots->addEvent(tick, text, m_workbench->stopAcknowledgement() == Workbench::StopAcknowledgement::Missing
+                                          ? QColor(198, 40, 40)
+                                          : QColor(0, 114, 178));
+        break;
     }
 }
 
@@ -683,11 +726,47 @@ void MainWindow::showWorkbenchState(Workbench::State state, const QString& detai
     m_actRecordEvery->setEnabled(!running);
     m_rigDock->setState(state, detail);
     if (state == S::EmergencyStopped) {
-        m_banner->showMessage(MessageBanner::Kind::Warning,
-                              tr("EMERGENCY STOP: the rig holds its safe state until this run ends. Stop (Shift+F5), "
-                                 "check the rig, then start a new run."));
-    } else if (state == S::LinkLost) {
+        showEmergencyStopBanner();
+        return;
+    }
+    if (m_emergencyBannerShown) {   // the run it spoke of has ended: Stop (or a fault) said the rest
+        m_emergencyBannerShown = false;
+        m_banner->hide();
+    }
+    if (state == S::LinkLost)
         showError(detail);
+}
+
+void MainWindow::showEmergencyStopBanner()
+{
+    using A = Workbench::StopAcknowledgement;
+    const QString next = tr("Stop (Shift+F5), check the rig, then start a new run.");
+    QString text;
+    switch (m_workbench->stopAcknowledgement()) {
+    case A::None: text = tr("EMERGENCY STOP: the rig holds its safe state until this run ends."); break;
+    case A::Waiting: text = tr("EMERGENCY STOP: STOP sent to the rig, waiting for its acknowledgement."); break;
+    case A::Acknowledged:
+        text = tr("EMERGENCY STOP: %1; it holds its safe state until this run ends.").arg(m_workbench->stopAcknowledgementText());
+        break;
+    case A::Missing: text = tr("EMERGENCY STOP: %1.").arg(m_workbench->stopAcknowledgementText()); break;
+    }
+    m_banner->showMessage(MessageBanner::Kind::Warning, text + QLatin1Char(' ') + next);
+    m_emergencyBannerShown = true;
+}
+
+void MainWindow::showStopAcknowledgement(Workbench::StopAcknowledgement state, const QString& text)
+{
+    using A = Workbench::StopAcknowledgement;
+    m_rigDock->showStopAcknowledgement(text, state == A::Missing);
+    if (m_workbench->state() == Workbench::State::EmergencyStopped)
+        showEmergencyStopBanner();
+    else if (state == A::Missing)   // the rig may not be safe yet: said where it cannot be missed
+        m_banner->showMessage(MessageBanner::Kind::Warning, tr("The rig did not answer STOP: %1.").arg(text));
+    if (state == A::Waiting)
+        statusBar()->showMessage(text);
+    if (m_closeWhenAcknowledged && state != A::Waiting) {
+        m_closeWhenAcknowledged = false;
+        QMetaObject::invokeMethod(this, &QWidget::close, Qt::QueuedConnection);
     }
 }
 

@@ -80,6 +80,13 @@ public slots:
     bool startRun();
     void stopRun();
     void emergencyStop();
+    // File > Quit (Ctrl+Q), as closing this window: every tool window closes, the run ends with the rig
+    // tripped, and the window closes once a serial rig's STOP acknowledgement is known (closeEvent); the
+    // application then exits (no window is left).
+    void quit();
+    // SIGTERM or SIGINT: the recording (if any) notes the signal, then as quit() with the rig tripped
+    // for kTripSignal.
+    void quitOnSignal(int signalNumber, const QString& signalName);
     void toggleShaper(bool on);
     void refresh();   // drain the frames now (the workbench's refresh timer does it 40 times a second)
     void showAbout();
@@ -124,6 +131,9 @@ private:
     void showWorkbenchState(Workbench::State state, const QString& detail);
     void updateAdaptiveDisplay();
     void showError(const QString& text);
+    void closeToolWindows();
+    void showStopAcknowledgement(Workbench::StopAcknowledgement state, const QString& text);
+    void showEmergencyStopBanner();
 
     Workbench* m_workbench = nullptr;
     QPointer<qft::QftDesignerWindow> m_qftDesigner;
@@ -157,6 +167,9 @@ private:
     QAction* m_actLive = nullptr;
     QLabel* m_recIndicator = nullptr;
     QByteArray m_defaultState;   // the layout as built, for View > Reset layout
+    bool m_emergencyBannerShown = false;
+    const char* m_closeReason = Workbench::kTripShutDown;   // why closing trips the rig
+    bool m_closeWhenAcknowledged = false;   // a close waits for a serial rig's STOP acknowledgement
 };
 
 } // namespace posicast::ui

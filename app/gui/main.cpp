@@ -1,7 +1,10 @@
 // posicast: the workbench GUI. Opens on the simulated flexible arm and starts it, so the first thing a
-// user sees is a rig running live; --rig pendulum picks the other rig, --no-start only connects.
+// user sees is a rig running live; --rig pendulum picks the other rig, --rig serial:PATH a rig on a serial
+// port, --no-start only connects. SIGTERM and SIGINT end it as Quit does (the run stopped, the rig tripped
+// and its STOP acknowledgement awaited, a recording noted as interrupted); it then exits 128 + the signal.
 
 #include "app/common/i18n.hpp"
+#include "app/common/termination_signals.hpp"
 #include "posicast/version.hpp"
 #include "ui/main_window.hpp"
 
@@ -49,8 +52,9 @@ int main(int argc, char** argv)
         return 0;
     }
     if (early.contains(QLatin1String("--help")) || early.contains(QLatin1String("-h"))) {
-        QTextStream(stdout) << "Usage: posicast [--lang CODE] [--rig arm|pendulum] [--no-start] [--version]\n"
-                               "Opens the Posicast workbench on a simulated rig and starts it.\n";
+        QTextStream(stdout) << "Usage: posicast [--lang CODE] [--rig arm|pendulum|serial:PATH] [--no-start] [--version]\n"
+                               "Opens the Posicast workbench on a simulated rig (or the serial rig at PATH) and starts it.\n"
+                               "SIGTERM and SIGINT stop the run and trip the rig before it exits (status 128 + signal).\n";
         return 0;
     }
     QStringList checked = early;
@@ -67,6 +71,8 @@ int main(int argc, char** argv)
         return 2;
     }
 
+    // Before any rig is driven: from here on a SIGTERM or SIGINT waits for the event loop (below).
+    posicast::app::TerminationSignals::install();
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("Posicast"));
     QApplication::setOrganizationName(QStringLiteral("Posicast"));
@@ -77,24 +83,42 @@ int main(int argc, char** argv)
 
     using RigChoice = posicast::ui::RigDock::RigChoice;
     RigChoice rig = RigChoice::SimulatedArm;
+    QString serialPort;
     const qsizetype rigFlag = args.indexOf(QLatin1String("--rig"));
     if (rigFlag >= 0) {
         const QString name = rigFlag + 1 < args.size() ? args[rigFlag + 1] : QString();
-        if (name == QLatin1String("pendulum"))
+        if (name == QLatin1String("pendulum")) {
             rig = RigChoice::SimulatedPendulum;
-        else if (name != QLatin1String("arm")) {
-            QTextStream(stderr) << "posicast: --rig takes arm or pendulum, not '" << name << "'\n";
+        } else if (name.startsWith(QLatin1String("serial:")) && name.size() > 7) {
+            rig = RigChoice::SerialPort;
+            serialPort = name.mid(7);
+        } else if (name != QLatin1String("arm")) {
+            QTextStream(stderr) << "posicast: --rig takes arm, pendulum or serial:PATH, not '" << name << "'\n";
             return 2;
         }
     }
     const bool start = !args.contains(QLatin1String("--no-start"));
 
     posicast::ui::MainWindow window;
+    if (!serialPort.isEmpty())
+        window.rigDock()->setSerialPort(serialPort);
+    using posicast::app::TerminationSignals;
+    TerminationSignals terminations;
+    QObject::connect(&terminations, &TerminationSignals::caught, &window, [&window](int signal) {
+        window.quitOnSignal(signal, TerminationSignals::name(signal));
+    });
     window.show();
     // Once the event loop runs, so that a problem shows in the window's banner.
     QTimer::singleShot(0, &window, [&window, rig, start] {
         if (window.connectRig(rig) && start)
             window.startRun();
     });
-    return QApplication::exec();
+    const int status = QApplication::exec();
+    const int caughtSignal = TerminationSignals::received();
+    if (caughtSignal == 0)
+        return status;
+    const QString answer = window.workbench()->stopAcknowledgementText();
+    QTextStream(stderr) << "posicast: " << TerminationSignals::name(caughtSignal) << ": the run was stopped and the rig tripped"
+                        << (answer.isEmpty() ? QString() : QStringLiteral("; ") + answer) << '\n';
+    return TerminationSignals::exitCode(caughtSignal);
 }

@@ -73,6 +73,11 @@ RigDock::RigDock(QWidget* parent) : QDockWidget(tr("Rig"), parent)
     m_detail->setWordWrap(true);
     m_detail->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_detail->setMinimumHeight(2 * m_detail->fontMetrics().lineSpacing() + 4);   // two lines never clip
+    m_stopAcknowledgement = new QLabel(body);
+    m_stopAcknowledgement->setObjectName(QStringLiteral("rigStopAcknowledgement"));
+    m_stopAcknowledgement->setWordWrap(true);
+    m_stopAcknowledgement->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_stopAcknowledgement->hide();
 
     connect(m_connect, &QPushButton::clicked, this, [this] { emit connectRequested(rigChoice()); });
     connect(m_start, &QPushButton::clicked, this, &RigDock::startRequested);
@@ -92,6 +97,7 @@ RigDock::RigDock(QWidget* parent) : QDockWidget(tr("Rig"), parent)
     layout->addLayout(buttons);
     layout->addWidget(m_status);
     layout->addWidget(m_detail);
+    layout->addWidget(m_stopAcknowledgement);
     layout->addStretch();
     setWidget(body);
     setState(State::Disconnected, tr("Choose a rig and connect."));
@@ -167,5 +173,14 @@ void RigDock::setState(State state, const QString& detail)
     m_stop->setEnabled(running);
     m_cancel->setVisible(connecting);
 }
+
+void RigDock::showStopAcknowledgement(const QString& text, bool warning)
+{
+    m_stopAcknowledgement->setText(text);
+    m_stopAcknowledgement->setStyleSheet(warning ? QStringLiteral("font-weight: bold; color: #b00020;") : QString());
+    m_stopAcknowledgement->setVisible(!text.isEmpty());
+}
+
+QString RigDock::stopAcknowledgementText() const { return m_stopAcknowledgement->text(); }
 
 } // namespace posicast::ui

@@ -32,6 +32,10 @@ public:
     State state() const { return m_state; }
     // The state and a line of detail (rig name and rate, or what went wrong).
     void setState(State state, const QString& detail);
+    // What a serial rig answered to the STOP that ended (or emergency-stopped) the run, under the state;
+    // empty hides the line. warning: no acknowledgement came.
+    void showStopAcknowledgement(const QString& text, bool warning);
+    QString stopAcknowledgementText() const;
 
     QPushButton* connectButton() const { return m_connect; }
     QPushButton* startButton() const { return m_start; }
@@ -57,6 +61,7 @@ private:
     QPushButton* m_cancel;
     QLabel* m_status;
     QLabel* m_detail;
+    QLabel* m_stopAcknowledgement;
     State m_state = State::Disconnected;
 };
 

@@ -47,10 +47,22 @@ Workbench::Workbench(QObject* parent) : QObject(parent)
     m_refreshTimer->setInterval(kRefreshIntervalMs);
     m_refreshTimer->setTimerType(Qt::PreciseTimer);
     connect(m_refreshTimer, &QTimer::timeout, this, &Workbench::refresh);
+    m_stopAckTimer = new QTimer(this);
+    m_stopAckTimer->setInterval(kStopAcknowledgementPollMs);
+    connect(m_stopAckTimer, &QTimer::timeout, this, &Workbench::pollStopAcknowledgement);
     m_stateDetail = tr("Choose a rig and connect.");
 }
 
-Workbench::~Workbench() { shutDown(); }
+Workbench::~Workbench()
+{
+    shutDown();
+    if (isAwaitingStopAcknowledgement()) {
+        // Nothing waited for the answer on the event loop (a window closed without its close event): the
+        // rest of the bound is waited out here, the last thing this workbench does.
+        const double restS = 1e-3 * double(std::max<qint64>(0, m_stopAckTimeoutMs - m_stopAckClock.elapsed()));
+        concludeStopAcknowledgement(m_drivenSerial->waitForStopAcknowledged(restS));
+    }
+}
 
 QString referenceProgramText(engine::ReferenceProgram::Kind kind)
 {
@@ -110,7 +122,10 @@ void Workbench::setState(State state, const QString& detail)
 
 void Workbench::releaseLastRun()
 {
-    // A serial port is held by one rig at a time: the last run's rig (in its pipeline) goes first.
+    // A serial port is held by one rig at a time: the last run's rig (in its pipeline) goes first, and with
+    // it the wait for its STOP acknowledgement (what it answered until now is what is reported).
+    if (isAwaitingStopAcknowledgement())
+        concludeStopAcknowledgement(m_drivenSerial->waitForStopAcknowledged(0.0));
     m_engine.reset();
     m_drivenSerial = nullptr;
     m_drivenRig = nullptr;
@@ -305,6 +320,10 @@ bool Workbench::start(const engine::ExperimentConfig& requested)
     m_emergencyStopTick.reset();
     m_faultTick.reset();
     m_resumeAdaptationAtTick.reset();
+    if (m_stopAck != StopAcknowledgement::None) {
+        m_stopAck = StopAcknowledgement::None;   // the new run has sent no STOP
+        emit stopAcknowledgementChanged(m_stopAck, QString());
+    }
     emit runStarted();   // views set up for the layout before the first frame
     m_engine->start();
     if (m_recordNextRun || m_recordEveryRun) {
@@ -327,32 +346,104 @@ void Workbench::stop()
     emit notice(tr("Stopped"), 3000);
 }
 
-void Workbench::shutDown()
+void Workbench::shutDown(const char* reason)
 {
     if (m_connectThread.joinable()) {
         m_attempt->cancel->store(true);
         m_connectThread.join();
     }
     m_attempt.reset();
-    if (isRunning())
-        endRun(kTripShutDown);
-    else
-        tripRig(kTripShutDown);   // a rig a run left behind (already tripped) or none
-    finishRecording();
+    if (isRunning()) {
+        endRun(reason);
+        return;
+    }
+    if (tripRig(reason))   // a rig a run left behind is tripped already (and its STOP waited for)
+        awaitStopAcknowledgement();
+    finishRecordingUnlessWaiting();
 }
 
-void Workbench::tripRig(const char* reason)
+bool Workbench::tripRig(const char* reason)
 {
     if (!m_drivenRig || m_rigTripped)
-        return;
+        return false;
     // A simulation is not thread-safe: it is tripped only once its worker has stopped. A serial rig's trip
     // is safe from any thread (its I/O thread sends STOP).
     if (!m_drivenSerial && isRunning())
-        return;
+        return false;
     m_drivenRig->trip(reason);
     m_rigTripped = true;
     m_lastTripReason = QString::fromLatin1(reason);
     emit rigTripped(m_lastTripReason);
+    return true;
+}
+
+// ---- the STOP acknowledgement (docs/protocol.md §5.6) -----------------------------------------------------
+
+void Workbench::awaitStopAcknowledgement()
+{
+    // A simulation is safe once tripped; a STOP the rig has acknowledged keeps it so (a later one, such as
+    // the worker's own at the end of an emergency-stopped run, finds it IDLE and is not waited for again).
+    if (!m_drivenSerial || !m_rigTripped || m_stopAck == StopAcknowledgement::Acknowledged)
+        return;
+    m_stopAckTimeoutMs = m_drivenSerial->hello().timeoutMs;
+    m_stopAckClock.start();   // from the newest STOP
+    m_stopAck = StopAcknowledgement::Waiting;
+    m_stopAckTimer->start();
+    emit stopAcknowledgementChanged(m_stopAck, stopAcknowledgementText());
+}
+
+void Workbench::pollStopAcknowledgement()
+{
+    if (!isAwaitingStopAcknowledgement()) {
+        m_stopAckTimer->stop();
+        return;
+    }
+    if (m_drivenSerial->waitForStopAcknowledged(0.0))   // a look, no wait: every STOP sent is answered
+        concludeStopAcknowledgement(true);
+    else if (m_stopAckClock.elapsed() >= m_stopAckTimeoutMs)
+        concludeStopAcknowledgement(false);
+}
+
+void Workbench::concludeStopAcknowledgement(bool acknowledged)
+{
+    m_stopAckTimer->stop();
+    m_stopAckWaitedMs = static_cast<int>(m_stopAckClock.elapsed());
+    m_stopAck = acknowledged ? StopAcknowledgement::Acknowledged : StopAcknowledgement::Missing;
+    const QString text = stopAcknowledgementText();
+    const std::uint64_t tick = m_framesReceived > 0 ? m_lastFrame.tick : 0;
+    emit eventMarked(tick, RunEvent::StopAcknowledgement, text);
+    if (m_recorder)
+        m_recorder->addEvent({static_cast<std::int64_t>(tick), kStopAcknowledgementEvent,
+                              QStringLiteral("{\"acknowledged\":%1,\"waitedMs\":%2,\"timeoutMs\":%3}")
+                                  .arg(acknowledged ? QStringLiteral("true") : QStringLiteral("false"))
+                                  .arg(m_stopAckWaitedMs)
+                                  .arg(m_stopAckTimeoutMs)
+                                  .toStdString()});
+    if (!isRunning())
+        finishRecording();   // the run's end is known to the last word: the session is closed
+    emit stopAcknowledgementChanged(m_stopAck, text);
+    emit notice(text, acknowledged ? 8000 : 0);
+}
+
+QString Workbench::stopAcknowledgementText() const
+{
+    switch (m_stopAck) {
+    case StopAcknowledgement::None: return {};
+    case StopAcknowledgement::Waiting:
+        return tr("STOP sent: waiting up to %1 ms for the rig's acknowledgement").arg(m_stopAckTimeoutMs);
+    case StopAcknowledgement::Acknowledged: return tr("rig acknowledged STOP (in %1 ms)").arg(m_stopAckWaitedMs);
+    case StopAcknowledgement::Missing:
+        return tr("no acknowledgement in %1 ms: the rig's watchdog makes it safe within %2 ms")
+            .arg(m_stopAckWaitedMs)
+            .arg(m_stopAckTimeoutMs);
+    }
+    return {};
+}
+
+void Workbench::finishRecordingUnlessWaiting()
+{
+    if (!isAwaitingStopAcknowledgement())
+        finishRecording();
 }
 
 void Workbench::endRun(const char* tripReason)
@@ -365,7 +456,8 @@ void Workbench::endRun(const char* tripReason)
     m_engine->stop();
     tripRig(tripReason);
     m_refreshTimer->stop();
-    finishRecording();
+    awaitStopAcknowledgement();   // of the STOPs this end (and the worker's) sent
+    finishRecordingUnlessWaiting();
     refresh();   // what the worker sent before it stopped
     emit statisticsUpdated(m_engine->statistics());
     enterIdleState();
@@ -385,13 +477,13 @@ void Workbench::enterIdleState()
                                           + (rigFault.isEmpty() ? QString() : QLatin1Char(' ') + rigFault));
             return;
         }
+        // Whether the rig acknowledged the STOP follows (stopAcknowledgementChanged).
         if (!rigFault.isEmpty()) {
             setState(State::Faulted, rigFault + QLatin1Char(' ')
-                                         + tr("%1 holds its safe state. Start connects to it again.").arg(port));
+                                         + tr("%1 was sent STOP. Start connects to it again.").arg(port));
             return;
         }
-        setState(State::Connected, tr("Stopped: %1 was told to stop and holds its safe state. Start connects to it again.")
-                                       .arg(port));
+        setState(State::Connected, tr("Stopped: %1 was sent STOP. Start connects to it again.").arg(port));
         return;
     }
     if (!rigFault.isEmpty() && m_rigConfig) {
@@ -446,6 +538,7 @@ void Workbench::emergencyStop()
     }
     m_emergencyStopped = true;
     tripRig(kTripEmergencyStop);   // a serial rig goes safe now, from this thread
+    awaitStopAcknowledgement();
     if (!m_engine->post(Command::of(Kind::EmergencyStop))) {
         // The command queue is full: stopping the worker is the next safest thing.
         endRun(kTripEmergencyStop);
@@ -551,7 +644,8 @@ void Workbench::refresh()
         // The worker ended by itself.
         m_refreshTimer->stop();
         tripRig(kTripRunEnded);
-        finishRecording();
+        awaitStopAcknowledgement();
+        finishRecordingUnlessWaiting();
         emit statisticsUpdated(m_engine->statistics());
         enterIdleState();
         emit runEnded();

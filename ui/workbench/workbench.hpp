@@ -16,12 +16,18 @@
 // Whatever ends a run (Stop, the emergency stop's queue-full fallback, the worker ending, shutDown, the
 // destructor) trips the rig (rig.hpp) so that a serial rig is sent STOP and goes safe; the emergency stop
 // trips a serial rig at once from the calling thread, before the worker even sees the command.
+// After every such ending on a serial rig (the emergency stop and a fault among them) the workbench waits
+// for the rig to acknowledge every STOP sent, up to the rig's timeout_ms (docs/protocol.md §5.6), polling
+// from a timer on its own thread (never blocking it), and says which happened (stopAcknowledgementChanged,
+// a plot event and, while recording, a session event). A serial run's recording is closed once that is
+// known. Only the destructor, when nothing waited before, waits out the rest of the bound itself.
 
 #include "core/engine/engine.hpp"
 #include "core/engine/experiment.hpp"
 #include "core/rig/serial_rig.hpp"
 #include "core/storage/recorder.hpp"
 
+#include <QElapsedTimer>
 #include <QObject>
 #include <QString>
 #include <QStringList>
@@ -49,9 +55,17 @@ public:
     static constexpr const char* kTripRunEnded = "run ended";
     static constexpr const char* kTripShutDown = "workbench closed";
     static constexpr const char* kTripFault = "rig fault";
+    static constexpr const char* kTripSignal = "workbench ended by a signal";
+
+    // Whether the rig has answered the STOP that ended (or emergency-stopped) the run (§5.6).
+    enum class StopAcknowledgement { None, Waiting, Acknowledged, Missing };
+    Q_ENUM(StopAcknowledgement)
+    static constexpr int kStopAcknowledgementPollMs = 5;
+    // The session event that records it: {"acknowledged": true, "waitedMs": 4, "timeoutMs": 300}.
+    static constexpr const char* kStopAcknowledgementEvent = "stop_acknowledgement";
 
     // What the live plots mark (eventMarked).
-    enum class RunEvent { EmergencyStop, RigFault, ShaperChanged, OuterLoopChanged, ProgramChanged };
+    enum class RunEvent { EmergencyStop, RigFault, ShaperChanged, OuterLoopChanged, ProgramChanged, StopAcknowledgement };
     Q_ENUM(RunEvent)
 
     explicit Workbench(QObject* parent = nullptr);
@@ -81,7 +95,14 @@ public:
     bool start(const engine::ExperimentConfig& experiment);
     void stop();             // ends the run and trips the rig (kTripStopped); calls off a start waiting for a connect
     void emergencyStop();    // the rig goes to its safe state within one tick and stays there until Stop
-    void shutDown();         // ends everything (kTripShutDown): a connect in progress, the run, the recording
+    // Ends everything: a connect in progress, the run (tripped with `reason`), the recording (at once, or on
+    // a serial rig once its STOP acknowledgement is known: isAwaitingStopAcknowledgement()).
+    void shutDown(const char* reason = kTripShutDown);
+    // A run's end on a serial rig, as far as it is known: what the rig answered to STOP and its words
+    // ("rig acknowledged STOP", "no acknowledgement in 300 ms: ..."); None on a simulation or before an end.
+    StopAcknowledgement stopAcknowledgement() const { return m_stopAck; }
+    bool isAwaitingStopAcknowledgement() const { return m_stopAck == StopAcknowledgement::Waiting; }
+    QString stopAcknowledgementText() const;
     // Posts a command to the running worker. false if nothing runs (the next start uses the controls'
     // state) or its queue is full (then problem() says so).
     bool post(const engine::Command& command);
@@ -159,6 +180,8 @@ signals:
     void framesArrived(const std::vector<posicast::engine::Frame>& frames);
     void statisticsUpdated(const posicast::engine::EngineStatistics& statistics);
     void rigTripped(const QString& reason);
+    // The wait for a serial rig's STOP acknowledgement began (Waiting) or ended (Acknowledged, Missing).
+    void stopAcknowledgementChanged(posicast::ui::Workbench::StopAcknowledgement state, const QString& text);
     // A moment to mark on the plots: at the frame's tick (emergency stop, fault) or, for a command, at the
     // newest frame's tick when it was posted (within one refresh of when the worker applied it).
     void eventMarked(std::uint64_t tick, posicast::ui::Workbench::RunEvent kind, const QString& text);
@@ -176,7 +199,11 @@ private:
     void adoptRig(const engine::RigConfig& config, const rig::RigInfo& info);
     void failConnect(const QString& why);
     void endRun(const char* tripReason);
-    void tripRig(const char* reason);
+    bool tripRig(const char* reason);   // true when it tripped the rig now
+    void awaitStopAcknowledgement();
+    void pollStopAcknowledgement();
+    void concludeStopAcknowledgement(bool acknowledged);
+    void finishRecordingUnlessWaiting();
     void enterIdleState();
     void startRecording(const engine::ExperimentConfig& experiment);
     void finishRecording();
@@ -199,6 +226,11 @@ private:
     std::shared_ptr<ConnectAttempt> m_attempt;
     std::thread m_connectThread;               // the latest attempt's
     QTimer* m_refreshTimer = nullptr;
+    QTimer* m_stopAckTimer = nullptr;          // polls a serial rig's STOP acknowledgement
+    QElapsedTimer m_stopAckClock;              // since the STOP being waited for
+    StopAcknowledgement m_stopAck = StopAcknowledgement::None;
+    int m_stopAckWaitedMs = 0;
+    int m_stopAckTimeoutMs = 0;                // the rig's timeout_ms: the bound and its watchdog
 
     State m_state = State::Disconnected;
     QString m_stateDetail;
