@@ -281,8 +281,12 @@ private slots:
         designer->activateWindow();
         QVERIFY(QTest::qWaitForWindowActive(designer));
         QTimer::singleShot(0, designer, [designer] { QTest::keyClick(designer, Qt::Key_Q, Qt::ControlModifier); });
-        QTimer::singleShot(10000, qApp, [] { QCoreApplication::exit(3); });   // the process would keep running
+        QTimer stillRunning;   // the process would keep running
+        stillRunning.setSingleShot(true);
+        connect(&stillRunning, &QTimer::timeout, qApp, [] { QCoreApplication::exit(3); });
+        stillRunning.start(10000);
         const int status = QCoreApplication::exec();
+        stillRunning.stop();
         QCOMPARE(status, 0);
         QVERIFY(ranStopped);
         QCOMPARE(tripped, QString::fromLatin1(Workbench::kTripShutDown));
