@@ -3424,6 +3424,14 @@ begonnen %4, veröffentlicht %5
         <source>The rig did not answer STOP: %1.</source>
         <translation>Der Prüfstand hat STOP nicht beantwortet: %1.</translation>
     </message>
+    <message>
+        <source>no STOP acknowledgement</source>
+        <translation>keine STOP-Bestätigung</translation>
+    </message>
+    <message>
+        <source>STOP acknowledged</source>
+        <translation>STOP bestätigt</translation>
+    </message>
 </context>
 <context>
     <name>posicast::ui::MessageBanner</name>

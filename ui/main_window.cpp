@@ -645,7 +645,8 @@ void MainWindow::showRunStart()
     const rig::RigInfo& info = engine.pipeline().rigInfo();
     // Eq. 19's desired acceleration belongs to the arm's reference model (seed 000); the pendulum's outer
     // loop follows F and G instead, so it is not drawn there.
-    m_plots->startRun(engine.layout(), {info.outputChannel != info.positionChannel, info.closesInnerLoop});
+    m_plots->startRun(engine.layout(), {info.outputChannel != info.positionChannel, info.closesInnerLoop,
+                                        m_workbench->isSerial()});
     m_batchesShown = 0;
     m_statsDock->clear();
     m_banner->hide();
@@ -676,10 +677,11 @@ void MainWindow::markEvent(std::uint64_t tick, Workbench::RunEvent kind, const Q
     case E::ShaperChanged: m_plots->addEvent(tick, tr("shaper: %1").arg(text), QColor(0, 114, 178)); break;
     case E::OuterLoopChanged: m_plots->addEvent(tick, tr("new G, F"), QColor(204, 121, 167)); break;
     case E::ProgramChanged: m_plots->addEvent(tick, tr("program: %1").arg(text), QColor(0, 158, 115)); break;
-    case E::StopAcknowledgement:
-        m_plots->addEvent(tick, text, m_workbench->stopAcknowledgement() == Workbench::StopAcknowledgement::Missing
-                                          ? QColor(198, 40, 40)
-                                          : QColor(0, 114, 178));
+    case E::StopAcknowledgement:   // short on the plots: the dock and the status bar say the rest (text)
+        if (m_workbench->stopAcknowledgement() == Workbench::StopAcknowledgement::Missing)
+            m_plots->addEvent(tick, tr("no STOP acknowledgement"), QColor(198, 40, 40));
+        else
+            m_plots->addEvent(tick, tr("STOP acknowledged"), QColor(0, 114, 178));
         break;
     }
 }

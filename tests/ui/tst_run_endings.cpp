@@ -10,6 +10,7 @@
 #include "ui/main_window.hpp"
 #include "ui/message_banner.hpp"
 #include "ui/plots/live_plots.hpp"
+#include "ui/plots/sample_history.hpp"
 #include "ui/qft/qft_designer_window.hpp"
 #include "ui/calibrate/calibrate_window.hpp"
 #include "ui/sessions/replay_window.hpp"
@@ -37,6 +38,7 @@
 #include <signal.h>
 
 #include <algorithm>
+#include <cmath>
 
 using namespace posicast::ui;
 namespace engine = posicast::engine;
@@ -127,8 +129,22 @@ private slots:
         QVERIFY2(w.rigDock()->stopAcknowledgementText().contains(kAcknowledged), qPrintable(w.rigDock()->stopAcknowledgementText()));
         QVERIFY2(w.banner()->text().contains(QStringLiteral("EMERGENCY STOP")) && w.banner()->text().contains(kAcknowledged),
                  qPrintable(w.banner()->text()));
-        QVERIFY(hasPlotEvent(w, kAcknowledged));
+        QVERIFY(hasPlotEvent(w, QStringLiteral("STOP acknowledged")));
         QVERIFY2(arm.says({"STOP received", "safe value applied"}, before), arm.log.constData());
+        // Tripped, the rig is sent no COMMAND and answers none: what follows is a gap on the plots, not the
+        // last measurement drawn on as if the rig still reported it.
+        const std::uint64_t stopTick = *w.workbench()->emergencyStopTick();
+        QTRY_VERIFY_WITH_TIMEOUT(w.lastFrame().tick > stopTick + 100, 5000);
+        const SampleHistory& h = w.livePlots()->history();
+        std::size_t after = 0;
+        for (std::size_t i = 0; i < h.ticks().size(); ++i) {
+            if (!(h.flags()[i] & engine::kRigFault))
+                continue;
+            ++after;
+            for (std::size_t ch : {std::size_t{engine::kChanPosition}, std::size_t{engine::kChanAcceleration}})
+                QVERIFY2(std::isnan(h.channel(ch)[i]), qPrintable(QStringLiteral("tick %1 drawn as data").arg(h.ticks()[i])));
+        }
+        QVERIFY(after > 100);
         // Stop ends the run: the emergency stop's banner goes with it.
         w.findChild<QAction*>(QStringLiteral("actionStop"))->trigger();
         QVERIFY(!w.engine()->isRunning());
@@ -175,7 +191,7 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(w.rigDock()->state() == RigDock::State::LinkLost, 5000);
         QTRY_COMPARE_WITH_TIMEOUT(w.workbench()->stopAcknowledgement(), Ack::Missing, 5000);
         QVERIFY2(saysNoAcknowledgement(w.rigDock()->stopAcknowledgementText()), qPrintable(w.rigDock()->stopAcknowledgementText()));
-        QVERIFY(hasPlotEvent(w, QStringLiteral("no acknowledgement")));
+        QVERIFY(hasPlotEvent(w, QStringLiteral("no STOP acknowledgement")));
     }
 
     void stopIsAcknowledgedAndRecordedInTheSession()

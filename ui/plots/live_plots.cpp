@@ -103,6 +103,7 @@ void LivePlots::startRun(const engine::FrameLayout& layout, RigTraits traits)
         m_history.reset(layout.channels.size());
     m_timeline->setSampleRate(rate);
     m_timeline->restart();
+    m_tripEndsMeasurement = traits.tripEndsMeasurement;
     m_events.clear();
     for (TimePlot* plot : m_plots)
         plot->setMarkers({});
@@ -136,7 +137,9 @@ void LivePlots::startRun(const engine::FrameLayout& layout, RigTraits traits)
 
 void LivePlots::append(const engine::Frame& frame) noexcept
 {
-    if (!(frame.flags & engine::kRigFault) || (frame.flags & engine::kEmergencyStop)) {
+    // After the emergency stop a simulation still measures; a rig whose trip ends its measurements does not.
+    const bool measuredAfterTrip = (frame.flags & engine::kEmergencyStop) && !m_tripEndsMeasurement;
+    if (!(frame.flags & engine::kRigFault) || measuredAfterTrip) {
         m_history.append(frame);
         return;
     }

@@ -35,12 +35,16 @@ public:
     struct RigTraits {
         bool separateOutput = false;        // its output (channel "out", the pendulum's payload) is not y
         bool desiredAcceleration = true;    // seed 000 Eq. 19 applies (the arm and its reference model)
+        // Tripped, it measures no more: a serial rig is sent no COMMAND after STOP and answers none, so
+        // every frame after its trip (the emergency stop's too) holds the last measurement, not a new one.
+        bool tripEndsMeasurement = false;
     };
     // A new run on a rig with this layout: clears the history and binds the series to its channels.
     void startRun(const engine::FrameLayout& layout, RigTraits traits);
     void startRun(const engine::FrameLayout& layout) { startRun(layout, RigTraits{}); }
-    // A frame the rig did not measure (kRigFault without the emergency stop: the link is gone) keeps its
-    // reference and estimates, but its measured channels are stored as NaN: a gap, not flat data.
+    // A frame the rig did not measure (kRigFault without the emergency stop: the link is gone; with it too
+    // on a rig whose trip ends its measurements) keeps its reference and estimates, but its measured
+    // channels are stored as NaN: a gap, not flat data.
     void append(const engine::Frame& frame) noexcept;
     // Marks a moment of the run on every plot (cleared by startRun).
     void addEvent(std::uint64_t tick, const QString& label, const QColor& colour);
@@ -64,6 +68,7 @@ private:
     SampleHistory m_history;
     std::vector<PlotEvent> m_events;
     std::uint32_t m_measuredChannels = 0;   // bit c: channel c is a measurement of the rig
+    bool m_tripEndsMeasurement = false;     // of the running rig (RigTraits)
     PlotTimeline* m_timeline;
     std::vector<TimePlot*> m_plots;
     QComboBox* m_window;
