@@ -72,6 +72,9 @@ posicast_check_link_rules()
 
 if(POSICAST_BUILD_TESTS)
     enable_testing()
+endif()
+add_subdirectory(firmware) # the reference firmware for real boards (docs/firmware), when avr-gcc is found
+if(POSICAST_BUILD_TESTS)
     add_subdirectory(tests)
 endif()
 if(POSICAST_BUILD_BENCH)

@@ -11,6 +11,8 @@ packages=(
     libpq-dev postgresql
     xvfb xauth
     clang libclang-rt-14-dev
+    gcc-avr avr-libc arduino-core-avr
+    simavr libsimavr-dev libsimavrparts1 libelf-dev
 )
 
 missing=()

@@ -19,17 +19,29 @@
 #include <string.h>
 
 // ---------------------------------------------------------------- Hardware (adapt) ---------------
+// The pins and the rig's constants are the same on every board; the line and the ADC are the board's.
+#if defined(ARDUINO_ARCH_AVR)
+// Arduino Uno (ATmega328P) and Mega 2560: 16 MHz, a 10-bit ADC against AVCC = 5 V. The UART makes
+// 16 MHz / (8 (UBRR + 1)) baud (U2X): 500000 exactly (UBRR = 3); 921600 would be 1000000 there (UBRR = 1),
+// 8.5 % off a host at 921600. Set the host to the same baud (posicast-cli --baud 500000).
+static const long kBaud = 500000;
+static const float kAdcVolts = 5.0f;         // AVCC, analogReference(DEFAULT)
+static const float kAdcCounts = 1024.0f;     // 10 bit: V = ADC * Vref / 1024
+#else
+// 32-bit boards (Due, Teensy 3/4, STM32duino): a 12-bit ADC against 3.3 V.
 static const long kBaud = 921600;            // ignored over USB-CDC
+static const float kAdcVolts = 3.3f;
+static const float kAdcCounts = 4096.0f;     // analogReadResolution(12): V = ADC * Vref / 4096
+#endif
 static const int kPinEncoderA = 2;           // interrupt-capable
 static const int kPinEncoderB = 3;
 static const int kPinPwm = 9;
 static const int kPinDirection = 8;
+static const int kPinTickBusy = 7;           // HIGH while a tick runs (sample to send): a scope shows its time
 static const int kPinAccelerometer = A0;
 static const float kCountsPerRev = 2000.0f;  // decoded quadrature counts
-static const float kAccZeroVolts = 1.65f;    // accelerometer output at 0 g [V]
+static const float kAccZeroVolts = 1.65f;    // accelerometer output at 0 g [V] (a 3.3 V analog part)
 static const float kAccVoltsPerG = 0.30f;    // sensitivity [V/g]
-static const float kAdcVolts = 3.3f;
-static const float kAdcCounts = 4095.0f;     // analogReadResolution(12)
 static const float kTorquePerPwm = 1.5f / 255.0f;   // [N m] per PWM step at full amplifier scale
 static const float kKp = 1.352f;             // PD gains [N m/rad], [N m s/rad]
 static const float kKd = 0.0208f;
@@ -280,6 +292,7 @@ void setup()
     pinMode(kPinEncoderA, INPUT_PULLUP);
     pinMode(kPinEncoderB, INPUT_PULLUP);
     pinMode(kPinDirection, OUTPUT);
+    pinMode(kPinTickBusy, OUTPUT);
     attachInterrupt(digitalPinToInterrupt(kPinEncoderA), onEncoder, CHANGE);
 #if defined(ARDUINO_ARCH_SAM) || defined(ARDUINO_ARCH_STM32) || defined(TEENSYDUINO)
     analogReadResolution(12);
@@ -305,6 +318,7 @@ void loop()
     if ((int32_t)(micros() - nextTickUs) < 0)
         return;
     nextTickUs += kPeriodUs;                           // absolute deadlines: no drift
+    digitalWrite(kPinTickBusy, HIGH);
 
     // 1. Sample at the tick boundary.
     const float theta = readTheta();
@@ -341,4 +355,5 @@ void loop()
 
     // 4. The inner PD loop on that set-point, for the next interval (it runs in IDLE too).
     torque = applyTorque(kKp * (setPoint - theta) - kKd * rate);
+    digitalWrite(kPinTickBusy, LOW);
 }
