@@ -44,3 +44,5 @@ posicast_set_warnings(posicast-rigd)
 
 set_target_properties(posicast-cli posicast-rigd PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
+
+add_subdirectory(hil)

@@ -68,8 +68,86 @@ control::Status FlexibleArmParameters::validate() const
     return {};
 }
 
+ArmMechanics::ArmMechanics(const FlexibleArmParameters& p)
+    : m_accelerometerPositionM(p.accelerometerPositionM), m_modes(p.beamModes), m_n(1 + p.beamModes)
+{
+    p.validate().orThrow();
+    // Assumed modes (docs/rigs.md): kinetic energy of hub + beam gives M, bending gives K.
+    const double area = p.beamWidthM * p.beamThicknessM;
+    const double rhoA = p.densityKgM3 * area;                                         // [kg/m]
+    const double ei = p.youngsModulusPa * p.beamWidthM * std::pow(p.beamThicknessM, 3) / 12.0;
+    const double length = p.beamLengthM;
+    Eigen::Matrix4d mass = Eigen::Matrix4d::Identity();
+    mass(0, 0) = p.hubInertiaKgM2 + rhoA * length * length * length / 3.0;
+    m_damping(0, 0) = p.hubFrictionNmS;
+    for (int i = 0; i < m_modes; ++i) {
+        const double coupling = rhoA * firstMoment(i, length);
+        const double beta = kBetaL[static_cast<std::size_t>(i)] / length;
+        const double omega = beta * beta * std::sqrt(ei / rhoA);                      // clamped-free [rad/s]
+        mass(0, i + 1) = mass(i + 1, 0) = coupling;
+        mass(i + 1, i + 1) = rhoA * length;
+        m_stiffness(i + 1, i + 1) = rhoA * length * omega * omega;
+        m_damping(i + 1, i + 1) = 2.0 * p.beamModalDamping * omega * rhoA * length;
+        m_modeAtSensor[static_cast<std::size_t>(i)] = modeShape(i, p.accelerometerPositionM, length);
+        m_modeAtTip[static_cast<std::size_t>(i)] = modeShape(i, length, length);
+    }
+    m_massInverse = mass.inverse();   // identity rows of unused modes stay decoupled
+}
+
+ArmMechanics::State ArmMechanics::derivative(const State& x, double torqueNm) const noexcept
+{
+    const Eigen::Vector4d q = x.head<4>();
+    const Eigen::Vector4d rate = x.tail<4>();
+    Eigen::Vector4d force = -m_stiffness * q - m_damping * rate;
+    force(0) += torqueNm;
+    State dx;
+    dx.head<4>() = rate;
+    dx.tail<4>() = m_massInverse * force;
+    return dx;
+}
+
+double ArmMechanics::sensorAcceleration(const State& dx) const noexcept
+{
+    // L_a theta'' + sum phi_i(L_a) q_i''
+    double acceleration = m_accelerometerPositionM * dx(4);
+    for (int i = 0; i < m_modes; ++i)
+        acceleration += m_modeAtSensor[static_cast<std::size_t>(i)] * dx(5 + i);
+    return acceleration;
+}
+
+double ArmMechanics::tipDeflection(const State& x) const noexcept
+{
+    double tip = 0.0;
+    for (int i = 0; i < m_modes; ++i)
+        tip += m_modeAtTip[static_cast<std::size_t>(i)] * x(1 + i);
+    return tip;
+}
+
+TorqueDrivenArm::TorqueDrivenArm(const FlexibleArmParameters& parameters, std::uint64_t seed)
+    : m_p(parameters), m_mechanics(parameters), m_noise(seed)
+{
+}
+
+void TorqueDrivenArm::advance(double torqueNm, double dtS) noexcept
+{
+    m_torque = std::clamp(torqueNm, -m_p.torqueLimitNm, m_p.torqueLimitNm);
+    const double longest = 1.0 / (m_p.sampleRateHz * m_p.substeps);
+    const int steps = std::max(1, static_cast<int>(std::ceil(dtS / longest)));
+    const double h = dtS / steps;
+    for (int k = 0; k < steps; ++k) {
+        const ArmMechanics::State k1 = m_mechanics.derivative(m_x, m_torque);
+        const ArmMechanics::State k2 = m_mechanics.derivative(m_x + 0.5 * h * k1, m_torque);
+        const ArmMechanics::State k3 = m_mechanics.derivative(m_x + 0.5 * h * k2, m_torque);
+        const ArmMechanics::State k4 = m_mechanics.derivative(m_x + h * k3, m_torque);
+        m_x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+    m_accelerationG = m_mechanics.sensorAcceleration(m_mechanics.derivative(m_x, m_torque)) / m_p.gravity
+                      + m_p.accelerometerNoiseG * m_noise.next();
+}
+
 FlexibleArm::FlexibleArm(const FlexibleArmParameters& parameters, std::uint64_t seed)
-    : m_p(parameters), m_encoder((parameters.validate().orThrow(), parameters.encoderCountsPerRev)), m_noise(seed)
+    : m_p(parameters), m_encoder((parameters.validate().orThrow(), parameters.encoderCountsPerRev)), m_noise(seed),
+      m_mechanics(parameters)
 {
     // Labels are stable keys (sessions store them); the interface translates them for people.
     m_info.name = "arm";
@@ -87,28 +165,6 @@ FlexibleArm::FlexibleArm(const FlexibleArmParameters& parameters, std::uint64_t 
     m_info.positionChannel = 0;
     m_info.accelerationChannel = 1;
     m_info.outputChannel = 0;
-
-    // Assumed modes (docs/rigs.md): kinetic energy of hub + beam gives M, bending gives K.
-    m_n = 1 + m_p.beamModes;
-    const double area = m_p.beamWidthM * m_p.beamThicknessM;
-    const double rhoA = m_p.densityKgM3 * area;                                       // [kg/m]
-    const double ei = m_p.youngsModulusPa * m_p.beamWidthM * std::pow(m_p.beamThicknessM, 3) / 12.0;
-    const double length = m_p.beamLengthM;
-    Eigen::Matrix4d mass = Eigen::Matrix4d::Identity();
-    mass(0, 0) = m_p.hubInertiaKgM2 + rhoA * length * length * length / 3.0;
-    m_damping(0, 0) = m_p.hubFrictionNmS;
-    for (int i = 0; i < m_p.beamModes; ++i) {
-        const double coupling = rhoA * firstMoment(i, length);
-        const double beta = kBetaL[static_cast<std::size_t>(i)] / length;
-        const double omega = beta * beta * std::sqrt(ei / rhoA);                      // clamped-free [rad/s]
-        mass(0, i + 1) = mass(i + 1, 0) = coupling;
-        mass(i + 1, i + 1) = rhoA * length;
-        m_stiffness(i + 1, i + 1) = rhoA * length * omega * omega;
-        m_damping(i + 1, i + 1) = 2.0 * m_p.beamModalDamping * omega * rhoA * length;
-        m_modeAtSensor[static_cast<std::size_t>(i)] = modeShape(i, m_p.accelerometerPositionM, length);
-        m_modeAtTip[static_cast<std::size_t>(i)] = modeShape(i, length, length);
-    }
-    m_massInverse = mass.inverse();   // identity rows of unused modes stay decoupled
     reset(seed);
 }
 
@@ -125,14 +181,7 @@ FlexibleArm::State FlexibleArm::derivative(const State& x, double setPoint, doub
 {
     const double demanded = m_p.kpNmPerRad * (setPoint - x(0)) - m_p.kdNmSPerRad * x(4);
     torque = std::clamp(demanded, -m_p.torqueLimitNm, m_p.torqueLimitNm);
-    const Eigen::Vector4d q = x.head<4>();
-    const Eigen::Vector4d rate = x.tail<4>();
-    Eigen::Vector4d force = -m_stiffness * q - m_damping * rate;
-    force(0) += torque;
-    State dx;
-    dx.head<4>() = rate;
-    dx.tail<4>() = m_massInverse * force;
-    return dx;
+    return m_mechanics.derivative(x, torque);
 }
 
 bool FlexibleArm::exchange(double command, Measurement& out) noexcept
@@ -166,17 +215,11 @@ bool FlexibleArm::exchange(double command, Measurement& out) noexcept
     }
     const State dx = derivative(m_x, setPoint, torque);
 
-    // Tip acceleration at L_a in the inertial frame: L_a theta'' + sum phi_i(L_a) q_i'' [m/s^2].
-    double acceleration = m_p.accelerometerPositionM * dx(4);
-    double tip = 0.0;
-    for (int i = 0; i < m_p.beamModes; ++i) {
-        acceleration += m_modeAtSensor[static_cast<std::size_t>(i)] * dx(5 + i);
-        tip += m_modeAtTip[static_cast<std::size_t>(i)] * m_x(1 + i);
-    }
+    // Tip acceleration at L_a in the inertial frame [m/s^2].
     out.values[0] = m_encoder.quantise(m_x(0));
-    out.values[1] = acceleration / m_p.gravity + m_p.accelerometerNoiseG * m_noise.next();
+    out.values[1] = m_mechanics.sensorAcceleration(dx) / m_p.gravity + m_p.accelerometerNoiseG * m_noise.next();
     out.values[2] = torque;
-    out.values[3] = tip;
+    out.values[3] = m_mechanics.tipDeflection(m_x);
     out.values[4] = m_x(0);
     out.saturated = saturated;
     return !faulted();
@@ -195,10 +238,10 @@ void FlexibleArm::trip(const char* reason) noexcept
 
 ArmLinearModel FlexibleArm::linearModel() const
 {
-    const int n = m_n;
-    const Eigen::MatrixXd minv = m_massInverse.topLeftCorner(n, n);
-    Eigen::MatrixXd k = m_stiffness.topLeftCorner(n, n);
-    Eigen::MatrixXd d = m_damping.topLeftCorner(n, n);
+    const int n = m_mechanics.degreesOfFreedom();
+    const Eigen::MatrixXd minv = m_mechanics.massInverse().topLeftCorner(n, n);
+    Eigen::MatrixXd k = m_mechanics.stiffness().topLeftCorner(n, n);
+    Eigen::MatrixXd d = m_mechanics.damping().topLeftCorner(n, n);
     k(0, 0) += m_p.kpNmPerRad;
     d(0, 0) += m_p.kdNmSPerRad;
     ArmLinearModel model;

@@ -76,6 +76,60 @@ struct ArmLinearModel {
     Eigen::VectorXd b;
 };
 
+// The arm's mechanics without the inner loop: the hub and the beam's assumed modes driven by the motor
+// torque (docs/rigs.md). FlexibleArm runs it under its continuous PD; posicast-hil (TorqueDrivenArm) under
+// the firmware's, with the torque the amplifier makes from the board's PWM.
+class ArmMechanics {
+public:
+    using State = Eigen::Matrix<double, 8, 1>;   // room for 3 beam modes: (theta, q1..q3, rates)
+
+    explicit ArmMechanics(const FlexibleArmParameters& parameters);
+
+    int degreesOfFreedom() const noexcept { return m_n; }   // 1 + beamModes
+    // x' for the torque at the hub [N m] (no limit applied here).
+    State derivative(const State& x, double torqueNm) const noexcept;
+    // Tip acceleration at the accelerometer in the inertial frame [m/s^2], from the state and its derivative.
+    double sensorAcceleration(const State& dx) const noexcept;
+    double tipDeflection(const State& x) const noexcept;    // [m], from the rotating frame
+    // The mass-normalised matrices of x'' = M^-1 (tau e_0 - K q - D q'), for linear models.
+    const Eigen::Matrix4d& massInverse() const noexcept { return m_massInverse; }
+    const Eigen::Matrix4d& stiffness() const noexcept { return m_stiffness; }
+    const Eigen::Matrix4d& damping() const noexcept { return m_damping; }
+
+private:
+    double m_accelerometerPositionM;
+    int m_modes;
+    int m_n;
+    Eigen::Matrix4d m_massInverse = Eigen::Matrix4d::Identity();
+    Eigen::Matrix4d m_stiffness = Eigen::Matrix4d::Zero();   // beam only (the PD adds to theta)
+    Eigen::Matrix4d m_damping = Eigen::Matrix4d::Zero();
+    std::array<double, 3> m_modeAtSensor{};      // phi_i(L_a)
+    std::array<double, 3> m_modeAtTip{};         // phi_i(L_b)
+};
+
+// The arm with the torque as its input and no inner loop: a hardware-in-the-loop plant. advance() holds
+// the torque (clamped to torqueLimitNm, as the amplifier does) over dt with RK4 in steps of at most
+// 1 / (sampleRateHz substeps); the accelerometer reading carries accelerometerNoiseG per advance().
+class TorqueDrivenArm {
+public:
+    explicit TorqueDrivenArm(const FlexibleArmParameters& parameters, std::uint64_t seed = 1);
+
+    void advance(double torqueNm, double dtS) noexcept;
+    double shaftAngle() const noexcept { return m_x(0); }           // [rad], true (no encoder)
+    double shaftRate() const noexcept { return m_x(4); }            // [rad/s]
+    double accelerationG() const noexcept { return m_accelerationG; }   // tip accelerometer [g], with noise
+    double tipDeflection() const noexcept { return m_mechanics.tipDeflection(m_x); }
+    double appliedTorque() const noexcept { return m_torque; }      // [N m], after the limit
+
+private:
+    FlexibleArmParameters m_p;
+    ArmMechanics m_mechanics;
+    GaussianNoise m_noise;
+    ArmMechanics::State m_x = ArmMechanics::State::Zero();
+    double m_accelerationG = 0.0;
+    double m_torque = 0.0;
+};
+
 class FlexibleArm final : public Rig {
 public:
     explicit FlexibleArm(const FlexibleArmParameters& parameters, std::uint64_t seed = 1);
@@ -93,19 +147,14 @@ public:
     ArmLinearModel linearModel() const;
 
 private:
-    using State = Eigen::Matrix<double, 8, 1>;   // room for 3 beam modes: (theta, q1..q3, rates)
+    using State = ArmMechanics::State;
     State derivative(const State& x, double setPoint, double& torque) const noexcept;
 
     FlexibleArmParameters m_p;
     RigInfo m_info;
     Encoder m_encoder;
     GaussianNoise m_noise;
-    int m_n = 0;                                  // degrees of freedom = 1 + beamModes
-    Eigen::Matrix4d m_massInverse = Eigen::Matrix4d::Identity();
-    Eigen::Matrix4d m_stiffness = Eigen::Matrix4d::Zero();   // beam only (the PD adds to theta)
-    Eigen::Matrix4d m_damping = Eigen::Matrix4d::Zero();
-    std::array<double, 3> m_modeAtSensor{};      // phi_i(L_a)
-    std::array<double, 3> m_modeAtTip{};         // phi_i(L_b)
+    ArmMechanics m_mechanics;
     State m_x = State::Zero();
     double m_holdAngle = 0.0;                     // the safe set-point, latched at the fault
     bool m_holdLatched = false;                   // m_holdAngle belongs to the present fault

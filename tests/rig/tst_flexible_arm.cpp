@@ -151,6 +151,67 @@ private slots:
         arm.reset(1);
         QVERIFY(!arm.faulted());
     }
+    // The arm driven by torque (posicast-hil's plant) under a PD loop closed outside it, with the torque
+    // recomputed every 50 us, follows the arm that closes the same PD inside its RK4: the mechanics are one.
+    void torqueDrivenArmUnderAnOuterPdFollowsTheArm()
+    {
+        FlexibleArmParameters p;
+        p.accelerometerNoiseG = 0.0;
+        FlexibleArm arm(p);
+        TorqueDrivenArm plant(p);
+        Measurement m;
+        double worst = 0.0;
+        for (int k = 0; k < 1000; ++k) {                 // 2 s of a 0.5 rad step
+            arm.exchange(0.5, m);
+            for (int j = 0; j < 40; ++j) {               // 40 x 50 us per 2 ms sample
+                const double torque = p.kpNmPerRad * (0.5 - plant.shaftAngle()) - p.kdNmSPerRad * plant.shaftRate();
+                plant.advance(torque, 50e-6);
+            }
+            worst = std::max(worst, std::abs(plant.shaftAngle() - m.values[4]));
+        }
+        // The outer loop holds the torque for 50 us (a zero-order hold): about kd * 0.5 rad/s * 25 us of lag.
+        QVERIFY2(worst < 2e-3, qPrintable(QStringLiteral("largest difference %1 rad").arg(worst)));
+    }
+    // Without friction and with no spring to the ground, a constant torque tau changes the arm's total
+    // angular momentum (hub and beam, M's first row times the rates) by exactly tau t, however the beam
+    // vibrates: the internal bending forces cancel.
+    void torqueDrivenArmGainsTheAngularImpulse()
+    {
+        FlexibleArmParameters p;
+        p.hubFrictionNmS = 0.0;
+        p.torqueLimitNm = 10.0;
+        TorqueDrivenArm plant(p);
+        const ArmMechanics mechanics(p);
+        const Eigen::Matrix4d mass = mechanics.massInverse().inverse();
+        const double tau = 0.2;
+        for (int k = 0; k < 100; ++k)
+            plant.advance(tau, 1e-3);                    // 0.1 s
+        // The state's rates are not public; the momentum follows from the hub's rate and the beam's, which the
+        // mechanics' derivative gives back as its first half.
+        ArmMechanics::State x = ArmMechanics::State::Zero();
+        for (int k = 0; k < 100; ++k) {                  // the same run, integrated here by RK4 on the mechanics
+            const double h = 1e-3 / 2.0;
+            for (int j = 0; j < 2; ++j) {
+                const ArmMechanics::State k1 = mechanics.derivative(x, tau);
+                const ArmMechanics::State k2 = mechanics.derivative(x + 0.5 * h * k1, tau);
+                const ArmMechanics::State k3 = mechanics.derivative(x + 0.5 * h * k2, tau);
+                const ArmMechanics::State k4 = mechanics.derivative(x + h * k3, tau);
+                x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+            }
+        }
+        const double momentum = mass.row(0).dot(x.tail<4>());
+        QVERIFY2(std::abs(momentum - tau * 0.1) < 1e-9 * tau, qPrintable(QStringLiteral("H = %1").arg(momentum, 0, 'g', 12)));
+        QCOMPARE(plant.shaftAngle(), x(0));
+        QCOMPARE(plant.shaftRate(), x(4));
+        QCOMPARE(plant.appliedTorque(), tau);
+    }
+    void torqueDrivenArmLimitsTheTorque()
+    {
+        TorqueDrivenArm plant(FlexibleArmParameters{});
+        plant.advance(-9.0, 1e-3);
+        QCOMPARE(plant.appliedTorque(), -FlexibleArmParameters{}.torqueLimitNm);
+        QVERIFY(plant.shaftAngle() < 0.0);
+    }
     void badParametersAreRejectedByName()
     {
         FlexibleArmParameters p;
