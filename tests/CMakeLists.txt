@@ -50,6 +50,16 @@ foreach(layer IN LISTS POSICAST_TEST_LAYERS)
     endforeach()
 endforeach()
 
+# posicast-hil's test runs the Mega firmware on the emulator; without either it skips (QSKIP) and says why.
+if(TARGET tst_app_hil)
+    target_link_libraries(tst_app_hil PRIVATE posicast_rig)
+    if(TARGET posicast-hil AND TARGET posicast_firmware)
+        target_compile_definitions(tst_app_hil PRIVATE POSICAST_HIL_PATH="$<TARGET_FILE:posicast-hil>"
+                                   POSICAST_HIL_FIRMWARE="${POSICAST_FIRMWARE_DIR}/posicast_rig-mega2560.elf")
+        add_dependencies(tst_app_hil posicast-hil posicast_firmware)
+    endif()
+endif()
+
 # The layer check as a test too, and proof that it catches what it must: each fixture breaks one rule and
 # the check must name that violation.
 add_test(NAME layer_rules
