@@ -35,8 +35,9 @@ struct Board {
 };
 
 // USART0, at the same addresses on both chips.
-inline constexpr std::uint16_t kUcsr0a = 0xC0, kUcsr0c = 0xC2, kUbrr0l = 0xC4, kUbrr0h = 0xC5;
-inline constexpr std::uint8_t kU2x0 = 1u << 1;
+inline constexpr std::uint16_t kUcsr0a = 0xC0, kUcsr0b = 0xC1, kUcsr0c = 0xC2, kUbrr0l = 0xC4, kUbrr0h = 0xC5;
+inline constexpr std::uint8_t kU2x0 = 1u << 1;                        // in UCSR0A
+inline constexpr std::uint8_t kRxen0 = 1u << 4, kTxen0 = 1u << 3;     // in UCSR0B
 inline constexpr std::uint32_t kClockHz = 16000000;   // both boards' crystal
 
 inline constexpr Board kBoards[] = {

@@ -150,7 +150,7 @@ public:
           m_quarterRad(2.0 * std::numbers::pi / (2.0 * rig::FlexibleArmParameters{}.encoderCountsPerRev)),
           m_wire(WireLog::Hooks{[this](const std::string& s) { log(s); }, [this] { return chipSeconds(); },
                                 [this] { return plantText(); }, [this] { startRunTiming(); },
-                                [this](const std::string& why) { reportRunTiming(why); }})
+                                [this] { reportRunTiming(); }})
     {
         m_plantCycles = m_avr->frequency / 20000;   // the plant's step: 50 us
         m_edgeCycles = m_avr->frequency / 100000;   // the shortest time between two encoder edges: 10 us
@@ -181,7 +181,7 @@ private:
     void pace();
     std::string plantText() const;
     void startRunTiming();
-    void reportRunTiming(const std::string& why);
+    void reportRunTiming();
 
     static avr_cycle_count_t plantTimer(avr_t*, avr_cycle_count_t when, void* self)
     {
@@ -202,6 +202,11 @@ private:
     {
         auto* h = static_cast<Hil*>(self);
         const std::uint8_t b = static_cast<std::uint8_t>(value);
+        if (!h->m_lineSaid) {
+            h->checkLine();
+            h->m_lineSaid = true;
+            h->log(h->m_lineText);
+        }
         h->m_toHost.push_back(b);
         if (h->m_wire.running())
             ++h->m_runBytes;
@@ -249,6 +254,8 @@ private:
     std::uint32_t m_lineKey = 0;       // UBRR, U2X and the frame format last seen
     double m_byteSeconds = 0.0;
     double m_baud = 0.0;
+    std::string m_lineText;
+    bool m_lineSaid = true;
 
     avr_cycle_count_t m_lastRise = 0;
     CycleStats m_busyRunning, m_busyIdle, m_period;
@@ -360,7 +367,8 @@ void Hil::checkLine()
     const unsigned ubrr = d[kUbrr0l] | ((d[kUbrr0h] & 0x0Fu) << 8);
     const bool u2x = d[kUcsr0a] & kU2x0;
     const std::uint8_t ucsrc = d[kUcsr0c];
-    const std::uint32_t key = ubrr | (u2x ? 1u << 16 : 0u) | (std::uint32_t(ucsrc) << 20);
+    const bool enabled = d[kUcsr0b] & (kRxen0 | kTxen0);   // simavr sets TXEN at reset
+    const std::uint32_t key = ubrr | (u2x ? 1u << 16 : 0u) | (enabled ? 1u << 17 : 0u) | (std::uint32_t(ucsrc) << 20);
     if (key == m_lineKey)
         return;
     m_lineKey = key;
@@ -373,10 +381,9 @@ void Hil::checkLine()
     m_byteSeconds = double(wordBits * cyclesPerBit) / m_avr->frequency;
     if (m_uart)
         m_uart->cycles_per_byte = wordBits * cyclesPerBit;
-    if (ubrr == 0 && !u2x)
-        return;   // not configured yet
-    log(format("line: UBRR %u, U2X %d, %u%c%u: %.0f baud, %.1f us per byte", ubrr, u2x ? 1 : 0, dataBits,
-               parityBits ? 'P' : 'N', stopBits, m_baud, 1e6 * m_byteSeconds));
+    m_lineText = format("line: UBRR %u, U2X %d, %u%c%u: %.0f baud, %.1f us per byte", ubrr, u2x ? 1 : 0, dataBits,
+                        parityBits ? 'P' : 'N', stopBits, m_baud, 1e6 * m_byteSeconds);
+    m_lineSaid = !enabled;   // said with the next byte the chip sends: the rate it sends at, not a step of Serial.begin()
 }
 
 void Hil::service()
@@ -450,9 +457,8 @@ void Hil::startRunTiming()
     m_torqueMin = m_torqueMax = m_arm.appliedTorque();
 }
 
-void Hil::reportRunTiming(const std::string& why)
+void Hil::reportRunTiming()
 {
-    (void)why;
     const double f = m_avr->frequency;
     const double periodS = m_wire.rateHz() > 0.0 ? 1.0 / m_wire.rateHz() : 0.0;
     const double runS = chipSeconds() - m_runStartS;
@@ -497,7 +503,7 @@ int Hil::run()
         nextService = m_avr->cycle + m_serviceCycles;
     }
     if (m_wire.running())
-        reportRunTiming("end");
+        reportRunTiming();
     const double wallS = std::chrono::duration<double>(Clock::now() - m_wallStart).count() + m_behindS;
     log(format("emulated %.3f s in %.3f s of wall time; behind wall time %d times (%.3f s in all, %.3f s at most)%s",
                chipSeconds(), wallS, m_behindCount, m_behindS, m_behindMostS,

@@ -52,7 +52,7 @@ void WireLog::endRun(const std::string& why)
     m_hooks.log(format("run ended (%s): %llu TELEMETRY, %llu ticks missing, %llu COMMANDs", why.c_str(),
                        static_cast<unsigned long long>(m_telemetry), static_cast<unsigned long long>(m_missingTicks),
                        static_cast<unsigned long long>(m_commands)));
-    m_hooks.runEnded(why);
+    m_hooks.runEnded();
 }
 
 void WireLog::onRigFrame(const FrameView& f)
@@ -99,12 +99,16 @@ void WireLog::onRigFrame(const FrameView& f)
         }
     } else if (is(f, MessageType::Fault)) {
         rig::protocol::Fault fault;
-        if (rig::protocol::decodeFault(f.payload, fault))
-            say(format("rig: FAULT %s (%u) '%s'", faultName(fault.code), unsigned(fault.code), fault.text.c_str()));
+        const bool decoded = rig::protocol::decodeFault(f.payload, fault);
+        if (decoded)
+            say(format("rig: FAULT %s (%u) '%s'%s", faultName(fault.code), unsigned(fault.code), fault.text.c_str(),
+                       m_lastCommandAt >= 0.0
+                           ? format(", %.1f ms after the host's last COMMAND", 1e3 * (m_hooks.now() - m_lastCommandAt)).c_str()
+                           : ""));
         else
             say("rig: malformed FAULT");
         m_idleSaid = false;
-        endRun(fault.text.empty() ? "FAULT" : "FAULT " + std::string(faultName(fault.code)));
+        endRun(decoded ? std::string("FAULT ") + faultName(fault.code) : std::string("a malformed FAULT"));
     } else if (is(f, MessageType::Stop)) {
         if (m_hostStopAt >= 0.0)
             say(format("rig: STOP acknowledged, %.1f ms after the host's STOP", 1e3 * (m_hooks.now() - m_hostStopAt)));
@@ -127,6 +131,7 @@ void WireLog::onHostFrame(const FrameView& f)
         say(format("host: HELLO request (version %u)", unsigned(version)));
     } else if (is(f, MessageType::Command)) {
         ++m_commands;
+        m_lastCommandAt = m_hooks.now();
         if (!m_hostCommanding) {
             m_hostCommanding = true;
             rig::protocol::Command c;

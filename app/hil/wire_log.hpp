@@ -2,7 +2,8 @@
 // What posicast-hil reads on the line between the emulated board and the host, decoded with Posicast's own
 // codec (core/rig/protocol): every change of the protocol's state is logged — the rig's HELLO, the host's
 // HELLO request, the first COMMAND and TELEMETRY of a run, the host's STOP and the rig's acknowledgement
-// (with the delay between them), FAULTs with their code, the rig falling back to heartbeats — each with
+// (with the delay between them), FAULTs with their code and the time since the host's last COMMAND (a
+// HOST_SILENT's delay), the rig falling back to heartbeats — each with
 // what the plant receives at that moment. Counts (frames, missing ticks, malformed frames) are kept per run.
 
 #include "core/rig/protocol/decoder.hpp"
@@ -21,7 +22,7 @@ public:
         std::function<double()> now;                   // the chip's time [s]
         std::function<std::string()> plant;            // what the plant receives now, for the log
         std::function<void()> runStarted;              // the rig's first TELEMETRY of a run
-        std::function<void(const std::string& why)> runEnded;
+        std::function<void()> runEnded;                // after the line that says why
     };
 
     explicit WireLog(Hooks hooks);
@@ -47,6 +48,7 @@ private:
     bool m_idleSaid = false;       // "heartbeats" logged since the last change
     bool m_hostCommanding = false; // a COMMAND since the host's last HELLO request or STOP
     double m_hostStopAt = -1.0;    // chip time of the host's STOP not yet acknowledged
+    double m_lastCommandAt = -1.0; // chip time of the host's last COMMAND
     std::uint64_t m_telemetry = 0; // in this run
     std::uint64_t m_commands = 0;
     std::uint64_t m_missingTicks = 0;
