@@ -32,6 +32,8 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <cxxabi.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
@@ -144,8 +146,9 @@ void simavrLogger(avr_t* avr, const int level, const char* pattern, va_list args
 
 class Hil {
 public:
-    Hil(const Options& options, avr_t* avr, int master, std::uint32_t staticBytes)
-        : m_options(options), m_board(*options.board), m_avr(avr), m_master(master), m_staticBytes(staticBytes),
+    Hil(const Options& options, avr_t* avr, int master, const elf_firmware_t& firmware)
+        : m_options(options), m_board(*options.board), m_avr(avr), m_master(master),
+          m_staticBytes(firmware.datasize + firmware.bsssize),
           m_arm(rig::FlexibleArmParameters{}, options.seed),
           m_quarterRad(2.0 * std::numbers::pi / (2.0 * rig::FlexibleArmParameters{}.encoderCountsPerRev)),
           m_wire(WireLog::Hooks{[this](const std::string& s) { log(s); }, [this] { return chipSeconds(); },
@@ -156,6 +159,7 @@ public:
         m_edgeCycles = m_avr->frequency / 100000;   // the shortest time between two encoder edges: 10 us
         m_serviceCycles = m_avr->frequency / 4000;  // the line and the pacing: every 250 us
         m_stackLowest = m_avr->ramend;
+        findPhases(firmware);
         connect();
     }
 
@@ -163,6 +167,8 @@ public:
 
 private:
     void connect();
+    void findPhases(const elf_firmware_t& firmware);
+    void timePhases(std::uint16_t sp);
     void log(const std::string& what) const
     {
         std::printf("posicast-hil: %s chip %.6f s: %s\n", utcNow().c_str(), chipSeconds(), what.c_str());
@@ -218,6 +224,7 @@ private:
     {
         auto* h = static_cast<Hil*>(self);
         const avr_cycle_count_t now = h->m_avr->cycle;
+        h->m_inTick = value != 0;
         if (value) {
             if (h->m_lastRise)
                 h->m_period.add(now - h->m_lastRise);
@@ -258,7 +265,19 @@ private:
     bool m_lineSaid = true;
 
     avr_cycle_count_t m_lastRise = 0;
+    bool m_inTick = false;
     CycleStats m_busyRunning, m_busyIdle, m_period;
+    // The phases of a running tick: the firmware's functions found in the ELF's symbols, timed from their
+    // first instruction to their return (interrupts meanwhile included).
+    struct Phase {
+        std::vector<std::uint32_t> entries;   // byte addresses of the functions
+        const char* label;
+        std::uint64_t cycles = 0;
+    };
+    std::vector<Phase> m_phases;
+    int m_phaseOpen = -1;                      // the phase being timed
+    std::uint16_t m_phaseSp = 0;               // SP at its entry: it has returned once SP is above
+    avr_cycle_count_t m_phaseStart = 0;
     std::uint64_t m_runBytes = 0;
     double m_runStartS = 0.0;
     std::uint16_t m_stackLowest = 0;
@@ -293,6 +312,59 @@ void Hil::connect()
     driveEncoderPin(m_board.encoderA, false);
     driveEncoderPin(m_board.encoderB, false);
     plantStep();
+}
+
+void Hil::findPhases(const elf_firmware_t& firmware)
+{
+    struct Wanted {
+        const char* name;   // demangled, as avr-nm -C prints it
+        const char* label;
+    };
+    static constexpr Wanted kWanted[] = {
+        {"analogRead", "ADC read"},
+        {"finish(unsigned int)", "CRC, COBS and Serial.write"},
+        {"analogWrite", "PWM and pins"},
+        {"digitalWrite", "PWM and pins"},
+    };
+    for (std::uint32_t i = 0; i < firmware.symbolcount; ++i) {
+        const avr_symbol_t* symbol = firmware.symbol[i];
+        int status = 0;
+        char* demangled = abi::__cxa_demangle(symbol->symbol, nullptr, nullptr, &status);
+        const std::string name = status == 0 && demangled ? demangled : symbol->symbol;
+        std::free(demangled);
+        for (const Wanted& w : kWanted) {
+            if (name != w.name)
+                continue;
+            auto phase = std::find_if(m_phases.begin(), m_phases.end(),
+                                      [&](const Phase& p) { return std::strcmp(p.label, w.label) == 0; });
+            if (phase == m_phases.end())
+                phase = m_phases.insert(m_phases.end(), Phase{{}, w.label});
+            phase->entries.push_back(symbol->addr);
+        }
+    }
+}
+
+// Called after every instruction: opens a phase at a profiled function's first instruction inside a running
+// tick, closes it when the function has returned.
+void Hil::timePhases(std::uint16_t sp)
+{
+    if (m_phaseOpen >= 0) {
+        if (sp > m_phaseSp) {
+            m_phases[static_cast<std::size_t>(m_phaseOpen)].cycles += m_avr->cycle - m_phaseStart;
+            m_phaseOpen = -1;
+        }
+        return;
+    }
+    if (!m_inTick || !m_wire.running())
+        return;
+    for (std::size_t i = 0; i < m_phases.size(); ++i)
+        for (const std::uint32_t entry : m_phases[i].entries)
+            if (m_avr->pc == entry) {
+                m_phaseOpen = static_cast<int>(i);
+                m_phaseSp = sp;
+                m_phaseStart = m_avr->cycle;
+                return;
+            }
 }
 
 void Hil::driveEncoderPin(PortBit pin, bool level)
@@ -455,6 +527,8 @@ void Hil::startRunTiming()
     m_runStartS = chipSeconds();
     m_stackLowest = m_avr->ramend;
     m_torqueMin = m_torqueMax = m_arm.appliedTorque();
+    for (Phase& p : m_phases)
+        p.cycles = 0;
 }
 
 void Hil::reportRunTiming()
@@ -468,6 +542,17 @@ void Hil::reportRunTiming()
                static_cast<unsigned long long>(m_busyRunning.max), 1e6 * double(m_busyRunning.max) / f,
                periodS > 0.0 ? 100.0 * double(m_busyRunning.max) / f / periodS : 0.0, 1e6 * periodS,
                m_busyIdle.mean(), 1e6 * m_period.mean() / f, 1e6 * double(m_period.max) / f));
+    if (m_busyRunning.count > 0 && !m_phases.empty()) {
+        std::string phases;
+        std::uint64_t timed = 0;
+        for (Phase& p : m_phases) {
+            phases += format("%s %.0f, ", p.label, double(p.cycles) / double(m_busyRunning.count));
+            timed += p.cycles;
+            p.cycles = 0;
+        }
+        log(format("a running tick's cycles on average: %sthe rest (encoder, PD, TELEMETRY fields, interrupts) %.0f",
+                   phases.c_str(), m_busyRunning.mean() - double(timed) / double(m_busyRunning.count)));
+    }
     const double bytesPerS = runS > 0.0 ? double(m_runBytes) / runS : 0.0;
     log(format("line: %.0f bytes/s from the rig, %.1f %% of %.0f baud; stack %u bytes deep at most, %d bytes free above "
                "the %u bytes of static data; torque received %+.3f to %+.3f N m",
@@ -493,6 +578,8 @@ int Hil::run()
             const std::uint16_t sp = std::uint16_t(m_avr->data[0x5D] | (m_avr->data[0x5E] << 8));
             if (sp < m_stackLowest)
                 m_stackLowest = sp;
+            if (!m_phases.empty())
+                timePhases(sp);
         }
         if (state == cpu_Done || state == cpu_Crashed) {
             log(state == cpu_Crashed ? "the firmware crashed" : "the firmware stopped");
@@ -651,7 +738,7 @@ int serve(const Options& options)
 
     int status = 0;
     {
-        Hil hil(options, avr, master, firmware.datasize + firmware.bsssize);
+        Hil hil(options, avr, master, firmware);
         status = hil.run();
     }
     char target[256] = {};
