@@ -59,6 +59,7 @@ void onSignal(int) { g_stop = 1; }
 
 const char* const kHelp =
     "Usage: posicast-hil --board mega2560|uno --firmware ELF --link PATH [--duration S] [--seed N]\n"
+    "                    [--policy fifo|other] [--priority N]\n"
     "\n"
     "Runs the reference firmware (docs/firmware/posicast_rig, built as firmware/posicast_rig-BOARD.elf)\n"
     "cycle by cycle on an emulated ATmega2560 or ATmega328P at 16 MHz (simavr), paced to wall time, and\n"
@@ -261,6 +262,7 @@ private:
     std::uint32_t m_lineKey = 0;       // UBRR, U2X and the frame format last seen
     double m_byteSeconds = 0.0;
     double m_baud = 0.0;
+    avr_cycle_count_t m_cyclesPerByte = 0;
     std::string m_lineText;
     bool m_lineSaid = true;
 
@@ -441,8 +443,11 @@ void Hil::checkLine()
     const std::uint8_t ucsrc = d[kUcsr0c];
     const bool enabled = d[kUcsr0b] & (kRxen0 | kTxen0);   // simavr sets TXEN at reset
     const std::uint32_t key = ubrr | (u2x ? 1u << 16 : 0u) | (enabled ? 1u << 17 : 0u) | (std::uint32_t(ucsrc) << 20);
-    if (key == m_lineKey)
+    if (key == m_lineKey) {
+        if (m_uart && m_uart->cycles_per_byte != m_cyclesPerByte)   // simavr recomputes it at every UBRRL write
+            m_uart->cycles_per_byte = m_cyclesPerByte;
         return;
+    }
     m_lineKey = key;
     const unsigned dataBits = 5 + ((ucsrc >> 1) & 3u);
     const unsigned parityBits = ((ucsrc >> 4) & 3u) ? 1 : 0;
@@ -451,8 +456,9 @@ void Hil::checkLine()
     const unsigned cyclesPerBit = (u2x ? 8u : 16u) * (ubrr + 1);
     m_baud = double(m_avr->frequency) / cyclesPerBit;
     m_byteSeconds = double(wordBits * cyclesPerBit) / m_avr->frequency;
+    m_cyclesPerByte = wordBits * cyclesPerBit;
     if (m_uart)
-        m_uart->cycles_per_byte = wordBits * cyclesPerBit;
+        m_uart->cycles_per_byte = m_cyclesPerByte;
     m_lineText = format("line: UBRR %u, U2X %d, %u%c%u: %.0f baud, %.1f us per byte", ubrr, u2x ? 1 : 0, dataBits,
                         parityBits ? 'P' : 'N', stopBits, m_baud, 1e6 * m_byteSeconds);
     m_lineSaid = !enabled;   // said with the next byte the chip sends: the rate it sends at, not a step of Serial.begin()
@@ -647,9 +653,10 @@ Options parse(int argc, char** argv, bool& help)
                 throw Usage{"--policy: '" + policy + "' is not fifo or other"};
             o.realTime.fifo = policy == "fifo";
         } else if (arg == "--priority") {
-            const double p = parseNumber(arg, next(), 1.0, 99.0);
+            const std::string text = next();
+            const double p = parseNumber(arg, text, 1.0, 99.0);
             if (p != std::floor(p))
-                throw Usage{"--priority: '" + std::to_string(p) + "' is not a whole number from 1 to 99"};
+                throw Usage{"--priority: '" + text + "' is not a whole number from 1 to 99"};
             o.realTime.priority = static_cast<int>(p);
         } else if (arg == "--seed") {
             o.seed = static_cast<std::uint64_t>(parseNumber(arg, next(), 0.0, 9007199254740992.0));
@@ -682,6 +689,21 @@ int serve(const Options& options)
     if (::access(options.firmware.c_str(), R_OK) != 0)
         throw Usage{"--firmware: cannot read " + options.firmware + ": " + std::strerror(errno)};
 
+    // An ELF for the AVR (e_machine 83) before simavr reads it (its reader prints its own errors), and one
+    // built for this chip: avr-gcc names the device in the ELF's .note.gnu.avr.deviceinfo.
+    std::string image;
+    if (std::FILE* f = std::fopen(options.firmware.c_str(), "rb")) {
+        char chunk[65536];
+        for (std::size_t n; (n = std::fread(chunk, 1, sizeof chunk, f)) > 0 && image.size() < (16u << 20);)
+            image.append(chunk, n);
+        std::fclose(f);
+    }
+    if (image.size() < 20 || image.compare(0, 4, "\x7f" "ELF") != 0 || image[18] != 83 || image[19] != 0)
+        throw Usage{"--firmware: " + options.firmware + " is not an AVR ELF (build it with avr-gcc: firmware/posicast_rig-BOARD.elf)"};
+    for (const Board& other : kBoards)
+        if (&other != options.board && image.find(other.mcu) != std::string::npos && image.find(options.board->mcu) == std::string::npos)
+            throw Usage{"--firmware: " + options.firmware + " is built for the " + other.mcu + ", not the " + options.board->mcu +
+                        " of --board " + std::string(options.board->name)};
     avr_global_logger_set(simavrLogger);
     elf_firmware_t firmware{};
     if (elf_read_firmware(options.firmware.c_str(), &firmware) != 0 || firmware.flashsize == 0)

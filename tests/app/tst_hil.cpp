@@ -6,6 +6,7 @@
 #include "core/rig/protocol/messages.hpp"
 
 #include <QDeadlineTimer>
+#include <QFile>
 #include <QFileInfo>
 #include <QProcess>
 #include <QTemporaryDir>
@@ -133,6 +134,49 @@ private slots:
         QVERIFY2(log.contains(QLatin1String("line: UBRR 3, U2X 1, 8N1: 500000 baud")), qPrintable(log));
         QVERIFY2(log.contains(QLatin1String("timing on the chip")), qPrintable(log));
         QVERIFY2(!QFileInfo(link).isSymLink(), "posicast-hil left its link behind");
+#endif
+    }
+    void badOptionsAreNamedAndNothingStarts()
+    {
+#if !defined(POSICAST_HIL_PATH)
+        QSKIP("posicast-hil or the AVR firmware is not built (libsimavr or avr-gcc not found; scripts/install-deps.sh installs them)");
+#else
+        QTemporaryDir dir;
+        const QString file = dir.filePath(QStringLiteral("notes.txt"));
+        QFile notes(file);
+        QVERIFY(notes.open(QIODevice::WriteOnly));
+        notes.write("not a link\n");
+        notes.close();
+        const QString elf = QStringLiteral(POSICAST_HIL_FIRMWARE);
+        const QString link = dir.filePath(QStringLiteral("hil"));
+        const struct {
+            QStringList args;
+            const char* message;
+        } cases[] = {
+            {{QStringLiteral("--board"), QStringLiteral("due"), QStringLiteral("--firmware"), elf, QStringLiteral("--link"), link},
+             "posicast-hil: --board: 'due' is not mega2560 or uno"},
+            {{QStringLiteral("--board"), QStringLiteral("uno"), QStringLiteral("--firmware"), elf, QStringLiteral("--link"), file},
+             "is not a link to a pseudo-terminal"},
+            {{QStringLiteral("--board"), QStringLiteral("uno"), QStringLiteral("--firmware"), file, QStringLiteral("--link"), link},
+             "is not an AVR ELF (build it with avr-gcc"},
+            {{QStringLiteral("--board"), QStringLiteral("uno"), QStringLiteral("--firmware"), elf, QStringLiteral("--link"), link},
+             "is built for the atmega2560, not the atmega328p of --board uno"},
+            {{QStringLiteral("--board"), QStringLiteral("uno"), QStringLiteral("--firmware"), elf}, "--link is required"},
+            {{QStringLiteral("--board"), QStringLiteral("uno"), QStringLiteral("--firmware"), elf, QStringLiteral("--link"), link,
+              QStringLiteral("--duration"), QStringLiteral("0")},
+             "--duration: '0' is not a number from 0.001 to 86400"},
+        };
+        for (const auto& c : cases) {
+            QProcess hil;
+            hil.start(QStringLiteral(POSICAST_HIL_PATH), c.args);
+            QVERIFY(hil.waitForFinished(10000));
+            const QString err = QString::fromUtf8(hil.readAllStandardError());
+            QCOMPARE(hil.exitCode(), 2);
+            QVERIFY2(err.contains(QLatin1String(c.message)), qPrintable(err));
+            QVERIFY2(err.count(QLatin1Char('\n')) == 1, qPrintable(err));
+            QVERIFY(!QFileInfo(link).exists() && !QFileInfo(link).isSymLink());
+        }
+        QVERIFY(QFileInfo(file).isFile());   // never replaced
 #endif
     }
 };
