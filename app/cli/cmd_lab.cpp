@@ -6,6 +6,7 @@
 #include "core/storage/lab_library.hpp"
 #include "core/storage/lab_publisher.hpp"
 
+#include <QFileInfo>
 #include <QJsonArray>
 
 #include <cmath>
@@ -33,7 +34,19 @@ std::unique_ptr<storage::LabLibrary> connect(const QString& url)
     } catch (const storage::LabUnreachable& e) {
         throw RunError(tr("%1. Nothing was changed; run the command again when the server is reachable.")
                            .arg(QString::fromUtf8(e.what())));
+    } catch (const storage::LabRefused& e) {
+        throw RunError(tr("%1. Nothing was changed.").arg(QString::fromUtf8(e.what())));
     }
+}
+
+// The sslmodes libpq knows, and "" for the default (lab_connection.hpp).
+QString checkedSslMode(const QString& mode)
+{
+    const QStringList modes{QStringLiteral("disable"), QStringLiteral("allow"), QStringLiteral("prefer"),
+                            QStringLiteral("require"), QStringLiteral("verify-ca"), QStringLiteral("verify-full")};
+    if (!mode.isEmpty() && !modes.contains(mode))
+        throw UsageError(tr("--sslmode: '%1' is not one of %2 (or '' for the default)").arg(mode, modes.join(QStringLiteral(", "))));
+    return mode;
 }
 
 QJsonValue jsonNumber(double v)
@@ -255,8 +268,14 @@ int runLab(const QStringList& args)
     const QCommandLineOption port(QStringLiteral("port"), tr("config: the server's port."), tr("PORT"));
     const QCommandLineOption database(QStringLiteral("database"), tr("config: the database."), tr("NAME"));
     const QCommandLineOption user(QStringLiteral("user"), tr("config: this bench's database role."), tr("ROLE"));
+    const QCommandLineOption sslmode(QStringLiteral("sslmode"),
+                                     tr("config: the TLS asked of the server (libpq's sslmode; '' for the default: "
+                                        "PGSSLMODE, else verify-full for a server on the network)."), tr("MODE"));
+    const QCommandLineOption sslrootcert(QStringLiteral("sslrootcert"),
+                                         tr("config: the certificate of the CA that signed the server's ('' for "
+                                            "libpq's default, ~/.postgresql/root.crt)."), tr("FILE"));
     const QCommandLineOption json(QStringLiteral("json"), tr("Print the result as JSON."));
-    for (const auto& o : {server, host, port, database, user, json})
+    for (const auto& o : {server, host, port, database, user, sslmode, sslrootcert, json})
         parser.addOption(o);
     QStringList optionArgs = args;
     if (!action.startsWith(QLatin1Char('-')) && !action.isEmpty())
@@ -265,7 +284,8 @@ int runLab(const QStringList& args)
                         tr("The lab library on a PostgreSQL server.\n"
                            "  lab init --server URL     create or migrate the schema (as the server's administrator)\n"
                            "  lab status [--server URL] the server, this bench's role, TLS, the sessions per bench\n"
-                           "  lab config [--host HOST --port PORT --database NAME --user ROLE]  the stored connection\n"
+                           "  lab config [--host HOST --port PORT --database NAME --user ROLE --sslmode MODE --sslrootcert FILE]\n"
+                           "                            the stored connection\n"
                            "Passwords come from ~/.pgpass or PGPASSWORD; Posicast never stores them.")))
         return 0;
     if (action == QLatin1String("config")) {
@@ -278,14 +298,26 @@ int runLab(const QStringList& args)
             s.database = parser.value(database).toStdString();
         if (parser.isSet(user))
             s.user = parser.value(user).toStdString();
+        if (parser.isSet(sslmode))
+            s.sslmode = checkedSslMode(parser.value(sslmode)).toStdString();
+        if (parser.isSet(sslrootcert)) {
+            const QString file = parser.value(sslrootcert);
+            const QFileInfo info(file);
+            if (!file.isEmpty() && !(info.isFile() && info.isReadable()))
+                throw UsageError(tr("--sslrootcert: cannot read the file '%1'").arg(file));
+            s.sslrootcert = file.isEmpty() ? std::string() : info.absoluteFilePath().toStdString();
+        }
         if (s.port < 1 || s.port > 65535)
             throw UsageError(tr("--port: %1 is not in 1..65535").arg(s.port));
-        if (parser.isSet(host) || parser.isSet(port) || parser.isSet(database) || parser.isSet(user))
+        if (parser.isSet(host) || parser.isSet(port) || parser.isSet(database) || parser.isSet(user) || parser.isSet(sslmode)
+            || parser.isSet(sslrootcert))
             storage::setLabServerSettings(s);
         if (parser.isSet(json))
             printJson({{QStringLiteral("host"), QString::fromStdString(s.host)}, {QStringLiteral("port"), s.port},
                        {QStringLiteral("database"), QString::fromStdString(s.database)},
-                       {QStringLiteral("user"), QString::fromStdString(s.user)}});
+                       {QStringLiteral("user"), QString::fromStdString(s.user)},
+                       {QStringLiteral("sslmode"), QString::fromStdString(s.sslmode)},
+                       {QStringLiteral("sslrootcert"), QString::fromStdString(s.sslrootcert)}});
         else
             out() << (s.isSet() ? QString::fromStdString(s.url()) : tr("No lab server is set")) << '\n';
         return 0;
@@ -293,7 +325,8 @@ int runLab(const QStringList& args)
     if (action != QLatin1String("init") && action != QLatin1String("status"))
         throw UsageError(action.isEmpty() ? tr("say what to do: init, status or config")
                                           : tr("unknown action '%1' (init, status or config)").arg(action));
-    const auto lab = connect(serverUrl(parser));
+    const QString url = serverUrl(parser);
+    const auto lab = connect(url);
     const QString description = QString::fromStdString(lab->serverDescription());
     if (action == QLatin1String("init")) {
         const int before = lab->initialise();
@@ -309,6 +342,7 @@ int runLab(const QStringList& args)
         return 0;
     }
     lab->requireSchema();
+    const storage::LabSslMode tls = storage::labSslMode(url.toStdString());
     const auto sessions = lab->list();
     std::map<std::string, int> perBench;
     for (const auto& s : sessions)
@@ -319,11 +353,14 @@ int runLab(const QStringList& args)
             benches.insert(QString::fromStdString(bench), count);
         printJson({{QStringLiteral("server"), description}, {QStringLiteral("schema"), lab->schemaVersion()},
                    {QStringLiteral("bench"), QString::fromStdString(lab->role())},
-                   {QStringLiteral("tls"), lab->encrypted()}, {QStringLiteral("benches"), benches}});
+                   {QStringLiteral("tls"), lab->encrypted()}, {QStringLiteral("sslmode"), QString::fromStdString(tls.mode)},
+                   {QStringLiteral("sslmodeFrom"), QString::fromStdString(tls.source)}, {QStringLiteral("benches"), benches}});
         return 0;
     }
-    out() << tr("%1: schema %2, this bench publishes as '%3', %4").arg(description).arg(lab->schemaVersion())
-                 .arg(QString::fromStdString(lab->role()), lab->encrypted() ? tr("TLS") : tr("not encrypted"))
+    out() << tr("%1: schema %2, this bench publishes as '%3' (the role it logged in as), %4 (sslmode=%5: %6)")
+                 .arg(description).arg(lab->schemaVersion())
+                 .arg(QString::fromStdString(lab->role()), lab->encrypted() ? tr("TLS") : tr("not encrypted"),
+                      QString::fromStdString(tls.mode), QString::fromStdString(tls.source))
           << '\n';
     for (const auto& [bench, count] : perBench)
         out() << tr("  %1: %2 sessions").arg(QString::fromStdString(bench)).arg(count) << '\n';

@@ -9,6 +9,7 @@ add_library(posicast_storage STATIC
     database.cpp
     engine_recording.cpp
     export.cpp
+    lab_connection.cpp
     lab_library.cpp
     lab_publisher.cpp
     recorder.cpp

@@ -26,7 +26,7 @@ namespace posicast::storage {
 namespace {
 
 // Schema 1 of the lab library (docs/lab-library.md). Every row carries its bench (the role that wrote
-// it): row-level security compares it with current_user, and the composite foreign keys make a child row's
+// it): row-level security compares it with the role (schema 2: the login), and the composite foreign keys make a child row's
 // bench that of its session, so a bench cannot add signals, chunks or events to another bench's session.
 constexpr const char* kLabSchema1 = R"sql(
 CREATE TABLE posicast.session(
@@ -130,11 +130,29 @@ GRANT USAGE ON SCHEMA posicast TO posicast_bench, posicast_reader;
 GRANT SELECT ON posicast.meta TO posicast_bench, posicast_reader;
 )sql";
 
+// Schema 2: rows bound to the login. Schema 1 compared the bench with current_user, which SET ROLE
+// changes: a bench could become the group posicast_bench and write rows every bench could then change.
+// Now a row is the login's (session_user, which no bench can change), and a connection writes only while
+// it is that login itself.
+constexpr const char* kLabSchema2 = R"sql(
+DO $$
+DECLARE t text;
+BEGIN
+    FOREACH t IN ARRAY ARRAY['session', 'tag', 'signal', 'chunk', 'event', 'metric'] LOOP
+        EXECUTE format('ALTER TABLE posicast.%I ALTER COLUMN bench SET DEFAULT session_user', t);
+        EXECUTE format('DROP POLICY write_own ON posicast.%I', t);
+        EXECUTE format('CREATE POLICY write_own ON posicast.%I FOR ALL TO posicast_bench '
+                       'USING (bench = session_user AND current_user = session_user) '
+                       'WITH CHECK (bench = session_user AND current_user = session_user)', t);
+    END LOOP;
+END $$;
+)sql";
+
 constexpr const char* kSummaryColumns =
     "SELECT s.id, s.name, s.started_utc, s.ended_utc, s.end_reason, s.rig, s.rig_params, s.experiment, "
     "s.app_version, s.sample_rate_hz, s.notes, s.first_tick, s.last_tick, s.frame_count, s.uid, s.bench, "
     "s.user_name, s.method, to_char(s.published AT TIME ZONE 'UTC', 'YYYY-MM-DD\"T\"HH24:MI:SS.MS\"Z\"'), "
-    "s.bench = current_user, "
+    "s.bench = session_user, "
     "(SELECT coalesce(string_agg(t.name, E'\\n' ORDER BY t.name), '') FROM posicast.tag t WHERE t.session = s.id), "
     "(SELECT coalesce(string_agg(m.name || '=' || coalesce(m.value::text, 'NaN'), E'\\n' ORDER BY m.name), '') "
     " FROM posicast.metric m WHERE m.session = s.id) "
@@ -145,12 +163,50 @@ struct ResultDeleter {
 };
 using Result = std::unique_ptr<PGresult, ResultDeleter>;
 
+std::string text(const PGresult* r, int row, int column)
+{
+    return std::string(PQgetvalue(r, row, column), static_cast<std::size_t>(PQgetlength(r, row, column)));
+}
+
 std::string connectionError(PGconn* conn)
 {
     std::string message = conn ? PQerrorMessage(conn) : "out of memory";
     while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
         message.pop_back();
     return message;
+}
+
+// A setting of the connection (lock_timeout), or "" inside a failed transaction, where nothing runs.
+std::string settingNow(PGconn* conn, const char* name)
+{
+    if (PQtransactionStatus(conn) != PQTRANS_IDLE)
+        return {};
+    const Result r(PQexecParams(conn, "SELECT current_setting($1)", 1, nullptr, &name, nullptr, nullptr, 0));
+    return PQresultStatus(r.get()) == PGRES_TUPLES_OK ? text(r.get(), 0, 0) : std::string();
+}
+
+// What a failed statement says: a lost connection or a timeout are states to retry (LabUnreachable),
+// anything else the server's error.
+[[noreturn]] void throwStatementError(PGconn* conn, const PGresult* r)
+{
+    if (PQstatus(conn) == CONNECTION_BAD)
+        throw LabUnreachable("lab server: the connection was lost: " + connectionError(conn));
+    const char* state = r ? PQresultErrorField(r, PG_DIAG_SQLSTATE) : nullptr;
+    const std::string sqlstate = state ? state : "";
+    const auto value = [conn](const char* setting) {
+        const std::string v = settingNow(conn, setting);
+        return std::string(setting) + (v.empty() ? "" : " " + v);
+    };
+    if (sqlstate == "55P03")   // lock_not_available
+        throw LabUnreachable("the lab server: another connection holds a lock on the lab library's tables and did "
+                             "not release it within the lock timeout (" + value("lock_timeout")
+                             + "); nothing was changed: try again later (the server's administrator sees who holds "
+                               "it in pg_locks)");
+    if (sqlstate == "57014")   // query_canceled: statement_timeout, or an administrator's pg_cancel_backend
+        throw LabUnreachable("the lab server cancelled the statement: it ran past the statement timeout ("
+                             + value("statement_timeout") + ") or was cancelled by its administrator; nothing was "
+                             "changed: try again later");
+    throw LabError("lab server: " + connectionError(conn));
 }
 
 // A parameter in text form, or NULL.
@@ -166,17 +222,9 @@ Result run(PGconn* conn, const std::string& sql, const std::vector<Param>& param
                             : PQexecParams(conn, sql.c_str(), static_cast<int>(values.size()), nullptr, values.data(),
                                            nullptr, nullptr, 0));
     const ExecStatusType status = r ? PQresultStatus(r.get()) : PGRES_FATAL_ERROR;
-    if (status != PGRES_COMMAND_OK && status != PGRES_TUPLES_OK) {
-        if (PQstatus(conn) == CONNECTION_BAD)
-            throw LabUnreachable("lab server: the connection was lost: " + connectionError(conn));
-        throw LabError("lab server: " + connectionError(conn));
-    }
+    if (status != PGRES_COMMAND_OK && status != PGRES_TUPLES_OK)
+        throwStatementError(conn, r.get());
     return r;
-}
-
-std::string text(const PGresult* r, int row, int column)
-{
-    return std::string(PQgetvalue(r, row, column), static_cast<std::size_t>(PQgetlength(r, row, column)));
 }
 
 std::optional<std::string> optionalText(const PGresult* r, int row, int column)
@@ -388,6 +436,10 @@ std::string LabServerSettings::url() const
     std::string url = "host=" + quoted(host) + " port=" + control::numberText(port) + " dbname=" + quoted(database);
     if (!user.empty())
         url += " user=" + quoted(user);
+    if (!sslmode.empty())
+        url += " sslmode=" + quoted(sslmode);
+    if (!sslrootcert.empty())
+        url += " sslrootcert=" + quoted(sslrootcert);
     return url;
 }
 
@@ -399,6 +451,8 @@ LabServerSettings labServerSettings()
     s.port = settings.value(QStringLiteral("lab/port"), 5432).toInt();
     s.database = settings.value(QStringLiteral("lab/database"), QStringLiteral("posicast")).toString().toStdString();
     s.user = settings.value(QStringLiteral("lab/user")).toString().toStdString();
+    s.sslmode = settings.value(QStringLiteral("lab/sslmode")).toString().toStdString();
+    s.sslrootcert = settings.value(QStringLiteral("lab/sslrootcert")).toString().toStdString();
     return s;
 }
 
@@ -409,6 +463,8 @@ void setLabServerSettings(const LabServerSettings& s)
     settings.setValue(QStringLiteral("lab/port"), s.port);
     settings.setValue(QStringLiteral("lab/database"), QString::fromStdString(s.database));
     settings.setValue(QStringLiteral("lab/user"), QString::fromStdString(s.user));
+    settings.setValue(QStringLiteral("lab/sslmode"), QString::fromStdString(s.sslmode));
+    settings.setValue(QStringLiteral("lab/sslrootcert"), QString::fromStdString(s.sslrootcert));
 }
 
 LabQuery labQuery(const std::function<std::string(const char* field)>& value)
@@ -432,20 +488,8 @@ std::string defaultLabCachePath()
     return QDir(folder).filePath(QStringLiteral("lab-cache.posicast")).toStdString();
 }
 
-LabLibrary::LabLibrary(const std::string& url)
+LabLibrary::LabLibrary(const std::string& url) : m_conn(openLabConnection(url))
 {
-    // Defaults first: what the URL names overrides them (expand_dbname), so sslmode=prefer asks for TLS
-    // only when the URL does not say otherwise.
-    const char* keywords[] = {"connect_timeout", "sslmode", "application_name", "dbname", nullptr};
-    const char* values[] = {"5", "prefer", "posicast", url.c_str(), nullptr};
-    m_conn = PQconnectdbParams(keywords, values, 1);
-    if (PQstatus(m_conn) != CONNECTION_OK) {
-        const std::string reason = connectionError(m_conn);
-        PQfinish(m_conn);
-        m_conn = nullptr;
-        throw LabUnreachable("cannot reach the lab server '" + url + "': " + reason);
-    }
-    PQclear(PQexec(m_conn, "SET client_min_messages = warning"));
 }
 
 LabLibrary::~LabLibrary()
@@ -494,6 +538,8 @@ int LabLibrary::initialise()
         run(m_conn, "INSERT INTO posicast.meta(key, value) VALUES ('lab_id', $1)",
             {QUuid::createUuid().toString(QUuid::WithoutBraces).toStdString()});
     }
+    if (before < 2)
+        run(m_conn, kLabSchema2);
     run(m_conn, "INSERT INTO posicast.meta(key, value) VALUES ('schema_version', $1) "
                 "ON CONFLICT (key) DO UPDATE SET value = excluded.value",
         {control::numberText(kSchemaVersion)});
@@ -510,7 +556,7 @@ std::string LabLibrary::labId() const
 
 std::string LabLibrary::role() const
 {
-    const Result r = run(m_conn, "SELECT current_user");
+    const Result r = run(m_conn, "SELECT session_user");
     return text(r.get(), 0, 0);
 }
 
@@ -521,9 +567,7 @@ bool LabLibrary::encrypted() const
 
 std::string LabLibrary::serverDescription() const
 {
-    const std::string host = PQhost(m_conn) ? PQhost(m_conn) : "";
-    return std::string(PQuser(m_conn)) + "@" + host + ":" + PQport(m_conn) + "/" + PQdb(m_conn)
-           + (encrypted() ? " (TLS)" : "");
+    return describeConnection(m_conn);
 }
 
 std::vector<LabSession> LabLibrary::list(const LabQuery& q) const
@@ -745,7 +789,11 @@ std::int64_t LabLibrary::fetch(std::int64_t serverId, const std::string& cachePa
     };
 
     // Chunks in tick order, all signals of one t0 together; one row at a time, so that an hour-long
-    // session never sits in memory whole.
+    // session never sits in memory whole. The stream may take longer than the statement timeout on a slow
+    // network: it is exempt (in a transaction of its own, which is rolled back: it only reads); the lock
+    // timeout holds.
+    PgTransaction reading(m_conn);
+    run(m_conn, "SET LOCAL statement_timeout = 0");
     const std::string sql = "SELECT s.position, c.t0, c.n, c.samples FROM posicast.chunk c "
                             "JOIN posicast.signal s ON s.id = c.signal WHERE s.session = "
                             + control::numberText(serverId) + " ORDER BY c.t0, s.position";

@@ -5,10 +5,12 @@
 // role read everything and change only the rows it owns (docs/lab-library.md has the server-side SQL).
 //
 // The server is named by a libpq connection string or URI ("postgresql://bench3@labserver/posicast",
-// "host=/run/postgresql dbname=posicast"); without an sslmode it asks for TLS when the server offers it
-// (sslmode=prefer). Passwords come from ~/.pgpass (PGPASSFILE) or PGPASSWORD, as libpq reads them.
+// "host=/run/postgresql dbname=posicast"); the TLS it asks for, the timeouts and the errors of a failed
+// connection are lab_connection.hpp's. Passwords come from ~/.pgpass (PGPASSFILE) or PGPASSWORD, as libpq
+// reads them; no message holds one.
 
 #include "core/storage/database.hpp"
+#include "core/storage/lab_connection.hpp"
 #include "core/storage/session_reader.hpp"
 #include "core/storage/session_store.hpp"
 
@@ -22,24 +24,14 @@ struct pg_conn;
 
 namespace posicast::storage {
 
-// An error the server reported, or a library the server does not hold (not initialised, newer schema).
-class LabError : public DatabaseError {
-public:
-    using DatabaseError::DatabaseError;
-};
-
-// The server could not be reached or refused the login: a state to show and retry, not a failure.
-class LabUnreachable : public LabError {
-public:
-    using LabError::LabError;
-};
-
 // Where the lab server is, as the settings keep it (no password: libpq reads ~/.pgpass or PGPASSWORD).
 struct LabServerSettings {
     std::string host;       // name, address or a Unix-socket folder
     int port = 5432;
     std::string database = "posicast";
     std::string user;       // the bench's role
+    std::string sslmode;    // empty: PGSSLMODE, else the default (lab_connection.hpp)
+    std::string sslrootcert; // the CA's certificate the server's is checked against (empty: libpq's default)
     std::string url() const; // a libpq connection string
     bool isSet() const { return !host.empty(); }
 };
@@ -86,9 +78,9 @@ struct PublishOutcome {
 
 class LabLibrary {
 public:
-    static constexpr int kSchemaVersion = 1;
+    static constexpr int kSchemaVersion = 2;
 
-    // Connects. Throws LabUnreachable (no server, login refused) or LabError. Does not need the schema.
+    // Connects (openLabConnection). Throws LabUnreachable, LabRefused or LabError. Does not need the schema.
     explicit LabLibrary(const std::string& url);
     ~LabLibrary();
     LabLibrary(const LabLibrary&) = delete;
@@ -100,7 +92,7 @@ public:
     // Throws LabError unless the schema is there and not newer than this program reads.
     void requireSchema() const;
     std::string labId() const;   // a uuid made by initialise(): tells servers apart in the local marks
-    std::string role() const;    // the bench this connection publishes as
+    std::string role() const;    // the bench this connection publishes as: the role it logged in as
     bool encrypted() const;      // TLS in use
     std::string serverDescription() const; // "user@host:port/db (TLS)" for people
 

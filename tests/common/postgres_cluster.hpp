@@ -2,7 +2,7 @@
 // A throwaway PostgreSQL cluster for tests and benchmarks: initdb and pg_ctl of Debian's postgresql
 // package in a temporary folder, listening only on a Unix socket in that folder (listen_addresses=''),
 // password logins (scram-sha-256) read from a .pgpass file the process points PGPASSFILE at, and an empty
-// database "posicast". PostgreSQL
+// database "posicast"; on request also on 127.0.0.1 (listenOnLoopback). PostgreSQL
 // refuses to run as root, so as root the server runs as the package's 'postgres' account.
 
 #include <QDir>
@@ -103,10 +103,20 @@ public:
         return exec(QStringLiteral("CREATE ROLE %1 LOGIN PASSWORD '%2' IN ROLE posicast_bench").arg(role, password).toStdString(), error);
     }
 
+    // Before start(): listen on 127.0.0.1:port as well (only the loopback address, never another), with
+    // these further server options (e.g. "-c ssl=on -c ssl_cert_file=..."). url() then names the port too.
+    void listenOnLoopback(int port, const QString& options = {})
+    {
+        m_port = port;
+        m_loopbackOptions = options;
+    }
+
     // Starts the server again after stop().
     bool resume(QString* error)
     {
         QString options = QStringLiteral("-c listen_addresses='' -k %1 -c max_connections=40").arg(m_dir.path());
+        if (m_port != 0)
+            options += QStringLiteral(" -p %1 -c listen_addresses=127.0.0.1 %2").arg(m_port).arg(m_loopbackOptions);
         if (!m_durable)
             options += QStringLiteral(" -c fsync=off -c synchronous_commit=off -c full_page_writes=off");
         QString output;
@@ -133,7 +143,8 @@ public:
     // A libpq connection string for role on database.
     std::string url(const QString& role, const QString& database = QStringLiteral("posicast")) const
     {
-        return QStringLiteral("host=%1 dbname=%2 user=%3").arg(m_dir.path(), database, role).toStdString();
+        return QStringLiteral("host=%1 dbname=%2 user=%3").arg(m_dir.path(), database, role).toStdString()
+               + (m_port != 0 ? " port=" + std::to_string(m_port) : std::string());
     }
 
     // Adds role's password to the .pgpass file and points PGPASSFILE at it (for this process and children).
@@ -189,6 +200,8 @@ private:
 
     QTemporaryDir m_dir{QDir::tempPath() + QStringLiteral("/posicast-pg-XXXXXX")};
     QString m_runAs;
+    int m_port = 0;
+    QString m_loopbackOptions;
     bool m_running = false;
     bool m_durable = false;
 };

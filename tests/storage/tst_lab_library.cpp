@@ -10,6 +10,7 @@
 #include "tests/common/processes.hpp"
 #include "tests/storage/recording_fixture.hpp"
 
+#include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QTest>
 
@@ -178,6 +179,28 @@ private:
 
     QString local(const char* name) const { return m_dir.filePath(QString::fromLatin1(name)); }
 
+    // bench_a become the group posicast_bench (SET ROLE) writes nothing: not a row of its own, not one
+    // as the group, and it changes none of its own rows.
+    void expectGroupWritesRefused(LabLibrary& a)
+    {
+        const std::string before = census(*m_admin);
+        QCOMPARE(changedRows(a, "SET ROLE posicast_bench"), 0);
+        QCOMPARE(a.role(), std::string("bench_a"));
+        for (const char* bench : {"DEFAULT", "'posicast_bench'", "'bench_a'"}) {
+            std::string error;
+            QCOMPARE(changedRows(a, std::string("INSERT INTO posicast.session(uid, bench, user_name, local_id, started_utc, "
+                                                "started, rig, app_version, sample_rate_hz) VALUES (gen_random_uuid(), ")
+                                        + bench + ", 'mallory', 1, 'x', now(), 'arm', 'x', 1)", &error), -1);
+            QVERIFY2(error.find("row-level security") != std::string::npos, error.c_str());
+        }
+        QCOMPARE(changedRows(a, "UPDATE posicast.session SET name = 'the group''s' WHERE bench = 'bench_a'"), 0);
+        QCOMPARE(changedRows(a, "UPDATE posicast.metric SET value = 0 WHERE bench = 'bench_a'"), 0);
+        QCOMPARE(changedRows(a, "DELETE FROM posicast.tag WHERE bench = 'bench_a'"), 0);
+        QCOMPARE(changedRows(a, "DELETE FROM posicast.session WHERE bench = 'bench_a'"), 0);
+        QCOMPARE(changedRows(a, "RESET ROLE"), 0);
+        QCOMPARE(census(*m_admin), before);
+    }
+
 private slots:
     void initTestCase()
     {
@@ -186,7 +209,7 @@ private slots:
         const test::CliResult init = test::runCli({QStringLiteral("lab"), QStringLiteral("init"), QStringLiteral("--server"),
                                                    QString::fromStdString(m_cluster.url(QStringLiteral("admin")))});
         QVERIFY2(init.exitCode == 0, qPrintable(init.err));
-        QVERIFY2(init.out.contains(QLatin1String("schema 1 (was 0)")), qPrintable(init.out));
+        QVERIFY2(init.out.contains(QLatin1String("schema 2 (was 0)")), qPrintable(init.out));
         m_admin = std::make_unique<LabLibrary>(m_cluster.url(QStringLiteral("admin")));
         for (const char* bench : {"bench_a", "bench_b", "bench_c"})
             QVERIFY2(m_cluster.addBench(QString::fromLatin1(bench), &error), qPrintable(error));
@@ -202,7 +225,7 @@ private slots:
         const test::CliResult init = test::runCli({QStringLiteral("lab"), QStringLiteral("init"), QStringLiteral("--server"),
                                                    QString::fromStdString(m_cluster.url(QStringLiteral("admin")))});
         QVERIFY2(init.exitCode == 0, qPrintable(init.err));
-        QVERIFY2(init.out.contains(QLatin1String("up to date (schema 1)")), qPrintable(init.out));
+        QVERIFY2(init.out.contains(QLatin1String("up to date (schema 2)")), qPrintable(init.out));
         QCOMPARE(m_admin->schemaVersion(), LabLibrary::kSchemaVersion);
         QCOMPARE(census(*m_admin), before);
     }
@@ -452,6 +475,137 @@ private slots:
         QCOMPARE(ofC.size(), std::size_t(1));
         QCOMPARE(ofC[0].user, std::string("carol"));
         expectSameSession(m_benchC, id, m_cache, lab.fetch(ofC[0].summary.id, m_cache));
+    }
+
+    // SET ROLE (or PGOPTIONS' role) cannot make a bench write as the group; lab status names the login.
+    void aBenchCannotWriteAsTheGroup()
+    {
+        LabLibrary a(m_cluster.url(QStringLiteral("bench_a")));
+        expectGroupWritesRefused(a);
+        qputenv("PGOPTIONS", "-c role=posicast_bench");
+        const test::CliResult status = test::runCli({QStringLiteral("lab"), QStringLiteral("status"), QStringLiteral("--server"),
+                                                     QString::fromStdString(m_cluster.url(QStringLiteral("bench_a")))});
+        qunsetenv("PGOPTIONS");
+        QVERIFY2(status.exitCode == 0, qPrintable(status.err));
+        QVERIFY2(status.out.contains(QLatin1String("this bench publishes as 'bench_a' (the role it logged in as)")), qPrintable(status.out));
+    }
+
+    // A server at schema 1, whose rules compared the bench with current_user (made again here as schema 1
+    // made them, the hole shown), gets the rules bound to the login from `lab init`.
+    void initMovesASchemaOneServerToRowsBoundToTheLogin()
+    {
+        QString error;
+        QVERIFY2(m_cluster.exec(R"sql(
+            DO $$
+            DECLARE t text;
+            BEGIN
+                FOREACH t IN ARRAY ARRAY['session', 'tag', 'signal', 'chunk', 'event', 'metric'] LOOP
+                    EXECUTE format('ALTER TABLE posicast.%I ALTER COLUMN bench SET DEFAULT current_user', t);
+                    EXECUTE format('DROP POLICY write_own ON posicast.%I', t);
+                    EXECUTE format('CREATE POLICY write_own ON posicast.%I FOR ALL TO posicast_bench '
+                                   'USING (bench = current_user) WITH CHECK (bench = current_user)', t);
+                END LOOP;
+            END $$;
+            UPDATE posicast.meta SET value = '1' WHERE key = 'schema_version';)sql", &error), qPrintable(error));
+        LabLibrary a(m_cluster.url(QStringLiteral("bench_a")));
+        QCOMPARE(changedRows(a, "BEGIN"), 0);
+        QCOMPARE(changedRows(a, "SET ROLE posicast_bench"), 0);
+        QCOMPARE(changedRows(a, "INSERT INTO posicast.session(uid, user_name, local_id, started_utc, started, rig, app_version, "
+                                "sample_rate_hz) VALUES (gen_random_uuid(), 'mallory', 1, 'x', now(), 'arm', 'x', 1)"), 1);
+        QCOMPARE(changedRows(a, "ROLLBACK"), 0);
+
+        const test::CliResult init = test::runCli({QStringLiteral("lab"), QStringLiteral("init"), QStringLiteral("--server"),
+                                                   QString::fromStdString(m_cluster.url(QStringLiteral("admin")))});
+        QVERIFY2(init.exitCode == 0, qPrintable(init.err));
+        QVERIFY2(init.out.contains(QLatin1String("schema 2 (was 1)")), qPrintable(init.out));
+        QCOMPARE(countOf(*m_admin, "SELECT count(*) FROM pg_policies WHERE schemaname = 'posicast' AND policyname = 'write_own' "
+                                   "AND qual ILIKE '%session_user%current_user%' AND with_check ILIKE '%session_user%current_user%'"), std::int64_t(6));
+        QCOMPARE(countOf(*m_admin, "SELECT count(*) FROM information_schema.columns WHERE table_schema = 'posicast' "
+                                   "AND column_name = 'bench' AND column_default = 'SESSION_USER'"), std::int64_t(6));
+        expectGroupWritesRefused(a);
+    }
+
+    // A wrong password, an unknown role, no password at all and a wrong database each say what is wrong;
+    // only a server that is not there reads "when the server is reachable".
+    void loginFailuresAreToldApartFromAnUnreachableServer()
+    {
+        const auto list = [](const std::string& url) {
+            return test::runCli({QStringLiteral("sessions"), QStringLiteral("list"), QStringLiteral("--server"), QString::fromStdString(url)});
+        };
+        const std::map<std::string, std::pair<std::string, const char*>> cases = {
+            {"wrong password", {m_cluster.url(QStringLiteral("bench_a")) + " password=Not-The-Pw-4711",
+                                "refused the login of role 'bench_a': a wrong password, or no such role"}},
+            {"unknown role", {m_cluster.url(QStringLiteral("nobody")) + " password=Not-The-Pw-4711",
+                              "refused the login of role 'nobody': a wrong password, or no such role"}},
+            {"no password", {m_cluster.url(QStringLiteral("nobody")), "asks role 'nobody' for a password and none was found"}},
+            {"wrong database", {m_cluster.url(QStringLiteral("bench_a"), QStringLiteral("nope")), "has no database 'nope'"}},
+            {"no server", {"host=" + m_dir.filePath(QStringLiteral("nowhere")).toStdString() + " dbname=posicast user=bench_a",
+                           "run the command again when the server is reachable"}}};
+        for (const auto& [what, expected] : cases) {
+            const test::CliResult r = list(expected.first);
+            QVERIFY2(r.exitCode == 1, what.c_str());
+            QVERIFY2(r.err.contains(QString::fromUtf8(expected.second)), qPrintable(QString::fromStdString(what) + ": " + r.err));
+            QVERIFY2((what == "no server") == r.err.contains(QLatin1String("reachable")), qPrintable(r.err));
+            QVERIFY2(!r.err.contains(QLatin1String("Not-The-Pw-4711")), qPrintable(r.err));
+        }
+    }
+
+    // Passwords in a URL appear in no output of any lab command, when it works and when it fails.
+    void noOutputHoldsAUrlsPassword()
+    {
+        const QString secret = QStringLiteral("bench_a-pw");   // bench_a's password (also in .pgpass)
+        const QString socket = m_cluster.folder();
+        const QString good = QStringLiteral("postgresql://bench_a:%1@/posicast?host=%2").arg(secret, socket);
+        LabLibrary lab(m_cluster.url(QStringLiteral("bench_a")));
+        const QString id = QString::number(lab.list(where({{&LabQuery::bench, "bench_a"}})).at(0).summary.id);
+        const QString csv = m_dir.filePath(QStringLiteral("secret-test.csv"));
+        const QString cache = QString::fromStdString(m_cache);
+        const QList<QStringList> succeeding = {
+            {QStringLiteral("lab"), QStringLiteral("status"), QStringLiteral("--server"), good},
+            {QStringLiteral("lab"), QStringLiteral("status"), QStringLiteral("--server"), good, QStringLiteral("--json")},
+            {QStringLiteral("sessions"), QStringLiteral("list"), QStringLiteral("--server"), good, QStringLiteral("--json")},
+            {QStringLiteral("sessions"), QStringLiteral("show"), id, QStringLiteral("--server"), good},
+            {QStringLiteral("sessions"), QStringLiteral("publish"), QStringLiteral("--all"), QStringLiteral("--server"), good,
+             QStringLiteral("--db"), m_benchA},
+            {QStringLiteral("sessions"), QStringLiteral("export"), id, QStringLiteral("--server"), good, QStringLiteral("--cache"),
+             cache, QStringLiteral("--out"), csv}};
+        const QList<QStringList> failing = {
+            {QStringLiteral("lab"), QStringLiteral("status"), QStringLiteral("--server"),
+             QStringLiteral("postgresql://bench_a:%1@/nope?host=%2").arg(secret, socket)},
+            {QStringLiteral("sessions"), QStringLiteral("list"), QStringLiteral("--server"),
+             QStringLiteral("postgresql://bench_a:Wrong-%1@/posicast?host=%2").arg(secret, socket)},
+            {QStringLiteral("sessions"), QStringLiteral("list"), QStringLiteral("--server"),
+             QStringLiteral("postgresql://bench_a:%1@/posicast?host=%2").arg(secret, m_dir.filePath(QStringLiteral("nowhere")))},
+            {QStringLiteral("sessions"), QStringLiteral("show"), id, QStringLiteral("--server"),
+             QStringLiteral("postgresql://bench_a:%1@/posicast?host=%2&nosuchoption=1").arg(secret, socket)},
+            {QStringLiteral("sessions"), QStringLiteral("publish"), QStringLiteral("--all"), QStringLiteral("--db"), m_benchA,
+             QStringLiteral("--server"), QStringLiteral("postgresql://bench_a:%1 @/posicast").arg(secret)},
+            {QStringLiteral("sessions"), QStringLiteral("export"), id, QStringLiteral("--out"), csv, QStringLiteral("--server"),
+             QStringLiteral("host=%1 user=bench_a password='%2'").arg(m_dir.filePath(QStringLiteral("nowhere")), secret)}};
+        for (const QStringList& args : succeeding + failing) {
+            const test::CliResult r = test::runCli(args);
+            QVERIFY2((r.exitCode == 0) == succeeding.contains(args), qPrintable(args.join(QLatin1Char(' ')) + ": " + r.err));
+            QVERIFY2(!(r.out + r.err).contains(secret), qPrintable(args.join(QLatin1Char(' ')) + ":\n" + r.out + r.err));
+        }
+    }
+
+    // A bench holding an ACCESS EXCLUSIVE lock on the sessions (its UPDATE and DELETE rights let it take
+    // one) stops no other: their list ends after the lock timeout, saying so.
+    void aBenchsLockEndsAnothersListWithinTheLockTimeout()
+    {
+        LabLibrary b(m_cluster.url(QStringLiteral("bench_b")));
+        QCOMPARE(changedRows(b, "BEGIN"), 0);
+        QCOMPARE(changedRows(b, "LOCK TABLE posicast.session IN ACCESS EXCLUSIVE MODE"), 0);
+        QElapsedTimer clock;
+        clock.start();
+        const test::CliResult list = test::runCli({QStringLiteral("sessions"), QStringLiteral("list"), QStringLiteral("--server"),
+                                                   QString::fromStdString(m_cluster.url(QStringLiteral("bench_a")))}, 45000);
+        const qint64 ms = clock.elapsed();
+        QCOMPARE(changedRows(b, "ROLLBACK"), 0);
+        QVERIFY2(list.exitCode == 1, qPrintable(list.err));
+        QVERIFY2(list.err.contains(QLatin1String("did not release it within the lock timeout (lock_timeout 10s)")), qPrintable(list.err));
+        // It waited the lock timeout (10 s), and not much more (the CLI's start on a loaded machine).
+        QVERIFY2(ms >= 9500 && ms < 30000, qPrintable(QString::number(ms)));
     }
 
     // The server gone: the background publisher shows it as a state and publishes when it is back; the
