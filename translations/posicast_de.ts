@@ -760,18 +760,6 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>ROLLE</translation>
     </message>
     <message>
-        <source>The lab library on a PostgreSQL server.
-  lab init --server URL     create or migrate the schema (as the server&apos;s administrator)
-  lab status [--server URL] the server, this bench&apos;s role, TLS, the sessions per bench
-  lab config [--host HOST --port PORT --database NAME --user ROLE]  the stored connection
-Passwords come from ~/.pgpass or PGPASSWORD; Posicast never stores them.</source>
-        <translation>Die Laborbibliothek auf einem PostgreSQL-Server.
-  lab init --server URL     Schema anlegen oder migrieren (als Administrator des Servers)
-  lab status [--server URL] der Server, die Rolle dieses Messplatzes, TLS, die Sitzungen je Messplatz
-  lab config [--host HOST --port PORT --database NAME --user ROLE]  die gespeicherte Verbindung
-Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</translation>
-    </message>
-    <message>
         <source>--port: %1 is not in 1..65535</source>
         <translation>--port: %1 liegt nicht in 1..65535</translation>
     </message>
@@ -794,10 +782,6 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>The lab library on %1 is at schema %2 (was %3). Add a role per bench: see docs/lab-library.md</source>
         <translation>Die Laborbibliothek auf %1 hat Schema %2 (vorher %3). Eine Rolle je Messplatz anlegen: siehe docs/lab-library.md</translation>
-    </message>
-    <message>
-        <source>%1: schema %2, this bench publishes as &apos;%3&apos;, %4</source>
-        <translation>%1: Schema %2, dieser Messplatz veröffentlicht als &apos;%3&apos;, %4</translation>
     </message>
     <message>
         <source>TLS</source>
@@ -1540,6 +1524,48 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>  RMS acceleration over the session: %1 %2</source>
         <translation>  RMS-Beschleunigung über die Sitzung: %1 %2</translation>
+    </message>
+    <message>
+        <source>%1. Nothing was changed.</source>
+        <translation>%1. Nichts wurde geändert.</translation>
+    </message>
+    <message>
+        <source>--sslmode: &apos;%1&apos; is not one of %2 (or &apos;&apos; for the default)</source>
+        <translation>--sslmode: &apos;%1&apos; ist keiner von %2 (oder &apos;&apos; für die Voreinstellung)</translation>
+    </message>
+    <message>
+        <source>config: the TLS asked of the server (libpq&apos;s sslmode; &apos;&apos; for the default: PGSSLMODE, else verify-full for a server on the network).</source>
+        <translation>config: das vom Server verlangte TLS (sslmode von libpq; &apos;&apos; für die Voreinstellung: PGSSLMODE, sonst verify-full für einen Server im Netz).</translation>
+    </message>
+    <message>
+        <source>MODE</source>
+        <translation>MODUS</translation>
+    </message>
+    <message>
+        <source>config: the certificate of the CA that signed the server&apos;s (&apos;&apos; for libpq&apos;s default, ~/.postgresql/root.crt).</source>
+        <translation>config: das Zertifikat der CA, die das des Servers signiert hat (&apos;&apos; für die Voreinstellung von libpq, ~/.postgresql/root.crt).</translation>
+    </message>
+    <message>
+        <source>The lab library on a PostgreSQL server.
+  lab init --server URL     create or migrate the schema (as the server&apos;s administrator)
+  lab status [--server URL] the server, this bench&apos;s role, TLS, the sessions per bench
+  lab config [--host HOST --port PORT --database NAME --user ROLE --sslmode MODE --sslrootcert FILE]
+                            the stored connection
+Passwords come from ~/.pgpass or PGPASSWORD; Posicast never stores them.</source>
+        <translation>Die Laborbibliothek auf einem PostgreSQL-Server.
+  lab init --server URL     Schema anlegen oder migrieren (als Administrator des Servers)
+  lab status [--server URL] der Server, die Rolle dieses Messplatzes, TLS, die Sitzungen je Messplatz
+  lab config [--host HOST --port PORT --database NAME --user ROLE --sslmode MODE --sslrootcert FILE]
+                            die gespeicherte Verbindung
+Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</translation>
+    </message>
+    <message>
+        <source>--sslrootcert: cannot read the file &apos;%1&apos;</source>
+        <translation>--sslrootcert: die Datei &apos;%1&apos; ist nicht lesbar</translation>
+    </message>
+    <message>
+        <source>%1: schema %2, this bench publishes as &apos;%3&apos; (the role it logged in as), %4 (sslmode=%5: %6)</source>
+        <translation>%1: Schema %2, dieser Messplatz veröffentlicht als &apos;%3&apos; (die Rolle, mit der er sich angemeldet hat), %4 (sslmode=%5: %6)</translation>
     </message>
 </context>
 <context>
