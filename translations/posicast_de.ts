@@ -1567,6 +1567,10 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <source>%1: schema %2, this bench publishes as &apos;%3&apos; (the role it logged in as), %4 (sslmode=%5: %6)</source>
         <translation>%1: Schema %2, dieser Messplatz veröffentlicht als &apos;%3&apos; (die Rolle, mit der er sich angemeldet hat), %4 (sslmode=%5: %6)</translation>
     </message>
+    <message>
+        <source>Session %1 was not published: %2</source>
+        <translation>Sitzung %1 wurde nicht veröffentlicht: %2</translation>
+    </message>
 </context>
 <context>
     <name>posicast::cli::RealTimeOptions</name>
@@ -2211,6 +2215,10 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>Publishing stopped: %1</source>
         <translation>Veröffentlichen angehalten: %1</translation>
+    </message>
+    <message>
+        <source>Session %1 was not published (the others were): %2</source>
+        <translation>Sitzung %1 wurde nicht veröffentlicht (die anderen schon): %2</translation>
     </message>
 </context>
 <context>

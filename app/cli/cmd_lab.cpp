@@ -131,25 +131,37 @@ int publish(const QCommandLineParser& parser, const QStringList& positional)
         throw RunError(tr("%1. The sessions published before stay published; the rest is published by the "
                           "same command later.").arg(QString::fromUtf8(e.what())));
     }
+    // A session that could not be published is named with why; the others went on. Exit status 1 then.
+    int failed = 0;
+    for (const auto& r : results)
+        if (!r.error.empty()) {
+            err() << tr("Session %1 was not published: %2").arg(r.localId).arg(QString::fromStdString(r.error)) << '\n';
+            ++failed;
+        }
     if (parser.isSet(QStringLiteral("json"))) {
-        QJsonArray published;
+        QJsonArray published, notPublished;
         for (const auto& r : results)
-            published.append(QJsonObject{{QStringLiteral("local"), static_cast<qint64>(r.localId)},
-                                         {QStringLiteral("server"), static_cast<qint64>(r.outcome.serverId)},
-                                         {QStringLiteral("alreadyThere"), r.outcome.alreadyThere},
-                                         {QStringLiteral("frames"), static_cast<qint64>(r.outcome.frames)}});
+            if (r.error.empty())
+                published.append(QJsonObject{{QStringLiteral("local"), static_cast<qint64>(r.localId)},
+                                             {QStringLiteral("server"), static_cast<qint64>(r.outcome.serverId)},
+                                             {QStringLiteral("alreadyThere"), r.outcome.alreadyThere},
+                                             {QStringLiteral("frames"), static_cast<qint64>(r.outcome.frames)}});
+            else
+                notPublished.append(QJsonObject{{QStringLiteral("local"), static_cast<qint64>(r.localId)},
+                                                {QStringLiteral("error"), QString::fromStdString(r.error)}});
         printJson({{QStringLiteral("server"), server}, {QStringLiteral("bench"), QString::fromStdString(lab->role())},
-                   {QStringLiteral("published"), published}});
-        return 0;
+                   {QStringLiteral("published"), published}, {QStringLiteral("failed"), notPublished}});
+        return failed ? 1 : 0;
     }
     if (results.empty())
         out() << tr("Every session is already published to %1").arg(server) << '\n';
     for (const auto& r : results)
-        out() << (r.outcome.alreadyThere ? tr("Session %1 was already on %3 as %2").arg(r.localId).arg(r.outcome.serverId).arg(server)
-                                         : tr("Published session %1 as %2 on %3 (%4 frames)").arg(r.localId)
-                                               .arg(r.outcome.serverId).arg(server).arg(r.outcome.frames))
-              << '\n';
-    return 0;
+        if (r.error.empty())
+            out() << (r.outcome.alreadyThere ? tr("Session %1 was already on %3 as %2").arg(r.localId).arg(r.outcome.serverId).arg(server)
+                                             : tr("Published session %1 as %2 on %3 (%4 frames)").arg(r.localId)
+                                                   .arg(r.outcome.serverId).arg(server).arg(r.outcome.frames))
+                  << '\n';
+    return failed ? 1 : 0;
 }
 
 int list(const QCommandLineParser& parser)

@@ -31,6 +31,12 @@ public:
     using LabError::LabError;
 };
 
+// Publishing or fetching stopped because the caller's progress callback asked to.
+class LabCancelled : public LabError {
+public:
+    using LabError::LabError;
+};
+
 // The server was reached and the connection cannot be made as it is: the login refused (password, role,
 // database, pg_hba.conf) or TLS not met as the sslmode asks. Trying again changes nothing.
 class LabRefused : public LabError {

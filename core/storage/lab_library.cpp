@@ -19,6 +19,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <string_view>
 #include <thread>
 
 namespace posicast::storage {
@@ -378,6 +379,66 @@ std::string methodOf(const std::string& experimentJson)
     return method.toLower().toStdString();
 }
 
+// Well-formed UTF-8 (no overlong forms, no surrogates, nothing past U+10FFFF) without NUL: what a text
+// column of the server takes.
+bool isUtf8Text(std::string_view s)
+{
+    for (std::size_t i = 0; i < s.size();) {
+        const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+        const unsigned char c = byte(i);
+        if (c == 0)
+            return false;
+        if (c < 0x80) {
+            ++i;
+            continue;
+        }
+        const int more = c >= 0xF0 ? 3 : c >= 0xE0 ? 2 : c >= 0xC2 ? 1 : -1;
+        if (more < 0 || c > 0xF4 || i + static_cast<std::size_t>(more) >= s.size())
+            return false;
+        std::uint32_t code = c & (0x3F >> more);
+        for (int k = 1; k <= more; ++k) {
+            if ((byte(i + k) & 0xC0) != 0x80)
+                return false;
+            code = (code << 6) | (byte(i + k) & 0x3F);
+        }
+        static constexpr std::uint32_t kLeast[] = {0, 0x80, 0x800, 0x10000};
+        if (code < kLeast[more] || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF))
+            return false;
+        i += static_cast<std::size_t>(more) + 1;
+    }
+    return true;
+}
+
+// Throws LabError naming the first text of the session that the server would refuse, before any of it is sent.
+void requireUtf8Text(const SessionReader& local, const Publisher& publisher)
+{
+    const SessionSummary& s = local.summary();
+    const auto check = [&s](const std::string& value, const std::string& what) {
+        if (!isUtf8Text(value))
+            throw LabError("session " + control::numberText(s.id) + ": " + what + " is not valid UTF-8 text (the lab "
+                           "server keeps only UTF-8, without NUL); nothing of the session was sent: correct it in the "
+                           "local library (the session browser renames and edits notes and tags) and publish again");
+    };
+    check(s.name, "its name");
+    check(s.notes, "its notes");
+    for (std::size_t k = 0; k < s.tags.size(); ++k)
+        check(s.tags[k], "its tag " + control::numberText(static_cast<std::int64_t>(k + 1)));
+    check(s.rig, "its rig");
+    check(s.rigParamsJson, "its rig's parameters");
+    check(s.experimentJson, "its experiment");
+    check(s.appVersion, "its application version");
+    if (s.endReason)
+        check(*s.endReason, "its end reason");
+    check(publisher.user, "the user's name");
+    for (const SignalInfo& sig : local.signalList())
+        for (const std::string* text : {&sig.name, &sig.unit, &sig.label})
+            check(*text, "signal " + control::numberText(sig.position) + "'s name, unit or label");
+    for (const Event& e : local.events()) {
+        check(e.kind, "the kind of its event at tick " + control::numberText(e.tick));
+        check(e.payloadJson, "its event at tick " + control::numberText(e.tick));
+    }
+}
+
 // A date alone ("2026-12-15") means midnight UTC.
 std::string asTimestamp(const std::string& utc)
 {
@@ -618,6 +679,7 @@ PublishOutcome LabLibrary::publish(const SessionReader& local, const std::string
 {
     requireSchema();
     const SessionSummary& s = local.summary();
+    requireUtf8Text(local, publisher);
     PublishOutcome outcome;
     outcome.frames = s.frameCount;
     if (const auto existing = findByUid(uid)) {
@@ -716,7 +778,7 @@ PublishOutcome LabLibrary::publish(const SessionReader& local, const std::string
         if (copy.data().size() >= kCopyBatchBytes)
             sendBatch();
         if (progress && !progress(framesDone, s.frameCount))
-            throw LabError("publishing session " + control::numberText(s.id) + " was cancelled; the server keeps none of it");
+            throw LabCancelled("publishing session " + control::numberText(s.id) + " was cancelled; the server keeps none of it");
     }
     sendBatch();
 

@@ -97,14 +97,22 @@ std::vector<PublishResult> publishSessions(const std::string& localPath, LabLibr
     PublicationLog log(store.database());
     std::vector<PublishResult> results;
     for (const std::int64_t id : sessions) {
-        const std::string uid = log.uidFor(id);
-        const SessionReader reader(localPath, id);
-        PublishResult result{id, {}};
-        result.outcome = lab.publish(reader, uid, publisher, [&](std::int64_t done, std::int64_t total) {
-            return !progress || progress(id, done, total);
-        });
-        // Killed here, the next run finds the uid on the server and only writes this mark.
-        log.markPublished(id, labId, result.outcome.serverId);
+        PublishResult result{id, {}, {}};
+        try {
+            const std::string uid = log.uidFor(id);
+            const SessionReader reader(localPath, id);
+            result.outcome = lab.publish(reader, uid, publisher, [&](std::int64_t done, std::int64_t total) {
+                return !progress || progress(id, done, total);
+            });
+            // Killed here, the next run finds the uid on the server and only writes this mark.
+            log.markPublished(id, labId, result.outcome.serverId);
+        } catch (const LabUnreachable&) {
+            throw;
+        } catch (const LabCancelled&) {
+            throw;
+        } catch (const std::exception& e) {
+            result.error = e.what();
+        }
         results.push_back(result);
     }
     return results;
@@ -189,9 +197,18 @@ void LabPublisher::run()
                 const std::lock_guard lock(m_mutex);
                 return !m_stop;
             });
-            for (const PublishResult& r : results)
-                emit published(r.localId, r.outcome.serverId, r.outcome.alreadyThere);
-            setState(State::Idle, tr("Every session is published to %1").arg(QString::fromStdString(lab.serverDescription())));
+            const PublishResult* failed = nullptr;
+            for (const PublishResult& r : results) {
+                if (!r.error.empty())
+                    failed = failed ? failed : &r;
+                else
+                    emit published(r.localId, r.outcome.serverId, r.outcome.alreadyThere);
+            }
+            if (failed)
+                setState(State::Failed, tr("Session %1 was not published (the others were): %2")
+                                            .arg(failed->localId).arg(QString::fromStdString(failed->error)));
+            else
+                setState(State::Idle, tr("Every session is published to %1").arg(QString::fromStdString(lab.serverDescription())));
         } catch (const LabUnreachable& e) {
             setState(State::Unreachable, tr("Lab server unreachable, publishing again in %1 s: %2")
                                              .arg(m_retryMs.load() / 1000).arg(QString::fromUtf8(e.what())));

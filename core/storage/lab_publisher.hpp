@@ -46,14 +46,18 @@ private:
 struct PublishResult {
     std::int64_t localId = 0;
     PublishOutcome outcome;
+    std::string error;   // why this session was not published; empty when it is on the server
 };
 
 // Called with the session being published and its frames done of total; returning false cancels.
 using PublishProgress = std::function<bool(std::int64_t localId, std::int64_t framesDone, std::int64_t framesTotal)>;
 
 // Publishes these sessions of the local library (in this order) and marks each one published. A session
-// already on the server is only marked. Throws LabUnreachable, LabError or DatabaseError at the first
-// failure; sessions published before it stay published and marked.
+// already on the server is only marked. A session that cannot be published (text that is not UTF-8, a
+// damaged session, the server refusing it) is left out with its error in its result, and the rest go on.
+// Throws LabUnreachable (the server gone or too busy: the rest would fail the same way), LabCancelled, or
+// an error of the server or the local library before the first session; sessions published before stay
+// published and marked.
 std::vector<PublishResult> publishSessions(const std::string& localPath, LabLibrary& lab,
                                            const std::vector<std::int64_t>& sessions, const Publisher& publisher,
                                            const PublishProgress& progress = {});

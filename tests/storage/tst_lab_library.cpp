@@ -11,6 +11,9 @@
 #include "tests/storage/recording_fixture.hpp"
 
 #include <QElapsedTimer>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QSignalSpy>
 #include <QTest>
 
@@ -475,6 +478,35 @@ private slots:
         QCOMPARE(ofC.size(), std::size_t(1));
         QCOMPARE(ofC[0].user, std::string("carol"));
         expectSameSession(m_benchC, id, m_cache, lab.fetch(ofC[0].summary.id, m_cache));
+    }
+
+    // A session whose name is not UTF-8 (the server refuses such text) is named with why, and the sessions
+    // after it are published all the same; the command exits 1. Corrected, it goes up with the next run.
+    void aSessionThatCannotBePublishedDoesNotBlockTheRest()
+    {
+        const QString library = local("bench-d.posicast");
+        const std::int64_t bad = record(library, {QStringLiteral("to be spoilt"), "pendulum", "ZV", {}, 1500, 0, 0, false});
+        const std::int64_t good = record(library, {QStringLiteral("good after bad"), "pendulum", "ZV", {}, 1500, 0, 0, false});
+        Database(library.toStdString()).exec("UPDATE session SET name = CAST(x'41ff42' AS TEXT) WHERE id = " + std::to_string(bad));
+        const QStringList publish = {QStringLiteral("sessions"), QStringLiteral("publish"), QStringLiteral("--all"),
+                                     QStringLiteral("--server"), QString::fromStdString(m_cluster.url(QStringLiteral("bench_c"))),
+                                     QStringLiteral("--db"), library, QStringLiteral("--json")};
+        const test::CliResult first = test::runCli(publish);
+        QCOMPARE(first.exitCode, 1);
+        QVERIFY2(first.err.contains(QStringLiteral("Session %1 was not published: session %1: its name is not valid UTF-8").arg(bad)),
+                 qPrintable(first.err));
+        const QJsonObject report = QJsonDocument::fromJson(first.out.toUtf8()).object();
+        QCOMPARE(report.value(QLatin1String("published")).toArray().size(), 1);
+        QCOMPARE(report.value(QLatin1String("published")).toArray().at(0).toObject().value(QLatin1String("local")).toInteger(), good);
+        QCOMPARE(report.value(QLatin1String("failed")).toArray().at(0).toObject().value(QLatin1String("local")).toInteger(), bad);
+        LabLibrary lab(m_cluster.url(QStringLiteral("bench_c")));
+        QCOMPARE(lab.list(where({{&LabQuery::text, "good after bad"}})).size(), std::size_t(1));
+
+        SessionStore(library.toStdString()).rename(bad, "corrected");
+        const test::CliResult again = test::runCli(publish);
+        QVERIFY2(again.exitCode == 0, qPrintable(again.err));
+        QCOMPARE(lab.list(where({{&LabQuery::text, "corrected"}})).size(), std::size_t(1));
+        QCOMPARE(lab.list(where({{&LabQuery::text, "good after bad"}})).size(), std::size_t(1));
     }
 
     // SET ROLE (or PGOPTIONS' role) cannot make a bench write as the group; lab status names the login.
