@@ -856,18 +856,6 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>list: begonnen vor (ISO-8601-Datum oder -Zeit, UTC).</translation>
     </message>
     <message>
-        <source>Sessions on the lab server.
-  sessions publish ID|--all [--server URL] [--db FILE] [--user NAME]
-  sessions list --server URL [--bench B] [--user U] [--rig R] [--tag T] [--method M] [--since DATE] [--until DATE]
-  sessions show ID --server URL
-  sessions export|whatif ID --server URL ... (as for local sessions)</source>
-        <translation>Sitzungen auf dem Laborserver.
-  sessions publish ID|--all [--server URL] [--db DATEI] [--user NAME]
-  sessions list --server URL [--bench B] [--user U] [--rig R] [--tag T] [--method M] [--since DATUM] [--until DATUM]
-  sessions show ID --server URL
-  sessions export|whatif ID --server URL ... (wie für lokale Sitzungen)</translation>
-    </message>
-    <message>
         <source>unknown action &apos;%1&apos; (publish, list, show, export or whatif with --server)</source>
         <translation>unbekannte Aktion &apos;%1&apos; (publish, list, show, export oder whatif mit --server)</translation>
     </message>
@@ -1570,6 +1558,44 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>Session %1 was not published: %2</source>
         <translation>Sitzung %1 wurde nicht veröffentlicht: %2</translation>
+    </message>
+    <message>
+        <source>--limit: %1 is not in 1..%2</source>
+        <translation>--limit: %1 liegt nicht in 1..%2</translation>
+    </message>
+    <message>
+        <source>--offset: %1 is below 0</source>
+        <translation>--offset: %1 ist kleiner als 0</translation>
+    </message>
+    <message>
+        <source>Sessions %1 to %2 of %3; the next ones: --offset %4</source>
+        <translation>Sitzungen %1 bis %2 von %3; die nächsten: --offset %4</translation>
+    </message>
+    <message>
+        <source>Sessions %1 to %2 of %3</source>
+        <translation>Sitzungen %1 bis %2 von %3</translation>
+    </message>
+    <message>
+        <source>list: at most N sessions, newest first (default 1000).</source>
+        <translation>list: höchstens N Sitzungen, die neuesten zuerst (Voreinstellung 1000).</translation>
+    </message>
+    <message>
+        <source>list: skip the first N sessions (the next page).</source>
+        <translation>list: die ersten N Sitzungen überspringen (die nächste Seite).</translation>
+    </message>
+    <message>
+        <source>Sessions on the lab server.
+  sessions publish ID|--all [--server URL] [--db FILE] [--user NAME]
+  sessions list --server URL [--bench B] [--user U] [--rig R] [--tag T] [--method M] [--since DATE] [--until DATE]
+                [--limit N] [--offset N]
+  sessions show ID --server URL
+  sessions export|whatif ID --server URL ... (as for local sessions)</source>
+        <translation>Sitzungen auf dem Laborserver.
+  sessions publish ID|--all [--server URL] [--db DATEI] [--user NAME]
+  sessions list --server URL [--bench B] [--user U] [--rig R] [--tag T] [--method M] [--since DATUM] [--until DATUM]
+                [--limit N] [--offset N]
+  sessions show ID --server URL
+  sessions export|whatif ID --server URL ... (wie für lokale Sitzungen)</translation>
     </message>
 </context>
 <context>
@@ -3014,6 +3040,33 @@ begonnen %4, veröffentlicht %5
     <message>
         <source>Publishing local session %1: %2 of %3 frames</source>
         <translation>Lokale Sitzung %1 wird veröffentlicht: %2 von %3 Frames</translation>
+    </message>
+    <message>
+        <source>Previous</source>
+        <translation>Zurück</translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <translation>Weiter</translation>
+    </message>
+    <message>
+        <source>The newer sessions of the search</source>
+        <translation>Die neueren Sitzungen der Suche</translation>
+    </message>
+    <message>
+        <source>The older sessions of the search</source>
+        <translation>Die älteren Sitzungen der Suche</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n session(s)</source>
+        <translation>
+            <numerusform>%n Sitzung</numerusform>
+            <numerusform>%n Sitzungen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Sessions %1–%2 of %3</source>
+        <translation>Sitzungen %1–%2 von %3</translation>
     </message>
 </context>
 <context>

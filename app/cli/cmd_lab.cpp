@@ -15,6 +15,9 @@
 namespace posicast::cli {
 namespace {
 
+// The most sessions one page of `sessions list --server` holds.
+constexpr int kMaxPage = 100000;
+
 // The server of --server, else the lab settings (`lab config`); a UsageError when neither names one.
 QString serverUrl(const QCommandLineParser& parser)
 {
@@ -166,18 +169,38 @@ int publish(const QCommandLineParser& parser, const QStringList& positional)
 
 int list(const QCommandLineParser& parser)
 {
-    const auto lab = connect(serverUrl(parser));
-    const storage::LabQuery query = storage::labQuery(
+    storage::LabQuery query = storage::labQuery(
         [&](const char* field) { return parser.value(QString::fromLatin1(field)).toStdString(); });
+    if (parser.isSet(QStringLiteral("limit"))) {
+        query.limit = parseInteger(QStringLiteral("--limit"), parser.value(QStringLiteral("limit")));
+        if (query.limit < 1 || query.limit > kMaxPage)
+            throw UsageError(tr("--limit: %1 is not in 1..%2").arg(query.limit).arg(kMaxPage));
+    }
+    if (parser.isSet(QStringLiteral("offset"))) {
+        query.offset = parseInteger(QStringLiteral("--offset"), parser.value(QStringLiteral("offset")));
+        if (query.offset < 0)
+            throw UsageError(tr("--offset: %1 is below 0").arg(query.offset));
+    }
+    const auto lab = connect(serverUrl(parser));
     const auto sessions = lab->list(query);
+    const std::int64_t total = lab->count(query);
     if (parser.isSet(QStringLiteral("json"))) {
         QJsonArray all;
         for (const auto& s : sessions)
             all.append(toJson(s));
         printJson({{QStringLiteral("server"), QString::fromStdString(lab->serverDescription())},
-                   {QStringLiteral("sessions"), all}});
+                   {QStringLiteral("total"), static_cast<qint64>(total)}, {QStringLiteral("offset"), static_cast<qint64>(query.offset)},
+                   {QStringLiteral("limit"), query.limit}, {QStringLiteral("sessions"), all}});
         return 0;
     }
+    // A page that is not all of the search says which one it is, and how to get the next.
+    const auto shown = static_cast<std::int64_t>(sessions.size());
+    if (shown < total)
+        err() << (query.offset + shown < total
+                      ? tr("Sessions %1 to %2 of %3; the next ones: --offset %4").arg(query.offset + 1).arg(query.offset + shown)
+                            .arg(total).arg(query.offset + shown)
+                      : tr("Sessions %1 to %2 of %3").arg(query.offset + 1).arg(query.offset + shown).arg(total))
+              << '\n';
     if (sessions.empty())
         out() << tr("No sessions on %1").arg(QString::fromStdString(lab->serverDescription())) << '\n';
     for (const auto& l : sessions)
@@ -355,14 +378,11 @@ int runLab(const QStringList& args)
     }
     lab->requireSchema();
     const storage::LabSslMode tls = storage::labSslMode(url.toStdString());
-    const auto sessions = lab->list();
-    std::map<std::string, int> perBench;
-    for (const auto& s : sessions)
-        ++perBench[s.bench];
+    const auto perBench = lab->sessionsPerBench();
     if (parser.isSet(json)) {
         QJsonObject benches;
         for (const auto& [bench, count] : perBench)
-            benches.insert(QString::fromStdString(bench), count);
+            benches.insert(QString::fromStdString(bench), static_cast<qint64>(count));
         printJson({{QStringLiteral("server"), description}, {QStringLiteral("schema"), lab->schemaVersion()},
                    {QStringLiteral("bench"), QString::fromStdString(lab->role())},
                    {QStringLiteral("tls"), lab->encrypted()}, {QStringLiteral("sslmode"), QString::fromStdString(tls.mode)},
@@ -405,12 +425,15 @@ std::optional<int> runLabSessions(QStringList& args)
     const QCommandLineOption method(QStringLiteral("method"), tr("list: only sessions recorded with this shaper."), tr("METHOD"));
     const QCommandLineOption since(QStringLiteral("since"), tr("list: started at or after (ISO 8601 date or time, UTC)."), tr("DATE"));
     const QCommandLineOption until(QStringLiteral("until"), tr("list: started before (ISO 8601 date or time, UTC)."), tr("DATE"));
+    const QCommandLineOption limit(QStringLiteral("limit"), tr("list: at most N sessions, newest first (default 1000)."), tr("N"));
+    const QCommandLineOption offset(QStringLiteral("offset"), tr("list: skip the first N sessions (the next page)."), tr("N"));
     const QString help = tr("Sessions on the lab server.\n"
                             "  sessions publish ID|--all [--server URL] [--db FILE] [--user NAME]\n"
                             "  sessions list --server URL [--bench B] [--user U] [--rig R] [--tag T] [--method M] [--since DATE] [--until DATE]\n"
+                            "                [--limit N] [--offset N]\n"
                             "  sessions show ID --server URL\n"
                             "  sessions export|whatif ID --server URL ... (as for local sessions)");
-    const std::optional<QStringList> parsed = parseActionArguments(parser, args, 2, {server, db, all, user, json, search, rig, bench, tag, method, since, until}, help);
+    const std::optional<QStringList> parsed = parseActionArguments(parser, args, 2, {server, db, all, user, json, search, rig, bench, tag, method, since, until, limit, offset}, help);
     if (!parsed)
         return 0;
     const QStringList& positional = *parsed;

@@ -631,29 +631,59 @@ std::string LabLibrary::serverDescription() const
     return describeConnection(m_conn);
 }
 
+namespace {
+
+// The sessions a search takes: the condition ($1 to $8) and its parameters.
+constexpr const char* kSearchCondition =
+    "WHERE ($1::text IS NULL OR strpos(lower(s.name || ' ' || s.notes), lower($1)) > 0 "
+    "       OR EXISTS (SELECT 1 FROM posicast.tag t WHERE t.session = s.id AND strpos(lower(t.name), lower($1)) > 0)) "
+    "AND ($2::text IS NULL OR lower(s.rig) = lower($2)) "
+    "AND ($3::text IS NULL OR lower(s.bench) = lower($3)) "
+    "AND ($4::text IS NULL OR lower(s.user_name) = lower($4)) "
+    "AND ($5::text IS NULL OR EXISTS (SELECT 1 FROM posicast.tag t WHERE t.session = s.id AND lower(t.name) = lower($5))) "
+    "AND ($6::text IS NULL OR lower(s.method) = lower($6)) "
+    "AND ($7::timestamptz IS NULL OR s.started >= $7::timestamptz) "
+    "AND ($8::timestamptz IS NULL OR s.started < $8::timestamptz) ";
+
+std::vector<Param> searchParams(const LabQuery& q)
+{
+    const auto orNull = [](const std::string& v) { return v.empty() ? Param{} : Param{v}; };
+    return {orNull(q.text), orNull(q.rig), orNull(q.bench), orNull(q.user), orNull(q.tag), orNull(q.method),
+            q.fromUtc.empty() ? Param{} : Param{asTimestamp(q.fromUtc)},
+            q.toUtc.empty() ? Param{} : Param{asTimestamp(q.toUtc)}};
+}
+
+} // namespace
+
 std::vector<LabSession> LabLibrary::list(const LabQuery& q) const
 {
     requireSchema();
-    const auto orNull = [](const std::string& v) { return v.empty() ? Param{} : Param{v}; };
-    const Result r = run(m_conn,
-        std::string(kSummaryColumns)
-            + "WHERE ($1::text IS NULL OR strpos(lower(s.name || ' ' || s.notes), lower($1)) > 0 "
-              "       OR EXISTS (SELECT 1 FROM posicast.tag t WHERE t.session = s.id AND strpos(lower(t.name), lower($1)) > 0)) "
-              "AND ($2::text IS NULL OR lower(s.rig) = lower($2)) "
-              "AND ($3::text IS NULL OR lower(s.bench) = lower($3)) "
-              "AND ($4::text IS NULL OR lower(s.user_name) = lower($4)) "
-              "AND ($5::text IS NULL OR EXISTS (SELECT 1 FROM posicast.tag t WHERE t.session = s.id AND lower(t.name) = lower($5))) "
-              "AND ($6::text IS NULL OR lower(s.method) = lower($6)) "
-              "AND ($7::timestamptz IS NULL OR s.started >= $7::timestamptz) "
-              "AND ($8::timestamptz IS NULL OR s.started < $8::timestamptz) "
-              "ORDER BY s.started DESC, s.id DESC LIMIT $9",
-        {orNull(q.text), orNull(q.rig), orNull(q.bench), orNull(q.user), orNull(q.tag), orNull(q.method),
-         q.fromUtc.empty() ? Param{} : Param{asTimestamp(q.fromUtc)},
-         q.toUtc.empty() ? Param{} : Param{asTimestamp(q.toUtc)}, control::numberText(std::max(1, q.limit))});
+    std::vector<Param> params = searchParams(q);
+    params.push_back(control::numberText(std::max(1, q.limit)));
+    params.push_back(control::numberText(std::max<std::int64_t>(0, q.offset)));
+    const Result r = run(m_conn, std::string(kSummaryColumns) + kSearchCondition
+                                     + "ORDER BY s.started DESC, s.id DESC LIMIT $9 OFFSET $10", params);
     std::vector<LabSession> sessions;
     for (int row = 0; row < PQntuples(r.get()); ++row)
         sessions.push_back(sessionFromRow(r.get(), row));
     return sessions;
+}
+
+std::int64_t LabLibrary::count(const LabQuery& q) const
+{
+    requireSchema();
+    const Result r = run(m_conn, std::string("SELECT count(*) FROM posicast.session s ") + kSearchCondition, searchParams(q));
+    return integer(r.get(), 0, 0);
+}
+
+std::vector<std::pair<std::string, std::int64_t>> LabLibrary::sessionsPerBench() const
+{
+    requireSchema();
+    const Result r = run(m_conn, "SELECT bench, count(*) FROM posicast.session GROUP BY bench ORDER BY bench");
+    std::vector<std::pair<std::string, std::int64_t>> benches;
+    for (int row = 0; row < PQntuples(r.get()); ++row)
+        benches.emplace_back(text(r.get(), row, 0), integer(r.get(), row, 1));
+    return benches;
 }
 
 LabSession LabLibrary::get(std::int64_t serverId) const

@@ -55,7 +55,8 @@ struct LabQuery {
     std::string text;         // in name, notes or a tag (substring)
     std::string rig, bench, user, tag, method;   // exact
     std::string fromUtc, toUtc;                  // started in [from, to) (ISO 8601, a date is midnight UTC)
-    int limit = 1000;
+    int limit = 1000;          // a page: at most limit sessions, newest first, after skipping offset of them
+    std::int64_t offset = 0;
 };
 
 // A search from named fields ("search", "rig", "bench", "user", "tag", "method", "since", "until"), as the
@@ -96,7 +97,9 @@ public:
     bool encrypted() const;      // TLS in use
     std::string serverDescription() const; // "user@host:port/db (TLS)" for people
 
-    std::vector<LabSession> list(const LabQuery& query = {}) const;
+    std::vector<LabSession> list(const LabQuery& query = {}) const;   // one page of the search
+    std::int64_t count(const LabQuery& query = {}) const;             // all the search takes (limit and offset aside)
+    std::vector<std::pair<std::string, std::int64_t>> sessionsPerBench() const;   // bench, sessions; by bench
     LabSession get(std::int64_t serverId) const;   // throws NoSuchSession
     std::optional<std::int64_t> findByUid(const std::string& uid) const;
 

@@ -509,6 +509,46 @@ private slots:
         QCOMPARE(lab.list(where({{&LabQuery::text, "good after bad"}})).size(), std::size_t(1));
     }
 
+    // 1500 sessions: the default page says it holds 1000 of them and where the next starts; pages of 400
+    // hold every one once, newest first.
+    void fifteenHundredSessionsPageInFull()
+    {
+        LabLibrary c(m_cluster.url(QStringLiteral("bench_c")));
+        QCOMPARE(changedRows(c, "INSERT INTO posicast.session(uid, user_name, local_id, name, started_utc, started, rig, app_version, "
+                                "sample_rate_hz) SELECT gen_random_uuid(), 'pager', g, 'page ' || g, 'x', "
+                                "now() - g * interval '1 minute', 'pager-rig', 'x', 1000 FROM generate_series(1, 1500) g"), 1500);
+        const QString server = QString::fromStdString(m_cluster.url(QStringLiteral("bench_c")));
+        const auto page = [&](const QStringList& extra) {
+            return test::runCli(QStringList{QStringLiteral("sessions"), QStringLiteral("list"), QStringLiteral("--server"), server,
+                                            QStringLiteral("--rig"), QStringLiteral("pager-rig")} + extra);
+        };
+        const test::CliResult text = page({});
+        QVERIFY2(text.exitCode == 0, qPrintable(text.err));
+        QCOMPARE(text.out.count(QLatin1String("pager-rig")), 1000);
+        QVERIFY2(text.err.contains(QLatin1String("Sessions 1 to 1000 of 1500; the next ones: --offset 1000")), qPrintable(text.err));
+
+        std::vector<qint64> ids;
+        QString lastStarted;
+        for (int offset = 0; offset < 1600; offset += 400) {
+            const test::CliResult r = page({QStringLiteral("--limit"), QStringLiteral("400"), QStringLiteral("--offset"),
+                                            QString::number(offset), QStringLiteral("--json")});
+            QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+            const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+            QCOMPARE(o.value(QLatin1String("total")).toInteger(), 1500);
+            const QJsonArray sessions = o.value(QLatin1String("sessions")).toArray();
+            QCOMPARE(sessions.size(), offset < 1200 ? 400 : 300);
+            for (const QJsonValue& v : sessions) {
+                ids.push_back(v.toObject().value(QLatin1String("id")).toInteger());
+                // local_id g was started g minutes ago: newest first is g = 1, 2, ...
+                QCOMPARE(v.toObject().value(QLatin1String("name")).toString(), QStringLiteral("page %1").arg(ids.size()));
+            }
+        }
+        std::sort(ids.begin(), ids.end());
+        QCOMPARE(std::unique(ids.begin(), ids.end()) - ids.begin(), 1500);
+        QVERIFY(!test::usageErrorProblem(page({QStringLiteral("--limit"), QStringLiteral("0")}), QStringLiteral("--limit: 0")).size());
+        QCOMPARE(changedRows(c, "DELETE FROM posicast.session WHERE rig = 'pager-rig'"), 1500);
+    }
+
     // SET ROLE (or PGOPTIONS' role) cannot make a bench write as the group; lab status names the login.
     void aBenchCannotWriteAsTheGroup()
     {

@@ -118,6 +118,43 @@ private slots:
         QCOMPARE(browser.table()->rowCount(), 0);
     }
 
+    // 1500 sessions of one rig: pages of 1000 with the total shown, every session on one of them once.
+    void pagesThroughFifteenHundredSessions()
+    {
+        const auto exec = [this](const std::string& sql) {
+            QString error;
+            return m_cluster.exec(sql, &error) ? QString() : error;
+        };
+        ui::LabBrowser browser(QString::fromStdString(m_cluster.url(QStringLiteral("bench_b"))), m_benchB);
+        QCOMPARE(browser.pageText(), QStringLiteral("3 session(s)"));
+        QCOMPARE(exec("INSERT INTO posicast.session(uid, bench, user_name, local_id, name, started_utc, started, rig, app_version, "
+                      "sample_rate_hz) SELECT gen_random_uuid(), 'bench_a', 'pager', g, 'page ' || g, 'x', "
+                      "now() - g * interval '1 minute', 'pager-rig', 'x', 1000 FROM generate_series(1, 1500) g"), QString());
+        browser.filter("rig")->setText(QStringLiteral("pager-rig"));
+        browser.reload();
+        QStringList names;
+        const auto take = [&] {
+            for (int row = 0; row < browser.table()->rowCount(); ++row)
+                names << browser.table()->item(row, 0)->text();
+        };
+        QCOMPARE(browser.table()->rowCount(), 1000);
+        QCOMPARE(browser.pageText(), QStringLiteral("Sessions 1–1000 of 1500"));
+        take();
+        browser.nextPage();
+        QCOMPARE(browser.table()->rowCount(), 500);
+        QCOMPARE(browser.pageText(), QStringLiteral("Sessions 1001–1500 of 1500"));
+        take();
+        browser.nextPage();   // there is no further page
+        QCOMPARE(browser.pageText(), QStringLiteral("Sessions 1001–1500 of 1500"));
+        names.removeDuplicates();
+        QCOMPARE(names.size(), 1500);
+        QCOMPARE(names.first(), QStringLiteral("page 1"));   // newest first
+        QCOMPARE(names.last(), QStringLiteral("page 1500"));
+        browser.previousPage();
+        QCOMPARE(browser.table()->item(0, 0)->text(), QStringLiteral("page 1"));
+        QCOMPARE(exec("DELETE FROM posicast.session WHERE rig = 'pager-rig'"), QString());
+    }
+
     void publishRunsInTheBackground()
     {
         fx::recordStep(m_benchA.toStdString(), "arm step, ZV again", true, 2.0);

@@ -17,6 +17,7 @@
 #include <QSplitter>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace posicast::ui {
@@ -65,7 +66,7 @@ LabBrowser::LabBrowser(const QString& serverUrl, const QString& localLibrary, QW
         edit->setClearButtonEnabled(true);
         if (std::string_view(key) == "since" || std::string_view(key) == "until")
             edit->setPlaceholderText(tr("YYYY-MM-DD"));
-        connect(edit, &QLineEdit::editingFinished, this, &LabBrowser::reload);
+        connect(edit, &QLineEdit::editingFinished, this, &LabBrowser::search);
         m_filters.emplace_back(key, edit);
         filters->addWidget(new QLabel(label), 0, column);
         filters->addWidget(edit, 1, column++);
@@ -91,9 +92,20 @@ LabBrowser::LabBrowser(const QString& serverUrl, const QString& localLibrary, QW
     connect(m_compare, &QPushButton::clicked, this, &LabBrowser::compareSelected);
     connect(m_export, &QPushButton::clicked, this, &LabBrowser::exportSelected);
     connect(m_publish, &QPushButton::clicked, this, &LabBrowser::publishLocalSessions);
+    m_page = new QLabel;
+    m_previous = new QPushButton(tr("Previous"));
+    m_next = new QPushButton(tr("Next"));
+    m_previous->setToolTip(tr("The newer sessions of the search"));
+    m_next->setToolTip(tr("The older sessions of the search"));
+    connect(m_previous, &QPushButton::clicked, this, &LabBrowser::previousPage);
+    connect(m_next, &QPushButton::clicked, this, &LabBrowser::nextPage);
     auto* buttons = new QHBoxLayout;
     for (QPushButton* b : {m_replay, m_compare, m_export})
         buttons->addWidget(b);
+    buttons->addSpacing(24);
+    buttons->addWidget(m_previous);
+    buttons->addWidget(m_page);
+    buttons->addWidget(m_next);
     buttons->addStretch(1);
     buttons->addWidget(m_publish);
 
@@ -143,9 +155,37 @@ void LabBrowser::setRecordingSession(qint64 id)
         m_publisher->setRecordingSession(id);
 }
 
+QString LabBrowser::pageText() const
+{
+    return m_page->text();
+}
+
+void LabBrowser::nextPage()
+{
+    if (m_offset + m_pageSize >= m_total)
+        return;
+    m_offset += m_pageSize;
+    reload();
+}
+
+void LabBrowser::previousPage()
+{
+    if (m_offset == 0)
+        return;
+    m_offset = std::max<std::int64_t>(0, m_offset - m_pageSize);
+    reload();
+}
+
+void LabBrowser::search()
+{
+    m_offset = 0;
+    reload();
+}
+
 bool LabBrowser::reconnect()
 {
     m_lab.reset();
+    m_offset = 0;
     try {
         m_lab = std::make_unique<storage::LabLibrary>(m_server->text().toStdString());
         m_lab->requireSchema();
@@ -167,10 +207,14 @@ bool LabBrowser::reconnect()
 void LabBrowser::reload()
 {
     m_sessions.clear();
+    m_total = 0;
     if (m_lab) {
-        const storage::LabQuery q = storage::labQuery(
+        storage::LabQuery q = storage::labQuery(
             [this](const char* field) { return filter(field)->text().trimmed().toStdString(); });
+        q.limit = m_pageSize;
+        q.offset = m_offset;
         try {
+            m_total = m_lab->count(q);
             m_sessions = m_lab->list(q);
         } catch (const storage::LabUnreachable& e) {
             m_lab.reset();
@@ -201,6 +245,13 @@ void LabBrowser::reload()
         }
     }
     m_table->resizeColumnsToContents();
+    const auto shown = static_cast<std::int64_t>(m_sessions.size());
+    m_page->setText(shown == m_total ? tr("%n session(s)", nullptr, static_cast<int>(m_total))
+                                     : tr("Sessions %1–%2 of %3").arg(shown ? m_offset + 1 : m_offset).arg(m_offset + shown).arg(m_total));
+    m_previous->setEnabled(m_offset > 0);
+    m_next->setEnabled(m_offset + shown < m_total);
+    m_previous->setVisible(shown < m_total);
+    m_next->setVisible(shown < m_total);
     showDetails();
 }
 

@@ -3,7 +3,8 @@
 // user, tag, shaper method and date, with the bench and user of each. Replay, Compare and Export work as in
 // the local browser, on a copy fetched into the lab cache; sessions of other benches are read-only (this
 // window edits nothing on the server). "Publish" runs the background publisher for this bench's local
-// library; an unreachable server shows as a state and publishing tries again later.
+// library; an unreachable server shows as a state and publishing tries again later. The list is a page
+// of the search (1000 sessions, newest first) with the total shown and Previous/Next to the others.
 //
 // Usage: (new LabBrowser(serverUrl, localLibraryPath))->show(); an empty URL takes the lab settings.
 
@@ -40,6 +41,11 @@ public:
     void setCachePath(const QString& path) { m_cachePath = path; }
     // The session being recorded, left alone by the publisher.
     void setRecordingSession(qint64 id);
+    // Paging: sessions per page (default 1000), the line that says which ones are shown.
+    void setPageSize(int sessions) { m_pageSize = sessions; }
+    QString pageText() const;
+    void nextPage();
+    void previousPage();
 
 public slots:
     void replaySelected();
@@ -48,6 +54,7 @@ public slots:
     void publishLocalSessions();
 
 private:
+    void search();   // a filter changed: its first page
     void showDetails();
     void showState(const QString& text, bool problem);
     qint64 fetch(qint64 serverId);   // the id in the cache, 0 after a failure (shown)
@@ -58,6 +65,12 @@ private:
     std::unique_ptr<storage::LabPublisher> m_publisher;
     qint64 m_recording = 0;
     std::vector<storage::LabSession> m_sessions;
+    int m_pageSize = 1000;
+    std::int64_t m_offset = 0;
+    std::int64_t m_total = 0;
+    QLabel* m_page = nullptr;
+    QPushButton* m_previous = nullptr;
+    QPushButton* m_next = nullptr;
     QLineEdit* m_server = nullptr;
     std::vector<std::pair<const char*, QLineEdit*>> m_filters;
     SessionTable* m_table = nullptr;
