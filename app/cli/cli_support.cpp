@@ -1,5 +1,7 @@
 #include "app/cli/cli_support.hpp"
 
+#include "core/storage/session_store.hpp"
+
 #include <QCoreApplication>
 
 #include <cmath>
@@ -141,6 +143,23 @@ QString noStepsText(const std::string& why, qint64 sessionId, const QString& dat
     return tr("No steps: the reference is an excitation (%1), and overshoot, settling and residual RMS do not apply "
               "to it. What applies is its identification: %2")
         .arg(QString::fromStdString(why), identify);
+}
+
+QString libraryOption(const QCommandLineParser& parser, const QCommandLineOption& db)
+{
+    if (!parser.isSet(db))
+        return {};
+    const QString path = parser.value(db);
+    if (path.isEmpty())
+        throw UsageError(tr("--%1: an empty path names no session library; give the library's file, or leave --%1 out "
+                            "for the default library").arg(db.names().constFirst()));
+    return path;
+}
+
+std::string libraryPath(const QCommandLineParser& parser, const QCommandLineOption& db)
+{
+    const QString path = libraryOption(parser, db);
+    return path.isEmpty() ? storage::defaultDatabasePath() : path.toStdString();
 }
 
 } // namespace posicast::cli

@@ -34,6 +34,13 @@ int parseInteger(const QString& option, const QString& text);
 std::optional<QStringList> parseActionArguments(QCommandLineParser& parser, const QStringList& args, qsizetype first,
                                                 const QList<QCommandLineOption>& options, const QString& description);
 
+// The session library a --db option names: empty when it is not given (the default library, which
+// libraryPath resolves). An empty value given is refused (UsageError naming the option): it would read as
+// "not given" and record into, list or delete from the default library.
+QString libraryOption(const QCommandLineParser& parser, const QCommandLineOption& db);
+// The library's path: libraryOption's, else the default library (storage::defaultDatabasePath).
+std::string libraryPath(const QCommandLineParser& parser, const QCommandLineOption& db);
+
 QTextStream& out();
 QTextStream& err();
 

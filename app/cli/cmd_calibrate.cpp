@@ -56,6 +56,7 @@ int runCalibrate(const QStringList& args)
 
     if (parser.isSet(db) && !parser.isSet(record))
         throw UsageError(tr("--db names the library for --record; give --record too (or use 'posicast-cli sessions --db')"));
+    const QString library = libraryOption(parser, db);
     // A serial rig is connected first: its HELLO names the model (and the rate).
     QString rigName = parser.value(rigOption);
     std::unique_ptr<rig::SerialRig> serial = connectSerialRig(parser.value(rigOption), parser, serialFlags, rt, rigName);
@@ -83,7 +84,7 @@ int runCalibrate(const QStringList& args)
     engine::Engine worker(std::make_unique<engine::Pipeline>(rig, experiment, std::move(serial)),
                           headlessEngineOptions(serialRig != nullptr, rt.apply(parser, experiment.realTime), parser.isSet(record)));
     const std::unique_ptr<storage::Recorder> recorder =
-        parser.isSet(record) ? startRecording(parser.value(db), rigName, rig, experiment, worker, serialRig != nullptr) : nullptr;
+        parser.isSet(record) ? startRecording(library, rigName, rig, experiment, worker, serialRig != nullptr) : nullptr;
     if (recorder)   // re-opened, the session is identified over its own band and samples
         recorder->addEvent(storage::excitationEvent(settings));
     const int in = worker.layout().indexOf(engine::channel::kShapedReference);

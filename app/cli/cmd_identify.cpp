@@ -27,7 +27,11 @@ Records fromSession(const std::string& path, std::int64_t id, const QString& inp
         storage::RecordedResponse recorded = storage::readRecordedResponse(path, id, inputName.toStdString(), outputName.toStdString());
         return {std::move(recorded.input), std::move(recorded.output), recorded.session.sampleRateHz, tr("session %1").arg(id),
                 recorded.excitation};
-    } catch (const std::exception& e) {   // no such session or signal, a damaged chunk, a bad excitation event
+    } catch (const storage::NoSuchSession& e) {
+        throw UsageError(QString::fromUtf8(e.what()));
+    } catch (const storage::DatabaseError& e) {   // a damaged library or session: not the user's input
+        throw RunError(QString::fromUtf8(e.what()));
+    } catch (const std::exception& e) {   // no such signal, a bad excitation event
         throw UsageError(QString::fromUtf8(e.what()));
     }
 }
@@ -107,7 +111,7 @@ int runIdentify(const QStringList& args)
 
     Records records;
     if (parser.isSet(session)) {
-        const std::string path = parser.isSet(db) ? parser.value(db).toStdString() : storage::defaultDatabasePath();
+        const std::string path = libraryPath(parser, db);
         records = fromSession(path, parseInteger(QStringLiteral("--session"), parser.value(session)), parser.value(input),
                               parser.value(output));
     } else {

@@ -87,8 +87,7 @@ int publish(const QCommandLineParser& parser, const QStringList& positional)
     const bool all = parser.isSet(QStringLiteral("all"));
     if (all == !positional.isEmpty())
         throw UsageError(tr("publish needs a session id or --all (not both)"));
-    const std::string local = parser.isSet(QStringLiteral("db")) ? parser.value(QStringLiteral("db")).toStdString()
-                                                                  : storage::defaultDatabasePath();
+    const std::string local = libraryPath(parser, QCommandLineOption(QStringLiteral("db")));
     storage::Publisher publisher;
     publisher.user = parser.isSet(QStringLiteral("user")) ? parser.value(QStringLiteral("user")).toStdString()
                                                            : storage::currentUserName();

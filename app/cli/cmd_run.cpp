@@ -141,6 +141,7 @@ int runRun(const QStringList& args)
 
     if (parser.isSet(db) && !parser.isSet(record))
         throw UsageError(tr("--db names the library for --record; give --record too (or use 'posicast-cli sessions --db')"));
+    const QString library = libraryOption(parser, db);
 
     // Overrides.
     if (parser.isSet(duration)) {
@@ -191,7 +192,7 @@ int runRun(const QStringList& args)
     engine::Engine worker(std::make_unique<engine::Pipeline>(rig, experiment, std::move(serial)),
                           headlessEngineOptions(realTimePacing, rt.apply(parser, experiment.realTime), parser.isSet(record)));
     const std::unique_ptr<storage::Recorder> recorder =
-        parser.isSet(record) ? startRecording(parser.value(db), rigName, rig, experiment, worker, serialRig != nullptr) : nullptr;
+        parser.isSet(record) ? startRecording(library, rigName, rig, experiment, worker, serialRig != nullptr) : nullptr;
     const engine::FrameLayout& layout = worker.layout();
     const double rateHz = layout.sampleRateHz;
 

@@ -205,20 +205,39 @@ int whatIf(const std::string& path, qint64 id, const QCommandLineParser& parser)
     return 0;
 }
 
-// sessions verify [ID]: every chunk of one session (or of all) read and checked; exit 1 on damage.
+// sessions verify [ID]: the library as a whole (SQLite's integrity check, every page and index, and the
+// references between rows), then every chunk of one session (or of all) read and checked with the session's
+// structure; exit 1 on damage. A file that is no library (or one this build cannot read) is refused as a whole,
+// on stderr, before any session is blamed.
 int verify(const std::string& path, qint64 onlyId, bool asJson)
 {
+    storage::SessionStore store(path, storage::Database::Mode::ReadOnly);
+    QJsonArray libraryDamage;
+    const auto libraryDamaged = [&](const std::string& what) { libraryDamage.append(QString::fromStdString(what)); };
     std::vector<qint64> ids;
-    if (onlyId > 0) {
-        ids.push_back(onlyId);
-    } else {
-        const storage::SessionStore store(path, storage::Database::Mode::ReadOnly);
-        for (const auto& s : store.list())
-            ids.push_back(s.id);
-        std::sort(ids.begin(), ids.end());
+    try {
+        for (const std::string& p : store.database().integrityProblems())
+            libraryDamaged(p);
+        if (onlyId > 0) {
+            ids.push_back(onlyId);
+        } else if (store.database().schemaVersion() >= 2) {
+            // The ids alone: a session whose summary is damaged is reported below, not in place of the rest.
+            storage::Statement rows(store.database(), "SELECT id FROM session ORDER BY id");
+            while (rows.step())
+                ids.push_back(rows.integer(0));
+        }
+    } catch (const storage::DatabaseError& e) {
+        libraryDamaged(e.what()); // damage met while checking: the sessions found so far are still verified
     }
     QJsonArray reports;
-    bool allOk = true;
+    bool allOk = libraryDamage.isEmpty();
+    if (!asJson) {
+        out() << (allOk ? tr("Library %1: ok (integrity check)").arg(QString::fromStdString(path))
+                        : tr("Library %1: DAMAGED").arg(QString::fromStdString(path)))
+              << '\n';
+        for (const QJsonValue& line : std::as_const(libraryDamage))
+            out() << "  " << line.toString() << '\n';
+    }
     for (const qint64 id : ids) {
         QJsonObject report{{QStringLiteral("id"), id}};
         QJsonArray damage;
@@ -266,6 +285,8 @@ int verify(const std::string& path, qint64 onlyId, bool asJson)
     }
     if (asJson)
         printJson({{QStringLiteral("database"), QString::fromStdString(path)}, {QStringLiteral("ok"), allOk},
+                   {QStringLiteral("library"), QJsonObject{{QStringLiteral("ok"), libraryDamage.isEmpty()},
+                                                           {QStringLiteral("damage"), libraryDamage}}},
                    {QStringLiteral("sessions"), reports}});
     else if (ids.empty())
         out() << tr("No sessions in %1").arg(QString::fromStdString(path)) << '\n';
@@ -314,7 +335,7 @@ int runSessions(const QStringList& given)
     if (positional.size() > 1 || (action == QLatin1String("list") && !positional.isEmpty()))
         throw UsageError(tr("unexpected argument '%1'").arg(positional.last()));
 
-    const std::string path = parser.isSet(db) ? parser.value(db).toStdString() : storage::defaultDatabasePath();
+    const std::string path = libraryPath(parser, db);
     if (action == QLatin1String("list")) {
         std::unique_ptr<storage::SessionStore> store;
         try {
@@ -433,8 +454,15 @@ int runSessions(const QStringList& given)
     }
     // Opened to write, but never created: deleting from a mistyped path is an error, not a new library.
     { const storage::SessionStore existing(path, storage::Database::Mode::ReadOnly); }
-    storage::SessionStore store(path);
-    store.remove(id);
+    try {
+        storage::SessionStore store(path);
+        store.remove(id);
+    } catch (const storage::NoSuchSession&) {
+        throw;
+    } catch (const storage::DatabaseError& e) {
+        // A refused open or a failed write (a full disk): rolled back, the library as it was.
+        throw RunError(tr("session %1 was not deleted: %2").arg(id).arg(QString::fromUtf8(e.what())));
+    }
     if (parser.isSet(json))
         printJson({{QStringLiteral("deleted"), static_cast<qint64>(id)}});
     else

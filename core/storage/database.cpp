@@ -4,10 +4,14 @@
 #include "core/control/number_text.hpp"
 
 #include <sqlite3.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
+#include <cstdio>
 #include <cctype>
+#include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -142,10 +146,40 @@ std::string readOnlyUri(const std::string& path, bool immutable)
     return uri;
 }
 
+std::filesystem::path folderOf(const std::filesystem::path& file)
+{
+    return file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+}
+
 bool folderWritable(const std::filesystem::path& file)
 {
-    const std::filesystem::path folder = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
-    return ::access(folder.c_str(), W_OK) == 0;
+    return ::access(folderOf(file).c_str(), W_OK) == 0;
+}
+
+// The size of a file, or -1 when there is none.
+std::int64_t sizeOf(const std::string& path)
+{
+    struct stat s {};
+    return ::stat(path.c_str(), &s) == 0 ? static_cast<std::int64_t>(s.st_size) : -1;
+}
+
+// A wal-index that a connection maps is at least one region of 32 KiB (SQLite's unix VFS grows the -shm
+// file to a whole region before it uses it); a smaller one is what a failed start left, e.g. on a full disk.
+constexpr std::int64_t kWalIndexRegion = 32768;
+
+// Whether the -wal and -shm beside a library hold nothing to read: no -wal, or an empty one whose -shm no
+// connection can be using. Such a library reads as its file alone (an immutable snapshot).
+bool walHoldsNothing(const std::string& path)
+{
+    const std::int64_t wal = sizeOf(path + "-wal");
+    return wal < 0 || (wal == 0 && sizeOf(path + "-shm") < kWalIndexRegion);
+}
+
+// One line: SQLite's integrity_check joins its findings with newlines.
+std::string oneLine(std::string text)
+{
+    std::replace(text.begin(), text.end(), '\n', ' ');
+    return text;
 }
 } // namespace
 
@@ -154,6 +188,8 @@ Database::Database(const std::string& path, Mode mode) : m_path(path)
     namespace fs = std::filesystem;
     std::error_code ec;
     const fs::path file(path);
+    if (path.empty())
+        throw DatabaseError("an empty path names no session library; give the library's file");
     if (fs::is_directory(file, ec))
         throw DatabaseError("'" + path + "' is a folder, not a session library; give the library's file, e.g. '"
                             + (file / "sessions.posicast").string() + "'");
@@ -161,18 +197,23 @@ Database::Database(const std::string& path, Mode mode) : m_path(path)
     if (!exists) {
         if (mode != Mode::ReadWrite)
             throw NoSuchLibrary("there is no session library at '" + path + "'");
-        const fs::path folder = file.has_parent_path() ? file.parent_path() : fs::path(".");
+        const fs::path folder = folderOf(file);
         if (!fs::is_directory(folder, ec))
             throw DatabaseError("cannot create the session library '" + path + "': the folder '" + folder.string()
                                 + "' does not exist");
-        open(Mode::ReadWrite);
+        if (!folderWritable(file)) {
+            const std::string why = std::strerror(errno);
+            throw DatabaseError("cannot create the session library '" + path + "': the folder '" + folder.string()
+                                + "' cannot be written (" + why + ")");
+        }
+        openToWrite(true);
         return;
     }
     const bool empty = fs::file_size(file, ec) == 0 && !ec;
     if (empty) {
         if (mode != Mode::ReadWrite)
             throw DatabaseError("'" + path + "' is an empty file and holds no sessions");
-        open(Mode::ReadWrite);
+        openToWrite(false);
         return;
     }
     const FileHeader header = readHeader(path);
@@ -188,7 +229,10 @@ Database::Database(const std::string& path, Mode mode) : m_path(path)
     try {
         if (mode == Mode::ReadWrite)
             checkIntegrity(); // before anything is written: never add to a file whose b-trees are broken
-        if (mode == Mode::ReadWrite || (mode == Mode::ReadOnlyLive && !fs::exists(path + "-wal", ec) && folderWritable(file))) {
+        if (mode == Mode::ReadWrite) {
+            close();
+            openToWrite(false);
+        } else if (mode == Mode::ReadOnlyLive && !fs::exists(path + "-wal", ec) && folderWritable(file)) {
             close();
             open(mode);
         }
@@ -207,8 +251,9 @@ void Database::open(Mode mode)
     if (mode == Mode::ReadWrite) {
         flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
         name = m_path;
-    } else if (mode == Mode::ReadOnly && (!fs::exists(m_path + "-wal", ec) || !folderWritable(fs::path(m_path)))) {
-        // No writer has it open (a writer always has the -wal file), or none can: read a snapshot.
+    } else if (mode == Mode::ReadOnly && (walHoldsNothing(m_path) || !folderWritable(fs::path(m_path)))) {
+        // No writer has it open (a writer always has the -wal file and a wal-index), or none can: read a
+        // snapshot. An empty -wal beside a stunted -shm (a write that failed on a full disk) holds nothing.
         name = readOnlyUri(m_path, true);
     }
     if (sqlite3_open_v2(name.c_str(), &m_db, flags, nullptr) != SQLITE_OK) {
@@ -219,6 +264,13 @@ void Database::open(Mode mode)
     sqlite3_extended_result_codes(m_db, 1);
     sqlite3_busy_timeout(m_db, 2000);
     try {
+        // SQLite opens a file it may not write read-only instead: refused before the first read, which would
+        // start the WAL and leave -wal and -shm beside a library that cannot take a write anyway.
+        if (mode == Mode::ReadWrite && sqlite3_db_readonly(m_db, "main") == 1) {
+            const int error = ::access(m_path.c_str(), W_OK) == 0 ? 0 : errno;
+            throw DatabaseError("cannot write the session library '" + m_path + "': the file cannot be written ("
+                                + (error ? std::strerror(error) : "read-only") + "); it was not changed");
+        }
         checkIdentity();
         if (mode == Mode::ReadWrite) {
             exec("PRAGMA journal_mode=WAL");
@@ -235,10 +287,50 @@ void Database::open(Mode mode)
     }
 }
 
+void Database::openToWrite(bool creating)
+{
+    // What is beside the library before this connection starts its WAL: what it adds and a failure leaves
+    // behind is removed again (removeLeftovers).
+    m_writing = true;
+    m_created = {creating, sizeOf(m_path + "-wal") < 0, sizeOf(m_path + "-shm") < 0};
+    try {
+        open(Mode::ReadWrite);
+    } catch (...) {
+        if (m_created.file) {
+            // A library this open created and could not finish (a full disk): nothing of it is kept.
+            std::remove((m_path + "-wal").c_str());
+            std::remove((m_path + "-shm").c_str());
+            std::remove((m_path + "-journal").c_str());
+            std::remove(m_path.c_str());
+        }
+        m_writing = false;
+        throw;
+    }
+}
+
 void Database::close()
 {
     sqlite3_close(m_db);
     m_db = nullptr;
+    if (m_writing)
+        removeLeftovers();
+    m_writing = false;
+}
+
+void Database::removeLeftovers() const
+{
+    // SQLite removes -wal and -shm when its last connection closes; after a start of the WAL that failed
+    // (a full disk: an empty -wal, a -shm of a few bytes) it cannot, and a later read would fail on them.
+    // Only files this connection added, and only while they hold nothing: an empty -wal and a -shm no
+    // connection can map (below one region). A -wal with frames is kept: it may hold committed data.
+    const std::int64_t wal = sizeOf(m_path + "-wal");
+    const std::int64_t shm = sizeOf(m_path + "-shm");
+    if (wal > 0 || shm >= kWalIndexRegion)
+        return;
+    if (m_created.wal && wal == 0)
+        std::remove((m_path + "-wal").c_str());
+    if (m_created.shm && shm >= 0)
+        std::remove((m_path + "-shm").c_str());
 }
 
 Database::~Database()
@@ -293,8 +385,35 @@ void Database::checkIntegrity()
     Statement check(*this, "PRAGMA quick_check(1)");
     const std::string verdict = check.step() ? check.text(0) : std::string("no answer");
     if (verdict != "ok")
-        throw DatabaseError("session database '" + m_path + "' is damaged (" + verdict
+        throw DatabaseError("session database '" + m_path + "' is damaged (" + oneLine(verdict)
                             + "); it was not changed. Recover it with 'sqlite3 FILE .recover' or open another file");
+}
+
+std::vector<std::string> Database::integrityProblems(int most) const
+{
+    std::vector<std::string> problems;
+    Statement check(*this, ("PRAGMA integrity_check(" + control::numberText(std::max(1, most)) + ")").c_str());
+    while (check.step()) {
+        std::string finding = check.text(0);
+        if (finding == "ok")
+            continue;
+        // "*** in database main ***\nTree 5 page 7: ..." : the heading is not a finding.
+        if (const auto heading = finding.find("***\n"); finding.rfind("***", 0) == 0 && heading != std::string::npos)
+            finding.erase(0, heading + 4);
+        for (std::size_t from = 0; from <= finding.size();) {
+            const std::size_t end = std::min(finding.find('\n', from), finding.size());
+            if (end > from)
+                problems.push_back(finding.substr(from, end - from));
+            from = end + 1;
+        }
+    }
+    // Rows that point to rows that are not there (a signal of no session, a chunk of no signal).
+    Statement keys(*this, "SELECT \"table\", parent, count(*) FROM pragma_foreign_key_check GROUP BY 1, 2 ORDER BY 1, 2");
+    while (keys.step() && problems.size() < static_cast<std::size_t>(std::max(1, most)))
+        problems.push_back(control::numberText(keys.integer(2)) + (keys.integer(2) == 1 ? " row" : " rows") + " of table '"
+                           + keys.text(0) + (keys.integer(2) == 1 ? "' refers" : "' refer") + " to rows of '" + keys.text(1)
+                           + "' that are not there");
+    return problems;
 }
 
 int Database::schemaVersion() const
@@ -348,8 +467,15 @@ std::int64_t Database::lastInsertId() const
 void Database::fail(const std::string& what, int sqliteCode) const
 {
     if (isDamage(sqliteCode))
-        throw DatabaseError("session database '" + m_path + "' is damaged or not a database: " + what);
-    throw DatabaseError("session database '" + m_path + "': " + what);
+        throw DatabaseError("session database '" + m_path + "' is damaged or not a database: " + oneLine(what));
+    // What the system said when a write failed ("No space left on device"), which SQLite's "disk I/O
+    // error" does not name.
+    const int system = m_db != nullptr && ((sqliteCode & 0xff) == SQLITE_IOERR || (sqliteCode & 0xff) == SQLITE_FULL
+                                           || (sqliteCode & 0xff) == SQLITE_CANTOPEN)
+                           ? sqlite3_system_errno(m_db)
+                           : 0;
+    throw DatabaseError("session database '" + m_path + "': " + oneLine(what)
+                        + (system != 0 ? std::string(" (") + std::strerror(system) + ")" : std::string()));
 }
 
 Statement::Statement(const Database& db, const char* sql) : m_db(db)

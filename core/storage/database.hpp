@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 struct sqlite3;
 struct sqlite3_stmt;
@@ -37,15 +38,18 @@ public:
     static constexpr int kSchemaVersion = 3;
 
     // ReadWrite creates, checks (PRAGMA quick_check) and migrates; the checks run on a read-only
-    // connection first, so a refused file is never opened for writing.
+    // connection first, so a refused file is never opened for writing. A file or folder that cannot be
+    // written is refused before the WAL starts; what a failed open or write created beside the library
+    // (an empty -wal, a stunted -shm, a new library it could not finish) is removed when it closes.
     // ReadOnly never creates or changes a file, side files included: a missing file is refused
-    // (NoSuchLibrary); while no writer has the library open (no -wal file beside it), or when its folder
-    // cannot be written (a read-only filesystem), the file is read as an immutable snapshot.
+    // (NoSuchLibrary); while no writer has the library open (no -wal file beside it, or an empty one
+    // without a usable -shm), or when its folder cannot be written (a read-only filesystem), the file is
+    // read as an immutable snapshot.
     // ReadOnlyLive follows a recorder that writes while it reads (windows that stay open); it shares the
     // -wal/-shm side files with writers, as SQLite needs, and may leave them behind.
     enum class Mode { ReadWrite, ReadOnly, ReadOnlyLive };
 
-    // Opens the database at path. Throws DatabaseError naming the file and the reason.
+    // Opens the database at path (not empty). Throws DatabaseError naming the file and the reason.
     explicit Database(const std::string& path, Mode mode = Mode::ReadWrite);
     ~Database();
     Database(const Database&) = delete;
@@ -61,11 +65,19 @@ public:
     int queryInt(const std::string& sql) const; // first column of the first row
     std::int64_t lastInsertId() const;
 
-    // Throws DatabaseError naming the file; SQLITE_CORRUPT and SQLITE_NOTADB are reported as damage.
+    // Throws DatabaseError naming the file, on one line; SQLITE_CORRUPT and SQLITE_NOTADB are reported as
+    // damage, an I/O error with what the system said (e.g. "No space left on device").
     [[noreturn]] void fail(const std::string& what, int sqliteCode = 0) const;
+
+    // The whole file checked (PRAGMA integrity_check, every page and index, then foreign_key_check): at
+    // most `most` findings, one line each; empty when the library is sound. Reads all of the file.
+    std::vector<std::string> integrityProblems(int most = 20) const;
 
 private:
     void open(Mode mode);
+    // ReadWrite: opens (creating when `creating`) and removes again what a failed open created.
+    void openToWrite(bool creating);
+    void removeLeftovers() const;
     void checkIdentity();
     void checkTables();
     void checkIntegrity();
@@ -75,6 +87,10 @@ private:
     std::string m_path;
     sqlite3* m_db = nullptr;
     bool m_hasChunkChecksums = false;
+    bool m_writing = false;           // a ReadWrite connection: close() removes what it left (removeLeftovers)
+    struct Created {
+        bool file = false, wal = false, shm = false; // what was not there before this connection opened
+    } m_created;
 };
 
 // A prepared statement bound to one Database; every failure throws DatabaseError through it.

@@ -27,6 +27,18 @@ void appendNumber(std::string& line, double v)
     line.append(buffer.data(), result.ptr);
 }
 
+// Calls visit(from, to) on the session's ticks window by window, from the first to the last; visit says
+// whether its window held samples. An empty window (a gap, or a damaged summary whose tick range is far
+// longer than its chunks) resumes at the next chunk instead of walking empty windows one by one.
+template <class Visit>
+void forEachWindow(const SessionReader& session, Visit&& visit)
+{
+    for (std::int64_t from = session.firstTick(); from < session.endTick();) {
+        const std::int64_t to = std::min(from + kWindowTicks, session.endTick());
+        from = visit(from, to) ? to : session.nextChunkTick(0, to);
+    }
+}
+
 // The samples of every signal over one window, checked to lie on the same ticks.
 std::vector<Series> window(const SessionReader& session, std::int64_t from, std::int64_t to)
 {
@@ -34,10 +46,10 @@ std::vector<Series> window(const SessionReader& session, std::int64_t from, std:
     for (std::size_t s = 0; s < session.signalList().size(); ++s) {
         all.push_back(session.samples(static_cast<int>(s), from, to));
         if (all.back().ticks != all.front().ticks)
-            throw std::runtime_error("session " + control::numberText(session.summary().id) + ": signal '"
-                                     + session.signalList()[s].name + "' is not on the same ticks as '"
-                                     + session.signalList()[0].name + "' between ticks " + control::numberText(from)
-                                     + " and " + control::numberText(to));
+            throw DatabaseError("session " + control::numberText(session.summary().id) + ": signal '"
+                                + session.signalList()[s].name + "' is not on the same ticks as '"
+                                + session.signalList()[0].name + "' between ticks " + control::numberText(from)
+                                + " and " + control::numberText(to) + " (damaged)");
     }
     return all;
 }
@@ -151,8 +163,10 @@ void exportCsv(const SessionReader& session, std::ostream& out)
         line += "," + s.name + " [" + s.unit + "]";
     out << line << '\n';
     const double rate = session.summary().sampleRateHz;
-    for (std::int64_t from = session.firstTick(); from < session.endTick(); from += kWindowTicks) {
-        const std::vector<Series> all = window(session, from, std::min(from + kWindowTicks, session.endTick()));
+    std::int64_t rows = 0;
+    forEachWindow(session, [&](std::int64_t from, std::int64_t to) {
+        const std::vector<Series> all = window(session, from, to);
+        rows += static_cast<std::int64_t>(all.front().ticks.size());
         for (std::size_t row = 0; row < all.front().ticks.size(); ++row) {
             line = control::numberText(all.front().ticks[row]);
             line += ',';
@@ -163,7 +177,12 @@ void exportCsv(const SessionReader& session, std::ostream& out)
             }
             out << line << '\n';
         }
-    }
+        return !all.front().ticks.empty();
+    });
+    if (rows != session.summary().frameCount)
+        throw DatabaseError("session " + control::numberText(session.summary().id) + " holds "
+                            + control::numberText(rows) + " frames, its summary says "
+                            + control::numberText(session.summary().frameCount) + " (damaged)");
 }
 
 void exportMat(const SessionReader& session, const std::string& path)
@@ -181,8 +200,7 @@ void exportMat(const SessionReader& session, const std::string& path)
     const auto writeColumn = [&](const std::string& name, int c) {
         mat.begin(name, mxDOUBLE_CLASS, static_cast<std::uint32_t>(rows), 1, miDOUBLE, 8 * rows);
         std::uint64_t written = 0;
-        for (std::int64_t from = session.firstTick(); from < session.endTick(); from += kWindowTicks) {
-            const std::int64_t to = std::min(from + kWindowTicks, session.endTick());
+        forEachWindow(session, [&](std::int64_t from, std::int64_t to) {
             Series s = session.samples(c < 0 ? 0 : c, from, to);
             if (c < 0)
                 std::transform(s.ticks.begin(), s.ticks.end(), s.values.begin(), [&](std::int64_t t) {
@@ -190,10 +208,12 @@ void exportMat(const SessionReader& session, const std::string& path)
                 });
             mat.doubles(s.values);
             written += s.values.size();
-        }
+            return !s.values.empty();
+        });
         if (written != rows)
-            throw std::runtime_error("session " + control::numberText(session.summary().id) + ": " + name + " has "
-                                     + control::numberText(written) + " samples, the session " + control::numberText(rows));
+            throw DatabaseError("session " + control::numberText(session.summary().id) + ": " + name + " has "
+                                + control::numberText(written) + " samples, the session " + control::numberText(rows)
+                                + " frames (damaged)");
         mat.end();
     };
     writeColumn("tick", -2);

@@ -52,6 +52,11 @@ SessionReader::SessionReader(const std::string& databasePath, std::int64_t sessi
         m_signals.push_back({rows.integer(0), static_cast<int>(position), rows.text(2), rows.text(3), rows.text(4),
                              rows.real(5)});
     }
+    // A recording writes its signals with its session, in one transaction: a session without them lost
+    // its rows, and every reader would have nothing to read its frames from.
+    if (m_signals.empty())
+        m_db.fail("session " + control::numberText(sessionId) + " has no signals, its " + control::numberText(m_summary.frameCount)
+                  + " frames cannot be read (damaged)");
 }
 
 int SessionReader::signalIndex(const std::string& name) const
@@ -139,6 +144,16 @@ Series SessionReader::samples(int index, std::int64_t fromTick, std::int64_t toT
         }
     }
     return series;
+}
+
+std::int64_t SessionReader::nextChunkTick(int index, std::int64_t tick) const
+{
+    const SignalInfo& s = signalAt(index);
+    Statement next(m_db, "SELECT min(t0) FROM chunk WHERE signal = ?1 AND t0 >= ?2");
+    next.bind(1, s.id).bind(2, tick);
+    if (!next.step() || next.isNull(0))
+        return endTick();
+    return std::clamp(next.integer(0), tick, std::max(tick, endTick()));
 }
 
 Envelope SessionReader::overview(int index, std::int64_t fromTick, std::int64_t toTick, int pixels) const

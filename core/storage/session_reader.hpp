@@ -67,7 +67,7 @@ inline constexpr double kMaxSampleRateHz = 1e6;
 class SessionReader {
 public:
     // Throws DatabaseError (not a Posicast file, newer schema, damaged, no such session, a summary whose
-    // numbers are out of range). mode: ReadOnly (a snapshot when no recorder writes) or ReadOnlyLive
+    // numbers are out of range, signals out of order or none at all: signalList() is never empty). mode: ReadOnly (a snapshot when no recorder writes) or ReadOnlyLive
     // (follows a recorder; for windows that stay open).
     SessionReader(const std::string& databasePath, std::int64_t sessionId,
                   Database::Mode mode = Database::Mode::ReadOnly);
@@ -83,6 +83,10 @@ public:
 
     // Samples of signalList()[signal] with fromTick <= tick < toTick. Throws DamagedChunk.
     Series samples(int signal, std::int64_t fromTick, std::int64_t toTick) const;
+
+    // The first tick at or after `tick` where a chunk of signalList()[signal] starts, endTick() if none: where
+    // a reader that walks the session window by window resumes after an empty window.
+    std::int64_t nextChunkTick(int signal, std::int64_t tick) const;
 
     // Min/max per pixel over [fromTick, toTick). A chunk that falls inside one pixel contributes its
     // stored min/max without its samples being read, so a zoomed-out view of a long session is cheap;

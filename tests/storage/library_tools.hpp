@@ -1,6 +1,7 @@
 #pragma once
 // What the storage tests do to a library file from outside, as another program (or a bad disk) would:
-// run SQL on it with a connection of their own, and hash files to prove they were not changed.
+// run SQL on it with a connection of their own, hash files to prove they were not changed, mount its
+// folder read-only.
 
 #include <sqlite3.h>
 
@@ -8,6 +9,7 @@
 #include <QDir>
 #include <QFile>
 #include <QMap>
+#include <QProcess>
 #include <QString>
 #include <QTest>
 
@@ -41,6 +43,22 @@ inline QMap<QString, QByteArray> snapshot(const QString& folder)
     for (const QString& name : QDir(folder).entryList(QDir::Files | QDir::Hidden))
         files.insert(name, sha256(QDir(folder).filePath(name)));
     return files;
+}
+
+// Runs the shell `commands` in p with `folder` bind-mounted read-only in a mount namespace of its own
+// (needs CAP_SYS_ADMIN): Unavailable when that cannot be done here (the test skips), NotReadOnly when the
+// mount took writes; else p has finished with the commands' output and exit status.
+enum class ReadOnlyMount { Done, Unavailable, NotReadOnly };
+inline ReadOnlyMount runOnReadOnlyMount(QProcess& p, const QString& folder, const QString& commands)
+{
+    const QString script = QStringLiteral("mount --bind '%1' '%1' && mount -o remount,ro,bind '%1' || exit 77; "
+                                          "touch '%1/probe' 2>/dev/null && exit 78; ")
+                               .arg(folder)
+                           + commands;
+    p.start(QStringLiteral("unshare"), {QStringLiteral("-m"), QStringLiteral("sh"), QStringLiteral("-c"), script});
+    if (!p.waitForFinished(60000) || p.exitCode() == 77 || p.error() == QProcess::FailedToStart)
+        return ReadOnlyMount::Unavailable;
+    return p.exitCode() == 78 ? ReadOnlyMount::NotReadOnly : ReadOnlyMount::Done;
 }
 
 } // namespace posicast::storage::testing

@@ -206,15 +206,12 @@ private slots:
         // WAL mode in its header, no -wal file: SQLite alone cannot open it here
         const fx::RecordedLibrary lib(1500, session());
         const QString cli = QStringLiteral(POSICAST_CLI_PATH);
-        const QString script = QStringLiteral("mount --bind '%1' '%1' && mount -o remount,ro,bind '%1' || exit 77; "
-                                              "touch '%1/probe' 2>/dev/null && exit 78; "
-                                              "'%2' sessions list --db '%3' && '%2' sessions verify --db '%3'")
-                                   .arg(lib.dir.path(), cli, lib.path);
         QProcess p;
-        p.start(QStringLiteral("unshare"), {QStringLiteral("-m"), QStringLiteral("sh"), QStringLiteral("-c"), script});
-        if (!p.waitForFinished(60000) || p.exitCode() == 77 || p.error() == QProcess::FailedToStart)
+        const fx::ReadOnlyMount mount = fx::runOnReadOnlyMount(
+            p, lib.dir.path(), QStringLiteral("'%1' sessions list --db '%2' && '%1' sessions verify --db '%2'").arg(cli, lib.path));
+        if (mount == fx::ReadOnlyMount::Unavailable)
             QSKIP("cannot mount a read-only folder here (unshare -m needs CAP_SYS_ADMIN)");
-        QVERIFY2(p.exitCode() != 78, "the bind mount is not read-only");
+        QVERIFY2(mount == fx::ReadOnlyMount::Done, "the bind mount is not read-only");
         const QString out = QString::fromUtf8(p.readAllStandardOutput());
         QVERIFY2(p.exitCode() == 0, qPrintable(out + QString::fromUtf8(p.readAllStandardError())));
         QVERIFY2(out.contains(QStringLiteral("   1  ")) && out.contains(QStringLiteral(" chunks ok")),

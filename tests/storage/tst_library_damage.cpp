@@ -3,11 +3,13 @@
 // verify() and by replay with the chunk's time range, the schema check at open (a missing table, a newer
 // version, a version reset to 0 over a full schema), integers out of range refused before arithmetic,
 // reads that never create or change a file (every file in the folder checked by hash), old libraries
-// (schema 2, no checksums) still read and migrate, and a fast recording into a nearly full disk keeping
-// what fits.
+// (schema 2, no checksums) still read and migrate, a fast recording into a nearly full disk keeping
+// what fits, a session without signals refused, SQLite's integrity check seeing a damaged page, an empty
+// path refused.
 #include "core/storage/checksum.hpp"
 #include "core/storage/recorder.hpp"
 #include "core/storage/sample_codec.hpp"
+#include "core/storage/session_store.hpp"
 #include "core/storage/session_reader.hpp"
 #include "tests/common/error_message.hpp"
 #include "tests/storage/library_tools.hpp"
@@ -179,6 +181,59 @@ private slots:
         QCOMPARE(report.damage.front().firstTick, std::int64_t(1024));
         QVERIFY(QString::fromStdString(report.damage.front().what).contains(QStringLiteral("9223372036854775807 samples")));
         QVERIFY(!messageOf([&] { (void)reader.samples(reader.signalIndex("y"), 0, 2000); }).isEmpty());
+    }
+
+    // A session whose signal rows are gone (foreign keys off): the reader refuses it, so no reader meets a
+    // session with nothing to read its frames from (the CSV export dereferenced the first of no signals).
+    void aSessionWithoutSignalsIsRefused()
+    {
+        const fx::RecordedLibrary lib(3000, session());
+        fx::sqlOnFile(lib.path, "PRAGMA foreign_keys=OFF; DELETE FROM signal");
+        const QString read = messageOf([&] { SessionReader(lib.path.toStdString(), lib.session); });
+        QVERIFY2(read.contains(QStringLiteral("session 1 has no signals, its 3000 frames cannot be read (damaged)")), qPrintable(read));
+        // The library as a whole: the chunks refer to signals that are not there.
+        const Database db(lib.path.toStdString(), Database::Mode::ReadOnly);
+        const std::vector<std::string> problems = db.integrityProblems();
+        QCOMPARE(problems.size(), std::size_t(1));
+        QCOMPARE(problems.front(), std::string("42 rows of table 'chunk' refer to rows of 'signal' that are not there")); // 3 chunks x 14 signals
+    }
+
+    // SQLite's integrity check on the whole file: a page header that disagrees with its page (byte 7, the
+    // count of fragmented bytes, of the session table's only page), which no read needs; one line per finding.
+    void integrityProblemsSeeADamagedPage()
+    {
+        const fx::RecordedLibrary lib(3000, session());
+        QCOMPARE(Database(lib.path.toStdString(), Database::Mode::ReadOnly).integrityProblems(), std::vector<std::string>{});
+        int pageSize = 0;
+        int root = 0;
+        {
+            const Database db(lib.path.toStdString(), Database::Mode::ReadOnly);
+            pageSize = db.queryInt("PRAGMA page_size");
+            root = db.queryInt("SELECT rootpage FROM sqlite_schema WHERE name = 'session'");
+        }
+        QFile file(lib.path);
+        QVERIFY(file.open(QIODevice::ReadWrite));
+        QVERIFY(file.seek(qint64(root - 1) * pageSize + 7));
+        QCOMPARE(file.write("\x09", 1), qint64(1));
+        file.close();
+        const std::vector<std::string> problems = Database(lib.path.toStdString(), Database::Mode::ReadOnly).integrityProblems();
+        QVERIFY(!problems.empty());
+        for (const std::string& p : problems)
+            QVERIFY2(p.find('\n') == std::string::npos && p.find("***") == std::string::npos, p.c_str());
+        QVERIFY2(problems.front().find("page " + std::to_string(root)) != std::string::npos, problems.front().c_str());
+        SessionReader reader(lib.path.toStdString(), lib.session); // a read that does not need the damage works
+        QVERIFY(reader.verify().ok());
+        // A write is refused, in one line.
+        const QString write = messageOf([&] { SessionStore(lib.path.toStdString()); });
+        QVERIFY2(write.contains(QStringLiteral("is damaged (")) && !write.contains(QLatin1Char('\n')), qPrintable(write));
+    }
+
+    void anEmptyPathIsRefused()
+    {
+        for (const Database::Mode mode : {Database::Mode::ReadWrite, Database::Mode::ReadOnly, Database::Mode::ReadOnlyLive}) {
+            const QString message = messageOf([&] { Database("", mode); });
+            QVERIFY2(message.contains(QStringLiteral("an empty path names no session library")), qPrintable(message));
+        }
     }
 
     void readsNeverCreateALibrary()
