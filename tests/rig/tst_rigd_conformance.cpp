@@ -4,7 +4,7 @@
 // seq, duplicate and older COMMANDs dropped, a HELLO request restarting the seq check and the simulation,
 // FAULT BAD_COMMAND for a malformed COMMAND, STOP acknowledged (and a STOP with a payload not acted on),
 // malformed frames counted in the heartbeats and never answered, heartbeats alone tripping the watchdog,
-// and a --link path that is not rigd's own left alone.
+// a --link path that is not rigd's own left alone; and rigd --clock rig ticking on its own clock (§6.2).
 #include "core/rig/protocol/cobs.hpp"
 #include "core/rig/protocol/crc16.hpp"
 #include "core/rig/protocol/decoder.hpp"
@@ -229,6 +229,75 @@ private slots:
         // Acknowledged when IDLE already, too.
         host.send(MessageType::Stop, 14);
         QVERIFY(host.waitFor(MessageType::Stop, 500));
+    }
+
+    // §6.2 rig-clocked (rigd --clock rig): HELLO with STEPPED = 0; no TELEMETRY while IDLE; from the first
+    // COMMAND on one TELEMETRY per tick on rigd's own clock, not per COMMAND: ticks from 0, the first SAFE
+    // (its interval began before the COMMAND came), then the seq of the COMMAND applied, LATE while no new
+    // one came (the old one held); of two COMMANDs in one tick the newer is applied; STOP acknowledged and
+    // IDLE again.
+    void rigClockedTicksOnItsOwnClock()
+    {
+        QTemporaryDir dir;
+        QProcess rigd;
+        const QString link = dir.filePath(QStringLiteral("clocked"));
+        QVERIFY(startRigd(rigd, {QStringLiteral("--rig"), QStringLiteral("arm"), QStringLiteral("--link"), link,
+                                 QStringLiteral("--timeout"), QStringLiteral("2"), QStringLiteral("--clock"), QStringLiteral("rig")}));
+        Host host(link);
+        QVERIFY(host.ok());
+        const auto hello = host.startSession();
+        QVERIFY(hello);
+        QCOMPARE(int(decodeHello(hello->payload).flags & kStepped), 0);
+        for (const Received& r : host.read(100))
+            QVERIFY2(r.type != MessageType::Telemetry, "TELEMETRY while IDLE");
+
+        const auto telemetryOf = [](const std::vector<Received>& got) {
+            std::vector<Telemetry> t;
+            for (const Received& r : got) {
+                Telemetry one;
+                if (r.type == MessageType::Telemetry && decodeTelemetry(r.payload, one))
+                    t.push_back(one);
+            }
+            return t;
+        };
+        QElapsedTimer clock;
+        clock.start();
+        host.send(MessageType::Command, 20, commandPayload({0.1f}));
+        const std::vector<Telemetry> first = telemetryOf(host.read(300));
+        // About 300 ms at 500 Hz: one TELEMETRY every 2 ms for the one COMMAND (fewer on a loaded machine).
+        const qint64 ms = clock.elapsed();
+        QVERIFY2(first.size() >= 50 && first.size() <= std::size_t(ms / 2 + 1),
+                 qPrintable(QStringLiteral("%1 in %2 ms").arg(first.size()).arg(ms)));
+        for (std::size_t k = 0; k < first.size(); ++k)
+            QCOMPARE(first[k].tick, std::uint32_t(k));
+        QVERIFY(first[0].status & kStatusSafe);
+        QCOMPARE(int(first[1].commandSeq), 20);
+        QCOMPARE(int(first[1].status & (kStatusSafe | kStatusLate)), 0);
+        for (std::size_t k = 2; k < first.size(); ++k) {
+            QCOMPARE(int(first[k].commandSeq), 20);
+            QVERIFY(first[k].status & kStatusLate);
+        }
+
+        // Two COMMANDs in one write: the newer one is applied at the next boundary, the older never.
+        std::array<std::uint8_t, 2 * kMaxWireBytes> wire{};
+        std::size_t n = encodeFrame(static_cast<std::uint8_t>(MessageType::Command), 21, commandPayload({0.2f}), wire);
+        n += encodeFrame(static_cast<std::uint8_t>(MessageType::Command), 22, commandPayload({0.3f}),
+                         std::span<std::uint8_t>(wire).subspan(n));
+        host.sendRaw({wire.data(), n});
+        const std::vector<Telemetry> next = telemetryOf(host.read(100));
+        QVERIFY(!next.empty());
+        bool applied = false;
+        for (const Telemetry& t : next) {
+            QVERIFY(t.commandSeq == 20 || t.commandSeq == 22);
+            applied = applied || t.commandSeq == 22;
+        }
+        QVERIFY(applied);
+
+        host.send(MessageType::Stop, 23);
+        QVERIFY(host.waitFor(MessageType::Stop, 500));
+        for (const Received& r : host.read(100))
+            QVERIFY2(r.type != MessageType::Telemetry, "TELEMETRY after STOP");
+        stopRigd(rigd);
     }
 
     // §6.3, §6.4: a HELLO request starts a new session: the seq check restarts (seq 0 is accepted after

@@ -2,12 +2,16 @@
 // `posicast-cli run --rig serial:PATH` runs an experiment over it in real time. The frames the CLI records
 // are checked against the same simulation run here, in-process, on the commands the CLI sent: every rig
 // channel within the float32 rounding of docs/protocol.md §7, |x^ - x| <= 2^-24 |x|. Then faults: garbage
-// and dropped frames (the run completes, the counts are reported), a rig killed mid-run (a fault within
-// the timeout, every frame up to it recorded), a rig that pauses and comes back (reconnect), a rig that
-// answers with heartbeats but no telemetry (a fault within the timeout), two runs in a row (the same
-// frames: rigd starts each host session afresh), STOP acknowledged however a run ends, and a scripted rig
-// whose HELLOs arrive one request late (the answer to reset()'s request after the run's first COMMAND)
-// running without a false "restarted" fault.
+// and dropped frames (the run completes, the counts are reported), a rig killed mid-run (stepped and
+// rig-clocked: the run and a calibration end within 1 s of the kill, in the host's words, the frames up
+// to the fault tick, a recording with the fault as event and end reason), a rig that pauses and comes back
+// (reconnect, then a new session), a rig that answers with heartbeats but no telemetry (a fault within
+// the timeout), two runs in a row (the same frames: rigd starts each host session afresh), STOP
+// acknowledged however a run ends, STOP retried until acknowledged (and given up after the rig's timeout),
+// a FAULT right behind the answer to reset()'s HELLO that reset() must not clear, a scripted rig whose
+// HELLOs arrive one request late running without a false "restarted" fault, a rig-clocked run paced by
+// rigd's own clock, SIGTERM / SIGINT of the CLI (STOP acknowledged, the recording closed) and SIGKILL of
+// the CLI (rigd's HOST_SILENT within its timeout + 20 ms).
 #include "core/rig/flexible_arm.hpp"
 #include "core/rig/serial_rig.hpp"
 
