@@ -747,17 +747,22 @@ private slots:
         QCOMPARE(serial.value(QStringLiteral("safeState")).toString(), QStringLiteral("the rig acknowledged STOP"));
     }
 
-    // SIGTERM and SIGINT of the CLI mid-run trip the rig: STOP, acknowledged, said on stderr, the exit
-    // status a shell gives a process the signal ended; the recording is closed with what was measured and
-    // says why it ended.
+    // SIGTERM and SIGINT of the CLI mid-run (run, calibrate) trip the rig: STOP, acknowledged, said on
+    // stderr, the exit status a shell gives a process the signal ended; the recording is closed with what
+    // was measured and says why it ended.
     void aSignalToTheCliTripsTheRigAndClosesTheRecording_data()
     {
+        QTest::addColumn<QString>("command");
+        QTest::addColumn<QString>("duration");
         QTest::addColumn<int>("signal");
-        QTest::newRow("SIGTERM") << int(SIGTERM);
-        QTest::newRow("SIGINT") << int(SIGINT);
+        QTest::newRow("run, SIGTERM") << QStringLiteral("run") << QStringLiteral("3600") << int(SIGTERM);
+        QTest::newRow("run, SIGINT") << QStringLiteral("run") << QStringLiteral("3600") << int(SIGINT);
+        QTest::newRow("calibrate, SIGTERM") << QStringLiteral("calibrate") << QStringLiteral("600") << int(SIGTERM);
     }
     void aSignalToTheCliTripsTheRigAndClosesTheRecording()
     {
+        QFETCH(QString, command);
+        QFETCH(QString, duration);
         QFETCH(int, signal);
         const QString name = signal == SIGTERM ? QStringLiteral("SIGTERM") : QStringLiteral("SIGINT");
         ServedArm served;
@@ -767,8 +772,8 @@ private slots:
         QByteArray rigdLog;
         qsizetype running = 0;
         QVERIFY2(startRunUnderWay(served, cli,
-                                  {QStringLiteral("run"), QStringLiteral("--rig"), QStringLiteral("serial:") + served.link,
-                                   QStringLiteral("--duration"), QStringLiteral("3600"), QStringLiteral("--record"), QStringLiteral("--db"), db},
+                                  {command, QStringLiteral("--rig"), QStringLiteral("serial:") + served.link, QStringLiteral("--duration"),
+                                   duration, QStringLiteral("--record"), QStringLiteral("--db"), db},
                                   rigdLog, running, 1000),
                  rigdLog.constData());
         QCOMPARE(::kill(static_cast<pid_t>(cli.processId()), signal), 0);
@@ -779,7 +784,7 @@ private slots:
         qInfo("exit %.3f s after %s: %s", exitS, qPrintable(name), qPrintable(stderrText.trimmed()));
         QVERIFY2(exitS >= 0.0 && exitS < 1.0, qPrintable(QString::number(exitS)));
         const QRegularExpressionMatch m =
-            QRegularExpression(QStringLiteral("posicast-cli run: interrupted by %1 at ([0-9.]+) s; the rig acknowledged STOP\n$").arg(name))
+            QRegularExpression(QStringLiteral("posicast-cli %1: interrupted by %2 at ([0-9.]+) s; the rig acknowledged STOP\n$").arg(command, name))
                 .match(stderrText);
         QVERIFY2(m.hasMatch(), qPrintable(stderrText));
         QVERIFY2(rigdSays(served.rigd, rigdLog, {"STOP received", "safe value applied"}, running), rigdLog.constData());
