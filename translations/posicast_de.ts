@@ -752,18 +752,6 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>ROLLE</translation>
     </message>
     <message>
-        <source>The lab library on a PostgreSQL server.
-  lab init --server URL     create or migrate the schema (as the server&apos;s administrator)
-  lab status [--server URL] the server, this bench&apos;s role, TLS, the sessions per bench
-  lab config [--host HOST --port PORT --database NAME --user ROLE]  the stored connection
-Passwords come from ~/.pgpass or PGPASSWORD; Posicast never stores them.</source>
-        <translation>Die Laborbibliothek auf einem PostgreSQL-Server.
-  lab init --server URL     Schema anlegen oder migrieren (als Administrator des Servers)
-  lab status [--server URL] der Server, die Rolle dieses Messplatzes, TLS, die Sitzungen je Messplatz
-  lab config [--host HOST --port PORT --database NAME --user ROLE]  die gespeicherte Verbindung
-Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</translation>
-    </message>
-    <message>
         <source>--port: %1 is not in 1..65535</source>
         <translation>--port: %1 liegt nicht in 1..65535</translation>
     </message>
@@ -786,10 +774,6 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>The lab library on %1 is at schema %2 (was %3). Add a role per bench: see docs/lab-library.md</source>
         <translation>Die Laborbibliothek auf %1 hat Schema %2 (vorher %3). Eine Rolle je Messplatz anlegen: siehe docs/lab-library.md</translation>
-    </message>
-    <message>
-        <source>%1: schema %2, this bench publishes as &apos;%3&apos;, %4</source>
-        <translation>%1: Schema %2, dieser Messplatz veröffentlicht als &apos;%3&apos;, %4</translation>
     </message>
     <message>
         <source>TLS</source>
@@ -862,18 +846,6 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>list: started before (ISO 8601 date or time, UTC).</source>
         <translation>list: begonnen vor (ISO-8601-Datum oder -Zeit, UTC).</translation>
-    </message>
-    <message>
-        <source>Sessions on the lab server.
-  sessions publish ID|--all [--server URL] [--db FILE] [--user NAME]
-  sessions list --server URL [--bench B] [--user U] [--rig R] [--tag T] [--method M] [--since DATE] [--until DATE]
-  sessions show ID --server URL
-  sessions export|whatif ID --server URL ... (as for local sessions)</source>
-        <translation>Sitzungen auf dem Laborserver.
-  sessions publish ID|--all [--server URL] [--db DATEI] [--user NAME]
-  sessions list --server URL [--bench B] [--user U] [--rig R] [--tag T] [--method M] [--since DATUM] [--until DATUM]
-  sessions show ID --server URL
-  sessions export|whatif ID --server URL ... (wie für lokale Sitzungen)</translation>
     </message>
     <message>
         <source>unknown action &apos;%1&apos; (publish, list, show, export or whatif with --server)</source>
@@ -1545,6 +1517,90 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <source>%1; %2</source>
         <translation>%1; %2</translation>
     </message>
+    <message>
+        <source>%1. Nothing was changed.</source>
+        <translation>%1. Nichts wurde geändert.</translation>
+    </message>
+    <message>
+        <source>--sslmode: &apos;%1&apos; is not one of %2 (or &apos;&apos; for the default)</source>
+        <translation>--sslmode: &apos;%1&apos; ist keiner von %2 (oder &apos;&apos; für die Voreinstellung)</translation>
+    </message>
+    <message>
+        <source>config: the TLS asked of the server (libpq&apos;s sslmode; &apos;&apos; for the default: PGSSLMODE, else verify-full for a server on the network).</source>
+        <translation>config: das vom Server verlangte TLS (sslmode von libpq; &apos;&apos; für die Voreinstellung: PGSSLMODE, sonst verify-full für einen Server im Netz).</translation>
+    </message>
+    <message>
+        <source>MODE</source>
+        <translation>MODUS</translation>
+    </message>
+    <message>
+        <source>config: the certificate of the CA that signed the server&apos;s (&apos;&apos; for libpq&apos;s default, ~/.postgresql/root.crt).</source>
+        <translation>config: das Zertifikat der CA, die das des Servers signiert hat (&apos;&apos; für die Voreinstellung von libpq, ~/.postgresql/root.crt).</translation>
+    </message>
+    <message>
+        <source>The lab library on a PostgreSQL server.
+  lab init --server URL     create or migrate the schema (as the server&apos;s administrator)
+  lab status [--server URL] the server, this bench&apos;s role, TLS, the sessions per bench
+  lab config [--host HOST --port PORT --database NAME --user ROLE --sslmode MODE --sslrootcert FILE]
+                            the stored connection
+Passwords come from ~/.pgpass or PGPASSWORD; Posicast never stores them.</source>
+        <translation>Die Laborbibliothek auf einem PostgreSQL-Server.
+  lab init --server URL     Schema anlegen oder migrieren (als Administrator des Servers)
+  lab status [--server URL] der Server, die Rolle dieses Messplatzes, TLS, die Sitzungen je Messplatz
+  lab config [--host HOST --port PORT --database NAME --user ROLE --sslmode MODE --sslrootcert FILE]
+                            die gespeicherte Verbindung
+Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</translation>
+    </message>
+    <message>
+        <source>--sslrootcert: cannot read the file &apos;%1&apos;</source>
+        <translation>--sslrootcert: die Datei &apos;%1&apos; ist nicht lesbar</translation>
+    </message>
+    <message>
+        <source>%1: schema %2, this bench publishes as &apos;%3&apos; (the role it logged in as), %4 (sslmode=%5: %6)</source>
+        <translation>%1: Schema %2, dieser Messplatz veröffentlicht als &apos;%3&apos; (die Rolle, mit der er sich angemeldet hat), %4 (sslmode=%5: %6)</translation>
+    </message>
+    <message>
+        <source>Session %1 was not published: %2</source>
+        <translation>Sitzung %1 wurde nicht veröffentlicht: %2</translation>
+    </message>
+    <message>
+        <source>--limit: %1 is not in 1..%2</source>
+        <translation>--limit: %1 liegt nicht in 1..%2</translation>
+    </message>
+    <message>
+        <source>--offset: %1 is below 0</source>
+        <translation>--offset: %1 ist kleiner als 0</translation>
+    </message>
+    <message>
+        <source>Sessions %1 to %2 of %3; the next ones: --offset %4</source>
+        <translation>Sitzungen %1 bis %2 von %3; die nächsten: --offset %4</translation>
+    </message>
+    <message>
+        <source>Sessions %1 to %2 of %3</source>
+        <translation>Sitzungen %1 bis %2 von %3</translation>
+    </message>
+    <message>
+        <source>list: at most N sessions, newest first (default 1000).</source>
+        <translation>list: höchstens N Sitzungen, die neuesten zuerst (Voreinstellung 1000).</translation>
+    </message>
+    <message>
+        <source>list: skip the first N sessions (the next page).</source>
+        <translation>list: die ersten N Sitzungen überspringen (die nächste Seite).</translation>
+    </message>
+    <message>
+        <source>Sessions on the lab server.
+  sessions publish ID|--all [--server URL] [--db FILE] [--user NAME]
+  sessions list --server URL [--bench B] [--user U] [--rig R] [--tag T] [--method M] [--since DATE] [--until DATE]
+                [--limit N] [--offset N]
+  sessions show ID --server URL
+  sessions export|whatif ID --server URL ... (as for local sessions)</source>
+        <translation>Sitzungen auf dem Laborserver.
+  sessions publish ID|--all [--server URL] [--db DATEI] [--user NAME]
+  sessions list --server URL [--bench B] [--user U] [--rig R] [--tag T] [--method M] [--since DATUM] [--until DATUM]
+                [--limit N] [--offset N]
+  sessions show ID --server URL
+  sessions export|whatif ID --server URL ... (wie für lokale Sitzungen)</translation>
+    </message>
 </context>
 <context>
     <name>posicast::cli::RealTimeOptions</name>
@@ -1583,6 +1639,10 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>--policy: &apos;%1&apos; is not fifo or other</source>
         <translation>--policy: &apos;%1&apos; ist weder fifo noch other</translation>
+    </message>
+    <message>
+        <source>Do not ask the kernel for 0 us CPU wake-up latency (/dev/cpu_dma_latency) while the loop runs.</source>
+        <translation>Den Kernel nicht um 0 us Aufwachlatenz der CPUs bitten (/dev/cpu_dma_latency), solange die Schleife läuft.</translation>
     </message>
 </context>
 <context>
@@ -2225,6 +2285,10 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>Publishing stopped: %1</source>
         <translation>Veröffentlichen angehalten: %1</translation>
+    </message>
+    <message>
+        <source>Session %1 was not published (the others were): %2</source>
+        <translation>Sitzung %1 wurde nicht veröffentlicht (die anderen schon): %2</translation>
     </message>
 </context>
 <context>
@@ -3021,6 +3085,33 @@ begonnen %4, veröffentlicht %5
         <source>Publishing local session %1: %2 of %3 frames</source>
         <translation>Lokale Sitzung %1 wird veröffentlicht: %2 von %3 Frames</translation>
     </message>
+    <message>
+        <source>Previous</source>
+        <translation>Zurück</translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <translation>Weiter</translation>
+    </message>
+    <message>
+        <source>The newer sessions of the search</source>
+        <translation>Die neueren Sitzungen der Suche</translation>
+    </message>
+    <message>
+        <source>The older sessions of the search</source>
+        <translation>Die älteren Sitzungen der Suche</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n session(s)</source>
+        <translation>
+            <numerusform>%n Sitzung</numerusform>
+            <numerusform>%n Sitzungen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Sessions %1–%2 of %3</source>
+        <translation>Sitzungen %1–%2 von %3</translation>
+    </message>
 </context>
 <context>
     <name>posicast::ui::LatenessHistogram</name>
@@ -3227,10 +3318,6 @@ begonnen %4, veröffentlicht %5
         <translation>Start nicht möglich: %1</translation>
     </message>
     <message>
-        <source>EMERGENCY STOP: the rig holds its safe state until this run ends. Stop (Shift+F5), check the rig, then start a new run.</source>
-        <translation>NOT-HALT: Der Prüfstand hält seinen sicheren Zustand bis zum Ende dieses Laufs. Stoppen (Umschalt+F5), Prüfstand prüfen und dann einen neuen Lauf starten.</translation>
-    </message>
-    <message>
         <source>Shaper on, but the method is Off: choose a method to shape r</source>
         <translation>Shaper an, aber die Methode ist Aus: eine Methode wählen, um r zu formen</translation>
     </message>
@@ -3435,6 +3522,46 @@ begonnen %4, veröffentlicht %5
     <message>
         <source>Calibrate is busy with a calibration: open session %1 again when it is done.</source>
         <translation>Kalibrieren ist mit einer Kalibrierung beschäftigt: Sitzung %1 erneut öffnen, wenn sie fertig ist.</translation>
+    </message>
+    <message>
+        <source>%1 received: the run is stopped and the rig tripped before Posicast exits</source>
+        <translation>%1 empfangen: Der Lauf wird gestoppt und der Prüfstand ausgelöst, bevor Posicast endet</translation>
+    </message>
+    <message>
+        <source>Closing once the rig has acknowledged STOP (at most %1 ms) ...</source>
+        <translation>Wird geschlossen, sobald der Prüfstand STOP bestätigt hat (höchstens %1 ms) ...</translation>
+    </message>
+    <message>
+        <source>Stop (Shift+F5), check the rig, then start a new run.</source>
+        <translation>Stoppen (Umschalt+F5), Prüfstand prüfen und dann einen neuen Lauf starten.</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP: the rig holds its safe state until this run ends.</source>
+        <translation>NOT-HALT: Der Prüfstand hält seinen sicheren Zustand bis zum Ende dieses Laufs.</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP: STOP sent to the rig, waiting for its acknowledgement.</source>
+        <translation>NOT-HALT: STOP an den Prüfstand gesendet, warte auf seine Bestätigung.</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP: %1; it holds its safe state until this run ends.</source>
+        <translation>NOT-HALT: %1; er hält seinen sicheren Zustand bis zum Ende dieses Laufs.</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP: %1.</source>
+        <translation>NOT-HALT: %1.</translation>
+    </message>
+    <message>
+        <source>The rig did not answer STOP: %1.</source>
+        <translation>Der Prüfstand hat STOP nicht beantwortet: %1.</translation>
+    </message>
+    <message>
+        <source>no STOP acknowledgement</source>
+        <translation>keine STOP-Bestätigung</translation>
+    </message>
+    <message>
+        <source>STOP acknowledged</source>
+        <translation>STOP bestätigt</translation>
     </message>
 </context>
 <context>
@@ -4915,6 +5042,14 @@ Experiment %7</translation>
         <source>p50 %1 µs, p99 %2 µs, max %3 µs</source>
         <translation>p50 %1 µs, p99 %2 µs, max %3 µs</translation>
     </message>
+    <message>
+        <source>Hold CPU wake-up latency at 0 µs</source>
+        <translation>Aufwachlatenz der CPUs bei 0 µs halten</translation>
+    </message>
+    <message>
+        <source>Ask the kernel (/dev/cpu_dma_latency) to keep the CPUs out of deep idle states while the run lasts: wake-ups come on time, at some power; needs write access to /dev/cpu_dma_latency</source>
+        <translation>Den Kernel (/dev/cpu_dma_latency) bitten, die CPUs während des Laufs aus tiefen Ruhezuständen herauszuhalten: Aufwachen kommt pünktlich, auf Kosten etwas Leistung; braucht Schreibrecht auf /dev/cpu_dma_latency</translation>
+    </message>
 </context>
 <context>
     <name>posicast::ui::TimePlot</name>
@@ -5032,10 +5167,6 @@ Experiment %7</translation>
         <translation>Die Verbindung zu %1 ist unterbrochen (%2). Erneut verbinden, wenn der Prüfstand wieder da ist.</translation>
     </message>
     <message>
-        <source>Stopped: %1 was told to stop and holds its safe state. Start connects to it again.</source>
-        <translation>Angehalten: %1 wurde gestoppt und hält seinen sicheren Zustand. Start verbindet erneut.</translation>
-    </message>
-    <message>
         <source>Press Start (F5) to run.</source>
         <translation>Starten (F5) drücken, um zu laufen.</translation>
     </message>
@@ -5090,10 +5221,6 @@ Experiment %7</translation>
     <message>
         <source>The run was stopped by a rig fault at t = %1 s.</source>
         <translation>Der Lauf wurde bei t = %1 s durch einen Prüfstandsfehler beendet.</translation>
-    </message>
-    <message>
-        <source>%1 holds its safe state. Start connects to it again.</source>
-        <translation>%1 hält seinen sicheren Zustand. Start verbindet erneut.</translation>
     </message>
     <message>
         <source>Press Start (F5) to run again.</source>
@@ -5178,6 +5305,26 @@ Experiment %7</translation>
     <message>
         <source>calibration</source>
         <translation>Kalibrierung</translation>
+    </message>
+    <message>
+        <source>STOP sent: waiting up to %1 ms for the rig&apos;s acknowledgement</source>
+        <translation>STOP gesendet: warte bis zu %1 ms auf die Bestätigung des Prüfstands</translation>
+    </message>
+    <message>
+        <source>rig acknowledged STOP (in %1 ms)</source>
+        <translation>Prüfstand hat STOP bestätigt (nach %1 ms)</translation>
+    </message>
+    <message>
+        <source>no acknowledgement in %1 ms: the rig&apos;s watchdog makes it safe within %2 ms</source>
+        <translation>keine Bestätigung in %1 ms: Der Watchdog des Prüfstands bringt ihn innerhalb von %2 ms in den sicheren Zustand</translation>
+    </message>
+    <message>
+        <source>%1 was sent STOP. Start connects to it again.</source>
+        <translation>An %1 wurde STOP gesendet. Start verbindet erneut.</translation>
+    </message>
+    <message>
+        <source>Stopped: %1 was sent STOP. Start connects to it again.</source>
+        <translation>Angehalten: An %1 wurde STOP gesendet. Start verbindet erneut.</translation>
     </message>
 </context>
 <context>

@@ -6,6 +6,7 @@
 #include "core/storage/lab_library.hpp"
 #include "core/storage/lab_publisher.hpp"
 
+#include <QFileInfo>
 #include <QJsonArray>
 
 #include <cmath>
@@ -13,6 +14,9 @@
 
 namespace posicast::cli {
 namespace {
+
+// The most sessions one page of `sessions list --server` holds.
+constexpr int kMaxPage = 100000;
 
 // The server of --server, else the lab settings (`lab config`); a UsageError when neither names one.
 QString serverUrl(const QCommandLineParser& parser)
@@ -33,7 +37,19 @@ std::unique_ptr<storage::LabLibrary> connect(const QString& url)
     } catch (const storage::LabUnreachable& e) {
         throw RunError(tr("%1. Nothing was changed; run the command again when the server is reachable.")
                            .arg(QString::fromUtf8(e.what())));
+    } catch (const storage::LabRefused& e) {
+        throw RunError(tr("%1. Nothing was changed.").arg(QString::fromUtf8(e.what())));
     }
+}
+
+// The sslmodes libpq knows, and "" for the default (lab_connection.hpp).
+QString checkedSslMode(const QString& mode)
+{
+    const QStringList modes{QStringLiteral("disable"), QStringLiteral("allow"), QStringLiteral("prefer"),
+                            QStringLiteral("require"), QStringLiteral("verify-ca"), QStringLiteral("verify-full")};
+    if (!mode.isEmpty() && !modes.contains(mode))
+        throw UsageError(tr("--sslmode: '%1' is not one of %2 (or '' for the default)").arg(mode, modes.join(QStringLiteral(", "))));
+    return mode;
 }
 
 QJsonValue jsonNumber(double v)
@@ -87,8 +103,7 @@ int publish(const QCommandLineParser& parser, const QStringList& positional)
     const bool all = parser.isSet(QStringLiteral("all"));
     if (all == !positional.isEmpty())
         throw UsageError(tr("publish needs a session id or --all (not both)"));
-    const std::string local = parser.isSet(QStringLiteral("db")) ? parser.value(QStringLiteral("db")).toStdString()
-                                                                  : storage::defaultDatabasePath();
+    const std::string local = libraryPath(parser, QCommandLineOption(QStringLiteral("db")));
     storage::Publisher publisher;
     publisher.user = parser.isSet(QStringLiteral("user")) ? parser.value(QStringLiteral("user")).toStdString()
                                                            : storage::currentUserName();
@@ -118,41 +133,73 @@ int publish(const QCommandLineParser& parser, const QStringList& positional)
         throw RunError(tr("%1. The sessions published before stay published; the rest is published by the "
                           "same command later.").arg(QString::fromUtf8(e.what())));
     }
+    // A session that could not be published is named with why; the others went on. Exit status 1 then.
+    int failed = 0;
+    for (const auto& r : results)
+        if (!r.error.empty()) {
+            err() << tr("Session %1 was not published: %2").arg(r.localId).arg(QString::fromStdString(r.error)) << '\n';
+            ++failed;
+        }
     if (parser.isSet(QStringLiteral("json"))) {
-        QJsonArray published;
+        QJsonArray published, notPublished;
         for (const auto& r : results)
-            published.append(QJsonObject{{QStringLiteral("local"), static_cast<qint64>(r.localId)},
-                                         {QStringLiteral("server"), static_cast<qint64>(r.outcome.serverId)},
-                                         {QStringLiteral("alreadyThere"), r.outcome.alreadyThere},
-                                         {QStringLiteral("frames"), static_cast<qint64>(r.outcome.frames)}});
+            if (r.error.empty())
+                published.append(QJsonObject{{QStringLiteral("local"), static_cast<qint64>(r.localId)},
+                                             {QStringLiteral("server"), static_cast<qint64>(r.outcome.serverId)},
+                                             {QStringLiteral("alreadyThere"), r.outcome.alreadyThere},
+                                             {QStringLiteral("frames"), static_cast<qint64>(r.outcome.frames)}});
+            else
+                notPublished.append(QJsonObject{{QStringLiteral("local"), static_cast<qint64>(r.localId)},
+                                                {QStringLiteral("error"), QString::fromStdString(r.error)}});
         printJson({{QStringLiteral("server"), server}, {QStringLiteral("bench"), QString::fromStdString(lab->role())},
-                   {QStringLiteral("published"), published}});
-        return 0;
+                   {QStringLiteral("published"), published}, {QStringLiteral("failed"), notPublished}});
+        return failed ? 1 : 0;
     }
     if (results.empty())
         out() << tr("Every session is already published to %1").arg(server) << '\n';
     for (const auto& r : results)
-        out() << (r.outcome.alreadyThere ? tr("Session %1 was already on %3 as %2").arg(r.localId).arg(r.outcome.serverId).arg(server)
-                                         : tr("Published session %1 as %2 on %3 (%4 frames)").arg(r.localId)
-                                               .arg(r.outcome.serverId).arg(server).arg(r.outcome.frames))
-              << '\n';
-    return 0;
+        if (r.error.empty())
+            out() << (r.outcome.alreadyThere ? tr("Session %1 was already on %3 as %2").arg(r.localId).arg(r.outcome.serverId).arg(server)
+                                             : tr("Published session %1 as %2 on %3 (%4 frames)").arg(r.localId)
+                                                   .arg(r.outcome.serverId).arg(server).arg(r.outcome.frames))
+                  << '\n';
+    return failed ? 1 : 0;
 }
 
 int list(const QCommandLineParser& parser)
 {
-    const auto lab = connect(serverUrl(parser));
-    const storage::LabQuery query = storage::labQuery(
+    storage::LabQuery query = storage::labQuery(
         [&](const char* field) { return parser.value(QString::fromLatin1(field)).toStdString(); });
+    if (parser.isSet(QStringLiteral("limit"))) {
+        query.limit = parseInteger(QStringLiteral("--limit"), parser.value(QStringLiteral("limit")));
+        if (query.limit < 1 || query.limit > kMaxPage)
+            throw UsageError(tr("--limit: %1 is not in 1..%2").arg(query.limit).arg(kMaxPage));
+    }
+    if (parser.isSet(QStringLiteral("offset"))) {
+        query.offset = parseInteger(QStringLiteral("--offset"), parser.value(QStringLiteral("offset")));
+        if (query.offset < 0)
+            throw UsageError(tr("--offset: %1 is below 0").arg(query.offset));
+    }
+    const auto lab = connect(serverUrl(parser));
     const auto sessions = lab->list(query);
+    const std::int64_t total = lab->count(query);
     if (parser.isSet(QStringLiteral("json"))) {
         QJsonArray all;
         for (const auto& s : sessions)
             all.append(toJson(s));
         printJson({{QStringLiteral("server"), QString::fromStdString(lab->serverDescription())},
-                   {QStringLiteral("sessions"), all}});
+                   {QStringLiteral("total"), static_cast<qint64>(total)}, {QStringLiteral("offset"), static_cast<qint64>(query.offset)},
+                   {QStringLiteral("limit"), query.limit}, {QStringLiteral("sessions"), all}});
         return 0;
     }
+    // A page that is not all of the search says which one it is, and how to get the next.
+    const auto shown = static_cast<std::int64_t>(sessions.size());
+    if (shown < total)
+        err() << (query.offset + shown < total
+                      ? tr("Sessions %1 to %2 of %3; the next ones: --offset %4").arg(query.offset + 1).arg(query.offset + shown)
+                            .arg(total).arg(query.offset + shown)
+                      : tr("Sessions %1 to %2 of %3").arg(query.offset + 1).arg(query.offset + shown).arg(total))
+              << '\n';
     if (sessions.empty())
         out() << tr("No sessions on %1").arg(QString::fromStdString(lab->serverDescription())) << '\n';
     for (const auto& l : sessions)
@@ -255,8 +302,14 @@ int runLab(const QStringList& args)
     const QCommandLineOption port(QStringLiteral("port"), tr("config: the server's port."), tr("PORT"));
     const QCommandLineOption database(QStringLiteral("database"), tr("config: the database."), tr("NAME"));
     const QCommandLineOption user(QStringLiteral("user"), tr("config: this bench's database role."), tr("ROLE"));
+    const QCommandLineOption sslmode(QStringLiteral("sslmode"),
+                                     tr("config: the TLS asked of the server (libpq's sslmode; '' for the default: "
+                                        "PGSSLMODE, else verify-full for a server on the network)."), tr("MODE"));
+    const QCommandLineOption sslrootcert(QStringLiteral("sslrootcert"),
+                                         tr("config: the certificate of the CA that signed the server's ('' for "
+                                            "libpq's default, ~/.postgresql/root.crt)."), tr("FILE"));
     const QCommandLineOption json(QStringLiteral("json"), tr("Print the result as JSON."));
-    for (const auto& o : {server, host, port, database, user, json})
+    for (const auto& o : {server, host, port, database, user, sslmode, sslrootcert, json})
         parser.addOption(o);
     QStringList optionArgs = args;
     if (!action.startsWith(QLatin1Char('-')) && !action.isEmpty())
@@ -265,7 +318,8 @@ int runLab(const QStringList& args)
                         tr("The lab library on a PostgreSQL server.\n"
                            "  lab init --server URL     create or migrate the schema (as the server's administrator)\n"
                            "  lab status [--server URL] the server, this bench's role, TLS, the sessions per bench\n"
-                           "  lab config [--host HOST --port PORT --database NAME --user ROLE]  the stored connection\n"
+                           "  lab config [--host HOST --port PORT --database NAME --user ROLE --sslmode MODE --sslrootcert FILE]\n"
+                           "                            the stored connection\n"
                            "Passwords come from ~/.pgpass or PGPASSWORD; Posicast never stores them.")))
         return 0;
     if (action == QLatin1String("config")) {
@@ -278,14 +332,26 @@ int runLab(const QStringList& args)
             s.database = parser.value(database).toStdString();
         if (parser.isSet(user))
             s.user = parser.value(user).toStdString();
+        if (parser.isSet(sslmode))
+            s.sslmode = checkedSslMode(parser.value(sslmode)).toStdString();
+        if (parser.isSet(sslrootcert)) {
+            const QString file = parser.value(sslrootcert);
+            const QFileInfo info(file);
+            if (!file.isEmpty() && !(info.isFile() && info.isReadable()))
+                throw UsageError(tr("--sslrootcert: cannot read the file '%1'").arg(file));
+            s.sslrootcert = file.isEmpty() ? std::string() : info.absoluteFilePath().toStdString();
+        }
         if (s.port < 1 || s.port > 65535)
             throw UsageError(tr("--port: %1 is not in 1..65535").arg(s.port));
-        if (parser.isSet(host) || parser.isSet(port) || parser.isSet(database) || parser.isSet(user))
+        if (parser.isSet(host) || parser.isSet(port) || parser.isSet(database) || parser.isSet(user) || parser.isSet(sslmode)
+            || parser.isSet(sslrootcert))
             storage::setLabServerSettings(s);
         if (parser.isSet(json))
             printJson({{QStringLiteral("host"), QString::fromStdString(s.host)}, {QStringLiteral("port"), s.port},
                        {QStringLiteral("database"), QString::fromStdString(s.database)},
-                       {QStringLiteral("user"), QString::fromStdString(s.user)}});
+                       {QStringLiteral("user"), QString::fromStdString(s.user)},
+                       {QStringLiteral("sslmode"), QString::fromStdString(s.sslmode)},
+                       {QStringLiteral("sslrootcert"), QString::fromStdString(s.sslrootcert)}});
         else
             out() << (s.isSet() ? QString::fromStdString(s.url()) : tr("No lab server is set")) << '\n';
         return 0;
@@ -293,7 +359,8 @@ int runLab(const QStringList& args)
     if (action != QLatin1String("init") && action != QLatin1String("status"))
         throw UsageError(action.isEmpty() ? tr("say what to do: init, status or config")
                                           : tr("unknown action '%1' (init, status or config)").arg(action));
-    const auto lab = connect(serverUrl(parser));
+    const QString url = serverUrl(parser);
+    const auto lab = connect(url);
     const QString description = QString::fromStdString(lab->serverDescription());
     if (action == QLatin1String("init")) {
         const int before = lab->initialise();
@@ -309,21 +376,22 @@ int runLab(const QStringList& args)
         return 0;
     }
     lab->requireSchema();
-    const auto sessions = lab->list();
-    std::map<std::string, int> perBench;
-    for (const auto& s : sessions)
-        ++perBench[s.bench];
+    const storage::LabSslMode tls = storage::labSslMode(url.toStdString());
+    const auto perBench = lab->sessionsPerBench();
     if (parser.isSet(json)) {
         QJsonObject benches;
         for (const auto& [bench, count] : perBench)
-            benches.insert(QString::fromStdString(bench), count);
+            benches.insert(QString::fromStdString(bench), static_cast<qint64>(count));
         printJson({{QStringLiteral("server"), description}, {QStringLiteral("schema"), lab->schemaVersion()},
                    {QStringLiteral("bench"), QString::fromStdString(lab->role())},
-                   {QStringLiteral("tls"), lab->encrypted()}, {QStringLiteral("benches"), benches}});
+                   {QStringLiteral("tls"), lab->encrypted()}, {QStringLiteral("sslmode"), QString::fromStdString(tls.mode)},
+                   {QStringLiteral("sslmodeFrom"), QString::fromStdString(tls.source)}, {QStringLiteral("benches"), benches}});
         return 0;
     }
-    out() << tr("%1: schema %2, this bench publishes as '%3', %4").arg(description).arg(lab->schemaVersion())
-                 .arg(QString::fromStdString(lab->role()), lab->encrypted() ? tr("TLS") : tr("not encrypted"))
+    out() << tr("%1: schema %2, this bench publishes as '%3' (the role it logged in as), %4 (sslmode=%5: %6)")
+                 .arg(description).arg(lab->schemaVersion())
+                 .arg(QString::fromStdString(lab->role()), lab->encrypted() ? tr("TLS") : tr("not encrypted"),
+                      QString::fromStdString(tls.mode), QString::fromStdString(tls.source))
           << '\n';
     for (const auto& [bench, count] : perBench)
         out() << tr("  %1: %2 sessions").arg(QString::fromStdString(bench)).arg(count) << '\n';
@@ -356,12 +424,15 @@ std::optional<int> runLabSessions(QStringList& args)
     const QCommandLineOption method(QStringLiteral("method"), tr("list: only sessions recorded with this shaper."), tr("METHOD"));
     const QCommandLineOption since(QStringLiteral("since"), tr("list: started at or after (ISO 8601 date or time, UTC)."), tr("DATE"));
     const QCommandLineOption until(QStringLiteral("until"), tr("list: started before (ISO 8601 date or time, UTC)."), tr("DATE"));
+    const QCommandLineOption limit(QStringLiteral("limit"), tr("list: at most N sessions, newest first (default 1000)."), tr("N"));
+    const QCommandLineOption offset(QStringLiteral("offset"), tr("list: skip the first N sessions (the next page)."), tr("N"));
     const QString help = tr("Sessions on the lab server.\n"
                             "  sessions publish ID|--all [--server URL] [--db FILE] [--user NAME]\n"
                             "  sessions list --server URL [--bench B] [--user U] [--rig R] [--tag T] [--method M] [--since DATE] [--until DATE]\n"
+                            "                [--limit N] [--offset N]\n"
                             "  sessions show ID --server URL\n"
                             "  sessions export|whatif ID --server URL ... (as for local sessions)");
-    const std::optional<QStringList> parsed = parseActionArguments(parser, args, 2, {server, db, all, user, json, search, rig, bench, tag, method, since, until}, help);
+    const std::optional<QStringList> parsed = parseActionArguments(parser, args, 2, {server, db, all, user, json, search, rig, bench, tag, method, since, until, limit, offset}, help);
     if (!parsed)
         return 0;
     const QStringList& positional = *parsed;

@@ -19,6 +19,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <string_view>
 #include <thread>
 
 namespace posicast::storage {
@@ -26,7 +27,7 @@ namespace posicast::storage {
 namespace {
 
 // Schema 1 of the lab library (docs/lab-library.md). Every row carries its bench (the role that wrote
-// it): row-level security compares it with current_user, and the composite foreign keys make a child row's
+// it): row-level security compares it with the role (schema 2: the login), and the composite foreign keys make a child row's
 // bench that of its session, so a bench cannot add signals, chunks or events to another bench's session.
 constexpr const char* kLabSchema1 = R"sql(
 CREATE TABLE posicast.session(
@@ -130,11 +131,29 @@ GRANT USAGE ON SCHEMA posicast TO posicast_bench, posicast_reader;
 GRANT SELECT ON posicast.meta TO posicast_bench, posicast_reader;
 )sql";
 
+// Schema 2: rows bound to the login. Schema 1 compared the bench with current_user, which SET ROLE
+// changes: a bench could become the group posicast_bench and write rows every bench could then change.
+// Now a row is the login's (session_user, which no bench can change), and a connection writes only while
+// it is that login itself.
+constexpr const char* kLabSchema2 = R"sql(
+DO $$
+DECLARE t text;
+BEGIN
+    FOREACH t IN ARRAY ARRAY['session', 'tag', 'signal', 'chunk', 'event', 'metric'] LOOP
+        EXECUTE format('ALTER TABLE posicast.%I ALTER COLUMN bench SET DEFAULT session_user', t);
+        EXECUTE format('DROP POLICY write_own ON posicast.%I', t);
+        EXECUTE format('CREATE POLICY write_own ON posicast.%I FOR ALL TO posicast_bench '
+                       'USING (bench = session_user AND current_user = session_user) '
+                       'WITH CHECK (bench = session_user AND current_user = session_user)', t);
+    END LOOP;
+END $$;
+)sql";
+
 constexpr const char* kSummaryColumns =
     "SELECT s.id, s.name, s.started_utc, s.ended_utc, s.end_reason, s.rig, s.rig_params, s.experiment, "
     "s.app_version, s.sample_rate_hz, s.notes, s.first_tick, s.last_tick, s.frame_count, s.uid, s.bench, "
     "s.user_name, s.method, to_char(s.published AT TIME ZONE 'UTC', 'YYYY-MM-DD\"T\"HH24:MI:SS.MS\"Z\"'), "
-    "s.bench = current_user, "
+    "s.bench = session_user, "
     "(SELECT coalesce(string_agg(t.name, E'\\n' ORDER BY t.name), '') FROM posicast.tag t WHERE t.session = s.id), "
     "(SELECT coalesce(string_agg(m.name || '=' || coalesce(m.value::text, 'NaN'), E'\\n' ORDER BY m.name), '') "
     " FROM posicast.metric m WHERE m.session = s.id) "
@@ -145,12 +164,50 @@ struct ResultDeleter {
 };
 using Result = std::unique_ptr<PGresult, ResultDeleter>;
 
+std::string text(const PGresult* r, int row, int column)
+{
+    return std::string(PQgetvalue(r, row, column), static_cast<std::size_t>(PQgetlength(r, row, column)));
+}
+
 std::string connectionError(PGconn* conn)
 {
     std::string message = conn ? PQerrorMessage(conn) : "out of memory";
     while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
         message.pop_back();
     return message;
+}
+
+// A setting of the connection (lock_timeout), or "" inside a failed transaction, where nothing runs.
+std::string settingNow(PGconn* conn, const char* name)
+{
+    if (PQtransactionStatus(conn) != PQTRANS_IDLE)
+        return {};
+    const Result r(PQexecParams(conn, "SELECT current_setting($1)", 1, nullptr, &name, nullptr, nullptr, 0));
+    return PQresultStatus(r.get()) == PGRES_TUPLES_OK ? text(r.get(), 0, 0) : std::string();
+}
+
+// What a failed statement says: a lost connection or a timeout are states to retry (LabUnreachable),
+// anything else the server's error.
+[[noreturn]] void throwStatementError(PGconn* conn, const PGresult* r)
+{
+    if (PQstatus(conn) == CONNECTION_BAD)
+        throw LabUnreachable("lab server: the connection was lost: " + connectionError(conn));
+    const char* state = r ? PQresultErrorField(r, PG_DIAG_SQLSTATE) : nullptr;
+    const std::string sqlstate = state ? state : "";
+    const auto value = [conn](const char* setting) {
+        const std::string v = settingNow(conn, setting);
+        return std::string(setting) + (v.empty() ? "" : " " + v);
+    };
+    if (sqlstate == "55P03")   // lock_not_available
+        throw LabUnreachable("the lab server: another connection holds a lock on the lab library's tables and did "
+                             "not release it within the lock timeout (" + value("lock_timeout")
+                             + "); nothing was changed: try again later (the server's administrator sees who holds "
+                               "it in pg_locks)");
+    if (sqlstate == "57014")   // query_canceled: statement_timeout, or an administrator's pg_cancel_backend
+        throw LabUnreachable("the lab server cancelled the statement: it ran past the statement timeout ("
+                             + value("statement_timeout") + ") or was cancelled by its administrator; nothing was "
+                             "changed: try again later");
+    throw LabError("lab server: " + connectionError(conn));
 }
 
 // A parameter in text form, or NULL.
@@ -166,17 +223,9 @@ Result run(PGconn* conn, const std::string& sql, const std::vector<Param>& param
                             : PQexecParams(conn, sql.c_str(), static_cast<int>(values.size()), nullptr, values.data(),
                                            nullptr, nullptr, 0));
     const ExecStatusType status = r ? PQresultStatus(r.get()) : PGRES_FATAL_ERROR;
-    if (status != PGRES_COMMAND_OK && status != PGRES_TUPLES_OK) {
-        if (PQstatus(conn) == CONNECTION_BAD)
-            throw LabUnreachable("lab server: the connection was lost: " + connectionError(conn));
-        throw LabError("lab server: " + connectionError(conn));
-    }
+    if (status != PGRES_COMMAND_OK && status != PGRES_TUPLES_OK)
+        throwStatementError(conn, r.get());
     return r;
-}
-
-std::string text(const PGresult* r, int row, int column)
-{
-    return std::string(PQgetvalue(r, row, column), static_cast<std::size_t>(PQgetlength(r, row, column)));
 }
 
 std::optional<std::string> optionalText(const PGresult* r, int row, int column)
@@ -330,6 +379,66 @@ std::string methodOf(const std::string& experimentJson)
     return method.toLower().toStdString();
 }
 
+// Well-formed UTF-8 (no overlong forms, no surrogates, nothing past U+10FFFF) without NUL: what a text
+// column of the server takes.
+bool isUtf8Text(std::string_view s)
+{
+    for (std::size_t i = 0; i < s.size();) {
+        const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+        const unsigned char c = byte(i);
+        if (c == 0)
+            return false;
+        if (c < 0x80) {
+            ++i;
+            continue;
+        }
+        const int more = c >= 0xF0 ? 3 : c >= 0xE0 ? 2 : c >= 0xC2 ? 1 : -1;
+        if (more < 0 || c > 0xF4 || i + static_cast<std::size_t>(more) >= s.size())
+            return false;
+        std::uint32_t code = c & (0x3F >> more);
+        for (int k = 1; k <= more; ++k) {
+            if ((byte(i + k) & 0xC0) != 0x80)
+                return false;
+            code = (code << 6) | (byte(i + k) & 0x3F);
+        }
+        static constexpr std::uint32_t kLeast[] = {0, 0x80, 0x800, 0x10000};
+        if (code < kLeast[more] || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF))
+            return false;
+        i += static_cast<std::size_t>(more) + 1;
+    }
+    return true;
+}
+
+// Throws LabError naming the first text of the session that the server would refuse, before any of it is sent.
+void requireUtf8Text(const SessionReader& local, const Publisher& publisher)
+{
+    const SessionSummary& s = local.summary();
+    const auto check = [&s](const std::string& value, const std::string& what) {
+        if (!isUtf8Text(value))
+            throw LabError("session " + control::numberText(s.id) + ": " + what + " is not valid UTF-8 text (the lab "
+                           "server keeps only UTF-8, without NUL); nothing of the session was sent: correct it in the "
+                           "local library (the session browser renames and edits notes and tags) and publish again");
+    };
+    check(s.name, "its name");
+    check(s.notes, "its notes");
+    for (std::size_t k = 0; k < s.tags.size(); ++k)
+        check(s.tags[k], "its tag " + control::numberText(static_cast<std::int64_t>(k + 1)));
+    check(s.rig, "its rig");
+    check(s.rigParamsJson, "its rig's parameters");
+    check(s.experimentJson, "its experiment");
+    check(s.appVersion, "its application version");
+    if (s.endReason)
+        check(*s.endReason, "its end reason");
+    check(publisher.user, "the user's name");
+    for (const SignalInfo& sig : local.signalList())
+        for (const std::string* text : {&sig.name, &sig.unit, &sig.label})
+            check(*text, "signal " + control::numberText(sig.position) + "'s name, unit or label");
+    for (const Event& e : local.events()) {
+        check(e.kind, "the kind of its event at tick " + control::numberText(e.tick));
+        check(e.payloadJson, "its event at tick " + control::numberText(e.tick));
+    }
+}
+
 // A date alone ("2026-12-15") means midnight UTC.
 std::string asTimestamp(const std::string& utc)
 {
@@ -388,6 +497,10 @@ std::string LabServerSettings::url() const
     std::string url = "host=" + quoted(host) + " port=" + control::numberText(port) + " dbname=" + quoted(database);
     if (!user.empty())
         url += " user=" + quoted(user);
+    if (!sslmode.empty())
+        url += " sslmode=" + quoted(sslmode);
+    if (!sslrootcert.empty())
+        url += " sslrootcert=" + quoted(sslrootcert);
     return url;
 }
 
@@ -399,6 +512,8 @@ LabServerSettings labServerSettings()
     s.port = settings.value(QStringLiteral("lab/port"), 5432).toInt();
     s.database = settings.value(QStringLiteral("lab/database"), QStringLiteral("posicast")).toString().toStdString();
     s.user = settings.value(QStringLiteral("lab/user")).toString().toStdString();
+    s.sslmode = settings.value(QStringLiteral("lab/sslmode")).toString().toStdString();
+    s.sslrootcert = settings.value(QStringLiteral("lab/sslrootcert")).toString().toStdString();
     return s;
 }
 
@@ -409,6 +524,8 @@ void setLabServerSettings(const LabServerSettings& s)
     settings.setValue(QStringLiteral("lab/port"), s.port);
     settings.setValue(QStringLiteral("lab/database"), QString::fromStdString(s.database));
     settings.setValue(QStringLiteral("lab/user"), QString::fromStdString(s.user));
+    settings.setValue(QStringLiteral("lab/sslmode"), QString::fromStdString(s.sslmode));
+    settings.setValue(QStringLiteral("lab/sslrootcert"), QString::fromStdString(s.sslrootcert));
 }
 
 LabQuery labQuery(const std::function<std::string(const char* field)>& value)
@@ -432,20 +549,8 @@ std::string defaultLabCachePath()
     return QDir(folder).filePath(QStringLiteral("lab-cache.posicast")).toStdString();
 }
 
-LabLibrary::LabLibrary(const std::string& url)
+LabLibrary::LabLibrary(const std::string& url) : m_conn(openLabConnection(url))
 {
-    // Defaults first: what the URL names overrides them (expand_dbname), so sslmode=prefer asks for TLS
-    // only when the URL does not say otherwise.
-    const char* keywords[] = {"connect_timeout", "sslmode", "application_name", "dbname", nullptr};
-    const char* values[] = {"5", "prefer", "posicast", url.c_str(), nullptr};
-    m_conn = PQconnectdbParams(keywords, values, 1);
-    if (PQstatus(m_conn) != CONNECTION_OK) {
-        const std::string reason = connectionError(m_conn);
-        PQfinish(m_conn);
-        m_conn = nullptr;
-        throw LabUnreachable("cannot reach the lab server '" + url + "': " + reason);
-    }
-    PQclear(PQexec(m_conn, "SET client_min_messages = warning"));
 }
 
 LabLibrary::~LabLibrary()
@@ -494,6 +599,8 @@ int LabLibrary::initialise()
         run(m_conn, "INSERT INTO posicast.meta(key, value) VALUES ('lab_id', $1)",
             {QUuid::createUuid().toString(QUuid::WithoutBraces).toStdString()});
     }
+    if (before < 2)
+        run(m_conn, kLabSchema2);
     run(m_conn, "INSERT INTO posicast.meta(key, value) VALUES ('schema_version', $1) "
                 "ON CONFLICT (key) DO UPDATE SET value = excluded.value",
         {control::numberText(kSchemaVersion)});
@@ -510,7 +617,7 @@ std::string LabLibrary::labId() const
 
 std::string LabLibrary::role() const
 {
-    const Result r = run(m_conn, "SELECT current_user");
+    const Result r = run(m_conn, "SELECT session_user");
     return text(r.get(), 0, 0);
 }
 
@@ -521,34 +628,62 @@ bool LabLibrary::encrypted() const
 
 std::string LabLibrary::serverDescription() const
 {
-    const std::string host = PQhost(m_conn) ? PQhost(m_conn) : "";
-    return std::string(PQuser(m_conn)) + "@" + host + ":" + PQport(m_conn) + "/" + PQdb(m_conn)
-           + (encrypted() ? " (TLS)" : "");
+    return describeConnection(m_conn);
 }
+
+namespace {
+
+// The sessions a search takes: the condition ($1 to $8) and its parameters.
+constexpr const char* kSearchCondition =
+    "WHERE ($1::text IS NULL OR strpos(lower(s.name || ' ' || s.notes), lower($1)) > 0 "
+    "       OR EXISTS (SELECT 1 FROM posicast.tag t WHERE t.session = s.id AND strpos(lower(t.name), lower($1)) > 0)) "
+    "AND ($2::text IS NULL OR lower(s.rig) = lower($2)) "
+    "AND ($3::text IS NULL OR lower(s.bench) = lower($3)) "
+    "AND ($4::text IS NULL OR lower(s.user_name) = lower($4)) "
+    "AND ($5::text IS NULL OR EXISTS (SELECT 1 FROM posicast.tag t WHERE t.session = s.id AND lower(t.name) = lower($5))) "
+    "AND ($6::text IS NULL OR lower(s.method) = lower($6)) "
+    "AND ($7::timestamptz IS NULL OR s.started >= $7::timestamptz) "
+    "AND ($8::timestamptz IS NULL OR s.started < $8::timestamptz) ";
+
+std::vector<Param> searchParams(const LabQuery& q)
+{
+    const auto orNull = [](const std::string& v) { return v.empty() ? Param{} : Param{v}; };
+    return {orNull(q.text), orNull(q.rig), orNull(q.bench), orNull(q.user), orNull(q.tag), orNull(q.method),
+            q.fromUtc.empty() ? Param{} : Param{asTimestamp(q.fromUtc)},
+            q.toUtc.empty() ? Param{} : Param{asTimestamp(q.toUtc)}};
+}
+
+} // namespace
 
 std::vector<LabSession> LabLibrary::list(const LabQuery& q) const
 {
     requireSchema();
-    const auto orNull = [](const std::string& v) { return v.empty() ? Param{} : Param{v}; };
-    const Result r = run(m_conn,
-        std::string(kSummaryColumns)
-            + "WHERE ($1::text IS NULL OR strpos(lower(s.name || ' ' || s.notes), lower($1)) > 0 "
-              "       OR EXISTS (SELECT 1 FROM posicast.tag t WHERE t.session = s.id AND strpos(lower(t.name), lower($1)) > 0)) "
-              "AND ($2::text IS NULL OR lower(s.rig) = lower($2)) "
-              "AND ($3::text IS NULL OR lower(s.bench) = lower($3)) "
-              "AND ($4::text IS NULL OR lower(s.user_name) = lower($4)) "
-              "AND ($5::text IS NULL OR EXISTS (SELECT 1 FROM posicast.tag t WHERE t.session = s.id AND lower(t.name) = lower($5))) "
-              "AND ($6::text IS NULL OR lower(s.method) = lower($6)) "
-              "AND ($7::timestamptz IS NULL OR s.started >= $7::timestamptz) "
-              "AND ($8::timestamptz IS NULL OR s.started < $8::timestamptz) "
-              "ORDER BY s.started DESC, s.id DESC LIMIT $9",
-        {orNull(q.text), orNull(q.rig), orNull(q.bench), orNull(q.user), orNull(q.tag), orNull(q.method),
-         q.fromUtc.empty() ? Param{} : Param{asTimestamp(q.fromUtc)},
-         q.toUtc.empty() ? Param{} : Param{asTimestamp(q.toUtc)}, control::numberText(std::max(1, q.limit))});
+    std::vector<Param> params = searchParams(q);
+    params.push_back(control::numberText(std::max(1, q.limit)));
+    params.push_back(control::numberText(std::max<std::int64_t>(0, q.offset)));
+    const Result r = run(m_conn, std::string(kSummaryColumns) + kSearchCondition
+                                     + "ORDER BY s.started DESC, s.id DESC LIMIT $9 OFFSET $10", params);
     std::vector<LabSession> sessions;
     for (int row = 0; row < PQntuples(r.get()); ++row)
         sessions.push_back(sessionFromRow(r.get(), row));
     return sessions;
+}
+
+std::int64_t LabLibrary::count(const LabQuery& q) const
+{
+    requireSchema();
+    const Result r = run(m_conn, std::string("SELECT count(*) FROM posicast.session s ") + kSearchCondition, searchParams(q));
+    return integer(r.get(), 0, 0);
+}
+
+std::vector<std::pair<std::string, std::int64_t>> LabLibrary::sessionsPerBench() const
+{
+    requireSchema();
+    const Result r = run(m_conn, "SELECT bench, count(*) FROM posicast.session GROUP BY bench ORDER BY bench");
+    std::vector<std::pair<std::string, std::int64_t>> benches;
+    for (int row = 0; row < PQntuples(r.get()); ++row)
+        benches.emplace_back(text(r.get(), row, 0), integer(r.get(), row, 1));
+    return benches;
 }
 
 LabSession LabLibrary::get(std::int64_t serverId) const
@@ -574,6 +709,7 @@ PublishOutcome LabLibrary::publish(const SessionReader& local, const std::string
 {
     requireSchema();
     const SessionSummary& s = local.summary();
+    requireUtf8Text(local, publisher);
     PublishOutcome outcome;
     outcome.frames = s.frameCount;
     if (const auto existing = findByUid(uid)) {
@@ -672,7 +808,7 @@ PublishOutcome LabLibrary::publish(const SessionReader& local, const std::string
         if (copy.data().size() >= kCopyBatchBytes)
             sendBatch();
         if (progress && !progress(framesDone, s.frameCount))
-            throw LabError("publishing session " + control::numberText(s.id) + " was cancelled; the server keeps none of it");
+            throw LabCancelled("publishing session " + control::numberText(s.id) + " was cancelled; the server keeps none of it");
     }
     sendBatch();
 
@@ -745,7 +881,11 @@ std::int64_t LabLibrary::fetch(std::int64_t serverId, const std::string& cachePa
     };
 
     // Chunks in tick order, all signals of one t0 together; one row at a time, so that an hour-long
-    // session never sits in memory whole.
+    // session never sits in memory whole. The stream may take longer than the statement timeout on a slow
+    // network: it is exempt (in a transaction of its own, which is rolled back: it only reads); the lock
+    // timeout holds.
+    PgTransaction reading(m_conn);
+    run(m_conn, "SET LOCAL statement_timeout = 0");
     const std::string sql = "SELECT s.position, c.t0, c.n, c.samples FROM posicast.chunk c "
                             "JOIN posicast.signal s ON s.id = c.signal WHERE s.session = "
                             + control::numberText(serverId) + " ORDER BY c.t0, s.position";
