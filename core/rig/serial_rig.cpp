@@ -108,6 +108,9 @@ struct SerialShared {
     // I/O thread; the I/O thread stores in stopAnswered the requests it had seen when an acknowledgement
     // came, and in stopUnsendable those it found the port closed for (no STOP can go out).
     std::atomic<std::uint64_t> stopAsked{0}, stopAnswered{0}, stopUnsendable{0};
+    // The request a wait for the acknowledgement is about: the last trip() so far, or - when none came yet
+    // (an emergency stop posted to the worker, not yet applied) - the first one.
+    std::uint64_t stopAwaited() const noexcept { return std::max<std::uint64_t>(1, stopAsked.load(std::memory_order_acquire)); }
     // Bumped (and futex-woken) on every fresh telemetry and every fault, so that exchange() can sleep.
     std::atomic<std::uint32_t> wakeups{0};
     std::atomic<double> silenceAtFault{0.0};
@@ -744,9 +747,7 @@ void SerialRig::trip(const char* reason) noexcept
 
 bool SerialRig::waitForStopAcknowledged(double timeoutS) const
 {
-    // Every trip() so far, or - when none came yet (an emergency stop posted to the worker, not yet
-    // applied) - the first one.
-    const std::uint64_t asked = std::max<std::uint64_t>(1, m_shared->stopAsked.load(std::memory_order_acquire));
+    const std::uint64_t asked = m_shared->stopAwaited();
     const auto started = Clock::now();
     while (m_shared->stopAnswered.load(std::memory_order_acquire) < asked) {
         if (m_shared->stopUnsendable.load(std::memory_order_acquire) >= asked || secondsSince(started) >= timeoutS)
@@ -766,7 +767,7 @@ std::string SerialRig::safeStateText(bool acknowledged) const
     const int watchdogMs = m_hello.timeoutMs;
     if (acknowledged)
         return tr("the rig acknowledged STOP").toStdString();
-    if (m_shared->stopUnsendable.load(std::memory_order_acquire) >= m_shared->stopAsked.load(std::memory_order_acquire))
+    if (m_shared->stopUnsendable.load(std::memory_order_acquire) >= m_shared->stopAwaited())   // the port was closed
         return tr("the rig's watchdog makes it safe within %1 ms").arg(watchdogMs).toStdString();
     return tr("no acknowledgement in %1 ms: the rig's watchdog makes it safe within %2 ms")
         .arg(std::lround(1e3 * stopWaitS()))
