@@ -2,12 +2,16 @@
 // `posicast-cli run --rig serial:PATH` runs an experiment over it in real time. The frames the CLI records
 // are checked against the same simulation run here, in-process, on the commands the CLI sent: every rig
 // channel within the float32 rounding of docs/protocol.md §7, |x^ - x| <= 2^-24 |x|. Then faults: garbage
-// and dropped frames (the run completes, the counts are reported), a rig killed mid-run (a fault within
-// the timeout, every frame up to it recorded), a rig that pauses and comes back (reconnect), a rig that
-// answers with heartbeats but no telemetry (a fault within the timeout), two runs in a row (the same
-// frames: rigd starts each host session afresh), STOP acknowledged however a run ends, and a scripted rig
-// whose HELLOs arrive one request late (the answer to reset()'s request after the run's first COMMAND)
-// running without a false "restarted" fault.
+// and dropped frames (the run completes, the counts are reported), a rig killed mid-run (stepped and
+// rig-clocked: the run and a calibration end within 1 s of the kill, in the host's words, the frames up
+// to the fault tick, a recording with the fault as event and end reason), a rig that pauses and comes back
+// (reconnect, then a new session), a rig that answers with heartbeats but no telemetry (a fault within
+// the timeout), two runs in a row (the same frames: rigd starts each host session afresh), STOP
+// acknowledged however a run ends, STOP retried until acknowledged (and given up after the rig's timeout),
+// a FAULT right behind the answer to reset()'s HELLO that reset() must not clear, a scripted rig whose
+// HELLOs arrive one request late running without a false "restarted" fault, a rig-clocked run paced by
+// rigd's own clock, SIGTERM / SIGINT of the CLI (STOP acknowledged, the recording closed) and SIGKILL of
+// the CLI (rigd's HOST_SILENT within its timeout + 20 ms).
 #include "core/rig/flexible_arm.hpp"
 #include "core/rig/serial_rig.hpp"
 
@@ -743,17 +747,22 @@ private slots:
         QCOMPARE(serial.value(QStringLiteral("safeState")).toString(), QStringLiteral("the rig acknowledged STOP"));
     }
 
-    // SIGTERM and SIGINT of the CLI mid-run trip the rig: STOP, acknowledged, said on stderr, the exit
-    // status a shell gives a process the signal ended; the recording is closed with what was measured and
-    // says why it ended.
+    // SIGTERM and SIGINT of the CLI mid-run (run, calibrate) trip the rig: STOP, acknowledged, said on
+    // stderr, the exit status a shell gives a process the signal ended; the recording is closed with what
+    // was measured and says why it ended.
     void aSignalToTheCliTripsTheRigAndClosesTheRecording_data()
     {
+        QTest::addColumn<QString>("command");
+        QTest::addColumn<QString>("duration");
         QTest::addColumn<int>("signal");
-        QTest::newRow("SIGTERM") << int(SIGTERM);
-        QTest::newRow("SIGINT") << int(SIGINT);
+        QTest::newRow("run, SIGTERM") << QStringLiteral("run") << QStringLiteral("3600") << int(SIGTERM);
+        QTest::newRow("run, SIGINT") << QStringLiteral("run") << QStringLiteral("3600") << int(SIGINT);
+        QTest::newRow("calibrate, SIGTERM") << QStringLiteral("calibrate") << QStringLiteral("600") << int(SIGTERM);
     }
     void aSignalToTheCliTripsTheRigAndClosesTheRecording()
     {
+        QFETCH(QString, command);
+        QFETCH(QString, duration);
         QFETCH(int, signal);
         const QString name = signal == SIGTERM ? QStringLiteral("SIGTERM") : QStringLiteral("SIGINT");
         ServedArm served;
@@ -763,8 +772,8 @@ private slots:
         QByteArray rigdLog;
         qsizetype running = 0;
         QVERIFY2(startRunUnderWay(served, cli,
-                                  {QStringLiteral("run"), QStringLiteral("--rig"), QStringLiteral("serial:") + served.link,
-                                   QStringLiteral("--duration"), QStringLiteral("3600"), QStringLiteral("--record"), QStringLiteral("--db"), db},
+                                  {command, QStringLiteral("--rig"), QStringLiteral("serial:") + served.link, QStringLiteral("--duration"),
+                                   duration, QStringLiteral("--record"), QStringLiteral("--db"), db},
                                   rigdLog, running, 1000),
                  rigdLog.constData());
         QCOMPARE(::kill(static_cast<pid_t>(cli.processId()), signal), 0);
@@ -775,7 +784,7 @@ private slots:
         qInfo("exit %.3f s after %s: %s", exitS, qPrintable(name), qPrintable(stderrText.trimmed()));
         QVERIFY2(exitS >= 0.0 && exitS < 1.0, qPrintable(QString::number(exitS)));
         const QRegularExpressionMatch m =
-            QRegularExpression(QStringLiteral("posicast-cli run: interrupted by %1 at ([0-9.]+) s; the rig acknowledged STOP\n$").arg(name))
+            QRegularExpression(QStringLiteral("posicast-cli %1: interrupted by %2 at ([0-9.]+) s; the rig acknowledged STOP\n$").arg(command, name))
                 .match(stderrText);
         QVERIFY2(m.hasMatch(), qPrintable(stderrText));
         QVERIFY2(rigdSays(served.rigd, rigdLog, {"STOP received", "safe value applied"}, running), rigdLog.constData());
