@@ -3960,10 +3960,6 @@ begonnen %4, veröffentlicht %5
         <translation>Läuft</translation>
     </message>
     <message>
-        <source>EMERGENCY STOP: rig in its safe state</source>
-        <translation>NOT-HALT: Prüfstand im sicheren Zustand</translation>
-    </message>
-    <message>
         <source>Rig on a serial port</source>
         <translation>Prüfstand an einer seriellen Schnittstelle</translation>
     </message>
@@ -4038,6 +4034,10 @@ begonnen %4, veröffentlicht %5
     <message>
         <source>Rig fault: the run was stopped</source>
         <translation>Prüfstandsfehler: Der Lauf wurde beendet</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP: rig tripped</source>
+        <translation>NOT-HALT: Prüfstand ausgelöst</translation>
     </message>
 </context>
 <context>
@@ -5177,7 +5177,7 @@ Experiment %7</translation>
     </message>
     <message>
         <source>no acknowledgement in %1 ms: the rig&apos;s watchdog makes it safe within %2 ms</source>
-        <translation>keine Bestätigung in %1 ms: Der Watchdog des Prüfstands bringt ihn innerhalb von %2 ms in den sicheren Zustand</translation>
+        <translation>keine Bestätigung in %1 ms: Der Watchdog des Prüfstands macht ihn innerhalb von %2 ms sicher</translation>
     </message>
     <message>
         <source>%1 was sent STOP. Start connects to it again.</source>

@@ -528,7 +528,11 @@ void MainWindow::connectWorkbench()
     connect(w, &Workbench::eventMarked, this, &MainWindow::markEvent);
     connect(w, &Workbench::runEnded, this, &MainWindow::showRunEnd);
     connect(w, &Workbench::recordNextRunChanged, this, &MainWindow::showRecordingState);
-    connect(w, &Workbench::recordingChanged, this, &MainWindow::showRecordingState);
+    connect(w, &Workbench::recordingChanged, this, [this](bool recording) {
+        showRecordingState();
+        if (!recording && m_sessionBrowser)
+            m_sessionBrowser->reload();   // the session just closed shows at once (a serial run's once its STOP is answered)
+    });
     connect(w, &Workbench::stopAcknowledgementChanged, this, &MainWindow::showStopAcknowledgement);
     connect(w, &Workbench::notice, this, [this](const QString& text, int timeoutMs) {
         statusBar()->showMessage(text, timeoutMs);
@@ -664,8 +668,6 @@ void MainWindow::showRunEnd()
 {
     m_plots->refresh();   // the last frames, whatever the repaint rate skipped
     m_referenceDock->setRunning(false);
-    if (m_sessionBrowser)
-        m_sessionBrowser->reload();   // the session just recorded shows at once
 }
 
 void MainWindow::markEvent(std::uint64_t tick, Workbench::RunEvent kind, const QString& text)

@@ -5,6 +5,7 @@
 // §5.6) without blocking the GUI thread, and says which happened: "rig acknowledged STOP" or "no
 // acknowledgement in N ms: the rig's watchdog makes it safe within M ms" (Rig dock, status bar, plots,
 // the recorded session). The emergency stop's banner goes once the run it spoke of is stopped.
+#include "core/rig/serial_rig.hpp"
 #include "core/storage/session_reader.hpp"
 #include "ui/docks/rig_dock.hpp"
 #include "ui/main_window.hpp"
@@ -151,6 +152,28 @@ private slots:
         QVERIFY2(w.banner()->text().isEmpty(), qPrintable(w.banner()->text()));
     }
 
+    void theWorkbenchAloneDeliversTheAnswerFromItsEventLoop()
+    {
+        ServedArm arm;
+        QVERIFY(arm.start());
+        Workbench bench;
+        posicast::rig::SerialRigOptions options;
+        options.portName = arm.link;
+        engine::ExperimentConfig experiment = Workbench::liveExperiment({}, {}, {});
+        QVERIFY(bench.connectSerial(options, experiment));
+        QTRY_VERIFY_WITH_TIMEOUT(bench.isRunning() && bench.framesReceived() > 100, 10000);
+        QList<Ack> seen;
+        connect(&bench, &Workbench::stopAcknowledgementChanged, this, [&seen](Ack state, const QString&) { seen << state; });
+        bench.emergencyStop();
+        QCOMPARE(seen, QList<Ack>{Ack::Waiting});   // the call only starts the wait
+        QTRY_COMPARE_WITH_TIMEOUT(seen, (QList<Ack>{Ack::Waiting, Ack::Acknowledged}), 3000);
+        QVERIFY2(bench.stopAcknowledgementText().startsWith(kAcknowledged), qPrintable(bench.stopAcknowledgementText()));
+        // Stop: the worker's own STOP at the run's end finds the rig IDLE; the answer already given stands.
+        bench.stop();
+        QCOMPARE(bench.stopAcknowledgement(), Ack::Acknowledged);
+        QCOMPARE(seen.size(), 2);
+    }
+
     void anEmergencyStopTheRigDoesNotAnswerIsSaidToBeUnanswered()
     {
         ServedArm arm;
@@ -209,8 +232,8 @@ private slots:
         w.rigDock()->stopButton()->click();
         QVERIFY(!w.engine()->isRunning());
         // Until the rig has answered, nothing says it holds its safe state.
-        QVERIFY2(!w.rigDock()->findChild<QLabel*>(QStringLiteral("rigStatus"))->text().contains(QStringLiteral("safe")),
-                 "the dock claims the safe state before the rig said so");
+        for (const QLabel* label : w.rigDock()->findChildren<QLabel*>())
+            QVERIFY2(!label->text().contains(QStringLiteral("safe")), qPrintable(label->text()));
         QTRY_COMPARE_WITH_TIMEOUT(w.workbench()->stopAcknowledgement(), Ack::Acknowledged, 3000);
         QVERIFY2(w.rigDock()->stopAcknowledgementText().contains(kAcknowledged), qPrintable(w.rigDock()->stopAcknowledgementText()));
         QVERIFY(arm.says({"STOP received", "safe value applied"}, before));

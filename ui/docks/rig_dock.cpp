@@ -77,6 +77,9 @@ RigDock::RigDock(QWidget* parent) : QDockWidget(tr("Rig"), parent)
     m_stopAcknowledgement->setObjectName(QStringLiteral("rigStopAcknowledgement"));
     m_stopAcknowledgement->setWordWrap(true);
     m_stopAcknowledgement->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    // Three lines never clip (the longest, in German, wraps to three at the dock's default width).
+    m_stopAcknowledgement->setMinimumHeight(3 * m_stopAcknowledgement->fontMetrics().lineSpacing() + 4);
+    m_stopAcknowledgement->setAlignment(Qt::AlignLeft | Qt::AlignTop);
     m_stopAcknowledgement->hide();
 
     connect(m_connect, &QPushButton::clicked, this, [this] { emit connectRequested(rigChoice()); });
@@ -156,7 +159,7 @@ void RigDock::setState(State state, const QString& detail)
     case State::Connected: text = tr("Connected, stopped"); break;
     case State::LinkLost: text = tr("Link lost: the rig does not answer"); colour = QStringLiteral("#b00020"); break;
     case State::Running: text = tr("Running"); colour = QStringLiteral("#007a4d"); break;
-    case State::EmergencyStopped: text = tr("EMERGENCY STOP: rig in its safe state"); colour = QStringLiteral("#b00020"); break;
+    case State::EmergencyStopped: text = tr("EMERGENCY STOP: rig tripped"); colour = QStringLiteral("#b00020"); break;
     case State::Faulted: text = tr("Rig fault: the run was stopped"); colour = QStringLiteral("#b00020"); break;
     }
     m_status->setText(text);

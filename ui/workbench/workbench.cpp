@@ -245,6 +245,7 @@ void Workbench::adoptRig(const engine::RigConfig& config, const rig::RigInfo& in
 {
     m_rigConfig = config;
     m_rigInfo = info;
+    forgetStopAcknowledgement();   // the last rig's answer is not this one's
     const std::vector<control::Mode> modes = engine::closedLoopModes(config);
     const auto low = std::count_if(modes.begin(), modes.end(),
                                    [](const control::Mode& m) { return m.naturalFrequency < 100.0; });
@@ -320,10 +321,7 @@ bool Workbench::start(const engine::ExperimentConfig& requested)
     m_emergencyStopTick.reset();
     m_faultTick.reset();
     m_resumeAdaptationAtTick.reset();
-    if (m_stopAck != StopAcknowledgement::None) {
-        m_stopAck = StopAcknowledgement::None;   // the new run has sent no STOP
-        emit stopAcknowledgementChanged(m_stopAck, QString());
-    }
+    forgetStopAcknowledgement();   // the new run has sent no STOP
     emit runStarted();   // views set up for the layout before the first frame
     m_engine->start();
     if (m_recordNextRun || m_recordEveryRun) {
@@ -438,6 +436,14 @@ QString Workbench::stopAcknowledgementText() const
             .arg(m_stopAckTimeoutMs);
     }
     return {};
+}
+
+void Workbench::forgetStopAcknowledgement()
+{
+    if (m_stopAck == StopAcknowledgement::None)
+        return;
+    m_stopAck = StopAcknowledgement::None;
+    emit stopAcknowledgementChanged(m_stopAck, QString());
 }
 
 void Workbench::finishRecordingUnlessWaiting()

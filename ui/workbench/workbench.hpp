@@ -203,6 +203,7 @@ private:
     void awaitStopAcknowledgement();
     void pollStopAcknowledgement();
     void concludeStopAcknowledgement(bool acknowledged);
+    void forgetStopAcknowledgement();
     void finishRecordingUnlessWaiting();
     void enterIdleState();
     void startRecording(const engine::ExperimentConfig& experiment);
