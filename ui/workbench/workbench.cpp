@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 
 namespace posicast::ui {
@@ -59,8 +60,9 @@ Workbench::~Workbench()
     if (isAwaitingStopAcknowledgement()) {
         // Nothing waited for the answer on the event loop (a window closed without its close event): the
         // rest of the bound is waited out here, the last thing this workbench does.
-        const double restS = 1e-3 * double(std::max<qint64>(0, m_stopAckTimeoutMs - m_stopAckClock.elapsed()));
-        concludeStopAcknowledgement(m_drivenSerial->waitForStopAcknowledged(restS));
+        while (!stopAnswered() && m_stopAckClock.elapsed() < m_stopAckTimeoutMs)
+            std::this_thread::sleep_for(std::chrono::milliseconds(kStopAcknowledgementPollMs));
+        concludeStopAcknowledgement(stopAnswered());
     }
 }
 
@@ -125,7 +127,7 @@ void Workbench::releaseLastRun()
     // A serial port is held by one rig at a time: the last run's rig (in its pipeline) goes first, and with
     // it the wait for its STOP acknowledgement (what it answered until now is what is reported).
     if (isAwaitingStopAcknowledgement())
-        concludeStopAcknowledgement(m_drivenSerial->waitForStopAcknowledged(0.0));
+        concludeStopAcknowledgement(stopAnswered());
     m_engine.reset();
     m_drivenSerial = nullptr;
     m_drivenRig = nullptr;
@@ -368,6 +370,8 @@ bool Workbench::tripRig(const char* reason)
     // is safe from any thread (its I/O thread sends STOP).
     if (!m_drivenSerial && isRunning())
         return false;
+    if (m_drivenSerial)   // the STOPs sent before this trip's (reset()'s, the I/O thread's at a fault)
+        m_stopsSentBeforeTrip = m_drivenSerial->statistics().stopsSent;
     m_drivenRig->trip(reason);
     m_rigTripped = true;
     m_lastTripReason = QString::fromLatin1(reason);
@@ -396,10 +400,19 @@ void Workbench::pollStopAcknowledgement()
         m_stopAckTimer->stop();
         return;
     }
-    if (m_drivenSerial->waitForStopAcknowledged(0.0))   // a look, no wait: every STOP sent is answered
+    if (stopAnswered())
         concludeStopAcknowledgement(true);
     else if (m_stopAckClock.elapsed() >= m_stopAckTimeoutMs)
         concludeStopAcknowledgement(false);
+}
+
+bool Workbench::stopAnswered() const
+{
+    // The trip's own STOP has gone out (the I/O thread sends it) and every STOP sent so far is answered;
+    // without the first condition an earlier STOP's answer (reset()'s at the run's start) would be taken
+    // for this one's while the I/O thread has not sent it yet.
+    const rig::SerialLinkStatistics link = m_drivenSerial->statistics();
+    return link.stopsSent > m_stopsSentBeforeTrip && link.stopsAcknowledged >= link.stopsSent;
 }
 
 void Workbench::concludeStopAcknowledgement(bool acknowledged)

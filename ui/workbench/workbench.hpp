@@ -202,6 +202,7 @@ private:
     bool tripRig(const char* reason);   // true when it tripped the rig now
     void awaitStopAcknowledgement();
     void pollStopAcknowledgement();
+    bool stopAnswered() const;
     void concludeStopAcknowledgement(bool acknowledged);
     void forgetStopAcknowledgement();
     void finishRecordingUnlessWaiting();
@@ -232,6 +233,7 @@ private:
     StopAcknowledgement m_stopAck = StopAcknowledgement::None;
     int m_stopAckWaitedMs = 0;
     int m_stopAckTimeoutMs = 0;                // the rig's timeout_ms: the bound and its watchdog
+    std::uint64_t m_stopsSentBeforeTrip = 0;   // the serial link's stopsSent just before the trip
 
     State m_state = State::Disconnected;
     QString m_stateDetail;
