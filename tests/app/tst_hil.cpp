@@ -17,6 +17,7 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <vector>
 
 using namespace posicast::rig::protocol;
@@ -116,8 +117,18 @@ private slots:
         }
         QVERIFY(line.waitFor(MessageType::Telemetry, 5000));
         QVERIFY2(line.ticks.size() >= 10, qPrintable(QStringLiteral("%1 TELEMETRY").arg(line.ticks.size())));
-        for (std::size_t i = 1; i < line.ticks.size(); ++i)
+        // Consecutive ticks; a run starts afresh at tick 0 only after a HOST_SILENT (this test's thread held
+        // off the CPU for the firmware's 300 ms by a busy machine), which must then be on the line.
+        const auto faults = std::count(line.types.begin(), line.types.end(), std::uint8_t(MessageType::Fault));
+        std::ptrdiff_t restarts = 0;
+        for (std::size_t i = 1; i < line.ticks.size(); ++i) {
+            if (line.ticks[i] == 0) {
+                ++restarts;
+                continue;
+            }
             QCOMPARE(line.ticks[i], line.ticks[i - 1] + 1);
+        }
+        QVERIFY2(restarts <= faults, qPrintable(QStringLiteral("%1 restarts, %2 FAULTs").arg(restarts).arg(faults)));
 
         line.send(host.stop());
         QVERIFY(line.waitFor(MessageType::Stop, 5000));
