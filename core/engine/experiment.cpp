@@ -485,6 +485,44 @@ std::string coefficientsText(const control::Polynomial& p)
 }
 } // namespace
 
+namespace {
+// "6.069 + 0i rad/s"
+std::string poleText(std::complex<double> p)
+{
+    return control::message(p.real(), p.imag() < 0 ? " - " : " + ", std::abs(p.imag()), "i rad/s");
+}
+
+// A pole that is not in the open left half-plane (the tolerance is the root finder's).
+bool unstable(std::complex<double> p) { return p.real() >= -1e-9 * std::max(1.0, std::abs(p)); }
+
+// F or G of the file's key: each coefficient in kOuterLoopCoefficient ("prefilter.numerator[0]"), then
+// every pole stable but for the integrators the denominator declares (its trailing zero coefficients, kept
+// only when integrators are allowed).
+control::Status checkOuterLoop(const char* key, const TransferFunction& tf, bool integrators)
+{
+    using control::Status;
+    for (const auto& [part, p] : {std::pair{"numerator", &tf.numerator()}, std::pair{"denominator", &tf.denominator()}}) {
+        const std::vector<double>& c = p->ascending();
+        for (std::size_t i = 0; i < c.size(); ++i)
+            if (Status s = control::checkRange(control::message(key, ".", part, "[", c.size() - 1 - i, "]").c_str(), c[i],
+                                               RigConfig::kOuterLoopCoefficient);
+                !s)
+                return s;
+    }
+    std::vector<double> rest = tf.denominator().ascending();
+    while (integrators && rest.size() > 1 && rest.front() == 0.0)
+        rest.erase(rest.begin());
+    for (const std::complex<double>& p : control::Polynomial(rest).roots())
+        if (unstable(p))
+            return Status::failure(control::message(key, ".denominator"),
+                                   control::message(coefficientsText(tf.denominator()), " has a pole at ", poleText(p),
+                                                    integrators ? ": G's poles must lie in the left half-plane, but for "
+                                                                  "integrators (trailing zero coefficients, s = 0 exactly)"
+                                                                : ": F must be stable (every pole in the left half-plane)"));
+    return {};
+}
+} // namespace
+
 control::Status RigConfig::validate() const
 {
     using control::Status;
@@ -492,13 +530,22 @@ control::Status RigConfig::validate() const
         return s;
     if (Status s = (kind == RigKind::Arm ? arm.validate() : pendulum.validate()).within("parameters"); !s)
         return s;
+    if (kind == RigKind::Pendulum) {
+        if (Status s = control::firstFailure({checkOuterLoop("prefilter", prefilter, false), checkOuterLoop("controller", controller, true)});
+            !s)
+            return s;
+        const double dcGain = prefilter(0.0).real();   // finite: F is stable
+        if (!kPrefilterDcGain.contains(dcGain))
+            return Status::failure("prefilter", control::message("F(0) = ", dcGain, " is outside ", control::rangeText(kPrefilterDcGain),
+                                                                 ": the output settles at F(0) times the reference"));
+    }
     // Derived: the closed loop the pipeline runs must be stable, or no shaper or estimate means anything.
     // Marginal modes (no damping anywhere) are allowed; the tolerance is the eigen solver's.
     const Eigen::VectorXcd poles = closedLoopStateMatrix(*this).eigenvalues();
     for (const std::complex<double>& p : poles) {
         if (p.real() <= 1e-9 * std::max(1.0, std::abs(p)))
             continue;
-        const std::string pole = control::message(p.real(), p.imag() < 0 ? " - " : " + ", std::abs(p.imag()), "i rad/s");
+        const std::string pole = poleText(p);
         if (kind == RigKind::Arm)
             return Status::failure("parameters", control::message("the arm's PD loop is unstable (closed-loop pole at ", pole,
                                                                   ") with kpNmPerRad ", arm.kpNmPerRad, ", kdNmSPerRad ",
@@ -547,6 +594,17 @@ void readUncertain(const JsonReader& r, const QJsonValue& value, const QJsonObje
             r.fail(path, tr("min %1 and max %2: need 0 < min <= max").arg(p.min).arg(p.max));
         if (!(p.nominal >= p.min && p.nominal <= p.max))
             r.fail(path + QStringLiteral(".nominal"), tr("%1 is outside [min, max] = [%2, %3]").arg(p.nominal).arg(p.min).arg(p.max));
+        // Each end is a rig the simulation accepts (the parameter's own range), named by its key here rather
+        // than as a sample drawn from it later.
+        for (const auto& [end, endValue] : {std::pair{"min", p.min}, std::pair{"max", p.max}}) {
+            RigConfig atEnd = config;
+            *rigParameter(atEnd, p.name) = endValue;
+            const control::Status valid = atEnd.kind == RigKind::Arm ? atEnd.arm.validate() : atEnd.pendulum.validate();
+            if (!valid)
+                r.fail(path + QLatin1Char('.') + QLatin1String(end),
+                       valid.error().key == p.name ? QString::fromStdString(valid.error().why)
+                                                   : QString::fromStdString(valid.within("parameters").error().text()));
+        }
         if (parameters.contains(name) && parameters.value(name).toDouble() != p.nominal)
             r.fail(path + QStringLiteral(".nominal"), tr("%1 differs from parameters.%2 = %3")
                                                          .arg(p.nominal).arg(name).arg(parameters.value(name).toDouble()));
@@ -623,13 +681,18 @@ ExperimentConfig parseExperimentConfig(const QByteArray& json, const QString& na
     r.onlyKeys(root, QString(), {"description", "rig", "durationS", "seed", "reference", "shaper", "adaptive", "realtime"});
     ExperimentConfig config;
     config.source = name;
-    if (JsonReader::has(root, "rig"))
+    if (JsonReader::has(root, "rig")) {
         config.rig = r.string(root, QString(), "rig");
+        if (config.rig.trimmed().isEmpty())
+            r.fail(QStringLiteral("rig"), tr("is empty: name the rig file or built-in rig (arm, pendulum) the experiment is "
+                                             "written for, or leave the key out"));
+    }
     r.number(root, QString(), "durationS", config.durationS);
-    int seed = int(config.seed);
-    r.integer(root, QString(), "seed", seed);
-    if (seed < 0)
-        r.fail(QStringLiteral("seed"), tr("must not be negative (got %1)").arg(seed));
+    double seed = double(config.seed);
+    r.number(root, QString(), "seed", seed);
+    r.check(control::checkRange("seed", seed, kSeed));
+    if (seed != std::floor(seed))
+        r.fail(QStringLiteral("seed"), tr("must be a whole number (got %1)").arg(seed));
     config.seed = std::uint64_t(seed);
     if (JsonReader::has(root, "reference"))
         config.reference = readReference(r, r.object(root, QString(), "reference"));
@@ -644,6 +707,11 @@ ExperimentConfig parseExperimentConfig(const QByteArray& json, const QString& na
     if (!JsonReader::has(root, "reference"))
         r.fail(QStringLiteral("reference"), tr("missing: an experiment needs a reference program (knob, steps, square, setpoints, sweep, multisine or pulses)"));
     return config;
+}
+
+QString defaultExperiment(RigKind kind)
+{
+    return kind == RigKind::Pendulum ? QStringLiteral("builtin:pendulum-square-zvd") : QStringLiteral("builtin:arm-adaptive-zv");
 }
 
 RigConfig loadRigConfig(const QString& pathOrBuiltin)

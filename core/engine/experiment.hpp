@@ -36,6 +36,8 @@ inline constexpr Range kProgramTimeS{0.0, 86400.0, "s"};
 inline constexpr Range kReferenceValue{-1e3, 1e3, "m or rad"};
 // Steps and set points in one program.
 inline constexpr std::size_t kMaxProgramPoints = 10000;
+// Every seed (a rig's noise, a study's draw, the QFT designer's global stage), in files and on the command line.
+inline constexpr Range kSeed{0.0, 1e9, ""};
 
 enum class RigKind { Arm, Pendulum };
 
@@ -48,6 +50,11 @@ struct RigConfig {
     control::TransferFunction prefilter = control::TransferFunction::fromDescending({6.0688}, {1.0, 6.069});
     control::TransferFunction controller =
         control::TransferFunction::fromDescending({1955.8085, 1955.8085 * 1.616}, {1.0, 17.46 + 29.17, 17.46 * 29.17});
+    // Each coefficient of F and G (descending powers of s, as the file writes them).
+    static constexpr Range kOuterLoopCoefficient{-1e12, 1e12, ""};
+    // F(0): the level the output settles at per unit of reference (the pendulum's plant integrates, so the
+    // closed loop's own DC gain is 1). Seed 001's F: 0.99995.
+    static constexpr Range kPrefilterDcGain{0.5, 2.0, ""};
     // "uncertain": parameters of "parameters" that vary over the family (name = their key, min, max,
     // nominal = the value the rig runs with), described as a QFT plant family's parameters (uncertainty.hpp).
     std::vector<qft::UncertainParameter> uncertain;
@@ -64,10 +71,16 @@ struct RigConfig {
     double sampleRateHz() const;          // of the simulation it describes [Hz]
     double peakExcitation() const;        // excitationLimit, or the kind's default
 
-    // The rig's parameters (keys "parameters.NAME"), then what is derived from them: the closed loop must
-    // be stable, and a failure names the inputs that make it unstable.
+    // The rig's parameters (keys "parameters.NAME"); the pendulum's F and G: bounded coefficients
+    // ("prefilter.numerator[0]"), F stable with F(0) in kPrefilterDcGain, G's poles stable but for the
+    // integrators its denominator declares (trailing zero coefficients, s = 0 exactly); then what is derived
+    // from them: the closed loop must be stable, and a failure names the inputs that make it unstable.
     control::Status validate() const;
 };
+
+// The experiment a rig of this kind runs when none is named (its demonstration): "builtin:arm-adaptive-zv",
+// "builtin:pendulum-square-zvd".
+QString defaultExperiment(RigKind kind);
 
 struct ReferenceProgram {
     enum class Kind {
@@ -178,10 +191,10 @@ struct AdaptiveSettings {
 
 struct ExperimentConfig {
     QString source;
-    QString rig;                          // rig file or builtin name the experiment was written for ("" = any)
+    QString rig;                          // rig file or builtin name the experiment was written for (empty: the key is absent, any rig)
     double durationS = 10.0;
     static constexpr Range kDurationS{1e-3, 86400.0, "s"};
-    std::uint64_t seed = 1;
+    std::uint64_t seed = 1;               // kSeed
     ReferenceProgram reference;
     ShaperSettings shaper;
     AdaptiveSettings adaptive;

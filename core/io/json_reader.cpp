@@ -156,7 +156,14 @@ QByteArray readFile(const QString& path, const QString& shownAs)
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly))
         throw FileError(QCoreApplication::translate("posicast::io", "%1: cannot be read: %2").arg(shownAs, f.errorString()).toStdString());
-    return f.readAll();
+    // Read up to one byte past the limit, so that a device without an end (/dev/zero) is refused too.
+    QByteArray bytes = f.read(kMaxFileBytes + 1);
+    if (bytes.size() > kMaxFileBytes)
+        throw FileError(QCoreApplication::translate("posicast::io", "%1: larger than %2 MB, more than a rig, experiment or "
+                                                                    "design file holds")
+                            .arg(shownAs).arg(kMaxFileBytes >> 20)
+                            .toStdString());
+    return bytes;
 }
 
 std::string compactJson(const QJsonObject& object)

@@ -66,7 +66,8 @@ private:
     QString m_file;
 };
 
-// The bytes of a file; FileError "shownAs: cannot be read: why".
+// The bytes of a file; FileError "shownAs: cannot be read: why", or for a file larger than kMaxFileBytes.
+inline constexpr qint64 kMaxFileBytes = qint64{64} << 20;
 QByteArray readFile(const QString& path, const QString& shownAs);
 
 // One line of JSON, as session descriptions and event payloads store it.

@@ -17,17 +17,11 @@ constexpr control::EnumName<ElementKind> kNames[] = {{ElementKind::Gain, "gain"}
 control::Polynomial corner(double w) { return control::Polynomial{1.0, 1.0 / w}; }               // s/w + 1
 control::Polynomial quadratic(double wn, double zeta) { return control::Polynomial{1.0, 2.0 * zeta / wn, 1.0 / (wn * wn)}; }
 
-void requirePositive(double v, const char* what, ElementKind kind)
+// "realPole: corner frequency: 1e+308 is outside [0.0001, 1e+07] rad/s"
+void require(double v, const char* what, const control::Range& range, ElementKind kind)
 {
-    if (!(std::isfinite(v) && v > 0.0))
-        throw std::invalid_argument(std::string(elementKindName(kind)) + ": " + what
-                                    + " must be a positive finite number, got " + control::numberText(v));
-}
-void requireDamping(double v, const char* what, ElementKind kind)
-{
-    if (!(std::isfinite(v) && v >= 0.0))
-        throw std::invalid_argument(std::string(elementKindName(kind)) + ": " + what
-                                    + " must be finite and >= 0, got " + control::numberText(v));
+    if (const control::Status s = control::checkRange(what, v, range); !s)
+        throw std::invalid_argument(std::string(elementKindName(kind)) + ": " + s.error().text());
 }
 } // namespace
 
@@ -45,28 +39,32 @@ void Element::validate() const
 {
     switch (kind) {
     case ElementKind::Gain:
-        if (!(std::isfinite(gain) && gain != 0.0))
-            throw std::invalid_argument("gain: k must be finite and non-zero, got " + control::numberText(gain));
+        if (!(std::isfinite(gain) && kGainMagnitude.contains(std::abs(gain))))
+            throw std::invalid_argument(control::message("gain: k: ", gain, " is outside ", control::rangeText(kGainMagnitude),
+                                                         " in magnitude"));
         break;
     case ElementKind::Integrator:
         break;
     case ElementKind::RealPole:
     case ElementKind::RealZero:
-        requirePositive(omega, "corner frequency", kind);
+        require(omega, "corner frequency", kFrequencyRadS, kind);
         break;
     case ElementKind::ComplexPole:
+        require(omega, "natural frequency", kFrequencyRadS, kind);
+        require(zeta, "damping", kPoleDamping, kind);
+        break;
     case ElementKind::ComplexZero:
-        requirePositive(omega, "natural frequency", kind);
-        requireDamping(zeta, "damping", kind);
+        require(omega, "natural frequency", kFrequencyRadS, kind);
+        require(zeta, "damping", kZeroDamping, kind);
         break;
     case ElementKind::LeadLag:
-        requirePositive(omega, "zero frequency", kind);
-        requirePositive(omega2, "pole frequency", kind);
+        require(omega, "zero frequency", kFrequencyRadS, kind);
+        require(omega2, "pole frequency", kFrequencyRadS, kind);
         break;
     case ElementKind::Notch:
-        requirePositive(omega, "natural frequency", kind);
-        requireDamping(zeta, "zero damping", kind);
-        requireDamping(zeta2, "pole damping", kind);
+        require(omega, "natural frequency", kFrequencyRadS, kind);
+        require(zeta, "zero damping", kZeroDamping, kind);
+        require(zeta2, "pole damping", kPoleDamping, kind);
         break;
     }
 }
@@ -124,6 +122,15 @@ void Controller::validate() const
 {
     for (const Element& e : m_elements)
         e.validate();
+}
+
+void Controller::validatePrefilter() const
+{
+    validate();
+    for (std::size_t i = 0; i < m_elements.size(); ++i)
+        if (m_elements[i].kind == ElementKind::Integrator)
+            throw std::invalid_argument(control::message("element ", i, " is an integrator: F must be stable (a pole at "
+                                                         "s = 0 belongs in the controller G)"));
 }
 
 void Controller::scaleGain(double factor)

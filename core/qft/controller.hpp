@@ -3,6 +3,7 @@
 // and the integrator has unit DC gain (corner form, s/w + 1), so moving a pole or a zero does not change
 // the low-frequency gain; the overall gain is the gain element.
 
+#include "core/control/parameter_range.hpp"
 #include "core/qft/rational.hpp"
 
 #include <complex>
@@ -34,7 +35,14 @@ struct Element {
     double zeta = 0.7;   // complex pair damping; notch: the zeros' damping
     double zeta2 = 0.7;  // notch: the poles' damping
 
-    // Throws std::invalid_argument naming the element and the bad value.
+    // The ranges validate() checks: finite and bounded, and every pole stable (a complex pole pair or a notch's
+    // poles need some damping; only an integrator sits on the jw axis, and only where it is declared as one).
+    static constexpr control::Range kGainMagnitude{1e-12, 1e12, ""};       // |k|
+    static constexpr control::Range kFrequencyRadS{1e-4, 1e7, "rad/s"};    // omega, omega2
+    static constexpr control::Range kZeroDamping{0.0, 100.0, ""};          // zeta of zeros (0: zeros on the jw axis)
+    static constexpr control::Range kPoleDamping{0.0, 100.0, "", true};    // zeta of poles: (0, 100], a stable pair
+
+    // Throws std::invalid_argument naming the element, the value and its range.
     void validate() const;
     std::complex<double> response(std::complex<double> s) const;
     Rational rational() const;
@@ -52,6 +60,8 @@ public:
     std::complex<double> atFrequency(double omegaRadPerSec) const { return response({0.0, omegaRadPerSec}); }
     Rational rational() const;  // the product of the elements
     void validate() const;
+    // A prefilter F: valid, and stable (no integrator); throws naming the element ("element 1 is an integrator ...").
+    void validatePrefilter() const;
 
     // Multiplies the overall gain by factor (the first gain element, or a new one at the front).
     void scaleGain(double factor);

@@ -40,7 +40,7 @@ control::Status Design::validate() const
             return s;
     if (Status s = part("controller", [&] { controller.validate(); }); !s)
         return s;
-    if (Status s = part("prefilter", [&] { prefilter.validate(); }); !s)
+    if (Status s = part("prefilter", [&] { prefilter.validatePrefilter(); }); !s)
         return s;
     // The sampling's plant count is derived from its points, the interior flag and the plant's parameters.
     if (Status s = part("sampling", [&] { plant.sample(sampling); }); !s)   // also validates every sampled plant

@@ -58,6 +58,32 @@ PlantFamily::PlantFamily(std::vector<UncertainParameter> parameters, std::vector
     if (m_numerator.empty() || m_denominator.empty())
         throw std::invalid_argument("plant numerator and denominator need at least one coefficient each");
     nominal(); // validates every expression at the nominal values
+    // Each parameter alone at its min and max (the others nominal): every coefficient finite there, and the
+    // denominator's leading one of the nominal's sign. A sign change means it is zero somewhere in between,
+    // where the plant loses its order (a mass range reaching down to -1 kg).
+    std::vector<double> values;
+    for (const auto& p : m_parameters)
+        values.push_back(p.nominal);
+    const double leading = evaluateAll(m_parameters, m_denominator, values, "denominator").front();
+    for (std::size_t i = 0; i < m_parameters.size(); ++i) {
+        const UncertainParameter& p = m_parameters[i];
+        for (const auto& [end, value] : {std::pair{"min", p.min}, std::pair{"max", p.max}}) {
+            std::vector<double> at = values;
+            at[i] = value;
+            double lead = 0.0;
+            try {
+                evaluateAll(m_parameters, m_numerator, at, "numerator");
+                lead = evaluateAll(m_parameters, m_denominator, at, "denominator").front();
+            } catch (const std::invalid_argument& e) {
+                throw std::invalid_argument(control::message("parameter '", p.name, "' at its ", end, " ", value, ": ", e.what()));
+            }
+            if (!(lead * leading > 0.0))
+                throw std::invalid_argument(control::message(
+                    "parameter '", p.name, "' at its ", end, " ", value, ": the denominator's leading coefficient '",
+                    m_denominator.front(), "' is ", lead, ", at the nominal ", p.nominal, " it is ", leading,
+                    ": it is zero in between, where the plant loses its order"));
+        }
+    }
     for (const Rational& r : m_extraCases)
         if (r.denominator().isZero())
             throw std::invalid_argument("a plant case has a zero denominator");

@@ -120,9 +120,9 @@ private slots:
         QTest::newRow("rig gravity 1e308")
             << runWith("--rig") << QByteArray(R"({"rig": "pendulum", "parameters": {"gravity": 1e308}})")
             << 2 << "in.json: parameters.gravity: 1e+308 is outside [0.1, 30] m/s²";
-        QTest::newRow("rig with an unstable controller [1,-5]")
+        QTest::newRow("rig whose controller -1 makes the loop unstable")
             << runWith("--rig")
-            << QByteArray(R"({"rig": "pendulum", "controller": {"numerator": [1], "denominator": [1, -5]}})") << 2
+            << QByteArray(R"({"rig": "pendulum", "controller": {"numerator": [-1], "denominator": [1]}})") << 2
             << "in.json: controller: the closed loop with this controller is unstable";
         QTest::newRow("experiment reference.initial 1e308")
             << runWith("--experiment")

@@ -178,14 +178,83 @@ private slots:
             }
         }
     }
-    // A derived check names its inputs: the pendulum under G = 1/(s - 5) has the closed-loop polynomial's
-    // s^1 coefficient -5 c < 0 at low frequency, so it is unstable whatever the plant's mass.
+    // A derived check names its inputs: under G = -1 (no poles at all) the closed-loop polynomial is
+    // den_P + num_P G; den_P has the free slider's root s = 0, so its constant term is -num_P(0), of the
+    // sign opposite to its leading one: it has a positive real root whatever the masses.
     void anUnstableLoopIsRefusedNamingTheController()
     {
-        const QString message = rigError(R"({"rig": "pendulum", "controller": {"numerator": [1], "denominator": [1, -5]}})");
+        const QString message = rigError(R"({"rig": "pendulum", "controller": {"numerator": [-1], "denominator": [1]}})");
         QVERIFY2(message.startsWith(QStringLiteral("rig.json: controller: the closed loop with this controller is unstable (pole at "))
-                     && message.endsWith(QStringLiteral("numerator [1], denominator [1, -5]")),
+                     && message.endsWith(QStringLiteral("numerator [-1], denominator [1]")),
                  qPrintable(message));
+    }
+    // F runs outside the loop: its own poles decide whether the reference it makes is bounded. F =
+    // 6.0688/(-s + 6.069) has its pole at s = +6.069 (the loop itself is seed 001's, stable).
+    void anUnstablePrefilterIsRefused()
+    {
+        QCOMPARE(rigError(R"({"rig": "pendulum", "prefilter": {"numerator": [6.0688], "denominator": [-1, 6.069]}})"),
+                 QStringLiteral("rig.json: prefilter.denominator: [-1, 6.069] has a pole at 6.069 + 0i rad/s: F must be "
+                                "stable (every pole in the left half-plane)"));
+        // An integrator in F is no more bounded.
+        QVERIFY(rigError(R"({"rig": "pendulum", "prefilter": {"numerator": [1], "denominator": [1, 0]}})")
+                    .startsWith(QStringLiteral("rig.json: prefilter.denominator: [1, 0] has a pole at 0 + 0i rad/s")));
+    }
+    // Finite is not enough: each coefficient of F and G is bounded, and F(0) (where the output settles per
+    // unit of reference) lies near 1: 60.688 / 6.069 = 9.99967.
+    void outerLoopCoefficientsAreBounded()
+    {
+        QCOMPARE(rigError(R"({"rig": "pendulum", "prefilter": {"numerator": [1e308], "denominator": [1, 6.069]}})"),
+                 QStringLiteral("rig.json: prefilter.numerator[0]: 1e+308 is outside [-1e+12, 1e+12]"));
+        QCOMPARE(rigError(R"({"rig": "pendulum", "controller": {"numerator": [1955.8, 3160.6], "denominator": [1, 46.63, 1e13]}})"),
+                 QStringLiteral("rig.json: controller.denominator[2]: 1e+13 is outside [-1e+12, 1e+12]"));
+        QCOMPARE(rigError(R"({"rig": "pendulum", "prefilter": {"numerator": [60.688], "denominator": [1, 6.069]}})"),
+                 QStringLiteral("rig.json: prefilter: F(0) = 9.99967 is outside [0.5, 2]: the output settles at F(0) times the reference"));
+    }
+    // G may hold integrators, where its denominator says so (trailing zero coefficients); any other pole
+    // must be stable: G = 1/(s - 5) has one at +5.
+    void controllerPolesAreStableButForDeclaredIntegrators()
+    {
+        QCOMPARE(rigError(R"({"rig": "pendulum", "controller": {"numerator": [1], "denominator": [1, -5]}})"),
+                 QStringLiteral("rig.json: controller.denominator: [1, -5] has a pole at 5 + 0i rad/s: G's poles must lie in "
+                                "the left half-plane, but for integrators (trailing zero coefficients, s = 0 exactly)"));
+        // A PI controller (100 s + 10)/(s (s + 10)): its integrator is declared; with the pendulum's own
+        // integrator the loop is type 2, and it closes stably (the rig loads).
+        const RigConfig pi = parseRigConfig(R"({"rig": "pendulum", "controller": {"numerator": [100, 10], "denominator": [1, 10, 0]}})",
+                                            QStringLiteral("pi.json"));
+        QCOMPARE(pi.controller.denominator().coefficient(0), 0.0);
+    }
+    // Each end of an uncertain range is a rig the simulation accepts: refused where it is declared, by its
+    // key and the parameter's own range, not by a sample drawn from it midway through a study.
+    void uncertainRangesLieInTheParametersRanges()
+    {
+        QCOMPARE(rigError(R"({"rig": "pendulum", "uncertain": [{"name": "payloadMassKg", "min": 0.15, "max": 1e308}]})"),
+                 QStringLiteral("rig.json: uncertain[0].max: 1e+308 is outside [0.001, 100] kg"));
+        QCOMPARE(rigError(R"({"rig": "arm", "uncertain": [{"name": "beamModalDamping", "min": 0.01, "max": 1, "nominal": 0.02}]})"),
+                 QStringLiteral("rig.json: uncertain[0].max: 1 is outside [0, 1)"));
+    }
+    // An experiment names the rig it is written for, or leaves the key out: "" is neither.
+    void anEmptyRigNameIsRefused()
+    {
+        QVERIFY(experimentError(R"({"rig": "", "reference": {"kind": "knob"}})")
+                    .startsWith(QStringLiteral("bad.json: rig: is empty")));
+        QVERIFY(experimentError(R"({"rig": "  ", "reference": {"kind": "knob"}})")
+                    .startsWith(QStringLiteral("bad.json: rig: is empty")));
+    }
+    // One seed range for files and the command line.
+    void seedsLieInOneRange()
+    {
+        QCOMPARE(experimentError(R"({"seed": -1, "reference": {"kind": "knob"}})"),
+                 QStringLiteral("bad.json: seed: -1 is outside [0, 1e+09]"));
+        QCOMPARE(experimentError(R"({"seed": 3e9, "reference": {"kind": "knob"}})"),
+                 QStringLiteral("bad.json: seed: 3e+09 is outside [0, 1e+09]"));
+        QCOMPARE(parseExperimentConfig(R"({"seed": 1000000000, "reference": {"kind": "knob"}})", QStringLiteral("x")).seed,
+                 std::uint64_t{1000000000});
+    }
+    // A rig's kind chooses the experiment it runs when none is named (a copy of a built-in rig file too).
+    void aRigKindHasItsDefaultExperiment()
+    {
+        QCOMPARE(loadExperimentConfig(defaultExperiment(RigKind::Pendulum)).rig, QStringLiteral("pendulum"));
+        QCOMPARE(loadExperimentConfig(defaultExperiment(RigKind::Arm)).rig, QStringLiteral("arm"));
     }
     // No damping anywhere is a marginal loop, not an unstable one: it loads, and its modes have zeta >= 0
     // (the eigen solver leaves about 1e-10 either side of zero).
