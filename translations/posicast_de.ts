@@ -42,18 +42,6 @@
         <translation>Das Ergebnis als JSON ausgeben.</translation>
     </message>
     <message>
-        <source>Usage: posicast-cli [--lang CODE] COMMAND [OPTIONS]
-       posicast-cli --version | --help
-
-Commands:
-</source>
-        <translation>Aufruf: posicast-cli [--lang CODE] BEFEHL [OPTIONEN]
-        posicast-cli --version | --help
-
-Befehle:
-</translation>
-    </message>
-    <message>
         <source>Run &apos;posicast-cli COMMAND --help&apos; for the options of one command.</source>
         <translation>&apos;posicast-cli BEFEHL --help&apos; zeigt die Optionen eines Befehls.</translation>
     </message>
@@ -326,10 +314,6 @@ Befehle:
         <translation>Ein Experiment auf einem simulierten Prüfstand ohne Oberfläche ausführen.</translation>
     </message>
     <message>
-        <source>--seed: must be zero or positive</source>
-        <translation>--seed: muss null oder positiv sein</translation>
-    </message>
-    <message>
         <source>--adaptive and --no-adaptive exclude each other</source>
         <translation>--adaptive und --no-adaptive schließen einander aus</translation>
     </message>
@@ -394,10 +378,6 @@ Befehle:
         <translation>QFT-Schranken eines Entwurfs: das zulässige |L0| [dB] je Entwurfsfrequenz und Phase.</translation>
     </message>
     <message>
-        <source>--every must be at least the design&apos;s phase step (%1 deg)</source>
-        <translation>--every muss mindestens die Phasenschrittweite des Entwurfs sein (%1 Grad)</translation>
-    </message>
-    <message>
         <source>QFT bounds of &apos;%1&apos;: allowed |L0| [dB] per phase [deg]</source>
         <translation>QFT-Schranken von &apos;%1&apos;: zulässiges |L0| [dB] je Phase [Grad]</translation>
     </message>
@@ -420,10 +400,6 @@ Befehle:
     <message>
         <source>Check a QFT design over its plant family: per design frequency and spec the worst case against its limit, a dense re-check, and closed-loop stability. Exit status 1 when anything fails.</source>
         <translation>Einen QFT-Entwurf über seine Streckenfamilie prüfen: je Entwurfsfrequenz und Spezifikation den ungünstigsten Fall gegen seine Grenze, eine dichte Nachprüfung und die Stabilität des geschlossenen Kreises. Exit-Status 1, wenn etwas nicht erfüllt ist.</translation>
-    </message>
-    <message>
-        <source>--dense must be from 1 to 10000 points per decade, got %1</source>
-        <translation>--dense muss 1 bis 10000 Punkte je Dekade sein, erhalten: %1</translation>
     </message>
     <message>
         <source>pass</source>
@@ -564,14 +540,6 @@ Befehle:
     <message>
         <source>--rig serial:PATH needs the path of the serial port</source>
         <translation>--rig serial:PFAD braucht den Pfad der seriellen Schnittstelle</translation>
-    </message>
-    <message>
-        <source>--baud: must be positive</source>
-        <translation>--baud: muss positiv sein</translation>
-    </message>
-    <message>
-        <source>--timeout: must be positive</source>
-        <translation>--timeout: muss positiv sein</translation>
     </message>
     <message>
         <source>--model, --baud and --timeout are for --rig serial:PATH</source>
@@ -1000,10 +968,6 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>Das Vorfilter F automatisch so formen, dass alpha &lt;= |F T_i| &lt;= beta für jede Strecke der Familie im Bereich jeder Führungsvorgabe gilt, bei unverändertem G. Rückgabewert 1, wenn kein F dieser Ordnung das Band einhält.</translation>
     </message>
     <message>
-        <source>--order must be from 0 to 8, got %1</source>
-        <translation>--order muss von 0 bis 8 sein, war %1</translation>
-    </message>
-    <message>
         <source>Prefilter for &apos;%1&apos;: order %2 (%3)</source>
         <translation>Vorfilter für &apos;%1&apos;: Ordnung %2 (%3)</translation>
     </message>
@@ -1228,10 +1192,6 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>Rig file or built-in name (pendulum, arm).</source>
         <translation>Prüfstandsdatei oder eingebauter Name (pendulum, arm).</translation>
-    </message>
-    <message>
-        <source>A shaper to study, METHOD[:MODES] (%1; MODES: the first nominal modes it is designed for, default 1; repeatable; default zv, zvd, ei, si and zvd on all modes).</source>
-        <translation>Ein zu untersuchender Shaper, METHODE[:MODEN] (%1; MODEN: die ersten nominalen Moden, für die er entworfen wird, Vorgabe 1; wiederholbar; Vorgabe zv, zvd, ei, si und zvd auf allen Moden).</translation>
     </message>
     <message>
         <source>Samples of the family (default 200).</source>
@@ -1541,6 +1501,66 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <source>  RMS acceleration over the session: %1 %2</source>
         <translation>  RMS-Beschleunigung über die Sitzung: %1 %2</translation>
     </message>
+    <message>
+        <source>%1%2: the value is empty</source>
+        <translation>%1%2: der Wert ist leer</translation>
+    </message>
+    <message>
+        <source>--rate is the sample rate of a CSV file; a session records its own</source>
+        <translation>--rate ist die Abtastrate einer CSV-Datei; eine Sitzung zeichnet ihre eigene auf</translation>
+    </message>
+    <message>
+        <source>say what to do: bounds, check, prefilter or shape (%1)</source>
+        <translation>sagen, was zu tun ist: bounds, check, prefilter oder shape (%1)</translation>
+    </message>
+    <message>
+        <source>--method %1: the rig has %2 nominal modes to design for</source>
+        <translation>--method %1: der Prüfstand hat %2 nominelle Moden für den Entwurf</translation>
+    </message>
+    <message>
+        <source>A shaper to study, METHOD[:MODES] (%1; MODES: the first nominal modes it is designed for, default 1, at most the rig&apos;s; repeatable; default zv, zvd, ei, si and zvd on all modes).</source>
+        <translation>Ein zu untersuchender Shaper, METHODE[:MODEN] (%1; MODEN: die ersten nominellen Moden, für die er entworfen wird, Vorgabe 1, höchstens die des Prüfstands; wiederholbar; Vorgabe zv, zvd, ei, si und zvd auf allen Moden).</translation>
+    </message>
+    <message>
+        <source>--frames: &apos;%1&apos; is a folder; give a file name</source>
+        <translation>--frames: &apos;%1&apos; ist ein Ordner; einen Dateinamen angeben</translation>
+    </message>
+    <message>
+        <source>Usage: posicast-cli [--lang CODE] [--check] COMMAND [OPTIONS]
+       posicast-cli --version | --help
+
+--check: check COMMAND&apos;s options and the files they name, then stop: nothing is run, written or connected to.
+
+Commands:
+</source>
+        <translation>Aufruf: posicast-cli [--lang CODE] [--check] BEFEHL [OPTIONEN]
+       posicast-cli --version | --help
+
+--check: die Optionen von BEFEHL und die Dateien, die sie nennen, prüfen und dann aufhören: nichts wird ausgeführt, geschrieben oder verbunden.
+
+Befehle:
+</translation>
+    </message>
+    <message>
+        <source>posicast-cli: --check needs a command (posicast-cli --check COMMAND [OPTIONS])</source>
+        <translation>posicast-cli: --check braucht einen Befehl (posicast-cli --check BEFEHL [OPTIONEN])</translation>
+    </message>
+    <message>
+        <source>posicast-cli: %1 takes no argument (&apos;%2&apos;); for a command&apos;s help: posicast-cli COMMAND --help</source>
+        <translation>posicast-cli: %1 nimmt kein Argument (&apos;%2&apos;); die Hilfe eines Befehls: posicast-cli BEFEHL --help</translation>
+    </message>
+    <message>
+        <source>posicast-cli: --version takes no argument (&apos;%1&apos;)</source>
+        <translation>posicast-cli: --version nimmt kein Argument (&apos;%1&apos;)</translation>
+    </message>
+    <message>
+        <source>posicast-cli %1: the options and the files they name are valid; nothing was run</source>
+        <translation>posicast-cli %1: die Optionen und die Dateien, die sie nennen, sind gültig; nichts wurde ausgeführt</translation>
+    </message>
+    <message>
+        <source>posicast-cli: --lang %1: no such language here (%2)</source>
+        <translation>posicast-cli: --lang %1: diese Sprache gibt es hier nicht (%2)</translation>
+    </message>
 </context>
 <context>
     <name>posicast::cli::RealTimeOptions</name>
@@ -1769,6 +1789,14 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <source>must be &quot;model&quot;, &quot;paper&quot; or a list of {&quot;naturalFrequency&quot;, &quot;damping&quot;}</source>
         <translation>muss &quot;model&quot;, &quot;paper&quot; oder eine Liste von {&quot;naturalFrequency&quot;, &quot;damping&quot;} sein</translation>
     </message>
+    <message>
+        <source>is empty: name the rig file or built-in rig (arm, pendulum) the experiment is written for, or leave the key out</source>
+        <translation>ist leer: die Prüfstandsdatei oder den eingebauten Prüfstand (arm, pendulum) nennen, für den das Experiment geschrieben ist, oder den Schlüssel weglassen</translation>
+    </message>
+    <message>
+        <source>must be a whole number (got %1)</source>
+        <translation>muss eine ganze Zahl sein (erhalten: %1)</translation>
+    </message>
 </context>
 <context>
     <name>posicast::io</name>
@@ -1899,6 +1927,10 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>unknown excitation &apos;%1&apos; (sweep, multisine or pulses)</source>
         <translation>unbekannte Anregung &apos;%1&apos; (sweep, multisine oder pulses)</translation>
+    </message>
+    <message>
+        <source>%1: larger than %2 MB, more than a rig, experiment or design file holds</source>
+        <translation>%1: größer als %2 MB, mehr als eine Prüfstands-, Experiment- oder Entwurfsdatei enthält</translation>
     </message>
 </context>
 <context>

@@ -32,7 +32,12 @@ struct CliCommand {
 const std::vector<CliCommand>& commands();
 
 // Runs the subcommand named by args[0]; prints usage errors as one line. Returns the exit status.
+// "--check COMMAND ...": the subcommand only checks its options and the files they name (exit 0 when valid).
 int dispatch(const QStringList& args);
+
+// Where a subcommand's checks end and its work begins (before it runs, writes, deletes or connects to
+// anything): under --check the subcommand ends here, with exit status 0.
+void checkpoint();
 
 // The subcommands (args[0] is the subcommand's name; each returns the exit status).
 int runCalibrate(const QStringList& args);

@@ -1,5 +1,7 @@
 #include "app/cli/cli_support.hpp"
 
+#include "core/engine/experiment.hpp"
+
 #include <QCoreApplication>
 
 #include <cmath>
@@ -28,6 +30,11 @@ bool parseArguments(QCommandLineParser& parser, const QStringList& args, const Q
     const QStringList extra = parser.positionalArguments();
     if (!extra.isEmpty())
         throw UsageError(tr("unexpected argument '%1'").arg(extra.first()));
+    // An empty path or name would fall back to a default, or fail only when the run has been made.
+    for (const QString& name : parser.optionNames())
+        for (const QString& value : parser.values(name))
+            if (value.trimmed().isEmpty())
+                throw UsageError(tr("%1%2: the value is empty").arg(name.size() == 1 ? QStringLiteral("-") : QStringLiteral("--"), name));
     return true;
 }
 
@@ -47,6 +54,28 @@ int parseInteger(const QString& option, const QString& text)
     if (!ok)
         throw UsageError(tr("%1: '%2' is not a whole number").arg(option, text));
     return value;
+}
+
+double parseNumber(const QString& option, const QString& text, const control::Range& range)
+{
+    const double value = parseNumber(option, text);
+    if (const control::Status s = control::checkRange(option.toStdString().c_str(), value, range); !s)
+        throw UsageError(QString::fromStdString(s.error().text()));
+    return value;
+}
+
+int parseInteger(const QString& option, const QString& text, const control::Range& range)
+{
+    // Read as a number first, so that 3e9 or -1 is refused as out of range rather than as text.
+    const double value = parseNumber(option, text, range);
+    if (value != std::floor(value))
+        throw UsageError(tr("%1: '%2' is not a whole number").arg(option, text));
+    return static_cast<int>(value);   // in range, and every range given here lies within int's
+}
+
+std::uint64_t parseSeed(const QString& option, const QString& text)
+{
+    return static_cast<std::uint64_t>(parseInteger(option, text, engine::kSeed));
 }
 
 namespace {
@@ -87,7 +116,8 @@ std::optional<QStringList> parseActionArguments(QCommandLineParser& parser, cons
                 valueOptions << (name.size() == 1 ? QStringLiteral("-") : QStringLiteral("--")) + name;
     }
     const SplitArguments split = splitArguments(args, first, valueOptions);
-    if (!parseArguments(parser, QStringList{args.value(0) + QLatin1Char(' ') + args.value(1)} + split.options, description))
+    const QString name = first > 1 ? args.value(0) + QLatin1Char(' ') + args.value(1) : args.value(0);
+    if (!parseArguments(parser, QStringList{name} + split.options, description))
         return std::nullopt;
     return split.positional;
 }

@@ -3,6 +3,7 @@
 // that names the bad value, and output in human form or as JSON.
 
 #include "app/cli/cli_command.hpp"
+#include "core/control/parameter_range.hpp"
 #include "core/control/response_metrics.hpp"
 
 #include <QCommandLineParser>
@@ -10,6 +11,7 @@
 #include <QJsonObject>
 #include <QTextStream>
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -18,19 +20,26 @@ namespace posicast::cli {
 // Translates in the "posicast::cli" context, the one lupdate gives tr() calls in this namespace.
 QString tr(const char* text);
 
-// Parses args with parser (adds --help and --json); throws UsageError naming an unknown option or a
-// stray argument. Returns false if --help was given and the help has been printed.
+// Parses args with parser (adds --help); throws UsageError naming an unknown option, a stray argument or
+// an option given an empty value (no path, name or number is empty). Returns false if --help was given and
+// the help has been printed.
 bool parseArguments(QCommandLineParser& parser, const QStringList& args, const QString& description);
 
 // A finite number from an option's text, or UsageError naming the option and the text.
 double parseNumber(const QString& option, const QString& text);
 int parseInteger(const QString& option, const QString& text);
+// The same within range, else UsageError "--every: 3e+09 is outside [1, 360] deg": a count or a size is never
+// clamped, wrapped or cast from a number outside it. parseInteger's range lies within int's.
+double parseNumber(const QString& option, const QString& text, const control::Range& range);
+int parseInteger(const QString& option, const QString& text, const control::Range& range);
+// A seed: a whole number in engine::kSeed (one range for every seed of every subcommand and file).
+std::uint64_t parseSeed(const QString& option, const QString& text);
 
 // "COMMAND ACTION ...": adds options to parser, splits args from index first on into options and
 // positional arguments (what starts with '-' is an option, followed by its value if it has a value name;
 // "-1" is a bad id, not an option), parses the options (as parseArguments, --help
-// naming "COMMAND ACTION") and returns the positional arguments; std::nullopt when --help was given and the
-// help has been printed.
+// naming "COMMAND ACTION", or "COMMAND" when first is 1: no action was given) and returns the positional
+// arguments; std::nullopt when --help was given and the help has been printed.
 std::optional<QStringList> parseActionArguments(QCommandLineParser& parser, const QStringList& args, qsizetype first,
                                                 const QList<QCommandLineOption>& options, const QString& description);
 

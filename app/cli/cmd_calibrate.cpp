@@ -63,7 +63,7 @@ int runCalibrate(const QStringList& args)
     const engine::RigConfig rig = loadRig(rigName);
     engine::ExperimentConfig experiment;
     experiment.source = QStringLiteral("calibrate");
-    experiment.seed = static_cast<std::uint64_t>(parseInteger(QStringLiteral("--seed"), parser.value(seed)));
+    experiment.seed = parseSeed(QStringLiteral("--seed"), parser.value(seed));
     const double rate = serialRig ? serialRig->info().sampleRateHz : rig.sampleRateHz();
 
     ident::ExcitationSettings settings;
@@ -78,6 +78,7 @@ int runCalibrate(const QStringList& args)
     if (const control::Status s = experiment.reference.validateOn(engine::excitationBounds(rig, rate)); !s)
         throw UsageError(tr("excitation: %1").arg(QString::fromStdString(s.error().text())));
     const std::size_t samples = ident::excitationSamples(settings, rate);
+    checkpoint();
 
     // The run: a simulation as fast as it goes (every frame kept), a serial rig in real time; tripped at its end.
     engine::Engine worker(std::make_unique<engine::Pipeline>(rig, experiment, std::move(serial)),

@@ -35,6 +35,7 @@ int runDemo(const QStringList& args)
          {QStringLiteral("--rig"), QStringLiteral("pendulum")}},
     };
 
+    checkpoint();
     out() << tr("Posicast %1 headless demo: four runs of the simulated rigs, as fast as the machine goes.")
                  .arg(QString::fromLatin1(kVersion))
           << "\n\n";

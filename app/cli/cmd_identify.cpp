@@ -81,6 +81,9 @@ Records fromCsv(const QString& file, const QString& inputName, const QString& ou
     return r;
 }
 
+// --rate of a CSV file: its band (ident::ExcitationSettings::kBandHz, up to 10 kHz) must fit below half of it.
+constexpr control::Range kCsvRateHz{1e-3, 1e5, "Hz"};
+
 } // namespace
 
 int runIdentify(const QStringList& args)
@@ -104,16 +107,20 @@ int runIdentify(const QStringList& args)
         return 0;
     if (parser.isSet(session) == parser.isSet(csv))
         throw UsageError(tr("give either --session ID or --csv FILE"));
+    if (parser.isSet(rate) && parser.isSet(session))
+        throw UsageError(tr("--rate is the sample rate of a CSV file; a session records its own"));
 
     Records records;
     if (parser.isSet(session)) {
         const std::string path = parser.isSet(db) ? parser.value(db).toStdString() : storage::defaultDatabasePath();
+        checkpoint();
         records = fromSession(path, parseInteger(QStringLiteral("--session"), parser.value(session)), parser.value(input),
                               parser.value(output));
     } else {
         std::optional<double> r;
         if (parser.isSet(rate))
-            r = parseNumber(QStringLiteral("--rate"), parser.value(rate));
+            r = parseNumber(QStringLiteral("--rate"), parser.value(rate), kCsvRateHz);
+        checkpoint();
         records = fromCsv(parser.value(csv), parser.value(input), parser.value(output), r);
     }
     // A calibration's own band unless the options name another.

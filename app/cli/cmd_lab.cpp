@@ -233,6 +233,7 @@ void redirectToCache(QStringList& args)
     if (idIndex < 0)
         throw UsageError(tr("a session id is needed (see 'posicast-cli sessions list --server URL')"));
     const qint64 serverId = idArgument(args[idIndex]);
+    checkpoint();
     const auto lab = connect(url);
     std::int64_t cachedId = 0;
     try {
@@ -273,13 +274,14 @@ int runLab(const QStringList& args)
         if (parser.isSet(host))
             s.host = parser.value(host).toStdString();
         if (parser.isSet(port))
-            s.port = parseInteger(QStringLiteral("--port"), parser.value(port));
+            s.port = parseInteger(QStringLiteral("--port"), parser.value(port), control::Range{1, 65535, ""});
         if (parser.isSet(database))
             s.database = parser.value(database).toStdString();
         if (parser.isSet(user))
             s.user = parser.value(user).toStdString();
         if (s.port < 1 || s.port > 65535)
             throw UsageError(tr("--port: %1 is not in 1..65535").arg(s.port));
+        checkpoint();
         if (parser.isSet(host) || parser.isSet(port) || parser.isSet(database) || parser.isSet(user))
             storage::setLabServerSettings(s);
         if (parser.isSet(json))
@@ -293,7 +295,9 @@ int runLab(const QStringList& args)
     if (action != QLatin1String("init") && action != QLatin1String("status"))
         throw UsageError(action.isEmpty() ? tr("say what to do: init, status or config")
                                           : tr("unknown action '%1' (init, status or config)").arg(action));
-    const auto lab = connect(serverUrl(parser));
+    const QString url = serverUrl(parser);
+    checkpoint();
+    const auto lab = connect(url);
     const QString description = QString::fromStdString(lab->serverDescription());
     if (action == QLatin1String("init")) {
         const int before = lab->initialise();
@@ -334,8 +338,8 @@ std::optional<int> runLabSessions(QStringList& args)
 {
     const QString action = args.value(1);
     const bool toServer = args.contains(QStringLiteral("--server"));
-    if (action != QLatin1String("publish") && !toServer)
-        return std::nullopt;
+    if ((action != QLatin1String("publish") && !toServer) || action.isEmpty() || action.startsWith(QLatin1Char('-')))
+        return std::nullopt;   // no action: the local sessions say what to do (or print their help)
     if (action == QLatin1String("export") || action == QLatin1String("whatif")) {
         redirectToCache(args);
         return std::nullopt;
@@ -367,16 +371,16 @@ std::optional<int> runLabSessions(QStringList& args)
     const QStringList& positional = *parsed;
     if (positional.size() > 1 || (action == QLatin1String("list") && !positional.isEmpty()))
         throw UsageError(tr("unexpected argument '%1'").arg(positional.last()));
+    if (action != QLatin1String("publish") && action != QLatin1String("list") && action != QLatin1String("show"))
+        throw UsageError(tr("unknown action '%1' (publish, list, show, export or whatif with --server)").arg(action));
+    if (action == QLatin1String("show") && positional.isEmpty())
+        throw UsageError(tr("a session id is needed (see 'posicast-cli sessions list --server URL')"));
+    checkpoint();
     if (action == QLatin1String("publish"))
         return publish(parser, positional);
     if (action == QLatin1String("list"))
         return list(parser);
-    if (action == QLatin1String("show")) {
-        if (positional.isEmpty())
-            throw UsageError(tr("a session id is needed (see 'posicast-cli sessions list --server URL')"));
-        return show(parser, idArgument(positional.first()));
-    }
-    throw UsageError(tr("unknown action '%1' (publish, list, show, export or whatif with --server)").arg(action));
+    return show(parser, idArgument(positional.first()));
 }
 
 } // namespace posicast::cli

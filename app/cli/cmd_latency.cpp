@@ -44,6 +44,7 @@ int runLatency(const QStringList& args)
     if (!(durationS > 0.0 && durationS <= 86400.0))
         throw UsageError(tr("--duration: %1 s is outside (0, 86400] s").arg(durationS));
     const rig::RealTimeSettings settings = rt.apply(parser, rig::RealTimeSettings{});
+    checkpoint();
 
     const auto periodNs = static_cast<std::int64_t>(std::llround(1e9 / rateHz));
     const auto ticks = static_cast<std::uint64_t>(std::llround(durationS * rateHz));

@@ -86,6 +86,7 @@ int runModes(const QStringList& args)
         result.insert(QStringLiteral("shaper"), QJsonObject{{QStringLiteral("method"), methodName(*m)},
                                                             {QStringLiteral("impulses"), impulses}});
     }
+    checkpoint();
     if (parser.isSet(json)) {
         printJson(result);
         return 0;

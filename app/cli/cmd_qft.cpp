@@ -74,9 +74,11 @@ int runBounds(const QStringList& args)
     if (!parseArguments(parser, args, tr("QFT bounds of a design: the allowed |L0| [dB] per design frequency and phase.")))
         return 0;
     const Design d = designFrom(parser, design);
-    const double everyDeg = parser.isSet(every) ? parseNumber(QStringLiteral("--every"), parser.value(every)) : 10.0;
-    if (!(everyDeg >= d.phaseStepDeg))
-        throw UsageError(tr("--every must be at least the design's phase step (%1 deg)").arg(d.phaseStepDeg));
+    // From the design's phase step to a whole turn: a print every DEG of the 360 degrees.
+    const double everyDeg = parser.isSet(every) ? parseNumber(QStringLiteral("--every"), parser.value(every),
+                                                              control::Range{d.phaseStepDeg, 360.0, "deg"})
+                                                : 10.0;
+    checkpoint();
     const auto bounds = computeBounds(d);
 
     if (parser.isSet(json)) {
@@ -131,10 +133,10 @@ int runCheck(const QStringList& args)
                                          "Exit status 1 when anything fails.")))
         return 0;
     const Design d = designFrom(parser, design);
-    const int perDecade = parser.isSet(dense) ? parseInteger(QStringLiteral("--dense"), parser.value(dense)) : 50;
-    if (perDecade < 1 || perDecade > 10000)
-        throw UsageError(tr("--dense must be from 1 to 10000 points per decade, got %1").arg(perDecade));
-
+    const int perDecade = parser.isSet(dense) ? parseInteger(QStringLiteral("--dense"), parser.value(dense),
+                                                             control::Range{1, 10000, "points per decade"})
+                                              : 50;
+    checkpoint();
     const Evaluation e = evaluate(d, perDecade);
 
     if (parser.isSet(json)) {
@@ -252,10 +254,9 @@ int runPrefilter(const QStringList& args)
     Design d = designFrom(parser, design);
     PrefilterShapingOptions options;
     if (parser.isSet(order)) {
-        options.order = parseInteger(QStringLiteral("--order"), parser.value(order));
-        if (options.order < 0 || options.order > 8)
-            throw UsageError(tr("--order must be from 0 to 8, got %1").arg(options.order));
+        options.order = parseInteger(QStringLiteral("--order"), parser.value(order), control::Range{0, 8, "poles"});
     }
+    checkpoint();
     const PrefilterShapingResult r = shapePrefilter(d, options);
     d.prefilter = r.prefilter;
     writeOut(parser, outFile, d);
@@ -317,7 +318,8 @@ int runShape(const QStringList& args)
     }
     options.fromCurrent = parser.isSet(fromCurrent);
     if (parser.isSet(seed))
-        options.seed = static_cast<unsigned>(std::max(0, parseInteger(QStringLiteral("--seed"), parser.value(seed))));
+        options.seed = static_cast<unsigned>(parseSeed(QStringLiteral("--seed"), parser.value(seed)));
+    checkpoint();
     const Controller before = d.controller;
     const LoopShapingResult r = shapeLoop(d, options);
     d.controller = r.controller;
@@ -387,14 +389,18 @@ int runQft(const QStringList& args)
         out() << usage << '\n';
         return 0;
     }
+    if (sub.startsWith(QLatin1Char('-')))   // an option where the qft command belongs
+        throw UsageError(tr("say what to do: bounds, check, prefilter or shape (%1)").arg(usage));
+    // The subcommand's own arguments, named "qft COMMAND" (in its --help).
+    const QStringList own = QStringList{QStringLiteral("qft ") + sub} + args.mid(2);
     if (sub == QLatin1String("bounds"))
-        return runBounds(args.mid(1));
+        return runBounds(own);
     if (sub == QLatin1String("check"))
-        return runCheck(args.mid(1));
+        return runCheck(own);
     if (sub == QLatin1String("prefilter"))
-        return runPrefilter(args.mid(1));
+        return runPrefilter(own);
     if (sub == QLatin1String("shape"))
-        return runShape(args.mid(1));
+        return runShape(own);
     throw UsageError(tr("unknown qft command '%1' (bounds, check, prefilter or shape)").arg(sub));
 }
 

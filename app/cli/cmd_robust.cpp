@@ -16,8 +16,13 @@ namespace {
 
 using study::StudyShaper; // unqualified in signatures below, so that lupdate keeps this file's tr() context
 
-// METHOD[:MODES]: "zvd", "zvd:3" (ZVD on the first three nominal modes).
-StudyShaper parseStudyShaper(const QString& text, double ei)
+// The ranges of study::StudyOptions, as the options spell them.
+constexpr control::Range kSamples{1, 100000, "samples"};
+constexpr control::Range kModes{1, double(engine::kMaxShaperModes), "modes"};
+constexpr control::Range kThreads{0, 1024, "threads"};
+
+// METHOD[:MODES]: "zvd", "zvd:3" (ZVD on the first three nominal modes, of the rig's nominalModes).
+StudyShaper parseStudyShaper(const QString& text, double ei, std::size_t nominalModes)
 {
     const QStringList parts = text.split(QLatin1Char(':'));
     if (parts.size() > 2)
@@ -25,8 +30,11 @@ StudyShaper parseStudyShaper(const QString& text, double ei)
     StudyShaper shaper;
     shaper.spec.method = parseShaperOption(QStringLiteral("--method"), parts[0]);
     shaper.spec.tolerableVibration = ei;
-    if (parts.size() == 2)
-        shaper.modes = static_cast<std::uint32_t>(std::max(0, parseInteger(QStringLiteral("--method"), parts[1])));
+    if (parts.size() == 2) {
+        shaper.modes = static_cast<std::uint32_t>(parseInteger(QStringLiteral("--method %1").arg(text), parts[1], kModes));
+        if (shaper.modes > nominalModes)
+            throw UsageError(tr("--method %1: the rig has %2 nominal modes to design for").arg(text).arg(nominalModes));
+    }
     return shaper;
 }
 
@@ -62,7 +70,7 @@ int runRobust(const QStringList& args)
                                        QStringLiteral("pendulum"));
     const QCommandLineOption methods(QStringLiteral("method"),
                                      tr("A shaper to study, METHOD[:MODES] (%1; MODES: the first nominal modes it is designed "
-                                        "for, default 1; repeatable; default zv, zvd, ei, si and zvd on all modes).")
+                                        "for, default 1, at most the rig's; repeatable; default zv, zvd, ei, si and zvd on all modes).")
                                          .arg(methodNames(true)),
                                      QStringLiteral("METHOD"));
     const QCommandLineOption samples(QStringLiteral("samples"), tr("Samples of the family (default 200)."), QStringLiteral("N"),
@@ -90,33 +98,33 @@ int runRobust(const QStringList& args)
 
     const engine::RigConfig rig = loadRig(parser.value(rigOption));
     study::StudyOptions options;
-    options.samples = static_cast<std::size_t>(std::max(0, parseInteger(QStringLiteral("--samples"), parser.value(samples))));
-    options.seed = static_cast<std::uint64_t>(std::max(0, parseInteger(QStringLiteral("--seed"), parser.value(seed))));
+    options.samples = static_cast<std::size_t>(parseInteger(QStringLiteral("--samples"), parser.value(samples), kSamples));
+    options.seed = parseSeed(QStringLiteral("--seed"), parser.value(seed));
     options.tolerableVibration = parseNumber(QStringLiteral("--vtol"), parser.value(vtol));
-    options.evaluatedModes = static_cast<std::uint32_t>(std::max(0, parseInteger(QStringLiteral("--modes"), parser.value(modes))));
-    options.threads = static_cast<unsigned>(std::max(0, parseInteger(QStringLiteral("--threads"), parser.value(threads))));
+    options.evaluatedModes = static_cast<std::uint32_t>(parseInteger(QStringLiteral("--modes"), parser.value(modes), kModes));
+    options.threads = static_cast<unsigned>(parseInteger(QStringLiteral("--threads"), parser.value(threads), kThreads));
+    // By default ZVD on every nominal mode (up to kMaxShaperModes) besides the single-mode shapers.
+    const std::size_t nominalModes = engine::closedLoopModes(rig).size();
     QStringList methodTexts = parser.values(methods);
-    if (methodTexts.isEmpty())
-        methodTexts = {QStringLiteral("zv"), QStringLiteral("zvd"), QStringLiteral("ei"), QStringLiteral("si"), QStringLiteral("zvd:4")};
+    if (methodTexts.isEmpty()) {
+        methodTexts = {QStringLiteral("zv"), QStringLiteral("zvd"), QStringLiteral("ei"), QStringLiteral("si")};
+        if (nominalModes > 1)
+            methodTexts << QStringLiteral("zvd:%1").arg(std::min<std::size_t>(nominalModes, engine::kMaxShaperModes));
+    }
     for (const QString& text : methodTexts)
-        options.shapers.push_back(parseStudyShaper(text, control::kTolerableVibration.defaultValue));
+        options.shapers.push_back(parseStudyShaper(text, control::kTolerableVibration.defaultValue, nominalModes));
     if (parser.isSet(experimentOption) && !parser.isSet(nonlinear))
         throw UsageError(tr("--experiment names the run of --nonlinear; give --nonlinear too"));
     if (parser.isSet(nonlinear)) {
-        const QString name = parser.isSet(experimentOption) ? parser.value(experimentOption)
-                             : rig.kind == engine::RigKind::Pendulum ? QStringLiteral("builtin:pendulum-square-zvd")
-                                                                     : QStringLiteral("builtin:arm-adaptive-zv");
+        const QString name = parser.isSet(experimentOption) ? parser.value(experimentOption) : engine::defaultExperiment(rig.kind);
         try {
             options.experiment = engine::loadExperimentConfig(name);
         } catch (const engine::ConfigError& e) {
             throw UsageError(QString::fromUtf8(e.what()));
         }
     }
-    // "zvd:4" asks for every nominal mode up to four: clamp to what the rig has.
-    const std::size_t nominalModes = engine::closedLoopModes(rig).size();
-    for (study::StudyShaper& s : options.shapers)
-        s.modes = std::min<std::uint32_t>(s.modes, static_cast<std::uint32_t>(std::max<std::size_t>(1, nominalModes)));
 
+    checkpoint();
     int lastPercent = -1;
     const study::StudyResult r = study::runStudy(rig, options, [&](std::size_t done, std::size_t total) {
         const int percent = static_cast<int>(100 * done / total);

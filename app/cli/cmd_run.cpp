@@ -13,11 +13,13 @@
 #include "core/engine/timing_json.hpp"
 #include "core/rig/serial_rig.hpp"
 
+#include <QFileInfo>
 #include <QJsonArray>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 namespace posicast::cli {
 namespace {
@@ -121,14 +123,24 @@ int runRun(const QStringList& args)
     if (!parseArguments(parser, args, tr("Run an experiment on a simulated rig, headless.")))
         return 0;
 
+    if (parser.isSet(db) && !parser.isSet(record))
+        throw UsageError(tr("--db names the library for --record; give --record too (or use 'posicast-cli sessions --db')"));
+    // --frames is written when the run ends: a name that cannot become a file is refused before it starts.
+    if (parser.isSet(frames) && QFileInfo(parser.value(frames)).isDir())
+        throw UsageError(tr("--frames: '%1' is a folder; give a file name").arg(parser.value(frames)));
+
     // Which rig and experiment. A serial rig is connected first: its HELLO names the model to design from.
-    QString experimentName = parser.value(experimentOption);
+    // A rig named without an experiment runs its kind's demonstration; an experiment without a rig runs on
+    // the rig it names (else the arm).
     QString rigName = parser.value(rigOption);
     std::unique_ptr<rig::SerialRig> serial = connectSerialRig(parser.value(rigOption), parser, serialFlags, rt, rigName);
     rig::SerialRig* const serialRig = serial.get();
-    if (experimentName.isEmpty())
-        experimentName = rigName.contains(QLatin1String("pendulum")) ? QStringLiteral("builtin:pendulum-square-zvd")
-                                                                      : QStringLiteral("builtin:arm-adaptive-zv");
+    std::optional<engine::RigConfig> namedRig;
+    if (!rigName.isEmpty())
+        namedRig = loadRig(rigName);
+    const QString experimentName = parser.isSet(experimentOption) ? parser.value(experimentOption)
+                                   : namedRig                      ? engine::defaultExperiment(namedRig->kind)
+                                                                   : engine::defaultExperiment(engine::RigKind::Arm);
     engine::ExperimentConfig experiment;
     try {
         experiment = engine::loadExperimentConfig(experimentName);
@@ -137,10 +149,7 @@ int runRun(const QStringList& args)
     }
     if (rigName.isEmpty())
         rigName = experiment.rig.isEmpty() ? QStringLiteral("arm") : experiment.rig;
-    const engine::RigConfig rig = loadRig(rigName);
-
-    if (parser.isSet(db) && !parser.isSet(record))
-        throw UsageError(tr("--db names the library for --record; give --record too (or use 'posicast-cli sessions --db')"));
+    const engine::RigConfig rig = namedRig ? *namedRig : loadRig(rigName);
 
     // Overrides.
     if (parser.isSet(duration)) {
@@ -148,12 +157,8 @@ int runRun(const QStringList& args)
         if (const control::Status s = control::checkRange("--duration", experiment.durationS, engine::ExperimentConfig::kDurationS); !s)
             throw UsageError(QString::fromStdString(s.error().text()));
     }
-    if (parser.isSet(seed)) {
-        const int n = parseInteger(QStringLiteral("--seed"), parser.value(seed));
-        if (n < 0)
-            throw UsageError(tr("--seed: must be zero or positive"));
-        experiment.seed = std::uint64_t(n);
-    }
+    if (parser.isSet(seed))
+        experiment.seed = parseSeed(QStringLiteral("--seed"), parser.value(seed));
     if (parser.isSet(method)) {
         const control::ShaperMethod m = parseShaperOption(QStringLiteral("--shaper"), parser.value(method));
         experiment.shaper.method = m;
@@ -187,6 +192,7 @@ int runRun(const QStringList& args)
     if (const control::Status s = experiment.reference.validateOn(engine::excitationBounds(rig, runRateHz)); !s)
         throw UsageError(tr("%1 on rig %2: %3").arg(experimentName, rigName, QString::fromStdString(s.within("reference").error().text())));
 
+    checkpoint();
     const bool realTimePacing = parser.isSet(realtime) || serialRig != nullptr;
     engine::Engine worker(std::make_unique<engine::Pipeline>(rig, experiment, std::move(serial)),
                           headlessEngineOptions(realTimePacing, rt.apply(parser, experiment.realTime), parser.isSet(record)));

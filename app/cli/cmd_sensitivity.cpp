@@ -30,10 +30,11 @@ int runSensitivity(const QStringList& args)
     const ShaperChoice choice = shaperOptions.read(parser);
     const double r0 = parseNumber(QStringLiteral("--from"), parser.value(from));
     const double r1 = parseNumber(QStringLiteral("--to"), parser.value(to));
-    const int n = parseInteger(QStringLiteral("--points"), parser.value(points));
+    const int n = parseInteger(QStringLiteral("--points"), parser.value(points), control::Range{1, 1e6, "points"});
     std::vector<std::vector<control::SensitivityPoint>> curves;
     for (const control::Mode& m : choice.modes)
         curves.push_back(control::sensitivityCurve(choice.sequence, m, r0, r1, n));
+    checkpoint();
 
     if (parser.isSet(json)) {
         QJsonArray ratios;

@@ -280,9 +280,13 @@ int runSessions(const QStringList& given)
     QStringList args = given;
     if (const auto handled = runLabSessions(args))
         return *handled;
-    const QString action = args.value(1);
+    // An option where the action belongs ("sessions --db FILE") is no action.
+    const QString action = args.value(1).startsWith(QLatin1Char('-')) ? QString() : args.value(1);
     const QStringList actions{QStringLiteral("list"), QStringLiteral("show"), QStringLiteral("export"),
                               QStringLiteral("delete"), QStringLiteral("whatif"), QStringLiteral("verify")};
+    const bool helpAsked = args.contains(QStringLiteral("--help")) || args.contains(QStringLiteral("-h"));
+    if (action.isEmpty() && !helpAsked)
+        throw UsageError(tr("say what to do: list, show, export, delete, verify or whatif"));
     QCommandLineParser parser;
     const QCommandLineOption db(QStringLiteral("db"), tr("Session library (default: the setting, else the application-data folder)."), tr("FILE"));
     const QCommandLineOption json(QStringLiteral("json"), tr("Print the result as JSON."));
@@ -309,12 +313,14 @@ int runSessions(const QStringList& given)
         return 0;
     const QStringList& positional = *parsed;
     if (!actions.contains(action))
-        throw UsageError(action.isEmpty() ? tr("say what to do: list, show, export, delete, verify or whatif")
-                                          : tr("unknown action '%1' (list, show, export, delete, verify or whatif)").arg(action));
+        throw UsageError(tr("unknown action '%1' (list, show, export, delete, verify or whatif)").arg(action));
     if (positional.size() > 1 || (action == QLatin1String("list") && !positional.isEmpty()))
         throw UsageError(tr("unexpected argument '%1'").arg(positional.last()));
 
     const std::string path = parser.isSet(db) ? parser.value(db).toStdString() : storage::defaultDatabasePath();
+    if (action != QLatin1String("list") && (action != QLatin1String("verify") || !positional.isEmpty()))
+        sessionId(positional);   // checked before the library is opened
+    checkpoint();
     if (action == QLatin1String("list")) {
         std::unique_ptr<storage::SessionStore> store;
         try {

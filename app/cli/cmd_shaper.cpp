@@ -46,6 +46,7 @@ int runShaper(const QStringList& args)
     std::optional<control::ShaperTaps> taps;
     if (parser.isSet(rate))
         taps = control::ShaperTaps::sample(s, parseNumber(QStringLiteral("--rate"), parser.value(rate)));
+    checkpoint();
 
     if (parser.isSet(json)) {
         QJsonObject result{{QStringLiteral("method"), methodName(choice.spec.method)},

@@ -52,6 +52,7 @@ int runTune(const QStringList& args)
         guards.zetaMax = parseNumber(QStringLiteral("--zeta-max"), parser.value(zetaMax));
     const control::DelayedInputMap map(m, guards); // std::invalid_argument (exit 2) names a bad model or guard
     const control::DelayedInputTuning t = map(estimateA, estimateB);
+    checkpoint();
 
     if (parser.isSet(json)) {
         QJsonArray acted;

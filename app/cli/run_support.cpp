@@ -55,9 +55,9 @@ rig::RealTimeSettings RealTimeOptions::apply(const QCommandLineParser& parser, r
         s.fifo = p == QLatin1String("fifo");
     }
     if (parser.isSet(priority))
-        s.priority = parseInteger(QStringLiteral("--priority"), parser.value(priority));
+        s.priority = parseInteger(QStringLiteral("--priority"), parser.value(priority), rig::RealTimeSettings::kPriority);
     if (parser.isSet(cpu))
-        s.cpu = parseInteger(QStringLiteral("--cpu"), parser.value(cpu));
+        s.cpu = parseInteger(QStringLiteral("--cpu"), parser.value(cpu), rig::RealTimeSettings::kCpu);
     if (parser.isSet(spinTail))
         s.spinTailS = 1e-6 * parseNumber(QStringLiteral("--spin-tail-us"), parser.value(spinTail));
     if (parser.isSet(noLock))
@@ -69,6 +69,12 @@ rig::RealTimeSettings RealTimeOptions::apply(const QCommandLineParser& parser, r
     }
     return s;
 }
+
+namespace {
+// --baud: the rates a UART is set to (50 to 4 Mbaud); --timeout: up to an hour of silence.
+constexpr control::Range kBaudRate{50, 4e6, "baud"};
+constexpr control::Range kSilenceTimeoutS{0.0, 3600.0, "s", true};
+} // namespace
 
 // A free function, so that lupdate files the strings under posicast::cli, where tr() looks them up.
 SerialOptions serialOptions()
@@ -96,14 +102,10 @@ std::unique_ptr<rig::SerialRig> connectSerialRig(const QString& rigOption, const
     if (so.portName.isEmpty())
         throw UsageError(tr("--rig serial:PATH needs the path of the serial port"));
     if (parser.isSet(serial.baud)) {
-        so.baudRate = parseInteger(QStringLiteral("--baud"), parser.value(serial.baud));
-        if (so.baudRate <= 0)
-            throw UsageError(tr("--baud: must be positive"));
+        so.baudRate = parseInteger(QStringLiteral("--baud"), parser.value(serial.baud), kBaudRate);
     }
     if (parser.isSet(serial.timeout)) {
-        so.silenceTimeoutS = parseNumber(QStringLiteral("--timeout"), parser.value(serial.timeout));
-        if (!(so.silenceTimeoutS > 0.0))
-            throw UsageError(tr("--timeout: must be positive"));
+        so.silenceTimeoutS = parseNumber(QStringLiteral("--timeout"), parser.value(serial.timeout), kSilenceTimeoutS);
     }
     so.ioThread = rig::servingSettings(realTime.apply(parser, rig::RealTimeSettings{}));
     std::unique_ptr<rig::SerialRig> rig;

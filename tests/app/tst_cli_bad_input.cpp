@@ -174,6 +174,98 @@ private slots:
                    o[QStringLiteral("specs")] = specs;
                })
             << 2 << "in.json: specs[2].bogus: unknown key";
+
+        // Second pass: every value checked where it enters, with its range, naming the key or option.
+        QTest::newRow("rig with an unstable prefilter [-1, 6.069]")
+            << runWith("--rig") << changed("rigs/pendulum.json", [](QJsonObject& o) {
+                   o[QStringLiteral("prefilter")] = QJsonObject{{"numerator", QJsonArray{6.0688}}, {"denominator", QJsonArray{-1, 6.069}}};
+               })
+            << 2 << "in.json: prefilter.denominator: [-1, 6.069] has a pole at 6.069 + 0i rad/s: F must be stable";
+        QTest::newRow("rig with a prefilter numerator 1e308")
+            << runWith("--rig") << changed("rigs/pendulum.json", [](QJsonObject& o) {
+                   o[QStringLiteral("prefilter")] = QJsonObject{{"numerator", QJsonArray{1e308}}, {"denominator", QJsonArray{1, 6.069}}};
+               })
+            << 2 << "in.json: prefilter.numerator[0]: 1e+308 is outside [-1e+12, 1e+12]";
+        QTest::newRow("robust on a rig with an uncertain max 1e308")
+            << QStringList{"robust", "--rig", "in.json", "--samples", "10"} << changed("rigs/pendulum.json", [](QJsonObject& o) {
+                   QJsonArray u = o[QStringLiteral("uncertain")].toArray();
+                   QJsonObject first = u[0].toObject();
+                   first[QStringLiteral("max")] = 1e308;
+                   u[0] = first;
+                   o[QStringLiteral("uncertain")] = u;
+               })
+            << 2 << "in.json: uncertain[0].max: 1e+308 is outside [0.001, 100] kg";
+        QTest::newRow("experiment with \"rig\": \"\"")
+            << runWith("--experiment") << QByteArray(R"({"rig": "", "reference": {"kind": "knob"}})") << 2 << "in.json: rig: is empty";
+        QTest::newRow("qft plant mass range with min -1")
+            << bounds << pendulumDesign([](QJsonObject& o) {
+                   QJsonObject plant = o[QStringLiteral("plant")].toObject();
+                   QJsonArray parameters = plant[QStringLiteral("parameters")].toArray();
+                   QJsonObject mass = parameters[0].toObject();
+                   mass[QStringLiteral("min")] = -1;
+                   parameters[0] = mass;
+                   plant[QStringLiteral("parameters")] = parameters;
+                   o[QStringLiteral("plant")] = plant;
+               })
+            << 2 << "in.json: plant: parameter 'M' at its min -1: the denominator's leading coefficient 'M' is -1";
+        QTest::newRow("qft prefilter with an integrator")
+            << bounds << pendulumDesign([](QJsonObject& o) {
+                   QJsonArray f = o[QStringLiteral("prefilter")].toArray();
+                   f.append(QJsonObject{{"type", "integrator"}});
+                   o[QStringLiteral("prefilter")] = f;
+               })
+            << 2 << "in.json: prefilter: element 2 is an integrator: F must be stable";
+        QTest::newRow("qft controller with an undamped pole pair")
+            << bounds << pendulumDesign([](QJsonObject& o) {
+                   QJsonArray g = o[QStringLiteral("controller")].toArray();
+                   g.append(QJsonObject{{"type", "complexPole"}, {"omega", 10}, {"zeta", 0}});
+                   o[QStringLiteral("controller")] = g;
+               })
+            << 2 << "in.json: controller[4]: complexPole: damping: 0 is outside (0, 100]";
+        QTest::newRow("qft bounds --every 3e9")
+            << QStringList{"qft", "bounds", "--design", "builtin:pendulum", "--every", "3e9"} << QByteArray() << 2
+            << "--every: 3e+09 is outside [1, 360] deg";
+        QTest::newRow("robust --method zv:99") << QStringList{"robust", "--method", "zv:99"} << QByteArray() << 2
+                                               << "--method zv:99: 99 is outside [1, 4] modes";
+        QTest::newRow("robust --method zvd:4 on the pendulum's 3 modes")
+            << QStringList{"robust", "--method", "zvd:4"} << QByteArray() << 2 << "--method zvd:4: the rig has 3 nominal modes";
+        QTest::newRow("robust --seed -1") << QStringList{"robust", "--seed", "-1"} << QByteArray() << 2
+                                          << "--seed: -1 is outside [0, 1e+09]";
+        QTest::newRow("robust --samples -1") << QStringList{"robust", "--samples", "-1"} << QByteArray() << 2
+                                             << "--samples: -1 is outside [1, 100000] samples";
+        QTest::newRow("calibrate --seed -1") << QStringList{"calibrate", "--seed", "-1"} << QByteArray() << 2
+                                             << "--seed: -1 is outside [0, 1e+09]";
+        QTest::newRow("run --seed 3e9") << QStringList{"run", "--seed", "3e9"} << QByteArray() << 2
+                                        << "--seed: 3e+09 is outside [0, 1e+09]";
+        QTest::newRow("identify --rate -5") << QStringList{"identify", "--csv", "old.csv", "--rate", "-5"} << QByteArray() << 2
+                                            << "--rate: -5 is outside [0.001, 100000] Hz";
+        QTest::newRow("identify --rate 1e308") << QStringList{"identify", "--csv", "old.csv", "--rate", "1e308"} << QByteArray()
+                                               << 2 << "--rate: 1e+308 is outside [0.001, 100000] Hz";
+        QTest::newRow("identify --session with --rate nan")
+            << QStringList{"identify", "--session", "1", "--db", "typo.sqlite", "--rate", "nan"} << QByteArray() << 2
+            << "--rate is the sample rate of a CSV file";
+        QTest::newRow("run --experiment ''") << QStringList{"run", "--experiment", ""} << QByteArray() << 2
+                                             << "--experiment: the value is empty";
+        QTest::newRow("run --frames ''") << QStringList{"run", "--duration", "1", "--frames", ""} << QByteArray() << 2
+                                         << "--frames: the value is empty";
+        QTest::newRow("run --frames a folder") << QStringList{"run", "--duration", "1", "--frames", "folder"} << QByteArray() << 2
+                                               << "--frames: 'folder' is a folder; give a file name";
+        QTest::newRow("qft bounds --design ''") << QStringList{"qft", "bounds", "--design", ""} << QByteArray() << 2
+                                                << "posicast-cli qft: --design: the value is empty";
+        QTest::newRow("qft --design x") << QStringList{"qft", "--design", "builtin:pendulum"} << QByteArray() << 2
+                                        << "say what to do: bounds, check, prefilter or shape";
+        QTest::newRow("lab init --server ''") << QStringList{"lab", "init", "--server", ""} << QByteArray() << 2
+                                              << "--server: the value is empty";
+        QTest::newRow("sessions without an action") << QStringList{"sessions", "--db", "typo.sqlite"} << QByteArray() << 2
+                                                    << "sessions: say what to do: list, show, export, delete, verify or whatif";
+        QTest::newRow("--lang xx") << QStringList{"--lang", "xx", "--version"} << QByteArray() << 2
+                                   << "--lang xx: no such language here (en, de)";
+        QTest::newRow("--lang ''") << QStringList{"--lang", "", "--version"} << QByteArray() << 2 << "--lang needs a language code";
+        QTest::newRow("--version extra") << QStringList{"--version", "extra"} << QByteArray() << 2
+                                         << "--version takes no argument ('extra')";
+        QTest::newRow("run --rig /dev/zero") << QStringList{"run", "--rig", "/dev/zero"} << QByteArray() << 2
+                                             << "/dev/zero: larger than 64 MB, more than a rig, experiment or design file holds";
+        QTest::newRow("--check without a command") << QStringList{"--check"} << QByteArray() << 2 << "--check needs a command";
     }
     void refusedWithOneLineAndNothingWritten()
     {

@@ -70,6 +70,19 @@ private slots:
         QVERIFY2(std::abs(t - 0.248) < 0.02, qPrintable(r.out));   // the arm's half period (docs/rigs.md)
         QVERIFY(o[QStringLiteral("timing")].toObject()[QStringLiteral("realTimeMultiple")].toDouble() > 1.0);
     }
+    // A rig named without an experiment runs its kind's demonstration: an unchanged copy of the built-in
+    // pendulum file, under a name that does not say "pendulum", runs the pendulum's square wave.
+    void aRigFileRunsItsKindsExperiment()
+    {
+        QTemporaryDir dir;
+        const QString copy = dir.filePath(QStringLiteral("bench3.json"));
+        QVERIFY(QFile::copy(QStringLiteral(POSICAST_SOURCE_DIR "/resources/rigs/pendulum.json"), copy));
+        const Result r = run({QStringLiteral("run"), QStringLiteral("--rig"), copy, QStringLiteral("--duration"), QStringLiteral("1"),
+                              QStringLiteral("--json")});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+        QCOMPARE(o[QStringLiteral("experiment")].toString(), QStringLiteral("builtin:pendulum-square-zvd"));
+    }
     void adaptivePendulumKeepsItsShaper()
     {
         // Adaptive ZVD on the pendulum: the estimate sits at zeta_max, the 27-impulse ZVD is held and the
