@@ -101,13 +101,12 @@ std::unique_ptr<rig::SerialRig> connectSerialRig(const QString& rigOption, const
     so.portName = rigOption.mid(7);
     if (so.portName.isEmpty())
         throw UsageError(tr("--rig serial:PATH needs the path of the serial port"));
-    if (parser.isSet(serial.baud)) {
+    if (parser.isSet(serial.baud))
         so.baudRate = parseInteger(QStringLiteral("--baud"), parser.value(serial.baud), kBaudRate);
-    }
-    if (parser.isSet(serial.timeout)) {
+    if (parser.isSet(serial.timeout))
         so.silenceTimeoutS = parseNumber(QStringLiteral("--timeout"), parser.value(serial.timeout), kSilenceTimeoutS);
-    }
     so.ioThread = rig::servingSettings(realTime.apply(parser, rig::RealTimeSettings{}));
+    checkpoint();   // what follows needs the rig: its HELLO names the model
     std::unique_ptr<rig::SerialRig> rig;
     try {
         rig = std::make_unique<rig::SerialRig>(so);

@@ -40,7 +40,8 @@ SerialOptions serialOptions();
 
 // A serial rig, connected (it has answered HELLO), when rigOption is serial:PATH; null otherwise (then
 // --baud, --timeout and --model are a UsageError). modelName: the rig file or built-in name to design
-// from, --model or what the rig announces. A rig that does not answer is a RunError.
+// from, --model or what the rig announces. A rig that does not answer is a RunError. Under --check the
+// command ends before connecting (checkpoint()).
 std::unique_ptr<rig::SerialRig> connectSerialRig(const QString& rigOption, const QCommandLineParser& parser,
                                                  const SerialOptions& serial, const RealTimeOptions& realTime,
                                                  QString& modelName);
