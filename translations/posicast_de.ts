@@ -1322,10 +1322,6 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>Untere Grenze des Bands [Hz] (Vorgabe 0,2).</translation>
     </message>
     <message>
-        <source>Upper end of the band [Hz] (default 50).</source>
-        <translation>Obere Grenze des Bands [Hz] (Vorgabe 50).</translation>
-    </message>
-    <message>
         <source>Length of the excitation [s] (default 60).</source>
         <translation>Dauer der Anregung [s] (Vorgabe 60).</translation>
     </message>
@@ -1482,10 +1478,6 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>Untere Grenze des Bandes [Hz] (Vorgabe: das einer aufgezeichneten Kalibrierung, sonst 0.2).</translation>
     </message>
     <message>
-        <source>Upper end of the band [Hz] (default: a recorded calibration&apos;s own, else 50).</source>
-        <translation>Obere Grenze des Bandes [Hz] (Vorgabe: das einer aufgezeichneten Kalibrierung, sonst 50).</translation>
-    </message>
-    <message>
         <source>record the run (--record), then posicast-cli identify --session ID</source>
         <translation>den Lauf aufzeichnen (--record), dann posicast-cli identify --session ID</translation>
     </message>
@@ -1560,6 +1552,18 @@ Befehle:
     <message>
         <source>posicast-cli: --lang %1: no such language here (%2)</source>
         <translation>posicast-cli: --lang %1: diese Sprache gibt es hier nicht (%2)</translation>
+    </message>
+    <message>
+        <source>Upper end of the band [Hz], at most 0.45 of the sample rate (default: a recorded calibration&apos;s own, else 50, cut there).</source>
+        <translation>Obere Grenze des Bandes [Hz], höchstens 0,45 der Abtastrate (Vorgabe: das eigene einer aufgezeichneten Kalibrierung, sonst 50, dort abgeschnitten).</translation>
+    </message>
+    <message>
+        <source>Upper end of the band [Hz], at most 0.45 of the sample rate (default 50, cut there).</source>
+        <translation>Obere Grenze des Bandes [Hz], höchstens 0,45 der Abtastrate (Vorgabe 50, dort abgeschnitten).</translation>
+    </message>
+    <message>
+        <source>--to: %1 Hz is above %2 Hz, 0.45 of the sample rate (%3 Hz)</source>
+        <translation>--to: %1 Hz liegt über %2 Hz, 0,45 der Abtastrate (%3 Hz)</translation>
     </message>
 </context>
 <context>

@@ -15,8 +15,8 @@ FitBandOptions fitBandOptions(bool forRecordings)
 {
     const QString fromHelp = forRecordings ? tr("Lower end of the band [Hz] (default: a recorded calibration's own, else 0.2).")
                                            : tr("Lower end of the band [Hz] (default 0.2).");
-    const QString toHelp = forRecordings ? tr("Upper end of the band [Hz] (default: a recorded calibration's own, else 50).")
-                                         : tr("Upper end of the band [Hz] (default 50).");
+    const QString toHelp = forRecordings ? tr("Upper end of the band [Hz], at most 0.45 of the sample rate (default: a recorded calibration's own, else 50, cut there).")
+                                         : tr("Upper end of the band [Hz], at most 0.45 of the sample rate (default 50, cut there).");
     return {{QStringLiteral("from"), fromHelp, QStringLiteral("HZ"), QStringLiteral("0.2")},
             {QStringLiteral("to"), toHelp, QStringLiteral("HZ"), QStringLiteral("50")},
             {QStringLiteral("max-modes"), tr("The most modes the fit tries (default 6)."), tr("N"), QStringLiteral("6")}};
@@ -27,9 +27,13 @@ IdentificationOptions readFitBand(const QCommandLineParser& parser, const FitBan
 {
     const double fromHz = recorded && !parser.isSet(band.from) ? recorded->fromHz
                                                                 : parseNumber(QStringLiteral("--from"), parser.value(band.from));
-    const double toHz = std::min(recorded && !parser.isSet(band.to) ? recorded->toHz
-                                                                      : parseNumber(QStringLiteral("--to"), parser.value(band.to)),
-                                 0.45 * sampleRateHz);
+    // The fit's band ends at 0.45 of the sample rate: the default (and a recorded calibration's band) is cut
+    // there, a --to above it is refused rather than cut silently.
+    const double bandEndHz = 0.45 * sampleRateHz;
+    double toHz = recorded && !parser.isSet(band.to) ? recorded->toHz : parseNumber(QStringLiteral("--to"), parser.value(band.to));
+    if (parser.isSet(band.to) && toHz > bandEndHz)
+        throw UsageError(tr("--to: %1 Hz is above %2 Hz, 0.45 of the sample rate (%3 Hz)").arg(toHz).arg(bandEndHz).arg(sampleRateHz));
+    toHz = std::min(toHz, bandEndHz);
     const int modes = parseInteger(QStringLiteral("--max-modes"), parser.value(band.maxModes));
     if (!(fromHz >= 0.0) || !(toHz > fromHz))
         throw UsageError(tr("--from %1 --to %2: the band must satisfy 0 <= from < to [Hz]").arg(fromHz).arg(toHz));

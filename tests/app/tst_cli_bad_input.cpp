@@ -244,6 +244,8 @@ private slots:
         QTest::newRow("identify --session with --rate nan")
             << QStringList{"identify", "--session", "1", "--db", "typo.sqlite", "--rate", "nan"} << QByteArray() << 2
             << "--rate is the sample rate of a CSV file";
+        QTest::newRow("calibrate --to above 0.45 of the arm's 500 Hz")
+            << QStringList{"calibrate", "--to", "300"} << QByteArray() << 2 << "--to: 300 Hz is above 225 Hz, 0.45 of the sample rate (500 Hz)";
         QTest::newRow("run --experiment ''") << QStringList{"run", "--experiment", ""} << QByteArray() << 2
                                              << "--experiment: the value is empty";
         QTest::newRow("run --frames ''") << QStringList{"run", "--duration", "1", "--frames", ""} << QByteArray() << 2
