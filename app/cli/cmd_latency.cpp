@@ -59,11 +59,13 @@ int runLatency(const QStringList& args)
         while (done < ticks) {
             const rig::DeadlinePacer::Wake w = pacer.wait();
             lateness.add(w.latenessNs);
-            done += 1 + w.skipped;
+            // The deadlines of the measured span only: a late last wake skips past its end.
+            const std::uint64_t skipped = std::min<std::uint64_t>(w.skipped, ticks - done - 1);
+            done += 1 + skipped;
+            result.skipped += skipped;
             ++result.wakeups;
         }
         result.missed = pacer.missed();
-        result.skipped = pacer.skipped();
     });
     loop.join();
 
