@@ -81,6 +81,8 @@ Records fromCsv(const QString& file, const QString& inputName, const QString& ou
     return r;
 }
 
+// --session: a library's session id (ids count from 1).
+constexpr control::Range kSessionId{1, 1e9, ""};
 // --rate of a CSV file: its band (ident::ExcitationSettings::kBandHz, up to 10 kHz) must fit below half of it.
 constexpr control::Range kCsvRateHz{1e-3, 1e5, "Hz"};
 
@@ -114,7 +116,7 @@ int runIdentify(const QStringList& args)
     if (parser.isSet(session)) {
         const std::string path = parser.isSet(db) ? parser.value(db).toStdString() : storage::defaultDatabasePath();
         checkpoint();
-        records = fromSession(path, parseInteger(QStringLiteral("--session"), parser.value(session)), parser.value(input),
+        records = fromSession(path, parseInteger(QStringLiteral("--session"), parser.value(session), kSessionId), parser.value(input),
                               parser.value(output));
     } else {
         std::optional<double> r;

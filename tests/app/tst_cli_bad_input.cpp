@@ -241,6 +241,8 @@ private slots:
                                             << "--rate: -5 is outside [0.001, 100000] Hz";
         QTest::newRow("identify --rate 1e308") << QStringList{"identify", "--csv", "old.csv", "--rate", "1e308"} << QByteArray()
                                                << 2 << "--rate: 1e+308 is outside [0.001, 100000] Hz";
+        QTest::newRow("identify --session -1") << QStringList{"identify", "--session", "-1", "--db", "typo.sqlite"} << QByteArray()
+                                               << 2 << "--session: -1 is outside [1, 1e+09]";
         QTest::newRow("identify --session with --rate nan")
             << QStringList{"identify", "--session", "1", "--db", "typo.sqlite", "--rate", "nan"} << QByteArray() << 2
             << "--rate is the sample rate of a CSV file";
