@@ -21,3 +21,14 @@ target_link_libraries(fuzz_session_reader PRIVATE SQLite::SQLite3 Qt6::Core)
 
 # The QFT design reader as the designer and posicast-cli use it (core/io), without the widgets around it.
 target_link_libraries(fuzz_qft_design_reader PRIVATE posicast_io)
+
+# posicast-cli's option parsing: the subcommands' sources (all of app/cli but main.cpp) under --check,
+# on the layers they use.
+add_executable(fuzz_cli_options fuzz_cli_options.cpp)
+target_link_options(fuzz_cli_options PRIVATE -fsanitize=fuzzer)
+file(GLOB POSICAST_FUZZ_CLI_SOURCES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/app/cli/*.cpp")
+list(FILTER POSICAST_FUZZ_CLI_SOURCES EXCLUDE REGEX "/main\\.cpp$")
+target_sources(fuzz_cli_options PRIVATE ${POSICAST_FUZZ_CLI_SOURCES})
+target_include_directories(fuzz_cli_options PRIVATE "${PROJECT_SOURCE_DIR}")
+target_link_libraries(fuzz_cli_options PRIVATE posicast_study posicast_storage posicast_engine posicast_ident posicast_io
+                                               posicast_qft posicast_rig posicast_control posicast_version)
