@@ -1565,6 +1565,10 @@ Befehle:
         <source>--to: %1 Hz is above %2 Hz, 0.45 of the sample rate (%3 Hz)</source>
         <translation>--to: %1 Hz liegt über %2 Hz, 0,45 der Abtastrate (%3 Hz)</translation>
     </message>
+    <message>
+        <source>--server: the value is empty</source>
+        <translation>--server: der Wert ist leer</translation>
+    </message>
 </context>
 <context>
     <name>posicast::cli::RealTimeOptions</name>

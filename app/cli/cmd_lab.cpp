@@ -218,6 +218,8 @@ void redirectToCache(QStringList& args)
         throw UsageError(tr("--record with --server: record what-if runs into the local library (drop --server "
                             "after fetching) or leave out --record"));
     const QString url = takeOption(args, QStringLiteral("--server")).value_or(QString());
+    if (url.trimmed().isEmpty())   // as parseArguments refuses any empty value
+        throw UsageError(tr("--server: the value is empty"));
     const std::string cache = takeOption(args, QStringLiteral("--cache")).value_or(QString::fromStdString(storage::defaultLabCachePath())).toStdString();
     // The first positional argument after the action is the server's id (the local options that take a
     // value are those of cmd_sessions.cpp).

@@ -260,6 +260,9 @@ private slots:
                                         << "say what to do: bounds, check, prefilter or shape";
         QTest::newRow("lab init --server ''") << QStringList{"lab", "init", "--server", ""} << QByteArray() << 2
                                               << "--server: the value is empty";
+        QTest::newRow("sessions export --server ''")
+            << QStringList{"sessions", "export", "1", "--server", "", "--format", "csv", "--out", "x.csv"} << QByteArray() << 2
+            << "--server: the value is empty";
         QTest::newRow("sessions without an action") << QStringList{"sessions", "--db", "typo.sqlite"} << QByteArray() << 2
                                                     << "sessions: say what to do: list, show, export, delete, verify or whatif";
         QTest::newRow("--lang xx") << QStringList{"--lang", "xx", "--version"} << QByteArray() << 2
