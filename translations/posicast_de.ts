@@ -1541,6 +1541,22 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <source>  RMS acceleration over the session: %1 %2</source>
         <translation>  RMS-Beschleunigung über die Sitzung: %1 %2</translation>
     </message>
+    <message>
+        <source>--%1: an empty path names no session library; give the library&apos;s file, or leave --%1 out for the default library</source>
+        <translation>--%1: ein leerer Pfad nennt keine Sitzungsbibliothek; geben Sie die Datei der Bibliothek an oder lassen Sie --%1 für die Standardbibliothek weg</translation>
+    </message>
+    <message>
+        <source>Library %1: ok (integrity check)</source>
+        <translation>Bibliothek %1: in Ordnung (Integritätsprüfung)</translation>
+    </message>
+    <message>
+        <source>Library %1: DAMAGED</source>
+        <translation>Bibliothek %1: BESCHÄDIGT</translation>
+    </message>
+    <message>
+        <source>session %1 was not deleted: %2</source>
+        <translation>Sitzung %1 wurde nicht gelöscht: %2</translation>
+    </message>
 </context>
 <context>
     <name>posicast::cli::RealTimeOptions</name>
