@@ -21,3 +21,15 @@ target_link_libraries(fuzz_session_reader PRIVATE SQLite::SQLite3 Qt6::Core)
 
 # The QFT design reader as the designer and posicast-cli use it (core/io), without the widgets around it.
 target_link_libraries(fuzz_qft_design_reader PRIVATE posicast_io)
+
+# The session library's structure: a valid library damaged through SQL, then every reader, the metrics and
+# the exports (fuzz_session_structure.cpp); the metrics need the engine's reference kinds and control's
+# metrics, hence posicast_engine.
+add_executable(fuzz_session_structure fuzz_session_structure.cpp
+    "${PROJECT_SOURCE_DIR}/core/storage/atomic_file.cpp" "${PROJECT_SOURCE_DIR}/core/storage/checksum.cpp"
+    "${PROJECT_SOURCE_DIR}/core/storage/database.cpp" "${PROJECT_SOURCE_DIR}/core/storage/export.cpp"
+    "${PROJECT_SOURCE_DIR}/core/storage/session_metrics.cpp" "${PROJECT_SOURCE_DIR}/core/storage/session_reader.cpp"
+    "${PROJECT_SOURCE_DIR}/core/storage/session_store.cpp")
+target_link_options(fuzz_session_structure PRIVATE -fsanitize=fuzzer)
+target_include_directories(fuzz_session_structure PRIVATE "${PROJECT_SOURCE_DIR}")
+target_link_libraries(fuzz_session_structure PRIVATE posicast_engine SQLite::SQLite3 Qt6::Core)

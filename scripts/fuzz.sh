@@ -17,6 +17,7 @@ cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz
 
 harnesses=(serial_decoder experiment_reader rig_reader qft_design_reader session_reader)
+harnesses+=(session_structure)
 run_one() {
     local name="$1"
     local work="build/fuzz/findings/$name"
