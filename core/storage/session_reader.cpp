@@ -92,9 +92,11 @@ ChunkDamage SessionReader::damageAt(const SignalInfo& signal, std::int64_t t0, s
     d.signal = signal.name;
     d.firstTick = t0;
     d.lastTick = n > 0 && t0 <= kMaxTick && n <= kMaxChunkSamples ? t0 + n - 1 : t0;
+    // In doubles: a damaged t0 may be any int64 (INT64_MAX + 1 or INT64_MIN - first would overflow).
     const double rate = m_summary.sampleRateHz;
-    d.fromS = static_cast<double>(d.firstTick - firstTick()) / rate;
-    d.toS = static_cast<double>(d.lastTick + 1 - firstTick()) / rate;
+    const double first = static_cast<double>(firstTick());
+    d.fromS = (static_cast<double>(d.firstTick) - first) / rate;
+    d.toS = (static_cast<double>(d.lastTick) + 1.0 - first) / rate;
     d.what = std::move(what);
     return d;
 }

@@ -236,6 +236,32 @@ private slots:
         }
     }
 
+    // A chunk at the ends of int64 (found by fuzz_session_structure): reported with its range in seconds,
+    // computed without overflow (INT64_MAX + 1 wrapped to a negative end before).
+    void aChunkAtTheEndsOfInt64IsReported_data()
+    {
+        QTest::addColumn<qint64>("t0");
+        QTest::addColumn<qint64>("lastTick"); // the chunk's 976 samples (2000 = 1024 + 976) added only to a tick at most 2^53
+        QTest::newRow("INT64_MAX") << std::numeric_limits<qint64>::max() << std::numeric_limits<qint64>::max();
+        QTest::newRow("INT64_MIN") << std::numeric_limits<qint64>::min() << std::numeric_limits<qint64>::min() + 975;
+    }
+    void aChunkAtTheEndsOfInt64IsReported()
+    {
+        QFETCH(qint64, t0);
+        QFETCH(qint64, lastTick);
+        const fx::RecordedLibrary lib(2000, session());
+        fx::sqlOnFile(lib.path, QStringLiteral("UPDATE chunk SET t0 = %1 WHERE t0 = 1024 AND signal = "
+                                               "(SELECT id FROM signal WHERE name = 'y'); DELETE FROM chunk_samples WHERE t0 = 1024 "
+                                               "AND signal = (SELECT id FROM signal WHERE name = 'y')").arg(t0).toUtf8().constData());
+        const VerifyReport report = SessionReader(lib.path.toStdString(), lib.session).verify();
+        QCOMPARE(report.damage.size(), std::size_t(1));
+        const ChunkDamage& d = report.damage.front();
+        QCOMPARE(d.firstTick, std::int64_t(t0));
+        QCOMPARE(d.lastTick, std::int64_t(lastTick));
+        QCOMPARE(d.fromS, static_cast<double>(t0) / 1000.0); // the session starts at tick 0, 1 kHz
+        QCOMPARE(d.toS, (static_cast<double>(lastTick) + 1.0) / 1000.0);
+    }
+
     void readsNeverCreateALibrary()
     {
         QTemporaryDir dir;
