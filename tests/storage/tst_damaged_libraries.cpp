@@ -158,6 +158,9 @@ private slots:
         QTest::newRow("more frames than the chunks hold")
             << "UPDATE session SET frame_count = 3001, last_tick = 3000 WHERE id = 2"
             << "signal 'r' holds 3000 samples, the session 3001 frames";
+        // Before, verify listed the sessions through their summaries and stopped at this one, reporting none.
+        QTest::newRow("a summary out of range") << "UPDATE session SET frame_count = -1 WHERE id = 2"
+                                                << "session database '%1': session 2 has frame_count = -1, outside [0, 3000] (damaged)";
     }
     void verifyChecksEachSessionsStructure()
     {
@@ -171,7 +174,7 @@ private slots:
         QVERIFY2(r.exitCode == 1, qPrintable(r.out + r.err));
         QVERIFY2(r.out.contains(QStringLiteral("Library %1: ok").arg(two.lib.path)), qPrintable(r.out));
         QVERIFY2(r.out.contains(QStringLiteral("Session 1: 42 chunks ok")), qPrintable(r.out));
-        QVERIFY2(r.out.contains(QStringLiteral("Session 2: DAMAGED\n  ") + expected), qPrintable(r.out));
+        QVERIFY2(r.out.contains(QStringLiteral("Session 2: DAMAGED\n  ") + QString(expected).replace(QLatin1String("%1"), two.lib.path)), qPrintable(r.out));
         const QString csv = two.lib.dir.filePath(QStringLiteral("s2.csv"));
         const CliResult e = runCli({"sessions", "export", "2", "--format", "csv", "--out", csv, "--db", two.lib.path});
         QVERIFY2(e.exitCode == 1 && oneLine(e.err) && e.err.contains(QStringLiteral("damaged")), qPrintable(e.err));
