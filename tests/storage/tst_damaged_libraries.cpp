@@ -216,6 +216,16 @@ private slots:
             QVERIFY2(oneLine(r.err), qPrintable(describe(args, r)));
         }
         QCOMPARE(fx::snapshot(two.lib.dir.path()), before);
+        // Reads check what they read (pages met, checksums, ranges), not the whole file: what does not need
+        // the damaged header still reads, for a copy out of a library that verify calls damaged.
+        r = runCli({"sessions", "list", "--db", path});
+        QVERIFY2(r.exitCode == 0 && r.out.contains(QStringLiteral("   2  ")), qPrintable(r.out + r.err));
+        const QString csv = two.lib.dir.filePath(QStringLiteral("s1.csv"));
+        r = runCli({"sessions", "export", "1", "--format", "csv", "--out", csv, "--db", path});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QFile exported(csv);
+        QVERIFY(exported.open(QIODevice::ReadOnly));
+        QCOMPARE(exported.readAll().count('\n'), 3001); // the header and 3000 frames
     }
 
     // Not a library at all: refused as a whole, on stderr, one line; no session is blamed.
