@@ -56,6 +56,12 @@ RecordedResponse readRecordedResponse(const std::string& libraryPath, std::int64
     };
     r.input = series(input, r.inputUnit);
     r.output = series(output, r.outputUnit);
+    // Both signals hold a sample of every frame; a session that lost chunks of one of them is damaged, not a
+    // shorter record.
+    if (r.input.size() != r.output.size())
+        reader.database().fail("session " + control::numberText(sessionId) + ": signal '" + input + "' holds "
+                               + control::numberText(r.input.size()) + " samples, '" + output + "' "
+                               + control::numberText(r.output.size()) + " (damaged)");
     return r;
 }
 

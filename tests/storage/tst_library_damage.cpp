@@ -6,6 +6,7 @@
 // (schema 2, no checksums) still read and migrate, a fast recording into a nearly full disk keeping
 // what fits, a session without signals refused, SQLite's integrity check seeing a damaged page, an empty
 // path refused.
+#include "core/storage/calibration_session.hpp"
 #include "core/storage/checksum.hpp"
 #include "core/storage/recorder.hpp"
 #include "core/storage/sample_codec.hpp"
@@ -260,6 +261,17 @@ private slots:
         QCOMPARE(d.lastTick, std::int64_t(lastTick));
         QCOMPARE(d.fromS, static_cast<double>(t0) / 1000.0); // the session starts at tick 0, 1 kHz
         QCOMPARE(d.toS, (static_cast<double>(lastTick) + 1.0) / 1000.0);
+    }
+
+    // A recorded response whose output lost a chunk: refused as damage, not handed on as two records of
+    // different lengths (which identification refused as a usage error).
+    void aResponseWithAMissingChunkIsDamage()
+    {
+        const fx::RecordedLibrary lib(3000, session());
+        fx::sqlOnFile(lib.path, "PRAGMA foreign_keys=ON; DELETE FROM chunk WHERE t0 = 1024 AND signal = "
+                                "(SELECT id FROM signal WHERE name = 'acc')");
+        const QString message = messageOf([&] { (void)readRecordedResponse(lib.path.toStdString(), lib.session, "r_shaped", "acc"); });
+        QVERIFY2(message.contains(QStringLiteral("signal 'r_shaped' holds 3000 samples, 'acc' 1976 (damaged)")), qPrintable(message));
     }
 
     void readsNeverCreateALibrary()
