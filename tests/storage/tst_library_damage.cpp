@@ -6,6 +6,7 @@
 // (schema 2, no checksums) still read and migrate, a fast recording into a nearly full disk keeping
 // what fits, a session without signals refused, SQLite's integrity check seeing a damaged page, an empty
 // path refused.
+#include "core/storage/calibration_session.hpp"
 #include "core/storage/checksum.hpp"
 #include "core/storage/recorder.hpp"
 #include "core/storage/sample_codec.hpp"
@@ -234,6 +235,43 @@ private slots:
             const QString message = messageOf([&] { Database("", mode); });
             QVERIFY2(message.contains(QStringLiteral("an empty path names no session library")), qPrintable(message));
         }
+    }
+
+    // A chunk at the ends of int64 (found by fuzz_session_structure): reported with its range in seconds,
+    // computed without overflow (INT64_MAX + 1 wrapped to a negative end before).
+    void aChunkAtTheEndsOfInt64IsReported_data()
+    {
+        QTest::addColumn<qint64>("t0");
+        QTest::addColumn<qint64>("lastTick"); // the chunk's 976 samples (2000 = 1024 + 976) added only to a tick at most 2^53
+        QTest::newRow("INT64_MAX") << std::numeric_limits<qint64>::max() << std::numeric_limits<qint64>::max();
+        QTest::newRow("INT64_MIN") << std::numeric_limits<qint64>::min() << std::numeric_limits<qint64>::min() + 975;
+    }
+    void aChunkAtTheEndsOfInt64IsReported()
+    {
+        QFETCH(qint64, t0);
+        QFETCH(qint64, lastTick);
+        const fx::RecordedLibrary lib(2000, session());
+        fx::sqlOnFile(lib.path, QStringLiteral("UPDATE chunk SET t0 = %1 WHERE t0 = 1024 AND signal = "
+                                               "(SELECT id FROM signal WHERE name = 'y'); DELETE FROM chunk_samples WHERE t0 = 1024 "
+                                               "AND signal = (SELECT id FROM signal WHERE name = 'y')").arg(t0).toUtf8().constData());
+        const VerifyReport report = SessionReader(lib.path.toStdString(), lib.session).verify();
+        QCOMPARE(report.damage.size(), std::size_t(1));
+        const ChunkDamage& d = report.damage.front();
+        QCOMPARE(d.firstTick, std::int64_t(t0));
+        QCOMPARE(d.lastTick, std::int64_t(lastTick));
+        QCOMPARE(d.fromS, static_cast<double>(t0) / 1000.0); // the session starts at tick 0, 1 kHz
+        QCOMPARE(d.toS, (static_cast<double>(lastTick) + 1.0) / 1000.0);
+    }
+
+    // A recorded response whose output lost a chunk: refused as damage, not handed on as two records of
+    // different lengths (which identification refused as a usage error).
+    void aResponseWithAMissingChunkIsDamage()
+    {
+        const fx::RecordedLibrary lib(3000, session());
+        fx::sqlOnFile(lib.path, "PRAGMA foreign_keys=ON; DELETE FROM chunk WHERE t0 = 1024 AND signal = "
+                                "(SELECT id FROM signal WHERE name = 'acc')");
+        const QString message = messageOf([&] { (void)readRecordedResponse(lib.path.toStdString(), lib.session, "r_shaped", "acc"); });
+        QVERIFY2(message.contains(QStringLiteral("signal 'r_shaped' holds 3000 samples, 'acc' 1976 (damaged)")), qPrintable(message));
     }
 
     void readsNeverCreateALibrary()
