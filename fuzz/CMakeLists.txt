@@ -28,7 +28,9 @@ add_executable(fuzz_cli_options fuzz_cli_options.cpp)
 target_link_options(fuzz_cli_options PRIVATE -fsanitize=fuzzer)
 file(GLOB POSICAST_FUZZ_CLI_SOURCES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/app/cli/*.cpp")
 list(FILTER POSICAST_FUZZ_CLI_SOURCES EXCLUDE REGEX "/main\\.cpp$")
-target_sources(fuzz_cli_options PRIVATE ${POSICAST_FUZZ_CLI_SOURCES})
+# The commands that drive a rig install the SIGTERM/SIGINT handling of app/common (not configured here).
+target_sources(fuzz_cli_options PRIVATE ${POSICAST_FUZZ_CLI_SOURCES}
+    "${PROJECT_SOURCE_DIR}/app/common/termination_signals.cpp" "${PROJECT_SOURCE_DIR}/app/common/termination_signals.hpp")
 target_include_directories(fuzz_cli_options PRIVATE "${PROJECT_SOURCE_DIR}")
 target_link_libraries(fuzz_cli_options PRIVATE posicast_study posicast_storage posicast_engine posicast_ident posicast_io
                                                posicast_qft posicast_rig posicast_control posicast_version)

@@ -176,13 +176,8 @@ QString noStepsText(const std::string& why, qint64 sessionId, const QString& dat
 
 QString libraryOption(const QCommandLineParser& parser, const QCommandLineOption& db)
 {
-    if (!parser.isSet(db))
-        return {};
-    const QString path = parser.value(db);
-    if (path.isEmpty())
-        throw UsageError(tr("--%1: an empty path names no session library; give the library's file, or leave --%1 out "
-                            "for the default library").arg(db.names().constFirst()));
-    return path;
+    // An empty --db is refused with every empty option value, where the arguments are parsed.
+    return parser.isSet(db) ? parser.value(db) : QString();
 }
 
 std::string libraryPath(const QCommandLineParser& parser, const QCommandLineOption& db)

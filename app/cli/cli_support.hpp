@@ -44,8 +44,8 @@ std::optional<QStringList> parseActionArguments(QCommandLineParser& parser, cons
                                                 const QList<QCommandLineOption>& options, const QString& description);
 
 // The session library a --db option names: empty when it is not given (the default library, which
-// libraryPath resolves). An empty value given is refused (UsageError naming the option): it would read as
-// "not given" and record into, list or delete from the default library.
+// libraryPath resolves). An empty value given never gets here: the argument parser refuses every empty
+// option value, which would read as "not given" and record into, list or delete from the default library.
 QString libraryOption(const QCommandLineParser& parser, const QCommandLineOption& db);
 // The library's path: libraryOption's, else the default library (storage::defaultDatabasePath).
 std::string libraryPath(const QCommandLineParser& parser, const QCommandLineOption& db);

@@ -246,7 +246,8 @@ private slots:
     }
 
     // --db '' read as "not given" and recorded into the default library. Refused naming the option, by
-    // every command that takes --db, before anything runs; the default library is not created.
+    // every command that takes --db, before anything runs (as every empty option value is); the default
+    // library is not created.
     void anEmptyDbIsRefused_data()
     {
         QTest::addColumn<QStringList>("args");
@@ -270,7 +271,7 @@ private slots:
         environment.insert(QStringLiteral("XDG_DATA_HOME"), home.filePath(QStringLiteral("data")));
         environment.insert(QStringLiteral("XDG_CONFIG_HOME"), home.filePath(QStringLiteral("config")));
         const CliResult r = runCliWith(args, environment);
-        const QString problem = posicast::test::usageErrorProblem(r, QStringLiteral("--db: an empty path names no session library"));
+        const QString problem = posicast::test::usageErrorProblem(r, QStringLiteral("--db: the value is empty"));
         QVERIFY2(problem.isEmpty(), qPrintable(problem));
         QDirIterator files(home.path(), {QStringLiteral("*.posicast*")}, QDir::Files | QDir::Hidden, QDirIterator::Subdirectories);
         QVERIFY2(!files.hasNext(), qPrintable(files.hasNext() ? files.next() : QString()));
