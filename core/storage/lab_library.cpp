@@ -5,6 +5,7 @@
 #include "core/storage/session_metrics.hpp"
 #include "core/control/number_text.hpp"
 
+#include <QDateTime>
 #include <QDir>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -19,6 +20,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <stdexcept>
 #include <string_view>
 #include <thread>
 
@@ -539,6 +541,15 @@ LabQuery labQuery(const std::function<std::string(const char* field)>& value)
     q.method = value("method");
     q.fromUtc = value("since");
     q.toUtc = value("until");
+    // The server would refuse a date it cannot read with its own words; say which field instead.
+    for (const auto& [field, utc] : {std::pair{"since", q.fromUtc}, std::pair{"until", q.toUtc}}) {
+        const QString text = QString::fromStdString(utc);
+        const bool valid = utc.empty() || (utc.size() == 10 ? QDate::fromString(text, Qt::ISODate).isValid()
+                                                            : QDateTime::fromString(text, Qt::ISODateWithMs).isValid());
+        if (!valid)
+            throw std::invalid_argument(std::string(field) + ": '" + utc + "' is not a date or time in ISO 8601, UTC "
+                                        "(e.g. 2026-12-15 or 2026-12-15T08:30:00Z)");
+    }
     return q;
 }
 

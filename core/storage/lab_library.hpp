@@ -60,7 +60,8 @@ struct LabQuery {
 };
 
 // A search from named fields ("search", "rig", "bench", "user", "tag", "method", "since", "until"), as the
-// CLI's options and the browser's filters name them.
+// CLI's options and the browser's filters name them. Throws std::invalid_argument naming a since or until
+// that is not an ISO 8601 date or time.
 LabQuery labQuery(const std::function<std::string(const char* field)>& value);
 
 // Who publishes: the bench is the connection's role, the user is stored with every session.

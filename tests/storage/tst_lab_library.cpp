@@ -392,6 +392,15 @@ private slots:
         for (std::size_t i = 1; i < sessions.size(); ++i)
             QVERIFY(sessions[i - 1].summary.startedUtc >= sessions[i].summary.startedUtc);
 
+        // A date the server could not read is named, as a usage error, before anything is asked of it.
+        for (const char* option : {"--since", "--until"}) {
+            const test::CliResult bad = test::runCli({QStringLiteral("sessions"), QStringLiteral("list"), QStringLiteral("--server"),
+                                                      QString::fromStdString(m_cluster.url(QStringLiteral("bench_c"))),
+                                                      QString::fromLatin1(option), QStringLiteral("2026-13-45")});
+            const QString named = QString::fromLatin1(option + 2) + QStringLiteral(": '2026-13-45' is not a date or time");
+            QVERIFY2(test::usageErrorProblem(bad, named).isEmpty(), qPrintable(test::usageErrorProblem(bad, named)));
+        }
+
         const test::CliResult cli = test::runCli({QStringLiteral("sessions"), QStringLiteral("list"), QStringLiteral("--server"),
                                                   QString::fromStdString(m_cluster.url(QStringLiteral("bench_c"))),
                                                   QStringLiteral("--bench"), QStringLiteral("bench_b"), QStringLiteral("--json")});

@@ -209,11 +209,11 @@ void LabBrowser::reload()
     m_sessions.clear();
     m_total = 0;
     if (m_lab) {
-        storage::LabQuery q = storage::labQuery(
-            [this](const char* field) { return filter(field)->text().trimmed().toStdString(); });
-        q.limit = m_pageSize;
-        q.offset = m_offset;
         try {
+            storage::LabQuery q = storage::labQuery(
+                [this](const char* field) { return filter(field)->text().trimmed().toStdString(); });
+            q.limit = m_pageSize;
+            q.offset = m_offset;
             m_total = m_lab->count(q);
             m_sessions = m_lab->list(q);
         } catch (const storage::LabUnreachable& e) {
