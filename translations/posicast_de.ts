@@ -1597,6 +1597,10 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
   sessions show ID --server URL
   sessions export|whatif ID --server URL ... (wie für lokale Sitzungen)</translation>
     </message>
+    <message>
+        <source>Session %1 is being published to %2 by another publisher at this moment</source>
+        <translation>Sitzung %1 wird gerade von einem anderen Veröffentlicher nach %2 veröffentlicht</translation>
+    </message>
 </context>
 <context>
     <name>posicast::cli::RealTimeOptions</name>

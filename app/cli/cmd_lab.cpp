@@ -148,6 +148,7 @@ int publish(const QCommandLineParser& parser, const QStringList& positional)
                 published.append(QJsonObject{{QStringLiteral("local"), static_cast<qint64>(r.localId)},
                                              {QStringLiteral("server"), static_cast<qint64>(r.outcome.serverId)},
                                              {QStringLiteral("alreadyThere"), r.outcome.alreadyThere},
+                                             {QStringLiteral("byAnother"), r.outcome.byAnother},
                                              {QStringLiteral("frames"), static_cast<qint64>(r.outcome.frames)}});
             else
                 notPublished.append(QJsonObject{{QStringLiteral("local"), static_cast<qint64>(r.localId)},
@@ -159,7 +160,9 @@ int publish(const QCommandLineParser& parser, const QStringList& positional)
     if (results.empty())
         out() << tr("Every session is already published to %1").arg(server) << '\n';
     for (const auto& r : results)
-        if (r.error.empty())
+        if (r.outcome.byAnother)
+            out() << tr("Session %1 is being published to %2 by another publisher at this moment").arg(r.localId).arg(server) << '\n';
+        else if (r.error.empty())
             out() << (r.outcome.alreadyThere ? tr("Session %1 was already on %3 as %2").arg(r.localId).arg(r.outcome.serverId).arg(server)
                                              : tr("Published session %1 as %2 on %3 (%4 frames)").arg(r.localId)
                                                    .arg(r.outcome.serverId).arg(server).arg(r.outcome.frames))

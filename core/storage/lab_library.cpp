@@ -730,6 +730,14 @@ PublishOutcome LabLibrary::publish(const SessionReader& local, const std::string
     }
 
     PgTransaction transaction(m_conn);
+    // Two publishers of one session at once (of one library, or of its copy): the second would wait for
+    // the first's commit on the uid, longer than the lock timeout for a long session. It leaves the
+    // session to the first instead.
+    const Result onlyOne = run(m_conn, "SELECT pg_try_advisory_xact_lock(1347634005, hashtext($1))", {uid});
+    if (text(onlyOne.get(), 0, 0) != "t") {
+        outcome.byAnother = true;
+        return outcome;
+    }
     const auto optionalTick = [](const std::optional<std::int64_t>& t) { return t ? Param{control::numberText(*t)} : Param{}; };
     const Result inserted = run(m_conn,
         "INSERT INTO posicast.session(uid, user_name, local_id, name, started_utc, started, ended_utc, end_reason, "

@@ -75,6 +75,8 @@ using LabProgress = std::function<bool(std::int64_t framesDone, std::int64_t fra
 struct PublishOutcome {
     std::int64_t serverId = 0;
     bool alreadyThere = false;   // the server held this session before: nothing was changed
+    bool byAnother = false;      // another connection was publishing it at that moment: its copy stands
+                                 // (serverId 0; whoever finishes it, or the next run, marks it)
     std::int64_t frames = 0;
 };
 

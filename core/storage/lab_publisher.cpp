@@ -33,16 +33,23 @@ CREATE TABLE lab_publication(
 
 PublicationLog::PublicationLog(Database& db) : m_db(db)
 {
-    Statement read(m_db, "SELECT value FROM meta WHERE key = ?1");
-    read.bind(1, std::string_view(kVersionKey));
-    const int version = read.step() ? std::stoi(read.text(0)) : 0;
-    read.reset();
-    if (version > kVersion)
-        throw DatabaseError("session database '" + m_db.path() + "' has publication marks of version "
-                            + control::numberText(version) + "; this Posicast knows up to " + control::numberText(kVersion));
+    const auto readVersion = [this] {
+        Statement read(m_db, "SELECT value FROM meta WHERE key = ?1");
+        read.bind(1, std::string_view(kVersionKey));
+        const int version = read.step() ? std::stoi(read.text(0)) : 0;
+        if (version > kVersion)
+            throw DatabaseError("session database '" + m_db.path() + "' has publication marks of version "
+                                + control::numberText(version) + "; this Posicast knows up to " + control::numberText(kVersion));
+        return version;
+    };
+    if (readVersion() == kVersion)
+        return;
+    // Several publishers of one library at once: the write transaction lets one make the marks; the
+    // others, reading the version again inside theirs, find them made.
+    Transaction transaction(m_db);
+    const int version = readVersion();
     if (version == kVersion)
         return;
-    Transaction transaction(m_db);
     if (version < 1)
         m_db.exec(kMarks1);
     Statement(m_db, "INSERT OR REPLACE INTO meta(key, value) VALUES (?1, ?2)")
@@ -52,13 +59,13 @@ PublicationLog::PublicationLog(Database& db) : m_db(db)
 
 std::string PublicationLog::uidFor(std::int64_t session)
 {
+    // The first publisher to store one wins; every other, at the same moment or later, reads that one.
+    Statement(m_db, "INSERT OR IGNORE INTO lab_uid(session, uid) VALUES (?1, ?2)")
+        .bind(1, session).bind(2, QUuid::createUuid().toString(QUuid::WithoutBraces).toStdString()).run();
     Statement known(m_db, "SELECT uid FROM lab_uid WHERE session = ?1");
     known.bind(1, session);
-    if (known.step())
-        return known.text(0);
-    const std::string uid = QUuid::createUuid().toString(QUuid::WithoutBraces).toStdString();
-    Statement(m_db, "INSERT INTO lab_uid(session, uid) VALUES (?1, ?2)").bind(1, session).bind(2, uid).run();
-    return uid;
+    known.step();
+    return known.text(0);
 }
 
 void PublicationLog::markPublished(std::int64_t session, const std::string& labId, std::int64_t serverId)
@@ -105,7 +112,8 @@ std::vector<PublishResult> publishSessions(const std::string& localPath, LabLibr
                 return !progress || progress(id, done, total);
             });
             // Killed here, the next run finds the uid on the server and only writes this mark.
-            log.markPublished(id, labId, result.outcome.serverId);
+            if (!result.outcome.byAnother)
+                log.markPublished(id, labId, result.outcome.serverId);
         } catch (const LabUnreachable&) {
             throw;
         } catch (const LabCancelled&) {
@@ -201,7 +209,7 @@ void LabPublisher::run()
             for (const PublishResult& r : results) {
                 if (!r.error.empty())
                     failed = failed ? failed : &r;
-                else
+                else if (!r.outcome.byAnother)
                     emit published(r.localId, r.outcome.serverId, r.outcome.alreadyThere);
             }
             if (failed)

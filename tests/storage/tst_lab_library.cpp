@@ -558,6 +558,54 @@ private slots:
         QCOMPARE(changedRows(c, "DELETE FROM posicast.session WHERE rig = 'pager-rig'"), 1500);
     }
 
+    // Ten publishers of one library at once (a fresh one: its marks are made by whichever comes first): all
+    // exit 0, and the server holds each session once.
+    void tenPublishersOfOneLibraryAtOnce()
+    {
+        const QString library = local("racers.posicast");
+        for (const char* name : {"racer 1", "racer 2"})
+            record(library, {QString::fromLatin1(name), "flexible-arm", "ZV", {}, 20000, 0, 0, false});
+        std::vector<std::unique_ptr<QProcess>> publishers;
+        for (int i = 0; i < 10; ++i) {
+            publishers.push_back(std::make_unique<QProcess>());
+            publishers.back()->start(QStringLiteral(POSICAST_CLI_PATH),
+                                     {QStringLiteral("sessions"), QStringLiteral("publish"), QStringLiteral("--all"),
+                                      QStringLiteral("--server"), QString::fromStdString(m_cluster.url(QStringLiteral("bench_c"))),
+                                      QStringLiteral("--db"), library});
+        }
+        for (auto& p : publishers) {
+            QVERIFY(p->waitForFinished(240000));
+            QVERIFY2(p->exitStatus() == QProcess::NormalExit && p->exitCode() == 0, p->readAllStandardError().constData());
+        }
+        LabLibrary lab(m_cluster.url(QStringLiteral("bench_c")));
+        QCOMPARE(lab.list(where({{&LabQuery::text, "racer 1"}})).size(), std::size_t(1));
+        QCOMPARE(lab.list(where({{&LabQuery::text, "racer 2"}})).size(), std::size_t(1));
+        QVERIFY(unpublishedSessions(library.toStdString(), lab).empty());
+
+        // A publisher finding another one at this very session leaves it to that one (waiting for its
+        // commit could outlast the lock timeout): exit 0, not marked; the next run publishes it.
+        const std::int64_t third = record(library, {QStringLiteral("racer 3"), "flexible-arm", "ZV", {}, 2000, 0, 0, false});
+        std::string uid;
+        {
+            Database db(library.toStdString());
+            uid = PublicationLog(db).uidFor(third);
+        }
+        lab.exec("SELECT pg_advisory_lock(1347634005, hashtext('" + uid + "'))");
+        const QStringList publish = {QStringLiteral("sessions"), QStringLiteral("publish"), QStringLiteral("--all"),
+                                     QStringLiteral("--server"), QString::fromStdString(m_cluster.url(QStringLiteral("bench_c"))),
+                                     QStringLiteral("--db"), library};
+        const test::CliResult meanwhile = test::runCli(publish);
+        QVERIFY2(meanwhile.exitCode == 0, qPrintable(meanwhile.err));
+        QVERIFY2(meanwhile.out.contains(QStringLiteral("Session %1 is being published").arg(third)), qPrintable(meanwhile.out));
+        QVERIFY(lab.list(where({{&LabQuery::text, "racer 3"}})).empty());
+        QCOMPARE(unpublishedSessions(library.toStdString(), lab), std::vector<std::int64_t>{third});
+        lab.exec("SELECT pg_advisory_unlock(1347634005, hashtext('" + uid + "'))");
+        const test::CliResult after = test::runCli(publish);
+        QVERIFY2(after.exitCode == 0, qPrintable(after.err));
+        QCOMPARE(lab.list(where({{&LabQuery::text, "racer 3"}})).size(), std::size_t(1));
+        QVERIFY(unpublishedSessions(library.toStdString(), lab).empty());
+    }
+
     // SET ROLE (or PGOPTIONS' role) cannot make a bench write as the group; lab status names the login.
     void aBenchCannotWriteAsTheGroup()
     {
