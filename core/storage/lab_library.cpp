@@ -16,6 +16,7 @@
 #include <libpq-fe.h>
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <limits>
@@ -151,6 +152,31 @@ BEGIN
 END $$;
 )sql";
 
+// Schema 3: every session's content key, made by the server from what a session cannot change once
+// recorded (its start to the millisecond, rig, parameters, experiment, version, rate, ticks and frames), for
+// the rows published before too. A copy of a local library, a restored backup or lost marks publish a
+// session under another uid; its content key finds it.
+std::string contentKey(const std::array<std::string, 9>& operands)
+{
+    std::string key = "md5(";
+    for (std::size_t i = 0; i < operands.size(); ++i)
+        key += (i ? " || E'\\x1f' || " : "") + operands[i];
+    return key + ")";
+}
+
+std::string labSchema3()
+{
+    return "ALTER TABLE posicast.session ADD COLUMN content_key text GENERATED ALWAYS AS ("
+           + contentKey({"started_utc", "rig", "rig_params", "experiment", "app_version", "sample_rate_hz::text",
+                         "coalesce(first_tick::text, '')", "coalesce(last_tick::text, '')", "frame_count::text"})
+           + ") STORED; CREATE INDEX session_by_content ON posicast.session(content_key);";
+}
+
+// The same key from the values publish sends ($1 to $9, as text).
+const std::string kContentKeyOfParams = contentKey({"$1::text", "$2::text", "$3::text", "$4::text", "$5::text",
+                                                    "$6::double precision::text", "coalesce($7::bigint::text, '')",
+                                                    "coalesce($8::bigint::text, '')", "$9::bigint::text"});
+
 constexpr const char* kSummaryColumns =
     "SELECT s.id, s.name, s.started_utc, s.ended_utc, s.end_reason, s.rig, s.rig_params, s.experiment, "
     "s.app_version, s.sample_rate_hz, s.notes, s.first_tick, s.last_tick, s.frame_count, s.uid, s.bench, "
@@ -251,6 +277,11 @@ std::string number(double v)
     char buffer[32];
     std::snprintf(buffer, sizeof buffer, "%.17g", v);
     return buffer;
+}
+
+Param optionalTick(const std::optional<std::int64_t>& t)
+{
+    return t ? Param{control::numberText(*t)} : Param{};
 }
 
 std::vector<std::string> splitLines(const std::string& s)
@@ -612,6 +643,8 @@ int LabLibrary::initialise()
     }
     if (before < 2)
         run(m_conn, kLabSchema2);
+    if (before < 3)
+        run(m_conn, labSchema3());
     run(m_conn, "INSERT INTO posicast.meta(key, value) VALUES ('schema_version', $1) "
                 "ON CONFLICT (key) DO UPDATE SET value = excluded.value",
         {control::numberText(kSchemaVersion)});
@@ -715,6 +748,15 @@ std::optional<std::int64_t> LabLibrary::findByUid(const std::string& uid) const
     return integer(r.get(), 0, 0);
 }
 
+std::string LabLibrary::contentKey(const SessionReader& local) const
+{
+    const SessionSummary& s = local.summary();
+    const Result r = run(m_conn, "SELECT " + kContentKeyOfParams,
+                         {s.startedUtc, s.rig, s.rigParamsJson, s.experimentJson, s.appVersion, number(s.sampleRateHz),
+                          optionalTick(s.firstTick), optionalTick(s.lastTick), control::numberText(s.frameCount)});
+    return text(r.get(), 0, 0);
+}
+
 PublishOutcome LabLibrary::publish(const SessionReader& local, const std::string& uid, const Publisher& publisher,
                                    const LabProgress& progress)
 {
@@ -723,22 +765,36 @@ PublishOutcome LabLibrary::publish(const SessionReader& local, const std::string
     requireUtf8Text(local, publisher);
     PublishOutcome outcome;
     outcome.frames = s.frameCount;
-    if (const auto existing = findByUid(uid)) {
-        outcome.serverId = *existing;
+    const std::string key = contentKey(local);
+    // On the server already: under this uid, or under another (a copy of the library published it).
+    const auto existing = [&]() -> std::optional<std::int64_t> {
+        const Result r = run(m_conn, "SELECT id FROM posicast.session WHERE uid = $1 OR content_key = $2 "
+                                     "ORDER BY uid = $1 DESC, id LIMIT 1", {uid, key});
+        if (PQntuples(r.get()) == 0)
+            return std::nullopt;
+        return integer(r.get(), 0, 0);
+    };
+    if (const auto there = existing()) {
+        outcome.serverId = *there;
         outcome.alreadyThere = true;
         return outcome;
     }
 
     PgTransaction transaction(m_conn);
-    // Two publishers of one session at once (of one library, or of its copy): the second would wait for
-    // the first's commit on the uid, longer than the lock timeout for a long session. It leaves the
-    // session to the first instead.
-    const Result onlyOne = run(m_conn, "SELECT pg_try_advisory_xact_lock(1347634005, hashtext($1))", {uid});
+    // Two publishers of one session at once (of one library, or of a copy): the second would wait for the
+    // first's commit on the uid, longer than the lock timeout for a long session, or, with another uid,
+    // publish it twice. It leaves the session to the first instead.
+    const Result onlyOne = run(m_conn, "SELECT pg_try_advisory_xact_lock(1347634005, hashtext($1))", {key});
     if (text(onlyOne.get(), 0, 0) != "t") {
         outcome.byAnother = true;
         return outcome;
     }
-    const auto optionalTick = [](const std::optional<std::int64_t>& t) { return t ? Param{control::numberText(*t)} : Param{}; };
+    // One that committed between the look above and the lock.
+    if (const auto there = existing()) {
+        outcome.serverId = *there;
+        outcome.alreadyThere = true;
+        return outcome;
+    }
     const Result inserted = run(m_conn,
         "INSERT INTO posicast.session(uid, user_name, local_id, name, started_utc, started, ended_utc, end_reason, "
         "rig, rig_params, experiment, method, app_version, sample_rate_hz, notes, first_tick, last_tick, frame_count) "

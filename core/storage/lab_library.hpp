@@ -82,7 +82,7 @@ struct PublishOutcome {
 
 class LabLibrary {
 public:
-    static constexpr int kSchemaVersion = 2;
+    static constexpr int kSchemaVersion = 3;
 
     // Connects (openLabConnection). Throws LabUnreachable, LabRefused or LabError. Does not need the schema.
     explicit LabLibrary(const std::string& url);
@@ -105,6 +105,8 @@ public:
     std::vector<std::pair<std::string, std::int64_t>> sessionsPerBench() const;   // bench, sessions; by bench
     LabSession get(std::int64_t serverId) const;   // throws NoSuchSession
     std::optional<std::int64_t> findByUid(const std::string& uid) const;
+    // What the server makes of a session to know it again under any uid (schema 3's content_key).
+    std::string contentKey(const SessionReader& local) const;
 
     // Uploads one local session in one transaction under uid: the server holds all of it or none of it.
     // A session already there (same uid) is left as it is.

@@ -212,7 +212,7 @@ private slots:
         const test::CliResult init = test::runCli({QStringLiteral("lab"), QStringLiteral("init"), QStringLiteral("--server"),
                                                    QString::fromStdString(m_cluster.url(QStringLiteral("admin")))});
         QVERIFY2(init.exitCode == 0, qPrintable(init.err));
-        QVERIFY2(init.out.contains(QLatin1String("schema 2 (was 0)")), qPrintable(init.out));
+        QVERIFY2(init.out.contains(QLatin1String("schema 3 (was 0)")), qPrintable(init.out));
         m_admin = std::make_unique<LabLibrary>(m_cluster.url(QStringLiteral("admin")));
         for (const char* bench : {"bench_a", "bench_b", "bench_c"})
             QVERIFY2(m_cluster.addBench(QString::fromLatin1(bench), &error), qPrintable(error));
@@ -228,7 +228,7 @@ private slots:
         const test::CliResult init = test::runCli({QStringLiteral("lab"), QStringLiteral("init"), QStringLiteral("--server"),
                                                    QString::fromStdString(m_cluster.url(QStringLiteral("admin")))});
         QVERIFY2(init.exitCode == 0, qPrintable(init.err));
-        QVERIFY2(init.out.contains(QLatin1String("up to date (schema 2)")), qPrintable(init.out));
+        QVERIFY2(init.out.contains(QLatin1String("up to date (schema 3)")), qPrintable(init.out));
         QCOMPARE(m_admin->schemaVersion(), LabLibrary::kSchemaVersion);
         QCOMPARE(census(*m_admin), before);
     }
@@ -582,15 +582,11 @@ private slots:
         QCOMPARE(lab.list(where({{&LabQuery::text, "racer 2"}})).size(), std::size_t(1));
         QVERIFY(unpublishedSessions(library.toStdString(), lab).empty());
 
-        // A publisher finding another one at this very session leaves it to that one (waiting for its
-        // commit could outlast the lock timeout): exit 0, not marked; the next run publishes it.
+        // A publisher finding another one at this very session (the lock publishing takes on its content
+        // key) leaves it to that one: exit 0, not marked; the next run publishes it.
         const std::int64_t third = record(library, {QStringLiteral("racer 3"), "flexible-arm", "ZV", {}, 2000, 0, 0, false});
-        std::string uid;
-        {
-            Database db(library.toStdString());
-            uid = PublicationLog(db).uidFor(third);
-        }
-        lab.exec("SELECT pg_advisory_lock(1347634005, hashtext('" + uid + "'))");
+        const std::string key = lab.contentKey(SessionReader(library.toStdString(), third));
+        lab.exec("SELECT pg_advisory_lock(1347634005, hashtext('" + key + "'))");
         const QStringList publish = {QStringLiteral("sessions"), QStringLiteral("publish"), QStringLiteral("--all"),
                                      QStringLiteral("--server"), QString::fromStdString(m_cluster.url(QStringLiteral("bench_c"))),
                                      QStringLiteral("--db"), library};
@@ -599,7 +595,7 @@ private slots:
         QVERIFY2(meanwhile.out.contains(QStringLiteral("Session %1 is being published").arg(third)), qPrintable(meanwhile.out));
         QVERIFY(lab.list(where({{&LabQuery::text, "racer 3"}})).empty());
         QCOMPARE(unpublishedSessions(library.toStdString(), lab), std::vector<std::int64_t>{third});
-        lab.exec("SELECT pg_advisory_unlock(1347634005, hashtext('" + uid + "'))");
+        lab.exec("SELECT pg_advisory_unlock(1347634005, hashtext('" + key + "'))");
         const test::CliResult after = test::runCli(publish);
         QVERIFY2(after.exitCode == 0, qPrintable(after.err));
         QCOMPARE(lab.list(where({{&LabQuery::text, "racer 3"}})).size(), std::size_t(1));
@@ -635,6 +631,7 @@ private slots:
                                    'USING (bench = current_user) WITH CHECK (bench = current_user)', t);
                 END LOOP;
             END $$;
+            ALTER TABLE posicast.session DROP COLUMN content_key;
             UPDATE posicast.meta SET value = '1' WHERE key = 'schema_version';)sql", &error), qPrintable(error));
         LabLibrary a(m_cluster.url(QStringLiteral("bench_a")));
         QCOMPARE(changedRows(a, "BEGIN"), 0);
@@ -646,12 +643,37 @@ private slots:
         const test::CliResult init = test::runCli({QStringLiteral("lab"), QStringLiteral("init"), QStringLiteral("--server"),
                                                    QString::fromStdString(m_cluster.url(QStringLiteral("admin")))});
         QVERIFY2(init.exitCode == 0, qPrintable(init.err));
-        QVERIFY2(init.out.contains(QLatin1String("schema 2 (was 1)")), qPrintable(init.out));
+        QVERIFY2(init.out.contains(QLatin1String("schema 3 (was 1)")), qPrintable(init.out));
         QCOMPARE(countOf(*m_admin, "SELECT count(*) FROM pg_policies WHERE schemaname = 'posicast' AND policyname = 'write_own' "
                                    "AND qual ILIKE '%session_user%current_user%' AND with_check ILIKE '%session_user%current_user%'"), std::int64_t(6));
         QCOMPARE(countOf(*m_admin, "SELECT count(*) FROM information_schema.columns WHERE table_schema = 'posicast' "
                                    "AND column_name = 'bench' AND column_default = 'SESSION_USER'"), std::int64_t(6));
         expectGroupWritesRefused(a);
+        // Schema 3 gave the sessions published before their content key.
+        QCOMPARE(countOf(*m_admin, "SELECT count(*) FROM posicast.session WHERE content_key IS NULL"), std::int64_t(0));
+    }
+
+    // A copy of a library made before its first publish (a backup, a second bench's copy) publishes its
+    // sessions under other uids; published after the original it adds nothing: the content is there.
+    void aCopyMadeBeforePublishingAddsNothing()
+    {
+        const QString original = local("original.posicast"), copy = local("copy.posicast");
+        const std::int64_t id = record(original, {QStringLiteral("copied before"), "flexible-arm", "ZV", {"copy"}, 3000, 0, 0, false});
+        Database(original.toStdString()).exec("VACUUM INTO '" + copy.toStdString() + "'");
+        LabLibrary a(m_cluster.url(QStringLiteral("bench_a")));
+        const auto first = publishSessions(original.toStdString(), a, {id}, {"alice"});
+        QVERIFY(first.at(0).error.empty());
+        QVERIFY(!first.at(0).outcome.alreadyThere);
+        const std::string before = census(*m_admin);
+
+        LabLibrary b(m_cluster.url(QStringLiteral("bench_b")));
+        const auto again = publishSessions(copy.toStdString(), b, unpublishedSessions(copy.toStdString(), b), {"bob"});
+        QCOMPARE(again.size(), std::size_t(1));
+        QVERIFY(again[0].outcome.alreadyThere);
+        QCOMPARE(again[0].outcome.serverId, first[0].outcome.serverId);
+        QCOMPARE(census(*m_admin), before);
+        QVERIFY(unpublishedSessions(copy.toStdString(), b).empty());
+        QCOMPARE(a.list(where({{&LabQuery::text, "copied before"}})).size(), std::size_t(1));
     }
 
     // A wrong password, an unknown role, no password at all and a wrong database each say what is wrong;
