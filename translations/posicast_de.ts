@@ -768,14 +768,6 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>Kein Laborserver eingestellt</translation>
     </message>
     <message>
-        <source>say what to do: init, status or config</source>
-        <translation>was tun? init, status oder config</translation>
-    </message>
-    <message>
-        <source>unknown action &apos;%1&apos; (init, status or config)</source>
-        <translation>unbekannte Aktion &apos;%1&apos; (init, status oder config)</translation>
-    </message>
-    <message>
         <source>The lab library on %1 is up to date (schema %2)</source>
         <translation>Die Laborbibliothek auf %1 ist aktuell (Schema %2)</translation>
     </message>
@@ -1534,20 +1526,6 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>config: das Zertifikat der CA, die das des Servers signiert hat (&apos;&apos; für die Voreinstellung von libpq, ~/.postgresql/root.crt).</translation>
     </message>
     <message>
-        <source>The lab library on a PostgreSQL server.
-  lab init --server URL     create or migrate the schema (as the server&apos;s administrator)
-  lab status [--server URL] the server, this bench&apos;s role, TLS, the sessions per bench
-  lab config [--host HOST --port PORT --database NAME --user ROLE --sslmode MODE --sslrootcert FILE]
-                            the stored connection
-Passwords come from ~/.pgpass or PGPASSWORD; Posicast never stores them.</source>
-        <translation>Die Laborbibliothek auf einem PostgreSQL-Server.
-  lab init --server URL     Schema anlegen oder migrieren (als Administrator des Servers)
-  lab status [--server URL] der Server, die Rolle dieses Messplatzes, TLS, die Sitzungen je Messplatz
-  lab config [--host HOST --port PORT --database NAME --user ROLE --sslmode MODE --sslrootcert FILE]
-                            die gespeicherte Verbindung
-Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</translation>
-    </message>
-    <message>
         <source>--sslrootcert: cannot read the file &apos;%1&apos;</source>
         <translation>--sslrootcert: die Datei &apos;%1&apos; ist nicht lesbar</translation>
     </message>
@@ -1600,6 +1578,58 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>Session %1 is being published to %2 by another publisher at this moment</source>
         <translation>Sitzung %1 wird gerade von einem anderen Veröffentlicher nach %2 veröffentlicht</translation>
+    </message>
+    <message>
+        <source>lab cache: say status or clear</source>
+        <translation>lab cache: status oder clear?</translation>
+    </message>
+    <message>
+        <source>lab cache: unknown action &apos;%1&apos; (status or clear)</source>
+        <translation>lab cache: unbekannte Aktion &apos;%1&apos; (status oder clear)</translation>
+    </message>
+    <message>
+        <source>cannot remove &apos;%1&apos;</source>
+        <translation>&apos;%1&apos; lässt sich nicht entfernen</translation>
+    </message>
+    <message>
+        <source>There is no lab cache at %1</source>
+        <translation>Unter %1 gibt es keinen Laborcache</translation>
+    </message>
+    <message>
+        <source>Removed the lab cache %1 (%2 sessions, %3 MB); sessions are fetched again when opened</source>
+        <translation>Laborcache %1 entfernt (%2 Sitzungen, %3 MB); Sitzungen werden beim Öffnen wieder geholt</translation>
+    </message>
+    <message>
+        <source>The lab cache %1 holds %2 sessions, %3 MB</source>
+        <translation>Der Laborcache %1 enthält %2 Sitzungen, %3 MB</translation>
+    </message>
+    <message>
+        <source>cache: the lab cache (default: the one the workbench and the CLI use).</source>
+        <translation>cache: der Laborcache (Voreinstellung: der von Workbench und CLI benutzte).</translation>
+    </message>
+    <message>
+        <source>The lab library on a PostgreSQL server.
+  lab init --server URL     create or migrate the schema (as the server&apos;s administrator)
+  lab status [--server URL] the server, this bench&apos;s role, TLS, the sessions per bench
+  lab config [--host HOST --port PORT --database NAME --user ROLE --sslmode MODE --sslrootcert FILE]
+                            the stored connection
+  lab cache status|clear [--cache FILE]  the local copies of server sessions
+Passwords come from ~/.pgpass or PGPASSWORD; Posicast never stores them.</source>
+        <translation>Die Laborbibliothek auf einem PostgreSQL-Server.
+  lab init --server URL     Schema anlegen oder migrieren (als Administrator des Servers)
+  lab status [--server URL] der Server, die Rolle dieses Messplatzes, TLS, die Sitzungen je Messplatz
+  lab config [--host HOST --port PORT --database NAME --user ROLE --sslmode MODE --sslrootcert FILE]
+                            die gespeicherte Verbindung
+  lab cache status|clear [--cache FILE]  die lokalen Kopien von Serversitzungen
+Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</translation>
+    </message>
+    <message>
+        <source>say what to do: init, status, config or cache</source>
+        <translation>was tun? init, status, config oder cache</translation>
+    </message>
+    <message>
+        <source>unknown action &apos;%1&apos; (init, status, config or cache)</source>
+        <translation>unbekannte Aktion &apos;%1&apos; (init, status, config oder cache)</translation>
     </message>
 </context>
 <context>

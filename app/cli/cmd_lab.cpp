@@ -6,6 +6,7 @@
 #include "core/storage/lab_library.hpp"
 #include "core/storage/lab_publisher.hpp"
 
+#include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
 
@@ -295,6 +296,39 @@ void redirectToCache(QStringList& args)
     args << QStringLiteral("--db") << QString::fromStdString(cache);
 }
 
+// lab cache status|clear: the local copies of server sessions (replay, compare, export, what if read them).
+int labCache(const QString& what, const QString& file, bool json)
+{
+    if (what != QLatin1String("status") && what != QLatin1String("clear"))
+        throw UsageError(what.isEmpty() ? tr("lab cache: say status or clear")
+                                        : tr("lab cache: unknown action '%1' (status or clear)").arg(what));
+    // The library and SQLite's journal files beside it.
+    const QStringList files{file, file + QStringLiteral("-wal"), file + QStringLiteral("-shm")};
+    qint64 bytes = 0;
+    for (const QString& f : files)
+        bytes += QFileInfo(f).size();
+    const bool exists = QFileInfo::exists(file);
+    const qint64 sessions = exists ? static_cast<qint64>(storage::SessionStore(file.toStdString()).list().size()) : 0;
+    const QString megabytes = QString::number(static_cast<double>(bytes) / (1024.0 * 1024.0), 'f', 1);
+    if (what == QLatin1String("clear")) {
+        for (const QString& f : files)
+            if (QFileInfo::exists(f) && !QFile::remove(f))
+                throw RunError(tr("cannot remove '%1'").arg(f));
+    }
+    if (json) {
+        printJson({{QStringLiteral("cache"), file}, {QStringLiteral("sessions"), sessions}, {QStringLiteral("bytes"), bytes},
+                   {QStringLiteral("cleared"), what == QLatin1String("clear")}});
+        return 0;
+    }
+    if (!exists)
+        out() << tr("There is no lab cache at %1").arg(file) << '\n';
+    else if (what == QLatin1String("clear"))
+        out() << tr("Removed the lab cache %1 (%2 sessions, %3 MB); sessions are fetched again when opened").arg(file).arg(sessions).arg(megabytes) << '\n';
+    else
+        out() << tr("The lab cache %1 holds %2 sessions, %3 MB").arg(file).arg(sessions).arg(megabytes) << '\n';
+    return 0;
+}
+
 } // namespace
 
 int runLab(const QStringList& args)
@@ -312,18 +346,23 @@ int runLab(const QStringList& args)
     const QCommandLineOption sslrootcert(QStringLiteral("sslrootcert"),
                                          tr("config: the certificate of the CA that signed the server's ('' for "
                                             "libpq's default, ~/.postgresql/root.crt)."), tr("FILE"));
+    const QCommandLineOption cache(QStringLiteral("cache"), tr("cache: the lab cache (default: the one the workbench and the CLI use)."), tr("FILE"));
     const QCommandLineOption json(QStringLiteral("json"), tr("Print the result as JSON."));
-    for (const auto& o : {server, host, port, database, user, sslmode, sslrootcert, json})
+    for (const auto& o : {server, host, port, database, user, sslmode, sslrootcert, cache, json})
         parser.addOption(o);
     QStringList optionArgs = args;
     if (!action.startsWith(QLatin1Char('-')) && !action.isEmpty())
         optionArgs.removeAt(1);
+    QString cacheAction;
+    if (action == QLatin1String("cache") && optionArgs.size() > 1 && !optionArgs[1].startsWith(QLatin1Char('-')))
+        cacheAction = optionArgs.takeAt(1);
     if (!parseArguments(parser, optionArgs,
                         tr("The lab library on a PostgreSQL server.\n"
                            "  lab init --server URL     create or migrate the schema (as the server's administrator)\n"
                            "  lab status [--server URL] the server, this bench's role, TLS, the sessions per bench\n"
                            "  lab config [--host HOST --port PORT --database NAME --user ROLE --sslmode MODE --sslrootcert FILE]\n"
                            "                            the stored connection\n"
+                           "  lab cache status|clear [--cache FILE]  the local copies of server sessions\n"
                            "Passwords come from ~/.pgpass or PGPASSWORD; Posicast never stores them.")))
         return 0;
     if (action == QLatin1String("config")) {
@@ -360,9 +399,12 @@ int runLab(const QStringList& args)
             out() << (s.isSet() ? QString::fromStdString(s.url()) : tr("No lab server is set")) << '\n';
         return 0;
     }
+    if (action == QLatin1String("cache"))
+        return labCache(cacheAction, parser.isSet(cache) ? parser.value(cache) : QString::fromStdString(storage::defaultLabCachePath()),
+                        parser.isSet(json));
     if (action != QLatin1String("init") && action != QLatin1String("status"))
-        throw UsageError(action.isEmpty() ? tr("say what to do: init, status or config")
-                                          : tr("unknown action '%1' (init, status or config)").arg(action));
+        throw UsageError(action.isEmpty() ? tr("say what to do: init, status, config or cache")
+                                          : tr("unknown action '%1' (init, status, config or cache)").arg(action));
     const QString url = serverUrl(parser);
     const auto lab = connect(url);
     const QString description = QString::fromStdString(lab->serverDescription());

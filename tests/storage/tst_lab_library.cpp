@@ -429,6 +429,29 @@ private slots:
         QVERIFY(serverCsv == y.readAll());
     }
 
+    // The lab cache can be seen and cleared: lab cache status|clear.
+    void theLabCacheIsSeenAndCleared()
+    {
+        const QString cache = m_dir.filePath(QStringLiteral("cache-to-clear.posicast"));
+        LabLibrary lab(m_cluster.url(QStringLiteral("bench_b")));
+        lab.fetch(lab.list(where({{&LabQuery::text, "pendulum 2"}})).at(0).summary.id, cache.toStdString());
+        const auto cacheCli = [&](const char* what) {
+            return test::runCli({QStringLiteral("lab"), QStringLiteral("cache"), QString::fromLatin1(what), QStringLiteral("--cache"), cache});
+        };
+        const test::CliResult status = cacheCli("status");
+        QVERIFY2(status.exitCode == 0, qPrintable(status.err));
+        const qint64 bytes = QFileInfo(cache).size() + QFileInfo(cache + QStringLiteral("-wal")).size();
+        QVERIFY(bytes > 100000);
+        QVERIFY2(status.out.contains(QStringLiteral("holds 1 sessions, %1 MB").arg(static_cast<double>(bytes) / 1048576.0, 0, 'f', 1)),
+                 qPrintable(status.out));
+        const test::CliResult clear = cacheCli("clear");
+        QVERIFY2(clear.exitCode == 0, qPrintable(clear.err));
+        QVERIFY2(clear.out.contains(QLatin1String("Removed the lab cache")), qPrintable(clear.out));
+        QVERIFY(!QFileInfo::exists(cache));
+        QVERIFY(cacheCli("status").out.contains(QLatin1String("There is no lab cache")));
+        QVERIFY(test::usageErrorProblem(cacheCli("shrink"), QStringLiteral("unknown action 'shrink'")).isEmpty());
+    }
+
     // The CLI killed with SIGKILL while it uploads: the local library passes integrity_check, the server
     // holds nothing of the session; publishing again puts all of it there.
     void killedPublisherLeavesBothConsistentAndResumes()
