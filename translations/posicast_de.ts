@@ -42,18 +42,6 @@
         <translation>Das Ergebnis als JSON ausgeben.</translation>
     </message>
     <message>
-        <source>Usage: posicast-cli [--lang CODE] COMMAND [OPTIONS]
-       posicast-cli --version | --help
-
-Commands:
-</source>
-        <translation>Aufruf: posicast-cli [--lang CODE] BEFEHL [OPTIONEN]
-        posicast-cli --version | --help
-
-Befehle:
-</translation>
-    </message>
-    <message>
         <source>Run &apos;posicast-cli COMMAND --help&apos; for the options of one command.</source>
         <translation>&apos;posicast-cli BEFEHL --help&apos; zeigt die Optionen eines Befehls.</translation>
     </message>
@@ -326,10 +314,6 @@ Befehle:
         <translation>Ein Experiment auf einem simulierten Prüfstand ohne Oberfläche ausführen.</translation>
     </message>
     <message>
-        <source>--seed: must be zero or positive</source>
-        <translation>--seed: muss null oder positiv sein</translation>
-    </message>
-    <message>
         <source>--adaptive and --no-adaptive exclude each other</source>
         <translation>--adaptive und --no-adaptive schließen einander aus</translation>
     </message>
@@ -348,10 +332,6 @@ Befehle:
     <message>
         <source>Final estimates: A %1, B %2 s, wn %3 rad/s, zeta %4, T %5 s, K1 %6; T within 2 % of its final value from %7 s</source>
         <translation>Endschätzwerte: A %1, B %2 s, wn %3 rad/s, zeta %4, T %5 s, K1 %6; T innerhalb 2 % seines Endwerts ab %7 s</translation>
-    </message>
-    <message>
-        <source>the rig reported a fault during the run</source>
-        <translation>der Prüfstand hat während des Laufs einen Fehler gemeldet</translation>
     </message>
     <message>
         <source>Run an experiment on a simulated rig, headless, and print its metrics.</source>
@@ -394,10 +374,6 @@ Befehle:
         <translation>QFT-Schranken eines Entwurfs: das zulässige |L0| [dB] je Entwurfsfrequenz und Phase.</translation>
     </message>
     <message>
-        <source>--every must be at least the design&apos;s phase step (%1 deg)</source>
-        <translation>--every muss mindestens die Phasenschrittweite des Entwurfs sein (%1 Grad)</translation>
-    </message>
-    <message>
         <source>QFT bounds of &apos;%1&apos;: allowed |L0| [dB] per phase [deg]</source>
         <translation>QFT-Schranken von &apos;%1&apos;: zulässiges |L0| [dB] je Phase [Grad]</translation>
     </message>
@@ -420,10 +396,6 @@ Befehle:
     <message>
         <source>Check a QFT design over its plant family: per design frequency and spec the worst case against its limit, a dense re-check, and closed-loop stability. Exit status 1 when anything fails.</source>
         <translation>Einen QFT-Entwurf über seine Streckenfamilie prüfen: je Entwurfsfrequenz und Spezifikation den ungünstigsten Fall gegen seine Grenze, eine dichte Nachprüfung und die Stabilität des geschlossenen Kreises. Exit-Status 1, wenn etwas nicht erfüllt ist.</translation>
-    </message>
-    <message>
-        <source>--dense must be from 1 to 10000 points per decade, got %1</source>
-        <translation>--dense muss 1 bis 10000 Punkte je Dekade sein, erhalten: %1</translation>
     </message>
     <message>
         <source>pass</source>
@@ -566,24 +538,12 @@ Befehle:
         <translation>--rig serial:PFAD braucht den Pfad der seriellen Schnittstelle</translation>
     </message>
     <message>
-        <source>--baud: must be positive</source>
-        <translation>--baud: muss positiv sein</translation>
-    </message>
-    <message>
-        <source>--timeout: must be positive</source>
-        <translation>--timeout: muss positiv sein</translation>
-    </message>
-    <message>
         <source>--model, --baud and --timeout are for --rig serial:PATH</source>
         <translation>--model, --baud und --timeout gelten nur für --rig serial:PFAD</translation>
     </message>
     <message>
         <source>Serial line: %1 telemetry frames, %2 missing, %3 out of order, %4 late; %5 bad frames, %6 malformed; %7 commands sent; the rig dropped %8; %9 reconnects</source>
         <translation>Serielle Leitung: %1 Telemetrie-Frames, %2 fehlend, %3 außer der Reihe, %4 verspätet; %5 fehlerhafte Frames, %6 ungültige; %7 Stellbefehle gesendet; der Prüfstand verwarf %8; %9 Wiederverbindungen</translation>
-    </message>
-    <message>
-        <source>the rig reported a fault during the run: %1</source>
-        <translation>der Prüfstand hat während des Laufs einen Fehler gemeldet: %1</translation>
     </message>
     <message>
         <source>Usage: posicast-cli %1 [options]</source>
@@ -964,10 +924,6 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>Das Vorfilter F automatisch so formen, dass alpha &lt;= |F T_i| &lt;= beta für jede Strecke der Familie im Bereich jeder Führungsvorgabe gilt, bei unverändertem G. Rückgabewert 1, wenn kein F dieser Ordnung das Band einhält.</translation>
     </message>
     <message>
-        <source>--order must be from 0 to 8, got %1</source>
-        <translation>--order muss von 0 bis 8 sein, war %1</translation>
-    </message>
-    <message>
         <source>Prefilter for &apos;%1&apos;: order %2 (%3)</source>
         <translation>Vorfilter für &apos;%1&apos;: Ordnung %2 (%3)</translation>
     </message>
@@ -1120,14 +1076,6 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>Die Kennwerte decken nur den fehlerfreien Teil vor dem Fehler ab: 0 bis %1 s.</translation>
     </message>
     <message>
-        <source>The rig acknowledged STOP and holds its safe value.</source>
-        <translation>Der Prüfstand hat STOP bestätigt und hält seinen sicheren Wert.</translation>
-    </message>
-    <message>
-        <source>The rig did not acknowledge STOP within %1 s.</source>
-        <translation>Der Prüfstand hat STOP nicht innerhalb von %1 s bestätigt.</translation>
-    </message>
-    <message>
         <source>whatif needs --shaper METHOD (%1)</source>
         <translation>whatif braucht --shaper METHODE (%1)</translation>
     </message>
@@ -1192,10 +1140,6 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
     <message>
         <source>Rig file or built-in name (pendulum, arm).</source>
         <translation>Prüfstandsdatei oder eingebauter Name (pendulum, arm).</translation>
-    </message>
-    <message>
-        <source>A shaper to study, METHOD[:MODES] (%1; MODES: the first nominal modes it is designed for, default 1; repeatable; default zv, zvd, ei, si and zvd on all modes).</source>
-        <translation>Ein zu untersuchender Shaper, METHODE[:MODEN] (%1; MODEN: die ersten nominalen Moden, für die er entworfen wird, Vorgabe 1; wiederholbar; Vorgabe zv, zvd, ei, si und zvd auf allen Moden).</translation>
     </message>
     <message>
         <source>Samples of the family (default 200).</source>
@@ -1326,10 +1270,6 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>Untere Grenze des Bands [Hz] (Vorgabe 0,2).</translation>
     </message>
     <message>
-        <source>Upper end of the band [Hz] (default 50).</source>
-        <translation>Obere Grenze des Bands [Hz] (Vorgabe 50).</translation>
-    </message>
-    <message>
         <source>Length of the excitation [s] (default 60).</source>
         <translation>Dauer der Anregung [s] (Vorgabe 60).</translation>
     </message>
@@ -1458,10 +1398,6 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>arm, pendulum, eine Prüfstandsdatei oder serial:PFAD.</translation>
     </message>
     <message>
-        <source>the rig faulted at t = %1 s: nothing was identified</source>
-        <translation>der Prüfstand meldete bei t = %1 s einen Fehler: nichts wurde identifiziert</translation>
-    </message>
-    <message>
         <source>%1 frames of the excitation were lost: an identification needs every sample</source>
         <translation>%1 Datensätze der Anregung gingen verloren: eine Identifikation braucht jeden Abtastwert</translation>
     </message>
@@ -1486,10 +1422,6 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
         <translation>Untere Grenze des Bandes [Hz] (Vorgabe: das einer aufgezeichneten Kalibrierung, sonst 0.2).</translation>
     </message>
     <message>
-        <source>Upper end of the band [Hz] (default: a recorded calibration&apos;s own, else 50).</source>
-        <translation>Obere Grenze des Bandes [Hz] (Vorgabe: das einer aufgezeichneten Kalibrierung, sonst 50).</translation>
-    </message>
-    <message>
         <source>record the run (--record), then posicast-cli identify --session ID</source>
         <translation>den Lauf aufzeichnen (--record), dann posicast-cli identify --session ID</translation>
     </message>
@@ -1504,6 +1436,30 @@ Mehr: posicast-cli --help; mit Bildschirm öffnet bash scripts/run.sh die Werkba
     <message>
         <source>  RMS acceleration over the session: %1 %2</source>
         <translation>  RMS-Beschleunigung über die Sitzung: %1 %2</translation>
+    </message>
+    <message>
+        <source>%1: nothing was identified</source>
+        <translation>%1: nichts wurde identifiziert</translation>
+    </message>
+    <message>
+        <source>After the run: %1.</source>
+        <translation>Nach dem Lauf: %1.</translation>
+    </message>
+    <message>
+        <source>the rig faulted at %1 s: %2</source>
+        <translation>der Prüfstand geriet bei %1 s in einen Fehler: %2</translation>
+    </message>
+    <message>
+        <source>interrupted by %1 at %2 s</source>
+        <translation>unterbrochen durch %1 bei %2 s</translation>
+    </message>
+    <message>
+        <source>%1 at %2 s</source>
+        <translation>%1 bei %2 s</translation>
+    </message>
+    <message>
+        <source>%1; %2</source>
+        <translation>%1; %2</translation>
     </message>
     <message>
         <source>%1. Nothing was changed.</source>
@@ -1631,6 +1587,98 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <source>unknown action &apos;%1&apos; (init, status, config or cache)</source>
         <translation>unbekannte Aktion &apos;%1&apos; (init, status, config oder cache)</translation>
     </message>
+    <message>
+        <source>%1%2: the value is empty</source>
+        <translation>%1%2: der Wert ist leer</translation>
+    </message>
+    <message>
+        <source>--rate is the sample rate of a CSV file; a session records its own</source>
+        <translation>--rate ist die Abtastrate einer CSV-Datei; eine Sitzung zeichnet ihre eigene auf</translation>
+    </message>
+    <message>
+        <source>say what to do: bounds, check, prefilter or shape (%1)</source>
+        <translation>sagen, was zu tun ist: bounds, check, prefilter oder shape (%1)</translation>
+    </message>
+    <message>
+        <source>--method %1: the rig has %2 nominal modes to design for</source>
+        <translation>--method %1: der Prüfstand hat %2 nominelle Moden für den Entwurf</translation>
+    </message>
+    <message>
+        <source>A shaper to study, METHOD[:MODES] (%1; MODES: the first nominal modes it is designed for, default 1, at most the rig&apos;s; repeatable; default zv, zvd, ei, si and zvd on all modes).</source>
+        <translation>Ein zu untersuchender Shaper, METHODE[:MODEN] (%1; MODEN: die ersten nominellen Moden, für die er entworfen wird, Vorgabe 1, höchstens die des Prüfstands; wiederholbar; Vorgabe zv, zvd, ei, si und zvd auf allen Moden).</translation>
+    </message>
+    <message>
+        <source>--frames: &apos;%1&apos; is a folder; give a file name</source>
+        <translation>--frames: &apos;%1&apos; ist ein Ordner; einen Dateinamen angeben</translation>
+    </message>
+    <message>
+        <source>Usage: posicast-cli [--lang CODE] [--check] COMMAND [OPTIONS]
+       posicast-cli --version | --help
+
+--check: check COMMAND&apos;s options and the files they name, then stop: nothing is run, written or connected to.
+
+Commands:
+</source>
+        <translation>Aufruf: posicast-cli [--lang CODE] [--check] BEFEHL [OPTIONEN]
+       posicast-cli --version | --help
+
+--check: die Optionen von BEFEHL und die Dateien, die sie nennen, prüfen und dann aufhören: nichts wird ausgeführt, geschrieben oder verbunden.
+
+Befehle:
+</translation>
+    </message>
+    <message>
+        <source>posicast-cli: --check needs a command (posicast-cli --check COMMAND [OPTIONS])</source>
+        <translation>posicast-cli: --check braucht einen Befehl (posicast-cli --check BEFEHL [OPTIONEN])</translation>
+    </message>
+    <message>
+        <source>posicast-cli: %1 takes no argument (&apos;%2&apos;); for a command&apos;s help: posicast-cli COMMAND --help</source>
+        <translation>posicast-cli: %1 nimmt kein Argument (&apos;%2&apos;); die Hilfe eines Befehls: posicast-cli BEFEHL --help</translation>
+    </message>
+    <message>
+        <source>posicast-cli: --version takes no argument (&apos;%1&apos;)</source>
+        <translation>posicast-cli: --version nimmt kein Argument (&apos;%1&apos;)</translation>
+    </message>
+    <message>
+        <source>posicast-cli %1: the options and the files they name are valid; nothing was run</source>
+        <translation>posicast-cli %1: die Optionen und die Dateien, die sie nennen, sind gültig; nichts wurde ausgeführt</translation>
+    </message>
+    <message>
+        <source>posicast-cli: --lang %1: no such language here (%2)</source>
+        <translation>posicast-cli: --lang %1: diese Sprache gibt es hier nicht (%2)</translation>
+    </message>
+    <message>
+        <source>Upper end of the band [Hz], at most 0.45 of the sample rate (default: a recorded calibration&apos;s own, else 50, cut there).</source>
+        <translation>Obere Grenze des Bandes [Hz], höchstens 0,45 der Abtastrate (Vorgabe: das eigene einer aufgezeichneten Kalibrierung, sonst 50, dort abgeschnitten).</translation>
+    </message>
+    <message>
+        <source>Upper end of the band [Hz], at most 0.45 of the sample rate (default 50, cut there).</source>
+        <translation>Obere Grenze des Bandes [Hz], höchstens 0,45 der Abtastrate (Vorgabe 50, dort abgeschnitten).</translation>
+    </message>
+    <message>
+        <source>--to: %1 Hz is above %2 Hz, 0.45 of the sample rate (%3 Hz)</source>
+        <translation>--to: %1 Hz liegt über %2 Hz, 0,45 der Abtastrate (%3 Hz)</translation>
+    </message>
+    <message>
+        <source>--server: the value is empty</source>
+        <translation>--server: der Wert ist leer</translation>
+    </message>
+    <message>
+        <source>--%1: an empty path names no session library; give the library&apos;s file, or leave --%1 out for the default library</source>
+        <translation>--%1: ein leerer Pfad nennt keine Sitzungsbibliothek; geben Sie die Datei der Bibliothek an oder lassen Sie --%1 für die Standardbibliothek weg</translation>
+    </message>
+    <message>
+        <source>Library %1: ok (integrity check)</source>
+        <translation>Bibliothek %1: in Ordnung (Integritätsprüfung)</translation>
+    </message>
+    <message>
+        <source>Library %1: DAMAGED</source>
+        <translation>Bibliothek %1: BESCHÄDIGT</translation>
+    </message>
+    <message>
+        <source>session %1 was not deleted: %2</source>
+        <translation>Sitzung %1 wurde nicht gelöscht: %2</translation>
+    </message>
 </context>
 <context>
     <name>posicast::cli::RealTimeOptions</name>
@@ -1669,6 +1717,10 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>--policy: &apos;%1&apos; is not fifo or other</source>
         <translation>--policy: &apos;%1&apos; ist weder fifo noch other</translation>
+    </message>
+    <message>
+        <source>Do not ask the kernel for 0 us CPU wake-up latency (/dev/cpu_dma_latency) while the loop runs.</source>
+        <translation>Den Kernel nicht um 0 us Aufwachlatenz der CPUs bitten (/dev/cpu_dma_latency), solange die Schleife läuft.</translation>
     </message>
 </context>
 <context>
@@ -1859,6 +1911,14 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <source>must be &quot;model&quot;, &quot;paper&quot; or a list of {&quot;naturalFrequency&quot;, &quot;damping&quot;}</source>
         <translation>muss &quot;model&quot;, &quot;paper&quot; oder eine Liste von {&quot;naturalFrequency&quot;, &quot;damping&quot;} sein</translation>
     </message>
+    <message>
+        <source>is empty: name the rig file or built-in rig (arm, pendulum) the experiment is written for, or leave the key out</source>
+        <translation>ist leer: die Prüfstandsdatei oder den eingebauten Prüfstand (arm, pendulum) nennen, für den das Experiment geschrieben ist, oder den Schlüssel weglassen</translation>
+    </message>
+    <message>
+        <source>must be a whole number (got %1)</source>
+        <translation>muss eine ganze Zahl sein (erhalten: %1)</translation>
+    </message>
 </context>
 <context>
     <name>posicast::io</name>
@@ -1990,6 +2050,10 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <source>unknown excitation &apos;%1&apos; (sweep, multisine or pulses)</source>
         <translation>unbekannte Anregung &apos;%1&apos; (sweep, multisine oder pulses)</translation>
     </message>
+    <message>
+        <source>%1: larger than %2 MB, more than a rig, experiment or design file holds</source>
+        <translation>%1: größer als %2 MB, mehr als eine Prüfstands-, Experiment- oder Entwurfsdatei enthält</translation>
+    </message>
 </context>
 <context>
     <name>posicast::rig::SerialLink</name>
@@ -2041,20 +2105,36 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>angehalten: %1</translation>
     </message>
     <message>
-        <source>the serial line %1 was silent for %2 s (timeout %3 s); the rig holds its safe value</source>
-        <translation>die serielle Leitung %1 war %2 s lang stumm (Zeitgrenze %3 s); der Prüfstand hält seinen sicheren Wert</translation>
-    </message>
-    <message>
-        <source>the serial line %1 closed; the rig holds its safe value</source>
-        <translation>die serielle Leitung %1 wurde geschlossen; der Prüfstand hält seinen sicheren Wert</translation>
-    </message>
-    <message>
         <source>connecting to %1 was cancelled</source>
         <translation>das Verbinden mit %1 wurde abgebrochen</translation>
     </message>
     <message>
-        <source>no telemetry from the rig on %1 for %2 s (timeout %3 s) although commands were sent; the rig holds its safe value</source>
-        <translation>keine Telemetrie vom Prüfstand an %1 seit %2 s (Zeitgrenze %3 s), obwohl Befehle gesendet wurden; der Prüfstand hält seinen sicheren Wert</translation>
+        <source>stopped</source>
+        <translation>gestoppt</translation>
+    </message>
+    <message>
+        <source>the serial line %1 was silent for %2 s (timeout %3 s)</source>
+        <translation>die serielle Leitung %1 war %2 s lang stumm (Zeitgrenze %3 s)</translation>
+    </message>
+    <message>
+        <source>no telemetry from the rig on %1 for %2 s (timeout %3 s) although commands were sent</source>
+        <translation>keine Telemetrie vom Prüfstand an %1 seit %2 s (Zeitgrenze %3 s), obwohl Befehle gesendet wurden</translation>
+    </message>
+    <message>
+        <source>the serial line %1 closed</source>
+        <translation>die serielle Leitung %1 wurde geschlossen</translation>
+    </message>
+    <message>
+        <source>the rig acknowledged STOP</source>
+        <translation>der Prüfstand hat STOP bestätigt</translation>
+    </message>
+    <message>
+        <source>the rig&apos;s watchdog makes it safe within %1 ms</source>
+        <translation>der Watchdog des Prüfstands macht ihn binnen %1 ms sicher</translation>
+    </message>
+    <message>
+        <source>no acknowledgement in %1 ms: the rig&apos;s watchdog makes it safe within %2 ms</source>
+        <translation>keine Bestätigung binnen %1 ms: der Watchdog des Prüfstands macht ihn binnen %2 ms sicher</translation>
     </message>
 </context>
 <context>
@@ -2152,10 +2232,6 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
         <translation>posicast-rigd: der Link %1 kann nicht angelegt werden</translation>
     </message>
     <message>
-        <source>posicast-rigd: %1 at %2 Hz on %3</source>
-        <translation>posicast-rigd: %1 mit %2 Hz an %3</translation>
-    </message>
-    <message>
         <source> (link %1)</source>
         <translation> (Link %1)</translation>
     </message>
@@ -2202,6 +2278,30 @@ Passwörter kommen aus ~/.pgpass oder PGPASSWORD; Posicast speichert sie nie.</t
     <message>
         <source>--delay-ticks: &apos;%1&apos; is not a whole number from 0 to %2</source>
         <translation>--delay-ticks: &apos;%1&apos; ist keine ganze Zahl von 0 bis %2</translation>
+    </message>
+    <message>
+        <source>Who clocks the ticks: stepped (one per COMMAND, the host&apos;s clock) or rig (rigd&apos;s own timer, as a microcontroller&apos;s; default stepped).</source>
+        <translation>Wer die Takte vorgibt: stepped (einer je COMMAND, der Takt des Hosts) oder rig (rigds eigener Zeitgeber, wie der eines Mikrocontrollers; Vorgabe stepped).</translation>
+    </message>
+    <message>
+        <source>CLOCK</source>
+        <translation>TAKT</translation>
+    </message>
+    <message>
+        <source>--clock: &apos;%1&apos; is not stepped or rig</source>
+        <translation>--clock: &apos;%1&apos; ist weder stepped noch rig</translation>
+    </message>
+    <message>
+        <source>posicast-rigd: %1 at %2 Hz, %3, on %4</source>
+        <translation>posicast-rigd: %1 mit %2 Hz, %3, an %4</translation>
+    </message>
+    <message>
+        <source>rig-clocked</source>
+        <translation>vom Prüfstand getaktet</translation>
+    </message>
+    <message>
+        <source>stepped</source>
+        <translation>schrittweise</translation>
     </message>
 </context>
 <context>
@@ -3308,10 +3408,6 @@ begonnen %4, veröffentlicht %5
         <translation>Start nicht möglich: %1</translation>
     </message>
     <message>
-        <source>EMERGENCY STOP: the rig holds its safe state until this run ends. Stop (Shift+F5), check the rig, then start a new run.</source>
-        <translation>NOT-HALT: Der Prüfstand hält seinen sicheren Zustand bis zum Ende dieses Laufs. Stoppen (Umschalt+F5), Prüfstand prüfen und dann einen neuen Lauf starten.</translation>
-    </message>
-    <message>
         <source>Shaper on, but the method is Off: choose a method to shape r</source>
         <translation>Shaper an, aber die Methode ist Aus: eine Methode wählen, um r zu formen</translation>
     </message>
@@ -3516,6 +3612,46 @@ begonnen %4, veröffentlicht %5
     <message>
         <source>Calibrate is busy with a calibration: open session %1 again when it is done.</source>
         <translation>Kalibrieren ist mit einer Kalibrierung beschäftigt: Sitzung %1 erneut öffnen, wenn sie fertig ist.</translation>
+    </message>
+    <message>
+        <source>%1 received: the run is stopped and the rig tripped before Posicast exits</source>
+        <translation>%1 empfangen: Der Lauf wird gestoppt und der Prüfstand ausgelöst, bevor Posicast endet</translation>
+    </message>
+    <message>
+        <source>Closing once the rig has acknowledged STOP (at most %1 ms) ...</source>
+        <translation>Wird geschlossen, sobald der Prüfstand STOP bestätigt hat (höchstens %1 ms) ...</translation>
+    </message>
+    <message>
+        <source>Stop (Shift+F5), check the rig, then start a new run.</source>
+        <translation>Stoppen (Umschalt+F5), Prüfstand prüfen und dann einen neuen Lauf starten.</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP: the rig holds its safe state until this run ends.</source>
+        <translation>NOT-HALT: Der Prüfstand hält seinen sicheren Zustand bis zum Ende dieses Laufs.</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP: STOP sent to the rig, waiting for its acknowledgement.</source>
+        <translation>NOT-HALT: STOP an den Prüfstand gesendet, warte auf seine Bestätigung.</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP: %1; it holds its safe state until this run ends.</source>
+        <translation>NOT-HALT: %1; er hält seinen sicheren Zustand bis zum Ende dieses Laufs.</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP: %1.</source>
+        <translation>NOT-HALT: %1.</translation>
+    </message>
+    <message>
+        <source>The rig did not answer STOP: %1.</source>
+        <translation>Der Prüfstand hat STOP nicht beantwortet: %1.</translation>
+    </message>
+    <message>
+        <source>no STOP acknowledgement</source>
+        <translation>keine STOP-Bestätigung</translation>
+    </message>
+    <message>
+        <source>STOP acknowledged</source>
+        <translation>STOP bestätigt</translation>
     </message>
 </context>
 <context>
@@ -4045,10 +4181,6 @@ begonnen %4, veröffentlicht %5
         <translation>Läuft</translation>
     </message>
     <message>
-        <source>EMERGENCY STOP: rig in its safe state</source>
-        <translation>NOT-HALT: Prüfstand im sicheren Zustand</translation>
-    </message>
-    <message>
         <source>Rig on a serial port</source>
         <translation>Prüfstand an einer seriellen Schnittstelle</translation>
     </message>
@@ -4123,6 +4255,10 @@ begonnen %4, veröffentlicht %5
     <message>
         <source>Rig fault: the run was stopped</source>
         <translation>Prüfstandsfehler: Der Lauf wurde beendet</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP: rig tripped</source>
+        <translation>NOT-HALT: Prüfstand ausgelöst</translation>
     </message>
 </context>
 <context>
@@ -4996,6 +5132,14 @@ Experiment %7</translation>
         <source>p50 %1 µs, p99 %2 µs, max %3 µs</source>
         <translation>p50 %1 µs, p99 %2 µs, max %3 µs</translation>
     </message>
+    <message>
+        <source>Hold CPU wake-up latency at 0 µs</source>
+        <translation>Aufwachlatenz der CPUs bei 0 µs halten</translation>
+    </message>
+    <message>
+        <source>Ask the kernel (/dev/cpu_dma_latency) to keep the CPUs out of deep idle states while the run lasts: wake-ups come on time, at some power; needs write access to /dev/cpu_dma_latency</source>
+        <translation>Den Kernel (/dev/cpu_dma_latency) bitten, die CPUs während des Laufs aus tiefen Ruhezuständen herauszuhalten: Aufwachen kommt pünktlich, auf Kosten etwas Leistung; braucht Schreibrecht auf /dev/cpu_dma_latency</translation>
+    </message>
 </context>
 <context>
     <name>posicast::ui::TimePlot</name>
@@ -5113,10 +5257,6 @@ Experiment %7</translation>
         <translation>Die Verbindung zu %1 ist unterbrochen (%2). Erneut verbinden, wenn der Prüfstand wieder da ist.</translation>
     </message>
     <message>
-        <source>Stopped: %1 was told to stop and holds its safe state. Start connects to it again.</source>
-        <translation>Angehalten: %1 wurde gestoppt und hält seinen sicheren Zustand. Start verbindet erneut.</translation>
-    </message>
-    <message>
         <source>Press Start (F5) to run.</source>
         <translation>Starten (F5) drücken, um zu laufen.</translation>
     </message>
@@ -5171,10 +5311,6 @@ Experiment %7</translation>
     <message>
         <source>The run was stopped by a rig fault at t = %1 s.</source>
         <translation>Der Lauf wurde bei t = %1 s durch einen Prüfstandsfehler beendet.</translation>
-    </message>
-    <message>
-        <source>%1 holds its safe state. Start connects to it again.</source>
-        <translation>%1 hält seinen sicheren Zustand. Start verbindet erneut.</translation>
     </message>
     <message>
         <source>Press Start (F5) to run again.</source>
@@ -5259,6 +5395,26 @@ Experiment %7</translation>
     <message>
         <source>calibration</source>
         <translation>Kalibrierung</translation>
+    </message>
+    <message>
+        <source>STOP sent: waiting up to %1 ms for the rig&apos;s acknowledgement</source>
+        <translation>STOP gesendet: warte bis zu %1 ms auf die Bestätigung des Prüfstands</translation>
+    </message>
+    <message>
+        <source>rig acknowledged STOP (in %1 ms)</source>
+        <translation>Prüfstand hat STOP bestätigt (nach %1 ms)</translation>
+    </message>
+    <message>
+        <source>no acknowledgement in %1 ms: the rig&apos;s watchdog makes it safe within %2 ms</source>
+        <translation>keine Bestätigung in %1 ms: Der Watchdog des Prüfstands macht ihn innerhalb von %2 ms sicher</translation>
+    </message>
+    <message>
+        <source>%1 was sent STOP. Start connects to it again.</source>
+        <translation>An %1 wurde STOP gesendet. Start verbindet erneut.</translation>
+    </message>
+    <message>
+        <source>Stopped: %1 was sent STOP. Start connects to it again.</source>
+        <translation>Angehalten: An %1 wurde STOP gesendet. Start verbindet erneut.</translation>
     </message>
 </context>
 <context>

@@ -104,8 +104,7 @@ int publish(const QCommandLineParser& parser, const QStringList& positional)
     const bool all = parser.isSet(QStringLiteral("all"));
     if (all == !positional.isEmpty())
         throw UsageError(tr("publish needs a session id or --all (not both)"));
-    const std::string local = parser.isSet(QStringLiteral("db")) ? parser.value(QStringLiteral("db")).toStdString()
-                                                                  : storage::defaultDatabasePath();
+    const std::string local = libraryPath(parser, QCommandLineOption(QStringLiteral("db")));
     storage::Publisher publisher;
     publisher.user = parser.isSet(QStringLiteral("user")) ? parser.value(QStringLiteral("user")).toStdString()
                                                            : storage::currentUserName();
@@ -270,6 +269,8 @@ void redirectToCache(QStringList& args)
         throw UsageError(tr("--record with --server: record what-if runs into the local library (drop --server "
                             "after fetching) or leave out --record"));
     const QString url = takeOption(args, QStringLiteral("--server")).value_or(QString());
+    if (url.trimmed().isEmpty())   // as parseArguments refuses any empty value
+        throw UsageError(tr("--server: the value is empty"));
     const std::string cache = takeOption(args, QStringLiteral("--cache")).value_or(QString::fromStdString(storage::defaultLabCachePath())).toStdString();
     // The first positional argument after the action is the server's id (the local options that take a
     // value are those of cmd_sessions.cpp).
@@ -285,6 +286,7 @@ void redirectToCache(QStringList& args)
     if (idIndex < 0)
         throw UsageError(tr("a session id is needed (see 'posicast-cli sessions list --server URL')"));
     const qint64 serverId = idArgument(args[idIndex]);
+    checkpoint();
     const auto lab = connect(url);
     std::int64_t cachedId = 0;
     try {
@@ -370,7 +372,7 @@ int runLab(const QStringList& args)
         if (parser.isSet(host))
             s.host = parser.value(host).toStdString();
         if (parser.isSet(port))
-            s.port = parseInteger(QStringLiteral("--port"), parser.value(port));
+            s.port = parseInteger(QStringLiteral("--port"), parser.value(port), control::Range{1, 65535, ""});
         if (parser.isSet(database))
             s.database = parser.value(database).toStdString();
         if (parser.isSet(user))
@@ -386,6 +388,7 @@ int runLab(const QStringList& args)
         }
         if (s.port < 1 || s.port > 65535)
             throw UsageError(tr("--port: %1 is not in 1..65535").arg(s.port));
+        checkpoint();
         if (parser.isSet(host) || parser.isSet(port) || parser.isSet(database) || parser.isSet(user) || parser.isSet(sslmode)
             || parser.isSet(sslrootcert))
             storage::setLabServerSettings(s);
@@ -406,6 +409,7 @@ int runLab(const QStringList& args)
         throw UsageError(action.isEmpty() ? tr("say what to do: init, status, config or cache")
                                           : tr("unknown action '%1' (init, status, config or cache)").arg(action));
     const QString url = serverUrl(parser);
+    checkpoint();
     const auto lab = connect(url);
     const QString description = QString::fromStdString(lab->serverDescription());
     if (action == QLatin1String("init")) {
@@ -448,8 +452,8 @@ std::optional<int> runLabSessions(QStringList& args)
 {
     const QString action = args.value(1);
     const bool toServer = args.contains(QStringLiteral("--server"));
-    if (action != QLatin1String("publish") && !toServer)
-        return std::nullopt;
+    if ((action != QLatin1String("publish") && !toServer) || action.isEmpty() || action.startsWith(QLatin1Char('-')))
+        return std::nullopt;   // no action: the local sessions say what to do (or print their help)
     if (action == QLatin1String("export") || action == QLatin1String("whatif")) {
         redirectToCache(args);
         return std::nullopt;
@@ -484,16 +488,16 @@ std::optional<int> runLabSessions(QStringList& args)
     const QStringList& positional = *parsed;
     if (positional.size() > 1 || (action == QLatin1String("list") && !positional.isEmpty()))
         throw UsageError(tr("unexpected argument '%1'").arg(positional.last()));
+    if (action != QLatin1String("publish") && action != QLatin1String("list") && action != QLatin1String("show"))
+        throw UsageError(tr("unknown action '%1' (publish, list, show, export or whatif with --server)").arg(action));
+    if (action == QLatin1String("show") && positional.isEmpty())
+        throw UsageError(tr("a session id is needed (see 'posicast-cli sessions list --server URL')"));
+    checkpoint();
     if (action == QLatin1String("publish"))
         return publish(parser, positional);
     if (action == QLatin1String("list"))
         return list(parser);
-    if (action == QLatin1String("show")) {
-        if (positional.isEmpty())
-            throw UsageError(tr("a session id is needed (see 'posicast-cli sessions list --server URL')"));
-        return show(parser, idArgument(positional.first()));
-    }
-    throw UsageError(tr("unknown action '%1' (publish, list, show, export or whatif with --server)").arg(action));
+    return show(parser, idArgument(positional.first()));
 }
 
 } // namespace posicast::cli

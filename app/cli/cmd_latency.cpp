@@ -44,6 +44,7 @@ int runLatency(const QStringList& args)
     if (!(durationS > 0.0 && durationS <= 86400.0))
         throw UsageError(tr("--duration: %1 s is outside (0, 86400] s").arg(durationS));
     const rig::RealTimeSettings settings = rt.apply(parser, rig::RealTimeSettings{});
+    checkpoint();
 
     const auto periodNs = static_cast<std::int64_t>(std::llround(1e9 / rateHz));
     const auto ticks = static_cast<std::uint64_t>(std::llround(durationS * rateHz));
@@ -58,11 +59,13 @@ int runLatency(const QStringList& args)
         while (done < ticks) {
             const rig::DeadlinePacer::Wake w = pacer.wait();
             lateness.add(w.latenessNs);
-            done += 1 + w.skipped;
+            // The deadlines of the measured span only: a late last wake skips past its end.
+            const std::uint64_t skipped = std::min<std::uint64_t>(w.skipped, ticks - done - 1);
+            done += 1 + skipped;
+            result.skipped += skipped;
             ++result.wakeups;
         }
         result.missed = pacer.missed();
-        result.skipped = pacer.skipped();
     });
     loop.join();
 
@@ -78,6 +81,7 @@ int runLatency(const QStringList& args)
                    {QStringLiteral("durationS"), durationS},
                    {QStringLiteral("policy"), QString::fromStdString(result.report.describe())},
                    {QStringLiteral("policyProblems"), QString::fromStdString(result.report.problems)},
+                   {QStringLiteral("cpuLatencyHeld"), result.report.cpuLatencyHeld},
                    {QStringLiteral("wakeups"), double(result.wakeups)},
                    {QStringLiteral("lateness"), engine::timingSummaryJson(s)},
                    {QStringLiteral("missedDeadlines"), double(result.missed)},

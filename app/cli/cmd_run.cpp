@@ -5,6 +5,7 @@
 #include "app/cli/cli_support.hpp"
 #include "app/cli/run_support.hpp"
 #include "app/cli/shaper_options.hpp"
+#include "app/common/termination_signals.hpp"
 #include "core/control/response_metrics.hpp"
 #include "core/engine/headless_run.hpp"
 #include "core/storage/atomic_file.hpp"
@@ -13,11 +14,13 @@
 #include "core/engine/timing_json.hpp"
 #include "core/rig/serial_rig.hpp"
 
+#include <QFileInfo>
 #include <QJsonArray>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 namespace posicast::cli {
 namespace {
@@ -121,14 +124,26 @@ int runRun(const QStringList& args)
     if (!parseArguments(parser, args, tr("Run an experiment on a simulated rig, headless.")))
         return 0;
 
+    if (parser.isSet(db) && !parser.isSet(record))
+        throw UsageError(tr("--db names the library for --record; give --record too (or use 'posicast-cli sessions --db')"));
+    // --frames is written when the run ends: a name that cannot become a file is refused before it starts.
+    if (parser.isSet(frames) && QFileInfo(parser.value(frames)).isDir())
+        throw UsageError(tr("--frames: '%1' is a folder; give a file name").arg(parser.value(frames)));
+
+    // SIGTERM and SIGINT from here on end the run safely: the rig tripped, the recording closed.
+    app::TerminationSignals::install();
     // Which rig and experiment. A serial rig is connected first: its HELLO names the model to design from.
-    QString experimentName = parser.value(experimentOption);
+    // A rig named without an experiment runs its kind's demonstration; an experiment without a rig runs on
+    // the rig it names (else the arm).
     QString rigName = parser.value(rigOption);
     std::unique_ptr<rig::SerialRig> serial = connectSerialRig(parser.value(rigOption), parser, serialFlags, rt, rigName);
     rig::SerialRig* const serialRig = serial.get();
-    if (experimentName.isEmpty())
-        experimentName = rigName.contains(QLatin1String("pendulum")) ? QStringLiteral("builtin:pendulum-square-zvd")
-                                                                      : QStringLiteral("builtin:arm-adaptive-zv");
+    std::optional<engine::RigConfig> namedRig;
+    if (!rigName.isEmpty())
+        namedRig = loadRig(rigName);
+    const QString experimentName = parser.isSet(experimentOption) ? parser.value(experimentOption)
+                                   : namedRig                      ? engine::defaultExperiment(namedRig->kind)
+                                                                   : engine::defaultExperiment(engine::RigKind::Arm);
     engine::ExperimentConfig experiment;
     try {
         experiment = engine::loadExperimentConfig(experimentName);
@@ -137,10 +152,8 @@ int runRun(const QStringList& args)
     }
     if (rigName.isEmpty())
         rigName = experiment.rig.isEmpty() ? QStringLiteral("arm") : experiment.rig;
-    const engine::RigConfig rig = loadRig(rigName);
-
-    if (parser.isSet(db) && !parser.isSet(record))
-        throw UsageError(tr("--db names the library for --record; give --record too (or use 'posicast-cli sessions --db')"));
+    const engine::RigConfig rig = namedRig ? *namedRig : loadRig(rigName);
+    const QString library = libraryOption(parser, db);
 
     // Overrides.
     if (parser.isSet(duration)) {
@@ -148,12 +161,8 @@ int runRun(const QStringList& args)
         if (const control::Status s = control::checkRange("--duration", experiment.durationS, engine::ExperimentConfig::kDurationS); !s)
             throw UsageError(QString::fromStdString(s.error().text()));
     }
-    if (parser.isSet(seed)) {
-        const int n = parseInteger(QStringLiteral("--seed"), parser.value(seed));
-        if (n < 0)
-            throw UsageError(tr("--seed: must be zero or positive"));
-        experiment.seed = std::uint64_t(n);
-    }
+    if (parser.isSet(seed))
+        experiment.seed = parseSeed(QStringLiteral("--seed"), parser.value(seed));
     if (parser.isSet(method)) {
         const control::ShaperMethod m = parseShaperOption(QStringLiteral("--shaper"), parser.value(method));
         experiment.shaper.method = m;
@@ -187,11 +196,12 @@ int runRun(const QStringList& args)
     if (const control::Status s = experiment.reference.validateOn(engine::excitationBounds(rig, runRateHz)); !s)
         throw UsageError(tr("%1 on rig %2: %3").arg(experimentName, rigName, QString::fromStdString(s.within("reference").error().text())));
 
+    checkpoint();
     const bool realTimePacing = parser.isSet(realtime) || serialRig != nullptr;
     engine::Engine worker(std::make_unique<engine::Pipeline>(rig, experiment, std::move(serial)),
                           headlessEngineOptions(realTimePacing, rt.apply(parser, experiment.realTime), parser.isSet(record)));
     const std::unique_ptr<storage::Recorder> recorder =
-        parser.isSet(record) ? startRecording(parser.value(db), rigName, rig, experiment, worker, serialRig != nullptr) : nullptr;
+        parser.isSet(record) ? startRecording(library, rigName, rig, experiment, worker, serialRig != nullptr) : nullptr;
     const engine::FrameLayout& layout = worker.layout();
     const double rateHz = layout.sampleRateHz;
 
@@ -247,7 +257,7 @@ int runRun(const QStringList& args)
                 *framesOut << ',' << frame.values[i];
             *framesOut << '\n';
         }
-    }, std::chrono::milliseconds(1));
+    }, std::chrono::milliseconds(1), &app::TerminationSignals::flag());
     if (framesFile) {
         try {
             framesFile->commit();
@@ -255,16 +265,12 @@ int runRun(const QStringList& args)
             throw RunError(QString::fromUtf8(e.what()));
         }
     }
-    const engine::EngineStatistics stats = worker.statistics();
-    // The worker tripped the rig when it ended: a serial rig got STOP; wait for its acknowledgement.
-    // (docs/protocol.md §5.6: up to the rig's timeout).
-    const double stopWaitS = serialRig ? 1e-3 * serialRig->hello().timeoutMs : 0.0;
-    const bool stopAcknowledged = serialRig && serialRig->waitForStopAcknowledged(stopWaitS);
-    if (recorder)
-        finishRecording(*recorder, stats);
-    const QString faultText = !stats.rigFaulted ? QString()
-                              : serialRig       ? QString::fromStdString(serialRig->faultMessage())
-                                                : QString::fromStdString(worker.pipeline().rigInfo().name + ": fault");
+    const RunEnd end = endRun(worker, serialRig, recorder.get());
+    const engine::EngineStatistics& stats = end.statistics;
+    if (end.signal != 0 && !stats.rigFaulted)
+        return reportInterruption(QStringLiteral("run"), end);
+    const bool stopAcknowledged = end.stopAcknowledged;
+    const QString fault = stats.rigFaulted ? faultText(end) : QString();
 
     if (meter.finish())
         steps.push_back(meter.completed());
@@ -312,8 +318,11 @@ int runRun(const QStringList& args)
                                                                 {QStringLiteral("healthyOnly"), stats.rigFaulted}}},
                    {QStringLiteral("timing"), timing},
                    {QStringLiteral("serial"), serialRig ? serialJson(*serialRig, stopAcknowledged) : QJsonValue()},
-                   {QStringLiteral("fault"), faultText.isEmpty() ? QJsonValue() : QJsonValue(faultText)}});
-        return stats.rigFaulted ? 1 : 0;
+                   {QStringLiteral("fault"), fault.isEmpty() ? QJsonValue() : QJsonValue(fault)}});
+        if (!stats.rigFaulted)
+            return 0;
+        err() << "posicast-cli run: " << fault << '\n';   // the JSON on stdout, the one line as without --json
+        return 1;
     }
 
     out() << tr("Rig %1, experiment %2, shaper %3%4, %5 s at %6 Hz, seed %7")
@@ -372,13 +381,10 @@ int runRun(const QStringList& args)
         out() << tr("The metrics cover the healthy part before the fault only: 0 to %1 s.").arg(double(healthy) / rateHz, 0, 'f', 3) << '\n';
     if (serialRig) {
         printSerialLine(*serialRig);
-        out() << (stopAcknowledged ? tr("The rig acknowledged STOP and holds its safe value.")
-                                   : tr("The rig did not acknowledge STOP within %1 s.").arg(stopWaitS))
-              << '\n';
+        out() << tr("After the run: %1.").arg(end.safeState) << '\n';
     }
     if (stats.rigFaulted)
-        throw RunError(faultText.isEmpty() ? tr("the rig reported a fault during the run")
-                                           : tr("the rig reported a fault during the run: %1").arg(faultText));
+        throw RunError(fault);
     return 0;
 }
 

@@ -73,6 +73,14 @@ RigDock::RigDock(QWidget* parent) : QDockWidget(tr("Rig"), parent)
     m_detail->setWordWrap(true);
     m_detail->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_detail->setMinimumHeight(2 * m_detail->fontMetrics().lineSpacing() + 4);   // two lines never clip
+    m_stopAcknowledgement = new QLabel(body);
+    m_stopAcknowledgement->setObjectName(QStringLiteral("rigStopAcknowledgement"));
+    m_stopAcknowledgement->setWordWrap(true);
+    m_stopAcknowledgement->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    // Three lines never clip (the longest, in German, wraps to three at the dock's default width).
+    m_stopAcknowledgement->setMinimumHeight(3 * m_stopAcknowledgement->fontMetrics().lineSpacing() + 4);
+    m_stopAcknowledgement->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+    m_stopAcknowledgement->hide();
 
     connect(m_connect, &QPushButton::clicked, this, [this] { emit connectRequested(rigChoice()); });
     connect(m_start, &QPushButton::clicked, this, &RigDock::startRequested);
@@ -92,6 +100,7 @@ RigDock::RigDock(QWidget* parent) : QDockWidget(tr("Rig"), parent)
     layout->addLayout(buttons);
     layout->addWidget(m_status);
     layout->addWidget(m_detail);
+    layout->addWidget(m_stopAcknowledgement);
     layout->addStretch();
     setWidget(body);
     setState(State::Disconnected, tr("Choose a rig and connect."));
@@ -150,7 +159,7 @@ void RigDock::setState(State state, const QString& detail)
     case State::Connected: text = tr("Connected, stopped"); break;
     case State::LinkLost: text = tr("Link lost: the rig does not answer"); colour = QStringLiteral("#b00020"); break;
     case State::Running: text = tr("Running"); colour = QStringLiteral("#007a4d"); break;
-    case State::EmergencyStopped: text = tr("EMERGENCY STOP: rig in its safe state"); colour = QStringLiteral("#b00020"); break;
+    case State::EmergencyStopped: text = tr("EMERGENCY STOP: rig tripped"); colour = QStringLiteral("#b00020"); break;
     case State::Faulted: text = tr("Rig fault: the run was stopped"); colour = QStringLiteral("#b00020"); break;
     }
     m_status->setText(text);
@@ -167,5 +176,14 @@ void RigDock::setState(State state, const QString& detail)
     m_stop->setEnabled(running);
     m_cancel->setVisible(connecting);
 }
+
+void RigDock::showStopAcknowledgement(const QString& text, bool warning)
+{
+    m_stopAcknowledgement->setText(text);
+    m_stopAcknowledgement->setStyleSheet(warning ? QStringLiteral("font-weight: bold; color: #b00020;") : QString());
+    m_stopAcknowledgement->setVisible(!text.isEmpty());
+}
+
+QString RigDock::stopAcknowledgementText() const { return m_stopAcknowledgement->text(); }
 
 } // namespace posicast::ui
