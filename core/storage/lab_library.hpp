@@ -60,7 +60,8 @@ struct LabQuery {
 };
 
 // A search from named fields ("search", "rig", "bench", "user", "tag", "method", "since", "until"), as the
-// CLI's options and the browser's filters name them.
+// CLI's options and the browser's filters name them. Throws std::invalid_argument naming a since or until
+// that is not an ISO 8601 date or time.
 LabQuery labQuery(const std::function<std::string(const char* field)>& value);
 
 // Who publishes: the bench is the connection's role, the user is stored with every session.
@@ -74,12 +75,14 @@ using LabProgress = std::function<bool(std::int64_t framesDone, std::int64_t fra
 struct PublishOutcome {
     std::int64_t serverId = 0;
     bool alreadyThere = false;   // the server held this session before: nothing was changed
+    bool byAnother = false;      // another connection was publishing it at that moment: its copy stands
+                                 // (serverId 0; whoever finishes it, or the next run, marks it)
     std::int64_t frames = 0;
 };
 
 class LabLibrary {
 public:
-    static constexpr int kSchemaVersion = 2;
+    static constexpr int kSchemaVersion = 3;
 
     // Connects (openLabConnection). Throws LabUnreachable, LabRefused or LabError. Does not need the schema.
     explicit LabLibrary(const std::string& url);
@@ -102,6 +105,8 @@ public:
     std::vector<std::pair<std::string, std::int64_t>> sessionsPerBench() const;   // bench, sessions; by bench
     LabSession get(std::int64_t serverId) const;   // throws NoSuchSession
     std::optional<std::int64_t> findByUid(const std::string& uid) const;
+    // What the server makes of a session to know it again under any uid (schema 3's content_key).
+    std::string contentKey(const SessionReader& local) const;
 
     // Uploads one local session in one transaction under uid: the server holds all of it or none of it.
     // A session already there (same uid) is left as it is.

@@ -212,7 +212,7 @@ private slots:
         const test::CliResult init = test::runCli({QStringLiteral("lab"), QStringLiteral("init"), QStringLiteral("--server"),
                                                    QString::fromStdString(m_cluster.url(QStringLiteral("admin")))});
         QVERIFY2(init.exitCode == 0, qPrintable(init.err));
-        QVERIFY2(init.out.contains(QLatin1String("schema 2 (was 0)")), qPrintable(init.out));
+        QVERIFY2(init.out.contains(QLatin1String("schema 3 (was 0)")), qPrintable(init.out));
         m_admin = std::make_unique<LabLibrary>(m_cluster.url(QStringLiteral("admin")));
         for (const char* bench : {"bench_a", "bench_b", "bench_c"})
             QVERIFY2(m_cluster.addBench(QString::fromLatin1(bench), &error), qPrintable(error));
@@ -228,7 +228,7 @@ private slots:
         const test::CliResult init = test::runCli({QStringLiteral("lab"), QStringLiteral("init"), QStringLiteral("--server"),
                                                    QString::fromStdString(m_cluster.url(QStringLiteral("admin")))});
         QVERIFY2(init.exitCode == 0, qPrintable(init.err));
-        QVERIFY2(init.out.contains(QLatin1String("up to date (schema 2)")), qPrintable(init.out));
+        QVERIFY2(init.out.contains(QLatin1String("up to date (schema 3)")), qPrintable(init.out));
         QCOMPARE(m_admin->schemaVersion(), LabLibrary::kSchemaVersion);
         QCOMPARE(census(*m_admin), before);
     }
@@ -392,6 +392,15 @@ private slots:
         for (std::size_t i = 1; i < sessions.size(); ++i)
             QVERIFY(sessions[i - 1].summary.startedUtc >= sessions[i].summary.startedUtc);
 
+        // A date the server could not read is named, as a usage error, before anything is asked of it.
+        for (const char* option : {"--since", "--until"}) {
+            const test::CliResult bad = test::runCli({QStringLiteral("sessions"), QStringLiteral("list"), QStringLiteral("--server"),
+                                                      QString::fromStdString(m_cluster.url(QStringLiteral("bench_c"))),
+                                                      QString::fromLatin1(option), QStringLiteral("2026-13-45")});
+            const QString named = QString::fromLatin1(option + 2) + QStringLiteral(": '2026-13-45' is not a date or time");
+            QVERIFY2(test::usageErrorProblem(bad, named).isEmpty(), qPrintable(test::usageErrorProblem(bad, named)));
+        }
+
         const test::CliResult cli = test::runCli({QStringLiteral("sessions"), QStringLiteral("list"), QStringLiteral("--server"),
                                                   QString::fromStdString(m_cluster.url(QStringLiteral("bench_c"))),
                                                   QStringLiteral("--bench"), QStringLiteral("bench_b"), QStringLiteral("--json")});
@@ -418,6 +427,29 @@ private slots:
         const QByteArray serverCsv = x.readAll();
         QVERIFY(serverCsv.size() > 100000);
         QVERIFY(serverCsv == y.readAll());
+    }
+
+    // The lab cache can be seen and cleared: lab cache status|clear.
+    void theLabCacheIsSeenAndCleared()
+    {
+        const QString cache = m_dir.filePath(QStringLiteral("cache-to-clear.posicast"));
+        LabLibrary lab(m_cluster.url(QStringLiteral("bench_b")));
+        lab.fetch(lab.list(where({{&LabQuery::text, "pendulum 2"}})).at(0).summary.id, cache.toStdString());
+        const auto cacheCli = [&](const char* what) {
+            return test::runCli({QStringLiteral("lab"), QStringLiteral("cache"), QString::fromLatin1(what), QStringLiteral("--cache"), cache});
+        };
+        const test::CliResult status = cacheCli("status");
+        QVERIFY2(status.exitCode == 0, qPrintable(status.err));
+        const qint64 bytes = QFileInfo(cache).size() + QFileInfo(cache + QStringLiteral("-wal")).size();
+        QVERIFY(bytes > 100000);
+        QVERIFY2(status.out.contains(QStringLiteral("holds 1 sessions, %1 MB").arg(static_cast<double>(bytes) / 1048576.0, 0, 'f', 1)),
+                 qPrintable(status.out));
+        const test::CliResult clear = cacheCli("clear");
+        QVERIFY2(clear.exitCode == 0, qPrintable(clear.err));
+        QVERIFY2(clear.out.contains(QLatin1String("Removed the lab cache")), qPrintable(clear.out));
+        QVERIFY(!QFileInfo::exists(cache));
+        QVERIFY(cacheCli("status").out.contains(QLatin1String("There is no lab cache")));
+        QVERIFY(test::usageErrorProblem(cacheCli("shrink"), QStringLiteral("unknown action 'shrink'")).isEmpty());
     }
 
     // The CLI killed with SIGKILL while it uploads: the local library passes integrity_check, the server
@@ -549,6 +581,50 @@ private slots:
         QCOMPARE(changedRows(c, "DELETE FROM posicast.session WHERE rig = 'pager-rig'"), 1500);
     }
 
+    // Ten publishers of one library at once (a fresh one: its marks are made by whichever comes first): all
+    // exit 0, and the server holds each session once.
+    void tenPublishersOfOneLibraryAtOnce()
+    {
+        const QString library = local("racers.posicast");
+        for (const char* name : {"racer 1", "racer 2"})
+            record(library, {QString::fromLatin1(name), "flexible-arm", "ZV", {}, 20000, 0, 0, false});
+        std::vector<std::unique_ptr<QProcess>> publishers;
+        for (int i = 0; i < 10; ++i) {
+            publishers.push_back(std::make_unique<QProcess>());
+            publishers.back()->start(QStringLiteral(POSICAST_CLI_PATH),
+                                     {QStringLiteral("sessions"), QStringLiteral("publish"), QStringLiteral("--all"),
+                                      QStringLiteral("--server"), QString::fromStdString(m_cluster.url(QStringLiteral("bench_c"))),
+                                      QStringLiteral("--db"), library});
+        }
+        for (auto& p : publishers) {
+            QVERIFY(p->waitForFinished(240000));
+            QVERIFY2(p->exitStatus() == QProcess::NormalExit && p->exitCode() == 0, p->readAllStandardError().constData());
+        }
+        LabLibrary lab(m_cluster.url(QStringLiteral("bench_c")));
+        QCOMPARE(lab.list(where({{&LabQuery::text, "racer 1"}})).size(), std::size_t(1));
+        QCOMPARE(lab.list(where({{&LabQuery::text, "racer 2"}})).size(), std::size_t(1));
+        QVERIFY(unpublishedSessions(library.toStdString(), lab).empty());
+
+        // A publisher finding another one at this very session (the lock publishing takes on its content
+        // key) leaves it to that one: exit 0, not marked; the next run publishes it.
+        const std::int64_t third = record(library, {QStringLiteral("racer 3"), "flexible-arm", "ZV", {}, 2000, 0, 0, false});
+        const std::string key = lab.contentKey(SessionReader(library.toStdString(), third));
+        lab.exec("SELECT pg_advisory_lock(1347634005, hashtext('" + key + "'))");
+        const QStringList publish = {QStringLiteral("sessions"), QStringLiteral("publish"), QStringLiteral("--all"),
+                                     QStringLiteral("--server"), QString::fromStdString(m_cluster.url(QStringLiteral("bench_c"))),
+                                     QStringLiteral("--db"), library};
+        const test::CliResult meanwhile = test::runCli(publish);
+        QVERIFY2(meanwhile.exitCode == 0, qPrintable(meanwhile.err));
+        QVERIFY2(meanwhile.out.contains(QStringLiteral("Session %1 is being published").arg(third)), qPrintable(meanwhile.out));
+        QVERIFY(lab.list(where({{&LabQuery::text, "racer 3"}})).empty());
+        QCOMPARE(unpublishedSessions(library.toStdString(), lab), std::vector<std::int64_t>{third});
+        lab.exec("SELECT pg_advisory_unlock(1347634005, hashtext('" + key + "'))");
+        const test::CliResult after = test::runCli(publish);
+        QVERIFY2(after.exitCode == 0, qPrintable(after.err));
+        QCOMPARE(lab.list(where({{&LabQuery::text, "racer 3"}})).size(), std::size_t(1));
+        QVERIFY(unpublishedSessions(library.toStdString(), lab).empty());
+    }
+
     // SET ROLE (or PGOPTIONS' role) cannot make a bench write as the group; lab status names the login.
     void aBenchCannotWriteAsTheGroup()
     {
@@ -578,6 +654,7 @@ private slots:
                                    'USING (bench = current_user) WITH CHECK (bench = current_user)', t);
                 END LOOP;
             END $$;
+            ALTER TABLE posicast.session DROP COLUMN content_key;
             UPDATE posicast.meta SET value = '1' WHERE key = 'schema_version';)sql", &error), qPrintable(error));
         LabLibrary a(m_cluster.url(QStringLiteral("bench_a")));
         QCOMPARE(changedRows(a, "BEGIN"), 0);
@@ -589,12 +666,37 @@ private slots:
         const test::CliResult init = test::runCli({QStringLiteral("lab"), QStringLiteral("init"), QStringLiteral("--server"),
                                                    QString::fromStdString(m_cluster.url(QStringLiteral("admin")))});
         QVERIFY2(init.exitCode == 0, qPrintable(init.err));
-        QVERIFY2(init.out.contains(QLatin1String("schema 2 (was 1)")), qPrintable(init.out));
+        QVERIFY2(init.out.contains(QLatin1String("schema 3 (was 1)")), qPrintable(init.out));
         QCOMPARE(countOf(*m_admin, "SELECT count(*) FROM pg_policies WHERE schemaname = 'posicast' AND policyname = 'write_own' "
                                    "AND qual ILIKE '%session_user%current_user%' AND with_check ILIKE '%session_user%current_user%'"), std::int64_t(6));
         QCOMPARE(countOf(*m_admin, "SELECT count(*) FROM information_schema.columns WHERE table_schema = 'posicast' "
                                    "AND column_name = 'bench' AND column_default = 'SESSION_USER'"), std::int64_t(6));
         expectGroupWritesRefused(a);
+        // Schema 3 gave the sessions published before their content key.
+        QCOMPARE(countOf(*m_admin, "SELECT count(*) FROM posicast.session WHERE content_key IS NULL"), std::int64_t(0));
+    }
+
+    // A copy of a library made before its first publish (a backup, a second bench's copy) publishes its
+    // sessions under other uids; published after the original it adds nothing: the content is there.
+    void aCopyMadeBeforePublishingAddsNothing()
+    {
+        const QString original = local("original.posicast"), copy = local("copy.posicast");
+        const std::int64_t id = record(original, {QStringLiteral("copied before"), "flexible-arm", "ZV", {"copy"}, 3000, 0, 0, false});
+        Database(original.toStdString()).exec("VACUUM INTO '" + copy.toStdString() + "'");
+        LabLibrary a(m_cluster.url(QStringLiteral("bench_a")));
+        const auto first = publishSessions(original.toStdString(), a, {id}, {"alice"});
+        QVERIFY(first.at(0).error.empty());
+        QVERIFY(!first.at(0).outcome.alreadyThere);
+        const std::string before = census(*m_admin);
+
+        LabLibrary b(m_cluster.url(QStringLiteral("bench_b")));
+        const auto again = publishSessions(copy.toStdString(), b, unpublishedSessions(copy.toStdString(), b), {"bob"});
+        QCOMPARE(again.size(), std::size_t(1));
+        QVERIFY(again[0].outcome.alreadyThere);
+        QCOMPARE(again[0].outcome.serverId, first[0].outcome.serverId);
+        QCOMPARE(census(*m_admin), before);
+        QVERIFY(unpublishedSessions(copy.toStdString(), b).empty());
+        QCOMPARE(a.list(where({{&LabQuery::text, "copied before"}})).size(), std::size_t(1));
     }
 
     // A wrong password, an unknown role, no password at all and a wrong database each say what is wrong;
