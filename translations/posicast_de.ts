@@ -1664,10 +1664,6 @@ Befehle:
         <translation>--server: der Wert ist leer</translation>
     </message>
     <message>
-        <source>--%1: an empty path names no session library; give the library&apos;s file, or leave --%1 out for the default library</source>
-        <translation>--%1: ein leerer Pfad nennt keine Sitzungsbibliothek; geben Sie die Datei der Bibliothek an oder lassen Sie --%1 für die Standardbibliothek weg</translation>
-    </message>
-    <message>
         <source>Library %1: ok (integrity check)</source>
         <translation>Bibliothek %1: in Ordnung (Integritätsprüfung)</translation>
     </message>
