@@ -603,7 +603,17 @@ private slots:
         LabLibrary lab(m_cluster.url(QStringLiteral("bench_c")));
         QCOMPARE(lab.list(where({{&LabQuery::text, "racer 1"}})).size(), std::size_t(1));
         QCOMPARE(lab.list(where({{&LabQuery::text, "racer 2"}})).size(), std::size_t(1));
+        // A session one racer left to another is marked by that one or, where the race ended otherwise on a
+        // loaded machine, by the next run (docs/lab-library.md): it marks every session and adds no copy.
+        QProcess again;
+        again.start(QStringLiteral(POSICAST_CLI_PATH),
+                    {QStringLiteral("sessions"), QStringLiteral("publish"), QStringLiteral("--all"), QStringLiteral("--server"),
+                     QString::fromStdString(m_cluster.url(QStringLiteral("bench_c"))), QStringLiteral("--db"), library});
+        QVERIFY(again.waitForFinished(240000));
+        QVERIFY2(again.exitStatus() == QProcess::NormalExit && again.exitCode() == 0, again.readAllStandardError().constData());
         QVERIFY(unpublishedSessions(library.toStdString(), lab).empty());
+        QCOMPARE(lab.list(where({{&LabQuery::text, "racer 1"}})).size(), std::size_t(1));
+        QCOMPARE(lab.list(where({{&LabQuery::text, "racer 2"}})).size(), std::size_t(1));
 
         // A publisher finding another one at this very session (the lock publishing takes on its content
         // key) leaves it to that one: exit 0, not marked; the next run publishes it.

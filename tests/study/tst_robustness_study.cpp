@@ -103,7 +103,8 @@ std::vector<control::Mode> pendulumModesByHand(double payloadMass, double slider
     closed(7, 7) = -d1;
     closed(7, 0) = -1.0;
     std::vector<control::Mode> modes;
-    for (const std::complex<double>& e : Eigen::EigenSolver<Eigen::Matrix<double, 8, 8>>(closed).eigenvalues())
+    const Eigen::EigenSolver<Eigen::Matrix<double, 8, 8>> solver(closed);
+    for (const std::complex<double>& e : solver.eigenvalues())
         if (e.imag() > 1e-9)
             modes.push_back({std::abs(e), -e.real() / std::abs(e)});
     std::sort(modes.begin(), modes.end(), [](const control::Mode& x, const control::Mode& y) { return x.naturalFrequency < y.naturalFrequency; });
