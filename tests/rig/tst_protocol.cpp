@@ -150,6 +150,19 @@ private slots:
         QCOMPARE(back, d);
     }
 
+    // After a final run of 254 non-zero bytes the encoder sends no further piece (docs/protocol.md §2); a
+    // sender that appends the empty piece 01 there means the same data, and the decoder reads it so.
+    void cobsTrailingPieceAfterA254RunMeansNothing()
+    {
+        const Bytes data = range(0x01, 0xFE);
+        const Bytes withPiece = cat(cat({0xFF}, data), {0x01});
+        Bytes back(data.size() + 8);
+        const auto n = cobsDecode(withPiece, back);
+        QVERIFY(n.has_value());
+        back.resize(*n);
+        QCOMPARE(back, data);
+    }
+
     void cobsRejectsBrokenEncodings()
     {
         Bytes out(16);
